@@ -1,0 +1,51 @@
+# prosodb: an audio-visual speech prosody corpus database. Layers and their rules: ../shared/DESIGN.md §2.
+cmake_minimum_required(VERSION 3.25)
+project(prosodb VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PROSODB_WERROR "Treat compiler warnings as errors" OFF)
+option(PROSODB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PROSODB_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+add_library(prosodb_warnings INTERFACE)
+target_compile_options(prosodb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion
+                       -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
+if(PROSODB_WERROR)
+  target_compile_options(prosodb_warnings INTERFACE -Werror)
+endif()
+if(PROSODB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every layer globs its own sources, so adding a file never touches a shared list.
+function(prosodb_layer_sources out dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(schema)
+add_subdirectory(db)
+add_subdirectory(importers)
+add_subdirectory(dsp)
+add_subdirectory(fitting)
+add_subdirectory(app)
+
+if(PROSODB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,121 @@
+// app/pipeline/import_audio.cpp: check, hash, then store audio bundles.
+#include "app/pipeline/import_audio.h"
+
+#include <set>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "db/session_store.h"
+#include "db/transaction.h"
+#include "importers/audio_file.h"
+#include "importers/file_hash.h"
+#include "schema/error.h"
+
+namespace prosodb::pipeline {
+
+namespace fs = std::filesystem;
+using schema::Error;
+using schema::ErrorKind;
+
+namespace {
+
+struct Prepared {
+    fs::path file;
+    schema::Bundle bundle;
+    std::vector<std::uint8_t> bytes;  // Only when embedding.
+};
+
+// A path relative to the corpus folder when the file lies beneath it or beside it on the
+// same file system; absolute otherwise.
+std::string mediaPath(const fs::path& file, const fs::path& root) {
+    std::error_code ec;
+    const fs::path absolute = fs::weakly_canonical(fs::absolute(file), ec);
+    const fs::path base = fs::weakly_canonical(root, ec);
+    const fs::path relative = absolute.lexically_relative(base);
+    if (relative.empty() || ec) return absolute.string();
+    return relative.generic_string();
+}
+
+Prepared prepare(const fs::path& file, const fs::path& root, bool embed) {
+    const schema::AudioInfo info = importers::readAudioInfo(file);
+    Prepared p;
+    p.file = file;
+    schema::Bundle& b = p.bundle;
+    b.name = file.stem().string();
+    b.sampleRate = info.sampleRate;
+    b.samples = info.frames;
+    b.channels = info.channels;
+    b.media.format = info.format;
+    b.media.embedded = embed;
+    if (embed) {
+        p.bytes = importers::readFileBytes(file);
+        b.media.size = static_cast<std::int64_t>(p.bytes.size());
+        b.media.sha256 = importers::sha256(p.bytes);
+    } else {
+        b.media.size = static_cast<std::int64_t>(fs::file_size(file));
+        b.media.sha256 = importers::sha256File(file);
+        b.media.path = mediaPath(file, root);
+    }
+    return p;
+}
+
+schema::RowId sessionFor(db::Corpus& corpus, const AudioImportOptions& options) {
+    db::SessionStore& sessions = corpus.sessions();
+    const std::string where = "session " + options.session;
+    if (auto existing = sessions.findSession(options.session)) {
+        if (!options.speaker.empty() && existing->speakerName != options.speaker) {
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("exists with speaker '{}'; --speaker {} contradicts it",
+                                    existing->speakerName, options.speaker));
+        }
+        if (!options.condition.empty() && existing->condition != options.condition) {
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("exists with condition '{}'; --condition {} contradicts it",
+                                    existing->condition, options.condition));
+        }
+        return existing->id;
+    }
+    schema::Session s;
+    s.name = options.session;
+    s.speakerName = options.speaker;
+    s.condition = options.condition.empty() ? "normal" : options.condition;
+    return sessions.addSession(s);
+}
+
+}  // namespace
+
+std::vector<schema::Bundle> importAudio(db::Corpus& corpus, const std::vector<fs::path>& files,
+                                        const AudioImportOptions& options,
+                                        const ImportProgress& progress) {
+    if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import audio", "no files given");
+    if (options.session.empty()) throw Error(ErrorKind::kInvalidArgument, "import audio", "session name is empty");
+    std::vector<Prepared> prepared;
+    std::set<std::string> names;
+    for (const fs::path& file : files) {
+        prepared.push_back(prepare(file, corpus.mediaRoot(), options.embed));
+        if (!names.insert(prepared.back().bundle.name).second) {
+            throw Error(ErrorKind::kConflict, file.string(),
+                        fmt::format("another file given also makes bundle {}", prepared.back().bundle.name));
+        }
+    }
+    db::Transaction transaction = corpus.transaction();
+    const schema::RowId sessionId = sessionFor(corpus, options);
+    std::vector<schema::Bundle> stored;
+    for (std::size_t i = 0; i < prepared.size(); ++i) {
+        Prepared& p = prepared[i];
+        p.bundle.sessionId = sessionId;
+        try {
+            p.bundle.id = corpus.sessions().addBundle(p.bundle, p.bytes);
+        } catch (const Error& e) {
+            throw e.within(p.file.string());
+        }
+        p.bundle.sessionName = options.session;
+        stored.push_back(p.bundle);
+        if (progress) progress(i + 1, prepared.size(), p.file);
+    }
+    transaction.commit();
+    return stored;
+}
+
+}  // namespace prosodb::pipeline

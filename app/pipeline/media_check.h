@@ -1,0 +1,27 @@
+// app/pipeline/media_check.h: is a bundle's media still the file that was imported?
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "db/corpus.h"
+#include "schema/session.h"
+
+namespace prosodb::pipeline {
+
+enum class MediaState { kOk, kEmbedded, kMissing, kSizeChanged, kContentChanged };
+
+struct MediaStatus {
+    MediaState state = MediaState::kOk;
+    std::filesystem::path file;  // Where the media is looked for (empty when embedded).
+    std::string message;         // Empty when kOk or kEmbedded; otherwise names the file and the problem.
+};
+
+// Looks the file up relative to the corpus folder and compares its size with the stored
+// one; with `hash`, its SHA-256 too (reads the whole file). Never throws for a missing file.
+MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, bool hash);
+
+// "ok", "embedded", "missing", "size changed", "content changed".
+const char* mediaStateName(MediaState state);
+
+}  // namespace prosodb::pipeline

@@ -1,0 +1,6 @@
+prosodb_layer_sources(db_sources .)
+add_library(prosodb_db STATIC ${db_sources})
+add_library(prosodb::db ALIAS prosodb_db)
+target_include_directories(prosodb_db PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(prosodb_db PRIVATE PROSODB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(prosodb_db PUBLIC prosodb::schema PRIVATE SQLite::SQLite3 fmt::fmt prosodb_warnings)

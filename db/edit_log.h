@@ -1,0 +1,36 @@
+// db/edit_log.h: the corpus's log of boundary and label edits, for undo, redo and audit.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "schema/edit.h"
+
+namespace prosodb::db {
+
+namespace internal {
+class Database;
+}
+
+// Reached through Corpus::editLog(). Append an entry in the same Transaction as the edit it
+// records, so that the two land together or not at all.
+class EditLog {
+public:
+    explicit EditLog(internal::Database& db) : m_db(db) {}
+
+    // kInvalidArgument for an empty operation or user; the time is set to now.
+    schema::RowId append(const schema::EditRecord& record);
+    // Entries oldest first; only one bundle's when bundleId is set; at most `limit` newest.
+    std::vector<schema::EditRecord> entries(std::optional<schema::RowId> bundleId = std::nullopt,
+                                            std::size_t limit = 1000) const;
+    // Marks an entry undone or redone. kNotFound when there is none.
+    void setUndone(schema::RowId id, bool undone);
+    // Drops the undone entries, as a new edit after undo does.
+    void discardUndone();
+
+private:
+    internal::Database& m_db;
+};
+
+}  // namespace prosodb::db

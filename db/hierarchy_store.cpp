@@ -1,0 +1,252 @@
+// db/hierarchy_store.cpp: the hierarchy in SQL, with its closure and derived times.
+#include "db/hierarchy_store.h"
+
+#include <functional>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "db/internal/annotation_validator.h"
+#include "db/internal/sqlite.h"
+#include "schema/error.h"
+
+namespace prosodb::db {
+
+using internal::Statement;
+using schema::Error;
+using schema::ErrorKind;
+using schema::RowId;
+
+namespace {
+
+[[noreturn]] void invalid(const std::string& where, const std::string& message) {
+    throw Error(ErrorKind::kInvalidArgument, where, message);
+}
+
+std::vector<std::string> groupValues(internal::Database& db, RowId groupId) {
+    Statement q(db, "SELECT value FROM label_group_value WHERE group_id = ? ORDER BY rowid");
+    q.bind(1, groupId);
+    std::vector<std::string> values;
+    while (q.step()) values.push_back(q.text(0));
+    return values;
+}
+
+std::vector<schema::LabelGroup> labelGroups(internal::Database& db, std::optional<RowId> attributeId) {
+    Statement q(db, "SELECT id, name FROM label_group WHERE attribute_id IS ?1 ORDER BY id");
+    q.bind(1, attributeId);
+    std::vector<std::pair<RowId, std::string>> rows;
+    while (q.step()) rows.emplace_back(q.int64(0), q.text(1));
+    std::vector<schema::LabelGroup> groups;
+    for (auto& [id, name] : rows) groups.push_back({name, groupValues(db, id)});
+    return groups;
+}
+
+void insertGroups(internal::Database& db, std::optional<RowId> attributeId,
+                  const std::vector<schema::LabelGroup>& groups) {
+    Statement group(db, "INSERT INTO label_group (attribute_id, name) VALUES (?, ?)");
+    Statement value(db, "INSERT OR IGNORE INTO label_group_value (group_id, value) VALUES (?, ?)");
+    for (const schema::LabelGroup& g : groups) {
+        group.bind(1, attributeId).bind(2, g.name).run();
+        const RowId id = sqlite3_last_insert_rowid(db.handle());
+        for (const std::string& v : g.values) value.bind(1, id).bind(2, v).run();
+    }
+}
+
+// Depth-first search for a cycle through the link definitions.
+bool hasCycle(const schema::HierarchyDef& def) {
+    std::map<std::string, std::vector<std::string>> next;
+    for (const auto& l : def.links) next[l.superLevel].push_back(l.subLevel);
+    std::map<std::string, int> state;  // 0 unseen, 1 on the path, 2 done.
+    std::function<bool(const std::string&)> visit = [&](const std::string& n) {
+        if (state[n] == 1) return true;
+        if (state[n] == 2) return false;
+        state[n] = 1;
+        for (const auto& m : next[n]) {
+            if (visit(m)) return true;
+        }
+        state[n] = 2;
+        return false;
+    };
+    for (const auto& level : def.levels) {
+        if (visit(level.name)) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+void HierarchyStore::validate(const schema::HierarchyDef& def, const std::string& where) {
+    std::set<std::string> names;
+    for (const schema::LevelDef& level : def.levels) {
+        if (level.name.empty()) invalid(where, "a level has an empty name");
+        if (!names.insert(level.name).second) invalid(where, fmt::format("level {} is defined twice", level.name));
+        if (level.attributes.empty() || level.attributes[0].name != level.name) {
+            invalid(where, fmt::format("level {}: its first attribute must be named {}", level.name,
+                                       level.name));
+        }
+        std::set<std::string> attributes;
+        for (const auto& a : level.attributes) {
+            if (!attributes.insert(a.name).second) {
+                invalid(where, fmt::format("level {}: attribute {} is defined twice", level.name, a.name));
+            }
+        }
+    }
+    std::set<std::pair<std::string, std::string>> links;
+    for (const schema::LinkDef& link : def.links) {
+        for (const std::string* name : {&link.superLevel, &link.subLevel}) {
+            if (!names.count(*name)) {
+                invalid(where, fmt::format("link {} -> {}: no level {}", link.superLevel,
+                                           link.subLevel, *name));
+            }
+        }
+        if (link.superLevel == link.subLevel) {
+            invalid(where, fmt::format("link {} -> {} joins a level to itself", link.superLevel,
+                                       link.subLevel));
+        }
+        if (!links.insert({link.superLevel, link.subLevel}).second) {
+            invalid(where, fmt::format("link {} -> {} is defined twice", link.superLevel, link.subLevel));
+        }
+    }
+    if (hasCycle(def)) invalid(where, "the link definitions form a cycle");
+}
+
+schema::HierarchyDef HierarchyStore::definitions() const {
+    schema::HierarchyDef def;
+    Statement levels(m_db, "SELECT id, name, type FROM level_def ORDER BY position");
+    std::vector<RowId> levelIds;
+    while (levels.step()) {
+        levelIds.push_back(levels.int64(0));
+        def.levels.push_back({levels.text(1), *schema::levelTypeFromName(levels.text(2)), {}});
+    }
+    Statement attributes(m_db, "SELECT id, name FROM attribute_def WHERE level_id = ? ORDER BY position");
+    Statement legal(m_db, "SELECT value FROM legal_label WHERE attribute_id = ? ORDER BY rowid");
+    for (std::size_t i = 0; i < levelIds.size(); ++i) {
+        attributes.bind(1, levelIds[i]);
+        std::vector<std::pair<RowId, std::string>> rows;
+        while (attributes.step()) rows.emplace_back(attributes.int64(0), attributes.text(1));
+        attributes.reset();
+        for (auto& [id, name] : rows) {
+            schema::AttributeDef a{name, {}, labelGroups(m_db, id)};
+            legal.bind(1, id);
+            while (legal.step()) a.legalLabels.push_back(legal.text(0));
+            legal.reset();
+            def.levels[i].attributes.push_back(std::move(a));
+        }
+    }
+    Statement links(m_db,
+                    "SELECT sup.name, sub.name, l.type FROM link_def l "
+                    "JOIN level_def sup ON sup.id = l.super_level_id "
+                    "JOIN level_def sub ON sub.id = l.sub_level_id ORDER BY l.id");
+    while (links.step()) {
+        def.links.push_back({links.text(0), links.text(1), *schema::linkTypeFromName(links.text(2))});
+    }
+    def.labelGroups = labelGroups(m_db, std::nullopt);
+    return def;
+}
+
+void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def) {
+    Statement level(m_db, "INSERT INTO level_def (name, type, position) VALUES (?, ?, ?)");
+    Statement attribute(m_db,
+                        "INSERT INTO attribute_def (level_id, name, position) VALUES (?, ?, ?)");
+    Statement legal(m_db, "INSERT OR IGNORE INTO legal_label (attribute_id, value) VALUES (?, ?)");
+    for (std::size_t i = 0; i < def.levels.size(); ++i) {
+        const schema::LevelDef& l = def.levels[i];
+        level.bind(1, l.name).bind(2, schema::levelTypeName(l.type)).bind(3, static_cast<std::int64_t>(i)).run();
+        const RowId levelId = sqlite3_last_insert_rowid(m_db.handle());
+        for (std::size_t j = 0; j < l.attributes.size(); ++j) {
+            const schema::AttributeDef& a = l.attributes[j];
+            attribute.bind(1, levelId).bind(2, a.name).bind(3, static_cast<std::int64_t>(j)).run();
+            const RowId attributeId = sqlite3_last_insert_rowid(m_db.handle());
+            for (const std::string& v : a.legalLabels) legal.bind(1, attributeId).bind(2, v).run();
+            insertGroups(m_db, attributeId, a.labelGroups);
+        }
+    }
+    Statement link(m_db,
+                   "INSERT INTO link_def (super_level_id, sub_level_id, type) VALUES "
+                   "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE name = ?), ?)");
+    for (const schema::LinkDef& l : def.links) {
+        link.bind(1, l.superLevel).bind(2, l.subLevel).bind(3, schema::linkTypeName(l.type)).run();
+    }
+    insertGroups(m_db, std::nullopt, def.labelGroups);
+}
+
+void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
+    validate(def, m_db.label());
+    internal::Scope scope(m_db);
+    Statement items(m_db, "SELECT count(*) FROM item");
+    items.step();
+    if (items.int64(0) > 0) {
+        throw Error(ErrorKind::kConflict, m_db.label(),
+                    fmt::format("the corpus holds {} items; its hierarchy can only be extended",
+                                items.int64(0)));
+    }
+    m_db.exec("DELETE FROM label_group; DELETE FROM link_def; DELETE FROM level_def;");
+    insertDefinitions(def);
+    scope.commit();
+}
+
+void HierarchyStore::addLevel(const schema::LevelDef& level) {
+    schema::HierarchyDef def = definitions();
+    def.levels.push_back(level);
+    validate(def, m_db.label());
+    internal::Scope scope(m_db);
+    schema::HierarchyDef only;
+    only.levels = {level};
+    Statement top(m_db, "SELECT ifnull(max(position), -1) + 1 FROM level_def");
+    top.step();
+    const std::int64_t position = top.int64(0);
+    insertDefinitions(only);
+    Statement move(m_db, "UPDATE level_def SET position = ? WHERE name = ?");
+    move.bind(1, position).bind(2, level.name).run();
+    scope.commit();
+}
+
+void HierarchyStore::addLinkDef(const schema::LinkDef& link) {
+    schema::HierarchyDef def = definitions();
+    def.links.push_back(link);
+    validate(def, m_db.label());
+    Statement insert(m_db,
+                     "INSERT INTO link_def (super_level_id, sub_level_id, type) VALUES "
+                     "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE name = ?), ?)");
+    insert.bind(1, link.superLevel).bind(2, link.subLevel).bind(3, schema::linkTypeName(link.type)).run();
+}
+
+std::vector<LevelCount> HierarchyStore::itemCounts(std::optional<RowId> bundleId) const {
+    Statement q(m_db,
+                "SELECT l.name, l.type, (SELECT count(*) FROM item i WHERE i.level_id = l.id AND "
+                "(?1 IS NULL OR i.bundle_id = ?1)) FROM level_def l ORDER BY l.position");
+    q.bind(1, bundleId);
+    std::vector<LevelCount> out;
+    while (q.step()) out.push_back({q.text(0), *schema::levelTypeFromName(q.text(1)), q.int64(2)});
+    return out;
+}
+
+std::vector<std::int64_t> HierarchyStore::related(RowId bundleId, std::int64_t localId,
+                                                  const std::string& level, bool down) const {
+    const std::string sql = fmt::format(
+        "SELECT other.local_id FROM item self "
+        "JOIN dominance d ON d.{0} = self.id "
+        "JOIN item other ON other.id = d.{1} "
+        "JOIN level_def l ON l.id = other.level_id "
+        "WHERE self.bundle_id = ? AND self.local_id = ? AND l.name = ? ORDER BY other.seq_idx",
+        down ? "ancestor_id" : "descendant_id", down ? "descendant_id" : "ancestor_id");
+    Statement q(m_db, sql);
+    q.bind(1, bundleId).bind(2, localId).bind(3, level);
+    std::vector<std::int64_t> out;
+    while (q.step()) out.push_back(q.int64(0));
+    return out;
+}
+
+std::vector<std::int64_t> HierarchyStore::descendants(RowId bundleId, std::int64_t localId,
+                                                      const std::string& level) const {
+    return related(bundleId, localId, level, true);
+}
+
+std::vector<std::int64_t> HierarchyStore::ancestors(RowId bundleId, std::int64_t localId,
+                                                    const std::string& level) const {
+    return related(bundleId, localId, level, false);
+}
+
+}  // namespace prosodb::db

@@ -1,0 +1,77 @@
+// db/hierarchy_store.h: level, attribute and link definitions; items, labels, links; dominance.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "schema/hierarchy.h"
+
+namespace prosodb::db {
+
+namespace internal {
+class Database;
+}
+
+struct LevelCount {
+    std::string level;
+    schema::LevelType type = schema::LevelType::kItem;
+    std::int64_t items = 0;
+};
+
+// Reached through Corpus::hierarchy(). The store keeps two derived things in step with every
+// write: the dominance closure (every ancestor-descendant pair, across any number of levels)
+// and the times of ITEM-level items (from their SEGMENT descendants, else their EVENT ones).
+class HierarchyStore {
+public:
+    explicit HierarchyStore(internal::Database& db) : m_db(db) {}
+
+    schema::HierarchyDef definitions() const;
+
+    // Replaces every definition. kConflict when the corpus holds any item; kInvalidArgument
+    // when the definitions contradict themselves (see validate below).
+    void setDefinitions(const schema::HierarchyDef& def);
+    // Appends a level, or a link definition between existing levels, keeping the rest.
+    void addLevel(const schema::LevelDef& level);
+    void addLinkDef(const schema::LinkDef& link);
+
+    // kInvalidArgument unless: level names are unique and non-empty, each level's first
+    // attribute has the level's name, attribute names are unique per level, links join two
+    // distinct existing levels at most once, and the links form no cycle.
+    static void validate(const schema::HierarchyDef& def, const std::string& where);
+
+    // Replaces the bundle's whole annotation with `annotation`. seq_idx follows the order of
+    // the items of each level in annotation.items. Refused (kInvalidArgument, nothing written)
+    // when an item names an unknown level or attribute, a SEGMENT lacks start and duration
+    // or overlaps its predecessor, an EVENT lacks its point, a time lies outside the audio,
+    // a label is not among its attribute's legal labels, a local id repeats, or a link joins
+    // items with no link definition between their levels or breaks a ONE_TO_MANY/ONE_TO_ONE.
+    void writeAnnotation(schema::RowId bundleId, const schema::Annotation& annotation);
+    // The bundle's items (ordered by level, then seq_idx) with derived times, and its links.
+    schema::Annotation readAnnotation(schema::RowId bundleId) const;
+    // One level's items of one bundle in sequence order.
+    std::vector<schema::Item> items(schema::RowId bundleId, const std::string& level) const;
+
+    // Items per level, over the whole corpus or one bundle, in level order.
+    std::vector<LevelCount> itemCounts(std::optional<schema::RowId> bundleId = std::nullopt) const;
+
+    // Local ids of the items on `level` that the item dominates (descendants) or that
+    // dominate it (ancestors), through any number of levels, in sequence order.
+    std::vector<std::int64_t> descendants(schema::RowId bundleId, std::int64_t localId,
+                                          const std::string& level) const;
+    std::vector<std::int64_t> ancestors(schema::RowId bundleId, std::int64_t localId,
+                                        const std::string& level) const;
+
+    // Recomputes the bundle's dominance closure and derived times from its links and items.
+    void rebuildDerived(schema::RowId bundleId);
+
+private:
+    std::vector<std::int64_t> related(schema::RowId bundleId, std::int64_t localId,
+                                      const std::string& level, bool down) const;
+    void insertDefinitions(const schema::HierarchyDef& def);
+
+    internal::Database& m_db;
+};
+
+}  // namespace prosodb::db

@@ -1,0 +1,34 @@
+# One gtest executable per layer (tests/<layer>/*_test.cpp), the benchmarks and their helpers.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(prosodb_test_support STATIC ${support_sources})
+target_include_directories(prosodb_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(prosodb_test_support PUBLIC prosodb::schema GTest::gtest PRIVATE PkgConfig::SNDFILE fmt::fmt)
+target_compile_definitions(prosodb_test_support PUBLIC
+  PROSODB_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  PROSODB_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  PROSODB_CLI="$<TARGET_FILE:prosodb>")
+
+function(prosodb_layer_tests layer)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${layer}_tests ${sources})
+  target_link_libraries(${layer}_tests PRIVATE ${ARGN} prosodb_test_support GTest::gtest_main fmt::fmt prosodb_warnings)
+  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+endfunction()
+
+prosodb_layer_tests(schema prosodb::schema)
+prosodb_layer_tests(db prosodb::db SQLite::SQLite3)
+prosodb_layer_tests(importers prosodb::importers)
+prosodb_layer_tests(dsp prosodb::dsp)
+prosodb_layer_tests(fitting prosodb::fitting)
+prosodb_layer_tests(app prosodb::pipeline nlohmann_json::nlohmann_json)
+if(TARGET app_tests)
+  add_dependencies(app_tests prosodb)
+endif()
+
+add_subdirectory(bench)
