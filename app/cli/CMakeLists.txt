@@ -1,7 +1,7 @@
 # prosodb: the command-line program.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER cli_sources EXCLUDE REGEX "/main\\.cpp$")
-add_library(prosodb_cli STATIC ${cli_sources})
+add_library(prosodb_cli OBJECT ${cli_sources})
 target_include_directories(prosodb_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prosodb_cli PUBLIC prosodb::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE prosodb_warnings)

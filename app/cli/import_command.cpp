@@ -1,4 +1,5 @@
-// app/cli/import_command.cpp: `prosodb import audio CORPUS FILE...` (other formats join here).
+// app/cli/import_command.cpp: `prosodb import`, and its `audio` subcommand; other formats
+// register their own subcommands of `import` from their own files.
 #include <iostream>
 #include <memory>
 
@@ -45,12 +46,14 @@ void addAudio(CLI::App& import) {
     });
 }
 
-}  // namespace
-
-void addImportCommand(CLI::App& app) {
-    CLI::App* import = app.add_subcommand("import", "Import files into a corpus");
-    import->require_subcommand(1);
-    addAudio(*import);
+void addImport(CLI::App& app) {
+    app.add_subcommand("import", "Import files into a corpus (audio, annotations, motion capture)")
+        ->require_subcommand(1);
 }
+
+const CommandRegistration kImport{"", 20, addImport};
+const CommandRegistration kImportAudio{"import", 10, addAudio};
+
+}  // namespace
 
 }  // namespace prosodb::cli

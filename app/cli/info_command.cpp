@@ -145,8 +145,6 @@ void printTable(std::ostream& out, const json& summary) {
     printSection(out, "fits", summary["fits"], {"id", "take", "rig", "method", "frames", "noise_floor"});
 }
 
-}  // namespace
-
 void addInfoCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
@@ -168,5 +166,9 @@ void addInfoCommand(CLI::App& app) {
         }
     });
 }
+
+const CommandRegistration kInfo{"", 30, addInfoCommand};
+
+}  // namespace
 
 }  // namespace prosodb::cli

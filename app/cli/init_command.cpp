@@ -7,6 +7,8 @@
 
 namespace prosodb::cli {
 
+namespace {
+
 void addInitCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
@@ -27,5 +29,9 @@ void addInitCommand(CLI::App& app) {
                   << meta.schemaVersion << ")\n";
     });
 }
+
+const CommandRegistration kInit{"", 10, addInitCommand};
+
+}  // namespace
 
 }  // namespace prosodb::cli

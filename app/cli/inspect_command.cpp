@@ -1,19 +1,37 @@
-// app/cli/inspect_command.cpp: `prosodb inspect FILE`, a summary of any file prosodb reads.
+// app/cli/inspect_command.cpp: `prosodb inspect FILE`, a summary of any file prosodb reads,
+// and the audio inspector.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/inspectors.h"
 #include "app/cli/output.h"
 #include "importers/audio_file.h"
 #include "importers/file_hash.h"
+#include "schema/error.h"
 
 namespace prosodb::cli {
 
 namespace {
 
 using nlohmann::json;
+
+struct Inspector {
+    std::string kind;
+    int order;
+    InspectorRegistration::Accepts accepts;
+    InspectorRegistration::Inspect inspect;
+};
+
+std::vector<Inspector>& inspectors() {
+    static std::vector<Inspector> all;
+    return all;
+}
 
 json inspectAudio(const std::filesystem::path& file) {
     const schema::AudioData audio = importers::readAudio(file);
@@ -35,7 +53,22 @@ json inspectAudio(const std::filesystem::path& file) {
             {"sha256", importers::sha256File(file)}};
 }
 
-}  // namespace
+const InspectorRegistration kAudio{"audio", 1000, [](const std::filesystem::path&) { return true; },
+                                   inspectAudio};
+
+std::string cellText(const json& value) {
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_boolean()) return value.get<bool>() ? "yes" : "no";
+    if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
+    if (value.is_number()) return formatNumber(value.get<double>());
+    if (value.is_null()) return "-";
+    if (value.is_array() && std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_primitive(); })) {
+        std::string text;
+        for (const json& v : value) text += (text.empty() ? "" : " ") + cellText(v);
+        return text;
+    }
+    return value.dump();
+}
 
 void addInspectCommand(CLI::App& app) {
     struct Options {
@@ -43,32 +76,39 @@ void addInspectCommand(CLI::App& app) {
         Format format = Format::kTable;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* command = app.add_subcommand(
-        "inspect", "Summarise a file prosodb can read (today: audio through libsndfile)");
+    CLI::App* command = app.add_subcommand("inspect", "Summarise a file prosodb can read");
     command->add_option("FILE", options->file, "File to inspect")->required();
     addFormatOption(*command, options->format);
     command->callback([options] {
-        const json summary = inspectAudio(options->file);
+        const json summary = inspectFile(options->file);
         if (options->format == Format::kJson) {
             printJson(std::cout, summary);
             return;
         }
         Table table({"field", "value"});
-        for (const auto& [key, value] : summary.items()) {
-            if (value.is_array()) {
-                std::string text;
-                for (const json& v : value) text += (text.empty() ? "" : " ") + formatNumber(v.get<double>(), 4);
-                table.add({key, text});
-            } else if (value.is_string()) {
-                table.add({key, value.get<std::string>()});
-            } else if (value.is_number_integer()) {
-                table.add({key, std::to_string(value.get<std::int64_t>())});
-            } else {
-                table.add({key, formatNumber(value.get<double>())});
-            }
-        }
+        for (const auto& [key, value] : summary.items()) table.add({key, cellText(value)});
         table.print(std::cout);
     });
+}
+
+const CommandRegistration kInspect{"", 40, addInspectCommand};
+
+}  // namespace
+
+InspectorRegistration::InspectorRegistration(std::string kind, int order, Accepts accepts, Inspect inspect) {
+    inspectors().push_back({std::move(kind), order, std::move(accepts), std::move(inspect)});
+}
+
+json inspectFile(const std::filesystem::path& path) {
+    std::vector<Inspector> ordered = inspectors();
+    std::stable_sort(ordered.begin(), ordered.end(),
+                     [](const Inspector& a, const Inspector& b) { return a.order < b.order; });
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw schema::Error(schema::ErrorKind::kIo, path.string(), "no such file");
+    for (const Inspector& inspector : ordered) {
+        if (inspector.accepts(path)) return inspector.inspect(path);
+    }
+    throw schema::Error(schema::ErrorKind::kParse, path.string(), "not a format prosodb reads");
 }
 
 }  // namespace prosodb::cli
