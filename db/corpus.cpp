@@ -157,6 +157,13 @@ Corpus Corpus::open(const fs::path& path, OpenMode mode) {
     if (mode == OpenMode::kReadWrite) {
         db.exec("PRAGMA journal_mode = WAL");
         migrate(db, version);
+        if (version == 0) {
+            // Version 0 is a corpus whose creation never ran: give it its identity now.
+            setMeta(db, "name", path.stem().string());
+            setMeta(db, "uuid", newUuid());
+            setMeta(db, "created", internal::nowUtc());
+            setMeta(db, "tool_version", PROSODB_VERSION);
+        }
     } else if (version < schema::currentSchemaVersion()) {
         throw Error(ErrorKind::kUnsupported, where,
                     fmt::format("schema version {} needs migrating to {}; open it for writing once",

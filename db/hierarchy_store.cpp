@@ -146,14 +146,14 @@ schema::HierarchyDef HierarchyStore::definitions() const {
     return def;
 }
 
-void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def) {
+void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def, std::int64_t firstPosition) {
     Statement level(m_db, "INSERT INTO level_def (name, type, position) VALUES (?, ?, ?)");
     Statement attribute(m_db,
                         "INSERT INTO attribute_def (level_id, name, position) VALUES (?, ?, ?)");
     Statement legal(m_db, "INSERT OR IGNORE INTO legal_label (attribute_id, value) VALUES (?, ?)");
     for (std::size_t i = 0; i < def.levels.size(); ++i) {
         const schema::LevelDef& l = def.levels[i];
-        level.bind(1, l.name).bind(2, schema::levelTypeName(l.type)).bind(3, static_cast<std::int64_t>(i)).run();
+        level.bind(1, l.name).bind(2, schema::levelTypeName(l.type)).bind(3, firstPosition + static_cast<std::int64_t>(i)).run();
         const RowId levelId = sqlite3_last_insert_rowid(m_db.handle());
         for (std::size_t j = 0; j < l.attributes.size(); ++j) {
             const schema::AttributeDef& a = l.attributes[j];
@@ -183,7 +183,7 @@ void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
                                 items.int64(0)));
     }
     m_db.exec("DELETE FROM label_group; DELETE FROM link_def; DELETE FROM level_def;");
-    insertDefinitions(def);
+    insertDefinitions(def, 0);
     scope.commit();
 }
 
@@ -197,9 +197,7 @@ void HierarchyStore::addLevel(const schema::LevelDef& level) {
     Statement top(m_db, "SELECT ifnull(max(position), -1) + 1 FROM level_def");
     top.step();
     const std::int64_t position = top.int64(0);
-    insertDefinitions(only);
-    Statement move(m_db, "UPDATE level_def SET position = ? WHERE name = ?");
-    move.bind(1, position).bind(2, level.name).run();
+    insertDefinitions(only, position);
     scope.commit();
 }
 

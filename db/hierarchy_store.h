@@ -69,7 +69,8 @@ public:
 private:
     std::vector<std::int64_t> related(schema::RowId bundleId, std::int64_t localId,
                                       const std::string& level, bool down) const;
-    void insertDefinitions(const schema::HierarchyDef& def);
+    // Inserts the levels at positions firstPosition, firstPosition + 1, ... and the links and groups.
+    void insertDefinitions(const schema::HierarchyDef& def, std::int64_t firstPosition);
 
     internal::Database& m_db;
 };

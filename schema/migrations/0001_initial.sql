@@ -59,7 +59,7 @@ CREATE TABLE legal_label (
     attribute_id INTEGER NOT NULL REFERENCES attribute_def(id) ON DELETE CASCADE,
     value        TEXT NOT NULL,
     PRIMARY KEY (attribute_id, value)
-) WITHOUT ROWID;
+);  -- a rowid table: its rowid keeps the definition's order
 
 -- A label group belongs to one attribute, or to the whole database when attribute_id is NULL.
 CREATE TABLE label_group (
@@ -73,7 +73,7 @@ CREATE TABLE label_group_value (
     group_id INTEGER NOT NULL REFERENCES label_group(id) ON DELETE CASCADE,
     value    TEXT NOT NULL,
     PRIMARY KEY (group_id, value)
-) WITHOUT ROWID;
+);  -- a rowid table: its rowid keeps the group's order
 
 CREATE TABLE link_def (
     id             INTEGER PRIMARY KEY,
