@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,9 @@ using schema::ErrorKind;
 
 constexpr std::size_t kBlock = 512;
 
+// A float's shortest decimal form as a double, so that 0.38f reads as 0.38, not 0.3799999952.
+double decimal(float v) { return std::stod(fmt::format("{}", v)); }
+
 std::string at(const C3dBytes& bytes, std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); }
 
 std::vector<C3dEvent> headerEvents(const C3dBytes& bytes) {
@@ -30,7 +34,7 @@ std::vector<C3dEvent> headerEvents(const C3dBytes& bytes) {
     if (count > 18) throw Error(ErrorKind::kParse, at(bytes, 300), fmt::format("{} header events; at most 18 fit", count));
     for (int i = 0; i < count; ++i) {
         C3dEvent e;
-        e.timeSeconds = bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time");
+        e.timeSeconds = decimal(bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time"));
         std::string label = bytes.text(396 + 4 * static_cast<std::size_t>(i), 4, "header event label");
         while (!label.empty() && (label.back() == ' ' || label.back() == '\0')) label.pop_back();
         e.label = label;
@@ -55,7 +59,7 @@ std::vector<C3dEvent> groupEvents(const C3dParameters& params, const std::string
         C3dEvent e;
         e.label = i < labels.size() ? labels[i] : "";
         e.context = i < contexts.size() ? contexts[i] : "";
-        e.timeSeconds = times[2 * i] * 60.0 + times[2 * i + 1];
+        e.timeSeconds = times[2 * i] * 60.0 + decimal(static_cast<float>(times[2 * i + 1]));
         events.push_back(e);
     }
     return events;
