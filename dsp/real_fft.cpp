@@ -1,0 +1,77 @@
+// dsp/real_fft.cpp: FFTW plans cached by size.
+#include "dsp/real_fft.h"
+
+#include <fftw3.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "schema/error.h"
+
+namespace prosodb::dsp {
+
+namespace {
+
+struct Plans {
+    fftw_plan forward = nullptr;
+    fftw_plan backward = nullptr;
+};
+
+std::mutex& plannerMutex() {
+    static std::mutex mutex;
+    return mutex;
+}
+
+// Plans are made on scratch arrays from fftw_malloc, so they apply to any array FFTW
+// allocated (same alignment) through the new-array execute functions.
+const Plans& plansFor(std::size_t n) {
+    static std::map<std::size_t, std::unique_ptr<Plans>> cache;
+    std::lock_guard lock(plannerMutex());
+    auto& slot = cache[n];
+    if (!slot) {
+        auto plans = std::make_unique<Plans>();
+        double* in = fftw_alloc_real(n);
+        fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
+        const int size = static_cast<int>(n);
+        // Measuring pays off for the per-frame sizes; a whole-sound size is used once, so estimate it.
+        const unsigned flags = n <= 65536 ? FFTW_MEASURE : FFTW_ESTIMATE;
+        plans->forward = fftw_plan_dft_r2c_1d(size, in, out, flags);
+        plans->backward = fftw_plan_dft_c2r_1d(size, out, in, flags);
+        fftw_free(in);
+        fftw_free(out);
+        slot = std::move(plans);
+    }
+    return *slot;
+}
+
+}  // namespace
+
+RealFft::RealFft(std::size_t n) : m_n(n) {
+    if (n < 2 || n % 2 != 0 || n > (1u << 30))
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fft", fmt::format("size {} is not even and at least 2", n));
+    m_plans = &plansFor(n);
+    m_real = fftw_alloc_real(n);
+    m_spectrum = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(n / 2 + 1));
+    for (std::size_t i = 0; i < n; ++i) m_real[i] = 0.0;
+    for (std::size_t i = 0; i <= n / 2; ++i) m_spectrum[i] = 0.0;
+}
+
+RealFft::~RealFft() {
+    fftw_free(m_real);
+    fftw_free(m_spectrum);
+}
+
+void RealFft::forward() {
+    fftw_execute_dft_r2c(static_cast<const Plans*>(m_plans)->forward, m_real,
+                         reinterpret_cast<fftw_complex*>(m_spectrum));
+}
+
+void RealFft::backward() {
+    fftw_execute_dft_c2r(static_cast<const Plans*>(m_plans)->backward,
+                         reinterpret_cast<fftw_complex*>(m_spectrum), m_real);
+}
+
+}  // namespace prosodb::dsp
