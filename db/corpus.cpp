@@ -54,6 +54,10 @@ struct Corpus::Impl {
 
 namespace {
 
+// WAL with synchronous NORMAL cannot corrupt the file; a power cut may lose only the last
+// commits. The page cache (64 MiB) keeps large imports off the disk until commit.
+constexpr const char* kConnectionPragmas = "PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;";
+
 std::string newUuid() {
     std::random_device device;
     std::mt19937_64 random((static_cast<std::uint64_t>(device()) << 32) ^ device());
@@ -125,6 +129,7 @@ Corpus Corpus::create(const fs::path& path, const CreateOptions& options) {
         auto impl = std::make_unique<Impl>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
         internal::Database& db = impl->db;
         db.exec("PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+        db.exec(kConnectionPragmas);
         db.exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
         HierarchyStore::validate(options.hierarchy, where);
         internal::Scope scope(db);
@@ -154,6 +159,7 @@ Corpus Corpus::open(const fs::path& path, OpenMode mode) {
     internal::Database& db = impl->db;
     const int version = checkIdentity(db, where);
     db.exec("PRAGMA foreign_keys = ON");
+    db.exec(kConnectionPragmas);
     if (mode == OpenMode::kReadWrite) {
         db.exec("PRAGMA journal_mode = WAL");
         migrate(db, version);

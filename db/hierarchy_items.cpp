@@ -6,6 +6,7 @@
 
 #include "db/hierarchy_store.h"
 #include "db/internal/annotation_validator.h"
+#include "db/internal/derived_hierarchy.h"
 #include "db/internal/sqlite.h"
 #include "schema/error.h"
 
@@ -71,8 +72,9 @@ void attachLabels(internal::Database& db, RowId bundleId, std::vector<schema::It
 
 void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& annotation) {
     const BundleRef bundle = bundleRef(m_db, bundleId);
-    const schema::HierarchyDef def = definitions();
+    const schema::HierarchyDef& def = cachedDefinitions();
     internal::validateAnnotation(def, annotation, bundle.samples, bundle.where);
+    const internal::DerivedHierarchy derived = internal::deriveHierarchy(def, annotation);
 
     internal::Scope scope(m_db);
     Statement clear(m_db, "DELETE FROM item WHERE bundle_id = ?");
@@ -88,7 +90,8 @@ void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& a
 
     Statement insertItem(m_db,
                          "INSERT INTO item (bundle_id, level_id, local_id, seq_idx, sample_start, "
-                         "sample_dur, sample_point) VALUES (?, ?, ?, ?, ?, ?, ?)");
+                         "sample_dur, sample_point, derived_start, derived_end) "
+                         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
     Statement insertLabel(m_db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)");
     std::unordered_map<std::string, std::int64_t> nextSeq;
     std::unordered_map<std::int64_t, RowId> rowOf;
@@ -100,8 +103,11 @@ void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& a
             .bind(4, nextSeq[item.level]++)
             .bind(5, item.sampleStart)
             .bind(6, item.sampleDur)
-            .bind(7, item.samplePoint)
-            .run();
+            .bind(7, item.samplePoint);
+        if (auto t = derived.times.find(item.localId); t != derived.times.end()) {
+            insertItem.bind(8, t->second.first).bind(9, t->second.second);
+        }
+        insertItem.run();
         const RowId row = sqlite3_last_insert_rowid(m_db.handle());
         rowOf[item.localId] = row;
         for (const schema::Label& label : item.labels) {
@@ -121,35 +127,34 @@ void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& a
         }
         insertLink.run();
     }
-    rebuildDerived(bundleId);
+    Statement insertDominance(m_db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)");
+    for (const auto& [ancestor, descendant] : derived.dominance) {
+        insertDominance.bind(1, rowOf.at(ancestor)).bind(2, rowOf.at(descendant)).run();
+    }
     scope.commit();
 }
 
 void HierarchyStore::rebuildDerived(RowId bundleId) {
+    const schema::Annotation annotation = readAnnotation(bundleId);
+    const internal::DerivedHierarchy derived = internal::deriveHierarchy(cachedDefinitions(), annotation);
+    std::unordered_map<std::int64_t, RowId> rowOf;
+    for (const schema::Item& item : annotation.items) rowOf[item.localId] = item.id;
+
     internal::Scope scope(m_db);
     Statement clear(m_db,
                     "DELETE FROM dominance WHERE ancestor_id IN (SELECT id FROM item WHERE bundle_id = ?)");
     clear.bind(1, bundleId).run();
-    Statement closure(m_db,
-                      "INSERT INTO dominance (ancestor_id, descendant_id) "
-                      "WITH RECURSIVE c(a, d) AS ("
-                      "  SELECT l.from_id, l.to_id FROM link l JOIN item i ON i.id = l.from_id "
-                      "  WHERE i.bundle_id = ?1 "
-                      "  UNION SELECT c.a, l.to_id FROM c JOIN link l ON l.from_id = c.d) "
-                      "SELECT a, d FROM c");
-    closure.bind(1, bundleId).run();
-    // SEGMENT descendants first; an ITEM with none takes its span from EVENT descendants.
-    Statement derive(m_db,
-                     "UPDATE item SET (derived_start, derived_end) = ("
-                     "  SELECT min(coalesce(d.sample_start, d.sample_point)),"
-                     "         max(coalesce(d.sample_start + d.sample_dur, d.sample_point))"
-                     "  FROM dominance x JOIN item d ON d.id = x.descendant_id"
-                     "  JOIN level_def dl ON dl.id = d.level_id"
-                     "  WHERE x.ancestor_id = item.id AND dl.type = ?2) "
-                     "WHERE bundle_id = ?1 AND level_id IN (SELECT id FROM level_def WHERE type = 'ITEM')"
-                     "  AND (?2 = 'SEGMENT' OR derived_start IS NULL)");
-    derive.bind(1, bundleId).bind(2, "SEGMENT").run();
-    derive.bind(1, bundleId).bind(2, "EVENT").run();
+    Statement insertDominance(m_db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)");
+    for (const auto& [ancestor, descendant] : derived.dominance) {
+        insertDominance.bind(1, rowOf.at(ancestor)).bind(2, rowOf.at(descendant)).run();
+    }
+    Statement times(m_db, "UPDATE item SET derived_start = ?, derived_end = ? WHERE id = ?");
+    for (const schema::Item& item : annotation.items) {
+        if (auto t = derived.times.find(item.localId); t != derived.times.end()) {
+            times.bind(1, t->second.first).bind(2, t->second.second);
+        }
+        times.bind(3, item.id).run();
+    }
     scope.commit();
 }
 

@@ -172,7 +172,19 @@ void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def, std::int
     insertGroups(m_db, std::nullopt, def.labelGroups);
 }
 
+const schema::HierarchyDef& HierarchyStore::cachedDefinitions() const {
+    Statement q(m_db, "PRAGMA data_version");
+    q.step();
+    const std::int64_t version = q.int64(0);
+    if (!m_cache || version != m_cacheVersion) {
+        m_cache = definitions();
+        m_cacheVersion = version;
+    }
+    return *m_cache;
+}
+
 void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
+    m_cache.reset();
     validate(def, m_db.label());
     internal::Scope scope(m_db);
     Statement items(m_db, "SELECT count(*) FROM item");
@@ -188,6 +200,7 @@ void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
 }
 
 void HierarchyStore::addLevel(const schema::LevelDef& level) {
+    m_cache.reset();
     schema::HierarchyDef def = definitions();
     def.levels.push_back(level);
     validate(def, m_db.label());
@@ -202,6 +215,7 @@ void HierarchyStore::addLevel(const schema::LevelDef& level) {
 }
 
 void HierarchyStore::addLinkDef(const schema::LinkDef& link) {
+    m_cache.reset();
     schema::HierarchyDef def = definitions();
     def.links.push_back(link);
     validate(def, m_db.label());

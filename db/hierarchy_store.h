@@ -72,7 +72,13 @@ private:
     // Inserts the levels at positions firstPosition, firstPosition + 1, ... and the links and groups.
     void insertDefinitions(const schema::HierarchyDef& def, std::int64_t firstPosition);
 
+    // The definitions, read again only when this connection changed them or another
+    // process committed since the last read (SQLite's data_version).
+    const schema::HierarchyDef& cachedDefinitions() const;
+
     internal::Database& m_db;
+    mutable std::optional<schema::HierarchyDef> m_cache;
+    mutable std::int64_t m_cacheVersion = -1;
 };
 
 }  // namespace prosodb::db

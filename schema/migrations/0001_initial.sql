@@ -99,9 +99,8 @@ CREATE TABLE item (
     derived_start INTEGER,
     derived_end   INTEGER,
     UNIQUE (bundle_id, local_id),
-    UNIQUE (bundle_id, level_id, seq_idx)
+    UNIQUE (level_id, bundle_id, seq_idx)
 );
-CREATE INDEX item_level ON item (level_id, bundle_id, seq_idx);
 
 CREATE TABLE label (
     item_id      INTEGER NOT NULL REFERENCES item(id) ON DELETE CASCADE,
