@@ -37,7 +37,7 @@ const Plans& plansFor(std::size_t n) {
         fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
         const int size = static_cast<int>(n);
         // Measuring pays off for the per-frame sizes; a whole-sound size is used once, so estimate it.
-        const unsigned flags = n <= 65536 ? FFTW_MEASURE : FFTW_ESTIMATE;
+        const unsigned flags = n <= 16384 ? FFTW_MEASURE : FFTW_ESTIMATE;
         plans->forward = fftw_plan_dft_r2c_1d(size, in, out, flags);
         plans->backward = fftw_plan_dft_c2r_1d(size, out, in, flags);
         fftw_free(in);
