@@ -1,0 +1,53 @@
+// app/pipeline/analyse.h: F0 and intensity of audio files and of a corpus's bundles, stored as
+// tracks "f0" and "intensity" with the algorithm and settings that made them.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "db/corpus.h"
+#include "dsp/intensity.h"
+#include "dsp/pitch.h"
+#include "dsp/sound.h"
+#include "schema/session.h"
+#include "schema/track.h"
+
+namespace prosodb::pipeline {
+
+// Reads any audio file libsndfile reads; fails as importers::readAudio does (kIo, kParse).
+dsp::Sound loadSound(const std::filesystem::path& file);
+
+// The analyses as stored tracks: "f0" (Hz, 0 = unvoiced; algorithm "praat-ac" or
+// "praat-filtered-ac") and "intensity" (dB; algorithm "praat-intensity"), one column,
+// startTime = the first frame's centre, frameRate = 1 / time step.
+schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& settings);
+schema::Track intensityTrack(const dsp::IntensityTrack& intensity, const dsp::IntensitySettings& settings);
+
+struct AnalyseOptions {
+    bool f0 = true;
+    bool intensity = true;
+    dsp::PitchSettings pitch;
+    dsp::IntensitySettings intensitySettings;
+    std::string bundlePattern;  // ECMAScript regex searched in "session/bundle"; empty = all.
+    int jobs = 1;               // Bundles analysed at once, >= 1.
+};
+
+struct AnalyseReport {
+    std::size_t bundles = 0;    // Bundles matched.
+    std::size_t written = 0;    // Tracks stored (new or replacing other settings).
+    std::size_t unchanged = 0;  // Tracks already there with the same algorithm and settings.
+};
+
+// (done, total, "session/bundle"), called from the calling thread.
+using AnalyseProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
+
+// Analyses every matching bundle's audio (a file beside the corpus, or embedded) and stores
+// the tracks in one transaction: any failure (missing or changed media, an unreadable file,
+// a bundle too short for the window, a bad regex: kInvalidArgument) leaves the corpus as it
+// was. A track with the same algorithm and settings is left alone; one with other settings
+// is replaced.
+AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, const AnalyseProgress& progress = {});
+
+}  // namespace prosodb::pipeline
