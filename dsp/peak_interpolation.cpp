@@ -6,7 +6,9 @@
 #include <cfloat>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <vector>
 
 namespace prosodb::dsp {
 
@@ -14,26 +16,72 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// One side of the sum: samples from `start` stepping by `direction`, `count` of them, whose
-// sinc phase starts at `phase` (> 0) and grows by pi per sample. The window's cosine is
-// advanced by rotation, which costs no trigonometric call per sample.
-double sincSide(const double* y, long start, long direction, long count, double phase, double depth) {
-    const double step = kPi / depth;
-    const double sinStep = std::sin(step), cosStep = std::cos(step);
-    double halfSin = 0.5 * std::sin(phase);
-    const double windowPhase = phase / depth;
-    double sinWindow = std::sin(windowPhase), cosWindow = std::cos(windowPhase);
-    double sum = 0.0;
-    long index = start;
-    for (long k = 0; k < count; ++k, index += direction) {
-        sum += y[index] * (halfSin / phase * (1.0 + cosWindow));
-        phase += kPi;
-        halfSin = -halfSin;
-        const double nextSin = cosWindow * sinStep + sinWindow * cosStep;
-        cosWindow = cosWindow * cosStep - sinWindow * sinStep;
-        sinWindow = nextSin;
+// Per depth, the parts of each term that do not depend on x: with u_k = u0 + k the distance of
+// sample k from x, the term is y_k (-1)^k (1 + cos(pi u_k / D)) / u_k, and the window's cosine
+// splits into cos(pi u0 / D) cos(pi k / D) - sin(pi u0 / D) sin(pi k / D). Padded to whole
+// blocks of four.
+struct SincTable {
+    std::vector<double> sign, signCos, signSin, index;
+};
+
+const SincTable& tableFor(long depth) {
+    thread_local std::vector<std::unique_ptr<SincTable>> tables;
+    if (static_cast<std::size_t>(depth) >= tables.size()) tables.resize(static_cast<std::size_t>(depth) + 1);
+    auto& slot = tables[static_cast<std::size_t>(depth)];
+    if (!slot) {
+        slot = std::make_unique<SincTable>();
+        const double windowDepth = static_cast<double>(depth) + 0.5;
+        const std::size_t n = (static_cast<std::size_t>(depth) + 3) / 4 * 4 + 4;
+        for (std::size_t k = 0; k < n; ++k) {
+            const double sign = k % 2 == 0 ? 1.0 : -1.0;
+            slot->sign.push_back(sign);
+            slot->signCos.push_back(sign * std::cos(kPi * static_cast<double>(k) / windowDepth));
+            slot->signSin.push_back(sign * std::sin(kPi * static_cast<double>(k) / windowDepth));
+            slot->index.push_back(static_cast<double>(k));
+        }
     }
+    return *slot;
+}
+
+using Vec4 = double __attribute__((vector_size(32)));
+
+// The sum over k < count of ys[k] (sign + cw signCos - sw signSin) / (u0 + k). The terms are
+// independent, so four-wide vectors (AVX2 where the CPU has it) carry them.
+__attribute__((target_clones("arch=haswell", "default")))
+double kernelSum(const double* ys, const double* sign, const double* signCos, const double* signSin, const double* index,
+                 long count, double u0, double cw, double sw) {
+    Vec4 acc = {0.0, 0.0, 0.0, 0.0};
+    long k = 0;
+    Vec4 s, c, n, y, i;
+    for (; k + 4 <= count; k += 4) {
+        __builtin_memcpy(&s, sign + k, sizeof s);
+        __builtin_memcpy(&c, signCos + k, sizeof c);
+        __builtin_memcpy(&n, signSin + k, sizeof n);
+        __builtin_memcpy(&y, ys + k, sizeof y);
+        __builtin_memcpy(&i, index + k, sizeof i);
+        acc += y * (s + cw * c - sw * n) / (u0 + i);
+    }
+    double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (; k < count; ++k) sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
     return sum;
+}
+
+// Both sides of Praat's windowed sinc around x = midleft + a (0 < a < 1): `count` samples on
+// each side, nearest first (the left ones reversed). sin(pi (1 - a)) equals sin(pi a), and the
+// right side's window phase is pi / D minus the left one's, so two trigonometric calls serve
+// both sides.
+double sincSides(const double* left, const double* right, long count, double a, long depth) {
+    const SincTable& t = tableFor(depth);
+    const double windowDepth = static_cast<double>(depth) + 0.5;
+    const double leftPhase = kPi * a / windowDepth;
+    const double cl = std::cos(leftPhase), sl = std::sin(leftPhase);
+    // t.signCos[1] and t.signSin[1] are -cos(pi / D) and -sin(pi / D).
+    const double cosStep = -t.signCos[1], sinStep = -t.signSin[1];
+    const double cr = cosStep * cl + sinStep * sl, sr = sinStep * cl - cosStep * sl;
+    const double leftSum = kernelSum(left, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, a, cl, sl);
+    const double rightSum =
+        kernelSum(right, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, 1.0 - a, cr, sr);
+    return 0.5 * std::sin(kPi * a) / kPi * (leftSum + rightSum);
 }
 
 }  // namespace
@@ -57,11 +105,11 @@ double interpolateSinc(std::span<const double> y, double x, int depth) {
         const double fil = x - static_cast<double>(midleft), fir = static_cast<double>(midright) - x;
         return yl * fir + yr * fil - fil * fir * (0.5 * (dyr - dyl) + (fil - 0.5) * (dyl + dyr - 2 * (yr - yl)));
     }
-    const long left = midright - maxDepth, right = midleft + maxDepth;
-    const double windowDepth = static_cast<double>(maxDepth) + 0.5;
-    const double leftSum = sincSide(p, midleft, -1, midleft - left + 1, kPi * (x - static_cast<double>(midleft)), windowDepth);
-    const double rightSum = sincSide(p, midright, +1, right - midright + 1, kPi * (static_cast<double>(midright) - x), windowDepth);
-    return leftSum + rightSum;
+    // The left side runs backwards through y; a reversed copy lets both sides read forwards.
+    thread_local std::vector<double> reversed;
+    if (reversed.size() < static_cast<std::size_t>(maxDepth)) reversed.resize(static_cast<std::size_t>(maxDepth) + 64);
+    for (long k = 0; k < maxDepth; ++k) reversed[static_cast<std::size_t>(k)] = p[midleft - k];
+    return sincSides(reversed.data(), p + midright, maxDepth, x - static_cast<double>(midleft), maxDepth);
 }
 
 namespace {
