@@ -1,0 +1,328 @@
+// db/eql/compiler.cpp: EQL parse tree to SQL common table expressions over the store.
+#include "db/eql/compiler.h"
+
+#include <optional>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "db/eql/parser.h"
+#include "db/internal/sqlite.h"
+#include "schema/error.h"
+
+namespace prosodb::db::eql {
+
+namespace {
+
+using schema::ErrorKind;
+
+// SQLite's default limit of host parameters is 32766; stay well below it.
+constexpr std::size_t kMaxParams = 30000;
+
+// What a compiled node yields: its CTE (s, e, p), the level of its items, the attribute
+// whose labels it reports and whether it carries a projection.
+struct NodeInfo {
+    std::string cte;
+    std::size_t level = 0;
+    std::size_t attribute = 0;
+    bool projected = false;
+    std::size_t projectedAttribute = 0;
+};
+
+class Compiler {
+public:
+    Compiler(const Query& query, const Catalog& catalog, internal::Database& db)
+        : m_query(query), m_catalog(catalog), m_db(db) {}
+
+    CompiledQuery run() {
+        const NodeInfo root = node(*m_query.root);
+        CompiledQuery out;
+        out.ctes = "WITH " + m_ctes;
+        out.root = root.cte;
+        out.params = std::move(m_params);
+        out.resultAttribute = root.projected ? root.projectedAttribute : root.attribute;
+        return out;
+    }
+
+private:
+    [[noreturn]] void fail(std::size_t offset, const std::string& message,
+                           ErrorKind kind = ErrorKind::kInvalidArgument) const {
+        throwQueryError(m_query.text, offset, message, kind);
+    }
+
+    std::string param(const std::string& value) {
+        if (m_params.size() >= kMaxParams) {
+            throw schema::Error(ErrorKind::kUnsupported, "query",
+                                fmt::format("the query expands to more than {} labels", kMaxParams));
+        }
+        m_params.push_back(value);
+        return fmt::format("?{}", m_params.size());
+    }
+
+    std::string addCte(const std::string& body) {
+        const std::string name = fmt::format("n{}", m_next++);
+        if (!m_ctes.empty()) m_ctes += ",\n";
+        m_ctes += name + " AS (" + body + ")";
+        return name;
+    }
+
+    const CatalogAttribute& attribute(const std::string& name, std::size_t offset) const {
+        const CatalogAttribute* a = m_catalog.findAttribute(name);
+        if (!a) {
+            fail(offset, fmt::format("unknown level attribute name '{}'; the attributes are: {}", name,
+                                     m_catalog.attributeNames()),
+                 ErrorKind::kParse);
+        }
+        return *a;
+    }
+
+    NodeInfo node(const Node& n) {
+        switch (n.kind) {
+        case Node::Kind::kConjunction: return conjunction(n);
+        case Node::Kind::kSequence: return sequence(n);
+        case Node::Kind::kDomination: return domination(n);
+        }
+        fail(n.offset, "unknown node");
+    }
+
+    // The distinct labels of an attribute, by index seeks (one per distinct value).
+    std::vector<std::string> distinctLabels(std::int64_t attributeId) {
+        std::vector<std::string> out;
+        internal::Statement first(m_db, "SELECT min(value) FROM label WHERE attribute_id = ?1");
+        first.bind(1, attributeId);
+        if (!first.step() || first.isNull(0)) return out;
+        out.push_back(first.text(0));
+        internal::Statement next(m_db, "SELECT min(value) FROM label WHERE attribute_id = ?1 AND value > ?2");
+        while (true) {
+            next.reset();
+            next.bind(1, attributeId).bind(2, out.back());
+            if (!next.step() || next.isNull(0)) break;
+            out.push_back(next.text(0));
+        }
+        return out;
+    }
+
+    // The SQL condition on `column` (a label value) of a label term.
+    std::string labelCondition(const LabelTerm& t, const CatalogAttribute& a, const std::string& column) {
+        std::vector<std::string> values;
+        for (const LabelAlternative& alt : t.alternatives) {
+            const schema::LabelGroup* group = nullptr;
+            if (!alt.quoted) {
+                for (const schema::LabelGroup& g : a.groups) {
+                    if (!group && g.name == alt.text) group = &g;
+                }
+                for (const schema::LabelGroup& g : m_catalog.databaseGroups) {
+                    if (!group && g.name == alt.text) group = &g;
+                }
+            }
+            if (group) {
+                values.insert(values.end(), group->values.begin(), group->values.end());
+            } else {
+                values.push_back(alt.text);
+            }
+        }
+        const bool regex = t.op == LabelOp::kMatch || t.op == LabelOp::kNotMatch;
+        if (regex) {
+            std::vector<std::regex> patterns;
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                try {
+                    patterns.emplace_back(values[i], std::regex::ECMAScript);
+                } catch (const std::regex_error& e) {
+                    const std::size_t at = i < t.alternatives.size() ? t.alternatives[i].offset : t.alternatives[0].offset;
+                    fail(at, fmt::format("'{}' is not a valid regular expression: {}", values[i], e.what()),
+                         ErrorKind::kParse);
+                }
+            }
+            std::vector<std::string> matching;
+            for (const std::string& label : distinctLabels(a.id)) {
+                bool any = false;
+                for (const std::regex& p : patterns) any = any || std::regex_search(label, p);
+                if (any == (t.op == LabelOp::kMatch)) matching.push_back(label);
+            }
+            values = std::move(matching);
+            if (values.empty()) return "0";
+            std::string list;
+            for (const std::string& v : values) list += (list.empty() ? "" : ",") + param(v);
+            return column + " IN (" + list + ")";
+        }
+        std::string list;
+        for (const std::string& v : values) list += (list.empty() ? "" : ",") + param(v);
+        return column + (t.op == LabelOp::kNotEqual ? " NOT IN (" : " IN (") + list + ")";
+    }
+
+    // The level a term's items are on, and the attribute it reports.
+    std::pair<std::size_t, std::size_t> termTarget(const Term& term) const {
+        if (const auto* l = std::get_if<LabelTerm>(&term.body)) {
+            const CatalogAttribute& a = attribute(l->attribute, l->attributeOffset);
+            return {a.level, index(a)};
+        }
+        if (const auto* p = std::get_if<PositionTerm>(&term.body)) {
+            const CatalogAttribute& a = attribute(p->inner, p->innerOffset);
+            return {a.level, index(a)};
+        }
+        const auto& c = std::get<CountTerm>(term.body);
+        const CatalogAttribute& a = attribute(c.outer, c.outerOffset);
+        return {a.level, index(a)};
+    }
+
+    std::size_t index(const CatalogAttribute& a) const {
+        return static_cast<std::size_t>(&a - m_catalog.attributes.data());
+    }
+
+    // A CTE (pid, b, lo, hi): each outer item with the seq_idx span of its inner descendants.
+    std::string spans(const std::string& outerName, std::size_t outerOffset, const std::string& innerName,
+                      std::size_t innerOffset, const char* function) {
+        const CatalogAttribute& outer = attribute(outerName, outerOffset);
+        const CatalogAttribute& inner = attribute(innerName, innerOffset);
+        if (!m_catalog.dominates(outer.level, inner.level)) {
+            fail(innerOffset,
+                 fmt::format("{}(): second level/attribute name '{}' (level {}) is not dominated by '{}' (level {})",
+                             function, innerName, m_catalog.levels[inner.level].name, outerName,
+                             m_catalog.levels[outer.level].name));
+        }
+        const std::int64_t outerLevel = m_catalog.levels[outer.level].id;
+        const std::int64_t innerLevel = m_catalog.levels[inner.level].id;
+        // A direct link definition needs only the link table, which is much smaller than the closure.
+        const bool direct = m_catalog.directlyLinked(outer.level, inner.level);
+        return addCte(fmt::format(
+            "SELECT p.id AS pid, c.bundle_id AS b, min(c.seq_idx) AS lo, max(c.seq_idx) AS hi "
+            "FROM item p JOIN {0} d ON d.{1} = p.id JOIN item c ON c.id = d.{2} "
+            "WHERE p.level_id = {3} AND c.level_id = {4} GROUP BY p.id",
+            direct ? "link" : "dominance", direct ? "from_id" : "ancestor_id", direct ? "to_id" : "descendant_id",
+            outerLevel, innerLevel));
+    }
+
+    // A CTE (id) of a function term's items.
+    std::string functionItems(const Term& term) {
+        if (const auto* p = std::get_if<PositionTerm>(&term.body)) {
+            const char* name = p->fn == PositionFn::kStart ? "Start" : p->fn == PositionFn::kMedial ? "Medial" : "End";
+            const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name);
+            const std::int64_t innerLevel = m_catalog.levels[attribute(p->inner, p->innerOffset).level].id;
+            std::string cond;
+            switch (p->fn) {
+            case PositionFn::kStart: cond = p->value ? "c.seq_idx = s.lo" : "c.seq_idx > s.lo AND c.seq_idx <= s.hi"; break;
+            case PositionFn::kMedial:
+                cond = p->value ? "c.seq_idx > s.lo AND c.seq_idx < s.hi" : "(c.seq_idx = s.lo OR c.seq_idx = s.hi)";
+                break;
+            case PositionFn::kEnd: cond = p->value ? "c.seq_idx = s.hi" : "c.seq_idx >= s.lo AND c.seq_idx < s.hi"; break;
+            }
+            return addCte(fmt::format("SELECT DISTINCT c.id AS id FROM {0} s JOIN item c ON c.level_id = {1} "
+                                      "AND c.bundle_id = s.b AND {2}",
+                                      sp, innerLevel, cond));
+        }
+        const auto& c = std::get<CountTerm>(term.body);
+        const std::string sp = spans(c.outer, c.outerOffset, c.inner, c.innerOffset, "Num");
+        static constexpr const char* kOps[] = {"=", "<>", "<", "<=", ">", ">="};
+        return addCte(fmt::format("SELECT pid AS id FROM {} WHERE hi - lo + 1 {} {}", sp,
+                                  kOps[static_cast<int>(c.op)], c.value));
+    }
+
+    NodeInfo conjunction(const Node& n) {
+        NodeInfo info;
+        std::string from;
+        std::vector<std::string> where;
+        for (std::size_t i = 0; i < n.terms.size(); ++i) {
+            const Term& term = n.terms[i];
+            const auto [level, attr] = termTarget(term);
+            if (i == 0) {
+                info.level = level;
+                info.attribute = attr;
+            } else if (level != info.level) {
+                fail(term.offset, fmt::format("the terms joined by '&' must be on one level: this one is on {}, "
+                                              "the first on {}",
+                                              m_catalog.levels[level].name, m_catalog.levels[info.level].name));
+            }
+            const auto* label = std::get_if<LabelTerm>(&term.body);
+            if (label && label->projected) {
+                info.projected = true;
+                info.projectedAttribute = attr;
+            }
+            if (label) {
+                const CatalogAttribute& a = m_catalog.attributes[attr];
+                if (i == 0) {
+                    from = fmt::format("label t WHERE t.attribute_id = {} AND {}", a.id, labelCondition(*label, a, "t.value"));
+                } else {
+                    where.push_back(fmt::format("EXISTS (SELECT 1 FROM label l WHERE l.item_id = t.item_id AND "
+                                                "l.attribute_id = {} AND {})",
+                                                a.id, labelCondition(*label, a, "l.value")));
+                }
+            } else {
+                const std::string items = functionItems(term);
+                if (i == 0) {
+                    from = fmt::format("(SELECT id AS item_id FROM {}) t WHERE 1", items);
+                } else {
+                    where.push_back(fmt::format("t.item_id IN (SELECT id FROM {})", items));
+                }
+            }
+        }
+        std::string sql = fmt::format("SELECT t.item_id AS s, t.item_id AS e, {} AS p FROM {}",
+                                      info.projected ? "t.item_id" : "NULL", from);
+        for (const std::string& w : where) sql += " AND " + w;
+        info.cte = addCte(sql);
+        return info;
+    }
+
+    static NodeInfo combined(const NodeInfo& left, const NodeInfo& right) {
+        NodeInfo info;
+        info.level = left.level;
+        info.attribute = left.attribute;
+        info.projected = left.projected || right.projected;
+        info.projectedAttribute = left.projected ? left.projectedAttribute : right.projectedAttribute;
+        return info;
+    }
+
+    NodeInfo sequence(const Node& n) {
+        const NodeInfo left = node(*n.left);
+        const NodeInfo right = node(*n.right);
+        if (left.level != right.level) {
+            fail(n.operatorOffset, fmt::format("both sides of '->' must be on one level: the left is on {}, the "
+                                               "right on {}",
+                                               m_catalog.levels[left.level].name, m_catalog.levels[right.level].name));
+        }
+        NodeInfo info = combined(left, right);
+        info.cte = addCte(fmt::format(
+            "SELECT x.s AS s, y.e AS e, coalesce(x.p, y.p) AS p FROM {0} x JOIN item ie ON ie.id = x.e "
+            "JOIN item iy ON iy.level_id = ie.level_id AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 "
+            "JOIN {1} y ON y.s = iy.id",
+            left.cte, right.cte));
+        return info;
+    }
+
+    NodeInfo domination(const Node& n) {
+        const NodeInfo left = node(*n.left);
+        const NodeInfo right = node(*n.right);
+        const std::string& ln = m_catalog.levels[left.level].name;
+        const std::string& rn = m_catalog.levels[right.level].name;
+        if (left.level == right.level) {
+            fail(n.operatorOffset, fmt::format("both sides of '^' are on level {}: domination needs two levels", ln));
+        }
+        bool leftAbove = m_catalog.dominates(left.level, right.level);
+        if (!leftAbove && !m_catalog.dominates(right.level, left.level)) {
+            fail(n.operatorOffset, fmt::format("levels {} and {} are not linked by the hierarchy", ln, rn));
+        }
+        const char* upper = leftAbove ? "x" : "y";
+        const char* lower = leftAbove ? "y" : "x";
+        NodeInfo info = combined(left, right);
+        info.cte = addCte(fmt::format(
+            "SELECT DISTINCT x.s AS s, x.e AS e, coalesce(x.p, y.p) AS p FROM {0} x, {1} y, dominance d "
+            "WHERE d.ancestor_id = {2}.s AND d.descendant_id = {3}.s AND ((x.s = x.e AND y.s = y.e) OR EXISTS "
+            "(SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {2}.e AND d2.descendant_id = {3}.e))",
+            left.cte, right.cte, upper, lower));
+        return info;
+    }
+
+    const Query& m_query;
+    const Catalog& m_catalog;
+    internal::Database& m_db;
+    std::string m_ctes;
+    std::vector<std::string> m_params;
+    int m_next = 0;
+};
+
+}  // namespace
+
+CompiledQuery compileQuery(const Query& query, const Catalog& catalog, internal::Database& db) {
+    return Compiler(query, catalog, db).run();
+}
+
+}  // namespace prosodb::db::eql

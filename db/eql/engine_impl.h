@@ -1,0 +1,58 @@
+// db/eql/engine_impl.h: the query engine's private state, shared by its source files.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "db/eql/catalog.h"
+#include "db/eql/compiler.h"
+#include "db/eql/query_engine.h"
+#include "db/internal/sqlite.h"
+
+namespace prosodb::db::eql {
+
+// Where an ITEM level's times come from: the store's derived span (default), a chosen SEGMENT
+// level (when several are below), or nowhere (calcTimes false).
+struct TimeSource {
+    bool none = false;
+    std::optional<std::int64_t> refLevelId;
+};
+
+struct QueryEngine::Impl {
+    explicit Impl(const std::filesystem::path& file);
+
+    internal::Database db;
+    std::string lastSql;
+
+    const Catalog& catalog();
+    ResultList run(std::string_view eql, const QueryOptions& options);
+    // "b.id IN (...)" for the bundles the patterns select, or "" when they select all.
+    std::string bundleFilter(const QueryOptions& options);
+    // kInvalidArgument when the level's times are ambiguous or the reference is no SEGMENT
+    // level below it.
+    TimeSource timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes);
+    // Fills a row (all but labels) from a statement with the kRowColumns columns.
+    void readRow(internal::Statement& q, std::size_t attribute, const TimeSource& times, ResultRow& row);
+    // The row of the chain from item `first` to item `last` (row ids), labels included.
+    ResultRow rowFor(schema::RowId first, schema::RowId last, std::size_t attribute, const TimeSource& times);
+    std::string chainLabels(schema::RowId bundleId, std::int64_t levelId, std::int64_t attributeId,
+                            std::int64_t firstSeq, std::int64_t lastSeq);
+    // First sample (end false) or emuR's sample_end (end true) of the item's descendants on a level.
+    std::optional<std::int64_t> spanOn(schema::RowId item, std::int64_t levelId, bool end);
+
+    std::optional<Catalog> m_catalog;
+    std::int64_t m_catalogVersion = -1;
+    std::unique_ptr<internal::Statement> m_spanStart;
+    std::unique_ptr<internal::Statement> m_spanEnd;
+    std::unique_ptr<internal::Statement> m_chainLabels;
+    std::unique_ptr<internal::Statement> m_rowFor;
+    std::unique_ptr<internal::Statement> m_itemAt;
+    std::unique_ptr<internal::Statement> m_related;
+};
+
+}  // namespace prosodb::db::eql

@@ -1,0 +1,256 @@
+// db/eql/query_engine.cpp: compiling, running and turning hits into emuR's rows.
+#include "db/eql/query_engine.h"
+
+#include <sqlite3.h>
+
+#include <map>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "db/corpus.h"
+#include "db/eql/engine_impl.h"
+#include "db/eql/parser.h"
+#include "schema/error.h"
+#include "schema/time.h"
+
+namespace prosodb::db::eql {
+
+using schema::ErrorKind;
+
+namespace {
+
+// The columns every row reader below expects, over item i1 (first), item i2 (last), bundle b
+// and session se.
+constexpr const char* kRowColumns =
+    "i1.id, i2.id, i1.bundle_id, i1.local_id, i2.local_id, i1.seq_idx, i2.seq_idx, i1.sample_start, "
+    "i1.sample_point, i1.derived_start, i2.sample_start, i2.sample_dur, i2.sample_point, i2.derived_end, "
+    "b.name, se.name, b.sample_rate";
+
+const std::filesystem::path& existing(const std::filesystem::path& file) {
+    if (!std::filesystem::is_regular_file(file)) {
+        throw schema::Error(ErrorKind::kNotFound, file.string(), "no such corpus file");
+    }
+    return file;
+}
+
+}  // namespace
+
+QueryEngine::Impl::Impl(const std::filesystem::path& file)
+    : db(existing(file).string(), SQLITE_OPEN_READONLY, file.filename().string()) {
+    // The query needs no locks beyond a read transaction; the schema check is the catalog read.
+    internal::Statement id(db, "PRAGMA application_id");
+    if (!id.step() || id.int64(0) != kApplicationId) {
+        throw schema::Error(ErrorKind::kCorrupt, file.string(), "not a prosodb corpus");
+    }
+}
+
+const Catalog& QueryEngine::Impl::catalog() {
+    internal::Statement version(db, "PRAGMA data_version");
+    version.step();
+    const std::int64_t now = version.int64(0);
+    if (!m_catalog || now != m_catalogVersion) {
+        m_catalog = Catalog::load(db);
+        m_catalogVersion = now;
+    }
+    return *m_catalog;
+}
+
+std::string QueryEngine::Impl::bundleFilter(const QueryOptions& options) {
+    if (options.sessionPattern.empty() && options.bundlePattern.empty()) return {};
+    auto compile = [](const std::string& pattern, const char* what) {
+        try {
+            return std::regex(pattern.empty() ? std::string(".*") : pattern, std::regex::ECMAScript);
+        } catch (const std::regex_error& e) {
+            throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("{} pattern '{}'", what, pattern),
+                                fmt::format("not a valid regular expression: {}", e.what()));
+        }
+    };
+    const std::regex session = compile(options.sessionPattern, "session");
+    const std::regex bundle = compile(options.bundlePattern, "bundle");
+    internal::Statement all(db, "SELECT b.id, b.name, se.name FROM bundle b JOIN session se ON se.id = b.session_id");
+    std::string ids;
+    while (all.step()) {
+        if (std::regex_search(all.text(1), bundle) && std::regex_search(all.text(2), session)) {
+            ids += (ids.empty() ? "" : ",") + std::to_string(all.int64(0));
+        }
+    }
+    return fmt::format("b.id IN ({})", ids);
+}
+
+TimeSource QueryEngine::Impl::timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes) {
+    const Catalog& c = catalog();
+    TimeSource source;
+    if (c.levels[level].type != schema::LevelType::kItem) return source;
+    if (!calcTimes) {
+        source.none = true;
+        return source;
+    }
+    const std::vector<std::size_t> below = c.segmentLevelsBelow(level);
+    if (timeRef) {
+        const CatalogLevel* ref = c.findLevel(*timeRef);
+        if (!ref || ref->type != schema::LevelType::kSegment || !c.dominates(level, c.levelIndex(*ref))) {
+            std::string names;
+            for (std::size_t i : below) names += (names.empty() ? "" : ", ") + c.levels[i].name;
+            throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("time reference level '{}'", *timeRef),
+                                fmt::format("not a SEGMENT level below {}; the SEGMENT levels below it are: {}",
+                                            c.levels[level].name, names.empty() ? "none" : names));
+        }
+        if (below.size() > 1) source.refLevelId = ref->id;
+        return source;
+    }
+    if (below.size() > 1) {
+        std::string names;
+        for (std::size_t i : below) names += (names.empty() ? "" : ", ") + c.levels[i].name;
+        throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("level {}", c.levels[level].name),
+                            fmt::format("the level is linked to several SEGMENT levels ({}): choose the one "
+                                        "its times come from with a time reference level (--time-ref)",
+                                        names));
+    }
+    return source;
+}
+
+void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, const TimeSource& times,
+                                ResultRow& row) {
+    const Catalog& c = catalog();
+    const CatalogAttribute& a = c.attributes[attribute];
+    const CatalogLevel& level = c.levels[a.level];
+    row.startRowId = q.int64(0);
+    row.endRowId = q.int64(1);
+    row.bundleId = q.int64(2);
+    row.startItemId = q.int64(3);
+    row.endItemId = q.int64(4);
+    row.startItemSeqIdx = q.int64(5);
+    row.endItemSeqIdx = q.int64(6);
+    row.bundle = q.text(14);
+    row.session = q.text(15);
+    row.sampleRate = q.real(16);
+    row.level = level.name;
+    row.attribute = a.name;
+    row.type = schema::levelTypeName(level.type);
+    const double rate = row.sampleRate;
+    switch (level.type) {
+    case schema::LevelType::kSegment:
+        if (!q.isNull(7) && !q.isNull(10) && !q.isNull(11)) {
+            row.sampleStart = q.int64(7);
+            row.sampleEnd = q.int64(10) + q.int64(11);
+        }
+        break;
+    case schema::LevelType::kEvent:
+        if (!q.isNull(8)) row.sampleStart = q.int64(8);
+        if (!q.isNull(12)) row.sampleEnd = q.int64(12);
+        if (row.sampleStart) row.startMs = schema::eventSeconds(*row.sampleStart, rate) * 1000.0;
+        row.endMs = 0.0;
+        break;
+    case schema::LevelType::kItem:
+        if (times.none) break;
+        if (times.refLevelId) {
+            row.sampleStart = spanOn(row.startRowId, *times.refLevelId, false);
+            row.sampleEnd = spanOn(row.endRowId, *times.refLevelId, true);
+            if (!row.sampleStart || !row.sampleEnd) row.sampleStart = row.sampleEnd = std::nullopt;
+        } else if (!q.isNull(9) && !q.isNull(13)) {
+            row.sampleStart = q.int64(9);
+            row.sampleEnd = q.int64(13);
+        }
+        break;
+    }
+    if (level.type != schema::LevelType::kEvent && row.sampleStart && row.sampleEnd) {
+        row.startMs = schema::segmentStartSeconds(*row.sampleStart, rate) * 1000.0;
+        row.endMs = schema::segmentEndSeconds(*row.sampleEnd, 0, rate) * 1000.0;
+    }
+}
+
+std::optional<std::int64_t> QueryEngine::Impl::spanOn(schema::RowId item, std::int64_t levelId, bool end) {
+    auto& q = end ? m_spanEnd : m_spanStart;
+    if (!q) {
+        q = std::make_unique<internal::Statement>(
+            db, end ? "SELECT max(c.sample_start + c.sample_dur) FROM dominance d JOIN item c ON c.id = d.descendant_id "
+                      "WHERE d.ancestor_id = ?1 AND c.level_id = ?2"
+                    : "SELECT min(c.sample_start) FROM dominance d JOIN item c ON c.id = d.descendant_id "
+                      "WHERE d.ancestor_id = ?1 AND c.level_id = ?2");
+    }
+    q->reset();
+    q->bind(1, item).bind(2, levelId);
+    if (!q->step() || q->isNull(0)) return std::nullopt;
+    return q->int64(0);
+}
+
+std::string QueryEngine::Impl::chainLabels(schema::RowId bundleId, std::int64_t levelId, std::int64_t attributeId,
+                                           std::int64_t firstSeq, std::int64_t lastSeq) {
+    if (!m_chainLabels) {
+        m_chainLabels = std::make_unique<internal::Statement>(
+            db, "SELECT l.value FROM item i LEFT JOIN label l ON l.item_id = i.id AND l.attribute_id = ?3 "
+                "WHERE i.level_id = ?1 AND i.bundle_id = ?2 AND i.seq_idx BETWEEN ?4 AND ?5 ORDER BY i.seq_idx");
+    }
+    auto& q = *m_chainLabels;
+    q.reset();
+    q.bind(1, levelId).bind(2, bundleId).bind(3, attributeId).bind(4, firstSeq).bind(5, lastSeq);
+    std::string labels;
+    bool first = true;
+    while (q.step()) {
+        if (!first) labels += "->";
+        first = false;
+        if (!q.isNull(0)) labels += q.text(0);
+    }
+    return labels;
+}
+
+ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& options) {
+    const Query parsed = parseQuery(eql);
+    const Catalog& c = catalog();
+    const CompiledQuery compiled = compileQuery(parsed, c, db);
+    const CatalogAttribute& attribute = c.attributes[compiled.resultAttribute];
+    const TimeSource times = timeSource(attribute.level, options.timeRefLevel, options.calcTimes);
+    const std::string filter = bundleFilter(options);
+    lastSql = fmt::format(
+        "{}\nSELECT {}, (SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {}) "
+        "FROM (SELECT DISTINCT coalesce(p, s) AS rs, coalesce(p, e) AS re FROM {}) r "
+        "JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re JOIN bundle b ON b.id = i1.bundle_id "
+        "JOIN session se ON se.id = b.session_id {} ORDER BY se.name, b.name, i1.seq_idx, i2.seq_idx",
+        compiled.ctes, kRowColumns, attribute.id, compiled.root, filter.empty() ? "" : "WHERE " + filter);
+    internal::Statement q(db, lastSql);
+    for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
+    ResultList rows;
+    const std::int64_t levelId = c.levels[attribute.level].id;
+    while (q.step()) {
+        ResultRow& row = rows.emplace_back();
+        readRow(q, compiled.resultAttribute, times, row);
+        if (row.startRowId == row.endRowId) {
+            row.labels = q.isNull(17) ? std::string() : q.text(17);
+        } else {
+            row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
+        }
+    }
+    return rows;
+}
+
+ResultRow QueryEngine::Impl::rowFor(schema::RowId first, schema::RowId last, std::size_t attribute,
+                                    const TimeSource& times) {
+    if (!m_rowFor) {
+        m_rowFor = std::make_unique<internal::Statement>(
+            db, fmt::format("SELECT {} FROM item i1, item i2, bundle b, session se WHERE i1.id = ?1 AND i2.id = ?2 "
+                            "AND b.id = i1.bundle_id AND se.id = b.session_id",
+                            kRowColumns));
+    }
+    auto& q = *m_rowFor;
+    q.reset();
+    q.bind(1, first).bind(2, last);
+    if (!q.step()) throw schema::Error(ErrorKind::kNotFound, "requery", fmt::format("no item with row id {}", first));
+    ResultRow row;
+    readRow(q, attribute, times, row);
+    const Catalog& c = catalog();
+    row.labels = chainLabels(row.bundleId, c.levels[c.attributes[attribute].level].id, c.attributes[attribute].id,
+                             row.startItemSeqIdx, row.endItemSeqIdx);
+    return row;
+}
+
+QueryEngine::QueryEngine(const std::filesystem::path& corpusFile) : m_impl(std::make_unique<Impl>(corpusFile)) {}
+QueryEngine::~QueryEngine() = default;
+QueryEngine::QueryEngine(QueryEngine&&) noexcept = default;
+QueryEngine& QueryEngine::operator=(QueryEngine&&) noexcept = default;
+
+ResultList QueryEngine::query(std::string_view eql, const QueryOptions& options) { return m_impl->run(eql, options); }
+
+const std::string& QueryEngine::lastSql() const { return m_impl->lastSql; }
+
+}  // namespace prosodb::db::eql
