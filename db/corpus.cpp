@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "db/corpus_checker.h"
 #include "db/edit_log.h"
 #include "db/fit_store.h"
 #include "db/hierarchy_store.h"
@@ -39,7 +40,8 @@ struct Corpus::Impl {
           takes(db),
           rigs(db),
           fits(db),
-          editLog(db) {}
+          editLog(db),
+          checker(db, hierarchy) {}
 
     fs::path path;
     internal::Database db;
@@ -50,6 +52,7 @@ struct Corpus::Impl {
     RigStore rigs;
     FitStore fits;
     EditLog editLog;
+    CorpusChecker checker;
 };
 
 namespace {
@@ -208,6 +211,7 @@ TakeStore& Corpus::takes() { return m_impl->takes; }
 RigStore& Corpus::rigs() { return m_impl->rigs; }
 FitStore& Corpus::fits() { return m_impl->fits; }
 EditLog& Corpus::editLog() { return m_impl->editLog; }
+CorpusChecker& Corpus::checker() { return m_impl->checker; }
 
 Transaction Corpus::transaction() { return Transaction(m_impl->db); }
 

@@ -16,6 +16,7 @@ class TakeStore;
 class RigStore;
 class FitStore;
 class EditLog;
+class CorpusChecker;
 class Transaction;
 namespace internal {
 class Database;
@@ -67,6 +68,7 @@ public:
     RigStore& rigs();
     FitStore& fits();
     EditLog& editLog();
+    CorpusChecker& checker();
 
     // Starts a transaction covering every store call until commit() or destruction.
     Transaction transaction();
