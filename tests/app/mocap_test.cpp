@@ -7,8 +7,10 @@
 
 #include "app/pipeline/align_take.h"
 #include "app/pipeline/import_mocap.h"
+#include "app/pipeline/take_measures.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
+#include "db/track_store.h"
 #include "importers/c3d_writer.h"
 #include "importers/trc_file.h"
 #include "schema/error.h"
@@ -161,6 +163,30 @@ TEST_F(MocapTest, SyntheticTakeThroughC3dGivesTheNoiseOfItsRigidObjectWithinTenP
     EXPECT_EQ(r.noiseSource, "object");
     EXPECT_NEAR(r.noise.rms, o.noiseMm, 0.1 * o.noiseMm);
     EXPECT_EQ(r.solvedFrames, o.frames);
+}
+
+TEST_F(MocapTest, MeasureOfAnAlignedTakeIsStoredAsATrackMatchingTheTruth) {
+    testing::SyntheticTakeOptions o;
+    o.noiseMm = 0.05;
+    const auto s = testing::makeSyntheticTake(o);
+    ASSERT_EQ(runCli({"import", "mocap", corpus, syntheticC3d(s), "--bundle", "sing", "--offset", "1.5"}).exitCode, 0);
+    ASSERT_EQ(runCli({"align", corpus, "--take", "1"}).exitCode, 0);
+    const auto r = runCli({"measure", corpus, "--take", "2", "--measure", "lip_aperture=sk:F3,sk:F8"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
+    const auto track = c.tracks().find(c.takes().get(2).bundleId, "synthetic-aligned.lip_aperture");
+    ASSERT_TRUE(track.has_value());
+    EXPECT_DOUBLE_EQ(track->startTime, 1.5);
+    ASSERT_EQ(track->values.size(), static_cast<std::size_t>(o.frames));
+    const std::size_t m = s.take.markerCount();
+    for (std::size_t f = 0; f < track->values.size(); f += 37) {
+        double d2 = 0;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double e = s.headFixed[(f * m + 9) * 3 + k] - s.headFixed[(f * m + 14) * 3 + k];
+            d2 += e * e;
+        }
+        EXPECT_NEAR(track->values[f], std::sqrt(d2), 0.3) << f;
+    }
 }
 
 TEST_F(MocapTest, AlignWithoutTheDefaultJigNamesTheMissingMarkers) {
