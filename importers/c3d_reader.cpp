@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -23,7 +24,10 @@ using schema::ErrorKind;
 constexpr std::size_t kBlock = 512;
 
 // A float's shortest decimal form as a double, so that 0.38f reads as 0.38, not 0.3799999952.
-double decimal(float v) { return std::stod(fmt::format("{}", v)); }
+double decimal(float v) {
+    const std::string text = fmt::format("{}", v);
+    return std::strtod(text.c_str(), nullptr);  // Not stod: it throws on denormals.
+}
 
 std::string at(const C3dBytes& bytes, std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); }
 

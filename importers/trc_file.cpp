@@ -101,9 +101,11 @@ TrcData readTrc(const std::filesystem::path& path) {
         const std::string name = trim(names[c]);
         if (!name.empty()) d.markers.push_back(name);
     }
-    const auto declared = static_cast<std::size_t>(std::max(0.0, std::min(headerNumber("NumMarkers", 0.0), 1e6)));
-    for (std::size_t m = d.markers.size(); m < declared; ++m) d.markers.push_back(fmt::format("Marker{}", m + 1));
-    in.header("X1 Y1 Z1");
+    // NumMarkers may name markers the name line leaves blank, but only as many as the X/Y/Z
+    // line has columns for: a count from the file never sizes anything by itself.
+    const std::size_t columns = splitTabs(in.header("X1 Y1 Z1")).size();
+    const double declared = std::min(headerNumber("NumMarkers", 0.0), static_cast<double>(columns / 3));
+    for (std::size_t m = d.markers.size(); static_cast<double>(m) < declared; ++m) d.markers.push_back(fmt::format("Marker{}", m + 1));
     const std::size_t markers = d.markers.size();
     std::string line;
     bool firstRow = true;
