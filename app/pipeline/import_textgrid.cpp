@@ -1,0 +1,243 @@
+// app/pipeline/import_textgrid.cpp: tiers to levels, intervals to samples, containment to links.
+#include "app/pipeline/import_textgrid.h"
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "db/hierarchy_store.h"
+#include "db/session_store.h"
+#include "db/transaction.h"
+#include "importers/audio_file.h"
+#include "importers/file_hash.h"
+#include "importers/textgrid.h"
+#include "schema/error.h"
+
+namespace prosodb::pipeline {
+
+namespace fs = std::filesystem;
+using schema::Error;
+using schema::ErrorKind;
+
+namespace {
+
+struct Target {
+    std::string level;
+    std::string attribute;
+};
+
+// An item with the span (in samples, end exclusive) used to find containment.
+struct Placed {
+    schema::Item item;
+    std::int64_t begin = 0;
+    std::int64_t end = 0;
+};
+
+// Plain floor, no tolerance: it is what converted the ae legacy TextGrids into the ae emuDB
+// (1.13 s × 20000 Hz gives sample 22599 there), and the TextGrid export writes times that floor
+// back onto their own sample.
+std::int64_t sampleFloor(double seconds, double rate) { return static_cast<std::int64_t>(std::floor(seconds * rate)); }
+
+std::map<std::string, Target> parseTierMap(const std::vector<std::string>& specs, const schema::HierarchyDef& def) {
+    std::map<std::string, Target> out;
+    for (const std::string& spec : specs) {
+        const std::size_t eq = spec.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
+            throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, "expected TIER=LEVEL or TIER=LEVEL:ATTRIBUTE");
+        }
+        std::string rhs = spec.substr(eq + 1);
+        Target t;
+        const std::size_t colon = rhs.find(':');
+        t.level = rhs.substr(0, colon);
+        t.attribute = colon == std::string::npos ? t.level : rhs.substr(colon + 1);
+        const schema::LevelDef* level = def.findLevel(t.level);
+        if (!level) throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, fmt::format("the corpus has no level {}", t.level));
+        bool known = false;
+        for (const auto& a : level->attributes) known |= a.name == t.attribute;
+        if (!known) throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, fmt::format("level {} has no attribute {}", t.level, t.attribute));
+        out[spec.substr(0, eq)] = t;
+    }
+    return out;
+}
+
+std::optional<Target> defaultTarget(const std::string& tier, const schema::HierarchyDef& def) {
+    if (def.findLevel(tier)) return Target{tier, tier};
+    for (const auto& level : def.levels) {
+        for (const auto& a : level.attributes) {
+            if (a.name == tier) return Target{level.name, tier};
+        }
+    }
+    return std::nullopt;
+}
+
+fs::path audioFor(const fs::path& grid, const std::vector<fs::path>& audio) {
+    for (const fs::path& a : audio) {
+        if (a.stem() == grid.stem()) return a;
+    }
+    return grid.parent_path() / (grid.stem().string() + ".wav");
+}
+
+schema::RowId sessionId(db::Corpus& corpus, const std::string& name) {
+    if (auto s = corpus.sessions().findSession(name)) return s->id;
+    schema::Session s;
+    s.name = name;
+    return corpus.sessions().addSession(s);
+}
+
+schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::string& sessionName, const fs::path& grid,
+                         const TextGridImportOptions& options, bool& created) {
+    const std::string name = grid.stem().string();
+    if (auto b = corpus.sessions().findBundle(sessionName, name)) {
+        created = false;
+        return *b;
+    }
+    const fs::path media = audioFor(grid, options.audio);
+    std::error_code ec;
+    if (!fs::exists(media, ec)) {
+        throw Error(ErrorKind::kNotFound, grid.string(),
+                    fmt::format("session {} has no bundle {} and there is no audio {} (give it with --audio)", sessionName, name,
+                                media.string()));
+    }
+    const schema::AudioInfo info = importers::readAudioInfo(media);
+    schema::Bundle b;
+    b.sessionId = session;
+    b.name = name;
+    b.sampleRate = info.sampleRate;
+    b.samples = info.frames;
+    b.channels = info.channels;
+    b.media.format = info.format;
+    b.media.size = static_cast<std::int64_t>(fs::file_size(media));
+    b.media.sha256 = importers::sha256File(media);
+    const fs::path absolute = fs::weakly_canonical(fs::absolute(media), ec);
+    const fs::path relative = absolute.lexically_relative(fs::weakly_canonical(corpus.mediaRoot(), ec));
+    b.media.path = relative.empty() ? absolute.string() : relative.generic_string();
+    b.id = corpus.sessions().addBundle(b);
+    created = true;
+    return b;
+}
+
+// The grid's annotation under the corpus hierarchy, with links from containment.
+schema::Annotation annotate(const importers::TextGrid& grid, const schema::HierarchyDef& def, double rate,
+                            const std::map<std::string, Target>& explicitMap, const std::string& where,
+                            std::vector<std::string>& skipped) {
+    std::map<std::string, std::vector<Placed>> byLevel;
+    std::vector<std::pair<const importers::TextGridTier*, Target>> attributeTiers;
+    std::int64_t nextId = 1;
+    for (const importers::TextGridTier& tier : grid.tiers) {
+        auto it = explicitMap.find(tier.name);
+        const std::optional<Target> target = it != explicitMap.end() ? std::optional<Target>(it->second) : defaultTarget(tier.name, def);
+        if (!target) {
+            skipped.push_back(tier.name);
+            continue;
+        }
+        const schema::LevelDef& level = *def.findLevel(target->level);
+        const std::string tierAt = fmt::format("{}: tier \"{}\"", where, tier.name);
+        if (tier.interval == (level.type == schema::LevelType::kEvent)) {
+            throw Error(ErrorKind::kInvalidArgument, tierAt,
+                        fmt::format("is {} tier but level {} is {}", tier.interval ? "an interval" : "a point", level.name,
+                                    schema::levelTypeName(level.type)));
+        }
+        if (target->attribute != level.name) {
+            attributeTiers.emplace_back(&tier, *target);
+            continue;
+        }
+        std::vector<Placed>& items = byLevel[level.name];
+        if (!items.empty()) throw Error(ErrorKind::kInvalidArgument, tierAt, fmt::format("is the second tier for level {}", level.name));
+        if (tier.interval) {
+            for (std::size_t k = 0; k < tier.intervals.size(); ++k) {
+                const importers::TextGridInterval& iv = tier.intervals[k];
+                if (iv.text.empty()) continue;
+                Placed p;
+                p.begin = sampleFloor(iv.xmin, rate);
+                p.end = sampleFloor(iv.xmax, rate);
+                if (p.end <= p.begin) {
+                    throw Error(ErrorKind::kParse, fmt::format("{} interval {}", tierAt, k + 1),
+                                fmt::format("from {} s to {} s is shorter than one sample at {} Hz", iv.xmin, iv.xmax, rate));
+                }
+                if (level.type == schema::LevelType::kSegment) {
+                    p.item.sampleStart = p.begin;
+                    p.item.sampleDur = p.end - p.begin - 1;
+                }
+                p.item.labels.push_back({level.name, iv.text});
+                items.push_back(std::move(p));
+            }
+        } else {
+            for (const importers::TextGridPoint& pt : tier.points) {
+                Placed p;
+                p.begin = std::llround(pt.time * rate);
+                p.end = p.begin + 1;
+                p.item.samplePoint = p.begin;
+                p.item.labels.push_back({level.name, pt.mark});
+                items.push_back(std::move(p));
+            }
+        }
+        for (Placed& p : items) {
+            p.item.level = level.name;
+            p.item.localId = nextId++;
+        }
+    }
+    auto containing = [](std::vector<Placed>& items, std::int64_t mid) -> Placed* {
+        for (Placed& p : items) {
+            if (p.begin <= mid && mid < p.end) return &p;
+        }
+        return nullptr;
+    };
+    for (const auto& [tier, target] : attributeTiers) {
+        auto& items = byLevel[target.level];
+        auto label = [&](std::int64_t mid, const std::string& text) {
+            if (Placed* p = containing(items, mid)) p->item.labels.push_back({target.attribute, text});
+        };
+        for (const auto& iv : tier->intervals) {
+            if (!iv.text.empty()) label((sampleFloor(iv.xmin, rate) + sampleFloor(iv.xmax, rate)) / 2, iv.text);
+        }
+        for (const auto& pt : tier->points) label(std::llround(pt.time * rate), pt.mark);
+    }
+    schema::Annotation out;
+    for (const schema::LinkDef& link : def.links) {
+        auto super = byLevel.find(link.superLevel);
+        auto sub = byLevel.find(link.subLevel);
+        if (super == byLevel.end() || sub == byLevel.end() || def.findLevel(link.superLevel)->type == schema::LevelType::kEvent) continue;
+        for (const Placed& child : sub->second) {
+            if (const Placed* parent = containing(super->second, (child.begin + child.end - 1) / 2)) {
+                out.links.push_back({parent->item.localId, child.item.localId, {}});
+            }
+        }
+    }
+    for (const schema::LevelDef& level : def.levels) {
+        for (Placed& p : byLevel[level.name]) out.items.push_back(std::move(p.item));
+    }
+    return out;
+}
+
+}  // namespace
+
+TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::path>& files, const TextGridImportOptions& options) {
+    if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import textgrid", "no files given");
+    const schema::HierarchyDef def = corpus.hierarchy().definitions();
+    const std::map<std::string, Target> tierMap = parseTierMap(options.tierMap, def);
+    TextGridImportSummary summary;
+    db::Transaction transaction = corpus.transaction();
+    const schema::RowId session = sessionId(corpus, options.session);
+    for (const fs::path& file : files) {
+        const importers::TextGrid grid = importers::readTextGrid(file);
+        bool created = false;
+        const schema::Bundle bundle = bundleFor(corpus, session, options.session, file, options, created);
+        const schema::Annotation annotation = annotate(grid, def, bundle.sampleRate, tierMap, file.string(), summary.skippedTiers);
+        try {
+            corpus.hierarchy().writeAnnotation(bundle.id, annotation);
+        } catch (const Error& e) {
+            throw e.within(file.string());
+        }
+        summary.items += annotation.items.size();
+        summary.links += annotation.links.size();
+        summary.newBundles += created;
+        ++summary.bundles;
+    }
+    transaction.commit();
+    return summary;
+}
+
+}  // namespace prosodb::pipeline

@@ -1,0 +1,43 @@
+// app/pipeline/import_textgrid.h: Praat TextGrids into a corpus, building the hierarchy from times.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "db/corpus.h"
+
+namespace prosodb::pipeline {
+
+struct TextGridImportOptions {
+    std::string session = "0000";  // Session of the bundles (created when new).
+    // "TIER=LEVEL" or "TIER=LEVEL:ATTRIBUTE". Unmapped tiers go to the level of the same
+    // name, else to the attribute of that name (Word's Accent, Text); other tiers are skipped.
+    std::vector<std::string> tierMap;
+    // Audio files for bundles the corpus does not have yet, matched to TextGrids by stem; a
+    // TextGrid with neither a bundle nor such a file uses <stem>.wav beside it.
+    std::vector<std::filesystem::path> audio;
+};
+
+struct TextGridImportSummary {
+    std::size_t bundles = 0;     // TextGrids imported.
+    std::size_t newBundles = 0;  // Of those, bundles created from audio.
+    std::size_t items = 0;
+    std::size_t links = 0;
+    std::vector<std::string> skippedTiers;  // Tier names that matched no level or attribute.
+};
+
+// Each TextGrid becomes the whole annotation of bundle <stem> in the session (replacing what
+// it had). Intervals with text become items (empty intervals are gaps): on SEGMENT levels
+// with sampleStart = floor(xmin·rate), sampleDur = floor(xmax·rate) − sampleStart − 1; points
+// become EVENTs at round(time·rate); ITEM levels keep no times. Attribute tiers label the
+// item of their level that contains the interval's midpoint. For every link definition whose
+// two levels both have items, each sub-level item is linked to the super-level item whose
+// span contains its midpoint. All files in one transaction; failures (kParse "file:line",
+// kInvalidArgument for a bad --tier or a tier whose kind does not fit its level, kNotFound
+// for missing audio, the store's refusals naming the file) leave the corpus unchanged.
+TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<std::filesystem::path>& files,
+                                      const TextGridImportOptions& options);
+
+}  // namespace prosodb::pipeline
