@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
@@ -122,6 +123,17 @@ TEST(C3dWriterTest, RealFilesReadBackThroughEveryFormat) {
             EXPECT_EQ(back.invalidSamples(), d.invalidSamples());
         }
     }
+}
+
+TEST(C3dWriterTest, MoreThan255LabelsGoOnInLabels2AndReadBackInOrder) {
+    C3dData d;
+    d.frameRate = 100.0;
+    d.frames = 2;
+    for (int i = 0; i < 300; ++i) d.labels.push_back(fmt::format("m{}", i));
+    d.positions.assign(2 * 300 * 3, 1.0f);
+    d.valid.assign(2 * 300, 1);
+    const C3dData back = readC3dBytes(encodeC3d(d), "labels2");
+    EXPECT_EQ(back.labels, d.labels);
 }
 
 TEST(C3dWriterTest, WrittenFileOnDiskIsReadByTheReader) {
