@@ -2,6 +2,8 @@
 // parabolic steps, after Brent 1973 as in netlib's fminbr).
 #include "dsp/peak_interpolation.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -66,6 +68,38 @@ double kernelSum(const double* ys, const double* sign, const double* signCos, co
     return sum;
 }
 
+// The same sum eight-wide with AVX-512, where the division (the slow part) becomes a 14-bit
+// reciprocal estimate refined by two Newton steps, accurate to about one unit in the last place.
+__attribute__((target("avx512f,fma")))
+double kernelSumAvx512(const double* ys, const double* sign, const double* signCos, const double* signSin,
+                       const double* index, long count, double u0, double cw, double sw) {
+    __m512d acc = _mm512_setzero_pd();
+    const __m512d vcw = _mm512_set1_pd(cw), vsw = _mm512_set1_pd(sw), vu0 = _mm512_set1_pd(u0), two = _mm512_set1_pd(2.0);
+    long k = 0;
+    for (; k + 8 <= count; k += 8) {
+        const __m512d window = _mm512_fnmadd_pd(vsw, _mm512_loadu_pd(signSin + k),
+                                                _mm512_fmadd_pd(vcw, _mm512_loadu_pd(signCos + k), _mm512_loadu_pd(sign + k)));
+        const __m512d d = _mm512_add_pd(vu0, _mm512_loadu_pd(index + k));
+        __m512d r = _mm512_maskz_rcp14_pd(0xFF, d);
+        r = _mm512_mul_pd(r, _mm512_fnmadd_pd(d, r, two));
+        r = _mm512_mul_pd(r, _mm512_fnmadd_pd(d, r, two));
+        acc = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_loadu_pd(ys + k), window), r, acc);
+    }
+    alignas(64) double lanes[8];
+    _mm512_store_pd(lanes, acc);
+    double sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+    for (; k < count; ++k) sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
+    return sum;
+}
+
+using KernelSum = double (*)(const double*, const double*, const double*, const double*, const double*, long, double,
+                             double, double);
+
+KernelSum bestKernelSum() {
+    static const KernelSum best = __builtin_cpu_supports("avx512f") ? kernelSumAvx512 : kernelSum;
+    return best;
+}
+
 // Both sides of Praat's windowed sinc around x = midleft + a (0 < a < 1): `count` samples on
 // each side, nearest first (the left ones reversed). sin(pi (1 - a)) equals sin(pi a), and the
 // right side's window phase is pi / D minus the left one's, so two trigonometric calls serve
@@ -78,9 +112,10 @@ double sincSides(const double* left, const double* right, long count, double a, 
     // t.signCos[1] and t.signSin[1] are -cos(pi / D) and -sin(pi / D).
     const double cosStep = -t.signCos[1], sinStep = -t.signSin[1];
     const double cr = cosStep * cl + sinStep * sl, sr = sinStep * cl - cosStep * sl;
-    const double leftSum = kernelSum(left, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, a, cl, sl);
+    const KernelSum sum = bestKernelSum();
+    const double leftSum = sum(left, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, a, cl, sl);
     const double rightSum =
-        kernelSum(right, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, 1.0 - a, cr, sr);
+        sum(right, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, 1.0 - a, cr, sr);
     return 0.5 * std::sin(kPi * a) / kPi * (leftSum + rightSum);
 }
 
