@@ -84,7 +84,10 @@ importers::TextGrid gridOf(const schema::Annotation& annotation, const schema::H
             } else {
                 continue;
             }
-            if (!spans.empty() && s.begin < spans.back().end) continue;
+            // Items sharing a segment (MANY_TO_MANY links) overlap; a tier cannot, so the later
+            // one starts where the earlier ends, and is left out only when nothing remains.
+            if (!spans.empty() && s.begin < spans.back().end) s.begin = spans.back().end;
+            if (s.begin >= s.end) continue;
             spans.push_back(s);
         }
         for (const schema::AttributeDef& a : level.attributes) grid.tiers.push_back(intervalTier(a.name, a.name, spans, samples, rate));

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "app/pipeline/export_textgrid.h"
+#include "app/pipeline/import_emudb.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
@@ -108,6 +110,33 @@ TEST_F(TextGridImportTest, TierMappedToAnUnknownLevelIsRefused) {
     auto options = withAudio(ae);
     options.tierMap = {"Phonetic=Phones"};
     EXPECT_THROW(pipeline::importTextGrids(corpus, {grid}, options), schema::Error);
+}
+
+// Word times are not compared: words sharing a phone (MANY_TO_MANY) are clipped apart in a tier.
+TEST_F(TextGridImportTest, ExportedTextGridsReimportWithTheSameSegmentsEventsAndWordLabels) {
+    PROSODB_SHARED_FILE(ae, "emu-ae/ae_emuDB");
+    db::Corpus source = db::Corpus::create(dir / "src.prosodb");
+    pipeline::importEmuDb(source, ae, {false, false});
+    EXPECT_EQ(pipeline::exportTextGrids(source, dir / "grids"), 7u);
+    db::Corpus target = aeCorpus(ae);
+    std::vector<fs::path> grids;
+    for (const char* b : kBundles) grids.push_back(dir / "grids" / (std::string(b) + ".TextGrid"));
+    pipeline::importTextGrids(target, grids, withAudio(ae));
+    for (const char* b : kBundles) {
+        const auto x = source.sessions().findBundle("0000", b);
+        const auto y = target.sessions().findBundle("0000", b);
+        for (const char* level : {"Phonetic", "Tone", "Word"}) {
+            const auto a = source.hierarchy().items(x->id, level);
+            const auto c = target.hierarchy().items(y->id, level);
+            ASSERT_EQ(a.size(), c.size()) << b << " " << level;
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                EXPECT_EQ(a[i].sampleStart, c[i].sampleStart) << b << " " << level << " " << i;
+                EXPECT_EQ(a[i].sampleDur, c[i].sampleDur) << b << " " << level << " " << i;
+                EXPECT_EQ(a[i].samplePoint, c[i].samplePoint) << b << " " << level << " " << i;
+                EXPECT_EQ(*a[i].label(level), *c[i].label(level)) << b << " " << level << " " << i;
+            }
+        }
+    }
 }
 
 }  // namespace
