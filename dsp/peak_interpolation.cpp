@@ -24,6 +24,9 @@ constexpr double kPi = std::numbers::pi;
 // blocks of four.
 struct SincTable {
     std::vector<double> sign, signCos, signSin, index;
+    // The same reversed over the first `depth` entries, so that the left side, which runs
+    // backwards from x, reads the samples forwards.
+    std::vector<double> rsign, rsignCos, rsignSin, rindex;
 };
 
 const SincTable& tableFor(long depth) {
@@ -41,6 +44,16 @@ const SincTable& tableFor(long depth) {
             slot->signSin.push_back(sign * std::sin(kPi * static_cast<double>(k) / windowDepth));
             slot->index.push_back(static_cast<double>(k));
         }
+        const auto d = static_cast<std::size_t>(depth);
+        auto reversed = [d, n](const std::vector<double>& v) {
+            std::vector<double> r(n, 0.0);
+            for (std::size_t j = 0; j < d; ++j) r[j] = v[d - 1 - j];
+            return r;
+        };
+        slot->rsign = reversed(slot->sign);
+        slot->rsignCos = reversed(slot->signCos);
+        slot->rsignSin = reversed(slot->signSin);
+        slot->rindex = reversed(slot->index);
     }
     return *slot;
 }
@@ -101,9 +114,9 @@ KernelSum bestKernelSum() {
 }
 
 // Both sides of Praat's windowed sinc around x = midleft + a (0 < a < 1): `count` samples on
-// each side, nearest first (the left ones reversed). sin(pi (1 - a)) equals sin(pi a), and the
-// right side's window phase is pi / D minus the left one's, so two trigonometric calls serve
-// both sides.
+// each side, `left` ending at midleft and `right` starting at midleft + 1. sin(pi (1 - a))
+// equals sin(pi a), and the right side's window phase is pi / D minus the left one's, so two
+// trigonometric calls serve both sides.
 double sincSides(const double* left, const double* right, long count, double a, long depth) {
     const SincTable& t = tableFor(depth);
     const double windowDepth = static_cast<double>(depth) + 0.5;
@@ -113,7 +126,7 @@ double sincSides(const double* left, const double* right, long count, double a, 
     const double cosStep = -t.signCos[1], sinStep = -t.signSin[1];
     const double cr = cosStep * cl + sinStep * sl, sr = sinStep * cl - cosStep * sl;
     const KernelSum sum = bestKernelSum();
-    const double leftSum = sum(left, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, a, cl, sl);
+    const double leftSum = sum(left, t.rsign.data(), t.rsignCos.data(), t.rsignSin.data(), t.rindex.data(), count, a, cl, sl);
     const double rightSum =
         sum(right, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, 1.0 - a, cr, sr);
     return 0.5 * std::sin(kPi * a) / kPi * (leftSum + rightSum);
@@ -140,11 +153,7 @@ double interpolateSinc(std::span<const double> y, double x, int depth) {
         const double fil = x - static_cast<double>(midleft), fir = static_cast<double>(midright) - x;
         return yl * fir + yr * fil - fil * fir * (0.5 * (dyr - dyl) + (fil - 0.5) * (dyl + dyr - 2 * (yr - yl)));
     }
-    // The left side runs backwards through y; a reversed copy lets both sides read forwards.
-    thread_local std::vector<double> reversed;
-    if (reversed.size() < static_cast<std::size_t>(maxDepth)) reversed.resize(static_cast<std::size_t>(maxDepth) + 64);
-    for (long k = 0; k < maxDepth; ++k) reversed[static_cast<std::size_t>(k)] = p[midleft - k];
-    return sincSides(reversed.data(), p + midright, maxDepth, x - static_cast<double>(midleft), maxDepth);
+    return sincSides(p + (midleft - maxDepth + 1), p + midright, maxDepth, x - static_cast<double>(midleft), maxDepth);
 }
 
 namespace {

@@ -36,8 +36,9 @@ const Plans& plansFor(std::size_t n) {
         double* in = fftw_alloc_real(n);
         fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
         const int size = static_cast<int>(n);
-        // Measuring pays off for the per-frame sizes; a whole-sound size is used once, so estimate it.
-        const unsigned flags = n <= 16384 ? FFTW_MEASURE : FFTW_ESTIMATE;
+        // FFTW_MEASURE gave no faster transforms at the per-frame sizes (1024, 4096) on the
+        // machine of docs/dsp.md but cost about 0.3 s of planning per process and size.
+        const unsigned flags = FFTW_ESTIMATE;
         plans->forward = fftw_plan_dft_r2c_1d(size, in, out, flags);
         plans->backward = fftw_plan_dft_c2r_1d(size, out, in, flags);
         fftw_free(in);
