@@ -261,7 +261,12 @@ bool looksLikeC3d(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     unsigned char head[2] = {0, 0};
     if (!in.read(reinterpret_cast<char*>(head), 2)) return false;
-    return head[1] == 0x50 && head[0] >= 2;
+    if (head[1] != 0x50 || head[0] < 2) return false;
+    // A text file may start with "?P"; the processor type byte tells them apart.
+    char processor = 0;
+    in.seekg(static_cast<std::streamoff>((head[0] - 1) * kBlock + 3));
+    if (!in.get(processor)) return false;
+    return processor >= 84 && processor <= 86;
 }
 
 }  // namespace prosodb::importers

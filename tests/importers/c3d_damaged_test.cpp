@@ -9,6 +9,7 @@
 #include "importers/c3d_writer.h"
 #include "importers/file_hash.h"
 #include "schema/error.h"
+#include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
@@ -108,6 +109,15 @@ TEST(C3dDamagedTest, FileWithoutTheKeyIsNotC3d) {
     std::vector<std::uint8_t> bytes(2048, 'x');
     const std::string message = errorOf(bytes);
     EXPECT_NE(message.find("not a C3D file"), std::string::npos) << message;
+}
+
+TEST(C3dDamagedTest, TextStartingWithAKeyLikeByteIsNotTakenForC3d) {
+    testing::TempDir dir;
+    testing::writeText(dir / "notes.txt", "\x02PARIS " + std::string(2000, 'x'));
+    EXPECT_FALSE(looksLikeC3d(dir / "notes.txt"));
+    std::vector<std::uint8_t> bytes = smallFile();
+    testing::writeText(dir / "real.c3d", std::string(bytes.begin(), bytes.end()));
+    EXPECT_TRUE(looksLikeC3d(dir / "real.c3d"));
 }
 
 TEST(C3dDamagedTest, FileShorterThanAHeaderIsAnError) {
