@@ -79,6 +79,7 @@ struct Setup {
     double globalPeak = 0.0;
     std::vector<double> window;   // nsampWindow values.
     std::vector<double> windowR;  // Normalised autocorrelation of the window, lags 0..nsampWindow.
+    std::vector<double> inverseWindowR;  // 1 / windowR, so frames multiply instead of divide.
 };
 
 // Per-thread buffers; nothing here is allocated per frame.
@@ -97,12 +98,17 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
     const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
     const long rightSample = leftSample + 1;
     const long n = s.nsampFft;
-    std::span<double> power;
     for (int c = 0; c < sound.channels(); ++c) {
         const double* z = sound.channel(c).data() - 1;  // 1-based
-        double localMean = 0.0;
-        for (long i = rightSample - s.nsampPeriod; i <= leftSample + s.nsampPeriod; ++i) localMean += z[i];
-        localMean /= static_cast<double>(2 * s.nsampPeriod);
+        // Four partial sums instead of Praat's one: the mean differs in its last bits only, and
+        // the additions no longer wait for each other.
+        double partial[4] = {0.0, 0.0, 0.0, 0.0};
+        const long first = rightSample - s.nsampPeriod, span = 2 * s.nsampPeriod;
+        long k = 0;
+        for (; k + 4 <= span; k += 4)
+            for (int lane = 0; lane < 4; ++lane) partial[lane] += z[first + k + lane];
+        for (; k < span; ++k) partial[0] += z[first + k];
+        const double localMean = ((partial[0] + partial[1]) + (partial[2] + partial[3])) / static_cast<double>(span);
         double* frame = w.fft.real().data();
         const double* in = z + (rightSample - s.halfnsampWindow);
         for (long j = 0; j < s.nsampWindow; ++j) frame[j] = (in[j] - localMean) * s.window[static_cast<std::size_t>(j)];
@@ -120,9 +126,9 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
         } else {
             static thread_local std::vector<double> sum;
             if (c == 0) sum.assign(spectrum.size(), 0.0);
-            for (std::size_t k = 0; k < spectrum.size(); ++k) sum[k] += std::norm(spectrum[k]);
+            for (std::size_t b = 0; b < spectrum.size(); ++b) sum[b] += std::norm(spectrum[b]);
             if (c + 1 == sound.channels())
-                for (std::size_t k = 0; k < spectrum.size(); ++k) spectrum[k] = sum[k];
+                for (std::size_t b = 0; b < spectrum.size(); ++b) spectrum[b] = sum[b];
         }
     }
     const double localPeak = intensity;
@@ -131,7 +137,9 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
     const double* ac = w.fft.real().data();
     double* r = w.r.data() + s.brentIxmax;  // r[-brentIxmax..brentIxmax]
     r[0] = 1.0;
-    for (long i = 1; i <= s.brentIxmax; ++i) r[-i] = r[i] = ac[i] / (ac[0] * s.windowR[static_cast<std::size_t>(i)]);
+    const double inverseAc0 = 1.0 / ac[0];
+    for (long i = 1; i <= s.brentIxmax; ++i) r[i] = ac[i] * inverseAc0 * s.inverseWindowR[static_cast<std::size_t>(i)];
+    for (long i = 1; i <= s.brentIxmax; ++i) r[-i] = r[i];
 
     count = 1;
     cands[0] = {0.0, 0.0};
@@ -241,6 +249,8 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     s.windowR.assign(static_cast<std::size_t>(s.nsampWindow) + 1, 0.0);
     for (long i = 1; i <= s.nsampWindow; ++i) s.windowR[static_cast<std::size_t>(i)] = in[static_cast<std::size_t>(i)] / in[0];
     s.windowR[0] = 1.0;
+    s.inverseWindowR.resize(s.windowR.size());
+    for (std::size_t i = 0; i < s.windowR.size(); ++i) s.inverseWindowR[i] = 1.0 / s.windowR[i];
     s.brentIxmax = static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
     return s;
 }
