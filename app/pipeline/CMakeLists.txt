@@ -5,4 +5,4 @@ add_library(prosodb::pipeline ALIAS prosodb_pipeline)
 target_include_directories(prosodb_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prosodb_pipeline
   PUBLIC prosodb::schema prosodb::db prosodb::importers prosodb::dsp prosodb::fitting
-  PRIVATE fmt::fmt prosodb_warnings)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt prosodb_warnings)

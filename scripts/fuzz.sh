@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a bounded time, seeded
+# from ../shared/data and tests/fixtures. First replays every saved finding in
+# tests/fuzz/regressions/<target>/. Fails on any crash, leak, hang or sanitizer report.
+# PROSODB_FUZZ_SECONDS sets the time per target (default 30).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${PROSODB_FUZZ_SECONDS:-30}
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$(nproc)"
+
+data=../shared/data
+seeds_for() {  # target name -> seed files, one per line
+  case "$1" in
+    ssff) ls "$data"/emu-ae/ae_emuDB/0000_ses/*_bndl/*.{dft,fms} "$data"/emu-ae/ssff-samples-webapp/* 2>/dev/null ;;
+    c3d) ls "$data"/c3d/*.c3d "$data"/face-mocap/*.c3d 2>/dev/null ;;
+    textgrid) ls "$data"/emu-ae-legacy/*.TextGrid 2>/dev/null ;;
+    emudb_config) ls "$data"/emu-ae/ae_emuDB/*_DBconfig.json 2>/dev/null ;;
+    emudb_annotation) ls "$data"/emu-ae/ae_emuDB/0000_ses/*_bndl/*_annot.json 2>/dev/null ;;
+    *) ;;
+  esac
+  ls tests/fixtures/* 2>/dev/null | grep -i -- "\.$1\$" || true
+}
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+for target in build/fuzz/fuzz/fuzz_*; do
+  name=${target##*/fuzz_}
+  regressions=tests/fuzz/regressions/$name
+  if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions")" ]; then
+    echo "== fuzz $name: replaying $(ls "$regressions" | wc -l) saved findings"
+    "$target" -timeout=10 -rss_limit_mb=2048 "$regressions"/* >"$work/$name.replay.log" 2>&1 || { cat "$work/$name.replay.log"; failed=1; }
+  fi
+  mkdir -p "$work/$name/corpus" "$work/$name/seeds" "$work/$name/findings"
+  seeds_for "$name" | while read -r f; do cp "$f" "$work/$name/seeds/"; done
+  echo "== fuzz $name: ${seconds}s from $(ls "$work/$name/seeds" | wc -l) seeds"
+  if ! "$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=262144 \
+       -artifact_prefix="$work/$name/findings/" -print_final_stats=1 \
+       "$work/$name/corpus" "$work/$name/seeds" >"$work/$name.log" 2>&1; then
+    tail -60 "$work/$name.log"
+    mkdir -p "$regressions"
+    cp "$work/$name/findings/"* "$regressions/" 2>/dev/null || true
+    echo "fuzz $name: FAILED; the input is saved in $regressions/ (commit it as a regression test)"
+    failed=1
+  else
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$work/$name.log" | tr '\n' ' '; echo
+  fi
+done
+exit $failed
