@@ -18,7 +18,8 @@ function(prosodb_layer_tests layer)
   endif()
   add_executable(${layer}_tests ${sources})
   target_link_libraries(${layer}_tests PRIVATE ${ARGN} prosodb_test_support GTest::gtest_main fmt::fmt prosodb_warnings)
-  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${layer} ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
 prosodb_layer_tests(schema prosodb::schema)
@@ -29,6 +30,13 @@ prosodb_layer_tests(fitting prosodb::fitting)
 prosodb_layer_tests(app prosodb::pipeline nlohmann_json::nlohmann_json)
 if(TARGET app_tests)
   add_dependencies(app_tests prosodb)
+endif()
+
+if(TARGET prosodb_studio_lib)
+  prosodb_layer_tests(studio prosodb_studio_lib)
+endif()
+if(TARGET prosodb_charts)
+  prosodb_layer_tests(charts prosodb::charts)
 endif()
 
 add_subdirectory(bench)
