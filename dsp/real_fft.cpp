@@ -20,6 +20,19 @@ struct Plans {
     fftw_plan backward = nullptr;
 };
 
+// Destroyed at exit, so that FFTW's memory is returned (and leak checkers stay quiet).
+struct PlanCache {
+    std::map<std::size_t, std::unique_ptr<Plans>> plans;
+    ~PlanCache() {
+        for (auto& [n, p] : plans) {
+            fftw_destroy_plan(p->forward);
+            fftw_destroy_plan(p->backward);
+        }
+        plans.clear();
+        fftw_cleanup();
+    }
+};
+
 std::mutex& plannerMutex() {
     static std::mutex mutex;
     return mutex;
@@ -28,9 +41,9 @@ std::mutex& plannerMutex() {
 // Plans are made on scratch arrays from fftw_malloc, so they apply to any array FFTW
 // allocated (same alignment) through the new-array execute functions.
 const Plans& plansFor(std::size_t n) {
-    static std::map<std::size_t, std::unique_ptr<Plans>> cache;
+    static PlanCache cache;
     std::lock_guard lock(plannerMutex());
-    auto& slot = cache[n];
+    auto& slot = cache.plans[n];
     if (!slot) {
         auto plans = std::make_unique<Plans>();
         double* in = fftw_alloc_real(n);
