@@ -42,6 +42,26 @@ std::string pitchScript(const std::filesystem::path& wav, const PitchSettings& s
         s.voicingThreshold, s.octaveCost, s.octaveJumpCost, s.voicedUnvoicedCost, s.pitchCeiling);
 }
 
+// Praat 6.3.07 has no "To Pitch (filtered autocorrelation)..." (added in 6.4); its low-pass
+// followed by the raw-ac analysis is emulated with "Filter (formula)...", as docs/dsp.md says.
+std::string filteredPitchScript(const std::filesystem::path& wav, const PitchSettings& s) {
+    const double cutoff = s.pitchCeiling / std::sqrt(-2.0 * std::log(s.attenuationAtTop));
+    return fmt::format(
+        "Read from file: {}\n"
+        "Filter (formula): \"self * exp(-0.5 * (x / {:.17g})^2)\"\n"
+        "To Pitch (ac): {}, {}, {}, \"{}\", {}, {}, {}, {}, {}, {}\n"
+        "n = Get number of frames\n"
+        "text$ = \"\"\n"
+        "for i to n\n"
+        "  t = Get time from frame number: i\n"
+        "  f = Get value in frame: i, \"Hertz\"\n"
+        "  text$ = text$ + fixed$(t, 9) + \",\" + fixed$(f, 9) + newline$\n"
+        "endfor\n"
+        "writeFile: out$, text$\n",
+        praatQuoted(wav), cutoff, s.timeStep, s.pitchFloor, s.maxCandidates, s.veryAccurate ? "yes" : "no", s.silenceThreshold,
+        s.voicingThreshold, s.octaveCost, s.octaveJumpCost, s.voicedUnvoicedCost, s.pitchCeiling);
+}
+
 std::string intensityScript(const std::filesystem::path& wav, const IntensitySettings& s) {
     return fmt::format(
         "Read from file: {}\n"
@@ -64,7 +84,9 @@ struct PitchAgreement {
 
 void comparePitch(const std::filesystem::path& praat, const std::filesystem::path& wav, const PitchSettings& settings,
                   const testing::TempDir& dir) {
-    const auto rows = runPraatTable(praat, pitchScript(wav, settings), dir.path());
+    const auto rows = runPraatTable(
+        praat, settings.method == PitchMethod::kFilteredAc ? filteredPitchScript(wav, settings) : pitchScript(wav, settings),
+        dir.path());
     const PitchTrack ours = analysePitch(load(wav), settings);
     ASSERT_EQ(static_cast<long>(rows.size()), ours.frames()) << wav;
     PitchAgreement a;
@@ -166,6 +188,18 @@ TEST(PraatParityTest, PitchMatchesPraatWithNonDefaultSettings) {
     s.pitchCeiling = 400;
     s.veryAccurate = true;
     comparePitch(praat, writeSynthetic(dir, "synth_accurate.wav", 16000.0, 20.0), s, dir);
+}
+
+TEST(PraatParityTest, FilteredPitchMatchesPraatsLowPassThenRawAcOnTheAeSpeechAndASyntheticVoice) {
+    PROSODB_REQUIRE_PRAAT(praat);
+    testing::TempDir dir;
+    PitchSettings s = PitchSettings::filteredAcDefaults();
+    s.timeStep = 0.01;
+    comparePitch(praat, writeSynthetic(dir, "synth_filtered.wav", 16000.0, 20.0), s, dir);
+    for (const char* relative : kAeWavs) {
+        PROSODB_SHARED_FILE(wav, relative);
+        comparePitch(praat, wav, s, dir);
+    }
 }
 
 }  // namespace
