@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <numbers>
 
@@ -40,6 +41,8 @@ Errors score(const Voice& voice, const PitchTrack& track) {
             if (std::fabs(f / truth - 1.0) > 0.2) ++e.grossErrors;
         }
     }
+    std::cout << "[ scores ] " << e.voicedFrames << " voiced frames, GPE " << 100.0 * e.gpe() << " %, " << e.steadyFrames
+              << " scored frames, VDE " << 100.0 * e.vde() << " %\n";
     return e;
 }
 
