@@ -37,6 +37,12 @@ json parseJson(std::string_view text, const std::string& where) {
         const std::size_t colon = message.find(": ");
         if (colon != std::string::npos) message = message.substr(colon + 2);
         throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line), "invalid JSON: " + message);
+    } catch (const json::exception& e) {
+        // Numbers out of range ("77e7777") are not syntax errors and carry no position.
+        std::string message = e.what();
+        const std::size_t bracket = message.find("] ");
+        if (bracket != std::string::npos) message = message.substr(bracket + 2);
+        throw Error(ErrorKind::kParse, where, "invalid JSON: " + message);
     }
 }
 

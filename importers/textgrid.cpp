@@ -133,7 +133,7 @@ private:
             if (c == '\n') {
                 ++m_line;
                 ++m_pos;
-            } else if (c == ' ' || c == '\t' || c == '\r') {
+            } else if (std::isspace(static_cast<unsigned char>(c))) {  // Also \v and \f, which end words below.
                 ++m_pos;
             } else if (c == '!') {
                 while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;

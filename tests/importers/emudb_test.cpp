@@ -56,6 +56,18 @@ TEST(EmuDbTest, AeConfigHasNineLevelsAndNineLinks) {
     EXPECT_EQ(config.hierarchy.links[5].type, schema::LinkType::kManyToMany);
 }
 
+// Found by fuzzing (tests/fuzz/regressions/emudb_config): an out-of-range number escaped as an
+// nlohmann exception instead of a parse error.
+TEST(EmuDbTest, NumberBeyondADoubleIsAParseError) {
+    try {
+        parseEmuDbConfig("{\"name\": 77e7777}", "big_DBconfig.json");
+        FAIL() << "accepted";
+    } catch (const schema::Error& e) {
+        EXPECT_EQ(e.kind(), schema::ErrorKind::kParse);
+        EXPECT_NE(std::string(e.what()).find("big_DBconfig.json"), std::string::npos);
+    }
+}
+
 TEST(EmuDbTest, AeConfigKeepsPhoneticLabelGroupsAndTrackDefinitions) {
     PROSODB_SHARED_FILE(root, kAe);
     const EmuDbConfig config = readEmuDbConfig(scanEmuDb(root).configFile);

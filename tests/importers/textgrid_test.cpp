@@ -88,6 +88,16 @@ TEST(TextGridTest, ShortFormWithEscapedQuotesAndCommentsParses) {
     EXPECT_DOUBLE_EQ(g.tiers[1].points[0].time, 0.7);
 }
 
+// Found by fuzzing (tests/fuzz/regressions/textgrid): a vertical tab once stalled the tokenizer.
+TEST(TextGridTest, VerticalTabAndFormFeedAreWhitespaceNotAHang) {
+    std::string text = kShort;
+    for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 3)) {
+        text.insert(at + 1, "\v\f");
+    }
+    const TextGrid g = parseTextGrid(text, "vt.TextGrid");
+    EXPECT_EQ(g.tiers.size(), 2u);
+}
+
 TEST(TextGridTest, Utf16WithEitherByteOrderMarkReadsLikeUtf8) {
     for (bool big : {false, true}) {
         const TextGrid g = parseTextGrid(utf16(kShort, big), "u.TextGrid");
