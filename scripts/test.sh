@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: the release build (warnings are errors), then the whole
-# suite again under AddressSanitizer + UndefinedBehaviorSanitizer. Ends with ctest's summary.
+# Sets up, builds and runs every test: the release build (warnings are errors), the whole suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer, and every fuzz target for a bounded time
+# (scripts/fuzz.sh). Ends with ctest's summary of the release build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,6 +13,8 @@ for preset in release asan; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j "$jobs"
 done
+echo "== fuzz"
+./scripts/fuzz.sh
 for preset in asan release; do
   echo "== $preset: tests"
   ctest --preset "$preset" -j "$jobs"
