@@ -95,4 +95,17 @@ std::vector<std::size_t> Catalog::segmentLevelsBelow(std::size_t level) const {
     return out;
 }
 
+std::int64_t Catalog::levelItems(internal::Database& db, std::size_t level) const {
+    if (m_levelItems.empty()) {
+        m_levelItems.assign(levels.size(), 0);
+        internal::Statement q(db, "SELECT count(*) FROM item WHERE level_id = ?1");
+        for (std::size_t i = 0; i < levels.size(); ++i) {
+            q.reset();
+            q.bind(1, levels[i].id);
+            if (q.step()) m_levelItems[i] = q.int64(0);
+        }
+    }
+    return m_levelItems.at(level);
+}
+
 }  // namespace prosodb::db::eql

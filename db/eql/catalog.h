@@ -47,6 +47,12 @@ struct Catalog {
     bool directlyLinked(std::size_t upper, std::size_t lower) const;
     // The SEGMENT levels that `level` dominates, in level order.
     std::vector<std::size_t> segmentLevelsBelow(std::size_t level) const;
+    // Items on a level, all levels counted on first use (a catalog is reloaded when the
+    // corpus changes, so the counts stay current). For the compiler's cost estimates.
+    std::int64_t levelItems(internal::Database& db, std::size_t level) const;
+
+private:
+    mutable std::vector<std::int64_t> m_levelItems;
 };
 
 }  // namespace prosodb::db::eql

@@ -1,6 +1,7 @@
 // db/eql/compiler.cpp: EQL parse tree to SQL common table expressions over the store.
 #include "db/eql/compiler.h"
 
+#include <algorithm>
 #include <optional>
 #include <regex>
 
@@ -27,6 +28,10 @@ struct NodeInfo {
     std::size_t attribute = 0;
     bool projected = false;
     std::size_t projectedAttribute = 0;
+    // Every hit is one item whose p is s (when projected) or NULL: a conjunction.
+    bool single = false;
+    // Rows the node yields, roughly: exact for a leading label term, else the level's size.
+    double estimate = 0;
 };
 
 class Compiler {
@@ -41,6 +46,7 @@ public:
         out.root = root.cte;
         out.params = std::move(m_params);
         out.resultAttribute = root.projected ? root.projectedAttribute : root.attribute;
+        out.singleItems = root.single || root.projected;
         return out;
     }
 
@@ -241,6 +247,7 @@ private:
                 const CatalogAttribute& a = m_catalog.attributes[attr];
                 if (i == 0) {
                     from = fmt::format("label t WHERE t.attribute_id = {} AND {}", a.id, labelCondition(*label, a, "t.value"));
+                    info.estimate = count("SELECT count(*) FROM " + from);
                 } else {
                     where.push_back(fmt::format("EXISTS (SELECT 1 FROM label l WHERE l.item_id = t.item_id AND "
                                                 "l.attribute_id = {} AND {})",
@@ -250,6 +257,7 @@ private:
                 const std::string items = functionItems(term);
                 if (i == 0) {
                     from = fmt::format("(SELECT id AS item_id FROM {}) t WHERE 1", items);
+                    info.estimate = static_cast<double>(levelItems(level));
                 } else {
                     where.push_back(fmt::format("t.item_id IN (SELECT id FROM {})", items));
                 }
@@ -259,6 +267,7 @@ private:
                                       info.projected ? "t.item_id" : "NULL", from);
         for (const std::string& w : where) sql += " AND " + w;
         info.cte = addCte(sql);
+        info.single = true;
         return info;
     }
 
@@ -268,6 +277,7 @@ private:
         info.attribute = left.attribute;
         info.projected = left.projected || right.projected;
         info.projectedAttribute = left.projected ? left.projectedAttribute : right.projectedAttribute;
+        info.estimate = std::min(left.estimate, right.estimate);
         return info;
     }
 
@@ -280,11 +290,21 @@ private:
                                                m_catalog.levels[left.level].name, m_catalog.levels[right.level].name));
         }
         NodeInfo info = combined(left, right);
-        info.cte = addCte(fmt::format(
-            "SELECT x.s AS s, y.e AS e, coalesce(x.p, y.p) AS p FROM {0} x JOIN item ie ON ie.id = x.e "
-            "JOIN item iy ON iy.level_id = ie.level_id AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 "
-            "JOIN {1} y ON y.s = iy.id",
-            left.cte, right.cte));
+        // The follower is found by the (level, bundle, seq_idx) index; a single-item right side
+        // is then a set lookup instead of a join.
+        const std::string follow =
+            fmt::format("FROM {0} x JOIN item ie ON ie.id = x.e JOIN item iy ON iy.level_id = ie.level_id "
+                        "AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 ",
+                        left.cte);
+        if (right.single) {
+            info.cte = addCte(fmt::format("SELECT x.s AS s, iy.id AS e, coalesce(x.p, {0}) AS p {1}"
+                                          "WHERE +iy.id IN (SELECT s FROM {2})",
+                                          right.projected ? "iy.id" : "NULL", follow, right.cte));
+        } else {
+            info.cte = addCte(fmt::format("SELECT x.s AS s, y.e AS e, coalesce(x.p, y.p) AS p {0}"
+                                          "JOIN {1} y ON y.s = iy.id",
+                                          follow, right.cte));
+        }
         return info;
     }
 
@@ -300,15 +320,80 @@ private:
         if (!leftAbove && !m_catalog.dominates(right.level, left.level)) {
             fail(n.operatorOffset, fmt::format("levels {} and {} are not linked by the hierarchy", ln, rn));
         }
-        const char* upper = leftAbove ? "x" : "y";
-        const char* lower = leftAbove ? "y" : "x";
+        const NodeInfo& up = leftAbove ? left : right;
+        const NodeInfo& lo = leftAbove ? right : left;
         NodeInfo info = combined(left, right);
-        info.cte = addCte(fmt::format(
-            "SELECT DISTINCT x.s AS s, x.e AS e, coalesce(x.p, y.p) AS p FROM {0} x, {1} y, dominance d "
-            "WHERE d.ancestor_id = {2}.s AND d.descendant_id = {3}.s AND ((x.s = x.e AND y.s = y.e) OR EXISTS "
-            "(SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {2}.e AND d2.descendant_id = {3}.e))",
-            left.cte, right.cte, upper, lower));
+        // Drive from the side with fewer closure rows to walk: each lower item has about one
+        // ancestor per level above it, each upper item every descendant below it.
+        const std::size_t upLevel = leftAbove ? left.level : right.level;
+        const std::size_t loLevel = leftAbove ? right.level : left.level;
+        const double costFromLower = lo.estimate * static_cast<double>(levelsAbove(loLevel));
+        const double costFromUpper = up.estimate * descendantsPerItem(upLevel);
+        // The IN filters carry a unary + so that SQLite probes them per closure row instead of
+        // seeking the closure once per member of the set.
+        const bool fromLower = up.single && (!lo.single || costFromLower <= costFromUpper);
+        std::string sql;
+        if (fromLower || up.single || lo.single) {
+            // u* and l* name the upper and lower hit's columns in the FROM clause below.
+            std::string us, ue, up_, ls, le, lp, from;
+            if (fromLower) {
+                ls = "l.s", le = "l.e", lp = "l.p";
+                us = ue = "d.ancestor_id";
+                up_ = up.projected ? "d.ancestor_id" : "NULL";
+                from = fmt::format("FROM {0} l CROSS JOIN dominance d WHERE d.descendant_id = l.s AND "
+                                   "+d.ancestor_id IN (SELECT s FROM {1})",
+                                   lo.cte, up.cte);
+            } else {
+                us = "u.s", ue = "u.e", up_ = "u.p";
+                ls = le = "d.descendant_id";
+                lp = lo.projected ? "d.descendant_id" : "NULL";
+                from = fmt::format("FROM {0} u CROSS JOIN dominance d WHERE d.ancestor_id = u.s AND "
+                                   "+d.descendant_id IN (SELECT s FROM {1})",
+                                   up.cte, lo.cte);
+            }
+            const std::string& xs = leftAbove ? us : ls;
+            const std::string& xe = leftAbove ? ue : le;
+            const std::string& xp = leftAbove ? up_ : lp;
+            const std::string& yp = leftAbove ? lp : up_;
+            sql = fmt::format("SELECT DISTINCT {0} AS s, {1} AS e, coalesce({2}, {3}) AS p {4} AND ({5} = {6} AND "
+                              "{7} = {8} OR EXISTS (SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {6} AND "
+                              "d2.descendant_id = {8}))",
+                              xs, xe, xp, yp, from, us, ue, ls, le);
+        } else {
+            // Chains on both sides: the upper start must dominate the lower start and the upper
+            // end the lower end.
+            sql = fmt::format("SELECT DISTINCT {0}.s AS s, {0}.e AS e, coalesce({0}.p, {1}.p) AS p FROM {2} l "
+                              "CROSS JOIN dominance d CROSS JOIN {3} u WHERE d.descendant_id = l.s AND "
+                              "+d.ancestor_id IN (SELECT s FROM {3}) AND u.s = d.ancestor_id AND EXISTS "
+                              "(SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = u.e AND d2.descendant_id = l.e)",
+                              leftAbove ? "u" : "l", leftAbove ? "l" : "u", lo.cte, up.cte);
+        }
+        info.cte = addCte(sql);
+        info.estimate = left.estimate;
         return info;
+    }
+
+    std::int64_t count(const std::string& sql) {
+        internal::Statement q(m_db, sql);
+        for (std::size_t i = 0; i < m_params.size(); ++i) q.bind(static_cast<int>(i + 1), m_params[i]);
+        return q.step() ? q.int64(0) : 0;
+    }
+
+    std::int64_t levelItems(std::size_t level) { return m_catalog.levelItems(m_db, level); }
+
+    std::size_t levelsAbove(std::size_t level) const {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < m_catalog.levels.size(); ++i) n += m_catalog.dominates(i, level) ? 1 : 0;
+        return n;
+    }
+
+    double descendantsPerItem(std::size_t level) {
+        const double own = static_cast<double>(std::max<std::int64_t>(levelItems(level), 1));
+        double below = 0;
+        for (std::size_t i = 0; i < m_catalog.levels.size(); ++i) {
+            if (m_catalog.dominates(level, i)) below += static_cast<double>(levelItems(i));
+        }
+        return below / own;
     }
 
     const Query& m_query;

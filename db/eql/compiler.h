@@ -22,6 +22,7 @@ struct CompiledQuery {
     std::string root;
     std::vector<std::string> params;
     std::size_t resultAttribute = 0;  // Index into Catalog::attributes.
+    bool singleItems = false;         // Every hit is one item (rs = re).
 };
 
 // Resolves names against the catalog and generates the SQL: label terms become IN lists on

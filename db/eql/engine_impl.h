@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "db/eql/catalog.h"
 #include "db/eql/compiler.h"
@@ -23,16 +25,26 @@ struct TimeSource {
     std::optional<std::int64_t> refLevelId;
 };
 
+// A bundle as rows show it; rank is its place in emuR's order (session, then bundle name).
+struct BundleInfo {
+    std::string name;
+    std::string session;
+    double sampleRate = 0;
+    std::size_t rank = 0;
+};
+
 struct QueryEngine::Impl {
     explicit Impl(const std::filesystem::path& file);
 
     internal::Database db;
     std::string lastSql;
 
+    // The definitions and bundles, read again when the corpus changed since the last call.
     const Catalog& catalog();
+    const BundleInfo& bundle(schema::RowId id);
     ResultList run(std::string_view eql, const QueryOptions& options);
-    // "b.id IN (...)" for the bundles the patterns select, or "" when they select all.
-    std::string bundleFilter(const QueryOptions& options);
+    // Which bundle ranks the patterns select (all when both are empty).
+    std::vector<bool> bundleFilter(const QueryOptions& options);
     // kInvalidArgument when the level's times are ambiguous or the reference is no SEGMENT
     // level below it.
     TimeSource timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes);
@@ -46,6 +58,7 @@ struct QueryEngine::Impl {
     std::optional<std::int64_t> spanOn(schema::RowId item, std::int64_t levelId, bool end);
 
     std::optional<Catalog> m_catalog;
+    std::unordered_map<schema::RowId, BundleInfo> m_bundles;
     std::int64_t m_catalogVersion = -1;
     std::unique_ptr<internal::Statement> m_spanStart;
     std::unique_ptr<internal::Statement> m_spanEnd;

@@ -3,7 +3,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <map>
+#include <tuple>
 #include <regex>
 
 #include <fmt/format.h>
@@ -20,12 +22,11 @@ using schema::ErrorKind;
 
 namespace {
 
-// The columns every row reader below expects, over item i1 (first), item i2 (last), bundle b
-// and session se.
+// The columns every row reader below expects, over item i1 (first) and item i2 (last).
 constexpr const char* kRowColumns =
     "i1.id, i2.id, i1.bundle_id, i1.local_id, i2.local_id, i1.seq_idx, i2.seq_idx, i1.sample_start, "
-    "i1.sample_point, i1.derived_start, i2.sample_start, i2.sample_dur, i2.sample_point, i2.derived_end, "
-    "b.name, se.name, b.sample_rate";
+    "i1.sample_point, i1.derived_start, i2.sample_start, i2.sample_dur, i2.sample_point, i2.derived_end";
+constexpr int kLabelColumn = 14;
 
 const std::filesystem::path& existing(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file)) {
@@ -43,6 +44,9 @@ QueryEngine::Impl::Impl(const std::filesystem::path& file)
     if (!id.step() || id.int64(0) != kApplicationId) {
         throw schema::Error(ErrorKind::kCorrupt, file.string(), "not a prosodb corpus");
     }
+    // Reads go through the OS page cache without copies; a query touches a few percent of a
+    // large corpus, scattered, so a big cache pays off.
+    db.exec("PRAGMA mmap_size = 4294967296; PRAGMA cache_size = -131072; PRAGMA temp_store = MEMORY;");
 }
 
 const Catalog& QueryEngine::Impl::catalog() {
@@ -52,12 +56,28 @@ const Catalog& QueryEngine::Impl::catalog() {
     if (!m_catalog || now != m_catalogVersion) {
         m_catalog = Catalog::load(db);
         m_catalogVersion = now;
+        m_bundles.clear();
+        internal::Statement all(db, "SELECT b.id, b.name, se.name, b.sample_rate FROM bundle b "
+                                    "JOIN session se ON se.id = b.session_id ORDER BY se.name, b.name");
+        while (all.step()) {
+            m_bundles[all.int64(0)] = BundleInfo{all.text(1), all.text(2), all.real(3), m_bundles.size()};
+        }
     }
     return *m_catalog;
 }
 
-std::string QueryEngine::Impl::bundleFilter(const QueryOptions& options) {
-    if (options.sessionPattern.empty() && options.bundlePattern.empty()) return {};
+const BundleInfo& QueryEngine::Impl::bundle(schema::RowId id) {
+    const auto it = m_bundles.find(id);
+    if (it == m_bundles.end()) {
+        throw schema::Error(ErrorKind::kCorrupt, db.label(), fmt::format("item of a bundle {} that does not exist", id));
+    }
+    return it->second;
+}
+
+std::vector<bool> QueryEngine::Impl::bundleFilter(const QueryOptions& options) {
+    catalog();
+    std::vector<bool> keep(m_bundles.size(), true);
+    if (options.sessionPattern.empty() && options.bundlePattern.empty()) return keep;
     auto compile = [](const std::string& pattern, const char* what) {
         try {
             return std::regex(pattern.empty() ? std::string(".*") : pattern, std::regex::ECMAScript);
@@ -67,15 +87,11 @@ std::string QueryEngine::Impl::bundleFilter(const QueryOptions& options) {
         }
     };
     const std::regex session = compile(options.sessionPattern, "session");
-    const std::regex bundle = compile(options.bundlePattern, "bundle");
-    internal::Statement all(db, "SELECT b.id, b.name, se.name FROM bundle b JOIN session se ON se.id = b.session_id");
-    std::string ids;
-    while (all.step()) {
-        if (std::regex_search(all.text(1), bundle) && std::regex_search(all.text(2), session)) {
-            ids += (ids.empty() ? "" : ",") + std::to_string(all.int64(0));
-        }
+    const std::regex bundleName = compile(options.bundlePattern, "bundle");
+    for (const auto& [id, b] : m_bundles) {
+        keep[b.rank] = std::regex_search(b.name, bundleName) && std::regex_search(b.session, session);
     }
-    return fmt::format("b.id IN ({})", ids);
+    return keep;
 }
 
 TimeSource QueryEngine::Impl::timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes) {
@@ -122,9 +138,10 @@ void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, c
     row.endItemId = q.int64(4);
     row.startItemSeqIdx = q.int64(5);
     row.endItemSeqIdx = q.int64(6);
-    row.bundle = q.text(14);
-    row.session = q.text(15);
-    row.sampleRate = q.real(16);
+    const BundleInfo& b = bundle(row.bundleId);
+    row.bundle = b.name;
+    row.session = b.session;
+    row.sampleRate = b.sampleRate;
     row.level = level.name;
     row.attribute = a.name;
     row.type = schema::levelTypeName(level.type);
@@ -201,26 +218,48 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     const CompiledQuery compiled = compileQuery(parsed, c, db);
     const CatalogAttribute& attribute = c.attributes[compiled.resultAttribute];
     const TimeSource times = timeSource(attribute.level, options.timeRefLevel, options.calcTimes);
-    const std::string filter = bundleFilter(options);
-    lastSql = fmt::format(
-        "{}\nSELECT {}, (SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {}) "
-        "FROM (SELECT DISTINCT coalesce(p, s) AS rs, coalesce(p, e) AS re FROM {}) r "
-        "JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re JOIN bundle b ON b.id = i1.bundle_id "
-        "JOIN session se ON se.id = b.session_id {} ORDER BY se.name, b.name, i1.seq_idx, i2.seq_idx",
-        compiled.ctes, kRowColumns, attribute.id, compiled.root, filter.empty() ? "" : "WHERE " + filter);
+    const std::vector<bool> keep = bundleFilter(options);
+    const std::string items =
+        compiled.singleItems
+            ? fmt::format("(SELECT DISTINCT coalesce(p, s) AS rs FROM {}) r JOIN item i1 ON i1.id = r.rs",
+                          compiled.root)
+            : fmt::format("(SELECT DISTINCT coalesce(p, s) AS rs, coalesce(p, e) AS re FROM {}) r "
+                          "JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re",
+                          compiled.root);
+    std::string columns = kRowColumns;
+    // A single item is its own last item: one lookup instead of two.
+    for (std::size_t at = 0; compiled.singleItems && (at = columns.find("i2.", at)) != std::string::npos;) {
+        columns.replace(at, 3, "i1.");
+    }
+    lastSql = fmt::format("{}\nSELECT {}, (SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {}) FROM {}",
+                          compiled.ctes, columns, attribute.id, items);
     internal::Statement q(db, lastSql);
     for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
-    ResultList rows;
+    struct Keyed {
+        std::size_t rank;
+        ResultRow row;
+    };
+    std::vector<Keyed> hits;
     const std::int64_t levelId = c.levels[attribute.level].id;
     while (q.step()) {
-        ResultRow& row = rows.emplace_back();
+        const std::size_t rank = bundle(q.int64(2)).rank;
+        if (!keep[rank]) continue;
+        ResultRow& row = hits.emplace_back(Keyed{rank, {}}).row;
         readRow(q, compiled.resultAttribute, times, row);
         if (row.startRowId == row.endRowId) {
-            row.labels = q.isNull(17) ? std::string() : q.text(17);
+            row.labels = q.isNull(kLabelColumn) ? std::string() : q.text(kLabelColumn);
         } else {
             row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
         }
     }
+    // emuR's order: session, bundle, then the hit's place in its level.
+    std::sort(hits.begin(), hits.end(), [](const Keyed& a, const Keyed& b) {
+        return std::tie(a.rank, a.row.startItemSeqIdx, a.row.endItemSeqIdx) <
+               std::tie(b.rank, b.row.startItemSeqIdx, b.row.endItemSeqIdx);
+    });
+    ResultList rows;
+    rows.reserve(hits.size());
+    for (Keyed& k : hits) rows.push_back(std::move(k.row));
     return rows;
 }
 
@@ -228,9 +267,7 @@ ResultRow QueryEngine::Impl::rowFor(schema::RowId first, schema::RowId last, std
                                     const TimeSource& times) {
     if (!m_rowFor) {
         m_rowFor = std::make_unique<internal::Statement>(
-            db, fmt::format("SELECT {} FROM item i1, item i2, bundle b, session se WHERE i1.id = ?1 AND i2.id = ?2 "
-                            "AND b.id = i1.bundle_id AND se.id = b.session_id",
-                            kRowColumns));
+            db, fmt::format("SELECT {} FROM item i1, item i2 WHERE i1.id = ?1 AND i2.id = ?2", kRowColumns));
     }
     auto& q = *m_rowFor;
     q.reset();
