@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/media_check.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
 #include "importers/audio_file.h"
@@ -26,17 +27,6 @@ struct Prepared {
     std::vector<std::uint8_t> bytes;  // Only when embedding.
 };
 
-// A path relative to the corpus folder when the file lies beneath it or beside it on the
-// same file system; absolute otherwise.
-std::string mediaPath(const fs::path& file, const fs::path& root) {
-    std::error_code ec;
-    const fs::path absolute = fs::weakly_canonical(fs::absolute(file), ec);
-    const fs::path base = fs::weakly_canonical(root, ec);
-    const fs::path relative = absolute.lexically_relative(base);
-    if (relative.empty() || ec) return absolute.string();
-    return relative.generic_string();
-}
-
 Prepared prepare(const fs::path& file, const fs::path& root, bool embed) {
     const schema::AudioInfo info = importers::readAudioInfo(file);
     Prepared p;
@@ -55,7 +45,7 @@ Prepared prepare(const fs::path& file, const fs::path& root, bool embed) {
     } else {
         b.media.size = static_cast<std::int64_t>(fs::file_size(file));
         b.media.sha256 = importers::sha256File(file);
-        b.media.path = mediaPath(file, root);
+        b.media.path = corpusMediaPath(file, root);
     }
     return p;
 }

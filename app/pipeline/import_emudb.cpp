@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/media_check.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/track_store.h"
@@ -24,16 +25,6 @@ using schema::Error;
 using schema::ErrorKind;
 
 namespace {
-
-// A path relative to the corpus folder when possible, so that corpus and emuDB can move together.
-std::string relativeMediaPath(const fs::path& file, const fs::path& root) {
-    std::error_code ec;
-    const fs::path absolute = fs::weakly_canonical(fs::absolute(file), ec);
-    const fs::path base = fs::weakly_canonical(root, ec);
-    const fs::path relative = absolute.lexically_relative(base);
-    if (relative.empty() || ec) return absolute.string();
-    return relative.generic_string();
-}
 
 bool sameAttributes(const schema::LevelDef& a, const schema::LevelDef& b) {
     if (a.attributes.size() != b.attributes.size()) return false;
@@ -73,7 +64,7 @@ schema::Bundle bundleFromMedia(const fs::path& media, const fs::path& corpusRoot
     } else {
         b.media.size = static_cast<std::int64_t>(fs::file_size(media));
         b.media.sha256 = importers::sha256File(media);
-        b.media.path = relativeMediaPath(media, corpusRoot);
+        b.media.path = corpusMediaPath(media, corpusRoot);
     }
     return b;
 }

@@ -22,6 +22,15 @@ const char* mediaStateName(MediaState state) {
     return "ok";
 }
 
+std::string corpusMediaPath(const fs::path& file, const fs::path& root) {
+    std::error_code ec;
+    const fs::path absolute = fs::weakly_canonical(fs::absolute(file), ec);
+    const fs::path base = fs::weakly_canonical(root, ec);
+    const fs::path relative = absolute.lexically_relative(base);
+    if (relative.empty() || ec) return absolute.string();
+    return relative.generic_string();
+}
+
 MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, bool hash) {
     MediaStatus status;
     if (bundle.media.embedded) {

@@ -21,6 +21,10 @@ struct MediaStatus {
 // one; with `hash`, its SHA-256 too (reads the whole file). Never throws for a missing file.
 MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, bool hash);
 
+// How a bundle refers to a media file: relative to the corpus folder `root` (so corpus and
+// recordings can move together), or absolute when no relative path exists.
+std::string corpusMediaPath(const std::filesystem::path& file, const std::filesystem::path& root);
+
 // "ok", "embedded", "missing", "size changed", "content changed".
 const char* mediaStateName(MediaState state);
 
