@@ -30,6 +30,9 @@ struct NodeInfo {
     std::size_t projectedAttribute = 0;
     // Every hit is one item whose p is s (when projected) or NULL: a conjunction.
     bool single = false;
+    // A conjunction led by a label term: its items are distinct and column v holds their
+    // label of `attribute`.
+    bool labelled = false;
     // Rows the node yields, roughly: exact for a leading label term, else the level's size.
     double estimate = 0;
 };
@@ -47,6 +50,7 @@ public:
         out.params = std::move(m_params);
         out.resultAttribute = root.projected ? root.projectedAttribute : root.attribute;
         out.singleItems = root.single || root.projected;
+        out.labelledRoot = root.labelled && out.resultAttribute == root.attribute;
         return out;
     }
 
@@ -175,9 +179,11 @@ private:
         return static_cast<std::size_t>(&a - m_catalog.attributes.data());
     }
 
-    // A CTE (pid, b, lo, hi): each outer item with the seq_idx span of its inner descendants.
+    // A CTE (pid, b, lo, hi, first, last): each outer item with the seq_idx span of its inner
+    // descendants (grouped in the level index's order, so without a sort); first and last are
+    // the row ids of the span's ends, valid only as SQLite's bare column of a lone min or max.
     std::string spans(const std::string& outerName, std::size_t outerOffset, const std::string& innerName,
-                      std::size_t innerOffset, const char* function) {
+                      std::size_t innerOffset, const char* function, const char* aggregates) {
         const CatalogAttribute& outer = attribute(outerName, outerOffset);
         const CatalogAttribute& inner = attribute(innerName, innerOffset);
         if (!m_catalog.dominates(outer.level, inner.level)) {
@@ -191,18 +197,26 @@ private:
         // A direct link definition needs only the link table, which is much smaller than the closure.
         const bool direct = m_catalog.directlyLinked(outer.level, inner.level);
         return addCte(fmt::format(
-            "SELECT p.id AS pid, c.bundle_id AS b, min(c.seq_idx) AS lo, max(c.seq_idx) AS hi "
+            "SELECT p.id AS pid, c.bundle_id AS b, {5} "
             "FROM item p JOIN {0} d ON d.{1} = p.id JOIN item c ON c.id = d.{2} "
-            "WHERE p.level_id = {3} AND c.level_id = {4} GROUP BY p.id",
+            "WHERE p.level_id = {3} AND c.level_id = {4} GROUP BY p.level_id, p.bundle_id, p.seq_idx",
             direct ? "link" : "dominance", direct ? "from_id" : "ancestor_id", direct ? "to_id" : "descendant_id",
-            outerLevel, innerLevel));
+            outerLevel, innerLevel, aggregates));
     }
 
     // A CTE (id) of a function term's items.
     std::string functionItems(const Term& term) {
         if (const auto* p = std::get_if<PositionTerm>(&term.body)) {
             const char* name = p->fn == PositionFn::kStart ? "Start" : p->fn == PositionFn::kMedial ? "Medial" : "End";
-            const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name);
+            // The first or last child itself comes with its min or max: no second lookup.
+            if (p->value && p->fn != PositionFn::kMedial) {
+                const bool start = p->fn == PositionFn::kStart;
+                const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name,
+                                             start ? "min(c.seq_idx) AS lo, c.id AS first" : "max(c.seq_idx) AS hi, c.id AS last");
+                return addCte(fmt::format("SELECT {} AS id FROM {}", start ? "first" : "last", sp));
+            }
+            const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name,
+                                         "min(c.seq_idx) AS lo, max(c.seq_idx) AS hi");
             const std::int64_t innerLevel = m_catalog.levels[attribute(p->inner, p->innerOffset).level].id;
             std::string cond;
             switch (p->fn) {
@@ -217,7 +231,8 @@ private:
                                       sp, innerLevel, cond));
         }
         const auto& c = std::get<CountTerm>(term.body);
-        const std::string sp = spans(c.outer, c.outerOffset, c.inner, c.innerOffset, "Num");
+        const std::string sp =
+            spans(c.outer, c.outerOffset, c.inner, c.innerOffset, "Num", "min(c.seq_idx) AS lo, max(c.seq_idx) AS hi");
         static constexpr const char* kOps[] = {"=", "<>", "<", "<=", ">", ">="};
         return addCte(fmt::format("SELECT pid AS id FROM {} WHERE hi - lo + 1 {} {}", sp,
                                   kOps[static_cast<int>(c.op)], c.value));
@@ -263,8 +278,9 @@ private:
                 }
             }
         }
-        std::string sql = fmt::format("SELECT t.item_id AS s, t.item_id AS e, {} AS p FROM {}",
-                                      info.projected ? "t.item_id" : "NULL", from);
+        info.labelled = std::holds_alternative<LabelTerm>(n.terms.front().body);
+        std::string sql = fmt::format("SELECT t.item_id AS s, t.item_id AS e, {} AS p, {} AS v FROM {}",
+                                      info.projected ? "t.item_id" : "NULL", info.labelled ? "t.value" : "NULL", from);
         for (const std::string& w : where) sql += " AND " + w;
         info.cte = addCte(sql);
         info.single = true;

@@ -23,6 +23,9 @@ struct CompiledQuery {
     std::vector<std::string> params;
     std::size_t resultAttribute = 0;  // Index into Catalog::attributes.
     bool singleItems = false;         // Every hit is one item (rs = re).
+    // The root is a conjunction led by a label term of the result attribute: its rows are
+    // distinct items and its column v is their label.
+    bool labelledRoot = false;
 };
 
 // Resolves names against the catalog and generates the SQL: label terms become IN lists on

@@ -60,6 +60,7 @@ struct QueryEngine::Impl {
     std::optional<Catalog> m_catalog;
     std::unordered_map<schema::RowId, BundleInfo> m_bundles;
     std::int64_t m_catalogVersion = -1;
+    std::size_t m_lastHits = 0;  // To reserve the next result's rows at once.
     std::unique_ptr<internal::Statement> m_spanStart;
     std::unique_ptr<internal::Statement> m_spanEnd;
     std::unique_ptr<internal::Statement> m_chainLabels;

@@ -219,20 +219,25 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     const CatalogAttribute& attribute = c.attributes[compiled.resultAttribute];
     const TimeSource times = timeSource(attribute.level, options.timeRefLevel, options.calcTimes);
     const std::vector<bool> keep = bundleFilter(options);
-    const std::string items =
-        compiled.singleItems
-            ? fmt::format("(SELECT DISTINCT coalesce(p, s) AS rs FROM {}) r JOIN item i1 ON i1.id = r.rs",
-                          compiled.root)
-            : fmt::format("(SELECT DISTINCT coalesce(p, s) AS rs, coalesce(p, e) AS re FROM {}) r "
-                          "JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re",
-                          compiled.root);
     std::string columns = kRowColumns;
     // A single item is its own last item: one lookup instead of two.
     for (std::size_t at = 0; compiled.singleItems && (at = columns.find("i2.", at)) != std::string::npos;) {
         columns.replace(at, 3, "i1.");
     }
-    lastSql = fmt::format("{}\nSELECT {}, (SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {}) FROM {}",
-                          compiled.ctes, columns, attribute.id, items);
+    const std::string label =
+        fmt::format("(SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {})", attribute.id);
+    if (compiled.labelledRoot) {
+        lastSql = fmt::format("{}\nSELECT {}, r.v FROM {} r JOIN item i1 ON i1.id = r.s", compiled.ctes, columns,
+                              compiled.root);
+    } else if (compiled.singleItems) {
+        lastSql = fmt::format("{}\nSELECT {}, {} FROM (SELECT DISTINCT coalesce(p, s) AS rs FROM {}) r "
+                              "JOIN item i1 ON i1.id = r.rs",
+                              compiled.ctes, columns, label, compiled.root);
+    } else {
+        lastSql = fmt::format("{}\nSELECT {}, {} FROM (SELECT DISTINCT coalesce(p, s) AS rs, coalesce(p, e) AS re "
+                              "FROM {}) r JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re",
+                              compiled.ctes, columns, label, compiled.root);
+    }
     internal::Statement q(db, lastSql);
     for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
     struct Keyed {
@@ -240,6 +245,7 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
         ResultRow row;
     };
     std::vector<Keyed> hits;
+    hits.reserve(m_lastHits);
     const std::int64_t levelId = c.levels[attribute.level].id;
     while (q.step()) {
         const std::size_t rank = bundle(q.int64(2)).rank;
@@ -252,14 +258,20 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
             row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
         }
     }
-    // emuR's order: session, bundle, then the hit's place in its level.
-    std::sort(hits.begin(), hits.end(), [](const Keyed& a, const Keyed& b) {
+    m_lastHits = hits.size();
+    // emuR's order: session, bundle, then the hit's place in its level. Sorting indexes moves
+    // each row once.
+    std::vector<std::uint32_t> order(hits.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+        const Keyed& a = hits[x];
+        const Keyed& b = hits[y];
         return std::tie(a.rank, a.row.startItemSeqIdx, a.row.endItemSeqIdx) <
                std::tie(b.rank, b.row.startItemSeqIdx, b.row.endItemSeqIdx);
     });
     ResultList rows;
     rows.reserve(hits.size());
-    for (Keyed& k : hits) rows.push_back(std::move(k.row));
+    for (std::uint32_t i : order) rows.push_back(std::move(hits[i].row));
     return rows;
 }
 
