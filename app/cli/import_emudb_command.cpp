@@ -23,7 +23,7 @@ void addImportEmuDb(CLI::App& import) {
         "emudb", "Import an emuDB folder (<name>_emuDB: _DBconfig.json, sessions, bundles, _annot.json, media, "
                  "SSFF tracks) in one transaction; an empty corpus takes the emuDB's hierarchy");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_option("DIR", options->folder, "The emuDB folder")->required()->check(CLI::ExistingDirectory);
+    command->add_option("DIR", options->folder, "The emuDB folder")->required();
     command->add_flag("--embed", options->embed, "Store the audio inside the corpus instead of referring to the files");
     command->add_flag("--no-tracks", options->noTracks, "Skip the SSFF track files");
     command->callback([options] {

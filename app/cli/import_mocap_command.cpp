@@ -23,7 +23,7 @@ void addMocap(CLI::App& import) {
         "mocap", "Import a motion-capture take (C3D or TRC) as a take of a bundle; frame f is at "
                  "OFFSET + f / rate seconds on the bundle's audio");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_option("FILE", options->file, "C3D or TRC file")->required()->check(CLI::ExistingFile);
+    command->add_option("FILE", options->file, "C3D or TRC file")->required();
     command->add_option("--bundle", options->import.bundle, "Bundle the take belongs to")->required();
     command->add_option("--session", options->import.session,
                         "Session of the bundle (needed when several sessions have a bundle of that name)");

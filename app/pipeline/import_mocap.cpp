@@ -1,6 +1,8 @@
 // app/pipeline/import_mocap.cpp: read, convert to mm, store.
 #include "app/pipeline/import_mocap.h"
 
+#include <system_error>
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -30,6 +32,8 @@ double millimetresPer(const std::string& units, const std::filesystem::path& fil
 }  // namespace
 
 schema::MocapTake readMocapFile(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) throw Error(ErrorKind::kIo, file.string(), "no such file");
     schema::MocapTake take;
     take.sourceFile = std::filesystem::absolute(file).string();
     take.name = file.stem().string();
