@@ -1,0 +1,64 @@
+// fitting/rig_fit.h: measured markers in a rig's marker order, and the per-frame result of fitting a rig to them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fitting/face_rig.h"
+#include "schema/mocap.h"
+
+namespace prosodb::fitting {
+
+// Frames of measured positions in the order of a rig's virtual markers, in the rig's head
+// frame (mm). A rig marker the capture lacks is never valid.
+struct RigObservations {
+    std::int64_t frames = 0;
+    std::size_t markers = 0;
+    std::vector<double> positions;    // frames × markers × 3, mm.
+    std::vector<std::uint8_t> valid;  // frames × markers.
+
+    const double* frame(std::int64_t f) const { return positions.data() + static_cast<std::size_t>(f) * markers * 3; }
+    const std::uint8_t* validity(std::int64_t f) const { return valid.data() + static_cast<std::size_t>(f) * markers; }
+};
+
+// The take's markers matched to the rig's by name. kInvalidArgument when fewer than 3 of
+// the rig's markers are in the take (naming a few rig markers that were looked for).
+RigObservations observationsFromTake(const FaceRig& rig, const schema::MocapTake& take);
+
+// What happened to a frame (stored as the fit's outcome code).
+enum class FitOutcome : std::uint8_t {
+    kConverged = 0,     // The step or the cost change fell below the tolerance.
+    kMaxIterations = 1, // Stopped at the iteration limit.
+    kNoMarkers = 2,     // No valid marker: parameters and errors are NaN.
+    kStalled = 3,       // No step lowered the cost even with the largest damping.
+    kGridDone = 4,      // The grid search visited its lattice (it has no convergence test).
+};
+
+// A fit of a rig to observations. errors: frames × stages, the RMS distance in mm between the
+// measured and virtual markers (valid markers only) after each stage; stage 0 is the starting
+// point (the thesis's "Initial" error for the grid, the warm start for lm).
+struct TakeFit {
+    std::int64_t frames = 0;
+    int stages = 0;
+    std::vector<std::string> stageNames;
+    std::vector<RigParameters> values;
+    std::vector<double> errors;
+    std::vector<FitOutcome> outcomes;
+    std::int64_t iterations = 0;   // LM iterations or grid model evaluations, summed over frames.
+    std::int64_t restarts = 0;     // LM frames refitted from rest after a residual spike.
+
+    double error(std::int64_t frame, int stage) const {
+        return errors[static_cast<std::size_t>(frame) * static_cast<std::size_t>(stages) + static_cast<std::size_t>(stage)];
+    }
+};
+
+// RMS distance (mm) between the measured and the virtual markers of one frame over its valid
+// markers; NaN when none is valid.
+double frameRmsError(const Eigen::VectorXd& model, const double* measured, const std::uint8_t* valid, std::size_t markers);
+
+// The RMS marker distance (mm) a perfect fit leaves on markers with Gaussian noise of
+// sigmaMm per axis: sigma √3 √((3m − p) / 3m) for m markers and p fitted parameters.
+double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters = kRigParameters);
+
+}  // namespace prosodb::fitting
