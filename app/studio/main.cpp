@@ -1,0 +1,45 @@
+// app/studio/main.cpp: prosodb-studio [CORPUS] [--screenshot FILE.png ...].
+#include <QApplication>
+
+#include <cstdio>
+
+#include "app/studio/main_window.h"
+#include "app/studio/screenshot.h"
+#include "app/studio/studio_options.h"
+
+int main(int argc, char** argv) {
+    using namespace prosodb::studio;
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    QString error;
+    const std::optional<StudioOptions> options = parseStudioOptions(arguments, &error);
+    if (!options) {
+        const bool help = arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"));
+        std::fprintf(help ? stdout : stderr, "%s%s\n", help ? "" : "prosodb-studio: error: ", error.toLocal8Bit().constData());
+        return help ? 0 : 2;
+    }
+    // A screenshot needs no display.
+    if (!options->screenshot.isEmpty() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("prosodb-studio"));
+    MainWindow window;
+    if (!prepareWindow(window, *options, &error)) {
+        std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
+        if (!options->screenshot.isEmpty()) return 1;
+    }
+    if (options->timings) {
+        std::fprintf(stderr, "open %.1f ms, query %.1f ms\n", window.lastOpenMs(), window.lastQueryMs());
+    }
+    if (!options->screenshot.isEmpty()) {
+        if (!renderScreenshot(window, *options, &error)) {
+            std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
+            return 1;
+        }
+        return 0;
+    }
+    window.resize(options->size);
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,255 @@
+// app/studio/main_window.cpp: wiring the panels, the menus and the background jobs.
+#include "app/studio/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include "app/pipeline/analyse.h"
+#include "app/studio/background_job.h"
+#include "app/studio/bundle_data.h"
+#include "app/studio/corpus_browser.h"
+#include "app/studio/corpus_tree_model.h"
+#include "app/studio/query_bar.h"
+#include "app/studio/results_panel.h"
+#include "app/studio/signal_view.h"
+#include "app/studio/spectrogram_layer.h"
+#include "db/corpus.h"
+#include "db/eql/query_engine.h"
+#include "db/hierarchy_store.h"
+#include "db/session_store.h"
+#include "schema/error.h"
+
+namespace prosodb::studio {
+
+namespace {
+
+// The 1-based character a query error points at ("query, character N"), 0 when none.
+int errorCharacter(const schema::Error& e) {
+    const std::string prefix = "query, character ";
+    if (e.where().rfind(prefix, 0) != 0) return 0;
+    try {
+        return std::stoi(e.where().substr(prefix.size()));
+    } catch (const std::exception&) {
+        return 0;
+    }
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
+      m_signal(new SignalView), m_job(new BackgroundJob(this)), m_progress(new QProgressBar),
+      m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
+    setWindowTitle(tr("prosodb studio"));
+    auto* right = new QSplitter(Qt::Vertical);
+    right->addWidget(m_results);
+    right->addWidget(m_signal);
+    right->setStretchFactor(0, 1);
+    right->setStretchFactor(1, 3);
+    right->setSizes({220, 700});
+    auto* main = new QSplitter(Qt::Horizontal);
+    main->addWidget(m_browser);
+    main->addWidget(right);
+    main->setStretchFactor(1, 1);
+    main->setSizes({280, 1320});
+    auto* central = new QWidget;
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_queryBar);
+    layout->addWidget(main, 1);
+    setCentralWidget(central);
+
+    statusBar()->addWidget(m_status, 1);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancel);
+    m_progress->setVisible(false);
+    m_progress->setMaximumWidth(240);
+    m_cancel->setVisible(false);
+    buildMenus();
+
+    connect(m_queryBar, &QueryBar::queryRequested, this, &MainWindow::runQuery);
+    connect(m_results, &ResultsPanel::rowActivated, this, &MainWindow::openHit);
+    connect(m_browser, &CorpusBrowser::bundleActivated, this, &MainWindow::openBundle);
+    connect(m_job, &BackgroundJob::progress, this, &MainWindow::jobProgress);
+    connect(m_job, &BackgroundJob::finished, this, &MainWindow::jobFinished);
+    connect(m_cancel, &QPushButton::clicked, m_job, &BackgroundJob::cancel);
+    m_status->setText(tr("Open a corpus (File > Open corpus…)."));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open corpus…"), QKeySequence::Open, this, &MainWindow::chooseCorpus);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
+    QMenu* analyse = menuBar()->addMenu(tr("&Analyse"));
+    analyse->addAction(tr("F0 and &intensity of every bundle"), this, &MainWindow::startAnalysis);
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* narrow = view->addAction(tr("&Narrow-band spectrogram"));
+    narrow->setCheckable(true);
+    connect(narrow, &QAction::toggled, this, [this](bool on) {
+        if (m_signal->spectrogram()) m_signal->spectrogram()->setNarrowBand(on);
+    });
+    view->addSeparator();
+    view->addAction(tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))->setEnabled(false);
+}
+
+void MainWindow::chooseCorpus() {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open corpus"), QString(), tr("Corpora (*.prosodb)"));
+    if (!file.isEmpty()) openCorpus(file.toStdString());
+}
+
+bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive) {
+    QElapsedTimer timer;
+    timer.start();
+    try {
+        auto corpus = std::make_unique<db::Corpus>(db::Corpus::open(file));
+        auto engine = std::make_unique<db::eql::QueryEngine>(file);
+        m_signal->clear();
+        m_results->setResults({});
+        m_engine = std::move(engine);
+        m_corpus = std::move(corpus);
+    } catch (const schema::Error& e) {
+        m_error = QString::fromStdString(e.where() + ": " + e.message());
+        if (interactive) QMessageBox::critical(this, tr("Cannot open corpus"), m_error);
+        return false;
+    }
+    m_browser->load(*m_corpus);
+    updateVocabulary();
+    setWindowTitle(tr("%1 — prosodb studio").arg(QString::fromStdString(file.filename().string())));
+    m_openMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    m_status->setText(tr("%1: %2 bundles, opened in %3 ms")
+                          .arg(QString::fromStdString(file.string()))
+                          .arg(static_cast<qulonglong>(m_browser->model()->bundleCount()))
+                          .arg(m_openMs, 0, 'f', 1));
+    return true;
+}
+
+void MainWindow::updateVocabulary() {
+    QStringList words{QStringLiteral("Start"), QStringLiteral("Medial"), QStringLiteral("End"), QStringLiteral("Num")};
+    const schema::HierarchyDef def = m_corpus->hierarchy().definitions();
+    for (const schema::LevelDef& level : def.levels) {
+        for (const schema::AttributeDef& a : level.attributes) {
+            words << QString::fromStdString(a.name);
+            for (const schema::LabelGroup& g : a.labelGroups) words << QString::fromStdString(g.name);
+        }
+    }
+    for (const schema::LabelGroup& g : def.labelGroups) words << QString::fromStdString(g.name);
+    m_queryBar->setVocabulary(words);
+}
+
+int MainWindow::runQuery(const QString& eql) {
+    if (!m_engine) {
+        m_queryBar->showError(tr("no corpus is open"), 0);
+        return -1;
+    }
+    if (m_queryBar->text() != eql) m_queryBar->setText(eql);
+    QElapsedTimer timer;
+    timer.start();
+    db::eql::ResultList rows;
+    try {
+        rows = m_engine->query(eql.toStdString());
+    } catch (const schema::Error& e) {
+        const QString message = QString::fromStdString(e.message());
+        m_queryBar->showError(message.section(u'\n', 0, 0), errorCharacter(e));
+        m_status->setText(tr("Query failed: %1").arg(QString::fromStdString(e.where())));
+        return -1;
+    }
+    m_queryBar->clearError();
+    m_queryMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    const int count = static_cast<int>(rows.size());
+    m_results->setResults(std::move(rows), m_queryMs);
+    m_status->setText(tr("%n hit(s)", nullptr, count));
+    return count;
+}
+
+bool MainWindow::openBundle(schema::RowId bundleId) {
+    if (!m_corpus) return false;
+    try {
+        m_signal->setBundle(loadBundle(*m_corpus, bundleId));
+    } catch (const schema::Error& e) {
+        m_error = QString::fromStdString(e.where() + ": " + e.message());
+        m_status->setText(m_error);
+        return false;
+    }
+    m_browser->select(bundleId);
+    if (!m_signal->bundle()->mediaWarning.empty()) {
+        m_status->setText(QString::fromStdString(m_signal->bundle()->mediaWarning));
+    }
+    return true;
+}
+
+bool MainWindow::openBundleByName(const QString& name) {
+    if (!m_corpus) return false;
+    const QString session = name.contains(u'/') ? name.section(u'/', 0, 0) : QString();
+    const QString bundle = name.section(u'/', -1);
+    for (const schema::Bundle& b : m_corpus->sessions().bundles()) {
+        if (QString::fromStdString(b.name) == bundle && (session.isEmpty() || QString::fromStdString(b.sessionName) == session)) {
+            return openBundle(b.id);
+        }
+    }
+    m_error = tr("no bundle %1 in the corpus").arg(name);
+    return false;
+}
+
+bool MainWindow::openHit(const db::eql::ResultRow& row) {
+    if (row.missing) return false;
+    if (!m_signal->bundle() || m_signal->bundle()->bundle.id != row.bundleId) {
+        if (!openBundle(row.bundleId)) return false;
+    }
+    if (row.startMs) {
+        const double start = *row.startMs / 1000.0;
+        const double end = row.endMs && *row.endMs > 0 ? *row.endMs / 1000.0 : start;
+        m_signal->showSpan(start, end);
+    }
+    m_signal->setFocus();
+    return true;
+}
+
+bool MainWindow::startAnalysis() {
+    if (!m_corpus) return false;
+    const std::filesystem::path file = m_corpus->path();
+    const bool started = m_job->start(tr("F0 and intensity"), [file](const JobProgress& progress) {
+        db::Corpus corpus = db::Corpus::open(file);
+        const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, pipeline::AnalyseOptions{}, progress);
+        return tr("analysed %1 bundles: %2 tracks written, %3 already up to date")
+            .arg(report.bundles)
+            .arg(report.written)
+            .arg(report.unchanged);
+    });
+    if (started) {
+        m_progress->setRange(0, 0);
+        m_progress->setVisible(true);
+        m_cancel->setVisible(true);
+        m_status->setText(tr("%1…").arg(m_job->title()));
+    }
+    return started;
+}
+
+void MainWindow::jobProgress(int done, int total, const QString& what) {
+    m_progress->setRange(0, total);
+    m_progress->setValue(done);
+    m_status->setText(tr("%1: %2 (%3 of %4)").arg(m_job->title(), what).arg(done).arg(total));
+}
+
+void MainWindow::jobFinished(bool ok, const QString& message) {
+    m_progress->setVisible(false);
+    m_cancel->setVisible(false);
+    m_status->setText(message);
+    // New tracks show once the bundle is read again.
+    if (ok && m_signal->bundle()) openBundle(m_signal->bundle()->bundle.id);
+}
+
+}  // namespace prosodb::studio

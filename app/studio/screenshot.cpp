@@ -1,0 +1,67 @@
+// app/studio/screenshot.cpp: the --screenshot path.
+#include "app/studio/screenshot.h"
+
+#include <QApplication>
+#include <QPixmap>
+
+#include "app/studio/corpus_browser.h"
+#include "app/studio/main_window.h"
+#include "app/studio/query_bar.h"
+#include "app/studio/results_panel.h"
+#include "app/studio/signal_view.h"
+#include "db/corpus.h"
+
+namespace prosodb::studio {
+
+bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* error) {
+    if (options.corpus.isEmpty()) return true;
+    if (!window.openCorpus(options.corpus.toStdString(), false)) {
+        *error = window.errorMessage();
+        return false;
+    }
+    if (!options.query.isEmpty() && window.runQuery(options.query) < 0) {
+        *error = QStringLiteral("query: %1").arg(window.queryBar()->errorText());
+        return false;
+    }
+    if (!options.open.isEmpty()) {
+        if (!window.openBundleByName(options.open)) {
+            *error = window.errorMessage();
+            return false;
+        }
+        // The first hit in that bundle, if the query has one there.
+        for (int r = 0; r < window.results()->visibleRows(); ++r) {
+            const db::eql::ResultRow& row = window.results()->visibleRow(r);
+            if (row.bundleId == window.signalView()->bundle()->bundle.id) {
+                window.results()->activate(r);
+                break;
+            }
+        }
+        return true;
+    }
+    if (window.results()->visibleRows() > 0) {
+        window.results()->activate(0);
+    }
+    return true;
+}
+
+bool renderScreenshot(MainWindow& window, const StudioOptions& options, QString* error) {
+    window.resize(options.size);
+    window.show();
+    QApplication::processEvents();
+    // Layout settles over a few passes; the tiles for the final widths are requested after it.
+    for (int i = 0; i < 3; ++i) QApplication::processEvents();
+    window.signalView()->waitForTiles(10000);
+    QApplication::processEvents();
+    QWidget* target = &window;
+    if (options.view == QStringLiteral("signal")) target = window.signalView();
+    if (options.view == QStringLiteral("results")) target = window.results();
+    if (options.view == QStringLiteral("browser")) target = window.browser();
+    const QPixmap pixmap = target->grab();
+    if (pixmap.isNull() || !pixmap.save(options.screenshot, "PNG")) {
+        *error = QStringLiteral("%1: cannot be written").arg(options.screenshot);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace prosodb::studio

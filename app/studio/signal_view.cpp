@@ -1,0 +1,202 @@
+// app/studio/signal_view.cpp: building the layers of a bundle and the view's keys.
+#include "app/studio/signal_view.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "app/studio/audio_player.h"
+#include "app/studio/spectrogram_layer.h"
+#include "app/studio/tier_layer.h"
+#include "app/studio/time_ruler.h"
+#include "app/studio/track_layer.h"
+#include "app/studio/waveform_layer.h"
+#include "app/studio/waveform_pyramid.h"
+
+namespace prosodb::studio {
+
+namespace {
+
+constexpr int kScrollUnits = 100000;  // Scroll bar steps over the whole signal.
+
+}  // namespace
+
+SignalView::SignalView(QWidget* parent)
+    : QWidget(parent), m_header(new QLabel(this)), m_layers(new QVBoxLayout), m_scroll(new QScrollBar(Qt::Horizontal, this)),
+      m_player(new AudioPlayer(this)) {
+    setFocusPolicy(Qt::StrongFocus);
+    m_header->setContentsMargins(4, 2, 4, 2);
+    auto* stack = new QWidget;
+    m_layers->setContentsMargins(0, 0, 0, 0);
+    m_layers->setSpacing(1);
+    stack->setLayout(m_layers);
+    auto* area = new QScrollArea(this);
+    area->setWidget(stack);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    area->setFocusPolicy(Qt::NoFocus);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_header);
+    layout->addWidget(new TimeRuler(&m_axis, this));
+    layout->addWidget(area, 1);
+    layout->addWidget(m_scroll);
+    m_scroll->setRange(0, 0);
+
+    connect(&m_axis, &TimeAxis::visibleChanged, this, &SignalView::syncScrollBar);
+    connect(m_scroll, &QScrollBar::valueChanged, this, [this](int value) {
+        if (m_syncing || m_axis.duration() <= 0) return;
+        const double length = m_axis.visible().length();
+        const double start = static_cast<double>(value) / kScrollUnits * m_axis.duration();
+        m_axis.setVisible({start, start + length});
+    });
+    connect(m_player, &AudioPlayer::positionChanged, this, [this](double t) { m_axis.setCursor(t); });
+    m_header->setText(tr("No bundle open: pick one in the corpus browser or open a query hit."));
+}
+
+SignalView::~SignalView() = default;
+
+void SignalView::clearLayers() {
+    for (QWidget* w : m_owned) delete w;
+    m_owned.clear();
+    m_tracks.clear();
+    m_tiers.clear();
+    m_waveform = nullptr;
+    m_spectrogram = nullptr;
+}
+
+void SignalView::clear() {
+    clearLayers();
+    m_player->setSignal(nullptr, 0);
+    m_pyramid.reset();
+    m_data.reset();
+    m_axis.reset(0);
+    m_header->setText(tr("No bundle open."));
+}
+
+void SignalView::setBundle(BundleData bundleData) {
+    clearLayers();
+    m_data = std::make_unique<BundleData>(std::move(bundleData));
+    const BundleData& d = *m_data;
+    const double rate = d.bundle.sampleRate;
+    m_pyramid = std::make_shared<const WaveformPyramid>(d.mono);
+    m_player->setSignal(m_pyramid, rate);
+    m_axis.reset(d.bundle.durationSeconds());
+
+    QString header = tr("<b>%1/%2</b> — %3 s, %4 Hz")
+                         .arg(QString::fromStdString(d.bundle.sessionName), QString::fromStdString(d.bundle.name))
+                         .arg(d.bundle.durationSeconds(), 0, 'f', 3)
+                         .arg(rate, 0, 'f', 0);
+    if (!d.mediaWarning.empty()) header += tr(" — <span style='color:#b00020'>%1</span>").arg(QString::fromStdString(d.mediaWarning).toHtmlEscaped());
+    m_header->setText(header);
+
+    auto add = [this](QWidget* w) {
+        m_layers->addWidget(w);
+        m_owned.push_back(w);
+    };
+    m_waveform = new WaveformLayer(&m_axis);
+    m_waveform->setSignal(m_pyramid, rate);
+    add(m_waveform);
+    m_spectrogram = new SpectrogramLayer(&m_axis);
+    add(m_spectrogram);
+    m_spectrogram->setSignal(m_pyramid, rate);
+    const struct {
+        const char* name;
+        QColor colour;
+        double gap;
+    } kCurves[] = {{"f0", QColor(20, 110, 200), 0.0}, {"intensity", QColor(200, 120, 20), NAN}};
+    for (const auto& curve : kCurves) {
+        if (const schema::Track* t = d.track(curve.name)) {
+            auto* layer = new TrackLayer(&m_axis, *t, 0, curve.colour, curve.gap);
+            m_tracks.push_back(layer);
+            add(layer);
+        }
+    }
+    // ITEM levels above the levels that carry time, each group in definition order.
+    for (bool timed : {false, true}) {
+        for (const schema::LevelDef& level : d.definitions.levels) {
+            if ((level.type != schema::LevelType::kItem) != timed) continue;
+            auto* tier = new TierLayer(&m_axis, level, d.annotation, rate);
+            if (tier->items().empty()) {
+                delete tier;
+                continue;
+            }
+            m_tiers.push_back(tier);
+            add(tier);
+        }
+    }
+    syncScrollBar();
+}
+
+TierLayer* SignalView::tier(const QString& level) const {
+    for (TierLayer* t : m_tiers) {
+        if (t->level() == level) return t;
+    }
+    return nullptr;
+}
+
+void SignalView::showSpan(double startSeconds, double endSeconds) {
+    if (endSeconds < startSeconds) std::swap(startSeconds, endSeconds);
+    m_axis.setSelection(TimeSpan{startSeconds, endSeconds});
+    const double margin = std::max((endSeconds - startSeconds) / 4, 0.02);
+    m_axis.setVisible({startSeconds - margin, endSeconds + margin});
+}
+
+bool SignalView::waitForTiles(int timeoutMs) {
+    QElapsedTimer timer;
+    timer.start();
+    if (m_spectrogram) m_spectrogram->requestVisibleTiles();
+    while (m_spectrogram && m_spectrogram->pendingTiles() > 0) {
+        if (timer.elapsed() > timeoutMs) return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    return true;
+}
+
+bool SignalView::play(double startSeconds, double endSeconds) { return m_player->play(startSeconds, endSeconds); }
+
+void SignalView::syncScrollBar() {
+    m_syncing = true;
+    const double duration = m_axis.duration();
+    if (duration <= 0) {
+        m_scroll->setRange(0, 0);
+    } else {
+        const TimeSpan v = m_axis.visible();
+        const int page = static_cast<int>(std::lround(v.length() / duration * kScrollUnits));
+        m_scroll->setRange(0, kScrollUnits - page);
+        m_scroll->setPageStep(std::max(1, page));
+        m_scroll->setSingleStep(std::max(1, page / 10));
+        m_scroll->setValue(static_cast<int>(std::lround(v.start / duration * kScrollUnits)));
+    }
+    m_syncing = false;
+}
+
+void SignalView::keyPressEvent(QKeyEvent* event) {
+    const TimeSpan v = m_axis.visible();
+    switch (event->key()) {
+        case Qt::Key_W: m_axis.zoom(0.5); break;
+        case Qt::Key_S: m_axis.zoom(2.0); break;
+        case Qt::Key_A: m_axis.scroll(-0.25); break;
+        case Qt::Key_D: m_axis.scroll(0.25); break;
+        case Qt::Key_E: m_axis.zoomToSelection(); break;
+        case Qt::Key_Q: m_axis.showAll(); break;
+        case Qt::Key_Space: play(v.start, v.end); break;
+        case Qt::Key_C:
+            if (auto sel = m_axis.selection()) play(sel->start, sel->end);
+            break;
+        case Qt::Key_F: play(0, m_axis.duration()); break;
+        case Qt::Key_Escape: m_player->stop(); break;
+        default: QWidget::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+}  // namespace prosodb::studio

@@ -1,0 +1,80 @@
+// app/studio/signal_view.h: one bundle on one shared time axis: ruler, waveform, spectrogram,
+// F0 and intensity, then the ITEM levels and the SEGMENT and EVENT levels as tiers.
+#pragma once
+
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+#include "app/studio/bundle_data.h"
+#include "app/studio/time_axis.h"
+
+class QLabel;
+class QScrollBar;
+class QVBoxLayout;
+
+namespace prosodb::studio {
+
+class AudioPlayer;
+class SpectrogramLayer;
+class TierLayer;
+class TrackLayer;
+class WaveformLayer;
+class WaveformPyramid;
+
+// Keys (the EMU-webApp's): w zoom in, s zoom out, a scroll left, d scroll right, e zoom to the
+// selection, q show all, Space play the view, c play the selection, f play the file, Esc stop.
+class SignalView : public QWidget {
+    Q_OBJECT
+public:
+    explicit SignalView(QWidget* parent = nullptr);
+    ~SignalView() override;
+
+    // Replaces the layers with the bundle's and shows all of it.
+    void setBundle(BundleData bundleData);
+    void clear();
+    const BundleData* bundle() const { return m_data.get(); }
+
+    // Selects [start, end] seconds and shows it with a quarter of its length either side.
+    void showSpan(double startSeconds, double endSeconds);
+
+    TimeAxis* axis() { return &m_axis; }
+    WaveformLayer* waveform() const { return m_waveform; }
+    SpectrogramLayer* spectrogram() const { return m_spectrogram; }
+    const std::vector<TrackLayer*>& trackLayers() const { return m_tracks; }
+    const std::vector<TierLayer*>& tiers() const { return m_tiers; }
+    TierLayer* tier(const QString& level) const;
+    AudioPlayer* player() const { return m_player; }
+
+    // Waits (running the event loop) until background spectrogram tiles for the view are
+    // done, at most timeoutMs; true when they are.
+    bool waitForTiles(int timeoutMs);
+
+    // Plays [start, end] seconds of the bundle's audio; false when there is no audio or no
+    // output device.
+    bool play(double startSeconds, double endSeconds);
+
+protected:
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    void syncScrollBar();
+    void clearLayers();
+
+    TimeAxis m_axis;
+    std::unique_ptr<BundleData> m_data;
+    std::shared_ptr<const WaveformPyramid> m_pyramid;
+    QLabel* m_header;
+    QVBoxLayout* m_layers;
+    QScrollBar* m_scroll;
+    WaveformLayer* m_waveform = nullptr;
+    SpectrogramLayer* m_spectrogram = nullptr;
+    std::vector<TrackLayer*> m_tracks;
+    std::vector<TierLayer*> m_tiers;
+    std::vector<QWidget*> m_owned;  // Every layer below the ruler, deleted on clear.
+    AudioPlayer* m_player;
+    bool m_syncing = false;
+};
+
+}  // namespace prosodb::studio

@@ -1,0 +1,37 @@
+// app/studio/spectrogram_tile.h: short-time power spectra of a stretch of samples, the unit
+// the spectrogram layer computes in the background (Qt-free, through dsp::RealFft).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace prosodb::studio {
+
+// Praat's Sound: To Spectrogram defaults: a Gaussian window whose effective length is
+// windowSeconds (physically twice as long), frequencies up to maxFrequencyHz.
+// Wide band: 0.005 s; narrow band: 0.03 s.
+struct SpectrogramSettings {
+    double windowSeconds = 0.005;
+    double maxFrequencyHz = 5000.0;
+};
+
+// frames × bins power values in dB re a full-scale sine's peak bin (a sine of amplitude 1
+// at a bin's centre gives about 0 dB in that bin), row-major by frame, bin 0 = 0 Hz.
+struct SpectrogramTile {
+    std::int64_t firstFrame = 0;
+    int frames = 0;
+    int bins = 0;
+    double binHz = 0.0;
+    std::vector<float> db;
+    float at(int frame, int bin) const { return db[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(bin)]; }
+};
+
+// Frames k = firstFrame … firstFrame + frameCount - 1, frame k centred at (k + 0.5) × stepSeconds;
+// sample i sits at (i + 0.5) / rateHz; samples outside the signal count as zero. The FFT size
+// is the power of two at or above the physical window. kInvalidArgument (schema::Error) for
+// a non-positive rate, step or window, or a negative frame count.
+SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double rateHz, const SpectrogramSettings& settings,
+                                       double stepSeconds, std::int64_t firstFrame, int frameCount);
+
+}  // namespace prosodb::studio

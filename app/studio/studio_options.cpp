@@ -1,0 +1,73 @@
+// app/studio/studio_options.cpp: QCommandLineParser over the studio's options.
+#include "app/studio/studio_options.h"
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+namespace prosodb::studio {
+
+QStringList screenshotViews() {
+    return {QStringLiteral("main"), QStringLiteral("signal"), QStringLiteral("results"), QStringLiteral("browser")};
+}
+
+std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("prosodb studio: browse, query, look at and listen to a corpus"));
+    parser.addHelpOption();
+    parser.addPositionalArgument(QStringLiteral("corpus"), QStringLiteral("The corpus file (*.prosodb) to open."));
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Render the window to FILE.png offscreen and exit."), QStringLiteral("FILE.png"));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"));
+    const QCommandLineOption query(QStringLiteral("query"), QStringLiteral("Run this EQL query first."), QStringLiteral("EQL"));
+    const QCommandLineOption open(QStringLiteral("open"), QStringLiteral("Open this bundle (session/bundle or name); with --query, the first hit's otherwise."), QStringLiteral("BUNDLE"));
+    const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("What --screenshot renders: main, signal, results or browser."), QStringLiteral("NAME"));
+    const QCommandLineOption timings(QStringLiteral("timings"), QStringLiteral("Print the corpus open and query times (ms) to stderr."));
+    parser.addOptions({screenshot, size, query, open, view, timings});
+    if (!parser.parse(arguments)) {
+        *error = parser.errorText();
+        return std::nullopt;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        *error = parser.helpText();
+        return std::nullopt;
+    }
+    StudioOptions o;
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1) {
+        *error = QStringLiteral("one corpus at most, got %1 arguments").arg(positional.size());
+        return std::nullopt;
+    }
+    if (!positional.isEmpty()) o.corpus = positional.front();
+    o.screenshot = parser.value(screenshot);
+    o.query = parser.value(query);
+    o.open = parser.value(open);
+    o.timings = parser.isSet(timings);
+    if (parser.isSet(size)) {
+        static const QRegularExpression kSize(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$"));
+        const QRegularExpressionMatch m = kSize.match(parser.value(size));
+        const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
+        const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
+        if (w < 100 || h < 100 || w > 10000 || h > 10000) {
+            *error = QStringLiteral("--size %1: expected WxH, each 100 to 10000 pixels").arg(parser.value(size));
+            return std::nullopt;
+        }
+        o.size = QSize(w, h);
+    }
+    if (parser.isSet(view)) {
+        o.view = parser.value(view);
+        if (!screenshotViews().contains(o.view)) {
+            *error = QStringLiteral("--view %1: expected one of %2").arg(o.view, screenshotViews().join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+    }
+    if ((parser.isSet(size) || parser.isSet(view)) && o.screenshot.isEmpty()) {
+        *error = QStringLiteral("--size and --view need --screenshot");
+        return std::nullopt;
+    }
+    if ((!o.query.isEmpty() || !o.open.isEmpty()) && o.corpus.isEmpty()) {
+        *error = QStringLiteral("--query and --open need a corpus");
+        return std::nullopt;
+    }
+    return o;
+}
+
+}  // namespace prosodb::studio

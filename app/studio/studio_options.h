@@ -1,0 +1,32 @@
+// app/studio/studio_options.h: the studio's command line.
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace prosodb::studio {
+
+// prosodb-studio [CORPUS] [--screenshot FILE.png [--size WxH] [--query EQL] [--open BUNDLE]
+// [--view NAME]] [--timings]
+struct StudioOptions {
+    QString corpus;       // Empty: start without one.
+    QString screenshot;   // Render to this PNG offscreen and exit.
+    QSize size{1600, 1000};
+    QString query;
+    QString open;         // "session/bundle" or a bundle name; default with --query: the first hit.
+    QString view = QStringLiteral("main");  // main, signal, results or browser.
+    bool timings = false; // Print how long opening the corpus and the query took, to stderr.
+};
+
+// The view names --view takes.
+QStringList screenshotViews();
+
+// Parses arguments (argv[0] first). nullopt with `error` set for bad usage: an unknown
+// option, a size not of the form WxH with both in 100…10000, an unknown view, or
+// --query/--open/--view/--size without --screenshot or a corpus.
+std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error);
+
+}  // namespace prosodb::studio

@@ -1,0 +1,49 @@
+// app/studio/tier_layer.h: one annotation level as a tier: SEGMENT items as intervals, EVENT
+// items as points, ITEM levels spanning their derived times.
+#pragma once
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+#include "app/studio/layer_widget.h"
+#include "schema/hierarchy.h"
+
+namespace prosodb::studio {
+
+// An item as the tier draws it, in seconds (emuR's convention, schema/time.h).
+struct TierItem {
+    std::int64_t localId = 0;
+    double start = 0.0;
+    double end = 0.0;  // == start for events.
+    QString label;
+};
+
+class TierLayer : public LayerWidget {
+    Q_OBJECT
+public:
+    // Takes the level's items out of `annotation` (those of other levels are ignored); ITEM
+    // items without derived times are left out. Labels are the level's first attribute.
+    TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema::Annotation& annotation, double rateHz,
+              QWidget* parent = nullptr);
+
+    const QString& level() const { return m_level; }
+    schema::LevelType type() const { return m_type; }
+    const std::vector<TierItem>& items() const { return m_items; }
+    // The item under time `seconds` (an event within 4 pixels), if any.
+    std::optional<TierItem> itemAt(double seconds) const;
+    // Items at least partly in view.
+    int itemsInView() const;
+
+protected:
+    void paintContent(QPainter& painter) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+private:
+    QString m_level;
+    schema::LevelType m_type;
+    std::vector<TierItem> m_items;  // By start time.
+};
+
+}  // namespace prosodb::studio
