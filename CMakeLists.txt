@@ -16,7 +16,8 @@ add_library(prosodb_warnings INTERFACE)
 target_compile_options(prosodb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion
                        -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
 if(PROSODB_WERROR)
-  target_compile_options(prosodb_warnings INTERFACE -Werror)
+  # g++ 12 at -O3 reports false -Wrestrict overlaps inside std::string (GCC bug 105651): warn, not fail.
+  target_compile_options(prosodb_warnings INTERFACE -Werror $<$<CXX_COMPILER_ID:GNU>:-Wno-error=restrict>)
 endif()
 if(PROSODB_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g)

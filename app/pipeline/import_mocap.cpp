@@ -1,9 +1,8 @@
 // app/pipeline/import_mocap.cpp: read, convert to mm, store.
 #include "app/pipeline/import_mocap.h"
 
-#include <system_error>
-
 #include <cmath>
+#include <system_error>
 
 #include <fmt/format.h>
 
