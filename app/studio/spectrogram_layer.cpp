@@ -15,7 +15,7 @@
 namespace prosodb::studio {
 
 SpectrogramLayer::SpectrogramLayer(TimeAxis* axis, QWidget* parent)
-    : LayerWidget(axis, tr("Spectrogram 0–5 kHz"), 140, parent) {
+    : LayerWidget(axis, tr("Spectrogram 0–5 kHz"), 130, parent) {
     connect(axis, &TimeAxis::visibleChanged, this, &SpectrogramLayer::requestVisibleTiles);
 }
 
@@ -25,10 +25,7 @@ void SpectrogramLayer::setSignal(std::shared_ptr<const WaveformPyramid> pyramid,
     ++m_generation;
     m_tiles.clear();
     m_pending.clear();
-    // A full-scale sine peaks near 0 dB; a recording's loudest bins sit about its peak level.
-    const MinMax all = m_pyramid ? m_pyramid->range(0, m_pyramid->samples()) : MinMax{};
-    const double peak = std::max({std::abs(all.min), std::abs(all.max), 1e-6f});
-    m_referenceDb = 20 * std::log10(peak);
+    m_referenceDb = -200.0;
     requestVisibleTiles();
     update();
 }
@@ -84,16 +81,20 @@ void SpectrogramLayer::requestVisibleTiles() {
 void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& tile) {
     if (generation != m_generation) return;
     m_pending.remove(key);
-    m_tiles.insert(key, toImage(tile));
+    for (int f = 0; f < tile.frames; ++f) {
+        for (int b = 0; b < tile.bins; ++b) m_referenceDb = std::max(m_referenceDb, tile.at(f, b) + emphasisDb(b * tile.binHz));
+    }
+    m_tiles.insert(key, Cached{tile, {}, 0.0});
     update();
 }
+
+double SpectrogramLayer::emphasisDb(double hz) { return kPreEmphasis * std::log2(std::max(hz, 50.0) / 1000.0); }
 
 QImage SpectrogramLayer::toImage(const SpectrogramTile& tile) const {
     QImage image(tile.frames, tile.bins, QImage::Format_Grayscale8);
     const double floor = m_referenceDb - kDynamicRange;
     for (int b = 0; b < tile.bins; ++b) {
-        const double hz = std::max(tile.binHz * b, tile.binHz / 2);
-        const double emphasis = kPreEmphasis * std::log2(hz / 1000.0);
+        const double emphasis = emphasisDb(tile.binHz * b);
         uchar* line = image.scanLine(tile.bins - 1 - b);
         for (int f = 0; f < tile.frames; ++f) {
             const double v = std::clamp((tile.at(f, b) + emphasis - floor) / kDynamicRange, 0.0, 1.0);
@@ -113,11 +114,15 @@ void SpectrogramLayer::paintContent(QPainter& p) {
     const auto first = static_cast<std::int64_t>(std::floor(v.start / tileSeconds));
     const auto last = static_cast<std::int64_t>(std::floor(v.end / tileSeconds));
     for (std::int64_t index = first; index <= last; ++index) {
-        auto it = m_tiles.constFind(Key{level, index});
-        if (it == m_tiles.constEnd()) continue;
+        auto it = m_tiles.find(Key{level, index});
+        if (it == m_tiles.end()) continue;
+        if (it->image.isNull() || it->imageReference != m_referenceDb) {
+            it->image = toImage(it->tile);
+            it->imageReference = m_referenceDb;
+        }
         const double x0 = xAt(static_cast<double>(index) * tileSeconds);
         const double x1 = xAt(static_cast<double>(index + 1) * tileSeconds);
-        p.drawImage(QRectF(x0, 0, x1 - x0, height()), *it);
+        p.drawImage(QRectF(x0, 0, x1 - x0, height()), it->image);
     }
 }
 

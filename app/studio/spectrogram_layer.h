@@ -51,14 +51,24 @@ private:
 
     int levelForView() const;
     void tileDone(Key key, int generation, const SpectrogramTile& tile);
+    // Grey levels against m_referenceDb.
     QImage toImage(const SpectrogramTile& tile) const;
+    static double emphasisDb(double hz);
+
+    struct Cached {
+        SpectrogramTile tile;
+        QImage image;
+        double imageReference = 0.0;  // The reference the image was drawn against.
+    };
 
     std::shared_ptr<const WaveformPyramid> m_pyramid;
     double m_rateHz = 0.0;
     bool m_narrow = false;
-    double m_referenceDb = 0.0;  // The top of the grey scale.
+    // The top of the grey scale: the loudest (pre-emphasised) bin of the tiles so far, as
+    // Praat autoscales to the maximum; images drawn against a lower one are redrawn.
+    double m_referenceDb = -200.0;
     int m_generation = 0;        // Bumped on every new signal or band, so stale tiles are dropped.
-    QHash<Key, QImage> m_tiles;
+    QHash<Key, Cached> m_tiles;
     QSet<Key> m_pending;
 };
 

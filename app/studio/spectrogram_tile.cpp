@@ -18,8 +18,9 @@ SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double ra
     }
     // Praat's Gaussian window: physical length twice the effective one, edges at exp(-12).
     const auto windowSamples = std::max<std::int64_t>(2, static_cast<std::int64_t>(std::llround(2 * settings.windowSeconds * rateHz)));
+    // Zero-padded to twice the window, so neighbouring bins overlap and can be averaged.
     std::size_t n = 2;
-    while (n < static_cast<std::size_t>(windowSamples)) n *= 2;
+    while (n < 2 * static_cast<std::size_t>(windowSamples)) n *= 2;
     std::vector<double> window(static_cast<std::size_t>(windowSamples));
     double windowSum = 0.0;
     const double half = static_cast<double>(windowSamples) / 2;
@@ -59,8 +60,14 @@ SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double ra
         }
         fft.forward();
         const std::span<std::complex<double>> spectrum = fft.spectrum();
+        const int last = static_cast<int>(spectrum.size()) - 1;
         for (int b = 0; b < tile.bins; ++b) {
-            const double power = std::norm(spectrum[static_cast<std::size_t>(b)]) / reference;
+            // A three-bin average keeps one periodogram's deep random nulls out of the picture;
+            // a sine's peak bin loses under 2 dB of its level.
+            const double power = (std::norm(spectrum[static_cast<std::size_t>(std::max(b - 1, 0))]) +
+                                  2 * std::norm(spectrum[static_cast<std::size_t>(b)]) +
+                                  std::norm(spectrum[static_cast<std::size_t>(std::min(b + 1, last))])) /
+                                 (4 * reference);
             tile.db[static_cast<std::size_t>(f) * static_cast<std::size_t>(tile.bins) + static_cast<std::size_t>(b)] =
                 static_cast<float>(10.0 * std::log10(power + 1e-20));
         }

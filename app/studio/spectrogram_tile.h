@@ -16,8 +16,9 @@ struct SpectrogramSettings {
     double maxFrequencyHz = 5000.0;
 };
 
-// frames × bins power values in dB re a full-scale sine's peak bin (a sine of amplitude 1
-// at a bin's centre gives about 0 dB in that bin), row-major by frame, bin 0 = 0 Hz.
+// frames × bins power values in dB re a full-scale sine's peak (a sine of amplitude 1 at a
+// bin's centre gives about -1 dB there: each bin is the 1-2-1 average of its neighbours'
+// power), row-major by frame, bin 0 = 0 Hz.
 struct SpectrogramTile {
     std::int64_t firstFrame = 0;
     int frames = 0;
@@ -29,7 +30,7 @@ struct SpectrogramTile {
 
 // Frames k = firstFrame … firstFrame + frameCount - 1, frame k centred at (k + 0.5) × stepSeconds;
 // sample i sits at (i + 0.5) / rateHz; samples outside the signal count as zero. The FFT size
-// is the power of two at or above the physical window. kInvalidArgument (schema::Error) for
+// is the power of two at or above twice the physical window. kInvalidArgument (schema::Error) for
 // a non-positive rate, step or window, or a negative frame count.
 SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double rateHz, const SpectrogramSettings& settings,
                                        double stepSeconds, std::int64_t firstFrame, int frameCount);

@@ -25,7 +25,7 @@ QString layerTitle(const schema::Track& t, int column) {
 
 TrackLayer::TrackLayer(TimeAxis* axis, const schema::Track& track, int column, QColor colour, double gapValue,
                        QWidget* parent)
-    : LayerWidget(axis, layerTitle(track, column), 80, parent), m_track(track), m_column(column),
+    : LayerWidget(axis, layerTitle(track, column), 64, parent), m_track(track), m_column(column),
       m_colour(colour), m_gap(gapValue) {
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;

@@ -11,7 +11,7 @@
 
 namespace prosodb::studio {
 
-WaveformLayer::WaveformLayer(TimeAxis* axis, QWidget* parent) : LayerWidget(axis, tr("Waveform"), 130, parent) {}
+WaveformLayer::WaveformLayer(TimeAxis* axis, QWidget* parent) : LayerWidget(axis, tr("Waveform"), 110, parent) {}
 
 void WaveformLayer::setSignal(std::shared_ptr<const WaveformPyramid> pyramid, double rateHz) {
     m_pyramid = std::move(pyramid);

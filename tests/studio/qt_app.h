@@ -1,0 +1,59 @@
+// tests/studio/qt_app.h: the one QApplication of the studio tests (offscreen) and the ae
+// corpus they share. Header-only: the studio test program globs only *_test.cpp files.
+#pragma once
+
+#include <QApplication>
+#include <QKeyEvent>
+#include <QWidget>
+
+#include <filesystem>
+#include <memory>
+
+#include "app/pipeline/analyse.h"
+#include "app/pipeline/import_emudb.h"
+#include "db/corpus.h"
+#include "tests/support/temp_dir.h"
+
+namespace prosodb::testing {
+
+// Creates the QApplication on first use (QT_QPA_PLATFORM=offscreen unless set).
+inline void ensureQtApp() {
+    static int argc = 1;
+    static char name[] = "studio_tests";
+    static char* argv[] = {name, nullptr};
+    static std::unique_ptr<QApplication> app = [] {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+        return std::make_unique<QApplication>(argc, argv);
+    }();
+}
+
+// The ae emuDB imported and analysed (f0, intensity) once per test run into a temporary
+// corpus; an empty path when ../shared/data/emu-ae is not there.
+inline const std::filesystem::path& aeCorpus() {
+    static std::unique_ptr<TempDir> dir;
+    static const std::filesystem::path corpus = []() -> std::filesystem::path {
+        const std::filesystem::path ae = sharedData() / "emu-ae/ae_emuDB";
+        if (sharedData().empty() || !std::filesystem::exists(ae)) return {};
+        dir = std::make_unique<TempDir>();
+        const std::filesystem::path file = *dir / "ae.prosodb";
+        db::Corpus c = db::Corpus::create(file);
+        pipeline::importEmuDb(c, ae);
+        pipeline::analyseCorpus(c, pipeline::AnalyseOptions{});
+        return file;
+    }();
+    return corpus;
+}
+
+// Sends a key press and release to `widget` as typing would (Qt Test is not linked).
+inline void pressKey(QWidget* widget, int key, const QString& text = {}, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QKeyEvent press(QEvent::KeyPress, key, modifiers, text);
+    QApplication::sendEvent(widget, &press);
+    QKeyEvent release(QEvent::KeyRelease, key, modifiers, text);
+    QApplication::sendEvent(widget, &release);
+}
+
+#define PROSODB_AE_CORPUS(var)                                                                 \
+    const std::filesystem::path var = ::prosodb::testing::aeCorpus();                          \
+    if (var.empty()) GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there"
+
+}  // namespace prosodb::testing

@@ -1,0 +1,56 @@
+// tests/studio/studio_options_test.cpp: the studio's command line.
+#include "app/studio/studio_options.h"
+
+#include <gtest/gtest.h>
+
+namespace prosodb::studio {
+namespace {
+
+std::optional<StudioOptions> parse(QStringList args, QString* error) {
+    args.prepend("prosodb-studio");
+    return parseStudioOptions(args, error);
+}
+
+TEST(StudioOptionsTest, ScreenshotTakesSizeQueryBundleAndView) {
+    QString error;
+    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--size", "800x600", "--query", "Phonetic == n",
+                          "--open", "0000/msajc003", "--view", "signal"}, &error);
+    ASSERT_TRUE(o) << error.toStdString();
+    EXPECT_EQ(o->corpus, "c.prosodb");
+    EXPECT_EQ(o->screenshot, "a.png");
+    EXPECT_EQ(o->size, QSize(800, 600));
+    EXPECT_EQ(o->query, "Phonetic == n");
+    EXPECT_EQ(o->open, "0000/msajc003");
+    EXPECT_EQ(o->view, "signal");
+}
+
+TEST(StudioOptionsTest, SizeDefaultsTo1600By1000) {
+    QString error;
+    const auto o = parse({"c.prosodb", "--screenshot", "a.png"}, &error);
+    ASSERT_TRUE(o);
+    EXPECT_EQ(o->size, QSize(1600, 1000));
+    EXPECT_EQ(o->view, "main");
+}
+
+TEST(StudioOptionsTest, MalformedSizeIsRefusedNamingIt) {
+    QString error;
+    EXPECT_FALSE(parse({"c.prosodb", "--screenshot", "a.png", "--size", "1600by1000"}, &error));
+    EXPECT_TRUE(error.contains("1600by1000"));
+    EXPECT_FALSE(parse({"c.prosodb", "--screenshot", "a.png", "--size", "50x50"}, &error));
+}
+
+TEST(StudioOptionsTest, UnknownViewIsRefusedListingTheViews) {
+    QString error;
+    EXPECT_FALSE(parse({"c.prosodb", "--screenshot", "a.png", "--view", "face"}, &error));
+    EXPECT_TRUE(error.contains("signal"));
+}
+
+TEST(StudioOptionsTest, QueryWithoutCorpusIsRefused) {
+    QString error;
+    EXPECT_FALSE(parse({"--query", "Phonetic == n"}, &error));
+    EXPECT_FALSE(parse({"a.prosodb", "b.prosodb"}, &error));
+    EXPECT_FALSE(parse({"a.prosodb", "--bogus"}, &error));
+}
+
+}  // namespace
+}  // namespace prosodb::studio
