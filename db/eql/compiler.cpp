@@ -198,8 +198,8 @@ private:
         const bool direct = m_catalog.directlyLinked(outer.level, inner.level);
         return addCte(fmt::format(
             "SELECT p.id AS pid, c.bundle_id AS b, {5} "
-            "FROM item p JOIN {0} d ON d.{1} = p.id JOIN item c ON c.id = d.{2} "
-            "WHERE p.level_id = {3} AND c.level_id = {4} GROUP BY p.level_id, p.bundle_id, p.seq_idx",
+            "FROM item p CROSS JOIN {0} d ON d.{1} = p.id CROSS JOIN item c ON c.id = d.{2} "
+            "WHERE p.level_id = {3} AND +c.level_id = {4} GROUP BY p.level_id, p.bundle_id, p.seq_idx",
             direct ? "link" : "dominance", direct ? "from_id" : "ancestor_id", direct ? "to_id" : "descendant_id",
             outerLevel, innerLevel, aggregates));
     }
@@ -312,7 +312,16 @@ private:
             fmt::format("FROM {0} x JOIN item ie ON ie.id = x.e JOIN item iy ON iy.level_id = ie.level_id "
                         "AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 ",
                         left.cte);
-        if (right.single) {
+        if (left.single && left.estimate > right.estimate) {
+            // Fewer right hits: walk back from each to its predecessor and look that up.
+            const std::string back =
+                fmt::format("FROM {0} y JOIN item iy ON iy.id = y.s JOIN item ix ON ix.level_id = iy.level_id "
+                            "AND ix.bundle_id = iy.bundle_id AND ix.seq_idx = iy.seq_idx - 1 ",
+                            right.cte);
+            info.cte = addCte(fmt::format("SELECT ix.id AS s, y.e AS e, coalesce({0}, y.p) AS p {1}"
+                                          "WHERE +ix.id IN (SELECT s FROM {2})",
+                                          left.projected ? "ix.id" : "NULL", back, left.cte));
+        } else if (right.single) {
             info.cte = addCte(fmt::format("SELECT x.s AS s, iy.id AS e, coalesce(x.p, {0}) AS p {1}"
                                           "WHERE +iy.id IN (SELECT s FROM {2})",
                                           right.projected ? "iy.id" : "NULL", follow, right.cte));
