@@ -98,9 +98,11 @@ void TierLayer::paintContent(QPainter& p) {
             p.drawLine(QPointF(x0, 0), QPointF(x0, h));
             p.drawLine(QPointF(x1, 0), QPointF(x1, h));
         }
-        const QString text = metrics.elidedText(t.label, Qt::ElideRight, static_cast<int>(box.width()) - 2);
+        // An item reaching past the edges keeps its label in the part that is in view.
+        const QRectF shown = box.intersected(QRectF(rect()));
+        const QString text = metrics.elidedText(t.label, Qt::ElideRight, static_cast<int>(shown.width()) - 2);
         p.setPen(QColor(20, 20, 20));
-        p.drawText(box, Qt::AlignCenter, text);
+        p.drawText(shown, Qt::AlignCenter, text);
     }
     p.setBrush(Qt::NoBrush);
 }
