@@ -66,7 +66,6 @@ struct QueryEngine::Impl {
     std::unique_ptr<internal::Statement> m_chainLabels;
     std::unique_ptr<internal::Statement> m_rowFor;
     std::unique_ptr<internal::Statement> m_itemAt;
-    std::unique_ptr<internal::Statement> m_related;
 };
 
 }  // namespace prosodb::db::eql

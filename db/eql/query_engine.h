@@ -1,4 +1,4 @@
-// db/eql/query_engine.h: runs EQL2 queries, requeries and track extraction over a corpus file.
+// db/eql/query_engine.h: runs EQL2 queries and requeries over a corpus file.
 #pragma once
 
 #include <cstdint>
