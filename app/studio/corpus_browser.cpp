@@ -7,6 +7,8 @@
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 #include "app/studio/corpus_tree_model.h"
 
 namespace prosodb::studio {
@@ -47,6 +49,8 @@ void CorpusBrowser::load(db::Corpus& corpus) {
         m_view->expandToDepth(0);
     }
     m_view->resizeColumnToContents(0);
+    // Collapsed sessions would size the column to their names only, eliding the bundles'.
+    m_view->header()->resizeSection(0, std::max(m_view->header()->sectionSize(0), 170));
 }
 
 void CorpusBrowser::clear() { m_model->clear(); }

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
         if (!options->screenshot.isEmpty()) return 1;
     }
     if (options->timings) {
-        std::fprintf(stderr, "open %.1f ms, query %.1f ms\n", window.lastOpenMs(), window.lastQueryMs());
+        std::fprintf(stderr, "open %.1f ms, query %.1f ms (engine %.1f ms, table %.1f ms)\n", window.lastOpenMs(),
+                     window.lastQueryMs(), window.lastEngineMs(), window.lastQueryMs() - window.lastEngineMs());
     }
     if (!options->screenshot.isEmpty()) {
         if (!renderScreenshot(window, *options, &error)) {

@@ -167,10 +167,11 @@ int MainWindow::runQuery(const QString& eql) {
         m_status->setText(tr("Query failed: %1").arg(QString::fromStdString(e.where())));
         return -1;
     }
+    m_engineMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_queryBar->clearError();
-    m_queryMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     const int count = static_cast<int>(rows.size());
-    m_results->setResults(std::move(rows), m_queryMs);
+    m_results->setResults(std::move(rows), m_engineMs);
+    m_queryMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_status->setText(tr("%n hit(s)", nullptr, count));
     return count;
 }

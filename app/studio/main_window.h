@@ -53,6 +53,8 @@ public:
 
     const QString& errorMessage() const { return m_error; }
     double lastOpenMs() const { return m_openMs; }
+    // The last query: the engine alone, and with filling the table.
+    double lastEngineMs() const { return m_engineMs; }
     double lastQueryMs() const { return m_queryMs; }
 
     CorpusBrowser* browser() const { return m_browser; }
@@ -81,6 +83,7 @@ private:
     QString m_error;
     double m_openMs = -1;
     double m_queryMs = -1;
+    double m_engineMs = -1;
 };
 
 }  // namespace prosodb::studio
