@@ -159,12 +159,14 @@ TakeFit LmSolver::fit(const RigObservations& observations) const {
     TakeFit out;
     out.frames = observations.frames;
     out.stages = 2;
-    out.stageNames = {"start", "lm"};
+    out.stageNames = {"rest", "lm"};
     const auto frames = static_cast<std::size_t>(observations.frames);
     out.values.resize(frames);
     out.errors.resize(frames * 2);
     out.outcomes.resize(frames);
     const RigParameters rest = m_rig.rest();
+    Eigen::VectorXd restPositions;
+    m_rig.evaluate(rest, restPositions);
     bool havePrevious = false;
     RigParameters previous = rest;
     double previousError = 0;
@@ -179,12 +181,11 @@ TakeFit LmSolver::fit(const RigObservations& observations) const {
             ++out.restarts;
             out.iterations += cold.iterations;
             if (cold.finalRmsMm < r.finalRmsMm) {
-                cold.startRmsMm = r.startRmsMm;
                 r = cold;
             }
         }
         out.values[f] = r.k;
-        out.errors[2 * f] = r.startRmsMm;
+        out.errors[2 * f] = frameRmsError(restPositions, observations.frame(fi), observations.validity(fi), m_rig.markerCount());
         out.errors[2 * f + 1] = r.finalRmsMm;
         out.outcomes[f] = r.outcome;
         out.iterations += r.iterations;

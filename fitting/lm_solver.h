@@ -47,7 +47,8 @@ public:
     LmFrameResult solveFrame(const double* measured, const std::uint8_t* valid, const RigParameters& start,
                              const RigParameters* previous) const;
 
-    // Fits every frame (stages "start", "lm").
+    // Fits every frame. Stages: "rest" (the error with every parameter at rest, the thesis's
+    // "Initial" error) and "lm" (after the fit).
     TakeFit fit(const RigObservations& observations) const;
 
 private:

@@ -37,7 +37,7 @@ enum class FitOutcome : std::uint8_t {
 
 // A fit of a rig to observations. errors: frames × stages, the RMS distance in mm between the
 // measured and virtual markers (valid markers only) after each stage; stage 0 is the starting
-// point (the thesis's "Initial" error for the grid, the warm start for lm).
+// point: the rest pose, the thesis's "Initial" error.
 struct TakeFit {
     std::int64_t frames = 0;
     int stages = 0;

@@ -43,7 +43,11 @@ inline fitting::RigDefinition makeTestRig() {
         for (int j = 0; j < 12; ++j) {
             const double a = 2 * pi * j / 12;
             const double x = rx * std::cos(a), y = ry * std::sin(a);
-            rig.markers.push_back({"m" + std::to_string(ring) + "_" + std::to_string(j), {x, y, -0.02 * x * x}, std::nullopt});
+            std::string name = "m";
+            name += std::to_string(ring);
+            name += '_';
+            name += std::to_string(j);
+            rig.markers.push_back({name, {x, y, -0.02 * x * x}, std::nullopt});
         }
     }
     rig.markers.push_back({"chin", {0, -38, -1}, std::nullopt});
