@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QThreadPool>
 #include <QVBoxLayout>
 
 #include "app/pipeline/analyse.h"
@@ -87,7 +88,12 @@ MainWindow::MainWindow(QWidget* parent)
     m_status->setText(tr("Open a corpus (File > Open corpus…)."));
 }
 
-MainWindow::~MainWindow() = default;
+// Spectrogram tiles still queued are dropped and running ones finished while the layers and
+// the application they report to still exist.
+MainWindow::~MainWindow() {
+    QThreadPool::globalInstance()->clear();
+    QThreadPool::globalInstance()->waitForDone();
+}
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
