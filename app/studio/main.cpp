@@ -25,10 +25,10 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("prosodb-studio"));
     MainWindow window;
-    if (!prepareWindow(window, *options, &error)) {
-        std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
-        if (!options->screenshot.isEmpty()) return 1;
-    }
+    // A failed step is reported, and the screenshot still shows the window as it then is (a
+    // query error marked in the bar), which is what a bug report needs; the exit code says 1.
+    const bool prepared = prepareWindow(window, *options, &error);
+    if (!prepared) std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
     if (options->timings) {
         std::fprintf(stderr, "open %.1f ms, query %.1f ms (engine %.1f ms, table %.1f ms)\n", window.lastOpenMs(),
                      window.lastQueryMs(), window.lastEngineMs(), window.lastQueryMs() - window.lastEngineMs());
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
             return 1;
         }
-        return 0;
+        return prepared ? 0 : 1;
     }
     window.resize(options->size);
     window.show();
