@@ -58,6 +58,7 @@ void SpectrogramLayer::requestVisibleTiles() {
     const auto first = static_cast<std::int64_t>(std::floor(v.start / tileSeconds));
     const auto last = static_cast<std::int64_t>(std::floor(std::min(v.end, axis()->duration()) / tileSeconds));
     SpectrogramSettings settings;
+    settings.maxFrequencyHz = kMaxFrequencyHz;
     settings.windowSeconds = m_narrow ? 0.03 : 0.005;
     for (std::int64_t index = first; index <= last; ++index) {
         const Key key{level, index};
@@ -122,7 +123,9 @@ void SpectrogramLayer::paintContent(QPainter& p) {
         }
         const double x0 = xAt(static_cast<double>(index) * tileSeconds);
         const double x1 = xAt(static_cast<double>(index + 1) * tileSeconds);
-        p.drawImage(QRectF(x0, 0, x1 - x0, height()), it->image);
+        // Below 10 kHz sampling the spectrum stops at Nyquist, under the layer's 5 kHz top.
+        const double top = std::min(1.0, it->tile.bins * it->tile.binHz / kMaxFrequencyHz);
+        p.drawImage(QRectF(x0, height() * (1 - top), x1 - x0, height() * top), it->image);
     }
 }
 

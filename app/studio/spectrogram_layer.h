@@ -22,6 +22,7 @@ public:
     static constexpr double kFinestStep = 0.00025;  // Seconds between frames at the deepest zoom.
     static constexpr double kDynamicRange = 70.0;   // dB shown below the reference.
     static constexpr double kPreEmphasis = 6.0;     // dB per octave above 1 kHz, as Praat draws.
+    static constexpr double kMaxFrequencyHz = 5000.0;  // The layer's top.
 
     SpectrogramLayer(TimeAxis* axis, QWidget* parent = nullptr);
 
