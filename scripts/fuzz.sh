@@ -20,6 +20,7 @@ seeds_for() {  # target name -> seed files, one per line
     emudb_annotation) ls "$data"/emu-ae/ae_emuDB/0000_ses/*_bndl/*_annot.json 2>/dev/null ;;
     *) ;;
   esac
+  ls tests/fuzz/seeds/"$1"/* 2>/dev/null || true
   ls tests/fixtures/* 2>/dev/null | grep -i -- "\.$1\$" || true
 }
 
