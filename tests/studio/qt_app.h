@@ -16,15 +16,22 @@
 
 namespace prosodb::testing {
 
+// The application, created by ensureQtApp and deleted by the test environment's tear-down
+// (qt_environment_test.cpp): a QApplication destroyed by an exit handler would outlive the
+// Qt globals its destructor reaches.
+inline QApplication*& qtAppSlot() {
+    static QApplication* app = nullptr;
+    return app;
+}
+
 // Creates the QApplication on first use (QT_QPA_PLATFORM=offscreen unless set).
 inline void ensureQtApp() {
     static int argc = 1;
     static char name[] = "studio_tests";
     static char* argv[] = {name, nullptr};
-    static std::unique_ptr<QApplication> app = [] {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-        return std::make_unique<QApplication>(argc, argv);
-    }();
+    if (qtAppSlot()) return;
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    qtAppSlot() = new QApplication(argc, argv);
 }
 
 // The ae emuDB imported and analysed (f0, intensity) once per test run into a temporary
