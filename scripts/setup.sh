@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-charts-dev qt6-multimedia-dev qt6-svg-dev libgl-dev
   libsqlite3-dev libsndfile1-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev
-  libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev
+  libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libboost-dev
   clang libclang-rt-14-dev
   # Optional peers: Praat for pitch and intensity comparisons, Festival for the demo corpus.
   praat festival festlex-cmu festvox-kallpc16k

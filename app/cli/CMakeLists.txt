@@ -8,3 +8,7 @@ target_link_libraries(prosodb_cli PUBLIC prosodb::pipeline CLI11::CLI11 nlohmann
 add_executable(prosodb main.cpp)
 target_link_libraries(prosodb PRIVATE prosodb_cli prosodb_warnings)
 set_target_properties(prosodb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(TARGET prosodb::charts)
+  target_link_libraries(prosodb_cli PUBLIC prosodb::charts)
+  target_compile_definitions(prosodb_cli PUBLIC PROSODB_HAVE_CHARTS=1)
+endif()
