@@ -78,7 +78,7 @@ struct Setup {
     int brentDepth = kSinc70;
     double globalPeak = 0.0;
     std::vector<double> window;   // nsampWindow values.
-    std::vector<double> windowR;  // Normalised autocorrelation of the window, lags 0..nsampWindow.
+    std::vector<double> windowR;  // Normalised autocorrelation of the window, lags 0..brentIxmax.
     std::vector<double> inverseWindowR;  // 1 / windowR, so frames multiply instead of divide.
 };
 
@@ -93,6 +93,63 @@ struct Worker {
     std::vector<long> imax;
 };
 
+// The frame's element-wise loops, compiled for AVX2 as well and chosen at load time (by the
+// CPU's features: "arch=haswell" would test for that very model and miss AMD's). Each
+// output is made by the same operations in the same order as in a plain loop, and the AVX2
+// clones do not enable FMA, so nothing is fused: results do not depend on the CPU.
+using Vec4 = double __attribute__((vector_size(32)));
+using Bits4 = long long __attribute__((vector_size(32)));
+constexpr Bits4 kAbsoluteBits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+
+// Four partial sums instead of Praat's one: the mean differs in its last bits only, and the
+// additions no longer wait for each other.
+__attribute__((target_clones("avx2", "default")))
+double meanOf(const double* z, long count) {
+    double partial[4] = {0.0, 0.0, 0.0, 0.0};
+    long k = 0;
+    for (; k + 4 <= count; k += 4)
+        for (int lane = 0; lane < 4; ++lane) partial[lane] += z[k + lane];
+    for (; k < count; ++k) partial[0] += z[k];
+    return ((partial[0] + partial[1]) + (partial[2] + partial[3])) / static_cast<double>(count);
+}
+
+__attribute__((target_clones("avx2", "default")))
+void applyWindow(const double* in, const double* window, double mean, long count, double* out) {
+    for (long j = 0; j < count; ++j) out[j] = (in[j] - mean) * window[j];
+}
+
+// max |x[j]| over j < count, starting from `start`; exact in any order.
+__attribute__((target_clones("avx2", "default")))
+double absoluteMaximum(const double* x, long count, double start) {
+    Vec4 m = {start, start, start, start};
+    long j = 0;
+    for (; j + 4 <= count; j += 4) {
+        Bits4 v;
+        __builtin_memcpy(&v, x + j, sizeof v);
+        const Vec4 a = reinterpret_cast<Vec4>(v & kAbsoluteBits);  // |x|: the sign bit cleared
+        m = m < a ? a : m;
+    }
+    double best = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+    for (; j < count; ++j) best = std::max(best, std::fabs(x[j]));
+    return best;
+}
+
+// Spectrum bins (re, im) pairs replaced by (re² + im², 0).
+__attribute__((target_clones("avx2", "default")))
+void powerInPlace(double* bins, long count) {
+    for (long b = 0; b < count; ++b) {
+        const double re = bins[2 * b], im = bins[2 * b + 1];
+        bins[2 * b] = re * re + im * im;
+        bins[2 * b + 1] = 0.0;
+    }
+}
+
+// r[i] = ac[i] / ac[0] / windowR[i] for 1 <= i <= count, by multiplications.
+__attribute__((target_clones("avx2", "default")))
+void normalise(const double* ac, const double* inverseWindowR, double inverseAc0, long count, double* r) {
+    for (long i = 1; i <= count; ++i) r[i] = ac[i] * inverseAc0 * inverseWindowR[i];
+}
+
 void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch_detail::Candidate* cands, int& count,
                   double& intensity) {
     const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
@@ -100,29 +157,20 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
     const long n = s.nsampFft;
     for (int c = 0; c < sound.channels(); ++c) {
         const double* z = sound.channel(c).data() - 1;  // 1-based
-        // Four partial sums instead of Praat's one: the mean differs in its last bits only, and
-        // the additions no longer wait for each other.
-        double partial[4] = {0.0, 0.0, 0.0, 0.0};
-        const long first = rightSample - s.nsampPeriod, span = 2 * s.nsampPeriod;
-        long k = 0;
-        for (; k + 4 <= span; k += 4)
-            for (int lane = 0; lane < 4; ++lane) partial[lane] += z[first + k + lane];
-        for (; k < span; ++k) partial[0] += z[first + k];
-        const double localMean = ((partial[0] + partial[1]) + (partial[2] + partial[3])) / static_cast<double>(span);
+        const double localMean = meanOf(z + (rightSample - s.nsampPeriod), 2 * s.nsampPeriod);
         double* frame = w.fft.real().data();
-        const double* in = z + (rightSample - s.halfnsampWindow);
-        for (long j = 0; j < s.nsampWindow; ++j) frame[j] = (in[j] - localMean) * s.window[static_cast<std::size_t>(j)];
-        for (long j = s.nsampWindow; j < n; ++j) frame[j] = 0.0;
+        applyWindow(z + (rightSample - s.halfnsampWindow), s.window.data(), localMean, s.nsampWindow, frame);
+        std::fill(frame + s.nsampWindow, frame + n, 0.0);
         if (c == 0) intensity = 0.0;
         const long peakStart = std::max(1L, s.halfnsampWindow + 1 - s.halfnsampPeriod);
         const long peakEnd = std::min(s.nsampWindow, s.halfnsampWindow + s.halfnsampPeriod);
-        for (long j = peakStart; j <= peakEnd; ++j) intensity = std::max(intensity, std::fabs(frame[j - 1]));
+        if (peakEnd >= peakStart) intensity = absoluteMaximum(frame + (peakStart - 1), peakEnd - peakStart + 1, intensity);
         w.fft.forward();
         auto spectrum = w.fft.spectrum();
         // Channels pool their power spectra; the sum is kept in the real parts of a second
         // pass's spectrum, so a mono sound needs no extra buffer.
         if (sound.channels() == 1) {
-            for (auto& v : spectrum) v = std::norm(v);
+            powerInPlace(reinterpret_cast<double*>(spectrum.data()), static_cast<long>(spectrum.size()));
         } else {
             static thread_local std::vector<double> sum;
             if (c == 0) sum.assign(spectrum.size(), 0.0);
@@ -138,7 +186,7 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
     double* r = w.r.data() + s.brentIxmax;  // r[-brentIxmax..brentIxmax]
     r[0] = 1.0;
     const double inverseAc0 = 1.0 / ac[0];
-    for (long i = 1; i <= s.brentIxmax; ++i) r[i] = ac[i] * inverseAc0 * s.inverseWindowR[static_cast<std::size_t>(i)];
+    normalise(ac, s.inverseWindowR.data(), inverseAc0, s.brentIxmax, r);
     for (long i = 1; i <= s.brentIxmax; ++i) r[-i] = r[i];
 
     count = 1;
@@ -225,8 +273,15 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
         const double mean = sum / static_cast<double>(z.size());
         for (double v : z) s.globalPeak = std::max(s.globalPeak, std::fabs(v - mean));
     }
+    // Praat takes the power of two at or above window × (1 + interpolation depth). Any size from
+    // window + brentIxmax up gives the same autocorrelation at the lags read (0..brentIxmax: no
+    // circular wrap reaches them), and FFTW transforms 3 · 2^k points about a quarter faster than
+    // 4 · 2^k, so that size is taken where it is large enough (44.1 and 48 kHz at 75 Hz).
+    const double fftAtLeast = static_cast<double>(s.nsampWindow) * (1 + interpolationDepth);
     s.nsampFft = 1;
-    while (static_cast<double>(s.nsampFft) < static_cast<double>(s.nsampWindow) * (1 + interpolationDepth)) s.nsampFft *= 2;
+    while (static_cast<double>(s.nsampFft) < fftAtLeast) s.nsampFft *= 2;
+    if (s.nsampFft >= 8 && static_cast<double>(s.nsampFft / 4 * 3) >= fftAtLeast) s.nsampFft = s.nsampFft / 4 * 3;
+    s.brentIxmax = static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
     s.window.resize(static_cast<std::size_t>(s.nsampWindow));
     const double nw = static_cast<double>(s.nsampWindow);
     if (settings.veryAccurate) {
@@ -246,12 +301,11 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     fft.forward();
     for (auto& v : fft.spectrum()) v = std::norm(v);
     fft.backward();
-    s.windowR.assign(static_cast<std::size_t>(s.nsampWindow) + 1, 0.0);
-    for (long i = 1; i <= s.nsampWindow; ++i) s.windowR[static_cast<std::size_t>(i)] = in[static_cast<std::size_t>(i)] / in[0];
+    s.windowR.assign(static_cast<std::size_t>(s.brentIxmax) + 1, 0.0);
+    for (long i = 1; i <= s.brentIxmax; ++i) s.windowR[static_cast<std::size_t>(i)] = in[static_cast<std::size_t>(i)] / in[0];
     s.windowR[0] = 1.0;
     s.inverseWindowR.resize(s.windowR.size());
     for (std::size_t i = 0; i < s.windowR.size(); ++i) s.inverseWindowR[i] = 1.0 / s.windowR[i];
-    s.brentIxmax = static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
     return s;
 }
 
