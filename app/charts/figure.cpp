@@ -1,0 +1,103 @@
+// app/charts/figure.cpp: checking a figure before any Qt object is made for it.
+#include "app/charts/figure.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "schema/error.h"
+
+namespace prosodb::charts {
+
+namespace {
+
+using schema::Error;
+using schema::ErrorKind;
+
+[[noreturn]] void fail(std::size_t panel, const std::string& title, const std::string& what) {
+    const std::string name = title.empty() ? fmt::format("panel {}", panel + 1)
+                                           : fmt::format("panel {} '{}'", panel + 1, title);
+    throw Error(ErrorKind::kInvalidArgument, "figure", fmt::format("{}: {}", name, what));
+}
+
+bool validSd(double sd) { return std::isnan(sd) || (std::isfinite(sd) && sd >= 0.0); }
+
+// Returns whether the panel has anything to draw.
+bool checkCurves(std::size_t index, const CurvePanel& panel) {
+    if (panel.series.empty()) fail(index, panel.title, "has no series");
+    bool any = false;
+    for (const CurveSeries& s : panel.series) {
+        const std::string who = fmt::format("series '{}'", s.name);
+        if (s.mean.size() != s.x.size())
+            fail(index, panel.title, fmt::format("{} has {} x values but {} means", who, s.x.size(), s.mean.size()));
+        if (!s.sd.empty() && s.sd.size() != s.x.size())
+            fail(index, panel.title, fmt::format("{} has {} x values but {} sds", who, s.x.size(), s.sd.size()));
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            if (!std::isfinite(s.x[i]))
+                fail(index, panel.title, fmt::format("{}: x value {} at point {} is not finite", who, s.x[i], i));
+            if (std::isinf(s.mean[i]))
+                fail(index, panel.title, fmt::format("{}: mean {} at point {} is infinite", who, s.mean[i], i));
+            if (!s.sd.empty() && !validSd(s.sd[i]))
+                fail(index, panel.title, fmt::format("{}: sd {} at point {} is not ≥ 0", who, s.sd[i], i));
+            any = any || std::isfinite(s.mean[i]);
+        }
+    }
+    return any;
+}
+
+bool checkBars(std::size_t index, const BarPanel& panel) {
+    if (panel.categories.empty()) fail(index, panel.title, "has no categories");
+    if (panel.groups.empty()) fail(index, panel.title, "has no groups");
+    bool any = false;
+    for (const BarGroup& g : panel.groups) {
+        const std::string who = fmt::format("group '{}'", g.name);
+        const std::size_t n = panel.categories.size();
+        if (g.mean.size() != n)
+            fail(index, panel.title, fmt::format("{} has {} means for {} categories", who, g.mean.size(), n));
+        if (!g.sd.empty() && g.sd.size() != n)
+            fail(index, panel.title, fmt::format("{} has {} sds for {} categories", who, g.sd.size(), n));
+        for (std::size_t c = 0; c < n; ++c) {
+            if (std::isinf(g.mean[c]))
+                fail(index, panel.title,
+                     fmt::format("{}: mean {} of '{}' is infinite", who, g.mean[c], panel.categories[c]));
+            if (!g.sd.empty() && !validSd(g.sd[c]))
+                fail(index, panel.title,
+                     fmt::format("{}: sd {} of '{}' is not ≥ 0", who, g.sd[c], panel.categories[c]));
+            any = any || std::isfinite(g.mean[c]);
+        }
+    }
+    return any;
+}
+
+}  // namespace
+
+int figureColumns(const ComparisonFigure& figure) {
+    const int panels = static_cast<int>(figure.panels.size());
+    if (panels == 0) return 1;
+    int columns = figure.columns;
+    if (columns <= 0) columns = panels == 1 ? 1 : panels <= 4 ? 2 : 3;
+    return std::min(columns, panels);
+}
+
+void validateFigure(const ComparisonFigure& figure) {
+    if (figure.panels.empty()) throw Error(ErrorKind::kInvalidArgument, "figure", "has no panels to draw");
+    if (figure.columns < 0)
+        throw Error(ErrorKind::kInvalidArgument, "figure", fmt::format("{} columns is negative", figure.columns));
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+        const Panel& panel = figure.panels[i];
+        const bool any = std::visit(
+            [&](const auto& p) {
+                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>) return checkCurves(i, p);
+                else return checkBars(i, p);
+            },
+            panel);
+        if (!any) {
+            const std::string& title = std::visit([](const auto& p) -> const std::string& { return p.title; }, panel);
+            fail(i, title, "has no finite value to draw");
+        }
+    }
+}
+
+}  // namespace prosodb::charts

@@ -1,0 +1,77 @@
+// app/charts/figure.h: what a comparison figure shows, as plain values without Qt, so that the
+// CLI and the pipeline can describe a plot and the charts library alone draws it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace prosodb::charts {
+
+// An sRGB colour, 0–255 per channel.
+struct Rgb {
+    std::uint8_t r = 0;
+    std::uint8_t g = 0;
+    std::uint8_t b = 0;
+    friend bool operator==(const Rgb&, const Rgb&) = default;
+};
+
+// One group's curve: the mean drawn as a line, mean − sd … mean + sd as a translucent band.
+struct CurveSeries {
+    std::string name;           // Legend entry, e.g. "AH1 (n = 42)".
+    std::vector<double> x;      // In the panel's x unit; finite. Usually increasing.
+    std::vector<double> mean;   // One per x, in the panel's y unit; NaN where the group has no
+                                // value (an F0 point unvoiced in every hit): the line breaks there.
+    std::vector<double> sd;     // One per x, ≥ 0, or empty for no band; NaN: no band at that point.
+    std::optional<Rgb> colour;  // Default: the palette colour of the series' index in its panel.
+};
+
+// Curves against a shared x axis (time-normalised points, or milliseconds from the onset).
+struct CurvePanel {
+    std::string title;    // Above the plot, e.g. "F0"; empty: none.
+    std::string xLabel;   // Axis title with its unit, e.g. "normalised time (%)".
+    std::string yLabel;   // Axis title with its unit, e.g. "F0 (Hz)".
+    std::vector<CurveSeries> series;
+};
+
+// One group's bars: one bar per category of its panel, with an error bar of ± sd.
+struct BarGroup {
+    std::string name;           // Legend entry.
+    std::vector<double> mean;   // One per category of the panel; NaN: no bar for that category.
+    std::vector<double> sd;     // One per category, ≥ 0, or empty for no error bars; NaN: none.
+    std::optional<Rgb> colour;  // Default: the palette colour of the group's index in its panel.
+};
+
+// Scalar measures sharing one unit (durations in ms, F0 means and peaks in Hz) as grouped bars:
+// one cluster per category, one bar per group. Bars start at zero.
+struct BarPanel {
+    std::string title;                    // Above the plot; empty: none.
+    std::string yLabel;                   // Axis title with its unit, e.g. "duration (ms)".
+    std::vector<std::string> categories;  // Cluster labels under the x axis, e.g. "mean F0".
+    std::vector<BarGroup> groups;
+};
+
+using Panel = std::variant<CurvePanel, BarPanel>;
+
+// Panels laid out in a grid, row by row, under an optional title and over an optional caption.
+struct ComparisonFigure {
+    std::string title;    // Above every panel; empty: none.
+    std::string caption;  // Below every panel, e.g. "bands and error bars: ± 1 sd"; empty: none.
+    std::vector<Panel> panels;
+    int columns = 0;      // Panels per row, ≥ 0; 0 chooses: 1 for one panel, 2 up to four, 3 beyond.
+};
+
+// The number of panels per row `figure` is drawn with (its columns, or the automatic choice),
+// never more than its number of panels; 1 for a figure without panels.
+int figureColumns(const ComparisonFigure& figure);
+
+// Checks that `figure` can be drawn: at least one panel; every series and group with as many
+// values as its x points or categories, finite x, sd ≥ 0 or NaN; every panel with at least one
+// finite value to draw; columns ≥ 0. Throws schema::Error (kInvalidArgument, where "figure")
+// naming the panel (by number from 1 and title), the series and the problem.
+void validateFigure(const ComparisonFigure& figure);
+
+}  // namespace prosodb::charts
