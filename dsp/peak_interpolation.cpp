@@ -212,7 +212,17 @@ struct WindowPhases {
 WindowPhases windowPhases(const SincTable& t, double a, long depth) {
     const double windowDepth = static_cast<double>(depth) + 0.5;
     const double leftPhase = kPi * a / windowDepth;
-    const double cl = std::cos(leftPhase), sl = std::sin(leftPhase);
+    double cl, sl;
+    if (leftPhase < 0.05) {
+        // Below pi / 62 (depths of 62 and more, Praat's 70 and 700) the Taylor series to the
+        // ninth power is exact to below half a unit in the last place, and needs no libm call.
+        const double p2 = leftPhase * leftPhase;
+        sl = leftPhase * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0 * (1.0 - p2 / 42.0 * (1.0 - p2 / 72.0))));
+        cl = 1.0 - p2 / 2.0 * (1.0 - p2 / 12.0 * (1.0 - p2 / 30.0 * (1.0 - p2 / 56.0)));
+    } else {
+        cl = std::cos(leftPhase);
+        sl = std::sin(leftPhase);
+    }
     // t.signCos[1] and t.signSin[1] are -cos(pi / D) and -sin(pi / D).
     const double cosStep = -t.signCos[1], sinStep = -t.signSin[1];
     return {cl, sl, cosStep * cl + sinStep * sl, sinStep * cl - cosStep * sl};

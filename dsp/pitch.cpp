@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <thread>
 
@@ -74,7 +75,12 @@ struct Setup {
     double voicingThreshold = 0.0, octaveCost = 0.0;
     long nsampPeriod = 0, halfnsampPeriod = 0;
     long nsampWindow = 0, halfnsampWindow = 0;
-    long maximumLag = 0, brentIxmax = 0, nsampFft = 0;
+    long maximumLag = 0, brentIxmax = 0;
+    // The lags the candidates and their sinc-30/70 refinements read (at most maximumLag + 71), and
+    // two FFT sizes: nsampFft >= window + exactLags, used for every frame, and fullFft >= window +
+    // brentIxmax (Praat's range), used only for frames with a sinc-700 refinement, which reads up
+    // to brentIxmax. Lags up to N - window come out exact from an N-point FFT; beyond, they wrap.
+    long exactLags = 0, nsampFft = 0, fullFft = 0;
     int brentDepth = kSinc70;
     double globalPeak = 0.0;
     std::vector<double> window;   // nsampWindow values.
@@ -87,10 +93,13 @@ struct Worker {
     explicit Worker(const Setup& s)
         : fft(static_cast<std::size_t>(s.nsampFft)),
           r(static_cast<std::size_t>(2 * s.brentIxmax + 1)),
-          imax(static_cast<std::size_t>(s.maxCandidates) + 1) {}
+          imax(static_cast<std::size_t>(s.maxCandidates) + 1),
+          localStrength(static_cast<std::size_t>(s.maxCandidates) + 1) {}
     RealFft fft;
+    std::unique_ptr<RealFft> full;  // Made at the first frame that needs it, once per worker.
     std::vector<double> r;  // Lags -brentIxmax..brentIxmax; r[brentIxmax] is lag 0.
     std::vector<long> imax;
+    std::vector<double> localStrength;  // Per candidate (1-based), its strength less the octave cost.
 };
 
 // The frame's element-wise loops, compiled for AVX2 as well and chosen at load time (by the
@@ -102,7 +111,7 @@ using Bits4 = long long __attribute__((vector_size(32)));
 constexpr Bits4 kAbsoluteBits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
 
 // Four partial sums instead of Praat's one: the mean differs in its last bits only, and the
-// additions no longer wait for each other.
+// additions no longer wait for each other (for the whole sound's mean, 4× faster).
 __attribute__((target_clones("avx2", "default")))
 double meanOf(const double* z, long count) {
     double partial[4] = {0.0, 0.0, 0.0, 0.0};
@@ -134,6 +143,22 @@ double absoluteMaximum(const double* x, long count, double start) {
     return best;
 }
 
+// max |x[j] - mean| over j < count, starting from `start`; exact in any order.
+__attribute__((target_clones("avx2", "default")))
+double absoluteDeviationMaximum(const double* x, long count, double mean, double start) {
+    Vec4 m = {start, start, start, start};
+    long j = 0;
+    for (; j + 4 <= count; j += 4) {
+        Vec4 v;
+        __builtin_memcpy(&v, x + j, sizeof v);
+        const Vec4 a = reinterpret_cast<Vec4>(reinterpret_cast<Bits4>(v - mean) & kAbsoluteBits);
+        m = m < a ? a : m;
+    }
+    double best = std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+    for (; j < count; ++j) best = std::max(best, std::fabs(x[j] - mean));
+    return best;
+}
+
 // Spectrum bins (re, im) pairs replaced by (re² + im², 0).
 __attribute__((target_clones("avx2", "default")))
 void powerInPlace(double* bins, long count) {
@@ -150,23 +175,22 @@ void normalise(const double* ac, const double* inverseWindowR, double inverseAc0
     for (long i = 1; i <= count; ++i) r[i] = ac[i] * inverseAc0 * inverseWindowR[i];
 }
 
-void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch_detail::Candidate* cands, int& count,
-                  double& intensity) {
-    const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
-    const long rightSample = leftSample + 1;
-    const long n = s.nsampFft;
+// The frame's windowed autocorrelation, pooled over channels, normalised by the window's into
+// w.r for lags 0..brentIxmax (exact up to fft.size() - nsampWindow); returns the local peak.
+double autocorrelate(const Sound& sound, const Setup& s, Worker& w, RealFft& fft, long rightSample) {
+    const long n = static_cast<long>(fft.size());
+    double intensity = 0.0;
     for (int c = 0; c < sound.channels(); ++c) {
         const double* z = sound.channel(c).data() - 1;  // 1-based
         const double localMean = meanOf(z + (rightSample - s.nsampPeriod), 2 * s.nsampPeriod);
-        double* frame = w.fft.real().data();
+        double* frame = fft.real().data();
         applyWindow(z + (rightSample - s.halfnsampWindow), s.window.data(), localMean, s.nsampWindow, frame);
         std::fill(frame + s.nsampWindow, frame + n, 0.0);
-        if (c == 0) intensity = 0.0;
         const long peakStart = std::max(1L, s.halfnsampWindow + 1 - s.halfnsampPeriod);
         const long peakEnd = std::min(s.nsampWindow, s.halfnsampWindow + s.halfnsampPeriod);
         if (peakEnd >= peakStart) intensity = absoluteMaximum(frame + (peakStart - 1), peakEnd - peakStart + 1, intensity);
-        w.fft.forward();
-        auto spectrum = w.fft.spectrum();
+        fft.forward();
+        auto spectrum = fft.spectrum();
         // Channels pool their power spectra; the sum is kept in the real parts of a second
         // pass's spectrum, so a mono sound needs no extra buffer.
         if (sound.channels() == 1) {
@@ -179,15 +203,23 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
                 for (std::size_t b = 0; b < spectrum.size(); ++b) spectrum[b] = sum[b];
         }
     }
-    const double localPeak = intensity;
-    intensity = localPeak > s.globalPeak ? 1.0 : localPeak / s.globalPeak;
-    w.fft.backward();
-    const double* ac = w.fft.real().data();
+    fft.backward();
+    const double* ac = fft.real().data();
     double* r = w.r.data() + s.brentIxmax;  // r[-brentIxmax..brentIxmax]
     r[0] = 1.0;
     const double inverseAc0 = 1.0 / ac[0];
     normalise(ac, s.inverseWindowR.data(), inverseAc0, s.brentIxmax, r);
     for (long i = 1; i <= s.brentIxmax; ++i) r[-i] = r[i];
+    return intensity;
+}
+
+void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch_detail::Candidate* cands, int& count,
+                  double& intensity) {
+    const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
+    const long rightSample = leftSample + 1;
+    const double localPeak = autocorrelate(sound, s, w, w.fft, rightSample);
+    intensity = localPeak > s.globalPeak ? 1.0 : localPeak / s.globalPeak;
+    const double* r = w.r.data() + s.brentIxmax;
 
     count = 1;
     cands[0] = {0.0, 0.0};
@@ -203,25 +235,34 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
         const double frequencyOfMaximum = 1.0 / s.dx / (static_cast<double>(i) + dr / d2r);
         double strengthOfMaximum = interpolateSinc(y, 1.0 / s.dx / frequencyOfMaximum - static_cast<double>(offset), 30);
         if (strengthOfMaximum > 1.0) strengthOfMaximum = 1.0 / strengthOfMaximum;
+        // Praat's strength with the octave cost, kept per candidate rather than recomputed
+        // (with a logarithm) for every candidate each time a peak competes for a full list.
+        const double localStrength = strengthOfMaximum - s.octaveCost * std::log2(s.floor / frequencyOfMaximum);
         int place = 0;
         if (count < s.maxCandidates) {
             place = ++count;
         } else {
             double weakest = 2.0;
             for (int iweak = 2; iweak <= s.maxCandidates; ++iweak) {
-                const auto& cand = cands[iweak - 1];
-                const double localStrength = cand.strength - s.octaveCost * std::log2(s.floor / cand.frequency);
-                if (localStrength < weakest) {
-                    weakest = localStrength;
+                if (w.localStrength[static_cast<std::size_t>(iweak)] < weakest) {
+                    weakest = w.localStrength[static_cast<std::size_t>(iweak)];
                     place = iweak;
                 }
             }
-            if (strengthOfMaximum - s.octaveCost * std::log2(s.floor / frequencyOfMaximum) <= weakest) place = 0;
+            if (localStrength <= weakest) place = 0;
         }
         if (place != 0) {
             cands[place - 1] = {frequencyOfMaximum, strengthOfMaximum};
             imax[place] = i;
+            w.localStrength[static_cast<std::size_t>(place)] = localStrength;
         }
+    }
+    bool wide = false;
+    for (int i = 2; i <= count; ++i) wide = wide || cands[i - 1].frequency > 0.3 / s.dx;
+    if (wide && s.fullFft != s.nsampFft) {
+        // A sinc-700 refinement reads lags up to brentIxmax: the frame again at Praat's size.
+        if (!w.full) w.full = std::make_unique<RealFft>(static_cast<std::size_t>(s.fullFft));
+        autocorrelate(sound, s, w, *w.full, rightSample);
     }
     for (int i = 2; i <= count; ++i) {
         auto& cand = cands[i - 1];
@@ -231,6 +272,17 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
         cand.frequency = 1.0 / s.dx / lag;
         cand.strength = peak.value > 1.0 ? 1.0 / peak.value : peak.value;
     }
+}
+
+// The smallest of 2^k, 3 · 2^(k-2) and 5 · 2^(k-3) at or above `atLeast` (2^k the power of
+// two at or above it).
+long fftSizeAtLeast(double atLeast) {
+    long power = 8;
+    while (static_cast<double>(power) < atLeast) power *= 2;
+    long best = power;
+    for (long candidate : {power / 4 * 3, power / 8 * 5})
+        if (static_cast<double>(candidate) >= atLeast) best = std::min(best, candidate);
+    return best;
 }
 
 Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeStep, FrameGrid& grid) {
@@ -268,20 +320,19 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     if (grid.count < 1) throw Error(ErrorKind::kInvalidArgument, "pitch", "the sound is shorter than one analysis window");
     for (int c = 0; c < sound.channels(); ++c) {
         const auto z = sound.channel(c);
-        double sum = 0.0;
-        for (double v : z) sum += v;
-        const double mean = sum / static_cast<double>(z.size());
-        for (double v : z) s.globalPeak = std::max(s.globalPeak, std::fabs(v - mean));
+        if (z.empty()) continue;
+        const double mean = meanOf(z.data(), static_cast<long>(z.size()));
+        s.globalPeak = absoluteDeviationMaximum(z.data(), static_cast<long>(z.size()), mean, s.globalPeak);
     }
-    // Praat takes the power of two at or above window × (1 + interpolation depth). Any size from
-    // window + brentIxmax up gives the same autocorrelation at the lags read (0..brentIxmax: no
-    // circular wrap reaches them), and FFTW transforms 3 · 2^k points about a quarter faster than
-    // 4 · 2^k, so that size is taken where it is large enough (44.1 and 48 kHz at 75 Hz).
-    const double fftAtLeast = static_cast<double>(s.nsampWindow) * (1 + interpolationDepth);
-    s.nsampFft = 1;
-    while (static_cast<double>(s.nsampFft) < fftAtLeast) s.nsampFft *= 2;
-    if (s.nsampFft >= 8 && static_cast<double>(s.nsampFft / 4 * 3) >= fftAtLeast) s.nsampFft = s.nsampFft / 4 * 3;
+    // Praat takes the power of two at or above window × (1 + interpolation depth) and reads lags up
+    // to brentIxmax. Any size from window + (the largest lag read) up gives the same
+    // autocorrelation at those lags (no circular wrap reaches them); the frames use the smallest
+    // that covers the lags they read, and FFTW transforms 5 · 2^k and 3 · 2^k points faster than
+    // the next power of two (at 44.1 kHz and 75 Hz: 2560 points instead of Praat's 4096).
     s.brentIxmax = static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
+    s.exactLags = std::min(s.brentIxmax, s.maximumLag + std::max(30, s.brentDepth) + 1);
+    s.fullFft = fftSizeAtLeast(static_cast<double>(s.nsampWindow) * (1 + interpolationDepth));
+    s.nsampFft = std::min(s.fullFft, fftSizeAtLeast(static_cast<double>(s.nsampWindow + s.exactLags)));
     s.window.resize(static_cast<std::size_t>(s.nsampWindow));
     const double nw = static_cast<double>(s.nsampWindow);
     if (settings.veryAccurate) {
@@ -294,7 +345,7 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
         for (long i = 1; i <= s.nsampWindow; ++i)
             s.window[static_cast<std::size_t>(i - 1)] = 0.5 - 0.5 * std::cos(static_cast<double>(i) * 2 * std::numbers::pi / (nw + 1));
     }
-    RealFft fft(static_cast<std::size_t>(s.nsampFft));
+    RealFft fft(static_cast<std::size_t>(s.fullFft));
     auto in = fft.real();
     std::fill(in.begin(), in.end(), 0.0);
     std::copy(s.window.begin(), s.window.end(), in.begin());

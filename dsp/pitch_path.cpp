@@ -22,6 +22,14 @@ void findPath(const CandidateTable& table, double timeStep, double ceiling, cons
 
     std::vector<double> delta(frames * stride);
     std::vector<int> psi(frames * stride, 0);
+    // log2 of each voiced candidate's frequency, so that an octave jump is a difference rather
+    // than a logarithm per pair of candidates (Praat's log2(f1 / f2), equal to the last bits).
+    std::vector<double> octave(frames * stride, 0.0);
+    for (std::size_t i = 0; i < frames; ++i)
+        for (int c = 0; c < table.count[i]; ++c) {
+            const double f = table.candidates[i * stride + static_cast<std::size_t>(c)].frequency;
+            if (voiced(f)) octave[i * stride + static_cast<std::size_t>(c)] = std::log2(f);
+        }
     for (std::size_t i = 0; i < frames; ++i) {
         double unvoicedStrength = settings.silenceThreshold <= 0.0
                                       ? 0.0
@@ -37,6 +45,8 @@ void findPath(const CandidateTable& table, double timeStep, double ceiling, cons
     for (std::size_t i = 1; i < frames; ++i) {
         const Candidate* prev = &table.candidates[(i - 1) * stride];
         const Candidate* cur = &table.candidates[i * stride];
+        const double* prevOctave = &octave[(i - 1) * stride];
+        const double* curOctave = &octave[i * stride];
         const double* prevDelta = &delta[(i - 1) * stride];
         double* curDelta = &delta[i * stride];
         for (int c2 = 0; c2 < table.count[i]; ++c2) {
@@ -53,7 +63,7 @@ void findPath(const CandidateTable& table, double timeStep, double ceiling, cons
                 else if (!currentVoiced)
                     transitionCost = 0.0;
                 else
-                    transitionCost = octaveJumpCost * std::fabs(std::log2(f1 / f2));
+                    transitionCost = octaveJumpCost * std::fabs(prevOctave[c1] - curOctave[c2]);
                 const double value = prevDelta[c1] - transitionCost + curDelta[c2];
                 if (value > maximum) {
                     maximum = value;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <numbers>
 #include <fmt/format.h>
 
 #include "dsp/intensity.h"
@@ -177,6 +178,21 @@ TEST(PraatParityTest, IntensityMatchesPraatOnSyntheticVoicesAt16And44kHz) {
     testing::TempDir dir;
     for (double rate : {16000.0, 44100.0})
         compareIntensity(praat, writeSynthetic(dir, fmt::format("synth_{}.wav", rate), rate, 20.0), IntensitySettings{}, dir);
+}
+
+// A tone at 0.45 of the sample rate makes autocorrelation peaks at lag 2, which Praat refines
+// with its sinc-700 over the full lag range: those frames take the longer FFT.
+TEST(PraatParityTest, PitchMatchesPraatOnAVoiceWithATopOctaveToneAt44kHz) {
+    PROSODB_REQUIRE_PRAAT(praat);
+    testing::TempDir dir;
+    const double rate = 44100;
+    auto voice = testing::synthVoice({{0.1, 0, 0}, {0.6, 120, 200, 1.0}, {0.1, 0, 0}, {0.5, 220, 150, 0.6}, {0.1, 0, 0}}, rate, 30.0);
+    for (std::size_t i = 0; i < voice.samples.size(); ++i)
+        voice.samples[i] += 0.1 * std::sin(2 * std::numbers::pi * 0.45 * static_cast<double>(i));
+    const std::vector<float> samples(voice.samples.begin(), voice.samples.end());
+    const auto wav = dir / "voice_and_tone.wav";
+    testing::writeAudio(wav, samples, static_cast<int>(rate), 1);
+    comparePitch(praat, wav, PitchSettings{}, dir);
 }
 
 TEST(PraatParityTest, PitchMatchesPraatWithNonDefaultSettings) {
