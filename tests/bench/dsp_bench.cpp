@@ -2,9 +2,12 @@
 // (synthetic voice at 16 and 44.1 kHz). Praat is timed by its own stopwatch around the analysis
 // only (after reading the file), so its start-up is excluded. Run pinned to one core:
 //   taskset -c 0 build/<dir>/bench/dsp_bench
-// Praat's rows are skipped when praat is not installed.
+// Praat's rows are skipped when praat is not installed. The *Cpu rows give Praat's CPU time for
+// the analysis, to set against the CPU column of ours when the machine is loaded.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -95,13 +98,51 @@ void praatTimed(benchmark::State& state, const std::string& command) {
     }
 }
 
-void praatPitch(benchmark::State& state) { praatTimed(state, "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600"); }
-void praatIntensity(benchmark::State& state) { praatTimed(state, "To Intensity: 100, 0, \"yes\""); }
+double childCpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// Praat's CPU time for the analysis, which a loaded machine inflates far less than the wall time
+// its stopwatch measures: the CPU time of praat running the command kRuns times, less that of
+// praat only reading the file, over kRuns (compare with our rows' CPU column).
+void praatCpu(benchmark::State& state, const std::string& command) {
+    const auto praat = testing::findPraat();
+    if (!praat) {
+        state.SkipWithError("praat is not installed");
+        return;
+    }
+    constexpr int kRuns = 5;
+    const auto& file = corpus().files.at(static_cast<int>(state.range(0)));
+    const std::string read = fmt::format("Read from file: {}\n", testing::praatQuoted(file));
+    std::string analyse = read + fmt::format("for i to {}\n  selectObject: 1\n  {}\n  Remove\nendfor\n", kRuns, command);
+    for (auto _ : state) {
+        double before = childCpuSeconds();
+        testing::runPraatTable(*praat, read + "writeFile: out$, \"0\"\n", corpus().dir.path());
+        const double readOnly = childCpuSeconds() - before;
+        before = childCpuSeconds();
+        testing::runPraatTable(*praat, analyse + "writeFile: out$, \"0\"\n", corpus().dir.path());
+        const double withAnalyses = childCpuSeconds() - before;
+        state.SetIterationTime(std::max(0.0, withAnalyses - readOnly) / kRuns);
+    }
+}
+
+constexpr const char* kPraatPitch = "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600";
+constexpr const char* kPraatIntensity = "To Intensity: 100, 0, \"yes\"";
+
+void praatPitch(benchmark::State& state) { praatTimed(state, kPraatPitch); }
+void praatIntensity(benchmark::State& state) { praatTimed(state, kPraatIntensity); }
+void praatPitchCpu(benchmark::State& state) { praatCpu(state, kPraatPitch); }
+void praatIntensityCpu(benchmark::State& state) { praatCpu(state, kPraatIntensity); }
 
 BENCHMARK(ourPitch)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
 BENCHMARK(praatPitch)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(ourIntensity)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
 BENCHMARK(praatIntensity)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatPitchCpu)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatIntensityCpu)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(ourFilteredPitch)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
 
 }  // namespace
