@@ -21,6 +21,8 @@ namespace prosodb::charts {
 namespace {
 
 const QColor kErrorBarInk(0x11, 0x11, 0x11);
+// More letters than this in all category labels together and the labels are slanted.
+constexpr std::size_t kUpright = 40;
 // Cap length as a fraction of one bar's width.
 constexpr double kCapFraction = 0.4;
 
@@ -37,13 +39,17 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
     validateFigure(check);
 
     auto chart = std::make_unique<QChart>();
-    applyChartStyle(*chart, panel.title);
+    applyChartStyle(*chart, panelTitle(panel.title, panelHasData(panel)));
     auto* xAxis = new QBarCategoryAxis;
     for (const std::string& c : panel.categories) xAxis->append(toQString(c));
     xAxis->setLabelsFont(chartFont(kAxisTitlePoints));
     xAxis->setLabelsColor(QColor(0x22, 0x22, 0x22));
     xAxis->setLinePen(QPen(QColor(0x22, 0x22, 0x22), 1.0));
     xAxis->setGridLineVisible(false);
+    // Measure names ("param:OPEN_JAW:mid") side by side would be cut short: slant crowded ones.
+    std::size_t letters = 0;
+    for (const std::string& c : panel.categories) letters += c.size();
+    if (letters > kUpright) xAxis->setLabelsAngle(-40);
     QValueAxis* yAxis = makeValueAxis(panel.yLabel);
     chart->addAxis(xAxis, Qt::AlignBottom);
     chart->addAxis(yAxis, Qt::AlignLeft);
@@ -57,8 +63,10 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
         const BarGroup& group = panel.groups[static_cast<std::size_t>(g)];
         auto* set = new QBarSet(toQString(group.name));
         const QColor colour = seriesColour(group.colour, static_cast<std::size_t>(g));
-        set->setColor(colour);
-        set->setBorderColor(colour.darker(140));
+        // A whole brush and pen: setColor alone keeps the set's default brush style, which the
+        // legend draws as an empty square.
+        set->setBrush(QBrush(colour, Qt::SolidPattern));
+        set->setPen(QPen(colour.darker(140), 0.8));
         for (std::size_t c = 0; c < panel.categories.size(); ++c) {
             const double mean = group.mean[c];
             set->append(std::isfinite(mean) ? mean : 0.0);
@@ -75,7 +83,8 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
     // The legend's squares take the theme's colours unless told the groups' own.
     for (QLegendMarker* marker : chart->legend()->markers(bars)) {
         const QBarSet* set = static_cast<QBarLegendMarker*>(marker)->barset();
-        marker->setBrush(set->brush());
+        marker->setShape(QLegend::MarkerShapeRectangle);
+        marker->setBrush(QBrush(set->brush().color(), Qt::SolidPattern));
         marker->setPen(set->pen());
     }
 

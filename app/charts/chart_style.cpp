@@ -37,6 +37,11 @@ QFont chartFont(double points, bool bold) {
     return font;
 }
 
+std::string panelTitle(const std::string& title, bool hasData) {
+    if (hasData) return title;
+    return title.empty() ? std::string("no data") : title + " (no data)";
+}
+
 void applyChartStyle(QChart& chart, const std::string& title) {
     chart.setTheme(QChart::ChartThemeLight);
     chart.setAnimationOptions(QChart::NoAnimation);

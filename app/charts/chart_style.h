@@ -39,6 +39,9 @@ QString toQString(const std::string& utf8);
 // A font of the application's family at `points`.
 QFont chartFont(double points, bool bold = false);
 
+// The title a panel is drawn with: `title`, marked "(no data)" when the panel has none.
+std::string panelTitle(const std::string& title, bool hasData);
+
 // Gives `chart` the shared look and `title` (none when empty), with its legend on top.
 void applyChartStyle(QChart& chart, const std::string& title);
 

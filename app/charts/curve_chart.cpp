@@ -61,7 +61,7 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
     validateFigure(check);
 
     auto chart = std::make_unique<QChart>();
-    applyChartStyle(*chart, panel.title);
+    applyChartStyle(*chart, panelTitle(panel.title, panelHasData(panel)));
     QValueAxis* xAxis = makeValueAxis(panel.xLabel);
     QValueAxis* yAxis = makeValueAxis(panel.yLabel);
     chart->addAxis(xAxis, Qt::AlignBottom);
@@ -124,8 +124,8 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
             first = false;
         }
     }
-    setNiceRange(*xAxis, xr.lo, xr.hi);
-    setNiceRange(*yAxis, yr.lo, yr.hi);
+    setNiceRange(*xAxis, xr.empty() ? 0.0 : xr.lo, xr.empty() ? 1.0 : xr.hi);
+    setNiceRange(*yAxis, yr.empty() ? 0.0 : yr.lo, yr.empty() ? 1.0 : yr.hi);
     return chart;
 }
 

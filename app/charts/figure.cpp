@@ -24,10 +24,8 @@ using schema::ErrorKind;
 
 bool validSd(double sd) { return std::isnan(sd) || (std::isfinite(sd) && sd >= 0.0); }
 
-// Returns whether the panel has anything to draw.
-bool checkCurves(std::size_t index, const CurvePanel& panel) {
+void checkCurves(std::size_t index, const CurvePanel& panel) {
     if (panel.series.empty()) fail(index, panel.title, "has no series");
-    bool any = false;
     for (const CurveSeries& s : panel.series) {
         const std::string who = fmt::format("series '{}'", s.name);
         if (s.mean.size() != s.x.size())
@@ -41,16 +39,13 @@ bool checkCurves(std::size_t index, const CurvePanel& panel) {
                 fail(index, panel.title, fmt::format("{}: mean {} at point {} is infinite", who, s.mean[i], i));
             if (!s.sd.empty() && !validSd(s.sd[i]))
                 fail(index, panel.title, fmt::format("{}: sd {} at point {} is not ≥ 0", who, s.sd[i], i));
-            any = any || std::isfinite(s.mean[i]);
         }
     }
-    return any;
 }
 
-bool checkBars(std::size_t index, const BarPanel& panel) {
+void checkBars(std::size_t index, const BarPanel& panel) {
     if (panel.categories.empty()) fail(index, panel.title, "has no categories");
     if (panel.groups.empty()) fail(index, panel.title, "has no groups");
-    bool any = false;
     for (const BarGroup& g : panel.groups) {
         const std::string who = fmt::format("group '{}'", g.name);
         const std::size_t n = panel.categories.size();
@@ -65,10 +60,8 @@ bool checkBars(std::size_t index, const BarPanel& panel) {
             if (!g.sd.empty() && !validSd(g.sd[c]))
                 fail(index, panel.title,
                      fmt::format("{}: sd {} of '{}' is not ≥ 0", who, g.sd[c], panel.categories[c]));
-            any = any || std::isfinite(g.mean[c]);
         }
     }
-    return any;
 }
 
 }  // namespace
@@ -87,17 +80,24 @@ void validateFigure(const ComparisonFigure& figure) {
         throw Error(ErrorKind::kInvalidArgument, "figure", fmt::format("{} columns is negative", figure.columns));
     for (std::size_t i = 0; i < figure.panels.size(); ++i) {
         const Panel& panel = figure.panels[i];
-        const bool any = std::visit(
+        std::visit(
             [&](const auto& p) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>) return checkCurves(i, p);
-                else return checkBars(i, p);
+                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>) checkCurves(i, p);
+                else checkBars(i, p);
             },
             panel);
-        if (!any) {
-            const std::string& title = std::visit([](const auto& p) -> const std::string& { return p.title; }, panel);
-            fail(i, title, "has no finite value to draw");
-        }
     }
+}
+
+bool panelHasData(const Panel& panel) {
+    auto finite = [](const std::vector<double>& v) { return std::any_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); }); };
+    return std::visit(
+        [&](const auto& p) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+                return std::any_of(p.series.begin(), p.series.end(), [&](const CurveSeries& s) { return finite(s.mean); });
+            else return std::any_of(p.groups.begin(), p.groups.end(), [&](const BarGroup& g) { return finite(g.mean); });
+        },
+        panel);
 }
 
 }  // namespace prosodb::charts

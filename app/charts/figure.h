@@ -68,10 +68,15 @@ struct ComparisonFigure {
 // never more than its number of panels; 1 for a figure without panels.
 int figureColumns(const ComparisonFigure& figure);
 
-// Checks that `figure` can be drawn: at least one panel; every series and group with as many
-// values as its x points or categories, finite x, sd ≥ 0 or NaN; every panel with at least one
-// finite value to draw; columns ≥ 0. Throws schema::Error (kInvalidArgument, where "figure")
+// Checks that `figure` can be drawn: at least one panel; every curve panel with a series, every
+// bar panel with a category and a group; every series and group with as many values as its x
+// points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A panel whose
+// means are all NaN (a group without hits, a track no hit has) is valid: it is drawn empty,
+// titled "no data". Throws schema::Error (kInvalidArgument, where "figure")
 // naming the panel (by number from 1 and title), the series and the problem.
 void validateFigure(const ComparisonFigure& figure);
+
+// Whether `panel` has at least one finite mean to draw.
+bool panelHasData(const Panel& panel);
 
 }  // namespace prosodb::charts

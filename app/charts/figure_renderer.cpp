@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <system_error>
 
@@ -24,6 +25,9 @@ using schema::Error;
 using schema::ErrorKind;
 
 constexpr double kLayoutDpi = 96.0;
+// The automatic size of one panel.
+constexpr double kPanelWidthInches = 4.0;
+constexpr double kPanelHeightInches = 3.0;
 
 QString qPath(const std::filesystem::path& path) { return QString::fromStdString(path.string()); }
 
@@ -46,13 +50,27 @@ void writeBytes(const QByteArray& bytes, const std::filesystem::path& path) {
 
 }  // namespace
 
+PlotSize resolvePlotSize(const ComparisonFigure& figure, PlotSize size) {
+    if (!(size.dpi >= 24.0 && size.dpi <= 1200.0)) return size;
+    const int columns = figureColumns(figure);
+    const int panels = std::max<int>(1, static_cast<int>(figure.panels.size()));
+    const int rows = (panels + columns - 1) / columns;
+    auto pixels = [&](double inches) { return static_cast<int>(std::clamp(std::lround(inches * size.dpi), 64L, 10000L)); };
+    if (size.widthPx == 0) size.widthPx = pixels(kPanelWidthInches * columns);
+    if (size.heightPx == 0) {
+        const double extra = (figure.title.empty() ? 0.0 : 0.3) + (figure.caption.empty() ? 0.0 : 0.2);
+        size.heightPx = pixels(kPanelHeightInches * rows + extra);
+    }
+    return size;
+}
+
 void validatePlotSize(const PlotSize& size) {
     auto bad = [](const std::string& what) { return Error(ErrorKind::kInvalidArgument, "plot size", what); };
+    if (!(size.dpi >= 24.0 && size.dpi <= 1200.0)) throw bad(fmt::format("{} dpi is outside 24 … 1200 dpi", size.dpi));
     if (size.widthPx < 64 || size.widthPx > 10000)
         throw bad(fmt::format("width {} px is outside 64 … 10000 px", size.widthPx));
     if (size.heightPx < 64 || size.heightPx > 10000)
         throw bad(fmt::format("height {} px is outside 64 … 10000 px", size.heightPx));
-    if (!(size.dpi >= 24.0 && size.dpi <= 1200.0)) throw bad(fmt::format("{} dpi is outside 24 … 1200 dpi", size.dpi));
 }
 
 QSizeF logicalSize(const PlotSize& size) {
@@ -60,7 +78,8 @@ QSizeF logicalSize(const PlotSize& size) {
     return {size.widthPx * scale, size.heightPx * scale};
 }
 
-QImage renderFigureImage(const ComparisonFigure& figure, const PlotSize& size) {
+QImage renderFigureImage(const ComparisonFigure& figure, const PlotSize& requested) {
+    const PlotSize size = resolvePlotSize(figure, requested);
     validatePlotSize(size);
     FigureScene scene(figure, logicalSize(size));
     QImage image(size.widthPx, size.heightPx, QImage::Format_ARGB32_Premultiplied);
@@ -86,7 +105,8 @@ void writeFigurePng(const ComparisonFigure& figure, const std::filesystem::path&
     writeBytes(bytes, path);
 }
 
-void writeFigureSvg(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& size) {
+void writeFigureSvg(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& requested) {
+    const PlotSize size = resolvePlotSize(figure, requested);
     validatePlotSize(size);
     const QSizeF logical = logicalSize(size);
     FigureScene scene(figure, logical);

@@ -14,7 +14,8 @@ namespace prosodb::charts {
 // The logical layout size (1/96 inch units) of a figure of `size`: its pixels × 96 / dpi.
 QSizeF logicalSize(const PlotSize& size);
 
-// Draws `figure` on a white image of size.widthPx × size.heightPx pixels that records size.dpi.
+// Draws `figure` on a white image of size.widthPx × size.heightPx pixels (resolvePlotSize) that
+// records size.dpi.
 // Needs a QApplication. Throws schema::Error (kInvalidArgument) for an invalid figure or size.
 QImage renderFigureImage(const ComparisonFigure& figure, const PlotSize& size);
 

@@ -22,7 +22,7 @@ void writeFigure(const ComparisonFigure& figure, const std::filesystem::path& pa
                             fmt::format("a plot is written as .png or .svg, not '{}'", extension));
     try {
         validateFigure(figure);
-        validatePlotSize(size);
+        validatePlotSize(resolvePlotSize(figure, size));
     } catch (const schema::Error& e) {
         throw e.within(path.string());
     }

@@ -74,6 +74,10 @@ TEST_F(BarChartTest, LegendSquaresHaveTheGroupsColours) {
     ASSERT_EQ(markers.size(), 2);
     EXPECT_EQ(markers[0]->brush().color(), charts::seriesColour({}, 0));
     EXPECT_EQ(markers[1]->brush().color(), charts::seriesColour({}, 1));
+    EXPECT_EQ(markers[0]->brush().style(), Qt::SolidPattern);
+    EXPECT_EQ(markers[1]->brush().style(), Qt::SolidPattern);
+    // The series' own shape for bars is drawn as an empty square in Qt 6.4.
+    EXPECT_EQ(markers[0]->shape(), QLegend::MarkerShapeRectangle);
 }
 
 TEST_F(BarChartTest, BarCentresSplitTheClusterEvenly) {
@@ -138,6 +142,23 @@ TEST_F(BarChartTest, NegativeMeansGetAnAxisBelowZero) {
     auto* y = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).value(0));
     EXPECT_LE(y->min(), -2.5);
     EXPECT_GE(y->max(), 0.0);
+}
+
+TEST_F(BarChartTest, ShortCategoryLabelsStandUpright) {
+    auto chart = charts::buildBarChart(testing::durationPanel());
+    EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), 0);
+}
+
+TEST_F(BarChartTest, ManyLongCategoryLabelsAreSlanted) {
+    charts::BarPanel panel;
+    panel.yLabel = "parameter value";
+    panel.groups = {{"AH0", {}, {}, {}}};
+    for (const char* name : {"param:OPEN_JAW:mid", "param:JAW_IN:mid", "param:ORB_ORIS:mid", "param:L_RIS:mid"}) {
+        panel.categories.push_back(name);
+        panel.groups[0].mean.push_back(0.5);
+    }
+    auto chart = charts::buildBarChart(panel);
+    EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), -40);
 }
 
 TEST_F(BarChartTest, InvalidPanelIsRefused) {

@@ -132,6 +132,15 @@ TEST_F(CurveChartTest, MeanLinesAndBandsAreDrawnWhereTheirValuesMap) {
     EXPECT_EQ(above.red(), above.blue()) << above.name().toStdString();
 }
 
+TEST_F(CurveChartTest, PanelWithoutDataIsDrawnTitledNoData) {
+    auto panel = testing::f0Panel();
+    for (auto& s : panel.series)
+        for (double& m : s.mean) m = std::numeric_limits<double>::quiet_NaN();
+    const testing::RenderedPanel r = testing::renderPanel(panel);
+    EXPECT_EQ(r.chart()->title(), "F0 (no data)");
+    EXPECT_EQ(visibleLegend(*r.chart()), (QStringList{"AH0 (n = 12)", "AH1 (n = 9)"}));
+}
+
 TEST_F(CurveChartTest, InvalidPanelIsRefused) {
     auto panel = testing::f0Panel();
     panel.series[0].x.pop_back();

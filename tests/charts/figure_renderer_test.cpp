@@ -90,6 +90,21 @@ TEST_F(FigureRendererTest, PngShowsBothGroupsColoursAndTheirBands) {
     EXPECT_GT(testing::countPixels(image, b, 12, right), 100);
 }
 
+TEST_F(FigureRendererTest, AutomaticSizeIsFourByThreeInchesPerPanelPlusTitleAndCaption) {
+    // Two panels in one row, a title (0.3 in) and a caption (0.2 in), at 300 dpi.
+    const QImage image = charts::renderFigureImage(testing::twoGroupFigure(), {0, 0, 300.0});
+    EXPECT_EQ(image.width(), 2400);
+    EXPECT_EQ(image.height(), 1050);
+    auto four = testing::twoGroupFigure();
+    four.panels.push_back(testing::f0Panel());
+    four.panels.push_back(testing::durationPanel());
+    four.title.clear();
+    four.caption.clear();
+    const charts::PlotSize resolved = charts::resolvePlotSize(four, {0, 0, 100.0});
+    EXPECT_EQ(resolved.widthPx, 800);
+    EXPECT_EQ(resolved.heightPx, 600);
+}
+
 TEST_F(FigureRendererTest, ImageScalesWithDpiNotLayout) {
     // The same figure at twice the pixels and twice the dpi is the same drawing, twice as fine.
     const QImage small = charts::renderFigureImage(testing::twoGroupFigure(), {600, 400, 96.0});

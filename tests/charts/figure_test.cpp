@@ -67,11 +67,20 @@ TEST(FigureTest, NaNMeansAndSdsAreGapsNotErrors) {
     EXPECT_EQ(refusal(withPanel(panel)), "");
 }
 
-TEST(FigureTest, PanelWithOnlyNaNMeansIsRefused) {
+TEST(FigureTest, PanelWithOnlyNaNMeansIsValidButHasNoData) {
     auto panel = prosodb::testing::f0Panel();
     for (auto& s : panel.series)
         for (double& m : s.mean) m = kNaN;
-    EXPECT_NE(refusal(withPanel(panel)).find("no finite value"), std::string::npos);
+    EXPECT_EQ(refusal(withPanel(panel)), "");
+    EXPECT_FALSE(prosodb::charts::panelHasData(panel));
+    EXPECT_TRUE(prosodb::charts::panelHasData(prosodb::testing::f0Panel()));
+}
+
+TEST(FigureTest, BarPanelWithOnlyNaNMeansHasNoData) {
+    auto panel = prosodb::testing::durationPanel();
+    for (auto& g : panel.groups) g.mean = {kNaN, kNaN};
+    EXPECT_EQ(refusal(withPanel(panel)), "");
+    EXPECT_FALSE(prosodb::charts::panelHasData(panel));
 }
 
 TEST(FigureTest, BarGroupWithWrongNumberOfMeansIsRefused) {
