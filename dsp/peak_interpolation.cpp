@@ -155,7 +155,7 @@ SideSums derivativeSums(const double* ys, const double* sign, const double* sign
         f += t2 * qw;
         e += t2 * r * pw;
     }
-    auto total = [](Vec4 v) { return (v[0] + v[1]) + (v[2] + v[3]); };
+    auto total = [](const Vec4& v) { return (v[0] + v[1]) + (v[2] + v[3]); };
     SideSums out{total(a), total(b), total(c), total(e), total(f), total(h)};
     for (; k < count; ++k) addTerm(out, ys[k], sign[k], signCos[k], signSin[k], index[k], u0, cw, sw);
     return out;
