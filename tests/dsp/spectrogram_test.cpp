@@ -277,5 +277,19 @@ TEST(SpectrogramParityTest, HanningSpectrogramWithWideBandsMatchesPraatOnA44kHzV
     compareSpectrogram(praat, wav, s, "Hanning (sine-squared)", dir);
 }
 
+TEST(SpectrogramParityTest, StereoSpectrogramAveragesTheChannelsPowersAsPraatDoes) {
+    PROSODB_REQUIRE_PRAAT(praat);
+    testing::TempDir dir;
+    const auto voice = testing::synthVoice({{0.05, 0, 0}, {0.3, 140, 180, 1.0}, {0.05, 0, 0}}, 16000, 25.0);
+    std::vector<float> stereo;
+    for (std::size_t i = 0; i < voice.samples.size(); ++i) {
+        stereo.push_back(static_cast<float>(voice.samples[i]));
+        stereo.push_back(static_cast<float>(0.3 * std::sin(2 * std::numbers::pi * 2500.0 * static_cast<double>(i) / 16000)));
+    }
+    const auto wav = dir / "stereo.wav";
+    testing::writeAudio(wav, stereo, 16000, 2);
+    compareSpectrogram(praat, wav, {}, "Gaussian", dir);
+}
+
 }  // namespace
 }  // namespace prosodb::dsp
