@@ -217,8 +217,8 @@ WindowPhases windowPhases(const SincTable& t, double a, long depth) {
         // Below pi / 62 (depths of 62 and more, Praat's 70 and 700) the Taylor series to the
         // ninth power is exact to below half a unit in the last place, and needs no libm call.
         const double p2 = leftPhase * leftPhase;
-        sl = leftPhase * (1.0 - p2 / 6.0 * (1.0 - p2 / 20.0 * (1.0 - p2 / 42.0 * (1.0 - p2 / 72.0))));
-        cl = 1.0 - p2 / 2.0 * (1.0 - p2 / 12.0 * (1.0 - p2 / 30.0 * (1.0 - p2 / 56.0)));
+        sl = leftPhase * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880)))));
+        cl = 1.0 + p2 * (-0.5 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
     } else {
         cl = std::cos(leftPhase);
         sl = std::sin(leftPhase);
