@@ -2,17 +2,29 @@
 #include "importers/arpabet.h"
 
 #include <cctype>
+#include <cstdint>
 
 namespace prosodb::importers {
 
 namespace {
 
-bool equalsIgnoringCase(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (std::toupper(static_cast<unsigned char>(a[i])) != std::toupper(static_cast<unsigned char>(b[i]))) return false;
-    }
-    return true;
+char upperAscii(char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; }
+
+// Every name is one or two letters, so a name's two upper-case bytes index a table of 64 Ki
+// entries: a dictionary of 100,000 words looks up some 600,000 phones.
+std::size_t nameKey(char a, char b) { return static_cast<std::size_t>(static_cast<unsigned char>(a)) << 8 | static_cast<unsigned char>(b); }
+
+const std::array<std::int8_t, 1 << 16>& nameTable() {
+    static const std::array<std::int8_t, 1 << 16> kTable = [] {
+        std::array<std::int8_t, 1 << 16> t{};
+        t.fill(-1);
+        const auto& names = arpabetPhonemes();
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            t[nameKey(names[i][0], names[i].size() > 1 ? names[i][1] : '\0')] = static_cast<std::int8_t>(i);
+        }
+        return t;
+    }();
+    return kTable;
 }
 
 }  // namespace
@@ -32,11 +44,10 @@ std::string ArpabetPhone::text() const {
 }
 
 std::optional<int> arpabetIndex(std::string_view name) {
-    const auto& names = arpabetPhonemes();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        if (equalsIgnoringCase(names[i], name)) return static_cast<int>(i);
-    }
-    return std::nullopt;
+    if (name.empty() || name.size() > 2) return std::nullopt;
+    const int index = nameTable()[nameKey(upperAscii(name[0]), name.size() > 1 ? upperAscii(name[1]) : '\0')];
+    if (index < 0) return std::nullopt;
+    return index;
 }
 
 std::optional<ArpabetPhone> parseArpabet(std::string_view text) {

@@ -139,6 +139,13 @@ CmuSyllable readFestivalSyllable(SchemeReader& reader) {
     const int stress = t.text[0] - '0';
     expect(reader, reader.next(), SchemeReader::Kind::kClose, "')' closing the syllable");
     for (const SchemeReader::Token& p : phones) {
+        // Nearly every phone is one of the 39 in lower case; the mapping's list is for the rest.
+        if (const auto index = arpabetIndex(p.text); index && std::all_of(p.text.begin(), p.text.end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+            ArpabetPhone phone{*index, -1};
+            if (phone.isVowel()) phone.stress = stress;
+            syllable.phones.push_back(phone);
+            continue;
+        }
         const auto mapped = festivalToArpabet(p.text, stress);
         if (!mapped || mapped->empty()) reader.fail(p.line, fmt::format("unknown phone '{}'", p.text));
         syllable.phones.insert(syllable.phones.end(), mapped->begin(), mapped->end());
@@ -337,6 +344,7 @@ CmuDictionary CmuDictionary::parse(std::string_view text, const std::string& whe
     } else {
         dict.m_entries = parsePlain(text, where);
     }
+    dict.m_index.reserve(dict.m_entries.size());
     for (std::size_t i = 0; i < dict.m_entries.size(); ++i) {
         std::vector<std::size_t>& same = dict.m_index[lowerAscii(dict.m_entries[i].word)];
         same.push_back(i);
