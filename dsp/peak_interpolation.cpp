@@ -213,12 +213,13 @@ WindowPhases windowPhases(const SincTable& t, double a, long depth) {
     const double windowDepth = static_cast<double>(depth) + 0.5;
     const double leftPhase = kPi * a / windowDepth;
     double cl, sl;
-    if (leftPhase < 0.05) {
-        // Below pi / 62 (depths of 62 and more, Praat's 70 and 700) the Taylor series to the
-        // ninth power is exact to below half a unit in the last place, and needs no libm call.
+    if (leftPhase < 0.12) {
+        // Below 0.12 (depths of 26 and more: Praat's 30, 70 and 700) the Taylor series to the
+        // eleventh power is exact to below half a unit in the last place, and needs no libm call.
         const double p2 = leftPhase * leftPhase;
-        sl = leftPhase * (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880)))));
-        cl = 1.0 + p2 * (-0.5 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320))));
+        sl = leftPhase *
+             (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880 + p2 * (-1.0 / 39916800))))));
+        cl = 1.0 + p2 * (-0.5 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320 + p2 * (-1.0 / 3628800)))));
     } else {
         cl = std::cos(leftPhase);
         sl = std::sin(leftPhase);
