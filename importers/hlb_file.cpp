@@ -17,9 +17,14 @@ namespace {
 
 constexpr std::string_view kHeader = "**EMU hierarchical labels**";
 
+// Far above any real id, and low enough that id + 1 and id + item counts never overflow.
+constexpr std::int64_t kMaxId = std::int64_t{1} << 53;
+
 std::int64_t idField(std::string_view field, const std::string& here, const char* what) {
     std::int64_t id = 0;
-    if (!parseInt64(field, id) || id < 0) throw Error(ErrorKind::kParse, here, fmt::format("{} '{}' is not a whole number >= 0", what, field));
+    if (!parseInt64(field, id) || id < 0 || id > kMaxId) {
+        throw Error(ErrorKind::kParse, here, fmt::format("{} '{}' is not a whole number from 0 to {}", what, field, kMaxId));
+    }
     return id;
 }
 

@@ -81,15 +81,25 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
     return items;
 }
 
+// "*" matches any run of characters; greedy with one backtrack point, so linear for real names.
 bool globMatch(std::string_view pattern, std::string_view name) {
-    if (pattern.empty()) return name.empty();
-    if (pattern.front() == '*') {
-        for (std::size_t skip = 0; skip <= name.size(); ++skip) {
-            if (globMatch(pattern.substr(1), name.substr(skip))) return true;
+    std::size_t p = 0, n = 0, star = std::string_view::npos, resume = 0;
+    while (n < name.size()) {
+        if (p < pattern.size() && pattern[p] == '*') {
+            star = p++;
+            resume = n;
+        } else if (p < pattern.size() && pattern[p] == name[n]) {
+            ++p;
+            ++n;
+        } else if (star != std::string_view::npos) {
+            p = star + 1;
+            n = ++resume;
+        } else {
+            return false;
         }
-        return false;
     }
-    return !name.empty() && pattern.front() == name.front() && globMatch(pattern.substr(1), name.substr(1));
+    while (p < pattern.size() && pattern[p] == '*') ++p;
+    return p == pattern.size();
 }
 
 struct Folder {
