@@ -9,7 +9,10 @@
 #include <random>
 #include <thread>
 
+#include "db/annotation_editor.h"
+#include "db/edit_log.h"
 #include "db/hierarchy_store.h"
+#include "db/corpus_checker.h"
 #include "db/transaction.h"
 #include "tests/db/corpus_fixture.h"
 #include "tests/support/annotation_generator.h"
@@ -41,6 +44,24 @@ protected:
                 _exit(3);
             }
             _exit(0);
+        }
+        return pid;
+    }
+
+    // In a child process: edits without end, each its own transaction, moving the end of the
+    // first Phonetic segment of thesisAnnotation(100) (id 59) between samples 120 and 180.
+    pid_t startEdits() {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            try {
+                Corpus c = Corpus::open(dir / "c.prosodb");
+                AnnotationEditor editor(c, "crash-test");
+                for (std::int64_t i = 0;; ++i) {
+                    editor.moveBoundary(bundleId, "Phonetic", 59, BoundarySide::kEnd, 120 + (i * 7) % 60);
+                }
+            } catch (...) {
+                _exit(3);
+            }
         }
         return pid;
     }
@@ -102,6 +123,39 @@ TEST_F(CrashSafetyTest, ImportKilledAtRandomPointsLeavesTheCorpusBeforeOrAfter) 
     RecordProperty("killed_before_commit", before);
     RecordProperty("finished_before_kill", after);
     EXPECT_GT(before, 0);
+}
+
+TEST_F(CrashSafetyTest, EditsKilledAtRandomPointsLeaveEachEditWholeWithItsLogEntry) {
+    corpus->hierarchy().writeAnnotation(bundleId, testing::thesisAnnotation(100));
+    corpus.reset();
+    std::mt19937 random(20261213);
+    for (int round = 0; round < 10; ++round) {
+        const pid_t pid = startEdits();
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(20, 400)(random)));
+        kill(pid, SIGKILL);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "the editing child stopped by itself, status " << status;
+
+        ASSERT_EQ(integrity(dir / "c.prosodb"), "ok") << "round " << round;
+        Corpus c = Corpus::open(dir / "c.prosodb");
+        const auto log = c.editLog().entries(std::nullopt, 1);
+        const auto phones = c.hierarchy().items(bundleId, "Phonetic");
+        const std::int64_t end = *phones[0].sampleStart + *phones[0].sampleDur + 1;
+        if (log.empty()) {
+            EXPECT_EQ(end, 101) << "round " << round;
+        } else {
+            // The newest logged edit is exactly the state on disk: edit and entry landed together.
+            EXPECT_NE(log[0].after.find("\"dur\":" + std::to_string(end - 1)), std::string::npos)
+                << "round " << round << ": on disk the boundary is at " << end << ", the log says " << log[0].after;
+            EXPECT_EQ(*phones[1].sampleStart, end) << "round " << round;
+        }
+        for (const CheckProblem& p : c.checker().run()) {
+            EXPECT_NE(p.severity, Severity::kError) << "round " << round << ": " << p.place << ": " << p.message;
+        }
+    }
+    // The kills came after edits had landed, or the test proved nothing about edits.
+    EXPECT_GT(Corpus::open(dir / "c.prosodb").editLog().entries().size(), 10u);
 }
 
 TEST_F(CrashSafetyTest, ReaderSeesOneSnapshotWhileAnotherProcessWrites) {

@@ -1,0 +1,165 @@
+// app/cli/edit_command.cpp: `prosodb edit CORPUS move-boundary|move-event|set-label|undo|redo|log`.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "app/cli/commands.h"
+#include "app/cli/output.h"
+#include "app/pipeline/import_mocap.h"
+#include "db/annotation_editor.h"
+#include "db/corpus.h"
+#include "db/edit_log.h"
+#include "db/session_store.h"
+#include "schema/error.h"
+#include "schema/time.h"
+
+namespace prosodb::cli {
+
+namespace {
+
+using nlohmann::json;
+using schema::Error;
+using schema::ErrorKind;
+
+struct EditOptions {
+    std::string corpus;
+    std::string user;
+    std::string session;
+    std::string bundle;
+    std::string level;
+    std::int64_t item = -1;
+    std::string side = "end";
+    std::optional<std::int64_t> toSample;
+    std::optional<double> toSeconds;
+    std::string attribute;
+    std::string label;
+    std::size_t limit = 50;
+    Format format = Format::kTable;
+};
+
+std::string defaultUser() {
+    const char* user = std::getenv("USER");
+    return user && *user ? user : "prosodb";
+}
+
+void addItemOptions(CLI::App& command, EditOptions& o) {
+    command.add_option("--bundle", o.bundle, "Bundle name")->required();
+    command.add_option("--session", o.session, "Session of the bundle, when its name is in several");
+    command.add_option("--level", o.level, "Level of the item")->required();
+    command.add_option("--item", o.item, "Bundle-local item id (the item_id column of `prosodb query`)")->required();
+}
+
+void addTargetOptions(CLI::App& command, EditOptions& o) {
+    auto* sample = command.add_option("--to-sample", o.toSample, "New position, in samples of the bundle's audio");
+    auto* seconds = command.add_option("--to", o.toSeconds, "New position, in seconds (rounded to the nearest sample)");
+    sample->excludes(seconds);
+}
+
+// The target sample: for a boundary, the first sample after it, whose segment starts half a
+// sample earlier in emuR's time convention.
+std::int64_t targetSample(const EditOptions& o, double rateHz, bool boundary) {
+    if (o.toSample) return *o.toSample;
+    if (!o.toSeconds) throw Error(ErrorKind::kInvalidArgument, "edit", "say where to with --to SECONDS or --to-sample N");
+    return schema::secondsToSample(*o.toSeconds + (boundary ? 0.5 / rateHz : 0.0), rateHz);
+}
+
+void printRecord(const schema::EditRecord& r, const char* verb) {
+    std::cerr << verb << " edit " << r.id << " (" << r.operation << " by " << r.user << " at " << r.time << ")\n";
+}
+
+void addEditCommand(CLI::App& app) {
+    auto o = std::make_shared<EditOptions>();
+    CLI::App* edit = app.add_subcommand(
+        "edit", "Edit annotations with validation, each edit logged for undo and redo (which survive a restart)");
+    edit->add_option("CORPUS", o->corpus, "Corpus file")->required();
+    edit->add_option("--user", o->user, "Who edits, for the log (default: $USER)");
+    edit->require_subcommand(1);
+
+    auto open = [o] {
+        return db::Corpus::open(o->corpus);
+    };
+    auto editor = [o](db::Corpus& corpus) { return db::AnnotationEditor(corpus, o->user.empty() ? defaultUser() : o->user); };
+
+    CLI::App* move = edit->add_subcommand("move-boundary", "Move a segment's start or end boundary (a contiguous neighbour follows)");
+    addItemOptions(*move, *o);
+    move->add_option("--side", o->side, "Which boundary of the item: start or end")->check(CLI::IsMember({"start", "end"}));
+    addTargetOptions(*move, *o);
+    move->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto side = o->side == "start" ? db::BoundarySide::kStart : db::BoundarySide::kEnd;
+        const auto id = editor(corpus).moveBoundary(b.id, o->level, o->item, side, targetSample(*o, b.sampleRate, true));
+        std::cerr << "edit " << id << ": moved the " << o->side << " of " << o->level << " item " << o->item << "\n";
+    });
+
+    CLI::App* event = edit->add_subcommand("move-event", "Move an event");
+    addItemOptions(*event, *o);
+    addTargetOptions(*event, *o);
+    event->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto id = editor(corpus).moveEvent(b.id, o->level, o->item, targetSample(*o, b.sampleRate, false));
+        std::cerr << "edit " << id << ": moved " << o->level << " event " << o->item << "\n";
+    });
+
+    CLI::App* label = edit->add_subcommand("set-label", "Set an item's label (legal labels are enforced)");
+    addItemOptions(*label, *o);
+    label->add_option("--attribute", o->attribute, "Attribute to set (default: the level's own)");
+    label->add_option("LABEL", o->label, "The new label")->required();
+    label->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto id = editor(corpus).setLabel(b.id, o->level, o->item, o->attribute, o->label);
+        std::cerr << "edit " << id << ": set the label of " << o->level << " item " << o->item << "\n";
+    });
+
+    edit->add_subcommand("undo", "Revert the newest edit not yet undone")->callback([open, editor] {
+        db::Corpus corpus = open();
+        const auto r = editor(corpus).undo();
+        if (!r) throw Error(ErrorKind::kNotFound, "edit undo", "there is no edit to undo");
+        printRecord(*r, "undid");
+    });
+    edit->add_subcommand("redo", "Re-apply the oldest undone edit")->callback([open, editor] {
+        db::Corpus corpus = open();
+        const auto r = editor(corpus).redo();
+        if (!r) throw Error(ErrorKind::kNotFound, "edit redo", "there is no undone edit to redo");
+        printRecord(*r, "redid");
+    });
+
+    CLI::App* log = edit->add_subcommand("log", "The edit history: who changed what, when");
+    log->add_option("--bundle", o->bundle, "Only this bundle's edits");
+    log->add_option("--session", o->session, "Session of the bundle");
+    log->add_option("--limit", o->limit, "At most this many of the newest edits")->capture_default_str();
+    addFormatOption(*log, o->format);
+    log->callback([o] {
+        db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
+        std::optional<schema::RowId> bundleId;
+        if (!o->bundle.empty()) bundleId = pipeline::findBundle(corpus, o->session, o->bundle).id;
+        json rows = json::array();
+        Table table({"id", "time", "user", "bundle", "operation", "state", "before", "after"});
+        for (const auto& r : corpus.editLog().entries(bundleId, o->limit)) {
+            std::string bundle;
+            if (r.bundleId) {
+                const schema::Bundle b = corpus.sessions().bundle(*r.bundleId);
+                bundle = b.sessionName + "/" + b.name;
+            }
+            const char* state = r.undone ? "undone" : "done";
+            rows.push_back({{"id", r.id}, {"time", r.time}, {"user", r.user}, {"bundle", bundle},
+                            {"operation", r.operation}, {"state", state},
+                            {"before", json::parse(r.before)}, {"after", json::parse(r.after)}});
+            table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state, r.before, r.after});
+        }
+        if (o->format == Format::kJson) {
+            printJson(std::cout, rows);
+        } else {
+            table.print(std::cout);
+        }
+    });
+}
+
+const CommandRegistration kEdit{"", 36, addEditCommand};
+
+}  // namespace
+
+}  // namespace prosodb::cli
