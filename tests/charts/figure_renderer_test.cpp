@@ -122,6 +122,8 @@ TEST_F(FigureRendererTest, SvgHasAxisTitlesWithUnitsLegendNamesAndCurvePaths) {
     for (const char* text : {"F0 (Hz)", "normalised time (%)", "duration (ms)", "AH0 (n = 12)", "AH1 (n = 9)", "AH0 vs AH1",
                              "vowel", "syllable"})
         EXPECT_NE(svg.find(text), std::string::npos) << text;
+    // Text names the generic family, which every SVG viewer resolves to a sans-serif face.
+    EXPECT_NE(svg.find("font-family=\"sans-serif\""), std::string::npos);
     // Each mean line: a group stroked in its colour holding its 20 segments; each band: a
     // translucent fill of that colour around a path through its 2 × 21 points.
     for (const char* colour : {"#0072b2", "#d55e00"}) {
