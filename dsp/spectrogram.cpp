@@ -147,6 +147,21 @@ SpectrogramAnalyser::SpectrogramAnalyser(double rateHz, const SpectrogramSetting
         energy += static_cast<long double>(w) * w;
     }
     m_scale = 1.0 / static_cast<double>(energy) / static_cast<double>(m_layout.binsPerBand);
+    // A unit sine puts |W(f_bin - f)|² / 4 into each bin, W the window's transform; the band's
+    // bins sit at (j - (binsPerBand - 1) / 2) FFT bins from its centre.
+    double bandEnergy = 0.0;
+    for (long j = 0; j < m_layout.binsPerBand; ++j) {
+        const double offset = (static_cast<double>(j) - 0.5 * static_cast<double>(m_layout.binsPerBand - 1)) /
+                              static_cast<double>(m_layout.fftSize);
+        double re = 0.0, im = 0.0;
+        for (long n = 0; n < m_layout.windowSamples; ++n) {
+            const double phase = 2.0 * std::numbers::pi * offset * static_cast<double>(n);
+            re += m_window[static_cast<std::size_t>(n)] * std::cos(phase);
+            im -= m_window[static_cast<std::size_t>(n)] * std::sin(phase);
+        }
+        bandEnergy += re * re + im * im;
+    }
+    m_unitSine = 0.25 * bandEnergy * m_scale;
     m_fft = std::make_unique<RealFft>(static_cast<std::size_t>(m_layout.fftSize));
     m_power.assign(static_cast<std::size_t>(m_layout.fftSize / 2 + 1), 0.0);
 }

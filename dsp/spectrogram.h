@@ -99,6 +99,10 @@ public:
     SpectrogramAnalyser& operator=(const SpectrogramAnalyser&) = delete;
 
     const SpectrogramLayout& layout() const { return m_layout; }
+    // The value a sine of amplitude 1 at a band's centre frequency gives in that band (its image
+    // at minus the frequency left out, which is negligible a few bands above 0 Hz): the
+    // reference for decibels re a full-scale sine, 10 log10(value / unitSineValue()).
+    double unitSineValue() const { return m_unitSine; }
 
     // The frame centred at `time` seconds on Praat's axis (sample k, 0-based, at (k + 0.5) /
     // rateHz): the window starts halfway between the two samples around `time`, as Praat's does.
@@ -119,6 +123,7 @@ private:
     std::vector<double> m_window;
     std::vector<double> m_power;  // fftSize / 2 + 1 bins.
     double m_scale = 0.0;         // 1 / (Σw² · binsPerBand).
+    double m_unitSine = 0.0;
     std::unique_ptr<RealFft> m_fft;
 };
 

@@ -118,6 +118,20 @@ TEST(SpectrogramTest, SineOfAmplitudeAPutsAQuarterOfASquaredTimesTheFftSizeIntoT
     }
 }
 
+TEST(SpectrogramTest, UnitSineAtABandCentreGivesTheAnalysersUnitSineValueWithinAMillionth) {
+    for (double step : {20.0, 200.0}) {  // one FFT bin a band, and three
+        SpectrogramSettings settings;
+        settings.frequencyStep = step;
+        SpectrogramAnalyser analyser(16000, settings);
+        const SpectrogramLayout& l = analyser.layout();
+        const int band = static_cast<int>(2000 / l.frequencyStep);
+        const Sound sound = sineSound(l.firstFrequency + band * l.frequencyStep, 16000, 4000, 1.0);
+        std::vector<double> bands(static_cast<std::size_t>(l.bands));
+        analyser.frame(sound, 0.1, bands);
+        EXPECT_NEAR(bands[static_cast<std::size_t>(band)] / analyser.unitSineValue(), 1.0, 1e-6) << step;
+    }
+}
+
 TEST(SpectrogramTest, WhiteNoiseGivesItsVariancePerBinWithinThreePercentOnAverage) {
     const double rate = 16000, sd = 0.1;
     std::mt19937 rng(7);
