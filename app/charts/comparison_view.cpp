@@ -77,4 +77,15 @@ void ComparisonView::exportFigure(const std::filesystem::path& path, const PlotS
     writeFigure(m_figure, path, size);
 }
 
+void ComparisonView::exportPanel(std::size_t index, const std::filesystem::path& path, const PlotSize& size) const {
+    if (index >= m_figure.panels.size())
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, path.string(),
+                            "the compare view shows " + std::to_string(m_figure.panels.size()) + " panels, not a panel " +
+                                std::to_string(index + 1));
+    ComparisonFigure one;
+    one.caption = m_figure.caption;
+    one.panels = {m_figure.panels[index]};
+    writeFigure(one, path, size);
+}
+
 }  // namespace prosodb::charts

@@ -36,6 +36,9 @@ public:
     // Writes the shown figure as writeFigure does (PNG or SVG by extension) at `size`.
     // Throws as writeFigure, and schema::Error (kInvalidArgument) when nothing is shown.
     void exportFigure(const std::filesystem::path& path, const PlotSize& size = {}) const;
+    // Writes panel `index` of the shown figure alone (with the figure's caption), as exportFigure.
+    // Throws as exportFigure, and schema::Error (kInvalidArgument) for an index past the panels.
+    void exportPanel(std::size_t index, const std::filesystem::path& path, const PlotSize& size = {}) const;
 
 private:
     ComparisonFigure m_figure;

@@ -6,6 +6,9 @@
 #include <QImage>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "app/charts/comparison_view.h"
 #include "schema/error.h"
@@ -80,6 +83,18 @@ TEST_F(ComparisonViewTest, ExportWritesTheShownFigure) {
     QImage image;
     ASSERT_TRUE(image.load(QString::fromStdString((dir / "shown.png").string())));
     EXPECT_EQ(image.size(), QSize(640, 400));
+}
+
+TEST_F(ComparisonViewTest, ExportOfOnePanelDrawsThatPanelAlone) {
+    testing::TempDir dir;
+    charts::ComparisonView view;
+    view.setFigure(testing::twoGroupFigure());
+    view.exportPanel(1, dir / "bars.svg", {800, 600, 96.0});
+    std::ifstream in(dir / "bars.svg");
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(svg.find("duration (ms)"), std::string::npos);
+    EXPECT_EQ(svg.find("F0 (Hz)"), std::string::npos);
+    EXPECT_THROW(view.exportPanel(2, dir / "none.svg"), schema::Error);
 }
 
 TEST_F(ComparisonViewTest, ExportOfAnEmptyViewIsRefused) {
