@@ -1,5 +1,6 @@
-// dsp/peak_interpolation.cpp: windowed sinc and Brent minimisation (golden section with
-// parabolic steps, after Brent 1973 as in netlib's fminbr).
+// dsp/peak_interpolation.cpp: windowed sinc, its analytic derivatives, Newton peak refinement,
+// and Brent minimisation (golden section with parabolic steps, after Brent 1973 as in netlib's
+// fminbr) as the fallback.
 #include "dsp/peak_interpolation.h"
 
 #include <immintrin.h>

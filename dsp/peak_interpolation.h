@@ -1,4 +1,4 @@
-// dsp/peak_interpolation.h: Praat's windowed-sinc interpolation and Brent peak refinement.
+// dsp/peak_interpolation.h: Praat's windowed-sinc interpolation, its derivatives, peak refinement.
 #pragma once
 
 #include <span>
