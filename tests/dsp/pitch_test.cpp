@@ -1,6 +1,7 @@
 // tests/dsp/pitch_test.cpp: Praat's pitch on signals with a known F0 contour.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -103,6 +104,25 @@ TEST(PitchTest, SplittingTheFramesOverThreadsGivesTheSameTrack) {
     const PitchTrack one = analysePitch(sound, {}, 1);
     const PitchTrack four = analysePitch(sound, {}, 4);
     EXPECT_EQ(one.frequency, four.frequency);
+}
+
+// Equal channels double the pooled power spectrum, which the normalisation divides out exactly;
+// the tone near Nyquist sends frames through the full-size FFT as well.
+TEST(PitchTest, TwoEqualChannelsWithATopOctaveToneGiveTheMonoTrackAt44kHz) {
+    const double rate = 44100;
+    Voice voice = testing::synthVoice({{0.1, 0, 0}, {0.5, 130, 190, 1.0}, {0.1, 0, 0}}, rate, 30.0);
+    for (std::size_t i = 0; i < voice.samples.size(); ++i)
+        voice.samples[i] += 0.1 * std::sin(2 * std::numbers::pi * 0.45 * static_cast<double>(i));
+    std::vector<float> mono(voice.samples.begin(), voice.samples.end()), stereo;
+    for (float v : mono) {
+        stereo.push_back(v);
+        stereo.push_back(v);
+    }
+    const PitchTrack one = analysePitch(Sound(mono, 1, rate), {});
+    const PitchTrack two = analysePitch(Sound(stereo, 2, rate), {});
+    EXPECT_GT(std::count_if(one.frequency.begin(), one.frequency.end(), [](double f) { return f > 0; }), 30);
+    EXPECT_EQ(one.frequency, two.frequency);
+    EXPECT_EQ(one.strength, two.strength);
 }
 
 TEST(PitchTest, FilteredAutocorrelationTracksAVoiceWithItsOwnDefaults) {
