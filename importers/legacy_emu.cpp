@@ -112,6 +112,7 @@ std::vector<Folder> foldersFor(const fs::path& tplDir, const std::string* patter
     if (pattern && !pattern->empty()) {
         fs::path p(*pattern);
         if (p.is_relative()) p = tplDir / p;
+        p = p.lexically_normal();  // "path hlb ." names the template's folder, not "<folder>/.".
         std::vector<Folder> current{{fs::path(), {}}};
         for (const fs::path& component : p) {
             const std::string c = component.string();
