@@ -6,3 +6,5 @@ target_include_directories(prosodb_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prosodb_pipeline
   PUBLIC prosodb::schema prosodb::db prosodb::importers prosodb::dsp prosodb::fitting
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt prosodb_warnings)
+# Where the shipped data files (fitting/rigs) are found when no environment variable says otherwise.
+target_compile_definitions(prosodb_pipeline PRIVATE PROSODB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -215,9 +215,9 @@ std::string rigToJson(const fitting::RigDefinition& rig) {
 std::filesystem::path defaultRigPath() {
     if (const char* dir = std::getenv("PROSODB_RIG_DIR"); dir && *dir)
         return std::filesystem::path(dir) / "default_rig.json";
-    // This file is app/pipeline/rig_file.cpp in the source tree; the rigs sit in fitting/rigs.
-    return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "fitting" / "rigs" /
-           "default_rig.json";
+    // The source tree this program was built from (an absolute path set by CMake; __FILE__ can
+    // be relative, e.g. under ccache's base_dir).
+    return std::filesystem::path(PROSODB_SOURCE_DIR) / "fitting" / "rigs" / "default_rig.json";
 }
 
 fitting::RigDefinition loadRig(const std::string& nameOrPath) {

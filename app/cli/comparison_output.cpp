@@ -1,0 +1,206 @@
+// app/cli/comparison_output.cpp: a group comparison as JSON, tidy rows, text tables and a chart figure.
+#include "app/cli/comparison_output.h"
+
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "app/cli/delimited_output.h"
+#include "app/cli/output.h"
+#include "app/cli/result_output.h"
+
+namespace prosodb::cli {
+
+using pipeline::Comparison;
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+const char* statusName(fitting::TestStatus s) {
+    switch (s) {
+    case fitting::TestStatus::kOk: return "ok";
+    case fitting::TestStatus::kTooFewSamples: return "too few samples";
+    case fitting::TestStatus::kZeroVariance: return "zero variance";
+    }
+    return "";
+}
+
+std::string cell(double v, int digits = 4) {
+    if (std::isnan(v)) return "NA";
+    if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
+    return formatNumber(v, digits);
+}
+
+std::string pCell(double p) {
+    if (std::isnan(p)) return "NA";
+    return p < 1e-4 ? fmt::format("{:.2e}", p) : formatNumber(p, 4);
+}
+
+}  // namespace
+
+nlohmann::ordered_json comparisonJson(const Comparison& c) {
+    json groups = json::array();
+    for (const auto& g : c.groups) {
+        groups.push_back({{"label", g.label}, {"eql", g.eql}, {"n", g.n},
+                          {"duration_ms", {{"mean", number(g.durationMs.mean)}, {"sd", number(g.durationMs.sd)}}}});
+    }
+    json curves = json::array();
+    for (const auto& curve : c.curves) {
+        json perGroup = json::array();
+        for (std::size_t g = 0; g < curve.groups.size(); ++g) {
+            json n = json::array(), mean = json::array(), sd = json::array();
+            for (const auto& s : curve.groups[g]) {
+                n.push_back(s.n);
+                mean.push_back(number(s.mean));
+                sd.push_back(number(s.sd));
+            }
+            perGroup.push_back({{"label", c.groups[g].label}, {"n", n}, {"mean", mean}, {"sd", sd}});
+        }
+        curves.push_back({{"track", curve.track}, {"unit", curve.unit}, {"times_norm", curve.x}, {"groups", perGroup}});
+    }
+    json measures = json::array();
+    for (const auto& m : c.measures) {
+        json perGroup = json::array(), tests = json::array();
+        for (std::size_t g = 0; g < m.groups.size(); ++g) {
+            perGroup.push_back({{"label", c.groups[g].label}, {"n", m.groups[g].n}, {"mean", number(m.groups[g].mean)},
+                                {"sd", number(m.groups[g].sd)}});
+        }
+        for (const auto& p : m.pairs) {
+            tests.push_back({{"group_a", c.groups[p.a].label}, {"group_b", c.groups[p.b].label}, {"t", number(p.welch.t)},
+                             {"df", number(p.welch.df)}, {"p", number(p.welch.p)}, {"cohens_d", number(p.cohensD)},
+                             {"status", statusName(p.welch.status)}});
+        }
+        measures.push_back({{"name", m.name}, {"unit", m.unit}, {"groups", perGroup}, {"tests", tests}});
+    }
+    return {{"points", c.points}, {"context_s", c.contextSeconds}, {"groups", groups}, {"curves", curves}, {"measures", measures}};
+}
+
+// One tidy table: a `section` column tells groups, measures, tests and curve points apart.
+std::vector<std::vector<std::string>> comparisonRows(const Comparison& c) {
+    std::vector<std::vector<std::string>> rows;
+    rows.push_back({"section", "name", "unit", "group", "group_b", "point", "times_norm", "n", "mean", "sd", "t", "df", "p",
+                    "cohens_d"});
+    for (const auto& g : c.groups) {
+        rows.push_back({"group", g.eql, "ms", g.label, "", "", "", std::to_string(g.n), dataNumber(g.durationMs.mean),
+                        dataNumber(g.durationMs.sd), "", "", "", ""});
+    }
+    for (const auto& m : c.measures) {
+        for (std::size_t g = 0; g < m.groups.size(); ++g) {
+            rows.push_back({"measure", m.name, m.unit, c.groups[g].label, "", "", "", std::to_string(m.groups[g].n),
+                            dataNumber(m.groups[g].mean), dataNumber(m.groups[g].sd), "", "", "", ""});
+        }
+        for (const auto& p : m.pairs) {
+            rows.push_back({"test", m.name, m.unit, c.groups[p.a].label, c.groups[p.b].label, "", "", "", "", "",
+                            dataNumber(p.welch.t), dataNumber(p.welch.df), dataNumber(p.welch.p), dataNumber(p.cohensD)});
+        }
+    }
+    for (const auto& curve : c.curves) {
+        for (std::size_t g = 0; g < curve.groups.size(); ++g) {
+            for (std::size_t i = 0; i < curve.x.size(); ++i) {
+                const auto& s = curve.groups[g][i];
+                rows.push_back({"curve", curve.track, curve.unit, c.groups[g].label, "", std::to_string(i + 1),
+                                dataNumber(curve.x[i]), std::to_string(s.n), dataNumber(s.mean), dataNumber(s.sd), "", "", "", ""});
+            }
+        }
+    }
+    return rows;
+}
+
+
+void printComparisonTables(std::ostream& out, const Comparison& c) {
+    Table groups({"group", "query", "n", "duration_ms", "sd"}, {false, false, true, true, true});
+    for (const auto& g : c.groups) groups.add({g.label, g.eql, std::to_string(g.n), cell(g.durationMs.mean, 2), cell(g.durationMs.sd, 2)});
+    groups.print(out);
+    if (!c.measures.empty()) {
+        out << '\n';
+        Table measures({"measure", "unit", "group", "n", "mean", "sd"}, {false, false, false, true, true, true});
+        for (const auto& m : c.measures) {
+            for (std::size_t g = 0; g < m.groups.size(); ++g) {
+                measures.add({m.name, m.unit, c.groups[g].label, std::to_string(m.groups[g].n), cell(m.groups[g].mean),
+                              cell(m.groups[g].sd)});
+            }
+        }
+        measures.print(out);
+        out << '\n';
+        Table tests({"measure", "group_a", "group_b", "t", "df", "p", "cohens_d"}, {false, false, false, true, true, true, true});
+        for (const auto& m : c.measures) {
+            for (const auto& p : m.pairs) {
+                tests.add({m.name, c.groups[p.a].label, c.groups[p.b].label, cell(p.welch.t, 3), cell(p.welch.df, 2),
+                           pCell(p.welch.p), cell(p.cohensD, 3)});
+            }
+        }
+        tests.print(out);
+    }
+    for (const auto& curve : c.curves) {
+        out << '\n' << "curve " << curve.track << (curve.unit.empty() ? "" : " (" + curve.unit + ")") << ", mean (sd) at "
+            << c.points << " normalised points\n";
+        std::vector<std::string> header{"times_norm"};
+        for (const auto& g : c.groups) header.push_back(g.label);
+        Table table(header, std::vector<bool>(header.size(), true));
+        for (std::size_t i = 0; i < curve.x.size(); ++i) {
+            std::vector<std::string> row{formatNumber(curve.x[i], 4)};
+            for (const auto& perGroup : curve.groups) {
+                const auto& s = perGroup[i];
+                row.push_back(s.n == 0 ? "NA" : fmt::format("{} ({}) n={}", cell(s.mean, 2), cell(s.sd, 2), s.n));
+            }
+            table.add(row);
+        }
+        table.print(out);
+    }
+}
+
+#ifdef PROSODB_COMPARE_PLOT
+charts::ComparisonFigure comparisonFigure(const Comparison& c) {
+    charts::ComparisonFigure figure;
+    figure.caption = c.contextSeconds > 0 ? fmt::format("bands and error bars: ± 1 sd; curves include {} s of context",
+                                                        formatNumber(c.contextSeconds))
+                                          : "bands and error bars: ± 1 sd";
+    for (const auto& curve : c.curves) {
+        charts::CurvePanel panel;
+        panel.title = curve.track;
+        panel.xLabel = "normalised time (%)";
+        panel.yLabel = curve.unit.empty() ? curve.track : fmt::format("{} ({})", curve.track, curve.unit);
+        for (std::size_t g = 0; g < curve.groups.size(); ++g) {
+            charts::CurveSeries series;
+            series.name = fmt::format("{} (n = {})", c.groups[g].label, c.groups[g].n);
+            for (std::size_t i = 0; i < curve.x.size(); ++i) {
+                series.x.push_back(curve.x[i] * 100.0);
+                series.mean.push_back(curve.groups[g][i].mean);
+                series.sd.push_back(curve.groups[g][i].sd);
+            }
+            panel.series.push_back(std::move(series));
+        }
+        figure.panels.emplace_back(std::move(panel));
+    }
+    // Bars share a panel when they share a unit; fitted parameters at the midpoint and at their
+    // extreme get a panel each, as their scales differ from every other measure's.
+    std::map<std::string, charts::BarPanel> panels;
+    std::vector<std::string> order;
+    for (const auto& m : c.measures) {
+        std::string key = m.unit;
+        if (m.name.rfind("param:", 0) == 0) key = m.name.substr(m.name.rfind(':') + 1) == "mid" ? "param mid" : "param extreme";
+        if (!panels.count(key)) {
+            order.push_back(key);
+            charts::BarPanel& panel = panels[key];
+            panel.title = key == "param mid" ? "parameters at the midpoint" : key == "param extreme" ? "parameters at their extreme" : "";
+            panel.yLabel = key.rfind("param", 0) == 0 ? "parameter value" : fmt::format("value ({})", m.unit.empty() ? "-" : m.unit);
+            for (const auto& g : c.groups) panel.groups.push_back({g.label, {}, {}, std::nullopt});
+        }
+        charts::BarPanel& panel = panels[key];
+        panel.categories.push_back(m.name);
+        for (std::size_t g = 0; g < m.groups.size(); ++g) {
+            panel.groups[g].mean.push_back(m.groups[g].mean);
+            panel.groups[g].sd.push_back(m.groups[g].sd);
+        }
+    }
+    for (const std::string& key : order) figure.panels.emplace_back(std::move(panels[key]));
+    return figure;
+}
+#endif
+
+}  // namespace prosodb::cli

@@ -1,0 +1,99 @@
+// app/cli/demo_command.cpp: `prosodb demo [DIR]`, the thesis's prosody study end to end, with its report.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/cli/demo_report.h"
+#include "app/cli/output.h"
+#include "app/pipeline/demo.h"
+
+namespace prosodb::cli {
+
+namespace {
+
+struct DemoCommandOptions {
+    pipeline::DemoOptions demo;
+    std::string dir = "demo";
+    bool noStudio = false;
+};
+
+// The studio program installed beside this one, when there is one.
+std::filesystem::path studioProgram() {
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return {};
+    const auto studio = self.parent_path() / "prosodb-studio";
+    return std::filesystem::exists(studio, ec) ? studio : std::filesystem::path();
+}
+
+void openStudio(const std::filesystem::path& corpus) {
+    const auto studio = studioProgram();
+    if (studio.empty()) {
+        std::cerr << "demo: prosodb-studio is not built beside prosodb; open the corpus with it yourself\n";
+        return;
+    }
+    std::cerr << "demo: opening the studio on " << corpus.string() << "\n";
+    if (fork() == 0) {
+        setsid();
+        execl(studio.c_str(), studio.c_str(), corpus.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+}
+
+void run(DemoCommandOptions& o) {
+    o.demo.dir = o.dir;
+    std::cerr << "demo: building the thesis's prosody corpus in " << o.dir
+              << "; its motion capture is SYNTHETIC (made by prosodb's synthesiser from Festival's timings), "
+                 "not recorded\n";
+    const bool progress = showProgress();
+    std::string lastStage;
+    const pipeline::DemoResult result = pipeline::buildDemo(o.demo, [&](const std::string& stage, std::size_t done, std::size_t total) {
+        if (stage != lastStage) {
+            if (progress && !lastStage.empty()) std::cerr << "\n";
+            if (!progress) std::cerr << "demo: " << stage << "\n";
+            lastStage = stage;
+        }
+        if (progress) std::cerr << fmt::format("\rdemo: {} {}/{}", stage, done + 1, total) << std::flush;
+    });
+    if (progress) std::cerr << "\n";
+    for (const auto& stage : result.stages) {
+        std::cerr << fmt::format("demo: {:<70} {:7.1f} s  {}\n", stage.name, stage.seconds, stage.summary);
+    }
+    const std::filesystem::path index = writeDemoReport(result);
+    std::cerr << "demo: the corpus is " << result.corpus.string() << "\n";
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if (!o.noStudio && ((display && *display) || (wayland && *wayland))) {
+        openStudio(result.corpus);
+    }
+    std::cerr << "demo: the report is " << index.string() << "\n";
+}
+
+void addDemoCommand(CLI::App& app) {
+    auto o = std::make_shared<DemoCommandOptions>();
+    CLI::App* command = app.add_subcommand(
+        "demo", "Build the demo corpus (the thesis's prosody corpus: Festival speech in six sessions, normal x2, loud, "
+                "soft, fast, slow; SYNTHETIC motion capture), analyse and fit it, compare AH0 with AH1, and write a "
+                "report");
+    command->add_option("DIR", o->dir, "Folder for demo.prosodb, audio/, mocap/ and report/")->capture_default_str();
+    command->add_option("--items", o->demo.items, "Only the first N prompts of the corpus (0: all 71)")->capture_default_str();
+    command->add_option("--sessions", o->demo.sessions, "Only these sessions (normal_1 normal_2 loud soft fast slow)")
+        ->delimiter(',');
+    command->add_option("--seed", o->demo.seed, "Seed of the synthetic motion capture")->capture_default_str();
+    command->add_option("--noise", o->demo.noiseMm, "Synthetic marker noise, mm per axis")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 5.0));
+    command->add_option("--jobs", o->demo.jobs, "Bundles analysed at once")->capture_default_str()->check(CLI::PositiveNumber);
+    command->add_flag("--no-studio", o->noStudio, "Do not open the studio at the end, even with a display");
+    command->callback([o] { run(*o); });
+}
+
+const CommandRegistration kDemo{"", 5, addDemoCommand};
+
+}  // namespace
+
+}  // namespace prosodb::cli

@@ -1,0 +1,15 @@
+// app/cli/demo_report.h: the demo's report folder: comparison CSV/JSON/PNG/SVG, stage timings and an index page.
+#pragma once
+
+#include <filesystem>
+
+#include "app/pipeline/demo.h"
+
+namespace prosodb::cli {
+
+// Writes result.reportDir/{index.html, stages.csv, ah0_vs_ah1.csv, ah0_vs_ah1.json} and, in a
+// build with the charts library, ah0_vs_ah1.png and .svg; returns the index page's path. kIo
+// when a file cannot be written.
+std::filesystem::path writeDemoReport(const pipeline::DemoResult& result);
+
+}  // namespace prosodb::cli

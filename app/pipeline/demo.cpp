@@ -1,0 +1,215 @@
+// app/pipeline/demo.cpp: the demo's stages, each calling the same pipeline steps the CLI commands run.
+#include "app/pipeline/demo.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <system_error>
+
+#include "app/pipeline/align_take.h"
+#include "app/pipeline/analyse.h"
+#include "app/pipeline/demo_corpus.h"
+#include "app/pipeline/fit_take.h"
+#include "app/pipeline/import_festival.h"
+#include "app/pipeline/import_mocap.h"
+#include "app/pipeline/phone_labels.h"
+#include "app/pipeline/rig_file.h"
+#include "app/pipeline/synth_mocap.h"
+#include "app/pipeline/take_measures.h"
+#include "app/pipeline/viseme_targets_file.h"
+#include "db/corpus.h"
+#include "db/session_store.h"
+#include "fitting/face_rig.h"
+#include "fitting/marker_measure.h"
+#include "schema/error.h"
+
+namespace prosodb::pipeline {
+
+namespace fs = std::filesystem;
+using schema::Error;
+using schema::ErrorKind;
+
+namespace {
+
+// Festival's own controls for the thesis's speaking conditions. kal_diphone speaks at about
+// 105 Hz (sd 14): loud speech is higher, wider and louder, soft speech lower, narrower and
+// quieter; fast and slow stretch every segment's duration.
+importers::FestivalControls controlsFor(const std::string& condition) {
+    importers::FestivalControls c;
+    c.voice = "kal_diphone";
+    if (condition == "loud") {
+        c.gain = 1.8;
+        c.f0Mean = 125.0;
+        c.f0Range = 22.0;
+    } else if (condition == "soft") {
+        c.gain = 0.45;
+        c.f0Mean = 98.0;
+        c.f0Range = 9.0;
+    } else if (condition == "fast") {
+        c.durationStretch = 0.75;
+    } else if (condition == "slow") {
+        c.durationStretch = 1.4;
+    }
+    return c;
+}
+
+// Removes only what a demo makes, so that a DIR holding other files keeps them.
+void clearPreviousDemo(const fs::path& dir) {
+    std::error_code ec;
+    for (const char* file : {"demo.prosodb", "demo.prosodb-wal", "demo.prosodb-shm", "demo.prosodb-journal"}) {
+        fs::remove(dir / file, ec);
+    }
+    for (const char* folder : {"audio", "mocap", "report"}) fs::remove_all(dir / folder, ec);
+}
+
+class StageClock {
+public:
+    StageClock(DemoResult& result, std::string name) : m_result(result), m_name(std::move(name)) {}
+    void done(std::string summary) {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+        m_result.stages.push_back({m_name, seconds, std::move(summary)});
+    }
+
+private:
+    DemoResult& m_result;
+    std::string m_name;
+    std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+};
+
+std::vector<DemoSession> chosenSessions(const DemoOptions& options) {
+    if (options.sessions.empty()) return thesisSessions();
+    std::vector<DemoSession> out;
+    for (const std::string& name : options.sessions) {
+        auto it = std::find_if(thesisSessions().begin(), thesisSessions().end(),
+                               [&](const DemoSession& s) { return s.name == name; });
+        if (it == thesisSessions().end()) {
+            throw Error(ErrorKind::kInvalidArgument, "demo",
+                        fmt::format("no session {} (the thesis's are normal_1, normal_2, loud, soft, fast, slow)", name));
+        }
+        out.push_back(*it);
+    }
+    return out;
+}
+
+}  // namespace
+
+DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
+    auto report = [&](const std::string& stage, std::size_t done, std::size_t total) {
+        if (progress) progress(stage, done, total);
+    };
+    const std::vector<DemoSession> sessions = chosenSessions(options);
+    std::vector<DemoItem> items = thesisItems();
+    if (options.items > 0 && options.items < items.size()) items.resize(options.items);
+    if (!findFestival()) {
+        throw Error(ErrorKind::kNotFound, "demo",
+                    "Festival is not installed (Debian packages festival, festvox-kallpc16k; scripts/setup.sh installs them)");
+    }
+
+    DemoResult result;
+    fs::create_directories(options.dir);
+    clearPreviousDemo(options.dir);
+    result.corpus = options.dir / "demo.prosodb";
+    result.reportDir = options.dir / "report";
+    db::Corpus corpus = db::Corpus::create(result.corpus);
+
+    StageClock speech(result, "speech (Festival)");
+    for (std::size_t s = 0; s < sessions.size(); ++s) {
+        report("speech", s, sessions.size());
+        schema::Session session;
+        session.name = sessions[s].name;
+        session.speakerName = "kal";
+        session.condition = sessions[s].condition;
+        session.repetition = sessions[s].repetition;
+        corpus.sessions().addSession(session);
+        std::vector<FestivalText> texts;
+        for (const DemoItem& item : items) texts.push_back({item.name, item.text, "thesis Appendix A: " + item.group});
+        FestivalImportOptions festival;
+        festival.session = session.name;
+        festival.speaker = "kal";
+        festival.condition = session.condition;
+        festival.controls = controlsFor(session.condition);
+        festival.mediaDir = options.dir / "audio" / session.name;
+        importFestival(corpus, texts, festival);
+    }
+    const std::vector<schema::Bundle> bundles = corpus.sessions().bundles();
+    result.bundles = bundles.size();
+    speech.done(fmt::format("{} bundles: {} prompts in {} sessions", bundles.size(), items.size(), sessions.size()));
+
+    const fitting::RigDefinition rigDefinition = loadRig("default");
+    const fitting::FaceRig rig(rigDefinition);
+    const fitting::Coarticulation model(loadVisemeTargets("default"));
+    result.stressScale0 = model.table().stressScale[0];
+    result.stressScale1 = model.table().stressScale[1];
+    StageClock mocap(result, "motion capture (SYNTHETIC: coarticulation, default rig, C3D, import, align)");
+    std::vector<std::pair<schema::RowId, std::int64_t>> aligned;  // (aligned take, neutral frames)
+    // Distances between the default rig's markers: mid upper to mid lower lip, nose tip to
+    // chin, mouth corner to mouth corner.
+    const std::vector<fitting::MarkerMeasure> measures = {fitting::parseMarkerMeasure("lip_aperture=sk:MUL,sk:MLL"),
+                                                          fitting::parseMarkerMeasure("jaw_opening=sk:NOSE,sk:CHIN"),
+                                                          fitting::parseMarkerMeasure("mouth_width=sk:LMTH,sk:RMTH")};
+    for (std::size_t b = 0; b < bundles.size(); ++b) {
+        const schema::Bundle& bundle = bundles[b];
+        report("motion capture (synthetic)", b, bundles.size());
+        const std::string where = fmt::format("bundle {}/{}", bundle.sessionName, bundle.name);
+        try {
+            const PhoneLabels phones = readBundlePhones(corpus, bundle.sessionName, bundle.name);
+            checkPhoneLabels(phones, model);
+            SynthMocapOptions synthOptions;
+            synthOptions.condition = corpus.sessions().findSession(bundle.sessionName)->condition;
+            synthOptions.noiseMm = options.noiseMm;
+            synthOptions.seed = options.seed * 7919u + static_cast<unsigned>(b);
+            const SynthMocap synth = synthesiseMocap(rig, model, phones.segments, synthOptions);
+            const fs::path file = options.dir / "mocap" / bundle.sessionName / (bundle.name + ".c3d");
+            fs::create_directories(file.parent_path());
+            writeSyntheticC3d(file, synth);
+            MocapImportOptions import;
+            import.bundle = bundle.name;
+            import.session = bundle.sessionName;
+            import.offset = synth.take.audioOffset;
+            const schema::MocapTake take = importMocap(corpus, file, import);
+            AlignOptions align;
+            align.noiseObject = synth.objectMarkers;
+            align.neutralEnd = synth.neutralFrames;
+            align.fillGaps = 12;
+            const schema::RowId alignedId = alignTake(corpus, take.id, align).take.id;
+            storeTakeMeasures(corpus, alignedId, measures);
+            aligned.emplace_back(alignedId, synth.neutralFrames);
+            ++result.takes;
+        } catch (const Error& e) {
+            throw e.within(where);
+        }
+    }
+    mocap.done(fmt::format("{} synthetic takes at 120 fps, {} mm noise, head motion, dropouts, a rigid object; "
+                           "head motion removed, noise estimated from the object; lip aperture, jaw opening, mouth width",
+                           result.takes, options.noiseMm));
+
+    StageClock fit(result, "calibration and fitting (lm)");
+    for (std::size_t i = 0; i < aligned.size(); ++i) {
+        report("fitting", i, aligned.size());
+        FitOptions fitOptions;
+        fitOptions.calibrate = aligned[i].second > 0;
+        fitOptions.calibrateEnd = aligned[i].second;
+        fitStoredTake(corpus, aligned[i].first, "default", fitOptions);
+        ++result.fits;
+    }
+    fit.done(fmt::format("{} takes calibrated on their neutral stretch and fitted", result.fits));
+
+    StageClock acoustics(result, "F0 and intensity");
+    AnalyseOptions analyse;
+    analyse.jobs = std::max(1, options.jobs);
+    const AnalyseReport analysed = analyseCorpus(corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
+        report("F0 and intensity", done, total);
+    });
+    acoustics.done(fmt::format("{} tracks for {} bundles", analysed.written, analysed.bundles));
+
+    StageClock compare(result, "AH0 vs AH1");
+    report("comparison", 0, 1);
+    ComparisonOptions compareOptions;
+    compareOptions.tracks = {"f0", "intensity", "param:OPEN_JAW", "jaw_opening", "lip_aperture"};
+    result.stress = compareGroups(result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
+    compare.done(fmt::format("{} AH0 and {} AH1 segments", result.stress.groups[0].n, result.stress.groups[1].n));
+    return result;
+}
+
+}  // namespace prosodb::pipeline

@@ -1,0 +1,56 @@
+// app/pipeline/demo.h: builds the demo corpus (the thesis's prosody study) step by step, as a user would.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/pipeline/group_comparison.h"
+
+namespace prosodb::pipeline {
+
+struct DemoOptions {
+    std::filesystem::path dir = "demo";  // Holds demo.prosodb, audio/, mocap/ and report/.
+    std::size_t items = 0;               // The first N prompts of Appendix A; 0: all of them.
+    std::vector<std::string> sessions;   // Names from thesisSessions(); empty: all six.
+    unsigned seed = 1;                   // Motion-capture noise, dropouts and head motion.
+    double noiseMm = 0.2;                // Synthetic marker noise per axis, mm.
+    int jobs = 1;                        // Bundles analysed at once (F0, intensity).
+};
+
+// What one stage did and how long it took (wall clock).
+struct DemoStage {
+    std::string name;
+    double seconds = 0.0;
+    std::string summary;
+};
+
+struct DemoResult {
+    std::filesystem::path corpus;
+    std::filesystem::path reportDir;
+    std::vector<DemoStage> stages;
+    std::size_t bundles = 0;
+    std::size_t takes = 0;  // Synthetic takes imported (their aligned takes not counted).
+    std::size_t fits = 0;
+    Comparison stress;      // "Phoneme == AH0" vs "Phoneme == AH1".
+    double stressScale0 = 0.0;  // The synthesiser's stress factors on unstressed and stressed
+    double stressScale1 = 0.0;  // vowels' deviation from rest: the effect the comparison should find.
+};
+
+// (stage, done, total): called between steps from the calling thread.
+using DemoProgress = std::function<void(const std::string& stage, std::size_t done, std::size_t total)>;
+
+// Replaces what an earlier demo left in `dir` (demo.prosodb, audio/, mocap/, report/; nothing
+// else), then: creates the corpus with the thesis's hierarchy; synthesises every prompt in each
+// session with Festival, the session's speaking condition rendered by Festival's controls;
+// synthesises a motion-capture take per bundle from its Phoneme timings with the default rig
+// (SYNTHETIC, so marked in each C3D and in every message), writes it as C3D and imports it;
+// removes head motion and estimates the noise from the rigid object; calibrates the rig on the
+// take's neutral stretch and fits it (lm); computes F0 and intensity; and compares AH0 with AH1.
+// Each step is its own transaction. kNotFound when Festival is not installed; errors of the
+// steps otherwise, with the bundle they concern.
+DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress = {});
+
+}  // namespace prosodb::pipeline
