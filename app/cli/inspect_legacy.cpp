@@ -40,7 +40,9 @@ json inspectHlb(const fs::path& file) {
     const importers::HlbFile hlb = importers::readHlbFile(file);
     json levels = json::array();
     for (const auto& level : hlb.levels) {
-        levels.push_back({{"level", level.name}, {"header", level.header}, {"items", level.items.size()}});
+        std::string header;
+        for (const std::string& h : level.header) header += (header.empty() ? "" : " ") + h;
+        levels.push_back(level.name + " (" + header + "): " + std::to_string(level.items.size()) + " items");
     }
     std::size_t links = 0;
     for (const auto& line : hlb.links) links += line.to.size();
