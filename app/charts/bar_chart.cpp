@@ -21,12 +21,44 @@ namespace prosodb::charts {
 namespace {
 
 const QColor kErrorBarInk(0x11, 0x11, 0x11);
-// More letters than this in all category labels together and the labels are slanted.
-constexpr std::size_t kUpright = 40;
+// Category labels stand upright while the longest times their number is at most this many
+// letters (about what fits under a 4 inch panel at 9 pt).
+constexpr std::size_t kUpright = 36;
+// More categories than this and their labels stand vertical, a point smaller.
+constexpr std::size_t kManyCategories = 8;
 // Cap length as a fraction of one bar's width.
 constexpr double kCapFraction = 0.4;
 
 }  // namespace
+
+CategoryLabels categoryLabels(const std::vector<std::string>& categories) {
+    CategoryLabels out{categories, {}};
+    if (categories.size() < 2) return out;
+    // The longest prefix ending in ':' and suffix starting with ':' that every name shares.
+    std::string prefix = categories.front().substr(0, categories.front().rfind(':') + 1);
+    std::string suffix;
+    if (const std::size_t colon = categories.front().find(':'); colon != std::string::npos)
+        suffix = categories.front().substr(categories.front().rfind(':'));
+    for (const std::string& c : categories) {
+        while (!prefix.empty() && c.rfind(prefix, 0) != 0) {
+            const std::size_t cut = prefix.rfind(':', prefix.size() - 2);
+            prefix = cut == std::string::npos ? std::string() : prefix.substr(0, cut + 1);
+        }
+        while (!suffix.empty() && (c.size() < suffix.size() || c.compare(c.size() - suffix.size(), suffix.size(), suffix) != 0)) {
+            const std::size_t cut = suffix.find(':', 1);
+            suffix = cut == std::string::npos ? std::string() : suffix.substr(cut);
+        }
+    }
+    std::vector<std::string> stripped;
+    for (const std::string& c : categories) {
+        if (c.size() <= prefix.size() + suffix.size()) return out;  // A name would vanish: keep them whole.
+        stripped.push_back(c.substr(prefix.size(), c.size() - prefix.size() - suffix.size()));
+    }
+    if (prefix.empty() && suffix.empty()) return out;
+    out.labels = std::move(stripped);
+    out.title = prefix.empty() ? "*" + suffix : suffix.empty() ? prefix.substr(0, prefix.size() - 1) : prefix + "*" + suffix;
+    return out;
+}
 
 double barCentre(int category, int group, int groups, double clusterWidth) {
     const double barWidth = clusterWidth / groups;
@@ -41,15 +73,31 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
     auto chart = std::make_unique<QChart>();
     applyChartStyle(*chart, panelTitle(panel.title, panelHasData(panel)));
     auto* xAxis = new QBarCategoryAxis;
-    for (const std::string& c : panel.categories) xAxis->append(toQString(c));
-    xAxis->setLabelsFont(chartFont(kAxisTitlePoints));
+    const CategoryLabels labels = categoryLabels(panel.categories);
+    for (const std::string& c : labels.labels) xAxis->append(toQString(c));
+    xAxis->setTitleText(toQString(labels.title));
+    xAxis->setTitleFont(chartFont(kAxisTitlePoints));
+    xAxis->setTitleBrush(QColor(0x22, 0x22, 0x22));
+    xAxis->setLabelsFont(chartFont(panel.categories.size() > kManyCategories ? kLabelPoints : kAxisTitlePoints));
     xAxis->setLabelsColor(QColor(0x22, 0x22, 0x22));
     xAxis->setLinePen(QPen(QColor(0x22, 0x22, 0x22), 1.0));
     xAxis->setGridLineVisible(false);
-    // Measure names ("param:OPEN_JAW:mid") side by side would be cut short: slant crowded ones.
-    std::size_t letters = 0;
-    for (const std::string& c : panel.categories) letters += c.size();
-    if (letters > kUpright) xAxis->setLabelsAngle(-40);
+    // Qt cuts labels it finds too wide ("intensity:…") even where they fit: draw them whole, and
+    // turn them when the longest, once per category, would crowd the axis.
+    xAxis->setTruncateLabels(false);
+    std::size_t longest = 0;
+    for (const std::string& c : labels.labels) longest = std::max(longest, c.size());
+    if (panel.categories.size() > kManyCategories) {
+        // Qt does not leave room under vertical labels for an axis title: the shared part of
+        // the names goes to the chart title instead.
+        xAxis->setLabelsAngle(-90);
+        xAxis->setTitleText({});
+        if (!labels.title.empty())
+            chart->setTitle(chart->title().isEmpty() ? toQString(labels.title)
+                                                     : chart->title() + QStringLiteral(" (") + toQString(labels.title) + ")");
+    } else if (longest * panel.categories.size() > kUpright) {
+        xAxis->setLabelsAngle(-40);
+    }
     QValueAxis* yAxis = makeValueAxis(panel.yLabel);
     chart->addAxis(xAxis, Qt::AlignBottom);
     chart->addAxis(yAxis, Qt::AlignLeft);

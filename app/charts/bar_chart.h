@@ -5,6 +5,8 @@
 #include <QChart>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/charts/figure.h"
 
@@ -12,6 +14,17 @@ namespace prosodb::charts {
 
 // The fraction of a category's width its cluster of bars takes (Qt's QBarSeries barWidth).
 inline constexpr double kBarClusterWidth = 0.7;
+
+// What the category axis shows: the names with the part every one shares cut off at ':'
+// boundaries, and that part as the axis title ("param:OPEN_JAW:mid", "param:JAW_IN:mid" →
+// "OPEN_JAW", "JAW_IN" titled "param:*:mid"; "f0:mean", "f0:peak" → "mean", "peak" titled "f0").
+// Fewer than two names, nothing shared, or a name that would be left empty: the names whole and
+// no title.
+struct CategoryLabels {
+    std::vector<std::string> labels;
+    std::string title;
+};
+CategoryLabels categoryLabels(const std::vector<std::string>& categories);
 
 // The x position, in category units (category c spans c − 0.5 … c + 0.5), of the centre of
 // group `group`'s bar among `groups` bars in category `category`: where Qt Charts draws it.

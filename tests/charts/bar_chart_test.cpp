@@ -149,16 +149,71 @@ TEST_F(BarChartTest, ShortCategoryLabelsStandUpright) {
     EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), 0);
 }
 
-TEST_F(BarChartTest, ManyLongCategoryLabelsAreSlanted) {
+TEST_F(BarChartTest, CategoryLabelsAreNeverCutShort) {
+    auto chart = charts::buildBarChart(testing::durationPanel());
+    EXPECT_FALSE(chart->axes(Qt::Horizontal).value(0)->truncateLabels());
+}
+
+charts::BarPanel panelWith(const std::vector<std::string>& categories) {
     charts::BarPanel panel;
-    panel.yLabel = "parameter value";
+    panel.yLabel = "value (mm)";
     panel.groups = {{"AH0", {}, {}, {}}};
-    for (const char* name : {"param:OPEN_JAW:mid", "param:JAW_IN:mid", "param:ORB_ORIS:mid", "param:L_RIS:mid"}) {
-        panel.categories.push_back(name);
+    for (const std::string& c : categories) {
+        panel.categories.push_back(c);
         panel.groups[0].mean.push_back(0.5);
     }
-    auto chart = charts::buildBarChart(panel);
+    return panel;
+}
+
+TEST_F(BarChartTest, LongCategoryLabelsAreSlanted) {
+    auto chart = charts::buildBarChart(panelWith({"lip_aperture:peak", "jaw_opening:mid", "mouth_width:peak", "lip_protrusion:mid"}));
     EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), -40);
+}
+
+TEST_F(BarChartTest, ManyCategoryLabelsStandVertical) {
+    std::vector<std::string> names;
+    for (int i = 0; i < 19; ++i) names.push_back("param:P" + std::to_string(i) + ":mid");
+    charts::BarPanel panel = panelWith(names);
+    panel.title = "parameters at the midpoint";
+    auto chart = charts::buildBarChart(panel);
+    EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), -90);
+    // No room for an axis title under vertical labels: the shared part joins the chart title.
+    EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->titleText(), "");
+    EXPECT_EQ(chart->title(), "parameters at the midpoint (param:*:mid)");
+}
+
+TEST_F(BarChartTest, SharedPartsOfMeasureNamesBecomeTheAxisTitle) {
+    auto chart = charts::buildBarChart(panelWith({"param:OPEN_JAW:mid", "param:JAW_IN:mid"}));
+    auto* x = qobject_cast<QBarCategoryAxis*>(chart->axes(Qt::Horizontal).value(0));
+    ASSERT_NE(x, nullptr);
+    EXPECT_EQ(x->categories(), (QStringList{"OPEN_JAW", "JAW_IN"}));
+    EXPECT_EQ(x->titleText(), "param:*:mid");
+}
+
+TEST(CategoryLabelsTest, SharedPrefixIsCutAtAColon) {
+    const auto l = charts::categoryLabels({"f0:mean", "f0:peak"});
+    EXPECT_EQ(l.labels, (std::vector<std::string>{"mean", "peak"}));
+    EXPECT_EQ(l.title, "f0");
+}
+
+TEST(CategoryLabelsTest, SharedSuffixIsCutAtAColon) {
+    const auto l = charts::categoryLabels({"jaw_opening:peak", "lip_aperture:peak"});
+    EXPECT_EQ(l.labels, (std::vector<std::string>{"jaw_opening", "lip_aperture"}));
+    EXPECT_EQ(l.title, "*:peak");
+}
+
+TEST(CategoryLabelsTest, NamesSharingNothingOrOnlyPartOfAWordStayWhole) {
+    EXPECT_EQ(charts::categoryLabels({"vowel", "syllable"}).labels, (std::vector<std::string>{"vowel", "syllable"}));
+    const auto l = charts::categoryLabels({"param:A:mid", "param_b:mid"});
+    EXPECT_EQ(l.labels, (std::vector<std::string>{"param:A", "param_b"}));
+    EXPECT_EQ(l.title, "*:mid");
+    EXPECT_EQ(charts::categoryLabels({"duration"}).title, "");
+}
+
+TEST(CategoryLabelsTest, NameThatWouldVanishKeepsEveryNameWhole) {
+    const auto l = charts::categoryLabels({"f0:mean", "f0:mean"});
+    EXPECT_EQ(l.labels, (std::vector<std::string>{"f0:mean", "f0:mean"}));
+    EXPECT_EQ(l.title, "");
 }
 
 TEST_F(BarChartTest, InvalidPanelIsRefused) {
