@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -179,6 +181,27 @@ TEST_F(CompareTest, TheTableNamesEveryMeasureAndTest) {
     EXPECT_NE(r.out.find("cohens_d"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("-5.477"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("curve f0 (Hz)"), std::string::npos) << r.out;
+}
+
+// The CLI draws with app/charts when it was built with Qt; without it --plot is a plain error.
+TEST_F(CompareTest, PlotWritesAPngAndAnSvgOrSaysItCannot) {
+    for (const std::string name : {"plot.png", "plot.svg"}) {
+        const std::filesystem::path file = dir / name;
+        const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--plot", file.string()});
+        if (r.exitCode == 1 && r.err.find("built without the charts library") != std::string::npos) {
+            GTEST_SKIP() << "this prosodb has no charts library (Qt): " << r.err;
+        }
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        ASSERT_TRUE(std::filesystem::exists(file));
+        std::ifstream in(file, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (name == "plot.png") {
+            EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+        } else {
+            EXPECT_NE(bytes.find("<svg"), std::string::npos);
+            EXPECT_NE(bytes.find("Phone == a"), std::string::npos);  // the legend
+        }
+    }
 }
 
 TEST_F(CompareTest, OneQueryIsAUsageError) {
