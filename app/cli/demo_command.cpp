@@ -83,6 +83,9 @@ void addDemoCommand(CLI::App& app) {
     command->add_option("--items", o->demo.items, "Only the first N prompts of the corpus (0: all 71)")->capture_default_str();
     command->add_option("--sessions", o->demo.sessions, "Only these sessions (normal_1 normal_2 loud soft fast slow)")
         ->delimiter(',');
+    command->add_option("--bundles", o->demo.bundles,
+                        "A large corpus of the same shape instead: N bundles, the prompts repeated over as many "
+                        "sessions as it takes (for benchmarks and the studio's stress tests)");
     command->add_option("--seed", o->demo.seed, "Seed of the synthetic motion capture")->capture_default_str();
     command->add_option("--noise", o->demo.noiseMm, "Synthetic marker noise, mm per axis")
         ->capture_default_str()

@@ -77,7 +77,28 @@ private:
     std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
 };
 
+// The sessions of a large corpus: the thesis's six over and over, numbered on.
+std::vector<DemoSession> largeCorpusSessions(std::size_t bundles, std::size_t prompts) {
+    std::vector<DemoSession> out;
+    const std::size_t count = (bundles + prompts - 1) / prompts;
+    for (std::size_t i = 0; i < count; ++i) {
+        const DemoSession& base = thesisSessions()[i % thesisSessions().size()];
+        const int round = static_cast<int>(i / thesisSessions().size());
+        DemoSession s = base;
+        s.repetition = base.repetition + round * (base.condition == "normal" ? 2 : 1);
+        s.name = fmt::format("{}_{}", base.condition, s.repetition);
+        out.push_back(s);
+    }
+    return out;
+}
+
 std::vector<DemoSession> chosenSessions(const DemoOptions& options) {
+    if (options.bundles > 0) {
+        if (!options.sessions.empty() || options.items > 0) {
+            throw Error(ErrorKind::kInvalidArgument, "demo", "a large corpus (--bundles) takes neither --items nor --sessions");
+        }
+        return largeCorpusSessions(options.bundles, thesisItems().size());
+    }
     if (options.sessions.empty()) return thesisSessions();
     std::vector<DemoSession> out;
     for (const std::string& name : options.sessions) {
@@ -123,7 +144,10 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
         session.repetition = sessions[s].repetition;
         corpus.sessions().addSession(session);
         std::vector<FestivalText> texts;
-        for (const DemoItem& item : items) texts.push_back({item.name, item.text, "thesis Appendix A: " + item.group});
+        for (const DemoItem& item : items) {
+            if (options.bundles > 0 && s * items.size() + texts.size() >= options.bundles) break;
+            texts.push_back({item.name, item.text, "thesis Appendix A: " + item.group});
+        }
         FestivalImportOptions festival;
         festival.session = session.name;
         festival.speaker = "kal";

@@ -15,6 +15,10 @@ struct DemoOptions {
     std::filesystem::path dir = "demo";  // Holds demo.prosodb, audio/, mocap/ and report/.
     std::size_t items = 0;               // The first N prompts of Appendix A; 0: all of them.
     std::vector<std::string> sessions;   // Names from thesisSessions(); empty: all six.
+    // A large corpus of the same shape instead: this many bundles, the prompts repeated in as
+    // many sessions as it takes (conditions in the thesis's order, repetitions counted up).
+    // 0: the thesis's corpus. Excludes `items` and `sessions`.
+    std::size_t bundles = 0;
     unsigned seed = 1;                   // Motion-capture noise, dropouts and head motion.
     double noiseMm = 0.2;                // Synthetic marker noise per axis, mm.
     int jobs = 1;                        // Bundles analysed at once (F0, intensity).

@@ -102,6 +102,16 @@ TEST_F(DemoTest, RunningAgainReplacesThePreviousDemo) {
     s_run = runCli({"demo", dir().string(), "--items", "5", "--sessions", "normal_1,loud", "--no-studio"});
 }
 
+TEST_F(DemoTest, ALargeCorpusHasTheAskedNumberOfBundles) {
+    const auto big = *s_dir / "big";
+    const auto r = runCli({"demo", big.string(), "--bundles", "75", "--seed", "2", "--no-studio"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json i = json::parse(runCli({"info", (big / "demo.prosodb").string(), "--format", "json"}).out);
+    EXPECT_EQ(i["bundles"].size(), 75u);
+    ASSERT_EQ(i["sessions"].size(), 2u);  // 71 prompts, then 4 more in the second session.
+    EXPECT_EQ(i["fits"].size(), 75u);
+}
+
 TEST_F(DemoTest, AnUnknownSessionIsRefused) {
     const auto r = runCli({"demo", (*s_dir / "other").string(), "--sessions", "whispered", "--no-studio"});
     EXPECT_EQ(r.exitCode, 1);
