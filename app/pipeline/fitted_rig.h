@@ -1,0 +1,33 @@
+// app/pipeline/fitted_rig.h: the rig a stored fit was made with, the markers it moves, and the fit's take in that rig's frame.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "db/corpus.h"
+#include "fitting/face_rig.h"
+#include "fitting/rig_fit.h"
+
+namespace prosodb::pipeline {
+
+// The virtual markers some parameter moves by more than 0.001 mm between its bounds (all
+// others at rest): the face, without the head jig or other still markers.
+std::vector<std::size_t> movingMarkers(const fitting::FaceRig& rig);
+
+// A stored rig compiled, with its moving markers.
+struct FittedRig {
+    fitting::FaceRig rig;
+    std::vector<std::size_t> moving;
+};
+
+// Rig `rigId` of the corpus (kNotFound when absent; parse errors of parseRig).
+FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
+
+// The take's markers in the rig's order and frame: mapped by the calibration the fit's
+// settings record (x_rig = scale R x_take + t), unchanged for a fit without calibration.
+// kCorrupt naming the fit when its calibration is malformed.
+fitting::RigObservations fitObservations(db::Corpus& corpus, const fitting::FaceRig& rig, schema::RowId takeId,
+                                         const std::string& fitSettings, schema::RowId fitId);
+
+}  // namespace prosodb::pipeline
