@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -97,7 +98,8 @@ public:
     // (beyond 1 µs), or non-finite times.
     std::vector<RigParameters> scaledTargets(const std::vector<PhoneSegment>& segments, double conditionScale) const;
 
-    // The value at time t (seconds) of the blend over `segments` with their scaled targets.
+    // The value at time t (seconds) of the blend over `segments` with their scaled targets;
+    // the segments must be ones scaledTargets accepted (ordered, not overlapping).
     RigParameters valueAt(const std::vector<PhoneSegment>& segments, const std::vector<RigParameters>& targets,
                           double t) const;
 

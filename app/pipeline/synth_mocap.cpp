@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 constexpr double kRampSeconds = 0.5;       // Head motion fades in over this time after the neutral stretch.
-constexpr double kNeutralMargin = 0.15;    // Seconds before the first speech segment still counted as rest.
+constexpr double kRestTolerance = 0.005;   // Parameter units: a frame this close to rest is neutral.
 
 [[noreturn]] void badOption(const std::string& name, double value, const std::string& range) {
     throw schema::Error(schema::ErrorKind::kInvalidArgument, "synth-mocap",
@@ -100,15 +100,23 @@ SynthMocap synthesiseMocap(const fitting::FaceRig& rig, const fitting::Coarticul
     const std::size_t frames = out.truth.times.size();
     const double start = out.truth.times.front();
 
+    // The neutral stretch: leading frames before the first phoneme whose parameters all lie
+    // within kRestTolerance of rest (the coming phoneme's anticipation ends it early).
     double firstSpeech = segments.back().end;
     for (const auto& s : segments)
         if (model.find(s.label) != &model.table().rest) {
             firstSpeech = s.start;
             break;
         }
-    const double neutralEnd = std::max(0.0, firstSpeech - kNeutralMargin - start);
-    out.neutralFrames = std::min<std::int64_t>(static_cast<std::int64_t>(frames),
-                                               static_cast<std::int64_t>(std::floor(neutralEnd * o.frameRate)) + 1);
+    const fitting::RigParameters rest = rig.clamp(model.table().rest.target);
+    while (out.neutralFrames < static_cast<std::int64_t>(frames)) {
+        const auto f = static_cast<std::size_t>(out.neutralFrames);
+        if (out.truth.times[f] >= firstSpeech) break;
+        bool still = true;
+        for (std::size_t j = 0; j < rest.size(); ++j) still = still && std::abs(out.truth.values[f][j] - rest[j]) <= kRestTolerance;
+        if (!still) break;
+        ++out.neutralFrames;
+    }
 
     const std::vector<std::string>& rigNames = rig.markerNames();
     const std::size_t rigMarkers = rig.markerCount();

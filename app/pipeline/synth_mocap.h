@@ -38,8 +38,9 @@ struct SynthMocap {
     schema::MocapTake take;
     ParamTrajectory truth;                   // The parameters rendered, clamped to the rig's bounds.
     std::vector<std::string> objectMarkers;  // Empty without a reference object.
-    // Leading frames with the head still and the face at rest (no speech segment within 0.15 s):
-    // the stretch for `prosodb align --neutral-end` and `prosodb fit --calibrate 0,N`.
+    // Leading frames before the first phoneme with every parameter within 0.005 of rest; the
+    // head is still during them: the stretch for `prosodb align --neutral-end` and
+    // `prosodb fit --calibrate 0,N`. 0 when the labels start with speech.
     std::int64_t neutralFrames = 0;
     double conditionScale = 1.0;
     std::string description;                 // The note written to the C3D (starts with kSyntheticMark).
