@@ -28,8 +28,10 @@ PhoneLabels readTextGridPhones(const std::filesystem::path& file);
 
 // The Phoneme level of bundle `bundle` (in `session`, or in any session when empty): each
 // item's samples converted with the bundle's rate, start = sampleStart / rate and end =
-// (sampleStart + sampleDur + 1) / rate. kNotFound for an unknown bundle or no Phoneme level,
-// kInvalidArgument when the level has no timed items.
+// (sampleStart + sampleDur + 1) / rate; items of an ITEM level (the thesis's Phoneme above
+// Phonetic) use their derived span (derivedStart, derivedEnd) instead. Items without times
+// are skipped. kNotFound for an unknown bundle or no Phoneme level, kInvalidArgument when the
+// level has no timed items.
 PhoneLabels readBundlePhones(db::Corpus& corpus, const std::string& session, const std::string& bundle);
 
 // An ESPS/EMU .lab file (importers/lab_file.h): each mark ends the segment it labels, the
