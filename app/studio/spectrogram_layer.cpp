@@ -83,7 +83,7 @@ void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& 
     if (generation != m_generation) return;
     m_pending.remove(key);
     for (int f = 0; f < tile.frames; ++f) {
-        for (int b = 0; b < tile.bins; ++b) m_referenceDb = std::max(m_referenceDb, tile.at(f, b) + emphasisDb(b * tile.binHz));
+        for (int b = 0; b < tile.bins; ++b) m_referenceDb = std::max(m_referenceDb, tile.at(f, b) + emphasisDb(tile.firstHz + b * tile.binHz));
     }
     m_tiles.insert(key, Cached{tile, {}, 0.0});
     update();
@@ -95,7 +95,7 @@ QImage SpectrogramLayer::toImage(const SpectrogramTile& tile) const {
     QImage image(tile.frames, tile.bins, QImage::Format_Grayscale8);
     const double floor = m_referenceDb - kDynamicRange;
     for (int b = 0; b < tile.bins; ++b) {
-        const double emphasis = emphasisDb(tile.binHz * b);
+        const double emphasis = emphasisDb(tile.firstHz + tile.binHz * b);
         uchar* line = image.scanLine(tile.bins - 1 - b);
         for (int f = 0; f < tile.frames; ++f) {
             const double v = std::clamp((tile.at(f, b) + emphasis - floor) / kDynamicRange, 0.0, 1.0);
@@ -124,7 +124,7 @@ void SpectrogramLayer::paintContent(QPainter& p) {
         const double x0 = xAt(static_cast<double>(index) * tileSeconds);
         const double x1 = xAt(static_cast<double>(index + 1) * tileSeconds);
         // Below 10 kHz sampling the spectrum stops at Nyquist, under the layer's 5 kHz top.
-        const double top = std::min(1.0, it->tile.bins * it->tile.binHz / kMaxFrequencyHz);
+        const double top = std::min(1.0, (it->tile.firstHz + it->tile.bins * it->tile.binHz) / kMaxFrequencyHz);
         p.drawImage(QRectF(x0, height() * (1 - top), x1 - x0, height() * top), it->image);
     }
 }

@@ -1,5 +1,5 @@
 // app/studio/spectrogram_tile.h: short-time power spectra of a stretch of samples, the unit
-// the spectrogram layer computes in the background (Qt-free, through dsp::RealFft).
+// the spectrogram layer computes in the background (Qt-free, through dsp's Praat spectrogram).
 #pragma once
 
 #include <cstdint>
@@ -16,22 +16,23 @@ struct SpectrogramSettings {
     double maxFrequencyHz = 5000.0;
 };
 
-// frames × bins power values in dB re a full-scale sine's peak (a sine of amplitude 1 at a
-// bin's centre gives about -1 dB there: each bin is the 1-2-1 average of its neighbours'
-// power), row-major by frame, bin 0 = 0 Hz.
+// frames × bins power values in dB re a full-scale sine (a sine of amplitude 1 at a band's
+// centre gives 0 dB there), row-major by frame: Praat's bands (dsp::SpectrogramAnalyser),
+// band b centred at firstHz + b × binHz.
 struct SpectrogramTile {
     std::int64_t firstFrame = 0;
     int frames = 0;
     int bins = 0;
-    double binHz = 0.0;
+    double binHz = 0.0;   // Praat's frequency step.
+    double firstHz = 0.0; // Centre of band 0.
     std::vector<float> db;
     float at(int frame, int bin) const { return db[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(bin)]; }
 };
 
 // Frames k = firstFrame … firstFrame + frameCount - 1, frame k centred at (k + 0.5) × stepSeconds;
-// sample i sits at (i + 0.5) / rateHz; samples outside the signal count as zero. The FFT size
-// is the power of two at or above twice the physical window. kInvalidArgument (schema::Error) for
-// a non-positive rate, step or window, or a negative frame count.
+// sample i sits at (i + 0.5) / rateHz; samples outside the signal count as zero. The window,
+// FFT size and bands are Praat's (docs/dsp.md). kInvalidArgument (schema::Error) for a
+// non-positive rate, step or window, or a negative frame count.
 SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double rateHz, const SpectrogramSettings& settings,
                                        double stepSeconds, std::int64_t firstFrame, int frameCount);
 

@@ -18,7 +18,7 @@ std::vector<float> sine(double hz, double amplitude, double rate, std::size_t n)
     return v;
 }
 
-TEST(SpectrogramTileTest, FullScaleSinePeaksInItsBinWithinTwoDecibelsOfZero) {
+TEST(SpectrogramTileTest, FullScaleSinePeaksInItsBandWithinTwoDecibelsOfZero) {
     const double rate = 20000;
     const std::vector<float> s = sine(1250.0, 1.0, rate, 20000);
     const SpectrogramTile tile = computeSpectrogramTile(s, rate, SpectrogramSettings{}, 0.002, 100, 10);
@@ -28,10 +28,10 @@ TEST(SpectrogramTileTest, FullScaleSinePeaksInItsBinWithinTwoDecibelsOfZero) {
         for (int b = 1; b < tile.bins; ++b) {
             if (tile.at(f, b) > tile.at(f, best)) best = b;
         }
-        EXPECT_NEAR(best * tile.binHz, 1250.0, tile.binHz);
+        EXPECT_NEAR(tile.firstHz + best * tile.binHz, 1250.0, tile.binHz);
         EXPECT_NEAR(tile.at(f, best), 0.0, 2.0);
         // Far from the sine there is (almost) nothing: the Gaussian window's sidelobes are low.
-        EXPECT_LT(tile.at(f, static_cast<int>(4000 / tile.binHz)), -60.0f);
+        EXPECT_LT(tile.at(f, static_cast<int>((4000 - tile.firstHz) / tile.binHz)), -60.0f);
     }
 }
 
@@ -39,7 +39,7 @@ TEST(SpectrogramTileTest, SixDecibelsPerHalvingOfAmplitude) {
     const double rate = 16000;
     const SpectrogramTile loud = computeSpectrogramTile(sine(500, 0.5, rate, 8000), rate, {}, 0.005, 20, 1);
     const SpectrogramTile soft = computeSpectrogramTile(sine(500, 0.25, rate, 8000), rate, {}, 0.005, 20, 1);
-    const int bin = static_cast<int>(std::lround(500 / loud.binHz));
+    const int bin = static_cast<int>(std::lround((500 - loud.firstHz) / loud.binHz));
     EXPECT_NEAR(loud.at(0, bin) - soft.at(0, bin), 20 * std::log10(2.0), 0.01);
 }
 
