@@ -11,6 +11,7 @@
 #include "app/cli/comparison_output.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
+#include "app/pipeline/viseme_library_json.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -69,6 +70,25 @@ std::string stressFinding(const pipeline::DemoResult& r) {
         formatNumber(pair.cohensD, 3));
 }
 
+// What the library's evaluation found, matching stress against the other stress.
+std::string visemeFinding(const pipeline::DemoResult& r) {
+    const auto& m = r.evaluationMatching.overall;
+    const auto& o = r.evaluationOpposite.overall;
+    return fmt::format(
+        "A viseme library per phoneme and stress ({} groups) predicted each of {} words from a library built "
+        "from the other words, through the synthesiser's coarticulation model and the fitted rig. Predicted "
+        "against fitted parameters: RMS {} (vowels from their own stress's group) and {} (from the other "
+        "stress's); against the measured markers: {} mm and {} mm, where the fit itself is {} mm from them.",
+        r.visemes.groups.size(), r.evaluationMatching.words.size(), formatNumber(m.parameterRmsAll, 3),
+        formatNumber(o.parameterRmsAll, 3), formatNumber(m.markerRmsMm, 3), formatNumber(o.markerRmsMm, 3),
+        formatNumber(m.fitMarkerRmsMm, 3));
+}
+
+void writeRows(const fs::path& file, const std::vector<std::vector<std::string>>& rows) {
+    std::ofstream out = openFile(file);
+    for (const auto& row : rows) writeDelimitedLine(out, row, Delimited::kCsv);
+}
+
 }  // namespace
 
 fs::path writeDemoReport(const pipeline::DemoResult& r) {
@@ -92,6 +112,22 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
     files.emplace_back("ah0_vs_ah1.png", "AH0 vs AH1: mean ± sd curves and the measures as bars (PNG)");
     files.emplace_back("ah0_vs_ah1.svg", "the same figure as SVG");
 #endif
+    {
+        std::ofstream out = openFile(r.reportDir / "visemes.json");
+        out << pipeline::visemeLibraryJson(r.visemes).dump(2) << '\n';
+        writeRows(r.reportDir / "visemes.csv", pipeline::visemeLibraryCsvRows(r.visemes));
+        files.emplace_back("visemes.json", "the viseme library per phoneme and stress (docs/viseme-library.md)");
+        files.emplace_back("visemes.csv", "the same library as CSV");
+        std::ofstream matching = openFile(r.reportDir / "visemes_evaluation.json");
+        matching << pipeline::visemeEvaluationJson(r.evaluationMatching).dump(2) << '\n';
+        writeRows(r.reportDir / "visemes_evaluation.csv", pipeline::visemeEvaluationCsvRows(r.evaluationMatching));
+        writeRows(r.reportDir / "visemes_evaluation_opposite_stress.csv",
+                  pipeline::visemeEvaluationCsvRows(r.evaluationOpposite));
+        files.emplace_back("visemes_evaluation.json", "leave-one-word-out errors per word and per phoneme (JSON)");
+        files.emplace_back("visemes_evaluation.csv", "the same as CSV");
+        files.emplace_back("visemes_evaluation_opposite_stress.csv",
+                           "the same with vowels predicted from the other stress's group");
+    }
     {
         std::ofstream out = openFile(r.reportDir / "stages.csv");
         writeDelimitedLine(out, {"stage", "seconds", "summary"}, Delimited::kCsv);
@@ -117,6 +153,7 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
 #ifdef PROSODB_COMPARE_PLOT
     out << "<p><img src=\"ah0_vs_ah1.png\" alt=\"AH0 vs AH1 curves and measures\" style=\"max-width:100%\"></p>\n";
 #endif
+    out << "<h2>Viseme library</h2>\n<p>" << html(visemeFinding(r)) << "</p>\n";
     out << "<h2>Files</h2>\n<ul>\n";
     for (const auto& [file, what] : files) {
         out << fmt::format("<li><a href=\"{0}\">{0}</a>: {1}</li>\n", html(file), html(what));

@@ -7,9 +7,10 @@
 
 namespace prosodb::cli {
 
-// Writes result.reportDir/{index.html, stages.csv, ah0_vs_ah1.csv, ah0_vs_ah1.json} and, in a
-// build with the charts library, ah0_vs_ah1.png and .svg; returns the index page's path. kIo
-// when a file cannot be written.
+// Writes result.reportDir/{index.html, stages.csv, ah0_vs_ah1.csv, ah0_vs_ah1.json, visemes.json,
+// visemes.csv, visemes_evaluation.json, visemes_evaluation.csv,
+// visemes_evaluation_opposite_stress.csv} and, in a build with the charts library,
+// ah0_vs_ah1.png and .svg; returns the index page's path. kIo when a file cannot be written.
 std::filesystem::path writeDemoReport(const pipeline::DemoResult& result);
 
 }  // namespace prosodb::cli

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "app/pipeline/group_comparison.h"
+#include "app/pipeline/viseme_evaluation.h"
+#include "app/pipeline/viseme_library.h"
 
 namespace prosodb::pipeline {
 
@@ -41,6 +43,11 @@ struct DemoResult {
     Comparison stress;      // "Phoneme == AH0" vs "Phoneme == AH1".
     double stressScale0 = 0.0;  // The synthesiser's stress factors on unstressed and stressed
     double stressScale1 = 0.0;  // vowels' deviation from rest: the effect the comparison should find.
+    VisemeLibrary visemes;      // Per phoneme and stress, from every Phoneme of the corpus.
+    // Leave one word out, predicting vowels from the library group of their own stress and
+    // from that of the other stress.
+    VisemeEvaluation evaluationMatching;
+    VisemeEvaluation evaluationOpposite;
 };
 
 // (stage, done, total): called between steps from the calling thread.
@@ -52,7 +59,8 @@ using DemoProgress = std::function<void(const std::string& stage, std::size_t do
 // synthesises a motion-capture take per bundle from its Phoneme timings with the default rig
 // (SYNTHETIC, so marked in each C3D and in every message), writes it as C3D and imports it;
 // removes head motion and estimates the noise from the rigid object; calibrates the rig on the
-// take's neutral stretch and fits it (lm); computes F0 and intensity; and compares AH0 with AH1.
+// take's neutral stretch and fits it (lm); computes F0 and intensity; compares AH0 with AH1;
+// and builds a viseme library per phoneme and stress with its leave-one-word-out evaluation.
 // Each step is its own transaction. kNotFound when Festival is not installed; errors of the
 // steps otherwise, with the bundle they concern.
 DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress = {});

@@ -87,9 +87,18 @@ TEST_F(DemoTest, TheReportShowsTheStressEffectTheSynthesiserPutIn) {
         EXPECT_GT(m["groups"][1]["mean"].get<double>(), m["groups"][0]["mean"].get<double>());
     }
     EXPECT_TRUE(found);
-    for (const char* file : {"ah0_vs_ah1.csv", "stages.csv", "index.html"}) {
+    for (const char* file : {"ah0_vs_ah1.csv", "stages.csv", "index.html", "visemes.json", "visemes.csv",
+                             "visemes_evaluation.json", "visemes_evaluation.csv"}) {
         EXPECT_GT(std::filesystem::file_size(dir() / "report" / file), 100u) << file;
     }
+}
+
+TEST_F(DemoTest, TheReportHasAVisemeLibraryPerPhonemeAndStressAndItsEvaluationPerWord) {
+    const json library = json::parse(readText(dir() / "report" / "visemes.json"));
+    EXPECT_EQ(library["format"], "prosodb-viseme-library");
+    const json evaluation = json::parse(readText(dir() / "report" / "visemes_evaluation.json"));
+    EXPECT_EQ(evaluation["words"].size(), 5u);  // marry, judgment, later, about, become.
+    EXPECT_NE(readText(dir() / "report" / "index.html").find("predicted each of 5 words"), std::string::npos);
 }
 
 TEST_F(DemoTest, RunningAgainReplacesThePreviousDemo) {
