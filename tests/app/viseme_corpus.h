@@ -84,7 +84,8 @@ inline schema::HierarchyDef wordPhonemeHierarchy() {
 }
 
 struct VisemeCorpusOptions {
-    std::vector<std::string> conditions{"soft", "normal", "loud"};  // One session each.
+    std::vector<std::string> conditions{"soft", "normal", "loud"};  // One session each per repetition.
+    int repetitions = 1;        // Sessions "s_<condition>", then "s_<condition>_2" ...
     double noiseMm = 0.05;      // Marker noise of the synthesised takes, per axis.
     bool fitted = true;         // Store a (perfect) fit of every take.
 };
@@ -111,9 +112,11 @@ inline void buildVisemeCorpus(const std::filesystem::path& path, const VisemeCor
     const schema::RowId rigId = corpus.rigs().add(rigRow);
     constexpr double kRate = 16000.0;
     unsigned seed = 1;
+    for (int repetition = 1; repetition <= options.repetitions; ++repetition)
     for (const std::string& condition : options.conditions) {
         schema::Session session;
-        session.name = "s_" + condition;
+        session.name = "s_" + condition + (repetition > 1 ? "_" + std::to_string(repetition) : "");
+        session.repetition = repetition;
         session.condition = condition;
         const schema::RowId sessionId = corpus.sessions().addSession(session);
         for (const auto& [word, phonemes] : visemeTestWords()) {
