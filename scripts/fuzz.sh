@@ -18,6 +18,10 @@ seeds_for() {  # target name -> seed files, one per line
     textgrid) ls "$data"/emu-ae-legacy/*.TextGrid 2>/dev/null ;;
     emudb_config) ls "$data"/emu-ae/ae_emuDB/*_DBconfig.json 2>/dev/null ;;
     emudb_annotation) ls "$data"/emu-ae/ae_emuDB/0000_ses/*_bndl/*_annot.json 2>/dev/null ;;
+    rig_file) ls fitting/rigs/default_rig.json 2>/dev/null ;;
+    lab) ls "$data"/emu-ae-legacy/*.lab "$data"/emu-ae-legacy/*.tone 2>/dev/null ;;
+    hlb) ls "$data"/emu-ae-legacy/*.hlb 2>/dev/null ;;
+    tpl) ls "$data"/emu-ae-legacy/*.tpl 2>/dev/null ;;
     *) ;;
   esac
   ls tests/fuzz/seeds/"$1"/* 2>/dev/null || true

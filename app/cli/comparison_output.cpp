@@ -41,6 +41,19 @@ std::string pCell(double p) {
     return p < 1e-4 ? fmt::format("{:.2e}", p) : formatNumber(p, 4);
 }
 
+#ifdef PROSODB_COMPARE_PLOT
+// A bar panel's title from what its measures share: their unit, or the parameter statistic.
+std::string panelTitle(const std::string& key) {
+    if (key == "param mid") return "parameters at the midpoint";
+    if (key == "param extreme") return "parameters at their extreme";
+    if (key == "Hz") return "F0 measures";
+    if (key == "dB") return "intensity measures";
+    if (key == "ms") return "duration";
+    if (key == "mm") return "distances between markers";
+    return key.empty() ? "measures" : "measures in " + key;
+}
+#endif
+
 }  // namespace
 
 nlohmann::ordered_json comparisonJson(const Comparison& c) {
@@ -187,7 +200,7 @@ charts::ComparisonFigure comparisonFigure(const Comparison& c) {
         if (!panels.count(key)) {
             order.push_back(key);
             charts::BarPanel& panel = panels[key];
-            panel.title = key == "param mid" ? "parameters at the midpoint" : key == "param extreme" ? "parameters at their extreme" : "";
+            panel.title = panelTitle(key);
             panel.yLabel = key.rfind("param", 0) == 0 ? "parameter value" : fmt::format("value ({})", m.unit.empty() ? "-" : m.unit);
             for (const auto& g : c.groups) panel.groups.push_back({g.label, {}, {}, std::nullopt});
         }
