@@ -8,6 +8,7 @@
 
 #include "app/pipeline/viseme_library.h"
 #include "app/pipeline/viseme_library_json.h"
+#include "fitting/rig_fit.h"
 #include "schema/error.h"
 #include "tests/app/viseme_corpus.h"
 #include "tests/support/cli_runner.h"
@@ -131,6 +132,37 @@ TEST_F(VisemeLibraryTest, TheLibraryAsATableHasTheMidpointMeansAsTargets) {
 
 TEST_F(VisemeLibraryTest, AQueryWithoutHitsIsNotFound) {
     EXPECT_THROW(build(VisemeGrouping::kPhoneme, "Phoneme == QQ"), schema::Error);
+}
+
+// A copy of the corpus where s_loud/about has no fit and s_loud/sofa's fit solved no frame.
+TEST_F(VisemeLibraryTest, HitsWithoutAFitAreCountedAndUnsolvedFramesAreMissing) {
+    const auto copy = *dir / "gaps.prosodb";
+    std::filesystem::copy_file(*path, copy, std::filesystem::copy_options::overwrite_existing);
+    {
+        db::Corpus corpus = db::Corpus::open(copy);
+        for (const char* name : {"about", "sofa"}) {
+            const auto bundle = corpus.sessions().findBundle("s_loud", name);
+            ASSERT_TRUE(bundle.has_value());
+            const auto take = corpus.takes().list(bundle->id).front();
+            const auto summary = corpus.fits().list(take.id).front();
+            schema::Fit fit = corpus.fits().get(summary.id);
+            corpus.fits().remove(summary.id);
+            if (std::string(name) == "about") continue;
+            fit.id = 0;
+            std::fill(fit.outcomes.begin(), fit.outcomes.end(), static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers));
+            std::fill(fit.values.begin(), fit.values.end(), std::nan(""));
+            corpus.fits().add(fit);
+        }
+    }
+    pipeline::VisemeLibraryOptions o;
+    o.grouping = VisemeGrouping::kPhonemeStress;
+    const auto lib = pipeline::buildVisemeLibrary(copy, o);
+    EXPECT_EQ(lib.hitsWithoutFit, 6u);  // about's 4 phonemes and 2 pauses.
+    const auto& ah0 = group(lib, "AH0");
+    EXPECT_EQ(ah0.n, 11u);               // about/loud is out, sofa/loud is in ...
+    EXPECT_EQ(ah0.midpoint[0].n, 10u);   // ... without values.
+    EXPECT_EQ(ah0.covarianceN, 10u);
+    EXPECT_NEAR(ah0.midpoint[0].mean, 0.32 * (4 * 0.9 + 4 * 1.0 + 2 * 1.1) / 10, 0.002);
 }
 
 TEST(VisemeLibraryUnfitted, ACorpusWithoutFitsSaysToRunFit) {
