@@ -22,6 +22,9 @@ seeds_for() {  # target name -> seed files, one per line
     lab) ls "$data"/emu-ae-legacy/*.lab "$data"/emu-ae-legacy/*.tone 2>/dev/null ;;
     hlb) ls "$data"/emu-ae-legacy/*.hlb 2>/dev/null ;;
     tpl) ls "$data"/emu-ae-legacy/*.tpl 2>/dev/null ;;
+    cmu_dictionary)  # The head of Debian's festlex-cmu dictionary (the whole is over -max_len).
+      cmu=/usr/share/festival/dicts/cmu/cmudict-0.4.out
+      if [ -f "$cmu" ]; then head -c 60000 "$cmu" >"$work/cmudict-head.out"; echo "$work/cmudict-head.out"; fi ;;
     *) ;;
   esac
   ls tests/fuzz/seeds/"$1"/* 2>/dev/null || true

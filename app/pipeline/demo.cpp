@@ -39,7 +39,7 @@ importers::FestivalControls controlsFor(const std::string& condition) {
     importers::FestivalControls c;
     c.voice = "kal_diphone";
     if (condition == "loud") {
-        c.gain = 1.8;
+        c.gain = 1.35;  // kal_diphone clips (Festival clamps at ±32766) from about 1.4.
         c.f0Mean = 125.0;
         c.f0Range = 22.0;
     } else if (condition == "soft") {

@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -107,6 +109,18 @@ void MainWindow::buildMenus() {
     narrow->setCheckable(true);
     connect(narrow, &QAction::toggled, this, [this](bool on) {
         if (m_signal->spectrogram()) m_signal->spectrogram()->setNarrowBand(on);
+    });
+    view->addAction(tr("&Curves…"), this, [this] {
+        QStringList current;
+        for (const std::string& p : m_signal->curvePatterns()) current << QString::fromStdString(p);
+        bool ok = false;
+        const QString text = QInputDialog::getText(
+            this, tr("Curves"), tr("Tracks to draw, comma-separated (f0, intensity, param:*, *.lip_aperture, marker…):"),
+            QLineEdit::Normal, current.join(QStringLiteral(", ")), &ok);
+        if (!ok) return;
+        std::vector<std::string> patterns;
+        for (const QString& p : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) patterns.push_back(p.trimmed().toStdString());
+        m_signal->setCurvePatterns(std::move(patterns));
     });
     view->addSeparator();
     view->addAction(tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))->setEnabled(false);

@@ -14,6 +14,11 @@
 namespace prosodb::studio {
 
 bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* error) {
+    if (!options.curves.isEmpty()) {
+        std::vector<std::string> patterns;
+        for (const QString& p : options.curves) patterns.push_back(p.trimmed().toStdString());
+        window.signalView()->setCurvePatterns(std::move(patterns));
+    }
     if (options.corpus.isEmpty()) return true;
     if (!window.openCorpus(options.corpus.toStdString(), false)) {
         *error = window.errorMessage();

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "app/studio/audio_player.h"
+#include "app/studio/curve_choice.h"
 #include "app/studio/spectrogram_layer.h"
 #include "app/studio/tier_layer.h"
 #include "app/studio/time_ruler.h"
@@ -64,6 +65,14 @@ SignalView::SignalView(QWidget* parent)
 
 SignalView::~SignalView() = default;
 
+const std::vector<std::string> SignalView::kDefaultCurves = {"f0", "intensity", "*.lip_aperture", "*.jaw_opening",
+                                                             "param:OPEN_JAW", "param:ORB_ORIS"};
+
+void SignalView::setCurvePatterns(std::vector<std::string> patterns) {
+    m_curvePatterns = std::move(patterns);
+    if (m_data) setBundle(*m_data);
+}
+
 void SignalView::clearLayers() {
     for (QWidget* w : m_owned) delete w;
     m_owned.clear();
@@ -108,17 +117,9 @@ void SignalView::setBundle(BundleData bundleData) {
     m_spectrogram = new SpectrogramLayer(&m_axis);
     add(m_spectrogram);
     m_spectrogram->setSignal(m_pyramid, rate);
-    const struct {
-        const char* name;
-        QColor colour;
-        double gap;
-    } kCurves[] = {{"f0", QColor(20, 110, 200), 0.0}, {"intensity", QColor(200, 120, 20), NAN}};
-    for (const auto& curve : kCurves) {
-        if (const schema::Track* t = d.track(curve.name)) {
-            auto* layer = new TrackLayer(&m_axis, *t, 0, curve.colour, curve.gap);
-            m_tracks.push_back(layer);
-            add(layer);
-        }
+    for (TrackLayer* layer : makeCurveLayers(&m_axis, d.tracks, chooseCurves(availableCurves(d.tracks), m_curvePatterns))) {
+        m_tracks.push_back(layer);
+        add(layer);
     }
     // ITEM levels above the levels that carry time, each group in definition order.
     for (bool timed : {false, true}) {

@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/studio/bundle_data.h"
@@ -33,6 +34,13 @@ public:
 
     // Replaces the layers with the bundle's and shows all of it.
     void setBundle(BundleData bundleData);
+
+    // Which of the bundle's tracks are drawn as curves (curve_choice.h patterns: "f0",
+    // "param:*", "*.lip_aperture"); the default is kDefaultCurves. Re-lays the open bundle.
+    void setCurvePatterns(std::vector<std::string> patterns);
+    const std::vector<std::string>& curvePatterns() const { return m_curvePatterns; }
+    // F0 and intensity, the derived lip and jaw measures, and the fitted jaw opening and lip rounding.
+    static const std::vector<std::string> kDefaultCurves;
     void clear();
     const BundleData* bundle() const { return m_data.get(); }
 
@@ -71,6 +79,7 @@ private:
     WaveformLayer* m_waveform = nullptr;
     SpectrogramLayer* m_spectrogram = nullptr;
     std::vector<TrackLayer*> m_tracks;
+    std::vector<std::string> m_curvePatterns = kDefaultCurves;
     std::vector<TierLayer*> m_tiers;
     std::vector<QWidget*> m_owned;  // Every layer below the ruler, deleted on clear.
     AudioPlayer* m_player;

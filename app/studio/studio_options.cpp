@@ -21,7 +21,11 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     const QCommandLineOption open(QStringLiteral("open"), QStringLiteral("Open this bundle (session/bundle or name); with --query, the first hit's otherwise."), QStringLiteral("BUNDLE"));
     const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("What --screenshot renders: main, signal, results or browser."), QStringLiteral("NAME"));
     const QCommandLineOption timings(QStringLiteral("timings"), QStringLiteral("Print the corpus open and query times (ms) to stderr."));
-    parser.addOptions({screenshot, size, query, open, view, timings});
+    const QCommandLineOption curves(QStringLiteral("curves"),
+                                    QStringLiteral("Curves the signal view draws, comma-separated patterns over its "
+                                                   "tracks: f0, intensity, param:*, *.lip_aperture ..."),
+                                    QStringLiteral("PATTERNS"));
+    parser.addOptions({screenshot, size, query, open, view, timings, curves});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -41,6 +45,7 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     o.query = parser.value(query);
     o.open = parser.value(open);
     o.timings = parser.isSet(timings);
+    if (parser.isSet(curves)) o.curves = parser.value(curves).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (parser.isSet(size)) {
         static const QRegularExpression kSize(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$"));
         const QRegularExpressionMatch m = kSize.match(parser.value(size));

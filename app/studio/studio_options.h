@@ -9,8 +9,8 @@
 
 namespace prosodb::studio {
 
-// prosodb-studio [CORPUS] [--screenshot FILE.png [--size WxH] [--query EQL] [--open BUNDLE]
-// [--view NAME]] [--timings]
+// prosodb-studio [CORPUS] [--curves PATTERNS] [--screenshot FILE.png [--size WxH] [--query EQL]
+// [--open BUNDLE] [--view NAME]] [--timings]
 struct StudioOptions {
     QString corpus;       // Empty: start without one.
     QString screenshot;   // Render to this PNG offscreen and exit.
@@ -19,6 +19,9 @@ struct StudioOptions {
     QString open;         // "session/bundle" or a bundle name; default with --query: the first hit.
     QString view = QStringLiteral("main");  // main, signal, results or browser.
     bool timings = false; // Print how long opening the corpus and the query took, to stderr.
+    // The signal view's curves (curve_choice.h patterns, comma-separated on the command line);
+    // empty: SignalView::kDefaultCurves.
+    QStringList curves;
 };
 
 // The view names --view takes.

@@ -78,3 +78,47 @@ TEST_F(SignalViewTest, PlaybackWithoutAudioIsRefused) {
 
 }  // namespace
 }  // namespace prosodb::studio
+
+namespace prosodb::studio {
+namespace {
+
+// A bundle of one second with F0, a lip-aperture measure and two fitted parameters.
+BundleData bundleWithCurves() {
+    BundleData d;
+    d.bundle.name = "b";
+    d.bundle.sessionName = "s";
+    d.bundle.sampleRate = 16000;
+    d.bundle.samples = 16000;
+    d.mono.assign(16000, 0.0f);
+    auto track = [](const std::string& name, const std::string& algorithm) {
+        schema::Track t;
+        t.name = name;
+        t.algorithm = algorithm;
+        t.frameRate = 100;
+        t.values.assign(100, 1.0);
+        return t;
+    };
+    d.tracks = {track("f0", "praat-ac"), track("take-aligned.lip_aperture", "mocap-distance"),
+                track("param:OPEN_JAW", "rig-fit-lm"), track("param:L_ZYG", "rig-fit-lm")};
+    return d;
+}
+
+TEST(SignalViewCurvesTest, TheDefaultCurvesShowF0TheMeasuresAndTheJawOpeningButNotEveryParameter) {
+    testing::ensureQtApp();
+    SignalView view;
+    view.setBundle(bundleWithCurves());
+    ASSERT_EQ(view.trackLayers().size(), 3u);  // f0, the lip aperture, OPEN_JAW; not L_ZYG.
+}
+
+TEST(SignalViewCurvesTest, ChosenPatternsReLayTheOpenBundle) {
+    testing::ensureQtApp();
+    SignalView view;
+    view.setBundle(bundleWithCurves());
+    view.setCurvePatterns({"param:*"});
+    EXPECT_EQ(view.trackLayers().size(), 2u);
+    view.setCurvePatterns({"nothing"});
+    EXPECT_TRUE(view.trackLayers().empty());
+}
+
+}  // namespace
+}  // namespace prosodb::studio
