@@ -62,7 +62,10 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         for (const std::string& name : take.markerNames)
             if (rigMarker(name)) pairs.emplace_back(name, name);
     std::vector<Eigen::Vector3d> from, to;
-    for (const auto& [rigSide, captureName] : pairs) {
+    for (const auto& pair : pairs) {
+        // Named, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+        const std::string& rigSide = pair.first;
+        const std::string& captureName = pair.second;
         std::string virtualName = rigSide;
         if (!rigMarker(rigSide)) {
             auto role = std::find_if(rig.landmarks.begin(), rig.landmarks.end(),
