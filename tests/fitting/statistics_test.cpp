@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "fitting/statistics.h"
@@ -163,6 +165,31 @@ TEST(StatisticsTest, TinyPValuesKeepTheirPrecision) {
     const double t = 1e4;
     const double s = std::sqrt(t * t + 2);
     EXPECT_NEAR(twoSidedTP(t, 2.0) / (2 / (s * (s + t))), 1.0, 1e-9);
+}
+
+// With no effect (both groups from one normal distribution, unequal sizes), Welch's p is
+// uniform on [0, 1]: over 4,000 seeded repetitions the Kolmogorov–Smirnov distance to the uniform
+// stays below its 1 % critical value 1.63 / √4000 = 0.026, and 5 % ± 1 % of the p values fall below
+// 0.05. A p computed from the wrong df or a one-sided tail would fail both.
+TEST(StatisticsTest, WelchPValuesOfGroupsWithNoEffectAreUniform) {
+    std::mt19937 random(20261212);
+    std::normal_distribution<double> value(100.0, 15.0);
+    std::vector<double> ps;
+    for (int r = 0; r < 4000; ++r) {
+        std::vector<double> a(12), b(30);
+        for (double& v : a) v = value(random);
+        for (double& v : b) v = value(random);
+        ps.push_back(welchTest(summarise(a), summarise(b)).p);
+    }
+    std::sort(ps.begin(), ps.end());
+    double ks = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double n = static_cast<double>(ps.size());
+        ks = std::max({ks, std::fabs(ps[i] - static_cast<double>(i) / n), std::fabs(ps[i] - static_cast<double>(i + 1) / n)});
+    }
+    EXPECT_LT(ks, 1.63 / std::sqrt(4000.0));
+    const auto below = std::count_if(ps.begin(), ps.end(), [](double p) { return p < 0.05; });
+    EXPECT_NEAR(static_cast<double>(below) / 4000.0, 0.05, 0.01);
 }
 
 }  // namespace
