@@ -33,8 +33,11 @@ void addMocap(CLI::App& import) {
     command->callback([options] {
         db::Corpus corpus = db::Corpus::open(options->corpus);
         const schema::MocapTake take = pipeline::importMocap(corpus, options->file, options->import);
-        std::cerr << fmt::format("imported take {} (id {}): {} markers, {} frames at {} Hz\n", take.name, take.id,
-                                 take.markerCount(), take.frames, take.frameRate);
+        std::cerr << fmt::format("imported take {} (id {}): {} markers, {} frames at {} Hz{}\n", take.name, take.id,
+                                 take.markerCount(), take.frames, take.frameRate,
+                                 take.settings.find("\"synthetic\"") != std::string::npos
+                                     ? "; SYNTHETIC motion capture (made by prosodb synth-mocap)"
+                                     : "");
         std::cout << take.id << '\n';
     });
 }

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "app/cli/inspectors.h"
+#include "app/pipeline/synth_mocap.h"
 #include "importers/c3d_reader.h"
 #include "importers/file_hash.h"
 #include "importers/trc_file.h"
@@ -59,6 +60,8 @@ json inspectC3d(const std::filesystem::path& file) {
     }
     summary["size"] = std::filesystem::file_size(file);
     summary["sha256"] = importers::sha256File(file);
+    // A take made by prosodb synth-mocap says so in its point descriptions.
+    if (auto note = pipeline::syntheticNote(d)) summary["synthetic"] = *note;
     return summary;
 }
 

@@ -1,10 +1,13 @@
 // app/pipeline/import_mocap.cpp: read, convert to mm, store.
 #include "app/pipeline/import_mocap.h"
 
+#include "app/pipeline/synth_mocap.h"
+
 #include <cmath>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "db/session_store.h"
 #include "db/take_store.h"
@@ -39,6 +42,8 @@ schema::MocapTake readMocapFile(const std::filesystem::path& file) {
     std::string units;
     if (importers::looksLikeC3d(file)) {
         importers::C3dData d = importers::readC3d(file);
+        // prosodb synth-mocap's takes stay marked as synthetic in the corpus.
+        if (auto note = syntheticNote(d)) take.settings = nlohmann::json{{"synthetic", *note}}.dump();
         take.frameRate = d.frameRate;
         take.frames = d.frames;
         take.markerNames = std::move(d.labels);

@@ -52,6 +52,14 @@ TEST_F(DemoTest, SaysThatItsMotionCaptureIsSyntheticAndWhereTheReportIs) {
     EXPECT_NE(readText(dir() / "report" / "index.html").find("motion capture of this corpus is SYNTHETIC"), std::string::npos);
 }
 
+TEST_F(DemoTest, ItsMotionCaptureFilesSayTheyAreSynthetic) {
+    const auto r = runCli({"inspect", (dir() / "mocap" / "normal_1" / "ws_marry.c3d").string(), "--format", "json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json summary = json::parse(r.out);
+    ASSERT_TRUE(summary.contains("synthetic")) << r.out;
+    EXPECT_EQ(summary["synthetic"].get<std::string>().rfind("SYNTHETIC", 0), 0u);
+}
+
 TEST_F(DemoTest, SessionsCarryTheirConditionsAndEachHasEveryPrompt) {
     const json i = info();
     ASSERT_EQ(i["sessions"].size(), 2u);
