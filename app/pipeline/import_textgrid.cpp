@@ -185,7 +185,10 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
         }
         return nullptr;
     };
-    for (const auto& [tier, target] : attributeTiers) {
+    for (const auto& entry : attributeTiers) {
+        // Named, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+        const auto& tier = entry.first;
+        const auto& target = entry.second;
         auto& items = byLevel[target.level];
         auto label = [&](std::int64_t mid, const std::string& text) {
             if (Placed* p = containing(items, mid)) p->item.labels.push_back({target.attribute, text});
