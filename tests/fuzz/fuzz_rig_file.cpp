@@ -1,0 +1,15 @@
+// tests/fuzz/fuzz_rig_file.cpp: rig files (JSON: head frame, jaw, muscles, bounds, virtual
+// markers), parsed and validated, then written back and parsed again.
+#include <string>
+
+#include "app/pipeline/rig_file.h"
+#include "tests/fuzz/fuzz_target.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    prosodb::fuzz::expectOnlyErrors([&] {
+        const auto rig = prosodb::pipeline::parseRig(std::string(prosodb::fuzz::text(data, size)), "fuzz.json");
+        // A rig the parser accepted must survive its own writer.
+        prosodb::pipeline::parseRig(prosodb::pipeline::rigToJson(rig), "fuzz-again.json");
+    });
+    return 0;
+}
