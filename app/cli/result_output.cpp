@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 
 namespace prosodb::cli {
@@ -13,24 +14,6 @@ namespace {
 
 std::string optionalNumber(const std::optional<double>& v) { return v ? formatNumber(*v) : "NA"; }
 std::string optionalInt(const std::optional<std::int64_t>& v) { return v ? std::to_string(*v) : "NA"; }
-
-std::string csvField(const std::string& cell) {
-    if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
-    std::string quoted = "\"";
-    for (char c : cell) {
-        if (c == '"') quoted += '"';
-        quoted += c;
-    }
-    return quoted + '"';
-}
-
-// TSV has no quoting: tabs and line breaks inside a label become spaces.
-std::string tsvField(std::string cell) {
-    for (char& c : cell) {
-        if (c == '\t' || c == '\n' || c == '\r') c = ' ';
-    }
-    return cell;
-}
 
 }  // namespace
 
@@ -97,17 +80,9 @@ void printResults(std::ostream& out, const db::eql::ResultList& rows, ResultForm
     }
     case ResultFormat::kCsv:
     case ResultFormat::kTsv: {
-        const bool csv = format == ResultFormat::kCsv;
-        const char sep = csv ? ',' : '\t';
-        auto line = [&](const std::vector<std::string>& cells) {
-            for (std::size_t i = 0; i < cells.size(); ++i) {
-                if (i) out << sep;
-                out << (csv ? csvField(cells[i]) : tsvField(cells[i]));
-            }
-            out << '\n';
-        };
-        line(columns);
-        for (const db::eql::ResultRow& r : rows) line(resultCells(r));
+        const Delimited kind = format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
+        writeDelimitedLine(out, columns, kind);
+        for (const db::eql::ResultRow& r : rows) writeDelimitedLine(out, resultCells(r), kind);
         return;
     }
     case ResultFormat::kTable: {
