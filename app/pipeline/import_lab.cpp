@@ -53,17 +53,10 @@ schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::s
         throw Error(ErrorKind::kNotFound, file.string(),
                     fmt::format("session {} has no bundle {} and there is no audio {} to make one", sessionName, name, media.string()));
     }
-    const schema::AudioInfo info = importers::readAudioInfo(media);
-    schema::Bundle b;
+    std::vector<std::uint8_t> unused;
+    schema::Bundle b = bundleFromMedia(media, corpus.mediaRoot(), false, unused);
     b.sessionId = session;
     b.name = name;
-    b.sampleRate = info.sampleRate;
-    b.samples = info.frames;
-    b.channels = info.channels;
-    b.media.format = info.format;
-    b.media.size = static_cast<std::int64_t>(fs::file_size(media));
-    b.media.sha256 = importers::sha256File(media);
-    b.media.path = corpusMediaPath(media, corpus.mediaRoot());
     b.id = corpus.sessions().addBundle(b);
     created = true;
     return b;

@@ -35,26 +35,6 @@ void checkCompatible(const schema::HierarchyDef& corpus, const schema::Hierarchy
     }
 }
 
-schema::Bundle bundleFromMedia(const fs::path& media, const fs::path& corpusRoot, bool embed, std::vector<std::uint8_t>& bytes) {
-    const schema::AudioInfo info = importers::readAudioInfo(media);
-    schema::Bundle b;
-    b.sampleRate = info.sampleRate;
-    b.samples = info.frames;
-    b.channels = info.channels;
-    b.media.format = info.format;
-    b.media.embedded = embed;
-    if (embed) {
-        bytes = importers::readFileBytes(media);
-        b.media.size = static_cast<std::int64_t>(bytes.size());
-        b.media.sha256 = importers::sha256(bytes);
-    } else {
-        b.media.size = static_cast<std::int64_t>(fs::file_size(media));
-        b.media.sha256 = importers::sha256File(media);
-        b.media.path = corpusMediaPath(media, corpusRoot);
-    }
-    return b;
-}
-
 std::string searched(const importers::LegacyDatabaseLayout& layout, const LegacyEmuImportOptions& options) {
     std::string out;
     for (const fs::path& d : options.mediaDirs) out += d.string() + ", ";

@@ -1,6 +1,8 @@
 // app/pipeline/import_textgrid.cpp: tiers to levels, intervals to samples, containment to links.
 #include "app/pipeline/import_textgrid.h"
 
+#include "app/pipeline/media_check.h"
+
 #include <cmath>
 #include <map>
 #include <optional>
@@ -101,19 +103,10 @@ schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::s
                     fmt::format("session {} has no bundle {} and there is no audio {} (give it with --audio)", sessionName, name,
                                 media.string()));
     }
-    const schema::AudioInfo info = importers::readAudioInfo(media);
-    schema::Bundle b;
+    std::vector<std::uint8_t> unused;
+    schema::Bundle b = bundleFromMedia(media, corpus.mediaRoot(), false, unused);
     b.sessionId = session;
     b.name = name;
-    b.sampleRate = info.sampleRate;
-    b.samples = info.frames;
-    b.channels = info.channels;
-    b.media.format = info.format;
-    b.media.size = static_cast<std::int64_t>(fs::file_size(media));
-    b.media.sha256 = importers::sha256File(media);
-    const fs::path absolute = fs::weakly_canonical(fs::absolute(media), ec);
-    const fs::path relative = absolute.lexically_relative(fs::weakly_canonical(corpus.mediaRoot(), ec));
-    b.media.path = relative.empty() ? absolute.string() : relative.generic_string();
     b.id = corpus.sessions().addBundle(b);
     created = true;
     return b;

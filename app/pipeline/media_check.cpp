@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "importers/audio_file.h"
 #include "importers/file_hash.h"
 
 namespace prosodb::pipeline {
@@ -29,6 +30,27 @@ std::string corpusMediaPath(const fs::path& file, const fs::path& root) {
     const fs::path relative = absolute.lexically_relative(base);
     if (relative.empty() || ec) return absolute.string();
     return relative.generic_string();
+}
+
+schema::Bundle bundleFromMedia(const fs::path& media, const fs::path& corpusRoot, bool embed,
+                               std::vector<std::uint8_t>& bytes) {
+    const schema::AudioInfo info = importers::readAudioInfo(media);
+    schema::Bundle b;
+    b.sampleRate = info.sampleRate;
+    b.samples = info.frames;
+    b.channels = info.channels;
+    b.media.format = info.format;
+    b.media.embedded = embed;
+    if (embed) {
+        bytes = importers::readFileBytes(media);
+        b.media.size = static_cast<std::int64_t>(bytes.size());
+        b.media.sha256 = importers::sha256(bytes);
+    } else {
+        b.media.size = static_cast<std::int64_t>(fs::file_size(media));
+        b.media.sha256 = importers::sha256File(media);
+        b.media.path = corpusMediaPath(media, corpusRoot);
+    }
+    return b;
 }
 
 MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, bool hash) {

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "db/corpus.h"
 #include "schema/session.h"
@@ -24,6 +25,12 @@ MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, b
 // How a bundle refers to a media file: relative to the corpus folder `root` (so corpus and
 // recordings can move together), or absolute when no relative path exists.
 std::string corpusMediaPath(const std::filesystem::path& file, const std::filesystem::path& root);
+
+// A bundle for the audio file `media` (rate, samples, channels, format, size, SHA-256), its
+// path relative to `corpusRoot`, or with `embed` its bytes put in `bytes` for addBundle.
+// Session and name are left to the caller. kIo / kParse / kUnsupported as readAudioInfo fails.
+schema::Bundle bundleFromMedia(const std::filesystem::path& media, const std::filesystem::path& corpusRoot,
+                               bool embed, std::vector<std::uint8_t>& bytes);
 
 // "ok", "embedded", "missing", "size changed", "content changed".
 const char* mediaStateName(MediaState state);
