@@ -194,7 +194,8 @@ SampledTrack TrackSource::parameterTrack(schema::RowId bundleId, const TrackSpec
         throw Error(ErrorKind::kNotFound, bundleName(bundleId),
                     fmt::format("has {} for track {} (run prosodb fit first)", what, spec.text));
     }
-    const schema::Fit fit = m_corpus.fits().get(chosen->id);
+    if (!m_lastFit || m_lastFit->id != chosen->id) m_lastFit = m_corpus.fits().get(chosen->id);
+    const schema::Fit& fit = *m_lastFit;
     if (parameter >= fit.parameters) {
         throw Error(ErrorKind::kCorrupt, fmt::format("fit {}", fit.id), fmt::format("has {} parameters, not {}", fit.parameters, spec.name));
     }

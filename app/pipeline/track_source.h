@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "db/corpus.h"
+#include "schema/fit.h"
 #include "schema/session.h"
 
 namespace prosodb::pipeline {
@@ -91,6 +92,9 @@ private:
     db::Corpus& m_corpus;
     std::map<std::pair<schema::RowId, std::string>, SampledTrack> m_cache;
     std::size_t m_cachedValues = 0;
+    // The fit read last: its 19 parameters are asked for one after another, and a fit is
+    // written once, so its id names its values.
+    std::optional<schema::Fit> m_lastFit;
 };
 
 }  // namespace prosodb::pipeline
