@@ -1,4 +1,4 @@
-// db/annotation_editor.cpp: edits as before/after item states, applied through writeAnnotation.
+// db/annotation_editor.cpp: edits as before/after item states, replayed and written whole.
 #include "db/annotation_editor.h"
 
 #include <fmt/format.h>
@@ -10,12 +10,15 @@
 #include "db/corpus.h"
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
+#include "db/internal/edit_state.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
 #include "schema/error.h"
 
 namespace prosodb::db {
 
+using internal::absentState;
+using internal::itemState;
 using nlohmann::json;
 using schema::Error;
 using schema::ErrorKind;
@@ -27,30 +30,13 @@ namespace {
 constexpr std::int64_t kMinSampleDur = 1;
 constexpr std::size_t kAllEntries = std::numeric_limits<std::int64_t>::max();
 
-json itemState(const schema::Item& item) {
-    json state{{"level", item.level}, {"id", item.localId}};
-    if (item.sampleStart) state["start"] = *item.sampleStart;
-    if (item.sampleDur) state["dur"] = *item.sampleDur;
-    if (item.samplePoint) state["point"] = *item.samplePoint;
-    json labels = json::object();
-    for (const auto& l : item.labels) labels[l.attribute] = l.value;
-    state["labels"] = labels;
-    return state;
-}
-
-void setState(schema::Item& item, const json& state) {
-    item.sampleStart = state.contains("start") ? std::optional(state["start"].get<std::int64_t>()) : std::nullopt;
-    item.sampleDur = state.contains("dur") ? std::optional(state["dur"].get<std::int64_t>()) : std::nullopt;
-    item.samplePoint = state.contains("point") ? std::optional(state["point"].get<std::int64_t>()) : std::nullopt;
-    item.labels.clear();
-    for (const auto& [attribute, value] : state["labels"].items()) {
-        item.labels.push_back({attribute, value.get<std::string>()});
-    }
-}
-
 std::string bundleName(Corpus& corpus, RowId bundleId) {
     const schema::Bundle b = corpus.sessions().bundle(bundleId);
     return fmt::format("{}/{}", b.sessionName, b.name);
+}
+
+std::string itemWhere(Corpus& corpus, RowId bundleId, const std::string& level, std::int64_t localId) {
+    return fmt::format("{}: {} item {}", bundleName(corpus, bundleId), level, localId);
 }
 
 schema::Item* findItem(schema::Annotation& a, const std::string& level, std::int64_t localId,
@@ -73,40 +59,62 @@ std::vector<schema::Item*> levelItems(schema::Annotation& a, const std::string& 
     return out;
 }
 
-schema::LevelDef levelDef(Corpus& corpus, const std::string& level, const std::string& where) {
+// The level's definition, refused unless it has the given type (what `edit` says it needs).
+schema::LevelDef levelOfType(Corpus& corpus, const std::string& level, schema::LevelType type,
+                             const std::string& edit, const std::string& where) {
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
-    auto it = std::find_if(def.levels.begin(), def.levels.end(), [&](const auto& l) { return l.name == level; });
-    if (it == def.levels.end()) {
-        throw Error(ErrorKind::kNotFound, where, fmt::format("no level {}", level));
+    const schema::LevelDef* found = def.findLevel(level);
+    if (!found) throw Error(ErrorKind::kNotFound, where, fmt::format("no level {}", level));
+    if (found->type != type) {
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("{} only on {} levels; {} is {}", edit, schema::levelTypeName(type), level,
+                                schema::levelTypeName(found->type)));
     }
-    return *it;
+    return *found;
 }
 
-// Checks that each item of `expected` is in that state now, then sets the states of `target`
-// and writes the annotation back (which validates it whole).
-void applyStates(Corpus& corpus, RowId bundleId, const json& expected, const json& target, const std::string& where) {
-    schema::Annotation a = corpus.hierarchy().readAnnotation(bundleId);
-    for (const auto& state : expected) {
-        schema::Item* item = findItem(a, state["level"], state["id"], where);
-        if (itemState(*item) != state) {
-            throw Error(ErrorKind::kConflict, where,
-                        fmt::format("item {} on level {} has changed since this edit (now {}, expected {})",
-                                    item->localId, item->level, itemState(*item).dump(), state.dump()));
+const schema::Item* itemById(const schema::Annotation& a, std::int64_t localId) {
+    auto it = std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) { return i.localId == localId; });
+    return it == a.items.end() ? nullptr : &*it;
+}
+
+// The items on `relative` linked to `localId`: its parents (up) or children (down).
+std::vector<std::int64_t> linked(const schema::Annotation& a, std::int64_t localId, const std::string& relative, bool up) {
+    std::vector<std::int64_t> out;
+    for (const schema::Link& l : a.links) {
+        if ((up ? l.toId : l.fromId) != localId) continue;
+        const std::int64_t other = up ? l.fromId : l.toId;
+        if (const schema::Item* i = itemById(a, other); i && i->level == relative) out.push_back(other);
+    }
+    return out;
+}
+
+std::int64_t nextLocalId(const schema::Annotation& a) {
+    std::int64_t id = 0;
+    for (const auto& i : a.items) id = std::max(id, i.localId);
+    return id + 1;
+}
+
+void relink(schema::Annotation& a, std::int64_t from, std::int64_t to, std::int64_t newFrom, std::int64_t newTo) {
+    for (schema::Link& l : a.links) {
+        if (l.fromId == from && l.toId == to) {
+            l.fromId = newFrom;
+            l.toId = newTo;
         }
     }
-    for (const auto& state : target) {
-        setState(*findItem(a, state["level"], state["id"], where), state);
-    }
-    try {
-        corpus.hierarchy().writeAnnotation(bundleId, a);
-    } catch (const Error& e) {
-        throw e.within(where);
-    }
 }
 
-json statesOf(const std::vector<schema::Item*>& items) {
+// The first and last sample an item spans, if it has a time.
+std::optional<std::pair<std::int64_t, std::int64_t>> spanOf(const schema::Item& i) {
+    if (i.sampleStart && i.sampleDur) return std::pair(*i.sampleStart, *i.sampleStart + *i.sampleDur);
+    if (i.samplePoint) return std::pair(*i.samplePoint, *i.samplePoint);
+    if (i.derivedStart && i.derivedEnd) return std::pair(*i.derivedStart, *i.derivedEnd);
+    return std::nullopt;
+}
+
+json statesOf(const schema::Annotation& a, const std::vector<const schema::Item*>& items, bool withLinks) {
     json out = json::array();
-    for (const auto* i : items) out.push_back(itemState(*i));
+    for (const auto* i : items) out.push_back(itemState(a, *i, withLinks));
     return out;
 }
 
@@ -118,10 +126,8 @@ AnnotationEditor::AnnotationEditor(Corpus& corpus, std::string user) : m_corpus(
 
 RowId AnnotationEditor::moveBoundary(RowId bundleId, const std::string& level, std::int64_t localId,
                                      BoundarySide side, std::int64_t sample) {
-    const std::string where = fmt::format("{}: {} item {}", bundleName(m_corpus, bundleId), level, localId);
-    if (levelDef(m_corpus, level, where).type != schema::LevelType::kSegment) {
-        throw Error(ErrorKind::kInvalidArgument, where, "boundaries move only on SEGMENT levels");
-    }
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    levelOfType(m_corpus, level, schema::LevelType::kSegment, "boundaries move", where);
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     std::vector<schema::Item*> items = levelItems(a, level);
@@ -135,10 +141,10 @@ RowId AnnotationEditor::moveBoundary(RowId bundleId, const std::string& level, s
     if (side == BoundarySide::kEnd && right && *right->sampleStart != oldBoundary) right = nullptr;
     if (side == BoundarySide::kStart && left && *left->sampleStart + *left->sampleDur + 1 != oldBoundary) left = nullptr;
 
-    std::vector<schema::Item*> touched;
+    std::vector<const schema::Item*> touched;
     if (left) touched.push_back(left);
     if (right) touched.push_back(right);
-    const json before = statesOf(touched);
+    const json before = statesOf(a, touched, false);
     if (left) {
         const std::int64_t dur = sample - 1 - *left->sampleStart;
         if (dur < kMinSampleDur) {
@@ -160,52 +166,199 @@ RowId AnnotationEditor::moveBoundary(RowId bundleId, const std::string& level, s
         right->sampleStart = sample;
         right->sampleDur = end - sample;
     }
-    const json after = statesOf(touched);
-    applyStates(m_corpus, bundleId, before, after, where);
-    const RowId id = record(bundleId, "move-boundary", before.dump(), after.dump());
+    const RowId id = apply(bundleId, "move-boundary", before.dump(), statesOf(a, touched, false).dump(), where);
     t.commit();
     return id;
 }
 
 RowId AnnotationEditor::moveEvent(RowId bundleId, const std::string& level, std::int64_t localId,
                                   std::int64_t samplePoint) {
-    const std::string where = fmt::format("{}: {} item {}", bundleName(m_corpus, bundleId), level, localId);
-    if (levelDef(m_corpus, level, where).type != schema::LevelType::kEvent) {
-        throw Error(ErrorKind::kInvalidArgument, where, "events move only on EVENT levels");
-    }
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    levelOfType(m_corpus, level, schema::LevelType::kEvent, "events move", where);
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     schema::Item* item = findItem(a, level, localId, where);
-    const json before = statesOf({item});
+    const json before = statesOf(a, {item}, false);
     item->samplePoint = samplePoint;
-    const json after = statesOf({item});
-    applyStates(m_corpus, bundleId, before, after, where);
-    const RowId id = record(bundleId, "move-event", before.dump(), after.dump());
+    const RowId id = apply(bundleId, "move-event", before.dump(), statesOf(a, {item}, false).dump(), where);
     t.commit();
     return id;
 }
 
 RowId AnnotationEditor::setLabel(RowId bundleId, const std::string& level, std::int64_t localId,
                                  const std::string& attribute, const std::string& value) {
-    const std::string where = fmt::format("{}: {} item {}", bundleName(m_corpus, bundleId), level, localId);
-    const schema::LevelDef def = levelDef(m_corpus, level, where);
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
+    const schema::LevelDef* levelDef = def.findLevel(level);
+    if (!levelDef) throw Error(ErrorKind::kNotFound, where, fmt::format("no level {}", level));
     const std::string name = attribute.empty() ? level : attribute;
-    if (std::none_of(def.attributes.begin(), def.attributes.end(), [&](const auto& x) { return x.name == name; })) {
+    if (std::none_of(levelDef->attributes.begin(), levelDef->attributes.end(), [&](const auto& x) { return x.name == name; })) {
         throw Error(ErrorKind::kNotFound, where, fmt::format("level {} has no attribute {}", level, name));
     }
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     schema::Item* item = findItem(a, level, localId, where);
-    const json before = statesOf({item});
+    const json before = statesOf(a, {item}, false);
     auto label = std::find_if(item->labels.begin(), item->labels.end(), [&](const auto& l) { return l.attribute == name; });
     if (label == item->labels.end()) {
         item->labels.push_back({name, value});
     } else {
         label->value = value;
     }
-    const json after = statesOf({item});
-    applyStates(m_corpus, bundleId, before, after, where);
-    const RowId id = record(bundleId, "set-label", before.dump(), after.dump());
+    const RowId id = apply(bundleId, "set-label", before.dump(), statesOf(a, {item}, false).dump(), where);
+    t.commit();
+    return id;
+}
+
+NewItem AnnotationEditor::splitSegment(RowId bundleId, const std::string& level, std::int64_t localId,
+                                       std::int64_t sample, const std::string& label) {
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    levelOfType(m_corpus, level, schema::LevelType::kSegment, "segments split", where);
+    const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
+    Transaction t = m_corpus.transaction();
+    schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
+    schema::Item* item = findItem(a, level, localId, where);
+    const std::int64_t start = *item->sampleStart;
+    const std::int64_t end = start + *item->sampleDur;
+    if (sample - 1 - start < kMinSampleDur || end - sample < kMinSampleDur) {
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("a split at sample {} would leave a part shorter than {} samples (the item spans "
+                                "samples {} to {})",
+                                sample, kMinSampleDur + 1, start, end));
+    }
+    schema::Item added;
+    added.localId = nextLocalId(a);
+    added.level = level;
+    added.sampleStart = sample;
+    added.sampleDur = end - sample;
+    added.labels.push_back({level, label});
+    const json before = json::array({itemState(a, *item, true), absentState(level, added.localId)});
+    item->sampleDur = sample - 1 - start;
+    for (const schema::LinkDef& link : def.links) {
+        if (link.subLevel == level) {
+            for (std::int64_t parent : linked(a, localId, link.superLevel, true)) {
+                if (link.type == schema::LinkType::kOneToOne) {
+                    throw Error(ErrorKind::kInvalidArgument, where,
+                                fmt::format("{} is linked ONE_TO_ONE below {}: a split would give {} item {} a "
+                                            "second child",
+                                            level, link.superLevel, link.superLevel, parent));
+                }
+                a.links.push_back({parent, added.localId, ""});
+            }
+        }
+        if (link.superLevel == level) {
+            for (std::int64_t child : linked(a, localId, link.subLevel, false)) {
+                const auto span = spanOf(*itemById(a, child));
+                if (span && span->first >= sample) relink(a, localId, child, added.localId, child);
+            }
+        }
+    }
+    a.items.push_back(added);
+    const json after = json::array({itemState(a, *findItem(a, level, localId, where), true), itemState(a, a.items.back(), true)});
+    const RowId id = apply(bundleId, "split", before.dump(), after.dump(), where);
+    t.commit();
+    return {id, added.localId};
+}
+
+RowId AnnotationEditor::mergeSegments(RowId bundleId, const std::string& level, std::int64_t localId,
+                                      const std::optional<std::string>& label) {
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    levelOfType(m_corpus, level, schema::LevelType::kSegment, "segments merge", where);
+    const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
+    Transaction t = m_corpus.transaction();
+    schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
+    std::vector<schema::Item*> items = levelItems(a, level);
+    auto it = std::find_if(items.begin(), items.end(), [&](auto* i) { return i->localId == localId; });
+    if (it == items.end()) throw Error(ErrorKind::kNotFound, where, fmt::format("no item {} on level {}", localId, level));
+    schema::Item* left = *it;
+    schema::Item* right = it + 1 == items.end() ? nullptr : *(it + 1);
+    const std::int64_t leftEnd = *left->sampleStart + *left->sampleDur;
+    if (!right || *right->sampleStart != leftEnd + 1) {
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("no segment follows item {} without a gap (it ends at sample {}), so there is no "
+                                "boundary to delete",
+                                localId, leftEnd));
+    }
+    const json before = statesOf(a, {left, right}, true);
+    const std::int64_t rightId = right->localId;
+    for (const schema::LinkDef& link : def.links) {
+        if (link.subLevel == level) {
+            const auto mine = linked(a, localId, link.superLevel, true);
+            for (std::int64_t parent : linked(a, rightId, link.superLevel, true)) {
+                if (std::find(mine.begin(), mine.end(), parent) != mine.end()) continue;
+                if (link.type != schema::LinkType::kManyToMany && !mine.empty()) {
+                    throw Error(ErrorKind::kInvalidArgument, where,
+                                fmt::format("item {} belongs to {} item {} and item {} to {} item {}; a {} link allows "
+                                            "one parent",
+                                            localId, link.superLevel, mine.front(), rightId, link.superLevel, parent,
+                                            schema::linkTypeName(link.type)));
+                }
+                a.links.push_back({parent, localId, ""});
+            }
+        }
+        if (link.superLevel == level) {
+            for (std::int64_t child : linked(a, rightId, link.subLevel, false)) a.links.push_back({localId, child, ""});
+        }
+    }
+    const std::string* leftLabel = left->label(level);
+    const std::string* rightLabel = right->label(level);
+    const std::string merged = label ? *label : (leftLabel ? *leftLabel : "") + (rightLabel ? *rightLabel : "");
+    left->sampleDur = *right->sampleStart + *right->sampleDur - *left->sampleStart;
+    auto own = std::find_if(left->labels.begin(), left->labels.end(), [&](const auto& l) { return l.attribute == level; });
+    if (own == left->labels.end()) {
+        left->labels.push_back({level, merged});
+    } else {
+        own->value = merged;
+    }
+    std::erase_if(a.links, [&](const schema::Link& l) { return l.fromId == rightId || l.toId == rightId; });
+    const json after = json::array({itemState(a, *left, true), absentState(level, rightId)});
+    const RowId id = apply(bundleId, "merge", before.dump(), after.dump(), where);
+    t.commit();
+    return id;
+}
+
+NewItem AnnotationEditor::addEvent(RowId bundleId, const std::string& level, std::int64_t samplePoint,
+                                   const std::string& label) {
+    const std::string where = fmt::format("{}: {} at sample {}", bundleName(m_corpus, bundleId), level, samplePoint);
+    levelOfType(m_corpus, level, schema::LevelType::kEvent, "events are added", where);
+    const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
+    Transaction t = m_corpus.transaction();
+    schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
+    schema::Item added;
+    added.localId = nextLocalId(a);
+    added.level = level;
+    added.samplePoint = samplePoint;
+    added.labels.push_back({level, label});
+    const json before = json::array({absentState(level, added.localId)});
+    for (const schema::LinkDef& link : def.links) {
+        if (link.subLevel != level) continue;
+        auto parent = std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) {
+            const auto span = spanOf(i);
+            return i.level == link.superLevel && span && span->first <= samplePoint && samplePoint <= span->second;
+        });
+        if (parent != a.items.end()) a.links.push_back({parent->localId, added.localId, ""});
+    }
+    a.items.push_back(added);
+    const json after = json::array({itemState(a, a.items.back(), true)});
+    const RowId id = apply(bundleId, "add-event", before.dump(), after.dump(), where);
+    t.commit();
+    return {id, added.localId};
+}
+
+RowId AnnotationEditor::deleteEvent(RowId bundleId, const std::string& level, std::int64_t localId) {
+    const std::string where = itemWhere(m_corpus, bundleId, level, localId);
+    levelOfType(m_corpus, level, schema::LevelType::kEvent, "events are deleted", where);
+    Transaction t = m_corpus.transaction();
+    schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
+    const schema::Item* item = findItem(a, level, localId, where);
+    const auto children = std::count_if(a.links.begin(), a.links.end(), [&](const auto& l) { return l.fromId == localId; });
+    if (children > 0) {
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("the event dominates {} item(s); deleting it would orphan them", children));
+    }
+    const json before = statesOf(a, {item}, true);
+    const json after = json::array({absentState(level, localId)});
+    const RowId id = apply(bundleId, "delete-event", before.dump(), after.dump(), where);
     t.commit();
     return id;
 }
@@ -217,7 +370,7 @@ std::optional<schema::EditRecord> AnnotationEditor::undo() {
     if (it == entries.rend()) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    applyStates(m_corpus, *it->bundleId, json::parse(it->after), json::parse(it->before), where);
+    replay(*it->bundleId, it->after, it->before, where);
     m_corpus.editLog().setUndone(it->id, true);
     t.commit();
     schema::EditRecord out = *it;
@@ -232,7 +385,7 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
     if (it == entries.end()) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    applyStates(m_corpus, *it->bundleId, json::parse(it->before), json::parse(it->after), where);
+    replay(*it->bundleId, it->before, it->after, where);
     m_corpus.editLog().setUndone(it->id, false);
     t.commit();
     schema::EditRecord out = *it;
@@ -240,8 +393,20 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
     return out;
 }
 
-RowId AnnotationEditor::record(RowId bundleId, const std::string& operation, const std::string& before,
-                               const std::string& after) {
+void AnnotationEditor::replay(RowId bundleId, const std::string& expected, const std::string& target,
+                              const std::string& where) {
+    schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
+    internal::replayStates(a, json::parse(expected), json::parse(target), where);
+    try {
+        m_corpus.hierarchy().writeAnnotation(bundleId, a);
+    } catch (const Error& e) {
+        throw e.within(where);
+    }
+}
+
+RowId AnnotationEditor::apply(RowId bundleId, const std::string& operation, const std::string& before,
+                              const std::string& after, const std::string& where) {
+    replay(bundleId, before, after, where);
     m_corpus.editLog().discardUndone();
     schema::EditRecord r;
     r.user = m_user;

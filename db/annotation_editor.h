@@ -14,6 +14,13 @@ class Corpus;
 
 enum class BoundarySide { kStart, kEnd };
 
+// What an edit that creates an item returns: the edit-log entry and the new item's local id
+// (one more than the bundle's largest).
+struct NewItem {
+    schema::RowId edit = 0;
+    std::int64_t localId = 0;
+};
+
 // Every edit is one transaction holding both the change and its edit-log entry, so a crash
 // leaves the corpus before or after the edit, never between. The entry's before and after
 // are the states of the items the edit touched (level, id, times, labels), so that undo and
@@ -39,14 +46,39 @@ public:
     schema::RowId setLabel(schema::RowId bundleId, const std::string& level, std::int64_t localId,
                            const std::string& attribute, const std::string& value);
 
+    // Splits a SEGMENT at `sample`, which becomes the first sample of a new item after it,
+    // labelled `label` on the level's own attribute. The new item gets the parents of the split
+    // one (per link definition), and the split item's time-bearing children from `sample` on.
+    // Refused when either part would last less than 2 samples, or a ONE_TO_ONE link would give a
+    // parent a second child.
+    NewItem splitSegment(schema::RowId bundleId, const std::string& level, std::int64_t localId,
+                         std::int64_t sample, const std::string& label);
+    // Deletes the boundary between a SEGMENT and the next one, which must be contiguous: the item
+    // grows over its neighbour, which is deleted, and takes its children and (MANY_TO_MANY) its
+    // parents. label (default: the two labels joined, as the EMU-webApp does) is the merged
+    // item's. Refused when there is no contiguous next item or the two have different parents
+    // on a ONE_TO_MANY or ONE_TO_ONE link.
+    schema::RowId mergeSegments(schema::RowId bundleId, const std::string& level, std::int64_t localId,
+                                const std::optional<std::string>& label = std::nullopt);
+    // Adds an EVENT at samplePoint labelled `label`, linked per link definition to the item of
+    // the level above whose span holds the point. Refused outside the audio.
+    NewItem addEvent(schema::RowId bundleId, const std::string& level, std::int64_t samplePoint,
+                     const std::string& label);
+    // Deletes an EVENT with its links; refused when it dominates other items.
+    schema::RowId deleteEvent(schema::RowId bundleId, const std::string& level, std::int64_t localId);
+
     // Reverts the newest edit not yet undone, or returns nullopt when there is none.
     std::optional<schema::EditRecord> undo();
     // Re-applies the oldest undone edit, or returns nullopt when there is none.
     std::optional<schema::EditRecord> redo();
 
 private:
-    schema::RowId record(schema::RowId bundleId, const std::string& operation, const std::string& before,
-                         const std::string& after);
+    // Replays expected -> target (edit-log JSON) onto the bundle and writes it, validated whole.
+    void replay(schema::RowId bundleId, const std::string& expected, const std::string& target,
+                const std::string& where);
+    // Replays before -> after and logs the edit, dropping the undone entries.
+    schema::RowId apply(schema::RowId bundleId, const std::string& operation, const std::string& before,
+                        const std::string& after, const std::string& where);
 
     Corpus& m_corpus;
     std::string m_user;

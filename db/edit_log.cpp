@@ -2,6 +2,9 @@
 #include "db/edit_log.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <nlohmann/json.hpp>
 
 #include "db/internal/sqlite.h"
 #include "schema/error.h"
@@ -12,6 +15,67 @@ using internal::Statement;
 using schema::Error;
 using schema::ErrorKind;
 using schema::RowId;
+
+namespace {
+
+using nlohmann::json;
+
+std::string itemName(const json& state) {
+    return fmt::format("{} {}", state.value("level", std::string("?")), state.value("id", std::int64_t{0}));
+}
+
+// The state's member `key`, or null when it has none.
+const json& member(const json& state, const char* key) {
+    static const json kNone;
+    const auto it = state.find(key);
+    return it == state.end() ? kNone : *it;
+}
+
+std::string labelText(const json& state) {
+    std::string out;
+    const json& labels = member(state, "labels");
+    if (!labels.is_object()) return out;
+    for (auto it = labels.begin(); it != labels.end(); ++it) {
+        out += fmt::format("{}'{}'", out.empty() ? "" : " ", it.value().get<std::string>());
+    }
+    return out;
+}
+
+// What changed between two states of one item.
+std::string describeItem(const json& before, const json& after) {
+    if (before.value("absent", false)) {
+        const std::string at = after.contains("point") ? fmt::format("at {}", after["point"].get<std::int64_t>())
+                                                       : fmt::format("at {}+{}", after.value("start", std::int64_t{0}),
+                                                                     after.value("dur", std::int64_t{0}));
+        return fmt::format("added {} {} {}", itemName(after), at, labelText(after));
+    }
+    if (after.value("absent", false)) return fmt::format("deleted {} {}", itemName(before), labelText(before));
+    std::vector<std::string> changes;
+    for (const char* key : {"start", "dur", "point"}) {
+        if (before.contains(key) && after.contains(key) && before[key] != after[key]) {
+            changes.push_back(fmt::format("{} {} -> {}", key, before[key].get<std::int64_t>(), after[key].get<std::int64_t>()));
+        }
+    }
+    if (member(before, "labels") != member(after, "labels")) {
+        changes.push_back(fmt::format("label {} -> {}", labelText(before), labelText(after)));
+    }
+    if (member(before, "links") != member(after, "links")) changes.push_back("links");
+    if (changes.empty()) return {};
+    return fmt::format("{}: {}", itemName(before), fmt::join(changes, ", "));
+}
+
+}  // namespace
+
+std::string describeEdit(const schema::EditRecord& record) {
+    const json before = json::parse(record.before, nullptr, false);
+    const json after = json::parse(record.after, nullptr, false);
+    if (!before.is_array() || !after.is_array() || before.size() != after.size()) return record.operation;
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        if (std::string part = describeItem(before[i], after[i]); !part.empty()) parts.push_back(std::move(part));
+    }
+    return parts.empty() ? record.operation : fmt::format("{}", fmt::join(parts, "; "));
+}
 
 RowId EditLog::append(const schema::EditRecord& r) {
     if (r.operation.empty() || r.user.empty()) {

@@ -15,6 +15,11 @@ class Database;
 
 // Reached through Corpus::editLog(). Append an entry in the same Transaction as the edit it
 // records, so that the two land together or not at all.
+// One line saying what an entry changed, item by item, from its before and after states:
+// "Phonetic 147: start 3749 -> 3800, dur 1389 -> 1338", "added Tone 190 at 9000 'L-'",
+// "deleted Phonetic 148". Entries whose states are not item states give their operation.
+std::string describeEdit(const schema::EditRecord& record);
+
 class EditLog {
 public:
     explicit EditLog(internal::Database& db) : m_db(db) {}

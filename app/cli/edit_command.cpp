@@ -1,4 +1,5 @@
-// app/cli/edit_command.cpp: `prosodb edit CORPUS move-boundary|move-event|set-label|undo|redo|log`.
+// app/cli/edit_command.cpp: `prosodb edit CORPUS move-boundary|move-event|set-label|split|merge|
+// add-event|delete-event|undo|redo|log`.
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -34,6 +35,7 @@ struct EditOptions {
     std::optional<double> toSeconds;
     std::string attribute;
     std::string label;
+    std::optional<std::string> mergedLabel;
     std::size_t limit = 50;
     Format format = Format::kTable;
 };
@@ -43,10 +45,14 @@ std::string defaultUser() {
     return user && *user ? user : "prosodb";
 }
 
-void addItemOptions(CLI::App& command, EditOptions& o) {
+void addLevelOptions(CLI::App& command, EditOptions& o) {
     command.add_option("--bundle", o.bundle, "Bundle name")->required();
     command.add_option("--session", o.session, "Session of the bundle, when its name is in several");
     command.add_option("--level", o.level, "Level of the item")->required();
+}
+
+void addItemOptions(CLI::App& command, EditOptions& o) {
+    addLevelOptions(command, o);
     command.add_option("--item", o.item, "Bundle-local item id (the item_id column of `prosodb query`)")->required();
 }
 
@@ -114,6 +120,47 @@ void addEditCommand(CLI::App& app) {
         std::cerr << "edit " << id << ": set the label of " << o->level << " item " << o->item << "\n";
     });
 
+    CLI::App* split = edit->add_subcommand("split", "Split a segment in two at a new boundary (the new item follows it)");
+    addItemOptions(*split, *o);
+    addTargetOptions(*split, *o);
+    split->add_option("LABEL", o->label, "The new item's label (legal labels are enforced)")->required();
+    split->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto r = editor(corpus).splitSegment(b.id, o->level, o->item, targetSample(*o, b.sampleRate, true), o->label);
+        std::cerr << "edit " << r.edit << ": split " << o->level << " item " << o->item << ", new item " << r.localId << "\n";
+    });
+
+    CLI::App* merge = edit->add_subcommand("merge", "Delete the boundary after a segment, merging it with the next one");
+    addItemOptions(*merge, *o);
+    merge->add_option("--label", o->mergedLabel, "The merged item's label (default: the two labels joined)");
+    merge->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto id = editor(corpus).mergeSegments(b.id, o->level, o->item, o->mergedLabel);
+        std::cerr << "edit " << id << ": merged " << o->level << " item " << o->item << " with the next one\n";
+    });
+
+    CLI::App* add = edit->add_subcommand("add-event", "Add an event (linked to the item above that holds its time)");
+    addLevelOptions(*add, *o);
+    addTargetOptions(*add, *o);
+    add->add_option("LABEL", o->label, "The event's label (legal labels are enforced)")->required();
+    add->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto r = editor(corpus).addEvent(b.id, o->level, targetSample(*o, b.sampleRate, false), o->label);
+        std::cerr << "edit " << r.edit << ": added " << o->level << " event " << r.localId << "\n";
+    });
+
+    CLI::App* remove = edit->add_subcommand("delete-event", "Delete an event and its links");
+    addItemOptions(*remove, *o);
+    remove->callback([o, open, editor] {
+        db::Corpus corpus = open();
+        const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
+        const auto id = editor(corpus).deleteEvent(b.id, o->level, o->item);
+        std::cerr << "edit " << id << ": deleted " << o->level << " event " << o->item << "\n";
+    });
+
     edit->add_subcommand("undo", "Revert the newest edit not yet undone")->callback([open, editor] {
         db::Corpus corpus = open();
         const auto r = editor(corpus).undo();
@@ -137,7 +184,7 @@ void addEditCommand(CLI::App& app) {
         std::optional<schema::RowId> bundleId;
         if (!o->bundle.empty()) bundleId = pipeline::findBundle(corpus, o->session, o->bundle).id;
         json rows = json::array();
-        Table table({"id", "time", "user", "bundle", "operation", "state", "before", "after"});
+        Table table({"id", "time", "user", "bundle", "operation", "state", "change", "before", "after"});
         for (const auto& r : corpus.editLog().entries(bundleId, o->limit)) {
             std::string bundle;
             if (r.bundleId) {
@@ -146,9 +193,9 @@ void addEditCommand(CLI::App& app) {
             }
             const char* state = r.undone ? "undone" : "done";
             rows.push_back({{"id", r.id}, {"time", r.time}, {"user", r.user}, {"bundle", bundle},
-                            {"operation", r.operation}, {"state", state},
+                            {"operation", r.operation}, {"state", state}, {"change", db::describeEdit(r)},
                             {"before", json::parse(r.before)}, {"after", json::parse(r.after)}});
-            table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state, r.before, r.after});
+            table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state, db::describeEdit(r), r.before, r.after});
         }
         if (o->format == Format::kJson) {
             printJson(std::cout, rows);

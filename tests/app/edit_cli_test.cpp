@@ -79,6 +79,39 @@ TEST_F(EditCliTest, UndoRedoAndTheLogWorkAcrossSeparateRuns) {
     EXPECT_EQ(runCli({"edit", corpus, "redo"}).exitCode, 1);
 }
 
+TEST_F(EditCliTest, SplitThenMergeGivesBackTheSegmentWithTheJoinedLabel) {
+    const auto split = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
+                               "--to-sample", "4000", "zz"});
+    ASSERT_EQ(split.exitCode, 0) << split.err;
+    EXPECT_NE(queryCsv("Phonetic == V").find(",SEGMENT,3749,3999,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Phonetic == zz").find(",SEGMENT,4000,5138,20000"), std::string::npos);
+    const auto merge = runCli({"edit", corpus, "merge", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147"});
+    ASSERT_EQ(merge.exitCode, 0) << merge.err;
+    EXPECT_NE(queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,0,0,SEGMENT,3749,5138,20000"), std::string::npos);
+    EXPECT_EQ(queryCsv("Phonetic == zz").find("SEGMENT"), std::string::npos);
+}
+
+TEST_F(EditCliTest, AddedAndDeletedEventsAreUndoneInTurn) {
+    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level", "Tone", "--to-sample",
+                             "9000", "!H"});
+    ASSERT_EQ(add.exitCode, 0) << add.err;
+    EXPECT_NE(queryCsv("Tone == !H").find(",EVENT,9000,9000,20000"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "delete-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181"})
+                  .exitCode, 0);
+    EXPECT_EQ(queryCsv("Tone == H*").find(",181,181,"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,0,0,EVENT,8382,8382,20000"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    EXPECT_EQ(queryCsv("Tone == !H").find("EVENT"), std::string::npos);
+}
+
+TEST_F(EditCliTest, ASplitTooCloseToTheSegmentsStartIsRefused) {
+    const auto r = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
+                           "--to-sample", "3750", "@"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("shorter than 2 samples"), std::string::npos) << r.err;
+}
+
 TEST_F(EditCliTest, AnIllegalTimeIsRefusedBeforeTouchingTheCorpus) {
     const auto r = runCli({"edit", corpus, "move-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181",
                            "--to", "99"});
