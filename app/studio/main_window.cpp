@@ -3,6 +3,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QInputDialog>
@@ -22,6 +23,7 @@
 #include "app/studio/bundle_data.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/corpus_tree_model.h"
+#include "app/studio/face_view.h"
 #include "app/studio/query_bar.h"
 #include "app/studio/results_panel.h"
 #include "app/studio/signal_view.h"
@@ -30,6 +32,7 @@
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
+#include "db/take_store.h"
 #include "schema/error.h"
 
 namespace prosodb::studio {
@@ -51,7 +54,7 @@ int errorCharacter(const schema::Error& e) {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
-      m_signal(new SignalView), m_job(new BackgroundJob(this)), m_progress(new QProgressBar),
+      m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)), m_progress(new QProgressBar),
       m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
     setWindowTitle(tr("prosodb studio"));
     auto* right = new QSplitter(Qt::Vertical);
@@ -79,6 +82,11 @@ MainWindow::MainWindow(QWidget* parent)
     m_progress->setVisible(false);
     m_progress->setMaximumWidth(240);
     m_cancel->setVisible(false);
+    m_faceDock->setObjectName(QStringLiteral("faceDock"));
+    m_faceDock->setWidget(m_face);
+    addDockWidget(Qt::RightDockWidgetArea, m_faceDock);
+    m_faceDock->hide();
+    m_face->follow(m_signal->axis());
     buildMenus();
 
     connect(m_queryBar, &QueryBar::queryRequested, this, &MainWindow::runQuery);
@@ -122,6 +130,8 @@ void MainWindow::buildMenus() {
         for (const QString& p : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) patterns.push_back(p.trimmed().toStdString());
         m_signal->setCurvePatterns(std::move(patterns));
     });
+    m_faceDock->toggleViewAction()->setText(tr("&Face view"));
+    view->addAction(m_faceDock->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))->setEnabled(false);
 }
@@ -138,6 +148,7 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
         auto corpus = std::make_unique<db::Corpus>(db::Corpus::open(file));
         auto engine = std::make_unique<db::eql::QueryEngine>(file);
         m_signal->clear();
+        m_face->clear();
         m_results->setResults({});
         m_engine = std::move(engine);
         m_corpus = std::move(corpus);
@@ -148,6 +159,8 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
     }
     m_browser->load(*m_corpus);
     updateVocabulary();
+    // Shown for corpora with motion capture; the View menu toggles it.
+    m_faceDock->setVisible(!m_corpus->takes().list().empty());
     setWindowTitle(tr("%1 — prosodb studio").arg(QString::fromStdString(file.filename().string())));
     m_openMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_status->setText(tr("%1: %2 bundles, opened in %3 ms")
@@ -200,6 +213,7 @@ bool MainWindow::openBundle(schema::RowId bundleId) {
     if (!m_corpus) return false;
     try {
         m_signal->setBundle(loadBundle(*m_corpus, bundleId));
+        m_face->setBundle(*m_corpus, bundleId);
     } catch (const schema::Error& e) {
         m_error = QString::fromStdString(e.where() + ": " + e.message());
         m_status->setText(m_error);

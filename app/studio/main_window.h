@@ -11,6 +11,7 @@
 #include "db/eql/result.h"
 #include "schema/session.h"
 
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -26,6 +27,7 @@ namespace prosodb::studio {
 
 class BackgroundJob;
 class CorpusBrowser;
+class FaceView;
 class QueryBar;
 class ResultsPanel;
 class SignalView;
@@ -61,6 +63,8 @@ public:
     QueryBar* queryBar() const { return m_queryBar; }
     ResultsPanel* results() const { return m_results; }
     SignalView* signalView() const { return m_signal; }
+    FaceView* faceView() const { return m_face; }
+    QDockWidget* faceDock() const { return m_faceDock; }
     BackgroundJob* job() const { return m_job; }
 
 private:
@@ -76,6 +80,8 @@ private:
     QueryBar* m_queryBar;
     ResultsPanel* m_results;
     SignalView* m_signal;
+    FaceView* m_face;
+    QDockWidget* m_faceDock;
     BackgroundJob* m_job;
     QProgressBar* m_progress;
     QPushButton* m_cancel;

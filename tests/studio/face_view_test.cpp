@@ -1,0 +1,134 @@
+// tests/studio/face_view_test.cpp: the face view in the main window, offscreen: it follows the cursor and playback, and
+// paints measured and fitted markers.
+#include "app/studio/face_view.h"
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QImage>
+#include <QMenu>
+#include <QMenuBar>
+
+#include <memory>
+
+#include "app/studio/audio_player.h"
+#include "app/studio/main_window.h"
+#include "app/studio/signal_view.h"
+#include "app/studio/time_axis.h"
+#include "tests/studio/face_corpus.h"
+#include "tests/studio/qt_app.h"
+
+namespace prosodb::studio {
+namespace {
+
+class FaceViewTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        testing::ensureQtApp();
+        window = std::make_unique<MainWindow>();
+        ASSERT_TRUE(window->openCorpus(testing::faceCorpus().file, false)) << window->errorMessage().toStdString();
+    }
+
+    std::unique_ptr<MainWindow> window;
+};
+
+// Pixels of the colour (within 40 per channel, so antialiased edges count) in the view as painted.
+int pixelsOf(FaceView* view, const QColor& colour) {
+    const QImage image = view->grab().toImage();
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - colour.red()) < 40 && std::abs(c.green() - colour.green()) < 40 && std::abs(c.blue() - colour.blue()) < 40)
+                ++count;
+        }
+    }
+    return count;
+}
+
+TEST_F(FaceViewTest, TheDockIsShownForACorpusWithMotionCaptureAndTheViewMenuTogglesIt) {
+    window->show();
+    EXPECT_TRUE(window->faceDock()->isVisible());
+    EXPECT_TRUE(window->faceDock()->toggleViewAction()->isChecked());
+    EXPECT_FALSE(window->faceDock()->isHidden());
+    QAction* toggle = nullptr;
+    for (QAction* menu : window->menuBar()->actions()) {
+        if (!menu->menu()) continue;
+        for (QAction* a : menu->menu()->actions()) {
+            if (a == window->faceDock()->toggleViewAction()) toggle = a;
+        }
+    }
+    ASSERT_NE(toggle, nullptr);
+    toggle->trigger();
+    EXPECT_FALSE(window->faceDock()->isVisible());
+    toggle->trigger();
+    EXPECT_TRUE(window->faceDock()->isVisible());
+}
+
+TEST_F(FaceViewTest, TheViewFollowsTheSignalViewsCursor) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    FaceView* face = window->faceView();
+    ASSERT_TRUE(face->frames().hasFit());
+    EXPECT_EQ(face->current().frame, 0);  // No cursor and no selection: the first frame.
+    window->signalView()->axis()->setCursor(0.15);
+    EXPECT_EQ(face->current().frame, *face->frames().frameAt(0.15));
+    window->signalView()->axis()->setCursor(0.48);
+    EXPECT_EQ(face->current().frame, *face->frames().frameAt(0.48));
+    EXPECT_NE(*face->frames().frameAt(0.48), *face->frames().frameAt(0.15));
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("frame %1 ").arg(face->current().frame))) << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("marker error"))) << face->caption().toStdString();
+}
+
+TEST_F(FaceViewTest, WithoutACursorTheViewShowsTheMiddleOfTheSelection) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    window->signalView()->showSpan(0.38, 0.58);
+    EXPECT_EQ(window->faceView()->current().frame, *window->faceView()->frames().frameAt(0.48));
+}
+
+TEST_F(FaceViewTest, TheViewFollowsThePlaybackPosition) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    FaceView* face = window->faceView();
+    // What the player reports while it plays (its positionChanged), without an audio device.
+    emit window->signalView()->player()->positionChanged(0.62);
+    EXPECT_EQ(face->current().frame, *face->frames().frameAt(0.62));
+    emit window->signalView()->player()->positionChanged(0.2);
+    EXPECT_EQ(face->current().frame, *face->frames().frameAt(0.2));
+}
+
+TEST_F(FaceViewTest, ACursorOutsideTheTakeShowsNoFrameAndSaysWhere) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    FaceView* face = window->faceView();
+    face->setTime(face->frames().endTime() + 1.0);
+    EXPECT_FALSE(face->current().valid());
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("outside the take"))) << face->caption().toStdString();
+}
+
+TEST_F(FaceViewTest, ThePaintedViewHasMeasuredAndFittedMarkers) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    FaceView* face = window->faceView();
+    face->resize(480, 760);
+    face->setTime(0.48);
+    EXPECT_GT(pixelsOf(face, FaceView::kMeasuredColour), 300);
+    EXPECT_GT(pixelsOf(face, FaceView::kFittedColour), 300);
+}
+
+TEST_F(FaceViewTest, ABundleWithoutAFitPaintsNoFittedMarkers) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().aligned));
+    FaceView* face = window->faceView();
+    face->resize(480, 760);
+    face->setTime(0.48);
+    EXPECT_GT(pixelsOf(face, FaceView::kMeasuredColour), 300);
+    // The legend's hollow square is the only fitted colour left.
+    EXPECT_LT(pixelsOf(face, FaceView::kFittedColour), 60);
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("no fit"))) << face->caption().toStdString();
+}
+
+TEST_F(FaceViewTest, ABundleWithoutATakeSaysSo) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().silent));
+    EXPECT_TRUE(window->faceView()->caption().contains(QStringLiteral("no motion capture"))) << window->faceView()->caption().toStdString();
+    EXPECT_FALSE(window->faceView()->current().valid());
+}
+
+}  // namespace
+}  // namespace prosodb::studio
