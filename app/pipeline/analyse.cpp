@@ -172,11 +172,19 @@ AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, c
         };
         std::vector<std::thread> pool;
         for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-        while (done < jobs.size()) {
-            if (progress) progress(done, jobs.size(), jobs[std::clamp<std::size_t>(next.load(), 1, jobs.size()) - 1].label);
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        // What progress throws (a cancel) stops the workers at their next bundle, not the program.
+        std::exception_ptr stopped;
+        while (done < jobs.size() && !stopped) {
+            try {
+                if (progress) progress(done, jobs.size(), jobs[std::clamp<std::size_t>(next.load(), 1, jobs.size()) - 1].label);
+                std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            } catch (...) {
+                stopped = std::current_exception();
+                next = jobs.size();
+            }
         }
         for (auto& t : pool) t.join();
+        if (stopped) std::rethrow_exception(stopped);
     }
     if (progress) progress(jobs.size(), jobs.size(), "");
     for (const Job& job : jobs)

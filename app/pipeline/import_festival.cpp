@@ -218,11 +218,13 @@ std::optional<fs::path> findFestival() {
     return std::nullopt;
 }
 
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<fs::path>& textFiles, const FestivalImportOptions& options) {
-    return importFestival(corpus, sourceLines(textFiles), options);
+FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<fs::path>& textFiles, const FestivalImportOptions& options,
+                                     const FestivalProgress& progress) {
+    return importFestival(corpus, sourceLines(textFiles), options, progress);
 }
 
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<FestivalText>& lines, const FestivalImportOptions& options) {
+FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<FestivalText>& lines, const FestivalImportOptions& options,
+                                     const FestivalProgress& progress) {
     if (options.session.empty()) throw Error(ErrorKind::kInvalidArgument, "import festival", "session name is empty");
     importers::validateFestivalControls(options.controls);
     checkTexts(lines);
@@ -263,6 +265,7 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
         out << importers::festivalScript(jobs, dump, options.controls);
         if (!out) throw Error(ErrorKind::kIo, script.string(), "cannot write Festival's script");
     }
+    if (progress) progress(0, lines.size(), "festival");
     runFestival(festival, script, log);
     std::error_code ec;
     if (!fs::exists(dump, ec)) throw Error(ErrorKind::kIo, festival.string(), "wrote no structure: " + tail(log, 600));
@@ -319,6 +322,7 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
         summary.bundles.push_back(line.bundle);
         summary.items += annotation.items.size();
         summary.links += annotation.links.size();
+        if (progress) progress(i + 1, lines.size(), line.bundle);
     }
     transaction.commit();
     staging.commit();

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,12 +54,17 @@ std::optional<std::filesystem::path> findFestival();
 // that name exists, or the session exists with another speaker or condition; kIo when Festival
 // fails (with the end of its output); kUnsupported for F0 controls on a voice without the LR
 // intonation model; kParse naming file:line for a line Festival cannot time.
+//
+// progress is called with (0, lines, "festival") before Festival runs and after each bundle is
+// stored with (bundles done, lines, bundle); what it throws ends the import as a failure does.
+using FestivalProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
+
 FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<std::filesystem::path>& textFiles,
-                                     const FestivalImportOptions& options);
+                                     const FestivalImportOptions& options, const FestivalProgress& progress = {});
 
 // The same for utterances given directly (the demo names its bundles itself). kInvalidArgument
 // for none, an empty bundle name or text; kConflict for two with one bundle name.
 FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<FestivalText>& texts,
-                                     const FestivalImportOptions& options);
+                                     const FestivalImportOptions& options, const FestivalProgress& progress = {});
 
 }  // namespace prosodb::pipeline

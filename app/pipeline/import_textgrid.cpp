@@ -210,7 +210,8 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
 
 }  // namespace
 
-TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::path>& files, const TextGridImportOptions& options) {
+TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::path>& files, const TextGridImportOptions& options,
+                                      const TextGridProgress& progress) {
     if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import textgrid", "no files given");
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     const std::map<std::string, Target> tierMap = parseTierMap(options.tierMap, def);
@@ -231,6 +232,7 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::
         summary.links += annotation.links.size();
         summary.newBundles += created;
         ++summary.bundles;
+        if (progress) progress(summary.bundles, files.size(), file.string());
     }
     transaction.commit();
     return summary;

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,11 @@ struct TextGridImportSummary {
 // span contains its midpoint. All files in one transaction; failures (kParse "file:line",
 // kInvalidArgument for a bad --tier or a tier whose kind does not fit its level, kNotFound
 // for missing audio, the store's refusals naming the file) leave the corpus unchanged.
+// Called after each file with (files done, files in all, file just read); what it throws
+// ends the import and rolls it back.
+using TextGridProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
+
 TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<std::filesystem::path>& files,
-                                      const TextGridImportOptions& options);
+                                      const TextGridImportOptions& options, const TextGridProgress& progress = {});
 
 }  // namespace prosodb::pipeline

@@ -30,20 +30,21 @@ bool BackgroundJob::start(const QString& title, Work work) {
             if (cancel->load()) throw JobCancelled{};
             emit this->progress(static_cast<int>(done), static_cast<int>(total), QString::fromStdString(what));
         };
-        bool ok = false;
+        bool ok = false, cancelled = false;
         QString message;
         try {
             if (cancel->load()) throw JobCancelled{};
             message = work(progress);
             ok = true;
         } catch (const JobCancelled&) {
+            cancelled = true;
             message = tr("%1: cancelled; the corpus is as it was").arg(m_title);
         } catch (const schema::Error& e) {
             message = QString::fromStdString(e.where() + ": " + e.message());
         } catch (const std::exception& e) {
             message = QString::fromUtf8(e.what());
         }
-        emit finished(ok, message);
+        emit finished(ok, message, cancelled);
     });
     m_thread->start();
     return true;

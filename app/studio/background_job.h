@@ -41,8 +41,9 @@ public:
 
 signals:
     void progress(int done, int total, const QString& what);
-    // ok false: failed or cancelled; message says which and why.
-    void finished(bool ok, const QString& message);
+    // ok false: failed or cancelled (then `cancelled` is true); message says which and why:
+    // the summary the work returned, or the error's "where: message".
+    void finished(bool ok, const QString& message, bool cancelled);
 
 private:
     QString m_title;

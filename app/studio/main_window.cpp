@@ -19,11 +19,17 @@
 #include <QVBoxLayout>
 
 #include "app/pipeline/analyse.h"
+#include "app/pipeline/import_festival.h"
+#include "app/studio/analyse_dialog.h"
 #include "app/studio/background_job.h"
 #include "app/studio/bundle_data.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/corpus_tree_model.h"
 #include "app/studio/face_view.h"
+#include "app/studio/fit_dialog.h"
+#include "app/studio/fit_request.h"
+#include "app/studio/import_dialog.h"
+#include "app/studio/import_request.h"
 #include "app/studio/query_bar.h"
 #include "app/studio/results_panel.h"
 #include "app/studio/signal_view.h"
@@ -106,12 +112,34 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildMenus() {
+    // Job actions have object names, so that tests find them.
+    const auto jobAction = [this](QMenu* menu, const QString& text, const char* name, auto slot) {
+        QAction* action = menu->addAction(text, this, slot);
+        action->setObjectName(QLatin1String(name));
+        action->setEnabled(false);
+        m_jobActions << action;
+        return action;
+    };
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open corpus…"), QKeySequence::Open, this, &MainWindow::chooseCorpus);
+    QMenu* import = file->addMenu(tr("&Import"));
+    jobAction(import, tr("&Audio files…"), "importAudio", [this] { showImportDialog(ImportKind::kAudio); });
+    jobAction(import, tr("&emuDB…"), "importEmuDb", [this] { showImportDialog(ImportKind::kEmuDb); });
+    jobAction(import, tr("&TextGrids…"), "importTextGrid", [this] { showImportDialog(ImportKind::kTextGrid); });
+    jobAction(import, tr("&Motion capture (C3D, TRC)…"), "importMocap", [this] { showImportDialog(ImportKind::kMocap); });
+    QAction* festival = jobAction(import, tr("&Festival speech from text…"), "importFestival",
+                                  [this] { showImportDialog(ImportKind::kFestival); });
+    if (!pipeline::findFestival()) {
+        festival->setToolTip(tr("Festival is not installed"));
+        m_jobActions.removeOne(festival);
+    }
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
     QMenu* analyse = menuBar()->addMenu(tr("&Analyse"));
-    analyse->addAction(tr("F0 and &intensity of every bundle"), this, &MainWindow::startAnalysis);
+    jobAction(analyse, tr("F0 and &intensity…"), "analyse", [this] { showAnalyseDialog(); });
+    QMenu* fit = menuBar()->addMenu(tr("F&it"));
+    jobAction(fit, tr("&Align takes on the head…"), "alignTakes", [this] { showFitDialog(true, false); });
+    jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes", [this] { showFitDialog(false, true); });
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* narrow = view->addAction(tr("&Narrow-band spectrogram"));
     narrow->setCheckable(true);
@@ -161,6 +189,7 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
     updateVocabulary();
     // Shown for corpora with motion capture; the View menu toggles it.
     m_faceDock->setVisible(!m_corpus->takes().list().empty());
+    for (QAction* a : m_jobActions) a->setEnabled(!m_job->running());
     setWindowTitle(tr("%1 — prosodb studio").arg(QString::fromStdString(file.filename().string())));
     m_openMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_status->setText(tr("%1: %2 bundles, opened in %3 ms")
@@ -253,24 +282,70 @@ bool MainWindow::openHit(const db::eql::ResultRow& row) {
     return true;
 }
 
-bool MainWindow::startAnalysis() {
-    if (!m_corpus) return false;
-    const std::filesystem::path file = m_corpus->path();
-    const bool started = m_job->start(tr("F0 and intensity"), [file](const JobProgress& progress) {
-        db::Corpus corpus = db::Corpus::open(file);
-        const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, pipeline::AnalyseOptions{}, progress);
+void MainWindow::showImportDialog(ImportKind kind) {
+    auto* dialog = new ImportDialog(kind, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { startImport(dialog->request()); });
+    dialog->open();
+}
+
+void MainWindow::showAnalyseDialog() {
+    auto* dialog = new AnalyseDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { startAnalysis(dialog->options()); });
+    dialog->open();
+}
+
+void MainWindow::showFitDialog(bool align, bool fit) {
+    if (!m_corpus) return;
+    auto* dialog = new FitDialog(*m_corpus, align, fit, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { startFit(dialog->request()); });
+    dialog->open();
+}
+
+bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
+    return startJob(tr("F0 and intensity"), [options](db::Corpus& corpus, const JobProgress& progress) {
+        const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, options, progress);
         return tr("analysed %1 bundles: %2 tracks written, %3 already up to date")
             .arg(report.bundles)
             .arg(report.written)
             .arg(report.unchanged);
     });
-    if (started) {
-        m_progress->setRange(0, 0);
-        m_progress->setVisible(true);
-        m_cancel->setVisible(true);
-        m_status->setText(tr("%1…").arg(m_job->title()));
+}
+
+bool MainWindow::startImport(const ImportRequest& request) {
+    return startJob(importTitle(request.kind), [request](db::Corpus& corpus, const JobProgress& progress) {
+        return runImport(corpus, request, progress);
+    });
+}
+
+bool MainWindow::startFit(const FitRequest& request) {
+    const QString title = request.fit ? tr("Fit takes") : tr("Align takes");
+    return startJob(title, [request](db::Corpus& corpus, const JobProgress& progress) {
+        return runFitRequest(corpus, request, progress);
+    });
+}
+
+bool MainWindow::startJob(const QString& title, CorpusWork work) {
+    if (!m_corpus) return false;
+    const std::filesystem::path file = m_corpus->path();
+    const bool started = m_job->start(title, [file, work = std::move(work)](const JobProgress& progress) {
+        db::Corpus corpus = db::Corpus::open(file);
+        return work(corpus, progress);
+    });
+    if (!started) {
+        m_status->setText(tr("%1 is still running").arg(m_job->title()));
+        return false;
     }
-    return started;
+    for (QAction* a : m_jobActions) a->setEnabled(false);
+    m_jobOk = false;
+    m_jobMessage.clear();
+    m_progress->setRange(0, 0);
+    m_progress->setVisible(true);
+    m_cancel->setVisible(true);
+    m_status->setText(tr("%1…").arg(title));
+    return true;
 }
 
 void MainWindow::jobProgress(int done, int total, const QString& what) {
@@ -279,12 +354,35 @@ void MainWindow::jobProgress(int done, int total, const QString& what) {
     m_status->setText(tr("%1: %2 (%3 of %4)").arg(m_job->title(), what).arg(done).arg(total));
 }
 
-void MainWindow::jobFinished(bool ok, const QString& message) {
+void MainWindow::jobFinished(bool ok, const QString& message, bool cancelled) {
     m_progress->setVisible(false);
     m_cancel->setVisible(false);
+    for (QAction* a : m_jobActions) a->setEnabled(m_corpus != nullptr);
+    m_jobOk = ok;
+    m_jobMessage = message;
     m_status->setText(message);
-    // New tracks show once the bundle is read again.
-    if (ok && m_signal->bundle()) openBundle(m_signal->bundle()->bundle.id);
+    if (ok) reloadAfterJob();
+    if (!ok && !cancelled) {
+        // Not exec(): the window, its tests and the next job do not wait for the dialog.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("%1 failed").arg(m_job->title()), message, QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    }
+}
+
+// New bundles, sessions, levels and tracks show once the browser, the query engine and the
+// shown bundle are read again.
+void MainWindow::reloadAfterJob() {
+    if (!m_corpus) return;
+    try {
+        m_engine = std::make_unique<db::eql::QueryEngine>(m_corpus->path());
+    } catch (const schema::Error& e) {
+        m_status->setText(QString::fromStdString(e.where() + ": " + e.message()));
+    }
+    const schema::RowId shown = m_signal->bundle() ? m_signal->bundle()->bundle.id : 0;
+    m_browser->load(*m_corpus);
+    updateVocabulary();
+    if (shown) openBundle(shown);
 }
 
 }  // namespace prosodb::studio

@@ -6,11 +6,15 @@
 #include <QMainWindow>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
+#include "app/pipeline/analyse.h"
+#include "app/studio/background_job.h"
 #include "db/eql/result.h"
 #include "schema/session.h"
 
+class QAction;
 class QDockWidget;
 class QLabel;
 class QProgressBar;
@@ -25,7 +29,9 @@ class QueryEngine;
 
 namespace prosodb::studio {
 
-class BackgroundJob;
+enum class ImportKind;
+struct FitRequest;
+struct ImportRequest;
 class CorpusBrowser;
 class FaceView;
 class QueryBar;
@@ -50,8 +56,17 @@ public:
     bool openBundleByName(const QString& name);
     // Opens the hit's bundle and shows its segment selected.
     bool openHit(const db::eql::ResultRow& row);
-    // Starts F0 and intensity analysis of every bundle in the background.
-    bool startAnalysis();
+    // Background jobs (one at a time; false when one runs or no corpus is open). Each opens
+    // its own connection to the corpus and writes in one transaction, so a failure or a cancel
+    // leaves the corpus as it was. When a job ends the browser, the query vocabulary and the
+    // shown bundle are read again, and a failure is shown in a dialog (file, place, problem).
+    // The menus' dialogs end in these.
+    bool startAnalysis(const pipeline::AnalyseOptions& options = {});
+    bool startImport(const ImportRequest& request);
+    bool startFit(const FitRequest& request);
+    // How the last job ended: its summary or error, and whether it succeeded.
+    const QString& lastJobMessage() const { return m_jobMessage; }
+    bool lastJobOk() const { return m_jobOk; }
 
     const QString& errorMessage() const { return m_error; }
     double lastOpenMs() const { return m_openMs; }
@@ -68,11 +83,18 @@ public:
     BackgroundJob* job() const { return m_job; }
 
 private:
+    using CorpusWork = std::function<QString(db::Corpus&, const JobProgress&)>;
+
     void buildMenus();
     void chooseCorpus();
     void updateVocabulary();
+    void showImportDialog(ImportKind kind);
+    void showAnalyseDialog();
+    void showFitDialog(bool align, bool fit);
+    bool startJob(const QString& title, CorpusWork work);
     void jobProgress(int done, int total, const QString& what);
-    void jobFinished(bool ok, const QString& message);
+    void jobFinished(bool ok, const QString& message, bool cancelled);
+    void reloadAfterJob();
 
     std::unique_ptr<db::Corpus> m_corpus;
     std::unique_ptr<db::eql::QueryEngine> m_engine;
@@ -86,7 +108,10 @@ private:
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_status;
+    QList<QAction*> m_jobActions;  // Disabled while a job runs.
     QString m_error;
+    QString m_jobMessage;
+    bool m_jobOk = false;
     double m_openMs = -1;
     double m_queryMs = -1;
     double m_engineMs = -1;

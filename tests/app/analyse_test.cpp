@@ -131,6 +131,16 @@ TEST_F(AnalyseTest, SeveralJobsStoreTheSameTracksAsOne) {
     for (const auto& b : c.sessions().bundles()) EXPECT_EQ(c.tracks().find(b.id, "f0")->values, before[i++]);
 }
 
+TEST_F(AnalyseTest, WhatProgressThrowsWithSeveralJobsStopsTheWorkersAndStoresNothing) {
+    import({voice("a.wav", 120), voice("b.wav", 210), voice("c.wav", 95)});
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.jobs = 2;
+    struct Stop {};
+    EXPECT_THROW(pipeline::analyseCorpus(c, options, [](std::size_t, std::size_t, const std::string&) { throw Stop{}; }), Stop);
+    EXPECT_TRUE(c.tracks().list().empty());
+}
+
 TEST_F(AnalyseTest, MissingMediaFailsAndLeavesTheCorpusUnchanged) {
     const auto a = voice("a.wav", 120), b = voice("b.wav", 210);
     import({a, b});

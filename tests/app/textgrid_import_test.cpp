@@ -103,6 +103,25 @@ TEST_F(TextGridImportTest, OverlappingTextGridLeavesTheCorpusUnchanged) {
     EXPECT_TRUE(corpus.sessions().bundles().empty());
 }
 
+TEST_F(TextGridImportTest, ProgressIsToldOfEachFileAndWhatItThrowsRollsTheImportBack) {
+    PROSODB_SHARED_FILE(ae, "emu-ae/ae_emuDB");
+    PROSODB_SHARED_FILE(legacy, "emu-ae-legacy");
+    db::Corpus corpus = aeCorpus(ae);
+    const std::vector<fs::path> files{legacy / "msajc003.TextGrid", legacy / "msajc010.TextGrid"};
+    std::vector<std::size_t> done;
+    struct Stop {};
+    EXPECT_THROW(pipeline::importTextGrids(corpus, files, withAudio(ae),
+                                           [&](std::size_t n, std::size_t total, const std::string& file) {
+                                               EXPECT_EQ(total, 2u);
+                                               EXPECT_EQ(file, files[n - 1].string());
+                                               done.push_back(n);
+                                               if (n == 2) throw Stop{};
+                                           }),
+                 Stop);
+    EXPECT_EQ(done, (std::vector<std::size_t>{1, 2}));
+    EXPECT_TRUE(corpus.sessions().bundles().empty());
+}
+
 TEST_F(TextGridImportTest, TierMappedToAnUnknownLevelIsRefused) {
     PROSODB_SHARED_FILE(ae, "emu-ae/ae_emuDB");
     PROSODB_SHARED_FILE(grid, "emu-ae-legacy/msajc003.TextGrid");
