@@ -22,9 +22,11 @@
 #include "app/pipeline/import_festival.h"
 #include "app/studio/analyse_dialog.h"
 #include "app/studio/background_job.h"
+#include "app/studio/boundary_editor.h"
 #include "app/studio/bundle_data.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/corpus_tree_model.h"
+#include "app/studio/edit_history_panel.h"
 #include "app/studio/face_view.h"
 #include "app/studio/fit_dialog.h"
 #include "app/studio/fit_request.h"
@@ -60,7 +62,8 @@ int errorCharacter(const schema::Error& e) {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
-      m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)), m_progress(new QProgressBar),
+      m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)),
+      m_history(new EditHistoryPanel(this)), m_progress(new QProgressBar),
       m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
     setWindowTitle(tr("prosodb studio"));
     auto* right = new QSplitter(Qt::Vertical);
@@ -94,6 +97,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_faceDock->hide();
     m_face->follow(m_signal->axis());
     buildMenus();
+    buildEditing();
 
     connect(m_queryBar, &QueryBar::queryRequested, this, &MainWindow::runQuery);
     connect(m_results, &ResultsPanel::rowActivated, this, &MainWindow::openHit);
@@ -186,6 +190,8 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
         return false;
     }
     m_browser->load(*m_corpus);
+    m_signal->editor()->setCorpus(m_corpus.get(), qEnvironmentVariable("USER"));
+    m_history->refresh(m_corpus.get());
     updateVocabulary();
     // Shown for corpora with motion capture; the View menu toggles it.
     m_faceDock->setVisible(!m_corpus->takes().list().empty());
@@ -383,6 +389,39 @@ void MainWindow::reloadAfterJob() {
     m_browser->load(*m_corpus);
     updateVocabulary();
     if (shown) openBundle(shown);
+}
+
+QString MainWindow::statusText() const { return m_status->text(); }
+
+void MainWindow::buildEditing() {
+    BoundaryEditor* editor = m_signal->editor();
+    QMenu* edit = new QMenu(tr("&Edit"), this);
+    menuBar()->insertMenu(menuBar()->actions().value(1), edit);
+    edit->addAction(tr("&Undo"), QKeySequence::Undo, editor, &BoundaryEditor::undo);
+    edit->addAction(tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), editor, &BoundaryEditor::redo);
+    edit->addSeparator();
+    QAction* zero = edit->addAction(tr("Snap drags to &zero crossings"));
+    zero->setCheckable(true);
+    connect(zero, &QAction::toggled, editor, &BoundaryEditor::setSnapToZeroCrossings);
+    QAction* levels = edit->addAction(tr("Snap drags to the &levels above and below"));
+    levels->setCheckable(true);
+    connect(levels, &QAction::toggled, editor, &BoundaryEditor::setSnapToLevels);
+    edit->addSeparator();
+    QAction* history = m_history->toggleViewAction();
+    history->setText(tr("Edit &history"));
+    edit->addAction(history);
+    edit->addAction(tr("Keys: drag or ←/→ (Shift: 1 ms) a boundary, x/t/b snap, Enter add, Backspace delete, F2 label"))
+        ->setEnabled(false);
+    addDockWidget(Qt::RightDockWidgetArea, m_history);
+    m_history->hide();
+
+    connect(editor, &BoundaryEditor::refused, this, [this](const QString& message) { m_status->setText(tr("Refused: %1").arg(message)); });
+    connect(editor, &BoundaryEditor::edited, this, [this](schema::RowId bundleId, const QString& what) {
+        m_history->refresh(m_corpus.get());
+        m_status->setText(what);
+        // An undo can reach a bundle other than the one shown: show it.
+        if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId) openBundle(bundleId);
+    });
 }
 
 }  // namespace prosodb::studio

@@ -34,6 +34,7 @@ struct FitRequest;
 struct ImportRequest;
 class CorpusBrowser;
 class FaceView;
+class EditHistoryPanel;
 class QueryBar;
 class ResultsPanel;
 class SignalView;
@@ -81,11 +82,16 @@ public:
     FaceView* faceView() const { return m_face; }
     QDockWidget* faceDock() const { return m_faceDock; }
     BackgroundJob* job() const { return m_job; }
+    EditHistoryPanel* editHistory() const { return m_history; }
+    // The status bar's message (refused edits show here).
+    QString statusText() const;
 
 private:
     using CorpusWork = std::function<QString(db::Corpus&, const JobProgress&)>;
 
     void buildMenus();
+    // The Edit menu and the editing wiring: undo/redo, snapping toggles, the history dock.
+    void buildEditing();
     void chooseCorpus();
     void updateVocabulary();
     void showImportDialog(ImportKind kind);
@@ -105,6 +111,7 @@ private:
     FaceView* m_face;
     QDockWidget* m_faceDock;
     BackgroundJob* m_job;
+    EditHistoryPanel* m_history;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_status;

@@ -3,15 +3,19 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/studio/audio_player.h"
+#include "app/studio/boundary_editor.h"
 #include "app/studio/curve_choice.h"
 #include "app/studio/spectrogram_layer.h"
 #include "app/studio/tier_layer.h"
@@ -30,7 +34,7 @@ constexpr int kScrollUnits = 100000;  // Scroll bar steps over the whole signal.
 
 SignalView::SignalView(QWidget* parent)
     : QWidget(parent), m_header(new QLabel(this)), m_layers(new QVBoxLayout), m_scroll(new QScrollBar(Qt::Horizontal, this)),
-      m_player(new AudioPlayer(this)) {
+      m_player(new AudioPlayer(this)), m_editor(new BoundaryEditor(this)) {
     setFocusPolicy(Qt::StrongFocus);
     m_header->setContentsMargins(4, 2, 4, 2);
     auto* stack = new QWidget;
@@ -60,6 +64,15 @@ SignalView::SignalView(QWidget* parent)
         m_axis.setVisible({start, start + length});
     });
     connect(m_player, &AudioPlayer::positionChanged, this, [this](double t) { m_axis.setCursor(t); });
+    connect(m_editor, &BoundaryEditor::annotationChanged, this, &SignalView::refreshAnnotation);
+    m_editor->setLabelPrompt([this](const QString& title, const QStringList& legal, const QString& current) -> std::optional<QString> {
+        bool ok = false;
+        // Legal labels are offered as the only choices, so an illegal one cannot be typed.
+        const QString label = legal.isEmpty()
+                                  ? QInputDialog::getText(this, tr("Label"), title, QLineEdit::Normal, current, &ok)
+                                  : QInputDialog::getItem(this, tr("Label"), title, legal, std::max(0, static_cast<int>(legal.indexOf(current))), false, &ok);
+        return ok ? std::optional(label) : std::nullopt;
+    });
     m_header->setText(tr("No bundle open: pick one in the corpus browser or open a query hit."));
 }
 
@@ -83,6 +96,7 @@ void SignalView::clearLayers() {
 }
 
 void SignalView::clear() {
+    m_editor->setBundle(nullptr, {});
     clearLayers();
     m_player->setSignal(nullptr, 0);
     m_pyramid.reset();
@@ -92,6 +106,7 @@ void SignalView::clear() {
 }
 
 void SignalView::setBundle(BundleData bundleData) {
+    m_editor->setBundle(nullptr, {});
     clearLayers();
     m_data = std::make_unique<BundleData>(std::move(bundleData));
     const BundleData& d = *m_data;
@@ -121,20 +136,51 @@ void SignalView::setBundle(BundleData bundleData) {
         m_tracks.push_back(layer);
         add(layer);
     }
-    // ITEM levels above the levels that carry time, each group in definition order.
+    buildTiers();
+    syncScrollBar();
+}
+
+// ITEM levels above the levels that carry time, each group in definition order.
+void SignalView::buildTiers() {
+    const BundleData& d = *m_data;
+    std::vector<QString> order;
     for (bool timed : {false, true}) {
         for (const schema::LevelDef& level : d.definitions.levels) {
             if ((level.type != schema::LevelType::kItem) != timed) continue;
-            auto* tier = new TierLayer(&m_axis, level, d.annotation, rate);
+            auto* tier = new TierLayer(&m_axis, level, d.annotation, d.bundle.sampleRate);
             if (tier->items().empty()) {
                 delete tier;
                 continue;
             }
+            tier->setEditor(m_editor);
             m_tiers.push_back(tier);
-            add(tier);
+            m_layers->addWidget(tier);
+            m_owned.push_back(tier);
+            order.push_back(tier->level());
         }
     }
-    syncScrollBar();
+    m_editor->setBundle(m_data.get(), std::move(order));
+}
+
+void SignalView::refreshAnnotation(const schema::Annotation& annotation) {
+    if (!m_data) return;
+    m_data->annotation = annotation;
+    for (TierLayer* tier : m_tiers) tier->setAnnotation(annotation);
+    const bool missing = std::any_of(annotation.items.begin(), annotation.items.end(), [this](const schema::Item& i) {
+        const schema::LevelDef* def = m_data->definitions.findLevel(i.level);
+        return def && def->type != schema::LevelType::kItem && !tier(QString::fromStdString(i.level));
+    });
+    if (!missing) return;
+    // The tier may be the one whose mouse handler made this edit, so the tiers are rebuilt later.
+    QMetaObject::invokeMethod(this, [this] {
+        if (!m_data) return;
+        for (TierLayer* t : m_tiers) {
+            std::erase(m_owned, static_cast<QWidget*>(t));
+            t->deleteLater();
+        }
+        m_tiers.clear();
+        buildTiers();
+    }, Qt::QueuedConnection);
 }
 
 TierLayer* SignalView::tier(const QString& level) const {
@@ -181,6 +227,10 @@ void SignalView::syncScrollBar() {
 }
 
 void SignalView::keyPressEvent(QKeyEvent* event) {
+    if (m_editor->handleKey(*event, m_axis.cursor())) {
+        event->accept();
+        return;
+    }
     const TimeSpan v = m_axis.visible();
     switch (event->key()) {
         case Qt::Key_W: m_axis.zoom(0.5); break;

@@ -18,6 +18,7 @@ class QVBoxLayout;
 namespace prosodb::studio {
 
 class AudioPlayer;
+class BoundaryEditor;
 class SpectrogramLayer;
 class TierLayer;
 class TrackLayer;
@@ -25,7 +26,8 @@ class WaveformLayer;
 class WaveformPyramid;
 
 // Keys (the EMU-webApp's): w zoom in, s zoom out, a scroll left, d scroll right, e zoom to the
-// selection, q show all, Space play the view, c play the selection, f play the file, Esc stop.
+// selection, q show all, Space play the view, c play the selection, f play the file, Esc stop;
+// and the editing keys of BoundaryEditor::handleKey, which does the editing.
 class SignalView : public QWidget {
     Q_OBJECT
 public:
@@ -54,6 +56,12 @@ public:
     const std::vector<TierLayer*>& tiers() const { return m_tiers; }
     TierLayer* tier(const QString& level) const;
     AudioPlayer* player() const { return m_player; }
+    // Edits the open bundle once it has a corpus (BoundaryEditor::setCorpus).
+    BoundaryEditor* editor() const { return m_editor; }
+
+    // Shows the bundle's annotation as stored now: the tiers take their items again, keeping the
+    // view; a level that gains its first items gets its tier on the next turn of the event loop.
+    void refreshAnnotation(const schema::Annotation& annotation);
 
     // Waits (running the event loop) until background spectrogram tiles for the view are
     // done, at most timeoutMs; true when they are.
@@ -69,6 +77,7 @@ protected:
 private:
     void syncScrollBar();
     void clearLayers();
+    void buildTiers();
 
     TimeAxis m_axis;
     std::unique_ptr<BundleData> m_data;
@@ -83,6 +92,7 @@ private:
     std::vector<TierLayer*> m_tiers;
     std::vector<QWidget*> m_owned;  // Every layer below the ruler, deleted on clear.
     AudioPlayer* m_player;
+    BoundaryEditor* m_editor;
     bool m_syncing = false;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/boundary_editor.h"
 #include "app/studio/time_axis.h"
 #include "schema/time.h"
 
@@ -28,21 +29,28 @@ QString typeSuffix(schema::LevelType type) {
 TierLayer::TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema::Annotation& annotation,
                      double rateHz, QWidget* parent)
     : LayerWidget(axis, QString::fromStdString(level.name) + typeSuffix(level.type), 26, parent),
-      m_level(QString::fromStdString(level.name)), m_type(level.type) {
+      m_level(QString::fromStdString(level.name)), m_type(level.type), m_rate(rateHz) {
     setMaximumHeight(30);
+    setAnnotation(annotation);
+}
+
+void TierLayer::setAnnotation(const schema::Annotation& annotation) {
+    const std::string level = m_level.toStdString();
+    const double rateHz = m_rate;
+    m_items.clear();
     for (const schema::Item& item : annotation.items) {
-        if (item.level != level.name) continue;
+        if (item.level != level) continue;
         TierItem t;
         t.localId = item.localId;
-        const std::string* label = item.label(level.name);
+        const std::string* label = item.label(level);
         if (!label && !item.labels.empty()) label = &item.labels.front().value;
         if (label) t.label = QString::fromStdString(*label);
-        if (level.type == schema::LevelType::kSegment && item.sampleStart && item.sampleDur) {
+        if (m_type == schema::LevelType::kSegment && item.sampleStart && item.sampleDur) {
             t.start = schema::segmentStartSeconds(*item.sampleStart, rateHz);
             t.end = schema::segmentEndSeconds(*item.sampleStart, *item.sampleDur, rateHz);
-        } else if (level.type == schema::LevelType::kEvent && item.samplePoint) {
+        } else if (m_type == schema::LevelType::kEvent && item.samplePoint) {
             t.start = t.end = schema::eventSeconds(*item.samplePoint, rateHz);
-        } else if (level.type == schema::LevelType::kItem && item.derivedStart && item.derivedEnd) {
+        } else if (m_type == schema::LevelType::kItem && item.derivedStart && item.derivedEnd) {
             // derivedEnd is the last sample spanned: the span ends where a segment ending there would.
             t.start = schema::segmentStartSeconds(*item.derivedStart, rateHz);
             t.end = schema::segmentEndSeconds(*item.derivedEnd, 0, rateHz);
@@ -52,6 +60,13 @@ TierLayer::TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema
         m_items.push_back(std::move(t));
     }
     std::stable_sort(m_items.begin(), m_items.end(), [](const TierItem& a, const TierItem& b) { return a.start < b.start; });
+    update();
+}
+
+void TierLayer::setEditor(BoundaryEditor* editor) {
+    m_editor = editor;
+    setMouseTracking(editor != nullptr);
+    if (editor) connect(editor, &BoundaryEditor::preselectionChanged, this, qOverload<>(&QWidget::update));
 }
 
 std::optional<TierItem> TierLayer::itemAt(double seconds) const {
@@ -105,6 +120,69 @@ void TierLayer::paintContent(QPainter& p) {
         p.drawText(shown, Qt::AlignCenter, text);
     }
     p.setBrush(Qt::NoBrush);
+    paintPreselected(p);
+}
+
+// The EMU-webApp's blue for the preselected boundary; a dashed line where a drag would put it.
+void TierLayer::paintPreselected(QPainter& p) {
+    if (!m_editor || !m_editor->preselected() || m_editor->preselected()->level != m_level) return;
+    const double x = xAt(m_editor->secondsOf(*m_editor->preselected()));
+    p.setPen(QPen(QColor(30, 100, 230), 3));
+    p.drawLine(QPointF(x, 0), QPointF(x, height()));
+    if (m_drag) {
+        p.setPen(QPen(QColor(30, 100, 230), 1.5, Qt::DashLine));
+        p.drawLine(QPointF(xAt(*m_drag), 0), QPointF(xAt(*m_drag), height()));
+    }
+}
+
+void TierLayer::mousePressEvent(QMouseEvent* event) {
+    if (m_editor) m_editor->setCurrentLevel(m_level);
+    const auto& pre = m_editor ? m_editor->preselected() : std::nullopt;
+    if (event->button() == Qt::LeftButton && pre && pre->level == m_level) {
+        m_drag = m_editor->secondsOf(*pre);
+        m_pressX = event->position().x();
+        m_dragMoved = false;
+        return;
+    }
+    LayerWidget::mousePressEvent(event);
+}
+
+void TierLayer::mouseMoveEvent(QMouseEvent* event) {
+    const double t = timeAt(event->position().x());
+    if (m_drag) {
+        m_dragMoved = m_dragMoved || std::abs(event->position().x() - m_pressX) >= 3;
+        if (m_dragMoved) m_drag = t;
+        update();
+        return;
+    }
+    if (m_editor && !(event->buttons() & Qt::LeftButton)) {
+        m_editor->setCurrentLevel(m_level);
+        const double grab = kGrabPixels * axis()->visible().length() / std::max(1, width());
+        m_editor->preselect(m_type == schema::LevelType::kItem ? std::nullopt : m_editor->nearest(m_level, t, grab));
+    }
+    LayerWidget::mouseMoveEvent(event);
+}
+
+void TierLayer::mouseReleaseEvent(QMouseEvent* event) {
+    if (!m_drag || event->button() != Qt::LeftButton) {
+        LayerWidget::mouseReleaseEvent(event);
+        return;
+    }
+    const double t = timeAt(event->position().x());
+    m_drag.reset();
+    if (!m_dragMoved) {
+        // A click near a boundary, not a drag: it sets the cursor as anywhere else.
+        axis()->setSelection(std::nullopt);
+        axis()->setCursor(t);
+        return;
+    }
+    const Boundary b = *m_editor->preselected();
+    const std::int64_t tolerance = std::llround(kGrabPixels * axis()->visible().length() / std::max(1, width()) * m_rate);
+    const std::int64_t target = m_editor->dragTarget(m_level, m_editor->sampleAt(m_type, t),
+                                                     event->modifiers() & Qt::ControlModifier,
+                                                     event->modifiers() & Qt::AltModifier, tolerance);
+    if (target != b.sample) m_editor->moveBoundary(b, target);
+    update();
 }
 
 // A double click selects the item under the pointer, as a click on a segment does in the

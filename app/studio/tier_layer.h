@@ -12,6 +12,8 @@
 
 namespace prosodb::studio {
 
+class BoundaryEditor;
+
 // An item as the tier draws it, in seconds (emuR's convention, schema/time.h).
 struct TierItem {
     std::int64_t localId = 0;
@@ -28,6 +30,17 @@ public:
     TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema::Annotation& annotation, double rateHz,
               QWidget* parent = nullptr);
 
+    // Takes the level's items again (after an edit) and repaints.
+    void setAnnotation(const schema::Annotation& annotation);
+    // Makes the tier editable (SEGMENT and EVENT levels): the boundary nearest the mouse, within
+    // kGrabPixels, is preselected and drawn highlighted; pressing on it drags it, and the release
+    // moves it (Ctrl: snapped to a zero crossing, Alt: to the nearest boundary of the timed level
+    // above or below). ITEM tiers only tell the editor they are the current level.
+    void setEditor(BoundaryEditor* editor);
+    static constexpr int kGrabPixels = 6;
+    // Where a drag would put the boundary now, while one is under way.
+    std::optional<double> dragSeconds() const { return m_drag; }
+
     const QString& level() const { return m_level; }
     schema::LevelType type() const { return m_type; }
     const std::vector<TierItem>& items() const { return m_items; }
@@ -39,11 +52,21 @@ public:
 protected:
     void paintContent(QPainter& painter) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
+    void paintPreselected(QPainter& painter);
+
     QString m_level;
     schema::LevelType m_type;
+    double m_rate;
     std::vector<TierItem> m_items;  // By start time.
+    BoundaryEditor* m_editor = nullptr;
+    std::optional<double> m_drag;  // Seconds the dragged boundary is at.
+    double m_pressX = 0.0;
+    bool m_dragMoved = false;
 };
 
 }  // namespace prosodb::studio
