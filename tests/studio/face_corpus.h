@@ -24,8 +24,8 @@ namespace prosodb::testing {
 
 // Three 0.9 s bundles of one session: "talk" with a raw take, its head-aligned take (id 2)
 // and a fit of that; "aligned" with a raw and an aligned take and no fit; "silent" with no
-// take. The take is "B AA1 M" between rests, 120 fps, the synthesiser's default noise and
-// head motion (seed 1) and frequent dropouts.
+// take. The take is "B AA1 M" between rests at 30 fps, with the synthesiser's default noise
+// and head motion (seed 1) and frequent short dropouts.
 struct FaceCorpus {
     std::filesystem::path file;
     schema::RowId talk = 0, aligned = 0, silent = 0;
@@ -56,7 +56,11 @@ inline const FaceCorpus& faceCorpus() {
         const std::vector<fitting::PhoneSegment> segments{
             {"", 0.0, 0.3}, {"B", 0.3, 0.38}, {"AA", 0.38, 0.58, 1}, {"M", 0.58, 0.66}, {"", 0.66, 0.9}};
         pipeline::SynthMocapOptions synthOptions;
-        synthOptions.dropoutRate = 2.0;  // Per marker per second: enough gaps in 0.9 s to test unseen markers.
+        // 30 fps keeps the fit short under the sanitizers; dropouts are frequent and short, so
+        // that 0.9 s has unseen markers.
+        synthOptions.frameRate = 30.0;
+        synthOptions.dropoutRate = 2.0;
+        synthOptions.dropoutFrames = 3.0;
         const pipeline::SynthMocap synth = pipeline::synthesiseMocap(rig, model, segments, synthOptions);
         const fs::path c3d = *dir / "take.c3d";
         pipeline::writeSyntheticC3d(c3d, synth);

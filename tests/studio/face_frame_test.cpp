@@ -44,7 +44,7 @@ TEST_F(FaceFrameTest, ABundleWithAFitShowsTheFittedTakeAndItsFit) {
     EXPECT_TRUE(frames.hasFit());
     EXPECT_TRUE(frames.status().empty()) << frames.status();
     EXPECT_EQ(frames.frames(), take.frames);
-    EXPECT_DOUBLE_EQ(frames.frameRate(), 120.0);
+    EXPECT_DOUBLE_EQ(frames.frameRate(), 30.0);
     EXPECT_NE(frames.takeDescription().find(take.name), std::string::npos) << frames.takeDescription();
     EXPECT_NE(frames.fitDescription().find("lm"), std::string::npos) << frames.fitDescription();
     EXPECT_EQ(frames.markerNames().size(), 75u);  // The rig's markers; the take's 4 object markers are not the face.
