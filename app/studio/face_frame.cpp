@@ -153,6 +153,7 @@ FaceFrame FaceFrames::frame(std::int64_t f) const {
     Eigen::VectorXd positions;
     m_rig->evaluate(k, positions);
     out.fitted.resize(markers);
+    out.parameters = k;
     double sum = 0.0;
     int seen = 0;
     for (std::size_t m = 0; m < markers; ++m) {

@@ -25,6 +25,7 @@ struct FaceFrame {
     std::vector<FacePoint> measured;          // One per marker.
     std::vector<std::uint8_t> measuredValid;  // 1 = seen in this frame; unseen markers are not drawn.
     std::vector<FacePoint> fitted;            // One per marker; empty without a fit or when the solver had no markers.
+    std::optional<fitting::RigParameters> parameters;  // The fit's 19 at this frame (k0 … k18), when fitted is set.
     // RMS and largest distance (mm) between measured and fitted over the markers seen; NaN
     // without both. maxErrorMarker indexes the marker with the largest distance.
     double rmsErrorMm = std::numeric_limits<double>::quiet_NaN();
@@ -75,6 +76,9 @@ public:
     const std::string& fitDescription() const { return m_fitDescription; }
 
     const std::vector<std::string>& markerNames() const { return m_names; }
+    // The rig's bounds of parameter k (0 ≤ k < 19); [0, 1] without a fit.
+    double lowerBound(int k) const { return m_rig ? m_rig->lowerBound(k) : 0.0; }
+    double upperBound(int k) const { return m_rig ? m_rig->upperBound(k) : 1.0; }
     std::int64_t frames() const { return m_frames; }
     double frameRate() const { return m_frameRate; }   // Hz.
     double startTime() const { return m_startTime; }   // Seconds of frame 0 on the bundle's clock.

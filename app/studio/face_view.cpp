@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "app/studio/time_axis.h"
+#include "fitting/rig_definition.h"
 #include "schema/error.h"
 
 namespace prosodb::studio {
@@ -16,6 +17,7 @@ namespace {
 
 constexpr int kMargin = 6;
 constexpr double kScaleBarMm = 10.0;
+constexpr int kParameterRows = 10;  // Rows of the parameter bars' first column (k0 … k9).
 
 // A panel shows head-frame axis `horizontal` (0 x, 2 z) across and y up.
 struct Projection {
@@ -117,6 +119,46 @@ void drawPanel(QPainter& p, const Projection& view, const FaceFrames& frames, co
             const bool upper = frame.measured[m][1] >= centre;
             p.drawText(view.at(frame.measured[m]) + QPointF(-12, upper ? -7 : 15), name);
         }
+    }
+    p.restore();
+}
+
+// The fit's 19 parameters at the frame in two columns, each a bar over its bounds filled from 0
+// (or the nearer bound) to the value.
+void drawParameters(QPainter& p, const QRectF& area, const FaceFrames& frames, const FaceFrame& frame) {
+    p.save();
+    QFont small = p.font();
+    small.setPointSizeF(small.pointSizeF() * 0.8);
+    p.setFont(small);
+    const QFontMetricsF metrics(small);
+    const double rowHeight = std::max(metrics.height(), area.height() / (kParameterRows + 1));
+    p.setPen(QColor(90, 90, 90));
+    p.drawText(QRectF(area.left(), area.top(), area.width(), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+               QObject::tr("fitted parameters at this frame (bars span each parameter's bounds)"));
+    const double columnWidth = (area.width() - kMargin) / 2;
+    const auto& names = fitting::rigParameterNames();
+    double nameWidth = 0.0;
+    for (const std::string& name : names) nameWidth = std::max(nameWidth, metrics.horizontalAdvance(QStringLiteral("k18 %1 ").arg(QString::fromStdString(name))));
+    const double valueWidth = metrics.horizontalAdvance(QStringLiteral(" -0.000"));
+    for (int k = 0; k < fitting::kRigParameters; ++k) {
+        const double left = area.left() + (k < kParameterRows ? 0.0 : columnWidth + kMargin);
+        const double top = area.top() + rowHeight * (1 + k % kParameterRows);
+        p.setPen(QColor(90, 90, 90));
+        p.drawText(QRectF(left, top, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                   QStringLiteral("k%1 %2").arg(k).arg(QString::fromStdString(names[static_cast<std::size_t>(k)])));
+        const QRectF bar(left + nameWidth, top + rowHeight * 0.2, columnWidth - nameWidth - valueWidth, rowHeight * 0.6);
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(230, 230, 230));
+        p.drawRect(bar);
+        if (!frame.parameters) continue;
+        const double lo = frames.lowerBound(k), hi = frames.upperBound(k);
+        const double value = (*frame.parameters)[static_cast<std::size_t>(k)];
+        const auto xOf = [&](double v) { return bar.left() + (std::clamp(v, lo, hi) - lo) / std::max(hi - lo, 1e-12) * bar.width(); };
+        const double from = xOf(std::clamp(0.0, lo, hi)), to = xOf(value);
+        p.setBrush(FaceView::kFittedColour);
+        p.drawRect(QRectF(std::min(from, to), bar.top(), std::max(std::abs(to - from), 1.0), bar.height()));
+        p.setPen(QColor(90, 90, 90));
+        p.drawText(QRectF(bar.right(), top, valueWidth, rowHeight), Qt::AlignRight | Qt::AlignVCenter, QString::number(value, 'f', 3));
     }
     p.restore();
 }
@@ -234,8 +276,9 @@ void FaceView::paintEvent(QPaintEvent*) {
     if (!m_frames.hasTake()) return;
 
     const double legendHeight = metrics.height() + 6;
+    const double parametersHeight = m_frames.hasFit() ? (kParameterRows + 1) * metrics.height() * 0.9 + kMargin : 0.0;
     const QRectF body(all.left(), captionRect.bottom() + kMargin, all.width(),
-                      all.bottom() - legendHeight - captionRect.bottom() - 2 * kMargin);
+                      all.bottom() - legendHeight - parametersHeight - captionRect.bottom() - 2 * kMargin);
     // Each row asks for the height its boxes need at the full width, and gets its share.
     const FaceBox face = padded(m_frames.faceBox(), 6.0, 10.0);
     const FaceBox mouth = padded(m_frames.mouthBox(), 0.0, 4.0);
@@ -267,6 +310,11 @@ void FaceView::paintEvent(QPaintEvent*) {
     p.drawRect(QRectF(x - 4.2, y - 4.2, 8.4, 8.4));
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(QPointF(x + 8, y + metrics.ascent() / 2 - 1), m_frames.hasFit() ? tr("fitted rig, dashed outline") : tr("fitted rig: none"));
+    p.setRenderHint(QPainter::Antialiasing, false);
+    if (m_frames.hasFit()) {
+        const double top = y + legendHeight / 2 + kMargin;
+        drawParameters(p, QRectF(all.left(), top, all.width(), parametersHeight - kMargin), m_frames, m_current);
+    }
 }
 
 }  // namespace prosodb::studio

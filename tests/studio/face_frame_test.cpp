@@ -77,6 +77,8 @@ TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters
         const FaceFrame frame = frames.frame(f);
         ASSERT_TRUE(frame.hasFitted()) << f;
         ASSERT_EQ(frame.fitted.size(), rig.rig.markerCount());
+        ASSERT_TRUE(frame.parameters.has_value());
+        EXPECT_EQ(*frame.parameters, k) << f;
         for (std::size_t m = 0; m < frame.fitted.size(); ++m) {
             for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(frame.fitted[m][a], expected[static_cast<Eigen::Index>(3 * m + a)]) << f;
         }
