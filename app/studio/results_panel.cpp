@@ -8,7 +8,6 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -19,13 +18,11 @@
 namespace prosodb::studio {
 
 ResultsPanel::ResultsPanel(QWidget* parent)
-    : QWidget(parent), m_model(new ResultTableModel(this)), m_proxy(new QSortFilterProxyModel(this)),
-      m_view(new QTableView(this)), m_filter(new QLineEdit(this)), m_summary(new QLabel(this)) {
-    m_proxy->setSourceModel(m_model);
-    m_proxy->setSortRole(ResultTableModel::kSortRole);
-    m_proxy->setFilterKeyColumn(-1);
-    m_proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
-    m_view->setModel(m_proxy);
+    : QWidget(parent), m_model(new ResultTableModel(this)), m_view(new QTableView(this)), m_filter(new QLineEdit(this)),
+      m_summary(new QLabel(this)) {
+    // The model sorts and filters itself (result_table_model.h): a QSortFilterProxyModel would
+    // make a QString per cell compared, seconds on a 190,000-row result.
+    m_view->setModel(m_model);
     m_view->setSortingEnabled(true);
     m_view->sortByColumn(-1, Qt::AscendingOrder);
     m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -65,15 +62,13 @@ void ResultsPanel::setResults(db::eql::ResultList rows, double elapsedMs) {
     updateSummary();
 }
 
-int ResultsPanel::visibleRows() const { return m_proxy->rowCount(); }
+int ResultsPanel::visibleRows() const { return m_model->rowCount(); }
 
-const db::eql::ResultRow& ResultsPanel::visibleRow(int row) const {
-    return m_model->row(m_proxy->mapToSource(m_proxy->index(row, 0)).row());
-}
+const db::eql::ResultRow& ResultsPanel::visibleRow(int row) const { return m_model->row(row); }
 
 void ResultsPanel::setFilter(const QString& text) {
     if (m_filter->text() != text) m_filter->setText(text);
-    m_proxy->setFilterFixedString(text);
+    m_model->setFilter(text);
     updateSummary();
 }
 
@@ -107,7 +102,7 @@ void ResultsPanel::exportWithDialog() {
 }
 
 void ResultsPanel::updateSummary() {
-    const int all = m_model->rowCount();
+    const int all = static_cast<int>(m_model->allRows().size());
     QString text = tr("%n row(s)", nullptr, all);
     if (visibleRows() != all) text += tr(", %1 shown").arg(visibleRows());
     if (m_elapsedMs >= 0) text += tr(" in %1 ms").arg(m_elapsedMs, 0, 'f', 1);

@@ -8,7 +8,6 @@
 
 class QLabel;
 class QLineEdit;
-class QSortFilterProxyModel;
 class QTableView;
 
 namespace prosodb::studio {
@@ -45,7 +44,6 @@ private:
     void updateSummary();
 
     ResultTableModel* m_model;
-    QSortFilterProxyModel* m_proxy;
     QTableView* m_view;
     QLineEdit* m_filter;
     QLabel* m_summary;
