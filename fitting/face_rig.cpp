@@ -67,6 +67,10 @@ FaceRig::FaceRig(RigDefinition definition) : m_definition(std::move(definition))
                 m_linear.block<3, 1>(row, m.parameter) += f * m.strengthMm * (attachment - insertion).normalized();
             }
         }
+        bool rolled = false;
+        for (const std::vector<double>& falloff : m_rollFalloff) rolled = rolled || falloff[i] > 0.0;
+        m_headRigid.push_back(m_jawWeight[i] <= 0.0 && m_sphincterFalloff[i] <= 0.0 && !rolled &&
+                              m_linear.middleRows<3>(row).isZero(0.0));
     }
 }
 

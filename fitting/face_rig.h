@@ -1,6 +1,7 @@
 // fitting/face_rig.h: the forward model of a face rig, from the 19 parameters to virtual marker positions.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ public:
     // The marker's index, or markerCount() when the rig has no such marker.
     std::size_t findMarker(const std::string& name) const;
     double jawWeight(std::size_t marker) const { return m_jawWeight[marker]; }
+    // True when no parameter moves the marker (outside the jaw, every muscle's zone, the
+    // sphincter and the lip rolls): it is rigid with the head, like the jig or the forehead.
+    bool isHeadRigid(std::size_t marker) const { return m_headRigid[marker] != 0; }
 
     double lowerBound(int parameter) const { return m_definition.lower[static_cast<std::size_t>(parameter)]; }
     double upperBound(int parameter) const { return m_definition.upper[static_cast<std::size_t>(parameter)]; }
@@ -46,6 +50,7 @@ private:
     std::vector<std::string> m_names;
     std::vector<Eigen::Vector3d> m_rest;
     std::vector<double> m_jawWeight;
+    std::vector<std::uint8_t> m_headRigid;
     std::vector<double> m_sphincterFalloff;
     std::vector<std::vector<double>> m_rollFalloff;  // Per roll, per marker.
     Eigen::MatrixXd m_linear;                        // (3 × markers) × 19: the muscles' displacement per unit.

@@ -1,4 +1,4 @@
-// fitting/lm_solver.cpp: projected Levenberg–Marquardt with an active set, Huber reweighting and a temporal prior.
+// fitting/lm_solver.cpp: projected Levenberg–Marquardt with an active set, Huber reweighting, a temporal prior and an optional head pose.
 #include "fitting/lm_solver.h"
 
 #include <algorithm>
@@ -6,6 +6,8 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "schema/error.h"
 
@@ -13,8 +15,12 @@ namespace prosodb::fitting {
 
 namespace {
 
-using Vector19 = Eigen::Matrix<double, kRigParameters, 1>;
-using Matrix19 = Eigen::Matrix<double, kRigParameters, kRigParameters>;
+// The 19 parameters, then the pose: rotation vector (rad), translation (mm).
+constexpr int kUnknowns = kRigParameters + 6;
+constexpr int kRotation = kRigParameters;
+constexpr int kTranslation = kRigParameters + 3;
+using VectorN = Eigen::Matrix<double, kUnknowns, 1>;
+using MatrixN = Eigen::Matrix<double, kUnknowns, kUnknowns>;
 
 // The per-marker weight of the Huber loss at distance d (IRLS), and its cost.
 double huberWeight(double d, double delta) { return (delta <= 0 || d <= delta) ? 1.0 : delta / d; }
@@ -22,6 +28,17 @@ double huberCost(double d2, double delta) {
     if (delta <= 0) return d2;
     const double d = std::sqrt(d2);
     return d <= delta ? d2 : 2.0 * delta * d - delta * delta;
+}
+
+Eigen::Matrix3d rotationOf(const Eigen::Vector3d& w) {
+    const double angle = w.norm();
+    return angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d s;
+    s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return s;
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -34,11 +51,28 @@ LmSolver::LmSolver(const FaceRig& rig, const LmOptions& options) : m_rig(rig), m
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm",
                             "options need max iterations >= 1, tolerance > 0 and non-negative smooth, huber and "
                             "restart factor");
+    // Rotating about the markers' centroid keeps the pose's rotation and translation nearly
+    // uncorrelated, so the damping treats them evenly.
+    Eigen::VectorXd rest;
+    m_rig.evaluate(m_rig.rest(), rest);
+    for (std::size_t i = 0; i < m_rig.markerCount(); ++i) m_pivot += rest.segment<3>(static_cast<Eigen::Index>(3 * i));
+    if (m_rig.markerCount() > 0) m_pivot /= static_cast<double>(m_rig.markerCount());
+}
+
+void LmSolver::place(const RigParameters& k, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+                     Eigen::VectorXd& positions) const {
+    m_rig.evaluate(k, positions);
+    if (!m_options.headPose) return;
+    for (std::size_t i = 0; i < m_rig.markerCount(); ++i) {
+        auto p = positions.segment<3>(static_cast<Eigen::Index>(3 * i));
+        p = rotation * (p - m_pivot) + m_pivot + translation;
+    }
 }
 
 double LmSolver::cost(const double* measured, const std::uint8_t* valid, const RigParameters& k,
-                      const RigParameters* previous, Eigen::VectorXd& positions) const {
-    m_rig.evaluate(k, positions);
+                      const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation, const RigParameters* previous,
+                      Eigen::VectorXd& positions) const {
+    place(k, rotation, translation, positions);
     double c = 0;
     for (std::size_t i = 0; i < m_rig.markerCount(); ++i) {
         if (!valid[i]) continue;
@@ -51,8 +85,21 @@ double LmSolver::cost(const double* measured, const std::uint8_t* valid, const R
     return c;
 }
 
+bool LmSolver::poseObservable(const std::uint8_t* valid) const {
+    Eigen::Matrix3Xd rigid(3, 0);
+    for (std::size_t i = 0; i < m_rig.markerCount(); ++i) {
+        if (!valid[i] || !m_rig.isHeadRigid(i)) continue;
+        rigid.conservativeResize(3, rigid.cols() + 1);
+        rigid.col(rigid.cols() - 1) = m_rig.definition().markers[i].rest;
+    }
+    if (rigid.cols() < 3) return false;
+    const Eigen::Matrix3Xd centred = rigid.colwise() - rigid.rowwise().mean();
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3Xd>(centred).singularValues();
+    return sv(0) > 0 && sv(1) >= 1e-3 * sv(0);
+}
+
 LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* valid, const RigParameters& start,
-                                   const RigParameters* previous) const {
+                                   const RigParameters* previous, const HeadPose* startPose) const {
     LmFrameResult result;
     const std::size_t m = m_rig.markerCount();
     if (std::none_of(valid, valid + m, [](std::uint8_t v) { return v != 0; })) {
@@ -61,32 +108,61 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
         result.outcome = FitOutcome::kNoMarkers;
         return result;
     }
+    const bool posed = m_options.headPose && poseObservable(valid);
     RigParameters k = m_rig.clamp(start);
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+    if (posed && startPose && startPose->fitted) {
+        rotation = rotationOf(startPose->rotation);
+        translation = startPose->translation;
+    }
     const bool smooth = previous && m_options.smooth > 0;
-    double current = cost(measured, valid, k, previous, m_positions);
+    double current = cost(measured, valid, k, rotation, translation, previous, m_positions);
     result.startRmsMm = frameRmsError(m_positions, measured, valid, m);
     double lambda = 1e-3;
     result.outcome = FitOutcome::kMaxIterations;
     for (int it = 0; it < m_options.maxIterations; ++it) {
         m_rig.evaluate(k, m_positions, m_jacobian);
-        Matrix19 h = Matrix19::Zero();
-        Vector19 g = Vector19::Zero();
+        // Residuals are taken in the rig's frame (rotated back by Rᵀ), where the pose's
+        // Jacobian is [−[w]×, I] for w = v − pivot and the parameters' is the rig's own.
+        MatrixN h = MatrixN::Zero();
+        VectorN g = VectorN::Zero();
         for (std::size_t i = 0; i < m; ++i) {
             if (!valid[i]) continue;
             const auto row = static_cast<Eigen::Index>(3 * i);
-            const Eigen::Vector3d e = Eigen::Map<const Eigen::Vector3d>(measured + 3 * i) - m_positions.segment<3>(row);
-            const double w = huberWeight(e.norm(), m_options.huberMm);
             const auto block = m_jacobian.middleRows<3>(row);
-            h.noalias() += w * block.transpose() * block;
-            g.noalias() += w * block.transpose() * e;
+            const Eigen::Vector3d measuredI = Eigen::Map<const Eigen::Vector3d>(measured + 3 * i);
+            if (!posed) {
+                const Eigen::Vector3d e = measuredI - m_positions.segment<3>(row);
+                const double w = huberWeight(e.norm(), m_options.huberMm);
+                h.topLeftCorner<kRigParameters, kRigParameters>().noalias() += w * block.transpose() * block;
+                g.head<kRigParameters>().noalias() += w * block.transpose() * e;
+                continue;
+            }
+            const Eigen::Vector3d arm = m_positions.segment<3>(row) - m_pivot;
+            const Eigen::Vector3d e = rotation.transpose() * (measuredI - translation - m_pivot) - arm;
+            const double w = huberWeight(e.norm(), m_options.huberMm);
+            const Eigen::Matrix3d s = skew(arm);
+            h.topLeftCorner<kRigParameters, kRigParameters>().noalias() += w * block.transpose() * block;
+            h.block<kRigParameters, 3>(0, kRotation).noalias() -= w * block.transpose() * s;
+            h.block<kRigParameters, 3>(0, kTranslation).noalias() += w * block.transpose();
+            h.block<3, 3>(kRotation, kRotation).noalias() += w * s.transpose() * s;
+            h.block<3, 3>(kRotation, kTranslation) += w * s;
+            h.block<3, 3>(kTranslation, kTranslation) += w * Eigen::Matrix3d::Identity();
+            g.head<kRigParameters>().noalias() += w * block.transpose() * e;
+            g.segment<3>(kRotation) += w * arm.cross(e);
+            g.segment<3>(kTranslation) += w * e;
         }
+        for (int a = kRigParameters; a < kUnknowns; ++a)
+            for (int b = 0; b < a; ++b) h(a, b) = h(b, a);
         if (smooth)
             for (int j = 0; j < kRigParameters; ++j) {
                 h(j, j) += m_options.smooth;
                 g[j] += m_options.smooth * ((*previous)[static_cast<std::size_t>(j)] - k[static_cast<std::size_t>(j)]);
             }
-        // Parameters at a bound whose descent direction points out of the box are held.
-        std::array<int, kRigParameters> freeIndex{};
+        // Parameters at a bound whose descent direction points out of the box are held; the
+        // pose has no bounds.
+        std::array<int, kUnknowns> freeIndex{};
         int free = 0;
         for (int j = 0; j < kRigParameters; ++j) {
             const auto u = static_cast<std::size_t>(j);
@@ -95,6 +171,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
             const bool atUpper = k[u] >= m_rig.upperBound(j) - span && g[j] >= 0;
             if (!atLower && !atUpper) freeIndex[static_cast<std::size_t>(free++)] = j;
         }
+        if (posed)
+            for (int j = kRigParameters; j < kUnknowns; ++j) freeIndex[static_cast<std::size_t>(free++)] = j;
         if (free == 0) {
             result.outcome = FitOutcome::kConverged;
             break;
@@ -117,17 +195,30 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
             for (int j = 0; j < free; ++j) a(j, j) += lambda * std::max(hf(j, j), 1e-6 * meanDiagonal) + 1e-12 * meanDiagonal;
             const Eigen::VectorXd delta = a.ldlt().solve(gf);
             RigParameters trial = k;
+            Eigen::Vector3d turn = Eigen::Vector3d::Zero(), shift = Eigen::Vector3d::Zero();
             largestStep = 0;
             for (int j = 0; j < free; ++j) {
-                const auto u = static_cast<std::size_t>(freeIndex[static_cast<std::size_t>(j)]);
-                trial[u] = std::clamp(k[u] + delta[j], m_rig.lowerBound(static_cast<int>(u)),
-                                      m_rig.upperBound(static_cast<int>(u)));
-                largestStep = std::max(largestStep, std::abs(trial[u] - k[u]));
+                const int index = freeIndex[static_cast<std::size_t>(j)];
+                if (index >= kTranslation) {
+                    shift[index - kTranslation] = delta[j];
+                } else if (index >= kRotation) {
+                    turn[index - kRotation] = delta[j];
+                } else {
+                    const auto u = static_cast<std::size_t>(index);
+                    trial[u] = std::clamp(k[u] + delta[j], m_rig.lowerBound(index), m_rig.upperBound(index));
+                    largestStep = std::max(largestStep, std::abs(trial[u] - k[u]));
+                    continue;
+                }
+                largestStep = std::max(largestStep, std::abs(delta[j]));
             }
-            const double trialCost = cost(measured, valid, trial, previous, m_trial);
+            const Eigen::Matrix3d trialRotation = posed ? Eigen::Matrix3d(rotation * rotationOf(turn)) : rotation;
+            const Eigen::Vector3d trialTranslation = translation + rotation * shift;
+            const double trialCost = cost(measured, valid, trial, trialRotation, trialTranslation, previous, m_trial);
             if (trialCost < current) {
                 const double gain = current - trialCost;
                 k = trial;
+                rotation = trialRotation;
+                translation = trialTranslation;
                 current = trialCost;
                 lambda = std::max(lambda / 3.0, 1e-9);
                 accepted = true;
@@ -147,9 +238,15 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
             break;
         }
     }
-    m_rig.evaluate(k, m_positions);
+    place(k, rotation, translation, m_positions);
     result.k = k;
     result.finalRmsMm = frameRmsError(m_positions, measured, valid, m);
+    if (posed) {
+        const Eigen::AngleAxisd turn(rotation);
+        result.pose.rotation = turn.angle() * turn.axis();
+        result.pose.translation = translation;
+        result.pose.fitted = true;
+    }
     return result;
 }
 
@@ -164,17 +261,20 @@ TakeFit LmSolver::fit(const RigObservations& observations) const {
     out.values.resize(frames);
     out.errors.resize(frames * 2);
     out.outcomes.resize(frames);
+    if (m_options.headPose) out.headPoses.resize(frames);
+    out.headPivot = m_pivot;
     const RigParameters rest = m_rig.rest();
     Eigen::VectorXd restPositions;
     m_rig.evaluate(rest, restPositions);
     bool havePrevious = false;
     RigParameters previous = rest;
+    HeadPose previousPose;
     double previousError = 0;
     for (std::size_t f = 0; f < frames; ++f) {
         const auto fi = static_cast<std::int64_t>(f);
-        const RigParameters& start = (m_options.warmStart && havePrevious) ? previous : rest;
-        LmFrameResult r = solveFrame(observations.frame(fi), observations.validity(fi), start,
-                                     havePrevious ? &previous : nullptr);
+        const bool warm = m_options.warmStart && havePrevious;
+        LmFrameResult r = solveFrame(observations.frame(fi), observations.validity(fi), warm ? previous : rest,
+                                     havePrevious ? &previous : nullptr, warm ? &previousPose : nullptr);
         if (havePrevious && m_options.restartFactor > 0 && r.outcome != FitOutcome::kNoMarkers &&
             r.finalRmsMm > std::max(1.0, m_options.restartFactor * previousError)) {
             LmFrameResult cold = solveFrame(observations.frame(fi), observations.validity(fi), rest, nullptr);
@@ -188,9 +288,11 @@ TakeFit LmSolver::fit(const RigObservations& observations) const {
         out.errors[2 * f] = frameRmsError(restPositions, observations.frame(fi), observations.validity(fi), m_rig.markerCount());
         out.errors[2 * f + 1] = r.finalRmsMm;
         out.outcomes[f] = r.outcome;
+        if (m_options.headPose) out.headPoses[f] = r.pose;
         out.iterations += r.iterations;
         if (r.outcome != FitOutcome::kNoMarkers) {
             previous = r.k;
+            previousPose = r.pose;
             previousError = r.finalRmsMm;
             havePrevious = true;
         }

@@ -118,14 +118,20 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         VirtualMarker v;
         v.name = take.markerNames[i];
         v.rest = out.scale * out.rotation * *median + out.translation;
+        // A marker the rig has by name keeps its jaw weight (or its height rule): the nearest
+        // weighted marker can lie across the lips (sk:LOUL is 9 mm from sk:LOLL).
+        const auto same = std::find_if(rig.markers.begin(), rig.markers.end(),
+                                       [&](const VirtualMarker& r) { return r.name == v.name; });
         double nearest = options.jawWeightRadiusMm;
-        for (const VirtualMarker& r : rig.markers) {
-            const double d = (r.rest - v.rest).norm();
-            if (r.jawWeight && d <= nearest) {
-                nearest = d;
-                v.jawWeight = r.jawWeight;
+        if (same != rig.markers.end()) v.jawWeight = same->jawWeight;
+        else
+            for (const VirtualMarker& r : rig.markers) {
+                const double d = (r.rest - v.rest).norm();
+                if (r.jawWeight && d <= nearest) {
+                    nearest = d;
+                    v.jawWeight = r.jawWeight;
+                }
             }
-        }
         out.rig.markers.push_back(std::move(v));
     }
     // Landmarks keep pointing at rig markers only when the take has markers of those names.

@@ -22,8 +22,9 @@ struct CalibrationOptions {
     std::vector<std::pair<std::string, std::string>> landmarks;
     // Also fit a uniform scale (the speaker's face is smaller or larger than the rig's).
     bool scale = false;
-    // A calibrated marker within this distance (mm, rig frame) of a rig marker with its own
-    // jaw weight takes that weight; farther ones follow the jaw's height rule.
+    // A calibrated marker the rig has by name keeps that marker's jaw weight (or height rule);
+    // any other within this distance (mm, rig frame) of a rig marker with its own jaw weight
+    // takes that weight; farther ones follow the jaw's height rule.
     double jawWeightRadiusMm = 12.0;
 };
 

@@ -1,6 +1,7 @@
 // fitting/rig_fit.cpp: marker matching and error measures for rig fits.
 #include "fitting/rig_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -65,6 +66,20 @@ double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters) 
     const double rows = 3.0 * static_cast<double>(markers);
     if (rows <= parameters) return 0.0;
     return sigmaMm * std::sqrt(3.0) * std::sqrt((rows - parameters) / rows);
+}
+
+double fitNoiseFloor(const TakeFit& fit, const RigObservations& observations, double sigmaMm) {
+    double sum = 0;
+    std::int64_t frames = 0;
+    for (std::int64_t f = 0; f < fit.frames && f < observations.frames; ++f) {
+        if (fit.outcomes[static_cast<std::size_t>(f)] == FitOutcome::kNoMarkers) continue;
+        const std::uint8_t* valid = observations.validity(f);
+        const auto markers = static_cast<std::size_t>(std::count_if(valid, valid + observations.markers, [](std::uint8_t v) { return v != 0; }));
+        const bool posed = !fit.headPoses.empty() && fit.headPoses[static_cast<std::size_t>(f)].fitted;
+        sum += expectedResidualRms(sigmaMm, markers, kRigParameters + (posed ? 6 : 0));
+        ++frames;
+    }
+    return frames ? sum / static_cast<double>(frames) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace prosodb::fitting

@@ -35,6 +35,15 @@ enum class FitOutcome : std::uint8_t {
     kGridDone = 4,      // The grid search visited its lattice (it has no convergence test).
 };
 
+// A frame's rigid head-pose correction, fitted with the parameters (LmOptions::headPose): the
+// model's markers are R (v − pivot) + pivot + translation, with v the rig's markers, R the
+// rotation by the rotation vector `rotation` (rad) and the pivot TakeFit::headPivot (mm).
+struct HeadPose {
+    Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // rad, about the pivot.
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // mm.
+    bool fitted = false;  // false: held at the identity (not asked, or too few head-rigid markers).
+};
+
 // A fit of a rig to observations. errors: frames × stages, the RMS distance in mm between the
 // measured and virtual markers (valid markers only) after each stage; stage 0 is the starting
 // point: the rest pose, the thesis's "Initial" error.
@@ -47,6 +56,8 @@ struct TakeFit {
     std::vector<FitOutcome> outcomes;
     std::int64_t iterations = 0;   // LM iterations or grid model evaluations, summed over frames.
     std::int64_t restarts = 0;     // LM frames refitted from rest after a residual spike.
+    std::vector<HeadPose> headPoses;  // Per frame when the lm fitted the head pose; else empty.
+    Eigen::Vector3d headPivot = Eigen::Vector3d::Zero();  // Centroid of the rig's rest markers, mm.
 
     double error(std::int64_t frame, int stage) const {
         return errors[static_cast<std::size_t>(frame) * static_cast<std::size_t>(stages) + static_cast<std::size_t>(stage)];
@@ -58,7 +69,14 @@ struct TakeFit {
 double frameRmsError(const Eigen::VectorXd& model, const double* measured, const std::uint8_t* valid, std::size_t markers);
 
 // The RMS marker distance (mm) a perfect fit leaves on markers with Gaussian noise of
-// sigmaMm per axis: sigma √3 √((3m − p) / 3m) for m markers and p fitted parameters.
+// sigmaMm per axis: sigma √3 √((3m − p) / 3m) for m markers and p fitted parameters (a
+// least-squares fit of p unknowns to 3m coordinates leaves σ²(3m − p) of squared residual).
+// 0 when 3m <= p.
 double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters = kRigParameters);
+
+// The noise floor of a whole fit: the mean over its solved frames of expectedResidualRms with
+// that frame's valid markers and unknowns (19, plus 6 where the head pose was fitted), the
+// figure the mean of the fit's last-stage errors is compared with. NaN when no frame was solved.
+double fitNoiseFloor(const TakeFit& fit, const RigObservations& observations, double sigmaMm);
 
 }  // namespace prosodb::fitting

@@ -207,6 +207,9 @@ void addFitCommand(CLI::App& app) {
         ->default_val(0.0)->check(CLI::NonNegativeNumber);
     command->add_option("--huber", o->fit.huberMm, "lm: robust (Huber) loss threshold in mm; 0: least squares")
         ->default_val(0.0)->check(CLI::NonNegativeNumber);
+    command->add_flag("!--fixed-head", o->fit.headPose,
+                      "lm: take the head alignment as exact (default: refit a rigid head pose per frame from the "
+                      "rig's head-rigid markers, jointly with the parameters)");
     command->add_option("--calibrate", o->calibrate,
                         "START,END: calibrate the rig to the neutral frames [START, END) (0-based) before fitting")
         ->delimiter(',');

@@ -1,6 +1,7 @@
 // app/pipeline/fit_take.cpp: calibration, solving and storage of rig fits.
 #include "app/pipeline/fit_take.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,53 @@ std::string hashOf(const std::string& text) {
     return importers::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
 }
 
+// The markers of the rigid object a derived take's noise came from (settings noise_object).
+std::vector<std::string> noiseObject(const schema::MocapTake& take) {
+    const nlohmann::json settings = nlohmann::json::parse(take.settings, nullptr, false);
+    std::vector<std::string> out;
+    if (settings.is_discarded() || !settings.is_object() || !settings.contains("noise_object")) return out;
+    for (const auto& name : settings["noise_object"])
+        if (name.is_string()) out.push_back(name.get<std::string>());
+    return out;
+}
+
+// How far the fitted head poses moved the alignment's head frame: frames fitted, RMS rotation
+// (degrees) and RMS translation (mm) of the corrections.
+nlohmann::json headPoseSummary(const fitting::TakeFit& fit) {
+    double turn = 0, shift = 0;
+    std::int64_t n = 0;
+    for (const fitting::HeadPose& p : fit.headPoses) {
+        if (!p.fitted) continue;
+        turn += p.rotation.squaredNorm();
+        shift += p.translation.squaredNorm();
+        ++n;
+    }
+    const double degrees = 180.0 / 3.141592653589793;
+    return {{"frames", n},
+            {"rms_rotation_deg", n ? std::sqrt(turn / static_cast<double>(n)) * degrees : 0.0},
+            {"rms_translation_mm", n ? std::sqrt(shift / static_cast<double>(n)) : 0.0}};
+}
+
+// The take without the named markers.
+schema::MocapTake withoutMarkers(const schema::MocapTake& take, const std::vector<std::string>& names) {
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < take.markerCount(); ++i)
+        if (std::find(names.begin(), names.end(), take.markerNames[i]) == names.end()) keep.push_back(i);
+    schema::MocapTake out = take;
+    out.markerNames.clear();
+    for (std::size_t i : keep) out.markerNames.push_back(take.markerNames[i]);
+    const std::size_t n = take.markerCount(), frames = static_cast<std::size_t>(take.frames);
+    out.positions.assign(frames * keep.size() * 3, 0.0f);
+    out.valid.assign(frames * keep.size(), 0);
+    for (std::size_t f = 0; f < frames; ++f)
+        for (std::size_t j = 0; j < keep.size(); ++j) {
+            out.valid[f * keep.size() + j] = take.valid[f * n + keep[j]];
+            std::copy_n(take.positions.begin() + static_cast<std::ptrdiff_t>((f * n + keep[j]) * 3), 3,
+                        out.positions.begin() + static_cast<std::ptrdiff_t>((f * keep.size() + j) * 3));
+        }
+    return out;
+}
+
 }  // namespace
 
 std::optional<double> takeNoise(const schema::MocapTake& take) {
@@ -43,15 +91,20 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
     const schema::MocapTake* observed = &take;
     schema::MocapTake registered;
     if (options.calibrate) {
+        // A still object's markers placed as virtual ones would be fitted as part of the face.
+        const std::vector<std::string> object = noiseObject(take);
+        schema::MocapTake face;
+        if (!object.empty()) face = withoutMarkers(take, object);
+        const schema::MocapTake& source = object.empty() ? take : face;
         fitting::CalibrationOptions c;
         c.start = options.calibrateStart;
         c.end = options.calibrateEnd;
         c.landmarks = options.landmarks;
         c.scale = options.scale;
-        out.calibration = fitting::calibrateRig(rig, take, c);
+        out.calibration = fitting::calibrateRig(rig, source, c);
         out.rig = out.calibration->rig;
         out.rig.name = rig.name + "@" + take.name;
-        registered = fitting::takeInRigFrame(take, *out.calibration);
+        registered = fitting::takeInRigFrame(source, *out.calibration);
         observed = &registered;
         const auto& cal = *out.calibration;
         nlohmann::json rotation = nlohmann::json::array();
@@ -74,10 +127,13 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
         fitting::LmOptions lm;
         lm.smooth = options.smooth;
         lm.huberMm = options.huberMm;
+        lm.headPose = options.headPose;
         out.fit = fitting::LmSolver(faceRig, lm).fit(observations);
         settings["smooth"] = options.smooth;
         settings["huber_mm"] = options.huberMm;
         settings["restarts"] = out.fit.restarts;
+        settings["head_pose"] = options.headPose;
+        if (options.headPose) settings["head_pose_correction"] = headPoseSummary(out.fit);
     } else {
         out.fit = fitting::fitGrid(faceRig, observations);
         settings["lattices"] = "thesis";
@@ -87,7 +143,8 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
     settings["matched_markers"] = out.matchedMarkers;
     out.noiseMm = options.noiseMm ? options.noiseMm : takeNoise(take);
     if (out.noiseMm) {
-        out.noiseFloorMm = fitting::expectedResidualRms(*out.noiseMm, out.matchedMarkers);
+        const double floor = fitting::fitNoiseFloor(out.fit, observations, *out.noiseMm);
+        if (std::isfinite(floor)) out.noiseFloorMm = floor;
         settings["noise_mm"] = *out.noiseMm;
     }
     out.settingsJson = settings.dump();

@@ -20,6 +20,9 @@ struct FitOptions {
     std::string method = "lm";       // "lm" or "grid".
     double smooth = 0.0;             // lm: temporal weight, mm² per parameter unit².
     double huberMm = 0.0;            // lm: Huber threshold, mm; 0: least squares.
+    // lm: fit a rigid head-pose correction per frame with the parameters, pinned by the rig's
+    // head-rigid markers (fitting::LmOptions::headPose); false: trust the head alignment.
+    bool headPose = true;
     bool calibrate = false;          // Calibrate the rig to frames [calibrateStart, calibrateEnd) first.
     std::int64_t calibrateStart = 0;
     std::int64_t calibrateEnd = -1;
@@ -35,12 +38,16 @@ struct TakeFitResult {
     fitting::TakeFit fit;
     std::size_t matchedMarkers = 0;                // Rig markers found in the take.
     std::optional<double> noiseMm;
-    std::optional<double> noiseFloorMm;            // Expected RMS error of a perfect fit at that noise.
+    // Expected mean per-frame error of a perfect fit at that noise (fitting::fitNoiseFloor:
+    // each frame's valid markers, 19 unknowns plus 6 where the head pose was fitted).
+    std::optional<double> noiseFloorMm;
     std::string settingsJson;                      // Method, options, stage names, calibration.
 };
 
-// Fits `rig` to the (head-aligned) take. kInvalidArgument for an unknown method, bad solver
-// options or too few shared markers; calibration errors as fitting::calibrateRig.
+// Fits `rig` to the (head-aligned) take. The markers of the rigid object the alignment took
+// the noise from (settings noise_object) are not on the face: calibration leaves them out of
+// the rig. kInvalidArgument for an unknown method, bad solver options or too few shared
+// markers; calibration errors as fitting::calibrateRig.
 TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options);
 
 // The per-axis noise a derived take's settings record (noise_mm.rms), if any.

@@ -116,13 +116,17 @@ TEST(RigFitTest, LmReachesTheCramerRaoPrecisionOnAHeadFixedNoisyTakeWithDropouts
     o.maxRotationDeg = 0;
     o.maxTranslationMm = 0;
     const testing::RigTake s = testing::makeRigTake(rig, o);
-    const pipeline::TakeFitResult r = pipeline::fitMocapTake(s.take, defaultRig(), {});
+    // The head is known to be still: the bound is that of the 19 parameters alone.
+    pipeline::FitOptions options;
+    options.headPose = false;
+    const pipeline::TakeFitResult r = pipeline::fitMocapTake(s.take, defaultRig(), options);
     const auto rms = rmsPerParameter(r.fit, s, 0);
     const auto bound = testing::cramerRaoRms(rig, {fitting::observationsFromTake(rig, s.take), s.truth}, o.noiseMm);
     for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 1.3 * bound[j]) << fitting::rigParameterNames()[j];
 }
 
-// Head alignment from the jig adds its own error, which mostly looks like jaw translation.
+// The jig alignment leaves a pose error in every frame; refitted with the parameters (the
+// default), it costs them little.
 TEST(RigFitTest, LmRecoversEveryParameterOfAHeadMovingTakeWithinTwoTenths) {
     const fitting::FaceRig rig(defaultRig());
     testing::RigTakeOptions o;
@@ -156,6 +160,37 @@ TEST(RigFitTest, LmFrameErrorIsWithinTenPercentOfTheNoiseFloor) {
     const pipeline::TakeFitResult r = pipeline::fitMocapTake(s.take, defaultRig(), options);
     ASSERT_TRUE(r.noiseFloorMm);
     EXPECT_NEAR(meanError(r.fit, 1) / *r.noiseFloorMm, 1.0, 0.1);
+}
+
+// A 240-frame head-moving take with 0.3 mm noise and dropouts, aligned on the jig and fitted
+// with lm, the head pose refitted or not.
+pipeline::TakeFitResult fitHeadMovingTake(bool headPose) {
+    testing::RigTakeOptions o;
+    o.frames = 240;
+    o.noiseMm = 0.3;
+    const testing::RigTake s = testing::makeRigTake(fitting::FaceRig(defaultRig()), o);
+    pipeline::FitOptions options;
+    options.noiseMm = o.noiseMm;
+    options.headPose = headPose;
+    return pipeline::fitMocapTake(aligned(s.take, o.restFrames), defaultRig(), options);
+}
+
+// With the head pose refitted from all 46 head-rigid markers, the mean frame error meets the
+// floor of 25 unknowns per frame.
+TEST(RigFitTest, LmFrameErrorOfAHeadAlignedTakeIsWithinTenPercentOfTheNoiseFloor) {
+    const pipeline::TakeFitResult r = fitHeadMovingTake(true);
+    ASSERT_TRUE(r.noiseFloorMm);
+    EXPECT_NEAR(meanError(r.fit, 1) / *r.noiseFloorMm, 1.0, 0.1);
+    EXPECT_EQ(nlohmann::json::parse(r.settingsJson)["head_pose_correction"]["frames"], 240);
+}
+
+// Taken as exact, the jig's per-frame pose error (7 markers, up to 200 mm from the chin) adds
+// to every face marker: about a quarter above the floor.
+TEST(RigFitTest, WithTheHeadAlignmentTakenAsExactTheJigsPoseErrorLiftsTheFrameErrorAboveTheFloor) {
+    const pipeline::TakeFitResult r = fitHeadMovingTake(false);
+    ASSERT_TRUE(r.noiseFloorMm);
+    EXPECT_GT(meanError(r.fit, 1) / *r.noiseFloorMm, 1.15);
+    EXPECT_TRUE(r.fit.headPoses.empty());
 }
 
 TEST(RigFitTest, GridEndsWellAboveLmOnTheSameTake) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/pipeline/fit_take.h"
 #include "app/pipeline/import_textgrid.h"
 #include "app/pipeline/params_csv.h"
 #include "app/pipeline/phone_labels.h"
@@ -17,6 +18,9 @@
 #include "db/corpus.h"
 #include "db/take_store.h"
 #include "db/track_store.h"
+#include "fitting/head_alignment.h"
+#include "fitting/noise_estimate.h"
+#include "fitting/rigid_tracker.h"
 #include "importers/c3d_reader.h"
 #include "schema/error.h"
 #include "tests/support/cli_runner.h"
@@ -269,6 +273,32 @@ TEST_F(SynthMocapCliTest, ImportAlignAndFitRecoverTheTruthAtAFifthOfAMillimetreO
         EXPECT_LT(rms[j], bound) << fitting::rigParameterNames()[j];
         EXPECT_GT(rms[j], 0.0) << fitting::rigParameterNames()[j];
     }
+}
+
+// The demo's path: a synthesised take (head motion, 0.2 mm noise, dropouts, the still object)
+// aligned on the jig with the object's noise, the rig calibrated on its neutral stretch. The
+// object is not part of the face, so the calibrated rig leaves it out, and the frame error
+// meets the noise floor.
+TEST(SynthMocapFitTest, ACalibratedFitOfAnAlignedTakeLeavesTheObjectOutAndMeetsTheNoiseFloor) {
+    pipeline::SynthMocapOptions o;
+    o.seed = 3;
+    const auto s = pipeline::synthesiseMocap(rig(), model(), pipeline::readPhoneLabels(kGrid).segments, o);
+    fitting::RigidTrackOptions track;
+    track.neutralEnd = s.neutralFrames;
+    const auto head = fitting::trackRigid(s.take, fitting::markerIndices(s.take, fitting::defaultHeadReference()), track);
+    const auto noise = fitting::estimateNoise(fitting::trackRigid(s.take, fitting::markerIndices(s.take, s.objectMarkers), track));
+    schema::MocapTake aligned = fitting::applyHeadTrack(s.take, head);
+    aligned.settings = nlohmann::json{{"noise_object", s.objectMarkers}, {"noise_mm", {{"rms", noise.rms}}}}.dump();
+    pipeline::FitOptions options;
+    options.calibrate = true;
+    options.calibrateEnd = s.neutralFrames;
+    const pipeline::TakeFitResult r = pipeline::fitMocapTake(aligned, rig().definition(), options);
+    EXPECT_EQ(r.rig.markers.size(), rig().markerCount());
+    for (const auto& v : r.rig.markers) EXPECT_NE(v.name.rfind("obj:", 0), 0u) << v.name;
+    ASSERT_TRUE(r.noiseFloorMm);
+    double sum = 0;
+    for (std::int64_t f = 0; f < r.fit.frames; ++f) sum += r.fit.error(f, 1);
+    EXPECT_NEAR(sum / static_cast<double>(r.fit.frames) / *r.noiseFloorMm, 1.0, 0.1);
 }
 
 TEST_F(SynthMocapCliTest, ImportAlignAndFitRecoverTheTruthAtAFiftiethOfAMillimetreOfNoise) {

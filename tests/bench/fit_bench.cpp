@@ -21,8 +21,9 @@ struct Fixture {
     fitting::FaceRig rig{pipeline::loadRig("default")};
     testing::RigTake synthetic;
     fitting::RigObservations observations;
+    double noiseMm;
 
-    explicit Fixture(double noiseMm) {
+    explicit Fixture(double noise) : noiseMm(noise) {
         testing::RigTakeOptions o;
         o.frames = 600;
         o.noiseMm = noiseMm;
@@ -40,6 +41,8 @@ Fixture& fixture(double noise) {
     return noise < 0.15 ? low : (noise < 0.3 ? mid : high);
 }
 
+// The per-frame marker error against the noise floor (fitting::fitNoiseFloor at the noise the
+// take was synthesised with).
 void report(benchmark::State& state, const Fixture& f, const fitting::TakeFit& fit) {
     double worst = 0, sum = 0, err = 0;
     for (std::size_t j = 0; j < fitting::kRigParameters; ++j) {
@@ -55,11 +58,17 @@ void report(benchmark::State& state, const Fixture& f, const fitting::TakeFit& f
     state.counters["worst_param_rms"] = worst;
     state.counters["mean_param_rms"] = sum / fitting::kRigParameters;
     state.counters["mean_error_mm"] = err / static_cast<double>(fit.frames);
+    const double floor = fitting::fitNoiseFloor(fit, f.observations, f.noiseMm);
+    state.counters["floor_mm"] = floor;
+    state.counters["error_over_floor"] = err / static_cast<double>(fit.frames) / floor;
 }
 
+// range(0): noise in tenths of a mm; range(1): 1 to fit the head pose with the parameters.
 void BM_FitLm(benchmark::State& state) {
     const Fixture& f = fixture(static_cast<double>(state.range(0)) / 10.0);
-    const fitting::LmSolver solver(f.rig);
+    fitting::LmOptions options;
+    options.headPose = state.range(1) != 0;
+    const fitting::LmSolver solver(f.rig, options);
     fitting::TakeFit fit;
     for (auto _ : state) {
         fit = solver.fit(f.observations);
@@ -68,7 +77,7 @@ void BM_FitLm(benchmark::State& state) {
     report(state, f, fit);
     state.counters["iterations_per_frame"] = static_cast<double>(fit.iterations) / static_cast<double>(fit.frames);
 }
-BENCHMARK(BM_FitLm)->Arg(1)->Arg(2)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FitLm)->ArgsProduct({{1, 2, 5}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 void BM_FitGrid(benchmark::State& state) {
     const Fixture& f = fixture(static_cast<double>(state.range(0)) / 10.0);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
@@ -40,6 +41,62 @@ TEST(LmSolverTest, FrameErrorIsWithinTenPercentOfTheNoiseFloor) {
     const TakeFit fit = LmSolver(rig).fit(frames.observations);
     const double floor = expectedResidualRms(0.3, rig.markerCount());
     EXPECT_NEAR(meanFinalError(fit) / floor, 1.0, 0.1);
+}
+
+// The test rig plus head-rigid markers (forehead, temples, bridge), outside every zone, as
+// the default rig's jig and forehead markers are.
+RigDefinition rigWithHeadMarkers() {
+    RigDefinition rig = testing::makeTestRig();
+    rig.markers.push_back({"fore", {0, 95, 2}, 0.0});
+    rig.markers.push_back({"lfore", {32, 90, -8}, 0.0});
+    rig.markers.push_back({"rfore", {-32, 90, -8}, 0.0});
+    rig.markers.push_back({"ltemple", {62, 68, -52}, 0.0});
+    rig.markers.push_back({"rtemple", {-62, 68, -52}, 0.0});
+    rig.markers.push_back({"bridge", {0, 58, 8}, 0.0});
+    return rig;
+}
+
+TEST(LmSolverTest, HeadPoseFitUndoesARigidMotionOfTheWholeFrame) {
+    const FaceRig rig(rigWithHeadMarkers());
+    for (std::size_t i = rig.markerCount() - 6; i < rig.markerCount(); ++i) ASSERT_TRUE(rig.isHeadRigid(i)) << i;
+    auto frames = testing::renderRigFrames(rig, 10, 0.0, 0.0, 11);
+    // What a jig's pose error would leave: 0.8° about a tilted axis and 1.5 mm, about the origin.
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.8 * 3.141592653589793 / 180, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+    const Eigen::Vector3d shift(1.5, -0.5, 0.8);
+    for (std::size_t s = 0; s < frames.observations.positions.size(); s += 3) {
+        Eigen::Map<Eigen::Vector3d> p(frames.observations.positions.data() + s);
+        p = turn * p + shift;
+    }
+    LmOptions options;
+    EXPECT_GT(meanFinalError(LmSolver(rig, options).fit(frames.observations)), 0.3);
+    options.headPose = true;
+    const TakeFit fit = LmSolver(rig, options).fit(frames.observations);
+    ASSERT_EQ(fit.headPoses.size(), 10u);
+    // R (v − c) + c + t = turn v + shift, so t = turn c + shift − c.
+    const Eigen::Vector3d translation = turn * fit.headPivot + shift - fit.headPivot;
+    for (std::size_t f = 0; f < 10; ++f) {
+        EXPECT_LT(fit.error(static_cast<std::int64_t>(f), 1), 1e-4) << f;
+        const HeadPose& pose = fit.headPoses[f];
+        ASSERT_TRUE(pose.fitted);
+        EXPECT_LT((Eigen::AngleAxisd(pose.rotation.norm(), pose.rotation.normalized()).toRotationMatrix() - turn).norm(), 1e-6);
+        EXPECT_LT((pose.translation - translation).norm(), 1e-4);
+        for (std::size_t j = 0; j < kRigParameters; ++j) EXPECT_NEAR(fit.values[f][j], frames.truth[f][j], 1e-4) << j;
+    }
+}
+
+TEST(LmSolverTest, HeadPoseIsHeldWhereFewerThanThreeHeadRigidMarkersAreSeen) {
+    const FaceRig rig(rigWithHeadMarkers());
+    auto frames = testing::renderRigFrames(rig, 2, 0.05, 0.0, 12);
+    const std::size_t m = rig.markerCount();
+    for (std::size_t i = 0; i < m; ++i)
+        if (rig.isHeadRigid(i) && rig.markerNames()[i] != "fore" && rig.markerNames()[i] != "nose") frames.observations.valid[m + i] = 0;
+    LmOptions options;
+    options.headPose = true;
+    const TakeFit fit = LmSolver(rig, options).fit(frames.observations);
+    EXPECT_TRUE(fit.headPoses[0].fitted);
+    EXPECT_FALSE(fit.headPoses[1].fitted);
+    EXPECT_EQ(fit.headPoses[1].rotation.norm(), 0.0);
+    EXPECT_EQ(fit.outcomes[1], FitOutcome::kConverged);
 }
 
 TEST(LmSolverTest, NoiseFreeFramesFitExactlyFromRest) {
