@@ -9,6 +9,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
+#include <QScatterSeries>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -28,6 +29,37 @@ constexpr std::size_t kUpright = 36;
 constexpr std::size_t kManyCategories = 8;
 // Cap length as a fraction of one bar's width.
 constexpr double kCapFraction = 0.4;
+// Flag markers: size in logical pixels, and how far above zero, as a fraction of the y axis.
+constexpr double kFlagSize = 7.0;
+constexpr double kFlagLift = 0.03;
+
+// One scatter series "flags" of triangles just above the foot of every flagged bar, in the legend
+// as the panel's flagLabel.
+void addFlags(QChart& chart, const BarPanel& panel, QAbstractAxis& xAxis, QValueAxis& yAxis) {
+    auto* flags = new QScatterSeries;
+    flags->setObjectName(QStringLiteral("flags"));
+    flags->setName(toQString(panel.flagLabel.empty() ? "flagged" : panel.flagLabel));
+    flags->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    flags->setMarkerSize(kFlagSize);
+    flags->setColor(kErrorBarInk);
+    flags->setBorderColor(kErrorBarInk);
+    // Above zero by a fraction of the axis, so that the axis line does not cut the marker.
+    const double y = std::max(0.0, yAxis.min()) + kFlagLift * (yAxis.max() - yAxis.min());
+    const int groups = static_cast<int>(panel.groups.size());
+    for (int g = 0; g < groups; ++g) {
+        const BarGroup& group = panel.groups[static_cast<std::size_t>(g)];
+        for (std::size_t c = 0; c < group.flagged.size(); ++c) {
+            if (group.flagged[c]) flags->append(barCentre(static_cast<int>(c), g, groups), y);
+        }
+    }
+    if (flags->count() == 0) {
+        delete flags;
+        return;
+    }
+    chart.addSeries(flags);
+    flags->attachAxis(&xAxis);
+    flags->attachAxis(&yAxis);
+}
 
 }  // namespace
 
@@ -164,6 +196,7 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
         }
     }
     setNiceRange(*yAxis, lo, hi);
+    addFlags(*chart, panel, *xAxis, *yAxis);
     return chart;
 }
 

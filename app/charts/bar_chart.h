@@ -33,7 +33,9 @@ double barCentre(int category, int group, int groups, double clusterWidth = kBar
 // Builds the chart of `panel` (validated: see validateFigure). Group g is drawn in
 // seriesColour(panel.groups[g].colour, g); a NaN mean is drawn as no bar (height 0) without an
 // error bar. Each error bar is a line series with objectName "errorbar:<g>:<c>", from mean − sd to
-// mean + sd at barCentre(c, g, …) with caps, kept out of the legend. The y axis covers zero and
+// mean + sd at barCentre(c, g, …) with caps, kept out of the legend. Flagged bars share one
+// scatter series "flags" (black triangles at barCentre, 3% of the y axis above zero), in the
+// legend as panel.flagLabel; no such series when nothing is flagged. The y axis covers zero and
 // every mean ± sd with round ticks. Needs a QApplication. Throws schema::Error (kInvalidArgument)
 // for a panel validateFigure refuses.
 std::unique_ptr<QChart> buildBarChart(const BarPanel& panel);

@@ -49,7 +49,9 @@ void ComparisonView::setFigure(const ComparisonFigure& figure) {
         view->setFrameShape(QFrame::NoFrame);
         view->setMinimumSize(240, 180);
         const int index = static_cast<int>(i);
-        m_grid->addWidget(view, index / columns, index % columns);
+        // The last panel takes what its row leaves: often the widest (19 parameters as bars).
+        const int span = i + 1 == charts.size() ? columns - index % columns : 1;
+        m_grid->addWidget(view, index / columns, index % columns, 1, span);
         m_views.push_back(view);
     }
     m_title->setText(toQString(figure.title));

@@ -1,5 +1,6 @@
 // app/charts/comparison_view.h: a figure on screen, for the studio's compare view: one chart view
-// per panel in the figure's grid, drawn by the same builders as the offscreen plots.
+// per panel in the figure's grid (the last panel spanning what its row leaves free), drawn by the
+// same builders as the offscreen plots.
 #pragma once
 
 #include <QWidget>

@@ -53,6 +53,8 @@ void checkBars(std::size_t index, const BarPanel& panel) {
             fail(index, panel.title, fmt::format("{} has {} means for {} categories", who, g.mean.size(), n));
         if (!g.sd.empty() && g.sd.size() != n)
             fail(index, panel.title, fmt::format("{} has {} sds for {} categories", who, g.sd.size(), n));
+        if (!g.flagged.empty() && g.flagged.size() != n)
+            fail(index, panel.title, fmt::format("{} has {} flags for {} categories", who, g.flagged.size(), n));
         for (std::size_t c = 0; c < n; ++c) {
             if (std::isinf(g.mean[c]))
                 fail(index, panel.title,

@@ -43,6 +43,9 @@ struct BarGroup {
     std::vector<double> mean;   // One per category of the panel; NaN: no bar for that category.
     std::vector<double> sd;     // One per category, ≥ 0, or empty for no error bars; NaN: none.
     std::optional<Rgb> colour;  // Default: the palette colour of the group's index in its panel.
+    // One per category, or empty for none: a flagged bar gets a black triangle at its foot, so
+    // that a bar of height 0 that matters (a phoneme without tokens) is seen.
+    std::vector<bool> flagged;
 };
 
 // Scalar measures sharing one unit (durations in ms, F0 means and peaks in Hz) as grouped bars:
@@ -52,6 +55,7 @@ struct BarPanel {
     std::string yLabel;                   // Axis title with its unit, e.g. "duration (ms)".
     std::vector<std::string> categories;  // Cluster labels under the x axis, e.g. "mean F0".
     std::vector<BarGroup> groups;
+    std::string flagLabel;                // The legend entry of the flags; empty: "flagged".
 };
 
 using Panel = std::variant<CurvePanel, BarPanel>;
@@ -69,8 +73,8 @@ struct ComparisonFigure {
 int figureColumns(const ComparisonFigure& figure);
 
 // Checks that `figure` can be drawn: at least one panel; every curve panel with a series, every
-// bar panel with a category and a group; every series and group with as many values as its x
-// points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A panel whose
+// bar panel with a category and a group; every series and group with as many values (and
+// flags) as its x points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A panel whose
 // means are all NaN (a group without hits, a track no hit has) is valid: it is drawn empty,
 // titled "no data". Throws schema::Error (kInvalidArgument, where "figure")
 // naming the panel (by number from 1 and title), the series and the problem.

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -41,18 +40,6 @@ std::string pCell(double p) {
     return p < 1e-4 ? fmt::format("{:.2e}", p) : formatNumber(p, 4);
 }
 
-#ifdef PROSODB_COMPARE_PLOT
-// A bar panel's title from what its measures share: their unit, or the parameter statistic.
-std::string panelTitle(const std::string& key) {
-    if (key == "param mid") return "parameters at the midpoint";
-    if (key == "param extreme") return "parameters at their extreme";
-    if (key == "Hz") return "F0 measures";
-    if (key == "dB") return "intensity measures";
-    if (key == "ms") return "duration";
-    if (key == "mm") return "distances between markers";
-    return key.empty() ? "measures" : "measures in " + key;
-}
-#endif
 
 }  // namespace
 
@@ -166,54 +153,5 @@ void printComparisonTables(std::ostream& out, const Comparison& c) {
         table.print(out);
     }
 }
-
-#ifdef PROSODB_COMPARE_PLOT
-charts::ComparisonFigure comparisonFigure(const Comparison& c) {
-    charts::ComparisonFigure figure;
-    figure.caption = c.contextSeconds > 0 ? fmt::format("bands and error bars: ± 1 sd; curves include {} s of context",
-                                                        formatNumber(c.contextSeconds))
-                                          : "bands and error bars: ± 1 sd";
-    for (const auto& curve : c.curves) {
-        charts::CurvePanel panel;
-        panel.title = curve.track;
-        panel.xLabel = "normalised time (%)";
-        panel.yLabel = curve.unit.empty() ? curve.track : fmt::format("{} ({})", curve.track, curve.unit);
-        for (std::size_t g = 0; g < curve.groups.size(); ++g) {
-            charts::CurveSeries series;
-            series.name = fmt::format("{} (n = {})", c.groups[g].label, c.groups[g].n);
-            for (std::size_t i = 0; i < curve.x.size(); ++i) {
-                series.x.push_back(curve.x[i] * 100.0);
-                series.mean.push_back(curve.groups[g][i].mean);
-                series.sd.push_back(curve.groups[g][i].sd);
-            }
-            panel.series.push_back(std::move(series));
-        }
-        figure.panels.emplace_back(std::move(panel));
-    }
-    // Bars share a panel when they share a unit; fitted parameters at the midpoint and at their
-    // extreme get a panel each, as their scales differ from every other measure's.
-    std::map<std::string, charts::BarPanel> panels;
-    std::vector<std::string> order;
-    for (const auto& m : c.measures) {
-        std::string key = m.unit;
-        if (m.name.rfind("param:", 0) == 0) key = m.name.substr(m.name.rfind(':') + 1) == "mid" ? "param mid" : "param extreme";
-        if (!panels.count(key)) {
-            order.push_back(key);
-            charts::BarPanel& panel = panels[key];
-            panel.title = panelTitle(key);
-            panel.yLabel = key.rfind("param", 0) == 0 ? "parameter value" : fmt::format("value ({})", m.unit.empty() ? "-" : m.unit);
-            for (const auto& g : c.groups) panel.groups.push_back({g.label, {}, {}, std::nullopt});
-        }
-        charts::BarPanel& panel = panels[key];
-        panel.categories.push_back(m.name);
-        for (std::size_t g = 0; g < m.groups.size(); ++g) {
-            panel.groups[g].mean.push_back(m.groups[g].mean);
-            panel.groups[g].sd.push_back(m.groups[g].sd);
-        }
-    }
-    for (const std::string& key : order) figure.panels.emplace_back(std::move(panels[key]));
-    return figure;
-}
-#endif
 
 }  // namespace prosodb::cli

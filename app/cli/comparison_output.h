@@ -12,6 +12,7 @@
 // The charts library draws figures when this build has it (Qt found, app/charts present).
 #if defined(PROSODB_HAVE_CHARTS) && __has_include("app/charts/plot_file.h")
 #define PROSODB_COMPARE_PLOT 1
+#include "app/charts/comparison_figure.h"
 #include "app/charts/plot_file.h"
 #endif
 
@@ -26,8 +27,9 @@ std::vector<std::vector<std::string>> comparisonRows(const pipeline::Comparison&
 void printComparisonTables(std::ostream& out, const pipeline::Comparison& c);
 
 #ifdef PROSODB_COMPARE_PLOT
-// Curves as mean ± sd bands, measures as bars with error bars grouped by unit.
-charts::ComparisonFigure comparisonFigure(const pipeline::Comparison& c);
+// Curves as mean ± sd bands, measures as bars with error bars grouped by unit (the studio's
+// compare view draws the same figure).
+using charts::comparisonFigure;
 #endif
 
 }  // namespace prosodb::cli

@@ -23,6 +23,7 @@
 #include "app/studio/analyse_dialog.h"
 #include "app/studio/background_job.h"
 #include "app/studio/boundary_editor.h"
+#include "app/studio/compare_panel.h"
 #include "app/studio/bundle_data.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/corpus_tree_model.h"
@@ -63,7 +64,8 @@ int errorCharacter(const schema::Error& e) {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
       m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)),
-      m_history(new EditHistoryPanel(this)), m_progress(new QProgressBar),
+      m_history(new EditHistoryPanel(this)), m_compare(new ComparePanel),
+      m_compareDock(new QDockWidget(tr("Compare"), this)), m_progress(new QProgressBar),
       m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
     setWindowTitle(tr("prosodb studio"));
     auto* right = new QSplitter(Qt::Vertical);
@@ -84,6 +86,10 @@ MainWindow::MainWindow(QWidget* parent)
     layout->addWidget(m_queryBar);
     layout->addWidget(main, 1);
     setCentralWidget(central);
+    m_compareDock->setObjectName(QStringLiteral("compare"));
+    m_compareDock->setWidget(m_compare);
+    addDockWidget(Qt::BottomDockWidgetArea, m_compareDock);
+    m_compareDock->hide();
 
     statusBar()->addWidget(m_status, 1);
     statusBar()->addPermanentWidget(m_progress);
@@ -164,6 +170,10 @@ void MainWindow::buildMenus() {
     });
     m_faceDock->toggleViewAction()->setText(tr("&Face view"));
     view->addAction(m_faceDock->toggleViewAction());
+    QAction* compare = m_compareDock->toggleViewAction();
+    compare->setText(tr("Co&mpare view"));
+    compare->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
+    view->addAction(compare);
     view->addSeparator();
     view->addAction(tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))->setEnabled(false);
 }
@@ -192,6 +202,7 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
     m_browser->load(*m_corpus);
     m_signal->editor()->setCorpus(m_corpus.get(), qEnvironmentVariable("USER"));
     m_history->refresh(m_corpus.get());
+    m_compare->setCorpus(file);
     updateVocabulary();
     // Shown for corpora with motion capture; the View menu toggles it.
     m_faceDock->setVisible(!m_corpus->takes().list().empty());

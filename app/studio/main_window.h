@@ -32,6 +32,7 @@ namespace prosodb::studio {
 enum class ImportKind;
 struct FitRequest;
 struct ImportRequest;
+class ComparePanel;
 class CorpusBrowser;
 class FaceView;
 class EditHistoryPanel;
@@ -85,6 +86,9 @@ public:
     EditHistoryPanel* editHistory() const { return m_history; }
     // The status bar's message (refused edits show here).
     QString statusText() const;
+    // The compare view, in a dock (hidden until View > Compare view or a --compare screenshot).
+    ComparePanel* comparePanel() const { return m_compare; }
+    QDockWidget* compareDock() const { return m_compareDock; }
 
 private:
     using CorpusWork = std::function<QString(db::Corpus&, const JobProgress&)>;
@@ -112,6 +116,8 @@ private:
     QDockWidget* m_faceDock;
     BackgroundJob* m_job;
     EditHistoryPanel* m_history;
+    ComparePanel* m_compare;
+    QDockWidget* m_compareDock;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_status;

@@ -119,8 +119,7 @@ private:
     mutable std::string m_rateText;
 };
 
-std::string csvField(const QString& text) {
-    std::string s = text.toStdString();
+std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
     std::string quoted = "\"";
     for (char c : s) {
@@ -268,10 +267,15 @@ void writeResultsCsv(std::ostream& out, const db::eql::ResultList& rows) {
     out << '\n';
     for (const db::eql::ResultRow& r : rows) {
         for (std::size_t c = 0; c < columns.size(); ++c) {
-            out << (c ? "," : "") << csvField(ResultTableModel::cellText(r, static_cast<int>(c)));
+            out << (c ? "," : "") << csvField(ResultTableModel::cellText(r, static_cast<int>(c)).toStdString());
         }
         out << '\n';
     }
+}
+
+void writeCsvLine(std::ostream& out, const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) out << (c ? "," : "") << csvField(cells[c]);
+    out << '\n';
 }
 
 }  // namespace prosodb::studio

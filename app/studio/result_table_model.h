@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "db/eql/result.h"
@@ -55,5 +56,8 @@ private:
 // Writes the header and the given rows (in the given order) as RFC 4180 CSV: fields holding a
 // comma, quote or line break are quoted, quotes doubled.
 void writeResultsCsv(std::ostream& out, const db::eql::ResultList& rows);
+
+// Writes `cells` as one CSV line quoted as writeResultsCsv quotes (the CLI's CSV quotes alike).
+void writeCsvLine(std::ostream& out, const std::vector<std::string>& cells);
 
 }  // namespace prosodb::studio

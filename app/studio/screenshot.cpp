@@ -2,8 +2,10 @@
 #include "app/studio/screenshot.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QPixmap>
 
+#include "app/studio/compare_panel.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/main_window.h"
 #include "app/studio/query_bar.h"
@@ -23,6 +25,20 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
     if (!window.openCorpus(options.corpus.toStdString(), false)) {
         *error = window.errorMessage();
         return false;
+    }
+    if (!options.compare.isEmpty()) {
+        std::vector<pipeline::ComparisonGroup> groups;
+        for (qsizetype i = 0; i < options.compare.size(); ++i) {
+            const QString label = i < options.compareLabels.size() ? options.compareLabels[i] : QString();
+            groups.push_back({label.toStdString(), options.compare[i].toStdString()});
+        }
+        window.compareDock()->show();
+        window.comparePanel()->setGroups(groups);
+        // A comparison of a few hundred hits takes seconds; a screenshot waits for it.
+        if (!window.comparePanel()->run() || !window.comparePanel()->waitForResult(600000) || !window.comparePanel()->hasResult()) {
+            *error = QStringLiteral("compare: %1").arg(window.comparePanel()->statusText());
+            return false;
+        }
     }
     if (!options.query.isEmpty() && window.runQuery(options.query) < 0) {
         *error = QStringLiteral("query: %1").arg(window.queryBar()->errorText());
@@ -50,6 +66,12 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
 }
 
 bool renderScreenshot(MainWindow& window, const StudioOptions& options, QString* error) {
+    // The compare view alone gets the whole size: its dock floats as a window of its own.
+    if (options.view == QStringLiteral("compare")) {
+        window.compareDock()->show();
+        window.compareDock()->setFloating(true);
+        window.compareDock()->resize(options.size);
+    }
     window.resize(options.size);
     window.show();
     QApplication::processEvents();
@@ -61,6 +83,7 @@ bool renderScreenshot(MainWindow& window, const StudioOptions& options, QString*
     if (options.view == QStringLiteral("signal")) target = window.signalView();
     if (options.view == QStringLiteral("results")) target = window.results();
     if (options.view == QStringLiteral("browser")) target = window.browser();
+    if (options.view == QStringLiteral("compare")) target = window.comparePanel();
     const QPixmap pixmap = target->grab();
     if (pixmap.isNull() || !pixmap.save(options.screenshot, "PNG")) {
         *error = QStringLiteral("%1: cannot be written").arg(options.screenshot);

@@ -7,7 +7,8 @@
 namespace prosodb::studio {
 
 QStringList screenshotViews() {
-    return {QStringLiteral("main"), QStringLiteral("signal"), QStringLiteral("results"), QStringLiteral("browser")};
+    return {QStringLiteral("main"), QStringLiteral("signal"), QStringLiteral("results"), QStringLiteral("browser"),
+            QStringLiteral("compare")};
 }
 
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error) {
@@ -19,13 +20,20 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"));
     const QCommandLineOption query(QStringLiteral("query"), QStringLiteral("Run this EQL query first."), QStringLiteral("EQL"));
     const QCommandLineOption open(QStringLiteral("open"), QStringLiteral("Open this bundle (session/bundle or name); with --query, the first hit's otherwise."), QStringLiteral("BUNDLE"));
-    const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("What --screenshot renders: main, signal, results or browser."), QStringLiteral("NAME"));
+    const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("What --screenshot renders: main, signal, results, browser or compare."), QStringLiteral("NAME"));
     const QCommandLineOption timings(QStringLiteral("timings"), QStringLiteral("Print the corpus open and query times (ms) to stderr."));
     const QCommandLineOption curves(QStringLiteral("curves"),
                                     QStringLiteral("Curves the signal view draws, comma-separated patterns over its "
                                                    "tracks: f0, intensity, param:*, *.lip_aperture ..."),
                                     QStringLiteral("PATTERNS"));
-    parser.addOptions({screenshot, size, query, open, view, timings, curves});
+    const QCommandLineOption compare(QStringLiteral("compare"),
+                                     QStringLiteral("Compare the hits of this EQL query with those of the other --compare "
+                                                    "queries in the compare view (give two or more)."),
+                                     QStringLiteral("EQL"));
+    const QCommandLineOption compareLabel(QStringLiteral("compare-label"),
+                                          QStringLiteral("A name for each --compare group, in their order (default: the query)."),
+                                          QStringLiteral("NAME"));
+    parser.addOptions({screenshot, size, query, open, view, timings, curves, compare, compareLabel});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -45,6 +53,8 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     o.query = parser.value(query);
     o.open = parser.value(open);
     o.timings = parser.isSet(timings);
+    o.compare = parser.values(compare);
+    o.compareLabels = parser.values(compareLabel);
     if (parser.isSet(curves)) o.curves = parser.value(curves).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (parser.isSet(size)) {
         static const QRegularExpression kSize(QStringLiteral("^(\\d{3,5})x(\\d{3,5})$"));
@@ -68,8 +78,16 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         *error = QStringLiteral("--size and --view need --screenshot");
         return std::nullopt;
     }
-    if ((!o.query.isEmpty() || !o.open.isEmpty()) && o.corpus.isEmpty()) {
-        *error = QStringLiteral("--query and --open need a corpus");
+    if ((!o.query.isEmpty() || !o.open.isEmpty() || !o.compare.isEmpty()) && o.corpus.isEmpty()) {
+        *error = QStringLiteral("--query, --open and --compare need a corpus");
+        return std::nullopt;
+    }
+    if (o.compare.size() == 1) {
+        *error = QStringLiteral("--compare needs two or more queries, got one");
+        return std::nullopt;
+    }
+    if (!o.compareLabels.isEmpty() && o.compareLabels.size() != o.compare.size()) {
+        *error = QStringLiteral("%1 --compare-label for %2 --compare queries").arg(o.compareLabels.size()).arg(o.compare.size());
         return std::nullopt;
     }
     return o;

@@ -10,26 +10,31 @@
 namespace prosodb::studio {
 
 // prosodb-studio [CORPUS] [--curves PATTERNS] [--screenshot FILE.png [--size WxH] [--query EQL]
-// [--open BUNDLE] [--view NAME]] [--timings]
+// [--open BUNDLE] [--view NAME]] [--compare EQL --compare EQL ... [--compare-label NAME ...]]
+// [--timings]
 struct StudioOptions {
     QString corpus;       // Empty: start without one.
     QString screenshot;   // Render to this PNG offscreen and exit.
     QSize size{1600, 1000};
     QString query;
     QString open;         // "session/bundle" or a bundle name; default with --query: the first hit.
-    QString view = QStringLiteral("main");  // main, signal, results or browser.
+    QString view = QStringLiteral("main");  // main, signal, results, browser or compare.
     bool timings = false; // Print how long opening the corpus and the query took, to stderr.
     // The signal view's curves (curve_choice.h patterns, comma-separated on the command line);
     // empty: SignalView::kDefaultCurves.
     QStringList curves;
+    // Two or more queries for the compare view, which then shows and runs them (the screenshot
+    // waits for the result).
+    QStringList compare;
+    QStringList compareLabels;  // Empty, or one per --compare query.
 };
 
 // The view names --view takes.
 QStringList screenshotViews();
 
 // Parses arguments (argv[0] first). nullopt with `error` set for bad usage: an unknown
-// option, a size not of the form WxH with both in 100…10000, an unknown view, or
-// --query/--open/--view/--size without --screenshot or a corpus.
+// option, a size not of the form WxH with both in 100…10000, an unknown view, a single
+// --compare, --compare-label not once per --compare, or --query/--open/--compare/--view/--size without --screenshot or a corpus.
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error);
 
 }  // namespace prosodb::studio

@@ -29,18 +29,7 @@ class CompareTest : public ::testing::Test {
 protected:
     void SetUp() override {
         path = dir / "c.prosodb";
-        db::CreateOptions create;
-        create.hierarchy = testing::phoneToneHierarchy();
-        db::Corpus corpus = db::Corpus::create(path, create);
-        schema::Session session;
-        session.name = "s1";
-        const schema::RowId sessionId = corpus.sessions().addSession(session);
-        for (int i = 0; i < 8; ++i) {
-            const bool a = i < 4;
-            const schema::RowId b = testing::addPhoneBundle(corpus, sessionId, "b" + std::to_string(i), 10000,
-                                                            {{a ? "a" : "b", 2000, 3999}});
-            testing::putTrack(corpus, b, "f0", 0.0, 100, std::vector<double>(50, (a ? 100.0 : 110.0) + 2.0 * (i % 4)), 1, "Hz");
-        }
+        testing::buildF0GroupCorpus(path);
     }
 
     Comparison compare(const std::string& first, const std::string& second, const ComparisonOptions& options = {}) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,31 @@ inline void putTrack(db::Corpus& corpus, schema::RowId bundleId, const std::stri
     t.algorithm = "test";
     t.values = std::move(values);
     corpus.tracks().put(t);
+}
+
+// A new corpus at `path` with phoneToneHierarchy() and one session "s1", whose id goes to
+// `sessionId`.
+inline db::Corpus createPhoneToneCorpus(const std::filesystem::path& path, schema::RowId& sessionId) {
+    db::CreateOptions create;
+    create.hierarchy = phoneToneHierarchy();
+    db::Corpus corpus = db::Corpus::create(path, create);
+    schema::Session session;
+    session.name = "s1";
+    sessionId = corpus.sessions().addSession(session);
+    return corpus;
+}
+
+// The group comparison corpus: eight bundles "b0" … "b7", each with one Phone segment [99.975,
+// 299.975] ms (200 ms) labelled a (b0–b3) or b (b4–b7) and an f0 track (100 Hz frames, unit Hz)
+// constant over the bundle: a at 100, 102, 104, 106 Hz, b at 110, 112, 114, 116 Hz.
+inline void buildF0GroupCorpus(const std::filesystem::path& path) {
+    schema::RowId sessionId = 0;
+    db::Corpus corpus = createPhoneToneCorpus(path, sessionId);
+    for (int i = 0; i < 8; ++i) {
+        const bool a = i < 4;
+        const schema::RowId b = addPhoneBundle(corpus, sessionId, "b" + std::to_string(i), 10000, {{a ? "a" : "b", 2000, 3999}});
+        putTrack(corpus, b, "f0", 0.0, 100, std::vector<double>(50, (a ? 100.0 : 110.0) + 2.0 * (i % 4)), 1, "Hz");
+    }
 }
 
 }  // namespace prosodb::testing

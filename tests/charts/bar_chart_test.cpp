@@ -137,7 +137,7 @@ TEST_F(BarChartTest, NegativeMeansGetAnAxisBelowZero) {
     charts::BarPanel panel;
     panel.yLabel = "JAW_IN (mm)";
     panel.categories = {"midpoint"};
-    panel.groups = {{"AH0", {-2.0}, {0.5}, {}}};
+    panel.groups = {{"AH0", {-2.0}, {0.5}, {}, {}}};
     auto chart = charts::buildBarChart(panel);
     auto* y = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).value(0));
     EXPECT_LE(y->min(), -2.5);
@@ -157,7 +157,7 @@ TEST_F(BarChartTest, CategoryLabelsAreNeverCutShort) {
 charts::BarPanel panelWith(const std::vector<std::string>& categories) {
     charts::BarPanel panel;
     panel.yLabel = "value (mm)";
-    panel.groups = {{"AH0", {}, {}, {}}};
+    panel.groups = {{"AH0", {}, {}, {}, {}}};
     for (const std::string& c : categories) {
         panel.categories.push_back(c);
         panel.groups[0].mean.push_back(0.5);
@@ -219,6 +219,17 @@ TEST(CategoryLabelsTest, NameThatWouldVanishKeepsEveryNameWhole) {
 TEST_F(BarChartTest, InvalidPanelIsRefused) {
     auto panel = testing::durationPanel();
     panel.groups[1].sd = {1.0};
+    EXPECT_THROW(charts::buildBarChart(panel), schema::Error);
+}
+
+TEST_F(BarChartTest, NothingFlaggedAddsNoFlagSeries) {
+    auto chart = charts::buildBarChart(testing::durationPanel());
+    for (QAbstractSeries* s : chart->series()) EXPECT_NE(s->objectName(), "flags");
+}
+
+TEST_F(BarChartTest, FlagsOfTheWrongLengthAreRefused) {
+    charts::BarPanel panel = testing::durationPanel();
+    panel.groups[0].flagged = {true};
     EXPECT_THROW(charts::buildBarChart(panel), schema::Error);
 }
 

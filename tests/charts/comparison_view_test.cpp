@@ -47,6 +47,8 @@ TEST_F(ComparisonViewTest, PanelsFillTheGridRowByRow) {
     EXPECT_LT(first.left(), second.left());
     EXPECT_GT(third.top(), first.top());
     EXPECT_EQ(third.left(), first.left());
+    // The last panel takes the rest of its row.
+    EXPECT_EQ(third.right(), second.right());
 }
 
 TEST_F(ComparisonViewTest, ChartsCarryTheSameSeriesAsTheOffscreenPlot) {

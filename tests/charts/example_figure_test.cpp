@@ -43,9 +43,9 @@ charts::ComparisonFigure exampleFigure() {
     f0.series = {f0a, f0b};
     intensity.series = {ia, ib};
     charts::BarPanel f0Bars{"F0 measures", "F0 (Hz)", {"mean", "peak"},
-                            {{"AH0", {113.5, 124.0}, {10.5, 12.0}, {}}, {"AH1", {138.0, 158.0}, {14.0, 17.5}, {}}}};
+                            {{"AH0", {113.5, 124.0}, {10.5, 12.0}, {}, {}}, {"AH1", {138.0, 158.0}, {14.0, 17.5}, {}, {}}}, {}};
     charts::BarPanel duration{"Duration", "duration (ms)", {"vowel", "syllable"},
-                              {{"AH0", {58.0, 172.0}, {14.0, 38.0}, {}}, {"AH1", {96.0, 231.0}, {21.0, 44.0}, {}}}};
+                              {{"AH0", {58.0, 172.0}, {14.0, 38.0}, {}, {}}, {"AH1", {96.0, 231.0}, {21.0, 44.0}, {}, {}}}, {}};
     charts::ComparisonFigure figure;
     figure.title = "AH0 vs AH1";
     figure.caption = "illustrative values; lines and bars: group means; bands and error bars: ± 1 sd";

@@ -59,7 +59,7 @@ inline charts::BarPanel durationPanel() {
     panel.title = "Duration";
     panel.yLabel = "duration (ms)";
     panel.categories = {"vowel", "syllable"};
-    panel.groups = {{"AH0 (n = 12)", {62.0, 180.0}, {11.0, 25.0}, {}}, {"AH1 (n = 9)", {95.0, 240.0}, {14.0, 30.0}, {}}};
+    panel.groups = {{"AH0 (n = 12)", {62.0, 180.0}, {11.0, 25.0}, {}, {}}, {"AH1 (n = 9)", {95.0, 240.0}, {14.0, 30.0}, {}, {}}};
     return panel;
 }
 

@@ -52,5 +52,24 @@ TEST(StudioOptionsTest, QueryWithoutCorpusIsRefused) {
     EXPECT_FALSE(parse({"a.prosodb", "--bogus"}, &error));
 }
 
+TEST(StudioOptionsTest, CompareTakesTwoOrMoreQueriesWithOptionalLabels) {
+    QString error;
+    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--view", "compare", "--compare", "Phoneme == AH0", "--compare",
+                          "Phoneme == AH1", "--compare-label", "AH0", "--compare-label", "AH1"}, &error);
+    ASSERT_TRUE(o) << error.toStdString();
+    EXPECT_EQ(o->view, "compare");
+    EXPECT_EQ(o->compare, (QStringList{"Phoneme == AH0", "Phoneme == AH1"}));
+    EXPECT_EQ(o->compareLabels, (QStringList{"AH0", "AH1"}));
+}
+
+TEST(StudioOptionsTest, OneCompareQueryOrUnmatchedLabelsAreRefused) {
+    QString error;
+    EXPECT_FALSE(parse({"c.prosodb", "--compare", "Phoneme == AH0"}, &error));
+    EXPECT_TRUE(error.contains("two or more"));
+    EXPECT_FALSE(parse({"c.prosodb", "--compare", "A == a", "--compare", "A == b", "--compare-label", "a"}, &error));
+    EXPECT_TRUE(error.contains("1 --compare-label for 2"));
+    EXPECT_FALSE(parse({"--compare", "A == a", "--compare", "A == b"}, &error));
+}
+
 }  // namespace
 }  // namespace prosodb::studio

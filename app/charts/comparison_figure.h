@@ -1,0 +1,19 @@
+// app/charts/comparison_figure.h: a group comparison (pipeline::compareGroups) as a figure, the
+// same for `prosodb compare --plot`, the demo report and the studio's compare view.
+#pragma once
+
+#include "app/charts/figure.h"
+#include "app/pipeline/group_comparison.h"
+
+namespace prosodb::charts {
+
+// One curve panel per curve of `c` (mean line over a ± sd band per group, x in % of the
+// normalised time, legend "LABEL (n = N)"), then the measures as bars with ± sd error bars, a
+// panel per unit (ms, Hz, dB, mm …), except that fitted parameters at their midpoint and at their
+// extreme get a panel each (their scale differs from every other measure's). Captioned with what
+// the bands mean and the context the curves include. Groups keep their palette colour in every
+// panel. Validation is left to the drawing (validateFigure): a comparison without curves or
+// measures gives a figure without panels.
+ComparisonFigure comparisonFigure(const pipeline::Comparison& c);
+
+}  // namespace prosodb::charts

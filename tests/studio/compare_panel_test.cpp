@@ -1,0 +1,152 @@
+// tests/studio/compare_panel_test.cpp: the compare view on a small corpus with a known F0
+// difference: its choices, a background run, what its charts and table hold, and its exports.
+#include "app/studio/compare_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QImage>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "app/charts/comparison_view.h"
+#include "app/studio/compare_panel_table.h"
+#include "app/studio/main_window.h"
+#include "schema/error.h"
+#include "tests/app/track_corpus.h"
+#include "tests/studio/qt_app.h"
+
+namespace prosodb::studio {
+namespace {
+
+// testing::buildF0GroupCorpus: a at 100 … 106 Hz, b at 110 … 116 Hz (tests/app/compare_test.cpp
+// works the statistics out by hand: t = −5.4772, df = 6, d = −3.8730).
+class ComparePanelTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        testing::ensureQtApp();
+        path = dir / "c.prosodb";
+        testing::buildF0GroupCorpus(path);
+    }
+
+    // A panel on the corpus that has run "Phone == a" against "Phone == b".
+    void runAB(ComparePanel& panel) {
+        ASSERT_TRUE(panel.setCorpus(path)) << panel.statusText().toStdString();
+        panel.setGroups({{"a", "Phone == a"}, {"b", "Phone == b"}});
+        ASSERT_TRUE(panel.run()) << panel.statusText().toStdString();
+        ASSERT_TRUE(panel.waitForResult(30000));
+        ASSERT_TRUE(panel.hasResult()) << panel.statusText().toStdString();
+    }
+
+    testing::TempDir dir;
+    std::filesystem::path path;
+};
+
+TEST_F(ComparePanelTest, TheCorpusTracksAndMeasuresAreListedWithF0Chosen) {
+    ComparePanel panel;
+    ASSERT_TRUE(panel.setCorpus(path));
+    EXPECT_EQ(panel.availableTracks(), QStringList{"f0"});
+    EXPECT_EQ(panel.chosenTracks(), QStringList{"f0"});
+    EXPECT_EQ(panel.availableMeasures(), (QStringList{"duration", "f0:mean", "f0:peak", "f0:min"}));
+    EXPECT_EQ(panel.chosenMeasures(), (QStringList{"duration", "f0:mean", "f0:peak"}));
+}
+
+TEST_F(ComparePanelTest, ARunShowsEachGroupWithItsNumberOfHits) {
+    ComparePanel panel;
+    runAB(panel);
+    const pipeline::Comparison& c = panel.comparison();
+    ASSERT_EQ(c.groups.size(), 2u);
+    EXPECT_EQ(c.groups[0].label, "a");
+    EXPECT_EQ(c.groups[0].n, 4u);
+    EXPECT_EQ(c.groups[1].n, 4u);
+    // One curve panel (f0) and two bar panels (ms: duration; Hz: f0 mean and peak).
+    ASSERT_EQ(panel.view()->chartViews().size(), 3u);
+    const auto& curves = std::get<charts::CurvePanel>(panel.view()->figure().panels[0]);
+    ASSERT_EQ(curves.series.size(), 2u);
+    EXPECT_EQ(curves.series[0].name, "a (n = 4)");
+    EXPECT_EQ(curves.series[1].name, "b (n = 4)");
+    EXPECT_NEAR(curves.series[1].mean[10], 113.0, 1e-9);
+}
+
+TEST_F(ComparePanelTest, TheTableHoldsThePipelinesStatistics) {
+    ComparePanel panel;
+    runAB(panel);
+    const pipeline::Comparison expected = pipeline::compareGroups(path, {{"a", "Phone == a"}, {"b", "Phone == b"}}, panel.options());
+    const ComparisonTableModel& table = *panel.table();
+    ASSERT_EQ(table.rowCount(), static_cast<int>(expected.measures.size()));
+    auto value = [&](int row, int column) { return table.data(table.index(row, column), ComparisonTableModel::kValueRole); };
+    for (int r = 0; r < table.rowCount(); ++r) {
+        const pipeline::MeasureComparison& m = expected.measures[static_cast<std::size_t>(r)];
+        EXPECT_EQ(value(r, ComparisonTableModel::kMeasure).toString().toStdString(), m.name);
+        EXPECT_EQ(value(r, ComparisonTableModel::kNA).toULongLong(), m.groups[0].n);
+        EXPECT_DOUBLE_EQ(value(r, ComparisonTableModel::kMeanB).toDouble(), m.groups[1].mean);
+        EXPECT_DOUBLE_EQ(value(r, ComparisonTableModel::kT).toDouble(), m.pairs[0].welch.t);
+        EXPECT_DOUBLE_EQ(value(r, ComparisonTableModel::kP).toDouble(), m.pairs[0].welch.p);
+    }
+    // f0:mean, worked out by hand.
+    EXPECT_NEAR(value(1, ComparisonTableModel::kT).toDouble(), -10.0 / std::sqrt(10.0 / 3.0), 1e-9);
+    EXPECT_NEAR(value(1, ComparisonTableModel::kDf).toDouble(), 6.0, 1e-9);
+    EXPECT_NEAR(value(1, ComparisonTableModel::kD).toDouble(), -10.0 / std::sqrt(20.0 / 3.0), 1e-9);
+    EXPECT_EQ(table.data(table.index(1, ComparisonTableModel::kT)).toString(), "-5.477");
+}
+
+TEST_F(ComparePanelTest, ChartsExportAsPngAndSvgAndTheTableAsCsv) {
+    ComparePanel panel;
+    runAB(panel);
+    panel.exportChart(0, dir / "f0.png");
+    panel.exportChart(-1, dir / "all.svg");
+    panel.exportTable(dir / "table.csv");
+    const QImage png(QString::fromStdString((dir / "f0.png").string()));
+    EXPECT_FALSE(png.isNull());
+    std::ifstream svgFile(dir / "all.svg");
+    const std::string svg((std::istreambuf_iterator<char>(svgFile)), std::istreambuf_iterator<char>());
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("a (n = 4)"), std::string::npos);
+
+    std::ifstream csv(dir / "table.csv");
+    std::string header;
+    std::string line;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "measure,unit,group_a,n_a,mean_a,sd_a,group_b,n_b,mean_b,sd_b,t,df,p,cohens_d,status");
+    std::vector<std::string> rows;
+    while (std::getline(csv, line)) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 3u);
+    std::vector<std::string> cells;
+    std::stringstream fields(rows[1]);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 15u);
+    EXPECT_EQ(cells[0], "f0:mean");
+    EXPECT_EQ(std::stod(cells[4]), panel.comparison().measures[1].groups[0].mean);
+    EXPECT_EQ(std::stod(cells[10]), panel.comparison().measures[1].pairs[0].welch.t);
+    EXPECT_EQ(cells[14], "ok");
+}
+
+TEST_F(ComparePanelTest, OneGroupIsRefusedWithAReason) {
+    ComparePanel panel;
+    ASSERT_TRUE(panel.setCorpus(path));
+    panel.setGroups({{"", "Phone == a"}});
+    EXPECT_FALSE(panel.run());
+    EXPECT_TRUE(panel.statusText().contains("two"));
+    EXPECT_FALSE(panel.hasResult());
+}
+
+TEST_F(ComparePanelTest, ABadQueryFailsNamingItsGroup) {
+    ComparePanel panel;
+    ASSERT_TRUE(panel.setCorpus(path));
+    panel.setGroups({{"good", "Phone == a"}, {"bad", "Phon == b"}});
+    ASSERT_TRUE(panel.run());
+    ASSERT_TRUE(panel.waitForResult(30000));
+    EXPECT_FALSE(panel.hasResult());
+    EXPECT_TRUE(panel.statusText().contains("group 'bad'")) << panel.statusText().toStdString();
+    EXPECT_THROW(panel.exportTable(dir / "none.csv"), schema::Error);
+}
+
+TEST_F(ComparePanelTest, OpeningACorpusInTheWindowGivesTheCompareViewItsTracks) {
+    MainWindow w;
+    ASSERT_TRUE(w.openCorpus(path, false));
+    EXPECT_EQ(w.comparePanel()->availableTracks(), QStringList{"f0"});
+}
+
+}  // namespace
+}  // namespace prosodb::studio
