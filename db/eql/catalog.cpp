@@ -1,6 +1,7 @@
 // db/eql/catalog.cpp: reading the hierarchy definitions for the EQL compiler.
 #include "db/eql/catalog.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -106,6 +107,21 @@ std::int64_t Catalog::levelItems(internal::Database& db, std::size_t level) cons
         }
     }
     return m_levelItems.at(level);
+}
+
+std::size_t Catalog::levelsAbove(std::size_t level) const {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < levels.size(); ++i) n += dominates(i, level) ? 1 : 0;
+    return n;
+}
+
+double Catalog::descendantsPerItem(internal::Database& db, std::size_t level) const {
+    const double own = static_cast<double>(std::max<std::int64_t>(levelItems(db, level), 1));
+    double below = 0;
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        if (dominates(level, i)) below += static_cast<double>(levelItems(db, i));
+    }
+    return below / own;
 }
 
 }  // namespace prosodb::db::eql

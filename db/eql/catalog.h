@@ -50,6 +50,10 @@ struct Catalog {
     // Items on a level, all levels counted on first use (a catalog is reloaded when the
     // corpus changes, so the counts stay current). For the compiler's cost estimates.
     std::int64_t levelItems(internal::Database& db, std::size_t level) const;
+    // How many levels dominate `level`: about the ancestors each of its items has in the closure.
+    std::size_t levelsAbove(std::size_t level) const;
+    // Items on the levels below `level` per item of it: about the descendants each one has.
+    double descendantsPerItem(internal::Database& db, std::size_t level) const;
 
 private:
     mutable std::vector<std::int64_t> m_levelItems;

@@ -2,7 +2,9 @@
 #include "db/eql/compiler.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
+#include <utility>
 #include <regex>
 
 #include <fmt/format.h>
@@ -43,8 +45,10 @@ public:
         : m_query(query), m_catalog(catalog), m_db(db) {}
 
     CompiledQuery run() {
+        m_planned = planned(*m_query.root);
         const NodeInfo root = node(*m_query.root);
         CompiledQuery out;
+        if (m_planned) out.plan = plan(*m_query.root);
         out.ctes = "WITH " + m_ctes;
         out.root = root.cte;
         out.params = std::move(m_params);
@@ -95,9 +99,75 @@ private:
         fail(n.offset, "unknown node");
     }
 
-    // The distinct labels of an attribute, by index seeks (one per distinct value).
-    std::vector<std::string> distinctLabels(std::int64_t attributeId) {
-        std::vector<std::string> out;
+    static bool sequenceFree(const Node& n) {
+        if (n.kind == Node::Kind::kSequence) return false;
+        return n.kind == Node::Kind::kConjunction || (sequenceFree(*n.left) && sequenceFree(*n.right));
+    }
+
+    // Sequence-free queries other than a conjunction of label terms, which the SQL answers from
+    // the label index with one item lookup per hit: that is as fast as it gets.
+    static bool planned(const Node& root) {
+        if (!sequenceFree(root)) return false;
+        if (root.kind != Node::Kind::kConjunction) return true;
+        return std::any_of(root.terms.begin(), root.terms.end(),
+                           [](const Term& t) { return !std::holds_alternative<LabelTerm>(t.body); });
+    }
+
+    // The tree of a sequence-free query for the engine (names were resolved by node() already).
+    std::unique_ptr<PlanNode> plan(const Node& n) {
+        auto out = std::make_unique<PlanNode>();
+        if (n.kind == Node::Kind::kDomination) {
+            out->domination = true;
+            out->left = plan(*n.left);
+            out->right = plan(*n.right);
+            out->level = out->left->level;
+            out->leftAbove = m_catalog.dominates(out->left->level, out->right->level);
+            return out;
+        }
+        out->level = termTarget(n.terms.front()).first;
+        for (const Term& term : n.terms) out->terms.push_back(planTerm(term, *out));
+        return out;
+    }
+
+    PlanTerm planTerm(const Term& term, PlanNode& node) {
+        PlanTerm t;
+        auto levels = [&](const std::string& outer, std::size_t outerOffset, const std::string& inner,
+                          std::size_t innerOffset) {
+            const std::size_t o = attribute(outer, outerOffset).level;
+            const std::size_t i = attribute(inner, innerOffset).level;
+            t.outerLevelId = m_catalog.levels[o].id;
+            t.innerLevelId = m_catalog.levels[i].id;
+            t.direct = m_catalog.directlyLinked(o, i);
+        };
+        if (const auto* l = std::get_if<LabelTerm>(&term.body)) {
+            const CatalogAttribute& a = attribute(l->attribute, l->attributeOffset);
+            node.projected = node.projected || l->projected;
+            // The term's own parameters: its statement binds ?1.. of them alone.
+            std::vector<std::string> outer = std::exchange(m_params, {});
+            t.sql = fmt::format("SELECT item_id FROM label WHERE attribute_id = {} AND {}", a.id,
+                                labelCondition(*l, a, "value"));
+            t.params = std::exchange(m_params, std::move(outer));
+        } else if (const auto* p = std::get_if<PositionTerm>(&term.body)) {
+            t.kind = PlanTerm::Kind::kPosition;
+            levels(p->outer, p->outerOffset, p->inner, p->innerOffset);
+            t.fn = p->fn;
+            t.value = p->value;
+        } else {
+            const auto& c = std::get<CountTerm>(term.body);
+            t.kind = PlanTerm::Kind::kCount;
+            levels(c.outer, c.outerOffset, c.inner, c.innerOffset);
+            t.op = c.op;
+            t.count = c.value;
+        }
+        return t;
+    }
+
+    // The distinct labels of an attribute, by index seeks (one per distinct value), read once
+    // per query.
+    const std::vector<std::string>& distinctLabels(std::int64_t attributeId) {
+        const auto known = m_distinct.find(attributeId);
+        if (known != m_distinct.end()) return known->second;
+        std::vector<std::string>& out = m_distinct[attributeId];
         internal::Statement first(m_db, "SELECT min(value) FROM label WHERE attribute_id = ?1");
         first.bind(1, attributeId);
         if (!first.step() || first.isNull(0)) return out;
@@ -262,7 +332,8 @@ private:
                 const CatalogAttribute& a = m_catalog.attributes[attr];
                 if (i == 0) {
                     from = fmt::format("label t WHERE t.attribute_id = {} AND {}", a.id, labelCondition(*label, a, "t.value"));
-                    info.estimate = count("SELECT count(*) FROM " + from);
+                    // Estimates shape only the SQL, which a planned query does not run.
+                    info.estimate = m_planned ? 0 : count("SELECT count(*) FROM " + from);
                 } else {
                     where.push_back(fmt::format("EXISTS (SELECT 1 FROM label l WHERE l.item_id = t.item_id AND "
                                                 "l.attribute_id = {} AND {})",
@@ -352,8 +423,8 @@ private:
         // ancestor per level above it, each upper item every descendant below it.
         const std::size_t upLevel = leftAbove ? left.level : right.level;
         const std::size_t loLevel = leftAbove ? right.level : left.level;
-        const double costFromLower = lo.estimate * static_cast<double>(levelsAbove(loLevel));
-        const double costFromUpper = up.estimate * descendantsPerItem(upLevel);
+        const double costFromLower = lo.estimate * static_cast<double>(m_catalog.levelsAbove(loLevel));
+        const double costFromUpper = up.estimate * m_catalog.descendantsPerItem(m_db, upLevel);
         // The IN filters carry a unary + so that SQLite probes them per closure row instead of
         // seeking the closure once per member of the set.
         const bool fromLower = up.single && (!lo.single || costFromLower <= costFromUpper);
@@ -406,27 +477,14 @@ private:
 
     std::int64_t levelItems(std::size_t level) { return m_catalog.levelItems(m_db, level); }
 
-    std::size_t levelsAbove(std::size_t level) const {
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < m_catalog.levels.size(); ++i) n += m_catalog.dominates(i, level) ? 1 : 0;
-        return n;
-    }
-
-    double descendantsPerItem(std::size_t level) {
-        const double own = static_cast<double>(std::max<std::int64_t>(levelItems(level), 1));
-        double below = 0;
-        for (std::size_t i = 0; i < m_catalog.levels.size(); ++i) {
-            if (m_catalog.dominates(level, i)) below += static_cast<double>(levelItems(i));
-        }
-        return below / own;
-    }
-
     const Query& m_query;
     const Catalog& m_catalog;
     internal::Database& m_db;
     std::string m_ctes;
     std::vector<std::string> m_params;
     int m_next = 0;
+    bool m_planned = false;
+    std::map<std::int64_t, std::vector<std::string>> m_distinct;
 };
 
 }  // namespace

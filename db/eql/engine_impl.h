@@ -9,10 +9,12 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "db/eql/catalog.h"
 #include "db/eql/compiler.h"
+#include "db/eql/item_reader.h"
 #include "db/eql/query_engine.h"
 #include "db/internal/sqlite.h"
 
@@ -33,6 +35,19 @@ struct BundleInfo {
     std::size_t rank = 0;
 };
 
+// One read transaction around a query or requery: one snapshot for all its statements, and one
+// file lock instead of one per statement run.
+class ReadTransaction {
+public:
+    explicit ReadTransaction(internal::Database& db);
+    ~ReadTransaction();
+    ReadTransaction(const ReadTransaction&) = delete;
+    ReadTransaction& operator=(const ReadTransaction&) = delete;
+
+private:
+    internal::Database& m_db;
+};
+
 struct QueryEngine::Impl {
     explicit Impl(const std::filesystem::path& file);
 
@@ -48,8 +63,12 @@ struct QueryEngine::Impl {
     // kInvalidArgument when the level's times are ambiguous or the reference is no SEGMENT
     // level below it.
     TimeSource timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes);
-    // Fills a row (all but labels) from a statement with the kRowColumns columns.
-    void readRow(internal::Statement& q, std::size_t attribute, const TimeSource& times, ResultRow& row);
+    // Fills a row (all but labels) of the chain from `first` to `last` (equal for one item).
+    void readRow(const ItemColumns& first, const ItemColumns& last, std::size_t attribute, const TimeSource& times,
+                 ResultRow& row);
+    // The rows of the ascending item ids a plan gave, in emuR's order, of the kept bundles.
+    ResultList planRows(const std::vector<schema::RowId>& ids, std::size_t attribute, const TimeSource& times,
+                        const std::vector<bool>& keep);
     // The row of the chain from item `first` to item `last` (row ids), labels included.
     ResultRow rowFor(schema::RowId first, schema::RowId last, std::size_t attribute, const TimeSource& times);
     std::string chainLabels(schema::RowId bundleId, std::int64_t levelId, std::int64_t attributeId,
@@ -66,6 +85,7 @@ struct QueryEngine::Impl {
     std::unique_ptr<internal::Statement> m_chainLabels;
     std::unique_ptr<internal::Statement> m_rowFor;
     std::unique_ptr<internal::Statement> m_itemAt;
+    ItemReader m_reader{db};
 };
 
 }  // namespace prosodb::db::eql

@@ -12,6 +12,7 @@
 
 #include "db/corpus.h"
 #include "db/eql/engine_impl.h"
+#include "db/eql/hit_sets.h"
 #include "db/eql/parser.h"
 #include "schema/error.h"
 #include "schema/time.h"
@@ -28,6 +29,14 @@ constexpr const char* kRowColumns =
     "i1.sample_point, i1.derived_start, i2.sample_start, i2.sample_dur, i2.sample_point, i2.derived_end";
 constexpr int kLabelColumn = 14;
 
+// The first and last item of a row read with kRowColumns (the columns the row needs of each).
+std::pair<ItemColumns, ItemColumns> chainEnds(const internal::Statement& q) {
+    ItemColumns first{q.int64(0), q.int64(2), q.int64(3), q.int64(5), q.optInt64(7), {}, q.optInt64(8), q.optInt64(9), {}};
+    ItemColumns last{q.int64(1), q.int64(2), q.int64(4), q.int64(6), q.optInt64(10), q.optInt64(11), q.optInt64(12), {},
+                     q.optInt64(13)};
+    return {first, last};
+}
+
 const std::filesystem::path& existing(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file)) {
         throw schema::Error(ErrorKind::kNotFound, file.string(), "no such corpus file");
@@ -38,7 +47,8 @@ const std::filesystem::path& existing(const std::filesystem::path& file) {
 }  // namespace
 
 QueryEngine::Impl::Impl(const std::filesystem::path& file)
-    : db(existing(file).string(), SQLITE_OPEN_READONLY, file.filename().string()) {
+    // One engine per thread (query_engine.h), so the connection needs no mutex of its own.
+    : db(existing(file).string(), SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, file.filename().string()) {
     // The query needs no locks beyond a read transaction; the schema check is the catalog read.
     internal::Statement id(db, "PRAGMA application_id");
     if (!id.step() || id.int64(0) != kApplicationId) {
@@ -47,6 +57,16 @@ QueryEngine::Impl::Impl(const std::filesystem::path& file)
     // Reads go through the OS page cache without copies; a query touches a few percent of a
     // large corpus, scattered, so a big cache pays off.
     db.exec("PRAGMA mmap_size = 4294967296; PRAGMA cache_size = -131072; PRAGMA temp_store = MEMORY;");
+}
+
+ReadTransaction::ReadTransaction(internal::Database& db) : m_db(db) { m_db.exec("BEGIN"); }
+
+ReadTransaction::~ReadTransaction() {
+    // A statement left mid-way by an exception would keep the transaction open: finish them all.
+    for (sqlite3_stmt* s = sqlite3_next_stmt(m_db.handle(), nullptr); s; s = sqlite3_next_stmt(m_db.handle(), s)) {
+        sqlite3_reset(s);
+    }
+    sqlite3_exec(m_db.handle(), "COMMIT", nullptr, nullptr, nullptr);
 }
 
 const Catalog& QueryEngine::Impl::catalog() {
@@ -126,18 +146,18 @@ TimeSource QueryEngine::Impl::timeSource(std::size_t level, const std::optional<
     return source;
 }
 
-void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, const TimeSource& times,
-                                ResultRow& row) {
-    const Catalog& c = catalog();
+void QueryEngine::Impl::readRow(const ItemColumns& first, const ItemColumns& last, std::size_t attribute,
+                                const TimeSource& times, ResultRow& row) {
+    const Catalog& c = *m_catalog;
     const CatalogAttribute& a = c.attributes[attribute];
     const CatalogLevel& level = c.levels[a.level];
-    row.startRowId = q.int64(0);
-    row.endRowId = q.int64(1);
-    row.bundleId = q.int64(2);
-    row.startItemId = q.int64(3);
-    row.endItemId = q.int64(4);
-    row.startItemSeqIdx = q.int64(5);
-    row.endItemSeqIdx = q.int64(6);
+    row.startRowId = first.id;
+    row.endRowId = last.id;
+    row.bundleId = first.bundleId;
+    row.startItemId = first.localId;
+    row.endItemId = last.localId;
+    row.startItemSeqIdx = first.seqIdx;
+    row.endItemSeqIdx = last.seqIdx;
     const BundleInfo& b = bundle(row.bundleId);
     row.bundle = b.name;
     row.session = b.session;
@@ -148,14 +168,14 @@ void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, c
     const double rate = row.sampleRate;
     switch (level.type) {
     case schema::LevelType::kSegment:
-        if (!q.isNull(7) && !q.isNull(10) && !q.isNull(11)) {
-            row.sampleStart = q.int64(7);
-            row.sampleEnd = q.int64(10) + q.int64(11);
+        if (first.sampleStart && last.sampleStart && last.sampleDur) {
+            row.sampleStart = *first.sampleStart;
+            row.sampleEnd = *last.sampleStart + *last.sampleDur;
         }
         break;
     case schema::LevelType::kEvent:
-        if (!q.isNull(8)) row.sampleStart = q.int64(8);
-        if (!q.isNull(12)) row.sampleEnd = q.int64(12);
+        row.sampleStart = first.samplePoint;
+        row.sampleEnd = last.samplePoint;
         if (row.sampleStart) row.startMs = schema::eventSeconds(*row.sampleStart, rate) * 1000.0;
         row.endMs = 0.0;
         break;
@@ -165,9 +185,9 @@ void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, c
             row.sampleStart = spanOn(row.startRowId, *times.refLevelId, false);
             row.sampleEnd = spanOn(row.endRowId, *times.refLevelId, true);
             if (!row.sampleStart || !row.sampleEnd) row.sampleStart = row.sampleEnd = std::nullopt;
-        } else if (!q.isNull(9) && !q.isNull(13)) {
-            row.sampleStart = q.int64(9);
-            row.sampleEnd = q.int64(13);
+        } else if (first.derivedStart && last.derivedEnd) {
+            row.sampleStart = *first.derivedStart;
+            row.sampleEnd = *last.derivedEnd;
         }
         break;
     }
@@ -175,6 +195,31 @@ void QueryEngine::Impl::readRow(internal::Statement& q, std::size_t attribute, c
         row.startMs = schema::segmentStartSeconds(*row.sampleStart, rate) * 1000.0;
         row.endMs = schema::segmentEndSeconds(*row.sampleEnd, 0, rate) * 1000.0;
     }
+}
+
+ResultList QueryEngine::Impl::planRows(const std::vector<schema::RowId>& ids, std::size_t attribute,
+                                       const TimeSource& times, const std::vector<bool>& keep) {
+    const Catalog& c = *m_catalog;
+    const CatalogAttribute& a = c.attributes[attribute];
+    const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type);
+    std::vector<std::string> labels = m_reader.labels(ids, a.id, c.levelItems(db, a.level));
+    // Ordered before the rows are made, so that each row is written once, in place.
+    std::vector<std::pair<std::size_t, std::uint32_t>> order;
+    order.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::size_t rank = bundle(items[i].bundleId).rank;
+        if (keep[rank]) order.emplace_back(rank, static_cast<std::uint32_t>(i));
+    }
+    std::sort(order.begin(), order.end(), [&](const auto& x, const auto& y) {
+        return std::tie(x.first, items[x.second].seqIdx) < std::tie(y.first, items[y.second].seqIdx);
+    });
+    ResultList rows(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const ItemColumns& item = items[order[k].second];
+        readRow(item, item, attribute, times, rows[k]);
+        rows[k].labels = std::move(labels[order[k].second]);
+    }
+    return rows;
 }
 
 std::optional<std::int64_t> QueryEngine::Impl::spanOn(schema::RowId item, std::int64_t levelId, bool end) {
@@ -238,24 +283,29 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
                               "FROM {}) r JOIN item i1 ON i1.id = r.rs JOIN item i2 ON i2.id = r.re",
                               compiled.ctes, columns, label, compiled.root);
     }
-    internal::Statement q(db, lastSql);
-    for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
-    struct Keyed {
-        std::size_t rank;
-        ResultRow row;
-    };
-    std::vector<Keyed> hits;
+    if (compiled.plan) {
+        lastSql = "-- not run: the engine evaluates this query itself (db/eql/hit_sets.cpp), with the same hits "
+                  "as\n" + lastSql;
+        return planRows(planItems(db, c, *compiled.plan), compiled.resultAttribute, times, keep);
+    }
+    // (bundle rank, row)
+    std::vector<std::pair<std::size_t, ResultRow>> hits;
     hits.reserve(m_lastHits);
-    const std::int64_t levelId = c.levels[attribute.level].id;
-    while (q.step()) {
-        const std::size_t rank = bundle(q.int64(2)).rank;
-        if (!keep[rank]) continue;
-        ResultRow& row = hits.emplace_back(Keyed{rank, {}}).row;
-        readRow(q, compiled.resultAttribute, times, row);
-        if (row.startRowId == row.endRowId) {
-            row.labels = q.isNull(kLabelColumn) ? std::string() : q.text(kLabelColumn);
-        } else {
-            row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
+    {
+        internal::Statement q(db, lastSql);
+        for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
+        const std::int64_t levelId = c.levels[attribute.level].id;
+        while (q.step()) {
+            const std::size_t rank = bundle(q.int64(2)).rank;
+            if (!keep[rank]) continue;
+            ResultRow& row = hits.emplace_back(rank, ResultRow{}).second;
+            const auto [first, last] = chainEnds(q);
+            readRow(first, last, compiled.resultAttribute, times, row);
+            if (row.startRowId == row.endRowId) {
+                row.labels = q.isNull(kLabelColumn) ? std::string() : q.text(kLabelColumn);
+            } else {
+                row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
+            }
         }
     }
     m_lastHits = hits.size();
@@ -264,14 +314,13 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     std::vector<std::uint32_t> order(hits.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
     std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-        const Keyed& a = hits[x];
-        const Keyed& b = hits[y];
-        return std::tie(a.rank, a.row.startItemSeqIdx, a.row.endItemSeqIdx) <
-               std::tie(b.rank, b.row.startItemSeqIdx, b.row.endItemSeqIdx);
+        const auto& [ra, a] = hits[x];
+        const auto& [rb, b] = hits[y];
+        return std::tie(ra, a.startItemSeqIdx, a.endItemSeqIdx) < std::tie(rb, b.startItemSeqIdx, b.endItemSeqIdx);
     });
     ResultList rows;
     rows.reserve(hits.size());
-    for (std::uint32_t i : order) rows.push_back(std::move(hits[i].row));
+    for (std::uint32_t i : order) rows.push_back(std::move(hits[i].second));
     return rows;
 }
 
@@ -286,7 +335,8 @@ ResultRow QueryEngine::Impl::rowFor(schema::RowId first, schema::RowId last, std
     q.bind(1, first).bind(2, last);
     if (!q.step()) throw schema::Error(ErrorKind::kNotFound, "requery", fmt::format("no item with row id {}", first));
     ResultRow row;
-    readRow(q, attribute, times, row);
+    const auto [firstItem, lastItem] = chainEnds(q);
+    readRow(firstItem, lastItem, attribute, times, row);
     const Catalog& c = catalog();
     row.labels = chainLabels(row.bundleId, c.levels[c.attributes[attribute].level].id, c.attributes[attribute].id,
                              row.startItemSeqIdx, row.endItemSeqIdx);
@@ -298,7 +348,10 @@ QueryEngine::~QueryEngine() = default;
 QueryEngine::QueryEngine(QueryEngine&&) noexcept = default;
 QueryEngine& QueryEngine::operator=(QueryEngine&&) noexcept = default;
 
-ResultList QueryEngine::query(std::string_view eql, const QueryOptions& options) { return m_impl->run(eql, options); }
+ResultList QueryEngine::query(std::string_view eql, const QueryOptions& options) {
+    const ReadTransaction read(m_impl->db);
+    return m_impl->run(eql, options);
+}
 
 const std::string& QueryEngine::lastSql() const { return m_impl->lastSql; }
 

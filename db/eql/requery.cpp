@@ -45,6 +45,7 @@ std::optional<schema::RowId> itemAt(internal::Database& db, std::unique_ptr<inte
 
 ResultList QueryEngine::requerySeq(const ResultList& rows, const SeqRequery& how) {
     Impl& e = *m_impl;
+    const ReadTransaction read(e.db);
     if (how.length < 1) {
         throw schema::Error(ErrorKind::kInvalidArgument, "requery",
                             fmt::format("length {} is not positive", how.length));
@@ -81,6 +82,7 @@ ResultList QueryEngine::requerySeq(const ResultList& rows, const SeqRequery& how
 
 ResultList QueryEngine::requeryHier(const ResultList& rows, const HierRequery& how) {
     Impl& e = *m_impl;
+    const ReadTransaction read(e.db);
     const Catalog& c = e.catalog();
     const CatalogAttribute* target = c.findAttribute(how.level);
     if (!target) {

@@ -1,0 +1,132 @@
+// db/eql/item_reader.cpp: the item and label rows of a sorted id list.
+#include "db/eql/item_reader.h"
+
+#include <algorithm>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "schema/error.h"
+
+namespace prosodb::db::eql {
+
+std::string idArray(std::span<const schema::RowId> ids) {
+    std::string out;
+    out.reserve(ids.size() * 8 + 2);
+    out += '[';
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        if (i > 0) out += ',';
+        fmt::format_to(std::back_inserter(out), "{}", ids[i]);
+    }
+    out += ']';
+    return out;
+}
+
+void sortUnique(std::vector<schema::RowId>& ids) {
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
+IdIndex::IdIndex(std::span<const schema::RowId> ids) {
+    if (ids.empty()) return;
+    const auto [low, high] = std::minmax_element(ids.begin(), ids.end());
+    const schema::RowId range = *high - *low + 1;
+    if (range <= 32 * static_cast<schema::RowId>(ids.size()) + 1024) {
+        m_base = *low;
+        m_dense.assign(static_cast<std::size_t>(range), -1);
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            m_dense[static_cast<std::size_t>(ids[i] - m_base)] = static_cast<std::int32_t>(i);
+        }
+        return;
+    }
+    m_sorted.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) m_sorted.emplace_back(ids[i], static_cast<std::int32_t>(i));
+    std::sort(m_sorted.begin(), m_sorted.end());
+}
+
+std::int64_t IdIndex::find(schema::RowId id) const {
+    if (!m_dense.empty()) {
+        if (id < m_base || id - m_base >= static_cast<schema::RowId>(m_dense.size())) return -1;
+        return m_dense[static_cast<std::size_t>(id - m_base)];
+    }
+    const auto it = std::lower_bound(m_sorted.begin(), m_sorted.end(), std::make_pair(id, std::int32_t{-1}));
+    return it != m_sorted.end() && it->first == id ? it->second : -1;
+}
+
+std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, schema::LevelType type) {
+    // Only the two time columns of the level's type: a row costs about a column call each.
+    static constexpr const char* kTimes[] = {"i.derived_start, i.derived_end", "i.sample_start, i.sample_dur",
+                                             "i.sample_point, NULL"};
+    const auto typeIndex = static_cast<std::size_t>(type);
+    std::optional<internal::Statement>& statement = m_items[typeIndex];
+    if (!statement) {
+        // Ascending ids walk the item table's b-tree forwards (SQLite steps to the next row
+        // instead of descending again when an id follows its predecessor).
+        statement.emplace(m_db, fmt::format("SELECT i.id, i.bundle_id, i.local_id, i.seq_idx, {} FROM json_each(?1) j "
+                                            "CROSS JOIN item i ON i.id = j.value",
+                                            kTimes[typeIndex]));
+    }
+    internal::Statement& q = *statement;
+    q.reset();
+    q.bind(1, idArray(ids));
+    std::vector<ItemColumns> out;
+    out.reserve(ids.size());
+    while (q.step()) {
+        ItemColumns& item = out.emplace_back();
+        item.id = q.int64(0);
+        item.bundleId = q.int64(1);
+        item.localId = q.int64(2);
+        item.seqIdx = q.int64(3);
+        switch (type) {
+        case schema::LevelType::kItem:
+            item.derivedStart = q.optInt64(4);
+            item.derivedEnd = q.optInt64(5);
+            break;
+        case schema::LevelType::kSegment:
+            item.sampleStart = q.optInt64(4);
+            item.sampleDur = q.optInt64(5);
+            break;
+        case schema::LevelType::kEvent: item.samplePoint = q.optInt64(4); break;
+        }
+    }
+    if (out.size() != ids.size()) {
+        std::size_t i = 0;
+        while (i < out.size() && out[i].id == ids[i]) ++i;
+        throw schema::Error(schema::ErrorKind::kCorrupt, m_db.label(), fmt::format("no item with row id {}", ids[i]));
+    }
+    return out;
+}
+
+std::vector<std::string> ItemReader::labels(std::span<const schema::RowId> ids, std::int64_t attributeId,
+                                            std::int64_t attributeItems) {
+    std::vector<std::string> out(ids.size());
+    // A seek costs about four rows of a scan.
+    if (static_cast<std::int64_t>(ids.size()) * 4 < attributeItems) {
+        if (!m_labelSeek) {
+            m_labelSeek.emplace(m_db, "SELECT l.item_id, l.value FROM json_each(?1) j CROSS JOIN label l "
+                                      "ON l.item_id = j.value AND l.attribute_id = ?2");
+        }
+        internal::Statement& q = *m_labelSeek;
+        q.reset();
+        q.bind(1, idArray(ids)).bind(2, attributeId);
+        std::size_t at = 0;
+        while (q.step()) {
+            const schema::RowId id = q.int64(0);
+            while (at < ids.size() && ids[at] < id) ++at;
+            if (at < ids.size() && ids[at] == id) out[at] = q.text(1);
+        }
+        return out;
+    }
+    if (!m_labelScan) m_labelScan.emplace(m_db, "SELECT item_id, value FROM label WHERE attribute_id = ?1");
+    internal::Statement& q = *m_labelScan;
+    q.reset();
+    q.bind(1, attributeId);
+    const IdIndex index(ids);
+    while (q.step()) {
+        const std::int64_t at = index.find(q.int64(0));
+        if (at >= 0) out[static_cast<std::size_t>(at)] = q.text(1);
+    }
+    return out;
+}
+
+}  // namespace prosodb::db::eql
