@@ -33,11 +33,12 @@ protected:
     std::unique_ptr<MainWindow> window;
 };
 
-// Pixels of the colour (within 40 per channel, so antialiased edges count) in the view as painted.
-int pixelsOf(FaceView* view, const QColor& colour) {
+// Pixels of the colour (within 40 per channel, so antialiased edges count) in the view as
+// painted, in its rows [0, rows) (all when rows < 0).
+int pixelsOf(FaceView* view, const QColor& colour, int rows = -1) {
     const QImage image = view->grab().toImage();
     int count = 0;
-    for (int y = 0; y < image.height(); ++y) {
+    for (int y = 0; y < (rows < 0 ? image.height() : rows); ++y) {
         for (int x = 0; x < image.width(); ++x) {
             const QColor c = image.pixelColor(x, y);
             if (std::abs(c.red() - colour.red()) < 40 && std::abs(c.green() - colour.green()) < 40 && std::abs(c.blue() - colour.blue()) < 40)
@@ -109,8 +110,9 @@ TEST_F(FaceViewTest, ThePaintedViewHasMeasuredAndFittedMarkers) {
     FaceView* face = window->faceView();
     face->resize(480, 760);
     face->setTime(0.48);
-    EXPECT_GT(pixelsOf(face, FaceView::kMeasuredColour), 300);
-    EXPECT_GT(pixelsOf(face, FaceView::kFittedColour), 300);
+    // The upper half holds the whole-face panels only (the parameter bars are at the bottom).
+    EXPECT_GT(pixelsOf(face, FaceView::kMeasuredColour, 380), 300);
+    EXPECT_GT(pixelsOf(face, FaceView::kFittedColour, 380), 300);
 }
 
 TEST_F(FaceViewTest, ABundleWithoutAFitPaintsNoFittedMarkers) {
