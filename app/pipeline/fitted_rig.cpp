@@ -68,4 +68,11 @@ fitting::RigObservations fitObservations(db::Corpus& corpus, const fitting::Face
     return fitting::observationsFromTake(rig, fitting::takeInRigFrame(take, calibration));
 }
 
+bool fitCorrectedHeadPose(const std::string& fitSettings) {
+    const nlohmann::json settings = nlohmann::json::parse(fitSettings, nullptr, false);
+    if (settings.is_discarded() || !settings.is_object()) return false;
+    const auto it = settings.find("head_pose");
+    return it != settings.end() && it->is_boolean() && it->get<bool>();
+}
+
 }  // namespace prosodb::pipeline

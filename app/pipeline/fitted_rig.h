@@ -30,4 +30,10 @@ FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
 fitting::RigObservations fitObservations(db::Corpus& corpus, const fitting::FaceRig& rig, schema::RowId takeId,
                                          const std::string& fitSettings, schema::RowId fitId);
 
+// Whether the fit's settings say the solver fitted a head-pose correction per frame with the
+// parameters (lm's head_pose). The poses are not stored, so the rig's rendering of a frame's
+// parameters then differs from what the solver matched by that correction. false for
+// settings that are not a JSON object or lack the flag.
+bool fitCorrectedHeadPose(const std::string& fitSettings);
+
 }  // namespace prosodb::pipeline

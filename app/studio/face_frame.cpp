@@ -105,6 +105,7 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
         }
         out.m_fitDescription = fmt::format("fit {} ({}), rig {}", fit.id, fit.method, fitted.rig.definition().name);
         out.m_rig = std::make_shared<const fitting::FaceRig>(std::move(fitted.rig));
+        out.m_headPose = pipeline::fitCorrectedHeadPose(fit.settings);
         out.m_status.clear();
     }
     for (const std::string& name : mouthOutlineMarkers()) {

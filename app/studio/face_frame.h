@@ -31,7 +31,9 @@ struct FaceFrame {
     double rmsErrorMm = std::numeric_limits<double>::quiet_NaN();
     double maxErrorMm = std::numeric_limits<double>::quiet_NaN();
     std::size_t maxErrorMarker = 0;
-    // The error the solver stored for this frame after its last stage (mm), NaN when none.
+    // The error the solver stored for this frame after its last stage (mm), NaN when none. It
+    // equals rmsErrorMm unless the fit corrected the head pose (FaceFrames::headPoseCorrected),
+    // in which case it is lower by what the unstored correction removed.
     double storedErrorMm = std::numeric_limits<double>::quiet_NaN();
 
     bool valid() const { return frame >= 0; }
@@ -67,6 +69,10 @@ public:
 
     bool hasTake() const { return m_frames > 0 || !m_takeName.empty(); }
     bool hasFit() const { return m_rig != nullptr; }
+    // The fit also fitted a head-pose correction per frame (lm's default since the head-pose
+    // refit), which the corpus does not store: the fitted markers drawn are the rig's rendering
+    // of the parameters in the head frame, without it.
+    bool headPoseCorrected() const { return m_headPose; }
     // What is missing, for the view to say ("no motion capture take", "no fit of take X …");
     // empty when there is a take and a fit.
     const std::string& status() const { return m_status; }
@@ -116,6 +122,7 @@ private:
     std::vector<double> m_positions;     // frames × markers × 3, mm.
     std::vector<std::uint8_t> m_valid;   // frames × markers.
     std::shared_ptr<const fitting::FaceRig> m_rig;
+    bool m_headPose = false;
     std::int64_t m_fitFrames = 0;
     std::vector<double> m_parameters;    // m_fitFrames × 19.
     std::vector<std::uint8_t> m_solved;  // m_fitFrames.

@@ -254,11 +254,13 @@ QString FaceView::caption() const {
                  .arg(static_cast<qlonglong>(m_current.measured.size()) - unseen)
                  .arg(m_current.measured.size());
     if (m_current.hasFitted() && std::isfinite(m_current.rmsErrorMm)) {
-        lines << tr("marker error: RMS %1 mm (solver %2 mm), largest %3 mm at %4")
+        lines << tr("marker error as drawn: RMS %1 mm, largest %2 mm at %3")
                      .arg(m_current.rmsErrorMm, 0, 'f', 2)
-                     .arg(m_current.storedErrorMm, 0, 'f', 2)
                      .arg(m_current.maxErrorMm, 0, 'f', 2)
                      .arg(QString::fromStdString(m_frames.markerNames()[m_current.maxErrorMarker]));
+        lines << (m_frames.headPoseCorrected() ? tr("the solver's: %1 mm, after its head-pose correction (not stored)")
+                                               : tr("the solver's: %1 mm"))
+                     .arg(m_current.storedErrorMm, 0, 'f', 2);
     } else if (m_frames.hasFit()) {
         lines << tr("the fit has no solution at this frame (no markers seen)");
     }

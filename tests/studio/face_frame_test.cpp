@@ -85,14 +85,29 @@ TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters
     }
 }
 
-TEST_F(FaceFrameTest, TheMarkerErrorAtAFrameIsTheOneTheSolverStored) {
-    for (std::int64_t f = 0; f < take.frames; f += 7) {
-        const FaceFrame frame = frames.frame(f);
-        const double stored = fit.errors[static_cast<std::size_t>(f * fit.stages + fit.stages - 1)];
+TEST_F(FaceFrameTest, WithTheHeadHeldFixedTheMarkerErrorIsTheOneTheSolverStored) {
+    const FaceFrames fixed = FaceFrames::load(*corpus, testing::faceCorpus().fixed);
+    const schema::Fit fixedFit = corpus->fits().get(testing::faceCorpus().fixedFitId);
+    ASSERT_TRUE(fixed.hasFit());
+    EXPECT_FALSE(fixed.headPoseCorrected());
+    for (std::int64_t f = 0; f < fixed.frames(); f += 5) {
+        const FaceFrame frame = fixed.frame(f);
+        const double stored = fixedFit.errors[static_cast<std::size_t>(f * fixedFit.stages + fixedFit.stages - 1)];
         EXPECT_DOUBLE_EQ(frame.storedErrorMm, stored) << f;
         // The solver's RMS over the markers seen, recomputed from what the view draws.
         EXPECT_NEAR(frame.rmsErrorMm, stored, 1e-6) << f;
         EXPECT_GE(frame.maxErrorMm, frame.rmsErrorMm) << f;
+    }
+}
+
+TEST_F(FaceFrameTest, WithTheHeadPoseRefitTheSolversErrorIsBelowTheDrawnOne) {
+    // The solver moved its markers by a pose the corpus does not keep: what is drawn (the
+    // rig's rendering in the head frame) is at best as close as what the solver matched.
+    EXPECT_TRUE(frames.headPoseCorrected());
+    for (std::int64_t f = 0; f < take.frames; f += 5) {
+        const FaceFrame frame = frames.frame(f);
+        EXPECT_DOUBLE_EQ(frame.storedErrorMm, fit.errors[static_cast<std::size_t>(f * fit.stages + fit.stages - 1)]) << f;
+        EXPECT_LE(frame.storedErrorMm, frame.rmsErrorMm + 1e-9) << f;
     }
 }
 
