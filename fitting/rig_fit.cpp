@@ -6,6 +6,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include <Eigen/Geometry>
+
 #include "schema/error.h"
 
 namespace prosodb::fitting {
@@ -66,6 +68,24 @@ double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters) 
     const double rows = 3.0 * static_cast<double>(markers);
     if (rows <= parameters) return 0.0;
     return sigmaMm * std::sqrt(3.0) * std::sqrt((rows - parameters) / rows);
+}
+
+void removeHeadPoses(RigObservations& observations, const std::vector<HeadPose>& poses, const Eigen::Vector3d& pivot) {
+    if (poses.size() != static_cast<std::size_t>(observations.frames))
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "head poses",
+                            std::to_string(poses.size()) + " poses for " + std::to_string(observations.frames) + " frames");
+    for (std::size_t f = 0; f < poses.size(); ++f) {
+        const HeadPose& pose = poses[f];
+        if (!pose.fitted) continue;
+        const double angle = pose.rotation.norm();
+        Eigen::Matrix3d inverse = Eigen::Matrix3d::Identity();
+        if (angle > 0) inverse = Eigen::AngleAxisd(angle, pose.rotation / angle).toRotationMatrix().transpose();
+        for (std::size_t i = 0; i < observations.markers; ++i) {
+            if (!observations.valid[f * observations.markers + i]) continue;
+            Eigen::Map<Eigen::Vector3d> y(observations.positions.data() + (f * observations.markers + i) * 3);
+            y = inverse * (y - pivot - pose.translation) + pivot;
+        }
+    }
 }
 
 double fitNoiseFloor(const TakeFit& fit, const RigObservations& observations, double sigmaMm) {

@@ -74,6 +74,12 @@ double frameRmsError(const Eigen::VectorXd& model, const double* measured, const
 // 0 when 3m <= p.
 double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters = kRigParameters);
 
+// The observations with each frame's markers mapped by the inverse of that frame's fitted
+// head pose, y' = Rᵀ (y − pivot − t) + pivot: the measured markers in the rig's own frame,
+// where the rig's markers at the fitted parameters meet them. Frames whose pose was not
+// fitted stay as they are. kInvalidArgument when there is not one pose per frame.
+void removeHeadPoses(RigObservations& observations, const std::vector<HeadPose>& poses, const Eigen::Vector3d& pivot);
+
 // The noise floor of a whole fit: the mean over its solved frames of expectedResidualRms with
 // that frame's valid markers and unknowns (19, plus 6 where the head pose was fitted), the
 // figure the mean of the fit's last-stage errors is compared with. NaN when no frame was solved.

@@ -21,6 +21,8 @@ namespace prosodb::pipeline {
 
 namespace {
 
+constexpr double kDegreesPerRadian = 180.0 / 3.141592653589793;
+
 std::string hashOf(const std::string& text) {
     return importers::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
 }
@@ -46,9 +48,8 @@ nlohmann::json headPoseSummary(const fitting::TakeFit& fit) {
         shift += p.translation.squaredNorm();
         ++n;
     }
-    const double degrees = 180.0 / 3.141592653589793;
     return {{"frames", n},
-            {"rms_rotation_deg", n ? std::sqrt(turn / static_cast<double>(n)) * degrees : 0.0},
+            {"rms_rotation_deg", n ? std::sqrt(turn / static_cast<double>(n)) * kDegreesPerRadian : 0.0},
             {"rms_translation_mm", n ? std::sqrt(shift / static_cast<double>(n)) : 0.0}};
 }
 
@@ -133,7 +134,10 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
         settings["huber_mm"] = options.huberMm;
         settings["restarts"] = out.fit.restarts;
         settings["head_pose"] = options.headPose;
-        if (options.headPose) settings["head_pose_correction"] = headPoseSummary(out.fit);
+        if (options.headPose) {
+            settings["head_pose_correction"] = headPoseSummary(out.fit);
+            settings["head_pivot_mm"] = {out.fit.headPivot.x(), out.fit.headPivot.y(), out.fit.headPivot.z()};
+        }
     } else {
         out.fit = fitting::fitGrid(faceRig, observations);
         settings["lattices"] = "thesis";
@@ -200,6 +204,21 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
             t.name = "fit:error_mm";
             t.unit = "mm";
             for (std::int64_t f = 0; f < r.fit.frames; ++f) t.values.push_back(r.fit.error(f, r.fit.stages - 1));
+        }
+        out.tracks.push_back(std::move(t));
+    }
+    if (!r.fit.headPoses.empty()) {
+        schema::Track t;
+        t.bundleId = take.bundleId;
+        t.startTime = take.audioOffset;
+        t.frameRate = take.frameRate;
+        t.algorithm = "rig-fit-" + options.method;
+        t.name = kHeadPoseTrack;
+        t.columns = 6;
+        t.unit = "deg,mm";
+        for (const fitting::HeadPose& p : r.fit.headPoses) {
+            for (int a = 0; a < 3; ++a) t.values.push_back(p.rotation[a] * kDegreesPerRadian);
+            for (int a = 0; a < 3; ++a) t.values.push_back(p.translation[a]);
         }
         out.tracks.push_back(std::move(t));
     }

@@ -53,19 +53,24 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
 // The per-axis noise a derived take's settings record (noise_mm.rms), if any.
 std::optional<double> takeNoise(const schema::MocapTake& take);
 
+// The track of a fit's head poses: 6 columns per frame, the rotation vector (degrees) and the
+// translation (mm) of fitting::HeadPose; the pivot is the fit's settings head_pivot_mm.
+inline constexpr const char* kHeadPoseTrack = "fit:head_pose";
+
 // What fitStoredTake stored.
 struct StoredFit {
     TakeFitResult result;
     schema::Rig rig;
     schema::Fit fit;
-    std::vector<schema::Track> tracks;             // param:OPEN_JAW ... and fit:error_mm.
+    std::vector<schema::Track> tracks;             // param:OPEN_JAW ..., fit:error_mm, fit:head_pose when fitted.
 };
 
 // Fits take `takeId` of the corpus with the rig `rigName` (a rig stored in the corpus, else
 // "default" or a rig file path), then in one transaction stores the rig as fitted (reused
 // when an identical one is stored; a calibrated rig as "<rig>@<take>"), the fit (values,
 // errors per stage, outcomes, noise floor), and tracks param:<NAME> for the 19 parameters
-// plus fit:error_mm on the take's bundle, frame f at audioOffset + f / frameRate.
+// plus fit:error_mm (and kHeadPoseTrack when lm fitted the head pose) on the take's bundle,
+// frame f at audioOffset + f / frameRate.
 StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options);
 
 }  // namespace prosodb::pipeline

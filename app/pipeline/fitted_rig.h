@@ -25,15 +25,18 @@ struct FittedRig {
 FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
 
 // The take's markers in the rig's order and frame: mapped by the calibration the fit's
-// settings record (x_rig = scale R x_take + t), unchanged for a fit without calibration.
-// kCorrupt naming the fit when its calibration is malformed.
+// settings record (x_rig = scale R x_take + t), unchanged for a fit without calibration;
+// then, when lm refitted the head pose and the bundle's kHeadPoseTrack is this fit's, each
+// frame moved by the inverse of its pose (fitting::removeHeadPoses), so that the rig's markers
+// at the fitted parameters meet them. kCorrupt naming the fit when its calibration or head
+// pivot is malformed.
 fitting::RigObservations fitObservations(db::Corpus& corpus, const fitting::FaceRig& rig, schema::RowId takeId,
                                          const std::string& fitSettings, schema::RowId fitId);
 
 // Whether the fit's settings say the solver fitted a head-pose correction per frame with the
-// parameters (lm's head_pose). The poses are not stored, so the rig's rendering of a frame's
-// parameters then differs from what the solver matched by that correction. false for
-// settings that are not a JSON object or lack the flag.
+// parameters (lm's head_pose). The poses are stored (kHeadPoseTrack) and fitObservations
+// undoes them, so the rig's rendering of a frame's parameters meets the observations it
+// returns as the solver's did. false for settings that are not a JSON object or lack the flag.
 bool fitCorrectedHeadPose(const std::string& fitSettings);
 
 }  // namespace prosodb::pipeline

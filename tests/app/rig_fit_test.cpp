@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/fit_take.h"
+#include "app/pipeline/fitted_rig.h"
 #include "app/pipeline/params_csv.h"
 #include "app/pipeline/rig_file.h"
 #include "app/pipeline/rig_render.h"
@@ -242,6 +243,20 @@ TEST(RigFitTest, CalibrationByLandmarkRolesRemovesAMisplacedRigsOffset) {
 class RigCliTest : public ::testing::Test {
 protected:
     testing::TempDir dir;
+
+    // A corpus with the take imported (take 1) and head-aligned on the jig over the take's
+    // first 30 frames (take 2); its path.
+    std::string alignedCorpus(const schema::MocapTake& take) {
+        const std::string corpus = (dir / "c.prosodb").string();
+        EXPECT_EQ(runCli({"init", corpus}).exitCode, 0);
+        testing::writeAudio(dir / "talk.wav", testing::sine(200, 16000, 16000 * 3), 16000, 1);
+        EXPECT_EQ(runCli({"import", "audio", corpus, (dir / "talk.wav").string()}).exitCode, 0);
+        pipeline::writeMocapFile(dir / "take.c3d", take);
+        EXPECT_EQ(runCli({"import", "mocap", corpus, (dir / "take.c3d").string(), "--bundle", "talk"}).exitCode, 0);
+        const auto a = runCli({"align", corpus, "--take", "1", "--neutral-end", "30"});
+        EXPECT_EQ(a.exitCode, 0) << a.err;
+        return corpus;
+    }
 };
 
 TEST_F(RigCliTest, RenderedParametersFitBackThroughTheFileCommand) {
@@ -268,18 +283,10 @@ TEST_F(RigCliTest, RenderedParametersFitBackThroughTheFileCommand) {
 }
 
 TEST_F(RigCliTest, FitOfAStoredTakeStoresTheFitAndParameterTracks) {
-    const std::string corpus = (dir / "c.prosodb").string();
-    ASSERT_EQ(runCli({"init", corpus}).exitCode, 0);
-    testing::writeAudio(dir / "talk.wav", testing::sine(200, 16000, 16000 * 3), 16000, 1);
-    ASSERT_EQ(runCli({"import", "audio", corpus, (dir / "talk.wav").string()}).exitCode, 0);
     testing::RigTakeOptions o;
     o.frames = 240;
-    const fitting::FaceRig rig(defaultRig());
-    const testing::RigTake s = testing::makeRigTake(rig, o);
-    pipeline::writeMocapFile(dir / "take.c3d", s.take);
-    ASSERT_EQ(runCli({"import", "mocap", corpus, (dir / "take.c3d").string(), "--bundle", "talk"}).exitCode, 0);
-    const auto a = runCli({"align", corpus, "--take", "1", "--neutral-end", "60"});
-    ASSERT_EQ(a.exitCode, 0) << a.err;
+    const testing::RigTake s = testing::makeRigTake(fitting::FaceRig(defaultRig()), o);
+    const std::string corpus = alignedCorpus(s.take);
     const auto f = runCli({"fit", corpus, "--take", "2", "--smooth", "1", "--format", "json"});
     ASSERT_EQ(f.exitCode, 0) << f.err;
     const auto summary = nlohmann::json::parse(f.out);
@@ -295,6 +302,34 @@ TEST_F(RigCliTest, FitOfAStoredTakeStoresTheFitAndParameterTracks) {
     ASSERT_TRUE(track.has_value());
     EXPECT_EQ(track->values.size(), 240u);
     EXPECT_NEAR(track->values[200], s.truth[200][0], 0.05);
+}
+
+// The stored head poses move the measured markers into the rig's frame, so that the fitted
+// rig meets them with the fit's own per-frame errors (what the face view and the viseme
+// evaluation compare against).
+TEST_F(RigCliTest, AStoredFitsObservationsMeetItsRigWithTheFitsOwnErrors) {
+    testing::RigTakeOptions o;
+    o.frames = 120;
+    o.restFrames = 30;
+    const std::string corpus = alignedCorpus(testing::makeRigTake(fitting::FaceRig(defaultRig()), o).take);
+    ASSERT_EQ(runCli({"fit", corpus, "--take", "2"}).exitCode, 0);
+    db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
+    const schema::Fit fit = c.fits().get(c.fits().list().at(0).id);
+    const auto poses = c.tracks().find(c.takes().get(2).bundleId, pipeline::kHeadPoseTrack);
+    ASSERT_TRUE(poses.has_value());
+    EXPECT_EQ(poses->columns, 6);
+    const pipeline::FittedRig fitted = pipeline::loadFittedRig(c, fit.rigId);
+    const fitting::RigObservations observations = pipeline::fitObservations(c, fitted.rig, 2, fit.settings, fit.id);
+    Eigen::VectorXd p;
+    double worst = 0;
+    for (std::int64_t f = 0; f < fit.frames; ++f) {
+        fitting::RigParameters k;
+        std::copy_n(fit.values.begin() + f * fitting::kRigParameters, fitting::kRigParameters, k.begin());
+        fitted.rig.evaluate(k, p);
+        const double e = fitting::frameRmsError(p, observations.frame(f), observations.validity(f), fitted.rig.markerCount());
+        worst = std::max(worst, std::abs(e - fit.errors[static_cast<std::size_t>(f * fit.stages + 1)]));
+    }
+    EXPECT_LT(worst, 1e-6);
 }
 
 TEST_F(RigCliTest, FitWithoutATakeOrFileIsBadUsage) {
