@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "db/corpus.h"
@@ -28,7 +27,6 @@ namespace {
 
 // The smallest segment an edit may leave: two samples, so that it has a duration at all.
 constexpr std::int64_t kMinSampleDur = 1;
-constexpr std::size_t kAllEntries = std::numeric_limits<std::int64_t>::max();
 
 std::string bundleName(Corpus& corpus, RowId bundleId) {
     const schema::Bundle b = corpus.sessions().bundle(bundleId);
@@ -365,9 +363,8 @@ RowId AnnotationEditor::deleteEvent(RowId bundleId, const std::string& level, st
 
 std::optional<schema::EditRecord> AnnotationEditor::undo() {
     Transaction t = m_corpus.transaction();
-    const auto entries = m_corpus.editLog().entries(std::nullopt, kAllEntries);
-    auto it = std::find_if(entries.rbegin(), entries.rend(), [](const auto& e) { return !e.undone; });
-    if (it == entries.rend()) return std::nullopt;
+    const auto it = m_corpus.editLog().newestDone();
+    if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
     replay(*it->bundleId, it->after, it->before, where);
@@ -380,9 +377,8 @@ std::optional<schema::EditRecord> AnnotationEditor::undo() {
 
 std::optional<schema::EditRecord> AnnotationEditor::redo() {
     Transaction t = m_corpus.transaction();
-    const auto entries = m_corpus.editLog().entries(std::nullopt, kAllEntries);
-    auto it = std::find_if(entries.begin(), entries.end(), [](const auto& e) { return e.undone; });
-    if (it == entries.end()) return std::nullopt;
+    const auto it = m_corpus.editLog().oldestUndone();
+    if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
     replay(*it->bundleId, it->before, it->after, where);
@@ -396,9 +392,24 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
 void AnnotationEditor::replay(RowId bundleId, const std::string& expected, const std::string& target,
                               const std::string& where) {
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
-    internal::replayStates(a, json::parse(expected), json::parse(target), where);
+    const json from = json::parse(expected);
+    const json to = json::parse(target);
+    internal::replayStates(a, from, to, where);
+    // Moves and relabellings keep every item and link: only their rows need writing.
+    bool inPlace = true;
+    std::vector<std::int64_t> changed;
+    for (const json* states : {&from, &to}) {
+        for (const json& state : *states) {
+            inPlace = inPlace && !state.contains("absent") && !state.contains("links");
+            changed.push_back(state["id"].get<std::int64_t>());
+        }
+    }
     try {
-        m_corpus.hierarchy().writeAnnotation(bundleId, a);
+        if (inPlace) {
+            m_corpus.hierarchy().updateItems(bundleId, a, changed);
+        } else {
+            m_corpus.hierarchy().writeAnnotation(bundleId, a);
+        }
     } catch (const Error& e) {
         throw e.within(where);
     }

@@ -95,16 +95,36 @@ RowId EditLog::append(const schema::EditRecord& r) {
     return sqlite3_last_insert_rowid(m_db.handle());
 }
 
+namespace {
+
+constexpr const char* kEntryColumns = "SELECT id, time, user, bundle_id, operation, before, after, undone FROM edit_log ";
+
+schema::EditRecord readEntry(const Statement& q) {
+    return {q.int64(0), q.text(1), q.text(2), q.optInt64(3), q.text(4), q.text(5), q.text(6), q.int64(7) != 0};
+}
+
+std::optional<schema::EditRecord> firstEntry(internal::Database& db, const std::string& condition) {
+    Statement q(db, kEntryColumns + condition + " LIMIT 1");
+    if (!q.step()) return std::nullopt;
+    return readEntry(q);
+}
+
+}  // namespace
+
+std::optional<schema::EditRecord> EditLog::newestDone() const {
+    return firstEntry(m_db, "WHERE undone = 0 ORDER BY id DESC");
+}
+
+std::optional<schema::EditRecord> EditLog::oldestUndone() const {
+    return firstEntry(m_db, "WHERE undone = 1 ORDER BY id");
+}
+
 std::vector<schema::EditRecord> EditLog::entries(std::optional<RowId> bundleId, std::size_t limit) const {
-    Statement q(m_db,
-                "SELECT * FROM (SELECT id, time, user, bundle_id, operation, before, after, undone "
-                "FROM edit_log WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY id DESC LIMIT ?2) ORDER BY id");
+    Statement q(m_db, std::string("SELECT * FROM (") + kEntryColumns +
+                          "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY id DESC LIMIT ?2) ORDER BY id");
     q.bind(1, bundleId).bind(2, static_cast<std::int64_t>(limit));
     std::vector<schema::EditRecord> out;
-    while (q.step()) {
-        out.push_back({q.int64(0), q.text(1), q.text(2), q.optInt64(3), q.text(4), q.text(5),
-                       q.text(6), q.int64(7) != 0});
-    }
+    while (q.step()) out.push_back(readEntry(q));
     return out;
 }
 

@@ -29,6 +29,10 @@ public:
     // Entries oldest first; only one bundle's when bundleId is set; at most `limit` newest.
     std::vector<schema::EditRecord> entries(std::optional<schema::RowId> bundleId = std::nullopt,
                                             std::size_t limit = 1000) const;
+    // The newest entry not undone (what undo reverts) and the oldest undone one (what redo
+    // re-applies); nullopt when there is none. Each reads the log from one end up to the row.
+    std::optional<schema::EditRecord> newestDone() const;
+    std::optional<schema::EditRecord> oldestUndone() const;
     // Marks an entry undone or redone. kNotFound when there is none.
     void setUndone(schema::RowId id, bool undone);
     // Drops the undone entries, as a new edit after undo does.

@@ -1,5 +1,6 @@
 // db/hierarchy_items.cpp: HierarchyStore's items, labels and links, with the closure and
 // derived times rebuilt inside the same transaction as every write.
+#include <algorithm>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -130,6 +131,37 @@ void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& a
     Statement insertDominance(m_db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)");
     for (const auto& [ancestor, descendant] : derived.dominance) {
         insertDominance.bind(1, rowOf.at(ancestor)).bind(2, rowOf.at(descendant)).run();
+    }
+    scope.commit();
+}
+
+void HierarchyStore::updateItems(RowId bundleId, const schema::Annotation& annotation,
+                                 const std::vector<std::int64_t>& changed) {
+    const BundleRef bundle = bundleRef(m_db, bundleId);
+    const schema::HierarchyDef& def = cachedDefinitions();
+    internal::validateAnnotation(def, annotation, bundle.samples, bundle.where);
+    const internal::DerivedHierarchy derived = internal::deriveHierarchy(def, annotation);
+
+    internal::Scope scope(m_db);
+    std::unordered_map<std::string, RowId> attributeIds;  // "level\x1fattribute"
+    Statement attributes(m_db, "SELECT l.name, a.id, a.name FROM level_def l JOIN attribute_def a ON a.level_id = l.id");
+    while (attributes.step()) attributeIds[attributes.text(0) + '\x1f' + attributes.text(2)] = attributes.int64(1);
+    Statement times(m_db, "UPDATE item SET sample_start = ?, sample_dur = ?, sample_point = ? WHERE id = ?");
+    Statement clearLabels(m_db, "DELETE FROM label WHERE item_id = ?");
+    Statement insertLabel(m_db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)");
+    Statement derivedTimes(m_db, "UPDATE item SET derived_start = ?, derived_end = ? WHERE id = ?");
+    for (const schema::Item& item : annotation.items) {
+        if (std::find(changed.begin(), changed.end(), item.localId) != changed.end()) {
+            times.bind(1, item.sampleStart).bind(2, item.sampleDur).bind(3, item.samplePoint).bind(4, item.id).run();
+            clearLabels.bind(1, item.id).run();
+            for (const schema::Label& label : item.labels) {
+                insertLabel.bind(1, item.id).bind(2, attributeIds.at(item.level + '\x1f' + label.attribute)).bind(3, label.value).run();
+            }
+        }
+        const auto t = derived.times.find(item.localId);
+        const std::optional<std::int64_t> start = t == derived.times.end() ? std::nullopt : std::optional(t->second.first);
+        const std::optional<std::int64_t> end = t == derived.times.end() ? std::nullopt : std::optional(t->second.second);
+        if (start != item.derivedStart || end != item.derivedEnd) derivedTimes.bind(1, start).bind(2, end).bind(3, item.id).run();
     }
     scope.commit();
 }

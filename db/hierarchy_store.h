@@ -48,6 +48,13 @@ public:
     // a label is not among its attribute's legal labels, a local id repeats, or a link joins
     // items with no link definition between their levels or breaks a ONE_TO_MANY/ONE_TO_ONE.
     void writeAnnotation(schema::RowId bundleId, const schema::Annotation& annotation);
+    // Writes the times and labels of the items `changed` (local ids) of `annotation`, an
+    // annotation read from this bundle whose other items, links and order are as stored, as a
+    // boundary move or a relabelling leaves them; the derived times follow, the dominance
+    // closure (links unchanged) stays. Validated whole and refused as writeAnnotation is, but
+    // rewrites a few rows instead of the bundle's every row.
+    void updateItems(schema::RowId bundleId, const schema::Annotation& annotation,
+                     const std::vector<std::int64_t>& changed);
     // The bundle's items (ordered by level, then seq_idx) with derived times, and its links.
     schema::Annotation readAnnotation(schema::RowId bundleId) const;
     // One level's items of one bundle in sequence order.

@@ -4,7 +4,7 @@
 #include <QHeaderView>
 #include <QTreeWidget>
 
-#include <map>
+#include <set>
 
 #include "db/corpus.h"
 #include "db/edit_log.h"
@@ -13,6 +13,27 @@
 
 namespace prosodb::studio {
 
+namespace {
+
+enum Column { kId, kTime, kUser, kBundle, kOperation, kChange, kColumns };
+
+QString bundleName(db::Corpus& corpus, schema::RowId id) {
+    try {
+        const schema::Bundle b = corpus.sessions().bundle(id);
+        return QString::fromStdString(b.sessionName + "/" + b.name);
+    } catch (const schema::Error&) {
+        return EditHistoryPanel::tr("(deleted bundle %1)").arg(id);
+    }
+}
+
+void showState(QTreeWidgetItem* row, bool undone, const std::string& operation) {
+    row->setText(kOperation, QString::fromStdString(operation) + (undone ? EditHistoryPanel::tr(" (undone)") : QString()));
+    for (int c = 0; c < kColumns; ++c) row->setForeground(c, undone ? QColor(140, 140, 140) : QColor(20, 20, 20));
+    row->setData(kOperation, Qt::UserRole, undone);
+}
+
+}  // namespace
+
 EditHistoryPanel::EditHistoryPanel(QWidget* parent) : QDockWidget(tr("Edit history"), parent), m_list(new QTreeWidget) {
     setObjectName(QStringLiteral("editHistory"));
     m_list->setRootIsDecorated(false);
@@ -20,41 +41,55 @@ EditHistoryPanel::EditHistoryPanel(QWidget* parent) : QDockWidget(tr("Edit histo
     m_list->setHeaderLabels({tr("#"), tr("When (UTC)"), tr("Who"), tr("Bundle"), tr("Edit"), tr("What changed")});
     m_list->header()->setStretchLastSection(true);
     setWidget(m_list);
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible && m_stale) reload();
+    });
 }
 
 void EditHistoryPanel::refresh(db::Corpus* corpus) {
-    m_list->clear();
-    if (!corpus) return;
-    std::map<schema::RowId, QString> bundles;
-    QList<QTreeWidgetItem*> rows;
-    const auto entries = corpus->editLog().entries(std::nullopt, kMaxRows);
-    for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
-        QString bundle;
-        if (it->bundleId) {
-            auto known = bundles.find(*it->bundleId);
-            if (known == bundles.end()) {
-                QString name;
-                try {
-                    const schema::Bundle b = corpus->sessions().bundle(*it->bundleId);
-                    name = QString::fromStdString(b.sessionName + "/" + b.name);
-                } catch (const schema::Error&) {
-                    name = tr("(deleted bundle %1)").arg(*it->bundleId);
-                }
-                known = bundles.emplace(*it->bundleId, name).first;
-            }
-            bundle = known->second;
-        }
-        auto* row = new QTreeWidgetItem(
-            {QString::number(it->id), QString::fromStdString(it->time), QString::fromStdString(it->user), bundle,
-             QString::fromStdString(it->operation) + (it->undone ? tr(" (undone)") : QString()),
-             QString::fromStdString(db::describeEdit(*it))});
-        if (it->undone) {
-            for (int c = 0; c < row->columnCount(); ++c) row->setForeground(c, QColor(140, 140, 140));
-        }
-        rows << row;
+    if (corpus != m_corpus) {
+        m_list->clear();
+        m_rows.clear();
+        m_corpus = corpus;
     }
-    m_list->addTopLevelItems(rows);
-    for (int c = 0; c < 5; ++c) m_list->resizeColumnToContents(c);
+    m_stale = true;
+    if (isVisible()) reload();
+}
+
+void EditHistoryPanel::reload() {
+    m_stale = false;
+    if (!m_corpus) return;
+    const bool first = m_rows.empty();
+    std::set<schema::RowId> present;
+    const auto entries = m_corpus->editLog().entries(std::nullopt, kMaxRows);
+    // Newest first: entries come oldest first, so each new one goes to the top.
+    for (const schema::EditRecord& e : entries) {
+        present.insert(e.id);
+        if (auto it = m_rows.find(e.id); it != m_rows.end()) {
+            if (it->second->data(kOperation, Qt::UserRole).toBool() != e.undone) showState(it->second, e.undone, e.operation);
+            continue;
+        }
+        auto* row = new QTreeWidgetItem;
+        row->setText(kId, QString::number(e.id));
+        row->setText(kTime, QString::fromStdString(e.time));
+        row->setText(kUser, QString::fromStdString(e.user));
+        row->setText(kBundle, e.bundleId ? bundleName(*m_corpus, *e.bundleId) : QString());
+        row->setText(kChange, QString::fromStdString(db::describeEdit(e)));
+        showState(row, e.undone, e.operation);
+        m_list->insertTopLevelItem(0, row);
+        m_rows[e.id] = row;
+    }
+    for (auto it = m_rows.begin(); it != m_rows.end();) {
+        if (present.count(it->first)) {
+            ++it;
+            continue;
+        }
+        delete it->second;
+        it = m_rows.erase(it);
+    }
+    if (first) {
+        for (int c = 0; c < kChange; ++c) m_list->resizeColumnToContents(c);
+    }
 }
 
 }  // namespace prosodb::studio

@@ -251,6 +251,7 @@ TEST_F(BoundaryEditorTest, UndoAndRedoFromTheEditMenuSurviveReopeningTheCorpus) 
 }
 
 TEST_F(BoundaryEditorTest, TheHistoryDockListsWhoChangedWhat) {
+    window->editHistory()->show();
     drag(tier("Phonetic"), boundarySeconds(kVStart), 40);
     QTreeWidget* list = window->editHistory()->list();
     ASSERT_EQ(list->topLevelItemCount(), 1);
@@ -261,6 +262,18 @@ TEST_F(BoundaryEditorTest, TheHistoryDockListsWhoChangedWhat) {
     EXPECT_TRUE(row->text(5).startsWith(QString("Phonetic 147: start 3749 -> %1").arg(*stored("Phonetic", kV).sampleStart))) << row->text(5).toStdString();
     editAction("&Undo")->trigger();
     EXPECT_EQ(list->topLevelItem(0)->text(4), "move-boundary (undone)");
+    // A new edit drops the undone one from the log, and from the list.
+    ASSERT_TRUE(editor()->setLabel("Phonetic", kV, "W"));
+    ASSERT_EQ(list->topLevelItemCount(), 1);
+    EXPECT_EQ(list->topLevelItem(0)->text(4), "set-label");
+}
+
+TEST_F(BoundaryEditorTest, AHiddenHistoryDockReadsTheLogWhenShown) {
+    ASSERT_FALSE(window->editHistory()->isVisible());
+    drag(tier("Phonetic"), boundarySeconds(kVStart), 40);
+    EXPECT_EQ(window->editHistory()->list()->topLevelItemCount(), 0);
+    window->editHistory()->show();
+    EXPECT_EQ(window->editHistory()->list()->topLevelItemCount(), 1);
 }
 
 // The studio's edits and the CLI's with the same samples leave the two copies alike.
