@@ -51,6 +51,7 @@ void report(benchmark::State& state, const Fixture& f, const fitting::TakeFit& f
         const double rms = std::sqrt(s / static_cast<double>(fit.values.size()));
         worst = std::max(worst, rms);
         sum += rms;
+        state.counters["rms_" + fitting::rigParameterNames()[j]] = rms;
     }
     for (std::int64_t t = 0; t < fit.frames; ++t) err += fit.error(t, fit.stages - 1);
     state.counters["fps"] = benchmark::Counter(static_cast<double>(fit.frames) * static_cast<double>(state.iterations()),
