@@ -191,6 +191,7 @@ void FaceView::setBundle(db::Corpus& corpus, schema::RowId bundleId) {
     }
     m_current = FaceFrame{};
     if (m_axis) followAxis(); else setTime(std::nullopt);
+    update();
 }
 
 void FaceView::clear() {
@@ -224,10 +225,12 @@ void FaceView::followAxis() {
 
 void FaceView::setTime(std::optional<double> seconds) {
     m_time = seconds;
-    const std::optional<std::int64_t> f = seconds ? m_frames.frameAt(*seconds) : std::optional<std::int64_t>(m_frames.frames() > 0 ? 0 : -1);
-    const std::int64_t wanted = f ? *f : -1;
-    if (wanted == m_current.frame) return;
-    m_current = m_frames.frame(wanted);
+    std::int64_t wanted = -1;
+    if (seconds) wanted = m_frames.frameAt(*seconds).value_or(-1);
+    else if (m_frames.frames() > 0) wanted = 0;
+    // The same frame again draws nothing new; outside the take the caption names the time.
+    if (wanted >= 0 && wanted == m_current.frame) return;
+    if (wanted != m_current.frame) m_current = m_frames.frame(wanted);
     update();
 }
 
