@@ -27,6 +27,7 @@
 #include "app/studio/bundle_data.h"
 #include "app/studio/corpus_browser.h"
 #include "app/studio/corpus_tree_model.h"
+#include "app/studio/coverage_chart.h"
 #include "app/studio/edit_history_panel.h"
 #include "app/studio/face_view.h"
 #include "app/studio/fit_dialog.h"
@@ -37,6 +38,7 @@
 #include "app/studio/results_panel.h"
 #include "app/studio/signal_view.h"
 #include "app/studio/spectrogram_layer.h"
+#include "app/studio/viseme_library_dialog.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
@@ -65,7 +67,8 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
       m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)),
       m_history(new EditHistoryPanel(this)), m_compare(new ComparePanel),
-      m_compareDock(new QDockWidget(tr("Compare"), this)), m_progress(new QProgressBar),
+      m_compareDock(new QDockWidget(tr("Compare"), this)), m_visemes(new VisemeLibraryDialog(this)),
+      m_coverage(new CoverageChart(this)), m_progress(new QProgressBar),
       m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
     setWindowTitle(tr("prosodb studio"));
     auto* right = new QSplitter(Qt::Vertical);
@@ -147,6 +150,9 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
     QMenu* analyse = menuBar()->addMenu(tr("&Analyse"));
     jobAction(analyse, tr("F0 and &intensity…"), "analyse", [this] { showAnalyseDialog(); });
+    analyse->addSeparator();
+    analyse->addAction(tr("&Viseme library…"), m_visemes, &QWidget::show);
+    analyse->addAction(tr("Phoneme &coverage…"), m_coverage, &QWidget::show);
     QMenu* fit = menuBar()->addMenu(tr("F&it"));
     jobAction(fit, tr("&Align takes on the head…"), "alignTakes", [this] { showFitDialog(true, false); });
     jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes", [this] { showFitDialog(false, true); });
@@ -203,6 +209,8 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
     m_signal->editor()->setCorpus(m_corpus.get(), qEnvironmentVariable("USER"));
     m_history->refresh(m_corpus.get());
     m_compare->setCorpus(file);
+    m_visemes->setCorpus(file);
+    m_coverage->setCorpus(file);
     updateVocabulary();
     // Shown for corpora with motion capture; the View menu toggles it.
     m_faceDock->setVisible(!m_corpus->takes().list().empty());

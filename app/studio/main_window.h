@@ -33,6 +33,8 @@ enum class ImportKind;
 struct FitRequest;
 struct ImportRequest;
 class ComparePanel;
+class CoverageChart;
+class VisemeLibraryDialog;
 class CorpusBrowser;
 class FaceView;
 class EditHistoryPanel;
@@ -89,6 +91,9 @@ public:
     // The compare view, in a dock (hidden until View > Compare view or a --compare screenshot).
     ComparePanel* comparePanel() const { return m_compare; }
     QDockWidget* compareDock() const { return m_compareDock; }
+    // Analyse > Viseme library… and Analyse > Phoneme coverage…, windows of their own.
+    VisemeLibraryDialog* visemeLibrary() const { return m_visemes; }
+    CoverageChart* coverageChart() const { return m_coverage; }
 
 private:
     using CorpusWork = std::function<QString(db::Corpus&, const JobProgress&)>;
@@ -118,6 +123,8 @@ private:
     EditHistoryPanel* m_history;
     ComparePanel* m_compare;
     QDockWidget* m_compareDock;
+    VisemeLibraryDialog* m_visemes;
+    CoverageChart* m_coverage;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QLabel* m_status;

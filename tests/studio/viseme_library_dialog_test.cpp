@@ -1,0 +1,141 @@
+// tests/studio/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
+// corpus with perfect fits: its groups and their n, the trajectory preview, and exports equal to
+// what the pipeline (and so `prosodb visemes`) writes.
+#include "app/studio/viseme_library_dialog.h"
+
+#include <gtest/gtest.h>
+
+#include <QTableWidget>
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/charts/comparison_view.h"
+#include "app/pipeline/viseme_library_json.h"
+#include "schema/error.h"
+#include "tests/app/viseme_corpus.h"
+#include "tests/studio/qt_app.h"
+
+namespace prosodb::studio {
+namespace {
+
+// Two sessions (normal, loud) of the six test words, built once for the suite.
+class VisemeLibraryDialogTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir = new testing::TempDir;
+        path = new std::filesystem::path(*dir / "v.prosodb");
+        testing::VisemeCorpusOptions options;
+        options.conditions = {"normal", "loud"};
+        testing::buildVisemeCorpus(*path, options);
+    }
+    static void TearDownTestSuite() {
+        delete path;
+        delete dir;
+    }
+    void SetUp() override { testing::ensureQtApp(); }
+
+    // The dialog with a library built by stress.
+    void buildByStress(VisemeLibraryDialog& dialog) {
+        dialog.setCorpus(*path);
+        pipeline::VisemeLibraryOptions options;
+        options.grouping = pipeline::VisemeGrouping::kPhonemeStress;
+        dialog.setOptions(options);
+        ASSERT_TRUE(dialog.build()) << dialog.statusText().toStdString();
+        ASSERT_TRUE(dialog.waitForResult(60000));
+        ASSERT_TRUE(dialog.hasLibrary()) << dialog.statusText().toStdString();
+    }
+
+    static std::string read(const std::filesystem::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    static testing::TempDir* dir;
+    static std::filesystem::path* path;
+};
+
+testing::TempDir* VisemeLibraryDialogTest::dir = nullptr;
+std::filesystem::path* VisemeLibraryDialogTest::path = nullptr;
+
+TEST_F(VisemeLibraryDialogTest, TheTableListsEachGroupWithItsNumberOfHits) {
+    VisemeLibraryDialog dialog;
+    buildByStress(dialog);
+    const QTableWidget* table = dialog.groupsTable();
+    const auto& groups = dialog.library().groups;
+    ASSERT_EQ(table->rowCount(), static_cast<int>(groups.size()));
+    // AH1 is in above, become, butter and judgment: 4 words × 2 sessions.
+    int ah1 = -1;
+    for (int r = 0; r < table->rowCount(); ++r) {
+        if (table->item(r, 0)->text() == "AH1") ah1 = r;
+    }
+    ASSERT_GE(ah1, 0);
+    EXPECT_EQ(table->item(ah1, 1)->data(Qt::UserRole).toULongLong(), 8u);
+    EXPECT_DOUBLE_EQ(table->item(ah1, 3)->data(Qt::UserRole).toDouble(), groups[static_cast<std::size_t>(ah1)].midpoint[0].mean);
+}
+
+TEST_F(VisemeLibraryDialogTest, ThePreviewDrawsTheSelectedGroupsMeanTrajectory) {
+    VisemeLibraryDialog dialog;
+    buildByStress(dialog);
+    dialog.previewGroups({0, 1}, 0);
+    ASSERT_EQ(dialog.preview()->chartViews().size(), 1u);
+    const auto& panel = std::get<charts::CurvePanel>(dialog.preview()->figure().panels[0]);
+    EXPECT_EQ(panel.title, "OPEN_JAW trajectory");
+    ASSERT_EQ(panel.series.size(), 2u);
+    const pipeline::VisemeGroup& first = dialog.library().groups[0];
+    EXPECT_EQ(panel.series[0].name, first.key + " (n = " + std::to_string(first.n) + ")");
+    ASSERT_EQ(panel.series[0].mean.size(), 11u);
+    EXPECT_DOUBLE_EQ(panel.series[0].mean[5], first.trajectory[5][0].mean);
+    EXPECT_DOUBLE_EQ(panel.series[0].x.back(), 100.0);
+}
+
+TEST_F(VisemeLibraryDialogTest, ExportsAreThePipelinesJsonAndCsv) {
+    VisemeLibraryDialog dialog;
+    buildByStress(dialog);
+    dialog.exportJson(*dir / "v.json");
+    dialog.exportCsv(*dir / "v.csv");
+    const nlohmann::json json = nlohmann::json::parse(read(*dir / "v.json"));
+    EXPECT_EQ(json.at("format"), pipeline::kVisemeLibraryFormat);
+    EXPECT_EQ(json.at("grouping"), "phoneme+stress");
+    EXPECT_EQ(json.at("groups").size(), dialog.library().groups.size());
+    // The CSV is the pipeline's rows, as the CLI writes them.
+    pipeline::VisemeLibraryOptions options;
+    options.grouping = pipeline::VisemeGrouping::kPhonemeStress;
+    const auto rows = pipeline::visemeLibraryCsvRows(pipeline::buildVisemeLibrary(*path, options));
+    std::istringstream csv(read(*dir / "v.csv"));
+    std::string line;
+    std::size_t lines = 0;
+    while (std::getline(csv, line)) {
+        ASSERT_LT(lines, rows.size());
+        std::string expected;
+        for (std::size_t c = 0; c < rows[lines].size(); ++c) expected += (c ? "," : "") + rows[lines][c];
+        EXPECT_EQ(line, expected) << "line " << lines + 1;
+        ++lines;
+    }
+    EXPECT_EQ(lines, rows.size());
+}
+
+TEST_F(VisemeLibraryDialogTest, WithoutALibraryThereIsNothingToExport) {
+    VisemeLibraryDialog dialog;
+    EXPECT_FALSE(dialog.build());
+    EXPECT_THROW(dialog.exportJson(*dir / "none.json"), schema::Error);
+}
+
+TEST_F(VisemeLibraryDialogTest, AQueryWithoutFittedHitsReportsWhy) {
+    VisemeLibraryDialog dialog;
+    dialog.setCorpus(*path);
+    pipeline::VisemeLibraryOptions options;
+    options.query = "Phoneme == ZH";
+    dialog.setOptions(options);
+    ASSERT_TRUE(dialog.build());
+    ASSERT_TRUE(dialog.waitForResult(60000));
+    EXPECT_FALSE(dialog.hasLibrary());
+    EXPECT_TRUE(dialog.statusText().contains("Phoneme == ZH")) << dialog.statusText().toStdString();
+}
+
+}  // namespace
+}  // namespace prosodb::studio
