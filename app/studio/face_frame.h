@@ -31,9 +31,8 @@ struct FaceFrame {
     double rmsErrorMm = std::numeric_limits<double>::quiet_NaN();
     double maxErrorMm = std::numeric_limits<double>::quiet_NaN();
     std::size_t maxErrorMarker = 0;
-    // The error the solver stored for this frame after its last stage (mm), NaN when none. It
-    // equals rmsErrorMm unless the fit corrected the head pose (FaceFrames::headPoseCorrected),
-    // in which case it is lower by what the unstored correction removed.
+    // The error the solver stored for this frame after its last stage (mm), NaN when none; it
+    // equals rmsErrorMm, the measured markers being those the solver matched.
     double storedErrorMm = std::numeric_limits<double>::quiet_NaN();
 
     bool valid() const { return frame >= 0; }
@@ -61,7 +60,8 @@ public:
 
     // Reads bundle `bundleId`. With a fit of any of its takes, the newest fit (the one whose
     // param: tracks the signal view draws), its rig and its take's markers in the rig's order
-    // and frame (pipeline::fitObservations: the fit's calibration applied, if it has one).
+    // and frame (pipeline::fitObservations: the fit's calibration applied, if it has one, and
+    // its per-frame head-pose correction undone, if it fitted one).
     // Without a fit, the newest head-aligned take (else the newest take), its markers as stored.
     // A bundle without takes gives an empty model whose status() says so. Errors of the
     // stores and of the stored rig (kCorrupt, kParse) propagate.
@@ -69,9 +69,8 @@ public:
 
     bool hasTake() const { return m_frames > 0 || !m_takeName.empty(); }
     bool hasFit() const { return m_rig != nullptr; }
-    // The fit also fitted a head-pose correction per frame (lm's default since the head-pose
-    // refit), which the corpus does not store: the fitted markers drawn are the rig's rendering
-    // of the parameters in the head frame, without it.
+    // The fit also fitted a head-pose correction per frame (lm's default): the measured markers
+    // are then the take's moved by the inverse of each frame's stored pose (fitObservations).
     bool headPoseCorrected() const { return m_headPose; }
     // What is missing, for the view to say ("no motion capture take", "no fit of take X …");
     // empty when there is a take and a fit.

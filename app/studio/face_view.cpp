@@ -261,7 +261,7 @@ QString FaceView::caption() const {
                      .arg(m_current.rmsErrorMm, 0, 'f', 2)
                      .arg(m_current.maxErrorMm, 0, 'f', 2)
                      .arg(QString::fromStdString(m_frames.markerNames()[m_current.maxErrorMarker]));
-        lines << (m_frames.headPoseCorrected() ? tr("the solver's: %1 mm, after its head-pose correction (not stored)")
+        lines << (m_frames.headPoseCorrected() ? tr("the solver's: %1 mm; its head-pose correction undone")
                                                : tr("the solver's: %1 mm"))
                      .arg(m_current.storedErrorMm, 0, 'f', 2);
     } else if (m_frames.hasFit()) {

@@ -51,18 +51,22 @@ TEST_F(FaceFrameTest, ABundleWithAFitShowsTheFittedTakeAndItsFit) {
 }
 
 TEST_F(FaceFrameTest, TheMarkersAtATimeAreTheStoredFramesWithinHalfAFrame) {
-    const std::int64_t f = take.frames / 2;
+    // The fit with the head held fixed leaves the take's markers as stored.
+    const FaceFrames fixed = FaceFrames::load(*corpus, testing::faceCorpus().fixed);
+    const schema::MocapTake stored = corpus->takes().get(testing::faceCorpus().fixedTake);
+    const std::int64_t f = stored.frames / 2;
     for (double fraction : {-0.45, 0.0, 0.45}) {
-        const FaceFrame frame = frames.at(timeOf(f, fraction));
+        const FaceFrame frame = fixed.at(stored.audioOffset + (static_cast<double>(f) + fraction) / stored.frameRate);
         ASSERT_EQ(frame.frame, f) << fraction;
-        EXPECT_NEAR(frame.time, timeOf(f), 1e-12);
-        for (std::size_t m = 0; m < frames.markerNames().size(); ++m) {
-            const std::size_t k = takeIndex(frames.markerNames()[m]);
-            ASSERT_LT(k, take.markerCount()) << frames.markerNames()[m];
-            const std::size_t sample = static_cast<std::size_t>(f) * take.markerCount() + k;
-            ASSERT_EQ(frame.measuredValid[m], take.valid[sample]) << frames.markerNames()[m];
+        EXPECT_NEAR(frame.time, stored.audioOffset + static_cast<double>(f) / stored.frameRate, 1e-12);
+        for (std::size_t m = 0; m < fixed.markerNames().size(); ++m) {
+            const auto k = static_cast<std::size_t>(
+                std::find(stored.markerNames.begin(), stored.markerNames.end(), fixed.markerNames()[m]) - stored.markerNames.begin());
+            ASSERT_LT(k, stored.markerCount()) << fixed.markerNames()[m];
+            const std::size_t sample = static_cast<std::size_t>(f) * stored.markerCount() + k;
+            ASSERT_EQ(frame.measuredValid[m], stored.valid[sample]) << fixed.markerNames()[m];
             for (std::size_t a = 0; a < 3; ++a)
-                EXPECT_EQ(frame.measured[m][a], static_cast<double>(take.positions[sample * 3 + a])) << frames.markerNames()[m];
+                EXPECT_EQ(frame.measured[m][a], static_cast<double>(stored.positions[sample * 3 + a])) << fixed.markerNames()[m];
         }
     }
 }
@@ -100,15 +104,20 @@ TEST_F(FaceFrameTest, WithTheHeadHeldFixedTheMarkerErrorIsTheOneTheSolverStored)
     }
 }
 
-TEST_F(FaceFrameTest, WithTheHeadPoseRefitTheSolversErrorIsBelowTheDrawnOne) {
-    // The solver moved its markers by a pose the corpus does not keep: what is drawn (the
-    // rig's rendering in the head frame) is at best as close as what the solver matched.
+TEST_F(FaceFrameTest, WithTheHeadPoseRefitTheMarkersAreShownAsTheSolverMatchedThem) {
+    // lm fitted a head-pose correction per frame; the measured markers come back with it undone,
+    // so the error drawn is the solver's, and they are no longer the take's stored positions.
     EXPECT_TRUE(frames.headPoseCorrected());
+    double moved = 0.0;
     for (std::int64_t f = 0; f < take.frames; f += 5) {
         const FaceFrame frame = frames.frame(f);
-        EXPECT_DOUBLE_EQ(frame.storedErrorMm, fit.errors[static_cast<std::size_t>(f * fit.stages + fit.stages - 1)]) << f;
-        EXPECT_LE(frame.storedErrorMm, frame.rmsErrorMm + 1e-9) << f;
+        const double stored = fit.errors[static_cast<std::size_t>(f * fit.stages + fit.stages - 1)];
+        EXPECT_DOUBLE_EQ(frame.storedErrorMm, stored) << f;
+        EXPECT_NEAR(frame.rmsErrorMm, stored, 1e-6) << f;
+        const std::size_t sample = static_cast<std::size_t>(f) * take.markerCount() + takeIndex(frames.markerNames()[0]);
+        moved = std::max(moved, std::abs(frame.measured[0][0] - static_cast<double>(take.positions[sample * 3])));
     }
+    EXPECT_GT(moved, 1e-3);
 }
 
 TEST_F(FaceFrameTest, AMarkerUnseenInAFrameIsMarkedSoAndLeftOutOfTheError) {

@@ -79,7 +79,7 @@ TEST_F(FaceViewTest, TheViewFollowsTheSignalViewsCursor) {
     EXPECT_NE(*face->frames().frameAt(0.48), *face->frames().frameAt(0.15));
     EXPECT_TRUE(face->caption().contains(QStringLiteral("frame %1 ").arg(face->current().frame))) << face->caption().toStdString();
     EXPECT_TRUE(face->caption().contains(QStringLiteral("marker error"))) << face->caption().toStdString();
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("head-pose correction (not stored)"))) << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("head-pose correction undone"))) << face->caption().toStdString();
 }
 
 TEST_F(FaceViewTest, WithoutACursorTheViewShowsTheMiddleOfTheSelection) {
