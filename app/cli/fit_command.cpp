@@ -71,6 +71,13 @@ json summarise(const pipeline::TakeFitResult& r, double seconds) {
                 {"seconds", seconds},       {"frames_per_second", seconds > 0 ? static_cast<double>(fit.frames) / seconds : 0.0}};
     if (r.noiseMm) out["noise_mm"] = *r.noiseMm;
     if (r.noiseFloorMm) out["noise_floor_mm"] = *r.noiseFloorMm;
+    const json settings = json::parse(r.settingsJson, nullptr, false);
+    if (settings.is_object() && settings.contains("head_pose_correction")) {
+        const json& pose = settings["head_pose_correction"];
+        out["head_pose_frames"] = pose.value("frames", 0);
+        out["head_pose_rms_rotation_deg"] = pose.value("rms_rotation_deg", 0.0);
+        out["head_pose_rms_translation_mm"] = pose.value("rms_translation_mm", 0.0);
+    }
     if (r.calibration) {
         out["calibration_landmarks"] = r.calibration->landmarkCount;
         out["calibration_landmark_rms_mm"] = r.calibration->landmarkRmsMm;

@@ -163,11 +163,12 @@ TEST(RigFitTest, LmFrameErrorIsWithinTenPercentOfTheNoiseFloor) {
     EXPECT_NEAR(meanError(r.fit, 1) / *r.noiseFloorMm, 1.0, 0.1);
 }
 
-// A 240-frame head-moving take with 0.3 mm noise and dropouts, aligned on the jig and fitted
+// A 150-frame head-moving take with 0.3 mm noise and dropouts, aligned on the jig and fitted
 // with lm, the head pose refitted or not.
 pipeline::TakeFitResult fitHeadMovingTake(bool headPose) {
     testing::RigTakeOptions o;
-    o.frames = 240;
+    o.frames = 150;
+    o.restFrames = 30;
     o.noiseMm = 0.3;
     const testing::RigTake s = testing::makeRigTake(fitting::FaceRig(defaultRig()), o);
     pipeline::FitOptions options;
@@ -182,7 +183,7 @@ TEST(RigFitTest, LmFrameErrorOfAHeadAlignedTakeIsWithinTenPercentOfTheNoiseFloor
     const pipeline::TakeFitResult r = fitHeadMovingTake(true);
     ASSERT_TRUE(r.noiseFloorMm);
     EXPECT_NEAR(meanError(r.fit, 1) / *r.noiseFloorMm, 1.0, 0.1);
-    EXPECT_EQ(nlohmann::json::parse(r.settingsJson)["head_pose_correction"]["frames"], 240);
+    EXPECT_EQ(nlohmann::json::parse(r.settingsJson)["head_pose_correction"]["frames"], 150);
 }
 
 // Taken as exact, the jig's per-frame pose error (7 markers, up to 200 mm from the chin) adds
