@@ -46,12 +46,14 @@ EditHistoryPanel::EditHistoryPanel(QWidget* parent) : QDockWidget(tr("Edit histo
     });
 }
 
-void EditHistoryPanel::refresh(db::Corpus* corpus) {
-    if (corpus != m_corpus) {
-        m_list->clear();
-        m_rows.clear();
-        m_corpus = corpus;
-    }
+void EditHistoryPanel::setCorpus(db::Corpus* corpus) {
+    m_list->clear();
+    m_rows.clear();
+    m_corpus = corpus;
+    refresh();
+}
+
+void EditHistoryPanel::refresh() {
     m_stale = true;
     if (isVisible()) reload();
 }

@@ -17,7 +17,7 @@ class Corpus;
 namespace prosodb::studio {
 
 // Newest edit first, at most kMaxRows of them; undone edits (which redo would re-apply) are
-// greyed and marked. Read from the store on refresh(), so it shows edits made by the CLI or
+// greyed and marked. Read from the store on setCorpus() and refresh(), so it shows edits made by the CLI or
 // another studio once refreshed; while the dock is hidden, refresh() only notes that the list
 // is stale and the reading happens when it is shown. Rows already shown are kept, so a refresh
 // after one edit describes only the new entry.
@@ -28,9 +28,11 @@ public:
 
     explicit EditHistoryPanel(QWidget* parent = nullptr);
 
-    // Reads the log again (now or when shown); nullptr empties the list. The corpus must
-    // outlive the panel or be replaced by another refresh().
-    void refresh(db::Corpus* corpus);
+    // The corpus whose log is listed (nullptr: none); it must outlive the panel or be replaced
+    // by another call. Clears the list and reads the log (now or when shown).
+    void setCorpus(db::Corpus* corpus);
+    // Reads the log again (now or when shown), after an edit.
+    void refresh();
     QTreeWidget* list() const { return m_list; }
 
 private:

@@ -207,7 +207,7 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
     }
     m_browser->load(*m_corpus);
     m_signal->editor()->setCorpus(m_corpus.get(), qEnvironmentVariable("USER"));
-    m_history->refresh(m_corpus.get());
+    m_history->setCorpus(m_corpus.get());
     m_compare->setCorpus(file);
     m_visemes->setCorpus(file);
     m_coverage->setCorpus(file);
@@ -436,7 +436,7 @@ void MainWindow::buildEditing() {
 
     connect(editor, &BoundaryEditor::refused, this, [this](const QString& message) { m_status->setText(tr("Refused: %1").arg(message)); });
     connect(editor, &BoundaryEditor::edited, this, [this](schema::RowId bundleId, const QString& what) {
-        m_history->refresh(m_corpus.get());
+        m_history->refresh();
         m_status->setText(what);
         // An undo can reach a bundle other than the one shown: show it.
         if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId) openBundle(bundleId);
