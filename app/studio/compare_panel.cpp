@@ -401,9 +401,9 @@ void ComparePanel::rebuildExportMenu() {
     }
 }
 
-void ComparePanel::exportChart(int index, const std::filesystem::path& file) const {
-    if (index < 0) m_view->exportFigure(file);
-    else m_view->exportPanel(static_cast<std::size_t>(index), file);
+void ComparePanel::exportChart(int index, const std::filesystem::path& file, const charts::PlotSize& size) const {
+    if (index < 0) m_view->exportFigure(file, size);
+    else m_view->exportPanel(static_cast<std::size_t>(index), file, size);
 }
 
 void ComparePanel::exportTable(const std::filesystem::path& file) const {

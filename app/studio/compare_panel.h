@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/charts/plot_file.h"
 #include "app/pipeline/group_comparison.h"
 
 class QDoubleSpinBox;
@@ -100,10 +101,10 @@ public:
     QString statusText() const;
 
     // Writes panel `index` of the shown figure alone, or the whole figure when index is -1, as
-    // PNG or SVG by the extension, at the charts' automatic size. Writes the table as
-    // writeComparisonTableCsv. Both throw schema::Error: kInvalidArgument when nothing is shown
-    // or for an index past the panels, kIo when the file cannot be written.
-    void exportChart(int index, const std::filesystem::path& file) const;
+    // PNG or SVG by the extension, at `size` (default: the charts' automatic size). Writes the
+    // table as writeComparisonTableCsv. Both throw schema::Error: kInvalidArgument when nothing
+    // is shown, for an index past the panels or a bad size, kIo when the file cannot be written.
+    void exportChart(int index, const std::filesystem::path& file, const charts::PlotSize& size = {}) const;
     void exportTable(const std::filesystem::path& file) const;
 
 signals:

@@ -94,8 +94,9 @@ TEST_F(ComparePanelTest, TheTableHoldsThePipelinesStatistics) {
 TEST_F(ComparePanelTest, ChartsExportAsPngAndSvgAndTheTableAsCsv) {
     ComparePanel panel;
     runAB(panel);
-    panel.exportChart(0, dir / "f0.png");
-    panel.exportChart(-1, dir / "all.svg");
+    // Small: what is tested is that the files are written and hold the charts.
+    panel.exportChart(0, dir / "f0.png", {400, 300, 96});
+    panel.exportChart(-1, dir / "all.svg", {900, 400, 96});
     panel.exportTable(dir / "table.csv");
     const QImage png(QString::fromStdString((dir / "f0.png").string()));
     EXPECT_FALSE(png.isNull());
