@@ -44,7 +44,8 @@ const std::vector<GridStage>& thesisGridStages() {
     return stages;
 }
 
-TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations, const std::vector<GridStage>& stages) {
+TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations, const std::vector<GridStage>& stages,
+                const FrameProgress& progress) {
     if (observations.markers != rig.markerCount())
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "grid", "observations do not match the rig's markers");
     for (const GridStage& s : stages)
@@ -69,6 +70,7 @@ TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations, const s
     const std::size_t m = rig.markerCount();
     Eigen::VectorXd model;
     for (std::size_t f = 0; f < frames; ++f) {
+        if (progress) progress(static_cast<std::int64_t>(f), observations.frames);
         const double* measured = observations.frame(static_cast<std::int64_t>(f));
         const std::uint8_t* valid = observations.validity(static_cast<std::int64_t>(f));
         if (std::none_of(valid, valid + m, [](std::uint8_t v) { return v != 0; })) {

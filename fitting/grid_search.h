@@ -26,6 +26,6 @@ const std::vector<GridStage>& thesisGridStages();
 // "initial" (all 0, the thesis's MoCapToVM_Error[7]) then "k0,k1" ... "k8,k9,k10"; errors are
 // stored as RMS distances like lm's. Lattice values are clamped into the rig's bounds.
 TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations,
-                const std::vector<GridStage>& stages = thesisGridStages());
+                const std::vector<GridStage>& stages = thesisGridStages(), const FrameProgress& progress = {});
 
 }  // namespace prosodb::fitting

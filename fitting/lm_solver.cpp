@@ -250,7 +250,7 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
     return result;
 }
 
-TakeFit LmSolver::fit(const RigObservations& observations) const {
+TakeFit LmSolver::fit(const RigObservations& observations, const FrameProgress& progress) const {
     if (observations.markers != m_rig.markerCount())
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm", "observations do not match the rig's markers");
     TakeFit out;
@@ -272,6 +272,7 @@ TakeFit LmSolver::fit(const RigObservations& observations) const {
     double previousError = 0;
     for (std::size_t f = 0; f < frames; ++f) {
         const auto fi = static_cast<std::int64_t>(f);
+        if (progress) progress(fi, observations.frames);
         const bool warm = m_options.warmStart && havePrevious;
         LmFrameResult r = solveFrame(observations.frame(fi), observations.validity(fi), warm ? previous : rest,
                                      havePrevious ? &previous : nullptr, warm ? &previousPose : nullptr);

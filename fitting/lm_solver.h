@@ -60,7 +60,7 @@ public:
     // Fits every frame. Stages: "rest" (the error with every parameter at rest, the thesis's
     // "Initial" error) and "lm" (after the fit). With LmOptions::headPose, TakeFit::headPoses
     // holds each frame's pose, warm-started from the previous frame's.
-    TakeFit fit(const RigObservations& observations) const;
+    TakeFit fit(const RigObservations& observations, const FrameProgress& progress = {}) const;
 
 private:
     // The rig's markers for k, moved by the pose (rotation matrix, translation).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct HeadPose {
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // mm.
     bool fitted = false;  // false: held at the identity (not asked, or too few head-rigid markers).
 };
+
+// Told before each frame is fitted: (frames done, frames in all). What it throws ends the fit
+// there (a caller's cancel).
+using FrameProgress = std::function<void(std::int64_t, std::int64_t)>;
 
 // A fit of a rig to observations. errors: frames × stages, the RMS distance in mm between the
 // measured and virtual markers (valid markers only) after each stage; stage 0 is the starting

@@ -84,7 +84,8 @@ std::optional<double> takeNoise(const schema::MocapTake& take) {
     return std::isfinite(v) && v >= 0 ? std::optional<double>(v) : std::nullopt;
 }
 
-TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options) {
+TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options,
+                           const fitting::FrameProgress& progress) {
     if (options.method != "lm" && options.method != "grid")
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "fit", "method \"" + options.method + "\" is not lm or grid");
     TakeFitResult out;
@@ -129,7 +130,7 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
         lm.smooth = options.smooth;
         lm.huberMm = options.huberMm;
         lm.headPose = options.headPose;
-        out.fit = fitting::LmSolver(faceRig, lm).fit(observations);
+        out.fit = fitting::LmSolver(faceRig, lm).fit(observations, progress);
         settings["smooth"] = options.smooth;
         settings["huber_mm"] = options.huberMm;
         settings["restarts"] = out.fit.restarts;
@@ -139,7 +140,7 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
             settings["head_pivot_mm"] = {out.fit.headPivot.x(), out.fit.headPivot.y(), out.fit.headPivot.z()};
         }
     } else {
-        out.fit = fitting::fitGrid(faceRig, observations);
+        out.fit = fitting::fitGrid(faceRig, observations, fitting::thesisGridStages(), progress);
         settings["lattices"] = "thesis";
     }
     settings["stages"] = out.fit.stageNames;
@@ -155,14 +156,15 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
     return out;
 }
 
-StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options) {
+StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options,
+                        const fitting::FrameProgress& progress) {
     const schema::MocapTake take = corpus.takes().get(takeId);
     fitting::RigDefinition rig;
     if (auto stored = corpus.rigs().find(rigName)) rig = parseRig(stored->json, "rig " + rigName);
     else rig = loadRig(rigName);
     StoredFit out;
     try {
-        out.result = fitMocapTake(take, rig, options);
+        out.result = fitMocapTake(take, rig, options, progress);
     } catch (const schema::Error& e) {
         throw e.within("take " + std::to_string(takeId));
     }

@@ -47,8 +47,10 @@ struct TakeFitResult {
 // Fits `rig` to the (head-aligned) take. The markers of the rigid object the alignment took
 // the noise from (settings noise_object) are not on the face: calibration leaves them out of
 // the rig. kInvalidArgument for an unknown method, bad solver options or too few shared
-// markers; calibration errors as fitting::calibrateRig.
-TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options);
+// markers; calibration errors as fitting::calibrateRig. `progress` is told before each frame;
+// what it throws ends the fit.
+TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options,
+                           const fitting::FrameProgress& progress = {});
 
 // The per-axis noise a derived take's settings record (noise_mm.rms), if any.
 std::optional<double> takeNoise(const schema::MocapTake& take);
@@ -71,6 +73,7 @@ struct StoredFit {
 // errors per stage, outcomes, noise floor), and tracks param:<NAME> for the 19 parameters
 // plus fit:error_mm (and kHeadPoseTrack when lm fitted the head pose) on the take's bundle,
 // frame f at audioOffset + f / frameRate.
-StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options);
+StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options,
+                        const fitting::FrameProgress& progress = {});
 
 }  // namespace prosodb::pipeline

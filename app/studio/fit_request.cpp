@@ -31,7 +31,10 @@ double meanFinalError(const fitting::TakeFit& fit) {
 QString runFitRequest(db::Corpus& corpus, const FitRequest& request, const JobProgress& progress) {
     if (request.takes.empty()) throw schema::Error(schema::ErrorKind::kInvalidArgument, "fit", "no takes chosen");
     if (!request.align && !request.fit) throw schema::Error(schema::ErrorKind::kInvalidArgument, "fit", "neither align nor fit chosen");
-    const std::size_t steps = request.takes.size() * (static_cast<std::size_t>(request.align) + static_cast<std::size_t>(request.fit));
+    // Progress counts thousandths of a step, so that a long fit moves the bar frame by frame.
+    constexpr std::size_t kUnit = 1000;
+    constexpr std::int64_t kFramesPerReport = 64;
+    const std::size_t steps = request.takes.size() * (static_cast<std::size_t>(request.align) + static_cast<std::size_t>(request.fit)) * kUnit;
     std::size_t done = 0;
     std::size_t aligned = 0, fitted = 0;
     double errorSum = 0;
@@ -45,13 +48,18 @@ QString runFitRequest(db::Corpus& corpus, const FitRequest& request, const JobPr
             if (request.align) {
                 target = pipeline::alignTake(corpus, id, align).take.id;
                 ++aligned;
-                progress(++done, steps, where + ": align");
+                progress(done += kUnit, steps, where + ": aligned");
             }
             if (request.fit) {
-                const pipeline::StoredFit f = pipeline::fitStoredTake(corpus, target, request.rig, request.fitOptions);
+                const auto frameProgress = [&](std::int64_t frame, std::int64_t frames) {
+                    if (frame % kFramesPerReport != 0) return;
+                    progress(done + static_cast<std::size_t>(frame) * kUnit / static_cast<std::size_t>(frames), steps,
+                             where + ": fitting frame " + std::to_string(frame) + " of " + std::to_string(frames));
+                };
+                const pipeline::StoredFit f = pipeline::fitStoredTake(corpus, target, request.rig, request.fitOptions, frameProgress);
                 errorSum += meanFinalError(f.result.fit);
                 ++fitted;
-                progress(++done, steps, where + ": fit");
+                progress(done += kUnit, steps, where + ": fitted");
             }
         } catch (const schema::Error& e) {
             throw e.where().rfind("take ", 0) == 0 ? e : e.within(where);

@@ -25,8 +25,9 @@ struct FitRequest {
     pipeline::FitOptions fitOptions;
 };
 
-// Runs the steps take after take in one transaction, calling `progress` after each step with
-// (steps done, steps in all, "take N: align" or "take N: fit"), and returns a one-line summary
+// Runs the steps take after take in one transaction, calling `progress` with (thousandths of
+// steps done, of all steps, "take N: aligned", "take N: fitting frame F of M" every 64 frames,
+// "take N: fitted"), and returns a one-line summary
 // (the fits' mean final error). Throws the pipeline's schema::Error with "take N" added and
 // what `progress` throws; either way nothing of the request stays in the corpus.
 // kInvalidArgument for no takes or neither step.

@@ -28,6 +28,26 @@ TEST(LmSolverTest, RecoversEveryParameterToWithinAQuarterAboveItsCramerRaoPrecis
     for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 1.25 * bound[j]) << rigParameterNames()[j];
 }
 
+TEST(LmSolverTest, ProgressIsToldBeforeEachFrameAndWhatItThrowsEndsTheFit) {
+    const FaceRig rig(testing::makeTestRig());
+    const auto frames = testing::renderRigFrames(rig, 10, 0.1, 0.0, 5);
+    std::vector<std::int64_t> told;
+    LmSolver(rig).fit(frames.observations, [&](std::int64_t done, std::int64_t total) {
+        EXPECT_EQ(total, 10);
+        told.push_back(done);
+    });
+    EXPECT_EQ(told, (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+    struct Stop {};
+    int calls = 0;
+    EXPECT_THROW(LmSolver(rig).fit(frames.observations,
+                                   [&](std::int64_t done, std::int64_t) {
+                                       ++calls;
+                                       if (done == 3) throw Stop{};
+                                   }),
+                 Stop);
+    EXPECT_EQ(calls, 4);
+}
+
 TEST(LmSolverTest, RecoversEveryParameterWithinTwoHundredthsAtAFiftiethOfAMillimetreNoise) {
     const FaceRig rig(testing::makeTestRig());
     const auto frames = testing::renderRigFrames(rig, 120, 0.02, 0.0, 13);
