@@ -264,8 +264,9 @@ std::array<double, fitting::kRigParameters> recover(const fs::path& dir, const s
     return rms;
 }
 
-// Measured (seed 3): OPEN_JAW 0.0023, ORB_ORIS 0.051, the largest MENTALIS 0.095; the errors
-// scale with the noise (a tenth of it gives a tenth of them), so the fit is noise-limited.
+// Measured on this take fitted in memory (seed 3, head pose refitted): OPEN_JAW 0.0014, ORB_ORIS
+// 0.034, the largest MENTALIS 0.091; the errors scale with the noise (a tenth of it gives a
+// tenth of them), so the fit is noise-limited.
 TEST_F(SynthMocapCliTest, ImportAlignAndFitRecoverTheTruthAtAFifthOfAMillimetreOfNoise) {
     const auto rms = recover(dir.path(), "0.2");
     for (std::size_t j = 0; j < rms.size(); ++j) {

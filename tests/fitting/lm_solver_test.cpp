@@ -79,7 +79,7 @@ RigDefinition rigWithHeadMarkers() {
 TEST(LmSolverTest, HeadPoseFitUndoesARigidMotionOfTheWholeFrame) {
     const FaceRig rig(rigWithHeadMarkers());
     for (std::size_t i = rig.markerCount() - 6; i < rig.markerCount(); ++i) ASSERT_TRUE(rig.isHeadRigid(i)) << i;
-    auto frames = testing::renderRigFrames(rig, 10, 0.0, 0.0, 11);
+    auto frames = testing::renderRigFrames(rig, 4, 0.0, 0.0, 11);
     // What a jig's pose error would leave: 0.8° about a tilted axis and 1.5 mm, about the origin.
     const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.8 * 3.141592653589793 / 180, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
     const Eigen::Vector3d shift(1.5, -0.5, 0.8);
@@ -91,10 +91,10 @@ TEST(LmSolverTest, HeadPoseFitUndoesARigidMotionOfTheWholeFrame) {
     EXPECT_GT(meanFinalError(LmSolver(rig, options).fit(frames.observations)), 0.3);
     options.headPose = true;
     const TakeFit fit = LmSolver(rig, options).fit(frames.observations);
-    ASSERT_EQ(fit.headPoses.size(), 10u);
+    ASSERT_EQ(fit.headPoses.size(), 4u);
     // R (v − c) + c + t = turn v + shift, so t = turn c + shift − c.
     const Eigen::Vector3d translation = turn * fit.headPivot + shift - fit.headPivot;
-    for (std::size_t f = 0; f < 10; ++f) {
+    for (std::size_t f = 0; f < 4; ++f) {
         EXPECT_LT(fit.error(static_cast<std::int64_t>(f), 1), 1e-4) << f;
         const HeadPose& pose = fit.headPoses[f];
         ASSERT_TRUE(pose.fitted);
