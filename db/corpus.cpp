@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "db/bulk_load.h"
 #include "db/corpus_checker.h"
 #include "db/edit_log.h"
 #include "db/fit_store.h"
@@ -214,5 +215,6 @@ EditLog& Corpus::editLog() { return m_impl->editLog; }
 CorpusChecker& Corpus::checker() { return m_impl->checker; }
 
 Transaction Corpus::transaction() { return Transaction(m_impl->db); }
+BulkLoad Corpus::bulkLoad() { return BulkLoad(m_impl->db); }
 
 }  // namespace prosodb::db

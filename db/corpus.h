@@ -18,6 +18,7 @@ class FitStore;
 class EditLog;
 class CorpusChecker;
 class Transaction;
+class BulkLoad;
 namespace internal {
 class Database;
 }
@@ -72,6 +73,8 @@ public:
 
     // Starts a transaction covering every store call until commit() or destruction.
     Transaction transaction();
+    // The same for one large import (db/bulk_load.h): deferred checks and indexes.
+    BulkLoad bulkLoad();
 
 private:
     struct Impl;

@@ -136,7 +136,8 @@ void CorpusChecker::checkDerived(std::vector<CheckProblem>& out) const {
     for (const auto& [id, name] : all) {
         const schema::Annotation annotation = m_hierarchy.readAnnotation(id);
         const internal::DerivedHierarchy derived = internal::deriveHierarchy(def, annotation);
-        std::set<std::pair<std::int64_t, std::int64_t>> expected(derived.dominance.begin(), derived.dominance.end());
+        std::set<std::pair<std::int64_t, std::int64_t>> expected;
+        for (const auto& [a, d] : derived.dominance) expected.insert({annotation.items[a].localId, annotation.items[d].localId});
         std::set<std::pair<std::int64_t, std::int64_t>> actual;
         stored.bind(1, id);
         while (stored.step()) actual.insert({stored.int64(0), stored.int64(1)});
@@ -147,11 +148,11 @@ void CorpusChecker::checkDerived(std::vector<CheckProblem>& out) const {
                                        actual.size(), expected.size()),
                            true});
         }
-        for (const schema::Item& item : annotation.items) {
-            const auto t = derived.times.find(item.localId);
-            const bool want = t != derived.times.end();
-            if (want != item.derivedStart.has_value() ||
-                (want && (*item.derivedStart != t->second.first || item.derivedEnd != t->second.second))) {
+        for (std::size_t i = 0; i < annotation.items.size(); ++i) {
+            const schema::Item& item = annotation.items[i];
+            const auto& t = derived.times[i];
+            if (t.has_value() != item.derivedStart.has_value() ||
+                (t && (*item.derivedStart != t->first || item.derivedEnd != t->second))) {
                 out.push_back({Severity::kError,
                                fmt::format("bundle {}: {} item {}", name, item.level, item.localId),
                                "derived times disagree with its timed descendants", true});

@@ -179,6 +179,7 @@ const schema::HierarchyDef& HierarchyStore::cachedDefinitions() const {
     if (!m_cache || version != m_cacheVersion) {
         m_cache = definitions();
         m_cacheVersion = version;
+        ++m_cacheGeneration;
     }
     return *m_cache;
 }
@@ -194,7 +195,9 @@ void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
                     fmt::format("the corpus holds {} items; its hierarchy can only be extended",
                                 items.int64(0)));
     }
-    m_db.exec("DELETE FROM label_group; DELETE FROM link_def; DELETE FROM level_def;");
+    // Children first, so that nothing depends on ON DELETE CASCADE (off during a bulk load).
+    m_db.exec("DELETE FROM label_group_value; DELETE FROM label_group; DELETE FROM legal_label; "
+              "DELETE FROM attribute_def; DELETE FROM link_def; DELETE FROM level_def;");
     insertDefinitions(def, 0);
     scope.commit();
 }

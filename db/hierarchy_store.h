@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,12 +21,35 @@ struct LevelCount {
     std::int64_t items = 0;
 };
 
+// A bundle's annotation checked against the definitions (the rules of writeAnnotation) with
+// its dominance closure, derived times and sequence indexes computed: all of a write that
+// needs no database, so that an import can prepare bundles on worker threads. Items are
+// referred to by their index in annotation.items.
+struct PreparedAnnotation {
+    schema::Annotation annotation;
+    std::int64_t samples = 0;              // The bundle length the times were checked against.
+    std::vector<std::uint16_t> levels;     // Per item: its level's position in the definitions.
+    std::vector<std::int64_t> seqIdx;      // Per item: 0-based order within its level.
+    std::vector<std::uint16_t> attributes; // Per label, in item then label order: the attribute's position in its level.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> links;      // (from, to), sorted.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> dominance;  // (ancestor, descendant), sorted.
+    std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>> times;  // Per item: ITEM levels' derived start and end.
+};
+
+// Validates and derives; kInvalidArgument naming `where` as writeAnnotation refuses. Safe on
+// any thread (reads only its arguments).
+PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def, schema::Annotation annotation,
+                                     std::int64_t samples, const std::string& where);
+
 // Reached through Corpus::hierarchy(). The store keeps two derived things in step with every
 // write: the dominance closure (every ancestor-descendant pair, across any number of levels)
 // and the times of ITEM-level items (from their SEGMENT descendants, else their EVENT ones).
 class HierarchyStore {
 public:
-    explicit HierarchyStore(internal::Database& db) : m_db(db) {}
+    explicit HierarchyStore(internal::Database& db);
+    ~HierarchyStore();
+    HierarchyStore(const HierarchyStore&) = delete;
+    HierarchyStore& operator=(const HierarchyStore&) = delete;
 
     schema::HierarchyDef definitions() const;
 
@@ -55,6 +79,11 @@ public:
     // rewrites a few rows instead of the bundle's every row.
     void updateItems(schema::RowId bundleId, const schema::Annotation& annotation,
                      const std::vector<std::int64_t>& changed);
+    // The same for an annotation prepared against this corpus's definitions, with the
+    // statements kept prepared from one call to the next (the bulk path of an import).
+    // kInvalidArgument when it was prepared against other definitions or another length
+    // than the bundle's; kNotFound for no such bundle.
+    void writePrepared(schema::RowId bundleId, const PreparedAnnotation& prepared);
     // The bundle's items (ordered by level, then seq_idx) with derived times, and its links.
     schema::Annotation readAnnotation(schema::RowId bundleId) const;
     // One level's items of one bundle in sequence order.
@@ -83,9 +112,14 @@ private:
     // process committed since the last read (SQLite's data_version).
     const schema::HierarchyDef& cachedDefinitions() const;
 
+    struct Writer;  // The insert statements and the definitions' row ids (hierarchy_items.cpp).
+    Writer& writer();
+
     internal::Database& m_db;
+    std::unique_ptr<Writer> m_writer;
     mutable std::optional<schema::HierarchyDef> m_cache;
     mutable std::int64_t m_cacheVersion = -1;
+    mutable std::uint64_t m_cacheGeneration = 0;  // Counts the reads of m_cache, for m_writer's row ids.
 };
 
 }  // namespace prosodb::db

@@ -265,6 +265,10 @@ LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile, const std:
                     fmt::format("no bundle found: no .hlb, .{} or label files in the folders the template names", mediaExt));
     }
     const std::map<std::string, fs::path> media = mediaIndex(mediaDirs, mediaExt);
+    std::vector<std::pair<const LegacyTrackDef*, std::map<std::string, fs::path>>> trackFiles;
+    for (const LegacyTrackDef& t : tpl.tracks) {
+        if (t.name != "samples") trackFiles.emplace_back(&t, mediaIndex(mediaDirs, t.extension));
+    }
     for (const Found& f : found) {
         LegacyBundleFiles b;
         b.name = f.name;
@@ -282,6 +286,11 @@ LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile, const std:
             b.media = it->second;
         } else {
             b.media = findFile(tplDir, tpl, mediaExt, f.captures, f.name);
+        }
+        for (const auto& [track, index] : trackFiles) {
+            const auto it = index.find(f.name);
+            fs::path file = it != index.end() ? it->second : findFile(tplDir, tpl, track->extension, f.captures, f.name);
+            if (!file.empty()) b.tracks.emplace_back(track, std::move(file));
         }
         layout.bundles.push_back(std::move(b));
     }

@@ -52,6 +52,8 @@ struct LegacyBundleFiles {
     std::filesystem::path hlb;
     std::vector<std::pair<const LegacyLabFileDef*, std::filesystem::path>> labs;  // Found ones only.
     std::filesystem::path media;
+    // The SSFF files of the template's tracks other than "samples", found ones only.
+    std::vector<std::pair<const LegacyTrackDef*, std::filesystem::path>> tracks;
 };
 
 struct LegacyDatabaseLayout {
@@ -68,7 +70,8 @@ struct LegacyDatabaseLayout {
 // the media files; when there are none either, those of the first labfile level's files.
 // Media (<bundle>.<media extension>) is looked for first in mediaDirs and their subfolders (to
 // 4 levels: an emuDB's <session>_ses/<bundle>_bndl/ layout is found), then in the template's
-// media folder. Bundles without wildcards go to `session`. kNotFound when the template is
+// media folder; so are the files of the other tracks (<bundle>.<track extension>, SSFF).
+// Bundles without wildcards go to `session`. kNotFound when the template is
 // missing or no bundle is found; template errors as readLegacyTemplate.
 LegacyDatabaseLayout scanLegacyDatabase(const std::filesystem::path& templateFile,
                                         const std::vector<std::filesystem::path>& mediaDirs, const std::string& session);

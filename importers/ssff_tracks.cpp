@@ -58,6 +58,16 @@ std::vector<schema::Track> tracksFromSsff(const SsffFile& file, const std::strin
     return out;
 }
 
+std::vector<schema::Track> readSsffTracks(const std::filesystem::path& file, const EmuSsffTrackDef& def,
+                                          const std::vector<EmuSsffTrackDef>& definitions) {
+    const SsffFile ssff = readSsff(file);
+    if (!ssff.findColumn(def.columnName)) {
+        throw Error(ErrorKind::kParse, file.string(),
+                    fmt::format("has no column {} that track definition {} names", def.columnName, def.name));
+    }
+    return tracksFromSsff(ssff, def.fileExtension, definitions);
+}
+
 SsffPlace ssffPlace(const schema::Track& track) {
     const json s = ssffSettings(track);
     if (s.is_object() && s.value("file_extension", json()).is_string() && s.value("column", json()).is_string()) {

@@ -7,14 +7,14 @@
 #include <fmt/format.h>
 
 #include "app/pipeline/media_check.h"
+#include "app/pipeline/ordered_parallel.h"
+#include "db/bulk_load.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/track_store.h"
-#include "db/transaction.h"
 #include "importers/audio_file.h"
 #include "importers/emudb.h"
 #include "importers/file_hash.h"
-#include "importers/ssff.h"
 #include "importers/ssff_tracks.h"
 #include "schema/error.h"
 
@@ -25,6 +25,10 @@ using schema::Error;
 using schema::ErrorKind;
 
 namespace {
+
+// Bundles read ahead of the one being stored: enough to keep the workers busy while the
+// store waits, few enough (a few MB of items) to keep the memory small.
+constexpr std::size_t kPreparedWindow = 64;
 
 bool sameAttributes(const schema::LevelDef& a, const schema::LevelDef& b) {
     if (a.attributes.size() != b.attributes.size()) return false;
@@ -48,7 +52,70 @@ void checkCompatible(const schema::HierarchyDef& corpus, const schema::Hierarchy
     }
 }
 
+// One bundle read from the emuDB folder and checked, ready for the corpus.
+struct PreparedBundle {
+    schema::Bundle bundle;
+    std::vector<std::uint8_t> bytes;  // The media, when embedded.
+    db::PreparedAnnotation annotation;
+    SsffFileTracks tracks;
+};
+
+// The part of a bundle's import that needs no corpus: it runs on worker threads.
+PreparedBundle prepareBundle(const importers::EmuDbLayout& layout, const importers::EmuBundleDir& dir,
+                             const importers::EmuDbConfig& config, const schema::HierarchyDef& corpusDef,
+                             const db::Corpus& corpus, const EmuDbImportOptions& options) {
+    const fs::path annotFile = layout.annotFile(dir);
+    importers::EmuBundleAnnotation annot = importers::readEmuAnnotation(annotFile, config.hierarchy);
+    if (annot.name != dir.name) {
+        throw Error(ErrorKind::kParse, annotFile.string(),
+                    fmt::format("\"name\" is {}, but the folder is for bundle {}", annot.name, dir.name));
+    }
+    const fs::path media = dir.dir / (annot.annotates.empty() ? dir.name + "." + config.mediaExtension : annot.annotates);
+    PreparedBundle out;
+    out.bundle = bundleFromMedia(media, corpus.mediaRoot(), options.embed, out.bytes);
+    if (out.bundle.sampleRate != annot.sampleRate) {
+        throw Error(ErrorKind::kParse, annotFile.string(),
+                    fmt::format("sampleRate {} Hz differs from the {} Hz of {}", annot.sampleRate, out.bundle.sampleRate,
+                                media.filename().string()));
+    }
+    out.bundle.name = dir.name;
+    const std::string where = fmt::format("corpus {}: bundle {}/{}", corpus.path().filename().string(), dir.session, dir.name);
+    try {
+        out.annotation = db::prepareAnnotation(corpusDef, std::move(annot.annotation), out.bundle.samples, where);
+    } catch (const Error& e) {
+        throw e.within(annotFile.string());
+    }
+    if (options.tracks) {
+        std::map<std::string, bool> done;
+        for (const importers::EmuSsffTrackDef& def : config.ssffTracks) {
+            if (done[def.fileExtension]) continue;
+            done[def.fileExtension] = true;
+            const fs::path file = dir.dir / (dir.name + "." + def.fileExtension);
+            std::error_code ec;
+            if (!fs::exists(file, ec)) continue;
+            out.tracks.emplace_back(file, importers::readSsffTracks(file, def, config.ssffTracks));
+        }
+    }
+    return out;
+}
+
 }  // namespace
+
+std::size_t putSsffTracks(db::Corpus& corpus, schema::RowId bundleId, SsffFileTracks& files) {
+    std::size_t stored = 0;
+    for (auto& [file, tracks] : files) {
+        for (schema::Track& track : tracks) {
+            track.bundleId = bundleId;
+            try {
+                corpus.tracks().put(track);
+            } catch (const Error& e) {
+                throw e.within(file.string());
+            }
+            ++stored;
+        }
+    }
+    return stored;
+}
 
 EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const EmuDbImportOptions& options,
                                const EmuDbProgress& progress) {
@@ -56,7 +123,7 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
     const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
     EmuDbImportSummary summary;
 
-    db::Transaction transaction = corpus.transaction();
+    db::BulkLoad transaction = corpus.bulkLoad();
     db::HierarchyStore& hierarchy = corpus.hierarchy();
     std::int64_t existingItems = 0;
     for (const db::LevelCount& c : hierarchy.itemCounts()) existingItems += c.items;
@@ -70,9 +137,11 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
     } else {
         checkCompatible(hierarchy.definitions(), config.hierarchy, layout.configFile.string());
     }
+    const schema::HierarchyDef corpusDef = hierarchy.definitions();
 
     std::map<std::string, schema::RowId> sessionIds;
-    for (std::size_t i = 0; i < layout.bundles.size(); ++i) {
+    const auto prepare = [&](std::size_t i) { return prepareBundle(layout, layout.bundles[i], config, corpusDef, corpus, options); };
+    const auto store = [&](std::size_t i, PreparedBundle&& b) {
         const importers::EmuBundleDir& dir = layout.bundles[i];
         auto [it, isNew] = sessionIds.try_emplace(dir.session, 0);
         if (isNew) {
@@ -84,59 +153,20 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
                 it->second = corpus.sessions().addSession(s);
             }
         }
-        const fs::path annotFile = layout.annotFile(dir);
-        const importers::EmuBundleAnnotation annot = importers::readEmuAnnotation(annotFile, config.hierarchy);
-        if (annot.name != dir.name) {
-            throw Error(ErrorKind::kParse, annotFile.string(),
-                        fmt::format("\"name\" is {}, but the folder is for bundle {}", annot.name, dir.name));
-        }
-        const fs::path media = dir.dir / (annot.annotates.empty() ? dir.name + "." + config.mediaExtension : annot.annotates);
-        std::vector<std::uint8_t> bytes;
-        schema::Bundle bundle = bundleFromMedia(media, corpus.mediaRoot(), options.embed, bytes);
-        if (bundle.sampleRate != annot.sampleRate) {
-            throw Error(ErrorKind::kParse, annotFile.string(),
-                        fmt::format("sampleRate {} Hz differs from the {} Hz of {}", annot.sampleRate, bundle.sampleRate,
-                                    media.filename().string()));
-        }
-        bundle.name = dir.name;
-        bundle.sessionId = it->second;
-        const std::string where = fmt::format("bundle {}/{}", dir.session, dir.name);
+        b.bundle.sessionId = it->second;
         try {
-            bundle.id = corpus.sessions().addBundle(bundle, bytes);
-            hierarchy.writeAnnotation(bundle.id, annot.annotation);
+            b.bundle.id = corpus.sessions().addBundle(b.bundle, b.bytes);
+            hierarchy.writePrepared(b.bundle.id, b.annotation);
         } catch (const Error& e) {
-            throw e.within(annotFile.string());
+            throw e.within(layout.annotFile(dir).string());
         }
-        summary.items += annot.annotation.items.size();
-        summary.links += annot.annotation.links.size();
-
-        if (options.tracks) {
-            std::map<std::string, bool> done;
-            for (const importers::EmuSsffTrackDef& def : config.ssffTracks) {
-                if (done[def.fileExtension]) continue;
-                done[def.fileExtension] = true;
-                const fs::path file = dir.dir / (dir.name + "." + def.fileExtension);
-                std::error_code ec;
-                if (!fs::exists(file, ec)) continue;
-                const importers::SsffFile ssff = importers::readSsff(file);
-                if (!ssff.findColumn(def.columnName)) {
-                    throw Error(ErrorKind::kParse, file.string(),
-                                fmt::format("has no column {} that track definition {} names", def.columnName, def.name));
-                }
-                for (schema::Track& track : importers::tracksFromSsff(ssff, def.fileExtension, config.ssffTracks)) {
-                    track.bundleId = bundle.id;
-                    try {
-                        corpus.tracks().put(track);
-                    } catch (const Error& e) {
-                        throw e.within(file.string());
-                    }
-                    ++summary.tracks;
-                }
-            }
-        }
+        summary.items += b.annotation.annotation.items.size();
+        summary.links += b.annotation.annotation.links.size();
+        summary.tracks += putSsffTracks(corpus, b.bundle.id, b.tracks);
         ++summary.bundles;
-        if (progress) progress(i + 1, layout.bundles.size(), where);
-    }
+        if (progress) progress(i + 1, layout.bundles.size(), fmt::format("bundle {}/{}", dir.session, dir.name));
+    };
+    orderedParallel<PreparedBundle>(layout.bundles.size(), importThreads(), kPreparedWindow, prepare, store);
     summary.sessions = sessionIds.size();
     transaction.commit();
     return summary;

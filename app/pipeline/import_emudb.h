@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "db/corpus.h"
+#include "schema/track.h"
 
 namespace prosodb::pipeline {
 
@@ -38,5 +41,12 @@ using EmuDbProgress = std::function<void(std::size_t, std::size_t, const std::st
 // corpus as it was. A missing SSFF file is skipped (emuR computes them on demand).
 EmuDbImportSummary importEmuDb(db::Corpus& corpus, const std::filesystem::path& emuDbFolder,
                                const EmuDbImportOptions& options = {}, const EmuDbProgress& progress = {});
+
+// Tracks read from SSFF files (importers::readSsffTracks), each with the file it came from.
+using SsffFileTracks = std::vector<std::pair<std::filesystem::path, std::vector<schema::Track>>>;
+
+// Stores them as tracks of bundle `bundleId`; a refusal of the store names the file. Returns
+// how many tracks were stored.
+std::size_t putSsffTracks(db::Corpus& corpus, schema::RowId bundleId, SsffFileTracks& files);
 
 }  // namespace prosodb::pipeline

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/import_emudb.h"
 #include "app/pipeline/media_check.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
@@ -12,6 +13,7 @@
 #include "importers/audio_file.h"
 #include "importers/file_hash.h"
 #include "importers/legacy_emu.h"
+#include "importers/ssff_tracks.h"
 #include "schema/error.h"
 
 namespace prosodb::pipeline {
@@ -49,6 +51,7 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
                                        const LegacyEmuProgress& progress) {
     const importers::LegacyDatabaseLayout layout = importers::scanLegacyDatabase(templateFile, options.mediaDirs, options.session);
     const importers::LegacyTemplate& tpl = layout.tpl;
+    const std::vector<importers::EmuSsffTrackDef> ssffDefs = tpl.ssffTracks();
     LegacyEmuImportSummary summary;
     db::Transaction transaction = corpus.transaction();
     db::HierarchyStore& hierarchy = corpus.hierarchy();
@@ -104,6 +107,13 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
             hierarchy.writeAnnotation(bundle.id, annotation);
         } catch (const Error& e) {
             throw e.within(files.hlb.empty() ? where : files.hlb.string());
+        }
+        if (options.tracks) {
+            SsffFileTracks tracks;
+            for (const auto& [def, file] : files.tracks) {
+                tracks.emplace_back(file, importers::readSsffTracks(file, {def->name, def->name, def->extension}, ssffDefs));
+            }
+            summary.tracks += putSsffTracks(corpus, bundle.id, tracks);
         }
         summary.items += annotation.items.size();
         summary.links += stats.keptLinks;

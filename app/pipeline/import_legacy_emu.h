@@ -17,6 +17,7 @@ struct LegacyEmuImportOptions {
     // the template's own media path.
     std::vector<std::filesystem::path> mediaDirs;
     bool embed = false;  // Store the media bytes in the corpus instead of a relative path.
+    bool tracks = true;  // Import the SSFF files of the template's "track" lines as corpus tracks.
 };
 
 struct LegacyEmuImportSummary {
@@ -25,6 +26,7 @@ struct LegacyEmuImportSummary {
     std::size_t items = 0;
     std::size_t links = 0;
     std::size_t droppedLinks = 0;   // Legacy EMU's redundant (transitive) links, not stored.
+    std::size_t tracks = 0;         // Corpus tracks made from SSFF files (one per column).
     bool hierarchyReplaced = false; // The corpus was empty and took the template's definitions.
     std::vector<std::string> bundlesWithoutHlb;  // Imported from their label files only.
 };
@@ -37,7 +39,9 @@ using LegacyEmuProgress = std::function<void(std::size_t, std::size_t, const std
 // the template's; otherwise every template level must exist with the same type and attributes
 // (kConflict naming the level). Each bundle needs its media file for the sample rate
 // (kNotFound naming the bundle and the folders searched; pass mediaDirs); its media is
-// checked (libsndfile) and hashed. One transaction: any failure (kParse "file:line: ...",
+// checked (libsndfile) and hashed. Each SSFF file of a "track" line (found as the media is;
+// a missing one is skipped, as emuR computes them on demand) becomes one track per column,
+// named as the emuDB import names them (importers/ssff_tracks.h). One transaction: any failure (kParse "file:line: ...",
 // kNotFound, kConflict for a bundle that exists, the store's refusal naming the file) leaves
 // the corpus unchanged.
 LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const std::filesystem::path& templateFile,

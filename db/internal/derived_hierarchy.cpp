@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <unordered_map>
 
 namespace prosodb::db::internal {
 
@@ -53,10 +54,10 @@ DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def, const schema::
     };
 
     DerivedHierarchy out;
+    out.times.resize(annotation.items.size());
     for (std::size_t i = 0; i < annotation.items.size(); ++i) {
         const auto& below = visit(i);
-        const std::int64_t id = annotation.items[i].localId;
-        for (std::size_t d : below) out.dominance.emplace_back(id, annotation.items[d].localId);
+        for (std::size_t d : below) out.dominance.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(d));
         if (type[i] != LevelType::kItem) continue;
         Span segments;
         Span events;
@@ -69,7 +70,7 @@ DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def, const schema::
             }
         }
         const Span& span = segments.start ? segments : events;
-        if (span.start) out.times[id] = {*span.start, *span.end};
+        if (span.start) out.times[i] = std::pair{*span.start, *span.end};
     }
     return out;
 }

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -12,12 +11,16 @@
 
 namespace prosodb::db::internal {
 
+// Items are named by their index in annotation.items, so that a writer that inserts them in
+// that order maps an index to its row without a lookup by local id.
 struct DerivedHierarchy {
-    // Every (ancestor, descendant) pair of local ids joined by a chain of links.
-    std::vector<std::pair<std::int64_t, std::int64_t>> dominance;
-    // For ITEM-level items with timed descendants: first sample and emuR's sample_end
-    // (start + duration of the latest SEGMENT descendant; EVENT points when no SEGMENT).
-    std::unordered_map<std::int64_t, std::pair<std::int64_t, std::int64_t>> times;
+    // Every (ancestor, descendant) pair of item indexes joined by a chain of links, sorted by
+    // ancestor, then descendant (the order of the dominance table's primary key).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> dominance;
+    // One per item: for ITEM-level items with timed descendants, first sample and emuR's
+    // sample_end (start + duration of the latest SEGMENT descendant; EVENT points when no
+    // SEGMENT); nullopt otherwise.
+    std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>> times;
 };
 
 // Computed in memory from a validated annotation (links form no cycle, ids exist).

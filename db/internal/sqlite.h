@@ -41,10 +41,15 @@ public:
     void rollbackLevel() noexcept;
     int depth() const { return m_depth; }
 
+    // Set by BulkLoad while foreign keys (and so ON DELETE CASCADE) are off.
+    void setBulk(bool bulk) { m_bulk = bulk; }
+    bool bulk() const { return m_bulk; }
+
 private:
     sqlite3* m_db = nullptr;
     std::string m_label;
     int m_depth = 0;
+    bool m_bulk = false;
 };
 
 // A prepared statement. Bind indexes are 1-based as in SQLite; column indexes 0-based.

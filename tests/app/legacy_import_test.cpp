@@ -17,6 +17,7 @@
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
+#include "db/track_store.h"
 #include "importers/lab_file.h"
 #include "schema/error.h"
 #include "tests/support/cli_runner.h"
@@ -129,6 +130,34 @@ TEST_F(LegacyImportTest, AeLegacyFilesGiveTheIssuesCountsAnd785Links) {
     EXPECT_EQ(s_summary.droppedLinks, 3165u);  // Legacy EMU lists every dominated item (counted with a separate script).
     EXPECT_TRUE(s_summary.hierarchyReplaced);
     EXPECT_TRUE(s_summary.bundlesWithoutHlb.empty());
+}
+
+TEST_F(LegacyImportTest, AeLegacyTrackLinesGiveTheEmuDbsTracksValueForValue) {
+    requireAe();
+    db::Corpus legacy = db::Corpus::open(legacyFile(), db::OpenMode::kReadOnly);
+    db::Corpus emu = db::Corpus::open(emuFile(), db::OpenMode::kReadOnly);
+    std::map<std::string, schema::RowId> legacyBundles;
+    for (const schema::Bundle& b : legacy.sessions().bundles()) legacyBundles[b.name] = b.id;
+    std::size_t compared = 0;
+    for (const schema::Bundle& b : emu.sessions().bundles()) {
+        ASSERT_TRUE(legacyBundles.count(b.name)) << b.name;
+        const auto emuTracks = emu.tracks().list(b.id);
+        ASSERT_EQ(legacy.tracks().list(legacyBundles[b.name]).size(), emuTracks.size()) << b.name;
+        for (const db::TrackSummary& summary : emuTracks) {
+            const auto want = emu.tracks().find(b.id, summary.name);
+            const auto got = legacy.tracks().find(legacyBundles[b.name], summary.name);
+            ASSERT_TRUE(got) << b.name << " has no track " << summary.name;
+            EXPECT_EQ(got->columns, want->columns);
+            EXPECT_EQ(got->frameRate, want->frameRate);
+            EXPECT_EQ(got->startTime, want->startTime);
+            EXPECT_EQ(got->valueType, want->valueType);
+            EXPECT_EQ(got->settings, want->settings);
+            EXPECT_EQ(got->values, want->values) << b.name << " " << summary.name;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 35u);  // 5 per bundle: the columns of its .dft and .fms files.
+    EXPECT_EQ(s_summary.tracks, 35u);
 }
 
 TEST_F(LegacyImportTest, AeLegacyHierarchyDefinitionsEqualTheEmuDbs) {

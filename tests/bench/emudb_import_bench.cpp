@@ -67,7 +67,7 @@ void BM_ImportAeCopies(benchmark::State& state) {
     }
 }
 // 143 copies (1,001 bundles) for profiling; 1,430 copies is the figure.
-BENCHMARK(BM_ImportAeCopies)->Arg(143)->Arg(kCopies)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ImportAeCopies)->Arg(143)->Arg(kCopies)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_ReadAeCopiesAnnotationsOnly(benchmark::State& state) {
     if (!haveAe(state)) return;
