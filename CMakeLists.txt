@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PROSODB_WERROR "Treat compiler warnings as errors" OFF)
 option(PROSODB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PROSODB_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(PROSODB_BUILD_BENCHMARKS "Build the benchmarks (with the tests)" ON)
 option(PROSODB_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 add_library(prosodb_warnings INTERFACE)
@@ -25,6 +26,9 @@ if(PROSODB_FUZZ)
 endif()
 if(PROSODB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # With the sanitizers at -O1, g++ 12 reports false maybe-uninitialized reads inside std::regex's
+  # std::function members; the release build keeps the warning (as an error).
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

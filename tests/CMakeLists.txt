@@ -13,6 +13,7 @@ target_compile_definitions(prosodb_test_support PUBLIC
 
 function(prosodb_layer_tests layer)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  list(FILTER sources EXCLUDE REGEX "/app/demo_test\\.cpp$")
   if(NOT sources)
     return()
   endif()
@@ -31,6 +32,14 @@ prosodb_layer_tests(app prosodb::pipeline nlohmann_json::nlohmann_json)
 if(TARGET app_tests)
   add_dependencies(app_tests prosodb)
 endif()
+# The demo's tests read one shared demo run, so they run in one process (one ctest test), not one
+# process per test as gtest_discover_tests would, which would run the whole demo once per test.
+add_executable(demo_tests app/demo_test.cpp)
+target_link_libraries(demo_tests PRIVATE prosodb::pipeline nlohmann_json::nlohmann_json prosodb_test_support
+                      GTest::gtest_main fmt::fmt prosodb_warnings)
+add_dependencies(demo_tests prosodb)
+add_test(NAME DemoTest COMMAND demo_tests)
+set_tests_properties(DemoTest PROPERTIES LABELS app)
 
 if(TARGET prosodb_studio_lib)
   prosodb_layer_tests(studio prosodb_studio_lib)
@@ -39,4 +48,6 @@ if(TARGET prosodb_charts)
   prosodb_layer_tests(charts prosodb::charts)
 endif()
 
-add_subdirectory(bench)
+if(PROSODB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -25,8 +25,8 @@ std::string readText(const std::filesystem::path& file) {
     return s.str();
 }
 
-// One demo for the suite: five prompts (marry, judgment, later, about, become: AH0 and AH1
-// both occur) in a normal and a loud session.
+// One demo for the suite, whose tests run in one process (tests/CMakeLists.txt): five prompts
+// (marry, judgment, later, about, become: AH0 and AH1 both occur) in a normal and a loud session.
 class DemoTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
@@ -110,16 +110,21 @@ TEST_F(DemoTest, TheReportHasAVisemeLibraryPerPhonemeAndStressAndItsEvaluationPe
 }
 
 TEST_F(DemoTest, RunningAgainReplacesThePreviousDemo) {
-    const auto again = runCli({"demo", dir().string(), "--items", "1", "--sessions", "soft", "--no-studio"});
+    const auto other = *s_dir / "again";
+    const auto first = runCli({"demo", other.string(), "--items", "1", "--sessions", "normal_1", "--no-studio"});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const auto again = runCli({"demo", other.string(), "--items", "1", "--sessions", "soft", "--no-studio"});
     ASSERT_EQ(again.exitCode, 0) << again.err;
-    const json i = info();
+    const json i = json::parse(runCli({"info", (other / "demo.prosodb").string(), "--format", "json"}).out);
     ASSERT_EQ(i["sessions"].size(), 1u);
     EXPECT_EQ(i["sessions"][0]["condition"], "soft");
-    // The suite's other tests read the first demo: put it back.
-    s_run = runCli({"demo", dir().string(), "--items", "5", "--sessions", "normal_1,loud", "--no-studio"});
 }
 
 TEST_F(DemoTest, ALargeCorpusHasTheAskedNumberOfBundles) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "skipped under AddressSanitizer, where 75 demo bundles take minutes; the release suite runs it "
+                    "(the small demo covers the same code under the sanitizers)";
+#endif
     const auto big = *s_dir / "big";
     const auto r = runCli({"demo", big.string(), "--bundles", "75", "--seed", "2", "--no-studio"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
