@@ -278,6 +278,8 @@ TEST_F(BoundaryEditorTest, AHiddenHistoryDockReadsTheLogWhenShown) {
 
 // The studio's edits and the CLI's with the same samples leave the two copies alike.
 TEST_F(BoundaryEditorTest, TheSameEditsByTheCliGiveTheSameCorpus) {
+    // studio_tests does not depend on the CLI target, so a build of it alone lacks the program.
+    if (!fs::exists(PROSODB_CLI)) GTEST_SKIP() << "needs the prosodb program, " << PROSODB_CLI << ", which is not built";
     const fs::path twin = corpus.string() + ".cli.prosodb";
     fs::copy_file(testing::aeCorpus(), twin, fs::copy_options::overwrite_existing);
     drag(tier("Phonetic"), boundarySeconds(kVStart), 40);
