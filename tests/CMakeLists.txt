@@ -43,6 +43,7 @@ set_tests_properties(DemoTest PROPERTIES LABELS app)
 
 if(TARGET prosodb_studio_lib)
   prosodb_layer_tests(studio prosodb_studio_lib)
+  add_dependencies(studio_tests prosodb)  # The CLI-parity tests run the prosodb program.
 endif()
 if(TARGET prosodb_charts)
   prosodb_layer_tests(charts prosodb::charts)
