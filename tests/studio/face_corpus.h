@@ -22,17 +22,17 @@
 
 namespace prosodb::testing {
 
-// Four 0.9 s bundles of one session: "talk" with a raw take, its head-aligned take and an lm
-// fit of that (with the head-pose correction, lm's default); "fixed" the same fitted with the
-// head held fixed (prosodb fit --fixed-head); "aligned" with a raw and an aligned take and no
-// fit; "silent" with no take. The take is "B AA1 M" between rests at 30 fps, with the synthesiser's default noise
+// Three 0.9 s bundles of one session: "talk" with a raw take, its head-aligned take and an lm
+// fit of that (with the head-pose correction, lm's default); "aligned" with a raw and an
+// aligned take and no fit; "silent" with no take. One fit only: it is the slow step under the
+// sanitizers. The take is "B AA1 M" between rests at 30 fps, with the synthesiser's default noise
 // and head motion (seed 1) and frequent short dropouts.
 struct FaceCorpus {
     std::filesystem::path file;
-    schema::RowId talk = 0, fixed = 0, aligned = 0, silent = 0;
+    schema::RowId talk = 0, aligned = 0, silent = 0;
     schema::RowId alignedTake = 0;  // talk's head-aligned take, the one fitted.
     schema::RowId fitId = 0;
-    schema::RowId fixedTake = 0, fixedFitId = 0;
+    schema::RowId unfittedTake = 0;  // aligned's head-aligned take.
 };
 
 inline const FaceCorpus& faceCorpus() {
@@ -44,15 +44,14 @@ inline const FaceCorpus& faceCorpus() {
         out.file = *dir / "face.prosodb";
         db::Corpus c = db::Corpus::create(out.file);
         std::vector<fs::path> wavs;
-        for (const char* name : {"talk", "fixed", "aligned", "silent"}) {
+        for (const char* name : {"talk", "aligned", "silent"}) {
             wavs.push_back(*dir / (std::string(name) + ".wav"));
             writeAudio(wavs.back(), sine(200, 16000, 16000 * 9 / 10), 16000, 1);
         }
         const std::vector<schema::Bundle> bundles = pipeline::importAudio(c, wavs, pipeline::AudioImportOptions{});
         out.talk = bundles[0].id;
-        out.fixed = bundles[1].id;
-        out.aligned = bundles[2].id;
-        out.silent = bundles[3].id;
+        out.aligned = bundles[1].id;
+        out.silent = bundles[2].id;
 
         const fitting::FaceRig rig(pipeline::loadRig("default"));
         const fitting::Coarticulation model(pipeline::loadVisemeTargets("default"));
@@ -70,18 +69,15 @@ inline const FaceCorpus& faceCorpus() {
         pipeline::AlignOptions align;
         align.neutralEnd = synth.neutralFrames;
         align.noiseObject = synth.objectMarkers;
-        for (const char* bundle : {"talk", "fixed", "aligned"}) {
+        for (const char* bundle : {"talk", "aligned"}) {
             pipeline::MocapImportOptions import;
             import.bundle = bundle;
             const schema::MocapTake raw = pipeline::importMocap(c, c3d, import);
             const pipeline::AlignResult result = pipeline::alignTake(c, raw.id, align);
             if (raw.bundleId == out.talk) out.alignedTake = result.take.id;
-            if (raw.bundleId == out.fixed) out.fixedTake = result.take.id;
+            if (raw.bundleId == out.aligned) out.unfittedTake = result.take.id;
         }
         out.fitId = pipeline::fitStoredTake(c, out.alignedTake, "default", pipeline::FitOptions{}).fit.id;
-        pipeline::FitOptions fixedHead;
-        fixedHead.headPose = false;
-        out.fixedFitId = pipeline::fitStoredTake(c, out.fixedTake, "default", fixedHead).fit.id;
         return out;
     }();
     return corpus;

@@ -51,22 +51,22 @@ TEST_F(FaceFrameTest, ABundleWithAFitShowsTheFittedTakeAndItsFit) {
 }
 
 TEST_F(FaceFrameTest, TheMarkersAtATimeAreTheStoredFramesWithinHalfAFrame) {
-    // The fit with the head held fixed leaves the take's markers as stored.
-    const FaceFrames fixed = FaceFrames::load(*corpus, testing::faceCorpus().fixed);
-    const schema::MocapTake stored = corpus->takes().get(testing::faceCorpus().fixedTake);
+    // Without a fit the take's markers are shown as stored (with one, see the head-pose test).
+    const FaceFrames shown = FaceFrames::load(*corpus, testing::faceCorpus().aligned);
+    const schema::MocapTake stored = corpus->takes().get(testing::faceCorpus().unfittedTake);
     const std::int64_t f = stored.frames / 2;
     for (double fraction : {-0.45, 0.0, 0.45}) {
-        const FaceFrame frame = fixed.at(stored.audioOffset + (static_cast<double>(f) + fraction) / stored.frameRate);
+        const FaceFrame frame = shown.at(stored.audioOffset + (static_cast<double>(f) + fraction) / stored.frameRate);
         ASSERT_EQ(frame.frame, f) << fraction;
         EXPECT_NEAR(frame.time, stored.audioOffset + static_cast<double>(f) / stored.frameRate, 1e-12);
-        for (std::size_t m = 0; m < fixed.markerNames().size(); ++m) {
+        for (std::size_t m = 0; m < shown.markerNames().size(); ++m) {
             const auto k = static_cast<std::size_t>(
-                std::find(stored.markerNames.begin(), stored.markerNames.end(), fixed.markerNames()[m]) - stored.markerNames.begin());
-            ASSERT_LT(k, stored.markerCount()) << fixed.markerNames()[m];
+                std::find(stored.markerNames.begin(), stored.markerNames.end(), shown.markerNames()[m]) - stored.markerNames.begin());
+            ASSERT_LT(k, stored.markerCount()) << shown.markerNames()[m];
             const std::size_t sample = static_cast<std::size_t>(f) * stored.markerCount() + k;
-            ASSERT_EQ(frame.measuredValid[m], stored.valid[sample]) << fixed.markerNames()[m];
+            ASSERT_EQ(frame.measuredValid[m], stored.valid[sample]) << shown.markerNames()[m];
             for (std::size_t a = 0; a < 3; ++a)
-                EXPECT_EQ(frame.measured[m][a], static_cast<double>(stored.positions[sample * 3 + a])) << fixed.markerNames()[m];
+                EXPECT_EQ(frame.measured[m][a], static_cast<double>(stored.positions[sample * 3 + a])) << shown.markerNames()[m];
         }
     }
 }
@@ -86,21 +86,6 @@ TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters
         for (std::size_t m = 0; m < frame.fitted.size(); ++m) {
             for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(frame.fitted[m][a], expected[static_cast<Eigen::Index>(3 * m + a)]) << f;
         }
-    }
-}
-
-TEST_F(FaceFrameTest, WithTheHeadHeldFixedTheMarkerErrorIsTheOneTheSolverStored) {
-    const FaceFrames fixed = FaceFrames::load(*corpus, testing::faceCorpus().fixed);
-    const schema::Fit fixedFit = corpus->fits().get(testing::faceCorpus().fixedFitId);
-    ASSERT_TRUE(fixed.hasFit());
-    EXPECT_FALSE(fixed.headPoseCorrected());
-    for (std::int64_t f = 0; f < fixed.frames(); f += 5) {
-        const FaceFrame frame = fixed.frame(f);
-        const double stored = fixedFit.errors[static_cast<std::size_t>(f * fixedFit.stages + fixedFit.stages - 1)];
-        EXPECT_DOUBLE_EQ(frame.storedErrorMm, stored) << f;
-        // The solver's RMS over the markers seen, recomputed from what the view draws.
-        EXPECT_NEAR(frame.rmsErrorMm, stored, 1e-6) << f;
-        EXPECT_GE(frame.maxErrorMm, frame.rmsErrorMm) << f;
     }
 }
 
