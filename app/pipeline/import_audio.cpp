@@ -9,8 +9,6 @@
 #include "app/pipeline/media_check.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
-#include "importers/audio_file.h"
-#include "importers/file_hash.h"
 #include "schema/error.h"
 
 namespace prosodb::pipeline {
@@ -28,25 +26,10 @@ struct Prepared {
 };
 
 Prepared prepare(const fs::path& file, const fs::path& root, bool embed) {
-    const schema::AudioInfo info = importers::readAudioInfo(file);
     Prepared p;
     p.file = file;
-    schema::Bundle& b = p.bundle;
-    b.name = file.stem().string();
-    b.sampleRate = info.sampleRate;
-    b.samples = info.frames;
-    b.channels = info.channels;
-    b.media.format = info.format;
-    b.media.embedded = embed;
-    if (embed) {
-        p.bytes = importers::readFileBytes(file);
-        b.media.size = static_cast<std::int64_t>(p.bytes.size());
-        b.media.sha256 = importers::sha256(p.bytes);
-    } else {
-        b.media.size = static_cast<std::int64_t>(fs::file_size(file));
-        b.media.sha256 = importers::sha256File(file);
-        b.media.path = corpusMediaPath(file, root);
-    }
+    p.bundle = bundleFromMedia(file, root, embed, p.bytes);
+    p.bundle.name = file.stem().string();
     return p;
 }
 
