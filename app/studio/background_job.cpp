@@ -1,6 +1,7 @@
 // app/studio/background_job.cpp: the worker thread and its hand-back to the UI thread.
 #include "app/studio/background_job.h"
 
+#include <QCoreApplication>
 #include <QThread>
 
 #include "schema/error.h"
@@ -55,5 +56,11 @@ void BackgroundJob::cancel() {
 }
 
 bool BackgroundJob::wait(int timeoutMs) { return !m_thread || m_thread->wait(QDeadlineTimer(timeoutMs)); }
+
+bool BackgroundJob::waitAndDeliver(int timeoutMs, QObject* receiver) {
+    if (!wait(timeoutMs)) return false;
+    QCoreApplication::sendPostedEvents(receiver);
+    return true;
+}
 
 }  // namespace prosodb::studio

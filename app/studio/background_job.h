@@ -38,6 +38,9 @@ public:
     const QString& title() const { return m_title; }
     // Blocks until the running job ends (for tests and shutdown); true when it did in time.
     bool wait(int timeoutMs);
+    // wait(), then delivers the finished() signal queued to `receiver`'s thread, so that its slot
+    // has run on return; true when the job ended in time.
+    bool waitAndDeliver(int timeoutMs, QObject* receiver);
 
 signals:
     void progress(int done, int total, const QString& what);

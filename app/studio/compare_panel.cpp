@@ -1,7 +1,6 @@
 // app/studio/compare_panel.cpp: the compare view's controls, its background run and its exports.
 #include "app/studio/compare_panel.h"
 
-#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -333,12 +332,7 @@ bool ComparePanel::run() {
 
 bool ComparePanel::running() const { return m_job->running(); }
 
-bool ComparePanel::waitForResult(int timeoutMs) {
-    if (!m_job->wait(timeoutMs)) return false;
-    // finished() is queued to this thread: deliver it.
-    QCoreApplication::sendPostedEvents(this);
-    return true;
-}
+bool ComparePanel::waitForResult(int timeoutMs) { return m_job->waitAndDeliver(timeoutMs, this); }
 
 QString ComparePanel::statusText() const { return m_status->text(); }
 

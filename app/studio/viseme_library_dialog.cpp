@@ -3,7 +3,6 @@
 #include "app/studio/viseme_library_dialog.h"
 
 #include <QComboBox>
-#include <QCoreApplication>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -169,11 +168,7 @@ bool VisemeLibraryDialog::build() {
     return true;
 }
 
-bool VisemeLibraryDialog::waitForResult(int timeoutMs) {
-    if (!m_job->wait(timeoutMs)) return false;
-    QCoreApplication::sendPostedEvents(this);
-    return true;
-}
+bool VisemeLibraryDialog::waitForResult(int timeoutMs) { return m_job->waitAndDeliver(timeoutMs, this); }
 
 QString VisemeLibraryDialog::statusText() const { return m_status->text(); }
 
