@@ -62,6 +62,10 @@ namespace {
 // commits. The page cache (64 MiB) keeps large imports off the disk until commit.
 constexpr const char* kConnectionPragmas = "PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;";
 
+// 16 KiB pages instead of SQLite's 4 KiB: the item table's b-tree is one level shallower, and a
+// query's seeks by item id (one per hit) were a quarter of a label query's time (docs/benchmarks.md).
+constexpr int kPageSize = 16384;
+
 std::string newUuid() {
     std::random_device device;
     std::mt19937_64 random((static_cast<std::uint64_t>(device()) << 32) ^ device());
@@ -132,6 +136,8 @@ Corpus Corpus::create(const fs::path& path, const CreateOptions& options) {
     try {
         auto impl = std::make_unique<Impl>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
         internal::Database& db = impl->db;
+        // Set before the first table: a file keeps the page size it was created with.
+        db.exec(fmt::format("PRAGMA page_size = {}", kPageSize));
         db.exec("PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
         db.exec(kConnectionPragmas);
         db.exec(fmt::format("PRAGMA application_id = {}", kApplicationId));

@@ -9,11 +9,13 @@
 #include <fmt/format.h>
 
 #include "app/pipeline/import_emudb.h"
+#include "db/bulk_load.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
 #include "schema/error.h"
+#include "schema/migrations.h"
 #include "tests/support/temp_dir.h"
 
 namespace prosodb::testing {
@@ -39,16 +41,18 @@ inline constexpr AeCopiesQuery kAeCopiesQueries[] = {
 };
 
 // The corpus is cached under the system's temporary folder between runs (and programs), since
-// writing it takes about half a minute; it is rebuilt when missing or of the wrong size.
+// writing it takes a quarter of a minute; it is rebuilt when missing, of the wrong size or of an
+// older schema. The name says its page size (16 KiB since db/corpus.cpp chose it).
 inline std::filesystem::path aeCopiesCachePath() {
-    return std::filesystem::temp_directory_path() / fmt::format("prosodb-eql-bench-ae{}.prosodb", kAeCopies);
+    return std::filesystem::temp_directory_path() / fmt::format("prosodb-eql-bench-ae{}-p16k.prosodb", kAeCopies);
 }
 
 inline bool aeCopiesComplete(const std::filesystem::path& path) {
     if (!std::filesystem::exists(path)) return false;
     try {
         db::Corpus corpus = db::Corpus::open(path, db::OpenMode::kReadOnly);
-        return corpus.sessions().bundles().size() == static_cast<std::size_t>(kAeCopies) * 7;
+        return corpus.meta().schemaVersion == schema::currentSchemaVersion() &&
+               corpus.sessions().bundles().size() == static_cast<std::size_t>(kAeCopies) * 7;
     } catch (const schema::Error&) {
         return false;
     }
@@ -73,7 +77,8 @@ inline void buildAeCopies(const std::filesystem::path& path) {
         db::CreateOptions create;
         create.hierarchy = source.hierarchy().definitions();
         db::Corpus corpus = db::Corpus::create(part, create);
-        db::Transaction t = corpus.transaction();
+        // As `prosodb import emudb` writes it: one bulk load, the indexes sorted once at the end.
+        db::BulkLoad t = corpus.bulkLoad();
         for (int c = 0; c < kAeCopies; ++c) {
             schema::Session session;
             session.name = fmt::format("{:04}", c);
