@@ -121,13 +121,13 @@ schema::MocapTake TakeStore::get(RowId id) const {
 std::vector<TakeSummary> TakeStore::list(std::optional<RowId> bundleId) const {
     Statement q(m_db,
                 "SELECT id, bundle_id, name, derivation, frame_rate, frames, "
-                "json_array_length(marker_names), audio_offset FROM mocap_take "
+                "json_array_length(marker_names), audio_offset, source_take_id, settings FROM mocap_take "
                 "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY bundle_id, id");
     q.bind(1, bundleId);
     std::vector<TakeSummary> out;
     while (q.step()) {
         out.push_back({q.int64(0), q.int64(1), q.text(2), q.text(3), q.real(4), q.int64(5),
-                       static_cast<std::size_t>(q.int64(6)), q.real(7)});
+                       static_cast<std::size_t>(q.int64(6)), q.real(7), q.optInt64(8), q.text(9)});
     }
     return out;
 }

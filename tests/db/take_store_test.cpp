@@ -60,6 +60,23 @@ TEST_F(TakeStoreTest, DerivedTakeKeepsItsSourceTransformsAndResiduals) {
     EXPECT_TRUE(corpus->takes().list().empty());
 }
 
+TEST_F(TakeStoreTest, ListingGivesEachTakesSourceAndSettings) {
+    schema::MocapTake raw = take(2);
+    raw.settings = R"({"synthetic":"SYNTHETIC: test"})";
+    const auto rawId = corpus->takes().add(raw);
+    schema::MocapTake aligned = take(2);
+    aligned.name = "aligned";
+    aligned.sourceTakeId = rawId;
+    aligned.derivation = "head-aligned";
+    corpus->takes().add(aligned);
+    const auto list = corpus->takes().list(bundleId);
+    ASSERT_EQ(list.size(), 2u);
+    EXPECT_FALSE(list[0].sourceTakeId);
+    EXPECT_EQ(list[0].settings, raw.settings);
+    EXPECT_EQ(list[1].sourceTakeId, rawId);
+    EXPECT_EQ(list[1].settings, "{}");
+}
+
 TEST_F(TakeStoreTest, PositionsThatDoNotMatchTheShapeAreRefused) {
     schema::MocapTake t = take();
     t.positions.pop_back();
