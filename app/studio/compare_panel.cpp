@@ -28,6 +28,7 @@
 #include "app/charts/comparison_view.h"
 #include "app/studio/background_job.h"
 #include "app/studio/compare_panel_table.h"
+#include "app/studio/synthetic_banner.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
 #include "db/track_store.h"
@@ -69,6 +70,22 @@ QStringList checkNames(QListWidget* list, const QStringList& names) {
         unknown.removeAll(item->text());
     }
     return unknown;
+}
+
+// The figure marked where it shows what came from synthetic takes: its title, the panels of
+// those curves (the first panels, one per curve) and the bar panels holding those measures.
+void markSynthetic(charts::ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic) {
+    markFigureSynthetic(figure);
+    const auto has = [](const std::vector<std::string>& names, const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+        bool marked = false;
+        if (i < c.curves.size()) marked = has(synthetic.curves, c.curves[i].track);
+        else if (const auto* bars = std::get_if<charts::BarPanel>(&figure.panels[i]))
+            marked = std::any_of(bars->categories.begin(), bars->categories.end(), [&](const std::string& m) { return has(synthetic.measures, m); });
+        if (marked) markPanelSynthetic(figure.panels[i]);
+    }
 }
 
 QListWidget* choiceList() {
@@ -221,6 +238,7 @@ bool ComparePanel::setCorpus(const std::filesystem::path& file) {
     m_job->cancel();
     m_pending.reset();
     m_result.reset();
+    m_synthetic.reset();
     m_view->clear();
     m_table->setComparison({});
     m_summary->clear();
@@ -318,10 +336,12 @@ bool ComparePanel::run() {
         m_status->setText(refusal);
         return false;
     }
-    auto slot = std::make_shared<std::optional<pipeline::Comparison>>();
+    auto slot = std::make_shared<std::optional<CompareRun>>();
     const std::filesystem::path corpus = m_corpus;
     m_job->start(tr("Compare"), [slot, corpus, groups, options](const JobProgress&) {
-        *slot = pipeline::compareGroups(corpus, groups, options);
+        CompareRun run{pipeline::compareGroups(corpus, groups, options), std::nullopt};
+        run.synthetic = pipeline::syntheticPartOf(corpus, groups, options, run.comparison);
+        *slot = std::move(run);
         return QString();
     });
     m_pending = slot;
@@ -338,7 +358,7 @@ QString ComparePanel::statusText() const { return m_status->text(); }
 
 void ComparePanel::jobFinished(bool ok, const QString& message) {
     m_run->setEnabled(true);
-    const std::shared_ptr<std::optional<pipeline::Comparison>> slot = std::exchange(m_pending, nullptr);
+    const std::shared_ptr<std::optional<CompareRun>> slot = std::exchange(m_pending, nullptr);
     if (!slot) return;  // A run for a corpus no longer shown.
     if (!ok || !*slot) {
         m_status->setText(tr("Comparison failed: %1").arg(message));
@@ -349,9 +369,12 @@ void ComparePanel::jobFinished(bool ok, const QString& message) {
     emit finished(true);
 }
 
-void ComparePanel::showComparison(pipeline::Comparison comparison) {
+void ComparePanel::showComparison(CompareRun run) {
+    pipeline::Comparison& comparison = run.comparison;
     charts::ComparisonFigure figure = charts::comparisonFigure(comparison);
     if (figure.panels.size() > kWidePanels) figure.columns = 4;
+    if (run.synthetic) markSynthetic(figure, comparison, *run.synthetic);
+    m_synthetic = std::move(run.synthetic);
     QStringList summary;
     QStringList empty;
     for (const pipeline::GroupSummary& g : comparison.groups) {

@@ -1,7 +1,8 @@
 // app/studio/compare_panel.h: the compare view: two or more EQL queries side by side, with a
 // choice of tracks (curves) and measures (bars), the comparison run off the UI thread, the
 // curves as mean ± sd bands and the measures as bars with error bars (app/charts), the
-// statistics table, and export of each chart to PNG/SVG and of the table to CSV.
+// statistics table, and export of each chart to PNG/SVG and of the table to CSV. Curves and
+// measures read from synthetic motion capture are marked so on screen and in the exports.
 #pragma once
 
 #include <QStringList>
@@ -14,6 +15,7 @@
 
 #include "app/charts/plot_file.h"
 #include "app/pipeline/group_comparison.h"
+#include "app/pipeline/synthetic_mark.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -53,6 +55,12 @@ struct CompareChoices {
 // means and peaks of f0 and intensity, and every parameter at its midpoint (seven panels with
 // the three curves, which two rows hold). Throws the corpus's schema::Error when it cannot be opened.
 CompareChoices compareChoices(const std::filesystem::path& corpusFile);
+
+// What a run of the compare view gives.
+struct CompareRun {
+    pipeline::Comparison comparison;
+    std::optional<pipeline::SyntheticComparison> synthetic;  // pipeline::syntheticPartOf.
+};
 
 class ComparePanel : public QWidget {
     Q_OBJECT
@@ -96,6 +104,11 @@ public:
     bool hasResult() const { return m_result.has_value(); }
     // The comparison shown; only with hasResult().
     const pipeline::Comparison& comparison() const { return *m_result; }
+    // What of the comparison shown comes from synthetic takes; nullopt when nothing does.
+    // Then the figure's title (and so its export) says "SYNTHETIC motion capture"
+    // (synthetic_banner.h), and so do the titles of the panels of those curves and measures
+    // (and so their exports alone).
+    const std::optional<pipeline::SyntheticComparison>& synthetic() const { return m_synthetic; }
     charts::ComparisonView* view() const { return m_view; }
     ComparisonTableModel* table() const { return m_table; }
     QString statusText() const;
@@ -113,15 +126,16 @@ signals:
 
 private:
     void jobFinished(bool ok, const QString& message);
-    void showComparison(pipeline::Comparison comparison);
+    void showComparison(CompareRun run);
     void rebuildExportMenu();
     void chooseChartFile(int index);
     void chooseTableFile();
 
     std::filesystem::path m_corpus;
     BackgroundJob* m_job;
-    std::shared_ptr<std::optional<pipeline::Comparison>> m_pending;
+    std::shared_ptr<std::optional<CompareRun>> m_pending;
     std::optional<pipeline::Comparison> m_result;
+    std::optional<pipeline::SyntheticComparison> m_synthetic;
     QVBoxLayout* m_groupRows;
     QListWidget* m_tracks;
     QListWidget* m_measures;

@@ -79,6 +79,10 @@ public:
     const std::string& takeDescription() const { return m_takeDescription; }
     // "fit 12 (lm), rig default"; empty without a fit.
     const std::string& fitDescription() const { return m_fitDescription; }
+    // The synthesis note of what is shown (the fit's, else its take's or a source take's:
+    // pipeline/synthetic_mark.h); empty for a capture and without a take.
+    const std::string& syntheticNote() const { return m_syntheticNote; }
+    bool synthetic() const { return !m_syntheticNote.empty(); }
 
     const std::vector<std::string>& markerNames() const { return m_names; }
     // The rig's bounds of parameter k (0 ≤ k < 19); [0, 1] without a fit.
@@ -114,6 +118,7 @@ private:
     std::string m_takeName;
     std::string m_takeDescription;
     std::string m_fitDescription;
+    std::string m_syntheticNote;
     std::vector<std::string> m_names;
     std::int64_t m_frames = 0;
     double m_frameRate = 120.0;

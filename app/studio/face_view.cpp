@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/synthetic_banner.h"
 #include "app/studio/time_axis.h"
 #include "fitting/rig_definition.h"
 #include "schema/error.h"
@@ -270,10 +271,29 @@ QString FaceView::caption() const {
     return lines.join(u'\n');
 }
 
+QString FaceView::syntheticBanner() const {
+    return m_error.isEmpty() && m_frames.synthetic() ? syntheticBannerText(m_frames.syntheticNote()) : QString();
+}
+
 void FaceView::paintEvent(QPaintEvent*) {
     QPainter p(this);
-    const QRectF all = QRectF(rect()).adjusted(kMargin, kMargin, -kMargin, -kMargin);
+    QRectF all = QRectF(rect()).adjusted(kMargin, kMargin, -kMargin, -kMargin);
     const QFontMetricsF metrics(font());
+    if (const QString banner = syntheticBanner(); !banner.isEmpty()) {
+        QFont bold = font();
+        bold.setBold(true);
+        const int flags = Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap;
+        const QRectF text = QFontMetricsF(bold).boundingRect(all.adjusted(6, 0, -6, 0), flags, banner);
+        const QRectF band(all.left(), all.top(), all.width(), text.height() + 8);
+        p.setPen(kSyntheticBorder);
+        p.setBrush(kSyntheticBackground);
+        p.drawRect(band);
+        p.setFont(bold);
+        p.setPen(Qt::black);
+        p.drawText(band.adjusted(6, 0, -6, 0), flags, banner);
+        p.setFont(font());
+        all.setTop(band.bottom() + kMargin);
+    }
     const QString text = caption();
     const QRectF captionRect(all.left(), all.top(), all.width(), metrics.height() * (text.count(u'\n') + 1) + 4);
     p.setPen(palette().color(QPalette::WindowText));

@@ -19,7 +19,9 @@ class TimeAxis;
 // y up: the speaker's left side) on the right. Both panels of a row share one scale. Measured
 // markers are filled dots, the fitted rig's virtual markers hollow squares; the mouth outline
 // joins the lip markers of mouthOutlineMarkers() for each (broken where a marker is unseen).
-// The text above gives the take, the fit, the frame and the marker error there.
+// The text above gives the take, the fit, the frame and the marker error there; above it, a
+// take made by prosodb synth-mocap (or aligned or fitted from one) gets a yellow banner saying
+// "SYNTHETIC motion capture".
 class FaceView : public QWidget {
     Q_OBJECT
 public:
@@ -42,6 +44,8 @@ public:
     const FaceFrame& current() const { return m_current; }
     // The line of text above the panels: what is shown, or why nothing is.
     QString caption() const;
+    // The banner's text (synthetic_banner.h), empty when what is shown is not synthetic.
+    QString syntheticBanner() const;
 
     QSize sizeHint() const override { return {480, 760}; }
     QSize minimumSizeHint() const override { return {280, 400}; }

@@ -23,9 +23,11 @@
 #include <utility>
 
 #include "app/charts/comparison_view.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "app/studio/background_job.h"
 #include "app/studio/result_table_model.h"
+#include "app/studio/synthetic_banner.h"
 #include "fitting/rig_definition.h"
 #include "schema/error.h"
 
@@ -44,6 +46,17 @@ QTableWidgetItem* numberItem(double value, int decimals) {
     return item;
 }
 
+// The note of the first of the library's fits that is synthetic (its settings', else its take's).
+std::optional<std::string> librarySyntheticNote(const std::filesystem::path& corpusFile, const pipeline::VisemeLibrary& library) {
+    db::Corpus corpus = db::Corpus::open(corpusFile, db::OpenMode::kReadOnly);
+    const std::vector<db::TakeSummary> takes = corpus.takes().list();
+    for (const pipeline::VisemeFitSource& f : library.fits) {
+        if (auto note = pipeline::settingsSyntheticNote(f.settings)) return note;
+        if (auto note = pipeline::takeSyntheticNote(takes, f.takeId)) return note;
+    }
+    return std::nullopt;
+}
+
 void writeText(const std::filesystem::path& file, const std::string& text) {
     std::ofstream out(file, std::ios::binary);
     if (out) out << text;
@@ -56,7 +69,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
     : QDialog(parent), m_job(new BackgroundJob(this)), m_query(new QLineEdit(QStringLiteral("Phoneme =~ .*"))),
       m_grouping(new QComboBox), m_points(new QSpinBox), m_fit(new QLineEdit), m_build(new QPushButton(tr("Build library"))),
-      m_status(new QLabel), m_groups(new QTableWidget), m_parameter(new QComboBox), m_preview(new charts::ComparisonView),
+      m_status(new QLabel), m_syntheticBanner(makeSyntheticBanner()), m_groups(new QTableWidget), m_parameter(new QComboBox), m_preview(new charts::ComparisonView),
       m_exportJson(new QPushButton(tr("Export JSON…"))), m_exportCsv(new QPushButton(tr("Export CSV…"))) {
     setWindowTitle(tr("Viseme library"));
     for (pipeline::VisemeGrouping g : kGroupings) m_grouping->addItem(QString::fromUtf8(pipeline::visemeGroupingName(g)));
@@ -106,6 +119,7 @@ VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(buttons);
+    layout->addWidget(m_syntheticBanner);
     layout->addWidget(m_status);
     layout->addWidget(split, 1);
     resize(1200, 700);
@@ -125,6 +139,8 @@ void VisemeLibraryDialog::setCorpus(const std::filesystem::path& file) {
     m_job->cancel();
     m_pending.reset();
     m_library.reset();
+    m_synthetic.reset();
+    showSyntheticBanner(m_syntheticBanner, std::nullopt);
     m_groups->setRowCount(0);
     m_preview->clear();
     m_exportJson->setEnabled(false);
@@ -155,11 +171,13 @@ bool VisemeLibraryDialog::build() {
         m_status->setText(m_corpus.empty() ? tr("No corpus is open.") : tr("A library is being built."));
         return false;
     }
-    auto slot = std::make_shared<std::optional<pipeline::VisemeLibrary>>();
+    auto slot = std::make_shared<std::optional<VisemeLibraryRun>>();
     const std::filesystem::path corpus = m_corpus;
     const pipeline::VisemeLibraryOptions options = this->options();
     m_job->start(tr("Viseme library"), [slot, corpus, options](const JobProgress&) {
-        *slot = pipeline::buildVisemeLibrary(corpus, options);
+        VisemeLibraryRun run{pipeline::buildVisemeLibrary(corpus, options), std::nullopt};
+        run.synthetic = librarySyntheticNote(corpus, run.library);
+        *slot = std::move(run);
         return QString();
     });
     m_pending = slot;
@@ -171,6 +189,8 @@ bool VisemeLibraryDialog::build() {
 bool VisemeLibraryDialog::waitForResult(int timeoutMs) { return m_job->waitAndDeliver(timeoutMs, this); }
 
 QString VisemeLibraryDialog::statusText() const { return m_status->text(); }
+
+QString VisemeLibraryDialog::syntheticBanner() const { return m_syntheticBanner->isHidden() ? QString() : m_syntheticBanner->text(); }
 
 void VisemeLibraryDialog::jobFinished(bool ok, const QString& message) {
     m_build->setEnabled(true);
@@ -185,8 +205,10 @@ void VisemeLibraryDialog::jobFinished(bool ok, const QString& message) {
     emit finished(true);
 }
 
-void VisemeLibraryDialog::showLibrary(pipeline::VisemeLibrary library) {
-    m_library = std::move(library);
+void VisemeLibraryDialog::showLibrary(VisemeLibraryRun run) {
+    m_library = std::move(run.library);
+    m_synthetic = std::move(run.synthetic);
+    showSyntheticBanner(m_syntheticBanner, m_synthetic);
     const auto& groups = m_library->groups;
     m_groups->setRowCount(static_cast<int>(groups.size()));
     for (int r = 0; r < static_cast<int>(groups.size()); ++r) {
@@ -251,6 +273,10 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
     charts::ComparisonFigure figure;
     figure.caption = "mean ± 1 sd over the group's hits, in the fitted parameter's unit";
     figure.panels.emplace_back(std::move(panel));
+    if (m_synthetic) {
+        markFigureSynthetic(figure);
+        markPanelSynthetic(figure.panels.front());
+    }
     m_preview->setFigure(figure);
 }
 

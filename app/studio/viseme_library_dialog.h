@@ -1,7 +1,8 @@
 // app/studio/viseme_library_dialog.h: the viseme library dialog: builds a library from the
 // corpus's fitted parameters off the UI thread (grouped by phoneme, phoneme+stress, +condition),
 // lists its groups, previews each group's mean trajectory of a parameter, and exports the JSON
-// and CSV `prosodb visemes` writes.
+// and CSV `prosodb visemes` writes. A library of fits of synthetic takes says so in a banner
+// and in its preview.
 #pragma once
 
 #include <QDialog>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "app/pipeline/viseme_library.h"
@@ -27,6 +29,12 @@ class ComparisonView;
 namespace prosodb::studio {
 
 class BackgroundJob;
+
+// What a build of the dialog gives.
+struct VisemeLibraryRun {
+    pipeline::VisemeLibrary library;
+    std::optional<std::string> synthetic;  // The note of the first of its fits that is synthetic.
+};
 
 class VisemeLibraryDialog : public QDialog {
     Q_OBJECT
@@ -56,6 +64,10 @@ public:
     // midpoint mean.
     QTableWidget* groupsTable() const { return m_groups; }
     charts::ComparisonView* preview() const { return m_preview; }
+    // The banner's text ("SYNTHETIC motion capture …", synthetic_banner.h) when the library
+    // comes from fits of synthetic takes (the preview's title and panel then say it too);
+    // empty otherwise.
+    QString syntheticBanner() const;
     QString statusText() const;
 
     // Shows the mean ± sd trajectory of parameter `parameter` (0…18, k0 OPEN_JAW first) over the
@@ -73,20 +85,22 @@ signals:
 
 private:
     void jobFinished(bool ok, const QString& message);
-    void showLibrary(pipeline::VisemeLibrary library);
+    void showLibrary(VisemeLibraryRun run);
     void updatePreview();
     void chooseFile(bool json);
 
     std::filesystem::path m_corpus;
     BackgroundJob* m_job;
-    std::shared_ptr<std::optional<pipeline::VisemeLibrary>> m_pending;
+    std::shared_ptr<std::optional<VisemeLibraryRun>> m_pending;
     std::optional<pipeline::VisemeLibrary> m_library;
+    std::optional<std::string> m_synthetic;
     QLineEdit* m_query;
     QComboBox* m_grouping;
     QSpinBox* m_points;
     QLineEdit* m_fit;
     QPushButton* m_build;
     QLabel* m_status;
+    QLabel* m_syntheticBanner;
     QTableWidget* m_groups;
     QComboBox* m_parameter;
     charts::ComparisonView* m_preview;

@@ -8,6 +8,7 @@
 
 #include "app/pipeline/rig_file.h"
 #include "app/pipeline/synth_mocap.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
 #include "db/hierarchy_store.h"
@@ -88,6 +89,9 @@ struct VisemeCorpusOptions {
     int repetitions = 1;        // Sessions "s_<condition>", then "s_<condition>_2" ...
     double noiseMm = 0.05;      // Marker noise of the synthesised takes, per axis.
     bool fitted = true;         // Store a (perfect) fit of every take.
+    // Mark the takes synthetic, as importing prosodb synth-mocap's C3D does; unmarked, they stand
+    // for a capture.
+    bool marked = false;
 };
 
 // Builds the corpus: per session and word one 16 kHz bundle "pau word pau" (pau 0.3 s,
@@ -171,6 +175,7 @@ inline void buildVisemeCorpus(const std::filesystem::path& path, const VisemeCor
             pipeline::SynthMocap s = pipeline::synthesiseMocap(rig, model, segments, synth);
             s.take.bundleId = bundleId;
             s.take.name = "synth";
+            if (options.marked) s.take.settings = pipeline::withSyntheticNote("{}", s.description);
             const schema::RowId takeId = corpus.takes().add(s.take);
             if (!options.fitted) continue;
             schema::Fit fit;

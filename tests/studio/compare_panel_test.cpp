@@ -13,8 +13,10 @@
 #include "app/charts/comparison_view.h"
 #include "app/studio/compare_panel_table.h"
 #include "app/studio/main_window.h"
+#include "app/studio/synthetic_banner.h"
 #include "schema/error.h"
 #include "tests/app/track_corpus.h"
+#include "tests/app/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {
@@ -147,6 +149,93 @@ TEST_F(ComparePanelTest, OpeningACorpusInTheWindowGivesTheCompareViewItsTracks) 
     MainWindow w;
     ASSERT_TRUE(w.openCorpus(path, false));
     EXPECT_EQ(w.comparePanel()->availableTracks(), QStringList{"f0"});
+}
+
+// The six test words of one session, once with takes marked synthetic (as imported from
+// prosodb synth-mocap) and once unmarked (as a capture would be), each with its fits.
+class ComparePanelSyntheticTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir = new testing::TempDir;
+        testing::VisemeCorpusOptions options;
+        options.conditions = {"normal"};
+        options.marked = true;
+        testing::buildVisemeCorpus(*dir / "marked.prosodb", options);
+        options.marked = false;
+        testing::buildVisemeCorpus(*dir / "captured.prosodb", options);
+    }
+    static void TearDownTestSuite() { delete dir; }
+    void SetUp() override { testing::ensureQtApp(); }
+
+    // AH0 against AH1 with the jaw's curve, the durations and the jaw at the midpoint.
+    static void runAh(ComparePanel& panel, const std::string& corpus, const QStringList& tracks, const QStringList& measures) {
+        ASSERT_TRUE(panel.setCorpus(*dir / corpus)) << panel.statusText().toStdString();
+        panel.setGroups({{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}});
+        EXPECT_TRUE(panel.chooseTracks(tracks).isEmpty());
+        EXPECT_TRUE(panel.chooseMeasures(measures).isEmpty());
+        ASSERT_TRUE(panel.run()) << panel.statusText().toStdString();
+        ASSERT_TRUE(panel.waitForResult(30000));
+        ASSERT_TRUE(panel.hasResult()) << panel.statusText().toStdString();
+    }
+
+    static std::string read(const std::filesystem::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+    static std::string title(const charts::Panel& panel) {
+        return std::visit([](const auto& p) { return p.title; }, panel);
+    }
+
+    static testing::TempDir* dir;
+};
+
+testing::TempDir* ComparePanelSyntheticTest::dir = nullptr;
+
+TEST_F(ComparePanelSyntheticTest, FittedCurvesOfSynthesisedTakesAreMarkedInTheTitleCaptionAndTheirPanels) {
+    ComparePanel panel;
+    runAh(panel, "marked.prosodb", {"param:OPEN_JAW"}, {"duration", "param:OPEN_JAW:mid"});
+    ASSERT_TRUE(panel.synthetic());
+    EXPECT_EQ(panel.synthetic()->curves, std::vector<std::string>{"param:OPEN_JAW"});
+    EXPECT_EQ(panel.synthetic()->measures, std::vector<std::string>{"param:OPEN_JAW:mid"});
+    const charts::ComparisonFigure& figure = panel.view()->figure();
+    EXPECT_EQ(figure.title.rfind(kSyntheticMarker, 0), 0u) << figure.title;
+    EXPECT_NE(figure.title.find("prosodb synth-mocap"), std::string::npos) << figure.title;
+    ASSERT_EQ(figure.panels.size(), 3u);  // The curve, the durations, the parameters at the midpoint.
+    EXPECT_NE(title(figure.panels[0]).find(kSyntheticMarker), std::string::npos) << title(figure.panels[0]);
+    EXPECT_EQ(title(figure.panels[1]), "duration");
+    EXPECT_NE(title(figure.panels[2]).find(kSyntheticMarker), std::string::npos) << title(figure.panels[2]);
+}
+
+TEST_F(ComparePanelSyntheticTest, ExportedFiguresAndPanelsOfSynthesisedTakesCarryTheMarker) {
+    ComparePanel panel;
+    runAh(panel, "marked.prosodb", {"param:OPEN_JAW"}, {"duration"});
+    panel.exportChart(-1, *dir / "all.svg", {700, 300, 96});
+    panel.exportChart(0, *dir / "jaw.svg", {400, 300, 96});
+    panel.exportChart(1, *dir / "duration.svg", {400, 300, 96});
+    panel.exportChart(-1, *dir / "all.png", {700, 300, 96});
+    EXPECT_NE(read(*dir / "all.svg").find(kSyntheticMarker), std::string::npos);
+    // A panel exported alone has its own title: the jaw's says it, the durations' (from the audio's annotation) do not.
+    EXPECT_NE(read(*dir / "jaw.svg").find(kSyntheticMarker), std::string::npos);
+    EXPECT_EQ(read(*dir / "duration.svg").find("SYNTHETIC"), std::string::npos);
+    EXPECT_FALSE(QImage(QString::fromStdString((*dir / "all.png").string())).isNull());
+}
+
+TEST_F(ComparePanelSyntheticTest, TheSameCurvesOfUnmarkedTakesAreNotMarked) {
+    ComparePanel panel;
+    runAh(panel, "captured.prosodb", {"param:OPEN_JAW"}, {"duration", "param:OPEN_JAW:mid"});
+    EXPECT_FALSE(panel.synthetic());
+    const charts::ComparisonFigure& figure = panel.view()->figure();
+    EXPECT_TRUE(figure.title.empty()) << figure.title;
+    for (const charts::Panel& p : figure.panels) EXPECT_EQ(title(p).find("SYNTHETIC"), std::string::npos) << title(p);
+    panel.exportChart(-1, *dir / "captured.svg", {700, 300, 96});
+    EXPECT_EQ(read(*dir / "captured.svg").find("SYNTHETIC"), std::string::npos);
+}
+
+TEST_F(ComparePanelSyntheticTest, DurationsAloneOfSynthesisedTakesAreNotMarked) {
+    ComparePanel panel;
+    runAh(panel, "marked.prosodb", {}, {"duration"});
+    EXPECT_FALSE(panel.synthetic());
+    EXPECT_TRUE(panel.view()->figure().title.empty());
 }
 
 }  // namespace

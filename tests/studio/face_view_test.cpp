@@ -15,7 +15,9 @@
 #include "app/studio/audio_player.h"
 #include "app/studio/main_window.h"
 #include "app/studio/signal_view.h"
+#include "app/studio/synthetic_banner.h"
 #include "app/studio/time_axis.h"
+#include "db/take_store.h"
 #include "tests/studio/face_corpus.h"
 #include "tests/studio/qt_app.h"
 
@@ -33,15 +35,16 @@ protected:
     std::unique_ptr<MainWindow> window;
 };
 
-// Pixels of the colour (within 40 per channel, so antialiased edges count) in the view as
-// painted, in its rows [0, rows) (all when rows < 0).
-int pixelsOf(FaceView* view, const QColor& colour, int rows = -1) {
+// Pixels of the colour (within `tolerance` per channel, 40 so that antialiased edges count) in
+// the view as painted, in its rows [0, rows) (all when rows < 0).
+int pixelsOf(FaceView* view, const QColor& colour, int rows = -1, int tolerance = 40) {
     const QImage image = view->grab().toImage();
     int count = 0;
     for (int y = 0; y < (rows < 0 ? image.height() : rows); ++y) {
         for (int x = 0; x < image.width(); ++x) {
             const QColor c = image.pixelColor(x, y);
-            if (std::abs(c.red() - colour.red()) < 40 && std::abs(c.green() - colour.green()) < 40 && std::abs(c.blue() - colour.blue()) < 40)
+            if (std::abs(c.red() - colour.red()) < tolerance && std::abs(c.green() - colour.green()) < tolerance &&
+                std::abs(c.blue() - colour.blue()) < tolerance)
                 ++count;
         }
     }
@@ -131,6 +134,42 @@ TEST_F(FaceViewTest, ABundleWithoutATakeSaysSo) {
     ASSERT_TRUE(window->openBundle(testing::faceCorpus().silent));
     EXPECT_TRUE(window->faceView()->caption().contains(QStringLiteral("no motion capture"))) << window->faceView()->caption().toStdString();
     EXPECT_FALSE(window->faceView()->current().valid());
+}
+
+TEST_F(FaceViewTest, AFitOfASynthesisedTakeIsShownUnderTheSyntheticBanner) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
+    FaceView* face = window->faceView();
+    ASSERT_TRUE(face->frames().hasFit());
+    EXPECT_TRUE(face->syntheticBanner().startsWith(kSyntheticMarker)) << face->syntheticBanner().toStdString();
+    EXPECT_TRUE(face->syntheticBanner().contains("prosodb synth-mocap")) << face->syntheticBanner().toStdString();
+    face->resize(480, 760);
+    EXPECT_GT(pixelsOf(face, kSyntheticBackground, 60, 4), 4000);
+}
+
+TEST_F(FaceViewTest, AnAlignedSynthesisedTakeWithoutAFitIsShownUnderTheBannerToo) {
+    ASSERT_TRUE(window->openBundle(testing::faceCorpus().aligned));
+    EXPECT_FALSE(window->faceView()->frames().hasFit());
+    EXPECT_TRUE(window->faceView()->syntheticBanner().startsWith(kSyntheticMarker)) << window->faceView()->syntheticBanner().toStdString();
+}
+
+TEST(FaceViewCaptureTest, ATakeWithoutTheSyntheticMarkHasNoBanner) {
+    testing::ensureQtApp();
+    testing::TempDir dir;
+    db::Corpus corpus = db::Corpus::create(dir / "c.prosodb");
+    testing::writeAudio(dir / "capture.wav", testing::sine(200, 16000, 16000 * 9 / 10), 16000, 1);
+    const schema::Bundle bundle = pipeline::importAudio(corpus, {dir / "capture.wav"}, pipeline::AudioImportOptions{}).front();
+    // The face corpus's raw take as a capture system would have stored it: without the mark.
+    db::Corpus face = db::Corpus::open(testing::faceCorpus().file, db::OpenMode::kReadOnly);
+    schema::MocapTake take = face.takes().get(*face.takes().get(testing::faceCorpus().alignedTake).sourceTakeId);
+    take.bundleId = bundle.id;
+    take.settings = "{}";
+    corpus.takes().add(take);
+    FaceView view;
+    view.setBundle(corpus, bundle.id);
+    view.resize(480, 760);
+    ASSERT_TRUE(view.frames().hasTake());
+    EXPECT_TRUE(view.syntheticBanner().isEmpty()) << view.syntheticBanner().toStdString();
+    EXPECT_EQ(pixelsOf(&view, kSyntheticBackground, 60, 4), 0);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "app/charts/comparison_view.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "schema/error.h"
+#include "app/studio/synthetic_banner.h"
 #include "tests/app/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 
@@ -135,6 +136,37 @@ TEST_F(VisemeLibraryDialogTest, AQueryWithoutFittedHitsReportsWhy) {
     ASSERT_TRUE(dialog.waitForResult(60000));
     EXPECT_FALSE(dialog.hasLibrary());
     EXPECT_TRUE(dialog.statusText().contains("Phoneme == ZH")) << dialog.statusText().toStdString();
+}
+
+TEST_F(VisemeLibraryDialogTest, ALibraryOfUnmarkedTakesHasNoSyntheticBanner) {
+    VisemeLibraryDialog dialog;
+    buildByStress(dialog);
+    EXPECT_TRUE(dialog.syntheticBanner().isEmpty()) << dialog.syntheticBanner().toStdString();
+    dialog.previewGroups({0}, 0);
+    EXPECT_TRUE(dialog.preview()->figure().title.empty());
+    EXPECT_EQ(std::get<charts::CurvePanel>(dialog.preview()->figure().panels[0]).title, "OPEN_JAW trajectory");
+}
+
+TEST_F(VisemeLibraryDialogTest, ALibraryOfSynthesisedTakesSaysSoInItsBannerAndPreview) {
+    testing::VisemeCorpusOptions options;
+    options.conditions = {"normal"};
+    options.marked = true;
+    const std::filesystem::path marked = *dir / "marked.prosodb";
+    testing::buildVisemeCorpus(marked, options);
+    VisemeLibraryDialog dialog;
+    dialog.setCorpus(marked);
+    ASSERT_TRUE(dialog.build()) << dialog.statusText().toStdString();
+    ASSERT_TRUE(dialog.waitForResult(60000));
+    ASSERT_TRUE(dialog.hasLibrary()) << dialog.statusText().toStdString();
+    EXPECT_TRUE(dialog.syntheticBanner().startsWith(kSyntheticMarker)) << dialog.syntheticBanner().toStdString();
+    EXPECT_TRUE(dialog.syntheticBanner().contains("prosodb synth-mocap")) << dialog.syntheticBanner().toStdString();
+    dialog.previewGroups({0}, 0);
+    const charts::ComparisonFigure& figure = dialog.preview()->figure();
+    EXPECT_EQ(figure.title.rfind(kSyntheticMarker, 0), 0u) << figure.title;
+    EXPECT_NE(std::get<charts::CurvePanel>(figure.panels[0]).title.find(kSyntheticMarker), std::string::npos);
+    // Opening another corpus forgets the banner with the library.
+    dialog.setCorpus(*path);
+    EXPECT_TRUE(dialog.syntheticBanner().isEmpty());
 }
 
 }  // namespace
