@@ -7,6 +7,8 @@
 #include <tuple>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "db/eql/item_reader.h"
 #include "db/internal/sqlite.h"
 
@@ -81,18 +83,30 @@ private:
     std::vector<RowId> functionItems(const PlanTerm& t) {
         const LevelItems inner = levelItems(t.innerLevelId);
         const IdIndex innerIndex(inner.id);
-        // The outer level's index gives each outer item once, with all its closure rows in a row.
-        internal::Statement q(m_db, t.direct ? "SELECT p.id, d.to_id FROM item p CROSS JOIN link d ON d.from_id = p.id "
-                                               "WHERE p.level_id = ?1"
-                                             : "SELECT p.id, d.descendant_id FROM item p CROSS JOIN dominance d "
-                                               "ON d.ancestor_id = p.id WHERE p.level_id = ?1");
-        q.bind(1, t.outerLevelId);
+        // The outer level's items as runs of ids: each run's closure rows are one range of the
+        // table's key, read with one seek, each outer item's rows together.
+        std::vector<RowId> outerIds;
+        {
+            internal::Statement q(m_db, "SELECT id FROM item WHERE level_id = ?1");
+            q.bind(1, t.outerLevelId);
+            while (q.step()) outerIds.push_back(q.int64(0));
+        }
+        sortUnique(outerIds);
+        const IdIndex outerIndex(outerIds);
+        const std::optional<std::string> runs = idRunArray(outerIds, kRunGap);
+        internal::Statement q(
+            m_db, fmt::format("{} FROM json_each(?1) r CROSS JOIN {} {}",
+                              t.direct ? "SELECT d.from_id, d.to_id" : "SELECT d.ancestor_id, d.descendant_id",
+                              t.direct ? "link d ON d.from_id" : "dominance d ON d.ancestor_id",
+                              runs ? kIdRunJoin : "= r.value"));
+        q.bind(1, runs ? *runs : idArray(outerIds));
         std::vector<RowId> outer;
         std::vector<std::pair<std::int32_t, std::int32_t>> span;
         while (q.step()) {
             const std::int64_t c = innerIndex.find(q.int64(1));
             if (c < 0) continue;
             const RowId p = q.int64(0);
+            if (outerIndex.find(p) < 0) continue;  // An item between two of a run.
             if (outer.empty() || outer.back() != p) {
                 outer.push_back(p);
                 span.emplace_back(-1, -1);

@@ -22,6 +22,23 @@ std::string idArray(std::span<const schema::RowId> ids) {
     return out;
 }
 
+std::optional<std::string> idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
+    constexpr schema::RowId kMaxId = (schema::RowId{1} << 31) - 1;
+    if (!ids.empty() && (ids.front() < 0 || ids.back() > kMaxId)) return std::nullopt;
+    std::string out;
+    out.reserve(ids.size() * 4 + 2);
+    out += '[';
+    for (std::size_t first = 0; first < ids.size();) {
+        std::size_t last = first;
+        while (last + 1 < ids.size() && ids[last + 1] - ids[last] <= maxGap + 1) ++last;
+        if (first > 0) out += ',';
+        fmt::format_to(std::back_inserter(out), "{}", (ids[first] << 32) | (ids[last] - ids[first]));
+        first = last + 1;
+    }
+    out += ']';
+    return out;
+}
+
 void sortUnique(std::vector<schema::RowId>& ids) {
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
@@ -60,20 +77,24 @@ std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, s
     const auto typeIndex = static_cast<std::size_t>(type);
     std::optional<internal::Statement>& statement = m_items[typeIndex];
     if (!statement) {
-        // Ascending ids walk the item table's b-tree forwards (SQLite steps to the next row
-        // instead of descending again when an id follows its predecessor).
-        statement.emplace(m_db, fmt::format("SELECT i.id, i.bundle_id, i.local_id, i.seq_idx, {} FROM json_each(?1) j "
-                                            "CROSS JOIN item i ON i.id = j.value",
-                                            kTimes[typeIndex]));
+        statement.emplace(m_db, fmt::format("SELECT i.id, i.bundle_id, i.local_id, i.seq_idx, {} FROM json_each(?1) r "
+                                            "CROSS JOIN item i ON i.id {}",
+                                            kTimes[typeIndex], kIdRunJoin));
     }
     internal::Statement& q = *statement;
     q.reset();
-    q.bind(1, idArray(ids));
+    const std::optional<std::string> runs = idRunArray(ids, kRunGap);
+    q.bind(1, runs ? *runs : idArray(ids));
     std::vector<ItemColumns> out;
     out.reserve(ids.size());
+    std::size_t at = 0;
     while (q.step()) {
+        const schema::RowId id = q.int64(0);
+        while (at < ids.size() && ids[at] < id) ++at;
+        if (at == ids.size()) break;
+        if (ids[at] != id) continue;  // A row between two ids of a run.
         ItemColumns& item = out.emplace_back();
-        item.id = q.int64(0);
+        item.id = id;
         item.bundleId = q.int64(1);
         item.localId = q.int64(2);
         item.seqIdx = q.int64(3);

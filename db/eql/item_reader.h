@@ -31,6 +31,16 @@ struct ItemColumns {
 // SQLite's per-row cost instead of a statement run per id.
 std::string idArray(std::span<const schema::RowId> ids);
 
+// Ascending, distinct ids as runs, each read with one seek: bind to json_each(?N) AS r and join
+// with `id_column kIdRunJoin`. An id at most maxGap rows after the end of a run extends it (the
+// rows between are read and skipped), since stepping to the next row costs a fraction of a seek
+// (about 700 instructions against 2,300 here). The items of a level of a bundle are one run when
+// they were written together, so reading most of a level costs a seek per bundle. A run is one
+// integer, its first id << 32 | its length - 1; nullopt when an id needs more than 31 bits.
+std::optional<std::string> idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
+inline constexpr schema::RowId kRunGap = 2;  // The engine's maxGap.
+inline constexpr const char* kIdRunJoin = "BETWEEN (r.value >> 32) AND (r.value >> 32) + (r.value & 4294967295)";
+
 // Sorts and removes duplicates.
 void sortUnique(std::vector<schema::RowId>& ids);
 

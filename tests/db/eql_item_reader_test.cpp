@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "db/eql/item_reader.h"
 #include "db/hierarchy_store.h"
 #include "db/internal/sqlite.h"
@@ -36,6 +38,20 @@ TEST(EqlIdIndexTest, FindsThePositionOfEachIdOfAWideRange) {
 TEST(EqlIdArrayTest, IsAJsonArrayOfTheIds) {
     EXPECT_EQ(idArray(std::vector<schema::RowId>{1, 22, 333}), "[1,22,333]");
     EXPECT_EQ(idArray(std::vector<schema::RowId>{}), "[]");
+}
+
+TEST(EqlIdRunArrayTest, JoinsIdsAtMostTheGapApartIntoOneRunOfFirstIdAndLength) {
+    // 10..12 and 14 are one run with gap 1 (13 is read and skipped); 17 is three rows on.
+    const std::optional<std::string> runs = idRunArray(std::vector<schema::RowId>{10, 11, 12, 14, 17}, 1);
+    ASSERT_TRUE(runs);
+    EXPECT_EQ(*runs, fmt::format("[{},{}]", (10LL << 32) | 4, 17LL << 32));
+    EXPECT_EQ(*idRunArray(std::vector<schema::RowId>{10, 14, 17}, 0), fmt::format("[{},{},{}]", 10LL << 32, 14LL << 32, 17LL << 32));
+    EXPECT_EQ(*idRunArray(std::vector<schema::RowId>{}, 2), "[]");
+}
+
+TEST(EqlIdRunArrayTest, RefusesIdsOfMoreThan31Bits) {
+    EXPECT_FALSE(idRunArray(std::vector<schema::RowId>{1, schema::RowId{1} << 31}, 2));
+    EXPECT_TRUE(idRunArray(std::vector<schema::RowId>{1, (schema::RowId{1} << 31) - 1}, 2));
 }
 
 class EqlItemReaderTest : public CorpusFixture {
@@ -74,6 +90,17 @@ TEST_F(EqlItemReaderTest, ReadsTheRowsOfSortedIdsInTheirOrder) {
         EXPECT_EQ(items[i].sampleDur, 100);
         EXPECT_FALSE(items[i].samplePoint);
     }
+}
+
+TEST_F(EqlItemReaderTest, ReadsIdsOfOneRunWithTheRowsBetweenThemSkipped) {
+    ItemReader reader(*db);
+    // phonetic[1] and [2] lie inside the run from [0] to [3] and are not asked for.
+    ASSERT_EQ(phonetic[3] - phonetic[0], 3) << "the level was written as one run of ids";
+    const std::vector<ItemColumns> items =
+        reader.items(std::vector<schema::RowId>{phonetic[0], phonetic[3]}, schema::LevelType::kSegment);
+    ASSERT_EQ(items.size(), 2u);
+    EXPECT_EQ(items[0].seqIdx, 0);
+    EXPECT_EQ(items[1].seqIdx, 3);
 }
 
 TEST_F(EqlItemReaderTest, LabelsAreTheSameBySeekAndByScan) {
