@@ -69,6 +69,10 @@ struct QueryEngine::Impl {
     // The rows of the ascending item ids a plan gave, in emuR's order, of the kept bundles.
     ResultList planRows(const std::vector<schema::RowId>& ids, std::size_t attribute, const TimeSource& times,
                         const std::vector<bool>& keep);
+    // The rows of single items (any order) with their labels (moved from), in emuR's order, of
+    // the kept bundles.
+    ResultList itemRows(const std::vector<ItemColumns>& items, std::vector<std::string>& labels, std::size_t attribute,
+                        const TimeSource& times, const std::vector<bool>& keep);
     // The row of the chain from item `first` to item `last` (row ids), labels included.
     ResultRow rowFor(schema::RowId first, schema::RowId last, std::size_t attribute, const TimeSource& times);
     std::string chainLabels(schema::RowId bundleId, std::int64_t levelId, std::int64_t attributeId,

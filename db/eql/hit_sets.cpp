@@ -93,13 +93,12 @@ private:
         }
         sortUnique(outerIds);
         const IdIndex outerIndex(outerIds);
-        const std::optional<std::string> runs = idRunArray(outerIds, kRunGap);
         internal::Statement q(
             m_db, fmt::format("{} FROM json_each(?1) r CROSS JOIN {} {}",
                               t.direct ? "SELECT d.from_id, d.to_id" : "SELECT d.ancestor_id, d.descendant_id",
                               t.direct ? "link d ON d.from_id" : "dominance d ON d.ancestor_id",
-                              runs ? kIdRunJoin : "= r.value"));
-        q.bind(1, runs ? *runs : idArray(outerIds));
+                              kIdRunJoin));
+        q.bind(1, idRunArray(outerIds, kRunGap));
         std::vector<RowId> outer;
         std::vector<std::pair<std::int32_t, std::int32_t>> span;
         while (q.step()) {

@@ -10,6 +10,32 @@
 
 namespace prosodb::db::eql {
 
+std::string itemColumnsSql(schema::LevelType type, const char* alias) {
+    static constexpr const char* kTimes[] = {"{0}.derived_start, {0}.derived_end", "{0}.sample_start, {0}.sample_dur",
+                                             "{0}.sample_point, NULL"};
+    return fmt::format(fmt::runtime(std::string("{0}.id, {0}.bundle_id, {0}.local_id, {0}.seq_idx, ") +
+                                    kTimes[static_cast<std::size_t>(type)]),
+                       alias);
+}
+
+void readItemColumns(const internal::Statement& q, int first, schema::LevelType type, ItemColumns& item) {
+    item.id = q.int64(first);
+    item.bundleId = q.int64(first + 1);
+    item.localId = q.int64(first + 2);
+    item.seqIdx = q.int64(first + 3);
+    switch (type) {
+    case schema::LevelType::kItem:
+        item.derivedStart = q.optInt64(first + 4);
+        item.derivedEnd = q.optInt64(first + 5);
+        break;
+    case schema::LevelType::kSegment:
+        item.sampleStart = q.optInt64(first + 4);
+        item.sampleDur = q.optInt64(first + 5);
+        break;
+    case schema::LevelType::kEvent: item.samplePoint = q.optInt64(first + 4); break;
+    }
+}
+
 std::string idArray(std::span<const schema::RowId> ids) {
     std::string out;
     out.reserve(ids.size() * 8 + 2);
@@ -22,17 +48,26 @@ std::string idArray(std::span<const schema::RowId> ids) {
     return out;
 }
 
-std::optional<std::string> idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
-    constexpr schema::RowId kMaxId = (schema::RowId{1} << 31) - 1;
-    if (!ids.empty() && (ids.front() < 0 || ids.back() > kMaxId)) return std::nullopt;
+std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
+    constexpr int kLengthBits = 20;
+    constexpr schema::RowId kMaxLength = schema::RowId{1} << kLengthBits;
+    constexpr schema::RowId kMaxId = (schema::RowId{1} << (63 - kLengthBits)) - 1;
+    if (!ids.empty() && (ids.front() < 0 || ids.back() > kMaxId)) {
+        throw schema::Error(schema::ErrorKind::kUnsupported, "query",
+                            fmt::format("item row ids from {} to {}: the engine reads ids below 2^43", ids.front(),
+                                        ids.back()));
+    }
     std::string out;
     out.reserve(ids.size() * 4 + 2);
     out += '[';
     for (std::size_t first = 0; first < ids.size();) {
         std::size_t last = first;
-        while (last + 1 < ids.size() && ids[last + 1] - ids[last] <= maxGap + 1) ++last;
+        while (last + 1 < ids.size() && ids[last + 1] - ids[last] <= maxGap + 1 &&
+               ids[last + 1] - ids[first] < kMaxLength) {
+            ++last;
+        }
         if (first > 0) out += ',';
-        fmt::format_to(std::back_inserter(out), "{}", (ids[first] << 32) | (ids[last] - ids[first]));
+        fmt::format_to(std::back_inserter(out), "{}", (ids[first] << kLengthBits) | (ids[last] - ids[first]));
         first = last + 1;
     }
     out += ']';
@@ -71,20 +106,15 @@ std::int64_t IdIndex::find(schema::RowId id) const {
 }
 
 std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, schema::LevelType type) {
-    // Only the two time columns of the level's type: a row costs about a column call each.
-    static constexpr const char* kTimes[] = {"i.derived_start, i.derived_end", "i.sample_start, i.sample_dur",
-                                             "i.sample_point, NULL"};
     const auto typeIndex = static_cast<std::size_t>(type);
     std::optional<internal::Statement>& statement = m_items[typeIndex];
     if (!statement) {
-        statement.emplace(m_db, fmt::format("SELECT i.id, i.bundle_id, i.local_id, i.seq_idx, {} FROM json_each(?1) r "
-                                            "CROSS JOIN item i ON i.id {}",
-                                            kTimes[typeIndex], kIdRunJoin));
+        statement.emplace(m_db, fmt::format("SELECT {} FROM json_each(?1) r CROSS JOIN item i ON i.id {}",
+                                            itemColumnsSql(type, "i"), kIdRunJoin));
     }
     internal::Statement& q = *statement;
     q.reset();
-    const std::optional<std::string> runs = idRunArray(ids, kRunGap);
-    q.bind(1, runs ? *runs : idArray(ids));
+    q.bind(1, idRunArray(ids, kRunGap));
     std::vector<ItemColumns> out;
     out.reserve(ids.size());
     std::size_t at = 0;
@@ -93,22 +123,7 @@ std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, s
         while (at < ids.size() && ids[at] < id) ++at;
         if (at == ids.size()) break;
         if (ids[at] != id) continue;  // A row between two ids of a run.
-        ItemColumns& item = out.emplace_back();
-        item.id = id;
-        item.bundleId = q.int64(1);
-        item.localId = q.int64(2);
-        item.seqIdx = q.int64(3);
-        switch (type) {
-        case schema::LevelType::kItem:
-            item.derivedStart = q.optInt64(4);
-            item.derivedEnd = q.optInt64(5);
-            break;
-        case schema::LevelType::kSegment:
-            item.sampleStart = q.optInt64(4);
-            item.sampleDur = q.optInt64(5);
-            break;
-        case schema::LevelType::kEvent: item.samplePoint = q.optInt64(4); break;
-        }
+        readItemColumns(q, 0, type, out.emplace_back());
     }
     if (out.size() != ids.size()) {
         std::size_t i = 0;

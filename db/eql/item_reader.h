@@ -27,19 +27,26 @@ struct ItemColumns {
     std::optional<std::int64_t> derivedEnd;
 };
 
+// The columns an ItemColumns is read from, of the item table under `alias`: id, bundle_id,
+// local_id, seq_idx and the two time columns of the level type (derived_* for ITEM,
+// sample_start/dur for SEGMENT, sample_point and NULL for EVENT); only those, since a row costs
+// about a column call each. readItemColumns reads them from column `first` on.
+std::string itemColumnsSql(schema::LevelType type, const char* alias);
+void readItemColumns(const internal::Statement& q, int first, schema::LevelType type, ItemColumns& item);
+
 // The ids as a JSON array, to bind to json_each(?N): one statement then joins them all, with
 // SQLite's per-row cost instead of a statement run per id.
 std::string idArray(std::span<const schema::RowId> ids);
 
 // Ascending, distinct ids as runs, each read with one seek: bind to json_each(?N) AS r and join
 // with `id_column kIdRunJoin`. An id at most maxGap rows after the end of a run extends it (the
-// rows between are read and skipped), since stepping to the next row costs a fraction of a seek
-// (about 700 instructions against 2,300 here). The items of a level of a bundle are one run when
-// they were written together, so reading most of a level costs a seek per bundle. A run is one
-// integer, its first id << 32 | its length - 1; nullopt when an id needs more than 31 bits.
-std::optional<std::string> idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
+// rows between are read and skipped), since stepping to the next row costs a fraction of a seek.
+// The items of a level of a bundle are one run when they were written together, so reading
+// most of a level costs a seek per bundle. A run is one integer, its first id << 20 | its
+// length - 1 (runs longer than 2^20 ids are split); kUnsupported for ids of 2^43 or more.
+std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
 inline constexpr schema::RowId kRunGap = 2;  // The engine's maxGap.
-inline constexpr const char* kIdRunJoin = "BETWEEN (r.value >> 32) AND (r.value >> 32) + (r.value & 4294967295)";
+inline constexpr const char* kIdRunJoin = "BETWEEN (r.value >> 20) AND (r.value >> 20) + (r.value & 1048575)";
 
 // Sorts and removes duplicates.
 void sortUnique(std::vector<schema::RowId>& ids);
@@ -64,8 +71,8 @@ public:
     explicit ItemReader(internal::Database& db) : m_db(db) {}
 
     // The rows of ascending, distinct ids of a level of that type, in their order, with the
-    // time columns of the type only (derived_* for ITEM, sample_start/dur for SEGMENT,
-    // sample_point for EVENT); kCorrupt naming the id when one is not in the store.
+    // time columns of the type only (itemColumnsSql); kCorrupt naming the id when one is not in
+    // the store.
     std::vector<ItemColumns> items(std::span<const schema::RowId> ids, schema::LevelType type);
     // The attribute's label of each ascending, distinct id ("" when the item has none).
     // attributeItems, the items of the attribute's level, chooses between a seek per id and

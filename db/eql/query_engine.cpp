@@ -203,6 +203,11 @@ ResultList QueryEngine::Impl::planRows(const std::vector<schema::RowId>& ids, st
     const CatalogAttribute& a = c.attributes[attribute];
     const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type);
     std::vector<std::string> labels = m_reader.labels(ids, a.id, c.levelItems(db, a.level));
+    return itemRows(items, labels, attribute, times, keep);
+}
+
+ResultList QueryEngine::Impl::itemRows(const std::vector<ItemColumns>& items, std::vector<std::string>& labels,
+                                       std::size_t attribute, const TimeSource& times, const std::vector<bool>& keep) {
     // Ordered before the rows are made, so that each row is written once, in place.
     std::vector<std::pair<std::size_t, std::uint32_t>> order;
     order.reserve(items.size());
@@ -264,11 +269,9 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     const CatalogAttribute& attribute = c.attributes[compiled.resultAttribute];
     const TimeSource times = timeSource(attribute.level, options.timeRefLevel, options.calcTimes);
     const std::vector<bool> keep = bundleFilter(options);
-    std::string columns = kRowColumns;
-    // A single item is its own last item: one lookup instead of two.
-    for (std::size_t at = 0; compiled.singleItems && (at = columns.find("i2.", at)) != std::string::npos;) {
-        columns.replace(at, 3, "i1.");
-    }
+    const schema::LevelType type = c.levels[attribute.level].type;
+    // A single item needs only its own columns, and its rows are made as a plan's are.
+    std::string columns = compiled.singleItems ? itemColumnsSql(type, "i1") : std::string(kRowColumns);
     const std::string label =
         fmt::format("(SELECT value FROM label WHERE item_id = i1.id AND attribute_id = {})", attribute.id);
     if (compiled.labelledRoot) {
@@ -287,6 +290,21 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
         lastSql = "-- not run: the engine evaluates this query itself (db/eql/hit_sets.cpp), with the same hits "
                   "as\n" + lastSql;
         return planRows(planItems(db, c, *compiled.plan), compiled.resultAttribute, times, keep);
+    }
+    if (compiled.singleItems) {
+        internal::Statement q(db, lastSql);
+        for (std::size_t i = 0; i < compiled.params.size(); ++i) q.bind(static_cast<int>(i + 1), compiled.params[i]);
+        std::vector<ItemColumns> items;
+        std::vector<std::string> labels;
+        items.reserve(m_lastHits);
+        labels.reserve(m_lastHits);
+        constexpr int kLabel = 6;  // After itemColumnsSql's six.
+        while (q.step()) {
+            readItemColumns(q, 0, type, items.emplace_back());
+            labels.push_back(q.isNull(kLabel) ? std::string() : q.text(kLabel));
+        }
+        m_lastHits = items.size();
+        return itemRows(items, labels, compiled.resultAttribute, times, keep);
     }
     // (bundle rank, row)
     std::vector<std::pair<std::size_t, ResultRow>> hits;

@@ -42,16 +42,28 @@ TEST(EqlIdArrayTest, IsAJsonArrayOfTheIds) {
 
 TEST(EqlIdRunArrayTest, JoinsIdsAtMostTheGapApartIntoOneRunOfFirstIdAndLength) {
     // 10..12 and 14 are one run with gap 1 (13 is read and skipped); 17 is three rows on.
-    const std::optional<std::string> runs = idRunArray(std::vector<schema::RowId>{10, 11, 12, 14, 17}, 1);
-    ASSERT_TRUE(runs);
-    EXPECT_EQ(*runs, fmt::format("[{},{}]", (10LL << 32) | 4, 17LL << 32));
-    EXPECT_EQ(*idRunArray(std::vector<schema::RowId>{10, 14, 17}, 0), fmt::format("[{},{},{}]", 10LL << 32, 14LL << 32, 17LL << 32));
-    EXPECT_EQ(*idRunArray(std::vector<schema::RowId>{}, 2), "[]");
+    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{10, 11, 12, 14, 17}, 1),
+              fmt::format("[{},{}]", (10LL << 20) | 4, 17LL << 20));
+    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{10, 14, 17}, 0),
+              fmt::format("[{},{},{}]", 10LL << 20, 14LL << 20, 17LL << 20));
+    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{}, 2), "[]");
 }
 
-TEST(EqlIdRunArrayTest, RefusesIdsOfMoreThan31Bits) {
-    EXPECT_FALSE(idRunArray(std::vector<schema::RowId>{1, schema::RowId{1} << 31}, 2));
-    EXPECT_TRUE(idRunArray(std::vector<schema::RowId>{1, (schema::RowId{1} << 31) - 1}, 2));
+TEST(EqlIdRunArrayTest, SplitsRunsLongerThanTwoToTheTwentiethIds) {
+    std::vector<schema::RowId> ids((1 << 20) + 1);
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<schema::RowId>(i) + 1;
+    EXPECT_EQ(idRunArray(ids, 0), fmt::format("[{},{}]", (1LL << 20) | ((1 << 20) - 1), (1LL + (1 << 20)) << 20));
+}
+
+TEST(EqlIdRunArrayTest, RefusesIdsOfTwoToTheFortyThirdOrMore) {
+    const std::vector<schema::RowId> ids{1, schema::RowId{1} << 43};
+    try {
+        idRunArray(ids, 2);
+        FAIL() << "no error";
+    } catch (const schema::Error& e) {
+        EXPECT_EQ(e.kind(), schema::ErrorKind::kUnsupported);
+    }
+    EXPECT_NO_THROW(idRunArray(std::vector<schema::RowId>{1, (schema::RowId{1} << 43) - 1}, 2));
 }
 
 class EqlItemReaderTest : public CorpusFixture {
