@@ -11,6 +11,7 @@
 
 #include "db/eql/item_reader.h"
 #include "db/internal/sqlite.h"
+#include "schema/error.h"
 
 namespace prosodb::db::eql {
 
@@ -26,15 +27,17 @@ struct Hit {
     bool operator==(const Hit& o) const = default;
 };
 
-// A level's items in (bundle, seq_idx) order.
+// A level's items in (bundle, seq_idx) order; rows holds their result columns when read whole.
 struct LevelItems {
     std::vector<RowId> id;
     std::vector<std::int64_t> seq;
+    std::vector<ItemColumns> rows;
 };
 
 class Runner {
 public:
-    Runner(internal::Database& db, const Catalog& catalog) : m_db(db), m_catalog(catalog) {}
+    Runner(internal::Database& db, const Catalog& catalog, KnownItems& known)
+        : m_db(db), m_catalog(catalog), m_known(known) {}
 
     std::vector<Hit> node(const PlanNode& n) {
         if (n.domination) return domination(n);
@@ -66,22 +69,46 @@ private:
         return ids;
     }
 
-    LevelItems levelItems(std::int64_t levelId) {
+    // With `whole`, every column of a result row too: the level's covering index (schema
+    // version 2) has them, at a fraction of the cost of reading the result items again.
+    LevelItems levelItems(std::int64_t levelId, bool whole) {
         LevelItems out;
-        internal::Statement q(m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
+        if (!whole) {
+            internal::Statement q(m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
+            q.bind(1, levelId);
+            while (q.step()) {
+                out.id.push_back(q.int64(0));
+                out.seq.push_back(q.int64(1));
+            }
+            return out;
+        }
+        const schema::LevelType type = levelType(levelId);
+        internal::Statement q(m_db, fmt::format("SELECT {} FROM item i WHERE i.level_id = ?1 ORDER BY i.bundle_id, "
+                                                "i.seq_idx",
+                                                itemColumnsSql(type, "i")));
         q.bind(1, levelId);
         while (q.step()) {
-            out.id.push_back(q.int64(0));
-            out.seq.push_back(q.int64(1));
+            ItemColumns& row = out.rows.emplace_back();
+            readItemColumns(q, 0, type, row);
+            out.id.push_back(row.id);
+            out.seq.push_back(row.seqIdx);
         }
         return out;
+    }
+
+    schema::LevelType levelType(std::int64_t levelId) const {
+        for (const CatalogLevel& l : m_catalog.levels) {
+            if (l.id == levelId) return l.type;
+        }
+        throw schema::Error(schema::ErrorKind::kCorrupt, "query", fmt::format("no level with id {}", levelId));
     }
 
     // Each outer item's span [lo, hi] of dominated inner items, as places in the inner level's
     // (bundle, seq_idx) order, as the SQL's GROUP BY computes it (outer items dominating none
     // have no span and match nothing).
     std::vector<RowId> functionItems(const PlanTerm& t) {
-        const LevelItems inner = levelItems(t.innerLevelId);
+        // Start/Medial/End give inner items: read them whole now.
+        LevelItems inner = levelItems(t.innerLevelId, t.kind == PlanTerm::Kind::kPosition);
         const IdIndex innerIndex(inner.id);
         // The outer level's items as runs of ids: each run's closure rows are one range of the
         // table's key, read with one seek, each outer item's rows together.
@@ -140,6 +167,7 @@ private:
             }
         }
         sortUnique(ids);
+        if (!inner.rows.empty()) m_known.add(std::move(inner.rows));
         return ids;
     }
 
@@ -215,12 +243,14 @@ private:
 
     internal::Database& m_db;
     const Catalog& m_catalog;
+    KnownItems& m_known;
 };
 
 }  // namespace
 
-std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan) {
-    const std::vector<Hit> hits = Runner(db, catalog).node(plan);
+std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan,
+                                     KnownItems& known) {
+    const std::vector<Hit> hits = Runner(db, catalog, known).node(plan);
     std::vector<RowId> ids;
     ids.reserve(hits.size());
     for (const Hit& h : hits) ids.push_back(h.p != 0 ? h.p : h.s);

@@ -198,10 +198,11 @@ void QueryEngine::Impl::readRow(const ItemColumns& first, const ItemColumns& las
 }
 
 ResultList QueryEngine::Impl::planRows(const std::vector<schema::RowId>& ids, std::size_t attribute,
-                                       const TimeSource& times, const std::vector<bool>& keep) {
+                                       const TimeSource& times, const std::vector<bool>& keep,
+                                       const KnownItems& known) {
     const Catalog& c = *m_catalog;
     const CatalogAttribute& a = c.attributes[attribute];
-    const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type);
+    const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type, known);
     std::vector<std::string> labels = m_reader.labels(ids, a.id, c.levelItems(db, a.level));
     return itemRows(items, labels, attribute, times, keep);
 }
@@ -289,7 +290,9 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     if (compiled.plan) {
         lastSql = "-- not run: the engine evaluates this query itself (db/eql/hit_sets.cpp), with the same hits "
                   "as\n" + lastSql;
-        return planRows(planItems(db, c, *compiled.plan), compiled.resultAttribute, times, keep);
+        KnownItems known;
+        const std::vector<schema::RowId> ids = planItems(db, c, *compiled.plan, known);
+        return planRows(ids, compiled.resultAttribute, times, keep, known);
     }
     if (compiled.singleItems) {
         internal::Statement q(db, lastSql);
