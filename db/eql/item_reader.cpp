@@ -75,7 +75,8 @@ std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap)
 }
 
 void sortUnique(std::vector<schema::RowId>& ids) {
-    std::sort(ids.begin(), ids.end());
+    // A level's ids mostly come in order already (they were written level by level).
+    if (!std::is_sorted(ids.begin(), ids.end())) std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
 }
 
