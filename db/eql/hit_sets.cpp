@@ -125,7 +125,7 @@ private:
                               t.direct ? "SELECT d.from_id, d.to_id" : "SELECT d.ancestor_id, d.descendant_id",
                               t.direct ? "link d ON d.from_id" : "dominance d ON d.ancestor_id",
                               kIdRunJoin));
-        q.bind(1, idRunArray(outerIds, kRunGap));
+        q.bind(1, idRunArray(outerIds, kRunGap).array);
         std::vector<RowId> outer;
         std::vector<std::pair<std::int32_t, std::int32_t>> span;
         while (q.step()) {

@@ -48,7 +48,7 @@ std::string idArray(std::span<const schema::RowId> ids) {
     return out;
 }
 
-std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
+IdRuns idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
     constexpr int kLengthBits = 20;
     constexpr schema::RowId kMaxLength = schema::RowId{1} << kLengthBits;
     constexpr schema::RowId kMaxId = (schema::RowId{1} << (63 - kLengthBits)) - 1;
@@ -57,10 +57,11 @@ std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap)
                             fmt::format("item row ids from {} to {}: the engine reads ids below 2^43", ids.front(),
                                         ids.back()));
     }
-    std::string out;
+    IdRuns runs;
+    std::string& out = runs.array;
     out.reserve(ids.size() * 4 + 2);
     out += '[';
-    for (std::size_t first = 0; first < ids.size();) {
+    for (std::size_t first = 0; first < ids.size(); ++runs.runs) {
         std::size_t last = first;
         while (last + 1 < ids.size() && ids[last + 1] - ids[last] <= maxGap + 1 &&
                ids[last + 1] - ids[first] < kMaxLength) {
@@ -71,7 +72,7 @@ std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap)
         first = last + 1;
     }
     out += ']';
-    return out;
+    return runs;
 }
 
 void sortUnique(std::vector<schema::RowId>& ids) {
@@ -143,14 +144,17 @@ std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, s
 
 std::vector<ItemColumns> ItemReader::read(std::span<const schema::RowId> ids, schema::LevelType type) {
     const auto typeIndex = static_cast<std::size_t>(type);
-    std::optional<internal::Statement>& statement = m_items[typeIndex];
+    IdRuns runs = idRunArray(ids, kRunGap);
+    // A range seek costs more than a seek of one rowid: runs pay when they are much fewer.
+    const bool byRuns = runs.runs * 3 < ids.size() * 2;
+    std::optional<internal::Statement>& statement = byRuns ? m_items[typeIndex] : m_itemsById[typeIndex];
     if (!statement) {
         statement.emplace(m_db, fmt::format("SELECT {} FROM json_each(?1) r CROSS JOIN item i ON i.id {}",
-                                            itemColumnsSql(type, "i"), kIdRunJoin));
+                                            itemColumnsSql(type, "i"), byRuns ? kIdRunJoin : "= r.value"));
     }
     internal::Statement& q = *statement;
     q.reset();
-    q.bind(1, idRunArray(ids, kRunGap));
+    q.bind(1, byRuns ? std::move(runs.array) : idArray(ids));
     std::vector<ItemColumns> out;
     out.reserve(ids.size());
     std::size_t at = 0;

@@ -44,7 +44,11 @@ std::string idArray(std::span<const schema::RowId> ids);
 // The items of a level of a bundle are one run when they were written together, so reading
 // most of a level costs a seek per bundle. A run is one integer, its first id << 20 | its
 // length - 1 (runs longer than 2^20 ids are split); kUnsupported for ids of 2^43 or more.
-std::string idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
+struct IdRuns {
+    std::string array;  // The JSON array.
+    std::size_t runs = 0;
+};
+IdRuns idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
 inline constexpr schema::RowId kRunGap = 2;  // The engine's maxGap.
 inline constexpr const char* kIdRunJoin = "BETWEEN (r.value >> 20) AND (r.value >> 20) + (r.value & 1048575)";
 
@@ -102,7 +106,8 @@ private:
     std::vector<ItemColumns> read(std::span<const schema::RowId> ids, schema::LevelType type);
 
     internal::Database& m_db;
-    std::optional<internal::Statement> m_items[3];  // By LevelType.
+    std::optional<internal::Statement> m_items[3];      // By LevelType, reading runs of ids.
+    std::optional<internal::Statement> m_itemsById[3];  // By LevelType, a seek per id.
     std::optional<internal::Statement> m_labelSeek;
     std::optional<internal::Statement> m_labelScan;
 };

@@ -42,17 +42,19 @@ TEST(EqlIdArrayTest, IsAJsonArrayOfTheIds) {
 
 TEST(EqlIdRunArrayTest, JoinsIdsAtMostTheGapApartIntoOneRunOfFirstIdAndLength) {
     // 10..12 and 14 are one run with gap 1 (13 is read and skipped); 17 is three rows on.
-    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{10, 11, 12, 14, 17}, 1),
-              fmt::format("[{},{}]", (10LL << 20) | 4, 17LL << 20));
-    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{10, 14, 17}, 0),
+    const IdRuns runs = idRunArray(std::vector<schema::RowId>{10, 11, 12, 14, 17}, 1);
+    EXPECT_EQ(runs.array, fmt::format("[{},{}]", (10LL << 20) | 4, 17LL << 20));
+    EXPECT_EQ(runs.runs, 2u);
+    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{10, 14, 17}, 0).array,
               fmt::format("[{},{},{}]", 10LL << 20, 14LL << 20, 17LL << 20));
-    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{}, 2), "[]");
+    EXPECT_EQ(idRunArray(std::vector<schema::RowId>{}, 2).array, "[]");
 }
 
 TEST(EqlIdRunArrayTest, SplitsRunsLongerThanTwoToTheTwentiethIds) {
     std::vector<schema::RowId> ids((1 << 20) + 1);
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<schema::RowId>(i) + 1;
-    EXPECT_EQ(idRunArray(ids, 0), fmt::format("[{},{}]", (1LL << 20) | ((1 << 20) - 1), (1LL + (1 << 20)) << 20));
+    EXPECT_EQ(idRunArray(ids, 0).array,
+              fmt::format("[{},{}]", (1LL << 20) | ((1 << 20) - 1), (1LL + (1 << 20)) << 20));
 }
 
 TEST(EqlIdRunArrayTest, RefusesIdsOfTwoToTheFortyThirdOrMore) {
