@@ -68,7 +68,7 @@ struct QueryEngine::Impl {
                  ResultRow& row);
     // The rows of the ascending item ids a plan gave, in emuR's order, of the kept bundles.
     ResultList planRows(const std::vector<schema::RowId>& ids, std::size_t attribute, const TimeSource& times,
-                        const std::vector<bool>& keep, const KnownItems& known);
+                        const std::vector<bool>& keep);
     // The rows of single items (any order) with their labels (moved from), in emuR's order, of
     // the kept bundles.
     ResultList itemRows(const std::vector<ItemColumns>& items, std::vector<std::string>& labels, std::size_t attribute,

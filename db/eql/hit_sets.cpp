@@ -11,7 +11,6 @@
 
 #include "db/eql/item_reader.h"
 #include "db/internal/sqlite.h"
-#include "schema/error.h"
 
 namespace prosodb::db::eql {
 
@@ -27,17 +26,15 @@ struct Hit {
     bool operator==(const Hit& o) const = default;
 };
 
-// A level's items in (bundle, seq_idx) order; rows holds their result columns when read whole.
+// A level's items in (bundle, seq_idx) order.
 struct LevelItems {
     std::vector<RowId> id;
     std::vector<std::int64_t> seq;
-    std::vector<ItemColumns> rows;
 };
 
 class Runner {
 public:
-    Runner(internal::Database& db, const Catalog& catalog, KnownItems& known)
-        : m_db(db), m_catalog(catalog), m_known(known) {}
+    Runner(internal::Database& db, const Catalog& catalog) : m_db(db), m_catalog(catalog) {}
 
     std::vector<Hit> node(const PlanNode& n) {
         if (n.domination) return domination(n);
@@ -69,46 +66,22 @@ private:
         return ids;
     }
 
-    // With `whole`, every column of a result row too: the level's covering index (schema
-    // version 2) has them, at a fraction of the cost of reading the result items again.
-    LevelItems levelItems(std::int64_t levelId, bool whole) {
+    LevelItems levelItems(std::int64_t levelId) {
         LevelItems out;
-        if (!whole) {
-            internal::Statement q(m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
-            q.bind(1, levelId);
-            while (q.step()) {
-                out.id.push_back(q.int64(0));
-                out.seq.push_back(q.int64(1));
-            }
-            return out;
-        }
-        const schema::LevelType type = levelType(levelId);
-        internal::Statement q(m_db, fmt::format("SELECT {} FROM item i WHERE i.level_id = ?1 ORDER BY i.bundle_id, "
-                                                "i.seq_idx",
-                                                itemColumnsSql(type, "i")));
+        internal::Statement q(m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
         q.bind(1, levelId);
         while (q.step()) {
-            ItemColumns& row = out.rows.emplace_back();
-            readItemColumns(q, 0, type, row);
-            out.id.push_back(row.id);
-            out.seq.push_back(row.seqIdx);
+            out.id.push_back(q.int64(0));
+            out.seq.push_back(q.int64(1));
         }
         return out;
-    }
-
-    schema::LevelType levelType(std::int64_t levelId) const {
-        for (const CatalogLevel& l : m_catalog.levels) {
-            if (l.id == levelId) return l.type;
-        }
-        throw schema::Error(schema::ErrorKind::kCorrupt, "query", fmt::format("no level with id {}", levelId));
     }
 
     // Each outer item's span [lo, hi] of dominated inner items, as places in the inner level's
     // (bundle, seq_idx) order, as the SQL's GROUP BY computes it (outer items dominating none
     // have no span and match nothing).
     std::vector<RowId> functionItems(const PlanTerm& t) {
-        // Start/Medial/End give inner items: read them whole now.
-        LevelItems inner = levelItems(t.innerLevelId, t.kind == PlanTerm::Kind::kPosition);
+        const LevelItems inner = levelItems(t.innerLevelId);
         const IdIndex innerIndex(inner.id);
         // The outer level's items as runs of ids: each run's closure rows are one range of the
         // table's key, read with one seek, each outer item's rows together.
@@ -167,7 +140,6 @@ private:
             }
         }
         sortUnique(ids);
-        if (!inner.rows.empty()) m_known.add(std::move(inner.rows));
         return ids;
     }
 
@@ -243,14 +215,12 @@ private:
 
     internal::Database& m_db;
     const Catalog& m_catalog;
-    KnownItems& m_known;
 };
 
 }  // namespace
 
-std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan,
-                                     KnownItems& known) {
-    const std::vector<Hit> hits = Runner(db, catalog, known).node(plan);
+std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan) {
+    const std::vector<Hit> hits = Runner(db, catalog).node(plan);
     std::vector<RowId> ids;
     ids.reserve(hits.size());
     for (const Hit& h : hits) ids.push_back(h.p != 0 ? h.p : h.s);

@@ -5,7 +5,6 @@
 
 #include "db/eql/catalog.h"
 #include "db/eql/compiler.h"
-#include "db/eql/item_reader.h"
 #include "schema/session.h"
 
 namespace prosodb::db::internal {
@@ -18,9 +17,7 @@ namespace prosodb::db::eql {
 // distinct: the same set as the compiled SQL's root. Label terms read the label index; function
 // terms read their two levels from the (level, bundle, seq_idx) index and the link table (or the
 // dominance closure) by ranges of the outer level's ids; domination walks the closure from the
-// side with fewer closure rows. The result columns of the levels it read whole are added to
-// `known`. Throws the store's errors only.
-std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan,
-                                     KnownItems& known);
+// side with fewer closure rows. Throws the store's errors only.
+std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan);
 
 }  // namespace prosodb::db::eql

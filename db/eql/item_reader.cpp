@@ -107,42 +107,7 @@ std::int64_t IdIndex::find(schema::RowId id) const {
     return it != m_sorted.end() && it->first == id ? it->second : -1;
 }
 
-void KnownItems::add(std::vector<ItemColumns> items) {
-    std::vector<schema::RowId> ids;
-    ids.reserve(items.size());
-    for (const ItemColumns& i : items) ids.push_back(i.id);
-    IdIndex index(ids);
-    m_chunks.push_back(Chunk{std::move(items), std::move(index)});
-}
-
-const ItemColumns* KnownItems::find(schema::RowId id) const {
-    for (const Chunk& c : m_chunks) {
-        const std::int64_t at = c.index.find(id);
-        if (at >= 0) return &c.items[static_cast<std::size_t>(at)];
-    }
-    return nullptr;
-}
-
-std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, schema::LevelType type,
-                                           const KnownItems& known) {
-    std::vector<ItemColumns> out(ids.size());
-    std::vector<schema::RowId> missing;
-    std::vector<std::size_t> missingAt;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-        if (const ItemColumns* k = known.find(ids[i])) {
-            out[i] = *k;
-        } else {
-            missing.push_back(ids[i]);
-            missingAt.push_back(i);
-        }
-    }
-    if (missing.empty()) return out;
-    std::vector<ItemColumns> read = this->read(missing, type);
-    for (std::size_t j = 0; j < read.size(); ++j) out[missingAt[j]] = std::move(read[j]);
-    return out;
-}
-
-std::vector<ItemColumns> ItemReader::read(std::span<const schema::RowId> ids, schema::LevelType type) {
+std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, schema::LevelType type) {
     const auto typeIndex = static_cast<std::size_t>(type);
     IdRuns runs = idRunArray(ids, kRunGap);
     // A range seek costs more than a seek of one rowid: runs pay when they are much fewer.

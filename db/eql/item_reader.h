@@ -69,23 +69,6 @@ private:
     std::vector<std::pair<schema::RowId, std::int32_t>> m_sorted;
 };
 
-// Item rows a query plan has read already (a level it scanned whole), so that the result rows
-// need no second read of them.
-class KnownItems {
-public:
-    // Adds rows of distinct ids not added before, in any order.
-    void add(std::vector<ItemColumns> items);
-    // The row of the id, or null when it was not added.
-    const ItemColumns* find(schema::RowId id) const;
-
-private:
-    struct Chunk {
-        std::vector<ItemColumns> items;
-        IdIndex index;
-    };
-    std::vector<Chunk> m_chunks;
-};
-
 // Reads through the engine's connection; its statement is prepared once per reader.
 class ItemReader {
 public:
@@ -93,9 +76,8 @@ public:
 
     // The rows of ascending, distinct ids of a level of that type, in their order, with the
     // time columns of the type only (itemColumnsSql); kCorrupt naming the id when one is not in
-    // the store. The rows in `known` are taken from there.
-    std::vector<ItemColumns> items(std::span<const schema::RowId> ids, schema::LevelType type,
-                                   const KnownItems& known = {});
+    // the store.
+    std::vector<ItemColumns> items(std::span<const schema::RowId> ids, schema::LevelType type);
     // The attribute's label of each ascending, distinct id ("" when the item has none).
     // attributeItems, the items of the attribute's level, chooses between a seek per id and
     // one scan of all the attribute's labels, cheaper when the ids are a good part of them.
@@ -103,8 +85,6 @@ public:
                                     std::int64_t attributeItems);
 
 private:
-    std::vector<ItemColumns> read(std::span<const schema::RowId> ids, schema::LevelType type);
-
     internal::Database& m_db;
     std::optional<internal::Statement> m_items[3];      // By LevelType, reading runs of ids.
     std::optional<internal::Statement> m_itemsById[3];  // By LevelType, a seek per id.

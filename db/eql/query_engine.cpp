@@ -198,11 +198,10 @@ void QueryEngine::Impl::readRow(const ItemColumns& first, const ItemColumns& las
 }
 
 ResultList QueryEngine::Impl::planRows(const std::vector<schema::RowId>& ids, std::size_t attribute,
-                                       const TimeSource& times, const std::vector<bool>& keep,
-                                       const KnownItems& known) {
+                                       const TimeSource& times, const std::vector<bool>& keep) {
     const Catalog& c = *m_catalog;
     const CatalogAttribute& a = c.attributes[attribute];
-    const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type, known);
+    const std::vector<ItemColumns> items = m_reader.items(ids, c.levels[a.level].type);
     std::vector<std::string> labels = m_reader.labels(ids, a.id, c.levelItems(db, a.level));
     return itemRows(items, labels, attribute, times, keep);
 }
@@ -290,9 +289,7 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
     if (compiled.plan) {
         lastSql = "-- not run: the engine evaluates this query itself (db/eql/hit_sets.cpp), with the same hits "
                   "as\n" + lastSql;
-        KnownItems known;
-        const std::vector<schema::RowId> ids = planItems(db, c, *compiled.plan, known);
-        return planRows(ids, compiled.resultAttribute, times, keep, known);
+        return planRows(planItems(db, c, *compiled.plan), compiled.resultAttribute, times, keep);
     }
     if (compiled.singleItems) {
         internal::Statement q(db, lastSql);
