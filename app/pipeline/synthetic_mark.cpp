@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/pipeline/synth_mocap.h"
 #include "app/pipeline/track_source.h"
 #include "db/eql/query_engine.h"
 #include "db/track_store.h"
@@ -50,6 +51,14 @@ std::string withSyntheticNote(const std::string& settings, const std::optional<s
     return json.dump();
 }
 
+std::string syntheticMarkerText(const std::string& note) {
+    std::string details = note;
+    if (startsWith(details, kSyntheticMark)) details.erase(0, std::char_traits<char>::length(kSyntheticMark));
+    const auto first = details.find_first_not_of(": \t");
+    details = first == std::string::npos ? "" : details.substr(first, details.find_last_not_of(" \t\r\n") + 1 - first);
+    return std::string(kSyntheticDataMarker) + (details.empty() ? "" : " (" + details + ")") + ", not a recording";
+}
+
 std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>& takes, schema::RowId takeId) {
     std::optional<schema::RowId> id = takeId;
     // A source chain is a few takes long; the bound only guards against a cycle in a corrupt corpus.
@@ -71,6 +80,15 @@ std::optional<std::string> bundleSyntheticNote(db::Corpus& corpus, schema::RowId
     const std::vector<db::TakeSummary> takes = corpus.takes().list(bundleId);
     for (const db::TakeSummary& t : takes) {
         if (auto note = takeSyntheticNote(takes, t.id)) return note;
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus, const VisemeLibrary& library) {
+    const std::vector<db::TakeSummary> takes = corpus.takes().list();
+    for (const VisemeFitSource& f : library.fits) {
+        if (auto note = settingsSyntheticNote(f.settings)) return note;
+        if (auto note = takeSyntheticNote(takes, f.takeId)) return note;
     }
     return std::nullopt;
 }

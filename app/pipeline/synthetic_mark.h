@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/pipeline/group_comparison.h"
+#include "app/pipeline/viseme_library.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
 
@@ -15,6 +16,15 @@ namespace prosodb::pipeline {
 // The settings member that marks a synthetic take or fit; its value is the synthesis note
 // (syntheticNote of the C3D: "SYNTHETIC: prosodb synth-mocap, rig …, seed …").
 inline constexpr const char* kSyntheticSetting = "synthetic";
+
+// Every marker a text output puts on synthetic data starts with these words, as the studio's do
+// (studio::kSyntheticMarker), so that a reader (and a test) finds them.
+inline constexpr const char* kSyntheticDataMarker = "SYNTHETIC motion capture";
+
+// "SYNTHETIC motion capture (prosodb synth-mocap, rig default, …), not a recording": the
+// marker with `note` (a synthesis note, settingsSyntheticNote) less its leading "SYNTHETIC:";
+// without details left, "SYNTHETIC motion capture, not a recording".
+std::string syntheticMarkerText(const std::string& note);
 
 // The note of a take's or fit's settings JSON; nullopt without one, or for settings that are
 // not a JSON object.
@@ -32,6 +42,9 @@ std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>&
 std::optional<std::string> takeSyntheticNote(db::Corpus& corpus, schema::RowId takeId);
 // The note of the first of a bundle's takes that is synthetic; nullopt when none is.
 std::optional<std::string> bundleSyntheticNote(db::Corpus& corpus, schema::RowId bundleId);
+// The note of the first of the library's fits that is synthetic: its settings', else its
+// take's (takeSyntheticNote); nullopt when none is. Corpus errors propagate.
+std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus, const VisemeLibrary& library);
 
 // True when the curve or measure `name` (a TrackSource name as compareGroups takes it, with an
 // optional column or ":STAT") is read from motion capture: fitted parameters (param:), marker
