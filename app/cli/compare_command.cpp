@@ -13,6 +13,7 @@
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
 #include "app/pipeline/group_comparison.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -88,18 +89,19 @@ void addCompareCommand(CLI::App& app) {
         for (const auto& g : result.groups) {
             if (g.n == 0) warn(fmt::format("group '{}' has no hits with times", g.label));
         }
+        const auto synthetic = pipeline::syntheticPartOf(options->corpus, groups, comparison, result);
 #ifdef PROSODB_COMPARE_PLOT
-        if (!options->plot.empty()) charts::writeFigure(comparisonFigure(result), options->plot);
+        if (!options->plot.empty()) charts::writeFigure(comparisonFigure(result, synthetic), options->plot);
 #endif
         switch (options->format) {
-        case ResultFormat::kJson: std::cout << comparisonJson(result).dump(2) << '\n'; break;
+        case ResultFormat::kJson: std::cout << comparisonJson(result, synthetic).dump(2) << '\n'; break;
         case ResultFormat::kCsv:
         case ResultFormat::kTsv:
-            for (const auto& row : comparisonRows(result)) {
+            for (const auto& row : comparisonRows(result, synthetic)) {
                 writeDelimitedLine(std::cout, row, options->format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv);
             }
             break;
-        case ResultFormat::kTable: printComparisonTables(std::cout, result); break;
+        case ResultFormat::kTable: printComparisonTables(std::cout, result, synthetic); break;
         }
     });
 }

@@ -1,8 +1,10 @@
-// app/cli/comparison_output.cpp: a group comparison as JSON, tidy rows, text tables and a chart figure.
+// app/cli/comparison_output.cpp: a group comparison as JSON, tidy rows, text tables and a chart figure, with their synthetic marks.
 #include "app/cli/comparison_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -13,8 +15,14 @@
 namespace prosodb::cli {
 
 using pipeline::Comparison;
+using pipeline::SyntheticComparison;
 
 namespace {
+
+// The short note of figures, where the details would not fit (the studio's figure title).
+constexpr const char* kFigureNote = "SYNTHETIC: prosodb synth-mocap";
+// After a synthetic measure's or curve's name in the text tables.
+constexpr const char* kTableMark = " *";
 
 using json = nlohmann::ordered_json;
 
@@ -40,10 +48,18 @@ std::string pCell(double p) {
     return p < 1e-4 ? fmt::format("{:.2e}", p) : formatNumber(p, 4);
 }
 
+bool has(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool syntheticCurve(const std::optional<SyntheticComparison>& s, const std::string& track) { return s && has(s->curves, track); }
+bool syntheticMeasure(const std::optional<SyntheticComparison>& s, const std::string& name) { return s && has(s->measures, name); }
+
+const char* flag(bool value) { return value ? "true" : "false"; }
 
 }  // namespace
 
-nlohmann::ordered_json comparisonJson(const Comparison& c) {
+nlohmann::ordered_json comparisonJson(const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     json groups = json::array();
     for (const auto& g : c.groups) {
         groups.push_back({{"label", g.label}, {"eql", g.eql}, {"n", g.n},
@@ -61,7 +77,8 @@ nlohmann::ordered_json comparisonJson(const Comparison& c) {
             }
             perGroup.push_back({{"label", c.groups[g].label}, {"n", n}, {"mean", mean}, {"sd", sd}});
         }
-        curves.push_back({{"track", curve.track}, {"unit", curve.unit}, {"times_norm", curve.x}, {"groups", perGroup}});
+        curves.push_back({{"track", curve.track}, {"unit", curve.unit}, {"synthetic", syntheticCurve(synthetic, curve.track)},
+                          {"times_norm", curve.x}, {"groups", perGroup}});
     }
     json measures = json::array();
     for (const auto& m : c.measures) {
@@ -75,44 +92,53 @@ nlohmann::ordered_json comparisonJson(const Comparison& c) {
                              {"df", number(p.welch.df)}, {"p", number(p.welch.p)}, {"cohens_d", number(p.cohensD)},
                              {"status", statusName(p.welch.status)}});
         }
-        measures.push_back({{"name", m.name}, {"unit", m.unit}, {"groups", perGroup}, {"tests", tests}});
+        measures.push_back({{"name", m.name}, {"unit", m.unit}, {"synthetic", syntheticMeasure(synthetic, m.name)},
+                            {"groups", perGroup}, {"tests", tests}});
     }
-    return {{"points", c.points}, {"context_s", c.contextSeconds}, {"groups", groups}, {"curves", curves}, {"measures", measures}};
+    const json note = synthetic ? json(pipeline::syntheticMarkerText(synthetic->note)) : json(nullptr);
+    return {{"synthetic_note", note}, {"points", c.points}, {"context_s", c.contextSeconds},
+            {"groups", groups}, {"curves", curves}, {"measures", measures}};
 }
 
 // One tidy table: a `section` column tells groups, measures, tests and curve points apart.
-std::vector<std::vector<std::string>> comparisonRows(const Comparison& c) {
+std::vector<std::vector<std::string>> comparisonRows(const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     std::vector<std::vector<std::string>> rows;
     rows.push_back({"section", "name", "unit", "group", "group_b", "point", "times_norm", "n", "mean", "sd", "t", "df", "p",
-                    "cohens_d"});
+                    "cohens_d", "synthetic"});
     for (const auto& g : c.groups) {
         rows.push_back({"group", g.eql, "ms", g.label, "", "", "", std::to_string(g.n), dataNumber(g.durationMs.mean),
-                        dataNumber(g.durationMs.sd), "", "", "", ""});
+                        dataNumber(g.durationMs.sd), "", "", "", "", flag(false)});
     }
     for (const auto& m : c.measures) {
+        const char* marked = flag(syntheticMeasure(synthetic, m.name));
         for (std::size_t g = 0; g < m.groups.size(); ++g) {
             rows.push_back({"measure", m.name, m.unit, c.groups[g].label, "", "", "", std::to_string(m.groups[g].n),
-                            dataNumber(m.groups[g].mean), dataNumber(m.groups[g].sd), "", "", "", ""});
+                            dataNumber(m.groups[g].mean), dataNumber(m.groups[g].sd), "", "", "", "", marked});
         }
         for (const auto& p : m.pairs) {
             rows.push_back({"test", m.name, m.unit, c.groups[p.a].label, c.groups[p.b].label, "", "", "", "", "",
-                            dataNumber(p.welch.t), dataNumber(p.welch.df), dataNumber(p.welch.p), dataNumber(p.cohensD)});
+                            dataNumber(p.welch.t), dataNumber(p.welch.df), dataNumber(p.welch.p), dataNumber(p.cohensD), marked});
         }
     }
     for (const auto& curve : c.curves) {
+        const char* marked = flag(syntheticCurve(synthetic, curve.track));
         for (std::size_t g = 0; g < curve.groups.size(); ++g) {
             for (std::size_t i = 0; i < curve.x.size(); ++i) {
                 const auto& s = curve.groups[g][i];
-                rows.push_back({"curve", curve.track, curve.unit, c.groups[g].label, "", std::to_string(i + 1),
-                                dataNumber(curve.x[i]), std::to_string(s.n), dataNumber(s.mean), dataNumber(s.sd), "", "", "", ""});
+                rows.push_back({"curve", curve.track, curve.unit, c.groups[g].label, "", std::to_string(i + 1), dataNumber(curve.x[i]),
+                                std::to_string(s.n), dataNumber(s.mean), dataNumber(s.sd), "", "", "", "", marked});
             }
         }
     }
     return rows;
 }
 
-
-void printComparisonTables(std::ostream& out, const Comparison& c) {
+void printComparisonTables(std::ostream& out, const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
+    if (synthetic) {
+        out << pipeline::syntheticMarkerText(synthetic->note) << "; the measures and curves marked" << kTableMark
+            << " come from it\n\n";
+    }
+    const auto measureName = [&](const std::string& name) { return syntheticMeasure(synthetic, name) ? name + kTableMark : name; };
     Table groups({"group", "query", "n", "duration_ms", "sd"}, {false, false, true, true, true});
     for (const auto& g : c.groups) groups.add({g.label, g.eql, std::to_string(g.n), cell(g.durationMs.mean, 2), cell(g.durationMs.sd, 2)});
     groups.print(out);
@@ -121,7 +147,7 @@ void printComparisonTables(std::ostream& out, const Comparison& c) {
         Table measures({"measure", "unit", "group", "n", "mean", "sd"}, {false, false, false, true, true, true});
         for (const auto& m : c.measures) {
             for (std::size_t g = 0; g < m.groups.size(); ++g) {
-                measures.add({m.name, m.unit, c.groups[g].label, std::to_string(m.groups[g].n), cell(m.groups[g].mean),
+                measures.add({measureName(m.name), m.unit, c.groups[g].label, std::to_string(m.groups[g].n), cell(m.groups[g].mean),
                               cell(m.groups[g].sd)});
             }
         }
@@ -130,14 +156,15 @@ void printComparisonTables(std::ostream& out, const Comparison& c) {
         Table tests({"measure", "group_a", "group_b", "t", "df", "p", "cohens_d"}, {false, false, false, true, true, true, true});
         for (const auto& m : c.measures) {
             for (const auto& p : m.pairs) {
-                tests.add({m.name, c.groups[p.a].label, c.groups[p.b].label, cell(p.welch.t, 3), cell(p.welch.df, 2),
+                tests.add({measureName(m.name), c.groups[p.a].label, c.groups[p.b].label, cell(p.welch.t, 3), cell(p.welch.df, 2),
                            pCell(p.welch.p), cell(p.cohensD, 3)});
             }
         }
         tests.print(out);
     }
     for (const auto& curve : c.curves) {
-        out << '\n' << "curve " << curve.track << (curve.unit.empty() ? "" : " (" + curve.unit + ")") << ", mean (sd) at "
+        out << '\n' << "curve " << curve.track << (curve.unit.empty() ? "" : " (" + curve.unit + ")")
+            << (syntheticCurve(synthetic, curve.track) ? kTableMark : "") << ", mean (sd) at "
             << c.points << " normalised points\n";
         std::vector<std::string> header{"times_norm"};
         for (const auto& g : c.groups) header.push_back(g.label);
@@ -153,5 +180,23 @@ void printComparisonTables(std::ostream& out, const Comparison& c) {
         table.print(out);
     }
 }
+
+#ifdef PROSODB_COMPARE_PLOT
+charts::ComparisonFigure comparisonFigure(const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
+    charts::ComparisonFigure figure = charts::comparisonFigure(c);
+    if (!synthetic) return figure;
+    figure.title = pipeline::syntheticMarkerText(kFigureNote);
+    const std::string panelMark = std::string("(") + pipeline::kSyntheticDataMarker + ")";
+    // charts::comparisonFigure draws one panel per curve first, then the bar panels.
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+        const auto* bars = std::get_if<charts::BarPanel>(&figure.panels[i]);
+        const bool marked = i < c.curves.size() ? syntheticCurve(synthetic, c.curves[i].track)
+                                                : bars && std::any_of(bars->categories.begin(), bars->categories.end(),
+                                                                      [&](const std::string& m) { return syntheticMeasure(synthetic, m); });
+        if (marked) std::visit([&](auto& p) { p.title += (p.title.empty() ? "" : " ") + panelMark; }, figure.panels[i]);
+    }
+    return figure;
+}
+#endif
 
 }  // namespace prosodb::cli
