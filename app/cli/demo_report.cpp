@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/cli/comparison_output.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "schema/error.h"
 
@@ -94,35 +96,49 @@ void writeRows(const fs::path& file, const std::vector<std::vector<std::string>>
 fs::path writeDemoReport(const pipeline::DemoResult& r) {
     fs::create_directories(r.reportDir);
     std::vector<std::pair<std::string, std::string>> files;  // (file, what it is)
+    std::vector<pipeline::ComparisonGroup> groups;
+    for (const auto& g : r.stress.groups) groups.push_back({g.label, g.eql});
+    const auto synthetic = pipeline::syntheticPartOf(r.corpus, groups, {}, r.stress);
 
     {
         std::ofstream out = openFile(r.reportDir / "ah0_vs_ah1.csv");
-        for (const auto& row : comparisonRows(r.stress)) writeDelimitedLine(out, row, Delimited::kCsv);
+        for (const auto& row : comparisonRows(r.stress, synthetic)) writeDelimitedLine(out, row, Delimited::kCsv);
         files.emplace_back("ah0_vs_ah1.csv", "AH0 vs AH1: every number of the comparison, one per row (tidy CSV)");
     }
     {
         std::ofstream out = openFile(r.reportDir / "ah0_vs_ah1.json");
-        out << comparisonJson(r.stress).dump(2) << '\n';
+        out << comparisonJson(r.stress, synthetic).dump(2) << '\n';
         files.emplace_back("ah0_vs_ah1.json", "AH0 vs AH1 as JSON");
     }
 #ifdef PROSODB_COMPARE_PLOT
-    const charts::ComparisonFigure figure = comparisonFigure(r.stress);
+    const charts::ComparisonFigure figure = comparisonFigure(r.stress, synthetic);
     charts::writeFigure(figure, r.reportDir / "ah0_vs_ah1.png");
     charts::writeFigure(figure, r.reportDir / "ah0_vs_ah1.svg");
     files.emplace_back("ah0_vs_ah1.png", "AH0 vs AH1: mean ± sd curves and the measures as bars (PNG)");
     files.emplace_back("ah0_vs_ah1.svg", "the same figure as SVG");
 #endif
     {
+        // Marked as prosodb visemes marks them: a note in the JSON, a column in the CSV.
+        const std::optional<std::string> visemesNote = [&] {
+            db::Corpus corpus = db::Corpus::open(r.corpus, db::OpenMode::kReadOnly);
+            return pipeline::visemeLibrarySyntheticNote(corpus, r.visemes);
+        }();
+        const nlohmann::json note = visemesNote ? nlohmann::json(pipeline::syntheticMarkerText(*visemesNote)) : nlohmann::json(nullptr);
         std::ofstream out = openFile(r.reportDir / "visemes.json");
-        out << pipeline::visemeLibraryJson(r.visemes).dump(2) << '\n';
-        writeRows(r.reportDir / "visemes.csv", pipeline::visemeLibraryCsvRows(r.visemes));
+        nlohmann::json library = pipeline::visemeLibraryJson(r.visemes);
+        library["synthetic_note"] = note;
+        out << library.dump(2) << '\n';
+        writeRows(r.reportDir / "visemes.csv", withSyntheticColumn(pipeline::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
         files.emplace_back("visemes.json", "the viseme library per phoneme and stress (docs/viseme-library.md)");
         files.emplace_back("visemes.csv", "the same library as CSV");
         std::ofstream matching = openFile(r.reportDir / "visemes_evaluation.json");
-        matching << pipeline::visemeEvaluationJson(r.evaluationMatching).dump(2) << '\n';
-        writeRows(r.reportDir / "visemes_evaluation.csv", pipeline::visemeEvaluationCsvRows(r.evaluationMatching));
+        nlohmann::json evaluation = pipeline::visemeEvaluationJson(r.evaluationMatching);
+        evaluation["synthetic_note"] = note;
+        matching << evaluation.dump(2) << '\n';
+        writeRows(r.reportDir / "visemes_evaluation.csv",
+                  withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
         writeRows(r.reportDir / "visemes_evaluation_opposite_stress.csv",
-                  pipeline::visemeEvaluationCsvRows(r.evaluationOpposite));
+                  withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
         files.emplace_back("visemes_evaluation.json", "leave-one-word-out errors per word and per phoneme (JSON)");
         files.emplace_back("visemes_evaluation.csv", "the same as CSV");
         files.emplace_back("visemes_evaluation_opposite_stress.csv",

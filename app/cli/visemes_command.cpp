@@ -13,6 +13,7 @@
 #include "app/pipeline/viseme_library.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "app/pipeline/viseme_targets_file.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -87,6 +88,10 @@ void addVisemesCommand(CLI::App& app) {
         lib.queryOptions.sessionPattern = o->session;
         lib.queryOptions.bundlePattern = o->bundle;
         const pipeline::VisemeLibrary library = pipeline::buildVisemeLibrary(o->corpus, lib);
+        const std::optional<std::string> synthetic = [&] {
+            db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
+            return pipeline::visemeLibrarySyntheticNote(corpus, library);
+        }();
         if (library.hitsWithoutFit > 0)
             warn(fmt::format("{} of {} hits are in bundles without a fit and are not in the library", library.hitsWithoutFit, library.hits));
         std::optional<pipeline::VisemeEvaluation> evaluation;
@@ -99,10 +104,14 @@ void addVisemesCommand(CLI::App& app) {
         }
         if (o->format == "json") {
             nlohmann::json j = pipeline::visemeLibraryJson(library);
+            j["synthetic_note"] = synthetic ? nlohmann::json(pipeline::syntheticMarkerText(*synthetic)) : nlohmann::json(nullptr);
             if (evaluation) j["evaluation"] = pipeline::visemeEvaluationJson(*evaluation);
             writeOut(o->output, j.dump(1) + "\n");
         } else {
-            writeOut(o->output, csvText(evaluation ? pipeline::visemeEvaluationCsvRows(*evaluation) : pipeline::visemeLibraryCsvRows(library)));
+            // The mark is the library's: its groups pool its fits.
+            writeOut(o->output, csvText(withSyntheticColumn(evaluation ? pipeline::visemeEvaluationCsvRows(*evaluation)
+                                                                       : pipeline::visemeLibraryCsvRows(library),
+                                                            synthetic.has_value())));
         }
     });
 }

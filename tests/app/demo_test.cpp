@@ -109,6 +109,25 @@ TEST_F(DemoTest, TheReportHasAVisemeLibraryPerPhonemeAndStressAndItsEvaluationPe
     EXPECT_NE(readText(dir() / "report" / "index.html").find("predicted each of 5 words"), std::string::npos);
 }
 
+TEST_F(DemoTest, TheReportsDataFilesSayWhatComesFromItsSyntheticMotionCapture) {
+    const json c = json::parse(readText(dir() / "report" / "ah0_vs_ah1.json"));
+    ASSERT_TRUE(c["synthetic_note"].is_string());
+    EXPECT_EQ(c["synthetic_note"].get<std::string>().rfind("SYNTHETIC motion capture", 0), 0u);
+    // The fitted parameters are marked; duration, f0 and intensity, read from the audio, are not.
+    for (const auto& m : c["measures"]) {
+        const std::string name = m["name"];
+        EXPECT_EQ(m["synthetic"], name.rfind("param:", 0) == 0 || name.rfind("jaw_", 0) == 0 || name.rfind("lip_", 0) == 0) << name;
+    }
+    EXPECT_TRUE(json::parse(readText(dir() / "report" / "visemes.json"))["synthetic_note"].is_string());
+    EXPECT_TRUE(json::parse(readText(dir() / "report" / "visemes_evaluation.json"))["synthetic_note"].is_string());
+    for (const char* file : {"ah0_vs_ah1.csv", "visemes.csv", "visemes_evaluation.csv"}) {
+        const std::string text = readText(dir() / "report" / file);
+        const std::string header = text.substr(0, text.find('\n'));
+        EXPECT_EQ(header.substr(header.rfind(',') + 1), "synthetic") << file;
+        EXPECT_NE(text.find(",true\n"), std::string::npos) << file;
+    }
+}
+
 TEST_F(DemoTest, RunningAgainReplacesThePreviousDemo) {
     const auto other = *s_dir / "again";
     const auto first = runCli({"demo", other.string(), "--items", "1", "--sessions", "normal_1", "--no-studio"});
