@@ -43,9 +43,4 @@ std::string dataNumber(double value) {
     return fmt::format("{}", value);
 }
 
-std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic) {
-    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].push_back(i == 0 ? "synthetic" : synthetic ? "true" : "false");
-    return rows;
-}
-
 }  // namespace prosodb::cli

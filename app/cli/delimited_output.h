@@ -17,9 +17,4 @@ void writeDelimitedLine(std::ostream& out, const std::vector<std::string>& cells
 // writes a missing value; "Inf"/"-Inf" for infinities, as R reads them).
 std::string dataNumber(double value);
 
-// `rows` (a header row, then data rows) with a last column "synthetic": `synthetic` ("true" or
-// "false") on every data row, for tables whose every row pools the same takes (a viseme
-// library's groups pool all of its fits).
-std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic);
-
 }  // namespace prosodb::cli

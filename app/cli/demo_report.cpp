@@ -123,12 +123,12 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
             db::Corpus corpus = db::Corpus::open(r.corpus, db::OpenMode::kReadOnly);
             return pipeline::visemeLibrarySyntheticNote(corpus, r.visemes);
         }();
-        const nlohmann::json note = visemesNote ? nlohmann::json(pipeline::syntheticMarkerText(*visemesNote)) : nlohmann::json(nullptr);
+        const nlohmann::json note = pipeline::visemeSyntheticNoteJson(visemesNote);
         std::ofstream out = openFile(r.reportDir / "visemes.json");
         nlohmann::json library = pipeline::visemeLibraryJson(r.visemes);
         library["synthetic_note"] = note;
         out << library.dump(2) << '\n';
-        writeRows(r.reportDir / "visemes.csv", withSyntheticColumn(pipeline::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
+        writeRows(r.reportDir / "visemes.csv", pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
         files.emplace_back("visemes.json", "the viseme library per phoneme and stress (docs/viseme-library.md)");
         files.emplace_back("visemes.csv", "the same library as CSV");
         std::ofstream matching = openFile(r.reportDir / "visemes_evaluation.json");
@@ -136,9 +136,9 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
         evaluation["synthetic_note"] = note;
         matching << evaluation.dump(2) << '\n';
         writeRows(r.reportDir / "visemes_evaluation.csv",
-                  withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
+                  pipeline::withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
         writeRows(r.reportDir / "visemes_evaluation_opposite_stress.csv",
-                  withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
+                  pipeline::withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
         files.emplace_back("visemes_evaluation.json", "leave-one-word-out errors per word and per phoneme (JSON)");
         files.emplace_back("visemes_evaluation.csv", "the same as CSV");
         files.emplace_back("visemes_evaluation_opposite_stress.csv",

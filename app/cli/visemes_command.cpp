@@ -104,14 +104,14 @@ void addVisemesCommand(CLI::App& app) {
         }
         if (o->format == "json") {
             nlohmann::json j = pipeline::visemeLibraryJson(library);
-            j["synthetic_note"] = synthetic ? nlohmann::json(pipeline::syntheticMarkerText(*synthetic)) : nlohmann::json(nullptr);
+            j["synthetic_note"] = pipeline::visemeSyntheticNoteJson(synthetic);
             if (evaluation) j["evaluation"] = pipeline::visemeEvaluationJson(*evaluation);
             writeOut(o->output, j.dump(1) + "\n");
         } else {
             // The mark is the library's: its groups pool its fits.
-            writeOut(o->output, csvText(withSyntheticColumn(evaluation ? pipeline::visemeEvaluationCsvRows(*evaluation)
-                                                                       : pipeline::visemeLibraryCsvRows(library),
-                                                            synthetic.has_value())));
+            writeOut(o->output, csvText(pipeline::withSyntheticColumn(evaluation ? pipeline::visemeEvaluationCsvRows(*evaluation)
+                                                                                 : pipeline::visemeLibraryCsvRows(library),
+                                                                      synthetic.has_value())));
         }
     });
 }

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/synthetic_mark.h"
+
 namespace prosodb::pipeline {
 
 namespace {
@@ -24,6 +26,15 @@ std::string visemeCsvNumber(double value) {
     if (std::isnan(value)) return "NA";
     if (std::isinf(value)) return value > 0 ? "Inf" : "-Inf";
     return fmt::format("{}", value);
+}
+
+nlohmann::json visemeSyntheticNoteJson(const std::optional<std::string>& note) {
+    return note ? nlohmann::json(syntheticMarkerText(*note)) : nlohmann::json(nullptr);
+}
+
+std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic) {
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].push_back(i == 0 ? "synthetic" : synthetic ? "true" : "false");
+    return rows;
 }
 
 nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {

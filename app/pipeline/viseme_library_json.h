@@ -1,6 +1,7 @@
 // app/pipeline/viseme_library_json.h: a viseme library as its versioned JSON document (docs/viseme-library.md) and as CSV rows.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,15 @@ nlohmann::json visemeEvaluationJson(const VisemeEvaluation& evaluation);
 // ("all"): section, name, tokens, segments, frames, pooled_fallbacks, table_fallbacks,
 // param_rms, marker_samples, marker_rms_mm, fit_marker_rms_mm, rms_<PARAM> × 19.
 std::vector<std::vector<std::string>> visemeEvaluationCsvRows(const VisemeEvaluation& evaluation);
+
+// The "synthetic_note" member `prosodb visemes` (and the studio's export) puts beside a library
+// or its evaluation: syntheticMarkerText of `note` (visemeLibrarySyntheticNote), null without one.
+nlohmann::json visemeSyntheticNoteJson(const std::optional<std::string>& note);
+
+// `rows` (a header row, then data rows) with a last column "synthetic": `synthetic` ("true" or
+// "false") on every data row, for tables whose every row pools the same takes (a viseme
+// library's groups pool all of its fits).
+std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic);
 
 // A number as CSV data: the shortest text that reads back as the same double, "NA" for NaN.
 std::string visemeCsvNumber(double value);
