@@ -28,6 +28,7 @@
 #include "app/studio/background_job.h"
 #include "app/studio/result_table_model.h"
 #include "app/studio/synthetic_banner.h"
+#include "db/corpus.h"
 #include "fitting/rig_definition.h"
 #include "schema/error.h"
 
@@ -44,17 +45,6 @@ QTableWidgetItem* numberItem(double value, int decimals) {
     item->setData(Qt::UserRole, value);
     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     return item;
-}
-
-// The note of the first of the library's fits that is synthetic (its settings', else its take's).
-std::optional<std::string> librarySyntheticNote(const std::filesystem::path& corpusFile, const pipeline::VisemeLibrary& library) {
-    db::Corpus corpus = db::Corpus::open(corpusFile, db::OpenMode::kReadOnly);
-    const std::vector<db::TakeSummary> takes = corpus.takes().list();
-    for (const pipeline::VisemeFitSource& f : library.fits) {
-        if (auto note = pipeline::settingsSyntheticNote(f.settings)) return note;
-        if (auto note = pipeline::takeSyntheticNote(takes, f.takeId)) return note;
-    }
-    return std::nullopt;
 }
 
 void writeText(const std::filesystem::path& file, const std::string& text) {
@@ -176,7 +166,8 @@ bool VisemeLibraryDialog::build() {
     const pipeline::VisemeLibraryOptions options = this->options();
     m_job->start(tr("Viseme library"), [slot, corpus, options](const JobProgress&) {
         VisemeLibraryRun run{pipeline::buildVisemeLibrary(corpus, options), std::nullopt};
-        run.synthetic = librarySyntheticNote(corpus, run.library);
+        db::Corpus store = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
+        run.synthetic = pipeline::visemeLibrarySyntheticNote(store, run.library);
         *slot = std::move(run);
         return QString();
     });
@@ -282,13 +273,16 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
 
 void VisemeLibraryDialog::exportJson(const std::filesystem::path& file) const {
     if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
-    writeText(file, pipeline::visemeLibraryJson(*m_library).dump(1) + "\n");
+    nlohmann::json document = pipeline::visemeLibraryJson(*m_library);
+    document["synthetic_note"] = pipeline::visemeSyntheticNoteJson(m_synthetic);
+    writeText(file, document.dump(1) + "\n");
 }
 
 void VisemeLibraryDialog::exportCsv(const std::filesystem::path& file) const {
     if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
     std::ostringstream text;
-    for (const auto& row : pipeline::visemeLibraryCsvRows(*m_library)) writeCsvLine(text, row);
+    for (const auto& row : pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(*m_library), m_synthetic.has_value()))
+        writeCsvLine(text, row);
     writeText(file, text.str());
 }
 

@@ -1,8 +1,8 @@
 // app/studio/viseme_library_dialog.h: the viseme library dialog: builds a library from the
 // corpus's fitted parameters off the UI thread (grouped by phoneme, phoneme+stress, +condition),
 // lists its groups, previews each group's mean trajectory of a parameter, and exports the JSON
-// and CSV `prosodb visemes` writes. A library of fits of synthetic takes says so in a banner
-// and in its preview.
+// and CSV `prosodb visemes` writes. A library of fits of synthetic takes says so in a banner,
+// in its preview and in its exports.
 #pragma once
 
 #include <QDialog>
@@ -75,7 +75,9 @@ public:
     // selection changes). Rows out of range are skipped; nothing valid clears the preview.
     void previewGroups(const std::vector<int>& rows, int parameter);
 
-    // Write the library as `prosodb visemes --format json` and `--format csv` do. Throw
+    // Write the library as `prosodb visemes --format json` and `--format csv` do, with their
+    // "synthetic_note" member and "synthetic" column (pipeline::visemeSyntheticNoteJson,
+    // withSyntheticColumn) from the note of the last build. Throw
     // schema::Error: kInvalidArgument without a library, kIo when the file cannot be written.
     void exportJson(const std::filesystem::path& file) const;
     void exportCsv(const std::filesystem::path& file) const;

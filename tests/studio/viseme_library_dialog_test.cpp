@@ -1,6 +1,6 @@
 // tests/studio/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
-// corpus with perfect fits: its groups and their n, the trajectory preview, and exports equal to
-// what the pipeline (and so `prosodb visemes`) writes.
+// corpus with perfect fits: its groups and their n, the trajectory preview, exports equal to
+// what the pipeline (and so `prosodb visemes`) writes, and the synthetic mark of all three.
 #include "app/studio/viseme_library_dialog.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/charts/comparison_view.h"
+#include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "schema/error.h"
 #include "app/studio/synthetic_banner.h"
@@ -22,7 +23,8 @@
 namespace prosodb::studio {
 namespace {
 
-// Two sessions (normal, loud) of the six test words, built once for the suite.
+// Two sessions (normal, loud) of the six test words, and one session of them marked as
+// synthesised, built once for the suite.
 class VisemeLibraryDialogTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
@@ -31,8 +33,14 @@ protected:
         testing::VisemeCorpusOptions options;
         options.conditions = {"normal", "loud"};
         testing::buildVisemeCorpus(*path, options);
+        marked = new std::filesystem::path(*dir / "marked.prosodb");
+        testing::VisemeCorpusOptions markedOptions;
+        markedOptions.conditions = {"normal"};
+        markedOptions.marked = true;
+        testing::buildVisemeCorpus(*marked, markedOptions);
     }
     static void TearDownTestSuite() {
+        delete marked;
         delete path;
         delete dir;
     }
@@ -56,12 +64,54 @@ protected:
         return s.str();
     }
 
+    // The dialog with a library of the marked corpus, by phoneme.
+    void buildMarked(VisemeLibraryDialog& dialog) {
+        dialog.setCorpus(*marked);
+        ASSERT_TRUE(dialog.build()) << dialog.statusText().toStdString();
+        ASSERT_TRUE(dialog.waitForResult(60000));
+        ASSERT_TRUE(dialog.hasLibrary()) << dialog.statusText().toStdString();
+    }
+
+    // The cells of each line of a CSV without quoted cells.
+    static std::vector<std::vector<std::string>> csvCells(const std::string& text) {
+        std::vector<std::vector<std::string>> rows;
+        std::istringstream lines(text);
+        std::string line;
+        while (std::getline(lines, line)) {
+            std::vector<std::string>& row = rows.emplace_back();
+            std::istringstream cells(line);
+            std::string cell;
+            while (std::getline(cells, cell, ',')) row.push_back(cell);
+        }
+        return rows;
+    }
+
+    // What the dialog's exports write to dir/<name>.json and .csv: the document and the cells.
+    struct Exported {
+        nlohmann::json json;
+        std::vector<std::vector<std::string>> csv;
+    };
+    static Exported exportBoth(const VisemeLibraryDialog& dialog, const std::string& name) {
+        dialog.exportJson(*dir / (name + ".json"));
+        dialog.exportCsv(*dir / (name + ".csv"));
+        return {nlohmann::json::parse(read(*dir / (name + ".json"))), csvCells(read(*dir / (name + ".csv")))};
+    }
+
+    // The CSV's last column is "synthetic", `value` on every data row.
+    static void expectSyntheticColumn(const std::vector<std::vector<std::string>>& rows, const std::string& value) {
+        ASSERT_GT(rows.size(), 1u);
+        EXPECT_EQ(rows.front().back(), "synthetic");
+        for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r].back(), value) << "line " << r + 1;
+    }
+
     static testing::TempDir* dir;
     static std::filesystem::path* path;
+    static std::filesystem::path* marked;
 };
 
 testing::TempDir* VisemeLibraryDialogTest::dir = nullptr;
 std::filesystem::path* VisemeLibraryDialogTest::path = nullptr;
+std::filesystem::path* VisemeLibraryDialogTest::marked = nullptr;
 
 TEST_F(VisemeLibraryDialogTest, TheTableListsEachGroupWithItsNumberOfHits) {
     VisemeLibraryDialog dialog;
@@ -103,10 +153,10 @@ TEST_F(VisemeLibraryDialogTest, ExportsAreThePipelinesJsonAndCsv) {
     EXPECT_EQ(json.at("format"), pipeline::kVisemeLibraryFormat);
     EXPECT_EQ(json.at("grouping"), "phoneme+stress");
     EXPECT_EQ(json.at("groups").size(), dialog.library().groups.size());
-    // The CSV is the pipeline's rows, as the CLI writes them.
+    // The CSV is the pipeline's rows with the synthetic column, as the CLI writes them.
     pipeline::VisemeLibraryOptions options;
     options.grouping = pipeline::VisemeGrouping::kPhonemeStress;
-    const auto rows = pipeline::visemeLibraryCsvRows(pipeline::buildVisemeLibrary(*path, options));
+    const auto rows = pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(pipeline::buildVisemeLibrary(*path, options)), false);
     std::istringstream csv(read(*dir / "v.csv"));
     std::string line;
     std::size_t lines = 0;
@@ -148,16 +198,8 @@ TEST_F(VisemeLibraryDialogTest, ALibraryOfUnmarkedTakesHasNoSyntheticBanner) {
 }
 
 TEST_F(VisemeLibraryDialogTest, ALibraryOfSynthesisedTakesSaysSoInItsBannerAndPreview) {
-    testing::VisemeCorpusOptions options;
-    options.conditions = {"normal"};
-    options.marked = true;
-    const std::filesystem::path marked = *dir / "marked.prosodb";
-    testing::buildVisemeCorpus(marked, options);
     VisemeLibraryDialog dialog;
-    dialog.setCorpus(marked);
-    ASSERT_TRUE(dialog.build()) << dialog.statusText().toStdString();
-    ASSERT_TRUE(dialog.waitForResult(60000));
-    ASSERT_TRUE(dialog.hasLibrary()) << dialog.statusText().toStdString();
+    buildMarked(dialog);
     EXPECT_TRUE(dialog.syntheticBanner().startsWith(kSyntheticMarker)) << dialog.syntheticBanner().toStdString();
     EXPECT_TRUE(dialog.syntheticBanner().contains("prosodb synth-mocap")) << dialog.syntheticBanner().toStdString();
     dialog.previewGroups({0}, 0);
@@ -167,6 +209,26 @@ TEST_F(VisemeLibraryDialogTest, ALibraryOfSynthesisedTakesSaysSoInItsBannerAndPr
     // Opening another corpus forgets the banner with the library.
     dialog.setCorpus(*path);
     EXPECT_TRUE(dialog.syntheticBanner().isEmpty());
+}
+
+TEST_F(VisemeLibraryDialogTest, ExportsOfALibraryOfSynthesisedTakesCarryTheCliSyntheticMark) {
+    VisemeLibraryDialog dialog;
+    buildMarked(dialog);
+    const Exported exported = exportBoth(dialog, "marked");
+    ASSERT_TRUE(exported.json.at("synthetic_note").is_string()) << exported.json.at("synthetic_note").dump();
+    const std::string note = exported.json.at("synthetic_note").get<std::string>();
+    EXPECT_EQ(note.rfind(pipeline::kSyntheticDataMarker, 0), 0u) << note;
+    EXPECT_NE(note.find("prosodb synth-mocap"), std::string::npos) << note;
+    expectSyntheticColumn(exported.csv, "true");
+}
+
+TEST_F(VisemeLibraryDialogTest, ExportsOfALibraryOfUnmarkedTakesSayTheyAreNotSynthetic) {
+    VisemeLibraryDialog dialog;
+    buildByStress(dialog);
+    const Exported exported = exportBoth(dialog, "unmarked");
+    ASSERT_TRUE(exported.json.contains("synthetic_note"));
+    EXPECT_TRUE(exported.json.at("synthetic_note").is_null()) << exported.json.at("synthetic_note").dump();
+    expectSyntheticColumn(exported.csv, "false");
 }
 
 }  // namespace
