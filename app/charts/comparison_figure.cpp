@@ -1,9 +1,13 @@
 // app/charts/comparison_figure.cpp: curves to curve panels, measures to bar panels grouped by unit.
 #include "app/charts/comparison_figure.h"
 
+#include <algorithm>
 #include <map>
+#include <variant>
 
 #include <fmt/format.h>
+
+#include "app/pipeline/synth_mocap.h"
 
 namespace prosodb::charts {
 
@@ -73,6 +77,32 @@ ComparisonFigure comparisonFigure(const pipeline::Comparison& c) {
     }
     for (const std::string& key : order) figure.panels.emplace_back(std::move(panels[key]));
     return figure;
+}
+
+void markFigureSynthetic(ComparisonFigure& figure) {
+    figure.title = pipeline::syntheticMarkerText(std::string(pipeline::kSyntheticMark) + ": prosodb synth-mocap");
+}
+
+void markPanelSynthetic(Panel& panel) {
+    std::visit([](auto& p) { p.title += std::string(p.title.empty() ? "" : " ") + "(" + pipeline::kSyntheticDataMarker + ")"; },
+               panel);
+}
+
+void markSynthetic(ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic) {
+    markFigureSynthetic(figure);
+    const auto has = [](const std::vector<std::string>& names, const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+        bool marked = false;
+        if (i < c.curves.size()) {
+            marked = has(synthetic.curves, c.curves[i].track);
+        } else if (const auto* bars = std::get_if<BarPanel>(&figure.panels[i])) {
+            marked = std::any_of(bars->categories.begin(), bars->categories.end(),
+                                 [&](const std::string& m) { return has(synthetic.measures, m); });
+        }
+        if (marked) markPanelSynthetic(figure.panels[i]);
+    }
 }
 
 }  // namespace prosodb::charts

@@ -4,6 +4,7 @@
 
 #include "app/charts/figure.h"
 #include "app/pipeline/group_comparison.h"
+#include "app/pipeline/synthetic_mark.h"
 
 namespace prosodb::charts {
 
@@ -15,5 +16,16 @@ namespace prosodb::charts {
 // panel. Validation is left to the drawing (validateFigure): a comparison without curves or
 // measures gives a figure without panels.
 ComparisonFigure comparisonFigure(const pipeline::Comparison& c);
+
+// Titles `figure` "SYNTHETIC motion capture (prosodb synth-mocap), not a recording", short
+// enough for the narrowest export; the synthesis note's details are left to banners and notes.
+void markFigureSynthetic(ComparisonFigure& figure);
+// The panel's title with " (SYNTHETIC motion capture)" after it, which it keeps when it is
+// exported alone.
+void markPanelSynthetic(Panel& panel);
+// Marks a figure made by comparisonFigure(c) where it shows what came from synthetic takes: its
+// title, the panels of those curves (the first panels, one per curve) and the bar panels holding
+// those measures.
+void markSynthetic(ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic);
 
 }  // namespace prosodb::charts

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <variant>
 
 #include <fmt/format.h>
 
@@ -19,8 +18,6 @@ using pipeline::SyntheticComparison;
 
 namespace {
 
-// The short note of figures, where the details would not fit (the studio's figure title).
-constexpr const char* kFigureNote = "SYNTHETIC: prosodb synth-mocap";
 // After a synthetic measure's or curve's name in the text tables.
 constexpr const char* kTableMark = " *";
 
@@ -184,17 +181,7 @@ void printComparisonTables(std::ostream& out, const Comparison& c, const std::op
 #ifdef PROSODB_COMPARE_PLOT
 charts::ComparisonFigure comparisonFigure(const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     charts::ComparisonFigure figure = charts::comparisonFigure(c);
-    if (!synthetic) return figure;
-    figure.title = pipeline::syntheticMarkerText(kFigureNote);
-    const std::string panelMark = std::string("(") + pipeline::kSyntheticDataMarker + ")";
-    // charts::comparisonFigure draws one panel per curve first, then the bar panels.
-    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-        const auto* bars = std::get_if<charts::BarPanel>(&figure.panels[i]);
-        const bool marked = i < c.curves.size() ? syntheticCurve(synthetic, c.curves[i].track)
-                                                : bars && std::any_of(bars->categories.begin(), bars->categories.end(),
-                                                                      [&](const std::string& m) { return syntheticMeasure(synthetic, m); });
-        if (marked) std::visit([&](auto& p) { p.title += (p.title.empty() ? "" : " ") + panelMark; }, figure.panels[i]);
-    }
+    if (synthetic) charts::markSynthetic(figure, c, *synthetic);
     return figure;
 }
 #endif

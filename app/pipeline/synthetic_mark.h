@@ -17,8 +17,8 @@ namespace prosodb::pipeline {
 // (syntheticNote of the C3D: "SYNTHETIC: prosodb synth-mocap, rig …, seed …").
 inline constexpr const char* kSyntheticSetting = "synthetic";
 
-// Every marker a text output puts on synthetic data starts with these words, as the studio's do
-// (studio::kSyntheticMarker), so that a reader (and a test) finds them.
+// Every marker put on synthetic data (text outputs, figures, the studio's banners) starts with
+// these words, so that a reader (and a test) finds them.
 inline constexpr const char* kSyntheticDataMarker = "SYNTHETIC motion capture";
 
 // "SYNTHETIC motion capture (prosodb synth-mocap, rig default, …), not a recording": the

@@ -72,22 +72,6 @@ QStringList checkNames(QListWidget* list, const QStringList& names) {
     return unknown;
 }
 
-// The figure marked where it shows what came from synthetic takes: its title, the panels of
-// those curves (the first panels, one per curve) and the bar panels holding those measures.
-void markSynthetic(charts::ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic) {
-    markFigureSynthetic(figure);
-    const auto has = [](const std::vector<std::string>& names, const std::string& name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-    };
-    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-        bool marked = false;
-        if (i < c.curves.size()) marked = has(synthetic.curves, c.curves[i].track);
-        else if (const auto* bars = std::get_if<charts::BarPanel>(&figure.panels[i]))
-            marked = std::any_of(bars->categories.begin(), bars->categories.end(), [&](const std::string& m) { return has(synthetic.measures, m); });
-        if (marked) markPanelSynthetic(figure.panels[i]);
-    }
-}
-
 QListWidget* choiceList() {
     auto* list = new QListWidget;
     list->setSelectionMode(QAbstractItemView::NoSelection);
@@ -373,7 +357,7 @@ void ComparePanel::showComparison(CompareRun run) {
     pipeline::Comparison& comparison = run.comparison;
     charts::ComparisonFigure figure = charts::comparisonFigure(comparison);
     if (figure.panels.size() > kWidePanels) figure.columns = 4;
-    if (run.synthetic) markSynthetic(figure, comparison, *run.synthetic);
+    if (run.synthetic) charts::markSynthetic(figure, comparison, *run.synthetic);
     m_synthetic = std::move(run.synthetic);
     QStringList summary;
     QStringList empty;

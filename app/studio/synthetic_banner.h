@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/charts/figure.h"
+#include "app/pipeline/synthetic_mark.h"
 
 class QLabel;
 class QWidget;
@@ -15,26 +15,18 @@ class QWidget;
 namespace prosodb::studio {
 
 // Every marker starts with these words, so that a reader (and a test) finds them.
-inline constexpr const char* kSyntheticMarker = "SYNTHETIC motion capture";
+inline constexpr const char* kSyntheticMarker = pipeline::kSyntheticDataMarker;
 // The banner's colours, those of the demo report's note on its synthetic motion capture.
 inline const QColor kSyntheticBackground{255, 243, 205};
 inline const QColor kSyntheticBorder{224, 192, 96};
 
-// "SYNTHETIC motion capture (prosodb synth-mocap, rig default, …), not a recording": the
-// marker with the synthesis note (pipeline::settingsSyntheticNote) less its leading
-// "SYNTHETIC:".
+// pipeline::syntheticMarkerText(note) for a widget: "SYNTHETIC motion capture (prosodb
+// synth-mocap, rig default, …), not a recording".
 QString syntheticBannerText(const std::string& note);
 
 // A label in the banner's colours, hidden until showSyntheticBanner gives it a note.
 QLabel* makeSyntheticBanner(QWidget* parent = nullptr);
 // Shows syntheticBannerText(note) in the label, or hides it without a note.
 void showSyntheticBanner(QLabel* banner, const std::optional<std::string>& note);
-
-// Titles `figure` "SYNTHETIC motion capture (prosodb synth-mocap), not a recording", short
-// enough for the narrowest export; the note's details are left to the banners.
-void markFigureSynthetic(charts::ComparisonFigure& figure);
-// The panel's title with " (SYNTHETIC motion capture)" after it, which it keeps when it is
-// exported alone.
-void markPanelSynthetic(charts::Panel& panel);
 
 }  // namespace prosodb::studio

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <utility>
 
+#include "app/charts/comparison_figure.h"
 #include "app/charts/comparison_view.h"
 #include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
@@ -265,8 +266,8 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
     figure.caption = "mean ± 1 sd over the group's hits, in the fitted parameter's unit";
     figure.panels.emplace_back(std::move(panel));
     if (m_synthetic) {
-        markFigureSynthetic(figure);
-        markPanelSynthetic(figure.panels.front());
+        charts::markFigureSynthetic(figure);
+        charts::markPanelSynthetic(figure.panels.front());
     }
     m_preview->setFigure(figure);
 }
