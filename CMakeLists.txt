@@ -12,13 +12,25 @@ option(PROSODB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PROSODB_BUILD_TESTS "Build the tests and benchmarks" ON)
 option(PROSODB_BUILD_BENCHMARKS "Build the benchmarks (with the tests)" ON)
 option(PROSODB_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# A unity build compiles each target as a few large translation units, so that the heavy headers
+# (nlohmann-json, CLI11, gtest, Qt, Eigen) are parsed and their templates instantiated and
+# optimised once per batch instead of once per file: the full builds of CI and of a new machine
+# take about half as long. It needs names private to a file (anonymous namespaces) to be unique
+# within their target. Turn it off for quick edit-compile loops on one file.
+option(PROSODB_UNITY "Build each target as batches of its sources (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${PROSODB_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 add_library(prosodb_warnings INTERFACE)
 target_compile_options(prosodb_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wfloat-conversion
                        -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
+# g++ 12 at -O3 reports false -Wrestrict overlaps inside std::string's own code when a string is
+# built by concatenation (GCC bug 105651, fixed in g++ 13): dozens of warnings a newcomer cannot act
+# on, about code that is not ours. Off for g++ before 13 only; every other compiler keeps it.
+target_compile_options(prosodb_warnings INTERFACE
+                       $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(PROSODB_WERROR)
-  # g++ 12 at -O3 reports false -Wrestrict overlaps inside std::string (GCC bug 105651): warn, not fail.
-  target_compile_options(prosodb_warnings INTERFACE -Werror $<$<CXX_COMPILER_ID:GNU>:-Wno-error=restrict>)
+  target_compile_options(prosodb_warnings INTERFACE -Werror)
 endif()
 if(PROSODB_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g)

@@ -20,7 +20,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string itemName(const json& state) {
+std::string logItemName(const json& state) {
     return fmt::format("{} {}", state.value("level", std::string("?")), state.value("id", std::int64_t{0}));
 }
 
@@ -47,9 +47,9 @@ std::string describeItem(const json& before, const json& after) {
         const std::string at = after.contains("point") ? fmt::format("at {}", after["point"].get<std::int64_t>())
                                                        : fmt::format("at {}+{}", after.value("start", std::int64_t{0}),
                                                                      after.value("dur", std::int64_t{0}));
-        return fmt::format("added {} {} {}", itemName(after), at, labelText(after));
+        return fmt::format("added {} {} {}", logItemName(after), at, labelText(after));
     }
-    if (after.value("absent", false)) return fmt::format("deleted {} {}", itemName(before), labelText(before));
+    if (after.value("absent", false)) return fmt::format("deleted {} {}", logItemName(before), labelText(before));
     std::vector<std::string> changes;
     for (const char* key : {"start", "dur", "point"}) {
         if (before.contains(key) && after.contains(key) && before[key] != after[key]) {
@@ -61,7 +61,7 @@ std::string describeItem(const json& before, const json& after) {
     }
     if (member(before, "links") != member(after, "links")) changes.push_back("links");
     if (changes.empty()) return {};
-    return fmt::format("{}: {}", itemName(before), fmt::join(changes, ", "));
+    return fmt::format("{}: {}", logItemName(before), fmt::join(changes, ", "));
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ using schema::RowId;
 
 namespace {
 
-void checkShape(const schema::Fit& f, const std::string& where, ErrorKind kind) {
+void checkFitShape(const schema::Fit& f, const std::string& where, ErrorKind kind) {
     const auto frames = static_cast<std::size_t>(f.frames);
     auto require = [&](std::size_t actual, std::size_t expected, const char* what) {
         if (actual != expected) {
@@ -37,7 +37,7 @@ void checkShape(const schema::Fit& f, const std::string& where, ErrorKind kind) 
 RowId FitStore::add(const schema::Fit& f) {
     const std::string where = fmt::format("{}: fit of take {}", m_db.label(), f.takeId);
     if (f.method.empty()) throw Error(ErrorKind::kInvalidArgument, where, "fit method is empty");
-    checkShape(f, where, ErrorKind::kInvalidArgument);
+    checkFitShape(f, where, ErrorKind::kInvalidArgument);
     Statement take(m_db, "SELECT 1 FROM mocap_take WHERE id = ?");
     if (!take.bind(1, f.takeId).step()) {
         throw Error(ErrorKind::kNotFound, where, fmt::format("no take with id {}", f.takeId));
@@ -88,7 +88,7 @@ schema::Fit FitStore::get(RowId id) const {
     f.outcomes = q.blob(9);
     if (!q.isNull(10)) f.noiseFloor = q.real(10);
     f.created = q.text(11);
-    checkShape(f, where, ErrorKind::kCorrupt);
+    checkFitShape(f, where, ErrorKind::kCorrupt);
     return f;
 }
 

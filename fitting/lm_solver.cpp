@@ -41,7 +41,6 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     return s;
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -103,8 +102,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
     LmFrameResult result;
     const std::size_t m = m_rig.markerCount();
     if (std::none_of(valid, valid + m, [](std::uint8_t v) { return v != 0; })) {
-        result.k.fill(kNaN);
-        result.startRmsMm = result.finalRmsMm = kNaN;
+        result.k.fill(std::numeric_limits<double>::quiet_NaN());
+        result.startRmsMm = result.finalRmsMm = std::numeric_limits<double>::quiet_NaN();
         result.outcome = FitOutcome::kNoMarkers;
         return result;
     }

@@ -24,21 +24,21 @@ using schema::ErrorKind;
 constexpr std::size_t kBlock = 512;
 
 // A float's shortest decimal form as a double, so that 0.38f reads as 0.38, not 0.3799999952.
-double decimal(float v) {
+double shortestDecimal(float v) {
     const std::string text = fmt::format("{}", v);
     return std::strtod(text.c_str(), nullptr);  // Not stod: it throws on denormals.
 }
 
-std::string at(const C3dBytes& bytes, std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); }
+std::string c3dPlace(const C3dBytes& bytes, std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); }
 
 std::vector<C3dEvent> headerEvents(const C3dBytes& bytes) {
     std::vector<C3dEvent> events;
     const int count = bytes.i16(300, "header event count");
     if (count <= 0) return events;
-    if (count > 18) throw Error(ErrorKind::kParse, at(bytes, 300), fmt::format("{} header events; at most 18 fit", count));
+    if (count > 18) throw Error(ErrorKind::kParse, c3dPlace(bytes, 300), fmt::format("{} header events; at most 18 fit", count));
     for (int i = 0; i < count; ++i) {
         C3dEvent e;
-        e.timeSeconds = decimal(bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time"));
+        e.timeSeconds = shortestDecimal(bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time"));
         std::string label = bytes.text(396 + 4 * static_cast<std::size_t>(i), 4, "header event label");
         while (!label.empty() && (label.back() == ' ' || label.back() == '\0')) label.pop_back();
         e.label = label;
@@ -63,7 +63,7 @@ std::vector<C3dEvent> groupEvents(const C3dParameters& params, const std::string
         C3dEvent e;
         e.label = i < labels.size() ? labels[i] : "";
         e.context = i < contexts.size() ? contexts[i] : "";
-        e.timeSeconds = times[2 * i] * 60.0 + decimal(static_cast<float>(times[2 * i + 1]));
+        e.timeSeconds = times[2 * i] * 60.0 + shortestDecimal(static_cast<float>(times[2 * i + 1]));
         events.push_back(e);
     }
     return events;
@@ -108,7 +108,7 @@ void readDataSection(const C3dBytes& bytes, std::size_t start, std::int64_t decl
     const std::size_t word = data.floatStorage ? 4 : 2;
     const std::size_t frameBytes = (points * 4 + analogPerFrame) * word;
     if (start > bytes.size()) {
-        throw Error(ErrorKind::kParse, at(bytes, start),
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, start),
                     fmt::format("data section starts past the end of the file ({} bytes)", bytes.size()));
     }
     std::int64_t frames = declared;
@@ -116,7 +116,7 @@ void readDataSection(const C3dBytes& bytes, std::size_t start, std::int64_t decl
         const auto available = static_cast<std::int64_t>((bytes.size() - start) / frameBytes);
         if (available < declared) {
             if (!options.acceptTruncated) {
-                throw Error(ErrorKind::kParse, at(bytes, start + static_cast<std::size_t>(available) * frameBytes),
+                throw Error(ErrorKind::kParse, c3dPlace(bytes, start + static_cast<std::size_t>(available) * frameBytes),
                             fmt::format("data section is truncated: frame {} of {} ends past the end of the file",
                                         available + 1, declared));
             }
@@ -174,16 +174,16 @@ C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name
     C3dBytes bytes(span, name);
     bytes.require(0, kBlock, "header block");
     if (bytes.u8(1, "header key") != 0x50) {
-        throw Error(ErrorKind::kParse, at(bytes, 1),
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, 1),
                     fmt::format("not a C3D file: header key is 0x{:02x}, not 0x50", bytes.u8(1, "header key")));
     }
     const std::size_t paramBlock = bytes.u8(0, "parameter block");
-    if (paramBlock < 2) throw Error(ErrorKind::kParse, at(bytes, 0), fmt::format("parameter block {} is not ≥ 2", paramBlock));
+    if (paramBlock < 2) throw Error(ErrorKind::kParse, c3dPlace(bytes, 0), fmt::format("parameter block {} is not ≥ 2", paramBlock));
     const std::size_t paramStart = (paramBlock - 1) * kBlock;
     bytes.require(paramStart, 4, "parameter section header");
     const int processor = bytes.u8(paramStart + 3, "processor type");
     if (processor < 84 || processor > 86) {
-        throw Error(ErrorKind::kParse, at(bytes, paramStart + 3),
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, paramStart + 3),
                     fmt::format("processor type {} is not 84 (Intel), 85 (DEC) or 86 (MIPS)", processor));
     }
     C3dData data;
@@ -233,7 +233,7 @@ C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name
     const auto channels = static_cast<std::size_t>(params.count("ANALOG", "USED").value_or(0));
     if (channels > 0) {
         if (analogPerFrame % channels != 0) {
-            throw Error(ErrorKind::kParse, at(bytes, 4),
+            throw Error(ErrorKind::kParse, c3dPlace(bytes, 4),
                         fmt::format("{} analog samples per frame do not divide among {} channels", analogPerFrame,
                                     channels));
         }
@@ -245,7 +245,7 @@ C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name
     }
     std::size_t dataBlock = static_cast<std::size_t>(params.count("POINT", "DATA_START").value_or(0));
     if (dataBlock == 0) dataBlock = bytes.u16(16, "header data start");
-    if (dataBlock < 2) throw Error(ErrorKind::kParse, at(bytes, 16), fmt::format("data start block {} is not ≥ 2", dataBlock));
+    if (dataBlock < 2) throw Error(ErrorKind::kParse, c3dPlace(bytes, 16), fmt::format("data start block {} is not ≥ 2", dataBlock));
     readDataSection(bytes, (dataBlock - 1) * kBlock, declared, points, analogPerFrame, options, data);
     data.headerEvents = headerEvents(bytes);
     data.events = groupEvents(params, name);

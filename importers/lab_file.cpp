@@ -18,7 +18,7 @@ namespace {
 
 constexpr const char* kGapLabel = "H#";
 
-std::string at(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
+std::string labPlace(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
 
 // The shortest decimal form (6 to 17 decimals) of t that parses back to a value for which
 // `ok` holds; EMU's own files use 6.
@@ -55,7 +55,7 @@ LabFile parseLabFile(std::string_view text, const std::string& where) {
         file.header.emplace_back(std::string(fields[0]), std::move(value));
     }
     if (i == lines.size()) {
-        throw Error(ErrorKind::kParse, at(where, static_cast<int>(lines.size())),
+        throw Error(ErrorKind::kParse, labPlace(where, static_cast<int>(lines.size())),
                     "no \"#\" line ends the header: not an ESPS/xlabel label file, or truncated");
     }
     double previous = 0;
@@ -67,14 +67,14 @@ LabFile parseLabFile(std::string_view text, const std::string& where) {
         mark.lineNumber = number;
         const std::size_t timeEnd = line.find_first_of(" \t");
         if (timeEnd == std::string_view::npos) {
-            throw Error(ErrorKind::kParse, at(where, number), fmt::format("'{}' has no colour field (expected \"<time> <colour> <label>\")", line));
+            throw Error(ErrorKind::kParse, labPlace(where, number), fmt::format("'{}' has no colour field (expected \"<time> <colour> <label>\")", line));
         }
         const std::string_view timeText = line.substr(0, timeEnd);
         if (!parseFiniteDouble(timeText, mark.time) || mark.time < 0) {
-            throw Error(ErrorKind::kParse, at(where, number), fmt::format("time '{}' is not a number >= 0", timeText));
+            throw Error(ErrorKind::kParse, labPlace(where, number), fmt::format("time '{}' is not a number >= 0", timeText));
         }
         if (mark.time < previous) {
-            throw Error(ErrorKind::kParse, at(where, number),
+            throw Error(ErrorKind::kParse, labPlace(where, number),
                         fmt::format("time {} is before the previous mark's {}: marks must not go backwards", timeText, previous));
         }
         previous = mark.time;
@@ -128,7 +128,7 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
     auto samples = [&](const LabLine& line) {
         const double s = line.time * scale * timing.rateHz;
         if (!(s < kMaxSample)) {
-            throw Error(ErrorKind::kParse, at(where, line.lineNumber), fmt::format("time {} is too large for a sample position", line.time));
+            throw Error(ErrorKind::kParse, labPlace(where, line.lineNumber), fmt::format("time {} is too large for a sample position", line.time));
         }
         return s;
     };
@@ -154,7 +154,7 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
         if (haveStart && line.label != kGapLabel) {
             const std::int64_t dur = boundary - start - 1;
             if (dur < 0) {
-                throw Error(ErrorKind::kParse, at(where, line.lineNumber),
+                throw Error(ErrorKind::kParse, labPlace(where, line.lineNumber),
                             fmt::format("segment '{}' ends at sample {}, where it starts: shorter than one sample at {} Hz", line.label,
                                         boundary, timing.rateHz));
             }

@@ -19,7 +19,7 @@ using schema::ErrorKind;
 
 namespace {
 
-std::string at(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
+std::string legacyPlace(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
 
 bool hasAttribute(const schema::LevelDef& level, const std::string& name) {
     return std::any_of(level.attributes.begin(), level.attributes.end(), [&](const auto& a) { return a.name == name; });
@@ -30,7 +30,7 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
                                    const std::string& hlbWhere) {
     for (const std::string& h : block.header) {
         if (!hasAttribute(def, h)) {
-            throw Error(ErrorKind::kParse, at(hlbWhere, block.lineNumber),
+            throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
                         fmt::format("level {} has no attribute {} in the template", def.name, h));
         }
     }
@@ -38,13 +38,13 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
     if (def.type != schema::LevelType::kItem) {
         if (!lab) {
             if (block.items.empty()) return {};
-            throw Error(ErrorKind::kParse, at(hlbWhere, block.lineNumber),
+            throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
                         fmt::format("{} level {} has {} items but the bundle has no label file for it", schema::levelTypeName(def.type),
                                     def.name, block.items.size()));
         }
         timed = labItems(lab->file, def, {rateHz, lab->def->timeFactor}, 0, lab->where);
         if (timed.size() != block.items.size()) {
-            throw Error(ErrorKind::kParse, at(hlbWhere, block.lineNumber),
+            throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
                         fmt::format("level {} has {} items here but {} has {} {}", def.name, block.items.size(), lab->where, timed.size(),
                                     def.type == schema::LevelType::kSegment ? "segments" : "events"));
         }
@@ -59,7 +59,7 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
         for (std::size_t j = 0; j < h.labels.size(); ++j) {
             const std::string attribute = block.attributeOf(j);
             if (attribute.empty()) {
-                throw Error(ErrorKind::kParse, at(hlbWhere, h.lineNumber),
+                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
                             fmt::format("item {} has {} labels but the {} block names only {} attributes", h.id, h.labels.size(), def.name, j));
             }
             item.labels.push_back({attribute, h.labels[j]});
@@ -68,7 +68,7 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
         if (!timed.empty()) {
             const schema::Item& t = timed[k];
             if (t.labels[0].value != item.labels[0].value) {
-                throw Error(ErrorKind::kParse, at(hlbWhere, h.lineNumber),
+                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
                             fmt::format("item {} is labelled '{}' but mark {} of {} is '{}'", h.id, item.labels[0].value, k + 1, lab->where,
                                         t.labels[0].value));
             }
@@ -195,7 +195,7 @@ schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hl
         nextId = hlb->maxId + 1;
         for (const HlbLevel& block : hlb->levels) {
             if (!def.findLevel(block.name)) {
-                throw Error(ErrorKind::kParse, at(hlbWhere, block.lineNumber), fmt::format("level {} is not in the template", block.name));
+                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber), fmt::format("level {} is not in the template", block.name));
             }
             for (const HlbItem& item : block.items) nextId = std::max(nextId, item.id + 1);
         }

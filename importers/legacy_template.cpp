@@ -30,7 +30,7 @@ schema::LevelDef& ensureLevel(schema::HierarchyDef& def, const std::string& name
     return def.levels.back();
 }
 
-std::string restAfter(std::string_view line, std::size_t fields) {
+std::string fieldsAfter(std::string_view line, std::size_t fields) {
     for (std::size_t i = 0; i < fields; ++i) {
         line = trimmed(line);
         const std::size_t end = line.find_first_of(" \t");
@@ -168,13 +168,13 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
             target->labelGroups.push_back(std::move(group));
         } else if (command == "path") {
             need(3, "path EXTENSION FOLDER");
-            tpl.paths.emplace_back(std::string(f[1]), restAfter(line, 2));
+            tpl.paths.emplace_back(std::string(f[1]), fieldsAfter(line, 2));
         } else if (command == "track") {
             need(3, "track NAME EXTENSION");
             tpl.tracks.push_back({std::string(f[1]), std::string(f[2])});
         } else if (command == "set") {
             need(2, "set KEY VALUE");
-            tpl.settings.emplace_back(std::string(f[1]), restAfter(line, 2));
+            tpl.settings.emplace_back(std::string(f[1]), fieldsAfter(line, 2));
         }
     }
     for (std::size_t k = 0; k < def.links.size(); ++k) {

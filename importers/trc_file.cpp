@@ -61,7 +61,7 @@ private:
 };
 
 // Parses a number cell; false for an empty or NaN cell (an unseen marker).
-bool number(const std::string& raw, double& value, const LineReader& in, std::size_t column) {
+bool trcNumber(const std::string& raw, double& value, const LineReader& in, std::size_t column) {
     const std::string cell = trim(raw);
     if (cell.empty()) return false;
     const char* begin = cell.data();
@@ -87,7 +87,7 @@ TrcData readTrc(const std::filesystem::path& path) {
     const auto headerNumber = [&](const char* key, double fallback) {
         const auto it = header.find(key);
         double v = fallback;
-        if (it != header.end() && !it->second.empty() && !number(it->second, v, in, 0)) v = fallback;
+        if (it != header.end() && !it->second.empty() && !trcNumber(it->second, v, in, 0)) v = fallback;
         return v;
     };
     d.dataRate = headerNumber("DataRate", 0.0);
@@ -116,8 +116,8 @@ TrcData readTrc(const std::filesystem::path& path) {
             throw Error(ErrorKind::kParse, in.where(), fmt::format("{} cells for {} markers", cells.size(), markers));
         }
         double frame = 0, time = 0;
-        if (!number(cells[0], frame, in, 0)) throw Error(ErrorKind::kParse, in.where(), "empty frame number");
-        if (cells.size() < 2 || !number(cells[1], time, in, 1)) time = NAN;
+        if (!trcNumber(cells[0], frame, in, 0)) throw Error(ErrorKind::kParse, in.where(), "empty frame number");
+        if (cells.size() < 2 || !trcNumber(cells[1], time, in, 1)) time = NAN;
         if (firstRow) d.firstFrame = static_cast<std::int64_t>(frame);
         firstRow = false;
         d.times.push_back(time);
@@ -126,7 +126,7 @@ TrcData readTrc(const std::filesystem::path& path) {
             bool seen = true;
             for (std::size_t k = 0; k < 3; ++k) {
                 const std::size_t c = 2 + 3 * m + k;
-                seen = (c < cells.size() && number(cells[c], xyz[k], in, c)) && seen;
+                seen = (c < cells.size() && trcNumber(cells[c], xyz[k], in, c)) && seen;
             }
             d.valid.push_back(seen ? 1 : 0);
             for (double v : xyz) d.positions.push_back(seen ? static_cast<float>(v) : 0.0f);

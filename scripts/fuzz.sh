@@ -2,13 +2,16 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a bounded time, seeded
 # from ../shared/data and tests/fixtures. First replays every saved finding in
 # tests/fuzz/regressions/<target>/. Fails on any crash, leak, hang or sanitizer report.
-# PROSODB_FUZZ_SECONDS sets the time per target (default 30).
+# The fuzzing time is a budget shared by the targets: PROSODB_FUZZ_BUDGET seconds in all (default
+# 210, so that scripts/test.sh fits its 45 minutes), or PROSODB_FUZZ_SECONDS per target if set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-seconds=${PROSODB_FUZZ_SECONDS:-30}
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
+targets=(build/fuzz/fuzz/fuzz_*)
+budget=${PROSODB_FUZZ_BUDGET:-210}
+seconds=${PROSODB_FUZZ_SECONDS:-$(( budget / ${#targets[@]} > 5 ? budget / ${#targets[@]} : 5 ))}
 
 data=../shared/data
 seeds_for() {  # target name -> seed files, one per line
@@ -34,7 +37,7 @@ seeds_for() {  # target name -> seed files, one per line
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failed=0
-for target in build/fuzz/fuzz/fuzz_*; do
+for target in "${targets[@]}"; do
   name=${target##*/fuzz_}
   regressions=tests/fuzz/regressions/$name
   if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions")" ]; then

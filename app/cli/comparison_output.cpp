@@ -21,9 +21,9 @@ namespace {
 // After a synthetic measure's or curve's name in the text tables.
 constexpr const char* kTableMark = " *";
 
-using json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+OrderedJson number(double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(nullptr); }
 
 const char* statusName(fitting::TestStatus s) {
     switch (s) {
@@ -34,7 +34,7 @@ const char* statusName(fitting::TestStatus s) {
     return "";
 }
 
-std::string cell(double v, int digits = 4) {
+std::string comparisonCell(double v, int digits = 4) {
     if (std::isnan(v)) return "NA";
     if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
     return formatNumber(v, digits);
@@ -57,16 +57,16 @@ const char* flag(bool value) { return value ? "true" : "false"; }
 }  // namespace
 
 nlohmann::ordered_json comparisonJson(const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
-    json groups = json::array();
+    OrderedJson groups = OrderedJson::array();
     for (const auto& g : c.groups) {
         groups.push_back({{"label", g.label}, {"eql", g.eql}, {"n", g.n},
                           {"duration_ms", {{"mean", number(g.durationMs.mean)}, {"sd", number(g.durationMs.sd)}}}});
     }
-    json curves = json::array();
+    OrderedJson curves = OrderedJson::array();
     for (const auto& curve : c.curves) {
-        json perGroup = json::array();
+        OrderedJson perGroup = OrderedJson::array();
         for (std::size_t g = 0; g < curve.groups.size(); ++g) {
-            json n = json::array(), mean = json::array(), sd = json::array();
+            OrderedJson n = OrderedJson::array(), mean = OrderedJson::array(), sd = OrderedJson::array();
             for (const auto& s : curve.groups[g]) {
                 n.push_back(s.n);
                 mean.push_back(number(s.mean));
@@ -77,9 +77,9 @@ nlohmann::ordered_json comparisonJson(const Comparison& c, const std::optional<S
         curves.push_back({{"track", curve.track}, {"unit", curve.unit}, {"synthetic", syntheticCurve(synthetic, curve.track)},
                           {"times_norm", curve.x}, {"groups", perGroup}});
     }
-    json measures = json::array();
+    OrderedJson measures = OrderedJson::array();
     for (const auto& m : c.measures) {
-        json perGroup = json::array(), tests = json::array();
+        OrderedJson perGroup = OrderedJson::array(), tests = OrderedJson::array();
         for (std::size_t g = 0; g < m.groups.size(); ++g) {
             perGroup.push_back({{"label", c.groups[g].label}, {"n", m.groups[g].n}, {"mean", number(m.groups[g].mean)},
                                 {"sd", number(m.groups[g].sd)}});
@@ -92,7 +92,7 @@ nlohmann::ordered_json comparisonJson(const Comparison& c, const std::optional<S
         measures.push_back({{"name", m.name}, {"unit", m.unit}, {"synthetic", syntheticMeasure(synthetic, m.name)},
                             {"groups", perGroup}, {"tests", tests}});
     }
-    const json note = synthetic ? json(pipeline::syntheticMarkerText(synthetic->note)) : json(nullptr);
+    const OrderedJson note = synthetic ? OrderedJson(pipeline::syntheticMarkerText(synthetic->note)) : OrderedJson(nullptr);
     return {{"synthetic_note", note}, {"points", c.points}, {"context_s", c.contextSeconds},
             {"groups", groups}, {"curves", curves}, {"measures", measures}};
 }
@@ -137,15 +137,15 @@ void printComparisonTables(std::ostream& out, const Comparison& c, const std::op
     }
     const auto measureName = [&](const std::string& name) { return syntheticMeasure(synthetic, name) ? name + kTableMark : name; };
     Table groups({"group", "query", "n", "duration_ms", "sd"}, {false, false, true, true, true});
-    for (const auto& g : c.groups) groups.add({g.label, g.eql, std::to_string(g.n), cell(g.durationMs.mean, 2), cell(g.durationMs.sd, 2)});
+    for (const auto& g : c.groups) groups.add({g.label, g.eql, std::to_string(g.n), comparisonCell(g.durationMs.mean, 2), comparisonCell(g.durationMs.sd, 2)});
     groups.print(out);
     if (!c.measures.empty()) {
         out << '\n';
         Table measures({"measure", "unit", "group", "n", "mean", "sd"}, {false, false, false, true, true, true});
         for (const auto& m : c.measures) {
             for (std::size_t g = 0; g < m.groups.size(); ++g) {
-                measures.add({measureName(m.name), m.unit, c.groups[g].label, std::to_string(m.groups[g].n), cell(m.groups[g].mean),
-                              cell(m.groups[g].sd)});
+                measures.add({measureName(m.name), m.unit, c.groups[g].label, std::to_string(m.groups[g].n), comparisonCell(m.groups[g].mean),
+                              comparisonCell(m.groups[g].sd)});
             }
         }
         measures.print(out);
@@ -153,8 +153,8 @@ void printComparisonTables(std::ostream& out, const Comparison& c, const std::op
         Table tests({"measure", "group_a", "group_b", "t", "df", "p", "cohens_d"}, {false, false, false, true, true, true, true});
         for (const auto& m : c.measures) {
             for (const auto& p : m.pairs) {
-                tests.add({measureName(m.name), c.groups[p.a].label, c.groups[p.b].label, cell(p.welch.t, 3), cell(p.welch.df, 2),
-                           pCell(p.welch.p), cell(p.cohensD, 3)});
+                tests.add({measureName(m.name), c.groups[p.a].label, c.groups[p.b].label, comparisonCell(p.welch.t, 3), comparisonCell(p.welch.df, 2),
+                           pCell(p.welch.p), comparisonCell(p.cohensD, 3)});
             }
         }
         tests.print(out);
@@ -170,7 +170,7 @@ void printComparisonTables(std::ostream& out, const Comparison& c, const std::op
             std::vector<std::string> row{formatNumber(curve.x[i], 4)};
             for (const auto& perGroup : curve.groups) {
                 const auto& s = perGroup[i];
-                row.push_back(s.n == 0 ? "NA" : fmt::format("{} ({}) n={}", cell(s.mean, 2), cell(s.sd, 2), s.n));
+                row.push_back(s.n == 0 ? "NA" : fmt::format("{} ({}) n={}", comparisonCell(s.mean, 2), comparisonCell(s.sd, 2), s.n));
             }
             table.add(row);
         }

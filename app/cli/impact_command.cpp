@@ -17,7 +17,7 @@ namespace {
 
 constexpr const char* kMethodId = "ablation-about-mean";
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json impactNumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 void addImpactCommand(CLI::App& app) {
     struct Options {
@@ -53,10 +53,10 @@ void addImpactCommand(CLI::App& app) {
                              {"labels", r.labels}};
             nlohmann::json params = nlohmann::json::array();
             for (const auto& e : r.parameters) {
-                params.push_back({{"k", e.parameter}, {"name", e.name}, {"impact_mm", number(e.impactMm)},
-                                  {"share_percent", number(e.sharePercent)}, {"rank", e.rank}, {"label_ranks", e.labelRanks},
-                                  {"average_rank", e.averageRank}, {"mean", number(e.values.mean)}, {"sd", number(e.values.sd)},
-                                  {"min", number(e.min)}, {"max", number(e.max)}});
+                params.push_back({{"k", e.parameter}, {"name", e.name}, {"impact_mm", impactNumber(e.impactMm)},
+                                  {"share_percent", impactNumber(e.sharePercent)}, {"rank", e.rank}, {"label_ranks", e.labelRanks},
+                                  {"average_rank", e.averageRank}, {"mean", impactNumber(e.values.mean)}, {"sd", impactNumber(e.values.sd)},
+                                  {"min", impactNumber(e.min)}, {"max", impactNumber(e.max)}});
             }
             j["parameters"] = params;
             printJson(std::cout, j);

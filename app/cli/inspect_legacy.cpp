@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string firstBytes(const fs::path& path, std::size_t n) {
+std::string leadingBytes(const fs::path& path, std::size_t n) {
     std::ifstream in(path, std::ios::binary);
     std::string s(n, '\0');
     in.read(s.data(), static_cast<std::streamsize>(n));
@@ -73,12 +73,12 @@ json inspectTemplate(const fs::path& file) {
 bool hasExtension(const fs::path& p, const char* ext) { return p.extension() == ext; }
 
 const InspectorRegistration kHlb{"emu-hlb", 33,
-                                 [](const fs::path& p) { return firstBytes(p, 28) == "**EMU hierarchical labels**" || hasExtension(p, ".hlb"); },
+                                 [](const fs::path& p) { return leadingBytes(p, 28) == "**EMU hierarchical labels**" || hasExtension(p, ".hlb"); },
                                  inspectHlb};
 const InspectorRegistration kTemplate{"emu-template", 34, [](const fs::path& p) { return hasExtension(p, ".tpl"); }, inspectTemplate};
 const InspectorRegistration kLab{"xlabel", 35,
                                  [](const fs::path& p) {
-                                     return hasExtension(p, ".lab") || hasExtension(p, ".tone") || firstBytes(p, 7) == "signal ";
+                                     return hasExtension(p, ".lab") || hasExtension(p, ".tone") || leadingBytes(p, 7) == "signal ";
                                  },
                                  inspectLab};
 

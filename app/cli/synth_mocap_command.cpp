@@ -30,7 +30,7 @@ struct SynthOptions {
     Format format = Format::kTable;
 };
 
-void run(const SynthOptions& o) {
+void runSynthMocap(const SynthOptions& o) {
     if (o.labels.empty() == o.bundle.empty())
         throw CLI::ValidationError("LABELS", "give either a label file or --corpus with --bundle");
     if (!o.bundle.empty() && o.corpus.empty()) throw CLI::ValidationError("--bundle", "--bundle needs --corpus");
@@ -118,7 +118,7 @@ void addSynthMocapCommand(CLI::App& app) {
     command->add_option("--seed", o->synth.seed, "Random seed (noise, dropouts, head motion)")->default_val(1u);
     command->add_option("--fps", o->synth.frameRate, "Frame rate, Hz")->default_val(120.0)->check(CLI::Range(1.0, 10000.0));
     addFormatOption(*command, o->format);
-    command->callback([o] { run(*o); });
+    command->callback([o] { runSynthMocap(*o); });
 }
 
 const CommandRegistration kSynthMocap{"", 64, addSynthMocapCommand};

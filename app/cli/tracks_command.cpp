@@ -39,7 +39,7 @@ std::vector<std::string> cells(const pipeline::TrackData& data, const db::eql::R
     return out;
 }
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+nlohmann::ordered_json trackNumber(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
 nlohmann::ordered_json frameJson(const pipeline::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
     using json = nlohmann::ordered_json;
@@ -61,10 +61,10 @@ nlohmann::ordered_json frameJson(const pipeline::TrackData& data, const db::eql:
            {"sample_start", opt(r.sampleStart)},
            {"sample_end", opt(r.sampleEnd)},
            {"sample_rate", r.sampleRate},
-           {"times_orig", number(data.timesOrig[f])},
-           {"times_rel", number(data.timesRel[f])},
-           {"times_norm", number(data.timesNorm[f])}};
-    for (int c = 0; c < data.columns; ++c) o[fmt::format("T{}", c + 1)] = number(data.at(f, c));
+           {"times_orig", trackNumber(data.timesOrig[f])},
+           {"times_rel", trackNumber(data.timesRel[f])},
+           {"times_norm", trackNumber(data.timesNorm[f])}};
+    for (int c = 0; c < data.columns; ++c) o[fmt::format("T{}", c + 1)] = trackNumber(data.at(f, c));
     return o;
 }
 

@@ -21,7 +21,6 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 enum class Stat { kDuration, kMean, kPeak, kMin, kMid, kExtreme };
 
@@ -56,7 +55,7 @@ MeasureSpec parseMeasure(const std::string& text) {
 double hitMeasure(const SampledTrack& track, Stat stat, double start, double end) {
     if (stat == Stat::kMid) return interpolateAt(track, (start + end) / 2, 0);
     const auto [first, last] = framesWithin(track, start, end);
-    double result = kNaN, sum = 0.0;
+    double result = std::numeric_limits<double>::quiet_NaN(), sum = 0.0;
     std::size_t n = 0;
     for (std::int64_t k = first; k <= last; ++k) {
         const double v = track.at(k, 0);
@@ -72,7 +71,7 @@ double hitMeasure(const SampledTrack& track, Stat stat, double start, double end
         case Stat::kDuration: break;
         }
     }
-    if (stat == Stat::kMean) return n ? sum / static_cast<double>(n) : kNaN;
+    if (stat == Stat::kMean) return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
     return result;
 }
 
@@ -139,7 +138,7 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
             const auto span = rowSpanSeconds(row);
             if (!span) continue;
             ++summary.n;
-            durations.push_back(row.type == "EVENT" ? kNaN : (span->second - span->first) * 1000.0);
+            durations.push_back(row.type == "EVENT" ? std::numeric_limits<double>::quiet_NaN() : (span->second - span->first) * 1000.0);
         }
         summary.durationMs = fitting::summarise(durations);
         out.groups.push_back(std::move(summary));

@@ -136,7 +136,7 @@ void runFestival(const fs::path& festival, const fs::path& script, const fs::pat
     }
 }
 
-schema::RowId sessionFor(db::Corpus& corpus, const FestivalImportOptions& options) {
+schema::RowId festivalSessionFor(db::Corpus& corpus, const FestivalImportOptions& options) {
     const std::string where = "session " + options.session;
     if (auto existing = corpus.sessions().findSession(options.session)) {
         if (!options.speaker.empty() && existing->speakerName != options.speaker) {
@@ -281,7 +281,7 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
     }
 
     db::Transaction transaction = corpus.transaction();
-    const schema::RowId session = sessionFor(corpus, options);
+    const schema::RowId session = festivalSessionFor(corpus, options);
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const FestivalText& line = lines[i];
         const fs::path& wave = jobs[i].wave;

@@ -24,7 +24,7 @@ using schema::ErrorKind;
 
 namespace {
 
-void checkCompatible(const schema::HierarchyDef& corpus, const schema::HierarchyDef& tpl, const std::string& where) {
+void checkTemplateCompatible(const schema::HierarchyDef& corpus, const schema::HierarchyDef& tpl, const std::string& where) {
     for (const schema::LevelDef& level : tpl.levels) {
         const schema::LevelDef* have = corpus.findLevel(level.name);
         bool same = have && have->type == level.type && have->attributes.size() == level.attributes.size();
@@ -65,7 +65,7 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
         }
         summary.hierarchyReplaced = true;
     } else {
-        checkCompatible(hierarchy.definitions(), tpl.hierarchy, templateFile.string());
+        checkTemplateCompatible(hierarchy.definitions(), tpl.hierarchy, templateFile.string());
     }
     std::map<std::string, schema::RowId> sessionIds;
     for (std::size_t i = 0; i < layout.bundles.size(); ++i) {

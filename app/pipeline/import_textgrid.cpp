@@ -89,7 +89,7 @@ schema::RowId sessionId(db::Corpus& corpus, const std::string& name) {
     return corpus.sessions().addSession(s);
 }
 
-schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::string& sessionName, const fs::path& grid,
+schema::Bundle gridBundleFor(db::Corpus& corpus, schema::RowId session, const std::string& sessionName, const fs::path& grid,
                          const TextGridImportOptions& options, bool& created) {
     const std::string name = grid.stem().string();
     if (auto b = corpus.sessions().findBundle(sessionName, name)) {
@@ -221,7 +221,7 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::
     for (const fs::path& file : files) {
         const importers::TextGrid grid = importers::readTextGrid(file);
         bool created = false;
-        const schema::Bundle bundle = bundleFor(corpus, session, options.session, file, options, created);
+        const schema::Bundle bundle = gridBundleFor(corpus, session, options.session, file, options, created);
         const schema::Annotation annotation = annotate(grid, def, bundle.sampleRate, tierMap, file.string(), summary.skippedTiers);
         try {
             corpus.hierarchy().writeAnnotation(bundle.id, annotation);

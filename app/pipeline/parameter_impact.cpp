@@ -20,7 +20,7 @@ namespace prosodb::pipeline {
 
 namespace {
 
-constexpr std::size_t kP = fitting::kRigParameters;
+constexpr std::size_t kImpactParameters = fitting::kRigParameters;
 
 struct Frame {
     const FittedRig* rig = nullptr;
@@ -29,15 +29,15 @@ struct Frame {
 };
 
 // Impact of each parameter over the frames with `label` (all frames when label is npos).
-std::array<double, kP> impactOver(const std::vector<Frame>& frames, std::size_t label) {
-    std::array<double, kP> mean{};
+std::array<double, kImpactParameters> impactOver(const std::vector<Frame>& frames, std::size_t label) {
+    std::array<double, kImpactParameters> mean{};
     std::size_t n = 0;
     for (const Frame& f : frames) {
         if (label != std::string::npos && f.label != label) continue;
-        for (std::size_t p = 0; p < kP; ++p) mean[p] += f.k[p];
+        for (std::size_t p = 0; p < kImpactParameters; ++p) mean[p] += f.k[p];
         ++n;
     }
-    std::array<double, kP> sumSq{};
+    std::array<double, kImpactParameters> sumSq{};
     if (n == 0) return sumSq;
     for (double& m : mean) m /= static_cast<double>(n);
     Eigen::VectorXd full, held;
@@ -46,7 +46,7 @@ std::array<double, kP> impactOver(const std::vector<Frame>& frames, std::size_t 
         const auto& moving = f.rig->moving;
         if (moving.empty()) continue;
         f.rig->rig.evaluate(f.k, full);
-        for (std::size_t p = 0; p < kP; ++p) {
+        for (std::size_t p = 0; p < kImpactParameters; ++p) {
             if (f.k[p] == mean[p]) continue;
             fitting::RigParameters k = f.k;
             k[p] = mean[p];
@@ -61,14 +61,14 @@ std::array<double, kP> impactOver(const std::vector<Frame>& frames, std::size_t 
 }
 
 // Ranks by decreasing impact, 1-based; equal impacts (within 1e-12 mm) share their average rank.
-std::array<double, kP> ranksOf(const std::array<double, kP>& impact) {
-    std::array<std::size_t, kP> order{};
+std::array<double, kImpactParameters> ranksOf(const std::array<double, kImpactParameters>& impact) {
+    std::array<std::size_t, kImpactParameters> order{};
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return impact[a] > impact[b]; });
-    std::array<double, kP> rank{};
-    for (std::size_t i = 0; i < kP;) {
+    std::array<double, kImpactParameters> rank{};
+    for (std::size_t i = 0; i < kImpactParameters;) {
         std::size_t j = i;
-        while (j + 1 < kP && std::fabs(impact[order[j + 1]] - impact[order[i]]) <= 1e-12) ++j;
+        while (j + 1 < kImpactParameters && std::fabs(impact[order[j + 1]] - impact[order[i]]) <= 1e-12) ++j;
         const double shared = (static_cast<double>(i) + static_cast<double>(j)) / 2.0 + 1.0;
         for (std::size_t t = i; t <= j; ++t) rank[order[t]] = shared;
         i = j + 1;
@@ -110,14 +110,14 @@ ParameterImpact parameterImpact(const std::filesystem::path& corpusFile, const s
         if (!rig) rig = std::make_unique<FittedRig>(loadFittedRig(corpus, f->second->fit.rigId));
         if (out.markers == 0) out.markers = rig->moving.size();
         std::vector<const SampledTrack*> tracks;
-        for (std::size_t p = 0; p < kP; ++p) tracks.push_back(&source.get(row.bundleId, "param:" + names[p] + suffix));
+        for (std::size_t p = 0; p < kImpactParameters; ++p) tracks.push_back(&source.get(row.bundleId, "param:" + names[p] + suffix));
         const auto [first, last] = framesWithin(*tracks[0], span->first, span->second);
         for (std::int64_t k = first; k <= last; ++k) {
             Frame fr;
             fr.rig = rig.get();
             fr.label = labelIndex[row.labels];
             bool complete = true;
-            for (std::size_t p = 0; p < kP; ++p) {
+            for (std::size_t p = 0; p < kImpactParameters; ++p) {
                 fr.k[p] = tracks[p]->at(k, 0);
                 complete = complete && std::isfinite(fr.k[p]);
             }
@@ -130,13 +130,13 @@ ParameterImpact parameterImpact(const std::filesystem::path& corpusFile, const s
                             out.hits + out.hitsWithoutFit == 0 ? "has no hits with times"
                                                                : "has no fitted frame within its hits (run prosodb fit first)");
     }
-    const std::array<double, kP> impact = impactOver(frames, std::string::npos);
-    const std::array<double, kP> rank = ranksOf(impact);
-    std::vector<std::array<double, kP>> labelRanks;
+    const std::array<double, kImpactParameters> impact = impactOver(frames, std::string::npos);
+    const std::array<double, kImpactParameters> rank = ranksOf(impact);
+    std::vector<std::array<double, kImpactParameters>> labelRanks;
     for (std::size_t l = 0; l < out.labels.size(); ++l) labelRanks.push_back(ranksOf(impactOver(frames, l)));
     double total = 0.0;
     for (double v : impact) total += v * v;
-    for (std::size_t p = 0; p < kP; ++p) {
+    for (std::size_t p = 0; p < kImpactParameters; ++p) {
         ParameterImpactEntry e;
         e.parameter = static_cast<int>(p);
         e.name = names[p];

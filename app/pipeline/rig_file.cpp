@@ -17,9 +17,9 @@ namespace {
 using nlohmann::json;
 
 // Reads members with the path of each value, so that errors say where.
-class Reader {
+class RigReader {
 public:
-    explicit Reader(std::string where) : m_where(std::move(where)) {}
+    explicit RigReader(std::string where) : m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
         throw schema::Error(schema::ErrorKind::kParse, m_where, (path.empty() ? "" : path + ": ") + what);
@@ -66,7 +66,7 @@ json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); 
 }  // namespace
 
 fitting::RigDefinition parseRig(const std::string& text, const std::string& where) {
-    Reader r(where);
+    RigReader r(where);
     json doc;
     try {
         doc = json::parse(text);

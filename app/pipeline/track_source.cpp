@@ -23,20 +23,19 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool allDigits(const std::string& s) {
     return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
-std::string lower(std::string s) {
+std::string lowerCase(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
 // Praat and wrassp write 0 Hz for an unvoiced frame; it is no pitch, so it must not be averaged.
 bool isPitchTrack(const schema::Track& t) {
-    const std::string name = lower(t.name);
+    const std::string name = lowerCase(t.name);
     return t.columns == 1 && (name == "f0" || name == "pitch" || t.algorithm.rfind("praat-ac", 0) == 0 ||
                               t.algorithm.rfind("praat-filtered-ac", 0) == 0);
 }
@@ -168,7 +167,7 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
     }
     if (isPitchTrack(*track)) {
         for (double& v : out.values) {
-            if (v <= 0) v = kNaN;
+            if (v <= 0) v = std::numeric_limits<double>::quiet_NaN();
         }
     }
     return out;
@@ -206,7 +205,7 @@ SampledTrack TrackSource::parameterTrack(schema::RowId bundleId, const TrackSpec
     for (std::int64_t f = 0; f < fit.frames; ++f) {
         const auto i = static_cast<std::size_t>(f);
         const bool solved = i >= fit.outcomes.size() || fit.outcomes[i] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
-        out.values[i] = solved ? fit.values[i * static_cast<std::size_t>(fit.parameters) + static_cast<std::size_t>(parameter)] : kNaN;
+        out.values[i] = solved ? fit.values[i * static_cast<std::size_t>(fit.parameters) + static_cast<std::size_t>(parameter)] : std::numeric_limits<double>::quiet_NaN();
     }
     return out;
 }
@@ -253,7 +252,7 @@ SampledTrack TrackSource::markerTrack(schema::RowId bundleId, const TrackSpec& s
     out.values.resize(static_cast<std::size_t>(take.frames));
     for (std::size_t f = 0; f < out.values.size(); ++f) {
         const std::size_t sample = f * markers + marker;
-        out.values[f] = take.valid[sample] ? static_cast<double>(take.positions[sample * 3 + static_cast<std::size_t>(spec.axis)]) : kNaN;
+        out.values[f] = take.valid[sample] ? static_cast<double>(take.positions[sample * 3 + static_cast<std::size_t>(spec.axis)]) : std::numeric_limits<double>::quiet_NaN();
     }
     return out;
 }

@@ -23,7 +23,7 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-constexpr std::size_t kP = fitting::kRigParameters;
+constexpr std::size_t kEvalParameters = fitting::kRigParameters;
 
 // One item of the hits' level in a bundle, for the phoneme sequence a word is predicted in.
 struct ContextSegment {
@@ -51,7 +51,7 @@ struct FitContext {
 void PredictionError::add(const PredictionError& o) {
     frames += o.frames;
     markerSamples += o.markerSamples;
-    for (std::size_t p = 0; p < kP; ++p) sumSq[p] += o.sumSq[p];
+    for (std::size_t p = 0; p < kEvalParameters; ++p) sumSq[p] += o.sumSq[p];
     markerSumSq += o.markerSumSq;
     fitMarkerSumSq += o.fitMarkerSumSq;
 }
@@ -59,11 +59,11 @@ void PredictionError::add(const PredictionError& o) {
 void PredictionError::finish() {
     const double nan = std::nan("");
     double all = 0.0;
-    for (std::size_t p = 0; p < kP; ++p) {
+    for (std::size_t p = 0; p < kEvalParameters; ++p) {
         parameterRms[p] = frames ? std::sqrt(sumSq[p] / static_cast<double>(frames)) : nan;
         all += sumSq[p];
     }
-    parameterRmsAll = frames ? std::sqrt(all / static_cast<double>(frames * kP)) : nan;
+    parameterRmsAll = frames ? std::sqrt(all / static_cast<double>(frames * kEvalParameters)) : nan;
     markerRmsMm = markerSamples ? std::sqrt(markerSumSq / static_cast<double>(markerSamples)) : nan;
     fitMarkerRmsMm = markerSamples ? std::sqrt(fitMarkerSumSq / static_cast<double>(markerSamples)) : nan;
 }
@@ -147,19 +147,19 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
             if (!byStress) return;
             for (int s = 0; s < 3; ++s) {
                 fitting::Viseme scaled = v;
-                for (std::size_t p = 0; p < kP; ++p)
+                for (std::size_t p = 0; p < kEvalParameters; ++p)
                     scaled.target[p] = base.rest.target[p] + base.stressScale[static_cast<std::size_t>(s)] * (v.target[p] - base.rest.target[p]);
                 table.phonemes[name + std::to_string(s)] = scaled;
             }
             fitting::Viseme unmarked = v;
-            for (std::size_t p = 0; p < kP; ++p)
+            for (std::size_t p = 0; p < kEvalParameters; ++p)
                 unmarked.target[p] = base.rest.target[p] + base.unmarkedStress * (v.target[p] - base.rest.target[p]);
             table.phonemes[name] = unmarked;
         };
         std::set<std::string> pooled;
         for (const VisemeGroup& g : summariseVisemeHits(hits, VisemeGrouping::kPhoneme, &include)) {
             fitting::Viseme v = base.phonemes.count(g.phoneme) ? base.phonemes.at(g.phoneme) : fitting::Viseme{base.rest.target, {}};
-            for (std::size_t p = 0; p < kP; ++p) {
+            for (std::size_t p = 0; p < kEvalParameters; ++p) {
                 if (g.midpoint[p].n > 0) v.target[p] = g.midpoint[p].mean;
             }
             addFallback("pooled:" + g.phoneme, v);
@@ -223,9 +223,9 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                 }
             }
             const fitting::FaceRig& rig = fc->rig->rig;
-            std::vector<std::vector<double>> fitted(kP);
+            std::vector<std::vector<double>> fitted(kEvalParameters);
             SampledTrack grid;
-            for (std::size_t p = 0; p < kP; ++p) {
+            for (std::size_t p = 0; p < kEvalParameters; ++p) {
                 const SampledTrack& t = source.get(bundleId, "param:" + names[p] + suffix);
                 fitted[p] = t.values;
                 if (p == 0) grid = t;
@@ -236,7 +236,7 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                 const auto fi = static_cast<std::size_t>(f);
                 fitting::RigParameters kFit{};
                 bool complete = true;
-                for (std::size_t p = 0; p < kP; ++p) {
+                for (std::size_t p = 0; p < kEvalParameters; ++p) {
                     kFit[p] = fitted[p][fi];
                     complete = complete && std::isfinite(kFit[p]);
                 }
@@ -245,7 +245,7 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                 const fitting::RigParameters kPred = rig.clamp(model.valueAt(segments, targets, t));
                 PredictionError e;
                 e.frames = 1;
-                for (std::size_t p = 0; p < kP; ++p) e.sumSq[p] = (kPred[p] - kFit[p]) * (kPred[p] - kFit[p]);
+                for (std::size_t p = 0; p < kEvalParameters; ++p) e.sumSq[p] = (kPred[p] - kFit[p]) * (kPred[p] - kFit[p]);
                 if (f < fc->observations.frames) {
                     rig.evaluate(kPred, predicted);
                     rig.evaluate(kFit, fittedMarkers);

@@ -25,15 +25,14 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kP = fitting::kRigParameters;
+constexpr int kLibraryParameters = fitting::kRigParameters;
 
 std::string nowUtc() {
     const auto now = std::chrono::system_clock::now();
     return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
 }
 
-bool allDigits(const std::string& s) {
+bool isTakeNumber(const std::string& s) {
     return !s.empty() && s.size() < 18 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return c >= '0' && c <= '9'; });
 }
 
@@ -117,7 +116,7 @@ std::string visemeGroupKey(const std::string& phoneme, int stress, const std::st
 
 std::optional<BundleFit> bundleFit(db::Corpus& corpus, schema::RowId bundleId, const std::string& selector) {
     std::optional<BundleFit> chosen;
-    const bool byId = allDigits(selector);
+    const bool byId = isTakeNumber(selector);
     for (const db::TakeSummary& take : corpus.takes().list(bundleId)) {
         for (const db::FitSummary& fit : corpus.fits().list(take.id)) {
             if (byId && fit.id != std::stoll(selector)) continue;
@@ -175,7 +174,7 @@ std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus, db::eql::QueryEngin
         }
         const auto n = static_cast<std::size_t>(options.points);
         hit.trajectory.assign(n, fitting::RigParameters{});
-        for (int p = 0; p < kP; ++p) {
+        for (int p = 0; p < kLibraryParameters; ++p) {
             const SampledTrack& track = source.get(row.bundleId, "param:" + names[static_cast<std::size_t>(p)] + suffix);
             hit.midpoint[static_cast<std::size_t>(p)] = interpolateAt(track, (hit.start + hit.end) / 2, 0);
             for (std::size_t i = 0; i < n; ++i) {
@@ -225,7 +224,7 @@ std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
         values.clear();
         for (std::size_t i : idx) values.push_back((hits[i].end - hits[i].start) * 1000.0);
         g.durationMs = fitting::summarise(values);
-        for (std::size_t p = 0; p < static_cast<std::size_t>(kP); ++p) {
+        for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) {
             values.clear();
             for (std::size_t i : idx) values.push_back(hits[i].midpoint[p]);
             g.midpoint[p] = fitting::summarise(values);
@@ -233,27 +232,27 @@ std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
         const std::size_t points = first.trajectory.size();
         g.trajectory.resize(points);
         for (std::size_t k = 0; k < points; ++k) {
-            for (std::size_t p = 0; p < static_cast<std::size_t>(kP); ++p) {
+            for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) {
                 values.clear();
-                for (std::size_t i : idx) values.push_back(k < hits[i].trajectory.size() ? hits[i].trajectory[k][p] : kNaN);
+                for (std::size_t i : idx) values.push_back(k < hits[i].trajectory.size() ? hits[i].trajectory[k][p] : std::numeric_limits<double>::quiet_NaN());
                 g.trajectory[k][p] = fitting::summarise(values);
             }
         }
         // Complete cases only, so the matrix is a proper (positive semi-definite) covariance.
-        std::array<double, kP> mean{};
+        std::array<double, kLibraryParameters> mean{};
         std::vector<const fitting::RigParameters*> complete;
         for (std::size_t i : idx) {
             const auto& m = hits[i].midpoint;
             if (std::all_of(m.begin(), m.end(), [](double v) { return std::isfinite(v); })) complete.push_back(&m);
         }
         g.covarianceN = complete.size();
-        for (auto& r : g.covariance) r.fill(kNaN);
+        for (auto& r : g.covariance) r.fill(std::numeric_limits<double>::quiet_NaN());
         if (complete.size() >= 2) {
             for (const auto* m : complete)
-                for (std::size_t p = 0; p < static_cast<std::size_t>(kP); ++p) mean[p] += (*m)[p];
+                for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) mean[p] += (*m)[p];
             for (double& v : mean) v /= static_cast<double>(complete.size());
-            for (std::size_t a = 0; a < static_cast<std::size_t>(kP); ++a) {
-                for (std::size_t b = a; b < static_cast<std::size_t>(kP); ++b) {
+            for (std::size_t a = 0; a < static_cast<std::size_t>(kLibraryParameters); ++a) {
+                for (std::size_t b = a; b < static_cast<std::size_t>(kLibraryParameters); ++b) {
                     double s = 0.0;
                     for (const auto* m : complete) s += ((*m)[a] - mean[a]) * ((*m)[b] - mean[b]);
                     g.covariance[a][b] = g.covariance[b][a] = s / static_cast<double>(complete.size() - 1);
@@ -298,7 +297,7 @@ fitting::VisemeTable visemeTableFromLibrary(const std::vector<VisemeGroup>& grou
         fitting::Viseme v;
         if (known != base.phonemes.end()) v = known->second;
         else v.target = base.rest.target;
-        for (std::size_t p = 0; p < static_cast<std::size_t>(kP); ++p) {
+        for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) {
             if (g.midpoint[p].n > 0 && std::isfinite(g.midpoint[p].mean)) v.target[p] = g.midpoint[p].mean;
         }
         table.phonemes[g.key] = v;

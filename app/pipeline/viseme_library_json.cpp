@@ -12,7 +12,7 @@ namespace prosodb::pipeline {
 
 namespace {
 
-constexpr std::size_t kP = fitting::kRigParameters;
+constexpr std::size_t kJsonParameters = fitting::kRigParameters;
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -117,14 +117,14 @@ std::vector<std::vector<std::string>> visemeLibraryCsvRows(const VisemeLibrary& 
     for (const std::string& name : names) header.push_back("cov_" + name);
     std::vector<std::vector<std::string>> rows{header};
     for (const VisemeGroup& g : lib.groups) {
-        for (std::size_t p = 0; p < kP; ++p) {
+        for (std::size_t p = 0; p < kJsonParameters; ++p) {
             const auto& s = g.midpoint[p];
             std::vector<std::string> row{g.key, g.phoneme, g.stress ? std::to_string(*g.stress) : "NA",
                                          g.condition ? *g.condition : "NA", std::to_string(g.n), names[p],
                                          visemeCsvNumber(s.n ? s.mean : NAN), visemeCsvNumber(s.n > 1 ? s.sd : NAN),
                                          std::to_string(s.n)};
             for (const auto& point : g.trajectory) row.push_back(visemeCsvNumber(point[p].n ? point[p].mean : NAN));
-            for (std::size_t q = 0; q < kP; ++q) row.push_back(visemeCsvNumber(g.covariance[p][q]));
+            for (std::size_t q = 0; q < kJsonParameters; ++q) row.push_back(visemeCsvNumber(g.covariance[p][q]));
             rows.push_back(std::move(row));
         }
     }

@@ -17,9 +17,9 @@ namespace {
 
 using nlohmann::json;
 
-class Reader {
+class TargetsReader {
 public:
-    explicit Reader(std::string where) : m_where(std::move(where)) {}
+    explicit TargetsReader(std::string where) : m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
         throw schema::Error(schema::ErrorKind::kParse, m_where, (path.empty() ? "" : path + ": ") + what);
@@ -58,7 +58,7 @@ struct Defaults {
     double exponent = 1.0;
 };
 
-fitting::Viseme parseViseme(const Reader& r, const json& v, const std::string& path, const Defaults& d,
+fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::string& path, const Defaults& d,
                             const fitting::RigParameters& rest) {
     r.object(v, path, {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent", "dominance", "note"});
     fitting::Dominance listed, unlisted;
@@ -100,7 +100,7 @@ fitting::Viseme parseViseme(const Reader& r, const json& v, const std::string& p
 }  // namespace
 
 fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::string& where) {
-    Reader r(where);
+    TargetsReader r(where);
     json doc;
     try {
         doc = json::parse(text);

@@ -19,7 +19,6 @@ namespace prosodb::studio {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool headAligned(const db::TakeSummary& take) { return take.derivation.rfind("head-aligned", 0) == 0; }
 
@@ -172,7 +171,7 @@ FaceFrame FaceFrames::frame(std::int64_t f) const {
             out.maxErrorMarker = m;
         }
     }
-    out.rmsErrorMm = seen > 0 ? std::sqrt(sum / seen) : kNaN;
+    out.rmsErrorMm = seen > 0 ? std::sqrt(sum / seen) : std::numeric_limits<double>::quiet_NaN();
     return out;
 }
 

@@ -13,7 +13,7 @@ namespace prosodb::studio {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("prosodb::studio::FitRequest", text); }
+QString fitTr(const char* text) { return QCoreApplication::translate("prosodb::studio::FitRequest", text); }
 
 // Mean over frames of the last stage's finite errors, mm; NaN when there is none.
 double meanFinalError(const fitting::TakeFit& fit) {
@@ -67,10 +67,10 @@ QString runFitRequest(db::Corpus& corpus, const FitRequest& request, const JobPr
     }
     transaction.commit();
     QString text;
-    if (aligned) text = tr("aligned %1 take(s)").arg(aligned);
+    if (aligned) text = fitTr("aligned %1 take(s)").arg(aligned);
     if (fitted) {
-        if (!text.isEmpty()) text += tr(", ");
-        text += tr("fitted %1 take(s), mean error %2 mm").arg(fitted).arg(errorSum / static_cast<double>(fitted), 0, 'f', 3);
+        if (!text.isEmpty()) text += fitTr(", ");
+        text += fitTr("fitted %1 take(s), mean error %2 mm").arg(fitted).arg(errorSum / static_cast<double>(fitted), 0, 'f', 3);
     }
     return text;
 }

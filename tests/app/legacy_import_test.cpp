@@ -32,20 +32,20 @@ using schema::Error;
 
 const fs::path kFixtures = PROSODB_FIXTURES;
 
-std::map<std::string, std::int64_t> countsOf(db::Corpus& corpus) {
+std::map<std::string, std::int64_t> itemCountsOf(db::Corpus& corpus) {
     std::map<std::string, std::int64_t> out;
     for (const auto& c : corpus.hierarchy().itemCounts()) out[c.level] = c.items;
     return out;
 }
 
-std::string readText(const fs::path& p) {
+std::string readFileText(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // Replaces the first occurrence of `from` in a file.
 void edit(const fs::path& file, const std::string& from, const std::string& to) {
-    std::string text = readText(file);
+    std::string text = readFileText(file);
     const std::size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -123,7 +123,7 @@ TEST_F(LegacyImportTest, AeLegacyFilesGiveTheIssuesCountsAnd785Links) {
     const std::map<std::string, std::int64_t> expected{{"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18},
                                                        {"Word", 54},     {"Syllable", 83},    {"Phoneme", 223},
                                                        {"Phonetic", 253}, {"Tone", 54},       {"Foot", 37}};
-    EXPECT_EQ(countsOf(corpus), expected);
+    EXPECT_EQ(itemCountsOf(corpus), expected);
     EXPECT_EQ(s_summary.bundles, 7u);  // msadb089.lab has no .hlb: not a bundle.
     EXPECT_EQ(s_summary.sessions, 1u);
     EXPECT_EQ(s_summary.links, 785u);
@@ -293,7 +293,7 @@ TEST_F(LegacyImportTest, LinkToAMissingIdIsRefusedAtItsLineAndNothingIsStored) {
 TEST_F(LegacyImportTest, TruncatedLabelFileIsRefusedAtItsHlbBlockAndNothingIsStored) {
     requireAe();
     const fs::path copy = copyOfLegacy();
-    std::string lab = readText(copy / "msajc015.lab");
+    std::string lab = readFileText(copy / "msajc015.lab");
     testing::writeText(copy / "msajc015.lab", lab.substr(0, lab.find('\n', lab.size() / 2) + 1));
     // The lab lost segments, so its count no longer matches the hlb's Phonetic block.
     const fs::path hlb = copy / "msajc015.hlb";
@@ -392,7 +392,7 @@ TEST_F(A01Test, ThesisFilesImportWithItsHierarchyAndTimes) {
     EXPECT_EQ(summary.bundles, 1u);
     const std::map<std::string, std::int64_t> expected{{"Utterance", 16}, {"Phrase", 17}, {"Word", 16},
                                                        {"Syllable", 24},  {"Phoneme", 47}, {"Phonetic", 47}};
-    EXPECT_EQ(countsOf(corpus), expected);
+    EXPECT_EQ(itemCountsOf(corpus), expected);
     const auto bundle = corpus.sessions().findBundle("S1", "a01");
     ASSERT_TRUE(bundle);
     const auto words = corpus.hierarchy().items(bundle->id, "Word");
@@ -435,7 +435,7 @@ TEST_F(A01Test, SecondBadFileLeavesTheFirstUnimported) {
     } catch (const Error& e) {
         EXPECT_EQ(e.where(), (dir / "b.lab").string() + ":6");
     }
-    EXPECT_EQ(countsOf(corpus)["Phonetic"], 0);
+    EXPECT_EQ(itemCountsOf(corpus)["Phonetic"], 0);
 }
 
 TEST_F(A01Test, LabelFileOnAnItemLevelIsRefused) {

@@ -98,9 +98,9 @@ TEST_F(ParameterImpactTest, TheCliStatesItsMethodInEveryFormat) {
     EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')).substr(0, 44), "method,rank,k,parameter,impact_mm,share_perc");
     EXPECT_NE(csv.out.find("\nablation-about-mean,1,0,OPEN_JAW,"), std::string::npos) << csv.out;
     EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 20);
-    const auto json = testing::runCli({"impact", path->string(), "Word =~ .*", "--format", "json"});
-    ASSERT_EQ(json.exitCode, 0) << json.err;
-    const auto j = nlohmann::json::parse(json.out);
+    const auto jsonRun = testing::runCli({"impact", path->string(), "Word =~ .*", "--format", "json"});
+    ASSERT_EQ(jsonRun.exitCode, 0) << jsonRun.err;
+    const auto j = nlohmann::json::parse(jsonRun.out);
     EXPECT_EQ(j["method"], "ablation-about-mean");
     EXPECT_EQ(j["parameters"].size(), 19u);
     EXPECT_EQ(j["parameters"][0]["name"], "OPEN_JAW");

@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015", "msajc022", "msajc023", "msajc057"};
+const char* kPraatBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015", "msajc022", "msajc023", "msajc057"};
 
 // Everything an import stores for a bundle, in a form gtest can compare and print.
 std::vector<std::string> describe(db::Corpus& corpus, const std::string& bundle) {
@@ -46,7 +46,7 @@ TEST(TextGridPraatTest, PraatsResavedTextGridsReimportIdentically) {
     }
     fs::create_directories(dir / "praat");
     std::string script;
-    for (const char* b : kBundles) {
+    for (const char* b : kPraatBundles) {
         const std::string name = std::string(b) + ".TextGrid";
         script += "Read from file: " + testing::praatQuoted(dir / "ours" / name) + "\n";
         script += "Save as text file: " + testing::praatQuoted(dir / "praat" / name) + "\nRemove\n";
@@ -60,7 +60,7 @@ TEST(TextGridPraatTest, PraatsResavedTextGridsReimportIdentically) {
         db::Corpus corpus = db::Corpus::create(dir / (folder + ".prosodb"), create);
         pipeline::TextGridImportOptions options;
         std::vector<fs::path> grids;
-        for (const char* b : kBundles) {
+        for (const char* b : kPraatBundles) {
             options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") / (std::string(b) + ".wav"));
             grids.push_back(dir / folder / (std::string(b) + ".TextGrid"));
         }
@@ -70,7 +70,7 @@ TEST(TextGridPraatTest, PraatsResavedTextGridsReimportIdentically) {
     db::Corpus ours = reimport("ours");
     db::Corpus praats = reimport("praat");
     std::size_t lines = 0;
-    for (const char* b : kBundles) {
+    for (const char* b : kPraatBundles) {
         const auto expected = describe(ours, b);
         EXPECT_EQ(describe(praats, b), expected) << b;
         lines += expected.size();

@@ -21,7 +21,7 @@
 namespace prosodb::dsp {
 namespace {
 
-Sound sineSound(double hz, double rate, long samples, double amplitude) {
+Sound sineOfSamples(double hz, double rate, long samples, double amplitude) {
     std::vector<double> x(static_cast<std::size_t>(samples));
     for (std::size_t i = 0; i < x.size(); ++i)
         x[i] = amplitude * std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / rate + 0.3);
@@ -73,7 +73,7 @@ TEST(SpectrogramTest, WideFrequencyStepSumsSeveralBinsAndCentresTheBands) {
 TEST(SpectrogramTest, FramesAreCentredInTheSoundAsPraatPlacesThem) {
     // 8085 samples at 16 kHz: 1 + floor((0.5053125 - 0.01) / 0.002) = 248 frames, the first at
     // x1 + ((nx - 1) dx - 247 · 0.002) / 2.
-    const Spectrogram s = analyseSpectrogram(sineSound(440, 16000, 8085, 0.5));
+    const Spectrogram s = analyseSpectrogram(sineOfSamples(440, 16000, 8085, 0.5));
     ASSERT_EQ(s.frames, 248);
     EXPECT_NEAR(s.firstTime, 0.5 / 16000 + 0.5 * (8084.0 / 16000 - 247 * 0.002), 1e-15);
     EXPECT_DOUBLE_EQ(s.timeStep, 0.002);
@@ -84,7 +84,7 @@ TEST(SpectrogramTest, FramesAreCentredInTheSoundAsPraatPlacesThem) {
 
 TEST(SpectrogramTest, SineEnergyIsInTheBandContainingItsFrequency) {
     for (double hz : {250.0, 1000.0, 1530.0, 4321.0}) {
-        const Spectrogram s = analyseSpectrogram(sineSound(hz, 16000, 16000, 0.5));
+        const Spectrogram s = analyseSpectrogram(sineOfSamples(hz, 16000, 16000, 0.5));
         const int expected = static_cast<int>(std::lround((hz - s.firstFrequency) / s.frequencyStep));
         for (std::int64_t f = 0; f < s.frames; ++f) ASSERT_EQ(loudestBand(s, f), expected) << hz << " Hz, frame " << f;
     }
@@ -93,7 +93,7 @@ TEST(SpectrogramTest, SineEnergyIsInTheBandContainingItsFrequency) {
 TEST(SpectrogramTest, GaussianMainLobeFallsOffAsTheWindowsTransformWithinATenthOfADecibel) {
     // The window exp(-48 (t / 0.01 s)^2) has the power response exp(-(df / sigma)^2) with
     // sigma = sqrt(96) / (2 pi · 0.01 s) = 155.9 Hz.
-    const Spectrogram s = analyseSpectrogram(sineSound(1000, 16000, 16000, 0.5));
+    const Spectrogram s = analyseSpectrogram(sineOfSamples(1000, 16000, 16000, 0.5));
     const double sigma = std::sqrt(96.0) / (2 * std::numbers::pi * 0.01);
     const int centre = 32;  // 1000 Hz / 31.25 Hz
     for (std::int64_t f = 0; f < s.frames; f += 37)
@@ -109,7 +109,7 @@ TEST(SpectrogramTest, SineOfAmplitudeAPutsAQuarterOfASquaredTimesTheFftSizeIntoT
     // Parseval: the one-sided bins hold half of N Σ (x w)^2, and Σ (x w)^2 = A^2 Σ w^2 / 2 when
     // the window spans many periods; the values are divided by Σ w^2.
     const double amplitude = 0.3;
-    const Spectrogram s = analyseSpectrogram(sineSound(1000, 16000, 8000, amplitude));
+    const Spectrogram s = analyseSpectrogram(sineOfSamples(1000, 16000, 8000, amplitude));
     const double expected = amplitude * amplitude * 512 / 4;
     for (std::int64_t f = 0; f < s.frames; ++f) {
         double total = 0.0;
@@ -125,7 +125,7 @@ TEST(SpectrogramTest, UnitSineAtABandCentreGivesTheAnalysersUnitSineValueWithinA
         SpectrogramAnalyser analyser(16000, settings);
         const SpectrogramLayout& l = analyser.layout();
         const int band = static_cast<int>(2000 / l.frequencyStep);
-        const Sound sound = sineSound(l.firstFrequency + band * l.frequencyStep, 16000, 4000, 1.0);
+        const Sound sound = sineOfSamples(l.firstFrequency + band * l.frequencyStep, 16000, 4000, 1.0);
         std::vector<double> bands(static_cast<std::size_t>(l.bands));
         analyser.frame(sound, 0.1, bands);
         EXPECT_NEAR(bands[static_cast<std::size_t>(band)] / analyser.unitSineValue(), 1.0, 1e-6) << step;
@@ -147,7 +147,7 @@ TEST(SpectrogramTest, WhiteNoiseGivesItsVariancePerBinWithinThreePercentOnAverag
 }
 
 TEST(SpectrogramTest, IdenticalStereoChannelsGiveTheMonoSpectrogram) {
-    const Sound mono = sineSound(700, 16000, 4000, 0.4);
+    const Sound mono = sineOfSamples(700, 16000, 4000, 0.4);
     std::vector<float> interleaved;
     for (double v : mono.channel(0)) {
         interleaved.push_back(static_cast<float>(v));
@@ -170,7 +170,7 @@ TEST(SpectrogramTest, ThreadsGiveTheSameValues) {
 }
 
 TEST(SpectrogramTest, AnalyserFrameInsideTheSoundEqualsTheWholeAnalysisAndReadsZerosBeyondIt) {
-    const Sound sound = sineSound(2000, 16000, 4000, 0.4);
+    const Sound sound = sineOfSamples(2000, 16000, 4000, 0.4);
     const Spectrogram whole = analyseSpectrogram(sound);
     SpectrogramAnalyser analyser(16000, {});
     std::vector<double> bands(static_cast<std::size_t>(whole.bands));
@@ -191,7 +191,7 @@ TEST(SpectrogramTest, AnalyserFrameInsideTheSoundEqualsTheWholeAnalysisAndReadsZ
 TEST(SpectrogramTest, BadSettingsAndShortSoundsAreRefusedWithTheirValues) {
     SpectrogramSettings s;
     s.timeStep = 0.0;
-    EXPECT_THROW(analyseSpectrogram(sineSound(100, 16000, 16000, 0.5), s), schema::Error);
+    EXPECT_THROW(analyseSpectrogram(sineOfSamples(100, 16000, 16000, 0.5), s), schema::Error);
     s = {};
     s.windowLength = 0.0001;  // 3 samples at 16 kHz
     EXPECT_THROW(spectrogramLayout(16000, s), schema::Error);
@@ -200,7 +200,7 @@ TEST(SpectrogramTest, BadSettingsAndShortSoundsAreRefusedWithTheirValues) {
     EXPECT_THROW(spectrogramLayout(16000, s), schema::Error);
     EXPECT_THROW(spectrogramLayout(0.0, {}), schema::Error);
     try {
-        analyseSpectrogram(sineSound(100, 16000, 100, 0.5));
+        analyseSpectrogram(sineOfSamples(100, 16000, 100, 0.5));
         FAIL() << "a 6 ms sound has no 10 ms window";
     } catch (const schema::Error& e) {
         EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
@@ -208,7 +208,7 @@ TEST(SpectrogramTest, BadSettingsAndShortSoundsAreRefusedWithTheirValues) {
     }
     SpectrogramAnalyser analyser(16000, {});
     std::vector<double> wrong(3);
-    EXPECT_THROW(analyser.frame(sineSound(100, 16000, 1000, 0.5).channel(0), 0.03, wrong), schema::Error);
+    EXPECT_THROW(analyser.frame(sineOfSamples(100, 16000, 1000, 0.5).channel(0), 0.03, wrong), schema::Error);
 }
 
 // Praat's matrix text file: "ooTextFile", "Matrix", then xmin xmax nx dx x1, ymin ymax ny dy y1,

@@ -26,7 +26,7 @@ std::vector<std::uint8_t> smallFile(std::int64_t frames = 10) {
 }
 
 // The message of the error reading `bytes` throws, or "" when it reads.
-std::string errorOf(const std::vector<std::uint8_t>& bytes, const C3dReadOptions& options = {}) {
+std::string c3dErrorOf(const std::vector<std::uint8_t>& bytes, const C3dReadOptions& options = {}) {
     try {
         readC3dBytes(bytes, "damaged.c3d", options);
     } catch (const schema::Error& e) {
@@ -47,7 +47,7 @@ void patchParameter(std::vector<std::uint8_t>& bytes, const std::string& name, s
 TEST(C3dDamagedTest, TruncatedDataSectionNamesTheByteWhereTheMissingFrameStarts) {
     std::vector<std::uint8_t> bytes = smallFile(100);
     bytes.resize(bytes.size() - 1024);
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("damaged.c3d: byte "), std::string::npos) << message;
     EXPECT_NE(message.find("truncated"), std::string::npos) << message;
 }
@@ -63,14 +63,14 @@ TEST(C3dDamagedTest, TruncatedDataSectionReadsTheWholeFramesWhenAccepted) {
 TEST(C3dDamagedTest, ParameterBlockPastTheEndIsAnErrorAtItsOffset) {
     std::vector<std::uint8_t> bytes = smallFile();
     bytes[0] = 200;
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("byte 101888"), std::string::npos) << message;
 }
 
 TEST(C3dDamagedTest, DataStartPastTheEndIsAnError) {
     std::vector<std::uint8_t> bytes = smallFile();
     patchParameter(bytes, "DATA_START", 30000);
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("data section starts past the end"), std::string::npos) << message;
 }
 
@@ -78,7 +78,7 @@ TEST(C3dDamagedTest, AbsurdPointCountIsAnErrorNotAHugeAllocation) {
     std::vector<std::uint8_t> bytes = smallFile();
     patchParameter(bytes, "USED", 65000);
     patchParameter(bytes, "FRAMES", 65000);
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("truncated"), std::string::npos) << message;
 }
 
@@ -93,21 +93,21 @@ TEST(C3dDamagedTest, AbsurdEventCountIsAnError) {
     const auto at = static_cast<std::size_t>(it - bytes.begin()) + used.size() + 4;
     bytes[at] = 0x30;
     bytes[at + 1] = 0x75;
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("EVENT:USED is 30000"), std::string::npos) << message;
 }
 
 TEST(C3dDamagedTest, UnknownProcessorTypeIsAnErrorAtItsByte) {
     std::vector<std::uint8_t> bytes = smallFile();
     bytes[512 + 3] = 99;
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("byte 515"), std::string::npos) << message;
     EXPECT_NE(message.find("processor type 99"), std::string::npos) << message;
 }
 
 TEST(C3dDamagedTest, FileWithoutTheKeyIsNotC3d) {
     std::vector<std::uint8_t> bytes(2048, 'x');
-    const std::string message = errorOf(bytes);
+    const std::string message = c3dErrorOf(bytes);
     EXPECT_NE(message.find("not a C3D file"), std::string::npos) << message;
 }
 
@@ -121,7 +121,7 @@ TEST(C3dDamagedTest, TextStartingWithAKeyLikeByteIsNotTakenForC3d) {
 }
 
 TEST(C3dDamagedTest, FileShorterThanAHeaderIsAnError) {
-    const std::string message = errorOf({2, 0x50, 1});
+    const std::string message = c3dErrorOf({2, 0x50, 1});
     EXPECT_NE(message.find("header block"), std::string::npos) << message;
 }
 

@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using schema::Error;
 
-const fs::path kFixtures = PROSODB_FIXTURES;
+const fs::path kFixtureDir = PROSODB_FIXTURES;
 
 const std::string kTemplate = R"(! a comment
 level Word
@@ -139,7 +139,7 @@ TEST(HlbFileTest, LevelBlocksItemsAndLinkLinesAreRead) {
 }
 
 TEST(HlbFileTest, ThesisA01FixtureHasItsSixLevels) {
-    const HlbFile hlb = readHlbFile(kFixtures / "a01.hlb");
+    const HlbFile hlb = readHlbFile(kFixtureDir / "a01.hlb");
     EXPECT_EQ(hlb.maxId, 183);
     ASSERT_EQ(hlb.levels.size(), 6u);
     EXPECT_EQ(hlb.findLevel("Word")->items.size(), 16u);

@@ -38,7 +38,7 @@ Object class = "TextGrid"
 "H*"
 )";
 
-std::string errorOf(const std::string& text) {
+std::string textGridErrorOf(const std::string& text) {
     try {
         parseTextGrid(text, "t.TextGrid");
     } catch (const Error& e) {
@@ -136,32 +136,32 @@ TEST(TextGridTest, AeFileRewrittenIsTheSameGrid) {
 TEST(TextGridTest, OverlappingIntervalsAreRefusedWithTheirLine) {
     std::string text = kShort;
     text.replace(text.find("0.5\n1.5"), 3, "0.4");
-    const std::string e = errorOf(text);
+    const std::string e = textGridErrorOf(text);
     EXPECT_NE(e.find("t.TextGrid:16: tier \"phones\" interval 2 starts at 0.4 s, before interval 1 ends at 0.5 s (overlap)"),
               std::string::npos) << e;
 }
 
 TEST(TextGridTest, TruncatedFileIsRefused) {
-    const std::string e = errorOf(kShort.substr(0, kShort.find("\"TextTier\"")));
+    const std::string e = textGridErrorOf(kShort.substr(0, kShort.find("\"TextTier\"")));
     EXPECT_NE(e.find("found the end of the file (truncated?)"), std::string::npos) << e;
 }
 
 TEST(TextGridTest, WrongHeaderIsRefused) {
-    EXPECT_NE(errorOf("File type = \"ooTextFile\"\nObject class = \"Sound\"\n").find("t.TextGrid:2: Object class is \"Sound\""),
+    EXPECT_NE(textGridErrorOf("File type = \"ooTextFile\"\nObject class = \"Sound\"\n").find("t.TextGrid:2: Object class is \"Sound\""),
               std::string::npos);
 }
 
 TEST(TextGridTest, InvalidUtf8IsRefusedAsBadEncodingWithItsLine) {
     std::string text = kShort;
     text.replace(text.find("\"phones\""), 8, "\"ph\xE9nes\"");
-    const std::string e = errorOf(text);
+    const std::string e = textGridErrorOf(text);
     EXPECT_NE(e.find("t.TextGrid:9: bad encoding"), std::string::npos) << e;
 }
 
 TEST(TextGridTest, TierCountBeyondTheFileIsRefusedBeforeAllocating) {
     std::string text = kShort;
     text.replace(text.find("<exists>\n2"), 10, "<exists>\n99999999999");
-    EXPECT_NE(errorOf(text).find("is not a whole number the file can hold"), std::string::npos);
+    EXPECT_NE(textGridErrorOf(text).find("is not a whole number the file can hold"), std::string::npos);
 }
 
 }  // namespace
