@@ -127,42 +127,136 @@ void printSection(std::ostream& out, const std::string& title, const json& rows,
     table.print(out);
 }
 
-void printTable(std::ostream& out, const json& summary) {
+// Which detail lists the table form prints after the summary; the JSON form always has them all.
+struct Lists {
+    bool bundles = false;
+    bool tracks = false;
+    bool takes = false;
+    bool fits = false;
+};
+
+// Rows grouped by one column's value, in first-seen order: that value, how many rows, and the
+// sum of an integer column (none when `sumColumn` is empty).
+json groupRows(const json& rows, const std::string& keyColumn, const std::string& sumColumn,
+               const std::vector<std::string>& sameColumns) {
+    json groups = json::array();
+    std::map<std::string, std::size_t> index;
+    for (const json& row : rows) {
+        const std::string key = cell(row[keyColumn]);
+        auto [it, added] = index.try_emplace(key, groups.size());
+        if (added) {
+            json g = {{keyColumn, row[keyColumn]}, {"count", 0}};
+            if (!sumColumn.empty()) g[sumColumn] = 0;
+            for (const std::string& c : sameColumns) g[c] = row[c];
+            groups.push_back(g);
+        }
+        json& g = groups[it->second];
+        g["count"] = g["count"].get<std::int64_t>() + 1;
+        if (!sumColumn.empty()) g[sumColumn] = g[sumColumn].get<std::int64_t>() + row[sumColumn].get<std::int64_t>();
+        // A column whose value differs within the group shows "mixed" rather than the first value.
+        for (const std::string& c : sameColumns)
+            if (g[c] != row[c]) g[c] = "mixed";
+    }
+    return groups;
+}
+
+void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     const json& c = summary["corpus"];
     out << "corpus " << cell(c["name"]) << " (" << cell(c["path"]) << ")\n"
         << "uuid " << cell(c["uuid"]) << ", created " << cell(c["created"]) << " by prosodb "
         << cell(c["tool_version"]) << ", schema version " << cell(c["schema_version"]) << '\n';
-    printSection(out, "sessions", summary["sessions"], {"name", "speaker", "condition", "repetition", "bundles"});
-    json bundles = json::array();
-    for (json b : summary["bundles"]) {
-        b["media"] = b["media"]["embedded"].get<bool>() ? json("(embedded)") : b["media"]["path"];
-        bundles.push_back(b);
+
+    // Per session: its bundles' count and duration, and the takes and fits made of them.
+    std::map<std::string, std::string> sessionOfBundle;
+    std::map<std::string, double> secondsPerSession;
+    for (const json& b : summary["bundles"]) {
+        const std::string name = b["session"].get<std::string>() + "/" + b["name"].get<std::string>();
+        sessionOfBundle[name] = b["session"];
+        secondsPerSession[b["session"]] += b["duration"].get<double>();
     }
-    printSection(out, "bundles", bundles, {"session", "name", "sample_rate", "channels", "samples", "duration", "media"});
+    std::map<std::string, int> takesPerSession;
+    std::map<std::int64_t, std::string> sessionOfTake;
+    for (const json& t : summary["takes"]) {
+        const std::string& session = sessionOfBundle[t["bundle"].get<std::string>()];
+        ++takesPerSession[session];
+        sessionOfTake[t["id"].get<std::int64_t>()] = session;
+    }
+    std::map<std::string, int> fitsPerSession;
+    for (const json& f : summary["fits"]) ++fitsPerSession[sessionOfTake[f["take"].get<std::int64_t>()]];
+    json sessions = json::array();
+    for (json s : summary["sessions"]) {
+        const std::string name = s["name"];
+        s["duration"] = secondsPerSession[name];
+        s["takes"] = takesPerSession[name];
+        s["fits"] = fitsPerSession[name];
+        sessions.push_back(s);
+    }
+    printSection(out, "sessions", sessions,
+                 {"name", "speaker", "condition", "repetition", "bundles", "duration", "takes", "fits"});
     printSection(out, "levels", summary["levels"], {"name", "type", "items"});
-    printSection(out, "tracks", summary["tracks"], {"bundle", "name", "frame_rate", "frames", "columns", "unit", "algorithm"});
-    printSection(out, "takes", summary["takes"], {"id", "bundle", "name", "derivation", "frame_rate", "frames", "markers"});
-    printSection(out, "fits", summary["fits"], {"id", "take", "rig", "method", "frames", "noise_floor"});
+    if (!lists.tracks) {
+        printSection(out, "tracks by name", groupRows(summary["tracks"], "name", "", {"frame_rate", "columns", "unit", "algorithm"}),
+                     {"name", "count", "frame_rate", "columns", "unit", "algorithm"});
+    }
+    if (!lists.takes) {
+        printSection(out, "takes by derivation", groupRows(summary["takes"], "derivation", "frames", {"frame_rate", "markers"}),
+                     {"derivation", "count", "frames", "frame_rate", "markers"});
+    }
+    if (!lists.fits) {
+        printSection(out, "fits by method", groupRows(summary["fits"], "method", "frames", {"rig"}),
+                     {"method", "count", "frames", "rig"});
+    }
+    if (lists.bundles) {
+        json bundles = json::array();
+        for (json b : summary["bundles"]) {
+            b["media"] = b["media"]["embedded"].get<bool>() ? json("(embedded)") : b["media"]["path"];
+            bundles.push_back(b);
+        }
+        printSection(out, "bundles", bundles,
+                     {"session", "name", "sample_rate", "channels", "samples", "duration", "media"});
+    }
+    if (lists.tracks) {
+        printSection(out, "tracks", summary["tracks"],
+                     {"bundle", "name", "frame_rate", "frames", "columns", "unit", "algorithm"});
+    }
+    if (lists.takes) {
+        printSection(out, "takes", summary["takes"],
+                     {"id", "bundle", "name", "derivation", "frame_rate", "frames", "markers"});
+    }
+    if (lists.fits) {
+        printSection(out, "fits", summary["fits"], {"id", "take", "rig", "method", "frames", "noise_floor"});
+    }
+    if (!lists.bundles || !lists.tracks || !lists.takes || !lists.fits) {
+        out << "\n(--bundles, --tracks, --takes, --fits or --all list them one by one)\n";
+    }
 }
 
 void addInfoCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
         Format format = Format::kTable;
+        Lists lists;
+        bool all = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "info", "Summarise a corpus: sessions, bundles (rate, channels, duration), levels with item "
-                "counts, tracks, takes and fits");
+        "info", "Summarise a corpus: sessions (bundles, duration, takes, fits), levels with item counts, "
+                "tracks, takes and fits by kind; --bundles, --tracks, --takes, --fits or --all list them");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     addFormatOption(*command, options->format);
+    command->add_flag("--bundles", options->lists.bundles, "List every bundle (session, rate, channels, duration, media)");
+    command->add_flag("--tracks", options->lists.tracks, "List every track of every bundle");
+    command->add_flag("--takes", options->lists.takes, "List every motion-capture take");
+    command->add_flag("--fits", options->lists.fits, "List every fit");
+    command->add_flag("--all", options->all, "List bundles, tracks, takes and fits (the JSON form always does)");
     command->callback([options] {
+        if (options->all) options->lists = {true, true, true, true};
         db::Corpus corpus = db::Corpus::open(options->corpus, db::OpenMode::kReadOnly);
         const json summary = summarize(corpus);
         if (options->format == Format::kJson) {
             printJson(std::cout, summary);
         } else {
-            printTable(std::cout, summary);
+            printTable(std::cout, summary, options->lists);
         }
     });
 }

@@ -139,6 +139,33 @@ TEST_F(CliTest, TableInfoListsLevelsWithTheirItemCounts) {
     EXPECT_NE(r.out.find("levels (6)"), std::string::npos);
 }
 
+TEST_F(CliTest, TableInfoSummarisesSessionsAndListsBundlesOnlyWhenAsked) {
+    ASSERT_EQ(runCli({"import", "audio", corpus, tone("a.wav"), tone("b.wav"), "--session", "s1"}).exitCode, 0);
+    const auto summary = runCli({"info", corpus});
+    ASSERT_EQ(summary.exitCode, 0) << summary.err;
+    EXPECT_NE(summary.out.find("sessions (1)"), std::string::npos) << summary.out;
+    EXPECT_EQ(summary.out.find("bundles ("), std::string::npos) << summary.out;
+    EXPECT_EQ(summary.out.find("a.wav"), std::string::npos) << summary.out;
+    EXPECT_NE(summary.out.find("--bundles"), std::string::npos) << "the summary says how to list them";
+
+    const auto listed = runCli({"info", corpus, "--bundles"});
+    ASSERT_EQ(listed.exitCode, 0) << listed.err;
+    EXPECT_NE(listed.out.find("bundles (2)"), std::string::npos) << listed.out;
+    EXPECT_NE(listed.out.find("a.wav"), std::string::npos) << listed.out;
+    EXPECT_EQ(listed.out.find("takes ("), std::string::npos) << "only the asked-for list";
+}
+
+TEST_F(CliTest, InfoAllListsEveryKindAndTheSessionsDuration) {
+    ASSERT_EQ(runCli({"import", "audio", corpus, tone("a.wav"), "--session", "s1"}).exitCode, 0);
+    const auto r = runCli({"info", corpus, "--all"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* title : {"bundles (1)", "tracks (0)", "takes (0)", "fits (0)"})
+        EXPECT_NE(r.out.find(title), std::string::npos) << title << " in\n" << r.out;
+    EXPECT_EQ(r.out.find("--bundles"), std::string::npos) << "nothing is left to list";
+    // 8,000 frames at 16 kHz.
+    EXPECT_NE(r.out.find("0.5"), std::string::npos) << r.out;
+}
+
 TEST_F(CliTest, InfoOnAFileThatIsNotACorpusIsBadInput) {
     testing::writeText(dir / "x.prosodb", std::string(2048, 'x'));
     const auto r = runCli({"info", (dir / "x.prosodb").string()});
