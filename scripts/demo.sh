@@ -2,15 +2,13 @@
 # Sets up, builds and runs the main job: `prosodb demo demo`, the thesis's prosody corpus end to
 # end (Festival speech in six sessions, SYNTHETIC motion capture, F0 and intensity, head
 # alignment, calibration and fitting, AH0 vs AH1), leaving demo/demo.prosodb and the report in
-# demo/report/index.html, then prints the corpus's summary. With a display it opens the studio.
+# demo/report/index.html. Builds only the two programs it runs (not the tests and benchmarks);
+# with a display it opens the studio. Its last lines say what was made and what to try next.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 ./scripts/setup.sh
+echo "main job: building prosodb and prosodb-studio (build/release; the first build takes a while)"
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
-prosodb=build/release/bin/prosodb
-
-"$prosodb" demo demo --jobs "$(nproc)"
-"$prosodb" info demo/demo.prosodb
-echo "main job: done; the report is demo/report/index.html (the motion capture in it is synthetic)"
+cmake --build --preset release -j "$(nproc)" --target prosodb prosodb-studio
+"build/release/bin/prosodb" demo demo --jobs "$(nproc)"

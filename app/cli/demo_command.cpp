@@ -44,7 +44,7 @@ void openStudio(const std::filesystem::path& corpus) {
     }
 }
 
-void run(DemoCommandOptions& o) {
+void runDemo(DemoCommandOptions& o) {
     o.demo.dir = o.dir;
     std::cerr << "demo: building the thesis's prosody corpus in " << o.dir
               << "; its motion capture is SYNTHETIC (made by prosodb's synthesiser from Festival's timings), "
@@ -64,13 +64,22 @@ void run(DemoCommandOptions& o) {
         std::cerr << fmt::format("demo: {:<70} {:7.1f} s  {}\n", stage.name, stage.seconds, stage.summary);
     }
     const std::filesystem::path index = writeDemoReport(result);
-    std::cerr << "demo: the corpus is " << result.corpus.string() << "\n";
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if (!o.noStudio && ((display && *display) || (wayland && *wayland))) {
         openStudio(result.corpus);
     }
-    std::cerr << "demo: the report is " << index.string() << "\n";
+    // The closing lines are what a newcomer reads last: what was made, where, and what to try.
+    const std::string corpus = result.corpus.string();
+    std::cerr << fmt::format("demo: made {}: {} bundles of Festival speech, {} takes of SYNTHETIC motion capture "
+                             "and {} fits\n",
+                             corpus, result.bundles, result.takes, result.fits)
+              << "demo: the report is " << index.string() << "\n"
+              << "demo: try next:\n"
+              << "  prosodb info " << corpus << "\n"
+              << "  prosodb query " << corpus << " \"[Word =~ .* ^ Phoneme == AH1]\"\n"
+              << "  prosodb compare " << corpus << " \"Phoneme == AH0\" \"Phoneme == AH1\"\n"
+              << "  prosodb-studio " << corpus << "\n";
 }
 
 void addDemoCommand(CLI::App& app) {
@@ -92,7 +101,7 @@ void addDemoCommand(CLI::App& app) {
         ->check(CLI::Range(0.0, 5.0));
     command->add_option("--jobs", o->demo.jobs, "Bundles analysed at once")->capture_default_str()->check(CLI::PositiveNumber);
     command->add_flag("--no-studio", o->noStudio, "Do not open the studio at the end, even with a display");
-    command->callback([o] { run(*o); });
+    command->callback([o] { runDemo(*o); });
 }
 
 const CommandRegistration kDemo{"", 5, addDemoCommand};
