@@ -3,6 +3,13 @@
 
 #include <QApplication>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
 #include "schema/error.h"
 
 namespace prosodb::charts {
@@ -24,6 +31,7 @@ GuiApplicationScope::GuiApplicationScope() {
                                 "the program runs a Qt application without widgets, which cannot draw charts");
         return;
     }
+    prepareQtEnvironment();
     m_impl = std::make_unique<Impl>();
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         m_impl->argv[1] = m_impl->platformFlag;
@@ -34,5 +42,15 @@ GuiApplicationScope::GuiApplicationScope() {
 }
 
 GuiApplicationScope::~GuiApplicationScope() = default;
+
+void prepareQtEnvironment() {
+    if (const char* dir = std::getenv("XDG_RUNTIME_DIR"); dir && *dir) return;
+    const std::string dir = "/tmp/runtime-" + std::to_string(getuid());
+    struct stat info {};
+    if (mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
+    // Qt refuses (and warns about) a folder that is not the user's own with mode 0700; so do we.
+    if (stat(dir.c_str(), &info) != 0 || info.st_uid != getuid() || (info.st_mode & 0777) != 0700) return;
+    setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
+}
 
 }  // namespace prosodb::charts

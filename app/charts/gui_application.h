@@ -27,4 +27,11 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
+// Call before a QApplication is made. When XDG_RUNTIME_DIR is unset (a root shell, a service, a
+// CI job), points it at /tmp/runtime-<uid>, made with mode 0700 if need be: the folder Qt itself
+// falls back to, but without the warning Qt prints on every start, which a user cannot act on.
+// Leaves a set XDG_RUNTIME_DIR alone; when the folder cannot be made, leaves the variable unset
+// (Qt then warns, as it would have).
+void prepareQtEnvironment();
+
 }  // namespace prosodb::charts

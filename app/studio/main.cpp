@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "app/charts/gui_application.h"
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
 #include "app/studio/studio_options.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     if (!options->screenshot.isEmpty() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
+    prosodb::charts::prepareQtEnvironment();
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("prosodb-studio"));
     MainWindow window;
