@@ -28,7 +28,12 @@ fi
 
 sudo=()
 if [ "$(id -u)" -ne 0 ]; then sudo=(sudo); fi
-echo "setup: installing ${missing[*]}"
+log=$(mktemp /tmp/prosodb-setup.XXXXXX.log)
+echo "setup: installing ${#missing[@]} packages with apt-get (${missing[*]}); its output goes to $log"
 export DEBIAN_FRONTEND=noninteractive
-"${sudo[@]}" apt-get update -q
-"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+if ! { "${sudo[@]}" apt-get update -q && "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"; } >"$log" 2>&1; then
+  tail -30 "$log"
+  echo "setup: error: apt-get failed; its whole output is in $log" >&2
+  exit 1
+fi
+echo "setup: installed ${#missing[@]} packages"
