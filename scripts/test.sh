@@ -9,6 +9,12 @@ cd "$(dirname "$0")/.."
 
 ./scripts/setup.sh
 jobs=$(nproc)
+# Where ccache is installed (a developer's machine, CI's), new build folders use it, with paths
+# taken relative to the project so that another clone of it hits the same cache. A fresh machine
+# has none; the budget above is for that case.
+if command -v ccache >/dev/null; then
+  export CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR=$PWD
+fi
 start=$SECONDS
 timed() {  # label, command...
   local t0=$SECONDS
