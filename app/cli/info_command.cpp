@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
@@ -226,8 +227,13 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     if (lists.fits) {
         printSection(out, "fits", summary["fits"], {"id", "take", "rig", "method", "frames", "noise_floor"});
     }
-    if (!lists.bundles || !lists.tracks || !lists.takes || !lists.fits) {
-        out << "\n(--bundles, --tracks, --takes, --fits or --all list them one by one)\n";
+    std::vector<std::string> unlisted;
+    if (!lists.bundles) unlisted.push_back("--bundles");
+    if (!lists.tracks) unlisted.push_back("--tracks");
+    if (!lists.takes) unlisted.push_back("--takes");
+    if (!lists.fits) unlisted.push_back("--fits");
+    if (!unlisted.empty()) {
+        out << "\n(" << fmt::format("{}", fmt::join(unlisted, ", ")) << " or --all list them one by one)\n";
     }
 }
 
