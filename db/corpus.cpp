@@ -19,10 +19,7 @@
 #include "db/transaction.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
-
-#ifndef PROSODB_VERSION
-#define PROSODB_VERSION "0.0.0"
-#endif
+#include "schema/version.h"
 
 namespace prosodb::db {
 
@@ -147,7 +144,7 @@ Corpus Corpus::create(const fs::path& path, const CreateOptions& options) {
         setMeta(db, "name", options.name.empty() ? path.stem().string() : options.name);
         setMeta(db, "uuid", newUuid());
         setMeta(db, "created", internal::nowUtc());
-        setMeta(db, "tool_version", PROSODB_VERSION);
+        setMeta(db, "tool_version", schema::projectVersion());
         impl->hierarchy.setDefinitions(options.hierarchy);
         scope.commit();
         return Corpus(std::move(impl));
@@ -178,7 +175,7 @@ Corpus Corpus::open(const fs::path& path, OpenMode mode) {
             setMeta(db, "name", path.stem().string());
             setMeta(db, "uuid", newUuid());
             setMeta(db, "created", internal::nowUtc());
-            setMeta(db, "tool_version", PROSODB_VERSION);
+            setMeta(db, "tool_version", schema::projectVersion());
         }
     } else if (version < schema::currentSchemaVersion()) {
         throw Error(ErrorKind::kUnsupported, where,

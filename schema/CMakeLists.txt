@@ -12,3 +12,5 @@ add_library(prosodb_schema STATIC ${schema_sources} ${embedded})
 add_library(prosodb::schema ALIAS prosodb_schema)
 target_include_directories(prosodb_schema PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prosodb_schema PRIVATE prosodb_warnings)
+# The version reaches one source only, so that changing it recompiles one file, not every layer.
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS PROSODB_VERSION="${PROJECT_VERSION}")

@@ -41,6 +41,18 @@ add_dependencies(demo_tests prosodb)
 add_test(NAME DemoTest COMMAND demo_tests)
 set_tests_properties(DemoTest PROPERTIES LABELS app)
 
+# The programs' --version prints CMake's PROJECT_VERSION.
+add_test(NAME VersionTest.Cli
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:prosodb> -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/app/version_test.cmake)
+set_tests_properties(VersionTest.Cli PROPERTIES LABELS app)
+if(TARGET prosodb-studio)
+  add_test(NAME VersionTest.Studio
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:prosodb-studio> -DVERSION=${PROJECT_VERSION}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/version_test.cmake)
+  set_tests_properties(VersionTest.Studio PROPERTIES LABELS "app;studio" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
 if(TARGET prosodb_studio_lib)
   prosodb_layer_tests(studio prosodb_studio_lib)
   add_dependencies(studio_tests prosodb)  # The CLI-parity tests run the prosodb program.

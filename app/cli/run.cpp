@@ -6,10 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "schema/error.h"
-
-#ifndef PROSODB_VERSION
-#define PROSODB_VERSION "0.0.0"
-#endif
+#include "schema/version.h"
 
 namespace prosodb::cli {
 
@@ -37,7 +34,7 @@ int run(int argc, char** argv) {
                  "Audio, EMU-style annotation hierarchies, F0 and intensity, facial motion capture and\n"
                  "fitted lip-model parameters in one corpus file, with a query language over them.",
                  "prosodb"};
-    app.set_version_flag("--version", PROSODB_VERSION);
+    app.set_version_flag("--version", schema::projectVersion());
     app.require_subcommand(1);
     std::vector<Entry> entries = registry();
     std::stable_sort(entries.begin(), entries.end(),

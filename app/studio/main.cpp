@@ -14,9 +14,11 @@ int main(int argc, char** argv) {
     QString error;
     const std::optional<StudioOptions> options = parseStudioOptions(arguments, &error);
     if (!options) {
-        const bool help = arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h"));
-        std::fprintf(help ? stdout : stderr, "%s%s\n", help ? "" : "prosodb-studio: error: ", error.toLocal8Bit().constData());
-        return help ? 0 : 2;
+        // --help and --version are answers, printed to stdout with success; anything else is bad usage.
+        const bool answer = arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h")) ||
+                            arguments.contains(QStringLiteral("--version")) || arguments.contains(QStringLiteral("-v"));
+        std::fprintf(answer ? stdout : stderr, "%s%s\n", answer ? "" : "prosodb-studio: error: ", error.toLocal8Bit().constData());
+        return answer ? 0 : 2;
     }
     // A screenshot needs no display.
     if (!options->screenshot.isEmpty() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {

@@ -4,6 +4,8 @@
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
+#include "schema/version.h"
+
 namespace prosodb::studio {
 
 QStringList screenshotViews() {
@@ -15,6 +17,7 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("prosodb studio: browse, query, look at and listen to a corpus"));
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("corpus"), QStringLiteral("The corpus file (*.prosodb) to open."));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Render the window to FILE.png offscreen and exit."), QStringLiteral("FILE.png"));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"));
@@ -40,6 +43,10 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     }
     if (parser.isSet(QStringLiteral("help"))) {
         *error = parser.helpText();
+        return std::nullopt;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        *error = QString::fromLatin1(schema::projectVersion());
         return std::nullopt;
     }
     StudioOptions o;

@@ -32,7 +32,8 @@ struct StudioOptions {
 // The view names --view takes.
 QStringList screenshotViews();
 
-// Parses arguments (argv[0] first). nullopt with `error` set for bad usage: an unknown
+// Parses arguments (argv[0] first). nullopt with `error` set to the text to print for --help
+// (the usage) and --version (the project version, as prosodb --version prints it), and for bad usage: an unknown
 // option, a size not of the form WxH with both in 100…10000, an unknown view, a single
 // --compare, --compare-label not once per --compare, or --query/--open/--compare/--view/--size without --screenshot or a corpus.
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "schema/version.h"
+
 namespace prosodb::studio {
 namespace {
 
@@ -22,6 +24,12 @@ TEST(StudioOptionsTest, ScreenshotTakesSizeQueryBundleAndView) {
     EXPECT_EQ(o->query, "Phonetic == n");
     EXPECT_EQ(o->open, "0000/msajc003");
     EXPECT_EQ(o->view, "signal");
+}
+
+TEST(StudioOptionsTest, VersionAnswersWithTheProjectVersion) {
+    QString error;
+    EXPECT_FALSE(parse({"--version"}, &error));
+    EXPECT_EQ(error, QString::fromLatin1(schema::projectVersion()));
 }
 
 TEST(StudioOptionsTest, SizeDefaultsTo1600By1000) {
