@@ -1,12 +1,12 @@
 // app/pipeline/rig_file.cpp: rig JSON reading and writing with nlohmann-json.
 #include "app/pipeline/rig_file.h"
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/pipeline/data_dir.h"
 #include "fitting/face_rig.h"
 #include "schema/error.h"
 
@@ -212,13 +212,7 @@ std::string rigToJson(const fitting::RigDefinition& rig) {
     return doc.dump(1);
 }
 
-std::filesystem::path defaultRigPath() {
-    if (const char* dir = std::getenv("PROSODB_RIG_DIR"); dir && *dir)
-        return std::filesystem::path(dir) / "default_rig.json";
-    // The source tree this program was built from (an absolute path set by CMake; __FILE__ can
-    // be relative, e.g. under ccache's base_dir).
-    return std::filesystem::path(PROSODB_SOURCE_DIR) / "fitting" / "rigs" / "default_rig.json";
-}
+std::filesystem::path defaultRigPath() { return shippedRigDir() / "default_rig.json"; }
 
 fitting::RigDefinition loadRig(const std::string& nameOrPath) {
     const std::filesystem::path path = nameOrPath == "default" ? defaultRigPath() : std::filesystem::path(nameOrPath);

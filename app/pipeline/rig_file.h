@@ -16,8 +16,9 @@ fitting::RigDefinition parseRig(const std::string& json, const std::string& wher
 // The rig as a JSON document that parseRig reads back to the same definition.
 std::string rigToJson(const fitting::RigDefinition& rig);
 
-// The shipped default rig file: $PROSODB_RIG_DIR/default_rig.json when that variable is set,
-// else fitting/rigs/default_rig.json of the source tree this program was built from.
+// The shipped default rig file, default_rig.json in shippedRigDir() (app/pipeline/data_dir.h):
+// $PROSODB_RIG_DIR when set, else <exe_dir>/../share/prosodb/rigs. kNotFound naming the places
+// looked in when there is none.
 std::filesystem::path defaultRigPath();
 
 // Reads a rig: "default" is the shipped rig; anything else is a file path. kIo when the file

@@ -16,9 +16,8 @@ namespace prosodb::pipeline {
 // "dominance" entries override either.
 fitting::VisemeTable parseVisemeTargets(const std::string& json, const std::string& where);
 
-// The shipped table: $PROSODB_RIG_DIR/viseme_targets.json when that variable is set, else
-// fitting/rigs/viseme_targets.json of the source tree this program was built from (found as
-// defaultRigPath() finds the default rig).
+// The shipped table: viseme_targets.json beside the default rig, in shippedRigDir()
+// (app/pipeline/data_dir.h); kNotFound as defaultRigPath() when the rigs are not found.
 std::filesystem::path defaultVisemeTargetsPath();
 
 // Reads a table: "default" is the shipped one; anything else is a file path. kIo when the
