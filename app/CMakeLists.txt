@@ -1,3 +1,25 @@
+include(GNUInstallDirs)
+# A man page per program, written at build time by help2man from the program's --help and
+# --version, so that it stays what the program says.
+find_program(PROSODB_HELP2MAN help2man)
+if(NOT PROSODB_HELP2MAN)
+  message(STATUS "help2man not found: the programs are built and installed without man pages")
+endif()
+function(prosodb_man_page target summary)
+  if(NOT PROSODB_HELP2MAN)
+    return()
+  endif()
+  set(page ${PROJECT_BINARY_DIR}/man/${target}.1)
+  # Debian installs man pages gzip-compressed; -n leaves out the time stamp.
+  add_custom_command(OUTPUT ${page}.gz
+    COMMAND ${PROSODB_HELP2MAN} --no-info --name "${summary}" --output ${page} $<TARGET_FILE:${target}>
+    COMMAND gzip -9nf ${page}
+    DEPENDS ${target}
+    COMMENT "Writing the man page of ${target} with help2man")
+  add_custom_target(${target}_man_page ALL DEPENDS ${page}.gz)
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endfunction()
+
 add_subdirectory(pipeline)
 
 option(PROSODB_BUILD_STUDIO "Build the Qt studio and the Qt Charts plots" ON)

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  help2man  # the man pages, written at build time from the programs' --help
   qt6-base-dev qt6-charts-dev qt6-multimedia-dev qt6-svg-dev libgl-dev
   libqt6opengl6-dev  # qt6-charts-dev needs it (its CMake config finds Qt6OpenGL) but only recommends it
   libsqlite3-dev libsndfile1-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev

@@ -41,7 +41,8 @@ add_dependencies(demo_tests prosodb)
 add_test(NAME DemoTest COMMAND demo_tests)
 set_tests_properties(DemoTest PROPERTIES LABELS app)
 
-# The programs' --version prints CMake's PROJECT_VERSION.
+# The programs as installed: --version prints CMake's PROJECT_VERSION, and the bash completion
+# completes from the program's own help.
 add_test(NAME VersionTest.Cli
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:prosodb> -DVERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/version_test.cmake)
@@ -52,6 +53,10 @@ if(TARGET prosodb-studio)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/app/version_test.cmake)
   set_tests_properties(VersionTest.Studio PROPERTIES LABELS "app;studio" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+add_test(NAME BashCompletionTest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/bash_completion_test.sh $<TARGET_FILE:prosodb>
+                 ${PROJECT_SOURCE_DIR}/app/cli/prosodb_completion.bash)
+set_tests_properties(BashCompletionTest PROPERTIES LABELS app)
 
 if(TARGET prosodb_studio_lib)
   prosodb_layer_tests(studio prosodb_studio_lib)

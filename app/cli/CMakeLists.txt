@@ -12,3 +12,9 @@ if(TARGET prosodb::charts)
   target_link_libraries(prosodb_cli PUBLIC prosodb::charts)
   target_compile_definitions(prosodb_cli PUBLIC PROSODB_HAVE_CHARTS=1)
 endif()
+
+install(TARGETS prosodb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+prosodb_man_page(prosodb "an audio-visual speech prosody corpus database")
+# Completes subcommands and options from the installed program's own --help (prosodb_completion.bash).
+install(FILES prosodb_completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME prosodb)
