@@ -63,3 +63,31 @@ endif()
 if(PROSODB_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Installing and packaging. Each folder installs its own outputs (the programs and their man pages
+# in app/, the rigs in fitting/rigs); the documentation and the Debian package are the project's.
+include(GNUInstallDirs)
+file(GLOB doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+file(GLOB doc_screenshots CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/screenshots/*.png)
+# The docs keep their place beside README.md so that its links (docs/eql.md ...) still lead somewhere.
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${doc_pages} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(FILES ${doc_screenshots} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs/screenshots)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME ${PROJECT_NAME})
+set(CPACK_PACKAGE_VENDOR "prosodb maintainers")
+set(CPACK_PACKAGE_CONTACT "prosodb maintainers <maintainers@users.noreply.prosodb.example>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "audio-visual speech prosody corpus database")
+set(CPACK_PACKAGE_DESCRIPTION
+    "prosodb keeps audio, EMU-style annotation hierarchies, F0 and intensity, facial motion capture and
+fitted lip-model parameters of a speech corpus in one file, with a query language (EQL) over them.
+It ships the command-line program prosodb and the Qt desktop program prosodb-studio.")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# dpkg-shlibdeps turns the libraries the programs link (Qt, SQLite, FFTW, libsndfile...) into Depends.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Festival (with the CMU lexicon and a voice) makes the demo corpus; Praat is for comparisons.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "festival, festlex-cmu, festvox-kallpc16k")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "praat")
+include(CPack)
