@@ -42,7 +42,9 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         return std::nullopt;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        *error = parser.helpText();
+        // Parsed before the QApplication exists, the parser cannot name the program itself; the
+        // man page (help2man) takes its synopsis from this line.
+        *error = parser.helpText().replace(QStringLiteral("<executable_name>"), QStringLiteral("prosodb-studio"));
         return std::nullopt;
     }
     if (parser.isSet(QStringLiteral("version"))) {
