@@ -4,6 +4,8 @@
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
+#include "schema/version.h"
+
 namespace prosodb::studio {
 
 QStringList screenshotViews() {
@@ -15,6 +17,7 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("prosodb studio: browse, query, look at and listen to a corpus"));
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("corpus"), QStringLiteral("The corpus file (*.prosodb) to open."));
     const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Render the window to FILE.png offscreen and exit."), QStringLiteral("FILE.png"));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot (default 1600x1000)."), QStringLiteral("WxH"));
@@ -39,7 +42,13 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         return std::nullopt;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        *error = parser.helpText();
+        // Parsed before the QApplication exists, the parser cannot name the program itself; the
+        // man page (help2man) takes its synopsis from this line.
+        *error = parser.helpText().replace(QStringLiteral("<executable_name>"), QStringLiteral("prosodb-studio"));
+        return std::nullopt;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        *error = QString::fromLatin1(schema::projectVersion());
         return std::nullopt;
     }
     StudioOptions o;
