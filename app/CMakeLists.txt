@@ -38,3 +38,12 @@ add_subdirectory(cli)
 if(PROSODB_BUILD_STUDIO)
   add_subdirectory(studio)
 endif()
+
+# `programs`: what is installed (the programs, their man pages, the rigs) and nothing else: the
+# main job builds it, and `cmake --install` / `cpack` need no more (the tests are not installed).
+add_custom_target(programs)
+foreach(target IN ITEMS prosodb prosodb-studio prosodb_man_page prosodb-studio_man_page prosodb_rigs)
+  if(TARGET ${target})
+    add_dependencies(programs ${target})
+  endif()
+endforeach()

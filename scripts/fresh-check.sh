@@ -81,7 +81,7 @@ step setup in_root 'cd /work/prosodb && ./scripts/setup.sh'
 packages=$(chroot "$root" dpkg-query -W -f='.\n' | wc -l)
 echo "fresh-check: setup.sh took the root from $base_packages to $packages packages"
 step configure in_root 'cd /work/prosodb && cmake --preset release'
-step build in_root 'cd /work/prosodb && cmake --build --preset release -j "$(nproc)" --target prosodb prosodb-studio'
+step build in_root 'cd /work/prosodb && cmake --build --preset release -j "$(nproc)" --target programs'
 warnings=$(grep -c 'warning:' "$log/build.log" || true)
 echo "fresh-check: the build printed $warnings warnings"
 step demo in_root 'cd /work/prosodb && build/release/bin/prosodb demo /tmp/demo --items 3 --no-studio'
