@@ -28,10 +28,8 @@ void addResultFormatOption(CLI::App& command, ResultFormat& format) {
 }
 
 std::vector<std::string> resultCells(const db::eql::ResultRow& r) {
-    if (r.missing) {
-        return {"NA", "NA", "NA", r.session, r.bundle, "NA", "NA", "NA", "NA", "NA", "NA", "NA", "NA", "NA",
-                formatNumber(r.sampleRate)};
-    }
+    // emuR writes NA in every column of a requery row with nothing to point at.
+    if (r.missing) return std::vector<std::string>(db::eql::resultColumns().size(), "NA");
     return {r.labels,
             optionalNumber(r.startMs),
             optionalNumber(r.endMs),
@@ -62,8 +60,8 @@ void printResults(std::ostream& out, const db::eql::ResultList& rows, ResultForm
             all.push_back({{"labels", val(r.labels)},
                            {"start", opt(r.startMs)},
                            {"end", opt(r.endMs)},
-                           {"session", r.session},
-                           {"bundle", r.bundle},
+                           {"session", val(r.session)},
+                           {"bundle", val(r.bundle)},
                            {"start_item_id", val(r.startItemId)},
                            {"end_item_id", val(r.endItemId)},
                            {"level", val(r.level)},
@@ -73,7 +71,7 @@ void printResults(std::ostream& out, const db::eql::ResultList& rows, ResultForm
                            {"type", val(r.type)},
                            {"sample_start", opt(r.sampleStart)},
                            {"sample_end", opt(r.sampleEnd)},
-                           {"sample_rate", r.sampleRate}});
+                           {"sample_rate", val(r.sampleRate)}});
         }
         out << all.dump(2) << '\n';
         return;

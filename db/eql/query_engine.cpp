@@ -156,8 +156,8 @@ void QueryEngine::Impl::readRow(const ItemColumns& first, const ItemColumns& las
     row.bundleId = first.bundleId;
     row.startItemId = first.localId;
     row.endItemId = last.localId;
-    row.startItemSeqIdx = first.seqIdx;
-    row.endItemSeqIdx = last.seqIdx;
+    row.startItemSeqIdx = first.seqIdx + kEmuRSeqIdxBase;
+    row.endItemSeqIdx = last.seqIdx + kEmuRSeqIdxBase;
     const BundleInfo& b = bundle(row.bundleId);
     row.bundle = b.name;
     row.session = b.session;
@@ -174,8 +174,9 @@ void QueryEngine::Impl::readRow(const ItemColumns& first, const ItemColumns& las
         }
         break;
     case schema::LevelType::kEvent:
+        // emuR's sample_end of an event chain is its first event's point, as is its start.
         row.sampleStart = first.samplePoint;
-        row.sampleEnd = last.samplePoint;
+        row.sampleEnd = first.samplePoint;
         if (row.sampleStart) row.startMs = schema::eventSeconds(*row.sampleStart, rate) * 1000.0;
         row.endMs = 0.0;
         break;
@@ -322,7 +323,7 @@ ResultList QueryEngine::Impl::run(std::string_view eql, const QueryOptions& opti
             if (row.startRowId == row.endRowId) {
                 row.labels = q.isNull(kLabelColumn) ? std::string() : q.text(kLabelColumn);
             } else {
-                row.labels = chainLabels(row.bundleId, levelId, attribute.id, row.startItemSeqIdx, row.endItemSeqIdx);
+                row.labels = chainLabels(row.bundleId, levelId, attribute.id, first.seqIdx, last.seqIdx);
             }
         }
     }
@@ -357,7 +358,7 @@ ResultRow QueryEngine::Impl::rowFor(schema::RowId first, schema::RowId last, std
     readRow(firstItem, lastItem, attribute, times, row);
     const Catalog& c = catalog();
     row.labels = chainLabels(row.bundleId, c.levels[c.attributes[attribute].level].id, c.attributes[attribute].id,
-                             row.startItemSeqIdx, row.endItemSeqIdx);
+                             firstItem.seqIdx, lastItem.seqIdx);
     return row;
 }
 

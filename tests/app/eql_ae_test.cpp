@@ -26,8 +26,8 @@ TEST_F(EqlAeTest, SegmentLabelQueryGivesEmuRsColumnsForEveryHit) {
     EXPECT_EQ(r.endItemId, 158);
     EXPECT_EQ(r.level, "Phonetic");
     EXPECT_EQ(r.attribute, "Phonetic");
-    EXPECT_EQ(r.startItemSeqIdx, 11);
-    EXPECT_EQ(r.endItemSeqIdx, 11);
+    EXPECT_EQ(r.startItemSeqIdx, 12);  // emuR counts from 1: the 12th Phonetic of msajc003.
+    EXPECT_EQ(r.endItemSeqIdx, 12);
     EXPECT_EQ(r.type, "SEGMENT");
     EXPECT_EQ(*r.sampleStart, 20639);
     EXPECT_EQ(*r.sampleEnd, 23918);
@@ -35,7 +35,7 @@ TEST_F(EqlAeTest, SegmentLabelQueryGivesEmuRsColumnsForEveryHit) {
     EXPECT_EQ(rows[1].startItemId, 168);
     EXPECT_EQ(rows[2].bundle, "msajc010");
     EXPECT_EQ(rows[2].startItemId, 170);
-    EXPECT_EQ(rows[2].startItemSeqIdx, 19);
+    EXPECT_EQ(rows[2].startItemSeqIdx, 20);
 }
 
 TEST_F(EqlAeTest, RowsComeInSessionBundleAndSeqIdxOrder) {
@@ -140,8 +140,8 @@ TEST_F(EqlAeTest, ThreeItemSequenceSpansFromFirstToLast) {
     EXPECT_EQ(r.labels, "N->s->t");
     EXPECT_EQ(r.startItemId, 150);
     EXPECT_EQ(r.endItemId, 152);
-    EXPECT_EQ(r.startItemSeqIdx, 3);
-    EXPECT_EQ(r.endItemSeqIdx, 5);
+    EXPECT_EQ(r.startItemSeqIdx, 4);
+    EXPECT_EQ(r.endItemSeqIdx, 6);
     EXPECT_EQ(*r.sampleStart, 8534);
     EXPECT_EQ(*r.sampleEnd, 11933);
     EXPECT_DOUBLE_EQ(*r.startMs, 426.675);
@@ -180,7 +180,7 @@ TEST_F(EqlAeTest, ProjectedDominationReturnsEveryDominatedItem) {
     ASSERT_EQ(rows.size(), 10u);
     EXPECT_EQ(rows[0].level, "Phonetic");
     EXPECT_EQ(rows[0].startItemId, 151);
-    EXPECT_EQ(rows[0].startItemSeqIdx, 4);
+    EXPECT_EQ(rows[0].startItemSeqIdx, 5);
 }
 
 TEST_F(EqlAeTest, DominationWorksUpwardsToo) {
@@ -220,8 +220,8 @@ TEST_F(EqlAeTest, StartMedialAndEndPickChildrenByPlace) {
     const ResultList start = q("Start(Word, Syllable) == 1");
     ASSERT_EQ(start.size(), 54u);
     EXPECT_EQ(start[0].level, "Syllable");
-    EXPECT_EQ(start[0].startItemSeqIdx, 0);
-    EXPECT_EQ(start[1].startItemSeqIdx, 2);
+    EXPECT_EQ(start[0].startItemSeqIdx, 1);
+    EXPECT_EQ(start[1].startItemSeqIdx, 3);
     // 83 syllables, one of which (msajc010 111) belongs to no word and never matches.
     EXPECT_EQ(q("Start(Word, Syllable) = 0").size(), 28u);
     EXPECT_EQ(q("Medial(Word, Syllable) = 1").size(), 9u);

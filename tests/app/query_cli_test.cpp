@@ -39,13 +39,13 @@ TEST_F(QueryCliTest, CsvHasTheHeaderRowAndOneLinePerHit) {
     EXPECT_EQ(r.out,
               "labels,start,end,session,bundle,start_item_id,end_item_id,level,attribute,start_item_seq_idx,"
               "end_item_seq_idx,type,sample_start,sample_end,sample_rate\n"
-              "N->s->t,426.675,596.675,0000,msajc003,150,152,Phonetic,Phonetic,3,5,SEGMENT,8534,11933,20000\n");
+              "N->s->t,426.675,596.675,0000,msajc003,150,152,Phonetic,Phonetic,4,6,SEGMENT,8534,11933,20000\n");
 }
 
 TEST_F(QueryCliTest, TsvSeparatesWithTabs) {
     const auto r = runCli({"query", s_corpus, "Text == amongst", "--format", "tsv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("amongst\t187.425\t674.175\t0000\tmsajc003\t2\t2\tWord\tText\t0\t0\tITEM\t3749\t13483\t20000\n"),
+    EXPECT_NE(r.out.find("amongst\t187.425\t674.175\t0000\tmsajc003\t2\t2\tWord\tText\t1\t1\tITEM\t3749\t13483\t20000\n"),
               std::string::npos)
         << r.out;
 }
@@ -94,7 +94,7 @@ TEST_F(QueryCliTest, RequeryOutOfBoundsFailsOrGivesNaRows) {
     const auto r =
         runCli({"requery", s_corpus, "Text == amongst", "--seq", "-1", "--ignore-out-of-bounds", "--format", "csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("\nNA,NA,NA,0000,msajc003,NA"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nNA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA\n"), std::string::npos) << r.out;
 }
 
 TEST_F(QueryCliTest, RequeryHierCollapsesOrNot) {

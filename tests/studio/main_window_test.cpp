@@ -96,7 +96,7 @@ TEST_F(MainWindowTest, ExportWritesTheVisibleRowsAsCsv) {
     buffer << in.rdbuf();
     const std::string text = buffer.str();
     EXPECT_EQ(text.substr(0, 23), "labels,start,end,sessio");
-    EXPECT_NE(text.find("n,894.975,1022.975,0000,msajc012,158,158,Phonetic,Phonetic,8,8,SEGMENT,17900,20459,20000\n"),
+    EXPECT_NE(text.find("n,894.975,1022.975,0000,msajc012,158,158,Phonetic,Phonetic,9,9,SEGMENT,17900,20459,20000\n"),
               std::string::npos);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
 }
