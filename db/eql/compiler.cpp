@@ -404,6 +404,30 @@ private:
         return info;
     }
 
+    // The SQL of a domination whose upper side is a chain, as emuR's query_hierarchyWalk: each
+    // upper chain's span is the lowest to the highest seq_idx of the lower level's items that
+    // any item of the chain dominates (an item without descendants there, such as a Word
+    // without a Tone, adds nothing), and a lower hit matches when its first and its last item
+    // lie in that span, in the same bundle. Yields the left side's hits.
+    std::string chainAbove(const NodeInfo& up, const NodeInfo& lo, bool leftAbove, std::int64_t loLevelId) {
+        const std::string span = addCte(fmt::format(
+            "SELECT u.s AS s, u.e AS e, u.p AS p, i1.bundle_id AS b, min(c.seq_idx) AS lo, max(c.seq_idx) AS hi "
+            "FROM {0} u CROSS JOIN item i1 CROSS JOIN item i2 CROSS JOIN item ui CROSS JOIN dominance d "
+            "CROSS JOIN item c WHERE i1.id = u.s AND i2.id = u.e AND ui.level_id = i1.level_id AND "
+            "ui.bundle_id = i1.bundle_id AND ui.seq_idx BETWEEN i1.seq_idx AND i2.seq_idx AND "
+            "d.ancestor_id = ui.id AND c.id = d.descendant_id AND c.level_id = {1} GROUP BY u.s, u.e, u.p",
+            up.cte, loLevelId));
+        const std::string x = leftAbove ? "sp" : "l";
+        const std::string y = leftAbove ? "l" : "sp";
+        // A single lower item ends where it starts; a chain's last item is looked up.
+        const std::string lastInSpan =
+            lo.single ? std::string() : " AND le.id = l.e AND le.seq_idx <= sp.hi";
+        return fmt::format("SELECT DISTINCT {0}.s AS s, {0}.e AS e, coalesce({0}.p, {1}.p) AS p FROM {2} sp "
+                           "CROSS JOIN item c CROSS JOIN {3} l{4} WHERE c.level_id = {5} AND c.bundle_id = sp.b AND "
+                           "c.seq_idx BETWEEN sp.lo AND sp.hi AND l.s = c.id{6}",
+                           x, y, span, lo.cte, lo.single ? "" : " CROSS JOIN item le", loLevelId, lastInSpan);
+    }
+
     NodeInfo domination(const Node& n) {
         const NodeInfo left = node(*n.left);
         const NodeInfo right = node(*n.right);
@@ -425,11 +449,13 @@ private:
         const std::size_t loLevel = leftAbove ? right.level : left.level;
         const double costFromLower = lo.estimate * static_cast<double>(m_catalog.levelsAbove(loLevel));
         const double costFromUpper = up.estimate * m_catalog.descendantsPerItem(m_db, upLevel);
-        // The IN filters carry a unary + so that SQLite probes them per closure row instead of
-        // seeking the closure once per member of the set.
-        const bool fromLower = up.single && (!lo.single || costFromLower <= costFromUpper);
         std::string sql;
-        if (fromLower || up.single || lo.single) {
+        if (!up.single) {
+            sql = chainAbove(up, lo, leftAbove, m_catalog.levels[loLevel].id);
+        } else {
+            // The IN filters carry a unary + so that SQLite probes them per closure row instead
+            // of seeking the closure once per member of the set.
+            const bool fromLower = !lo.single || costFromLower <= costFromUpper;
             // u* and l* name the upper and lower hit's columns in the FROM clause below.
             std::string us, ue, up_, ls, le, lp, from;
             if (fromLower) {
@@ -451,18 +477,11 @@ private:
             const std::string& xe = leftAbove ? ue : le;
             const std::string& xp = leftAbove ? up_ : lp;
             const std::string& yp = leftAbove ? lp : up_;
+            // A single upper item must dominate both ends of a lower chain.
             sql = fmt::format("SELECT DISTINCT {0} AS s, {1} AS e, coalesce({2}, {3}) AS p {4} AND ({5} = {6} AND "
                               "{7} = {8} OR EXISTS (SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {6} AND "
                               "d2.descendant_id = {8}))",
                               xs, xe, xp, yp, from, us, ue, ls, le);
-        } else {
-            // Chains on both sides: the upper start must dominate the lower start and the upper
-            // end the lower end.
-            sql = fmt::format("SELECT DISTINCT {0}.s AS s, {0}.e AS e, coalesce({0}.p, {1}.p) AS p FROM {2} l "
-                              "CROSS JOIN dominance d CROSS JOIN {3} u WHERE d.descendant_id = l.s AND "
-                              "+d.ancestor_id IN (SELECT s FROM {3}) AND u.s = d.ancestor_id AND EXISTS "
-                              "(SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = u.e AND d2.descendant_id = l.e)",
-                              leftAbove ? "u" : "l", leftAbove ? "l" : "u", lo.cte, up.cte);
         }
         info.cte = addCte(sql);
         info.estimate = left.estimate;

@@ -66,9 +66,9 @@ struct CompiledQuery {
 // Resolves names against the catalog and generates the SQL: label terms become IN lists on
 // the label index (label groups expanded; regular expressions are matched against the
 // attribute's distinct labels, read from `db`, with unanchored ECMAScript search as emuR's
-// REGEXP), sequences join on seq_idx + 1, domination joins the dominance closure (start
-// dominates start and end dominates end, so chains must be wholly dominated), Start/Medial/End
-// and Num compare each child's seq_idx with its parent's span.
+// REGEXP), sequences join on seq_idx + 1, domination joins the dominance closure (a lower
+// hit must lie wholly in the span of lower-level items that its upper hit dominates, as in
+// emuR), Start/Medial/End and Num compare each child's seq_idx with its parent's span.
 // Throws the parser's kParse error (unknown attribute, bad regex) or kInvalidArgument
 // (sides on one level, levels not linked, conjunction across levels), pointing at the place.
 // For a query with a plan the SQL is shaped without reading label counts.

@@ -35,8 +35,10 @@ struct SeqRequery {
 };
 
 // requery_hier: the items of `level` linked (through any number of levels, up or down) to
-// each row's chain, from the lowest to the highest seq_idx; collapse gives one a->b->c row
-// per input row (a `missing` row where nothing is linked), else one row per item.
+// any item of each row's chain, from the lowest to the highest seq_idx; collapse gives one
+// a->b->c row per input row (a `missing` row where nothing is linked), else one row per item.
+// As emuR, going up from a list that holds a chain gives instead, for each row, every item of
+// `level` that dominates the whole chain, one row each (a `missing` row where none does).
 struct HierRequery {
     std::string level;
     bool collapse = true;

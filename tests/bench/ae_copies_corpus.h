@@ -27,8 +27,8 @@ struct AeCopiesQuery {
     const char* eql;
 };
 
-// The queries of issue 4; emuR 2.6's times on this corpus: 2.2 s, 2.6 s, 5-7.7 s, 6.5 s, 8.5 s,
-// 8.3 s, 8.9 s.
+// The queries of issue 4 (emuR 2.6's times on this corpus: 2.2 s, 2.6 s, 5-7.7 s, 6.5 s, 8.5 s,
+// 8.3 s, 8.9 s), then two of issue 20.
 inline constexpr AeCopiesQuery kAeCopiesQueries[] = {
     {"label", "Phonetic == n"},
     {"regex", "Phonetic =~ '^[aeiou]'"},
@@ -38,6 +38,9 @@ inline constexpr AeCopiesQuery kAeCopiesQueries[] = {
     {"dominance_word_regex_s", "[Word =~ .* ^ #Phonetic == s]"},
     {"num_word_syllable", "Num(Word, Syllable) >= 2"},
     {"start_word_syllable", "Start(Word, Syllable) == 1"},
+    // A sequence under and over a domination (issue 20); before it, both gave no rows.
+    {"dominance_tone_word_sequence", "[Tone =~ .* ^ [Text == her -> Text == friends]]"},
+    {"dominance_word_sequence_tone", "[[Text == her -> Text == friends] ^ Tone =~ .*]"},
 };
 
 // The corpus is cached under the system's temporary folder between runs (and programs), since
