@@ -75,7 +75,8 @@ ResultList QueryEngine::requerySeq(const ResultList& rows, const SeqRequery& how
             if (!how.ignoreOutOfBounds) {
                 throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("requery row {}", i + 1),
                                     fmt::format("items {} to {} of level {} are out of bounds in bundle {}/{}",
-                                                first + kEmuRSeqIdxBase, last + kEmuRSeqIdxBase, row.level, row.session, row.bundle));
+                                                first + kEmuRSeqIdxBase, last + kEmuRSeqIdxBase, row.level,
+                                                row.session, row.bundle));
             }
             out.push_back(missingRow(row));
             continue;

@@ -238,7 +238,7 @@ TEST_P(EqlEmuRTest, CliCsvIsEmuRs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EmuRAe, EqlEmuRTest, ::testing::ValuesIn(readCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
 
 }  // namespace
 }  // namespace prosodb
