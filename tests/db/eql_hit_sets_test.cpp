@@ -24,9 +24,10 @@ protected:
         engine.emplace(dir / "c.prosodb");
     }
 
+    // The store's places (from 0) of the hits; rows number them as emuR does, from 1.
     std::vector<std::int64_t> seqOf(const std::string& eql) {
         std::vector<std::int64_t> out;
-        for (const ResultRow& r : engine->query(eql)) out.push_back(r.startItemSeqIdx);
+        for (const ResultRow& r : engine->query(eql)) out.push_back(r.startItemSeqIdx - db::eql::kEmuRSeqIdxBase);
         return out;
     }
 
