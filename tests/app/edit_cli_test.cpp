@@ -42,7 +42,7 @@ TEST_F(EditCliTest, MoveBoundaryMovesBothSegmentsAndTheWordsStartFollows) {
                            "Phonetic", "--item", "147", "--side", "start", "--to-sample", "3800"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string phones = queryCsv("Phonetic == V");
-    EXPECT_NE(phones.find(",147,147,Phonetic,Phonetic,0,0,SEGMENT,3800,5138,20000"), std::string::npos) << phones;
+    EXPECT_NE(phones.find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3800,5138,20000"), std::string::npos) << phones;
     const std::string words = queryCsv("Text == amongst");
     EXPECT_NE(words.find(",ITEM,3800,13483,20000"), std::string::npos) << words;
 }
@@ -60,10 +60,10 @@ TEST_F(EditCliTest, UndoRedoAndTheLogWorkAcrossSeparateRuns) {
                       "--item", "181", "--to-sample", "8400"}).exitCode, 0);
     ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "set-label", "--bundle", "msajc003", "--level", "Tone",
                       "--item", "181", "L*"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == L*").find(",181,181,Tone,Tone,0,0,EVENT,8400,8400,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Tone == L*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
 
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,0,0,EVENT,8400,8400,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
     const auto log = runCli({"edit", corpus, "log", "--format", "json"});
     ASSERT_EQ(log.exitCode, 0) << log.err;
     const auto entries = nlohmann::json::parse(log.out);
@@ -87,7 +87,7 @@ TEST_F(EditCliTest, SplitThenMergeGivesBackTheSegmentWithTheJoinedLabel) {
     EXPECT_NE(queryCsv("Phonetic == zz").find(",SEGMENT,4000,5138,20000"), std::string::npos);
     const auto merge = runCli({"edit", corpus, "merge", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147"});
     ASSERT_EQ(merge.exitCode, 0) << merge.err;
-    EXPECT_NE(queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,0,0,SEGMENT,3749,5138,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3749,5138,20000"), std::string::npos);
     EXPECT_EQ(queryCsv("Phonetic == zz").find("SEGMENT"), std::string::npos);
 }
 
@@ -100,7 +100,7 @@ TEST_F(EditCliTest, AddedAndDeletedEventsAreUndoneInTurn) {
                   .exitCode, 0);
     EXPECT_EQ(queryCsv("Tone == H*").find(",181,181,"), std::string::npos);
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,0,0,EVENT,8382,8382,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8382,8382,20000"), std::string::npos);
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
     EXPECT_EQ(queryCsv("Tone == !H").find("EVENT"), std::string::npos);
 }
