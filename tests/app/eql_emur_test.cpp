@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <tuple>
 
@@ -36,6 +37,9 @@ struct Case {
     std::string query;
     std::string requery;  // Empty, "seq:OFFSET,LENGTH,START|END,TRUE|FALSE" or "hier:LEVEL,TRUE|FALSE".
 };
+
+// gtest names each case's test by this (else by the object's bytes, which change from build to build).
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 std::vector<std::string> split(const std::string& text, char by) {
     std::vector<std::string> out;

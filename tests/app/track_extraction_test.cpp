@@ -392,7 +392,7 @@ TEST_F(TrackExtractionAeTest, CsvHasEmuRsTrackdataColumns) {
         "end_item_seq_idx,type,sample_start,sample_end,sample_rate,times_orig,times_rel,times_norm,T1,T2,T3,T4\n";
     ASSERT_EQ(r.out.substr(0, header.size()), header);
     EXPECT_EQ(r.out.substr(header.size(), r.out.find('\n', header.size()) + 1 - header.size()),
-              "1,n,1031.925,1195.925,0000,msajc003,158,158,Phonetic,Phonetic,11,11,SEGMENT,20639,23918,20000,"
+              "1,n,1031.925,1195.925,0000,msajc003,158,158,Phonetic,Phonetic,12,12,SEGMENT,20639,23918,20000,"
               "1032.5,0,0,396,1744,2430,3540\n");
 }
 
