@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  file  # CPack's Debian package (dpkg-shlibdeps) needs it; minimal systems lack it
   help2man  # the man pages, written at build time from the programs' --help
   qt6-base-dev qt6-charts-dev qt6-multimedia-dev qt6-svg-dev libgl-dev
   libqt6opengl6-dev  # qt6-charts-dev needs it (its CMake config finds Qt6OpenGL) but only recommends it
