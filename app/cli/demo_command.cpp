@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/demo_report.h"
 #include "app/cli/output.h"
+#include "app/pipeline/data_dir.h"
 #include "app/pipeline/demo.h"
 
 namespace prosodb::cli {
@@ -23,10 +24,10 @@ struct DemoCommandOptions {
 
 // The studio program installed beside this one, when there is one.
 std::filesystem::path studioProgram() {
+    const std::filesystem::path dir = pipeline::executableDir();
+    if (dir.empty()) return {};
     std::error_code ec;
-    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) return {};
-    const auto studio = self.parent_path() / "prosodb-studio";
+    const auto studio = dir / "prosodb-studio";
     return std::filesystem::exists(studio, ec) ? studio : std::filesystem::path();
 }
 
