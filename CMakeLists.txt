@@ -44,6 +44,18 @@ if(PROSODB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# PROSODB_ASSERT (schema/assert.h) checks the contracts between prosodb's own parts; the debug,
+# sanitizer and fuzzing builds turn it on, the release build compiles it away.
+if(PROSODB_SANITIZE OR PROSODB_FUZZ OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(prosodb_asserts_default ON)
+else()
+  set(prosodb_asserts_default OFF)
+endif()
+option(PROSODB_ASSERTS "Check PROSODB_ASSERT contracts (on in debug, sanitizer and fuzzing builds)" ${prosodb_asserts_default})
+if(PROSODB_ASSERTS)
+  add_compile_definitions(PROSODB_ENABLE_ASSERTS)
+endif()
+
 # Every layer globs its own sources, so adding a file never touches a shared list.
 function(prosodb_layer_sources out dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)

@@ -26,6 +26,8 @@ function(prosodb_man_page target summary)
   install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endfunction()
 
+add_subdirectory(platform)
+add_subdirectory(analysis)
 add_subdirectory(pipeline)
 
 option(PROSODB_BUILD_STUDIO "Build the Qt studio and the Qt Charts plots" ON)

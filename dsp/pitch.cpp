@@ -10,8 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "dsp/peak_interpolation.h"
-#include "dsp/real_fft.h"
+#include "dsp/internal/peak_interpolation.h"
+#include "dsp/internal/pitch_path.h"
+#include "dsp/internal/real_fft.h"
 #include "schema/error.h"
 
 namespace prosodb::dsp {

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "dsp/real_fft.h"
+#include "dsp/internal/real_fft.h"
 #include "schema/error.h"
 
 namespace prosodb::dsp {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include "schema/assert.h"
 #include "schema/error.h"
 
 namespace prosodb::fitting {
@@ -99,6 +100,7 @@ bool LmSolver::poseObservable(const std::uint8_t* valid) const {
 
 LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* valid, const RigParameters& start,
                                    const RigParameters* previous, const HeadPose* startPose) const {
+    PROSODB_ASSERT(measured != nullptr && valid != nullptr, "a frame is markerCount() x 3 positions and as many flags");
     LmFrameResult result;
     const std::size_t m = m_rig.markerCount();
     if (std::none_of(valid, valid + m, [](std::uint8_t v) { return v != 0; })) {
@@ -252,6 +254,10 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
 TakeFit LmSolver::fit(const RigObservations& observations, const FrameProgress& progress) const {
     if (observations.markers != m_rig.markerCount())
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm", "observations do not match the rig's markers");
+    PROSODB_ASSERT(observations.frames >= 0 &&
+                       observations.positions.size() == static_cast<std::size_t>(observations.frames) * observations.markers * 3 &&
+                       observations.valid.size() == static_cast<std::size_t>(observations.frames) * observations.markers,
+                   "RigObservations holds frames x markers x 3 positions and frames x markers flags");
     TakeFit out;
     out.frames = observations.frames;
     out.stages = 2;

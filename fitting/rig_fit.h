@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fitting/face_rig.h"
+#include "schema/assert.h"
 #include "schema/mocap.h"
 
 namespace prosodb::fitting {
@@ -19,8 +20,15 @@ struct RigObservations {
     std::vector<double> positions;    // frames × markers × 3, mm.
     std::vector<std::uint8_t> valid;  // frames × markers.
 
-    const double* frame(std::int64_t f) const { return positions.data() + static_cast<std::size_t>(f) * markers * 3; }
-    const std::uint8_t* validity(std::int64_t f) const { return valid.data() + static_cast<std::size_t>(f) * markers; }
+    // Frame f's markers × 3 positions and its markers flags; f in [0, frames).
+    const double* frame(std::int64_t f) const {
+        PROSODB_ASSERT(f >= 0 && f < frames, "a frame of the observations");
+        return positions.data() + static_cast<std::size_t>(f) * markers * 3;
+    }
+    const std::uint8_t* validity(std::int64_t f) const {
+        PROSODB_ASSERT(f >= 0 && f < frames, "a frame of the observations");
+        return valid.data() + static_cast<std::size_t>(f) * markers;
+    }
 };
 
 // The take's markers matched to the rig's by name. kInvalidArgument when fewer than 3 of

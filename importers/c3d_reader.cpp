@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "importers/c3d_codec.h"
-#include "importers/c3d_parameters.h"
+#include "importers/internal/c3d_codec.h"
+#include "importers/internal/c3d_parameters.h"
 #include "importers/file_hash.h"
 #include "schema/error.h"
 

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "importers/c3d_codec.h"
+#include "importers/internal/c3d_codec.h"
 #include "schema/error.h"
 
 namespace prosodb::importers {

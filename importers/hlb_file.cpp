@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "importers/label_text.h"
+#include "importers/internal/label_text.h"
 #include "schema/error.h"
 
 namespace prosodb::importers {

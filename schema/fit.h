@@ -38,4 +38,9 @@ struct Fit {
     std::string created;
 };
 
+// The track of a fit's head poses: 6 columns per frame, the rotation vector (degrees) and the
+// translation (mm) of fitting::HeadPose; the pivot is the fit's settings head_pivot_mm. Written
+// by the fit, read by whatever shows or evaluates it.
+inline constexpr const char* kHeadPoseTrack = "fit:head_pose";
+
 }  // namespace prosodb::schema

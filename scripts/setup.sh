@@ -12,6 +12,7 @@ packages=(
   libsqlite3-dev libsndfile1-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libboost-dev
   clang libclang-rt-14-dev
+  clang-format  # scripts/format.sh, which scripts/test.sh runs with --check
   # Optional peers: Praat for pitch and intensity comparisons, Festival for the demo corpus.
   praat festival festlex-cmu festvox-kallpc16k
 )

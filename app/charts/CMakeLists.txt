@@ -6,7 +6,7 @@ if(charts_sources)
   add_library(prosodb_charts STATIC ${charts_sources} ${charts_headers})
   set_target_properties(prosodb_charts PROPERTIES AUTOMOC ON)
   target_include_directories(prosodb_charts PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(prosodb_charts PUBLIC prosodb::pipeline Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts Qt6::Svg
+  target_link_libraries(prosodb_charts PUBLIC prosodb::analysis Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts Qt6::Svg
                         PRIVATE fmt::fmt prosodb_warnings)
   add_library(prosodb::charts ALIAS prosodb_charts)
 endif()

@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "app/pipeline/synth_mocap.h"
-
 namespace prosodb::charts {
 
 namespace {
@@ -34,7 +32,7 @@ std::string seconds(double s) {
 
 }  // namespace
 
-ComparisonFigure comparisonFigure(const pipeline::Comparison& c) {
+ComparisonFigure comparisonFigure(const analysis::Comparison& c) {
     ComparisonFigure figure;
     figure.caption = c.contextSeconds > 0
                          ? fmt::format("bands and error bars: ± 1 sd; curves include {} s of context", seconds(c.contextSeconds))
@@ -80,15 +78,15 @@ ComparisonFigure comparisonFigure(const pipeline::Comparison& c) {
 }
 
 void markFigureSynthetic(ComparisonFigure& figure) {
-    figure.title = pipeline::syntheticMarkerText(std::string(pipeline::kSyntheticMark) + ": prosodb synth-mocap");
+    figure.title = analysis::syntheticMarkerText(std::string(analysis::kSyntheticMark) + ": prosodb synth-mocap");
 }
 
 void markPanelSynthetic(Panel& panel) {
-    std::visit([](auto& p) { p.title += std::string(p.title.empty() ? "" : " ") + "(" + pipeline::kSyntheticDataMarker + ")"; },
+    std::visit([](auto& p) { p.title += std::string(p.title.empty() ? "" : " ") + "(" + analysis::kSyntheticDataMarker + ")"; },
                panel);
 }
 
-void markSynthetic(ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic) {
+void markSynthetic(ComparisonFigure& figure, const analysis::Comparison& c, const analysis::SyntheticComparison& synthetic) {
     markFigureSynthetic(figure);
     const auto has = [](const std::vector<std::string>& names, const std::string& name) {
         return std::find(names.begin(), names.end(), name) != names.end();

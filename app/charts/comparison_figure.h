@@ -1,10 +1,10 @@
-// app/charts/comparison_figure.h: a group comparison (pipeline::compareGroups) as a figure, the
+// app/charts/comparison_figure.h: a group comparison (analysis::compareGroups) as a figure, the
 // same for `prosodb compare --plot`, the demo report and the studio's compare view.
 #pragma once
 
 #include "app/charts/figure.h"
-#include "app/pipeline/group_comparison.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/group_comparison.h"
+#include "app/analysis/synthetic_mark.h"
 
 namespace prosodb::charts {
 
@@ -15,7 +15,7 @@ namespace prosodb::charts {
 // the bands mean and the context the curves include. Groups keep their palette colour in every
 // panel. Validation is left to the drawing (validateFigure): a comparison without curves or
 // measures gives a figure without panels.
-ComparisonFigure comparisonFigure(const pipeline::Comparison& c);
+ComparisonFigure comparisonFigure(const analysis::Comparison& c);
 
 // Titles `figure` "SYNTHETIC motion capture (prosodb synth-mocap), not a recording", short
 // enough for the narrowest export; the synthesis note's details are left to banners and notes.
@@ -26,6 +26,6 @@ void markPanelSynthetic(Panel& panel);
 // Marks a figure made by comparisonFigure(c) where it shows what came from synthetic takes: its
 // title, the panels of those curves (the first panels, one per curve) and the bar panels holding
 // those measures.
-void markSynthetic(ComparisonFigure& figure, const pipeline::Comparison& c, const pipeline::SyntheticComparison& synthetic);
+void markSynthetic(ComparisonFigure& figure, const analysis::Comparison& c, const analysis::SyntheticComparison& synthetic);
 
 }  // namespace prosodb::charts

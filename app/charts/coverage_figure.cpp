@@ -20,7 +20,7 @@ void addCount(BarGroup& group, std::size_t count) {
 
 }  // namespace
 
-ComparisonFigure coverageFigure(const pipeline::PhonemeCoverage& coverage, const std::string& title) {
+ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const std::string& title) {
     const auto& names = importers::arpabetPhonemes();
     BarPanel phonemes;
     phonemes.title = "phonemes";

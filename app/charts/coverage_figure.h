@@ -1,11 +1,11 @@
-// app/charts/coverage_figure.h: a phoneme coverage histogram (pipeline::PhonemeCoverage) as a
+// app/charts/coverage_figure.h: a phoneme coverage histogram (analysis::PhonemeCoverage) as a
 // figure for corpus design: the 39 phonemes, and the 15 vowels by stress, with gaps flagged.
 #pragma once
 
 #include <string>
 
 #include "app/charts/figure.h"
-#include "app/pipeline/phoneme_coverage.h"
+#include "app/analysis/phoneme_coverage.h"
 
 namespace prosodb::charts {
 
@@ -14,6 +14,6 @@ namespace prosodb::charts {
 // "stress 0", "stress 1", "stress 2"). Every bar of 0 tokens is flagged "no token". Titled
 // `title`; the caption lists the phonemes and vowel-stress pairs without a token ("every phoneme
 // and vowel-stress pair has a token" when none lacks one). Bars have no error bars.
-ComparisonFigure coverageFigure(const pipeline::PhonemeCoverage& coverage, const std::string& title);
+ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const std::string& title);
 
 }  // namespace prosodb::charts

@@ -12,15 +12,15 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
-#include "app/pipeline/group_comparison.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/group_comparison.h"
+#include "app/analysis/synthetic_mark.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
 
 namespace {
 
-using pipeline::Comparison;
+using analysis::Comparison;
 
 void addCompareCommand(CLI::App& app) {
     struct Options {
@@ -73,11 +73,11 @@ void addCompareCommand(CLI::App& app) {
                                 "this prosodb was built without the charts library (Qt Charts), so it cannot draw plots");
         }
 #endif
-        std::vector<pipeline::ComparisonGroup> groups;
+        std::vector<analysis::ComparisonGroup> groups;
         for (std::size_t i = 0; i < options->queries.size(); ++i) {
             groups.push_back({options->labels.empty() ? "" : options->labels[i], options->queries[i]});
         }
-        pipeline::ComparisonOptions comparison;
+        analysis::ComparisonOptions comparison;
         comparison.tracks = options->tracks;
         comparison.measures = options->measures;
         comparison.points = options->points;
@@ -85,11 +85,11 @@ void addCompareCommand(CLI::App& app) {
         comparison.query.sessionPattern = options->session;
         comparison.query.bundlePattern = options->bundle;
         if (!options->timeRef.empty()) comparison.query.timeRefLevel = options->timeRef;
-        const Comparison result = pipeline::compareGroups(options->corpus, groups, comparison);
+        const Comparison result = analysis::compareGroups(options->corpus, groups, comparison);
         for (const auto& g : result.groups) {
             if (g.n == 0) warn(fmt::format("group '{}' has no hits with times", g.label));
         }
-        const auto synthetic = pipeline::syntheticPartOf(options->corpus, groups, comparison, result);
+        const auto synthetic = analysis::syntheticPartOf(options->corpus, groups, comparison, result);
 #ifdef PROSODB_COMPARE_PLOT
         if (!options->plot.empty()) charts::writeFigure(comparisonFigure(result, synthetic), options->plot);
 #endif

@@ -13,8 +13,8 @@
 
 namespace prosodb::cli {
 
-using pipeline::Comparison;
-using pipeline::SyntheticComparison;
+using analysis::Comparison;
+using analysis::SyntheticComparison;
 
 namespace {
 
@@ -92,7 +92,7 @@ nlohmann::ordered_json comparisonJson(const Comparison& c, const std::optional<S
         measures.push_back({{"name", m.name}, {"unit", m.unit}, {"synthetic", syntheticMeasure(synthetic, m.name)},
                             {"groups", perGroup}, {"tests", tests}});
     }
-    const OrderedJson note = synthetic ? OrderedJson(pipeline::syntheticMarkerText(synthetic->note)) : OrderedJson(nullptr);
+    const OrderedJson note = synthetic ? OrderedJson(analysis::syntheticMarkerText(synthetic->note)) : OrderedJson(nullptr);
     return {{"synthetic_note", note}, {"points", c.points}, {"context_s", c.contextSeconds},
             {"groups", groups}, {"curves", curves}, {"measures", measures}};
 }
@@ -132,7 +132,7 @@ std::vector<std::vector<std::string>> comparisonRows(const Comparison& c, const 
 
 void printComparisonTables(std::ostream& out, const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     if (synthetic) {
-        out << pipeline::syntheticMarkerText(synthetic->note) << "; the measures and curves marked" << kTableMark
+        out << analysis::syntheticMarkerText(synthetic->note) << "; the measures and curves marked" << kTableMark
             << " come from it\n\n";
     }
     const auto measureName = [&](const std::string& name) { return syntheticMeasure(synthetic, name) ? name + kTableMark : name; };

@@ -6,7 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
-#include "app/pipeline/phoneme_coverage.h"
+#include "app/analysis/phoneme_coverage.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -21,7 +21,7 @@ std::string joined(const std::vector<std::string>& items) {
     return out;
 }
 
-void printTables(const pipeline::PhonemeCoverage& c) {
+void printTables(const analysis::PhonemeCoverage& c) {
     const auto& names = importers::arpabetPhonemes();
     std::cout << "words: " << c.tokens << " tokens, " << c.found << " in the dictionary\n\n";
     Table phonemes({"phoneme", "tokens", "note"}, {false, true, false});
@@ -46,7 +46,7 @@ void printTables(const pipeline::PhonemeCoverage& c) {
               << '\n';
 }
 
-json coverageJson(const pipeline::PhonemeCoverage& c, const std::string& file, const std::string& dictionary) {
+json coverageJson(const analysis::PhonemeCoverage& c, const std::string& file, const std::string& dictionary) {
     const auto& names = importers::arpabetPhonemes();
     json phonemes = json::object();
     for (std::size_t i = 0; i < names.size(); ++i) phonemes[std::string(names[i])] = c.phonemes[i];
@@ -78,7 +78,7 @@ void addCoverageCommand(CLI::App& app) {
                     "phonemes with no token, and the words the dictionary lacks");
     command->add_option("FILE", options->file, "Text file of words or sentences")->required();
     command->add_option("--dictionary", options->dictionary,
-                        "Festival's cmudict-0.4.out or a plain cmudict file (default: " + pipeline::defaultCmuDictionaryPath().string() +
+                        "Festival's cmudict-0.4.out or a plain cmudict file (default: " + analysis::defaultCmuDictionaryPath().string() +
                             "; Festival's file has no secondary stress)");
     addFormatOption(*command, options->format);
     command->callback([options] {
@@ -86,9 +86,9 @@ void addCoverageCommand(CLI::App& app) {
         if (!in) throw schema::Error(schema::ErrorKind::kIo, options->file, "cannot be opened for reading");
         std::ostringstream text;
         text << in.rdbuf();
-        const importers::CmuDictionary dictionary = pipeline::loadCmuDictionary(options->dictionary);
-        const pipeline::PhonemeCoverage coverage = pipeline::phonemeCoverage(dictionary, text.str());
-        const std::string dictionaryPath = options->dictionary.empty() ? pipeline::defaultCmuDictionaryPath().string() : options->dictionary;
+        const importers::CmuDictionary dictionary = analysis::loadCmuDictionary(options->dictionary);
+        const analysis::PhonemeCoverage coverage = analysis::phonemeCoverage(dictionary, text.str());
+        const std::string dictionaryPath = options->dictionary.empty() ? analysis::defaultCmuDictionaryPath().string() : options->dictionary;
         if (options->format == Format::kJson) {
             printJson(std::cout, coverageJson(coverage, options->file, dictionaryPath));
         } else {

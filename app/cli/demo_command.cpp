@@ -1,6 +1,5 @@
 // app/cli/demo_command.cpp: `prosodb demo [DIR]`, the thesis's prosody study end to end, with its report.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -9,8 +8,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/demo_report.h"
 #include "app/cli/output.h"
-#include "app/pipeline/data_dir.h"
+#include "app/platform/data_dir.h"
+#include "app/platform/subprocess.h"
 #include "app/pipeline/demo.h"
+#include "schema/error.h"
 
 namespace prosodb::cli {
 
@@ -24,7 +25,7 @@ struct DemoCommandOptions {
 
 // The studio program installed beside this one, when there is one.
 std::filesystem::path studioProgram() {
-    const std::filesystem::path dir = pipeline::executableDir();
+    const std::filesystem::path dir = platform::executableDir();
     if (dir.empty()) return {};
     std::error_code ec;
     const auto studio = dir / "prosodb-studio";
@@ -38,10 +39,10 @@ void openStudio(const std::filesystem::path& corpus) {
         return;
     }
     std::cerr << "demo: opening the studio on " << corpus.string() << "\n";
-    if (fork() == 0) {
-        setsid();
-        execl(studio.c_str(), studio.c_str(), corpus.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
+    try {
+        platform::startDetached(studio, {corpus.string()});
+    } catch (const schema::Error& e) {
+        std::cerr << "demo: " << e.where() << ": " << e.message() << "; open the corpus with the studio yourself\n";
     }
 }
 

@@ -12,8 +12,8 @@
 #include "app/cli/comparison_output.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
-#include "app/pipeline/synthetic_mark.h"
-#include "app/pipeline/viseme_library_json.h"
+#include "app/analysis/synthetic_mark.h"
+#include "app/analysis/viseme_library_json.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -44,7 +44,7 @@ std::string html(const std::string& text) {
     return out;
 }
 
-const pipeline::MeasureComparison* findMeasure(const pipeline::Comparison& c, const std::string& name) {
+const analysis::MeasureComparison* findMeasure(const analysis::Comparison& c, const std::string& name) {
     for (const auto& m : c.measures) {
         if (m.name == name) return &m;
     }
@@ -96,9 +96,9 @@ void writeRows(const fs::path& file, const std::vector<std::vector<std::string>>
 fs::path writeDemoReport(const pipeline::DemoResult& r) {
     fs::create_directories(r.reportDir);
     std::vector<std::pair<std::string, std::string>> files;  // (file, what it is)
-    std::vector<pipeline::ComparisonGroup> groups;
+    std::vector<analysis::ComparisonGroup> groups;
     for (const auto& g : r.stress.groups) groups.push_back({g.label, g.eql});
-    const auto synthetic = pipeline::syntheticPartOf(r.corpus, groups, {}, r.stress);
+    const auto synthetic = analysis::syntheticPartOf(r.corpus, groups, {}, r.stress);
 
     {
         std::ofstream out = openFile(r.reportDir / "ah0_vs_ah1.csv");
@@ -121,24 +121,24 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
         // Marked as prosodb visemes marks them: a note in the JSON, a column in the CSV.
         const std::optional<std::string> visemesNote = [&] {
             db::Corpus corpus = db::Corpus::open(r.corpus, db::OpenMode::kReadOnly);
-            return pipeline::visemeLibrarySyntheticNote(corpus, r.visemes);
+            return analysis::visemeLibrarySyntheticNote(corpus, r.visemes);
         }();
-        const nlohmann::json note = pipeline::visemeSyntheticNoteJson(visemesNote);
+        const nlohmann::json note = analysis::visemeSyntheticNoteJson(visemesNote);
         std::ofstream out = openFile(r.reportDir / "visemes.json");
-        nlohmann::json library = pipeline::visemeLibraryJson(r.visemes);
+        nlohmann::json library = analysis::visemeLibraryJson(r.visemes);
         library["synthetic_note"] = note;
         out << library.dump(2) << '\n';
-        writeRows(r.reportDir / "visemes.csv", pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
+        writeRows(r.reportDir / "visemes.csv", analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
         files.emplace_back("visemes.json", "the viseme library per phoneme and stress (docs/viseme-library.md)");
         files.emplace_back("visemes.csv", "the same library as CSV");
         std::ofstream matching = openFile(r.reportDir / "visemes_evaluation.json");
-        nlohmann::json evaluation = pipeline::visemeEvaluationJson(r.evaluationMatching);
+        nlohmann::json evaluation = analysis::visemeEvaluationJson(r.evaluationMatching);
         evaluation["synthetic_note"] = note;
         matching << evaluation.dump(2) << '\n';
         writeRows(r.reportDir / "visemes_evaluation.csv",
-                  pipeline::withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
+                  analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
         writeRows(r.reportDir / "visemes_evaluation_opposite_stress.csv",
-                  pipeline::withSyntheticColumn(pipeline::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
+                  analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
         files.emplace_back("visemes_evaluation.json", "leave-one-word-out errors per word and per phoneme (JSON)");
         files.emplace_back("visemes_evaluation.csv", "the same as CSV");
         files.emplace_back("visemes_evaluation_opposite_stress.csv",

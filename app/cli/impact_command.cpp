@@ -9,7 +9,7 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
-#include "app/pipeline/parameter_impact.h"
+#include "app/analysis/parameter_impact.h"
 
 namespace prosodb::cli {
 
@@ -40,11 +40,11 @@ void addImpactCommand(CLI::App& app) {
     command->add_option("--bundle", o->bundle, "Only bundles whose name matches this regular expression");
     addResultFormatOption(*command, o->format);
     command->callback([o] {
-        pipeline::ParameterImpactOptions options;
+        analysis::ParameterImpactOptions options;
         options.fit = o->fit;
         options.query.sessionPattern = o->session;
         options.query.bundlePattern = o->bundle;
-        const pipeline::ParameterImpact r = pipeline::parameterImpact(o->corpus, o->query, options);
+        const analysis::ParameterImpact r = analysis::parameterImpact(o->corpus, o->query, options);
         if (r.hitsWithoutFit > 0) warn(fmt::format("{} hits are in bundles without a fit and were left out", r.hitsWithoutFit));
         const bool perLabel = r.labels.size() > 1;
         if (o->format == ResultFormat::kJson) {

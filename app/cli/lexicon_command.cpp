@@ -6,7 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
-#include "app/pipeline/phoneme_coverage.h"
+#include "app/analysis/phoneme_coverage.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -46,10 +46,10 @@ void addLexiconCommand(CLI::App& app) {
                    "(0 none, 1 primary, 2 secondary) and its syllables (\" - \" between them)");
     command->add_option("WORD", options->words, "Words to look up (case does not matter)")->required();
     command->add_option("--dictionary", options->dictionary,
-                        "Festival's cmudict-0.4.out or a plain cmudict file (default: " + pipeline::defaultCmuDictionaryPath().string() + ")");
+                        "Festival's cmudict-0.4.out or a plain cmudict file (default: " + analysis::defaultCmuDictionaryPath().string() + ")");
     addFormatOption(*command, options->format);
     command->callback([options] {
-        const importers::CmuDictionary dictionary = pipeline::loadCmuDictionary(options->dictionary);
+        const importers::CmuDictionary dictionary = analysis::loadCmuDictionary(options->dictionary);
         std::vector<std::string> missing;
         json rows = json::array();
         Table table({"word", "variant", "pos", "phonemes", "syllables"}, {false, true, false, false, false});

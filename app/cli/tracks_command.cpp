@@ -11,7 +11,7 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
-#include "app/pipeline/track_extraction.h"
+#include "app/analysis/track_extraction.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 
@@ -19,7 +19,7 @@ namespace prosodb::cli {
 
 namespace {
 
-std::vector<std::string> header(const pipeline::TrackData& data) {
+std::vector<std::string> header(const analysis::TrackData& data) {
     std::vector<std::string> h{"sl_rowIdx"};
     for (const std::string& c : db::eql::resultColumns()) h.push_back(c);
     for (const char* c : {"times_orig", "times_rel", "times_norm"}) h.emplace_back(c);
@@ -27,7 +27,7 @@ std::vector<std::string> header(const pipeline::TrackData& data) {
     return h;
 }
 
-std::vector<std::string> cells(const pipeline::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
+std::vector<std::string> cells(const analysis::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
     std::vector<std::string> out{std::to_string(data.row[f] + 1)};
     for (std::string& c : resultCells(rows[data.row[f]])) out.push_back(std::move(c));
     // Times to the ns, as the result's start and end columns; values exactly.
@@ -41,7 +41,7 @@ std::vector<std::string> cells(const pipeline::TrackData& data, const db::eql::R
 
 nlohmann::ordered_json trackNumber(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
-nlohmann::ordered_json frameJson(const pipeline::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
+nlohmann::ordered_json frameJson(const analysis::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
     using json = nlohmann::ordered_json;
     const db::eql::ResultRow& r = rows[data.row[f]];
     auto opt = [](const auto& v) { return v ? json(*v) : json(nullptr); };
@@ -68,7 +68,7 @@ nlohmann::ordered_json frameJson(const pipeline::TrackData& data, const db::eql:
     return o;
 }
 
-void print(std::ostream& out, const pipeline::TrackData& data, const db::eql::ResultList& rows, ResultFormat format) {
+void print(std::ostream& out, const analysis::TrackData& data, const db::eql::ResultList& rows, ResultFormat format) {
     switch (format) {
     case ResultFormat::kJson: {
         nlohmann::ordered_json all = nlohmann::ordered_json::array();
@@ -152,13 +152,13 @@ void addTracksCommand(CLI::App& app) {
         if (!options->timeRef.empty()) query.timeRefLevel = options->timeRef;
         const db::eql::ResultList rows = engine.query(options->eql, query);
         db::Corpus corpus = db::Corpus::open(options->corpus, db::OpenMode::kReadOnly);
-        pipeline::TrackSource source(corpus);
-        pipeline::ExtractionOptions extraction;
+        analysis::TrackSource source(corpus);
+        analysis::ExtractionOptions extraction;
         extraction.cut = options->cut;
         extraction.npoints = options->npoints;
         extraction.normalise = options->normalise;
         extraction.contextSeconds = options->context;
-        const pipeline::TrackData data = pipeline::extractTrack(source, rows, options->track, extraction);
+        const analysis::TrackData data = analysis::extractTrack(source, rows, options->track, extraction);
         if (!data.emptyRows.empty()) {
             std::string list;
             for (std::size_t i = 0; i < data.emptyRows.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(data.emptyRows[i] + 1);

@@ -9,11 +9,11 @@
 #include "app/cli/commands.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
-#include "app/pipeline/viseme_evaluation.h"
-#include "app/pipeline/viseme_library.h"
-#include "app/pipeline/viseme_library_json.h"
+#include "app/analysis/viseme_evaluation.h"
+#include "app/analysis/viseme_library.h"
+#include "app/analysis/viseme_library_json.h"
 #include "app/pipeline/viseme_targets_file.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/synthetic_mark.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -79,38 +79,38 @@ void addVisemesCommand(CLI::App& app) {
     command->add_option("--bundle", o->bundle, "Only bundles whose name matches this regular expression");
     command->callback([o] {
         if (o->opposite && !o->evaluate) throw CLI::ValidationError("--opposite-stress", "needs --evaluate");
-        pipeline::VisemeLibraryOptions lib;
+        analysis::VisemeLibraryOptions lib;
         lib.query = o->query;
-        lib.grouping = *pipeline::visemeGroupingFromName(o->by);
+        lib.grouping = *analysis::visemeGroupingFromName(o->by);
         lib.points = o->points;
         lib.fit = o->fit;
         lib.wordLevel = o->wordLevel;
         lib.queryOptions.sessionPattern = o->session;
         lib.queryOptions.bundlePattern = o->bundle;
-        const pipeline::VisemeLibrary library = pipeline::buildVisemeLibrary(o->corpus, lib);
+        const analysis::VisemeLibrary library = analysis::buildVisemeLibrary(o->corpus, lib);
         const std::optional<std::string> synthetic = [&] {
             db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
-            return pipeline::visemeLibrarySyntheticNote(corpus, library);
+            return analysis::visemeLibrarySyntheticNote(corpus, library);
         }();
         if (library.hitsWithoutFit > 0)
             warn(fmt::format("{} of {} hits are in bundles without a fit and are not in the library", library.hitsWithoutFit, library.hits));
-        std::optional<pipeline::VisemeEvaluation> evaluation;
+        std::optional<analysis::VisemeEvaluation> evaluation;
         if (o->evaluate) {
-            pipeline::VisemeEvaluationOptions e;
-            e.stress = o->opposite ? pipeline::StressChoice::kOpposite : pipeline::StressChoice::kMatching;
+            analysis::VisemeEvaluationOptions e;
+            e.stress = o->opposite ? analysis::StressChoice::kOpposite : analysis::StressChoice::kMatching;
             e.targets = pipeline::loadVisemeTargets(o->targets);
             e.targetsName = o->targets;
-            evaluation = pipeline::evaluateVisemeLibrary(o->corpus, lib, e);
+            evaluation = analysis::evaluateVisemeLibrary(o->corpus, lib, e);
         }
         if (o->format == "json") {
-            nlohmann::json j = pipeline::visemeLibraryJson(library);
-            j["synthetic_note"] = pipeline::visemeSyntheticNoteJson(synthetic);
-            if (evaluation) j["evaluation"] = pipeline::visemeEvaluationJson(*evaluation);
+            nlohmann::json j = analysis::visemeLibraryJson(library);
+            j["synthetic_note"] = analysis::visemeSyntheticNoteJson(synthetic);
+            if (evaluation) j["evaluation"] = analysis::visemeEvaluationJson(*evaluation);
             writeOut(o->output, j.dump(1) + "\n");
         } else {
             // The mark is the library's: its groups pool its fits.
-            writeOut(o->output, csvText(pipeline::withSyntheticColumn(evaluation ? pipeline::visemeEvaluationCsvRows(*evaluation)
-                                                                                 : pipeline::visemeLibraryCsvRows(library),
+            writeOut(o->output, csvText(analysis::withSyntheticColumn(evaluation ? analysis::visemeEvaluationCsvRows(*evaluation)
+                                                                                 : analysis::visemeLibraryCsvRows(library),
                                                                       synthetic.has_value())));
         }
     });

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/synthetic_mark.h"
 #include "db/take_store.h"
 #include "db/transaction.h"
 #include "fitting/gap_filling.h"
@@ -75,7 +75,7 @@ AlignResult alignTake(db::Corpus& corpus, schema::RowId takeId, const AlignOptio
         {"gaps_filled", result.gapsFilled},
         {"residual_mm", {{"median", result.medianResidualMm}, {"max", result.maxResidualMm}}}};
     // A take aligned from a synthetic one is as synthetic: it keeps the mark, so that what shows it can say so.
-    derived.settings = withSyntheticNote(settings.dump(), takeSyntheticNote(corpus, takeId));
+    derived.settings = analysis::withSyntheticNote(settings.dump(), analysis::takeSyntheticNote(corpus, takeId));
     db::Transaction transaction = corpus.transaction();
     derived.id = corpus.takes().add(derived);
     transaction.commit();

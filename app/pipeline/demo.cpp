@@ -229,21 +229,21 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
 
     StageClock compare(result, "AH0 vs AH1");
     report("comparison", 0, 1);
-    ComparisonOptions compareOptions;
+    analysis::ComparisonOptions compareOptions;
     compareOptions.tracks = {"f0", "intensity", "param:OPEN_JAW", "jaw_opening", "lip_aperture"};
-    result.stress = compareGroups(result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
+    result.stress = analysis::compareGroups(result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
     compare.done(fmt::format("{} AH0 and {} AH1 segments", result.stress.groups[0].n, result.stress.groups[1].n));
 
     StageClock visemes(result, "viseme library and its leave-one-word-out evaluation");
     report("viseme library", 0, 1);
-    VisemeLibraryOptions library;
-    library.grouping = VisemeGrouping::kPhonemeStress;
-    result.visemes = buildVisemeLibrary(result.corpus, library);
-    VisemeEvaluationOptions evaluation;
+    analysis::VisemeLibraryOptions library;
+    library.grouping = analysis::VisemeGrouping::kPhonemeStress;
+    result.visemes = analysis::buildVisemeLibrary(result.corpus, library);
+    analysis::VisemeEvaluationOptions evaluation;
     evaluation.targets = model.table();
-    result.evaluationMatching = evaluateVisemeLibrary(result.corpus, library, evaluation);
-    evaluation.stress = StressChoice::kOpposite;
-    result.evaluationOpposite = evaluateVisemeLibrary(result.corpus, library, evaluation);
+    result.evaluationMatching = analysis::evaluateVisemeLibrary(result.corpus, library, evaluation);
+    evaluation.stress = analysis::StressChoice::kOpposite;
+    result.evaluationOpposite = analysis::evaluateVisemeLibrary(result.corpus, library, evaluation);
     visemes.done(fmt::format("{} phoneme+stress groups; {} words predicted each from a library of the others",
                              result.visemes.groups.size(), result.evaluationMatching.words.size()));
     return result;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/group_comparison.h"
-#include "app/pipeline/viseme_evaluation.h"
-#include "app/pipeline/viseme_library.h"
+#include "app/analysis/group_comparison.h"
+#include "app/analysis/viseme_evaluation.h"
+#include "app/analysis/viseme_library.h"
 
 namespace prosodb::pipeline {
 
@@ -40,14 +40,14 @@ struct DemoResult {
     std::size_t bundles = 0;
     std::size_t takes = 0;  // Synthetic takes imported (their aligned takes not counted).
     std::size_t fits = 0;
-    Comparison stress;      // "Phoneme == AH0" vs "Phoneme == AH1".
+    analysis::Comparison stress;      // "Phoneme == AH0" vs "Phoneme == AH1".
     double stressScale0 = 0.0;  // The synthesiser's stress factors on unstressed and stressed
     double stressScale1 = 0.0;  // vowels' deviation from rest: the effect the comparison should find.
-    VisemeLibrary visemes;      // Per phoneme and stress, from every Phoneme of the corpus.
+    analysis::VisemeLibrary visemes;      // Per phoneme and stress, from every Phoneme of the corpus.
     // Leave one word out, predicting vowels from the library group of their own stress and
     // from that of the other stress.
-    VisemeEvaluation evaluationMatching;
-    VisemeEvaluation evaluationOpposite;
+    analysis::VisemeEvaluation evaluationMatching;
+    analysis::VisemeEvaluation evaluationOpposite;
 };
 
 // (stage, done, total): called between steps from the calling thread.

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/rig_file.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/synthetic_mark.h"
 #include "db/fit_store.h"
 #include "db/rig_store.h"
 #include "db/take_store.h"
@@ -185,8 +185,8 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
     fit.takeId = takeId;
     fit.method = options.method;
     // A fit of a synthetic take (or of one aligned from it) is marked as the take is.
-    const std::optional<std::string> synthetic = takeSyntheticNote(corpus, takeId);
-    fit.settings = withSyntheticNote(r.settingsJson, synthetic);
+    const std::optional<std::string> synthetic = analysis::takeSyntheticNote(corpus, takeId);
+    fit.settings = analysis::withSyntheticNote(r.settingsJson, synthetic);
     fit.frames = r.fit.frames;
     fit.parameters = fitting::kRigParameters;
     fit.stages = r.fit.stages;
@@ -237,7 +237,7 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
     fit.rigId = rigRow.id;
     fit.id = corpus.fits().add(fit);
     for (schema::Track& t : out.tracks) {
-        t.settings = withSyntheticNote(nlohmann::json{{"take", takeId}, {"fit", fit.id}, {"rig", rigRow.name}}.dump(), synthetic);
+        t.settings = analysis::withSyntheticNote(nlohmann::json{{"take", takeId}, {"fit", fit.id}, {"rig", rigRow.name}}.dump(), synthetic);
         t.id = corpus.tracks().put(t);
     }
     transaction.commit();

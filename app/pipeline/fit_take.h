@@ -55,9 +55,7 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
 // The per-axis noise a derived take's settings record (noise_mm.rms), if any.
 std::optional<double> takeNoise(const schema::MocapTake& take);
 
-// The track of a fit's head poses: 6 columns per frame, the rotation vector (degrees) and the
-// translation (mm) of fitting::HeadPose; the pivot is the fit's settings head_pivot_mm.
-inline constexpr const char* kHeadPoseTrack = "fit:head_pose";
+using schema::kHeadPoseTrack;
 
 // What fitStoredTake stored.
 struct StoredFit {

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/pipeline/media_check.h"
-#include "app/pipeline/ordered_parallel.h"
+#include "app/platform/ordered_parallel.h"
 #include "db/bulk_load.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
@@ -166,7 +166,7 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
         ++summary.bundles;
         if (progress) progress(i + 1, layout.bundles.size(), fmt::format("bundle {}/{}", dir.session, dir.name));
     };
-    orderedParallel<PreparedBundle>(layout.bundles.size(), importThreads(), kPreparedWindow, prepare, store);
+    platform::orderedParallel<PreparedBundle>(layout.bundles.size(), platform::importThreads(), kPreparedWindow, prepare, store);
     summary.sessions = sessionIds.size();
     transaction.commit();
     return summary;

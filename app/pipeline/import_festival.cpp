@@ -1,11 +1,6 @@
 // app/pipeline/import_festival.cpp: run Festival once over all lines, then store waves and hierarchies in one transaction.
 #include "app/pipeline/import_festival.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -16,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "app/pipeline/media_check.h"
+#include "app/platform/subprocess.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
@@ -23,8 +19,6 @@
 #include "importers/festival_utterance.h"
 #include "importers/file_hash.h"
 #include "schema/error.h"
-
-extern char** environ;
 
 namespace prosodb::pipeline {
 
@@ -100,39 +94,6 @@ void keepKnownAttributes(schema::Annotation& a, const schema::HierarchyDef& def)
             }
         }
         item.labels = std::move(kept);
-    }
-}
-
-std::string tail(const fs::path& file, std::size_t maxBytes) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    std::string text = s.str();
-    if (text.size() > maxBytes) text = "..." + text.substr(text.size() - maxBytes);
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    return text.empty() ? "(no output)" : text;
-}
-
-void runFestival(const fs::path& festival, const fs::path& script, const fs::path& log) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    const std::string program = festival.string(), batch = "--batch", scriptPath = script.string();
-    char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(batch.c_str()), const_cast<char*>(scriptPath.c_str()), nullptr};
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) throw Error(ErrorKind::kIo, program, fmt::format("cannot be started: {}", std::generic_category().message(rc)));
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) throw Error(ErrorKind::kIo, program, "lost track of the festival process");
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        throw Error(ErrorKind::kIo, program,
-                    fmt::format("failed ({}): {}", WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)) : "killed by a signal",
-                                tail(log, 600)));
     }
 }
 
@@ -266,18 +227,18 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
         if (!out) throw Error(ErrorKind::kIo, script.string(), "cannot write Festival's script");
     }
     if (progress) progress(0, lines.size(), "festival");
-    runFestival(festival, script, log);
+    platform::runProgram(festival, {"--batch", script.string()}, log);
     std::error_code ec;
-    if (!fs::exists(dump, ec)) throw Error(ErrorKind::kIo, festival.string(), "wrote no structure: " + tail(log, 600));
+    if (!fs::exists(dump, ec)) throw Error(ErrorKind::kIo, festival.string(), "wrote no structure: " + platform::logTail(log, 600));
     std::vector<importers::FestivalUtterance> utterances;
     try {
         utterances = importers::parseFestivalDump(readText(dump), "festival output");
     } catch (const Error& e) {
         if (e.kind() == ErrorKind::kUnsupported) throw;
-        throw Error(e.kind(), e.where(), e.message() + "; festival said: " + tail(log, 400));
+        throw Error(e.kind(), e.where(), e.message() + "; festival said: " + platform::logTail(log, 400));
     }
     if (utterances.size() != lines.size()) {
-        throw Error(ErrorKind::kIo, festival.string(), fmt::format("timed {} of {} lines: {}", utterances.size(), lines.size(), tail(log, 400)));
+        throw Error(ErrorKind::kIo, festival.string(), fmt::format("timed {} of {} lines: {}", utterances.size(), lines.size(), platform::logTail(log, 400)));
     }
 
     db::Transaction transaction = corpus.transaction();

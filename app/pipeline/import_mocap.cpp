@@ -2,7 +2,7 @@
 #include "app/pipeline/import_mocap.h"
 
 #include "app/pipeline/synth_mocap.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/synthetic_mark.h"
 
 #include <cmath>
 #include <system_error>
@@ -44,7 +44,7 @@ schema::MocapTake readMocapFile(const std::filesystem::path& file) {
     if (importers::looksLikeC3d(file)) {
         importers::C3dData d = importers::readC3d(file);
         // prosodb synth-mocap's takes stay marked as synthetic in the corpus.
-        if (auto note = syntheticNote(d)) take.settings = nlohmann::json{{kSyntheticSetting, *note}}.dump();
+        if (auto note = syntheticNote(d)) take.settings = nlohmann::json{{analysis::kSyntheticSetting, *note}}.dump();
         take.frameRate = d.frameRate;
         take.frames = d.frames;
         take.markerNames = std::move(d.labels);

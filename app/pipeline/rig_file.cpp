@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/data_dir.h"
+#include "app/platform/data_dir.h"
 #include "fitting/face_rig.h"
 #include "schema/error.h"
 
@@ -212,7 +212,7 @@ std::string rigToJson(const fitting::RigDefinition& rig) {
     return doc.dump(1);
 }
 
-std::filesystem::path defaultRigPath() { return shippedRigDir() / "default_rig.json"; }
+std::filesystem::path defaultRigPath() { return platform::shippedRigDir() / "default_rig.json"; }
 
 fitting::RigDefinition loadRig(const std::string& nameOrPath) {
     const std::filesystem::path path = nameOrPath == "default" ? defaultRigPath() : std::filesystem::path(nameOrPath);

@@ -183,7 +183,7 @@ SynthMocap synthesiseMocap(const fitting::FaceRig& rig, const fitting::Coarticul
             }
         }
     }
-    out.description = fmt::format("{}: prosodb synth-mocap, rig {}, condition {} (x{}), noise {} mm, seed {}", kSyntheticMark,
+    out.description = fmt::format("{}: prosodb synth-mocap, rig {}, condition {} (x{}), noise {} mm, seed {}", analysis::kSyntheticMark,
                                   rig.definition().name, o.condition, out.conditionScale, o.noiseMm, o.seed);
     return out;
 }
@@ -207,7 +207,7 @@ void writeSyntheticC3d(const std::filesystem::path& file, const SynthMocap& synt
 
 std::optional<std::string> syntheticNote(const importers::C3dData& data) {
     for (const std::string& d : data.descriptions)
-        if (d.rfind(kSyntheticMark, 0) == 0) return d;
+        if (d.rfind(analysis::kSyntheticMark, 0) == 0) return d;
     return std::nullopt;
 }
 

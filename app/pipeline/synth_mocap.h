@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis/synthetic_mark.h"
 #include "app/pipeline/params_csv.h"
 #include "fitting/coarticulation.h"
 #include "fitting/face_rig.h"
@@ -14,10 +15,6 @@
 #include "schema/mocap.h"
 
 namespace prosodb::pipeline {
-
-// Every point description of a synthetic C3D starts with this word, so that readers can tell
-// a synthesised take from a capture (see syntheticNote).
-inline constexpr const char* kSyntheticMark = "SYNTHETIC";
 
 struct SynthMocapOptions {
     std::string condition = "normal";  // A key of the table's conditions (normal, loud, soft, fast, slow).

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/data_dir.h"
+#include "app/platform/data_dir.h"
 #include "app/pipeline/rig_file.h"
 #include "schema/error.h"
 
@@ -175,7 +175,7 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
     return table;
 }
 
-std::filesystem::path defaultVisemeTargetsPath() { return shippedRigDir() / "viseme_targets.json"; }
+std::filesystem::path defaultVisemeTargetsPath() { return platform::shippedRigDir() / "viseme_targets.json"; }
 
 fitting::VisemeTable loadVisemeTargets(const std::string& nameOrPath) {
     const std::filesystem::path path =

@@ -267,17 +267,17 @@ void ComparePanel::addGroup(const QString& label, const QString& eql) {
     m_groupRows->addWidget(row);
 }
 
-void ComparePanel::setGroups(const std::vector<pipeline::ComparisonGroup>& groups) {
+void ComparePanel::setGroups(const std::vector<analysis::ComparisonGroup>& groups) {
     while (QLayoutItem* item = m_groupRows->takeAt(0)) {
         delete item->widget();
         delete item;
     }
-    for (const pipeline::ComparisonGroup& g : groups) addGroup(QString::fromStdString(g.label), QString::fromStdString(g.eql));
+    for (const analysis::ComparisonGroup& g : groups) addGroup(QString::fromStdString(g.label), QString::fromStdString(g.eql));
     for (std::size_t i = groups.size(); i < 2; ++i) addGroup();
 }
 
-std::vector<pipeline::ComparisonGroup> ComparePanel::groups() const {
-    std::vector<pipeline::ComparisonGroup> out;
+std::vector<analysis::ComparisonGroup> ComparePanel::groups() const {
+    std::vector<analysis::ComparisonGroup> out;
     for (int i = 0; i < m_groupRows->count(); ++i) {
         const QWidget* row = m_groupRows->itemAt(i)->widget();
         const auto* query = row ? row->findChild<QLineEdit*>(QStringLiteral("query")) : nullptr;
@@ -295,8 +295,8 @@ QStringList ComparePanel::chooseMeasures(const QStringList& names) { return chec
 QStringList ComparePanel::availableTracks() const { return listNames(m_tracks, false); }
 QStringList ComparePanel::availableMeasures() const { return listNames(m_measures, false); }
 
-pipeline::ComparisonOptions ComparePanel::options() const {
-    pipeline::ComparisonOptions o;
+analysis::ComparisonOptions ComparePanel::options() const {
+    analysis::ComparisonOptions o;
     for (const QString& t : chosenTracks()) o.tracks.push_back(t.toStdString());
     for (const QString& m : chosenMeasures()) o.measures.push_back(m.toStdString());
     for (const QString& m : m_extraMeasures->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
@@ -309,8 +309,8 @@ pipeline::ComparisonOptions ComparePanel::options() const {
 }
 
 bool ComparePanel::run() {
-    const std::vector<pipeline::ComparisonGroup> groups = this->groups();
-    const pipeline::ComparisonOptions options = this->options();
+    const std::vector<analysis::ComparisonGroup> groups = this->groups();
+    const analysis::ComparisonOptions options = this->options();
     QString refusal;
     if (m_corpus.empty()) refusal = tr("No corpus is open.");
     else if (groups.size() < 2) refusal = tr("Write at least two queries.");
@@ -323,8 +323,8 @@ bool ComparePanel::run() {
     auto slot = std::make_shared<std::optional<CompareRun>>();
     const std::filesystem::path corpus = m_corpus;
     m_job->start(tr("Compare"), [slot, corpus, groups, options](const JobProgress&) {
-        CompareRun run{pipeline::compareGroups(corpus, groups, options), std::nullopt};
-        run.synthetic = pipeline::syntheticPartOf(corpus, groups, options, run.comparison);
+        CompareRun run{analysis::compareGroups(corpus, groups, options), std::nullopt};
+        run.synthetic = analysis::syntheticPartOf(corpus, groups, options, run.comparison);
         *slot = std::move(run);
         return QString();
     });
@@ -354,14 +354,14 @@ void ComparePanel::jobFinished(bool ok, const QString& message) {
 }
 
 void ComparePanel::showComparison(CompareRun run) {
-    pipeline::Comparison& comparison = run.comparison;
+    analysis::Comparison& comparison = run.comparison;
     charts::ComparisonFigure figure = charts::comparisonFigure(comparison);
     if (figure.panels.size() > kWidePanels) figure.columns = 4;
     if (run.synthetic) charts::markSynthetic(figure, comparison, *run.synthetic);
     m_synthetic = std::move(run.synthetic);
     QStringList summary;
     QStringList empty;
-    for (const pipeline::GroupSummary& g : comparison.groups) {
+    for (const analysis::GroupSummary& g : comparison.groups) {
         summary << tr("<b>%1</b>: n = %2, %3 ± %4 ms")
                        .arg(QString::fromStdString(g.label).toHtmlEscaped())
                        .arg(static_cast<qulonglong>(g.n))

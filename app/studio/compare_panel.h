@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "app/charts/plot_file.h"
-#include "app/pipeline/group_comparison.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/group_comparison.h"
+#include "app/analysis/synthetic_mark.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -58,8 +58,8 @@ CompareChoices compareChoices(const std::filesystem::path& corpusFile);
 
 // What a run of the compare view gives.
 struct CompareRun {
-    pipeline::Comparison comparison;
-    std::optional<pipeline::SyntheticComparison> synthetic;  // pipeline::syntheticPartOf.
+    analysis::Comparison comparison;
+    std::optional<analysis::SyntheticComparison> synthetic;  // analysis::syntheticPartOf.
 };
 
 class ComparePanel : public QWidget {
@@ -74,8 +74,8 @@ public:
     bool setCorpus(const std::filesystem::path& file);
 
     // The group rows: label (may be empty) and query; rows without a query are not groups.
-    void setGroups(const std::vector<pipeline::ComparisonGroup>& groups);
-    std::vector<pipeline::ComparisonGroup> groups() const;
+    void setGroups(const std::vector<analysis::ComparisonGroup>& groups);
+    std::vector<analysis::ComparisonGroup> groups() const;
     void addGroup(const QString& label = {}, const QString& eql = {});
 
     // The chosen tracks and measures, in the lists' order; setting chooses exactly those of the
@@ -90,9 +90,9 @@ public:
 
     // The options the next run uses: chosen tracks and measures (plus the extra measures typed
     // in), points (default 21) and context (default 0 s).
-    pipeline::ComparisonOptions options() const;
+    analysis::ComparisonOptions options() const;
 
-    // Starts the comparison on a background thread (pipeline::compareGroups with its own
+    // Starts the comparison on a background thread (analysis::compareGroups with its own
     // corpus). false, with the reason in statusText(), without a corpus, with fewer than two
     // groups, with nothing chosen, or while one runs.
     bool run();
@@ -103,12 +103,12 @@ public:
 
     bool hasResult() const { return m_result.has_value(); }
     // The comparison shown; only with hasResult().
-    const pipeline::Comparison& comparison() const { return *m_result; }
+    const analysis::Comparison& comparison() const { return *m_result; }
     // What of the comparison shown comes from synthetic takes; nullopt when nothing does.
     // Then the figure's title (and so its export) says "SYNTHETIC motion capture"
     // (synthetic_banner.h), and so do the titles of the panels of those curves and measures
     // (and so their exports alone).
-    const std::optional<pipeline::SyntheticComparison>& synthetic() const { return m_synthetic; }
+    const std::optional<analysis::SyntheticComparison>& synthetic() const { return m_synthetic; }
     charts::ComparisonView* view() const { return m_view; }
     ComparisonTableModel* table() const { return m_table; }
     QString statusText() const;
@@ -134,8 +134,8 @@ private:
     std::filesystem::path m_corpus;
     BackgroundJob* m_job;
     std::shared_ptr<std::optional<CompareRun>> m_pending;
-    std::optional<pipeline::Comparison> m_result;
-    std::optional<pipeline::SyntheticComparison> m_synthetic;
+    std::optional<analysis::Comparison> m_result;
+    std::optional<analysis::SyntheticComparison> m_synthetic;
     QVBoxLayout* m_groupRows;
     QListWidget* m_tracks;
     QListWidget* m_measures;

@@ -5,7 +5,7 @@
 #include <limits>
 #include <ostream>
 
-#include "app/pipeline/viseme_library_json.h"
+#include "app/analysis/viseme_library_json.h"
 #include "app/studio/result_table_model.h"
 
 namespace prosodb::studio {
@@ -38,7 +38,7 @@ QString pText(double p) {
 
 ComparisonTableModel::ComparisonTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void ComparisonTableModel::setComparison(pipeline::Comparison comparison) {
+void ComparisonTableModel::setComparison(analysis::Comparison comparison) {
     beginResetModel();
     m_comparison = std::move(comparison);
     m_rows.clear();
@@ -55,8 +55,8 @@ int ComparisonTableModel::columnCount(const QModelIndex& parent) const { return 
 QVariant ComparisonTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= static_cast<int>(m_rows.size())) return {};
     const Row& row = m_rows[static_cast<std::size_t>(index.row())];
-    const pipeline::MeasureComparison& m = m_comparison.measures[row.measure];
-    const pipeline::PairComparison& pair = m.pairs[row.pair];
+    const analysis::MeasureComparison& m = m_comparison.measures[row.measure];
+    const analysis::PairComparison& pair = m.pairs[row.pair];
     const fitting::SampleSummary& a = m.groups[pair.a];
     const fitting::SampleSummary& b = m.groups[pair.b];
     const auto& groups = m_comparison.groups;
@@ -103,11 +103,11 @@ const std::vector<std::string>& comparisonTableColumns() {
     return kColumnNames;
 }
 
-void writeComparisonTableCsv(std::ostream& out, const pipeline::Comparison& c) {
-    using pipeline::visemeCsvNumber;
+void writeComparisonTableCsv(std::ostream& out, const analysis::Comparison& c) {
+    using analysis::visemeCsvNumber;
     writeCsvLine(out, comparisonTableColumns());
-    for (const pipeline::MeasureComparison& m : c.measures) {
-        for (const pipeline::PairComparison& pair : m.pairs) {
+    for (const analysis::MeasureComparison& m : c.measures) {
+        for (const analysis::PairComparison& pair : m.pairs) {
             const fitting::SampleSummary& a = m.groups[pair.a];
             const fitting::SampleSummary& b = m.groups[pair.b];
             writeCsvLine(out, {m.name, m.unit, c.groups[pair.a].label, std::to_string(a.n), visemeCsvNumber(a.n ? a.mean : kNaN),

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/group_comparison.h"
+#include "app/analysis/group_comparison.h"
 
 namespace prosodb::studio {
 
@@ -26,8 +26,8 @@ public:
 
     explicit ComparisonTableModel(QObject* parent = nullptr);
 
-    void setComparison(pipeline::Comparison comparison);
-    const pipeline::Comparison& comparison() const { return m_comparison; }
+    void setComparison(analysis::Comparison comparison);
+    const analysis::Comparison& comparison() const { return m_comparison; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -39,7 +39,7 @@ private:
         std::size_t measure = 0;
         std::size_t pair = 0;
     };
-    pipeline::Comparison m_comparison;
+    analysis::Comparison m_comparison;
     std::vector<Row> m_rows;
 };
 
@@ -49,6 +49,6 @@ const std::vector<std::string>& comparisonTableColumns();
 
 // Writes the header and a line per row of the table (the same rows, in the same order) as CSV,
 // numbers in full (the shortest text that reads back as the same double; NA, Inf, -Inf).
-void writeComparisonTableCsv(std::ostream& out, const pipeline::Comparison& comparison);
+void writeComparisonTableCsv(std::ostream& out, const analysis::Comparison& comparison);
 
 }  // namespace prosodb::studio

@@ -14,7 +14,7 @@
 
 #include "app/charts/comparison_view.h"
 #include "app/charts/coverage_figure.h"
-#include "app/pipeline/label_coverage.h"
+#include "app/analysis/label_coverage.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "schema/error.h"
@@ -102,7 +102,7 @@ bool CoverageChart::showLevel(const QString& level) {
         return false;
     }
     try {
-        showCoverage(pipeline::corpusPhonemeCoverage(m_corpus, level.toStdString()),
+        showCoverage(analysis::corpusPhonemeCoverage(m_corpus, level.toStdString()),
                      tr("%1: level %2").arg(QString::fromStdString(m_corpus.filename().string()), level));
     } catch (const schema::Error& e) {
         m_status->setText(errorText(e));
@@ -117,8 +117,8 @@ bool CoverageChart::showWordList(const std::filesystem::path& file, const std::f
         if (!in) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot be opened for reading");
         std::ostringstream text;
         text << in.rdbuf();
-        const importers::CmuDictionary cmu = pipeline::loadCmuDictionary(dictionary);
-        showCoverage(pipeline::phonemeCoverage(cmu, text.str()), QString::fromStdString(file.filename().string()));
+        const importers::CmuDictionary cmu = analysis::loadCmuDictionary(dictionary);
+        showCoverage(analysis::phonemeCoverage(cmu, text.str()), QString::fromStdString(file.filename().string()));
     } catch (const schema::Error& e) {
         m_status->setText(errorText(e));
         return false;
@@ -128,7 +128,7 @@ bool CoverageChart::showWordList(const std::filesystem::path& file, const std::f
 
 QString CoverageChart::statusText() const { return m_status->text(); }
 
-void CoverageChart::showCoverage(pipeline::PhonemeCoverage coverage, const QString& source) {
+void CoverageChart::showCoverage(analysis::PhonemeCoverage coverage, const QString& source) {
     m_view->setFigure(charts::coverageFigure(coverage, tr("Phoneme coverage: %1").arg(source).toStdString()));
     m_status->setText(tr("%1 tokens, %2 of them phonemes; %3 of 39 phonemes and %4 of 45 vowel-stress pairs have none.")
                           .arg(coverage.tokens)

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "app/charts/plot_file.h"
-#include "app/pipeline/phoneme_coverage.h"
+#include "app/analysis/phoneme_coverage.h"
 
 class QComboBox;
 class QLabel;
@@ -37,17 +37,17 @@ public:
     // The corpus's level names the source list offers.
     QStringList levels() const;
 
-    // Counts the labels of `level` of the corpus (pipeline::corpusPhonemeCoverage). false, with
+    // Counts the labels of `level` of the corpus (analysis::corpusPhonemeCoverage). false, with
     // the reason in statusText(), without a corpus or for a level it lacks.
     bool showLevel(const QString& level);
     // Counts the words of a text file with their first pronunciation in `dictionary` (empty: the
-    // default, pipeline::defaultCmuDictionaryPath). false, with the reason in statusText(),
+    // default, analysis::defaultCmuDictionaryPath). false, with the reason in statusText(),
     // when the file or the dictionary cannot be read.
     bool showWordList(const std::filesystem::path& file, const std::filesystem::path& dictionary = {});
 
     bool hasCoverage() const { return m_coverage.has_value(); }
     // Only with hasCoverage().
-    const pipeline::PhonemeCoverage& coverage() const { return *m_coverage; }
+    const analysis::PhonemeCoverage& coverage() const { return *m_coverage; }
     charts::ComparisonView* view() const { return m_view; }
     QString statusText() const;
 
@@ -60,12 +60,12 @@ protected:
     void showEvent(QShowEvent* event) override;
 
 private:
-    void showCoverage(pipeline::PhonemeCoverage coverage, const QString& source);
+    void showCoverage(analysis::PhonemeCoverage coverage, const QString& source);
     void sourceChosen(int index);
     void chooseExportFile();
 
     std::filesystem::path m_corpus;
-    std::optional<pipeline::PhonemeCoverage> m_coverage;
+    std::optional<analysis::PhonemeCoverage> m_coverage;
     QComboBox* m_source;
     QPushButton* m_export;
     QLabel* m_status;

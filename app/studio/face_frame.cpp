@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "app/pipeline/fitted_rig.h"
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/fitted_rig.h"
+#include "app/analysis/synthetic_mark.h"
 #include "db/fit_store.h"
 #include "db/take_store.h"
 #include "fitting/rig_fit.h"
@@ -75,7 +75,7 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
     out.m_takeDescription = describeTake(chosen);
     out.m_frameRate = chosen.frameRate;
     out.m_startTime = chosen.audioOffset;
-    out.m_syntheticNote = pipeline::takeSyntheticNote(takes, chosen.id).value_or("");
+    out.m_syntheticNote = analysis::takeSyntheticNote(takes, chosen.id).value_or("");
     if (!newest) {
         const schema::MocapTake take = corpus.takes().get(chosen.id);
         out.m_names = take.markerNames;
@@ -90,8 +90,8 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
                                 fmt::format("has {} parameters and {} stages, not {} and at least 1", fit.parameters, fit.stages,
                                             fitting::kRigParameters));
         }
-        pipeline::FittedRig fitted = pipeline::loadFittedRig(corpus, fit.rigId);
-        const fitting::RigObservations observations = pipeline::fitObservations(corpus, fitted.rig, chosen.id, fit.settings, fit.id);
+        analysis::FittedRig fitted = analysis::loadFittedRig(corpus, fit.rigId);
+        const fitting::RigObservations observations = analysis::fitObservations(corpus, fitted.rig, chosen.id, fit.settings, fit.id);
         out.m_names = fitted.rig.markerNames();
         out.m_frames = observations.frames;
         out.m_positions = observations.positions;
@@ -104,10 +104,10 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
             if (f < fit.outcomes.size()) out.m_solved[f] = fit.outcomes[f] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
             out.m_storedError[f] = fit.errors[f * static_cast<std::size_t>(fit.stages) + static_cast<std::size_t>(fit.stages - 1)];
         }
-        if (auto note = pipeline::settingsSyntheticNote(fit.settings)) out.m_syntheticNote = *note;
+        if (auto note = analysis::settingsSyntheticNote(fit.settings)) out.m_syntheticNote = *note;
         out.m_fitDescription = fmt::format("fit {} ({}), rig {}", fit.id, fit.method, fitted.rig.definition().name);
         out.m_rig = std::make_shared<const fitting::FaceRig>(std::move(fitted.rig));
-        out.m_headPose = pipeline::fitCorrectedHeadPose(fit.settings);
+        out.m_headPose = analysis::fitCorrectedHeadPose(fit.settings);
         out.m_status.clear();
     }
     for (const std::string& name : mouthOutlineMarkers()) {

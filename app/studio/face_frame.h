@@ -60,7 +60,7 @@ public:
 
     // Reads bundle `bundleId`. With a fit of any of its takes, the newest fit (the one whose
     // param: tracks the signal view draws), its rig and its take's markers in the rig's order
-    // and frame (pipeline::fitObservations: the fit's calibration applied, if it has one, and
+    // and frame (analysis::fitObservations: the fit's calibration applied, if it has one, and
     // its per-frame head-pose correction undone, if it fitted one).
     // Without a fit, the newest head-aligned take (else the newest take), its markers as stored.
     // A bundle without takes gives an empty model whose status() says so. Errors of the

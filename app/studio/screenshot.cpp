@@ -27,7 +27,7 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
         return false;
     }
     if (!options.compare.isEmpty()) {
-        std::vector<pipeline::ComparisonGroup> groups;
+        std::vector<analysis::ComparisonGroup> groups;
         for (qsizetype i = 0; i < options.compare.size(); ++i) {
             const QString label = i < options.compareLabels.size() ? options.compareLabels[i] : QString();
             groups.push_back({label.toStdString(), options.compare[i].toStdString()});

@@ -6,7 +6,7 @@
 namespace prosodb::studio {
 
 QString syntheticBannerText(const std::string& note) {
-    return QString::fromStdString(pipeline::syntheticMarkerText(note));
+    return QString::fromStdString(analysis::syntheticMarkerText(note));
 }
 
 QLabel* makeSyntheticBanner(QWidget* parent) {

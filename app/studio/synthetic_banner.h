@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/pipeline/synthetic_mark.h"
+#include "app/analysis/synthetic_mark.h"
 
 class QLabel;
 class QWidget;
@@ -15,12 +15,12 @@ class QWidget;
 namespace prosodb::studio {
 
 // Every marker starts with these words, so that a reader (and a test) finds them.
-inline constexpr const char* kSyntheticMarker = pipeline::kSyntheticDataMarker;
+inline constexpr const char* kSyntheticMarker = analysis::kSyntheticDataMarker;
 // The banner's colours, those of the demo report's note on its synthetic motion capture.
 inline const QColor kSyntheticBackground{255, 243, 205};
 inline const QColor kSyntheticBorder{224, 192, 96};
 
-// pipeline::syntheticMarkerText(note) for a widget: "SYNTHETIC motion capture (prosodb
+// analysis::syntheticMarkerText(note) for a widget: "SYNTHETIC motion capture (prosodb
 // synth-mocap, rig default, …), not a recording".
 QString syntheticBannerText(const std::string& note);
 

@@ -24,8 +24,8 @@
 
 #include "app/charts/comparison_figure.h"
 #include "app/charts/comparison_view.h"
-#include "app/pipeline/synthetic_mark.h"
-#include "app/pipeline/viseme_library_json.h"
+#include "app/analysis/synthetic_mark.h"
+#include "app/analysis/viseme_library_json.h"
 #include "app/studio/background_job.h"
 #include "app/studio/result_table_model.h"
 #include "app/studio/synthetic_banner.h"
@@ -37,9 +37,9 @@ namespace prosodb::studio {
 
 namespace {
 
-constexpr pipeline::VisemeGrouping kGroupings[] = {pipeline::VisemeGrouping::kPhoneme, pipeline::VisemeGrouping::kPhonemeStress,
-                                                   pipeline::VisemeGrouping::kPhonemeCondition,
-                                                   pipeline::VisemeGrouping::kPhonemeStressCondition};
+constexpr analysis::VisemeGrouping kGroupings[] = {analysis::VisemeGrouping::kPhoneme, analysis::VisemeGrouping::kPhonemeStress,
+                                                   analysis::VisemeGrouping::kPhonemeCondition,
+                                                   analysis::VisemeGrouping::kPhonemeStressCondition};
 
 QTableWidgetItem* numberItem(double value, int decimals) {
     auto* item = new QTableWidgetItem(std::isnan(value) ? QStringLiteral("NA") : QString::number(value, 'f', decimals));
@@ -63,7 +63,7 @@ VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
       m_status(new QLabel), m_syntheticBanner(makeSyntheticBanner()), m_groups(new QTableWidget), m_parameter(new QComboBox), m_preview(new charts::ComparisonView),
       m_exportJson(new QPushButton(tr("Export JSON…"))), m_exportCsv(new QPushButton(tr("Export CSV…"))) {
     setWindowTitle(tr("Viseme library"));
-    for (pipeline::VisemeGrouping g : kGroupings) m_grouping->addItem(QString::fromUtf8(pipeline::visemeGroupingName(g)));
+    for (analysis::VisemeGrouping g : kGroupings) m_grouping->addItem(QString::fromUtf8(analysis::visemeGroupingName(g)));
     m_points->setRange(2, 1000);
     m_points->setValue(11);
     m_fit->setPlaceholderText(tr("latest fit; or lm, grid, a fit id"));
@@ -139,8 +139,8 @@ void VisemeLibraryDialog::setCorpus(const std::filesystem::path& file) {
     m_corpus = file;
 }
 
-pipeline::VisemeLibraryOptions VisemeLibraryDialog::options() const {
-    pipeline::VisemeLibraryOptions o;
+analysis::VisemeLibraryOptions VisemeLibraryDialog::options() const {
+    analysis::VisemeLibraryOptions o;
     o.query = m_query->text().trimmed().toStdString();
     o.grouping = kGroupings[std::max(0, m_grouping->currentIndex())];
     o.points = m_points->value();
@@ -148,7 +148,7 @@ pipeline::VisemeLibraryOptions VisemeLibraryDialog::options() const {
     return o;
 }
 
-void VisemeLibraryDialog::setOptions(const pipeline::VisemeLibraryOptions& options) {
+void VisemeLibraryDialog::setOptions(const analysis::VisemeLibraryOptions& options) {
     m_query->setText(QString::fromStdString(options.query));
     for (int i = 0; i < static_cast<int>(std::size(kGroupings)); ++i) {
         if (kGroupings[i] == options.grouping) m_grouping->setCurrentIndex(i);
@@ -164,11 +164,11 @@ bool VisemeLibraryDialog::build() {
     }
     auto slot = std::make_shared<std::optional<VisemeLibraryRun>>();
     const std::filesystem::path corpus = m_corpus;
-    const pipeline::VisemeLibraryOptions options = this->options();
+    const analysis::VisemeLibraryOptions options = this->options();
     m_job->start(tr("Viseme library"), [slot, corpus, options](const JobProgress&) {
-        VisemeLibraryRun run{pipeline::buildVisemeLibrary(corpus, options), std::nullopt};
+        VisemeLibraryRun run{analysis::buildVisemeLibrary(corpus, options), std::nullopt};
         db::Corpus store = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
-        run.synthetic = pipeline::visemeLibrarySyntheticNote(store, run.library);
+        run.synthetic = analysis::visemeLibrarySyntheticNote(store, run.library);
         *slot = std::move(run);
         return QString();
     });
@@ -204,7 +204,7 @@ void VisemeLibraryDialog::showLibrary(VisemeLibraryRun run) {
     const auto& groups = m_library->groups;
     m_groups->setRowCount(static_cast<int>(groups.size()));
     for (int r = 0; r < static_cast<int>(groups.size()); ++r) {
-        const pipeline::VisemeGroup& g = groups[static_cast<std::size_t>(r)];
+        const analysis::VisemeGroup& g = groups[static_cast<std::size_t>(r)];
         m_groups->setItem(r, 0, new QTableWidgetItem(QString::fromStdString(g.key)));
         auto* n = new QTableWidgetItem(QString::number(g.n));
         n->setData(Qt::UserRole, static_cast<qulonglong>(g.n));
@@ -223,7 +223,7 @@ void VisemeLibraryDialog::showLibrary(VisemeLibraryRun run) {
                           .arg(m_library->hits)
                           .arg(m_library->hitsWithoutFit)
                           .arg(m_library->fits.size())
-                          .arg(QString::fromUtf8(pipeline::visemeGroupingName(m_library->grouping))));
+                          .arg(QString::fromUtf8(analysis::visemeGroupingName(m_library->grouping))));
     if (!groups.empty()) m_groups->selectRow(0);
 }
 
@@ -247,7 +247,7 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
     panel.yLabel = name;
     for (int r : rows) {
         if (r < 0 || r >= static_cast<int>(m_library->groups.size())) continue;
-        const pipeline::VisemeGroup& g = m_library->groups[static_cast<std::size_t>(r)];
+        const analysis::VisemeGroup& g = m_library->groups[static_cast<std::size_t>(r)];
         charts::CurveSeries series;
         series.name = g.key + " (n = " + std::to_string(g.n) + ")";
         const std::size_t points = g.trajectory.size();
@@ -274,15 +274,15 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
 
 void VisemeLibraryDialog::exportJson(const std::filesystem::path& file) const {
     if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
-    nlohmann::json document = pipeline::visemeLibraryJson(*m_library);
-    document["synthetic_note"] = pipeline::visemeSyntheticNoteJson(m_synthetic);
+    nlohmann::json document = analysis::visemeLibraryJson(*m_library);
+    document["synthetic_note"] = analysis::visemeSyntheticNoteJson(m_synthetic);
     writeText(file, document.dump(1) + "\n");
 }
 
 void VisemeLibraryDialog::exportCsv(const std::filesystem::path& file) const {
     if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
     std::ostringstream text;
-    for (const auto& row : pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(*m_library), m_synthetic.has_value()))
+    for (const auto& row : analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(*m_library), m_synthetic.has_value()))
         writeCsvLine(text, row);
     writeText(file, text.str());
 }

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/viseme_library.h"
+#include "app/analysis/viseme_library.h"
 
 class QComboBox;
 class QLabel;
@@ -32,7 +32,7 @@ class BackgroundJob;
 
 // What a build of the dialog gives.
 struct VisemeLibraryRun {
-    pipeline::VisemeLibrary library;
+    analysis::VisemeLibrary library;
     std::optional<std::string> synthetic;  // The note of the first of its fits that is synthetic.
 };
 
@@ -48,10 +48,10 @@ public:
 
     // The controls as library options: query (default "Phoneme =~ .*"), grouping (phoneme),
     // points (11), fit selector (empty: each bundle's latest fit).
-    pipeline::VisemeLibraryOptions options() const;
-    void setOptions(const pipeline::VisemeLibraryOptions& options);
+    analysis::VisemeLibraryOptions options() const;
+    void setOptions(const analysis::VisemeLibraryOptions& options);
 
-    // Builds the library on a background thread (pipeline::buildVisemeLibrary). false, with the
+    // Builds the library on a background thread (analysis::buildVisemeLibrary). false, with the
     // reason in statusText(), without a corpus or while a build runs.
     bool build();
     // For tests: waits for the running build and shows its result; true when it ended in time.
@@ -59,7 +59,7 @@ public:
 
     bool hasLibrary() const { return m_library.has_value(); }
     // Only with hasLibrary().
-    const pipeline::VisemeLibrary& library() const { return *m_library; }
+    const analysis::VisemeLibrary& library() const { return *m_library; }
     // A row per group, in the library's order: key, n, duration (ms), then each parameter's
     // midpoint mean.
     QTableWidget* groupsTable() const { return m_groups; }
@@ -76,7 +76,7 @@ public:
     void previewGroups(const std::vector<int>& rows, int parameter);
 
     // Write the library as `prosodb visemes --format json` and `--format csv` do, with their
-    // "synthetic_note" member and "synthetic" column (pipeline::visemeSyntheticNoteJson,
+    // "synthetic_note" member and "synthetic" column (analysis::visemeSyntheticNoteJson,
     // withSyntheticColumn) from the note of the last build. Throw
     // schema::Error: kInvalidArgument without a library, kIo when the file cannot be written.
     void exportJson(const std::filesystem::path& file) const;
@@ -94,7 +94,7 @@ private:
     std::filesystem::path m_corpus;
     BackgroundJob* m_job;
     std::shared_ptr<std::optional<VisemeLibraryRun>> m_pending;
-    std::optional<pipeline::VisemeLibrary> m_library;
+    std::optional<analysis::VisemeLibrary> m_library;
     std::optional<std::string> m_synthetic;
     QLineEdit* m_query;
     QComboBox* m_grouping;

@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "db/corpus.h"
-#include "db/eql/engine_impl.h"
-#include "db/eql/hit_sets.h"
-#include "db/eql/parser.h"
+#include "db/internal/eql/engine_impl.h"
+#include "db/internal/eql/hit_sets.h"
+#include "db/internal/eql/parser.h"
 #include "schema/error.h"
 #include "schema/time.h"
 

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "db/eql/engine_impl.h"
+#include "db/internal/eql/engine_impl.h"
 #include "schema/error.h"
 
 namespace prosodb::db::eql {

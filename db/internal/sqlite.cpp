@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "schema/assert.h"
 #include "schema/error.h"
 
 namespace prosodb::db::internal {
@@ -179,13 +180,32 @@ void Statement::reset() {
     sqlite3_clear_bindings(m_stmt);
 }
 
-bool Statement::isNull(int column) const { return sqlite3_column_type(m_stmt, column) == SQLITE_NULL; }
+namespace {
 
-std::int64_t Statement::int64(int column) const { return sqlite3_column_int64(m_stmt, column); }
+// Column reads need a current row (step() returned true) and a column of it.
+void assertColumn(sqlite3_stmt* statement, int column) {
+    PROSODB_ASSERT(column >= 0 && column < sqlite3_data_count(statement), "a column of the statement's current row");
+}
 
-double Statement::real(int column) const { return sqlite3_column_double(m_stmt, column); }
+}  // namespace
+
+bool Statement::isNull(int column) const {
+    assertColumn(m_stmt, column);
+    return sqlite3_column_type(m_stmt, column) == SQLITE_NULL;
+}
+
+std::int64_t Statement::int64(int column) const {
+    assertColumn(m_stmt, column);
+    return sqlite3_column_int64(m_stmt, column);
+}
+
+double Statement::real(int column) const {
+    assertColumn(m_stmt, column);
+    return sqlite3_column_double(m_stmt, column);
+}
 
 std::string Statement::text(int column) const {
+    assertColumn(m_stmt, column);
     const auto* p = sqlite3_column_text(m_stmt, column);
     return p ? std::string(reinterpret_cast<const char*>(p),
                            static_cast<std::size_t>(sqlite3_column_bytes(m_stmt, column)))
@@ -198,6 +218,7 @@ std::optional<std::int64_t> Statement::optInt64(int column) const {
 }
 
 std::vector<std::uint8_t> Statement::blob(int column) const {
+    assertColumn(m_stmt, column);
     const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(m_stmt, column));
     const int n = sqlite3_column_bytes(m_stmt, column);
     return p ? std::vector<std::uint8_t>(p, p + n) : std::vector<std::uint8_t>();

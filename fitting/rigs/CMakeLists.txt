@@ -1,6 +1,6 @@
 # The shipped rig data (the default rig, the viseme targets): installed under share/prosodb/rigs,
 # and copied to the same place in the build tree, so that build/<preset>/bin/prosodb finds
-# ../share/prosodb/rigs exactly as an installed program does (app/pipeline/data_dir.h).
+# ../share/prosodb/rigs exactly as an installed program does (app/platform/data_dir.h).
 include(GNUInstallDirs)
 set(rig_install_dir ${CMAKE_INSTALL_DATADIR}/${PROJECT_NAME}/rigs)
 file(GLOB rig_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.json)

@@ -9,9 +9,9 @@
 namespace prosodb {
 namespace {
 
-std::string errorOf(const std::string& json) {
+std::string errorOf(const std::string& text) {
     try {
-        pipeline::parseVisemeTargets(json, "t.json");
+        pipeline::parseVisemeTargets(text, "t.json");
     } catch (const schema::Error& e) {
         return e.what();
     }

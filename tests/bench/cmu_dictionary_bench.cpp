@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/pipeline/phoneme_coverage.h"
+#include "app/analysis/phoneme_coverage.h"
 #include "importers/cmu_dictionary.h"
 
 namespace {
@@ -54,7 +54,7 @@ void BM_CoverageOfSentences(benchmark::State& state) {
     for (int i = 0; i < 10000; ++i) text += "Twinkle, twinkle, little star, how I wonder what you are\n";
     std::size_t tokens = 0;
     for (auto _ : state) {
-        const auto c = pipeline::phonemeCoverage(d, text);
+        const auto c = analysis::phonemeCoverage(d, text);
         tokens = c.tokens;
         benchmark::DoNotOptimize(tokens);
     }

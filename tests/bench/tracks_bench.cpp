@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "app/pipeline/import_emudb.h"
-#include "app/pipeline/track_extraction.h"
+#include "app/analysis/track_extraction.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 #include "tests/support/temp_dir.h"
@@ -40,7 +40,7 @@ const Ae* ae() {
 }
 
 // A fresh TrackSource each iteration, so the figure includes reading the tracks from the corpus.
-void run(benchmark::State& state, const char* eql, const char* track, const pipeline::ExtractionOptions& options) {
+void run(benchmark::State& state, const char* eql, const char* track, const analysis::ExtractionOptions& options) {
     const Ae* corpus = ae();
     if (!corpus) {
         state.SkipWithError("needs ../shared/data/emu-ae/ae_emuDB");
@@ -51,8 +51,8 @@ void run(benchmark::State& state, const char* eql, const char* track, const pipe
     db::Corpus c = db::Corpus::open(corpus->path, db::OpenMode::kReadOnly);
     std::size_t frames = 0;
     for (auto _ : state) {
-        pipeline::TrackSource source(c);
-        const pipeline::TrackData data = pipeline::extractTrack(source, rows, track, options);
+        analysis::TrackSource source(c);
+        const analysis::TrackData data = analysis::extractTrack(source, rows, track, options);
         frames = data.frames();
         benchmark::DoNotOptimize(data.values.data());
     }
@@ -65,7 +65,7 @@ void BM_FormantFramesOfEveryPhone(benchmark::State& state) { run(state, "Phoneti
 BENCHMARK(BM_FormantFramesOfEveryPhone)->Unit(benchmark::kMillisecond);
 
 void BM_FormantAtTheMidpoint(benchmark::State& state) {
-    pipeline::ExtractionOptions o;
+    analysis::ExtractionOptions o;
     o.cut = 0.5;
     o.npoints = 3;
     run(state, "Phonetic =~ .*", "fm:1", o);
@@ -73,7 +73,7 @@ void BM_FormantAtTheMidpoint(benchmark::State& state) {
 BENCHMARK(BM_FormantAtTheMidpoint)->Unit(benchmark::kMillisecond);
 
 void BM_FormantNormalisedTo21Points(benchmark::State& state) {
-    pipeline::ExtractionOptions o;
+    analysis::ExtractionOptions o;
     o.normalise = 21;
     run(state, "Phonetic =~ .*", "fm", o);
 }

@@ -4,10 +4,10 @@
 #include <map>
 #include <memory>
 
-#include "app/pipeline/parameter_impact.h"
-#include "app/pipeline/viseme_evaluation.h"
-#include "app/pipeline/viseme_library.h"
-#include "tests/app/viseme_corpus.h"
+#include "app/analysis/parameter_impact.h"
+#include "app/analysis/viseme_evaluation.h"
+#include "app/analysis/viseme_library.h"
+#include "tests/app/analysis/viseme_corpus.h"
 #include "tests/support/temp_dir.h"
 
 namespace {
@@ -32,11 +32,11 @@ const std::filesystem::path& corpus(int repetitions) {
 
 void BM_VisemeLibrary(benchmark::State& state) {
     const auto& path = corpus(static_cast<int>(state.range(0)));
-    pipeline::VisemeLibraryOptions o;
-    o.grouping = pipeline::VisemeGrouping::kPhonemeStress;
+    analysis::VisemeLibraryOptions o;
+    o.grouping = analysis::VisemeGrouping::kPhonemeStress;
     std::size_t hits = 0;
     for (auto _ : state) {
-        const auto lib = pipeline::buildVisemeLibrary(path, o);
+        const auto lib = analysis::buildVisemeLibrary(path, o);
         hits = lib.hits;
         benchmark::DoNotOptimize(lib.groups.data());
     }
@@ -47,13 +47,13 @@ BENCHMARK(BM_VisemeLibrary)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMilliseco
 
 void BM_VisemeEvaluation(benchmark::State& state) {
     const auto& path = corpus(static_cast<int>(state.range(0)));
-    pipeline::VisemeLibraryOptions lib;
-    lib.grouping = pipeline::VisemeGrouping::kPhonemeStress;
-    pipeline::VisemeEvaluationOptions o;
+    analysis::VisemeLibraryOptions lib;
+    lib.grouping = analysis::VisemeGrouping::kPhonemeStress;
+    analysis::VisemeEvaluationOptions o;
     o.targets = testing::visemeTestTable();
     std::size_t frames = 0;
     for (auto _ : state) {
-        const auto e = pipeline::evaluateVisemeLibrary(path, lib, o);
+        const auto e = analysis::evaluateVisemeLibrary(path, lib, o);
         frames = e.overall.frames;
         benchmark::DoNotOptimize(e.words.data());
     }
@@ -66,7 +66,7 @@ void BM_ParameterImpact(benchmark::State& state) {
     const auto& path = corpus(static_cast<int>(state.range(0)));
     std::size_t frames = 0;
     for (auto _ : state) {
-        const auto r = pipeline::parameterImpact(path, "Word =~ .*");
+        const auto r = analysis::parameterImpact(path, "Word =~ .*");
         frames = r.frames;
         benchmark::DoNotOptimize(r.parameters.data());
     }

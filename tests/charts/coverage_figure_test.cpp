@@ -7,14 +7,14 @@
 #include <QScatterSeries>
 
 #include "app/charts/bar_chart.h"
-#include "app/pipeline/label_coverage.h"
+#include "app/analysis/label_coverage.h"
 #include "tests/charts/qt_app.h"
 
 namespace prosodb {
 namespace {
 
 // Every phoneme once, every vowel once with each stress, except: no ZH at all, no AH2.
-pipeline::PhonemeCoverage almostComplete() {
+analysis::PhonemeCoverage almostComplete() {
     std::vector<std::string> labels;
     for (const auto& name : importers::arpabetPhonemes()) {
         const std::string p(name);
@@ -27,7 +27,7 @@ pipeline::PhonemeCoverage almostComplete() {
             labels.push_back(p);
         }
     }
-    return pipeline::labelCoverage(labels);
+    return analysis::labelCoverage(labels);
 }
 
 TEST(CoverageFigure, ThirtyNinePhonemesAndFifteenVowelsByStress) {
@@ -66,7 +66,7 @@ TEST(CoverageFigure, AFullCoverageSaysSo) {
             labels.push_back(p);
         }
     }
-    EXPECT_EQ(charts::coverageFigure(pipeline::labelCoverage(labels), "").caption, "every phoneme and vowel-stress pair has a token");
+    EXPECT_EQ(charts::coverageFigure(analysis::labelCoverage(labels), "").caption, "every phoneme and vowel-stress pair has a token");
 }
 
 TEST(CoverageFigure, FlagsAreDrawnAsOneScatterSeriesAtTheFlaggedBars) {

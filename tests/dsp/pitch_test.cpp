@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "dsp/peak_interpolation.h"
+#include "dsp/internal/peak_interpolation.h"
 #include "dsp/pitch.h"
 #include "schema/error.h"
 #include "tests/support/voice.h"

@@ -15,8 +15,8 @@
 #include "app/studio/main_window.h"
 #include "app/studio/synthetic_banner.h"
 #include "schema/error.h"
-#include "tests/app/track_corpus.h"
-#include "tests/app/viseme_corpus.h"
+#include "tests/app/analysis/track_corpus.h"
+#include "tests/app/analysis/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {
@@ -57,7 +57,7 @@ TEST_F(ComparePanelTest, TheCorpusTracksAndMeasuresAreListedWithF0Chosen) {
 TEST_F(ComparePanelTest, ARunShowsEachGroupWithItsNumberOfHits) {
     ComparePanel panel;
     runAB(panel);
-    const pipeline::Comparison& c = panel.comparison();
+    const analysis::Comparison& c = panel.comparison();
     ASSERT_EQ(c.groups.size(), 2u);
     EXPECT_EQ(c.groups[0].label, "a");
     EXPECT_EQ(c.groups[0].n, 4u);
@@ -74,12 +74,12 @@ TEST_F(ComparePanelTest, ARunShowsEachGroupWithItsNumberOfHits) {
 TEST_F(ComparePanelTest, TheTableHoldsThePipelinesStatistics) {
     ComparePanel panel;
     runAB(panel);
-    const pipeline::Comparison expected = pipeline::compareGroups(path, {{"a", "Phone == a"}, {"b", "Phone == b"}}, panel.options());
+    const analysis::Comparison expected = analysis::compareGroups(path, {{"a", "Phone == a"}, {"b", "Phone == b"}}, panel.options());
     const ComparisonTableModel& table = *panel.table();
     ASSERT_EQ(table.rowCount(), static_cast<int>(expected.measures.size()));
     auto value = [&](int row, int column) { return table.data(table.index(row, column), ComparisonTableModel::kValueRole); };
     for (int r = 0; r < table.rowCount(); ++r) {
-        const pipeline::MeasureComparison& m = expected.measures[static_cast<std::size_t>(r)];
+        const analysis::MeasureComparison& m = expected.measures[static_cast<std::size_t>(r)];
         EXPECT_EQ(value(r, ComparisonTableModel::kMeasure).toString().toStdString(), m.name);
         EXPECT_EQ(value(r, ComparisonTableModel::kNA).toULongLong(), m.groups[0].n);
         EXPECT_DOUBLE_EQ(value(r, ComparisonTableModel::kMeanB).toDouble(), m.groups[1].mean);

@@ -10,7 +10,7 @@
 
 #include "app/charts/comparison_view.h"
 #include "schema/error.h"
-#include "tests/app/track_corpus.h"
+#include "tests/app/analysis/track_corpus.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/pipeline/fitted_rig.h"
+#include "app/analysis/fitted_rig.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
 #include "db/take_store.h"
@@ -72,7 +72,7 @@ TEST_F(FaceFrameTest, TheMarkersAtATimeAreTheStoredFramesWithinHalfAFrame) {
 }
 
 TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters) {
-    const pipeline::FittedRig rig = pipeline::loadFittedRig(*corpus, fit.rigId);
+    const analysis::FittedRig rig = analysis::loadFittedRig(*corpus, fit.rigId);
     for (std::int64_t f : {std::int64_t{0}, take.frames / 3, take.frames - 1}) {
         fitting::RigParameters k{};
         for (int j = 0; j < fitting::kRigParameters; ++j) k[static_cast<std::size_t>(j)] = fit.values[static_cast<std::size_t>(f * 19 + j)];

@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/charts/comparison_view.h"
-#include "app/pipeline/synthetic_mark.h"
-#include "app/pipeline/viseme_library_json.h"
+#include "app/analysis/synthetic_mark.h"
+#include "app/analysis/viseme_library_json.h"
 #include "schema/error.h"
 #include "app/studio/synthetic_banner.h"
-#include "tests/app/viseme_corpus.h"
+#include "tests/app/analysis/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {
@@ -49,8 +49,8 @@ protected:
     // The dialog with a library built by stress.
     void buildByStress(VisemeLibraryDialog& dialog) {
         dialog.setCorpus(*path);
-        pipeline::VisemeLibraryOptions options;
-        options.grouping = pipeline::VisemeGrouping::kPhonemeStress;
+        analysis::VisemeLibraryOptions options;
+        options.grouping = analysis::VisemeGrouping::kPhonemeStress;
         dialog.setOptions(options);
         ASSERT_TRUE(dialog.build()) << dialog.statusText().toStdString();
         ASSERT_TRUE(dialog.waitForResult(60000));
@@ -137,7 +137,7 @@ TEST_F(VisemeLibraryDialogTest, ThePreviewDrawsTheSelectedGroupsMeanTrajectory) 
     const auto& panel = std::get<charts::CurvePanel>(dialog.preview()->figure().panels[0]);
     EXPECT_EQ(panel.title, "OPEN_JAW trajectory");
     ASSERT_EQ(panel.series.size(), 2u);
-    const pipeline::VisemeGroup& first = dialog.library().groups[0];
+    const analysis::VisemeGroup& first = dialog.library().groups[0];
     EXPECT_EQ(panel.series[0].name, first.key + " (n = " + std::to_string(first.n) + ")");
     ASSERT_EQ(panel.series[0].mean.size(), 11u);
     EXPECT_DOUBLE_EQ(panel.series[0].mean[5], first.trajectory[5][0].mean);
@@ -150,13 +150,13 @@ TEST_F(VisemeLibraryDialogTest, ExportsAreThePipelinesJsonAndCsv) {
     dialog.exportJson(*dir / "v.json");
     dialog.exportCsv(*dir / "v.csv");
     const nlohmann::json json = nlohmann::json::parse(read(*dir / "v.json"));
-    EXPECT_EQ(json.at("format"), pipeline::kVisemeLibraryFormat);
+    EXPECT_EQ(json.at("format"), analysis::kVisemeLibraryFormat);
     EXPECT_EQ(json.at("grouping"), "phoneme+stress");
     EXPECT_EQ(json.at("groups").size(), dialog.library().groups.size());
     // The CSV is the pipeline's rows with the synthetic column, as the CLI writes them.
-    pipeline::VisemeLibraryOptions options;
-    options.grouping = pipeline::VisemeGrouping::kPhonemeStress;
-    const auto rows = pipeline::withSyntheticColumn(pipeline::visemeLibraryCsvRows(pipeline::buildVisemeLibrary(*path, options)), false);
+    analysis::VisemeLibraryOptions options;
+    options.grouping = analysis::VisemeGrouping::kPhonemeStress;
+    const auto rows = analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(analysis::buildVisemeLibrary(*path, options)), false);
     std::istringstream csv(read(*dir / "v.csv"));
     std::string line;
     std::size_t lines = 0;
@@ -179,7 +179,7 @@ TEST_F(VisemeLibraryDialogTest, WithoutALibraryThereIsNothingToExport) {
 TEST_F(VisemeLibraryDialogTest, AQueryWithoutFittedHitsReportsWhy) {
     VisemeLibraryDialog dialog;
     dialog.setCorpus(*path);
-    pipeline::VisemeLibraryOptions options;
+    analysis::VisemeLibraryOptions options;
     options.query = "Phoneme == ZH";
     dialog.setOptions(options);
     ASSERT_TRUE(dialog.build());
@@ -217,7 +217,7 @@ TEST_F(VisemeLibraryDialogTest, ExportsOfALibraryOfSynthesisedTakesCarryTheCliSy
     const Exported exported = exportBoth(dialog, "marked");
     ASSERT_TRUE(exported.json.at("synthetic_note").is_string()) << exported.json.at("synthetic_note").dump();
     const std::string note = exported.json.at("synthetic_note").get<std::string>();
-    EXPECT_EQ(note.rfind(pipeline::kSyntheticDataMarker, 0), 0u) << note;
+    EXPECT_EQ(note.rfind(analysis::kSyntheticDataMarker, 0), 0u) << note;
     EXPECT_NE(note.find("prosodb synth-mocap"), std::string::npos) << note;
     expectSyntheticColumn(exported.csv, "true");
 }

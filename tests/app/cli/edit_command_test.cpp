@@ -1,0 +1,123 @@
+// tests/app/cli/edit_command_test.cpp: `prosodb edit` end to end on a fresh import of ae's msajc003.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
+
+namespace prosodb {
+namespace {
+
+using testing::runCli;
+
+// From msajc003_annot.json: Phonetic 147 "V" starts at sample 3749 and lasts 1389 samples,
+// 148 "m" follows at 5139 for 1664; Tone 181 "H*" is at 8382; Word 2 "amongst" spans 3749..13483.
+class EditCliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto ae = testing::sharedData() / "emu-ae/ae_emuDB";
+        if (testing::sharedData().empty() || !std::filesystem::exists(ae)) {
+            GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
+        }
+        corpus = (dir / "ae.prosodb").string();
+        ASSERT_EQ(runCli({"init", corpus}).exitCode, 0);
+        ASSERT_EQ(runCli({"import", "emudb", corpus, ae.string(), "--no-tracks"}).exitCode, 0);
+    }
+
+    std::string queryCsv(const std::string& eql) {
+        const auto r = runCli({"query", corpus, eql, "--format", "csv", "--bundle", "msajc003"});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return r.out;
+    }
+
+    testing::TempDir dir;
+    std::string corpus;
+};
+
+TEST_F(EditCliTest, MoveBoundaryMovesBothSegmentsAndTheWordsStartFollows) {
+    const auto r = runCli({"edit", corpus, "--user", "jh", "move-boundary", "--bundle", "msajc003", "--level",
+                           "Phonetic", "--item", "147", "--side", "start", "--to-sample", "3800"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string phones = queryCsv("Phonetic == V");
+    EXPECT_NE(phones.find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3800,5138,20000"), std::string::npos) << phones;
+    const std::string words = queryCsv("Text == amongst");
+    EXPECT_NE(words.find(",ITEM,3800,13483,20000"), std::string::npos) << words;
+}
+
+TEST_F(EditCliTest, ACrossingBoundaryIsRefusedWithExitCodeOneAndAMessage) {
+    const auto r = runCli({"edit", corpus, "move-boundary", "--bundle", "msajc003", "--level", "Phonetic", "--item",
+                           "147", "--side", "end", "--to-sample", "7000"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("prosodb: error: 0000/msajc003: Phonetic item 147"), std::string::npos) << r.err;
+    EXPECT_NE(queryCsv("Phonetic == V").find(",SEGMENT,3749,5138,20000"), std::string::npos);
+}
+
+TEST_F(EditCliTest, UndoRedoAndTheLogWorkAcrossSeparateRuns) {
+    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "move-event", "--bundle", "msajc003", "--level", "Tone",
+                      "--item", "181", "--to-sample", "8400"}).exitCode, 0);
+    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "set-label", "--bundle", "msajc003", "--level", "Tone",
+                      "--item", "181", "L*"}).exitCode, 0);
+    EXPECT_NE(queryCsv("Tone == L*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
+
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
+    const auto log = runCli({"edit", corpus, "log", "--format", "json"});
+    ASSERT_EQ(log.exitCode, 0) << log.err;
+    const auto entries = nlohmann::json::parse(log.out);
+    ASSERT_EQ(entries.size(), 2u);
+    EXPECT_EQ(entries[0]["operation"], "move-event");
+    EXPECT_EQ(entries[0]["user"], "jh");
+    EXPECT_EQ(entries[0]["bundle"], "0000/msajc003");
+    EXPECT_EQ(entries[1]["state"], "undone");
+    EXPECT_EQ(entries[1]["after"][0]["labels"]["Tone"], "L*");
+
+    ASSERT_EQ(runCli({"edit", corpus, "redo"}).exitCode, 0);
+    EXPECT_NE(queryCsv("Tone == L*").find(",EVENT,8400,8400,20000"), std::string::npos);
+    EXPECT_EQ(runCli({"edit", corpus, "redo"}).exitCode, 1);
+}
+
+TEST_F(EditCliTest, SplitThenMergeGivesBackTheSegmentWithTheJoinedLabel) {
+    const auto split = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
+                               "--to-sample", "4000", "zz"});
+    ASSERT_EQ(split.exitCode, 0) << split.err;
+    EXPECT_NE(queryCsv("Phonetic == V").find(",SEGMENT,3749,3999,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Phonetic == zz").find(",SEGMENT,4000,5138,20000"), std::string::npos);
+    const auto merge = runCli({"edit", corpus, "merge", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147"});
+    ASSERT_EQ(merge.exitCode, 0) << merge.err;
+    EXPECT_NE(queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3749,5138,20000"), std::string::npos);
+    EXPECT_EQ(queryCsv("Phonetic == zz").find("SEGMENT"), std::string::npos);
+}
+
+TEST_F(EditCliTest, AddedAndDeletedEventsAreUndoneInTurn) {
+    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level", "Tone", "--to-sample",
+                             "9000", "!H"});
+    ASSERT_EQ(add.exitCode, 0) << add.err;
+    EXPECT_NE(queryCsv("Tone == !H").find(",EVENT,9000,9000,20000"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "delete-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181"})
+                  .exitCode, 0);
+    EXPECT_EQ(queryCsv("Tone == H*").find(",181,181,"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8382,8382,20000"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    EXPECT_EQ(queryCsv("Tone == !H").find("EVENT"), std::string::npos);
+}
+
+TEST_F(EditCliTest, ASplitTooCloseToTheSegmentsStartIsRefused) {
+    const auto r = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
+                           "--to-sample", "3750", "@"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("shorter than 2 samples"), std::string::npos) << r.err;
+}
+
+TEST_F(EditCliTest, AnIllegalTimeIsRefusedBeforeTouchingTheCorpus) {
+    const auto r = runCli({"edit", corpus, "move-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181",
+                           "--to", "99"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(runCli({"edit", corpus, "log", "--format", "json"}).out, "[]\n");
+}
+
+}  // namespace
+}  // namespace prosodb
