@@ -1,9 +1,9 @@
 // db/annotation_editor.cpp: edits as before/after item states, replayed and written whole.
 #include "db/annotation_editor.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "db/corpus.h"
@@ -33,16 +33,23 @@ std::string bundleName(Corpus& corpus, RowId bundleId) {
     return fmt::format("{}/{}", b.sessionName, b.name);
 }
 
-std::string itemWhere(Corpus& corpus, RowId bundleId, const std::string& level, std::int64_t localId) {
+std::string itemWhere(Corpus& corpus,
+                      RowId bundleId,
+                      const std::string& level,
+                      std::int64_t localId) {
     return fmt::format("{}: {} item {}", bundleName(corpus, bundleId), level, localId);
 }
 
-schema::Item* findItem(schema::Annotation& a, const std::string& level, std::int64_t localId,
+schema::Item* findItem(schema::Annotation& a,
+                       const std::string& level,
+                       std::int64_t localId,
                        const std::string& where) {
-    auto it = std::find_if(a.items.begin(), a.items.end(),
-                           [&](const schema::Item& i) { return i.level == level && i.localId == localId; });
+    auto it = std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) {
+        return i.level == level && i.localId == localId;
+    });
     if (it == a.items.end()) {
-        throw Error(ErrorKind::kNotFound, where, fmt::format("no item {} on level {}", localId, level));
+        throw Error(ErrorKind::kNotFound, where,
+                    fmt::format("no item {} on level {}", localId, level));
     }
     return &*it;
 }
@@ -58,31 +65,39 @@ std::vector<schema::Item*> levelItems(schema::Annotation& a, const std::string& 
 }
 
 // The level's definition, refused unless it has the given type (what `edit` says it needs).
-schema::LevelDef levelOfType(Corpus& corpus, const std::string& level, schema::LevelType type,
-                             const std::string& edit, const std::string& where) {
+schema::LevelDef levelOfType(Corpus& corpus,
+                             const std::string& level,
+                             schema::LevelType type,
+                             const std::string& edit,
+                             const std::string& where) {
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     const schema::LevelDef* found = def.findLevel(level);
     if (!found) throw Error(ErrorKind::kNotFound, where, fmt::format("no level {}", level));
     if (found->type != type) {
         throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("{} only on {} levels; {} is {}", edit, schema::levelTypeName(type), level,
-                                schema::levelTypeName(found->type)));
+                    fmt::format("{} only on {} levels; {} is {}", edit, schema::levelTypeName(type),
+                                level, schema::levelTypeName(found->type)));
     }
     return *found;
 }
 
 const schema::Item* itemById(const schema::Annotation& a, std::int64_t localId) {
-    auto it = std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) { return i.localId == localId; });
+    auto it = std::find_if(a.items.begin(), a.items.end(),
+                           [&](const schema::Item& i) { return i.localId == localId; });
     return it == a.items.end() ? nullptr : &*it;
 }
 
 // The items on `relative` linked to `localId`: its parents (up) or children (down).
-std::vector<std::int64_t> linked(const schema::Annotation& a, std::int64_t localId, const std::string& relative, bool up) {
+std::vector<std::int64_t> linked(const schema::Annotation& a,
+                                 std::int64_t localId,
+                                 const std::string& relative,
+                                 bool up) {
     std::vector<std::int64_t> out;
     for (const schema::Link& l : a.links) {
         if ((up ? l.toId : l.fromId) != localId) continue;
         const std::int64_t other = up ? l.fromId : l.toId;
-        if (const schema::Item* i = itemById(a, other); i && i->level == relative) out.push_back(other);
+        if (const schema::Item* i = itemById(a, other); i && i->level == relative)
+            out.push_back(other);
     }
     return out;
 }
@@ -93,7 +108,11 @@ std::int64_t nextLocalId(const schema::Annotation& a) {
     return id + 1;
 }
 
-void relink(schema::Annotation& a, std::int64_t from, std::int64_t to, std::int64_t newFrom, std::int64_t newTo) {
+void relink(schema::Annotation& a,
+            std::int64_t from,
+            std::int64_t to,
+            std::int64_t newFrom,
+            std::int64_t newTo) {
     for (schema::Link& l : a.links) {
         if (l.fromId == from && l.toId == to) {
             l.fromId = newFrom;
@@ -104,13 +123,16 @@ void relink(schema::Annotation& a, std::int64_t from, std::int64_t to, std::int6
 
 // The first and last sample an item spans, if it has a time.
 std::optional<std::pair<std::int64_t, std::int64_t>> spanOf(const schema::Item& i) {
-    if (i.sampleStart && i.sampleDur) return std::pair(*i.sampleStart, *i.sampleStart + *i.sampleDur);
+    if (i.sampleStart && i.sampleDur)
+        return std::pair(*i.sampleStart, *i.sampleStart + *i.sampleDur);
     if (i.samplePoint) return std::pair(*i.samplePoint, *i.samplePoint);
     if (i.derivedStart && i.derivedEnd) return std::pair(*i.derivedStart, *i.derivedEnd);
     return std::nullopt;
 }
 
-json statesOf(const schema::Annotation& a, const std::vector<const schema::Item*>& items, bool withLinks) {
+json statesOf(const schema::Annotation& a,
+              const std::vector<const schema::Item*>& items,
+              bool withLinks) {
     json out = json::array();
     for (const auto* i : items) out.push_back(itemState(a, *i, withLinks));
     return out;
@@ -118,26 +140,39 @@ json statesOf(const schema::Annotation& a, const std::vector<const schema::Item*
 
 }  // namespace
 
-AnnotationEditor::AnnotationEditor(Corpus& corpus, std::string user) : m_corpus(corpus), m_user(std::move(user)) {
-    if (m_user.empty()) throw Error(ErrorKind::kInvalidArgument, "edit", "an edit needs a user name");
+AnnotationEditor::AnnotationEditor(Corpus& corpus, std::string user)
+    : m_corpus(corpus), m_user(std::move(user)) {
+    if (m_user.empty())
+        throw Error(ErrorKind::kInvalidArgument, "edit", "an edit needs a user name");
 }
 
-RowId AnnotationEditor::moveBoundary(RowId bundleId, const std::string& level, std::int64_t localId,
-                                     BoundarySide side, std::int64_t sample) {
+RowId AnnotationEditor::moveBoundary(RowId bundleId,
+                                     const std::string& level,
+                                     std::int64_t localId,
+                                     BoundarySide side,
+                                     std::int64_t sample) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     levelOfType(m_corpus, level, schema::LevelType::kSegment, "boundaries move", where);
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     std::vector<schema::Item*> items = levelItems(a, level);
-    auto it = std::find_if(items.begin(), items.end(), [&](auto* i) { return i->localId == localId; });
-    if (it == items.end()) throw Error(ErrorKind::kNotFound, where, fmt::format("no item {} on level {}", localId, level));
-    schema::Item* left = side == BoundarySide::kEnd ? *it : (it == items.begin() ? nullptr : *(it - 1));
-    schema::Item* right = side == BoundarySide::kStart ? *it : (it + 1 == items.end() ? nullptr : *(it + 1));
-    const std::int64_t oldBoundary = side == BoundarySide::kEnd ? *left->sampleStart + *left->sampleDur + 1
-                                                                : *right->sampleStart;
+    auto it =
+        std::find_if(items.begin(), items.end(), [&](auto* i) { return i->localId == localId; });
+    if (it == items.end())
+        throw Error(ErrorKind::kNotFound, where,
+                    fmt::format("no item {} on level {}", localId, level));
+    schema::Item* left =
+        side == BoundarySide::kEnd ? *it : (it == items.begin() ? nullptr : *(it - 1));
+    schema::Item* right =
+        side == BoundarySide::kStart ? *it : (it + 1 == items.end() ? nullptr : *(it + 1));
+    const std::int64_t oldBoundary = side == BoundarySide::kEnd
+                                         ? *left->sampleStart + *left->sampleDur + 1
+                                         : *right->sampleStart;
     // A neighbour moves along only when the two share the boundary.
     if (side == BoundarySide::kEnd && right && *right->sampleStart != oldBoundary) right = nullptr;
-    if (side == BoundarySide::kStart && left && *left->sampleStart + *left->sampleDur + 1 != oldBoundary) left = nullptr;
+    if (side == BoundarySide::kStart && left &&
+        *left->sampleStart + *left->sampleDur + 1 != oldBoundary)
+        left = nullptr;
 
     std::vector<const schema::Item*> touched;
     if (left) touched.push_back(left);
@@ -146,30 +181,37 @@ RowId AnnotationEditor::moveBoundary(RowId bundleId, const std::string& level, s
     if (left) {
         const std::int64_t dur = sample - 1 - *left->sampleStart;
         if (dur < kMinSampleDur) {
-            throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("a boundary at sample {} would cross or empty item {} (it starts at sample {}; "
-                                    "a segment keeps at least {} samples)",
-                                    sample, left->localId, *left->sampleStart, kMinSampleDur + 1));
+            throw Error(
+                ErrorKind::kInvalidArgument, where,
+                fmt::format(
+                    "a boundary at sample {} would cross or empty item {} (it starts at sample {}; "
+                    "a segment keeps at least {} samples)",
+                    sample, left->localId, *left->sampleStart, kMinSampleDur + 1));
         }
         left->sampleDur = dur;
     }
     if (right) {
         const std::int64_t end = *right->sampleStart + *right->sampleDur;
         if (end - sample < kMinSampleDur) {
-            throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("a boundary at sample {} would cross or empty item {} (it ends at sample {}; "
-                                    "a segment keeps at least {} samples)",
-                                    sample, right->localId, end, kMinSampleDur + 1));
+            throw Error(
+                ErrorKind::kInvalidArgument, where,
+                fmt::format(
+                    "a boundary at sample {} would cross or empty item {} (it ends at sample {}; "
+                    "a segment keeps at least {} samples)",
+                    sample, right->localId, end, kMinSampleDur + 1));
         }
         right->sampleStart = sample;
         right->sampleDur = end - sample;
     }
-    const RowId id = apply(bundleId, "move-boundary", before.dump(), statesOf(a, touched, false).dump(), where);
+    const RowId id =
+        apply(bundleId, "move-boundary", before.dump(), statesOf(a, touched, false).dump(), where);
     t.commit();
     return id;
 }
 
-RowId AnnotationEditor::moveEvent(RowId bundleId, const std::string& level, std::int64_t localId,
+RowId AnnotationEditor::moveEvent(RowId bundleId,
+                                  const std::string& level,
+                                  std::int64_t localId,
                                   std::int64_t samplePoint) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     levelOfType(m_corpus, level, schema::LevelType::kEvent, "events move", where);
@@ -178,38 +220,49 @@ RowId AnnotationEditor::moveEvent(RowId bundleId, const std::string& level, std:
     schema::Item* item = findItem(a, level, localId, where);
     const json before = statesOf(a, {item}, false);
     item->samplePoint = samplePoint;
-    const RowId id = apply(bundleId, "move-event", before.dump(), statesOf(a, {item}, false).dump(), where);
+    const RowId id =
+        apply(bundleId, "move-event", before.dump(), statesOf(a, {item}, false).dump(), where);
     t.commit();
     return id;
 }
 
-RowId AnnotationEditor::setLabel(RowId bundleId, const std::string& level, std::int64_t localId,
-                                 const std::string& attribute, const std::string& value) {
+RowId AnnotationEditor::setLabel(RowId bundleId,
+                                 const std::string& level,
+                                 std::int64_t localId,
+                                 const std::string& attribute,
+                                 const std::string& value) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
     const schema::LevelDef* levelDef = def.findLevel(level);
     if (!levelDef) throw Error(ErrorKind::kNotFound, where, fmt::format("no level {}", level));
     const std::string name = attribute.empty() ? level : attribute;
-    if (std::none_of(levelDef->attributes.begin(), levelDef->attributes.end(), [&](const auto& x) { return x.name == name; })) {
-        throw Error(ErrorKind::kNotFound, where, fmt::format("level {} has no attribute {}", level, name));
+    if (std::none_of(levelDef->attributes.begin(), levelDef->attributes.end(),
+                     [&](const auto& x) { return x.name == name; })) {
+        throw Error(ErrorKind::kNotFound, where,
+                    fmt::format("level {} has no attribute {}", level, name));
     }
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     schema::Item* item = findItem(a, level, localId, where);
     const json before = statesOf(a, {item}, false);
-    auto label = std::find_if(item->labels.begin(), item->labels.end(), [&](const auto& l) { return l.attribute == name; });
+    auto label = std::find_if(item->labels.begin(), item->labels.end(),
+                              [&](const auto& l) { return l.attribute == name; });
     if (label == item->labels.end()) {
         item->labels.push_back({name, value});
     } else {
         label->value = value;
     }
-    const RowId id = apply(bundleId, "set-label", before.dump(), statesOf(a, {item}, false).dump(), where);
+    const RowId id =
+        apply(bundleId, "set-label", before.dump(), statesOf(a, {item}, false).dump(), where);
     t.commit();
     return id;
 }
 
-NewItem AnnotationEditor::splitSegment(RowId bundleId, const std::string& level, std::int64_t localId,
-                                       std::int64_t sample, const std::string& label) {
+NewItem AnnotationEditor::splitSegment(RowId bundleId,
+                                       const std::string& level,
+                                       std::int64_t localId,
+                                       std::int64_t sample,
+                                       const std::string& label) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     levelOfType(m_corpus, level, schema::LevelType::kSegment, "segments split", where);
     const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
@@ -219,10 +272,12 @@ NewItem AnnotationEditor::splitSegment(RowId bundleId, const std::string& level,
     const std::int64_t start = *item->sampleStart;
     const std::int64_t end = start + *item->sampleDur;
     if (sample - 1 - start < kMinSampleDur || end - sample < kMinSampleDur) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("a split at sample {} would leave a part shorter than {} samples (the item spans "
-                                "samples {} to {})",
-                                sample, kMinSampleDur + 1, start, end));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format(
+                "a split at sample {} would leave a part shorter than {} samples (the item spans "
+                "samples {} to {})",
+                sample, kMinSampleDur + 1, start, end));
     }
     schema::Item added;
     added.localId = nextLocalId(a);
@@ -236,10 +291,12 @@ NewItem AnnotationEditor::splitSegment(RowId bundleId, const std::string& level,
         if (link.subLevel == level) {
             for (std::int64_t parent : linked(a, localId, link.superLevel, true)) {
                 if (link.type == schema::LinkType::kOneToOne) {
-                    throw Error(ErrorKind::kInvalidArgument, where,
-                                fmt::format("{} is linked ONE_TO_ONE below {}: a split would give {} item {} a "
-                                            "second child",
-                                            level, link.superLevel, link.superLevel, parent));
+                    throw Error(
+                        ErrorKind::kInvalidArgument, where,
+                        fmt::format(
+                            "{} is linked ONE_TO_ONE below {}: a split would give {} item {} a "
+                            "second child",
+                            level, link.superLevel, link.superLevel, parent));
                 }
                 a.links.push_back({parent, added.localId, ""});
             }
@@ -252,13 +309,16 @@ NewItem AnnotationEditor::splitSegment(RowId bundleId, const std::string& level,
         }
     }
     a.items.push_back(added);
-    const json after = json::array({itemState(a, *findItem(a, level, localId, where), true), itemState(a, a.items.back(), true)});
+    const json after = json::array({itemState(a, *findItem(a, level, localId, where), true),
+                                    itemState(a, a.items.back(), true)});
     const RowId id = apply(bundleId, "split", before.dump(), after.dump(), where);
     t.commit();
     return {id, added.localId};
 }
 
-RowId AnnotationEditor::mergeSegments(RowId bundleId, const std::string& level, std::int64_t localId,
+RowId AnnotationEditor::mergeSegments(RowId bundleId,
+                                      const std::string& level,
+                                      std::int64_t localId,
                                       const std::optional<std::string>& label) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     levelOfType(m_corpus, level, schema::LevelType::kSegment, "segments merge", where);
@@ -266,16 +326,21 @@ RowId AnnotationEditor::mergeSegments(RowId bundleId, const std::string& level, 
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     std::vector<schema::Item*> items = levelItems(a, level);
-    auto it = std::find_if(items.begin(), items.end(), [&](auto* i) { return i->localId == localId; });
-    if (it == items.end()) throw Error(ErrorKind::kNotFound, where, fmt::format("no item {} on level {}", localId, level));
+    auto it =
+        std::find_if(items.begin(), items.end(), [&](auto* i) { return i->localId == localId; });
+    if (it == items.end())
+        throw Error(ErrorKind::kNotFound, where,
+                    fmt::format("no item {} on level {}", localId, level));
     schema::Item* left = *it;
     schema::Item* right = it + 1 == items.end() ? nullptr : *(it + 1);
     const std::int64_t leftEnd = *left->sampleStart + *left->sampleDur;
     if (!right || *right->sampleStart != leftEnd + 1) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("no segment follows item {} without a gap (it ends at sample {}), so there is no "
-                                "boundary to delete",
-                                localId, leftEnd));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format(
+                "no segment follows item {} without a gap (it ends at sample {}), so there is no "
+                "boundary to delete",
+                localId, leftEnd));
     }
     const json before = statesOf(a, {left, right}, true);
     const std::int64_t rightId = right->localId;
@@ -285,39 +350,48 @@ RowId AnnotationEditor::mergeSegments(RowId bundleId, const std::string& level, 
             for (std::int64_t parent : linked(a, rightId, link.superLevel, true)) {
                 if (std::find(mine.begin(), mine.end(), parent) != mine.end()) continue;
                 if (link.type != schema::LinkType::kManyToMany && !mine.empty()) {
-                    throw Error(ErrorKind::kInvalidArgument, where,
-                                fmt::format("item {} belongs to {} item {} and item {} to {} item {}; a {} link allows "
-                                            "one parent",
-                                            localId, link.superLevel, mine.front(), rightId, link.superLevel, parent,
-                                            schema::linkTypeName(link.type)));
+                    throw Error(
+                        ErrorKind::kInvalidArgument, where,
+                        fmt::format("item {} belongs to {} item {} and item {} to {} item {}; a {} "
+                                    "link allows "
+                                    "one parent",
+                                    localId, link.superLevel, mine.front(), rightId,
+                                    link.superLevel, parent, schema::linkTypeName(link.type)));
                 }
                 a.links.push_back({parent, localId, ""});
             }
         }
         if (link.superLevel == level) {
-            for (std::int64_t child : linked(a, rightId, link.subLevel, false)) a.links.push_back({localId, child, ""});
+            for (std::int64_t child : linked(a, rightId, link.subLevel, false))
+                a.links.push_back({localId, child, ""});
         }
     }
     const std::string* leftLabel = left->label(level);
     const std::string* rightLabel = right->label(level);
-    const std::string merged = label ? *label : (leftLabel ? *leftLabel : "") + (rightLabel ? *rightLabel : "");
+    const std::string merged =
+        label ? *label : (leftLabel ? *leftLabel : "") + (rightLabel ? *rightLabel : "");
     left->sampleDur = *right->sampleStart + *right->sampleDur - *left->sampleStart;
-    auto own = std::find_if(left->labels.begin(), left->labels.end(), [&](const auto& l) { return l.attribute == level; });
+    auto own = std::find_if(left->labels.begin(), left->labels.end(),
+                            [&](const auto& l) { return l.attribute == level; });
     if (own == left->labels.end()) {
         left->labels.push_back({level, merged});
     } else {
         own->value = merged;
     }
-    std::erase_if(a.links, [&](const schema::Link& l) { return l.fromId == rightId || l.toId == rightId; });
+    std::erase_if(a.links,
+                  [&](const schema::Link& l) { return l.fromId == rightId || l.toId == rightId; });
     const json after = json::array({itemState(a, *left, true), absentState(level, rightId)});
     const RowId id = apply(bundleId, "merge", before.dump(), after.dump(), where);
     t.commit();
     return id;
 }
 
-NewItem AnnotationEditor::addEvent(RowId bundleId, const std::string& level, std::int64_t samplePoint,
+NewItem AnnotationEditor::addEvent(RowId bundleId,
+                                   const std::string& level,
+                                   std::int64_t samplePoint,
                                    const std::string& label) {
-    const std::string where = fmt::format("{}: {} at sample {}", bundleName(m_corpus, bundleId), level, samplePoint);
+    const std::string where =
+        fmt::format("{}: {} at sample {}", bundleName(m_corpus, bundleId), level, samplePoint);
     levelOfType(m_corpus, level, schema::LevelType::kEvent, "events are added", where);
     const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
     Transaction t = m_corpus.transaction();
@@ -332,7 +406,8 @@ NewItem AnnotationEditor::addEvent(RowId bundleId, const std::string& level, std
         if (link.subLevel != level) continue;
         auto parent = std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) {
             const auto span = spanOf(i);
-            return i.level == link.superLevel && span && span->first <= samplePoint && samplePoint <= span->second;
+            return i.level == link.superLevel && span && span->first <= samplePoint &&
+                   samplePoint <= span->second;
         });
         if (parent != a.items.end()) a.links.push_back({parent->localId, added.localId, ""});
     }
@@ -343,16 +418,20 @@ NewItem AnnotationEditor::addEvent(RowId bundleId, const std::string& level, std
     return {id, added.localId};
 }
 
-RowId AnnotationEditor::deleteEvent(RowId bundleId, const std::string& level, std::int64_t localId) {
+RowId AnnotationEditor::deleteEvent(RowId bundleId,
+                                    const std::string& level,
+                                    std::int64_t localId) {
     const std::string where = itemWhere(m_corpus, bundleId, level, localId);
     levelOfType(m_corpus, level, schema::LevelType::kEvent, "events are deleted", where);
     Transaction t = m_corpus.transaction();
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     const schema::Item* item = findItem(a, level, localId, where);
-    const auto children = std::count_if(a.links.begin(), a.links.end(), [&](const auto& l) { return l.fromId == localId; });
+    const auto children = std::count_if(a.links.begin(), a.links.end(),
+                                        [&](const auto& l) { return l.fromId == localId; });
     if (children > 0) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("the event dominates {} item(s); deleting it would orphan them", children));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format("the event dominates {} item(s); deleting it would orphan them", children));
     }
     const json before = statesOf(a, {item}, true);
     const json after = json::array({absentState(level, localId)});
@@ -389,7 +468,9 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
     return out;
 }
 
-void AnnotationEditor::replay(RowId bundleId, const std::string& expected, const std::string& target,
+void AnnotationEditor::replay(RowId bundleId,
+                              const std::string& expected,
+                              const std::string& target,
                               const std::string& where) {
     schema::Annotation a = m_corpus.hierarchy().readAnnotation(bundleId);
     const json from = json::parse(expected);
@@ -415,8 +496,11 @@ void AnnotationEditor::replay(RowId bundleId, const std::string& expected, const
     }
 }
 
-RowId AnnotationEditor::apply(RowId bundleId, const std::string& operation, const std::string& before,
-                              const std::string& after, const std::string& where) {
+RowId AnnotationEditor::apply(RowId bundleId,
+                              const std::string& operation,
+                              const std::string& before,
+                              const std::string& after,
+                              const std::string& where) {
     replay(bundleId, before, after, where);
     m_corpus.editLog().discardUndone();
     schema::EditRecord r;

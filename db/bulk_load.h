@@ -1,4 +1,5 @@
-// db/bulk_load.h: the one transaction of a large import, with foreign-key checks and secondary indexes deferred.
+// db/bulk_load.h: the one transaction of a large import, with foreign-key checks and secondary
+// indexes deferred.
 #pragma once
 
 #include <string>

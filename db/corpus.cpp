@@ -57,10 +57,12 @@ namespace {
 
 // WAL with synchronous NORMAL cannot corrupt the file; a power cut may lose only the last
 // commits. The page cache (64 MiB) keeps large imports off the disk until commit.
-constexpr const char* kConnectionPragmas = "PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;";
+constexpr const char* kConnectionPragmas =
+    "PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;";
 
 // 16 KiB pages instead of SQLite's 4 KiB: the item table's b-tree is one level shallower, and a
-// query's seeks by item id (one per hit) were a quarter of a label query's time (docs/benchmarks.md).
+// query's seeks by item id (one per hit) were a quarter of a label query's time
+// (docs/benchmarks.md).
 constexpr int kPageSize = 16384;
 
 std::string newUuid() {
@@ -99,7 +101,8 @@ int checkIdentity(internal::Database& db, const std::string& where) {
         applicationId = pragmaValue(db, "application_id");
     } catch (const Error& e) {
         if (e.kind() == ErrorKind::kCorrupt) {
-            throw Error(ErrorKind::kCorrupt, where, "not a prosodb corpus: not an SQLite database, or damaged");
+            throw Error(ErrorKind::kCorrupt, where,
+                        "not a prosodb corpus: not an SQLite database, or damaged");
         }
         throw;
     }
@@ -160,7 +163,8 @@ Corpus Corpus::open(const fs::path& path, OpenMode mode) {
     const std::string where = "corpus " + path.string();
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(ErrorKind::kNotFound, where, "no such file");
-    if (fs::is_directory(path, ec)) throw Error(ErrorKind::kIo, where, "is a folder, not a corpus file");
+    if (fs::is_directory(path, ec))
+        throw Error(ErrorKind::kIo, where, "is a folder, not a corpus file");
     const int flags = mode == OpenMode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
     auto impl = std::make_unique<Impl>(path, flags);
     internal::Database& db = impl->db;
@@ -183,11 +187,14 @@ Corpus Corpus::open(const fs::path& path, OpenMode mode) {
                                 version, schema::currentSchemaVersion()));
     }
     Corpus corpus(std::move(impl));
-    if (corpus.meta().uuid.empty()) throw Error(ErrorKind::kCorrupt, where, "corpus_meta has no uuid");
+    if (corpus.meta().uuid.empty())
+        throw Error(ErrorKind::kCorrupt, where, "corpus_meta has no uuid");
     return corpus;
 }
 
-const fs::path& Corpus::path() const { return m_impl->path; }
+const fs::path& Corpus::path() const {
+    return m_impl->path;
+}
 
 fs::path Corpus::mediaRoot() const {
     const fs::path parent = fs::absolute(m_impl->path).parent_path();
@@ -208,16 +215,36 @@ CorpusMeta Corpus::meta() const {
     return meta;
 }
 
-SessionStore& Corpus::sessions() { return m_impl->sessions; }
-HierarchyStore& Corpus::hierarchy() { return m_impl->hierarchy; }
-TrackStore& Corpus::tracks() { return m_impl->tracks; }
-TakeStore& Corpus::takes() { return m_impl->takes; }
-RigStore& Corpus::rigs() { return m_impl->rigs; }
-FitStore& Corpus::fits() { return m_impl->fits; }
-EditLog& Corpus::editLog() { return m_impl->editLog; }
-CorpusChecker& Corpus::checker() { return m_impl->checker; }
+SessionStore& Corpus::sessions() {
+    return m_impl->sessions;
+}
+HierarchyStore& Corpus::hierarchy() {
+    return m_impl->hierarchy;
+}
+TrackStore& Corpus::tracks() {
+    return m_impl->tracks;
+}
+TakeStore& Corpus::takes() {
+    return m_impl->takes;
+}
+RigStore& Corpus::rigs() {
+    return m_impl->rigs;
+}
+FitStore& Corpus::fits() {
+    return m_impl->fits;
+}
+EditLog& Corpus::editLog() {
+    return m_impl->editLog;
+}
+CorpusChecker& Corpus::checker() {
+    return m_impl->checker;
+}
 
-Transaction Corpus::transaction() { return Transaction(m_impl->db); }
-BulkLoad Corpus::bulkLoad() { return BulkLoad(m_impl->db); }
+Transaction Corpus::transaction() {
+    return Transaction(m_impl->db);
+}
+BulkLoad Corpus::bulkLoad() {
+    return BulkLoad(m_impl->db);
+}
 
 }  // namespace prosodb::db

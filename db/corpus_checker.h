@@ -25,7 +25,8 @@ struct CheckProblem {
 // Reached through Corpus::checker(). Reads only; repair() writes in one transaction.
 class CorpusChecker {
 public:
-    CorpusChecker(internal::Database& db, HierarchyStore& hierarchy) : m_db(db), m_hierarchy(hierarchy) {}
+    CorpusChecker(internal::Database& db, HierarchyStore& hierarchy)
+        : m_db(db), m_hierarchy(hierarchy) {}
 
     // SQLite's integrity and foreign-key checks, the schema version, links against the link
     // definitions (levels, ONE_TO_MANY and ONE_TO_ONE), segments that overlap, lie outside

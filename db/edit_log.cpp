@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-
 #include <nlohmann/json.hpp>
 
 #include "db/internal/sqlite.h"
@@ -21,7 +20,8 @@ namespace {
 using nlohmann::json;
 
 std::string logItemName(const json& state) {
-    return fmt::format("{} {}", state.value("level", std::string("?")), state.value("id", std::int64_t{0}));
+    return fmt::format("{} {}", state.value("level", std::string("?")),
+                       state.value("id", std::int64_t{0}));
 }
 
 // The state's member `key`, or null when it has none.
@@ -44,16 +44,19 @@ std::string labelText(const json& state) {
 // What changed between two states of one item.
 std::string describeItem(const json& before, const json& after) {
     if (before.value("absent", false)) {
-        const std::string at = after.contains("point") ? fmt::format("at {}", after["point"].get<std::int64_t>())
-                                                       : fmt::format("at {}+{}", after.value("start", std::int64_t{0}),
-                                                                     after.value("dur", std::int64_t{0}));
+        const std::string at = after.contains("point")
+                                   ? fmt::format("at {}", after["point"].get<std::int64_t>())
+                                   : fmt::format("at {}+{}", after.value("start", std::int64_t{0}),
+                                                 after.value("dur", std::int64_t{0}));
         return fmt::format("added {} {} {}", logItemName(after), at, labelText(after));
     }
-    if (after.value("absent", false)) return fmt::format("deleted {} {}", logItemName(before), labelText(before));
+    if (after.value("absent", false))
+        return fmt::format("deleted {} {}", logItemName(before), labelText(before));
     std::vector<std::string> changes;
     for (const char* key : {"start", "dur", "point"}) {
         if (before.contains(key) && after.contains(key) && before[key] != after[key]) {
-            changes.push_back(fmt::format("{} {} -> {}", key, before[key].get<std::int64_t>(), after[key].get<std::int64_t>()));
+            changes.push_back(fmt::format("{} {} -> {}", key, before[key].get<std::int64_t>(),
+                                          after[key].get<std::int64_t>()));
         }
     }
     if (member(before, "labels") != member(after, "labels")) {
@@ -69,21 +72,25 @@ std::string describeItem(const json& before, const json& after) {
 std::string describeEdit(const schema::EditRecord& record) {
     const json before = json::parse(record.before, nullptr, false);
     const json after = json::parse(record.after, nullptr, false);
-    if (!before.is_array() || !after.is_array() || before.size() != after.size()) return record.operation;
+    if (!before.is_array() || !after.is_array() || before.size() != after.size())
+        return record.operation;
     std::vector<std::string> parts;
     for (std::size_t i = 0; i < before.size(); ++i) {
-        if (std::string part = describeItem(before[i], after[i]); !part.empty()) parts.push_back(std::move(part));
+        if (std::string part = describeItem(before[i], after[i]); !part.empty())
+            parts.push_back(std::move(part));
     }
     return parts.empty() ? record.operation : fmt::format("{}", fmt::join(parts, "; "));
 }
 
 RowId EditLog::append(const schema::EditRecord& r) {
     if (r.operation.empty() || r.user.empty()) {
-        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "an edit needs an operation and a user");
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(),
+                    "an edit needs an operation and a user");
     }
-    Statement insert(m_db,
-                     "INSERT INTO edit_log (time, user, bundle_id, operation, before, after, undone) "
-                     "VALUES (?, ?, ?, ?, ?, ?, ?)");
+    Statement insert(
+        m_db,
+        "INSERT INTO edit_log (time, user, bundle_id, operation, before, after, undone) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, internal::nowUtc())
         .bind(2, r.user)
         .bind(3, r.bundleId)
@@ -97,10 +104,12 @@ RowId EditLog::append(const schema::EditRecord& r) {
 
 namespace {
 
-constexpr const char* kEntryColumns = "SELECT id, time, user, bundle_id, operation, before, after, undone FROM edit_log ";
+constexpr const char* kEntryColumns =
+    "SELECT id, time, user, bundle_id, operation, before, after, undone FROM edit_log ";
 
 schema::EditRecord readEntry(const Statement& q) {
-    return {q.int64(0), q.text(1), q.text(2), q.optInt64(3), q.text(4), q.text(5), q.text(6), q.int64(7) != 0};
+    return {q.int64(0), q.text(1), q.text(2), q.optInt64(3),
+            q.text(4),  q.text(5), q.text(6), q.int64(7) != 0};
 }
 
 std::optional<schema::EditRecord> firstEntry(internal::Database& db, const std::string& condition) {
@@ -119,9 +128,11 @@ std::optional<schema::EditRecord> EditLog::oldestUndone() const {
     return firstEntry(m_db, "WHERE undone = 1 ORDER BY id");
 }
 
-std::vector<schema::EditRecord> EditLog::entries(std::optional<RowId> bundleId, std::size_t limit) const {
-    Statement q(m_db, std::string("SELECT * FROM (") + kEntryColumns +
-                          "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY id DESC LIMIT ?2) ORDER BY id");
+std::vector<schema::EditRecord> EditLog::entries(std::optional<RowId> bundleId,
+                                                 std::size_t limit) const {
+    Statement q(m_db,
+                std::string("SELECT * FROM (") + kEntryColumns +
+                    "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY id DESC LIMIT ?2) ORDER BY id");
     q.bind(1, bundleId).bind(2, static_cast<std::int64_t>(limit));
     std::vector<schema::EditRecord> out;
     while (q.step()) out.push_back(readEntry(q));
@@ -136,6 +147,8 @@ void EditLog::setUndone(RowId id, bool undone) {
     }
 }
 
-void EditLog::discardUndone() { m_db.exec("DELETE FROM edit_log WHERE undone = 1"); }
+void EditLog::discardUndone() {
+    m_db.exec("DELETE FROM edit_log WHERE undone = 1");
+}
 
 }  // namespace prosodb::db

@@ -19,13 +19,15 @@ void checkFitShape(const schema::Fit& f, const std::string& where, ErrorKind kin
     const auto frames = static_cast<std::size_t>(f.frames);
     auto require = [&](std::size_t actual, std::size_t expected, const char* what) {
         if (actual != expected) {
-            throw Error(kind, where, fmt::format("{} holds {} values where {} frames need {}", what,
-                                                 actual, f.frames, expected));
+            throw Error(kind, where,
+                        fmt::format("{} holds {} values where {} frames need {}", what, actual,
+                                    f.frames, expected));
         }
     };
     if (f.parameters < 1 || f.stages < 1 || f.frames < 0) {
-        throw Error(kind, where, fmt::format("{} frames, {} parameters and {} stages is not a shape",
-                                             f.frames, f.parameters, f.stages));
+        throw Error(kind, where,
+                    fmt::format("{} frames, {} parameters and {} stages is not a shape", f.frames,
+                                f.parameters, f.stages));
     }
     require(f.values.size(), frames * static_cast<std::size_t>(f.parameters), "parameters");
     require(f.errors.size(), frames * static_cast<std::size_t>(f.stages), "errors");
@@ -46,10 +48,11 @@ RowId FitStore::add(const schema::Fit& f) {
     if (!rig.bind(1, f.rigId).step()) {
         throw Error(ErrorKind::kNotFound, where, fmt::format("no rig with id {}", f.rigId));
     }
-    Statement insert(m_db,
-                     "INSERT INTO fit (take_id, rig_id, method, settings, frames, parameters, stages, "
-                     "values_blob, errors_blob, outcomes, noise_floor, created) "
-                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement insert(
+        m_db,
+        "INSERT INTO fit (take_id, rig_id, method, settings, frames, parameters, stages, "
+        "values_blob, errors_blob, outcomes, noise_floor, created) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, f.takeId)
         .bind(2, f.rigId)
         .bind(3, f.method)
@@ -67,9 +70,10 @@ RowId FitStore::add(const schema::Fit& f) {
 }
 
 schema::Fit FitStore::get(RowId id) const {
-    Statement q(m_db,
-                "SELECT take_id, rig_id, method, settings, frames, parameters, stages, values_blob, "
-                "errors_blob, outcomes, noise_floor, created FROM fit WHERE id = ?");
+    Statement q(
+        m_db,
+        "SELECT take_id, rig_id, method, settings, frames, parameters, stages, values_blob, "
+        "errors_blob, outcomes, noise_floor, created FROM fit WHERE id = ?");
     if (!q.bind(1, id).step()) {
         throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no fit with id {}", id));
     }
@@ -99,7 +103,8 @@ std::vector<FitSummary> FitStore::list(std::optional<RowId> takeId) const {
     q.bind(1, takeId);
     std::vector<FitSummary> out;
     while (q.step()) {
-        FitSummary s{q.int64(0), q.int64(1), q.int64(2), q.text(3), q.int64(4), std::nullopt, q.text(6)};
+        FitSummary s{q.int64(0), q.int64(1),   q.int64(2), q.text(3),
+                     q.int64(4), std::nullopt, q.text(6)};
         if (!q.isNull(5)) s.noiseFloor = q.real(5);
         out.push_back(std::move(s));
     }

@@ -27,11 +27,13 @@ struct BundleRef {
 };
 
 BundleRef bundleRef(internal::Database& db, RowId bundleId) {
-    Statement q(db,
-                "SELECT s.name, b.name, b.samples FROM bundle b JOIN session s ON s.id = b.session_id "
-                "WHERE b.id = ?");
+    Statement q(
+        db,
+        "SELECT s.name, b.name, b.samples FROM bundle b JOIN session s ON s.id = b.session_id "
+        "WHERE b.id = ?");
     if (!q.bind(1, bundleId).step()) {
-        throw Error(ErrorKind::kNotFound, db.label(), fmt::format("no bundle with id {}", bundleId));
+        throw Error(ErrorKind::kNotFound, db.label(),
+                    fmt::format("no bundle with id {}", bundleId));
     }
     return {fmt::format("{}: bundle {}/{}", db.label(), q.text(0), q.text(1)), q.int64(2)};
 }
@@ -72,14 +74,17 @@ void attachLabels(internal::Database& db, RowId bundleId, std::vector<schema::It
 
 }  // namespace
 
-PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def, schema::Annotation annotation, std::int64_t samples,
+PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def,
+                                     schema::Annotation annotation,
+                                     std::int64_t samples,
                                      const std::string& where) {
     internal::validateAnnotation(def, annotation, samples, where);
     internal::DerivedHierarchy derived = internal::deriveHierarchy(def, annotation);
     PreparedAnnotation p;
     p.samples = samples;
     std::unordered_map<std::string_view, std::uint16_t> levelOf;
-    for (std::size_t l = 0; l < def.levels.size(); ++l) levelOf[def.levels[l].name] = static_cast<std::uint16_t>(l);
+    for (std::size_t l = 0; l < def.levels.size(); ++l)
+        levelOf[def.levels[l].name] = static_cast<std::uint16_t>(l);
     std::vector<std::int64_t> nextSeq(def.levels.size(), 0);
     std::unordered_map<std::int64_t, std::uint32_t> indexOf;
     indexOf.reserve(annotation.items.size());
@@ -102,7 +107,8 @@ PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def, schema::An
     std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::size_t>> order;
     order.reserve(annotation.links.size());
     for (std::size_t k = 0; k < annotation.links.size(); ++k) {
-        order.push_back({{indexOf.at(annotation.links[k].fromId), indexOf.at(annotation.links[k].toId)}, k});
+        order.push_back(
+            {{indexOf.at(annotation.links[k].fromId), indexOf.at(annotation.links[k].toId)}, k});
     }
     std::sort(order.begin(), order.end());
     std::vector<schema::Link> links;
@@ -124,7 +130,8 @@ struct HierarchyStore::Writer {
           clear(db, "DELETE FROM item WHERE bundle_id = ?"),
           any(db, "SELECT 1 FROM item WHERE bundle_id = ? LIMIT 1"),
           item(db,
-               "INSERT INTO item (bundle_id, level_id, local_id, seq_idx, sample_start, sample_dur, sample_point, "
+               "INSERT INTO item (bundle_id, level_id, local_id, seq_idx, sample_start, "
+               "sample_dur, sample_point, "
                "derived_start, derived_end) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
           label(db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)"),
           link(db, "INSERT INTO link (from_id, to_id, label) VALUES (?, ?, ?)"),
@@ -161,7 +168,8 @@ HierarchyStore::Writer& HierarchyStore::writer() {
 
 void HierarchyStore::writeAnnotation(RowId bundleId, const schema::Annotation& annotation) {
     const BundleRef bundle = bundleRef(m_db, bundleId);
-    writePrepared(bundleId, prepareAnnotation(cachedDefinitions(), annotation, bundle.samples, bundle.where));
+    writePrepared(bundleId,
+                  prepareAnnotation(cachedDefinitions(), annotation, bundle.samples, bundle.where));
 }
 
 void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) {
@@ -169,7 +177,8 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
     const schema::HierarchyDef& def = *m_cache;
     if (!w.bundle.bind(1, bundleId).step()) {
         w.bundle.reset();
-        throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no bundle with id {}", bundleId));
+        throw Error(ErrorKind::kNotFound, m_db.label(),
+                    fmt::format("no bundle with id {}", bundleId));
     }
     const std::int64_t samples = w.bundle.int64(0);
     w.bundle.reset();
@@ -177,14 +186,16 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
         throw Error(ErrorKind::kInvalidArgument, bundleRef(m_db, bundleId).where,
                     fmt::format("the annotation was prepared against {} than the corpus's", what));
     };
-    if (samples != p.samples) stale(fmt::format("a length of {} samples, not {},", p.samples, samples));
+    if (samples != p.samples)
+        stale(fmt::format("a length of {} samples, not {},", p.samples, samples));
 
     internal::Scope scope(m_db);
     if (m_db.bulk()) {
         // Without ON DELETE CASCADE a replaced item would leave its labels and links behind.
         if (w.any.bind(1, bundleId).step()) {
             w.any.reset();
-            throw Error(ErrorKind::kConflict, bundleRef(m_db, bundleId).where, "holds items already, which a bulk load does not replace");
+            throw Error(ErrorKind::kConflict, bundleRef(m_db, bundleId).where,
+                        "holds items already, which a bulk load does not replace");
         }
         w.any.reset();
     } else {
@@ -196,7 +207,8 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
     for (std::size_t i = 0; i < items.size(); ++i) {
         const schema::Item& item = items[i];
         const std::uint16_t level = p.levels[i];
-        if (level >= def.levels.size() || def.levels[level].name != item.level) stale("other level definitions");
+        if (level >= def.levels.size() || def.levels[level].name != item.level)
+            stale("other level definitions");
         w.item.bind(1, bundleId)
             .bind(2, w.levelIds[level])
             .bind(3, item.localId)
@@ -210,7 +222,8 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
         const auto& attributes = def.levels[level].attributes;
         for (const schema::Label& label : item.labels) {
             const std::uint16_t a = p.attributes[labelIndex++];
-            if (a >= attributes.size() || attributes[a].name != label.attribute) stale("other attribute definitions");
+            if (a >= attributes.size() || attributes[a].name != label.attribute)
+                stale("other attribute definitions");
             w.label.bind(1, rows[i]).bind(2, w.attributeIds[level][a]).bind(3, label.value).run();
         }
     }
@@ -224,11 +237,13 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
         }
         w.link.run();
     }
-    for (const auto& [ancestor, descendant] : p.dominance) w.dominance.bind(1, rows[ancestor]).bind(2, rows[descendant]).run();
+    for (const auto& [ancestor, descendant] : p.dominance)
+        w.dominance.bind(1, rows[ancestor]).bind(2, rows[descendant]).run();
     scope.commit();
 }
 
-void HierarchyStore::updateItems(RowId bundleId, const schema::Annotation& annotation,
+void HierarchyStore::updateItems(RowId bundleId,
+                                 const schema::Annotation& annotation,
                                  const std::vector<std::int64_t>& changed) {
     const BundleRef bundle = bundleRef(m_db, bundleId);
     const schema::HierarchyDef& def = cachedDefinitions();
@@ -237,38 +252,54 @@ void HierarchyStore::updateItems(RowId bundleId, const schema::Annotation& annot
 
     internal::Scope scope(m_db);
     std::unordered_map<std::string, RowId> attributeIds;  // "level\x1fattribute"
-    Statement attributes(m_db, "SELECT l.name, a.id, a.name FROM level_def l JOIN attribute_def a ON a.level_id = l.id");
-    while (attributes.step()) attributeIds[attributes.text(0) + '\x1f' + attributes.text(2)] = attributes.int64(1);
-    Statement times(m_db, "UPDATE item SET sample_start = ?, sample_dur = ?, sample_point = ? WHERE id = ?");
+    Statement attributes(
+        m_db,
+        "SELECT l.name, a.id, a.name FROM level_def l JOIN attribute_def a ON a.level_id = l.id");
+    while (attributes.step())
+        attributeIds[attributes.text(0) + '\x1f' + attributes.text(2)] = attributes.int64(1);
+    Statement times(
+        m_db, "UPDATE item SET sample_start = ?, sample_dur = ?, sample_point = ? WHERE id = ?");
     Statement clearLabels(m_db, "DELETE FROM label WHERE item_id = ?");
-    Statement insertLabel(m_db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)");
+    Statement insertLabel(m_db,
+                          "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)");
     Statement derivedTimes(m_db, "UPDATE item SET derived_start = ?, derived_end = ? WHERE id = ?");
     for (std::size_t i = 0; i < annotation.items.size(); ++i) {
         const schema::Item& item = annotation.items[i];
         if (std::find(changed.begin(), changed.end(), item.localId) != changed.end()) {
-            times.bind(1, item.sampleStart).bind(2, item.sampleDur).bind(3, item.samplePoint).bind(4, item.id).run();
+            times.bind(1, item.sampleStart)
+                .bind(2, item.sampleDur)
+                .bind(3, item.samplePoint)
+                .bind(4, item.id)
+                .run();
             clearLabels.bind(1, item.id).run();
             for (const schema::Label& label : item.labels) {
-                insertLabel.bind(1, item.id).bind(2, attributeIds.at(item.level + '\x1f' + label.attribute)).bind(3, label.value).run();
+                insertLabel.bind(1, item.id)
+                    .bind(2, attributeIds.at(item.level + '\x1f' + label.attribute))
+                    .bind(3, label.value)
+                    .run();
             }
         }
         const auto& t = derived.times[i];
         const std::optional<std::int64_t> start = t ? std::optional(t->first) : std::nullopt;
         const std::optional<std::int64_t> end = t ? std::optional(t->second) : std::nullopt;
-        if (start != item.derivedStart || end != item.derivedEnd) derivedTimes.bind(1, start).bind(2, end).bind(3, item.id).run();
+        if (start != item.derivedStart || end != item.derivedEnd)
+            derivedTimes.bind(1, start).bind(2, end).bind(3, item.id).run();
     }
     scope.commit();
 }
 
 void HierarchyStore::rebuildDerived(RowId bundleId) {
     const schema::Annotation annotation = readAnnotation(bundleId);
-    const internal::DerivedHierarchy derived = internal::deriveHierarchy(cachedDefinitions(), annotation);
+    const internal::DerivedHierarchy derived =
+        internal::deriveHierarchy(cachedDefinitions(), annotation);
 
     internal::Scope scope(m_db);
-    Statement clear(m_db,
-                    "DELETE FROM dominance WHERE ancestor_id IN (SELECT id FROM item WHERE bundle_id = ?)");
+    Statement clear(
+        m_db,
+        "DELETE FROM dominance WHERE ancestor_id IN (SELECT id FROM item WHERE bundle_id = ?)");
     clear.bind(1, bundleId).run();
-    Statement insertDominance(m_db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)");
+    Statement insertDominance(m_db,
+                              "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)");
     const std::vector<schema::Item>& items = annotation.items;
     for (const auto& [ancestor, descendant] : derived.dominance) {
         insertDominance.bind(1, items[ancestor].id).bind(2, items[descendant].id).run();
@@ -284,7 +315,8 @@ void HierarchyStore::rebuildDerived(RowId bundleId) {
 schema::Annotation HierarchyStore::readAnnotation(RowId bundleId) const {
     bundleRef(m_db, bundleId);
     schema::Annotation annotation;
-    Statement q(m_db, std::string(kItemColumns) + "WHERE i.bundle_id = ? ORDER BY l.position, i.seq_idx");
+    Statement q(m_db,
+                std::string(kItemColumns) + "WHERE i.bundle_id = ? ORDER BY l.position, i.seq_idx");
     q.bind(1, bundleId);
     while (q.step()) annotation.items.push_back(readItem(q));
     attachLabels(m_db, bundleId, annotation.items);
@@ -293,12 +325,14 @@ schema::Annotation HierarchyStore::readAnnotation(RowId bundleId) const {
                     "JOIN item f ON f.id = k.from_id JOIN item t ON t.id = k.to_id "
                     "WHERE f.bundle_id = ? ORDER BY f.local_id, t.seq_idx");
     links.bind(1, bundleId);
-    while (links.step()) annotation.links.push_back({links.int64(0), links.int64(1), links.text(2)});
+    while (links.step())
+        annotation.links.push_back({links.int64(0), links.int64(1), links.text(2)});
     return annotation;
 }
 
 std::vector<schema::Item> HierarchyStore::items(RowId bundleId, const std::string& level) const {
-    Statement q(m_db, std::string(kItemColumns) + "WHERE i.bundle_id = ? AND l.name = ? ORDER BY i.seq_idx");
+    Statement q(m_db, std::string(kItemColumns) +
+                          "WHERE i.bundle_id = ? AND l.name = ? ORDER BY i.seq_idx");
     q.bind(1, bundleId).bind(2, level);
     std::vector<schema::Item> out;
     while (q.step()) out.push_back(readItem(q));

@@ -33,7 +33,8 @@ std::vector<std::string> groupValues(internal::Database& db, RowId groupId) {
     return values;
 }
 
-std::vector<schema::LabelGroup> labelGroups(internal::Database& db, std::optional<RowId> attributeId) {
+std::vector<schema::LabelGroup> labelGroups(internal::Database& db,
+                                            std::optional<RowId> attributeId) {
     Statement q(db, "SELECT id, name FROM label_group WHERE attribute_id IS ?1 ORDER BY id");
     q.bind(1, attributeId);
     std::vector<std::pair<RowId, std::string>> rows;
@@ -43,7 +44,8 @@ std::vector<schema::LabelGroup> labelGroups(internal::Database& db, std::optiona
     return groups;
 }
 
-void insertGroups(internal::Database& db, std::optional<RowId> attributeId,
+void insertGroups(internal::Database& db,
+                  std::optional<RowId> attributeId,
                   const std::vector<schema::LabelGroup>& groups) {
     Statement group(db, "INSERT INTO label_group (attribute_id, name) VALUES (?, ?)");
     Statement value(db, "INSERT OR IGNORE INTO label_group_value (group_id, value) VALUES (?, ?)");
@@ -81,7 +83,8 @@ void HierarchyStore::validate(const schema::HierarchyDef& def, const std::string
     std::set<std::string> names;
     for (const schema::LevelDef& level : def.levels) {
         if (level.name.empty()) invalid(where, "a level has an empty name");
-        if (!names.insert(level.name).second) invalid(where, fmt::format("level {} is defined twice", level.name));
+        if (!names.insert(level.name).second)
+            invalid(where, fmt::format("level {} is defined twice", level.name));
         if (level.attributes.empty() || level.attributes[0].name != level.name) {
             invalid(where, fmt::format("level {}: its first attribute must be named {}", level.name,
                                        level.name));
@@ -89,7 +92,8 @@ void HierarchyStore::validate(const schema::HierarchyDef& def, const std::string
         std::set<std::string> attributes;
         for (const auto& a : level.attributes) {
             if (!attributes.insert(a.name).second) {
-                invalid(where, fmt::format("level {}: attribute {} is defined twice", level.name, a.name));
+                invalid(where,
+                        fmt::format("level {}: attribute {} is defined twice", level.name, a.name));
             }
         }
     }
@@ -106,7 +110,8 @@ void HierarchyStore::validate(const schema::HierarchyDef& def, const std::string
                                        link.subLevel));
         }
         if (!links.insert({link.superLevel, link.subLevel}).second) {
-            invalid(where, fmt::format("link {} -> {} is defined twice", link.superLevel, link.subLevel));
+            invalid(where,
+                    fmt::format("link {} -> {} is defined twice", link.superLevel, link.subLevel));
         }
     }
     if (hasCycle(def)) invalid(where, "the link definitions form a cycle");
@@ -120,7 +125,8 @@ schema::HierarchyDef HierarchyStore::definitions() const {
         levelIds.push_back(levels.int64(0));
         def.levels.push_back({levels.text(1), *schema::levelTypeFromName(levels.text(2)), {}});
     }
-    Statement attributes(m_db, "SELECT id, name FROM attribute_def WHERE level_id = ? ORDER BY position");
+    Statement attributes(m_db,
+                         "SELECT id, name FROM attribute_def WHERE level_id = ? ORDER BY position");
     Statement legal(m_db, "SELECT value FROM legal_label WHERE attribute_id = ? ORDER BY rowid");
     for (std::size_t i = 0; i < levelIds.size(); ++i) {
         attributes.bind(1, levelIds[i]);
@@ -140,20 +146,25 @@ schema::HierarchyDef HierarchyStore::definitions() const {
                     "JOIN level_def sup ON sup.id = l.super_level_id "
                     "JOIN level_def sub ON sub.id = l.sub_level_id ORDER BY l.id");
     while (links.step()) {
-        def.links.push_back({links.text(0), links.text(1), *schema::linkTypeFromName(links.text(2))});
+        def.links.push_back(
+            {links.text(0), links.text(1), *schema::linkTypeFromName(links.text(2))});
     }
     def.labelGroups = labelGroups(m_db, std::nullopt);
     return def;
 }
 
-void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def, std::int64_t firstPosition) {
+void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def,
+                                       std::int64_t firstPosition) {
     Statement level(m_db, "INSERT INTO level_def (name, type, position) VALUES (?, ?, ?)");
     Statement attribute(m_db,
                         "INSERT INTO attribute_def (level_id, name, position) VALUES (?, ?, ?)");
     Statement legal(m_db, "INSERT OR IGNORE INTO legal_label (attribute_id, value) VALUES (?, ?)");
     for (std::size_t i = 0; i < def.levels.size(); ++i) {
         const schema::LevelDef& l = def.levels[i];
-        level.bind(1, l.name).bind(2, schema::levelTypeName(l.type)).bind(3, firstPosition + static_cast<std::int64_t>(i)).run();
+        level.bind(1, l.name)
+            .bind(2, schema::levelTypeName(l.type))
+            .bind(3, firstPosition + static_cast<std::int64_t>(i))
+            .run();
         const RowId levelId = sqlite3_last_insert_rowid(m_db.handle());
         for (std::size_t j = 0; j < l.attributes.size(); ++j) {
             const schema::AttributeDef& a = l.attributes[j];
@@ -165,7 +176,8 @@ void HierarchyStore::insertDefinitions(const schema::HierarchyDef& def, std::int
     }
     Statement link(m_db,
                    "INSERT INTO link_def (super_level_id, sub_level_id, type) VALUES "
-                   "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE name = ?), ?)");
+                   "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE "
+                   "name = ?), ?)");
     for (const schema::LinkDef& l : def.links) {
         link.bind(1, l.superLevel).bind(2, l.subLevel).bind(3, schema::linkTypeName(l.type)).run();
     }
@@ -196,8 +208,9 @@ void HierarchyStore::setDefinitions(const schema::HierarchyDef& def) {
                                 items.int64(0)));
     }
     // Children first, so that nothing depends on ON DELETE CASCADE (off during a bulk load).
-    m_db.exec("DELETE FROM label_group_value; DELETE FROM label_group; DELETE FROM legal_label; "
-              "DELETE FROM attribute_def; DELETE FROM link_def; DELETE FROM level_def;");
+    m_db.exec(
+        "DELETE FROM label_group_value; DELETE FROM label_group; DELETE FROM legal_label; "
+        "DELETE FROM attribute_def; DELETE FROM link_def; DELETE FROM level_def;");
     insertDefinitions(def, 0);
     scope.commit();
 }
@@ -224,8 +237,12 @@ void HierarchyStore::addLinkDef(const schema::LinkDef& link) {
     validate(def, m_db.label());
     Statement insert(m_db,
                      "INSERT INTO link_def (super_level_id, sub_level_id, type) VALUES "
-                     "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE name = ?), ?)");
-    insert.bind(1, link.superLevel).bind(2, link.subLevel).bind(3, schema::linkTypeName(link.type)).run();
+                     "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE "
+                     "name = ?), ?)");
+    insert.bind(1, link.superLevel)
+        .bind(2, link.subLevel)
+        .bind(3, schema::linkTypeName(link.type))
+        .run();
 }
 
 std::vector<LevelCount> HierarchyStore::itemCounts(std::optional<RowId> bundleId) const {
@@ -238,8 +255,10 @@ std::vector<LevelCount> HierarchyStore::itemCounts(std::optional<RowId> bundleId
     return out;
 }
 
-std::vector<std::int64_t> HierarchyStore::related(RowId bundleId, std::int64_t localId,
-                                                  const std::string& level, bool down) const {
+std::vector<std::int64_t> HierarchyStore::related(RowId bundleId,
+                                                  std::int64_t localId,
+                                                  const std::string& level,
+                                                  bool down) const {
     const std::string sql = fmt::format(
         "SELECT other.local_id FROM item self "
         "JOIN dominance d ON d.{0} = self.id "
@@ -254,12 +273,14 @@ std::vector<std::int64_t> HierarchyStore::related(RowId bundleId, std::int64_t l
     return out;
 }
 
-std::vector<std::int64_t> HierarchyStore::descendants(RowId bundleId, std::int64_t localId,
+std::vector<std::int64_t> HierarchyStore::descendants(RowId bundleId,
+                                                      std::int64_t localId,
                                                       const std::string& level) const {
     return related(bundleId, localId, level, true);
 }
 
-std::vector<std::int64_t> HierarchyStore::ancestors(RowId bundleId, std::int64_t localId,
+std::vector<std::int64_t> HierarchyStore::ancestors(RowId bundleId,
+                                                    std::int64_t localId,
                                                     const std::string& level) const {
     return related(bundleId, localId, level, false);
 }

@@ -27,19 +27,24 @@ struct LevelCount {
 // referred to by their index in annotation.items.
 struct PreparedAnnotation {
     schema::Annotation annotation;
-    std::int64_t samples = 0;              // The bundle length the times were checked against.
-    std::vector<std::uint16_t> levels;     // Per item: its level's position in the definitions.
-    std::vector<std::int64_t> seqIdx;      // Per item: 0-based order within its level.
-    std::vector<std::uint16_t> attributes; // Per label, in item then label order: the attribute's position in its level.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> links;      // (from, to), sorted.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> dominance;  // (ancestor, descendant), sorted.
-    std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>> times;  // Per item: ITEM levels' derived start and end.
+    std::int64_t samples = 0;           // The bundle length the times were checked against.
+    std::vector<std::uint16_t> levels;  // Per item: its level's position in the definitions.
+    std::vector<std::int64_t> seqIdx;   // Per item: 0-based order within its level.
+    std::vector<std::uint16_t>
+        attributes;  // Per label, in item then label order: the attribute's position in its level.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> links;  // (from, to), sorted.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>
+        dominance;  // (ancestor, descendant), sorted.
+    std::vector<std::optional<std::pair<std::int64_t, std::int64_t>>>
+        times;  // Per item: ITEM levels' derived start and end.
 };
 
 // Validates and derives; kInvalidArgument naming `where` as writeAnnotation refuses. Safe on
 // any thread (reads only its arguments).
-PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def, schema::Annotation annotation,
-                                     std::int64_t samples, const std::string& where);
+PreparedAnnotation prepareAnnotation(const schema::HierarchyDef& def,
+                                     schema::Annotation annotation,
+                                     std::int64_t samples,
+                                     const std::string& where);
 
 // Reached through Corpus::hierarchy(). The store keeps two derived things in step with every
 // write: the dominance closure (every ancestor-descendant pair, across any number of levels)
@@ -77,7 +82,8 @@ public:
     // boundary move or a relabelling leaves them; the derived times follow, the dominance
     // closure (links unchanged) stays. Validated whole and refused as writeAnnotation is, but
     // rewrites a few rows instead of the bundle's every row.
-    void updateItems(schema::RowId bundleId, const schema::Annotation& annotation,
+    void updateItems(schema::RowId bundleId,
+                     const schema::Annotation& annotation,
                      const std::vector<std::int64_t>& changed);
     // The same for an annotation prepared against this corpus's definitions, with the
     // statements kept prepared from one call to the next (the bulk path of an import).
@@ -94,18 +100,23 @@ public:
 
     // Local ids of the items on `level` that the item dominates (descendants) or that
     // dominate it (ancestors), through any number of levels, in sequence order.
-    std::vector<std::int64_t> descendants(schema::RowId bundleId, std::int64_t localId,
+    std::vector<std::int64_t> descendants(schema::RowId bundleId,
+                                          std::int64_t localId,
                                           const std::string& level) const;
-    std::vector<std::int64_t> ancestors(schema::RowId bundleId, std::int64_t localId,
+    std::vector<std::int64_t> ancestors(schema::RowId bundleId,
+                                        std::int64_t localId,
                                         const std::string& level) const;
 
     // Recomputes the bundle's dominance closure and derived times from its links and items.
     void rebuildDerived(schema::RowId bundleId);
 
 private:
-    std::vector<std::int64_t> related(schema::RowId bundleId, std::int64_t localId,
-                                      const std::string& level, bool down) const;
-    // Inserts the levels at positions firstPosition, firstPosition + 1, ... and the links and groups.
+    std::vector<std::int64_t> related(schema::RowId bundleId,
+                                      std::int64_t localId,
+                                      const std::string& level,
+                                      bool down) const;
+    // Inserts the levels at positions firstPosition, firstPosition + 1, ... and the links and
+    // groups.
     void insertDefinitions(const schema::HierarchyDef& def, std::int64_t firstPosition);
 
     // The definitions, read again only when this connection changed them or another
@@ -119,7 +130,8 @@ private:
     std::unique_ptr<Writer> m_writer;
     mutable std::optional<schema::HierarchyDef> m_cache;
     mutable std::int64_t m_cacheVersion = -1;
-    mutable std::uint64_t m_cacheGeneration = 0;  // Counts the reads of m_cache, for m_writer's row ids.
+    mutable std::uint64_t m_cacheGeneration =
+        0;  // Counts the reads of m_cache, for m_writer's row ids.
 };
 
 }  // namespace prosodb::db

@@ -33,15 +33,21 @@ schema::Rig readRig(const Statement& q) {
 
 RowId RigStore::add(const schema::Rig& rig) {
     const std::string where = fmt::format("{}: rig {}", m_db.label(), rig.name);
-    if (rig.name.empty()) throw Error(ErrorKind::kInvalidArgument, m_db.label(), "rig name is empty");
+    if (rig.name.empty())
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "rig name is empty");
     if (rig.json.empty()) throw Error(ErrorKind::kInvalidArgument, where, "rig JSON is empty");
     if (!isSha256(rig.sha256)) {
         throw Error(ErrorKind::kInvalidArgument, where,
                     fmt::format("'{}' is not a SHA-256 in lower-case hex", rig.sha256));
     }
-    if (find(rig.name)) throw Error(ErrorKind::kConflict, where, "a rig of that name exists already");
+    if (find(rig.name))
+        throw Error(ErrorKind::kConflict, where, "a rig of that name exists already");
     Statement insert(m_db, "INSERT INTO rig (name, json, sha256, created) VALUES (?, ?, ?, ?)");
-    insert.bind(1, rig.name).bind(2, rig.json).bind(3, rig.sha256).bind(4, internal::nowUtc()).run();
+    insert.bind(1, rig.name)
+        .bind(2, rig.json)
+        .bind(3, rig.sha256)
+        .bind(4, internal::nowUtc())
+        .run();
     return sqlite3_last_insert_rowid(m_db.handle());
 }
 

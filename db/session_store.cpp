@@ -32,7 +32,8 @@ schema::Session readSession(const Statement& q) {
 }
 
 constexpr const char* kBundleColumns =
-    "SELECT b.id, b.session_id, s.name, b.name, ifnull(b.media_path, ''), b.media_blob IS NOT NULL, "
+    "SELECT b.id, b.session_id, s.name, b.name, ifnull(b.media_path, ''), b.media_blob IS NOT "
+    "NULL, "
     "b.media_format, b.media_size, b.media_sha256, b.sample_rate, b.samples, b.channels "
     "FROM bundle b JOIN session s ON s.id = b.session_id ";
 
@@ -56,7 +57,8 @@ schema::Bundle readBundle(const Statement& q) {
 }  // namespace
 
 RowId SessionStore::ensureSpeaker(const std::string& name) {
-    if (name.empty()) throw Error(ErrorKind::kInvalidArgument, m_db.label(), "speaker name is empty");
+    if (name.empty())
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "speaker name is empty");
     Statement find(m_db, "SELECT id FROM speaker WHERE name = ?");
     if (find.bind(1, name).step()) return find.int64(0);
     Statement insert(m_db, "INSERT INTO speaker (name) VALUES (?)");
@@ -76,9 +78,9 @@ RowId SessionStore::addSession(const schema::Session& session) {
         throw Error(ErrorKind::kInvalidArgument, m_db.label(), "session name is empty");
     }
     if (session.repetition < 1) {
-        throw Error(ErrorKind::kInvalidArgument, m_db.label(),
-                    fmt::format("session {}: repetition {} is below 1", session.name,
-                                session.repetition));
+        throw Error(
+            ErrorKind::kInvalidArgument, m_db.label(),
+            fmt::format("session {}: repetition {} is below 1", session.name, session.repetition));
     }
     if (findSession(session.name)) {
         throw Error(ErrorKind::kConflict, m_db.label(),
@@ -114,9 +116,11 @@ std::vector<schema::Session> SessionStore::sessions() const {
     return out;
 }
 
-RowId SessionStore::addBundle(const schema::Bundle& b, std::span<const std::uint8_t> embeddedBytes) {
+RowId SessionStore::addBundle(const schema::Bundle& b,
+                              std::span<const std::uint8_t> embeddedBytes) {
     const std::string where = fmt::format("{}: bundle {}", m_db.label(), b.name);
-    if (b.name.empty()) throw Error(ErrorKind::kInvalidArgument, m_db.label(), "bundle name is empty");
+    if (b.name.empty())
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "bundle name is empty");
     if (!(b.sampleRate > 0)) {
         throw Error(ErrorKind::kInvalidArgument, where,
                     fmt::format("sample rate {} Hz is not positive", b.sampleRate));
@@ -126,10 +130,12 @@ RowId SessionStore::addBundle(const schema::Bundle& b, std::span<const std::uint
                     fmt::format("{} channels; a bundle needs at least 1", b.channels));
     }
     if (b.samples < 0) {
-        throw Error(ErrorKind::kInvalidArgument, where, fmt::format("{} samples is negative", b.samples));
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("{} samples is negative", b.samples));
     }
     if (!b.media.embedded && b.media.path.empty()) {
-        throw Error(ErrorKind::kInvalidArgument, where, "media has neither a path nor embedded bytes");
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    "media has neither a path nor embedded bytes");
     }
     Statement owner(m_db, "SELECT name FROM session WHERE id = ?");
     if (!owner.bind(1, b.sessionId).step()) {
@@ -188,7 +194,8 @@ std::vector<schema::Bundle> SessionStore::bundles(std::optional<RowId> sessionId
 std::vector<std::uint8_t> SessionStore::embeddedMedia(RowId bundleId) const {
     Statement q(m_db, "SELECT media_blob FROM bundle WHERE id = ?");
     if (!q.bind(1, bundleId).step()) {
-        throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no bundle with id {}", bundleId));
+        throw Error(ErrorKind::kNotFound, m_db.label(),
+                    fmt::format("no bundle with id {}", bundleId));
     }
     return q.blob(0);
 }
@@ -198,7 +205,8 @@ void SessionStore::removeBundle(RowId bundleId) {
     Statement del(m_db, "DELETE FROM bundle WHERE id = ?");
     del.bind(1, bundleId).run();
     if (sqlite3_changes(m_db.handle()) == 0) {
-        throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no bundle with id {}", bundleId));
+        throw Error(ErrorKind::kNotFound, m_db.label(),
+                    fmt::format("no bundle with id {}", bundleId));
     }
     scope.commit();
 }

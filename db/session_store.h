@@ -26,7 +26,8 @@ public:
     std::vector<schema::Speaker> speakers() const;
 
     // Adds a session; kConflict when the name is taken, kInvalidArgument when the name is
-    // empty or the repetition is below 1. speakerName, when set, names the speaker (added when new).
+    // empty or the repetition is below 1. speakerName, when set, names the speaker (added when
+    // new).
     schema::RowId addSession(const schema::Session& session);
     std::optional<schema::Session> findSession(const std::string& name) const;
     std::vector<schema::Session> sessions() const;
@@ -36,10 +37,12 @@ public:
     // that name, kInvalidArgument for a non-positive rate or channel count.
     schema::RowId addBundle(const schema::Bundle& bundle,
                             std::span<const std::uint8_t> embeddedBytes = {});
-    std::optional<schema::Bundle> findBundle(const std::string& session, const std::string& name) const;
+    std::optional<schema::Bundle> findBundle(const std::string& session,
+                                             const std::string& name) const;
     schema::Bundle bundle(schema::RowId id) const;  // kNotFound when there is none.
     // All bundles ordered by session and name; only the session's when sessionId is set.
-    std::vector<schema::Bundle> bundles(std::optional<schema::RowId> sessionId = std::nullopt) const;
+    std::vector<schema::Bundle> bundles(
+        std::optional<schema::RowId> sessionId = std::nullopt) const;
     // The embedded media bytes of a bundle; empty when its media is a file.
     std::vector<std::uint8_t> embeddedMedia(schema::RowId bundleId) const;
     // Removes a bundle with its items, tracks, takes and fits. kNotFound when there is none.

@@ -16,10 +16,14 @@ using schema::RowId;
 
 namespace {
 
-void requireSize(std::size_t actual, std::size_t expected, const char* what, const std::string& where,
+void requireSize(std::size_t actual,
+                 std::size_t expected,
+                 const char* what,
+                 const std::string& where,
                  ErrorKind kind) {
     if (actual != expected) {
-        throw Error(kind, where, fmt::format("{} holds {} values where {} are needed", what, actual, expected));
+        throw Error(kind, where,
+                    fmt::format("{} holds {} values where {} are needed", what, actual, expected));
     }
 }
 
@@ -28,7 +32,8 @@ void checkShape(const schema::MocapTake& t, const std::string& where, ErrorKind 
     const std::size_t markers = t.markerCount();
     requireSize(t.positions.size(), frames * markers * 3, "positions", where, kind);
     requireSize(t.valid.size(), frames * markers, "validity", where, kind);
-    if (!t.transforms.empty()) requireSize(t.transforms.size(), frames * 12, "transforms", where, kind);
+    if (!t.transforms.empty())
+        requireSize(t.transforms.size(), frames * 12, "transforms", where, kind);
     if (!t.residuals.empty()) requireSize(t.residuals.size(), frames, "residuals", where, kind);
 }
 
@@ -36,7 +41,8 @@ void checkShape(const schema::MocapTake& t, const std::string& where, ErrorKind 
 
 RowId TakeStore::add(const schema::MocapTake& t) {
     const std::string where = fmt::format("{}: take {}", m_db.label(), t.name);
-    if (t.name.empty()) throw Error(ErrorKind::kInvalidArgument, m_db.label(), "take name is empty");
+    if (t.name.empty())
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "take name is empty");
     if (!(t.frameRate > 0)) {
         throw Error(ErrorKind::kInvalidArgument, where,
                     fmt::format("frame rate {} Hz is not positive", t.frameRate));
@@ -54,13 +60,15 @@ RowId TakeStore::add(const schema::MocapTake& t) {
     if (t.sourceTakeId) {
         Statement source(m_db, "SELECT 1 FROM mocap_take WHERE id = ?");
         if (!source.bind(1, *t.sourceTakeId).step()) {
-            throw Error(ErrorKind::kNotFound, where, fmt::format("no source take with id {}", *t.sourceTakeId));
+            throw Error(ErrorKind::kNotFound, where,
+                        fmt::format("no source take with id {}", *t.sourceTakeId));
         }
     }
-    Statement insert(m_db,
-                     "INSERT INTO mocap_take (bundle_id, name, source_file, source_take_id, derivation, "
-                     "frame_rate, frames, marker_names, audio_offset, positions, validity, transforms, "
-                     "residuals, settings, created) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement insert(
+        m_db,
+        "INSERT INTO mocap_take (bundle_id, name, source_file, source_take_id, derivation, "
+        "frame_rate, frames, marker_names, audio_offset, positions, validity, transforms, "
+        "residuals, settings, created) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, t.bundleId)
         .bind(2, t.name)
         .bind(3, t.sourceFile)
@@ -87,10 +95,11 @@ RowId TakeStore::add(const schema::MocapTake& t) {
 }
 
 schema::MocapTake TakeStore::get(RowId id) const {
-    Statement q(m_db,
-                "SELECT bundle_id, name, source_file, source_take_id, derivation, frame_rate, frames, "
-                "audio_offset, positions, validity, transforms, residuals, settings, created "
-                "FROM mocap_take WHERE id = ?");
+    Statement q(
+        m_db,
+        "SELECT bundle_id, name, source_file, source_take_id, derivation, frame_rate, frames, "
+        "audio_offset, positions, validity, transforms, residuals, settings, created "
+        "FROM mocap_take WHERE id = ?");
     if (!q.bind(1, id).step()) {
         throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no take with id {}", id));
     }
@@ -111,7 +120,9 @@ schema::MocapTake TakeStore::get(RowId id) const {
     t.residuals = internal::floatsFromBytes(q.blob(11), m_db, where);
     t.settings = q.text(12);
     t.created = q.text(13);
-    Statement names(m_db, "SELECT j.value FROM mocap_take m, json_each(m.marker_names) j WHERE m.id = ? ORDER BY j.key");
+    Statement names(m_db,
+                    "SELECT j.value FROM mocap_take m, json_each(m.marker_names) j WHERE m.id = ? "
+                    "ORDER BY j.key");
     names.bind(1, id);
     while (names.step()) t.markerNames.push_back(names.text(0));
     checkShape(t, where, ErrorKind::kCorrupt);
@@ -119,10 +130,11 @@ schema::MocapTake TakeStore::get(RowId id) const {
 }
 
 std::vector<TakeSummary> TakeStore::list(std::optional<RowId> bundleId) const {
-    Statement q(m_db,
-                "SELECT id, bundle_id, name, derivation, frame_rate, frames, "
-                "json_array_length(marker_names), audio_offset, source_take_id, settings FROM mocap_take "
-                "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY bundle_id, id");
+    Statement q(
+        m_db,
+        "SELECT id, bundle_id, name, derivation, frame_rate, frames, "
+        "json_array_length(marker_names), audio_offset, source_take_id, settings FROM mocap_take "
+        "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY bundle_id, id");
     q.bind(1, bundleId);
     std::vector<TakeSummary> out;
     while (q.step()) {

@@ -22,9 +22,10 @@ struct TakeSummary {
     double frameRate = 0.0;  // Hz.
     std::int64_t frames = 0;
     std::size_t markers = 0;
-    double audioOffset = 0.0;  // Seconds.
+    double audioOffset = 0.0;                   // Seconds.
     std::optional<schema::RowId> sourceTakeId;  // Derived takes: the take they were made from.
-    std::string settings = "{}";                // JSON; a synthetic take's has "synthetic" (pipeline/synthetic_mark.h).
+    std::string settings =
+        "{}";  // JSON; a synthetic take's has "synthetic" (pipeline/synthetic_mark.h).
 };
 
 // Reached through Corpus::takes().

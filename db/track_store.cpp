@@ -15,7 +15,8 @@ using schema::RowId;
 
 RowId TrackStore::put(const schema::Track& t) {
     const std::string where = fmt::format("{}: track {}", m_db.label(), t.name);
-    if (t.name.empty()) throw Error(ErrorKind::kInvalidArgument, m_db.label(), "track name is empty");
+    if (t.name.empty())
+        throw Error(ErrorKind::kInvalidArgument, m_db.label(), "track name is empty");
     if (!(t.frameRate > 0)) {
         throw Error(ErrorKind::kInvalidArgument, where,
                     fmt::format("frame rate {} Hz is not positive", t.frameRate));
@@ -81,9 +82,10 @@ std::optional<schema::Track> TrackStore::find(RowId bundleId, const std::string&
 }
 
 std::vector<TrackSummary> TrackStore::list(std::optional<RowId> bundleId) const {
-    Statement q(m_db,
-                "SELECT id, bundle_id, name, frame_rate, frames, columns, unit, algorithm FROM track "
-                "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY bundle_id, name");
+    Statement q(
+        m_db,
+        "SELECT id, bundle_id, name, frame_rate, frames, columns, unit, algorithm FROM track "
+        "WHERE ?1 IS NULL OR bundle_id = ?1 ORDER BY bundle_id, name");
     q.bind(1, bundleId);
     std::vector<TrackSummary> out;
     while (q.step()) {

@@ -5,7 +5,9 @@
 
 namespace prosodb::db {
 
-Transaction::Transaction(internal::Database& db) : m_db(&db) { m_db->beginLevel(); }
+Transaction::Transaction(internal::Database& db) : m_db(&db) {
+    m_db->beginLevel();
+}
 
 Transaction::~Transaction() {
     if (m_open && m_db) m_db->rollbackLevel();

@@ -18,24 +18,35 @@ using schema::ErrorKind;
 
 void IntensitySettings::validate() const {
     if (!(minimumPitch > 0.0) || !std::isfinite(minimumPitch))
-        throw Error(ErrorKind::kInvalidArgument, "intensity settings", fmt::format("minimum pitch {} Hz is not positive", minimumPitch));
+        throw Error(ErrorKind::kInvalidArgument, "intensity settings",
+                    fmt::format("minimum pitch {} Hz is not positive", minimumPitch));
     if (!(timeStep >= 0.0) || !std::isfinite(timeStep))
-        throw Error(ErrorKind::kInvalidArgument, "intensity settings", fmt::format("time step {} s is negative", timeStep));
+        throw Error(ErrorKind::kInvalidArgument, "intensity settings",
+                    fmt::format("time step {} s is negative", timeStep));
 }
 
 std::string IntensitySettings::toJson() const {
-    return fmt::format(R"({{"minimum_pitch":{},"time_step":{},"subtract_mean":{}}})", minimumPitch, timeStep, subtractMean);
+    return fmt::format(R"({{"minimum_pitch":{},"time_step":{},"subtract_mean":{}}})", minimumPitch,
+                       timeStep, subtractMean);
 }
 
 double besselI0Approx(double x) {
     if (x < 3.75) {
         const double t = (x / 3.75) * (x / 3.75);
-        return 1.0 + t * (3.5156229 + t * (3.0899424 + t * (1.2067492 + t * (0.2659732 + t * (0.0360768 + t * 0.0045813)))));
+        return 1.0 +
+               t * (3.5156229 +
+                    t * (3.0899424 +
+                         t * (1.2067492 + t * (0.2659732 + t * (0.0360768 + t * 0.0045813)))));
     }
     const double t = 3.75 / x;
     return std::exp(x) / std::sqrt(x) *
-           (0.39894228 + t * (0.01328592 + t * (0.00225319 + t * (-0.00157565 + t * (0.00916281 +
-            t * (-0.02057706 + t * (0.02635537 + t * (-0.01647633 + t * 0.00392377))))))));
+           (0.39894228 +
+            t * (0.01328592 +
+                 t * (0.00225319 +
+                      t * (-0.00157565 +
+                           t * (0.00916281 +
+                                t * (-0.02057706 +
+                                     t * (0.02635537 + t * (-0.01647633 + t * 0.00392377))))))));
 }
 
 namespace {
@@ -58,7 +69,8 @@ double weightedSquares(const double* x, const double* w, long n, double mean) {
     double a = 0, b = 0, c = 0, d = 0;
     long i = 0;
     for (; i + 4 <= n; i += 4) {
-        const double x0 = x[i] - mean, x1 = x[i + 1] - mean, x2 = x[i + 2] - mean, x3 = x[i + 3] - mean;
+        const double x0 = x[i] - mean, x1 = x[i + 1] - mean, x2 = x[i + 2] - mean,
+                     x3 = x[i + 3] - mean;
         a += x0 * x0 * w[i];
         b += x1 * x1 * w[i + 1];
         c += x2 * x2 * w[i + 2];
@@ -83,13 +95,15 @@ IntensityTrack analyseIntensity(const Sound& sound, const IntensitySettings& set
     for (long i = 0; i < windowSamples; ++i) {
         const double x = static_cast<double>(i - halfSamples) * dx / halfWindow;
         const double root = std::sqrt(std::max(0.0, 1.0 - x * x));
-        window[static_cast<std::size_t>(i)] = besselI0Approx((2.0 * std::numbers::pi * std::numbers::pi + 0.5) * root);
+        window[static_cast<std::size_t>(i)] =
+            besselI0Approx((2.0 * std::numbers::pi * std::numbers::pi + 0.5) * root);
     }
     const FrameGrid grid = shortTermFrames(sound, physicalWindow, timeStep);
     if (grid.count < 1)
-        throw Error(ErrorKind::kInvalidArgument, "intensity",
-                    fmt::format("the sound ({} s) is shorter than the {} s window of a {} Hz minimum pitch", sound.duration(),
-                                physicalWindow, settings.minimumPitch));
+        throw Error(
+            ErrorKind::kInvalidArgument, "intensity",
+            fmt::format("the sound ({} s) is shorter than the {} s window of a {} Hz minimum pitch",
+                        sound.duration(), physicalWindow, settings.minimumPitch));
     IntensityTrack track;
     track.firstTime = grid.firstTime;
     track.timeStep = timeStep;
@@ -103,7 +117,9 @@ IntensityTrack analyseIntensity(const Sound& sound, const IntensitySettings& set
         const long centre = static_cast<long>(std::floor((midTime - x1) / dx + 1.0 + 0.5));
         const long left = std::max(1L, centre - halfSamples);
         const long right = std::min(nx, centre + halfSamples);
-        if (right < left) throw Error(ErrorKind::kInvalidArgument, "intensity", fmt::format("frame {} has no samples", f));
+        if (right < left)
+            throw Error(ErrorKind::kInvalidArgument, "intensity",
+                        fmt::format("frame {} has no samples", f));
         const long n = right - left + 1;
         const double* w = window.data() + (left - centre + halfSamples);
         double sumxw = 0.0, sumw = 0.0;

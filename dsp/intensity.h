@@ -20,9 +20,9 @@ struct IntensitySettings {
 };
 
 struct IntensityTrack {
-    double firstTime = 0.0;    // Seconds, centre of frame 0.
-    double timeStep = 0.0;     // Seconds.
-    std::vector<double> db;    // dB re 2e-5 (samples taken as pascals); -300 for silence.
+    double firstTime = 0.0;  // Seconds, centre of frame 0.
+    double timeStep = 0.0;   // Seconds.
+    std::vector<double> db;  // dB re 2e-5 (samples taken as pascals); -300 for silence.
 
     std::int64_t frames() const { return static_cast<std::int64_t>(db.size()); }
 };

@@ -32,12 +32,18 @@ PitchSettings PitchSettings::filteredAcDefaults() {
 }
 
 void PitchSettings::validate() const {
-    auto fail = [](const std::string& what) { throw Error(ErrorKind::kInvalidArgument, "pitch settings", what); };
-    if (!(timeStep >= 0.0) || !std::isfinite(timeStep)) fail(fmt::format("time step {} s is negative", timeStep));
-    if (!(pitchFloor > 0.0) || !std::isfinite(pitchFloor)) fail(fmt::format("pitch floor {} Hz is not positive", pitchFloor));
+    auto fail = [](const std::string& what) {
+        throw Error(ErrorKind::kInvalidArgument, "pitch settings", what);
+    };
+    if (!(timeStep >= 0.0) || !std::isfinite(timeStep))
+        fail(fmt::format("time step {} s is negative", timeStep));
+    if (!(pitchFloor > 0.0) || !std::isfinite(pitchFloor))
+        fail(fmt::format("pitch floor {} Hz is not positive", pitchFloor));
     if (!(pitchCeiling > pitchFloor) || !std::isfinite(pitchCeiling))
-        fail(fmt::format("pitch ceiling {} Hz is not above the floor {} Hz", pitchCeiling, pitchFloor));
-    if (maxCandidates < 2 || maxCandidates > 1000) fail(fmt::format("max candidates {} is not in [2, 1000]", maxCandidates));
+        fail(fmt::format("pitch ceiling {} Hz is not above the floor {} Hz", pitchCeiling,
+                         pitchFloor));
+    if (maxCandidates < 2 || maxCandidates > 1000)
+        fail(fmt::format("max candidates {} is not in [2, 1000]", maxCandidates));
     auto unit = [&](double v, const char* name) {
         if (!(v >= 0.0 && v <= 1.0)) fail(fmt::format("{} {} is not in [0, 1]", name, v));
     };
@@ -58,9 +64,11 @@ std::string PitchSettings::toJson() const {
         R"({{"method":"{}","time_step":{},"pitch_floor":{},"pitch_ceiling":{},"max_candidates":{},)"
         R"("very_accurate":{},"silence_threshold":{},"voicing_threshold":{},"octave_cost":{},)"
         R"("octave_jump_cost":{},"voiced_unvoiced_cost":{})",
-        method == PitchMethod::kRawAc ? "ac" : "filtered-ac", timeStep, pitchFloor, pitchCeiling, maxCandidates,
-        veryAccurate, silenceThreshold, voicingThreshold, octaveCost, octaveJumpCost, voicedUnvoicedCost);
-    if (method == PitchMethod::kFilteredAc) json += fmt::format(R"(,"attenuation_at_top":{})", attenuationAtTop);
+        method == PitchMethod::kRawAc ? "ac" : "filtered-ac", timeStep, pitchFloor, pitchCeiling,
+        maxCandidates, veryAccurate, silenceThreshold, voicingThreshold, octaveCost, octaveJumpCost,
+        voicedUnvoicedCost);
+    if (method == PitchMethod::kFilteredAc)
+        json += fmt::format(R"(,"attenuation_at_top":{})", attenuationAtTop);
     return json + "}";
 }
 
@@ -98,9 +106,10 @@ struct Worker {
           localStrength(static_cast<std::size_t>(s.maxCandidates) + 1) {}
     RealFft fft;
     std::unique_ptr<RealFft> full;  // Made at the first frame that needs it, once per worker.
-    std::vector<double> r;  // Lags -brentIxmax..brentIxmax; r[brentIxmax] is lag 0.
+    std::vector<double> r;          // Lags -brentIxmax..brentIxmax; r[brentIxmax] is lag 0.
     std::vector<long> imax;
-    std::vector<double> localStrength;  // Per candidate (1-based), its strength less the octave cost.
+    std::vector<double>
+        localStrength;  // Per candidate (1-based), its strength less the octave cost.
 };
 
 // The frame's element-wise loops, compiled for AVX2 as well and chosen at load time (by the
@@ -109,12 +118,12 @@ struct Worker {
 // clones do not enable FMA, so nothing is fused: results do not depend on the CPU.
 using Vec4 = double __attribute__((vector_size(32)));
 using Bits4 = long long __attribute__((vector_size(32)));
-constexpr Bits4 kAbsoluteBits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+constexpr Bits4 kAbsoluteBits = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+                                 0x7fffffffffffffffLL};
 
 // Four partial sums instead of Praat's one: the mean differs in its last bits only, and the
 // additions no longer wait for each other (for the whole sound's mean, 4× faster).
-__attribute__((target_clones("avx2", "default")))
-double meanOf(const double* z, long count) {
+__attribute__((target_clones("avx2", "default"))) double meanOf(const double* z, long count) {
     double partial[4] = {0.0, 0.0, 0.0, 0.0};
     long k = 0;
     for (; k + 4 <= count; k += 4)
@@ -123,14 +132,15 @@ double meanOf(const double* z, long count) {
     return ((partial[0] + partial[1]) + (partial[2] + partial[3])) / static_cast<double>(count);
 }
 
-__attribute__((target_clones("avx2", "default")))
-void applyWindow(const double* in, const double* window, double mean, long count, double* out) {
+__attribute__((target_clones("avx2", "default"))) void applyWindow(
+    const double* in, const double* window, double mean, long count, double* out) {
     for (long j = 0; j < count; ++j) out[j] = (in[j] - mean) * window[j];
 }
 
 // max |x[j]| over j < count, starting from `start`; exact in any order.
-__attribute__((target_clones("avx2", "default")))
-double absoluteMaximum(const double* x, long count, double start) {
+__attribute__((target_clones("avx2", "default"))) double absoluteMaximum(const double* x,
+                                                                         long count,
+                                                                         double start) {
     Vec4 m = {start, start, start, start};
     long j = 0;
     for (; j + 4 <= count; j += 4) {
@@ -145,8 +155,10 @@ double absoluteMaximum(const double* x, long count, double start) {
 }
 
 // max |x[j] - mean| over j < count, starting from `start`; exact in any order.
-__attribute__((target_clones("avx2", "default")))
-double absoluteDeviationMaximum(const double* x, long count, double mean, double start) {
+__attribute__((target_clones("avx2", "default"))) double absoluteDeviationMaximum(const double* x,
+                                                                                  long count,
+                                                                                  double mean,
+                                                                                  double start) {
     Vec4 m = {start, start, start, start};
     long j = 0;
     for (; j + 4 <= count; j += 4) {
@@ -161,8 +173,7 @@ double absoluteDeviationMaximum(const double* x, long count, double mean, double
 }
 
 // Spectrum bins (re, im) pairs replaced by (re² + im², 0).
-__attribute__((target_clones("avx2", "default")))
-void powerInPlace(double* bins, long count) {
+__attribute__((target_clones("avx2", "default"))) void powerInPlace(double* bins, long count) {
     for (long b = 0; b < count; ++b) {
         const double re = bins[2 * b], im = bins[2 * b + 1];
         bins[2 * b] = re * re + im * im;
@@ -171,31 +182,36 @@ void powerInPlace(double* bins, long count) {
 }
 
 // r[i] = ac[i] / ac[0] / windowR[i] for 1 <= i <= count, by multiplications.
-__attribute__((target_clones("avx2", "default")))
-void normalise(const double* ac, const double* inverseWindowR, double inverseAc0, long count, double* r) {
+__attribute__((target_clones("avx2", "default"))) void normalise(
+    const double* ac, const double* inverseWindowR, double inverseAc0, long count, double* r) {
     for (long i = 1; i <= count; ++i) r[i] = ac[i] * inverseAc0 * inverseWindowR[i];
 }
 
 // The frame's windowed autocorrelation, pooled over channels, normalised by the window's into
 // w.r for lags 0..brentIxmax (exact up to fft.size() - nsampWindow); returns the local peak.
-double autocorrelate(const Sound& sound, const Setup& s, Worker& w, RealFft& fft, long rightSample) {
+double autocorrelate(
+    const Sound& sound, const Setup& s, Worker& w, RealFft& fft, long rightSample) {
     const long n = static_cast<long>(fft.size());
     double intensity = 0.0;
     for (int c = 0; c < sound.channels(); ++c) {
         const double* z = sound.channel(c).data() - 1;  // 1-based
         const double localMean = meanOf(z + (rightSample - s.nsampPeriod), 2 * s.nsampPeriod);
         double* frame = fft.real().data();
-        applyWindow(z + (rightSample - s.halfnsampWindow), s.window.data(), localMean, s.nsampWindow, frame);
+        applyWindow(z + (rightSample - s.halfnsampWindow), s.window.data(), localMean,
+                    s.nsampWindow, frame);
         std::fill(frame + s.nsampWindow, frame + n, 0.0);
         const long peakStart = std::max(1L, s.halfnsampWindow + 1 - s.halfnsampPeriod);
         const long peakEnd = std::min(s.nsampWindow, s.halfnsampWindow + s.halfnsampPeriod);
-        if (peakEnd >= peakStart) intensity = absoluteMaximum(frame + (peakStart - 1), peakEnd - peakStart + 1, intensity);
+        if (peakEnd >= peakStart)
+            intensity =
+                absoluteMaximum(frame + (peakStart - 1), peakEnd - peakStart + 1, intensity);
         fft.forward();
         auto spectrum = fft.spectrum();
         // Channels pool their power spectra; the sum is kept in the real parts of a second
         // pass's spectrum, so a mono sound needs no extra buffer.
         if (sound.channels() == 1) {
-            powerInPlace(reinterpret_cast<double*>(spectrum.data()), static_cast<long>(spectrum.size()));
+            powerInPlace(reinterpret_cast<double*>(spectrum.data()),
+                         static_cast<long>(spectrum.size()));
         } else {
             static thread_local std::vector<double> sum;
             if (c == 0) sum.assign(spectrum.size(), 0.0);
@@ -214,7 +230,12 @@ double autocorrelate(const Sound& sound, const Setup& s, Worker& w, RealFft& fft
     return intensity;
 }
 
-void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch_detail::Candidate* cands, int& count,
+void analyseFrame(const Sound& sound,
+                  const Setup& s,
+                  Worker& w,
+                  double t,
+                  pitch_detail::Candidate* cands,
+                  int& count,
                   double& intensity) {
     const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
     const long rightSample = leftSample + 1;
@@ -228,17 +249,19 @@ void analyseFrame(const Sound& sound, const Setup& s, Worker& w, double t, pitch
 
     const std::span<const double> y(w.r);
     const long offset = -s.brentIxmax - 1;  // y position = lag - offset
-    long* imax = w.imax.data();  // 1-based like the candidates
+    long* imax = w.imax.data();             // 1-based like the candidates
     imax[1] = 0;
     for (long i = 2; i < s.maximumLag && i < s.brentIxmax; ++i) {
         if (!(r[i] > 0.5 * s.voicingThreshold && r[i] > r[i - 1] && r[i] >= r[i + 1])) continue;
         const double dr = 0.5 * (r[i + 1] - r[i - 1]), d2r = 2.0 * r[i] - r[i - 1] - r[i + 1];
         const double frequencyOfMaximum = 1.0 / s.dx / (static_cast<double>(i) + dr / d2r);
-        double strengthOfMaximum = interpolateSinc(y, 1.0 / s.dx / frequencyOfMaximum - static_cast<double>(offset), 30);
+        double strengthOfMaximum =
+            interpolateSinc(y, 1.0 / s.dx / frequencyOfMaximum - static_cast<double>(offset), 30);
         if (strengthOfMaximum > 1.0) strengthOfMaximum = 1.0 / strengthOfMaximum;
         // Praat's strength with the octave cost, kept per candidate rather than recomputed
         // (with a logarithm) for every candidate each time a peak competes for a full list.
-        const double localStrength = strengthOfMaximum - s.octaveCost * std::log2(s.floor / frequencyOfMaximum);
+        const double localStrength =
+            strengthOfMaximum - s.octaveCost * std::log2(s.floor / frequencyOfMaximum);
         int place = 0;
         if (count < s.maxCandidates) {
             place = ++count;
@@ -286,7 +309,10 @@ long fftSizeAtLeast(double atLeast) {
     return best;
 }
 
-Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeStep, FrameGrid& grid) {
+Setup makeSetup(const Sound& sound,
+                const PitchSettings& settings,
+                double& timeStep,
+                FrameGrid& grid) {
     Setup s;
     s.dx = sound.samplePeriod();
     s.x1 = sound.firstSampleTime();
@@ -297,7 +323,8 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     s.maxCandidates = settings.maxCandidates;
     if (s.maxCandidates < settings.pitchCeiling / settings.pitchFloor)
         s.maxCandidates = static_cast<int>(std::floor(settings.pitchCeiling / settings.pitchFloor));
-    timeStep = settings.timeStep > 0.0 ? settings.timeStep : periodsPerWindow / settings.pitchFloor / 4.0;
+    timeStep =
+        settings.timeStep > 0.0 ? settings.timeStep : periodsPerWindow / settings.pitchFloor / 4.0;
     double interpolationDepth = 0.5;
     if (settings.veryAccurate) {
         periodsPerWindow *= 2;
@@ -307,44 +334,55 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     const double duration = s.dx * static_cast<double>(sound.frames());
     if (settings.pitchFloor < periodsPerWindow / duration)
         throw Error(ErrorKind::kInvalidArgument, "pitch",
-                    fmt::format("the pitch floor must not be less than {} Hz for this {} s sound", periodsPerWindow / duration, duration));
+                    fmt::format("the pitch floor must not be less than {} Hz for this {} s sound",
+                                periodsPerWindow / duration, duration));
     s.nsampPeriod = static_cast<long>(std::floor(1.0 / s.dx / settings.pitchFloor));
     s.halfnsampPeriod = s.nsampPeriod / 2 + 1;
     s.ceiling = std::min(settings.pitchCeiling, 0.5 / s.dx);
     const double dtWindow = periodsPerWindow / settings.pitchFloor;
     s.nsampWindow = static_cast<long>(std::floor(dtWindow / s.dx));
     s.halfnsampWindow = s.nsampWindow / 2 - 1;
-    if (s.halfnsampWindow < 2) throw Error(ErrorKind::kInvalidArgument, "pitch", "the analysis window is too short");
+    if (s.halfnsampWindow < 2)
+        throw Error(ErrorKind::kInvalidArgument, "pitch", "the analysis window is too short");
     s.nsampWindow = s.halfnsampWindow * 2;
-    s.maximumLag = std::min(static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) / periodsPerWindow)) + 2, s.nsampWindow);
+    s.maximumLag = std::min(
+        static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) / periodsPerWindow)) + 2,
+        s.nsampWindow);
     grid = shortTermFrames(sound, dtWindow, timeStep);
-    if (grid.count < 1) throw Error(ErrorKind::kInvalidArgument, "pitch", "the sound is shorter than one analysis window");
+    if (grid.count < 1)
+        throw Error(ErrorKind::kInvalidArgument, "pitch",
+                    "the sound is shorter than one analysis window");
     for (int c = 0; c < sound.channels(); ++c) {
         const auto z = sound.channel(c);
         if (z.empty()) continue;
         const double mean = meanOf(z.data(), static_cast<long>(z.size()));
-        s.globalPeak = absoluteDeviationMaximum(z.data(), static_cast<long>(z.size()), mean, s.globalPeak);
+        s.globalPeak =
+            absoluteDeviationMaximum(z.data(), static_cast<long>(z.size()), mean, s.globalPeak);
     }
     // Praat takes the power of two at or above window × (1 + interpolation depth) and reads lags up
     // to brentIxmax. Any size from window + (the largest lag read) up gives the same
     // autocorrelation at those lags (no circular wrap reaches them); the frames use the smallest
     // that covers the lags they read, and FFTW transforms 5 · 2^k and 3 · 2^k points faster than
     // the next power of two (at 44.1 kHz and 75 Hz: 2560 points instead of Praat's 4096).
-    s.brentIxmax = static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
+    s.brentIxmax =
+        static_cast<long>(std::floor(static_cast<double>(s.nsampWindow) * interpolationDepth));
     s.exactLags = std::min(s.brentIxmax, s.maximumLag + std::max(30, s.brentDepth) + 1);
     s.fullFft = fftSizeAtLeast(static_cast<double>(s.nsampWindow) * (1 + interpolationDepth));
-    s.nsampFft = std::min(s.fullFft, fftSizeAtLeast(static_cast<double>(s.nsampWindow + s.exactLags)));
+    s.nsampFft =
+        std::min(s.fullFft, fftSizeAtLeast(static_cast<double>(s.nsampWindow + s.exactLags)));
     s.window.resize(static_cast<std::size_t>(s.nsampWindow));
     const double nw = static_cast<double>(s.nsampWindow);
     if (settings.veryAccurate) {
         const double imid = 0.5 * (nw + 1), edge = std::exp(-12.0);
         for (long i = 1; i <= s.nsampWindow; ++i) {
             const double d = static_cast<double>(i) - imid;
-            s.window[static_cast<std::size_t>(i - 1)] = (std::exp(-48.0 * d * d / (nw + 1) / (nw + 1)) - edge) / (1.0 - edge);
+            s.window[static_cast<std::size_t>(i - 1)] =
+                (std::exp(-48.0 * d * d / (nw + 1) / (nw + 1)) - edge) / (1.0 - edge);
         }
     } else {
         for (long i = 1; i <= s.nsampWindow; ++i)
-            s.window[static_cast<std::size_t>(i - 1)] = 0.5 - 0.5 * std::cos(static_cast<double>(i) * 2 * std::numbers::pi / (nw + 1));
+            s.window[static_cast<std::size_t>(i - 1)] =
+                0.5 - 0.5 * std::cos(static_cast<double>(i) * 2 * std::numbers::pi / (nw + 1));
     }
     RealFft fft(static_cast<std::size_t>(s.fullFft));
     auto in = fft.real();
@@ -354,7 +392,8 @@ Setup makeSetup(const Sound& sound, const PitchSettings& settings, double& timeS
     for (auto& v : fft.spectrum()) v = std::norm(v);
     fft.backward();
     s.windowR.assign(static_cast<std::size_t>(s.brentIxmax) + 1, 0.0);
-    for (long i = 1; i <= s.brentIxmax; ++i) s.windowR[static_cast<std::size_t>(i)] = in[static_cast<std::size_t>(i)] / in[0];
+    for (long i = 1; i <= s.brentIxmax; ++i)
+        s.windowR[static_cast<std::size_t>(i)] = in[static_cast<std::size_t>(i)] / in[0];
     s.windowR[0] = 1.0;
     s.inverseWindowR.resize(s.windowR.size());
     for (std::size_t i = 0; i < s.windowR.size(); ++i) s.inverseWindowR[i] = 1.0 / s.windowR[i];
@@ -410,10 +449,12 @@ PitchTrack analyseRaw(const Sound& sound, const PitchSettings& settings, int thr
     auto run = [&](std::size_t from, std::size_t to) {
         Worker w(s);
         for (std::size_t i = from; i < to; ++i)
-            analyseFrame(sound, s, w, grid.time(static_cast<std::int64_t>(i)), &table.candidates[i * static_cast<std::size_t>(table.stride)],
+            analyseFrame(sound, s, w, grid.time(static_cast<std::int64_t>(i)),
+                         &table.candidates[i * static_cast<std::size_t>(table.stride)],
                          table.count[i], table.intensity[i]);
     };
-    const std::size_t parts = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(1, frames / 20));
+    const std::size_t parts = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::max(threads, 1)), 1, std::max<std::size_t>(1, frames / 20));
     if (parts <= 1) {
         run(0, frames);
     } else {
@@ -431,9 +472,11 @@ PitchTrack analyseRaw(const Sound& sound, const PitchSettings& settings, int thr
 
 PitchTrack analysePitch(const Sound& sound, const PitchSettings& settings, int threads) {
     settings.validate();
-    if (sound.frames() == 0) throw Error(ErrorKind::kInvalidArgument, "pitch", "the sound has no samples");
+    if (sound.frames() == 0)
+        throw Error(ErrorKind::kInvalidArgument, "pitch", "the sound has no samples");
     if (settings.method == PitchMethod::kFilteredAc)
-        return analyseRaw(lowPass(sound, settings.pitchCeiling, settings.attenuationAtTop), settings, threads);
+        return analyseRaw(lowPass(sound, settings.pitchCeiling, settings.attenuationAtTop),
+                          settings, threads);
     return analyseRaw(sound, settings, threads);
 }
 

@@ -18,17 +18,18 @@ enum class PitchMethod {
 // PitchSettings::filteredAcDefaults() gives the filtered-ac form's.
 struct PitchSettings {
     PitchMethod method = PitchMethod::kRawAc;
-    double timeStep = 0.0;            // Seconds; 0 = automatic, 0.75 / pitchFloor. >= 0.
-    double pitchFloor = 75.0;         // Hz, > 0; sets the window (3 periods, 6 when very accurate).
-    double pitchCeiling = 600.0;      // Hz, > pitchFloor; clipped to the Nyquist frequency.
-    int maxCandidates = 15;           // >= 2; raised to ceiling / floor when smaller.
-    bool veryAccurate = false;        // Gaussian window of 6 periods instead of Hanning of 3.
-    double silenceThreshold = 0.03;   // Fraction of the global peak, [0, 1].
-    double voicingThreshold = 0.45;   // Autocorrelation strength, [0, 1].
-    double octaveCost = 0.01;         // Per octave, >= 0.
-    double octaveJumpCost = 0.35;     // >= 0.
-    double voicedUnvoicedCost = 0.14; // >= 0.
-    double attenuationAtTop = 0.03;   // Filtered ac only: gain of the low-pass at pitchCeiling, (0, 1).
+    double timeStep = 0.0;           // Seconds; 0 = automatic, 0.75 / pitchFloor. >= 0.
+    double pitchFloor = 75.0;        // Hz, > 0; sets the window (3 periods, 6 when very accurate).
+    double pitchCeiling = 600.0;     // Hz, > pitchFloor; clipped to the Nyquist frequency.
+    int maxCandidates = 15;          // >= 2; raised to ceiling / floor when smaller.
+    bool veryAccurate = false;       // Gaussian window of 6 periods instead of Hanning of 3.
+    double silenceThreshold = 0.03;  // Fraction of the global peak, [0, 1].
+    double voicingThreshold = 0.45;  // Autocorrelation strength, [0, 1].
+    double octaveCost = 0.01;        // Per octave, >= 0.
+    double octaveJumpCost = 0.35;    // >= 0.
+    double voicedUnvoicedCost = 0.14;  // >= 0.
+    double attenuationAtTop =
+        0.03;  // Filtered ac only: gain of the low-pass at pitchCeiling, (0, 1).
 
     static PitchSettings filteredAcDefaults();
     // Throws kInvalidArgument (schema::Error) naming the first setting out of its range.
@@ -43,7 +44,8 @@ struct PitchTrack {
     double timeStep = 0.0;          // Seconds.
     double ceiling = 0.0;           // Hz, after clipping to Nyquist.
     std::vector<double> frequency;  // Hz; 0 = unvoiced.
-    std::vector<double> strength;   // Autocorrelation strength of the chosen candidate (0 when unvoiced).
+    std::vector<double>
+        strength;  // Autocorrelation strength of the chosen candidate (0 when unvoiced).
 
     std::int64_t frames() const { return static_cast<std::int64_t>(frequency.size()); }
 };

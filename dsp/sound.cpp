@@ -14,22 +14,30 @@ using schema::ErrorKind;
 
 Sound::Sound(std::span<const float> interleaved, int channels, double rateHz)
     : m_channels(channels), m_rateHz(rateHz) {
-    if (channels <= 0) throw Error(ErrorKind::kInvalidArgument, "sound", fmt::format("{} channels is not positive", channels));
-    if (!(rateHz > 0.0)) throw Error(ErrorKind::kInvalidArgument, "sound", fmt::format("sample rate {} Hz is not positive", rateHz));
+    if (channels <= 0)
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("{} channels is not positive", channels));
+    if (!(rateHz > 0.0))
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("sample rate {} Hz is not positive", rateHz));
     if (interleaved.size() % static_cast<std::size_t>(channels) != 0)
         throw Error(ErrorKind::kInvalidArgument, "sound",
-                    fmt::format("{} samples are not a whole number of {}-channel frames", interleaved.size(), channels));
+                    fmt::format("{} samples are not a whole number of {}-channel frames",
+                                interleaved.size(), channels));
     m_frames = static_cast<std::int64_t>(interleaved.size() / static_cast<std::size_t>(channels));
     m_samples.resize(interleaved.size());
     const auto n = static_cast<std::size_t>(m_frames);
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c)
-            m_samples[c * n + i] = static_cast<double>(interleaved[i * static_cast<std::size_t>(channels) + c]);
+            m_samples[c * n + i] =
+                static_cast<double>(interleaved[i * static_cast<std::size_t>(channels) + c]);
 }
 
 Sound::Sound(std::vector<double> mono, double rateHz)
     : m_samples(std::move(mono)), m_channels(1), m_rateHz(rateHz) {
-    if (!(rateHz > 0.0)) throw Error(ErrorKind::kInvalidArgument, "sound", fmt::format("sample rate {} Hz is not positive", rateHz));
+    if (!(rateHz > 0.0))
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("sample rate {} Hz is not positive", rateHz));
     m_frames = static_cast<std::int64_t>(m_samples.size());
 }
 
@@ -50,7 +58,8 @@ FrameGrid shortTermFrames(const Sound& sound, double windowSeconds, double stepS
     // expressions in the same order keep frame times bit-identical to its.
     const volatile double duration = sound.samplePeriod() * static_cast<double>(sound.frames());
     if (windowSeconds > duration) return grid;
-    grid.count = static_cast<std::int64_t>(std::floor((duration - windowSeconds) / stepSeconds)) + 1;
+    grid.count =
+        static_cast<std::int64_t>(std::floor((duration - windowSeconds) / stepSeconds)) + 1;
     const double dx = sound.samplePeriod();
     const double ourMidTime = sound.firstSampleTime() - 0.5 * dx + 0.5 * duration;
     const double thyDuration = static_cast<double>(grid.count) * stepSeconds;

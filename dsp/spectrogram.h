@@ -22,10 +22,10 @@ enum class SpectrogramWindow { kSquare, kHamming, kBartlett, kWelch, kHanning, k
 // so that it never oversamples the window's effective time or frequency width more than
 // maximumTimeOversampling / maximumFrequencyOversampling times (both 8 in its form).
 struct SpectrogramSettings {
-    double windowLength = 0.005;        // Seconds, > 0: the effective length.
-    double maximumFrequency = 5000.0;   // Hz, > 0; clipped to the Nyquist frequency.
-    double timeStep = 0.002;            // Seconds, > 0, a lower bound (see above).
-    double frequencyStep = 20.0;        // Hz, > 0, a lower bound, then rounded to whole FFT bins.
+    double windowLength = 0.005;       // Seconds, > 0: the effective length.
+    double maximumFrequency = 5000.0;  // Hz, > 0; clipped to the Nyquist frequency.
+    double timeStep = 0.002;           // Seconds, > 0, a lower bound (see above).
+    double frequencyStep = 20.0;       // Hz, > 0, a lower bound, then rounded to whole FFT bins.
     SpectrogramWindow windowShape = SpectrogramWindow::kGaussian;
     double maximumTimeOversampling = 8.0;       // > 0.
     double maximumFrequencyOversampling = 8.0;  // > 0.
@@ -41,10 +41,11 @@ struct SpectrogramSettings {
 // (b + 1)·binsPerBand - 1 and is centred at firstFrequency + b·frequencyStep Hz.
 struct SpectrogramLayout {
     double rateHz = 0.0;
-    double timeStep = 0.0;          // Seconds, after the oversampling bound.
-    double physicalWindow = 0.0;    // Seconds: 2 × windowLength for the Gaussian, else windowLength.
-    long windowSamples = 0;         // Even, >= 2: the samples one frame reads.
-    long fftSize = 0;               // Power of two >= windowSamples and >= 2 · bands · Nyquist / maximumFrequency.
+    double timeStep = 0.0;        // Seconds, after the oversampling bound.
+    double physicalWindow = 0.0;  // Seconds: 2 × windowLength for the Gaussian, else windowLength.
+    long windowSamples = 0;       // Even, >= 2: the samples one frame reads.
+    long fftSize =
+        0;  // Power of two >= windowSamples and >= 2 · bands · Nyquist / maximumFrequency.
     long binsPerBand = 0;           // >= 1.
     double fftBinHz = 0.0;          // rateHz / fftSize.
     double frequencyStep = 0.0;     // Hz, binsPerBand × fftBinHz.
@@ -70,13 +71,18 @@ struct Spectrogram {
     double frequencyStep = 0.0;   // Hz.
     std::int64_t frames = 0;
     int bands = 0;
-    std::vector<double> power;    // frames × bands.
+    std::vector<double> power;  // frames × bands.
 
     double at(std::int64_t frame, int band) const {
-        return power[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bands) + static_cast<std::size_t>(band)];
+        return power[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bands) +
+                     static_cast<std::size_t>(band)];
     }
-    double frameTime(std::int64_t frame) const { return firstTime + static_cast<double>(frame) * timeStep; }
-    double bandFrequency(int band) const { return firstFrequency + static_cast<double>(band) * frequencyStep; }
+    double frameTime(std::int64_t frame) const {
+        return firstTime + static_cast<double>(frame) * timeStep;
+    }
+    double bandFrequency(int band) const {
+        return firstFrequency + static_cast<double>(band) * frequencyStep;
+    }
 };
 
 // Praat's "To Spectrogram...": frames as many as fit whole windows, centred in the sound
@@ -85,7 +91,9 @@ struct Spectrogram {
 // window, or when the result would exceed 2^28 values (2 GiB; compute such spectrograms in
 // stretches with SpectrogramAnalyser). `threads` > 1 splits the frames into stretches (at
 // least 50 frames each); the result does not depend on it.
-Spectrogram analyseSpectrogram(const Sound& sound, const SpectrogramSettings& settings = {}, int threads = 1);
+Spectrogram analyseSpectrogram(const Sound& sound,
+                               const SpectrogramSettings& settings = {},
+                               int threads = 1);
 
 // One frame at a time, for tiles computed on demand (the studio) and for analyseSpectrogram.
 // Makes the window, the FFT buffers and the plan once; frame() allocates nothing. Not thread-safe:

@@ -1,4 +1,5 @@
-// fitting/face_rig.h: the forward model of a face rig, from the 19 parameters to virtual marker positions.
+// fitting/face_rig.h: the forward model of a face rig, from the 19 parameters to virtual marker
+// positions.
 #pragma once
 
 #include <cstdint>
@@ -30,8 +31,12 @@ public:
     // sphincter and the lip rolls): it is rigid with the head, like the jig or the forehead.
     bool isHeadRigid(std::size_t marker) const { return m_headRigid[marker] != 0; }
 
-    double lowerBound(int parameter) const { return m_definition.lower[static_cast<std::size_t>(parameter)]; }
-    double upperBound(int parameter) const { return m_definition.upper[static_cast<std::size_t>(parameter)]; }
+    double lowerBound(int parameter) const {
+        return m_definition.lower[static_cast<std::size_t>(parameter)];
+    }
+    double upperBound(int parameter) const {
+        return m_definition.upper[static_cast<std::size_t>(parameter)];
+    }
     // Each parameter clamped into its bounds.
     RigParameters clamp(const RigParameters& k) const;
     // All parameters at 0 clamped into the bounds: the rest pose.
@@ -41,10 +46,14 @@ public:
     // given: the model is defined everywhere). `positions` is resized to 3 × markers.
     void evaluate(const RigParameters& k, Eigen::VectorXd& positions) const;
     // The same with the analytic Jacobian d positions / d k, resized to (3 × markers) × 19.
-    void evaluate(const RigParameters& k, Eigen::VectorXd& positions, Eigen::MatrixXd& jacobian) const;
+    void evaluate(const RigParameters& k,
+                  Eigen::VectorXd& positions,
+                  Eigen::MatrixXd& jacobian) const;
 
 private:
-    void evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, Eigen::MatrixXd* jacobian) const;
+    void evaluateImpl(const RigParameters& k,
+                      Eigen::VectorXd& positions,
+                      Eigen::MatrixXd* jacobian) const;
 
     RigDefinition m_definition;
     std::vector<std::string> m_names;
@@ -53,12 +62,14 @@ private:
     std::vector<std::uint8_t> m_headRigid;
     std::vector<double> m_sphincterFalloff;
     std::vector<std::vector<double>> m_rollFalloff;  // Per roll, per marker.
-    Eigen::MatrixXd m_linear;                        // (3 × markers) × 19: the muscles' displacement per unit.
+    Eigen::MatrixXd m_linear;  // (3 × markers) × 19: the muscles' displacement per unit.
     Eigen::Vector3d m_jawAxis, m_jawPivot;
     std::vector<Eigen::Vector3d> m_rollAxis;
 };
 
 // (1 − r²)² for r < 1, else 0, with r² = Σ ((p − centre) / radii)²: the smooth zone of influence.
-double zoneFalloff(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, const Eigen::Vector3d& radii);
+double zoneFalloff(const Eigen::Vector3d& p,
+                   const Eigen::Vector3d& centre,
+                   const Eigen::Vector3d& radii);
 
 }  // namespace prosodb::fitting

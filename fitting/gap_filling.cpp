@@ -12,7 +12,8 @@ namespace {
 // Natural cubic spline through (x[i], y[i]), x increasing, evaluated at t.
 class NaturalSpline {
 public:
-    NaturalSpline(std::vector<double> x, std::vector<double> y) : m_x(std::move(x)), m_y(std::move(y)), m_m(m_x.size(), 0.0) {
+    NaturalSpline(std::vector<double> x, std::vector<double> y)
+        : m_x(std::move(x)), m_y(std::move(y)), m_m(m_x.size(), 0.0) {
         const std::size_t n = m_x.size();
         if (n < 3) return;
         // Tridiagonal system for the second derivatives, with m[0] = m[n-1] = 0.
@@ -36,7 +37,8 @@ public:
         while (i + 2 < m_x.size() && t > m_x[i + 1]) ++i;
         const double h = m_x[i + 1] - m_x[i];
         const double a = (m_x[i + 1] - t) / h, b = (t - m_x[i]) / h;
-        return a * m_y[i] + b * m_y[i + 1] + ((a * a * a - a) * m_m[i] + (b * b * b - b) * m_m[i + 1]) * h * h / 6.0;
+        return a * m_y[i] + b * m_y[i + 1] +
+               ((a * a * a - a) * m_m[i] + (b * b * b - b) * m_m[i + 1]) * h * h / 6.0;
     }
 
 private:
@@ -46,7 +48,9 @@ private:
 }  // namespace
 
 std::int64_t fillGaps(schema::MocapTake& take, int maxFrames, int context) {
-    if (maxFrames < 0 || context < 2) throw schema::Error(schema::ErrorKind::kInvalidArgument, "fill gaps", "needs a gap length ≥ 0 and a context ≥ 2 frames");
+    if (maxFrames < 0 || context < 2)
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fill gaps",
+                            "needs a gap length ≥ 0 and a context ≥ 2 frames");
     const std::size_t m = take.markerCount();
     const auto frames = static_cast<std::size_t>(take.frames);
     std::int64_t filled = 0;
@@ -61,14 +65,21 @@ std::int64_t fillGaps(schema::MocapTake& take, int maxFrames, int context) {
             const std::size_t start = f;
             while (f < frames && !valid(f, j)) ++f;
             const std::size_t end = f;  // First valid frame after the gap, or frames.
-            if (start == 0 || end == frames || end - start > static_cast<std::size_t>(maxFrames)) continue;
+            if (start == 0 || end == frames || end - start > static_cast<std::size_t>(maxFrames))
+                continue;
             std::vector<std::size_t> knots;
-            for (std::size_t g = start; g-- > 0 && knots.size() < static_cast<std::size_t>(context);) {
-                if (valid(g, j)) knots.insert(knots.begin(), g);
-                else break;  // Only the run touching the gap, so that one spline spans one gap.
+            for (std::size_t g = start;
+                 g-- > 0 && knots.size() < static_cast<std::size_t>(context);) {
+                if (valid(g, j))
+                    knots.insert(knots.begin(), g);
+                else
+                    break;  // Only the run touching the gap, so that one spline spans one gap.
             }
             const std::size_t before = knots.size();
-            for (std::size_t g = end; g < frames && knots.size() - before < static_cast<std::size_t>(context) && valid(g, j); ++g) {
+            for (std::size_t g = end;
+                 g < frames && knots.size() - before < static_cast<std::size_t>(context) &&
+                 valid(g, j);
+                 ++g) {
                 knots.push_back(g);
             }
             for (int k = 0; k < 3; ++k) {
@@ -79,7 +90,8 @@ std::int64_t fillGaps(schema::MocapTake& take, int maxFrames, int context) {
                 }
                 const NaturalSpline spline(std::move(x), std::move(y));
                 for (std::size_t g = start; g < end; ++g) {
-                    take.positions[(g * m + j) * 3 + static_cast<std::size_t>(k)] = static_cast<float>(spline(static_cast<double>(g)));
+                    take.positions[(g * m + j) * 3 + static_cast<std::size_t>(k)] =
+                        static_cast<float>(spline(static_cast<double>(g)));
                 }
             }
             for (std::size_t g = start; g < end; ++g) take.valid[g * m + j] = 1;

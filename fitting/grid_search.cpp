@@ -17,7 +17,10 @@ std::vector<double> lattice(double first, double step, int count) {
     return v;
 }
 
-double sumOfDistances(const Eigen::VectorXd& model, const double* measured, const std::uint8_t* valid, std::size_t m) {
+double sumOfDistances(const Eigen::VectorXd& model,
+                      const double* measured,
+                      const std::uint8_t* valid,
+                      std::size_t m) {
     double sum = 0;
     for (std::size_t i = 0; i < m; ++i) {
         if (!valid[i]) continue;
@@ -44,15 +47,21 @@ const std::vector<GridStage>& thesisGridStages() {
     return stages;
 }
 
-TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations, const std::vector<GridStage>& stages,
+TakeFit fitGrid(const FaceRig& rig,
+                const RigObservations& observations,
+                const std::vector<GridStage>& stages,
                 const FrameProgress& progress) {
     if (observations.markers != rig.markerCount())
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "grid", "observations do not match the rig's markers");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "grid",
+                            "observations do not match the rig's markers");
     for (const GridStage& s : stages)
         if (s.parameters.empty() || s.parameters.size() != s.values.size() ||
-            std::any_of(s.values.begin(), s.values.end(), [](const auto& v) { return v.empty(); }) ||
-            std::any_of(s.parameters.begin(), s.parameters.end(), [](int p) { return p < 0 || p >= kRigParameters; }))
-            throw schema::Error(schema::ErrorKind::kInvalidArgument, "grid", "a stage needs parameters 0-18 each with a lattice");
+            std::any_of(s.values.begin(), s.values.end(),
+                        [](const auto& v) { return v.empty(); }) ||
+            std::any_of(s.parameters.begin(), s.parameters.end(),
+                        [](int p) { return p < 0 || p >= kRigParameters; }))
+            throw schema::Error(schema::ErrorKind::kInvalidArgument, "grid",
+                                "a stage needs parameters 0-18 each with a lattice");
     TakeFit out;
     out.frames = observations.frames;
     out.stages = static_cast<int>(stages.size()) + 1;
@@ -89,7 +98,8 @@ TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations, const s
             std::vector<std::size_t> at(stage.parameters.size(), 0);
             for (;;) {
                 RigParameters k = base;
-                for (std::size_t j = 0; j < at.size(); ++j) k[static_cast<std::size_t>(stage.parameters[j])] = stage.values[j][at[j]];
+                for (std::size_t j = 0; j < at.size(); ++j)
+                    k[static_cast<std::size_t>(stage.parameters[j])] = stage.values[j][at[j]];
                 k = rig.clamp(k);
                 rig.evaluate(k, model);
                 ++out.iterations;

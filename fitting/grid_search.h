@@ -1,4 +1,5 @@
-// fitting/grid_search.h: the thesis's six-step prioritised grid search (its Appendix C), kept as the baseline.
+// fitting/grid_search.h: the thesis's six-step prioritised grid search (its Appendix C), kept as
+// the baseline.
 #pragma once
 
 #include <vector>
@@ -25,7 +26,9 @@ const std::vector<GridStage>& thesisGridStages();
 // thesis's objective, the sum of marker distances (mm) over the valid markers. Stages:
 // "initial" (all 0, the thesis's MoCapToVM_Error[7]) then "k0,k1" ... "k8,k9,k10"; errors are
 // stored as RMS distances like lm's. Lattice values are clamped into the rig's bounds.
-TakeFit fitGrid(const FaceRig& rig, const RigObservations& observations,
-                const std::vector<GridStage>& stages = thesisGridStages(), const FrameProgress& progress = {});
+TakeFit fitGrid(const FaceRig& rig,
+                const RigObservations& observations,
+                const std::vector<GridStage>& stages = thesisGridStages(),
+                const FrameProgress& progress = {});
 
 }  // namespace prosodb::fitting

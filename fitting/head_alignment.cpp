@@ -4,7 +4,7 @@
 namespace prosodb::fitting {
 
 const std::vector<std::string>& defaultHeadReference() {
-    static const std::vector<std::string> jig = {"jig1:LOH", "jig1:LIH", "jig1:RMH", "jig1:ROH",
+    static const std::vector<std::string> jig = {"jig1:LOH", "jig1:LIH",  "jig1:RMH", "jig1:ROH",
                                                  "jig1:UPV", "jig1:MIDV", "jig1:LOWV"};
     return jig;
 }
@@ -34,7 +34,8 @@ schema::MocapTake applyHeadTrack(const schema::MocapTake& take, const RigidTrack
             const float* p = &take.positions[i * 3];
             float* q = &out.positions[i * 3];
             for (int r = 0; r < 3; ++r) {
-                q[r] = static_cast<float>(t[r * 3] * p[0] + t[r * 3 + 1] * p[1] + t[r * 3 + 2] * p[2] + t[9 + r]);
+                q[r] = static_cast<float>(t[r * 3] * p[0] + t[r * 3 + 1] * p[1] +
+                                          t[r * 3 + 2] * p[2] + t[9 + r]);
             }
             out.valid[i] = 1;
         }

@@ -1,4 +1,5 @@
-// fitting/lm_solver.h: the projected Levenberg–Marquardt fit of a face rig to markers, frame by frame.
+// fitting/lm_solver.h: the projected Levenberg–Marquardt fit of a face rig to markers, frame by
+// frame.
 #pragma once
 
 #include <cstdint>
@@ -9,8 +10,9 @@
 namespace prosodb::fitting {
 
 struct LmOptions {
-    int maxIterations = 50;       // Per frame, >= 1.
-    double tolerance = 1e-7;      // Stop when the largest parameter step is below this (parameter units).
+    int maxIterations = 50;  // Per frame, >= 1.
+    double tolerance =
+        1e-7;  // Stop when the largest parameter step is below this (parameter units).
     // Temporal smoothness: adds smooth × Σ (k − k_previous)² to the per-frame cost of
     // Σ ‖measured − virtual‖² (mm²); units mm² per parameter unit². 0: none.
     double smooth = 0.0;
@@ -18,7 +20,7 @@ struct LmOptions {
     // (Huber, by iteratively reweighting), so that a swapped or wild marker does not drag
     // the fit. 0: plain least squares.
     double huberMm = 0.0;
-    bool warmStart = true;        // Start each frame from the previous frame's solution.
+    bool warmStart = true;  // Start each frame from the previous frame's solution.
     // A warm-started frame whose error ends above restartFactor × the previous frame's error
     // (and above 1 mm) is refitted from rest and the better fit kept. 0: never.
     double restartFactor = 4.0;
@@ -34,7 +36,7 @@ struct LmOptions {
 // One frame's result.
 struct LmFrameResult {
     RigParameters k{};
-    HeadPose pose;                 // The identity unless LmOptions::headPose.
+    HeadPose pose;  // The identity unless LmOptions::headPose.
     double startRmsMm = 0;
     double finalRmsMm = 0;
     int iterations = 0;
@@ -54,8 +56,11 @@ public:
     // Fits one frame: measured holds markers × 3 mm in rig order, valid one flag per marker.
     // `previous` (may be null) is the smoothness prior's anchor; `startPose` (may be null: the
     // identity) where the pose starts when LmOptions::headPose.
-    LmFrameResult solveFrame(const double* measured, const std::uint8_t* valid, const RigParameters& start,
-                             const RigParameters* previous, const HeadPose* startPose = nullptr) const;
+    LmFrameResult solveFrame(const double* measured,
+                             const std::uint8_t* valid,
+                             const RigParameters& start,
+                             const RigParameters* previous,
+                             const HeadPose* startPose = nullptr) const;
 
     // Fits every frame. Stages: "rest" (the error with every parameter at rest, the thesis's
     // "Initial" error) and "lm" (after the fit). With LmOptions::headPose, TakeFit::headPoses
@@ -64,10 +69,17 @@ public:
 
 private:
     // The rig's markers for k, moved by the pose (rotation matrix, translation).
-    void place(const RigParameters& k, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+    void place(const RigParameters& k,
+               const Eigen::Matrix3d& rotation,
+               const Eigen::Vector3d& translation,
                Eigen::VectorXd& positions) const;
-    double cost(const double* measured, const std::uint8_t* valid, const RigParameters& k, const Eigen::Matrix3d& rotation,
-                const Eigen::Vector3d& translation, const RigParameters* previous, Eigen::VectorXd& positions) const;
+    double cost(const double* measured,
+                const std::uint8_t* valid,
+                const RigParameters& k,
+                const Eigen::Matrix3d& rotation,
+                const Eigen::Vector3d& translation,
+                const RigParameters* previous,
+                Eigen::VectorXd& positions) const;
     // Whether the frame's valid head-rigid markers pin a rigid motion (3, not collinear).
     bool poseObservable(const std::uint8_t* valid) const;
 

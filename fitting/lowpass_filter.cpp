@@ -13,9 +13,11 @@ namespace prosodb::fitting {
 
 ButterworthLowpass::ButterworthLowpass(double cutoffHz, double rateHz, int order)
     : m_cutoff(cutoffHz), m_rate(rateHz), m_order(order) {
-    if (!(rateHz > 0) || !(cutoffHz > 0) || !(cutoffHz < rateHz / 2) || order < 2 || order > 8 || order % 2 != 0) {
+    if (!(rateHz > 0) || !(cutoffHz > 0) || !(cutoffHz < rateHz / 2) || order < 2 || order > 8 ||
+        order % 2 != 0) {
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "low-pass filter",
-                            fmt::format("cut-off {} Hz at {} Hz, order {}: needs 0 < cut-off < rate/2 and an even order 2-8",
+                            fmt::format("cut-off {} Hz at {} Hz, order {}: needs 0 < cut-off < "
+                                        "rate/2 and an even order 2-8",
                                         cutoffHz, rateHz, order));
     }
     const double k = std::tan(std::numbers::pi * cutoffHz / rateHz);
@@ -36,7 +38,8 @@ ButterworthLowpass::ButterworthLowpass(double cutoffHz, double rateHz, int order
 }
 
 double ButterworthLowpass::zeroPhaseGain(double hz) const {
-    const double ratio = std::tan(std::numbers::pi * hz / m_rate) / std::tan(std::numbers::pi * m_cutoff / m_rate);
+    const double ratio =
+        std::tan(std::numbers::pi * hz / m_rate) / std::tan(std::numbers::pi * m_cutoff / m_rate);
     return 1.0 / (1.0 + std::pow(ratio, 2.0 * m_order));
 }
 
@@ -69,7 +72,8 @@ void ButterworthLowpass::filtfilt(std::span<double> signal) const {
     std::reverse(x.begin(), x.end());
     pass(x);
     std::reverse(x.begin(), x.end());
-    std::copy(x.begin() + static_cast<std::ptrdiff_t>(pad), x.begin() + static_cast<std::ptrdiff_t>(pad + n), signal.begin());
+    std::copy(x.begin() + static_cast<std::ptrdiff_t>(pad),
+              x.begin() + static_cast<std::ptrdiff_t>(pad + n), signal.begin());
 }
 
 void lowpassTake(schema::MocapTake& take, double cutoffHz, int order) {
@@ -88,9 +92,11 @@ void lowpassTake(schema::MocapTake& take, double cutoffHz, int order) {
             while (f < frames && take.valid[f * m + j]) ++f;
             for (std::size_t k = 0; k < 3; ++k) {
                 run.clear();
-                for (std::size_t g = start; g < f; ++g) run.push_back(take.positions[(g * m + j) * 3 + k]);
+                for (std::size_t g = start; g < f; ++g)
+                    run.push_back(take.positions[(g * m + j) * 3 + k]);
                 filter.filtfilt(run);
-                for (std::size_t g = start; g < f; ++g) take.positions[(g * m + j) * 3 + k] = static_cast<float>(run[g - start]);
+                for (std::size_t g = start; g < f; ++g)
+                    take.positions[(g * m + j) * 3 + k] = static_cast<float>(run[g - start]);
             }
         }
     }

@@ -1,4 +1,5 @@
-// fitting/lowpass_filter.h: zero-phase Butterworth low-pass filtering of signals and marker trajectories.
+// fitting/lowpass_filter.h: zero-phase Butterworth low-pass filtering of signals and marker
+// trajectories.
 #pragma once
 
 #include <span>
@@ -25,7 +26,9 @@ public:
     double zeroPhaseGain(double hz) const;
 
 private:
-    struct Biquad { double b0, b1, b2, a1, a2; };
+    struct Biquad {
+        double b0, b1, b2, a1, a2;
+    };
     void pass(std::vector<double>& x) const;
 
     double m_cutoff, m_rate;

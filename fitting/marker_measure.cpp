@@ -27,11 +27,14 @@ std::vector<std::string> split(const std::string& s, char sep) {
     }
 }
 
-std::vector<std::size_t> indices(const schema::MocapTake& take, const std::vector<std::string>& names) {
+std::vector<std::size_t> indices(const schema::MocapTake& take,
+                                 const std::vector<std::string>& names) {
     std::vector<std::size_t> out;
     for (const std::string& name : names) {
         const auto it = std::find(take.markerNames.begin(), take.markerNames.end(), name);
-        if (it == take.markerNames.end()) throw Error(ErrorKind::kNotFound, fmt::format("take {}", take.name), fmt::format("has no marker {}", name));
+        if (it == take.markerNames.end())
+            throw Error(ErrorKind::kNotFound, fmt::format("take {}", take.name),
+                        fmt::format("has no marker {}", name));
         out.push_back(static_cast<std::size_t>(it - take.markerNames.begin()));
     }
     return out;
@@ -53,7 +56,8 @@ MarkerMeasure parseMarkerMeasure(const std::string& text) {
     m.from = split(points[0], '+');
     m.to = split(points[1], '+');
     for (const auto* list : {&m.from, &m.to}) {
-        for (const std::string& name : *list) if (name.empty()) throw bad();
+        for (const std::string& name : *list)
+            if (name.empty()) throw bad();
     }
     m.relativeToMedian = m.name == "lip_protrusion";
     return m;
@@ -77,11 +81,13 @@ std::vector<double> computeMeasure(const schema::MocapTake& take, const MarkerMe
     for (std::size_t f = 0; f < frames; ++f) {
         double p[3], q[3];
         if (!point(f, a, p) || !point(f, b, q)) continue;
-        out[f] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+        out[f] = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                           (p[2] - q[2]) * (p[2] - q[2]));
         seen.push_back(out[f]);
     }
     if (measure.relativeToMedian && !seen.empty()) {
-        std::nth_element(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen.size() / 2), seen.end());
+        std::nth_element(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(seen.size() / 2),
+                         seen.end());
         const double median = seen[seen.size() / 2];
         for (double& v : out) v -= median;
     }

@@ -1,4 +1,5 @@
-// fitting/marker_measure.h: articulatory distances (lip aperture, mouth width, jaw opening, lip protrusion) from markers.
+// fitting/marker_measure.h: articulatory distances (lip aperture, mouth width, jaw opening, lip
+// protrusion) from markers.
 #pragma once
 
 #include <string>
@@ -12,9 +13,9 @@ namespace prosodb::fitting {
 // ("sk:ULIP+sk:LLIP"). With `relativeToMedian` the take's median is subtracted, so that the
 // value is a change from the speaker's usual position (lip protrusion).
 struct MarkerMeasure {
-    std::string name;                // "lip_aperture"...
-    std::vector<std::string> from;   // Marker names averaged into the first point.
-    std::vector<std::string> to;     // ... and into the second.
+    std::string name;               // "lip_aperture"...
+    std::vector<std::string> from;  // Marker names averaged into the first point.
+    std::vector<std::string> to;    // ... and into the second.
     bool relativeToMedian = false;
 };
 

@@ -1,4 +1,5 @@
-// fitting/noise_estimate.cpp: residual sums of squares corrected for the rigid fit's degrees of freedom.
+// fitting/noise_estimate.cpp: residual sums of squares corrected for the rigid fit's degrees of
+// freedom.
 #include "fitting/noise_estimate.h"
 
 #include <cmath>
@@ -28,7 +29,9 @@ NoiseEstimate estimateNoise(const RigidTrack& track) {
         out.samples += static_cast<std::int64_t>(used);
         ++out.frames;
     }
-    if (out.frames == 0) throw schema::Error(schema::ErrorKind::kInvalidArgument, "noise estimate", "no frame was solved from 3 or more markers");
+    if (out.frames == 0)
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "noise estimate",
+                            "no frame was solved from 3 or more markers");
     out.x = std::sqrt(sum[0] / dof);
     out.y = std::sqrt(sum[1] / dof);
     out.z = std::sqrt(sum[2] / dof);

@@ -1,4 +1,5 @@
-// fitting/rig_fit.h: measured markers in a rig's marker order, and the per-frame result of fitting a rig to them.
+// fitting/rig_fit.h: measured markers in a rig's marker order, and the per-frame result of fitting
+// a rig to them.
 #pragma once
 
 #include <cstdint>
@@ -37,11 +38,11 @@ RigObservations observationsFromTake(const FaceRig& rig, const schema::MocapTake
 
 // What happened to a frame (stored as the fit's outcome code).
 enum class FitOutcome : std::uint8_t {
-    kConverged = 0,     // The step or the cost change fell below the tolerance.
-    kMaxIterations = 1, // Stopped at the iteration limit.
-    kNoMarkers = 2,     // No valid marker: parameters and errors are NaN.
-    kStalled = 3,       // No step lowered the cost even with the largest damping.
-    kGridDone = 4,      // The grid search visited its lattice (it has no convergence test).
+    kConverged = 0,      // The step or the cost change fell below the tolerance.
+    kMaxIterations = 1,  // Stopped at the iteration limit.
+    kNoMarkers = 2,      // No valid marker: parameters and errors are NaN.
+    kStalled = 3,        // No step lowered the cost even with the largest damping.
+    kGridDone = 4,       // The grid search visited its lattice (it has no convergence test).
 };
 
 // A frame's rigid head-pose correction, fitted with the parameters (LmOptions::headPose): the
@@ -67,19 +68,23 @@ struct TakeFit {
     std::vector<RigParameters> values;
     std::vector<double> errors;
     std::vector<FitOutcome> outcomes;
-    std::int64_t iterations = 0;   // LM iterations or grid model evaluations, summed over frames.
-    std::int64_t restarts = 0;     // LM frames refitted from rest after a residual spike.
+    std::int64_t iterations = 0;  // LM iterations or grid model evaluations, summed over frames.
+    std::int64_t restarts = 0;    // LM frames refitted from rest after a residual spike.
     std::vector<HeadPose> headPoses;  // Per frame when the lm fitted the head pose; else empty.
     Eigen::Vector3d headPivot = Eigen::Vector3d::Zero();  // Centroid of the rig's rest markers, mm.
 
     double error(std::int64_t frame, int stage) const {
-        return errors[static_cast<std::size_t>(frame) * static_cast<std::size_t>(stages) + static_cast<std::size_t>(stage)];
+        return errors[static_cast<std::size_t>(frame) * static_cast<std::size_t>(stages) +
+                      static_cast<std::size_t>(stage)];
     }
 };
 
 // RMS distance (mm) between the measured and the virtual markers of one frame over its valid
 // markers; NaN when none is valid.
-double frameRmsError(const Eigen::VectorXd& model, const double* measured, const std::uint8_t* valid, std::size_t markers);
+double frameRmsError(const Eigen::VectorXd& model,
+                     const double* measured,
+                     const std::uint8_t* valid,
+                     std::size_t markers);
 
 // The RMS marker distance (mm) a perfect fit leaves on markers with Gaussian noise of
 // sigmaMm per axis: sigma √3 √((3m − p) / 3m) for m markers and p fitted parameters (a
@@ -91,7 +96,9 @@ double expectedResidualRms(double sigmaMm, std::size_t markers, int parameters =
 // head pose, y' = Rᵀ (y − pivot − t) + pivot: the measured markers in the rig's own frame,
 // where the rig's markers at the fitted parameters meet them. Frames whose pose was not
 // fitted stay as they are. kInvalidArgument when there is not one pose per frame.
-void removeHeadPoses(RigObservations& observations, const std::vector<HeadPose>& poses, const Eigen::Vector3d& pivot);
+void removeHeadPoses(RigObservations& observations,
+                     const std::vector<HeadPose>& poses,
+                     const Eigen::Vector3d& pivot);
 
 // The noise floor of a whole fit: the mean over its solved frames of expectedResidualRms with
 // that frame's valid markers and unknowns (19, plus 6 where the head pose was fitted), the

@@ -1,4 +1,5 @@
-// fitting/rigid_tracker.cpp: reference pose by aligned median, per-frame Umeyama fits with outlier rejection.
+// fitting/rigid_tracker.cpp: reference pose by aligned median, per-frame Umeyama fits with outlier
+// rejection.
 #include "fitting/rigid_tracker.h"
 
 #include <algorithm>
@@ -31,14 +32,17 @@ struct FrameFit {
 class Tracker {
 public:
     Tracker(const schema::MocapTake& take, const std::vector<std::size_t>& markers)
-        : m_take(take), m_markers(markers), m_pose(3, static_cast<Eigen::Index>(markers.size())),
+        : m_take(take),
+          m_markers(markers),
+          m_pose(3, static_cast<Eigen::Index>(markers.size())),
           m_known(markers.size(), 0) {}
 
     bool visible(std::int64_t f, std::size_t j) const {
         return m_take.valid[static_cast<std::size_t>(f) * m_take.markerCount() + m_markers[j]] != 0;
     }
     Eigen::Vector3d lab(std::int64_t f, std::size_t marker) const {
-        const float* p = &m_take.positions[(static_cast<std::size_t>(f) * m_take.markerCount() + marker) * 3];
+        const float* p =
+            &m_take.positions[(static_cast<std::size_t>(f) * m_take.markerCount() + marker) * 3];
         return {p[0], p[1], p[2]};
     }
 
@@ -50,18 +54,24 @@ public:
         for (std::size_t j = 0; j < m_markers.size(); ++j) out.use[j] = m_known[j] && visible(f, j);
         while (true) {
             std::vector<std::size_t> ids;
-            for (std::size_t j = 0; j < m_markers.size(); ++j) if (out.use[j]) ids.push_back(j);
-            if (ids.size() < 3) return FrameFit{false, {}, {}, std::vector<std::uint8_t>(m_markers.size(), 0), kNan};
-            Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(ids.size())), dst(3, static_cast<Eigen::Index>(ids.size()));
+            for (std::size_t j = 0; j < m_markers.size(); ++j)
+                if (out.use[j]) ids.push_back(j);
+            if (ids.size() < 3)
+                return FrameFit{
+                    false, {}, {}, std::vector<std::uint8_t>(m_markers.size(), 0), kNan};
+            Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(ids.size())),
+                dst(3, static_cast<Eigen::Index>(ids.size()));
             for (std::size_t k = 0; k < ids.size(); ++k) {
                 src.col(static_cast<Eigen::Index>(k)) = lab(f, m_markers[ids[k]]);
-                dst.col(static_cast<Eigen::Index>(k)) = m_pose.col(static_cast<Eigen::Index>(ids[k]));
+                dst.col(static_cast<Eigen::Index>(k)) =
+                    m_pose.col(static_cast<Eigen::Index>(ids[k]));
             }
             // Nearly collinear markers leave the rotation about their line undetermined.
             const Eigen::Matrix3Xd centred = dst.colwise() - dst.rowwise().mean();
             const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3Xd>(centred).singularValues();
             if (!(sv(0) > 0) || sv(1) < 1e-3 * sv(0)) {
-                return FrameFit{false, {}, {}, std::vector<std::uint8_t>(m_markers.size(), 0), kNan};
+                return FrameFit{
+                    false, {}, {}, std::vector<std::uint8_t>(m_markers.size(), 0), kNan};
             }
             const Eigen::Matrix4d t = Eigen::umeyama(src, dst, false);
             out.rotation = t.topLeftCorner<3, 3>();
@@ -69,8 +79,9 @@ public:
             double worst = -1, sum = 0;
             std::size_t worstK = 0;
             for (std::size_t k = 0; k < ids.size(); ++k) {
-                const double d = (out.rotation * src.col(static_cast<Eigen::Index>(k)) + out.translation -
-                                  dst.col(static_cast<Eigen::Index>(k))).norm();
+                const double d = (out.rotation * src.col(static_cast<Eigen::Index>(k)) +
+                                  out.translation - dst.col(static_cast<Eigen::Index>(k)))
+                                     .norm();
                 sum += d * d;
                 if (d > worst) {
                     worst = d;
@@ -117,7 +128,8 @@ public:
                 for (std::size_t j = 0; j < m_markers.size(); ++j) {
                     if (!visible(f, j)) continue;
                     const Eigen::Vector3d x = fit.rotation * lab(f, m_markers[j]) + fit.translation;
-                    for (int k = 0; k < 3; ++k) axes[j * 3 + static_cast<std::size_t>(k)].push_back(x(k));
+                    for (int k = 0; k < 3; ++k)
+                        axes[j * 3 + static_cast<std::size_t>(k)].push_back(x(k));
                 }
             }
             for (std::size_t j = 0; j < m_markers.size(); ++j) {
@@ -125,7 +137,8 @@ public:
                 m_known[j] = 1;
                 for (int k = 0; k < 3; ++k) {
                     std::vector<double>& v = axes[j * 3 + static_cast<std::size_t>(k)];
-                    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+                    std::nth_element(
+                        v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
                     m_pose(k, static_cast<Eigen::Index>(j)) = v[v.size() / 2];
                 }
             }
@@ -148,23 +161,35 @@ std::int64_t RigidTrack::solvedFrames() const {
     return std::count(solved.begin(), solved.end(), std::uint8_t{1});
 }
 
-std::vector<std::size_t> markerIndices(const schema::MocapTake& take, const std::vector<std::string>& names) {
-    if (names.size() < 3) throw Error(ErrorKind::kInvalidArgument, "markers", fmt::format("{} markers given; a rigid body needs at least 3", names.size()));
+std::vector<std::size_t> markerIndices(const schema::MocapTake& take,
+                                       const std::vector<std::string>& names) {
+    if (names.size() < 3)
+        throw Error(ErrorKind::kInvalidArgument, "markers",
+                    fmt::format("{} markers given; a rigid body needs at least 3", names.size()));
     std::vector<std::size_t> out;
     std::string missing;
     for (const std::string& name : names) {
         const auto it = std::find(take.markerNames.begin(), take.markerNames.end(), name);
-        if (it == take.markerNames.end()) missing += (missing.empty() ? "" : ", ") + name;
-        else out.push_back(static_cast<std::size_t>(it - take.markerNames.begin()));
+        if (it == take.markerNames.end())
+            missing += (missing.empty() ? "" : ", ") + name;
+        else
+            out.push_back(static_cast<std::size_t>(it - take.markerNames.begin()));
     }
-    if (!missing.empty()) throw Error(ErrorKind::kNotFound, fmt::format("take {}", take.name), fmt::format("has no marker {}", missing));
+    if (!missing.empty())
+        throw Error(ErrorKind::kNotFound, fmt::format("take {}", take.name),
+                    fmt::format("has no marker {}", missing));
     return out;
 }
 
-RigidTrack trackRigid(const schema::MocapTake& take, const std::vector<std::size_t>& markers, const RigidTrackOptions& options) {
-    if (markers.size() < 3) throw Error(ErrorKind::kInvalidArgument, "rigid track", "fewer than 3 markers");
+RigidTrack trackRigid(const schema::MocapTake& take,
+                      const std::vector<std::size_t>& markers,
+                      const RigidTrackOptions& options) {
+    if (markers.size() < 3)
+        throw Error(ErrorKind::kInvalidArgument, "rigid track", "fewer than 3 markers");
     std::int64_t a = std::clamp<std::int64_t>(options.neutralStart, 0, take.frames);
-    std::int64_t b = options.neutralEnd < 0 ? take.frames : std::clamp<std::int64_t>(options.neutralEnd, 0, take.frames);
+    std::int64_t b = options.neutralEnd < 0
+                         ? take.frames
+                         : std::clamp<std::int64_t>(options.neutralEnd, 0, take.frames);
     if (b <= a) {
         a = 0;
         b = take.frames;
@@ -186,16 +211,21 @@ RigidTrack trackRigid(const schema::MocapTake& take, const std::vector<std::size
     RigidTrack track;
     track.markers = markers;
     if (!distances.empty()) {
-        std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2), distances.end());
+        std::nth_element(distances.begin(),
+                         distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2),
+                         distances.end());
         track.medianMarkerResidualMm = distances[distances.size() / 2];
     }
-    const double threshold = std::max(options.outlierFloorMm, options.outlierFactor * track.medianMarkerResidualMm);
+    const double threshold =
+        std::max(options.outlierFloorMm, options.outlierFactor * track.medianMarkerResidualMm);
     const auto frames = static_cast<std::size_t>(take.frames);
     const std::size_t n = markers.size();
     track.referencePose.resize(n * 3, kNan);
     for (std::size_t j = 0; j < n; ++j) {
         if (!tracker.known(j)) continue;
-        for (int k = 0; k < 3; ++k) track.referencePose[j * 3 + static_cast<std::size_t>(k)] = tracker.pose()(k, static_cast<Eigen::Index>(j));
+        for (int k = 0; k < 3; ++k)
+            track.referencePose[j * 3 + static_cast<std::size_t>(k)] =
+                tracker.pose()(k, static_cast<Eigen::Index>(j));
     }
     track.solved.assign(frames, 0);
     track.transforms.assign(frames * 12, kNan);
@@ -218,7 +248,9 @@ RigidTrack trackRigid(const schema::MocapTake& take, const std::vector<std::size
             track.used[fi * n + j] = 1;
             const Eigen::Vector3d e = fit.rotation * tracker.lab(f, markers[j]) + fit.translation -
                                       tracker.pose().col(static_cast<Eigen::Index>(j));
-            for (int k = 0; k < 3; ++k) track.markerErrors[(fi * n + j) * 3 + static_cast<std::size_t>(k)] = static_cast<float>(e(k));
+            for (int k = 0; k < 3; ++k)
+                track.markerErrors[(fi * n + j) * 3 + static_cast<std::size_t>(k)] =
+                    static_cast<float>(e(k));
         }
     }
     return track;

@@ -14,7 +14,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double variance(const SampleSummary& s) { return s.sd * s.sd; }
+double variance(const SampleSummary& s) {
+    return s.sd * s.sd;
+}
 
 }  // namespace
 
@@ -48,15 +50,19 @@ double twoSidedTP(double t, double df) {
     const double x = std::fabs(t);
     if (std::isinf(x)) return 0.0;
     // Boost's complement keeps the precision of tiny tail areas (1 − cdf would round to 0).
-    if (std::isinf(df)) return 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal_distribution<double>(), x));
-    return 2.0 * boost::math::cdf(boost::math::complement(boost::math::students_t_distribution<double>(df), x));
+    if (std::isinf(df))
+        return 2.0 * boost::math::cdf(
+                         boost::math::complement(boost::math::normal_distribution<double>(), x));
+    return 2.0 * boost::math::cdf(
+                     boost::math::complement(boost::math::students_t_distribution<double>(df), x));
 }
 
 WelchTest welchTest(const SampleSummary& a, const SampleSummary& b) {
     WelchTest r;
     if (a.n < 2 || b.n < 2) return {kNaN, kNaN, kNaN, TestStatus::kTooFewSamples};
     const double diff = a.mean - b.mean;
-    const double va = variance(a) / static_cast<double>(a.n), vb = variance(b) / static_cast<double>(b.n);
+    const double va = variance(a) / static_cast<double>(a.n),
+                 vb = variance(b) / static_cast<double>(b.n);
     if (va + vb == 0.0) {
         r.status = TestStatus::kZeroVariance;
         r.df = kNaN;
@@ -78,8 +84,9 @@ WelchTest welchTest(const SampleSummary& a, const SampleSummary& b) {
 
 double cohensD(const SampleSummary& a, const SampleSummary& b) {
     if (a.n < 2 || b.n < 2) return kNaN;
-    const double pooled = std::sqrt((static_cast<double>(a.n - 1) * variance(a) + static_cast<double>(b.n - 1) * variance(b)) /
-                                    static_cast<double>(a.n + b.n - 2));
+    const double pooled = std::sqrt(
+        (static_cast<double>(a.n - 1) * variance(a) + static_cast<double>(b.n - 1) * variance(b)) /
+        static_cast<double>(a.n + b.n - 2));
     const double diff = a.mean - b.mean;
     if (pooled == 0.0) return diff == 0.0 ? 0.0 : (diff > 0 ? kInf : -kInf);
     return diff / pooled;

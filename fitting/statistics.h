@@ -1,4 +1,5 @@
-// fitting/statistics.h: descriptive statistics and the two-group tests of a comparison (Welch's t, Cohen's d).
+// fitting/statistics.h: descriptive statistics and the two-group tests of a comparison (Welch's t,
+// Cohen's d).
 #pragma once
 
 #include <cstddef>
@@ -19,10 +20,10 @@ SampleSummary summarise(std::span<const double> values);
 
 // Why a test's numbers are what they are.
 enum class TestStatus {
-    kOk,              // Both groups have n >= 2 and not both variances are 0.
-    kTooFewSamples,   // A group has n < 2: t, df, p and d are NaN.
-    kZeroVariance,    // Both variances are 0: t = d = 0 and p = 1 when the means are equal,
-                      // t = d = ±∞ and p = 0 when they differ; df is NaN.
+    kOk,             // Both groups have n >= 2 and not both variances are 0.
+    kTooFewSamples,  // A group has n < 2: t, df, p and d are NaN.
+    kZeroVariance,   // Both variances are 0: t = d = 0 and p = 1 when the means are equal,
+                     // t = d = ±∞ and p = 0 when they differ; df is NaN.
 };
 
 // Welch's unequal-variance t test of a − b: t = (mean_a − mean_b) / sqrt(s_a²/n_a + s_b²/n_b),

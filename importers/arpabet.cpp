@@ -8,11 +8,16 @@ namespace prosodb::importers {
 
 namespace {
 
-char upperAscii(char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; }
+char upperAscii(char c) {
+    return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c;
+}
 
 // Every name is one or two letters, so a name's two upper-case bytes index a table of 64 Ki
 // entries: a dictionary of 100,000 words looks up some 600,000 phones.
-std::size_t nameKey(char a, char b) { return static_cast<std::size_t>(static_cast<unsigned char>(a)) << 8 | static_cast<unsigned char>(b); }
+std::size_t nameKey(char a, char b) {
+    return static_cast<std::size_t>(static_cast<unsigned char>(a)) << 8 |
+           static_cast<unsigned char>(b);
+}
 
 const std::array<std::int8_t, 1 << 16>& nameTable() {
     static const std::array<std::int8_t, 1 << 16> kTable = [] {
@@ -20,7 +25,8 @@ const std::array<std::int8_t, 1 << 16>& nameTable() {
         t.fill(-1);
         const auto& names = arpabetPhonemes();
         for (std::size_t i = 0; i < names.size(); ++i) {
-            t[nameKey(names[i][0], names[i].size() > 1 ? names[i][1] : '\0')] = static_cast<std::int8_t>(i);
+            t[nameKey(names[i][0], names[i].size() > 1 ? names[i][1] : '\0')] =
+                static_cast<std::int8_t>(i);
         }
         return t;
     }();
@@ -31,9 +37,9 @@ const std::array<std::int8_t, 1 << 16>& nameTable() {
 
 const std::array<std::string_view, kArpabetPhonemes>& arpabetPhonemes() {
     static const std::array<std::string_view, kArpabetPhonemes> kNames{
-        "AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW",
-        "B",  "CH", "D",  "DH", "F",  "G",  "HH", "JH", "K",  "L",  "M",  "N",  "NG", "P",  "R",
-        "S",  "SH", "T",  "TH", "V",  "W",  "Y",  "Z",  "ZH"};
+        "AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY",
+        "UH", "UW", "B",  "CH", "D",  "DH", "F",  "G",  "HH", "JH", "K",  "L",  "M",
+        "N",  "NG", "P",  "R",  "S",  "SH", "T",  "TH", "V",  "W",  "Y",  "Z",  "ZH"};
     return kNames;
 }
 
@@ -45,7 +51,8 @@ std::string ArpabetPhone::text() const {
 
 std::optional<int> arpabetIndex(std::string_view name) {
     if (name.empty() || name.size() > 2) return std::nullopt;
-    const int index = nameTable()[nameKey(upperAscii(name[0]), name.size() > 1 ? upperAscii(name[1]) : '\0')];
+    const int index =
+        nameTable()[nameKey(upperAscii(name[0]), name.size() > 1 ? upperAscii(name[1]) : '\0')];
     if (index < 0) return std::nullopt;
     return index;
 }
@@ -66,9 +73,12 @@ std::optional<ArpabetPhone> parseArpabet(std::string_view text) {
     return phone;
 }
 
-bool isFestivalPause(std::string_view phone) { return phone == "pau" || phone == "h#" || phone == "brth"; }
+bool isFestivalPause(std::string_view phone) {
+    return phone == "pau" || phone == "h#" || phone == "brth";
+}
 
-std::optional<std::vector<ArpabetPhone>> festivalToArpabet(std::string_view phone, int syllableStress) {
+std::optional<std::vector<ArpabetPhone>> festivalToArpabet(std::string_view phone,
+                                                           int syllableStress) {
     if (isFestivalPause(phone)) return std::vector<ArpabetPhone>{};
     const int stress = syllableStress < 0 ? 0 : (syllableStress > 2 ? 2 : syllableStress);
     auto named = [](std::string_view name, int s) {

@@ -1,4 +1,5 @@
-// importers/arpabet.h: the CMU dictionary's 39 ARPAbet phonemes, stress digits, and Festival's radio phones.
+// importers/arpabet.h: the CMU dictionary's 39 ARPAbet phonemes, stress digits, and Festival's
+// radio phones.
 #pragma once
 
 #include <array>
@@ -43,7 +44,8 @@ std::optional<ArpabetPhone> parseArpabet(std::string_view text);
 //   L, M, N; hv is HH; nx (flapped n) is N; dx (the flap, an allophone of T or D) is T.
 // Pause phones (pau, h#, brth) give an empty list. nullopt for a phone Festival's radio set does
 // not have.
-std::optional<std::vector<ArpabetPhone>> festivalToArpabet(std::string_view phone, int syllableStress);
+std::optional<std::vector<ArpabetPhone>> festivalToArpabet(std::string_view phone,
+                                                           int syllableStress);
 
 // True for Festival's silence and breath phones (pau, h#, brth).
 bool isFestivalPause(std::string_view phone);

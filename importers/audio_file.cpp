@@ -1,8 +1,6 @@
 // importers/audio_file.cpp: libsndfile behind the audio reader.
 #include "importers/audio_file.h"
 
-#include <sndfile.h>
-
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <sndfile.h>
 
 #include "schema/error.h"
 
@@ -34,7 +33,8 @@ std::string formatName(int format) {
     SF_FORMAT_INFO minor{};
     minor.format = format & SF_FORMAT_SUBMASK;
     sf_command(nullptr, SFC_GET_FORMAT_INFO, &minor, sizeof minor);
-    return fmt::format("{} / {}", major.name ? major.name : "unknown", minor.name ? minor.name : "unknown");
+    return fmt::format("{} / {}", major.name ? major.name : "unknown",
+                       minor.name ? minor.name : "unknown");
 }
 
 struct OpenFile {
@@ -46,12 +46,14 @@ OpenFile openAudio(const fs::path& path) {
     const std::string where = path.string();
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(ErrorKind::kIo, where, "no such file");
-    if (fs::is_directory(path, ec)) throw Error(ErrorKind::kIo, where, "is a folder, not an audio file");
+    if (fs::is_directory(path, ec))
+        throw Error(ErrorKind::kIo, where, "is a folder, not an audio file");
     OpenFile file;
     file.handle.reset(sf_open(path.c_str(), SFM_READ, &file.info));
     if (!file.handle) {
-        throw Error(ErrorKind::kParse, where,
-                    fmt::format("not an audio file libsndfile can read ({})", sf_strerror(nullptr)));
+        throw Error(
+            ErrorKind::kParse, where,
+            fmt::format("not an audio file libsndfile can read ({})", sf_strerror(nullptr)));
     }
     if (file.info.samplerate <= 0 || file.info.channels <= 0) {
         throw Error(ErrorKind::kParse, where,
@@ -73,7 +75,8 @@ void checkComplete(SNDFILE* handle, const SF_INFO& info, const fs::path& path) {
         char chunk[8] = {};
         long long declared = 0;
         long long present = 0;
-        if (std::sscanf(line.c_str(), "%7s : %lld (should be %lld)", chunk, &declared, &present) == 3 &&
+        if (std::sscanf(line.c_str(), "%7s : %lld (should be %lld)", chunk, &declared, &present) ==
+                3 &&
             (std::string(chunk) == "data" || std::string(chunk) == "SSND") && declared > present) {
             throw Error(ErrorKind::kParse, path.string(),
                         fmt::format("truncated audio: its header declares {} bytes of samples, but "
@@ -113,10 +116,12 @@ schema::AudioData readAudio(const fs::path& path) {
     schema::AudioData audio;
     audio.info = toInfo(file.info);
     audio.samples.resize(static_cast<std::size_t>(file.info.frames) * file.info.channels);
-    const sf_count_t read = sf_readf_float(file.handle.get(), audio.samples.data(), file.info.frames);
+    const sf_count_t read =
+        sf_readf_float(file.handle.get(), audio.samples.data(), file.info.frames);
     if (read != file.info.frames) {
         throw Error(ErrorKind::kParse, path.string(),
-                    fmt::format("header declares {} frames but only {} could be read", file.info.frames, read));
+                    fmt::format("header declares {} frames but only {} could be read",
+                                file.info.frames, read));
     }
     return audio;
 }
@@ -125,8 +130,9 @@ void writeWav(const fs::path& path, const schema::AudioData& audio, bool floatSa
     const std::string where = path.string();
     const int channels = audio.info.channels;
     if (channels <= 0 || !(audio.info.sampleRate > 0)) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("cannot write {} channels at {} Hz", channels, audio.info.sampleRate));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format("cannot write {} channels at {} Hz", channels, audio.info.sampleRate));
     }
     if (audio.samples.size() % static_cast<std::size_t>(channels) != 0) {
         throw Error(ErrorKind::kInvalidArgument, where,
@@ -142,9 +148,11 @@ void writeWav(const fs::path& path, const schema::AudioData& audio, bool floatSa
         throw Error(ErrorKind::kIo, where, fmt::format("cannot write: {}", sf_strerror(nullptr)));
     }
     sf_command(handle.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
-    const auto frames = static_cast<sf_count_t>(audio.samples.size() / static_cast<std::size_t>(channels));
+    const auto frames =
+        static_cast<sf_count_t>(audio.samples.size() / static_cast<std::size_t>(channels));
     if (sf_writef_float(handle.get(), audio.samples.data(), frames) != frames) {
-        throw Error(ErrorKind::kIo, where, fmt::format("write failed: {}", sf_strerror(handle.get())));
+        throw Error(ErrorKind::kIo, where,
+                    fmt::format("write failed: {}", sf_strerror(handle.get())));
     }
 }
 

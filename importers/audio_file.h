@@ -18,6 +18,8 @@ schema::AudioData readAudio(const std::filesystem::path& path);
 // Writes 16-bit PCM WAV (or 32-bit float when `floatSamples`), for fixtures and exports.
 // kInvalidArgument for a non-positive rate or channel count or a partial last frame; kIo when
 // the file cannot be written.
-void writeWav(const std::filesystem::path& path, const schema::AudioData& audio, bool floatSamples = false);
+void writeWav(const std::filesystem::path& path,
+              const schema::AudioData& audio,
+              bool floatSamples = false);
 
 }  // namespace prosodb::importers

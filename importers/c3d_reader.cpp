@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
+#include "importers/file_hash.h"
 #include "importers/internal/c3d_codec.h"
 #include "importers/internal/c3d_parameters.h"
-#include "importers/file_hash.h"
 #include "schema/error.h"
 
 namespace prosodb::importers {
@@ -29,17 +29,23 @@ double shortestDecimal(float v) {
     return std::strtod(text.c_str(), nullptr);  // Not stod: it throws on denormals.
 }
 
-std::string c3dPlace(const C3dBytes& bytes, std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); }
+std::string c3dPlace(const C3dBytes& bytes, std::size_t offset) {
+    return fmt::format("{}: byte {}", bytes.file(), offset);
+}
 
 std::vector<C3dEvent> headerEvents(const C3dBytes& bytes) {
     std::vector<C3dEvent> events;
     const int count = bytes.i16(300, "header event count");
     if (count <= 0) return events;
-    if (count > 18) throw Error(ErrorKind::kParse, c3dPlace(bytes, 300), fmt::format("{} header events; at most 18 fit", count));
+    if (count > 18)
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, 300),
+                    fmt::format("{} header events; at most 18 fit", count));
     for (int i = 0; i < count; ++i) {
         C3dEvent e;
-        e.timeSeconds = shortestDecimal(bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time"));
-        std::string label = bytes.text(396 + 4 * static_cast<std::size_t>(i), 4, "header event label");
+        e.timeSeconds =
+            shortestDecimal(bytes.f32(304 + 4 * static_cast<std::size_t>(i), "header event time"));
+        std::string label =
+            bytes.text(396 + 4 * static_cast<std::size_t>(i), 4, "header event label");
         while (!label.empty() && (label.back() == ' ' || label.back() == '\0')) label.pop_back();
         e.label = label;
         events.push_back(e);
@@ -56,8 +62,9 @@ std::vector<C3dEvent> groupEvents(const C3dParameters& params, const std::string
     const auto times = params.numbers("EVENT", "TIMES");
     const auto n = static_cast<std::size_t>(*used);
     if (times.size() < 2 * n) {
-        throw Error(ErrorKind::kParse, file, fmt::format("EVENT:USED is {} but EVENT:TIMES holds {} values, not {}",
-                                                         n, times.size(), 2 * n));
+        throw Error(ErrorKind::kParse, file,
+                    fmt::format("EVENT:USED is {} but EVENT:TIMES holds {} values, not {}", n,
+                                times.size(), 2 * n));
     }
     for (std::size_t i = 0; i < n; ++i) {
         C3dEvent e;
@@ -103,22 +110,31 @@ void readAnalogSetup(const C3dParameters& params, std::size_t channels, C3dData&
     a.genScale = static_cast<float>(params.number("ANALOG", "GEN_SCALE").value_or(1.0));
 }
 
-void readDataSection(const C3dBytes& bytes, std::size_t start, std::int64_t declared, std::size_t points,
-                     std::size_t analogPerFrame, const C3dReadOptions& options, C3dData& data) {
+void readDataSection(const C3dBytes& bytes,
+                     std::size_t start,
+                     std::int64_t declared,
+                     std::size_t points,
+                     std::size_t analogPerFrame,
+                     const C3dReadOptions& options,
+                     C3dData& data) {
     const std::size_t word = data.floatStorage ? 4 : 2;
     const std::size_t frameBytes = (points * 4 + analogPerFrame) * word;
     if (start > bytes.size()) {
-        throw Error(ErrorKind::kParse, c3dPlace(bytes, start),
-                    fmt::format("data section starts past the end of the file ({} bytes)", bytes.size()));
+        throw Error(
+            ErrorKind::kParse, c3dPlace(bytes, start),
+            fmt::format("data section starts past the end of the file ({} bytes)", bytes.size()));
     }
     std::int64_t frames = declared;
     if (frameBytes > 0) {
         const auto available = static_cast<std::int64_t>((bytes.size() - start) / frameBytes);
         if (available < declared) {
             if (!options.acceptTruncated) {
-                throw Error(ErrorKind::kParse, c3dPlace(bytes, start + static_cast<std::size_t>(available) * frameBytes),
-                            fmt::format("data section is truncated: frame {} of {} ends past the end of the file",
-                                        available + 1, declared));
+                throw Error(
+                    ErrorKind::kParse,
+                    c3dPlace(bytes, start + static_cast<std::size_t>(available) * frameBytes),
+                    fmt::format(
+                        "data section is truncated: frame {} of {} ends past the end of the file",
+                        available + 1, declared));
             }
             frames = available;
         }
@@ -140,15 +156,22 @@ void readDataSection(const C3dBytes& bytes, std::size_t start, std::int64_t decl
             float xyz[3];
             int fourth = 0;
             if (data.floatStorage) {
-                for (int k = 0; k < 3; ++k) xyz[k] = bytes.f32At(pos + 4 * static_cast<std::size_t>(k));
+                for (int k = 0; k < 3; ++k)
+                    xyz[k] = bytes.f32At(pos + 4 * static_cast<std::size_t>(k));
                 const float w = bytes.f32At(pos + 12);
-                fourth = std::isfinite(w) && w > -32768.0f && w < 32768.0f ? static_cast<int>(w) : -1;
+                fourth =
+                    std::isfinite(w) && w > -32768.0f && w < 32768.0f ? static_cast<int>(w) : -1;
                 if (w < 0) fourth = -1;
             } else {
-                for (int k = 0; k < 3; ++k) xyz[k] = static_cast<std::int16_t>(bytes.u16At(pos + 2 * static_cast<std::size_t>(k))) * step;
+                for (int k = 0; k < 3; ++k)
+                    xyz[k] = static_cast<std::int16_t>(
+                                 bytes.u16At(pos + 2 * static_cast<std::size_t>(k))) *
+                             step;
                 fourth = static_cast<std::int16_t>(bytes.u16At(pos + 6));
             }
-            if (fourth < 0 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) continue;
+            if (fourth < 0 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
+                !std::isfinite(xyz[2]))
+                continue;
             data.valid[i] = 1;
             std::copy(xyz, xyz + 3, data.positions.begin() + static_cast<std::ptrdiff_t>(3 * i));
             data.residuals[i] = static_cast<float>(fourth & 0xff) * step;
@@ -156,9 +179,12 @@ void readDataSection(const C3dBytes& bytes, std::size_t start, std::int64_t decl
         }
         for (std::size_t s = 0; s < analogPerFrame; ++s, pos += word) {
             float v = 0.0f;
-            if (data.floatStorage) v = bytes.f32At(pos);
-            else if (data.analog.unsignedFormat) v = bytes.u16At(pos);
-            else v = static_cast<std::int16_t>(bytes.u16At(pos));
+            if (data.floatStorage)
+                v = bytes.f32At(pos);
+            else if (data.analog.unsignedFormat)
+                v = bytes.u16At(pos);
+            else
+                v = static_cast<std::int16_t>(bytes.u16At(pos));
             data.analog.raw[f * analogPerFrame + s] = v;
         }
     }
@@ -170,21 +196,27 @@ std::size_t C3dData::invalidSamples() const {
     return static_cast<std::size_t>(std::count(valid.begin(), valid.end(), std::uint8_t{0}));
 }
 
-C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name, const C3dReadOptions& options) {
+C3dData readC3dBytes(std::span<const std::uint8_t> span,
+                     const std::string& name,
+                     const C3dReadOptions& options) {
     C3dBytes bytes(span, name);
     bytes.require(0, kBlock, "header block");
     if (bytes.u8(1, "header key") != 0x50) {
         throw Error(ErrorKind::kParse, c3dPlace(bytes, 1),
-                    fmt::format("not a C3D file: header key is 0x{:02x}, not 0x50", bytes.u8(1, "header key")));
+                    fmt::format("not a C3D file: header key is 0x{:02x}, not 0x50",
+                                bytes.u8(1, "header key")));
     }
     const std::size_t paramBlock = bytes.u8(0, "parameter block");
-    if (paramBlock < 2) throw Error(ErrorKind::kParse, c3dPlace(bytes, 0), fmt::format("parameter block {} is not ≥ 2", paramBlock));
+    if (paramBlock < 2)
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, 0),
+                    fmt::format("parameter block {} is not ≥ 2", paramBlock));
     const std::size_t paramStart = (paramBlock - 1) * kBlock;
     bytes.require(paramStart, 4, "parameter section header");
     const int processor = bytes.u8(paramStart + 3, "processor type");
     if (processor < 84 || processor > 86) {
-        throw Error(ErrorKind::kParse, c3dPlace(bytes, paramStart + 3),
-                    fmt::format("processor type {} is not 84 (Intel), 85 (DEC) or 86 (MIPS)", processor));
+        throw Error(
+            ErrorKind::kParse, c3dPlace(bytes, paramStart + 3),
+            fmt::format("processor type {} is not 84 (Intel), 85 (DEC) or 86 (MIPS)", processor));
     }
     C3dData data;
     data.processor = static_cast<C3dProcessor>(processor);
@@ -200,10 +232,12 @@ C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name
     }
     data.frameRate = params.number("POINT", "RATE").value_or(bytes.f32(20, "header frame rate"));
     if (!(data.frameRate > 0) || !std::isfinite(data.frameRate)) {
-        throw Error(ErrorKind::kParse, name, fmt::format("point rate {} Hz is not positive", data.frameRate));
+        throw Error(ErrorKind::kParse, name,
+                    fmt::format("point rate {} Hz is not positive", data.frameRate));
     }
     data.maxInterpolationGap = bytes.u16(10, "header interpolation gap");
-    const auto points = static_cast<std::size_t>(params.count("POINT", "USED").value_or(bytes.u16(2, "header points")));
+    const auto points = static_cast<std::size_t>(
+        params.count("POINT", "USED").value_or(bytes.u16(2, "header points")));
     data.labels = params.strings("POINT", "LABELS");
     data.labels.resize(points);
     for (std::size_t p = 0; p < points; ++p) {
@@ -224,29 +258,37 @@ C3dData readC3dBytes(std::span<const std::uint8_t> span, const std::string& name
     if (declared >= 65535) {
         const auto start = trialField(params, "ACTUAL_START_FIELD");
         const auto end = trialField(params, "ACTUAL_END_FIELD");
-        if (start && end && *end >= *start) declared = *end - *start + 1;
-        else if (const auto lf = params.number("POINT", "LONG_FRAMES")) declared = static_cast<std::int64_t>(*lf);
+        if (start && end && *end >= *start)
+            declared = *end - *start + 1;
+        else if (const auto lf = params.number("POINT", "LONG_FRAMES"))
+            declared = static_cast<std::int64_t>(*lf);
     }
-    if (declared < 0) throw Error(ErrorKind::kParse, name, fmt::format("frame count {} is negative", declared));
+    if (declared < 0)
+        throw Error(ErrorKind::kParse, name, fmt::format("frame count {} is negative", declared));
 
     std::size_t analogPerFrame = bytes.u16(4, "header analog samples");
     const auto channels = static_cast<std::size_t>(params.count("ANALOG", "USED").value_or(0));
     if (channels > 0) {
         if (analogPerFrame % channels != 0) {
             throw Error(ErrorKind::kParse, c3dPlace(bytes, 4),
-                        fmt::format("{} analog samples per frame do not divide among {} channels", analogPerFrame,
-                                    channels));
+                        fmt::format("{} analog samples per frame do not divide among {} channels",
+                                    analogPerFrame, channels));
         }
         readAnalogSetup(params, channels, data);
         data.analog.samplesPerFrame = static_cast<int>(analogPerFrame / channels);
-        data.analog.rate = params.number("ANALOG", "RATE").value_or(data.frameRate * data.analog.samplesPerFrame);
+        data.analog.rate =
+            params.number("ANALOG", "RATE").value_or(data.frameRate * data.analog.samplesPerFrame);
     } else {
         analogPerFrame = 0;
     }
-    std::size_t dataBlock = static_cast<std::size_t>(params.count("POINT", "DATA_START").value_or(0));
+    std::size_t dataBlock =
+        static_cast<std::size_t>(params.count("POINT", "DATA_START").value_or(0));
     if (dataBlock == 0) dataBlock = bytes.u16(16, "header data start");
-    if (dataBlock < 2) throw Error(ErrorKind::kParse, c3dPlace(bytes, 16), fmt::format("data start block {} is not ≥ 2", dataBlock));
-    readDataSection(bytes, (dataBlock - 1) * kBlock, declared, points, analogPerFrame, options, data);
+    if (dataBlock < 2)
+        throw Error(ErrorKind::kParse, c3dPlace(bytes, 16),
+                    fmt::format("data start block {} is not ≥ 2", dataBlock));
+    readDataSection(bytes, (dataBlock - 1) * kBlock, declared, points, analogPerFrame, options,
+                    data);
     data.headerEvents = headerEvents(bytes);
     data.events = groupEvents(params, name);
     return data;

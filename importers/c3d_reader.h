@@ -1,4 +1,5 @@
-// importers/c3d_reader.h: reads C3D motion-capture files (Intel, DEC, MIPS; integer or float storage).
+// importers/c3d_reader.h: reads C3D motion-capture files (Intel, DEC, MIPS; integer or float
+// storage).
 #pragma once
 
 #include <cstdint>
@@ -23,7 +24,8 @@ struct C3dReadOptions {
 C3dData readC3d(const std::filesystem::path& path, const C3dReadOptions& options = {});
 
 // The same, on bytes in memory; `name` names them in messages.
-C3dData readC3dBytes(std::span<const std::uint8_t> bytes, const std::string& name,
+C3dData readC3dBytes(std::span<const std::uint8_t> bytes,
+                     const std::string& name,
                      const C3dReadOptions& options = {});
 
 // True when the first bytes look like a C3D header (0x50 key, a plausible parameter block).

@@ -1,4 +1,5 @@
-// importers/c3d_writer.h: writes C3D files in any of the three processor formats, integer or float storage.
+// importers/c3d_writer.h: writes C3D files in any of the three processor formats, integer or float
+// storage.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,8 @@ struct C3dWriteOptions {
 std::vector<std::uint8_t> encodeC3d(const C3dData& data, const C3dWriteOptions& options = {});
 
 // Writes encodeC3d's bytes to `path`; kIo when it cannot be written.
-void writeC3d(const std::filesystem::path& path, const C3dData& data, const C3dWriteOptions& options = {});
+void writeC3d(const std::filesystem::path& path,
+              const C3dData& data,
+              const C3dWriteOptions& options = {});
 
 }  // namespace prosodb::importers

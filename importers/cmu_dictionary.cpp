@@ -1,4 +1,5 @@
-// importers/cmu_dictionary.cpp: a Scheme-entry reader for Festival's lexicon, a line reader for plain cmudict.
+// importers/cmu_dictionary.cpp: a Scheme-entry reader for Festival's lexicon, a line reader for
+// plain cmudict.
 #include "importers/cmu_dictionary.h"
 
 #include <algorithm>
@@ -25,7 +26,9 @@ std::string lowerAscii(std::string_view s) {
     return out;
 }
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
 
 // Festival's lexicon text as tokens: ( ) "strings" and atoms, with ';' comments skipped.
 class SchemeReader {
@@ -54,7 +57,8 @@ public:
             t.kind = Kind::kString;
             ++m_pos;
             while (true) {
-                if (m_pos >= m_text.size() || m_text[m_pos] == '\n') fail(t.line, "unterminated string");
+                if (m_pos >= m_text.size() || m_text[m_pos] == '\n')
+                    fail(t.line, "unterminated string");
                 char ch = m_text[m_pos++];
                 if (ch == '"') break;
                 if (ch == '\\') {
@@ -62,7 +66,8 @@ public:
                     ch = m_text[m_pos++];
                 }
                 t.text += ch;
-                if (t.text.size() > CmuDictionary::kMaxLineBytes) fail(t.line, "string longer than the line limit");
+                if (t.text.size() > CmuDictionary::kMaxLineBytes)
+                    fail(t.line, "string longer than the line limit");
             }
             return t;
         }
@@ -105,17 +110,26 @@ private:
 
 std::string describe(const SchemeReader::Token& t) {
     switch (t.kind) {
-        case SchemeReader::Kind::kOpen: return "'('";
-        case SchemeReader::Kind::kClose: return "')'";
-        case SchemeReader::Kind::kString: return fmt::format("string \"{}\"", t.text);
-        case SchemeReader::Kind::kAtom: return fmt::format("'{}'", t.text);
-        case SchemeReader::Kind::kEnd: return "the end of the file";
+        case SchemeReader::Kind::kOpen:
+            return "'('";
+        case SchemeReader::Kind::kClose:
+            return "')'";
+        case SchemeReader::Kind::kString:
+            return fmt::format("string \"{}\"", t.text);
+        case SchemeReader::Kind::kAtom:
+            return fmt::format("'{}'", t.text);
+        case SchemeReader::Kind::kEnd:
+            return "the end of the file";
     }
     return "?";
 }
 
-void expect(SchemeReader& reader, const SchemeReader::Token& t, SchemeReader::Kind kind, const char* what) {
-    if (t.kind != kind) reader.fail(t.line, fmt::format("expected {}, found {}", what, describe(t)));
+void expect(SchemeReader& reader,
+            const SchemeReader::Token& t,
+            SchemeReader::Kind kind,
+            const char* what) {
+    if (t.kind != kind)
+        reader.fail(t.line, fmt::format("expected {}, found {}", what, describe(t)));
 }
 
 // One `((ph ph ...) stress)` after its opening parenthesis was read.
@@ -126,28 +140,34 @@ CmuSyllable readFestivalSyllable(SchemeReader& reader) {
     std::vector<SchemeReader::Token> phones;
     for (t = reader.next(); t.kind == SchemeReader::Kind::kAtom; t = reader.next()) {
         if (phones.size() == CmuDictionary::kMaxSyllablePhones) {
-            reader.fail(t.line, fmt::format("syllable has more than {} phones", CmuDictionary::kMaxSyllablePhones));
+            reader.fail(t.line, fmt::format("syllable has more than {} phones",
+                                            CmuDictionary::kMaxSyllablePhones));
         }
         phones.push_back(t);
     }
     expect(reader, t, SchemeReader::Kind::kClose, "a phone or ')'");
     if (phones.empty()) reader.fail(t.line, "syllable without phones");
     t = reader.next();
-    if (t.kind != SchemeReader::Kind::kAtom || t.text.size() != 1 || t.text[0] < '0' || t.text[0] > '2') {
-        reader.fail(t.line, fmt::format("expected the syllable's stress 0, 1 or 2, found {}", describe(t)));
+    if (t.kind != SchemeReader::Kind::kAtom || t.text.size() != 1 || t.text[0] < '0' ||
+        t.text[0] > '2') {
+        reader.fail(t.line,
+                    fmt::format("expected the syllable's stress 0, 1 or 2, found {}", describe(t)));
     }
     const int stress = t.text[0] - '0';
     expect(reader, reader.next(), SchemeReader::Kind::kClose, "')' closing the syllable");
     for (const SchemeReader::Token& p : phones) {
         // Nearly every phone is one of the 39 in lower case; the mapping's list is for the rest.
-        if (const auto index = arpabetIndex(p.text); index && std::all_of(p.text.begin(), p.text.end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+        if (const auto index = arpabetIndex(p.text);
+            index && std::all_of(p.text.begin(), p.text.end(),
+                                 [](char c) { return c >= 'a' && c <= 'z'; })) {
             ArpabetPhone phone{*index, -1};
             if (phone.isVowel()) phone.stress = stress;
             syllable.phones.push_back(phone);
             continue;
         }
         const auto mapped = festivalToArpabet(p.text, stress);
-        if (!mapped || mapped->empty()) reader.fail(p.line, fmt::format("unknown phone '{}'", p.text));
+        if (!mapped || mapped->empty())
+            reader.fail(p.line, fmt::format("unknown phone '{}'", p.text));
         syllable.phones.insert(syllable.phones.end(), mapped->begin(), mapped->end());
     }
     return syllable;
@@ -157,7 +177,8 @@ std::vector<CmuPronunciation> parseFestival(std::string_view text, const std::st
     SchemeReader reader(text, where);
     std::vector<CmuPronunciation> out;
     bool first = true;
-    for (SchemeReader::Token t = reader.next(); t.kind != SchemeReader::Kind::kEnd; t = reader.next(), first = false) {
+    for (SchemeReader::Token t = reader.next(); t.kind != SchemeReader::Kind::kEnd;
+         t = reader.next(), first = false) {
         if (first && t.kind == SchemeReader::Kind::kAtom && t.text == "MNCL") continue;
         expect(reader, t, SchemeReader::Kind::kOpen, "'(' opening an entry");
         CmuPronunciation entry;
@@ -175,12 +196,14 @@ std::vector<CmuPronunciation> parseFestival(std::string_view text, const std::st
         expect(reader, t, SchemeReader::Kind::kOpen, "'(' opening the syllables");
         for (t = reader.next(); t.kind == SchemeReader::Kind::kOpen; t = reader.next()) {
             if (entry.syllables.size() == CmuDictionary::kMaxSyllables) {
-                reader.fail(t.line, fmt::format("entry has more than {} syllables", CmuDictionary::kMaxSyllables));
+                reader.fail(t.line, fmt::format("entry has more than {} syllables",
+                                                CmuDictionary::kMaxSyllables));
             }
             entry.syllables.push_back(readFestivalSyllable(reader));
         }
         expect(reader, t, SchemeReader::Kind::kClose, "'(' opening a syllable or ')'");
-        if (entry.syllables.empty()) reader.fail(t.line, fmt::format("word \"{}\" has no syllables", entry.word));
+        if (entry.syllables.empty())
+            reader.fail(t.line, fmt::format("word \"{}\" has no syllables", entry.word));
         expect(reader, reader.next(), SchemeReader::Kind::kClose, "')' closing the entry");
         out.push_back(std::move(entry));
     }
@@ -199,7 +222,8 @@ std::vector<CmuPronunciation> parsePlain(std::string_view text, const std::strin
         ++line;
         const std::string at = fmt::format("{}:{}", where, line);
         if (row.size() > CmuDictionary::kMaxLineBytes) {
-            throw Error(ErrorKind::kParse, at, fmt::format("line longer than {} bytes", CmuDictionary::kMaxLineBytes));
+            throw Error(ErrorKind::kParse, at,
+                        fmt::format("line longer than {} bytes", CmuDictionary::kMaxLineBytes));
         }
         if (row.rfind(";;;", 0) == 0) continue;
         std::vector<std::string_view> fields;
@@ -214,9 +238,11 @@ std::vector<CmuPronunciation> parsePlain(std::string_view text, const std::strin
         entry.line = line;
         std::string_view word = fields[0];
         // "WORD(2)": the variant's number is not needed, the entry's rank gives it.
-        if (const std::size_t open = word.rfind('('); open != std::string_view::npos && open > 0 && word.back() == ')') {
+        if (const std::size_t open = word.rfind('(');
+            open != std::string_view::npos && open > 0 && word.back() == ')') {
             const std::string_view digits = word.substr(open + 1, word.size() - open - 2);
-            if (!digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+            if (!digits.empty() && std::all_of(digits.begin(), digits.end(),
+                                               [](char c) { return c >= '0' && c <= '9'; })) {
                 word = word.substr(0, open);
             }
         }
@@ -227,16 +253,21 @@ std::vector<CmuPronunciation> parsePlain(std::string_view text, const std::strin
             const auto phone = parseArpabet(fields[f]);
             if (!phone) {
                 const auto bare = parseArpabet(std::string(fields[f]) + "0");
-                throw Error(ErrorKind::kParse, at,
-                            bare ? fmt::format("vowel '{}' lacks its stress digit 0, 1 or 2", fields[f])
-                                 : fmt::format("unknown phone '{}'", fields[f]));
+                throw Error(
+                    ErrorKind::kParse, at,
+                    bare ? fmt::format("vowel '{}' lacks its stress digit 0, 1 or 2", fields[f])
+                         : fmt::format("unknown phone '{}'", fields[f]));
             }
             phones.push_back(*phone);
         }
-        if (phones.empty()) throw Error(ErrorKind::kParse, at, fmt::format("word \"{}\" has no phones", entry.word));
+        if (phones.empty())
+            throw Error(ErrorKind::kParse, at,
+                        fmt::format("word \"{}\" has no phones", entry.word));
         entry.syllables = syllabify(phones);
         if (entry.syllables.size() > CmuDictionary::kMaxSyllables) {
-            throw Error(ErrorKind::kParse, at, fmt::format("entry has more than {} syllables", CmuDictionary::kMaxSyllables));
+            throw Error(
+                ErrorKind::kParse, at,
+                fmt::format("entry has more than {} syllables", CmuDictionary::kMaxSyllables));
         }
         out.push_back(std::move(entry));
     }
@@ -260,10 +291,11 @@ bool festivalForm(std::string_view text) {
 
 const std::set<std::string>& englishOnsets() {
     static const std::set<std::string> kOnsets{
-        "P R", "P L", "B R", "B L", "T R", "D R", "K R", "K L", "G R", "G L", "F R", "F L", "TH R", "SH R",
-        "S P", "S T", "S K", "S M", "S N", "S L", "S W", "S F", "T W", "D W", "K W", "G W", "TH W", "HH W",
-        "P Y", "B Y", "F Y", "V Y", "K Y", "G Y", "M Y", "HH Y", "S P R", "S P L", "S T R", "S K R", "S K W",
-        "S K L", "S P Y", "S K Y"};
+        "P R",   "P L",   "B R",   "B L",   "T R",   "D R",   "K R",   "K L",  "G R",
+        "G L",   "F R",   "F L",   "TH R",  "SH R",  "S P",   "S T",   "S K",  "S M",
+        "S N",   "S L",   "S W",   "S F",   "T W",   "D W",   "K W",   "G W",  "TH W",
+        "HH W",  "P Y",   "B Y",   "F Y",   "V Y",   "K Y",   "G Y",   "M Y",  "HH Y",
+        "S P R", "S P L", "S T R", "S K R", "S K W", "S K L", "S P Y", "S K Y"};
     return kOnsets;
 }
 
@@ -296,7 +328,8 @@ std::string CmuPronunciation::syllablesText() const {
     std::string out;
     for (const CmuSyllable& s : syllables) {
         if (!out.empty()) out += " - ";
-        for (std::size_t i = 0; i < s.phones.size(); ++i) out += (i ? " " : "") + s.phones[i].text();
+        for (std::size_t i = 0; i < s.phones.size(); ++i)
+            out += (i ? " " : "") + s.phones[i].text();
     }
     return out;
 }
@@ -317,8 +350,9 @@ std::vector<CmuSyllable> syllabify(const std::vector<ArpabetPhone>& phones) {
     std::vector<CmuSyllable> out;
     for (std::size_t k = 0; k < starts.size(); ++k) {
         const std::size_t end = k + 1 < starts.size() ? starts[k + 1] : phones.size();
-        out.push_back(CmuSyllable{std::vector<ArpabetPhone>(phones.begin() + static_cast<std::ptrdiff_t>(starts[k]),
-                                                            phones.begin() + static_cast<std::ptrdiff_t>(end))});
+        out.push_back(CmuSyllable{
+            std::vector<ArpabetPhone>(phones.begin() + static_cast<std::ptrdiff_t>(starts[k]),
+                                      phones.begin() + static_cast<std::ptrdiff_t>(end))});
     }
     return out;
 }
@@ -326,7 +360,8 @@ std::vector<CmuSyllable> syllabify(const std::vector<ArpabetPhone>& phones) {
 CmuDictionary CmuDictionary::parse(std::string_view text, const std::string& where) {
     if (text.size() > kMaxBytes) {
         throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("{} bytes is more than a CMU dictionary's limit of {} bytes", text.size(), kMaxBytes));
+                    fmt::format("{} bytes is more than a CMU dictionary's limit of {} bytes",
+                                text.size(), kMaxBytes));
     }
     CmuDictionary dict;
     dict.m_form = festivalForm(text) ? CmuDictionaryForm::kFestival : CmuDictionaryForm::kPlain;
@@ -337,7 +372,8 @@ CmuDictionary CmuDictionary::parse(std::string_view text, const std::string& whe
                 ++line;
                 length = 0;
             } else if (++length > kMaxLineBytes) {
-                throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line), fmt::format("line longer than {} bytes", kMaxLineBytes));
+                throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line),
+                            fmt::format("line longer than {} bytes", kMaxLineBytes));
             }
         }
         dict.m_entries = parseFestival(text, where);
@@ -355,11 +391,13 @@ CmuDictionary CmuDictionary::parse(std::string_view text, const std::string& whe
 
 CmuDictionary CmuDictionary::read(const std::filesystem::path& path) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error(ErrorKind::kNotFound, path.string(), "no such dictionary file");
+    if (!std::filesystem::exists(path, ec))
+        throw Error(ErrorKind::kNotFound, path.string(), "no such dictionary file");
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec && size > kMaxBytes) {
         throw Error(ErrorKind::kInvalidArgument, path.string(),
-                    fmt::format("{} bytes is more than a CMU dictionary's limit of {} bytes", size, kMaxBytes));
+                    fmt::format("{} bytes is more than a CMU dictionary's limit of {} bytes", size,
+                                kMaxBytes));
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(ErrorKind::kIo, path.string(), "cannot be opened for reading");

@@ -1,4 +1,5 @@
-// importers/cmu_dictionary.h: the CMU Pronouncing Dictionary, in Festival's syllabified form or as plain cmudict text.
+// importers/cmu_dictionary.h: the CMU Pronouncing Dictionary, in Festival's syllabified form or as
+// plain cmudict text.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +14,8 @@
 namespace prosodb::importers {
 
 enum class CmuDictionaryForm {
-    kFestival,  // Festival's compiled lexicon (cmudict-0.4.out): `("word" pos (((ph ph) stress) ...))`.
+    kFestival,  // Festival's compiled lexicon (cmudict-0.4.out): `("word" pos (((ph ph) stress)
+                // ...))`.
     kPlain,     // The CMU text form: `WORD  AH0 B AW1 T`, variants `WORD(2)`, `;;;` comments.
 };
 
@@ -32,7 +34,7 @@ struct CmuPronunciation {
     int variant = 1;           // 1-based rank among the word's entries, in file order.
     std::string partOfSpeech;  // Festival's pos ("n", "v", "dt"); empty for nil and the plain form.
     std::vector<CmuSyllable> syllables;
-    std::size_t line = 0;      // 1-based line of the entry in its file.
+    std::size_t line = 0;  // 1-based line of the entry in its file.
 
     std::vector<ArpabetPhone> phones() const;
     // "AH0 B AW1 T".
@@ -71,7 +73,8 @@ public:
 private:
     CmuDictionaryForm m_form = CmuDictionaryForm::kPlain;
     std::vector<CmuPronunciation> m_entries;
-    std::unordered_map<std::string, std::vector<std::size_t>> m_index;  // Lower-case word -> entries.
+    std::unordered_map<std::string, std::vector<std::size_t>>
+        m_index;  // Lower-case word -> entries.
 };
 
 // Splits phones into syllables by the maximal-onset rule: each vowel is a nucleus, and of the

@@ -1,4 +1,5 @@
-// importers/emudb.h: emuDB folders (_DBconfig.json, sessions, bundles, _annot.json) read and written.
+// importers/emudb.h: emuDB folders (_DBconfig.json, sessions, bundles, _annot.json) read and
+// written.
 #pragma once
 
 #include <filesystem>
@@ -50,11 +51,14 @@ struct EmuDbLayout {
     std::filesystem::path configFile;
     std::vector<EmuBundleDir> bundles;
 
-    std::filesystem::path annotFile(const EmuBundleDir& b) const { return b.dir / (b.name + "_annot.json"); }
+    std::filesystem::path annotFile(const EmuBundleDir& b) const {
+        return b.dir / (b.name + "_annot.json");
+    }
 };
 
 // Finds `<name>_DBconfig.json` and every `<session>_ses/<bundle>_bndl` folder under root.
-// kNotFound when root is not a folder or holds no _DBconfig.json; kParse when it holds more than one.
+// kNotFound when root is not a folder or holds no _DBconfig.json; kParse when it holds more than
+// one.
 EmuDbLayout scanEmuDb(const std::filesystem::path& root);
 
 // Parses _DBconfig.json text; `where` names the file. kParse ("where:line: ..." for JSON
@@ -69,15 +73,18 @@ EmuDbConfig readEmuDbConfig(const std::filesystem::path& path);  // Adds kIo whe
 // missing or mistyped, a level or attribute is not defined, a level's type differs from its
 // definition, a SEGMENT lacks sampleStart/sampleDur or has a negative one, an EVENT lacks
 // samplePoint, an id repeats, or a link names an id that no item has.
-EmuBundleAnnotation parseEmuAnnotation(std::string_view text, const std::string& where,
+EmuBundleAnnotation parseEmuAnnotation(std::string_view text,
+                                       const std::string& where,
                                        const schema::HierarchyDef& hierarchy);
-EmuBundleAnnotation readEmuAnnotation(const std::filesystem::path& path, const schema::HierarchyDef& hierarchy);
+EmuBundleAnnotation readEmuAnnotation(const std::filesystem::path& path,
+                                      const schema::HierarchyDef& hierarchy);
 
 // JSON text as emuR writes it: every defined level in order (empty ones too), each item's
 // labels for every attribute of its level ("" when the item has none), links with a "label"
 // only when they carry one.
 std::string emuDbConfigJson(const EmuDbConfig& config);
-std::string emuAnnotationJson(const EmuBundleAnnotation& bundle, const schema::HierarchyDef& hierarchy);
+std::string emuAnnotationJson(const EmuBundleAnnotation& bundle,
+                              const schema::HierarchyDef& hierarchy);
 
 // Writes text to a file, replacing it; kIo on failure.
 void writeTextFile(const std::filesystem::path& path, std::string_view text);

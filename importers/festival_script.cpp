@@ -1,4 +1,5 @@
-// importers/festival_script.cpp: the Scheme that walks Festival's Phrase, Word, Syllable, Segment and IntEvent relations.
+// importers/festival_script.cpp: the Scheme that walks Festival's Phrase, Word, Syllable, Segment
+// and IntEvent relations.
 #include "importers/festival_script.h"
 
 #include <cctype>
@@ -61,21 +62,28 @@ constexpr const char* kPrelude = R"scheme(
   (format pdb_out "end\n"))
 )scheme";
 
-std::string number(double v) { return fmt::format("{:.6f}", v); }
+std::string number(double v) {
+    return fmt::format("{:.6f}", v);
+}
 
 }  // namespace
 
 void validateFestivalControls(const FestivalControls& c) {
     auto bad = [](const std::string& option, double value, const char* range) {
-        throw Error(ErrorKind::kInvalidArgument, fmt::format("{} {}", option, value), fmt::format("is outside {}", range));
+        throw Error(ErrorKind::kInvalidArgument, fmt::format("{} {}", option, value),
+                    fmt::format("is outside {}", range));
     };
-    if (!(c.durationStretch > 0.1 && c.durationStretch <= 10)) bad("--duration-stretch", c.durationStretch, "(0.1, 10]");
+    if (!(c.durationStretch > 0.1 && c.durationStretch <= 10))
+        bad("--duration-stretch", c.durationStretch, "(0.1, 10]");
     if (!(c.gain > 0 && c.gain <= 100)) bad("--gain", c.gain, "(0, 100]");
-    if (c.f0Mean && !(*c.f0Mean >= 20 && *c.f0Mean <= 1000)) bad("--f0-mean", *c.f0Mean, "[20, 1000] Hz");
-    if (c.f0Range && !(*c.f0Range >= 0 && *c.f0Range <= 500)) bad("--f0-range", *c.f0Range, "[0, 500] Hz");
+    if (c.f0Mean && !(*c.f0Mean >= 20 && *c.f0Mean <= 1000))
+        bad("--f0-mean", *c.f0Mean, "[20, 1000] Hz");
+    if (c.f0Range && !(*c.f0Range >= 0 && *c.f0Range <= 500))
+        bad("--f0-range", *c.f0Range, "[0, 500] Hz");
     for (char ch : c.voice) {
         if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') {
-            throw Error(ErrorKind::kInvalidArgument, "--voice " + c.voice, "a Festival voice name has letters, digits and '_' only");
+            throw Error(ErrorKind::kInvalidArgument, "--voice " + c.voice,
+                        "a Festival voice name has letters, digits and '_' only");
         }
     }
 }
@@ -96,7 +104,8 @@ std::string schemeString(const std::string& text) {
     return out + "\"";
 }
 
-std::string festivalScript(const std::vector<FestivalLine>& lines, const std::filesystem::path& dump,
+std::string festivalScript(const std::vector<FestivalLine>& lines,
+                           const std::filesystem::path& dump,
                            const FestivalControls& controls) {
     validateFestivalControls(controls);
     std::string s;
@@ -108,14 +117,23 @@ std::string festivalScript(const std::vector<FestivalLine>& lines, const std::fi
     s += fmt::format("(Parameter.set 'Duration_Stretch {})\n", number(controls.durationStretch));
     if (controls.f0Mean || controls.f0Range) {
         std::string set;
-        if (controls.f0Mean) set += fmt::format(" (set! int_lr_params (pdb_replace int_lr_params 'target_f0_mean {}))", number(*controls.f0Mean));
-        if (controls.f0Range) set += fmt::format(" (set! int_lr_params (pdb_replace int_lr_params 'target_f0_std {}))", number(*controls.f0Range));
+        if (controls.f0Mean)
+            set +=
+                fmt::format(" (set! int_lr_params (pdb_replace int_lr_params 'target_f0_mean {}))",
+                            number(*controls.f0Mean));
+        if (controls.f0Range)
+            set +=
+                fmt::format(" (set! int_lr_params (pdb_replace int_lr_params 'target_f0_std {}))",
+                            number(*controls.f0Range));
         s += fmt::format(
-            "(if (boundp 'int_lr_params)\n  (begin{})\n  (begin (format pdb_out \"error the voice has no LR intonation model (int_lr_params) for --f0-mean and --f0-range\\n\") (fclose pdb_out) (exit 0)))\n",
+            "(if (boundp 'int_lr_params)\n  (begin{})\n  (begin (format pdb_out \"error the voice "
+            "has no LR intonation model (int_lr_params) for --f0-mean and --f0-range\\n\") (fclose "
+            "pdb_out) (exit 0)))\n",
             set);
     }
     for (std::size_t i = 0; i < lines.size(); ++i) {
-        s += fmt::format("(pdb_say {} {} {})\n", i + 1, schemeString(lines[i].text), schemeString(lines[i].wave.string()));
+        s += fmt::format("(pdb_say {} {} {})\n", i + 1, schemeString(lines[i].text),
+                         schemeString(lines[i].wave.string()));
     }
     s += "(format pdb_out \"done\\n\")\n(fclose pdb_out)\n";
     return s;

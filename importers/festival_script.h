@@ -1,4 +1,5 @@
-// importers/festival_script.h: the Scheme program that has Festival synthesise lines and dump their structure.
+// importers/festival_script.h: the Scheme program that has Festival synthesise lines and dump their
+// structure.
 #pragma once
 
 #include <filesystem>
@@ -22,8 +23,8 @@ struct FestivalControls {
     // Linear factor on the waveform (Festival's utt.wave.rescale); 2 is +6 dB. Festival clips
     // samples that leave 16-bit range. In (0, 100]; default 1.
     double gain = 1.0;
-    // A Festival voice name (voice_<name> is called), e.g. "kal_diphone"; empty: Festival's default.
-    // Letters, digits and '_' only.
+    // A Festival voice name (voice_<name> is called), e.g. "kal_diphone"; empty: Festival's
+    // default. Letters, digits and '_' only.
     std::string voice;
 };
 
@@ -31,15 +32,16 @@ struct FestivalControls {
 void validateFestivalControls(const FestivalControls& controls);
 
 struct FestivalLine {
-    std::string text;                // One utterance; tabs and control characters become spaces.
-    std::filesystem::path wave;      // Where Festival writes its RIFF (16-bit PCM) wave.
+    std::string text;            // One utterance; tabs and control characters become spaces.
+    std::filesystem::path wave;  // Where Festival writes its RIFF (16-bit PCM) wave.
 };
 
 // A program for `festival --batch` that applies the controls, synthesises each line with
 // Festival's text pipeline, saves its wave, and writes the utterance structure to `dump` in the
 // format parseFestivalDump reads, ending with "done". When the F0 controls are set but the voice
 // has no int_lr_params, the dump holds an "error <what>" record instead and Festival stops.
-std::string festivalScript(const std::vector<FestivalLine>& lines, const std::filesystem::path& dump,
+std::string festivalScript(const std::vector<FestivalLine>& lines,
+                           const std::filesystem::path& dump,
                            const FestivalControls& controls);
 
 // A string literal for Festival's Scheme reader: quoted, with '\' and '"' escaped.

@@ -1,4 +1,5 @@
-// importers/festival_utterance.cpp: a record-per-line reader for the Festival dump, and its hierarchy.
+// importers/festival_utterance.cpp: a record-per-line reader for the Festival dump, and its
+// hierarchy.
 #include "importers/festival_utterance.h"
 
 #include <charconv>
@@ -44,7 +45,8 @@ public:
         const std::string_view w = word(what);
         std::int64_t v = 0;
         const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-        if (ec != std::errc() || end != w.data() + w.size()) fail(fmt::format("{} '{}' is not an integer", what, w));
+        if (ec != std::errc() || end != w.data() + w.size())
+            fail(fmt::format("{} '{}' is not an integer", what, w));
         return v;
     }
     double number(const char* what) {
@@ -58,9 +60,12 @@ public:
     }
     void done() {
         while (m_pos < m_line.size() && m_line[m_pos] == ' ') ++m_pos;
-        if (m_pos < m_line.size()) fail(fmt::format("unexpected '{}' at the end of the line", m_line.substr(m_pos)));
+        if (m_pos < m_line.size())
+            fail(fmt::format("unexpected '{}' at the end of the line", m_line.substr(m_pos)));
     }
-    [[noreturn]] void fail(const std::string& problem) const { throw Error(ErrorKind::kParse, m_where, problem); }
+    [[noreturn]] void fail(const std::string& problem) const {
+        throw Error(ErrorKind::kParse, m_where, problem);
+    }
 
 private:
     std::string_view m_line;
@@ -71,17 +76,21 @@ private:
 // A 1-based id that must be the next of its kind.
 void expectNextId(Record& r, std::size_t count, const char* kind) {
     const std::int64_t id = r.integer("id");
-    if (id != static_cast<std::int64_t>(count) + 1) r.fail(fmt::format("{} id {} is out of sequence (expected {})", kind, id, count + 1));
+    if (id != static_cast<std::int64_t>(count) + 1)
+        r.fail(fmt::format("{} id {} is out of sequence (expected {})", kind, id, count + 1));
 }
 
 // A 1-based reference to one of `count` items, returned 0-based.
 std::size_t reference(Record& r, std::size_t count, const char* kind) {
     const std::int64_t id = r.integer(kind);
-    if (id < 1 || id > static_cast<std::int64_t>(count)) r.fail(fmt::format("{} {} does not exist (there are {})", kind, id, count));
+    if (id < 1 || id > static_cast<std::int64_t>(count))
+        r.fail(fmt::format("{} {} does not exist (there are {})", kind, id, count));
     return static_cast<std::size_t>(id - 1);
 }
 
-bool isPhraseTone(const std::string& tone) { return tone.find('%') != std::string::npos || (!tone.empty() && tone.back() == '-'); }
+bool isPhraseTone(const std::string& tone) {
+    return tone.find('%') != std::string::npos || (!tone.empty() && tone.back() == '-');
+}
 
 }  // namespace
 
@@ -98,18 +107,22 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
         ++lineNo;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         Record r(line, fmt::format("{}:{}", where, lineNo));
-        if (line.size() > kMaxLineBytes) r.fail(fmt::format("line longer than {} bytes", kMaxLineBytes));
+        if (line.size() > kMaxLineBytes)
+            r.fail(fmt::format("line longer than {} bytes", kMaxLineBytes));
         if (line.empty()) continue;
         if (finished) r.fail("text after the final \"done\"");
         const std::string_view kind = r.word("record");
         if (!header) {
-            if (kind != "prosodb-festival-dump") r.fail("not a prosodb Festival dump (expected \"prosodb-festival-dump 1\")");
-            if (r.integer("version") != 1) r.fail("unsupported dump version (this prosodb reads version 1)");
+            if (kind != "prosodb-festival-dump")
+                r.fail("not a prosodb Festival dump (expected \"prosodb-festival-dump 1\")");
+            if (r.integer("version") != 1)
+                r.fail("unsupported dump version (this prosodb reads version 1)");
             r.done();
             header = true;
             continue;
         }
-        if (kind == "error") throw Error(ErrorKind::kUnsupported, r.where(), "Festival: " + r.rest());
+        if (kind == "error")
+            throw Error(ErrorKind::kUnsupported, r.where(), "Festival: " + r.rest());
         if (kind == "done") {
             if (current) r.fail("\"done\" inside an utterance (its \"end\" is missing)");
             r.done();
@@ -129,12 +142,14 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
             u.text = r.rest();
         } else if (kind == "rate") {
             u.sampleRate = r.number("rate");
-            if (!(u.sampleRate > 0 && u.sampleRate <= kMaxRate)) r.fail(fmt::format("sample rate {} Hz is outside (0, 1000000]", u.sampleRate));
+            if (!(u.sampleRate > 0 && u.sampleRate <= kMaxRate))
+                r.fail(fmt::format("sample rate {} Hz is outside (0, 1000000]", u.sampleRate));
             r.done();
         } else if (kind == "samples") {
             u.samples = r.integer("samples");
             if (u.sampleRate <= 0) r.fail("samples before the rate");
-            if (u.samples < 0 || u.samples > u.sampleRate * kMaxSeconds) r.fail(fmt::format("{} samples is negative or more than an hour", u.samples));
+            if (u.samples < 0 || u.samples > u.sampleRate * kMaxSeconds)
+                r.fail(fmt::format("{} samples is negative or more than an hour", u.samples));
             r.done();
         } else if (kind == "phrase") {
             expectNextId(r, u.phrases.size(), "phrase");
@@ -159,7 +174,8 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
             if (stress < 0 || stress > 2) r.fail(fmt::format("stress {} is not 0, 1 or 2", stress));
             s.stress = static_cast<int>(stress);
             const std::int64_t accented = r.integer("accented");
-            if (accented != 0 && accented != 1) r.fail(fmt::format("accented {} is not 0 or 1", accented));
+            if (accented != 0 && accented != 1)
+                r.fail(fmt::format("accented {} is not 0 or 1", accented));
             s.accented = accented == 1;
             r.done();
             u.syllables.push_back(std::move(s));
@@ -168,19 +184,25 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
             const std::int64_t syllable = r.integer("syllable");
             if (syllable != 0) {
                 if (syllable < 1 || syllable > static_cast<std::int64_t>(u.syllables.size())) {
-                    r.fail(fmt::format("syllable {} does not exist (there are {})", syllable, u.syllables.size()));
+                    r.fail(fmt::format("syllable {} does not exist (there are {})", syllable,
+                                       u.syllables.size()));
                 }
                 s.syllable = static_cast<std::ptrdiff_t>(syllable - 1);
             }
             s.end = r.number("end time");
             const double previous = u.segments.empty() ? 0.0 : u.segments.back().end;
-            if (!(s.end > previous)) r.fail(fmt::format("segment ends at {} s, not after the previous end {} s", s.end, previous));
-            if (u.sampleRate > 0 && s.end > kMaxSeconds) r.fail(fmt::format("segment end {} s is more than an hour", s.end));
+            if (!(s.end > previous))
+                r.fail(fmt::format("segment ends at {} s, not after the previous end {} s", s.end,
+                                   previous));
+            if (u.sampleRate > 0 && s.end > kMaxSeconds)
+                r.fail(fmt::format("segment end {} s is more than an hour", s.end));
             s.name = std::string(r.word("phone"));
             r.done();
-            const int stress = s.syllable >= 0 ? u.syllables[static_cast<std::size_t>(s.syllable)].stress : 0;
+            const int stress =
+                s.syllable >= 0 ? u.syllables[static_cast<std::size_t>(s.syllable)].stress : 0;
             auto phonemes = festivalToArpabet(s.name, stress);
-            if (!phonemes) r.fail(fmt::format("phone '{}' is not in Festival's radio phone set", s.name));
+            if (!phonemes)
+                r.fail(fmt::format("phone '{}' is not in Festival's radio phone set", s.name));
             if (isFestivalPause(s.name) != (s.syllable < 0)) {
                 r.fail(s.syllable < 0 ? fmt::format("phone '{}' belongs to no syllable", s.name)
                                       : fmt::format("pause '{}' inside a syllable", s.name));
@@ -201,8 +223,11 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
     }
     const std::string atEnd = fmt::format("{}:{}", where, lineNo);
     if (!header) throw Error(ErrorKind::kParse, atEnd, "empty: not a prosodb Festival dump");
-    if (current) throw Error(ErrorKind::kParse, atEnd, "truncated: the last utterance has no \"end\"");
-    if (!finished) throw Error(ErrorKind::kParse, atEnd, "truncated: no final \"done\" (Festival stopped early)");
+    if (current)
+        throw Error(ErrorKind::kParse, atEnd, "truncated: the last utterance has no \"end\"");
+    if (!finished)
+        throw Error(ErrorKind::kParse, atEnd,
+                    "truncated: no final \"done\" (Festival stopped early)");
     return out;
 }
 
@@ -231,12 +256,15 @@ schema::Annotation festivalAnnotation(const FestivalUtterance& u, const std::str
         }
     }
     for (std::size_t p = 0; p < u.phrases.size(); ++p) {
-        phraseIds.push_back(add("Phrase", {{"Phrase", boundary[p].empty() ? u.phrases[p].name : boundary[p]}}));
+        phraseIds.push_back(
+            add("Phrase", {{"Phrase", boundary[p].empty() ? u.phrases[p].name : boundary[p]}}));
         a.links.push_back({utterance, phraseIds.back(), {}});
     }
     for (std::size_t w = 0; w < u.words.size(); ++w) {
         const FestivalWord& word = u.words[w];
-        wordIds.push_back(add("Word", {{"Word", word.name}, {"Accent", wordAccented[w] ? "S" : "W"}, {"Text", word.token}}));
+        wordIds.push_back(add(
+            "Word",
+            {{"Word", word.name}, {"Accent", wordAccented[w] ? "S" : "W"}, {"Text", word.token}}));
         a.links.push_back({phraseIds[word.phrase], wordIds.back(), {}});
     }
     for (const FestivalSyllable& s : u.syllables) {
@@ -247,7 +275,8 @@ schema::Annotation festivalAnnotation(const FestivalUtterance& u, const std::str
                 break;
             }
         }
-        syllableIds.push_back(add("Syllable", {{"Syllable", s.stress > 0 ? "S" : "W"}, {"Pitch_Accent", accent}}));
+        syllableIds.push_back(
+            add("Syllable", {{"Syllable", s.stress > 0 ? "S" : "W"}, {"Pitch_Accent", accent}}));
         a.links.push_back({wordIds[s.word], syllableIds.back(), {}});
     }
     std::vector<std::vector<std::int64_t>> phonemeIds(u.segments.size());
@@ -255,7 +284,8 @@ schema::Annotation festivalAnnotation(const FestivalUtterance& u, const std::str
         const FestivalSegment& seg = u.segments[k];
         for (const ArpabetPhone& phone : seg.phonemes) {
             phonemeIds[k].push_back(add("Phoneme", {{"Phoneme", phone.text()}}));
-            a.links.push_back({syllableIds[static_cast<std::size_t>(seg.syllable)], phonemeIds[k].back(), {}});
+            a.links.push_back(
+                {syllableIds[static_cast<std::size_t>(seg.syllable)], phonemeIds[k].back(), {}});
         }
     }
     std::int64_t start = 0;
@@ -264,14 +294,18 @@ schema::Annotation festivalAnnotation(const FestivalUtterance& u, const std::str
         std::int64_t end = std::llround(seg.end * u.sampleRate);
         if (end > u.samples) {
             if (end - u.samples > 1 || k + 1 != u.segments.size()) {
-                throw Error(ErrorKind::kParse, fmt::format("{}: segment {} '{}'", where, k + 1, seg.name),
-                            fmt::format("ends at {} s, after the wave's {} s", seg.end, static_cast<double>(u.samples) / u.sampleRate));
+                throw Error(ErrorKind::kParse,
+                            fmt::format("{}: segment {} '{}'", where, k + 1, seg.name),
+                            fmt::format("ends at {} s, after the wave's {} s", seg.end,
+                                        static_cast<double>(u.samples) / u.sampleRate));
             }
             end = u.samples;
         }
         if (end - start < 1) {
-            throw Error(ErrorKind::kParse, fmt::format("{}: segment {} '{}'", where, k + 1, seg.name),
-                        fmt::format("ending at {} s is shorter than one sample at {} Hz", seg.end, u.sampleRate));
+            throw Error(ErrorKind::kParse,
+                        fmt::format("{}: segment {} '{}'", where, k + 1, seg.name),
+                        fmt::format("ending at {} s is shorter than one sample at {} Hz", seg.end,
+                                    u.sampleRate));
         }
         const std::int64_t id = add("Phonetic", {{"Phonetic", seg.name}});
         schema::Item& item = a.items.back();

@@ -1,4 +1,5 @@
-// importers/festival_utterance.h: Festival's utterance structure (as dumped by festival_script.h's script) read into the thesis hierarchy.
+// importers/festival_utterance.h: Festival's utterance structure (as dumped by festival_script.h's
+// script) read into the thesis hierarchy.
 #pragma once
 
 #include <cstdint>
@@ -20,26 +21,28 @@ struct FestivalWord {
     std::size_t phrase = 0;    // 0-based index into FestivalUtterance::phrases.
     std::string name;          // Festival's word ("nineteen"), as pronounced.
     std::string partOfSpeech;  // Festival's tagger's tag ("nn", "vbd", "prp").
-    std::string token;         // The text token it came from ("1999"); empty when Festival gave none.
+    std::string token;  // The text token it came from ("1999"); empty when Festival gave none.
 };
 
 struct FestivalSyllable {
     std::size_t word = 0;  // 0-based index into FestivalUtterance::words.
     int stress = 0;        // Lexical stress 0-2 (Festival's CMU lexicon gives 0 or 1).
-    bool accented = false; // Festival's "accented" feature: it has a tone (a boundary tone counts).
+    bool accented =
+        false;  // Festival's "accented" feature: it has a tone (a boundary tone counts).
     std::vector<std::string> tones;  // Intonation events on it ("H*", "L-L%"), in Festival's order.
 };
 
 // A timed phone of Festival's Segment relation.
 struct FestivalSegment {
-    std::string name;                   // Radio phone set: "ax", "aa", "pau".
-    double end = 0;                     // Seconds from the start of the wave; segments abut, the first starts at 0.
-    std::ptrdiff_t syllable = -1;       // 0-based index into syllables; -1 for pauses.
-    std::vector<ArpabetPhone> phonemes; // festivalToArpabet(name, the syllable's stress); empty for pauses.
+    std::string name;  // Radio phone set: "ax", "aa", "pau".
+    double end = 0;    // Seconds from the start of the wave; segments abut, the first starts at 0.
+    std::ptrdiff_t syllable = -1;  // 0-based index into syllables; -1 for pauses.
+    std::vector<ArpabetPhone>
+        phonemes;  // festivalToArpabet(name, the syllable's stress); empty for pauses.
 };
 
 struct FestivalUtterance {
-    std::string text;  // The line that was synthesised.
+    std::string text;          // The line that was synthesised.
     double sampleRate = 0;     // Hz of the wave Festival wrote.
     std::int64_t samples = 0;  // Frames of that wave.
     std::vector<FestivalPhrase> phrases;
@@ -66,8 +69,9 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
 //   Utterance: one item labelled with the text;
 //   Phrase: Festival's phrases, labelled with the boundary tone Festival put on the phrase's
 //     syllables ("L-L%") or, when there is none, the break name ("B", "BB");
-//   Word: the word, Accent "S" when one of its syllables has a pitch accent else "W", Text the token;
-//   Syllable: "S" for stress 1 or 2 else "W", Pitch_Accent the first tone that is not a phrase or
+//   Word: the word, Accent "S" when one of its syllables has a pitch accent else "W", Text the
+//   token; Syllable: "S" for stress 1 or 2 else "W", Pitch_Accent the first tone that is not a
+//   phrase or
 //     boundary tone ("H*"), "" when none;
 //   Phoneme: the ARPAbet phonemes of each non-pause segment (two for el, em, en);
 //   Phonetic: every segment, pauses included, labelled with Festival's phone, from

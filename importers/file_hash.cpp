@@ -1,12 +1,11 @@
 // importers/file_hash.cpp: SHA-256 through OpenSSL's EVP interface.
 #include "importers/file_hash.h"
 
-#include <openssl/evp.h>
-
 #include <fstream>
 #include <memory>
 
 #include <fmt/format.h>
+#include <openssl/evp.h>
 
 #include "schema/error.h"
 
@@ -64,7 +63,8 @@ std::string sha256(std::span<const std::uint8_t> bytes) {
 
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
     std::ifstream in = openForReading(path);
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
     if (in.bad()) throw Error(ErrorKind::kIo, path.string(), "read failed");
     return bytes;
 }

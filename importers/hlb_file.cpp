@@ -23,7 +23,8 @@ constexpr std::int64_t kMaxId = std::int64_t{1} << 53;
 std::int64_t idField(std::string_view field, const std::string& here, const char* what) {
     std::int64_t id = 0;
     if (!parseInt64(field, id) || id < 0 || id > kMaxId) {
-        throw Error(ErrorKind::kParse, here, fmt::format("{} '{}' is not a whole number from 0 to {}", what, field, kMaxId));
+        throw Error(ErrorKind::kParse, here,
+                    fmt::format("{} '{}' is not a whole number from 0 to {}", what, field, kMaxId));
     }
     return id;
 }
@@ -56,9 +57,11 @@ HlbFile parseHlbFile(std::string_view text, const std::string& where) {
     const std::vector<std::string_view> lines = textLines(text);
     auto here = [&](std::size_t i) { return fmt::format("{}:{}", where, i + 1); };
     if (lines.empty() || trimmed(lines[0]) != kHeader) {
-        throw Error(ErrorKind::kParse, here(0), fmt::format("no \"{}\" header: not an EMU hlb file", kHeader));
+        throw Error(ErrorKind::kParse, here(0),
+                    fmt::format("no \"{}\" header: not an EMU hlb file", kHeader));
     }
-    if (lines.size() < 2) throw Error(ErrorKind::kParse, here(1), "truncated: no largest-id line after the header");
+    if (lines.size() < 2)
+        throw Error(ErrorKind::kParse, here(1), "truncated: no largest-id line after the header");
     HlbFile file;
     file.maxId = idField(trimmed(lines[1]), here(1), "largest id");
     std::unordered_set<std::int64_t> ids;
@@ -71,7 +74,9 @@ HlbFile parseHlbFile(std::string_view text, const std::string& where) {
         }
         if (!isNumber(f[0])) {
             const std::string name(f[0]);
-            if (file.findLevel(name)) throw Error(ErrorKind::kParse, here(i), fmt::format("level {} has a second block", name));
+            if (file.findLevel(name))
+                throw Error(ErrorKind::kParse, here(i),
+                            fmt::format("level {} has a second block", name));
             HlbLevel level;
             level.name = name;
             level.lineNumber = static_cast<int>(i + 1);
@@ -84,7 +89,9 @@ HlbFile parseHlbFile(std::string_view text, const std::string& where) {
             HlbItem item;
             item.id = idField(f[0], here(i), "item id");
             item.lineNumber = static_cast<int>(i + 1);
-            if (!ids.insert(item.id).second) throw Error(ErrorKind::kParse, here(i), fmt::format("item id {} is used twice", item.id));
+            if (!ids.insert(item.id).second)
+                throw Error(ErrorKind::kParse, here(i),
+                            fmt::format("item id {} is used twice", item.id));
             for (std::size_t k = 1; k < f.size(); ++k) item.labels.emplace_back(f[k]);
             current->items.push_back(std::move(item));
             continue;
@@ -92,16 +99,22 @@ HlbFile parseHlbFile(std::string_view text, const std::string& where) {
         HlbLinkLine link;
         link.from = idField(f[0], here(i), "link source id");
         link.lineNumber = static_cast<int>(i + 1);
-        for (std::size_t k = 1; k < f.size(); ++k) link.to.push_back(idField(f[k], here(i), "link target id"));
+        for (std::size_t k = 1; k < f.size(); ++k)
+            link.to.push_back(idField(f[k], here(i), "link target id"));
         file.links.push_back(std::move(link));
     }
     for (const HlbLinkLine& link : file.links) {
-        // EMU writes a trailing "0" line even when no item has id 0; a line without targets says nothing.
+        // EMU writes a trailing "0" line even when no item has id 0; a line without targets says
+        // nothing.
         if (link.to.empty()) continue;
         const std::string at = fmt::format("{}:{}", where, link.lineNumber);
-        if (!ids.count(link.from)) throw Error(ErrorKind::kParse, at, fmt::format("link from id {}, which no item has", link.from));
+        if (!ids.count(link.from))
+            throw Error(ErrorKind::kParse, at,
+                        fmt::format("link from id {}, which no item has", link.from));
         for (std::int64_t to : link.to) {
-            if (!ids.count(to)) throw Error(ErrorKind::kParse, at, fmt::format("link from {} to id {}, which no item has", link.from, to));
+            if (!ids.count(to))
+                throw Error(ErrorKind::kParse, at,
+                            fmt::format("link from {} to id {}, which no item has", link.from, to));
         }
     }
     return file;

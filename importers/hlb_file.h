@@ -53,8 +53,8 @@ constexpr std::uintmax_t kMaxHlbFileBytes = 64u << 20;
 // 2 the largest id. Then a line whose first field is not a number opens a level block, whose
 // item lines run to the next blank line (or the next block header); number lines outside a
 // block are link lines. CRLF and a BOM are accepted. kParse "where:line: ..." for a missing
-// header or id line, an id that is not a whole number from 0 to 2^53, an id used twice, a level block
-// given twice, or a link naming an id that no item has.
+// header or id line, an id that is not a whole number from 0 to 2^53, an id used twice, a level
+// block given twice, or a link naming an id that no item has.
 HlbFile parseHlbFile(std::string_view text, const std::string& where);
 // Reads a file (kIo when unreadable, kParse when over kMaxHlbFileBytes), then as parseHlbFile.
 HlbFile readHlbFile(const std::filesystem::path& path);

@@ -1,4 +1,5 @@
-// importers/lab_file.cpp: xlabel header and marks; EMU's end-of-segment convention to samples and back.
+// importers/lab_file.cpp: xlabel header and marks; EMU's end-of-segment convention to samples and
+// back.
 #include "importers/lab_file.h"
 
 #include <cmath>
@@ -18,7 +19,9 @@ namespace {
 
 constexpr const char* kGapLabel = "H#";
 
-std::string labPlace(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
+std::string labPlace(const std::string& where, int line) {
+    return fmt::format("{}:{}", where, line);
+}
 
 // The shortest decimal form (6 to 17 decimals) of t that parses back to a value for which
 // `ok` holds; EMU's own files use 6.
@@ -51,7 +54,9 @@ LabFile parseLabFile(std::string_view text, const std::string& where) {
         const auto fields = whitespaceFields(line);
         if (fields.empty()) continue;
         const std::size_t keyEnd = line.find_first_of(" \t");
-        std::string value = keyEnd == std::string_view::npos ? std::string() : std::string(trimmed(line.substr(keyEnd)));
+        std::string value = keyEnd == std::string_view::npos
+                                ? std::string()
+                                : std::string(trimmed(line.substr(keyEnd)));
         file.header.emplace_back(std::string(fields[0]), std::move(value));
     }
     if (i == lines.size()) {
@@ -67,21 +72,28 @@ LabFile parseLabFile(std::string_view text, const std::string& where) {
         mark.lineNumber = number;
         const std::size_t timeEnd = line.find_first_of(" \t");
         if (timeEnd == std::string_view::npos) {
-            throw Error(ErrorKind::kParse, labPlace(where, number), fmt::format("'{}' has no colour field (expected \"<time> <colour> <label>\")", line));
+            throw Error(
+                ErrorKind::kParse, labPlace(where, number),
+                fmt::format("'{}' has no colour field (expected \"<time> <colour> <label>\")",
+                            line));
         }
         const std::string_view timeText = line.substr(0, timeEnd);
         if (!parseFiniteDouble(timeText, mark.time) || mark.time < 0) {
-            throw Error(ErrorKind::kParse, labPlace(where, number), fmt::format("time '{}' is not a number >= 0", timeText));
+            throw Error(ErrorKind::kParse, labPlace(where, number),
+                        fmt::format("time '{}' is not a number >= 0", timeText));
         }
         if (mark.time < previous) {
-            throw Error(ErrorKind::kParse, labPlace(where, number),
-                        fmt::format("time {} is before the previous mark's {}: marks must not go backwards", timeText, previous));
+            throw Error(
+                ErrorKind::kParse, labPlace(where, number),
+                fmt::format("time {} is before the previous mark's {}: marks must not go backwards",
+                            timeText, previous));
         }
         previous = mark.time;
         line = trimmed(line.substr(timeEnd));
         const std::size_t colorEnd = line.find_first_of(" \t");
         mark.color = std::string(line.substr(0, colorEnd));
-        if (colorEnd != std::string_view::npos) mark.label = std::string(trimmed(line.substr(colorEnd)));
+        if (colorEnd != std::string_view::npos)
+            mark.label = std::string(trimmed(line.substr(colorEnd)));
         file.lines.push_back(std::move(mark));
     }
     return file;
@@ -96,11 +108,13 @@ std::string labFileText(const LabFile& file) {
     if (file.header.empty()) {
         out += "signal unknown\nnfields 1\n";
     }
-    for (const auto& [key, value] : file.header) out += value.empty() ? key + "\n" : key + " " + value + "\n";
+    for (const auto& [key, value] : file.header)
+        out += value.empty() ? key + "\n" : key + " " + value + "\n";
     out += "#\n";
     for (const LabLine& line : file.lines) {
         const std::string t = timeText(line.time, [&](double back) { return back == line.time; });
-        out += fmt::format("\t{}\t{}\t{}\n", t, line.color.empty() ? "125" : line.color, line.label);
+        out +=
+            fmt::format("\t{}\t{}\t{}\n", t, line.color.empty() ? "125" : line.color, line.label);
     }
     return out;
 }
@@ -113,14 +127,21 @@ void writeLabFile(const std::filesystem::path& path, const LabFile& file) {
     if (!out) throw Error(ErrorKind::kIo, path.string(), "write failed");
 }
 
-std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& level, const LabTiming& timing,
-                                   std::int64_t firstId, const std::string& where) {
+std::vector<schema::Item> labItems(const LabFile& file,
+                                   const schema::LevelDef& level,
+                                   const LabTiming& timing,
+                                   std::int64_t firstId,
+                                   const std::string& where) {
     if (level.type == schema::LevelType::kItem) {
-        throw Error(ErrorKind::kInvalidArgument, where, fmt::format("level {} is an ITEM level, which has no times for a label file", level.name));
-    }
-    if (!(timing.rateHz > 0) || !(timing.timeFactor > 0) || !std::isfinite(timing.rateHz) || !std::isfinite(timing.timeFactor)) {
         throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("sample rate {} Hz and time factor {} must be positive", timing.rateHz, timing.timeFactor));
+                    fmt::format("level {} is an ITEM level, which has no times for a label file",
+                                level.name));
+    }
+    if (!(timing.rateHz > 0) || !(timing.timeFactor > 0) || !std::isfinite(timing.rateHz) ||
+        !std::isfinite(timing.timeFactor)) {
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("sample rate {} Hz and time factor {} must be positive",
+                                timing.rateHz, timing.timeFactor));
     }
     // Exactly 1 for seconds, so that t·rate is the very product emuR floors.
     const double scale = timing.timeFactor / 1000.0;
@@ -128,7 +149,8 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
     auto samples = [&](const LabLine& line) {
         const double s = line.time * scale * timing.rateHz;
         if (!(s < kMaxSample)) {
-            throw Error(ErrorKind::kParse, labPlace(where, line.lineNumber), fmt::format("time {} is too large for a sample position", line.time));
+            throw Error(ErrorKind::kParse, labPlace(where, line.lineNumber),
+                        fmt::format("time {} is too large for a sample position", line.time));
         }
         return s;
     };
@@ -144,7 +166,8 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
         return items.back();
     };
     if (level.type == schema::LevelType::kEvent) {
-        for (const LabLine& line : file.lines) add(line).samplePoint = static_cast<std::int64_t>(std::nearbyint(samples(line)));
+        for (const LabLine& line : file.lines)
+            add(line).samplePoint = static_cast<std::int64_t>(std::nearbyint(samples(line)));
         return items;
     }
     std::int64_t start = 0;
@@ -155,8 +178,9 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
             const std::int64_t dur = boundary - start - 1;
             if (dur < 0) {
                 throw Error(ErrorKind::kParse, labPlace(where, line.lineNumber),
-                            fmt::format("segment '{}' ends at sample {}, where it starts: shorter than one sample at {} Hz", line.label,
-                                        boundary, timing.rateHz));
+                            fmt::format("segment '{}' ends at sample {}, where it starts: shorter "
+                                        "than one sample at {} Hz",
+                                        line.label, boundary, timing.rateHz));
             }
             schema::Item& item = add(line);
             item.sampleStart = start;
@@ -168,13 +192,19 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
     return items;
 }
 
-LabFile labFromItems(const std::vector<schema::Item>& items, const schema::LevelDef& level, const std::string& attribute,
-                     double rateHz, const std::string& signal) {
+LabFile labFromItems(const std::vector<schema::Item>& items,
+                     const schema::LevelDef& level,
+                     const std::string& attribute,
+                     double rateHz,
+                     const std::string& signal) {
     const std::string where = fmt::format("level {}", level.name);
     if (level.type == schema::LevelType::kItem) {
-        throw Error(ErrorKind::kInvalidArgument, where, "is an ITEM level: a label file holds only SEGMENT or EVENT levels");
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    "is an ITEM level: a label file holds only SEGMENT or EVENT levels");
     }
-    if (!(rateHz > 0)) throw Error(ErrorKind::kInvalidArgument, where, fmt::format("sample rate {} Hz is not positive", rateHz));
+    if (!(rateHz > 0))
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("sample rate {} Hz is not positive", rateHz));
     LabFile file;
     file.header = {{"signal", signal}, {"nfields", "1"}};
     auto labelOf = [&](const schema::Item& item) {
@@ -183,11 +213,13 @@ LabFile labFromItems(const std::vector<schema::Item>& items, const schema::Level
     };
     auto mark = [&](std::int64_t sample, std::string label, bool floors) {
         LabLine line;
-        const double t = floors ? (static_cast<double>(sample) + 0.5) / rateHz : static_cast<double>(sample) / rateHz;
+        const double t = floors ? (static_cast<double>(sample) + 0.5) / rateHz
+                                : static_cast<double>(sample) / rateHz;
         // Print-then-parse must give the same sample back; labFileText keeps the exact double.
         const std::string text = timeText(t, [&](double back) {
             const double s = back * rateHz;
-            return floors ? static_cast<std::int64_t>(std::floor(s)) == sample : static_cast<std::int64_t>(std::nearbyint(s)) == sample;
+            return floors ? static_cast<std::int64_t>(std::floor(s)) == sample
+                          : static_cast<std::int64_t>(std::nearbyint(s)) == sample;
         });
         parseFiniteDouble(text, line.time);
         line.label = std::move(label);
@@ -195,7 +227,10 @@ LabFile labFromItems(const std::vector<schema::Item>& items, const schema::Level
     };
     if (level.type == schema::LevelType::kEvent) {
         for (const schema::Item& item : items) {
-            if (!item.samplePoint) throw Error(ErrorKind::kInvalidArgument, fmt::format("{} item {}", where, item.localId), "EVENT has no sample point");
+            if (!item.samplePoint)
+                throw Error(ErrorKind::kInvalidArgument,
+                            fmt::format("{} item {}", where, item.localId),
+                            "EVENT has no sample point");
             mark(*item.samplePoint, labelOf(item), false);
         }
         return file;
@@ -203,12 +238,15 @@ LabFile labFromItems(const std::vector<schema::Item>& items, const schema::Level
     std::int64_t end = -1;  // The boundary sample after the previous segment; -1 before the first.
     for (const schema::Item& item : items) {
         if (!item.sampleStart || !item.sampleDur) {
-            throw Error(ErrorKind::kInvalidArgument, fmt::format("{} item {}", where, item.localId), "SEGMENT has no start and duration");
+            throw Error(ErrorKind::kInvalidArgument, fmt::format("{} item {}", where, item.localId),
+                        "SEGMENT has no start and duration");
         }
         const std::int64_t start = *item.sampleStart;
         if (end >= 0 && start < end) {
             throw Error(ErrorKind::kInvalidArgument, fmt::format("{} item {}", where, item.localId),
-                        fmt::format("starts at sample {}, before the previous segment ends (sample {}): a label file cannot overlap", start, end));
+                        fmt::format("starts at sample {}, before the previous segment ends (sample "
+                                    "{}): a label file cannot overlap",
+                                    start, end));
         }
         if (end != start) mark(start, kGapLabel, true);
         end = start + *item.sampleDur + 1;

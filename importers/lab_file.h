@@ -1,4 +1,5 @@
-// importers/lab_file.h: ESPS/xlabel label files (EMU's .lab and .tone) read, written, and mapped to items.
+// importers/lab_file.h: ESPS/xlabel label files (EMU's .lab and .tone) read, written, and mapped to
+// items.
 #pragma once
 
 #include <cstddef>
@@ -16,10 +17,10 @@ namespace prosodb::importers {
 // One data line: "<time> <color> <label>". The label is the rest of the line (it may hold
 // spaces, or ";"-separated fields when the header says nfields > 1) and may be empty.
 struct LabLine {
-    double time = 0;        // In the file's unit (seconds for every xlabel file seen), >= 0.
+    double time = 0;  // In the file's unit (seconds for every xlabel file seen), >= 0.
     std::string color = "125";
     std::string label;
-    int lineNumber = 0;     // 1-based line in the file; 0 for lines made in memory.
+    int lineNumber = 0;  // 1-based line in the file; 0 for lines made in memory.
 };
 
 // A whole file: the header lines before the "#" line, as key and rest of line in file order
@@ -53,8 +54,8 @@ void writeLabFile(const std::filesystem::path& path, const LabFile& file);  // k
 // How the times of a file map to samples: seconds = time × timeFactor / 1000 (EMU's template
 // :time-factor, the milliseconds per file unit; 1000, the default, means seconds).
 struct LabTiming {
-    double rateHz = 0;          // The bundle's sample rate, > 0.
-    double timeFactor = 1000;   // > 0.
+    double rateHz = 0;         // The bundle's sample rate, > 0.
+    double timeFactor = 1000;  // > 0.
 };
 
 // The file's marks as items of `level` (its first attribute, named like the level, gets the
@@ -68,8 +69,11 @@ struct LabTiming {
 // - ITEM levels have no times: refused.
 // kParse "where:line: ..." for a segment shorter than one sample; kInvalidArgument for an ITEM
 // level, a rate or time factor that is not positive.
-std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& level, const LabTiming& timing,
-                                   std::int64_t firstId, const std::string& where);
+std::vector<schema::Item> labItems(const LabFile& file,
+                                   const schema::LevelDef& level,
+                                   const LabTiming& timing,
+                                   std::int64_t firstId,
+                                   const std::string& where);
 
 // The reverse: items of one SEGMENT or EVENT level (in sequence order) as a file whose times
 // read back (through labItems with the same rate, time factor 1000) to the same samples. A
@@ -78,7 +82,10 @@ std::vector<schema::Item> labItems(const LabFile& file, const schema::LevelDef& 
 // label of `attribute` ("" when it has none). The header is "signal <signal>", "nfields 1".
 // kInvalidArgument for an ITEM level, a SEGMENT without start and duration, an EVENT without
 // a point, or segments that overlap.
-LabFile labFromItems(const std::vector<schema::Item>& items, const schema::LevelDef& level, const std::string& attribute,
-                     double rateHz, const std::string& signal);
+LabFile labFromItems(const std::vector<schema::Item>& items,
+                     const schema::LevelDef& level,
+                     const std::string& attribute,
+                     double rateHz,
+                     const std::string& signal);
 
 }  // namespace prosodb::importers

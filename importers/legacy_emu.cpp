@@ -1,4 +1,5 @@
-// importers/legacy_emu.cpp: hlb items and label-file times merged per level; legacy folders and wildcards.
+// importers/legacy_emu.cpp: hlb items and label-file times merged per level; legacy folders and
+// wildcards.
 #include "importers/legacy_emu.h"
 
 #include <algorithm>
@@ -19,14 +20,20 @@ using schema::ErrorKind;
 
 namespace {
 
-std::string legacyPlace(const std::string& where, int line) { return fmt::format("{}:{}", where, line); }
+std::string legacyPlace(const std::string& where, int line) {
+    return fmt::format("{}:{}", where, line);
+}
 
 bool hasAttribute(const schema::LevelDef& level, const std::string& name) {
-    return std::any_of(level.attributes.begin(), level.attributes.end(), [&](const auto& a) { return a.name == name; });
+    return std::any_of(level.attributes.begin(), level.attributes.end(),
+                       [&](const auto& a) { return a.name == name; });
 }
 
 // hlb items of one level, with times from the label file when the level has one.
-std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef& def, const LegacyLabSource* lab, double rateHz,
+std::vector<schema::Item> hlbItems(const HlbLevel& block,
+                                   const schema::LevelDef& def,
+                                   const LegacyLabSource* lab,
+                                   double rateHz,
                                    const std::string& hlbWhere) {
     for (const std::string& h : block.header) {
         if (!hasAttribute(def, h)) {
@@ -38,15 +45,18 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
     if (def.type != schema::LevelType::kItem) {
         if (!lab) {
             if (block.items.empty()) return {};
-            throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
-                        fmt::format("{} level {} has {} items but the bundle has no label file for it", schema::levelTypeName(def.type),
-                                    def.name, block.items.size()));
+            throw Error(
+                ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
+                fmt::format("{} level {} has {} items but the bundle has no label file for it",
+                            schema::levelTypeName(def.type), def.name, block.items.size()));
         }
         timed = labItems(lab->file, def, {rateHz, lab->def->timeFactor}, 0, lab->where);
         if (timed.size() != block.items.size()) {
-            throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
-                        fmt::format("level {} has {} items here but {} has {} {}", def.name, block.items.size(), lab->where, timed.size(),
-                                    def.type == schema::LevelType::kSegment ? "segments" : "events"));
+            throw Error(
+                ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
+                fmt::format("level {} has {} items here but {} has {} {}", def.name,
+                            block.items.size(), lab->where, timed.size(),
+                            def.type == schema::LevelType::kSegment ? "segments" : "events"));
         }
     }
     std::vector<schema::Item> items;
@@ -59,8 +69,10 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
         for (std::size_t j = 0; j < h.labels.size(); ++j) {
             const std::string attribute = block.attributeOf(j);
             if (attribute.empty()) {
-                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
-                            fmt::format("item {} has {} labels but the {} block names only {} attributes", h.id, h.labels.size(), def.name, j));
+                throw Error(
+                    ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
+                    fmt::format("item {} has {} labels but the {} block names only {} attributes",
+                                h.id, h.labels.size(), def.name, j));
             }
             item.labels.push_back({attribute, h.labels[j]});
         }
@@ -68,9 +80,10 @@ std::vector<schema::Item> hlbItems(const HlbLevel& block, const schema::LevelDef
         if (!timed.empty()) {
             const schema::Item& t = timed[k];
             if (t.labels[0].value != item.labels[0].value) {
-                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
-                            fmt::format("item {} is labelled '{}' but mark {} of {} is '{}'", h.id, item.labels[0].value, k + 1, lab->where,
-                                        t.labels[0].value));
+                throw Error(
+                    ErrorKind::kParse, legacyPlace(hlbWhere, h.lineNumber),
+                    fmt::format("item {} is labelled '{}' but mark {} of {} is '{}'", h.id,
+                                item.labels[0].value, k + 1, lab->where, t.labels[0].value));
             }
             item.sampleStart = t.sampleStart;
             item.sampleDur = t.sampleDur;
@@ -123,7 +136,8 @@ std::vector<Folder> foldersFor(const fs::path& tplDir, const std::string* patter
                     continue;
                 }
                 std::vector<std::string> names;
-                for (fs::directory_iterator it(f.dir.empty() ? fs::path(".") : f.dir, ec), end; !ec && it != end; it.increment(ec)) {
+                for (fs::directory_iterator it(f.dir.empty() ? fs::path(".") : f.dir, ec), end;
+                     !ec && it != end; it.increment(ec)) {
                     const std::string name = it->path().filename().string();
                     if (it->is_directory(ec) && globMatch(c, name)) names.push_back(name);
                 }
@@ -149,14 +163,18 @@ std::vector<std::string> stemsWith(const fs::path& dir, const std::string& exten
     std::vector<std::string> out;
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        if (it->is_regular_file(ec) && it->path().extension() == "." + extension) out.push_back(it->path().stem().string());
+        if (it->is_regular_file(ec) && it->path().extension() == "." + extension)
+            out.push_back(it->path().stem().string());
     }
     std::sort(out.begin(), out.end());
     return out;
 }
 
-fs::path findFile(const fs::path& tplDir, const LegacyTemplate& tpl, const std::string& extension,
-                  const std::vector<std::string>& captures, const std::string& name) {
+fs::path findFile(const fs::path& tplDir,
+                  const LegacyTemplate& tpl,
+                  const std::string& extension,
+                  const std::vector<std::string>& captures,
+                  const std::string& name) {
     std::error_code ec;
     for (const Folder& f : foldersFor(tplDir, tpl.pathFor(extension))) {
         if (!f.captures.empty() && f.captures != captures) continue;
@@ -166,16 +184,20 @@ fs::path findFile(const fs::path& tplDir, const LegacyTemplate& tpl, const std::
     return {};
 }
 
-std::map<std::string, fs::path> mediaIndex(const std::vector<fs::path>& dirs, const std::string& extension) {
+std::map<std::string, fs::path> mediaIndex(const std::vector<fs::path>& dirs,
+                                           const std::string& extension) {
     std::map<std::string, fs::path> out;
     std::error_code ec;
     for (const fs::path& dir : dirs) {
-        if (!fs::is_directory(dir, ec)) throw Error(ErrorKind::kNotFound, dir.string(), "media folder is not a folder");
+        if (!fs::is_directory(dir, ec))
+            throw Error(ErrorKind::kNotFound, dir.string(), "media folder is not a folder");
         std::vector<fs::path> found;
-        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec),
+            end;
         for (; !ec && it != end; it.increment(ec)) {
             if (it.depth() >= 4) it.disable_recursion_pending();
-            if (it->is_regular_file(ec) && it->path().extension() == "." + extension) found.push_back(it->path());
+            if (it->is_regular_file(ec) && it->path().extension() == "." + extension)
+                found.push_back(it->path());
         }
         std::sort(found.begin(), found.end());
         for (const fs::path& f : found) out.try_emplace(f.stem().string(), f);
@@ -185,8 +207,12 @@ std::map<std::string, fs::path> mediaIndex(const std::vector<fs::path>& dirs, co
 
 }  // namespace
 
-schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hlb, const std::string& hlbWhere,
-                                    const std::vector<LegacyLabSource>& labs, double rateHz, LegacyAnnotationStats* stats) {
+schema::Annotation legacyAnnotation(const LegacyTemplate& tpl,
+                                    const HlbFile* hlb,
+                                    const std::string& hlbWhere,
+                                    const std::vector<LegacyLabSource>& labs,
+                                    double rateHz,
+                                    LegacyAnnotationStats* stats) {
     const schema::HierarchyDef& def = tpl.hierarchy;
     std::map<std::string, const LegacyLabSource*> labByLevel;
     for (const LegacyLabSource& lab : labs) labByLevel[lab.def->level] = &lab;
@@ -195,7 +221,8 @@ schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hl
         nextId = hlb->maxId + 1;
         for (const HlbLevel& block : hlb->levels) {
             if (!def.findLevel(block.name)) {
-                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber), fmt::format("level {} is not in the template", block.name));
+                throw Error(ErrorKind::kParse, legacyPlace(hlbWhere, block.lineNumber),
+                            fmt::format("level {} is not in the template", block.name));
             }
             for (const HlbItem& item : block.items) nextId = std::max(nextId, item.id + 1);
         }
@@ -209,7 +236,8 @@ schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hl
         if (const HlbLevel* block = hlb ? hlb->findLevel(level.name) : nullptr) {
             items = hlbItems(*block, level, source, rateHz, hlbWhere);
         } else if (source) {
-            items = labItems(source->file, level, {rateHz, source->def->timeFactor}, nextId, source->where);
+            items = labItems(source->file, level, {rateHz, source->def->timeFactor}, nextId,
+                             source->where);
             nextId += static_cast<std::int64_t>(items.size());
         }
         for (schema::Item& item : items) {
@@ -237,14 +265,18 @@ schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hl
     return out;
 }
 
-LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile, const std::vector<fs::path>& mediaDirs, const std::string& session) {
+LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile,
+                                        const std::vector<fs::path>& mediaDirs,
+                                        const std::string& session) {
     std::error_code ec;
-    if (!fs::is_regular_file(templateFile, ec)) throw Error(ErrorKind::kNotFound, templateFile.string(), "template file not found");
+    if (!fs::is_regular_file(templateFile, ec))
+        throw Error(ErrorKind::kNotFound, templateFile.string(), "template file not found");
     LegacyDatabaseLayout layout;
     layout.templateFile = templateFile;
     layout.tpl = readLegacyTemplate(templateFile);
     const LegacyTemplate& tpl = layout.tpl;
-    const fs::path tplDir = templateFile.parent_path().empty() ? fs::path(".") : templateFile.parent_path();
+    const fs::path tplDir =
+        templateFile.parent_path().empty() ? fs::path(".") : templateFile.parent_path();
     const std::string mediaExt = tpl.mediaExtension();
 
     std::vector<std::string> keys{"hlb", mediaExt};
@@ -256,13 +288,17 @@ LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile, const std:
     std::vector<Found> found;
     for (const std::string& key : keys) {
         for (const Folder& f : foldersFor(tplDir, tpl.pathFor(key))) {
-            for (std::string& stem : stemsWith(f.dir, key)) found.push_back({f.captures, std::move(stem)});
+            for (std::string& stem : stemsWith(f.dir, key))
+                found.push_back({f.captures, std::move(stem)});
         }
         if (!found.empty()) break;
     }
     if (found.empty()) {
-        throw Error(ErrorKind::kNotFound, templateFile.string(),
-                    fmt::format("no bundle found: no .hlb, .{} or label files in the folders the template names", mediaExt));
+        throw Error(
+            ErrorKind::kNotFound, templateFile.string(),
+            fmt::format(
+                "no bundle found: no .hlb, .{} or label files in the folders the template names",
+                mediaExt));
     }
     const std::map<std::string, fs::path> media = mediaIndex(mediaDirs, mediaExt);
     std::vector<std::pair<const LegacyTrackDef*, std::map<std::string, fs::path>>> trackFiles;
@@ -289,13 +325,16 @@ LegacyDatabaseLayout scanLegacyDatabase(const fs::path& templateFile, const std:
         }
         for (const auto& [track, index] : trackFiles) {
             const auto it = index.find(f.name);
-            fs::path file = it != index.end() ? it->second : findFile(tplDir, tpl, track->extension, f.captures, f.name);
+            fs::path file = it != index.end()
+                                ? it->second
+                                : findFile(tplDir, tpl, track->extension, f.captures, f.name);
             if (!file.empty()) b.tracks.emplace_back(track, std::move(file));
         }
         layout.bundles.push_back(std::move(b));
     }
-    std::sort(layout.bundles.begin(), layout.bundles.end(),
-              [](const auto& a, const auto& b) { return std::tie(a.session, a.name) < std::tie(b.session, b.name); });
+    std::sort(layout.bundles.begin(), layout.bundles.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.session, a.name) < std::tie(b.session, b.name);
+    });
     return layout;
 }
 

@@ -1,4 +1,5 @@
-// importers/legacy_emu.h: a legacy EMU database (template, hlb, label files, media) as schema annotations.
+// importers/legacy_emu.h: a legacy EMU database (template, hlb, label files, media) as schema
+// annotations.
 #pragma once
 
 #include <cstddef>
@@ -41,8 +42,11 @@ struct LegacyAnnotationStats {
 // the template does not define, an item with more labels than its block names attributes,
 // counts or labels that differ between hlb and label file, or a SEGMENT/EVENT level with items
 // in the hlb but no label file; lab conversion errors as labItems.
-schema::Annotation legacyAnnotation(const LegacyTemplate& tpl, const HlbFile* hlb, const std::string& hlbWhere,
-                                    const std::vector<LegacyLabSource>& labs, double rateHz,
+schema::Annotation legacyAnnotation(const LegacyTemplate& tpl,
+                                    const HlbFile* hlb,
+                                    const std::string& hlbWhere,
+                                    const std::vector<LegacyLabSource>& labs,
+                                    double rateHz,
                                     LegacyAnnotationStats* stats = nullptr);
 
 // Where one bundle's files are. Empty paths: the file was not found.
@@ -50,7 +54,8 @@ struct LegacyBundleFiles {
     std::string session;
     std::string name;
     std::filesystem::path hlb;
-    std::vector<std::pair<const LegacyLabFileDef*, std::filesystem::path>> labs;  // Found ones only.
+    std::vector<std::pair<const LegacyLabFileDef*, std::filesystem::path>>
+        labs;  // Found ones only.
     std::filesystem::path media;
     // The SSFF files of the template's tracks other than "samples", found ones only.
     std::vector<std::pair<const LegacyTrackDef*, std::filesystem::path>> tracks;
@@ -74,6 +79,7 @@ struct LegacyDatabaseLayout {
 // Bundles without wildcards go to `session`. kNotFound when the template is
 // missing or no bundle is found; template errors as readLegacyTemplate.
 LegacyDatabaseLayout scanLegacyDatabase(const std::filesystem::path& templateFile,
-                                        const std::vector<std::filesystem::path>& mediaDirs, const std::string& session);
+                                        const std::vector<std::filesystem::path>& mediaDirs,
+                                        const std::string& session);
 
 }  // namespace prosodb::importers

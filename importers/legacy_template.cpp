@@ -1,4 +1,5 @@
-// importers/legacy_template.cpp: the .tpl directives emuR's converter understands, checked line by line.
+// importers/legacy_template.cpp: the .tpl directives emuR's converter understands, checked line by
+// line.
 #include "importers/legacy_template.h"
 
 #include <algorithm>
@@ -78,7 +79,9 @@ const LegacyLabFileDef* LegacyTemplate::labFileFor(const std::string& level) con
     return nullptr;
 }
 
-LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& where, const std::string& name) {
+LegacyTemplate parseLegacyTemplate(std::string_view text,
+                                   const std::string& where,
+                                   const std::string& name) {
     LegacyTemplate tpl;
     tpl.name = name;
     schema::HierarchyDef& def = tpl.hierarchy;
@@ -92,7 +95,9 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
         const std::vector<std::string_view> f = whitespaceFields(line);
         const std::string command(f[0]);
         auto need = [&](std::size_t n, const char* form) {
-            if (f.size() < n) throw Error(ErrorKind::kParse, here, fmt::format("{} has too few fields (expected \"{}\")", command, form));
+            if (f.size() < n)
+                throw Error(ErrorKind::kParse, here,
+                            fmt::format("{} has too few fields (expected \"{}\")", command, form));
         };
         if (command == "level") {
             need(2, "level NAME [PARENT [many-to-many]]");
@@ -102,16 +107,26 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
                 schema::LinkDef link{std::string(f[2]), level, schema::LinkType::kOneToMany};
                 if (f.size() >= 4) {
                     const std::string kind(f[3]);
-                    if (kind == "many-to-many") link.type = schema::LinkType::kManyToMany;
-                    else if (kind == "one-to-one") link.type = schema::LinkType::kOneToOne;
+                    if (kind == "many-to-many")
+                        link.type = schema::LinkType::kManyToMany;
+                    else if (kind == "one-to-one")
+                        link.type = schema::LinkType::kOneToOne;
                     else if (kind != "one-to-many") {
-                        throw Error(ErrorKind::kParse, here, fmt::format("unknown link kind '{}' (one-to-many, many-to-many or one-to-one)", kind));
+                        throw Error(
+                            ErrorKind::kParse, here,
+                            fmt::format(
+                                "unknown link kind '{}' (one-to-many, many-to-many or one-to-one)",
+                                kind));
                     }
                 }
-                if (link.superLevel == link.subLevel) throw Error(ErrorKind::kParse, here, fmt::format("level {} is its own parent", level));
+                if (link.superLevel == link.subLevel)
+                    throw Error(ErrorKind::kParse, here,
+                                fmt::format("level {} is its own parent", level));
                 for (const schema::LinkDef& l : def.links) {
                     if (l.superLevel == link.superLevel && l.subLevel == link.subLevel) {
-                        throw Error(ErrorKind::kParse, here, fmt::format("link {} -> {} is declared twice", link.superLevel, level));
+                        throw Error(
+                            ErrorKind::kParse, here,
+                            fmt::format("link {} -> {} is declared twice", link.superLevel, level));
                     }
                 }
                 def.links.push_back(std::move(link));
@@ -123,35 +138,51 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
             lab.level = std::string(f[1]);
             lab.lineNumber = number;
             for (std::size_t k = 2; k < f.size(); k += 2) {
-                if (f[k].front() != ':') throw Error(ErrorKind::kParse, here, fmt::format("'{}' is not a :key", f[k]));
-                if (k + 1 >= f.size()) throw Error(ErrorKind::kParse, here, fmt::format("{} has no value", f[k]));
+                if (f[k].front() != ':')
+                    throw Error(ErrorKind::kParse, here, fmt::format("'{}' is not a :key", f[k]));
+                if (k + 1 >= f.size())
+                    throw Error(ErrorKind::kParse, here, fmt::format("{} has no value", f[k]));
                 const std::string_view key = f[k].substr(1);
                 const std::string value(f[k + 1]);
                 if (key == "type") {
                     const auto type = schema::levelTypeFromName(value);
                     if (!type || *type == schema::LevelType::kItem) {
-                        throw Error(ErrorKind::kParse, here, fmt::format("label file type '{}' is not SEGMENT or EVENT", value));
+                        throw Error(
+                            ErrorKind::kParse, here,
+                            fmt::format("label file type '{}' is not SEGMENT or EVENT", value));
                     }
                     lab.type = *type;
                 } else if (key == "extension") {
                     lab.extension = value;
                 } else if (key == "time-factor") {
                     if (!parseFiniteDouble(value, lab.timeFactor) || !(lab.timeFactor > 0)) {
-                        throw Error(ErrorKind::kParse, here, fmt::format(":time-factor '{}' is not a positive number", value));
+                        throw Error(
+                            ErrorKind::kParse, here,
+                            fmt::format(":time-factor '{}' is not a positive number", value));
                     }
                 }
             }
-            if (lab.extension.empty()) throw Error(ErrorKind::kParse, here, fmt::format("labfile {} has no :extension", lab.level));
-            if (tpl.labFileFor(lab.level)) throw Error(ErrorKind::kParse, here, fmt::format("level {} has a second labfile line", lab.level));
+            if (lab.extension.empty())
+                throw Error(ErrorKind::kParse, here,
+                            fmt::format("labfile {} has no :extension", lab.level));
+            if (tpl.labFileFor(lab.level))
+                throw Error(ErrorKind::kParse, here,
+                            fmt::format("level {} has a second labfile line", lab.level));
             ensureLevel(def, lab.level).type = lab.type;
             tpl.labFiles.push_back(std::move(lab));
         } else if (command == "label") {
-            if (f.size() != 3) throw Error(ErrorKind::kParse, here, "expected \"label LEVEL ATTRIBUTE\"");
+            if (f.size() != 3)
+                throw Error(ErrorKind::kParse, here, "expected \"label LEVEL ATTRIBUTE\"");
             schema::LevelDef* level = findLevel(def, std::string(f[1]));
-            if (!level) throw Error(ErrorKind::kParse, here, fmt::format("level {} is not declared (yet)", f[1]));
+            if (!level)
+                throw Error(ErrorKind::kParse, here,
+                            fmt::format("level {} is not declared (yet)", f[1]));
             const std::string attribute(f[2]);
             for (const schema::AttributeDef& a : level->attributes) {
-                if (a.name == attribute) throw Error(ErrorKind::kParse, here, fmt::format("level {} already has attribute {}", level->name, attribute));
+                if (a.name == attribute)
+                    throw Error(
+                        ErrorKind::kParse, here,
+                        fmt::format("level {} already has attribute {}", level->name, attribute));
             }
             level->attributes.push_back({attribute, {}, {}});
         } else if (command == "legal") {
@@ -162,7 +193,9 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
                     if (!target && a.name == f[1]) target = &a;
                 }
             }
-            if (!target) throw Error(ErrorKind::kParse, here, fmt::format("no level has an attribute {}", f[1]));
+            if (!target)
+                throw Error(ErrorKind::kParse, here,
+                            fmt::format("no level has an attribute {}", f[1]));
             schema::LabelGroup group{std::string(f[2]), {}};
             for (std::size_t k = 3; k < f.size(); ++k) group.values.emplace_back(f[k]);
             target->labelGroups.push_back(std::move(group));
@@ -180,15 +213,18 @@ LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& whe
     for (std::size_t k = 0; k < def.links.size(); ++k) {
         if (!findLevel(def, def.links[k].superLevel)) {
             throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, linkLines[k]),
-                        fmt::format("parent level {} of {} is never declared", def.links[k].superLevel, def.links[k].subLevel));
+                        fmt::format("parent level {} of {} is never declared",
+                                    def.links[k].superLevel, def.links[k].subLevel));
         }
     }
-    if (def.levels.empty()) throw Error(ErrorKind::kParse, where, "declares no level: not an EMU template");
+    if (def.levels.empty())
+        throw Error(ErrorKind::kParse, where, "declares no level: not an EMU template");
     return tpl;
 }
 
 LegacyTemplate readLegacyTemplate(const std::filesystem::path& path) {
-    return parseLegacyTemplate(readBoundedText(path, kMaxTemplateBytes), path.string(), path.stem().string());
+    return parseLegacyTemplate(readBoundedText(path, kMaxTemplateBytes), path.string(),
+                               path.stem().string());
 }
 
 }  // namespace prosodb::importers

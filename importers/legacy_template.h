@@ -1,4 +1,5 @@
-// importers/legacy_template.h: EMU legacy database templates (.tpl): levels, links, label files, paths, tracks.
+// importers/legacy_template.h: EMU legacy database templates (.tpl): levels, links, label files,
+// paths, tracks.
 #pragma once
 
 #include <filesystem>
@@ -22,7 +23,8 @@ struct LegacyLabFileDef {
     int lineNumber = 0;
 };
 
-// "track dft dft": signal `name` is in <bundle>.<extension>. The track named "samples" is the media.
+// "track dft dft": signal `name` is in <bundle>.<extension>. The track named "samples" is the
+// media.
 struct LegacyTrackDef {
     std::string name;
     std::string extension;
@@ -30,8 +32,8 @@ struct LegacyTrackDef {
 
 // What a template says about a legacy database.
 struct LegacyTemplate {
-    std::string name;                    // The file's stem ("ae").
-    schema::HierarchyDef hierarchy;      // Levels in first-mention order, links, label groups.
+    std::string name;                // The file's stem ("ae").
+    schema::HierarchyDef hierarchy;  // Levels in first-mention order, links, label groups.
     std::vector<LegacyLabFileDef> labFiles;
     std::vector<LegacyTrackDef> tracks;
     // "path lab labels": the folder (relative to the template's, may hold * wildcards) of the
@@ -63,7 +65,9 @@ struct LegacyTemplate {
 // is not a positive number, a label or legal line naming an unknown level or attribute, a
 // link whose parent level is never declared, a link or attribute given twice, a labfile
 // without :extension. (A cycle of links is refused when the corpus stores the hierarchy.)
-LegacyTemplate parseLegacyTemplate(std::string_view text, const std::string& where, const std::string& name);
+LegacyTemplate parseLegacyTemplate(std::string_view text,
+                                   const std::string& where,
+                                   const std::string& name);
 // Reads a file (kIo when unreadable; kParse when over 16 MiB), named after its stem.
 LegacyTemplate readLegacyTemplate(const std::filesystem::path& path);
 

@@ -69,12 +69,18 @@ double decodeValue(const std::uint8_t* p, SsffType type, bool swap) {
         return static_cast<double>(v);
     };
     switch (type) {
-        case SsffType::kChar: return load(std::int8_t{});
-        case SsffType::kByte: return load(std::uint8_t{});
-        case SsffType::kShort: return load(std::int16_t{});
-        case SsffType::kLong: return load(std::int32_t{});
-        case SsffType::kFloat: return load(float{});
-        case SsffType::kDouble: return load(double{});
+        case SsffType::kChar:
+            return load(std::int8_t{});
+        case SsffType::kByte:
+            return load(std::uint8_t{});
+        case SsffType::kShort:
+            return load(std::int16_t{});
+        case SsffType::kLong:
+            return load(std::int32_t{});
+        case SsffType::kFloat:
+            return load(float{});
+        case SsffType::kDouble:
+            return load(double{});
     }
     return 0.0;
 }
@@ -83,8 +89,10 @@ template <typename T>
 T clampToInt(double v) {
     if (std::isnan(v)) return 0;
     const double r = std::round(v);
-    if (r <= static_cast<double>(std::numeric_limits<T>::min())) return std::numeric_limits<T>::min();
-    if (r >= static_cast<double>(std::numeric_limits<T>::max())) return std::numeric_limits<T>::max();
+    if (r <= static_cast<double>(std::numeric_limits<T>::min()))
+        return std::numeric_limits<T>::min();
+    if (r >= static_cast<double>(std::numeric_limits<T>::max()))
+        return std::numeric_limits<T>::max();
     return static_cast<T>(r);
 }
 
@@ -96,12 +104,24 @@ void encodeValue(std::vector<std::uint8_t>& out, double v, SsffType type, bool s
         out.insert(out.end(), b, b + sizeof(T));
     };
     switch (type) {
-        case SsffType::kChar: store(clampToInt<std::int8_t>(v)); break;
-        case SsffType::kByte: store(clampToInt<std::uint8_t>(v)); break;
-        case SsffType::kShort: store(clampToInt<std::int16_t>(v)); break;
-        case SsffType::kLong: store(clampToInt<std::int32_t>(v)); break;
-        case SsffType::kFloat: store(static_cast<float>(v)); break;
-        case SsffType::kDouble: store(v); break;
+        case SsffType::kChar:
+            store(clampToInt<std::int8_t>(v));
+            break;
+        case SsffType::kByte:
+            store(clampToInt<std::uint8_t>(v));
+            break;
+        case SsffType::kShort:
+            store(clampToInt<std::int16_t>(v));
+            break;
+        case SsffType::kLong:
+            store(clampToInt<std::int32_t>(v));
+            break;
+        case SsffType::kFloat:
+            store(static_cast<float>(v));
+            break;
+        case SsffType::kDouble:
+            store(v);
+            break;
     }
 }
 
@@ -118,12 +138,18 @@ constexpr bool kHostLittle = std::endian::native == std::endian::little;
 
 const char* ssffTypeName(SsffType type) {
     switch (type) {
-        case SsffType::kChar: return "CHAR";
-        case SsffType::kByte: return "BYTE";
-        case SsffType::kShort: return "SHORT";
-        case SsffType::kLong: return "LONG";
-        case SsffType::kFloat: return "FLOAT";
-        case SsffType::kDouble: return "DOUBLE";
+        case SsffType::kChar:
+            return "CHAR";
+        case SsffType::kByte:
+            return "BYTE";
+        case SsffType::kShort:
+            return "SHORT";
+        case SsffType::kLong:
+            return "LONG";
+        case SsffType::kFloat:
+            return "FLOAT";
+        case SsffType::kDouble:
+            return "DOUBLE";
     }
     return "DOUBLE";
 }
@@ -139,11 +165,15 @@ std::optional<SsffType> ssffTypeFromName(const std::string& name) {
 int ssffTypeSize(SsffType type) {
     switch (type) {
         case SsffType::kChar:
-        case SsffType::kByte: return 1;
-        case SsffType::kShort: return 2;
+        case SsffType::kByte:
+            return 1;
+        case SsffType::kShort:
+            return 2;
         case SsffType::kLong:
-        case SsffType::kFloat: return 4;
-        case SsffType::kDouble: return 8;
+        case SsffType::kFloat:
+            return 4;
+        case SsffType::kDouble:
+            return 8;
     }
     return 8;
 }
@@ -179,7 +209,8 @@ SsffFile parseSsff(std::span<const std::uint8_t> bytes, const std::string& where
     bool ended = false, haveMachine = false, haveRate = false;
     while (pos < bytes.size() && pos < kMaxHeader) {
         const auto* begin = bytes.data() + pos;
-        const auto* nl = static_cast<const std::uint8_t*>(std::memchr(begin, '\n', bytes.size() - pos));
+        const auto* nl =
+            static_cast<const std::uint8_t*>(std::memchr(begin, '\n', bytes.size() - pos));
         const std::size_t len = nl ? static_cast<std::size_t>(nl - begin) : bytes.size() - pos;
         std::string line(reinterpret_cast<const char*>(begin), len);
         pos += len + (nl ? 1 : 0);
@@ -187,7 +218,9 @@ SsffFile parseSsff(std::span<const std::uint8_t> bytes, const std::string& where
         if (!line.empty() && line.back() == '\r') line.pop_back();
         const std::string at = fmt::format("{}:{}", where, lineNo);
         if (lineNo == 1) {
-            if (line != kMagic) throw Error(ErrorKind::kParse, at, fmt::format("not an SSFF file: first line is not '{}'", kMagic));
+            if (line != kMagic)
+                throw Error(ErrorKind::kParse, at,
+                            fmt::format("not an SSFF file: first line is not '{}'", kMagic));
             continue;
         }
         if (line == kEndMarker) {
@@ -197,23 +230,33 @@ SsffFile parseSsff(std::span<const std::uint8_t> bytes, const std::string& where
         const std::vector<std::string> f = splitFields(line);
         if (f.size() < 2) continue;
         if (f[0] == "Machine") {
-            if (f[1] == "IBM-PC" || f[1] == "VAX") file.bigEndian = false;
-            else if (f[1] == "SPARC") file.bigEndian = true;
-            else throw Error(ErrorKind::kParse, at, fmt::format("unknown Machine '{}' (IBM-PC, VAX or SPARC)", f[1]));
+            if (f[1] == "IBM-PC" || f[1] == "VAX")
+                file.bigEndian = false;
+            else if (f[1] == "SPARC")
+                file.bigEndian = true;
+            else
+                throw Error(ErrorKind::kParse, at,
+                            fmt::format("unknown Machine '{}' (IBM-PC, VAX or SPARC)", f[1]));
             haveMachine = true;
         } else if (f[0] == "Record_Freq") {
             file.recordFreq = parseNumber(f[1], at, "Record_Freq");
-            if (file.recordFreq <= 0) throw Error(ErrorKind::kParse, at, fmt::format("Record_Freq {} Hz is not positive", f[1]));
+            if (file.recordFreq <= 0)
+                throw Error(ErrorKind::kParse, at,
+                            fmt::format("Record_Freq {} Hz is not positive", f[1]));
             haveRate = true;
         } else if (f[0] == "Start_Time") {
             file.startTime = parseNumber(f[1], at, "Start_Time");
         } else if (f[0] == "Column") {
-            if (f.size() < 4) throw Error(ErrorKind::kParse, at, "Column needs a name, a type and a field count");
+            if (f.size() < 4)
+                throw Error(ErrorKind::kParse, at, "Column needs a name, a type and a field count");
             const auto type = ssffTypeFromName(f[2]);
-            if (!type) throw Error(ErrorKind::kParse, at, fmt::format("unknown column type '{}'", f[2]));
+            if (!type)
+                throw Error(ErrorKind::kParse, at, fmt::format("unknown column type '{}'", f[2]));
             const double n = parseNumber(f[3], at, "field count");
             if (n < 1 || n > kMaxFields || n != std::floor(n)) {
-                throw Error(ErrorKind::kParse, at, fmt::format("field count {} is not a whole number in 1..{}", f[3], kMaxFields));
+                throw Error(
+                    ErrorKind::kParse, at,
+                    fmt::format("field count {} is not a whole number in 1..{}", f[3], kMaxFields));
             }
             file.columns.push_back({f[1], *type, static_cast<int>(n), {}});
         } else if (f.size() >= 3 && ssffTypeFromName(f[1])) {
@@ -222,20 +265,28 @@ SsffFile parseSsff(std::span<const std::uint8_t> bytes, const std::string& where
         }
     }
     if (lineNo == 0) throw Error(ErrorKind::kParse, where, "empty file, not SSFF");
-    if (!ended) throw Error(ErrorKind::kParse, where, fmt::format("no header end line '{}' within {} bytes", kEndMarker, kMaxHeader));
-    if (!haveMachine) throw Error(ErrorKind::kParse, where, "header has no Machine line (byte order)");
+    if (!ended)
+        throw Error(ErrorKind::kParse, where,
+                    fmt::format("no header end line '{}' within {} bytes", kEndMarker, kMaxHeader));
+    if (!haveMachine)
+        throw Error(ErrorKind::kParse, where, "header has no Machine line (byte order)");
     if (!haveRate) throw Error(ErrorKind::kParse, where, "header has no Record_Freq line");
     if (file.columns.empty()) throw Error(ErrorKind::kParse, where, "header has no Column line");
 
     std::size_t recordSize = 0;
-    for (const SsffColumn& c : file.columns) recordSize += static_cast<std::size_t>(c.fields) * ssffTypeSize(c.type);
+    for (const SsffColumn& c : file.columns)
+        recordSize += static_cast<std::size_t>(c.fields) * ssffTypeSize(c.type);
     const std::size_t dataSize = bytes.size() - pos;
     if (dataSize % recordSize != 0) {
-        throw Error(ErrorKind::kParse, fmt::format("{}: byte {}", where, pos + dataSize / recordSize * recordSize),
-                    fmt::format("data of {} bytes are not a whole number of {}-byte records (truncated?)", dataSize, recordSize));
+        throw Error(
+            ErrorKind::kParse,
+            fmt::format("{}: byte {}", where, pos + dataSize / recordSize * recordSize),
+            fmt::format("data of {} bytes are not a whole number of {}-byte records (truncated?)",
+                        dataSize, recordSize));
     }
     file.records = static_cast<std::int64_t>(dataSize / recordSize);
-    for (SsffColumn& c : file.columns) c.values.resize(static_cast<std::size_t>(file.records) * c.fields);
+    for (SsffColumn& c : file.columns)
+        c.values.resize(static_cast<std::size_t>(file.records) * c.fields);
     const bool swap = file.bigEndian == kHostLittle;
     const std::uint8_t* p = bytes.data() + pos;
     for (std::int64_t r = 0; r < file.records; ++r) {
@@ -255,19 +306,25 @@ SsffFile readSsff(const std::filesystem::path& path) {
 
 std::vector<std::uint8_t> encodeSsff(const SsffFile& file) {
     const char* where = "SSFF writer";
-    if (file.columns.empty()) throw Error(ErrorKind::kInvalidArgument, where, "no columns to write");
+    if (file.columns.empty())
+        throw Error(ErrorKind::kInvalidArgument, where, "no columns to write");
     if (!(file.recordFreq > 0) || !std::isfinite(file.recordFreq)) {
-        throw Error(ErrorKind::kInvalidArgument, where, fmt::format("Record_Freq {} Hz is not positive", file.recordFreq));
+        throw Error(ErrorKind::kInvalidArgument, where,
+                    fmt::format("Record_Freq {} Hz is not positive", file.recordFreq));
     }
     for (const SsffColumn& c : file.columns) {
-        if (c.fields < 1) throw Error(ErrorKind::kInvalidArgument, where, fmt::format("column {} has {} fields", c.name, c.fields));
+        if (c.fields < 1)
+            throw Error(ErrorKind::kInvalidArgument, where,
+                        fmt::format("column {} has {} fields", c.name, c.fields));
         if (c.values.size() != static_cast<std::size_t>(file.records) * c.fields) {
             throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("column {} holds {} values, not {} records of {}", c.name, c.values.size(), file.records, c.fields));
+                        fmt::format("column {} holds {} values, not {} records of {}", c.name,
+                                    c.values.size(), file.records, c.fields));
         }
     }
     std::string header = fmt::format("{}\nMachine {}\nRecord_Freq {}\nStart_Time {}\n", kMagic,
-                                     file.bigEndian ? "SPARC" : "IBM-PC", decimal(file.recordFreq), decimal(file.startTime));
+                                     file.bigEndian ? "SPARC" : "IBM-PC", decimal(file.recordFreq),
+                                     decimal(file.startTime));
     auto variablesAfter = [&](int columns) {
         for (const SsffVariable& v : file.variables) {
             if (std::min(v.columnsBefore, static_cast<int>(file.columns.size())) == columns) {
@@ -284,13 +341,15 @@ std::vector<std::uint8_t> encodeSsff(const SsffFile& file) {
     header += kEndMarker;
     header += '\n';
     std::size_t recordSize = 0;
-    for (const SsffColumn& c : file.columns) recordSize += static_cast<std::size_t>(c.fields) * ssffTypeSize(c.type);
+    for (const SsffColumn& c : file.columns)
+        recordSize += static_cast<std::size_t>(c.fields) * ssffTypeSize(c.type);
     std::vector<std::uint8_t> out(header.begin(), header.end());
     out.reserve(out.size() + recordSize * static_cast<std::size_t>(file.records));
     const bool swap = file.bigEndian == kHostLittle;
     for (std::int64_t r = 0; r < file.records; ++r) {
         for (const SsffColumn& c : file.columns) {
-            for (int k = 0; k < c.fields; ++k) encodeValue(out, c.values[r * c.fields + k], c.type, swap);
+            for (int k = 0; k < c.fields; ++k)
+                encodeValue(out, c.values[r * c.fields + k], c.type, swap);
         }
     }
     return out;
@@ -300,7 +359,8 @@ void writeSsff(const std::filesystem::path& path, const SsffFile& file) {
     const std::vector<std::uint8_t> bytes = encodeSsff(file);
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(ErrorKind::kIo, path.string(), "cannot open for writing");
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     if (!out) throw Error(ErrorKind::kIo, path.string(), "write failed");
 }
 

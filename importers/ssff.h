@@ -38,10 +38,10 @@ struct SsffVariable {
 };
 
 struct SsffFile {
-    bool bigEndian = false;          // Machine SPARC; IBM-PC and VAX are little-endian.
-    double recordFreq = 0.0;         // Records per second, > 0.
-    double startTime = 0.0;          // Seconds, time of record 0, >= 0.
-    std::vector<SsffColumn> columns; // In header order, at least one.
+    bool bigEndian = false;           // Machine SPARC; IBM-PC and VAX are little-endian.
+    double recordFreq = 0.0;          // Records per second, > 0.
+    double startTime = 0.0;           // Seconds, time of record 0, >= 0.
+    std::vector<SsffColumn> columns;  // In header order, at least one.
     std::vector<SsffVariable> variables;
     std::int64_t records = 0;
 

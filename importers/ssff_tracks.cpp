@@ -20,17 +20,22 @@ namespace {
 // The "ssff" object of a track's settings, or null when it has none or settings are not JSON.
 json ssffSettings(const schema::Track& track) {
     const json settings = json::parse(track.settings, nullptr, false);
-    if (settings.is_object() && settings.contains("ssff") && settings["ssff"].is_object()) return settings["ssff"];
+    if (settings.is_object() && settings.contains("ssff") && settings["ssff"].is_object())
+        return settings["ssff"];
     return nullptr;
 }
 
 }  // namespace
 
-std::vector<schema::Track> tracksFromSsff(const SsffFile& file, const std::string& fileExtension,
+std::vector<schema::Track> tracksFromSsff(const SsffFile& file,
+                                          const std::string& fileExtension,
                                           const std::vector<EmuSsffTrackDef>& definitions) {
     json variables = json::array();
     for (const SsffVariable& v : file.variables) {
-        variables.push_back({{"name", v.name}, {"type", ssffTypeName(v.type)}, {"value", v.value}, {"columns_before", v.columnsBefore}});
+        variables.push_back({{"name", v.name},
+                             {"type", ssffTypeName(v.type)},
+                             {"value", v.value},
+                             {"columns_before", v.columnsBefore}});
     }
     std::vector<schema::Track> out;
     for (std::size_t i = 0; i < file.columns.size(); ++i) {
@@ -58,28 +63,34 @@ std::vector<schema::Track> tracksFromSsff(const SsffFile& file, const std::strin
     return out;
 }
 
-std::vector<schema::Track> readSsffTracks(const std::filesystem::path& file, const EmuSsffTrackDef& def,
+std::vector<schema::Track> readSsffTracks(const std::filesystem::path& file,
+                                          const EmuSsffTrackDef& def,
                                           const std::vector<EmuSsffTrackDef>& definitions) {
     const SsffFile ssff = readSsff(file);
     if (!ssff.findColumn(def.columnName)) {
         throw Error(ErrorKind::kParse, file.string(),
-                    fmt::format("has no column {} that track definition {} names", def.columnName, def.name));
+                    fmt::format("has no column {} that track definition {} names", def.columnName,
+                                def.name));
     }
     return tracksFromSsff(ssff, def.fileExtension, definitions);
 }
 
 SsffPlace ssffPlace(const schema::Track& track) {
     const json s = ssffSettings(track);
-    if (s.is_object() && s.value("file_extension", json()).is_string() && s.value("column", json()).is_string()) {
-        return {s["file_extension"].get<std::string>(), s["column"].get<std::string>(), s.value("index", 0)};
+    if (s.is_object() && s.value("file_extension", json()).is_string() &&
+        s.value("column", json()).is_string()) {
+        return {s["file_extension"].get<std::string>(), s["column"].get<std::string>(),
+                s.value("index", 0)};
     }
     return {track.name, track.name, 0};
 }
 
 SsffFile ssffFromTracks(const std::vector<const schema::Track*>& tracks) {
-    if (tracks.empty()) throw Error(ErrorKind::kInvalidArgument, "SSFF from tracks", "no tracks given");
+    if (tracks.empty())
+        throw Error(ErrorKind::kInvalidArgument, "SSFF from tracks", "no tracks given");
     std::vector<const schema::Track*> sorted = tracks;
-    std::stable_sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return ssffPlace(*a).index < ssffPlace(*b).index; });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](auto* a, auto* b) { return ssffPlace(*a).index < ssffPlace(*b).index; });
     const schema::Track& first = *sorted.front();
     SsffFile file;
     file.recordFreq = first.frameRate;
@@ -91,17 +102,22 @@ SsffFile ssffFromTracks(const std::vector<const schema::Track*>& tracks) {
         for (const json& v : s.value("variables", json::array())) {
             const auto type = ssffTypeFromName(v.value("type", std::string()));
             if (!type || !v.value("name", json()).is_string()) continue;
-            file.variables.push_back({v["name"].get<std::string>(), *type, v.value("value", std::string()), v.value("columns_before", 0)});
+            file.variables.push_back({v["name"].get<std::string>(), *type,
+                                      v.value("value", std::string()),
+                                      v.value("columns_before", 0)});
         }
     }
     for (const schema::Track* t : sorted) {
-        if (t->frameRate != first.frameRate || t->startTime != first.startTime || t->frames() != file.records) {
+        if (t->frameRate != first.frameRate || t->startTime != first.startTime ||
+            t->frames() != file.records) {
             throw Error(ErrorKind::kInvalidArgument, fmt::format("track {}", t->name),
-                        fmt::format("differs from track {} in frame rate, start time or frame count, so they cannot share an SSFF file",
+                        fmt::format("differs from track {} in frame rate, start time or frame "
+                                    "count, so they cannot share an SSFF file",
                                     first.name));
         }
         const auto type = ssffTypeFromName(t->valueType);
-        file.columns.push_back({ssffPlace(*t).column, type.value_or(SsffType::kDouble), t->columns, t->values});
+        file.columns.push_back(
+            {ssffPlace(*t).column, type.value_or(SsffType::kDouble), t->columns, t->values});
     }
     return file;
 }

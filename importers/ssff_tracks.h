@@ -16,13 +16,15 @@ namespace prosodb::importers {
 // any other column is named "<fileExtension>.<column>" so that nothing of the file is lost.
 // settings records the file extension, the column's place, type and the file's byte order
 // and header variables (JSON), for ssffFromTracks. bundleId is left 0.
-std::vector<schema::Track> tracksFromSsff(const SsffFile& file, const std::string& fileExtension,
+std::vector<schema::Track> tracksFromSsff(const SsffFile& file,
+                                          const std::string& fileExtension,
                                           const std::vector<EmuSsffTrackDef>& definitions);
 
 // Reads `file` (readSsff) for the track definition `def` and returns tracksFromSsff of it with
 // all `definitions`. kParse naming the file when it has no column def.columnName; readSsff's
 // errors otherwise.
-std::vector<schema::Track> readSsffTracks(const std::filesystem::path& file, const EmuSsffTrackDef& def,
+std::vector<schema::Track> readSsffTracks(const std::filesystem::path& file,
+                                          const EmuSsffTrackDef& def,
                                           const std::vector<EmuSsffTrackDef>& definitions);
 
 // Where a track is written in an emuDB: the file extension and column name it came from, or,

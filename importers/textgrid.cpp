@@ -1,4 +1,5 @@
-// importers/textgrid.cpp: a Praat-style token reader (numbers, strings, flags) over either text form.
+// importers/textgrid.cpp: a Praat-style token reader (numbers, strings, flags) over either text
+// form.
 #include "importers/textgrid.h"
 
 #include <cctype>
@@ -45,20 +46,25 @@ std::string fromUtf16(std::string_view bytes, bool big, const std::string& where
     std::string out;
     int line = 1;
     auto unit = [&](std::size_t i) {
-        const auto a = static_cast<std::uint8_t>(bytes[i]), b = static_cast<std::uint8_t>(bytes[i + 1]);
+        const auto a = static_cast<std::uint8_t>(bytes[i]),
+                   b = static_cast<std::uint8_t>(bytes[i + 1]);
         return static_cast<std::uint32_t>(big ? (a << 8 | b) : (b << 8 | a));
     };
-    if (bytes.size() % 2 != 0) throw Error(ErrorKind::kParse, where, "UTF-16 file has an odd number of bytes (truncated?)");
+    if (bytes.size() % 2 != 0)
+        throw Error(ErrorKind::kParse, where,
+                    "UTF-16 file has an odd number of bytes (truncated?)");
     for (std::size_t i = 2; i < bytes.size(); i += 2) {
         std::uint32_t cp = unit(i);
         if (cp >= 0xD800 && cp < 0xDC00) {
             if (i + 3 >= bytes.size() || unit(i + 2) < 0xDC00 || unit(i + 2) >= 0xE000) {
-                throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line), "bad encoding: unpaired UTF-16 surrogate");
+                throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line),
+                            "bad encoding: unpaired UTF-16 surrogate");
             }
             cp = 0x10000 + ((cp - 0xD800) << 10) + (unit(i + 2) - 0xDC00);
             i += 2;
         } else if (cp >= 0xDC00 && cp < 0xE000) {
-            throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line), "bad encoding: unpaired UTF-16 surrogate");
+            throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, line),
+                        "bad encoding: unpaired UTF-16 surrogate");
         }
         if (cp == '\n') ++line;
         appendUtf8(out, cp);
@@ -71,12 +77,19 @@ std::string checkedUtf8(std::string_view bytes, const std::string& where) {
     if (bytes.substr(0, 3) == "\xEF\xBB\xBF") bytes.remove_prefix(3);
     for (std::size_t i = 0; i < bytes.size();) {
         const auto c = static_cast<std::uint8_t>(bytes[i]);
-        const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+        const int extra = c < 0x80           ? 0
+                          : (c >> 5) == 0x6  ? 1
+                          : (c >> 4) == 0xE  ? 2
+                          : (c >> 3) == 0x1E ? 3
+                                             : -1;
         bool ok = extra >= 0 && i + extra < bytes.size();
-        for (int k = 1; ok && k <= extra; ++k) ok = (static_cast<std::uint8_t>(bytes[i + k]) >> 6) == 0x2;
+        for (int k = 1; ok && k <= extra; ++k)
+            ok = (static_cast<std::uint8_t>(bytes[i + k]) >> 6) == 0x2;
         if (!ok) {
             throw Error(ErrorKind::kParse, fmt::format("{}:{}", where, lineAt(bytes, i)),
-                        fmt::format("bad encoding: byte 0x{:02X} at offset {} is not UTF-8 (save the TextGrid as UTF-8 or UTF-16)", c, i));
+                        fmt::format("bad encoding: byte 0x{:02X} at offset {} is not UTF-8 (save "
+                                    "the TextGrid as UTF-8 or UTF-16)",
+                                    c, i));
         }
         i += 1 + extra;
     }
@@ -87,7 +100,8 @@ enum class TokenKind { kNumber, kString, kFlag, kEnd };
 
 class Tokens {
 public:
-    Tokens(std::string text, std::string where) : m_text(std::move(text)), m_where(std::move(where)) {}
+    Tokens(std::string text, std::string where)
+        : m_text(std::move(text)), m_where(std::move(where)) {}
 
     std::string at() const { return fmt::format("{}:{}", m_where, m_line); }
 
@@ -105,7 +119,9 @@ public:
     std::int64_t count(const char* what, std::int64_t most) {
         const double v = number(what);
         if (v < 0 || v != std::floor(v) || v > static_cast<double>(most)) {
-            throw Error(ErrorKind::kParse, at(), fmt::format("{} {} is not a whole number the file can hold (at most {})", what, m_token, most));
+            throw Error(ErrorKind::kParse, at(),
+                        fmt::format("{} {} is not a whole number the file can hold (at most {})",
+                                    what, m_token, most));
         }
         return static_cast<std::int64_t>(v);
     }
@@ -123,8 +139,10 @@ public:
 
 private:
     [[noreturn]] void fail(const char* what, const char* expected) const {
-        const std::string found = m_kind == TokenKind::kEnd ? "the end of the file (truncated?)" : fmt::format("'{}'", m_token);
-        throw Error(ErrorKind::kParse, at(), fmt::format("expected {} ({}), found {}", expected, what, found));
+        const std::string found = m_kind == TokenKind::kEnd ? "the end of the file (truncated?)"
+                                                            : fmt::format("'{}'", m_token);
+        throw Error(ErrorKind::kParse, at(),
+                    fmt::format("expected {} ({}), found {}", expected, what, found));
     }
 
     void next() {
@@ -133,7 +151,8 @@ private:
             if (c == '\n') {
                 ++m_line;
                 ++m_pos;
-            } else if (std::isspace(static_cast<unsigned char>(c))) {  // Also \v and \f, which end words below.
+            } else if (std::isspace(static_cast<unsigned char>(
+                           c))) {  // Also \v and \f, which end words below.
                 ++m_pos;
             } else if (c == '!') {
                 while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;
@@ -149,13 +168,17 @@ private:
                 return;
             } else if (c == '[') {
                 // "item [3]:" and "intervals [12]:" are labels, not values.
-                while (m_pos < m_text.size() && m_text[m_pos] != ']' && m_text[m_pos] != '\n') ++m_pos;
+                while (m_pos < m_text.size() && m_text[m_pos] != ']' && m_text[m_pos] != '\n')
+                    ++m_pos;
                 if (m_pos < m_text.size() && m_text[m_pos] == ']') ++m_pos;
             } else {
                 const std::size_t start = m_pos;
-                while (m_pos < m_text.size() && !std::isspace(static_cast<unsigned char>(m_text[m_pos]))) ++m_pos;
+                while (m_pos < m_text.size() &&
+                       !std::isspace(static_cast<unsigned char>(m_text[m_pos])))
+                    ++m_pos;
                 const char first = m_text[start];
-                if ((first >= '0' && first <= '9') || first == '-' || first == '+' || first == '.') {
+                if ((first >= '0' && first <= '9') || first == '-' || first == '+' ||
+                    first == '.') {
                     m_kind = TokenKind::kNumber;
                     m_token = m_text.substr(start, m_pos - start);
                     return;
@@ -184,7 +207,8 @@ private:
             if (c == '\n') ++m_line;
             m_token += c;
         }
-        throw Error(ErrorKind::kParse, fmt::format("{}:{}", m_where, startLine), "string never closed (truncated?)");
+        throw Error(ErrorKind::kParse, fmt::format("{}:{}", m_where, startLine),
+                    "string never closed (truncated?)");
     }
 
     std::string m_text;
@@ -216,9 +240,13 @@ TextGrid parseTextGrid(std::string_view bytes, const std::string& where) {
         text = checkedUtf8(bytes, where);
     }
     Tokens t(std::move(text), where);
-    if (t.string("File type") != "ooTextFile") throw Error(ErrorKind::kParse, t.at(), "not a Praat text file (File type is not \"ooTextFile\")");
+    if (t.string("File type") != "ooTextFile")
+        throw Error(ErrorKind::kParse, t.at(),
+                    "not a Praat text file (File type is not \"ooTextFile\")");
     const std::string objectClass = t.string("Object class");
-    if (objectClass != "TextGrid") throw Error(ErrorKind::kParse, t.at(), fmt::format("Object class is \"{}\", not \"TextGrid\"", objectClass));
+    if (objectClass != "TextGrid")
+        throw Error(ErrorKind::kParse, t.at(),
+                    fmt::format("Object class is \"{}\", not \"TextGrid\"", objectClass));
     TextGrid grid;
     grid.xmin = t.number("xmin");
     grid.xmax = t.number("xmax");
@@ -228,12 +256,14 @@ TextGrid parseTextGrid(std::string_view bytes, const std::string& where) {
     for (std::int64_t i = 0; i < tiers; ++i) {
         TextGridTier tier;
         const std::string cls = t.string("class");
-        if (cls != "IntervalTier" && cls != "TextTier") throw Error(ErrorKind::kParse, t.at(), fmt::format("unknown tier class \"{}\"", cls));
+        if (cls != "IntervalTier" && cls != "TextTier")
+            throw Error(ErrorKind::kParse, t.at(), fmt::format("unknown tier class \"{}\"", cls));
         tier.interval = cls == "IntervalTier";
         tier.name = t.string("name");
         tier.xmin = t.number("xmin");
         tier.xmax = t.number("xmax");
-        const std::int64_t n = t.count(tier.interval ? "intervals: size" : "points: size", static_cast<std::int64_t>(t.remaining()));
+        const std::int64_t n = t.count(tier.interval ? "intervals: size" : "points: size",
+                                       static_cast<std::int64_t>(t.remaining()));
         for (std::int64_t k = 0; k < n; ++k) {
             if (tier.interval) {
                 TextGridInterval iv;
@@ -242,13 +272,17 @@ TextGrid parseTextGrid(std::string_view bytes, const std::string& where) {
                 iv.xmax = t.number("xmax");
                 iv.text = t.string("text");
                 if (iv.xmax < iv.xmin) {
-                    throw Error(ErrorKind::kParse, ivAt, fmt::format("tier \"{}\" interval {} ends at {} s before it starts at {} s",
-                                                                       tier.name, k + 1, iv.xmax, iv.xmin));
+                    throw Error(
+                        ErrorKind::kParse, ivAt,
+                        fmt::format("tier \"{}\" interval {} ends at {} s before it starts at {} s",
+                                    tier.name, k + 1, iv.xmax, iv.xmin));
                 }
                 if (!tier.intervals.empty() && iv.xmin < tier.intervals.back().xmax - 1e-9) {
-                    throw Error(ErrorKind::kParse, ivAt,
-                                fmt::format("tier \"{}\" interval {} starts at {} s, before interval {} ends at {} s (overlap)",
-                                            tier.name, k + 1, iv.xmin, k, tier.intervals.back().xmax));
+                    throw Error(
+                        ErrorKind::kParse, ivAt,
+                        fmt::format("tier \"{}\" interval {} starts at {} s, before interval {} "
+                                    "ends at {} s (overlap)",
+                                    tier.name, k + 1, iv.xmin, k, tier.intervals.back().xmax));
                 }
                 tier.intervals.push_back(std::move(iv));
             } else {
@@ -257,8 +291,10 @@ TextGrid parseTextGrid(std::string_view bytes, const std::string& where) {
                 const std::string pointAt = t.at();
                 p.mark = t.string("mark");
                 if (!tier.points.empty() && p.time < tier.points.back().time) {
-                    throw Error(ErrorKind::kParse, pointAt, fmt::format("tier \"{}\" point {} at {} s comes before point {} at {} s",
-                                                                       tier.name, k + 1, p.time, k, tier.points.back().time));
+                    throw Error(
+                        ErrorKind::kParse, pointAt,
+                        fmt::format("tier \"{}\" point {} at {} s comes before point {} at {} s",
+                                    tier.name, k + 1, p.time, k, tier.points.back().time));
                 }
                 tier.points.push_back(std::move(p));
             }
@@ -268,34 +304,46 @@ TextGrid parseTextGrid(std::string_view bytes, const std::string& where) {
     return grid;
 }
 
-TextGrid readTextGrid(const std::filesystem::path& path) { return parseTextGrid(readTextFile(path), path.string()); }
+TextGrid readTextGrid(const std::filesystem::path& path) {
+    return parseTextGrid(readTextFile(path), path.string());
+}
 
 std::string textGridText(const TextGrid& grid) {
-    std::string out = fmt::format("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = {} \nxmax = {} \n", grid.xmin, grid.xmax);
+    std::string out = fmt::format(
+        "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = {} \nxmax = {} \n",
+        grid.xmin, grid.xmax);
     if (grid.tiers.empty()) return out + "tiers? <absent> \n";
     out += fmt::format("tiers? <exists> \nsize = {} \nitem []: \n", grid.tiers.size());
     for (std::size_t i = 0; i < grid.tiers.size(); ++i) {
         const TextGridTier& tier = grid.tiers[i];
-        out += fmt::format("    item [{}]:\n        class = \"{}\" \n        name = {} \n        xmin = {} \n        xmax = {} \n", i + 1,
-                           tier.interval ? "IntervalTier" : "TextTier", quoted(tier.name), tier.xmin, tier.xmax);
+        out += fmt::format(
+            "    item [{}]:\n        class = \"{}\" \n        name = {} \n        xmin = {} \n     "
+            "   xmax = {} \n",
+            i + 1, tier.interval ? "IntervalTier" : "TextTier", quoted(tier.name), tier.xmin,
+            tier.xmax);
         if (tier.interval) {
             out += fmt::format("        intervals: size = {} \n", tier.intervals.size());
             for (std::size_t k = 0; k < tier.intervals.size(); ++k) {
                 const TextGridInterval& iv = tier.intervals[k];
-                out += fmt::format("        intervals [{}]:\n            xmin = {} \n            xmax = {} \n            text = {} \n", k + 1,
-                                   iv.xmin, iv.xmax, quoted(iv.text));
+                out += fmt::format(
+                    "        intervals [{}]:\n            xmin = {} \n            xmax = {} \n     "
+                    "       text = {} \n",
+                    k + 1, iv.xmin, iv.xmax, quoted(iv.text));
             }
         } else {
             out += fmt::format("        points: size = {} \n", tier.points.size());
             for (std::size_t k = 0; k < tier.points.size(); ++k) {
-                out += fmt::format("        points [{}]:\n            number = {} \n            mark = {} \n", k + 1, tier.points[k].time,
-                                   quoted(tier.points[k].mark));
+                out += fmt::format(
+                    "        points [{}]:\n            number = {} \n            mark = {} \n",
+                    k + 1, tier.points[k].time, quoted(tier.points[k].mark));
             }
         }
     }
     return out;
 }
 
-void writeTextGrid(const std::filesystem::path& path, const TextGrid& grid) { writeTextFile(path, textGridText(grid)); }
+void writeTextGrid(const std::filesystem::path& path, const TextGrid& grid) {
+    writeTextFile(path, textGridText(grid));
+}
 
 }  // namespace prosodb::importers

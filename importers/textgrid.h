@@ -1,4 +1,5 @@
-// importers/textgrid.h: Praat TextGrid files (long and short text forms; UTF-8 or UTF-16) read and written.
+// importers/textgrid.h: Praat TextGrid files (long and short text forms; UTF-8 or UTF-16) read and
+// written.
 #pragma once
 
 #include <filesystem>

@@ -22,7 +22,8 @@ std::vector<std::string> splitTabs(const std::string& line) {
     std::size_t start = 0;
     while (true) {
         const std::size_t tab = line.find('\t', start);
-        cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+        cells.push_back(
+            line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
         if (tab == std::string::npos) break;
         start = tab + 1;
     }
@@ -38,7 +39,8 @@ std::string trim(const std::string& s) {
 
 class LineReader {
 public:
-    explicit LineReader(const std::filesystem::path& path) : m_in(path, std::ios::binary), m_file(path.string()) {
+    explicit LineReader(const std::filesystem::path& path)
+        : m_in(path, std::ios::binary), m_file(path.string()) {
         if (!m_in) throw Error(ErrorKind::kIo, m_file, "cannot open the TRC file");
     }
     bool next(std::string& line) {
@@ -50,7 +52,9 @@ public:
     std::string where() const { return fmt::format("{}:{}", m_file, m_line); }
     std::string header(const char* what) {
         std::string line;
-        if (!next(line)) throw Error(ErrorKind::kParse, where(), fmt::format("file ends before the {} line", what));
+        if (!next(line))
+            throw Error(ErrorKind::kParse, where(),
+                        fmt::format("file ends before the {} line", what));
         return line;
     }
 
@@ -68,7 +72,8 @@ bool trcNumber(const std::string& raw, double& value, const LineReader& in, std:
     if (*begin == '+') ++begin;
     const auto [end, ec] = std::from_chars(begin, cell.data() + cell.size(), value);
     if (ec != std::errc() || end != cell.data() + cell.size()) {
-        throw Error(ErrorKind::kParse, in.where(), fmt::format("column {}: '{}' is not a number", column + 1, cell));
+        throw Error(ErrorKind::kParse, in.where(),
+                    fmt::format("column {}: '{}' is not a number", column + 1, cell));
     }
     return std::isfinite(value);
 }
@@ -79,24 +84,30 @@ TrcData readTrc(const std::filesystem::path& path) {
     LineReader in(path);
     TrcData d;
     const std::string first = in.header("PathFileType");
-    if (first.rfind("PathFileType", 0) != 0) throw Error(ErrorKind::kParse, in.where(), "not a TRC file: no PathFileType");
+    if (first.rfind("PathFileType", 0) != 0)
+        throw Error(ErrorKind::kParse, in.where(), "not a TRC file: no PathFileType");
     const std::vector<std::string> keys = splitTabs(in.header("DataRate keys"));
     const std::vector<std::string> values = splitTabs(in.header("DataRate values"));
     std::map<std::string, std::string> header;
-    for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i) header[trim(keys[i])] = trim(values[i]);
+    for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i)
+        header[trim(keys[i])] = trim(values[i]);
     const auto headerNumber = [&](const char* key, double fallback) {
         const auto it = header.find(key);
         double v = fallback;
-        if (it != header.end() && !it->second.empty() && !trcNumber(it->second, v, in, 0)) v = fallback;
+        if (it != header.end() && !it->second.empty() && !trcNumber(it->second, v, in, 0))
+            v = fallback;
         return v;
     };
     d.dataRate = headerNumber("DataRate", 0.0);
-    if (!(d.dataRate > 0)) throw Error(ErrorKind::kParse, in.where(), fmt::format("DataRate {} Hz is not positive", d.dataRate));
+    if (!(d.dataRate > 0))
+        throw Error(ErrorKind::kParse, in.where(),
+                    fmt::format("DataRate {} Hz is not positive", d.dataRate));
     d.cameraRate = headerNumber("CameraRate", d.dataRate);
     if (header.count("Units") && !header["Units"].empty()) d.units = header["Units"];
     d.firstFrame = static_cast<std::int64_t>(headerNumber("OrigDataStartFrame", 1.0));
     const std::vector<std::string> names = splitTabs(in.header("Frame# and marker names"));
-    if (names.size() < 2 || trim(names[0]) != "Frame#") throw Error(ErrorKind::kParse, in.where(), "the fourth line does not start with Frame#");
+    if (names.size() < 2 || trim(names[0]) != "Frame#")
+        throw Error(ErrorKind::kParse, in.where(), "the fourth line does not start with Frame#");
     for (std::size_t c = 2; c < names.size(); c += 3) {
         const std::string name = trim(names[c]);
         if (!name.empty()) d.markers.push_back(name);
@@ -104,8 +115,10 @@ TrcData readTrc(const std::filesystem::path& path) {
     // NumMarkers may name markers the name line leaves blank, but only as many as the X/Y/Z
     // line has columns for: a count from the file never sizes anything by itself.
     const std::size_t columns = splitTabs(in.header("X1 Y1 Z1")).size();
-    const double declared = std::min(headerNumber("NumMarkers", 0.0), static_cast<double>(columns / 3));
-    for (std::size_t m = d.markers.size(); static_cast<double>(m) < declared; ++m) d.markers.push_back(fmt::format("Marker{}", m + 1));
+    const double declared =
+        std::min(headerNumber("NumMarkers", 0.0), static_cast<double>(columns / 3));
+    for (std::size_t m = d.markers.size(); static_cast<double>(m) < declared; ++m)
+        d.markers.push_back(fmt::format("Marker{}", m + 1));
     const std::size_t markers = d.markers.size();
     std::string line;
     bool firstRow = true;
@@ -113,10 +126,12 @@ TrcData readTrc(const std::filesystem::path& path) {
         if (trim(line).empty()) continue;
         const std::vector<std::string> cells = splitTabs(line);
         if (cells.size() > 2 + 3 * markers && !trim(cells.back()).empty()) {
-            throw Error(ErrorKind::kParse, in.where(), fmt::format("{} cells for {} markers", cells.size(), markers));
+            throw Error(ErrorKind::kParse, in.where(),
+                        fmt::format("{} cells for {} markers", cells.size(), markers));
         }
         double frame = 0, time = 0;
-        if (!trcNumber(cells[0], frame, in, 0)) throw Error(ErrorKind::kParse, in.where(), "empty frame number");
+        if (!trcNumber(cells[0], frame, in, 0))
+            throw Error(ErrorKind::kParse, in.where(), "empty frame number");
         if (cells.size() < 2 || !trcNumber(cells[1], time, in, 1)) time = NAN;
         if (firstRow) d.firstFrame = static_cast<std::int64_t>(frame);
         firstRow = false;
@@ -141,14 +156,17 @@ void writeTrc(const std::filesystem::path& path, const TrcData& d) {
     const auto frames = static_cast<std::size_t>(d.frames);
     if (d.frames < 0 || d.positions.size() != frames * m * 3 || d.valid.size() != frames * m ||
         !(d.times.empty() || d.times.size() == frames) || !(d.dataRate > 0)) {
-        throw Error(ErrorKind::kInvalidArgument, path.string(), "TRC data disagree with their frame and marker counts");
+        throw Error(ErrorKind::kInvalidArgument, path.string(),
+                    "TRC data disagree with their frame and marker counts");
     }
     std::string out;
     out += fmt::format("PathFileType\t4\t(X/Y/Z)\t{}\n", path.filename().string());
-    out += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
+    out +=
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrig"
+        "NumFrames\n";
     const double camera = d.cameraRate > 0 ? d.cameraRate : d.dataRate;
-    out += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", d.dataRate, camera, frames, m, d.units, d.dataRate,
-                       d.firstFrame, frames);
+    out += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", d.dataRate, camera, frames, m, d.units,
+                       d.dataRate, d.firstFrame, frames);
     out += "Frame#\tTime";
     for (const std::string& name : d.markers) out += fmt::format("\t{}\t\t", name);
     out += "\n\t";

@@ -10,10 +10,10 @@ namespace prosodb::importers {
 
 // A TRC file's markers. Coordinates are in the file's units (`units`, usually "mm" or "m").
 struct TrcData {
-    double dataRate = 0.0;            // Hz, > 0.
-    double cameraRate = 0.0;          // Hz; dataRate when the file gives none.
+    double dataRate = 0.0;    // Hz, > 0.
+    double cameraRate = 0.0;  // Hz; dataRate when the file gives none.
     std::string units = "mm";
-    std::int64_t firstFrame = 1;      // Frame number of the first row.
+    std::int64_t firstFrame = 1;  // Frame number of the first row.
     std::vector<std::string> markers;
     std::int64_t frames = 0;          // Rows read (NumFrames is not trusted).
     std::vector<float> positions;     // frames × markers × 3; 0 where invalid.

@@ -7,7 +7,8 @@
 namespace prosodb::schema {
 
 void contractViolated(const char* condition, const char* file, int line, const char* message) {
-    std::fprintf(stderr, "prosodb: contract violated at %s:%d: %s (%s)\n", file, line, condition, message);
+    std::fprintf(stderr, "prosodb: contract violated at %s:%d: %s (%s)\n", file, line, condition,
+                 message);
     std::fflush(stderr);
     std::abort();
 }

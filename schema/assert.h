@@ -1,11 +1,15 @@
-// schema/assert.h: PROSODB_ASSERT, the contract checks (bugs, not input errors) that debug and sanitizer builds turn on.
+// schema/assert.h: PROSODB_ASSERT, the contract checks (bugs, not input errors) that debug and
+// sanitizer builds turn on.
 #pragma once
 
 namespace prosodb::schema {
 
 // Prints "prosodb: contract violated at FILE:LINE: CONDITION (MESSAGE)" to stderr and aborts.
 // Called only by PROSODB_ASSERT.
-[[noreturn]] void contractViolated(const char* condition, const char* file, int line, const char* message);
+[[noreturn]] void contractViolated(const char* condition,
+                                   const char* file,
+                                   int line,
+                                   const char* message);
 
 // Whether this build checks PROSODB_ASSERT (so that a test can say why it skips).
 constexpr bool kAssertsEnabled =
@@ -24,7 +28,8 @@ constexpr bool kAssertsEnabled =
 // release build pays nothing.
 #if defined(PROSODB_ENABLE_ASSERTS)
 #define PROSODB_ASSERT(condition, message) \
-    ((condition) ? static_cast<void>(0) : ::prosodb::schema::contractViolated(#condition, __FILE__, __LINE__, message))
+    ((condition) ? static_cast<void>(0)    \
+                 : ::prosodb::schema::contractViolated(#condition, __FILE__, __LINE__, message))
 #else
 #define PROSODB_ASSERT(condition, message) static_cast<void>(sizeof(!(condition)))
 #endif

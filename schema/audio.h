@@ -8,9 +8,9 @@
 namespace prosodb::schema {
 
 struct AudioInfo {
-    std::string format;      // "WAV (Microsoft) / Signed 16 bit PCM".
-    double sampleRate = 0.0; // Hz.
-    std::int64_t frames = 0; // Samples per channel.
+    std::string format;       // "WAV (Microsoft) / Signed 16 bit PCM".
+    double sampleRate = 0.0;  // Hz.
+    std::int64_t frames = 0;  // Samples per channel.
     int channels = 0;
 
     double durationSeconds() const { return sampleRate > 0 ? frames / sampleRate : 0.0; }

@@ -11,10 +11,10 @@ namespace prosodb::schema {
 // before and after are JSON documents that together let the edit be undone and redone.
 struct EditRecord {
     RowId id = 0;
-    std::string time;             // ISO 8601 UTC, set by the store.
+    std::string time;  // ISO 8601 UTC, set by the store.
     std::string user;
     std::optional<RowId> bundleId;
-    std::string operation;        // "move-boundary", "set-label"...
+    std::string operation;  // "move-boundary", "set-label"...
     std::string before = "{}";
     std::string after = "{}";
     bool undone = false;

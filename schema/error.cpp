@@ -15,14 +15,22 @@ std::string describe(const std::string& where, const std::string& message) {
 
 const char* errorKindName(ErrorKind kind) {
     switch (kind) {
-        case ErrorKind::kInvalidArgument: return "invalid argument";
-        case ErrorKind::kParse: return "parse";
-        case ErrorKind::kIo: return "io";
-        case ErrorKind::kNotFound: return "not found";
-        case ErrorKind::kConflict: return "conflict";
-        case ErrorKind::kCorrupt: return "corrupt";
-        case ErrorKind::kUnsupported: return "unsupported";
-        case ErrorKind::kBusy: return "busy";
+        case ErrorKind::kInvalidArgument:
+            return "invalid argument";
+        case ErrorKind::kParse:
+            return "parse";
+        case ErrorKind::kIo:
+            return "io";
+        case ErrorKind::kNotFound:
+            return "not found";
+        case ErrorKind::kConflict:
+            return "conflict";
+        case ErrorKind::kCorrupt:
+            return "corrupt";
+        case ErrorKind::kUnsupported:
+            return "unsupported";
+        case ErrorKind::kBusy:
+            return "busy";
     }
     return "unknown";
 }

@@ -26,7 +26,7 @@ struct Fit {
     RowId id = 0;
     RowId takeId = 0;
     RowId rigId = 0;
-    std::string method;           // "lm", "grid".
+    std::string method;  // "lm", "grid".
     std::string settings = "{}";
     std::int64_t frames = 0;
     int parameters = 19;
@@ -34,7 +34,7 @@ struct Fit {
     std::vector<double> values;
     std::vector<double> errors;
     std::vector<std::uint8_t> outcomes;
-    std::optional<double> noiseFloor; // mm.
+    std::optional<double> noiseFloor;  // mm.
     std::string created;
 };
 

@@ -5,9 +5,12 @@ namespace prosodb::schema {
 
 const char* levelTypeName(LevelType type) {
     switch (type) {
-        case LevelType::kItem: return "ITEM";
-        case LevelType::kSegment: return "SEGMENT";
-        case LevelType::kEvent: return "EVENT";
+        case LevelType::kItem:
+            return "ITEM";
+        case LevelType::kSegment:
+            return "SEGMENT";
+        case LevelType::kEvent:
+            return "EVENT";
     }
     return "ITEM";
 }
@@ -21,9 +24,12 @@ std::optional<LevelType> levelTypeFromName(const std::string& name) {
 
 const char* linkTypeName(LinkType type) {
     switch (type) {
-        case LinkType::kOneToMany: return "ONE_TO_MANY";
-        case LinkType::kManyToMany: return "MANY_TO_MANY";
-        case LinkType::kOneToOne: return "ONE_TO_ONE";
+        case LinkType::kOneToMany:
+            return "ONE_TO_MANY";
+        case LinkType::kManyToMany:
+            return "MANY_TO_MANY";
+        case LinkType::kOneToOne:
+            return "ONE_TO_ONE";
     }
     return "ONE_TO_MANY";
 }
@@ -52,7 +58,8 @@ const std::string* Item::label(const std::string& attribute) const {
 HierarchyDef thesisHierarchy() {
     auto level = [](std::string name, LevelType type, std::vector<std::string> extra = {}) {
         LevelDef def{name, type, {AttributeDef{name, {}, {}}}};
-        for (std::string& attribute : extra) def.attributes.push_back(AttributeDef{attribute, {}, {}});
+        for (std::string& attribute : extra)
+            def.attributes.push_back(AttributeDef{attribute, {}, {}});
         return def;
     };
     HierarchyDef def;

@@ -71,7 +71,7 @@ struct Item {
     RowId id = 0;
     std::int64_t localId = 0;  // Bundle-local id, kept from the source file.
     std::string level;
-    std::int64_t seqIdx = 0;   // 0-based order within its level and bundle.
+    std::int64_t seqIdx = 0;  // 0-based order within its level and bundle.
     std::optional<std::int64_t> sampleStart;
     std::optional<std::int64_t> sampleDur;
     std::optional<std::int64_t> samplePoint;

@@ -15,11 +15,11 @@ namespace prosodb::schema {
 struct MocapTake {
     RowId id = 0;
     RowId bundleId = 0;
-    std::string name;                 // Unique within the bundle.
+    std::string name;  // Unique within the bundle.
     std::string sourceFile;
-    std::optional<RowId> sourceTakeId; // Set for derived takes (head-aligned, filtered).
-    std::string derivation;           // "" for a raw take.
-    double frameRate = 120.0;         // Hz, > 0.
+    std::optional<RowId> sourceTakeId;  // Set for derived takes (head-aligned, filtered).
+    std::string derivation;             // "" for a raw take.
+    double frameRate = 120.0;           // Hz, > 0.
     std::int64_t frames = 0;
     std::vector<std::string> markerNames;
     double audioOffset = 0.0;         // Seconds.

@@ -30,7 +30,7 @@ struct Session {
 // Where a bundle's audio lives: a path relative to the corpus file's folder, or embedded bytes.
 // size (bytes) and sha256 (lower-case hex) are checked on use.
 struct MediaRef {
-    std::string path;    // Empty when embedded.
+    std::string path;  // Empty when embedded.
     bool embedded = false;
     std::string format;  // libsndfile's description, e.g. "WAV (Microsoft) / Signed 16 bit PCM".
     std::int64_t size = 0;
@@ -44,8 +44,8 @@ struct Bundle {
     std::string sessionName;  // Filled on reads.
     std::string name;
     MediaRef media;
-    double sampleRate = 0.0;  // Hz, > 0.
-    std::int64_t samples = 0; // Frames per channel.
+    double sampleRate = 0.0;   // Hz, > 0.
+    std::int64_t samples = 0;  // Frames per channel.
     int channels = 1;
 
     double durationSeconds() const { return sampleRate > 0 ? samples / sampleRate : 0.0; }

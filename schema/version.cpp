@@ -1,4 +1,5 @@
-// schema/version.cpp: the one translation unit that is given the version by CMake (schema/CMakeLists.txt).
+// schema/version.cpp: the one translation unit that is given the version by CMake
+// (schema/CMakeLists.txt).
 #include "schema/version.h"
 
 #ifndef PROSODB_VERSION
@@ -7,6 +8,8 @@
 
 namespace prosodb::schema {
 
-const char* projectVersion() noexcept { return PROSODB_VERSION; }
+const char* projectVersion() noexcept {
+    return PROSODB_VERSION;
+}
 
 }  // namespace prosodb::schema

@@ -1,4 +1,5 @@
-// schema/version.h: the project's version, as CMake's project(prosodb VERSION ...) sets it, for every program and corpus.
+// schema/version.h: the project's version, as CMake's project(prosodb VERSION ...) sets it, for
+// every program and corpus.
 #pragma once
 
 namespace prosodb::schema {

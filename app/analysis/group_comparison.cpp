@@ -1,4 +1,5 @@
-// app/analysis/group_comparison.cpp: queries, normalised curves and per-hit measures, summarised and tested group against group.
+// app/analysis/group_comparison.cpp: queries, normalised curves and per-hit measures, summarised
+// and tested group against group.
 #include "app/analysis/group_comparison.h"
 
 #include <algorithm>
@@ -21,7 +22,6 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-
 enum class Stat { kDuration, kMean, kPeak, kMin, kMid, kExtreme };
 
 struct MeasureSpec {
@@ -36,18 +36,26 @@ MeasureSpec parseMeasure(const std::string& text) {
     if (text == "duration") return m;
     const std::size_t colon = text.rfind(':');
     const std::string stat = colon == std::string::npos ? "" : text.substr(colon + 1);
-    if (stat == "mean") m.stat = Stat::kMean;
-    else if (stat == "peak" || stat == "max") m.stat = Stat::kPeak;
-    else if (stat == "min") m.stat = Stat::kMin;
-    else if (stat == "mid") m.stat = Stat::kMid;
-    else if (stat == "extreme") m.stat = Stat::kExtreme;
+    if (stat == "mean")
+        m.stat = Stat::kMean;
+    else if (stat == "peak" || stat == "max")
+        m.stat = Stat::kPeak;
+    else if (stat == "min")
+        m.stat = Stat::kMin;
+    else if (stat == "mid")
+        m.stat = Stat::kMid;
+    else if (stat == "extreme")
+        m.stat = Stat::kExtreme;
     else {
-        throw Error(ErrorKind::kInvalidArgument, fmt::format("measure '{}'", text),
-                    "expected duration or TRACK:STAT with STAT one of mean, peak, min, mid, extreme "
-                    "(e.g. f0:mean, param:OPEN_JAW:mid)");
+        throw Error(
+            ErrorKind::kInvalidArgument, fmt::format("measure '{}'", text),
+            "expected duration or TRACK:STAT with STAT one of mean, peak, min, mid, extreme "
+            "(e.g. f0:mean, param:OPEN_JAW:mid)");
     }
     m.track = text.substr(0, colon);
-    if (m.track.empty()) throw Error(ErrorKind::kInvalidArgument, fmt::format("measure '{}'", text), "names no track");
+    if (m.track.empty())
+        throw Error(ErrorKind::kInvalidArgument, fmt::format("measure '{}'", text),
+                    "names no track");
     return m;
 }
 
@@ -63,15 +71,23 @@ double hitMeasure(const SampledTrack& track, Stat stat, double start, double end
         ++n;
         sum += v;
         switch (stat) {
-        case Stat::kPeak: result = n == 1 ? v : std::max(result, v); break;
-        case Stat::kMin: result = n == 1 ? v : std::min(result, v); break;
-        case Stat::kExtreme: result = n == 1 || std::fabs(v) > std::fabs(result) ? v : result; break;
-        case Stat::kMean:
-        case Stat::kMid:
-        case Stat::kDuration: break;
+            case Stat::kPeak:
+                result = n == 1 ? v : std::max(result, v);
+                break;
+            case Stat::kMin:
+                result = n == 1 ? v : std::min(result, v);
+                break;
+            case Stat::kExtreme:
+                result = n == 1 || std::fabs(v) > std::fabs(result) ? v : result;
+                break;
+            case Stat::kMean:
+            case Stat::kMid:
+            case Stat::kDuration:
+                break;
         }
     }
-    if (stat == Stat::kMean) return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+    if (stat == Stat::kMean)
+        return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
     return result;
 }
 
@@ -79,7 +95,8 @@ std::vector<PairComparison> pairsOf(const std::vector<fitting::SampleSummary>& g
     std::vector<PairComparison> pairs;
     for (std::size_t a = 0; a < groups.size(); ++a) {
         for (std::size_t b = a + 1; b < groups.size(); ++b) {
-            pairs.push_back({a, b, fitting::welchTest(groups[a], groups[b]), fitting::cohensD(groups[a], groups[b])});
+            pairs.push_back({a, b, fitting::welchTest(groups[a], groups[b]),
+                             fitting::cohensD(groups[a], groups[b])});
         }
     }
     return pairs;
@@ -106,13 +123,18 @@ std::vector<std::string> defaultMeasures(TrackSource& source) {
 
 }  // namespace
 
-Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vector<ComparisonGroup>& groups,
+Comparison compareGroups(const std::filesystem::path& corpusFile,
+                         const std::vector<ComparisonGroup>& groups,
                          const ComparisonOptions& options) {
-    if (groups.size() < 2) throw Error(ErrorKind::kInvalidArgument, "compare", fmt::format("needs at least 2 queries, got {}", groups.size()));
+    if (groups.size() < 2)
+        throw Error(ErrorKind::kInvalidArgument, "compare",
+                    fmt::format("needs at least 2 queries, got {}", groups.size()));
     if (options.points < 2 || options.points > 100000)
-        throw Error(ErrorKind::kInvalidArgument, "--points", fmt::format("{} is not within 2..100000", options.points));
+        throw Error(ErrorKind::kInvalidArgument, "--points",
+                    fmt::format("{} is not within 2..100000", options.points));
     if (!(options.contextSeconds >= 0.0) || !std::isfinite(options.contextSeconds))
-        throw Error(ErrorKind::kInvalidArgument, "--context", fmt::format("{} s is not a length >= 0", options.contextSeconds));
+        throw Error(ErrorKind::kInvalidArgument, "--context",
+                    fmt::format("{} s is not a length >= 0", options.contextSeconds));
     std::vector<MeasureSpec> asked;
     for (const std::string& m : options.measures) asked.push_back(parseMeasure(m));
 
@@ -138,13 +160,15 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
             const auto span = rowSpanSeconds(row);
             if (!span) continue;
             ++summary.n;
-            durations.push_back(row.type == "EVENT" ? std::numeric_limits<double>::quiet_NaN() : (span->second - span->first) * 1000.0);
+            durations.push_back(row.type == "EVENT" ? std::numeric_limits<double>::quiet_NaN()
+                                                    : (span->second - span->first) * 1000.0);
         }
         summary.durationMs = fitting::summarise(durations);
         out.groups.push_back(std::move(summary));
     }
 
-    // Curves: every group's hits at N normalised points; a multi-column track is a curve per column.
+    // Curves: every group's hits at N normalised points; a multi-column track is a curve per
+    // column.
     std::vector<std::string> tracks = options.tracks;
     if (tracks.empty()) {
         for (const char* t : {"f0", "intensity"}) {
@@ -156,7 +180,8 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
     extraction.contextSeconds = options.contextSeconds;
     for (const std::string& name : tracks) {
         std::vector<TrackData> data;
-        for (const db::eql::ResultList& rows : hits) data.push_back(extractTrack(source, rows, name, extraction));
+        for (const db::eql::ResultList& rows : hits)
+            data.push_back(extractTrack(source, rows, name, extraction));
         int columns = 1;
         for (const TrackData& d : data) {
             if (d.frames() > 0) columns = d.columns;
@@ -168,7 +193,8 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
             for (const TrackData& d : data) {
                 if (d.frames() > 0) band.unit = d.unit;
             }
-            for (std::size_t p = 0; p < n; ++p) band.x.push_back(static_cast<double>(p) / static_cast<double>(n - 1));
+            for (std::size_t p = 0; p < n; ++p)
+                band.x.push_back(static_cast<double>(p) / static_cast<double>(n - 1));
             for (const TrackData& d : data) {
                 std::vector<std::vector<double>> atPoint(n);
                 for (std::size_t f = 0; f < d.frames(); ++f) atPoint[f % n].push_back(d.at(f, c));
@@ -195,7 +221,8 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
             if (m.stat == Stat::kDuration) {
                 for (const db::eql::ResultRow& row : hits[g]) {
                     const auto span = rowSpanSeconds(row);
-                    if (span && row.type != "EVENT") values.push_back((span->second - span->first) * 1000.0);
+                    if (span && row.type != "EVENT")
+                        values.push_back((span->second - span->first) * 1000.0);
                 }
             } else {
                 for (const db::eql::ResultRow& row : hits[g]) {
@@ -205,13 +232,15 @@ Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vec
                     try {
                         track = &source.get(row.bundleId, m.track);
                     } catch (const Error& e) {
-                        if (strict || e.kind() != ErrorKind::kNotFound) throw e.within(fmt::format("measure {}", m.name));
+                        if (strict || e.kind() != ErrorKind::kNotFound)
+                            throw e.within(fmt::format("measure {}", m.name));
                         continue;
                     }
                     if (track->columns != 1) {
                         throw Error(ErrorKind::kInvalidArgument, fmt::format("measure {}", m.name),
-                                    fmt::format("track {} has {} columns: name one, e.g. {}:1:{}", m.track, track->columns,
-                                                m.track, m.name.substr(m.name.rfind(':') + 1)));
+                                    fmt::format("track {} has {} columns: name one, e.g. {}:1:{}",
+                                                m.track, track->columns, m.track,
+                                                m.name.substr(m.name.rfind(':') + 1)));
                     }
                     mc.unit = track->unit;
                     values.push_back(hitMeasure(*track, m.stat, span->first, span->second));

@@ -1,4 +1,5 @@
-// app/analysis/group_comparison.h: two or more EQL queries side by side: n, duration, mean ± sd curves, scalar measures with Welch's t and Cohen's d.
+// app/analysis/group_comparison.h: two or more EQL queries side by side: n, duration, mean ± sd
+// curves, scalar measures with Welch's t and Cohen's d.
 #pragma once
 
 #include <cstddef>
@@ -26,25 +27,25 @@ struct ComparisonOptions {
     // intensity:peak, param:NAME:mid and param:NAME:extreme for the 19 parameters,
     // jaw_opening:peak and lip_aperture:peak, those the corpus has.
     std::vector<std::string> measures;
-    int points = 21;               // Normalised points per curve, >= 2 (emuR's normalize_length N).
-    double contextSeconds = 0.0;   // Curves only: widens each hit by this much on both sides.
-    db::eql::QueryOptions query;   // Session and bundle filters, time reference, for every group.
+    int points = 21;              // Normalised points per curve, >= 2 (emuR's normalize_length N).
+    double contextSeconds = 0.0;  // Curves only: widens each hit by this much on both sides.
+    db::eql::QueryOptions query;  // Session and bundle filters, time reference, for every group.
 };
 
 // A group's hits.
 struct GroupSummary {
     std::string label;
     std::string eql;
-    std::size_t n = 0;                 // Hits with times.
+    std::size_t n = 0;  // Hits with times.
     fitting::SampleSummary durationMs;
 };
 
 // One curve: at each of the N points, per group, the mean and sd over the hits that have a
 // value there (n may differ from point to point where values are missing).
 struct CurveBand {
-    std::string track;                 // "f0", "fm:1"...
+    std::string track;  // "f0", "fm:1"...
     std::string unit;
-    std::vector<double> x;             // times_norm of the points, 0..1 over [start − context, end + context].
+    std::vector<double> x;  // times_norm of the points, 0..1 over [start − context, end + context].
     std::vector<std::vector<fitting::SampleSummary>> groups;  // [group][point].
 };
 
@@ -59,7 +60,7 @@ struct PairComparison {
 // One scalar measure: per group, its summary over the hits where it exists (a hit with no
 // voiced frame has no F0 mean), and a test for each pair of groups (a < b).
 struct MeasureComparison {
-    std::string name;                  // "duration", "f0:mean", "param:OPEN_JAW:mid"...
+    std::string name;  // "duration", "f0:mean", "param:OPEN_JAW:mid"...
     std::string unit;
     std::vector<fitting::SampleSummary> groups;
     std::vector<PairComparison> pairs;
@@ -78,7 +79,8 @@ struct Comparison {
 // Runs each group's query and compares them. kInvalidArgument for fewer than 2 groups,
 // points < 2, a negative context, an unknown measure statistic; query errors (kParse, pointing
 // at the character) name the group; a bundle without an asked-for track is kNotFound.
-Comparison compareGroups(const std::filesystem::path& corpusFile, const std::vector<ComparisonGroup>& groups,
+Comparison compareGroups(const std::filesystem::path& corpusFile,
+                         const std::vector<ComparisonGroup>& groups,
                          const ComparisonOptions& options = {});
 
 }  // namespace prosodb::analysis

@@ -34,10 +34,12 @@ PhonemeCoverage labelCoverage(const std::vector<std::string>& labels) {
     return c;
 }
 
-PhonemeCoverage corpusPhonemeCoverage(const std::filesystem::path& corpusFile, const std::string& level) {
+PhonemeCoverage corpusPhonemeCoverage(const std::filesystem::path& corpusFile,
+                                      const std::string& level) {
     db::eql::QueryEngine engine(corpusFile);
     std::vector<std::string> labels;
-    for (const db::eql::ResultRow& row : engine.query(level + " =~ .*")) labels.push_back(row.labels);
+    for (const db::eql::ResultRow& row : engine.query(level + " =~ .*"))
+        labels.push_back(row.labels);
     return labelCoverage(labels);
 }
 

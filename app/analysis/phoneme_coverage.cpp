@@ -25,7 +25,8 @@ importers::CmuDictionary loadCmuDictionary(const fs::path& path) {
     std::error_code ec;
     if (!fs::exists(file, ec)) {
         throw Error(ErrorKind::kNotFound, file.string(),
-                    "the CMU Pronouncing Dictionary is not installed (apt install festlex-cmu), or give one with --dictionary FILE");
+                    "the CMU Pronouncing Dictionary is not installed (apt install festlex-cmu), or "
+                    "give one with --dictionary FILE");
     }
     return importers::CmuDictionary::read(file);
 }
@@ -43,7 +44,8 @@ std::vector<std::string> textWords(std::string_view text) {
         const auto c = static_cast<unsigned char>(text[i]);
         // U+2018 and U+2019 (‘ ’) are E2 80 98 / E2 80 99 in UTF-8.
         if (c == 0xE2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80 &&
-            (static_cast<unsigned char>(text[i + 2]) == 0x98 || static_cast<unsigned char>(text[i + 2]) == 0x99)) {
+            (static_cast<unsigned char>(text[i + 2]) == 0x98 ||
+             static_cast<unsigned char>(text[i + 2]) == 0x99)) {
             word += '\'';
             i += 2;
         } else if (std::isalnum(c) || c == '\'' || c >= 0x80) {
@@ -56,7 +58,8 @@ std::vector<std::string> textWords(std::string_view text) {
     return out;
 }
 
-const importers::CmuPronunciation* primaryPronunciation(const importers::CmuDictionary& dictionary, const std::string& word) {
+const importers::CmuPronunciation* primaryPronunciation(const importers::CmuDictionary& dictionary,
+                                                        const std::string& word) {
     auto entries = dictionary.lookup(word);
     if (entries.empty() && word.find('\'') != std::string::npos) {
         std::string bare;
@@ -80,7 +83,8 @@ std::vector<std::string> PhonemeCoverage::missingVowelStress() const {
     std::vector<std::string> out;
     for (std::size_t v = 0; v < vowelStress.size(); ++v) {
         for (int s = 0; s < 3; ++s) {
-            if (vowelStress[v][static_cast<std::size_t>(s)] == 0) out.push_back(importers::ArpabetPhone{static_cast<int>(v), s}.text());
+            if (vowelStress[v][static_cast<std::size_t>(s)] == 0)
+                out.push_back(importers::ArpabetPhone{static_cast<int>(v), s}.text());
         }
     }
     return out;
@@ -99,7 +103,9 @@ PhonemeCoverage phonemeCoverage(const importers::CmuDictionary& dictionary, std:
         ++c.found;
         for (const importers::ArpabetPhone& phone : p->phones()) {
             ++c.phonemes[static_cast<std::size_t>(phone.phoneme)];
-            if (phone.isVowel()) ++c.vowelStress[static_cast<std::size_t>(phone.phoneme)][static_cast<std::size_t>(phone.stress)];
+            if (phone.isVowel())
+                ++c.vowelStress[static_cast<std::size_t>(phone.phoneme)]
+                               [static_cast<std::size_t>(phone.stress)];
         }
     }
     return c;

@@ -1,4 +1,5 @@
-// app/analysis/synthetic_mark.cpp: the synthetic mark read from settings, followed up derived takes' sources, and found in comparisons.
+// app/analysis/synthetic_mark.cpp: the synthetic mark read from settings, followed up derived
+// takes' sources, and found in comparisons.
 #include "app/analysis/synthetic_mark.h"
 
 #include <algorithm>
@@ -19,15 +20,19 @@ namespace {
 constexpr const char* kMeasureAlgorithm = "mocap-distance";
 constexpr const char* kFitAlgorithmPrefix = "rig-fit-";
 
-bool startsWith(const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& text, const char* prefix) {
+    return text.rfind(prefix, 0) == 0;
+}
 
 // The names of the corpus's stored tracks made from takes, as compareGroups names them.
 std::vector<std::string> takeTrackNames(db::Corpus& corpus) {
     std::set<std::string> names;
     for (const db::TrackSummary& t : corpus.tracks().list()) {
         const std::size_t dot = t.name.rfind('.');
-        if (t.algorithm == kMeasureAlgorithm && dot != std::string::npos) names.insert(t.name.substr(dot + 1));
-        else if (startsWith(t.algorithm, kFitAlgorithmPrefix)) names.insert(t.name);
+        if (t.algorithm == kMeasureAlgorithm && dot != std::string::npos)
+            names.insert(t.name.substr(dot + 1));
+        else if (startsWith(t.algorithm, kFitAlgorithmPrefix))
+            names.insert(t.name);
     }
     return {names.begin(), names.end()};
 }
@@ -52,17 +57,24 @@ std::string withSyntheticNote(const std::string& settings, const std::optional<s
 
 std::string syntheticMarkerText(const std::string& note) {
     std::string details = note;
-    if (startsWith(details, kSyntheticMark)) details.erase(0, std::char_traits<char>::length(kSyntheticMark));
+    if (startsWith(details, kSyntheticMark))
+        details.erase(0, std::char_traits<char>::length(kSyntheticMark));
     const auto first = details.find_first_not_of(": \t");
-    details = first == std::string::npos ? "" : details.substr(first, details.find_last_not_of(" \t\r\n") + 1 - first);
-    return std::string(kSyntheticDataMarker) + (details.empty() ? "" : " (" + details + ")") + ", not a recording";
+    details = first == std::string::npos
+                  ? ""
+                  : details.substr(first, details.find_last_not_of(" \t\r\n") + 1 - first);
+    return std::string(kSyntheticDataMarker) + (details.empty() ? "" : " (" + details + ")") +
+           ", not a recording";
 }
 
-std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>& takes, schema::RowId takeId) {
+std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>& takes,
+                                             schema::RowId takeId) {
     std::optional<schema::RowId> id = takeId;
-    // A source chain is a few takes long; the bound only guards against a cycle in a corrupt corpus.
+    // A source chain is a few takes long; the bound only guards against a cycle in a corrupt
+    // corpus.
     for (std::size_t step = 0; id && step <= takes.size(); ++step) {
-        const auto take = std::find_if(takes.begin(), takes.end(), [&](const db::TakeSummary& t) { return t.id == *id; });
+        const auto take = std::find_if(takes.begin(), takes.end(),
+                                       [&](const db::TakeSummary& t) { return t.id == *id; });
         if (take == takes.end()) return std::nullopt;
         if (auto note = settingsSyntheticNote(take->settings)) return note;
         id = take->sourceTakeId;
@@ -83,7 +95,8 @@ std::optional<std::string> bundleSyntheticNote(db::Corpus& corpus, schema::RowId
     return std::nullopt;
 }
 
-std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus, const VisemeLibrary& library) {
+std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus,
+                                                      const VisemeLibrary& library) {
     const std::vector<db::TakeSummary> takes = corpus.takes().list();
     for (const VisemeFitSource& f : library.fits) {
         if (auto note = settingsSyntheticNote(f.settings)) return note;
@@ -103,15 +116,18 @@ bool readsMotionCapture(const std::string& name, const std::vector<std::string>&
     return std::find(takeTracks.begin(), takeTracks.end(), base) != takeTracks.end();
 }
 
-std::optional<SyntheticComparison> syntheticPartOf(const std::filesystem::path& corpusFile, const std::vector<ComparisonGroup>& groups,
-                                                   const ComparisonOptions& options, const Comparison& comparison) {
+std::optional<SyntheticComparison> syntheticPartOf(const std::filesystem::path& corpusFile,
+                                                   const std::vector<ComparisonGroup>& groups,
+                                                   const ComparisonOptions& options,
+                                                   const Comparison& comparison) {
     db::Corpus corpus = db::Corpus::open(corpusFile, db::OpenMode::kReadOnly);
     const std::vector<std::string> takeTracks = takeTrackNames(corpus);
     SyntheticComparison out;
     for (const CurveBand& c : comparison.curves)
         if (readsMotionCapture(c.track, takeTracks)) out.curves.push_back(c.track);
     for (const MeasureComparison& m : comparison.measures)
-        if (m.name != "duration" && readsMotionCapture(m.name, takeTracks)) out.measures.push_back(m.name);
+        if (m.name != "duration" && readsMotionCapture(m.name, takeTracks))
+            out.measures.push_back(m.name);
     if (out.curves.empty() && out.measures.empty()) return std::nullopt;
 
     db::eql::QueryEngine engine(corpusFile);

@@ -1,4 +1,5 @@
-// app/analysis/synthetic_mark.h: whether a take, a fit or a compared curve comes from synthetic motion capture (prosodb synth-mocap), so that whatever shows it can say so.
+// app/analysis/synthetic_mark.h: whether a take, a fit or a compared curve comes from synthetic
+// motion capture (prosodb synth-mocap), so that whatever shows it can say so.
 #pragma once
 
 #include <filesystem>
@@ -41,14 +42,16 @@ std::string withSyntheticNote(const std::string& settings, const std::optional<s
 // The note of take `takeId` among `takes`: its own, else that of the take it was derived from,
 // and so on up the sources (derived takes of corpora made before align kept the mark carry it
 // only on their raw take). nullopt for a capture, and for a take not among `takes`.
-std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>& takes, schema::RowId takeId);
+std::optional<std::string> takeSyntheticNote(const std::vector<db::TakeSummary>& takes,
+                                             schema::RowId takeId);
 // The same over all the corpus's takes.
 std::optional<std::string> takeSyntheticNote(db::Corpus& corpus, schema::RowId takeId);
 // The note of the first of a bundle's takes that is synthetic; nullopt when none is.
 std::optional<std::string> bundleSyntheticNote(db::Corpus& corpus, schema::RowId bundleId);
 // The note of the first of the library's fits that is synthetic: its settings', else its
 // take's (takeSyntheticNote); nullopt when none is. Corpus errors propagate.
-std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus, const VisemeLibrary& library);
+std::optional<std::string> visemeLibrarySyntheticNote(db::Corpus& corpus,
+                                                      const VisemeLibrary& library);
 
 // True when the curve or measure `name` (a TrackSource name as compareGroups takes it, with an
 // optional column or ":STAT") is read from motion capture: fitted parameters (param:), marker
@@ -67,7 +70,9 @@ struct SyntheticComparison {
 // readsMotionCapture is synthetic when a bundle with a hit has a synthetic take (its
 // fits and aligned takes are made from that). nullopt when nothing shown is. Errors of the
 // corpus and the queries propagate.
-std::optional<SyntheticComparison> syntheticPartOf(const std::filesystem::path& corpusFile, const std::vector<ComparisonGroup>& groups,
-                                                   const ComparisonOptions& options, const Comparison& comparison);
+std::optional<SyntheticComparison> syntheticPartOf(const std::filesystem::path& corpusFile,
+                                                   const std::vector<ComparisonGroup>& groups,
+                                                   const ComparisonOptions& options,
+                                                   const Comparison& comparison);
 
 }  // namespace prosodb::analysis

@@ -1,4 +1,5 @@
-// app/analysis/track_extraction.cpp: emuR's frame selection, cut and npoints, and time normalisation.
+// app/analysis/track_extraction.cpp: emuR's frame selection, cut and npoints, and time
+// normalisation.
 #include "app/analysis/track_extraction.h"
 
 #include <algorithm>
@@ -23,21 +24,34 @@ constexpr double kToleranceSeconds = 1e-9;
 
 void validate(const ExtractionOptions& o) {
     if (o.cut && !(*o.cut >= 0.0 && *o.cut <= 1.0))
-        throw Error(ErrorKind::kInvalidArgument, "--cut", fmt::format("{} is not within 0..1", *o.cut));
-    if (o.npoints < 1) throw Error(ErrorKind::kInvalidArgument, "--npoints", fmt::format("{} is not >= 1", o.npoints));
+        throw Error(ErrorKind::kInvalidArgument, "--cut",
+                    fmt::format("{} is not within 0..1", *o.cut));
+    if (o.npoints < 1)
+        throw Error(ErrorKind::kInvalidArgument, "--npoints",
+                    fmt::format("{} is not >= 1", o.npoints));
     if (o.normalise && *o.normalise < 2)
-        throw Error(ErrorKind::kInvalidArgument, "--normalise", fmt::format("{} points: need at least 2 (use --cut for one)", *o.normalise));
+        throw Error(ErrorKind::kInvalidArgument, "--normalise",
+                    fmt::format("{} points: need at least 2 (use --cut for one)", *o.normalise));
     if (o.normalise && *o.normalise > 100000)
-        throw Error(ErrorKind::kInvalidArgument, "--normalise", fmt::format("{} points is more than 100000", *o.normalise));
-    if (o.npoints > 100000) throw Error(ErrorKind::kInvalidArgument, "--npoints", fmt::format("{} is more than 100000", o.npoints));
+        throw Error(ErrorKind::kInvalidArgument, "--normalise",
+                    fmt::format("{} points is more than 100000", *o.normalise));
+    if (o.npoints > 100000)
+        throw Error(ErrorKind::kInvalidArgument, "--npoints",
+                    fmt::format("{} is more than 100000", o.npoints));
     if (!(o.contextSeconds >= 0.0) || !std::isfinite(o.contextSeconds))
-        throw Error(ErrorKind::kInvalidArgument, "--context", fmt::format("{} s is not a length >= 0", o.contextSeconds));
-    if (o.cut && o.normalise) throw Error(ErrorKind::kInvalidArgument, "--cut", "cannot be combined with --normalise");
-    if (o.cut && o.contextSeconds > 0) throw Error(ErrorKind::kInvalidArgument, "--context", "has no meaning with --cut");
+        throw Error(ErrorKind::kInvalidArgument, "--context",
+                    fmt::format("{} s is not a length >= 0", o.contextSeconds));
+    if (o.cut && o.normalise)
+        throw Error(ErrorKind::kInvalidArgument, "--cut", "cannot be combined with --normalise");
+    if (o.cut && o.contextSeconds > 0)
+        throw Error(ErrorKind::kInvalidArgument, "--context", "has no meaning with --cut");
 }
 
 // The frame nearest t among [first, last] (the earlier one on a tie, as R's which.min).
-std::int64_t nearestFrame(const SampledTrack& track, double t, std::int64_t first, std::int64_t last) {
+std::int64_t nearestFrame(const SampledTrack& track,
+                          double t,
+                          std::int64_t first,
+                          std::int64_t last) {
     const double exact = (t - track.startTime) * track.frameRate;
     auto k = static_cast<std::int64_t>(std::floor(exact));
     k = std::clamp(k, first, last);
@@ -52,14 +66,17 @@ struct Appender {
     void frame(std::size_t row, std::int64_t k) {
         out.row.push_back(row);
         // In ms as emuR steps them (start + k × step), which keeps 2.5 + 207 × 5 = 1037.5 exact.
-        out.timesOrig.push_back(track.startTime * 1000.0 + static_cast<double>(k) * (1000.0 / track.frameRate));
+        out.timesOrig.push_back(track.startTime * 1000.0 +
+                                static_cast<double>(k) * (1000.0 / track.frameRate));
         const bool inside = k >= 0 && k < track.frames();
-        for (int c = 0; c < track.columns; ++c) out.values.push_back(inside ? track.at(k, c) : kNaN);
+        for (int c = 0; c < track.columns; ++c)
+            out.values.push_back(inside ? track.at(k, c) : kNaN);
     }
     void point(std::size_t row, double t, std::vector<double>& scratch) {
         out.row.push_back(row);
         out.timesOrig.push_back(t * 1000.0);
-        for (int c = 0; c < track.columns; ++c) scratch[static_cast<std::size_t>(c)] = interpolateAt(track, t, c);
+        for (int c = 0; c < track.columns; ++c)
+            scratch[static_cast<std::size_t>(c)] = interpolateAt(track, t, c);
         out.values.insert(out.values.end(), scratch.begin(), scratch.end());
     }
 };
@@ -86,14 +103,17 @@ std::optional<std::pair<double, double>> rowSpanSeconds(const db::eql::ResultRow
     return std::make_pair(*row.startMs / 1000.0, *row.endMs / 1000.0);
 }
 
-std::pair<std::int64_t, std::int64_t> framesWithin(const SampledTrack& track, double from, double to) {
+std::pair<std::int64_t, std::int64_t> framesWithin(const SampledTrack& track,
+                                                   double from,
+                                                   double to) {
     const std::int64_t frames = track.frames();
     if (frames == 0 || to < from) return {0, -1};
     const double a = std::ceil((from - kToleranceSeconds - track.startTime) * track.frameRate);
     const double b = std::floor((to + kToleranceSeconds - track.startTime) * track.frameRate);
     // Clamp in double first: a segment far outside the track must not overflow the cast.
     const auto first = static_cast<std::int64_t>(std::clamp(a, 0.0, static_cast<double>(frames)));
-    const auto last = static_cast<std::int64_t>(std::clamp(b, -1.0, static_cast<double>(frames - 1)));
+    const auto last =
+        static_cast<std::int64_t>(std::clamp(b, -1.0, static_cast<double>(frames - 1)));
     return {first, last};
 }
 
@@ -114,7 +134,9 @@ double interpolateAt(const SampledTrack& track, double t, int column) {
     return a + (b - a) * w;
 }
 
-TrackData extractTrack(TrackSource& source, const db::eql::ResultList& rows, const std::string& trackName,
+TrackData extractTrack(TrackSource& source,
+                       const db::eql::ResultList& rows,
+                       const std::string& trackName,
                        const ExtractionOptions& options) {
     validate(options);
     TrackData out;
@@ -129,11 +151,14 @@ TrackData extractTrack(TrackSource& source, const db::eql::ResultList& rows, con
             continue;
         }
         const bool event = row.type == "EVENT";
-        const std::string where = fmt::format("row {} ({} {}/{})", i + 1, row.labels, row.session, row.bundle);
+        const std::string where =
+            fmt::format("row {} ({} {}/{})", i + 1, row.labels, row.session, row.bundle);
         if (event && options.normalise)
-            throw Error(ErrorKind::kInvalidArgument, where, "is an EVENT: time normalisation needs segments");
+            throw Error(ErrorKind::kInvalidArgument, where,
+                        "is an EVENT: time normalisation needs segments");
         if (!event && !options.cut && !options.normalise && options.npoints > 1)
-            throw Error(ErrorKind::kInvalidArgument, where, "--npoints needs --cut for segments (emuR's rule)");
+            throw Error(ErrorKind::kInvalidArgument, where,
+                        "--npoints needs --cut for segments (emuR's rule)");
         const SampledTrack& track = source.get(row.bundleId, trackName);
         if (!described) {
             out.unit = track.unit;
@@ -142,7 +167,8 @@ TrackData extractTrack(TrackSource& source, const db::eql::ResultList& rows, con
             described = true;
         } else if (track.columns != out.columns) {
             throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("track {} has {} columns here but {} in earlier rows", trackName, track.columns, out.columns));
+                        fmt::format("track {} has {} columns here but {} in earlier rows",
+                                    trackName, track.columns, out.columns));
         }
         Appender add{out, track};
         const std::size_t before = out.row.size();
@@ -180,7 +206,8 @@ TrackData extractTrack(TrackSource& source, const db::eql::ResultList& rows, con
             centre = nearestFrame(track, start + (end - start) * *options.cut, first, last);
         }
         const int half = (options.npoints - 1) / 2;
-        for (std::int64_t k = centre - half; k <= centre + (options.npoints - 1 - half); ++k) add.frame(i, k);
+        for (std::int64_t k = centre - half; k <= centre + (options.npoints - 1 - half); ++k)
+            add.frame(i, k);
         relativeTimes(out, before);
     }
     return out;

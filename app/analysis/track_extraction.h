@@ -1,4 +1,5 @@
-// app/analysis/track_extraction.h: the frames of a track for each row of an EQL result (emuR's get_trackdata), at a cut point, or at time-normalised points.
+// app/analysis/track_extraction.h: the frames of a track for each row of an EQL result (emuR's
+// get_trackdata), at a cut point, or at time-normalised points.
 #pragma once
 
 #include <cstddef>
@@ -33,17 +34,19 @@ struct TrackData {
     std::string track;
     std::string unit;
     int columns = 1;
-    std::vector<std::size_t> row;       // 0-based index into the result list (emuR's sl_rowIdx − 1).
-    std::vector<double> timesOrig;      // ms on the bundle's audio clock.
-    std::vector<double> timesRel;       // ms.
+    std::vector<std::size_t> row;   // 0-based index into the result list (emuR's sl_rowIdx − 1).
+    std::vector<double> timesOrig;  // ms on the bundle's audio clock.
+    std::vector<double> timesRel;   // ms.
     std::vector<double> timesNorm;
-    std::vector<double> values;         // frames × columns; NaN = missing.
+    std::vector<double> values;  // frames × columns; NaN = missing.
     // Rows that gave no frame: NA rows and rows without times, and segments shorter than the
     // track's frame step with no frame inside them (emuR stops with an error there).
     std::vector<std::size_t> emptyRows;
 
     std::size_t frames() const { return row.size(); }
-    double at(std::size_t frame, int column) const { return values[frame * static_cast<std::size_t>(columns) + static_cast<std::size_t>(column)]; }
+    double at(std::size_t frame, int column) const {
+        return values[frame * static_cast<std::size_t>(columns) + static_cast<std::size_t>(column)];
+    }
 };
 
 // Extracts `trackName` (any name TrackSource::get accepts) for each row of `rows`:
@@ -60,7 +63,9 @@ struct TrackData {
 // kInvalidArgument for a cut outside 0..1, npoints < 1, N < 2, a negative context, cut with
 // normalise, npoints > 1 without cut on a SEGMENT row, or normalise on an EVENT row; errors
 // of TrackSource::get (a bundle without the track) propagate naming the bundle.
-TrackData extractTrack(TrackSource& source, const db::eql::ResultList& rows, const std::string& trackName,
+TrackData extractTrack(TrackSource& source,
+                       const db::eql::ResultList& rows,
+                       const std::string& trackName,
                        const ExtractionOptions& options = {});
 
 // The segment of a row in seconds (start, end); an EVENT has start == end. nullopt for NA
@@ -69,7 +74,9 @@ std::optional<std::pair<double, double>> rowSpanSeconds(const db::eql::ResultRow
 
 // First and last frame (inclusive) with from ≤ t_k ≤ to (seconds, emuR's rule with the same
 // tolerance as extractTrack); first > last when none.
-std::pair<std::int64_t, std::int64_t> framesWithin(const SampledTrack& track, double from, double to);
+std::pair<std::int64_t, std::int64_t> framesWithin(const SampledTrack& track,
+                                                   double from,
+                                                   double to);
 
 // Column `column` of the track at time t (seconds) by linear interpolation, as normalise does;
 // NaN when missing.

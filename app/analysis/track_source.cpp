@@ -1,4 +1,5 @@
-// app/analysis/track_source.cpp: stored tracks, fits, takes and measure tracks read as sampled tracks.
+// app/analysis/track_source.cpp: stored tracks, fits, takes and measure tracks read as sampled
+// tracks.
 #include "app/analysis/track_source.h"
 
 #include <algorithm>
@@ -23,9 +24,9 @@ namespace {
 using schema::Error;
 using schema::ErrorKind;
 
-
 bool allDigits(const std::string& s) {
-    return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+    return !s.empty() &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
 std::string lowerCase(std::string s) {
@@ -36,8 +37,9 @@ std::string lowerCase(std::string s) {
 // Praat and wrassp write 0 Hz for an unvoiced frame; it is no pitch, so it must not be averaged.
 bool isPitchTrack(const schema::Track& t) {
     const std::string name = lowerCase(t.name);
-    return t.columns == 1 && (name == "f0" || name == "pitch" || t.algorithm.rfind("praat-ac", 0) == 0 ||
-                              t.algorithm.rfind("praat-filtered-ac", 0) == 0);
+    return t.columns == 1 &&
+           (name == "f0" || name == "pitch" || t.algorithm.rfind("praat-ac", 0) == 0 ||
+            t.algorithm.rfind("praat-filtered-ac", 0) == 0);
 }
 
 // Splits "BASE@SELECTOR" at its last '@'; an '@' at the end is an error.
@@ -47,7 +49,8 @@ std::string takeSelector(std::string& base, const std::string& text) {
     std::string selector = base.substr(at + 1);
     base.resize(at);
     if (selector.empty() || base.empty())
-        throw Error(ErrorKind::kInvalidArgument, fmt::format("track '{}'", text), "expected NAME@SELECTOR with both parts");
+        throw Error(ErrorKind::kInvalidArgument, fmt::format("track '{}'", text),
+                    "expected NAME@SELECTOR with both parts");
     return selector;
 }
 
@@ -71,8 +74,9 @@ TrackSpec parseTrackSpec(const std::string& text) {
         std::string base = text.substr(6);
         spec.selector = takeSelector(base, text);
         if (!fitting::findRigParameter(base)) {
-            throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("unknown parameter '{}' (OPEN_JAW, JAW_IN, ... INCISIVE_INF)", base));
+            throw Error(
+                ErrorKind::kInvalidArgument, where,
+                fmt::format("unknown parameter '{}' (OPEN_JAW, JAW_IN, ... INCISIVE_INF)", base));
         }
         spec.name = base;
         return spec;
@@ -83,8 +87,10 @@ TrackSpec parseTrackSpec(const std::string& text) {
         spec.selector = takeSelector(base, text);
         const std::size_t colon = base.rfind(':');
         const std::string axis = colon == std::string::npos ? "" : base.substr(colon + 1);
-        if (colon == std::string::npos || colon == 0 || (axis != "x" && axis != "y" && axis != "z")) {
-            throw Error(ErrorKind::kInvalidArgument, where, "expected marker:NAME:x, marker:NAME:y or marker:NAME:z");
+        if (colon == std::string::npos || colon == 0 ||
+            (axis != "x" && axis != "y" && axis != "z")) {
+            throw Error(ErrorKind::kInvalidArgument, where,
+                        "expected marker:NAME:x, marker:NAME:y or marker:NAME:z");
         }
         spec.axis = axis[0] - 'x';
         spec.name = base.substr(0, colon);
@@ -96,7 +102,8 @@ TrackSpec parseTrackSpec(const std::string& text) {
     const std::size_t colon = base.rfind(':');
     if (colon != std::string::npos && colon > 0 && allDigits(base.substr(colon + 1))) {
         const std::string digits = base.substr(colon + 1);
-        if (digits.size() > 6) throw Error(ErrorKind::kInvalidArgument, where, "column number out of range");
+        if (digits.size() > 6)
+            throw Error(ErrorKind::kInvalidArgument, where, "column number out of range");
         spec.column = std::stoi(digits);
     }
     return spec;
@@ -125,9 +132,12 @@ const SampledTrack& TrackSource::get(schema::RowId bundleId, const std::string& 
 
 SampledTrack TrackSource::resolve(schema::RowId bundleId, const TrackSpec& spec) {
     switch (spec.kind) {
-    case TrackSpec::Kind::kParameter: return parameterTrack(bundleId, spec);
-    case TrackSpec::Kind::kMarker: return markerTrack(bundleId, spec);
-    case TrackSpec::Kind::kStored: break;
+        case TrackSpec::Kind::kParameter:
+            return parameterTrack(bundleId, spec);
+        case TrackSpec::Kind::kMarker:
+            return markerTrack(bundleId, spec);
+        case TrackSpec::Kind::kStored:
+            break;
     }
     bool found = false;
     SampledTrack stored = storedTrack(bundleId, spec, found);
@@ -147,8 +157,10 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
     if (!track) return {};
     found = true;
     if (column && *column >= track->columns) {
-        throw Error(ErrorKind::kInvalidArgument, fmt::format("{}, track {}", bundleName(bundleId), track->name),
-                    fmt::format("has {} column(s) (0 to {}), not column {}", track->columns, track->columns - 1, *column));
+        throw Error(ErrorKind::kInvalidArgument,
+                    fmt::format("{}, track {}", bundleName(bundleId), track->name),
+                    fmt::format("has {} column(s) (0 to {}), not column {}", track->columns,
+                                track->columns - 1, *column));
     }
     SampledTrack out;
     out.startTime = track->startTime;
@@ -159,7 +171,8 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
         out.columns = 1;
         out.values.resize(static_cast<std::size_t>(frames));
         for (std::int64_t f = 0; f < frames; ++f) {
-            out.values[static_cast<std::size_t>(f)] = track->values[static_cast<std::size_t>(f * track->columns + *column)];
+            out.values[static_cast<std::size_t>(f)] =
+                track->values[static_cast<std::size_t>(f * track->columns + *column)];
         }
     } else {
         out.columns = track->columns;
@@ -189,14 +202,17 @@ SampledTrack TrackSource::parameterTrack(schema::RowId bundleId, const TrackSpec
         }
     }
     if (!chosen) {
-        const std::string what = spec.selector.empty() ? "no fitted take" : fmt::format("no fit '{}' of its takes", spec.selector);
+        const std::string what = spec.selector.empty()
+                                     ? "no fitted take"
+                                     : fmt::format("no fit '{}' of its takes", spec.selector);
         throw Error(ErrorKind::kNotFound, bundleName(bundleId),
                     fmt::format("has {} for track {} (run prosodb fit first)", what, spec.text));
     }
     if (!m_lastFit || m_lastFit->id != chosen->id) m_lastFit = m_corpus.fits().get(chosen->id);
     const schema::Fit& fit = *m_lastFit;
     if (parameter >= fit.parameters) {
-        throw Error(ErrorKind::kCorrupt, fmt::format("fit {}", fit.id), fmt::format("has {} parameters, not {}", fit.parameters, spec.name));
+        throw Error(ErrorKind::kCorrupt, fmt::format("fit {}", fit.id),
+                    fmt::format("has {} parameters, not {}", fit.parameters, spec.name));
     }
     SampledTrack out;
     out.startTime = chosenTake->audioOffset;
@@ -204,8 +220,12 @@ SampledTrack TrackSource::parameterTrack(schema::RowId bundleId, const TrackSpec
     out.values.resize(static_cast<std::size_t>(fit.frames));
     for (std::int64_t f = 0; f < fit.frames; ++f) {
         const auto i = static_cast<std::size_t>(f);
-        const bool solved = i >= fit.outcomes.size() || fit.outcomes[i] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
-        out.values[i] = solved ? fit.values[i * static_cast<std::size_t>(fit.parameters) + static_cast<std::size_t>(parameter)] : std::numeric_limits<double>::quiet_NaN();
+        const bool solved =
+            i >= fit.outcomes.size() ||
+            fit.outcomes[i] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
+        out.values[i] = solved ? fit.values[i * static_cast<std::size_t>(fit.parameters) +
+                                            static_cast<std::size_t>(parameter)]
+                               : std::numeric_limits<double>::quiet_NaN();
     }
     return out;
 }
@@ -214,7 +234,8 @@ namespace {
 
 // The take a marker or measure comes from: the one named `selector`, else the newest
 // head-aligned take (head motion removed), else the newest take.
-std::optional<db::TakeSummary> preferredTake(const std::vector<db::TakeSummary>& takes, const std::string& selector) {
+std::optional<db::TakeSummary> preferredTake(const std::vector<db::TakeSummary>& takes,
+                                             const std::string& selector) {
     std::optional<db::TakeSummary> best;
     for (const db::TakeSummary& t : takes) {
         if (!selector.empty()) {
@@ -223,7 +244,8 @@ std::optional<db::TakeSummary> preferredTake(const std::vector<db::TakeSummary>&
         }
         const bool aligned = t.derivation.rfind("head-aligned", 0) == 0;
         const bool bestAligned = best && best->derivation.rfind("head-aligned", 0) == 0;
-        if (!best || (aligned && !bestAligned) || (aligned == bestAligned && t.id > best->id)) best = t;
+        if (!best || (aligned && !bestAligned) || (aligned == bestAligned && t.id > best->id))
+            best = t;
     }
     return best;
 }
@@ -231,16 +253,20 @@ std::optional<db::TakeSummary> preferredTake(const std::vector<db::TakeSummary>&
 }  // namespace
 
 SampledTrack TrackSource::markerTrack(schema::RowId bundleId, const TrackSpec& spec) {
-    const std::optional<db::TakeSummary> summary = preferredTake(m_corpus.takes().list(bundleId), spec.selector);
+    const std::optional<db::TakeSummary> summary =
+        preferredTake(m_corpus.takes().list(bundleId), spec.selector);
     if (!summary) {
-        throw Error(ErrorKind::kNotFound, bundleName(bundleId),
-                    spec.selector.empty() ? fmt::format("has no motion-capture take for track {}", spec.text)
-                                          : fmt::format("has no take named {} for track {}", spec.selector, spec.text));
+        throw Error(
+            ErrorKind::kNotFound, bundleName(bundleId),
+            spec.selector.empty()
+                ? fmt::format("has no motion-capture take for track {}", spec.text)
+                : fmt::format("has no take named {} for track {}", spec.selector, spec.text));
     }
     const schema::MocapTake take = m_corpus.takes().get(summary->id);
     const auto it = std::find(take.markerNames.begin(), take.markerNames.end(), spec.name);
     if (it == take.markerNames.end()) {
-        throw Error(ErrorKind::kNotFound, fmt::format("{}, take {}", bundleName(bundleId), take.name),
+        throw Error(ErrorKind::kNotFound,
+                    fmt::format("{}, take {}", bundleName(bundleId), take.name),
                     fmt::format("has no marker {} for track {}", spec.name, spec.text));
     }
     const auto marker = static_cast<std::size_t>(it - take.markerNames.begin());
@@ -252,7 +278,10 @@ SampledTrack TrackSource::markerTrack(schema::RowId bundleId, const TrackSpec& s
     out.values.resize(static_cast<std::size_t>(take.frames));
     for (std::size_t f = 0; f < out.values.size(); ++f) {
         const std::size_t sample = f * markers + marker;
-        out.values[f] = take.valid[sample] ? static_cast<double>(take.positions[sample * 3 + static_cast<std::size_t>(spec.axis)]) : std::numeric_limits<double>::quiet_NaN();
+        out.values[f] = take.valid[sample]
+                            ? static_cast<double>(
+                                  take.positions[sample * 3 + static_cast<std::size_t>(spec.axis)])
+                            : std::numeric_limits<double>::quiet_NaN();
     }
     return out;
 }
@@ -274,11 +303,13 @@ SampledTrack TrackSource::measureTrack(schema::RowId bundleId, const TrackSpec& 
     if (!take) {
         std::string names;
         for (const db::TrackSummary& t : stored) names += (names.empty() ? "" : ", ") + t.name;
-        throw Error(ErrorKind::kNotFound, bundleName(bundleId),
-                    fmt::format("has no track {}{} (its tracks: {}; fitted parameters are param:NAME, markers "
-                                "marker:NAME:x|y|z, measures are stored by prosodb measure)",
-                                spec.text, spec.selector.empty() ? "" : " from take " + spec.selector,
-                                names.empty() ? "none" : names));
+        throw Error(
+            ErrorKind::kNotFound, bundleName(bundleId),
+            fmt::format(
+                "has no track {}{} (its tracks: {}; fitted parameters are param:NAME, markers "
+                "marker:NAME:x|y|z, measures are stored by prosodb measure)",
+                spec.text, spec.selector.empty() ? "" : " from take " + spec.selector,
+                names.empty() ? "none" : names));
     }
     TrackSpec exact;
     exact.text = take->name + suffix;
@@ -290,15 +321,20 @@ SampledTrack TrackSource::measureTrack(schema::RowId bundleId, const TrackSpec& 
 bool TrackSource::existsInCorpus(const std::string& name) {
     const TrackSpec spec = parseTrackSpec(name);
     switch (spec.kind) {
-    case TrackSpec::Kind::kParameter: return !m_corpus.fits().list().empty();
-    case TrackSpec::Kind::kMarker: return !m_corpus.takes().list().empty();
-    case TrackSpec::Kind::kStored: break;
+        case TrackSpec::Kind::kParameter:
+            return !m_corpus.fits().list().empty();
+        case TrackSpec::Kind::kMarker:
+            return !m_corpus.takes().list().empty();
+        case TrackSpec::Kind::kStored:
+            break;
     }
     const std::string base = spec.column ? spec.name.substr(0, spec.name.rfind(':')) : spec.name;
     const std::string suffix = "." + canonicalMeasureName(spec.name);
     for (const db::TrackSummary& t : m_corpus.tracks().list()) {
         if (t.name == spec.text || t.name == base) return true;
-        if (t.name.size() > suffix.size() && t.name.compare(t.name.size() - suffix.size(), suffix.size(), suffix) == 0) return true;
+        if (t.name.size() > suffix.size() &&
+            t.name.compare(t.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            return true;
     }
     return false;
 }

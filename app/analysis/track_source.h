@@ -1,4 +1,5 @@
-// app/analysis/track_source.h: a track name of a bundle (stored track, fitted parameter, marker coordinate, derived measure) resolved to sampled values over time.
+// app/analysis/track_source.h: a track name of a bundle (stored track, fitted parameter, marker
+// coordinate, derived measure) resolved to sampled values over time.
 #pragma once
 
 #include <cstdint>
@@ -19,16 +20,22 @@ namespace prosodb::analysis {
 // already applied). Missing values (unvoiced F0 frames, missing markers, frames a fit could not
 // solve) are NaN: they are marked, never filled in.
 struct SampledTrack {
-    std::string name;             // As asked for, e.g. "fm:1", "param:OPEN_JAW".
-    double startTime = 0.0;       // Seconds.
-    double frameRate = 100.0;     // Hz, > 0.
-    int columns = 1;              // >= 1.
-    std::string unit;             // "Hz", "dB", "mm", "" for parameters.
-    std::vector<double> values;   // frames × columns, row-major.
+    std::string name;            // As asked for, e.g. "fm:1", "param:OPEN_JAW".
+    double startTime = 0.0;      // Seconds.
+    double frameRate = 100.0;    // Hz, > 0.
+    int columns = 1;             // >= 1.
+    std::string unit;            // "Hz", "dB", "mm", "" for parameters.
+    std::vector<double> values;  // frames × columns, row-major.
 
-    std::int64_t frames() const { return columns > 0 ? static_cast<std::int64_t>(values.size()) / columns : 0; }
-    double time(std::int64_t frame) const { return startTime + static_cast<double>(frame) / frameRate; }
-    double at(std::int64_t frame, int column) const { return values[static_cast<std::size_t>(frame * columns + column)]; }
+    std::int64_t frames() const {
+        return columns > 0 ? static_cast<std::int64_t>(values.size()) / columns : 0;
+    }
+    double time(std::int64_t frame) const {
+        return startTime + static_cast<double>(frame) / frameRate;
+    }
+    double at(std::int64_t frame, int column) const {
+        return values[static_cast<std::size_t>(frame * columns + column)];
+    }
 };
 
 // The kinds of track name, parsed from the text (see TrackSource::get).
@@ -36,11 +43,11 @@ struct TrackSpec {
     // kStored is a stored track, or else a derived measure of that name.
     enum class Kind { kStored, kParameter, kMarker };
     Kind kind = Kind::kStored;
-    std::string name;               // Stored track or measure, parameter or marker name.
-    std::optional<int> column;      // kStored: one column (0-based) instead of all.
-    int axis = 0;                   // kMarker: 0 x, 1 y, 2 z.
-    std::string selector;           // After '@': a fit (id or method) or a take (name).
-    std::string text;               // The whole name as given.
+    std::string name;           // Stored track or measure, parameter or marker name.
+    std::optional<int> column;  // kStored: one column (0-based) instead of all.
+    int axis = 0;               // kMarker: 0 x, 1 y, 2 z.
+    std::string selector;       // After '@': a fit (id or method) or a take (name).
+    std::string text;           // The whole name as given.
 };
 
 // Parses a track name; kInvalidArgument for an empty name, a marker without :x|:y|:z, an

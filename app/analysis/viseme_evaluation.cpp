@@ -1,4 +1,5 @@
-// app/analysis/viseme_evaluation.cpp: leave one word out, predict through Coarticulation and the fit's rig, compare with the fit and the markers.
+// app/analysis/viseme_evaluation.cpp: leave one word out, predict through Coarticulation and the
+// fit's rig, compare with the fit and the markers.
 #include "app/analysis/viseme_evaluation.h"
 
 #include <algorithm>
@@ -34,10 +35,13 @@ struct ContextSegment {
     double end = 0.0;
 };
 
-int oppositeStress(int stress) { return stress == 0 ? 1 : 0; }
+int oppositeStress(int stress) {
+    return stress == 0 ? 1 : 0;
+}
 
 bool isSilence(const fitting::VisemeTable& table, const std::string& phoneme) {
-    return phoneme.empty() || std::find(table.silenceLabels.begin(), table.silenceLabels.end(), phoneme) != table.silenceLabels.end();
+    return phoneme.empty() || std::find(table.silenceLabels.begin(), table.silenceLabels.end(),
+                                        phoneme) != table.silenceLabels.end();
 }
 
 // What a token's prediction needs from its bundle's fit, read once per fit.
@@ -65,22 +69,26 @@ void PredictionError::finish() {
     }
     parameterRmsAll = frames ? std::sqrt(all / static_cast<double>(frames * kEvalParameters)) : nan;
     markerRmsMm = markerSamples ? std::sqrt(markerSumSq / static_cast<double>(markerSamples)) : nan;
-    fitMarkerRmsMm = markerSamples ? std::sqrt(fitMarkerSumSq / static_cast<double>(markerSamples)) : nan;
+    fitMarkerRmsMm =
+        markerSamples ? std::sqrt(fitMarkerSumSq / static_cast<double>(markerSamples)) : nan;
 }
 
-VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, const VisemeLibraryOptions& library,
+VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile,
+                                       const VisemeLibraryOptions& library,
                                        const VisemeEvaluationOptions& options) {
     db::eql::QueryEngine engine(corpusFile);
     db::Corpus corpus = db::Corpus::open(corpusFile, db::OpenMode::kReadOnly);
     if (!corpus.hierarchy().definitions().findLevel(library.wordLevel)) {
-        throw Error(ErrorKind::kInvalidArgument, "--evaluate",
-                    fmt::format("the corpus has no level {} to leave words out by", library.wordLevel));
+        throw Error(
+            ErrorKind::kInvalidArgument, "--evaluate",
+            fmt::format("the corpus has no level {} to leave words out by", library.wordLevel));
     }
     std::size_t withTimes = 0, withoutFit = 0;
     std::vector<VisemeHit> hits = collectVisemeHits(corpus, engine, library, withTimes, withoutFit);
     if (hits.empty()) {
         throw Error(ErrorKind::kNotFound, fmt::format("query '{}'", library.query),
-                    withTimes == 0 ? "has no hits with times" : "has no hits in bundles with a fit (run prosodb fit first)");
+                    withTimes == 0 ? "has no hits with times"
+                                   : "has no hits in bundles with a fit (run prosodb fit first)");
     }
     for (VisemeHit& h : hits) h.trajectory.clear();  // Only midpoints make targets.
     const fitting::VisemeTable& base = options.targets;
@@ -102,21 +110,26 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
         levels.insert(h.level);
     }
     if (tokens.empty()) {
-        throw Error(ErrorKind::kInvalidArgument, "--evaluate",
-                    fmt::format("no hit of '{}' lies in a {} item, so there are no words to leave out", library.query, library.wordLevel));
+        throw Error(
+            ErrorKind::kInvalidArgument, "--evaluate",
+            fmt::format("no hit of '{}' lies in a {} item, so there are no words to leave out",
+                        library.query, library.wordLevel));
     }
 
     // Every item of the hits' levels, so that a word is predicted within its neighbours.
     std::map<std::string, std::map<schema::RowId, std::vector<ContextSegment>>> context;
     for (const std::string& level : levels) {
-        for (const db::eql::ResultRow& row : engine.query(fmt::format("{} =~ .*", level), library.queryOptions)) {
+        for (const db::eql::ResultRow& row :
+             engine.query(fmt::format("{} =~ .*", level), library.queryOptions)) {
             const auto span = rowSpanSeconds(row);
             if (!span || row.type == "EVENT" || !(span->second > span->first)) continue;
             const fitting::PhoneSegment s = fitting::phoneSegment(row.labels, 0.0, 1.0);
-            context[level][row.bundleId].push_back({row.startItemId, s.label, s.stress, span->first, span->second});
+            context[level][row.bundleId].push_back(
+                {row.startItemId, s.label, s.stress, span->first, span->second});
         }
         for (auto& [bundle, segments] : context[level]) {
-            std::sort(segments.begin(), segments.end(), [](const auto& a, const auto& b) { return a.start < b.start; });
+            std::sort(segments.begin(), segments.end(),
+                      [](const auto& a, const auto& b) { return a.start < b.start; });
         }
     }
 
@@ -137,7 +150,8 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
             include[i] = !(hits[i].word && *hits[i].word == word);
             if (!include[i]) ++we.hitsLeftOut;
         }
-        fitting::VisemeTable table = visemeTableFromLibrary(summariseVisemeHits(hits, library.grouping, &include), base, library.grouping);
+        fitting::VisemeTable table = visemeTableFromLibrary(
+            summariseVisemeHits(hits, library.grouping, &include), base, library.grouping);
         // Fallbacks: the phoneme pooled over stress and condition, else the targets table. When
         // the library is split by stress its table no longer scales by stress, so the fallbacks
         // are stored pre-scaled per stress digit ("table:AW1") as the model would scale them.
@@ -148,17 +162,22 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
             for (int s = 0; s < 3; ++s) {
                 fitting::Viseme scaled = v;
                 for (std::size_t p = 0; p < kEvalParameters; ++p)
-                    scaled.target[p] = base.rest.target[p] + base.stressScale[static_cast<std::size_t>(s)] * (v.target[p] - base.rest.target[p]);
+                    scaled.target[p] =
+                        base.rest.target[p] + base.stressScale[static_cast<std::size_t>(s)] *
+                                                  (v.target[p] - base.rest.target[p]);
                 table.phonemes[name + std::to_string(s)] = scaled;
             }
             fitting::Viseme unmarked = v;
             for (std::size_t p = 0; p < kEvalParameters; ++p)
-                unmarked.target[p] = base.rest.target[p] + base.unmarkedStress * (v.target[p] - base.rest.target[p]);
+                unmarked.target[p] =
+                    base.rest.target[p] + base.unmarkedStress * (v.target[p] - base.rest.target[p]);
             table.phonemes[name] = unmarked;
         };
         std::set<std::string> pooled;
         for (const VisemeGroup& g : summariseVisemeHits(hits, VisemeGrouping::kPhoneme, &include)) {
-            fitting::Viseme v = base.phonemes.count(g.phoneme) ? base.phonemes.at(g.phoneme) : fitting::Viseme{base.rest.target, {}};
+            fitting::Viseme v = base.phonemes.count(g.phoneme)
+                                    ? base.phonemes.at(g.phoneme)
+                                    : fitting::Viseme{base.rest.target, {}};
             for (std::size_t p = 0; p < kEvalParameters; ++p) {
                 if (g.midpoint[p].n > 0) v.target[p] = g.midpoint[p].mean;
             }
@@ -171,22 +190,29 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
         for (const auto& token : wordTokens) {
             const auto [bundleId, wordItem] = token;
             const std::string& level = levelOfBundleWord[bundleId];
-            const std::vector<std::int64_t> ids = corpus.hierarchy().descendants(bundleId, wordItem, level);
+            const std::vector<std::int64_t> ids =
+                corpus.hierarchy().descendants(bundleId, wordItem, level);
             const std::set<std::int64_t> inWord(ids.begin(), ids.end());
             const std::vector<ContextSegment>& all = context[level][bundleId];
             const std::string condition = tokenCondition[token];
             std::vector<fitting::PhoneSegment> segments;
-            std::vector<std::string> ownKeys;  // Per segment: its group key when in the word, else "".
+            std::vector<std::string>
+                ownKeys;  // Per segment: its group key when in the word, else "".
             double wordStart = INFINITY, wordEnd = -INFINITY;
             for (const ContextSegment& c : all) {
                 if (!segments.empty() && c.start < segments.back().end - 1e-6) continue;
                 const bool held = inWord.count(c.itemId) > 0;
                 std::string label;
                 if (!isSilence(base, c.phoneme)) {
-                    const int stress = held && options.stress == StressChoice::kOpposite && c.stress >= 0 ? oppositeStress(c.stress) : c.stress;
-                    const std::string key = visemeGroupKey(c.phoneme, stress, condition, library.grouping);
+                    const int stress =
+                        held && options.stress == StressChoice::kOpposite && c.stress >= 0
+                            ? oppositeStress(c.stress)
+                            : c.stress;
+                    const std::string key =
+                        visemeGroupKey(c.phoneme, stress, condition, library.grouping);
                     const std::string digit = byStress && stress >= 0 ? std::to_string(stress) : "";
-                    if (table.phonemes.count(key)) label = key;
+                    if (table.phonemes.count(key))
+                        label = key;
                     else if (pooled.count(c.phoneme)) {
                         label = "pooled:" + c.phoneme + digit;
                         we.pooledFallbacks += held ? 1 : 0;
@@ -197,7 +223,8 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                     }
                 }
                 segments.push_back({label, c.start, c.end, c.stress});
-                ownKeys.push_back(held ? visemeGroupKey(c.phoneme, c.stress, condition, library.grouping) : "");
+                ownKeys.push_back(
+                    held ? visemeGroupKey(c.phoneme, c.stress, condition, library.grouping) : "");
                 if (held) {
                     wordStart = std::min(wordStart, c.start);
                     wordEnd = std::max(wordEnd, c.end);
@@ -207,8 +234,11 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
             if (!(wordEnd > wordStart)) continue;
             ++we.tokens;
             const double conditionScale =
-                groupsByCondition(library.grouping) || !base.conditionScale.count(condition) ? 1.0 : base.conditionScale.at(condition);
-            const std::vector<fitting::RigParameters> targets = model.scaledTargets(segments, conditionScale);
+                groupsByCondition(library.grouping) || !base.conditionScale.count(condition)
+                    ? 1.0
+                    : base.conditionScale.at(condition);
+            const std::vector<fitting::RigParameters> targets =
+                model.scaledTargets(segments, conditionScale);
 
             const std::optional<BundleFit> bf = bundleFit(corpus, bundleId, library.fit);
             auto& fc = fits[bf->fit.id];
@@ -217,9 +247,12 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                 auto& rig = rigs[bf->fit.rigId];
                 if (!rig) rig = std::make_unique<FittedRig>(loadFittedRig(corpus, bf->fit.rigId));
                 fc->rig = rig.get();
-                fc->observations = fitObservations(corpus, rig->rig, bf->take.id, corpus.fits().get(bf->fit.id).settings, bf->fit.id);
+                fc->observations =
+                    fitObservations(corpus, rig->rig, bf->take.id,
+                                    corpus.fits().get(bf->fit.id).settings, bf->fit.id);
                 if (out.markers.empty()) {
-                    for (std::size_t m : rig->moving) out.markers.push_back(rig->rig.markerNames()[m]);
+                    for (std::size_t m : rig->moving)
+                        out.markers.push_back(rig->rig.markerNames()[m]);
                 }
             }
             const fitting::FaceRig& rig = fc->rig->rig;
@@ -245,7 +278,8 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                 const fitting::RigParameters kPred = rig.clamp(model.valueAt(segments, targets, t));
                 PredictionError e;
                 e.frames = 1;
-                for (std::size_t p = 0; p < kEvalParameters; ++p) e.sumSq[p] = (kPred[p] - kFit[p]) * (kPred[p] - kFit[p]);
+                for (std::size_t p = 0; p < kEvalParameters; ++p)
+                    e.sumSq[p] = (kPred[p] - kFit[p]) * (kPred[p] - kFit[p]);
                 if (f < fc->observations.frames) {
                     rig.evaluate(kPred, predicted);
                     rig.evaluate(kFit, fittedMarkers);
@@ -253,7 +287,8 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                     const std::uint8_t* valid = fc->observations.validity(f);
                     for (std::size_t m : fc->rig->moving) {
                         if (!valid[m]) continue;
-                        const Eigen::Vector3d at(measured[3 * m], measured[3 * m + 1], measured[3 * m + 2]);
+                        const Eigen::Vector3d at(measured[3 * m], measured[3 * m + 1],
+                                                 measured[3 * m + 2]);
                         const auto row = static_cast<Eigen::Index>(3 * m);
                         e.markerSumSq += (predicted.segment<3>(row) - at).squaredNorm();
                         e.fitMarkerSumSq += (fittedMarkers.segment<3>(row) - at).squaredNorm();
@@ -261,9 +296,12 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
                     }
                 }
                 we.error.add(e);
-                // The frame's phoneme: the held-out segment whose span holds it (the earlier on a boundary).
+                // The frame's phoneme: the held-out segment whose span holds it (the earlier on a
+                // boundary).
                 for (std::size_t s = 0; s < segments.size(); ++s) {
-                    if (ownKeys[s].empty() || t < segments[s].start - 1e-9 || t > segments[s].end + 1e-9) continue;
+                    if (ownKeys[s].empty() || t < segments[s].start - 1e-9 ||
+                        t > segments[s].end + 1e-9)
+                        continue;
                     PhonemeEvaluation& pe = phonemes[ownKeys[s]];
                     pe.key = ownKeys[s];
                     pe.error.add(e);
@@ -285,18 +323,28 @@ VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, 
         out.phonemes.push_back(std::move(pe));
     }
     out.compared = fmt::format(
-        "Leave one word out by the text of {} items: each word's tokens are predicted from a library of every other word's hits "
-        "of '{}' grouped by {}, {} stress{}, through the Cohen-Massaro model (dominance, rest and unmeasured scalings from the "
-        "viseme targets '{}'), over the bundle's {} sequence. Frames: the fit's frames within the word's span (first phoneme start "
-        "to last phoneme end, emuR's frame rule) where all 19 fitted parameters exist. Parameters: RMS of predicted minus fitted, "
-        "in the parameters' units, per parameter and over all 19. Markers: RMS 3D distance in mm between the rig's virtual markers "
-        "rendered from the prediction and the take's measured markers mapped into the fitted rig's frame (its calibration), over "
-        "the {} markers the rig moves, valid samples only; fit_marker_rms_mm is the same for the fitted parameters (the floor a "
+        "Leave one word out by the text of {} items: each word's tokens are predicted from a "
+        "library of every other word's hits "
+        "of '{}' grouped by {}, {} stress{}, through the Cohen-Massaro model (dominance, rest and "
+        "unmeasured scalings from the "
+        "viseme targets '{}'), over the bundle's {} sequence. Frames: the fit's frames within the "
+        "word's span (first phoneme start "
+        "to last phoneme end, emuR's frame rule) where all 19 fitted parameters exist. Parameters: "
+        "RMS of predicted minus fitted, "
+        "in the parameters' units, per parameter and over all 19. Markers: RMS 3D distance in mm "
+        "between the rig's virtual markers "
+        "rendered from the prediction and the take's measured markers mapped into the fitted rig's "
+        "frame (its calibration), over "
+        "the {} markers the rig moves, valid samples only; fit_marker_rms_mm is the same for the "
+        "fitted parameters (the floor a "
         "perfect prediction would reach).",
         library.wordLevel, library.query, visemeGroupingName(library.grouping),
         options.stress == StressChoice::kMatching ? "matching" : "opposite",
-        options.stress == StressChoice::kMatching ? "" : " (vowels predicted from the other stress's group)", options.targetsName,
-        levels.empty() ? std::string("phoneme") : *levels.begin(), out.markers.size());
+        options.stress == StressChoice::kMatching
+            ? ""
+            : " (vowels predicted from the other stress's group)",
+        options.targetsName, levels.empty() ? std::string("phoneme") : *levels.begin(),
+        out.markers.size());
     return out;
 }
 

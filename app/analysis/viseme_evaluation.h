@@ -1,4 +1,5 @@
-// app/analysis/viseme_evaluation.h: leave-one-word-out evaluation of a viseme library: held-out words predicted through the coarticulation model and the rig.
+// app/analysis/viseme_evaluation.h: leave-one-word-out evaluation of a viseme library: held-out
+// words predicted through the coarticulation model and the rig.
 #pragma once
 
 #include <array>
@@ -26,12 +27,12 @@ struct VisemeEvaluationOptions {
 
 // Squared-error sums over the compared frames, and their RMS.
 struct PredictionError {
-    std::size_t frames = 0;                                       // Frames with all 19 fitted values.
-    std::array<double, fitting::kRigParameters> parameterRms{};   // Per parameter, its units.
-    double parameterRmsAll = 0.0;                                // Over frames and all 19 parameters.
-    std::size_t markerSamples = 0;                                // (frame, marker) pairs measured.
-    double markerRmsMm = 0.0;                                     // Prediction vs measured markers, mm.
-    double fitMarkerRmsMm = 0.0;                                  // Fitted parameters vs measured: the floor.
+    std::size_t frames = 0;  // Frames with all 19 fitted values.
+    std::array<double, fitting::kRigParameters> parameterRms{};  // Per parameter, its units.
+    double parameterRmsAll = 0.0;   // Over frames and all 19 parameters.
+    std::size_t markerSamples = 0;  // (frame, marker) pairs measured.
+    double markerRmsMm = 0.0;       // Prediction vs measured markers, mm.
+    double fitMarkerRmsMm = 0.0;    // Fitted parameters vs measured: the floor.
 
     // Accumulators behind the RMS values (finish() turns them into the RMS fields).
     std::array<double, fitting::kRigParameters> sumSq{};
@@ -42,9 +43,9 @@ struct PredictionError {
 };
 
 struct WordEvaluation {
-    std::string word;             // The word's text (grouping key across bundles).
-    std::size_t tokens = 0;       // Its items in the corpus that were predicted.
-    std::size_t segments = 0;     // Their phonemes.
+    std::string word;          // The word's text (grouping key across bundles).
+    std::size_t tokens = 0;    // Its items in the corpus that were predicted.
+    std::size_t segments = 0;  // Their phonemes.
     // Phonemes predicted without their own library group: from the phoneme pooled over
     // stress and condition, or from the targets table (or rest when it lacks them too).
     std::size_t pooledFallbacks = 0;
@@ -54,7 +55,7 @@ struct WordEvaluation {
 };
 
 struct PhonemeEvaluation {
-    std::string key;              // The held-out segment's group key ("AH1").
+    std::string key;  // The held-out segment's group key ("AH1").
     std::size_t segments = 0;
     PredictionError error;
 };
@@ -62,12 +63,13 @@ struct PhonemeEvaluation {
 struct VisemeEvaluation {
     VisemeGrouping grouping = VisemeGrouping::kPhoneme;
     StressChoice stress = StressChoice::kMatching;
-    std::string compared;                      // What was compared, in words (frames, markers, units).
-    std::vector<std::string> markers;          // The rig markers the marker errors are over (first fit's rig).
-    std::vector<WordEvaluation> words;         // By word.
-    std::vector<PhonemeEvaluation> phonemes;   // By key.
+    std::string compared;  // What was compared, in words (frames, markers, units).
+    std::vector<std::string>
+        markers;  // The rig markers the marker errors are over (first fit's rig).
+    std::vector<WordEvaluation> words;        // By word.
+    std::vector<PhonemeEvaluation> phonemes;  // By key.
     PredictionError overall;
-    std::size_t hitsWithoutWord = 0;           // Hits with no word (in every library, never predicted).
+    std::size_t hitsWithoutWord = 0;  // Hits with no word (in every library, never predicted).
 };
 
 // Leave one word out: for each word text, the library is rebuilt (summariseVisemeHits) from the
@@ -79,7 +81,8 @@ struct VisemeEvaluation {
 // the fit's calibration), frame by frame within the word (emuR's frame rule). kInvalidArgument
 // when the corpus has no options.wordLevel level or no hit has a word; the errors of
 // buildVisemeLibrary otherwise.
-VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile, const VisemeLibraryOptions& library,
+VisemeEvaluation evaluateVisemeLibrary(const std::filesystem::path& corpusFile,
+                                       const VisemeLibraryOptions& library,
                                        const VisemeEvaluationOptions& options = {});
 
 }  // namespace prosodb::analysis

@@ -1,4 +1,5 @@
-// app/analysis/viseme_library.cpp: hits of a query, their fitted parameters through TrackSource, grouped and summarised.
+// app/analysis/viseme_library.cpp: hits of a query, their fitted parameters through TrackSource,
+// grouped and summarised.
 #include "app/analysis/viseme_library.h"
 
 #include <algorithm>
@@ -29,11 +30,13 @@ constexpr int kLibraryParameters = fitting::kRigParameters;
 
 std::string nowUtc() {
     const auto now = std::chrono::system_clock::now();
-    return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
+    return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}",
+                       fmt::gmtime(std::chrono::system_clock::to_time_t(now)));
 }
 
 bool isTakeNumber(const std::string& s) {
-    return !s.empty() && s.size() < 18 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return c >= '0' && c <= '9'; });
+    return !s.empty() && s.size() < 18 &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return c >= '0' && c <= '9'; });
 }
 
 // Words of one bundle: local id → text, read once per bundle.
@@ -52,9 +55,12 @@ public:
     }
 
     // The word dominating item `localId` of the bundle: (text, word id), or nullopt.
-    std::optional<std::pair<std::string, std::int64_t>> wordOf(schema::RowId bundleId, std::int64_t localId, const std::string& hitLevel) {
+    std::optional<std::pair<std::string, std::int64_t>> wordOf(schema::RowId bundleId,
+                                                               std::int64_t localId,
+                                                               const std::string& hitLevel) {
         if (!m_present || hitLevel == m_level) return std::nullopt;
-        const std::vector<std::int64_t> ids = m_corpus.hierarchy().ancestors(bundleId, localId, m_level);
+        const std::vector<std::int64_t> ids =
+            m_corpus.hierarchy().ancestors(bundleId, localId, m_level);
         if (ids.empty()) return std::nullopt;
         auto it = m_texts.find(bundleId);
         if (it == m_texts.end()) {
@@ -62,7 +68,8 @@ public:
             for (const schema::Item& item : m_corpus.hierarchy().items(bundleId, m_level)) {
                 const std::string* text = item.label(m_attribute);
                 const std::string* label = item.label(m_level);
-                texts[item.localId] = text && !text->empty() ? *text : (label ? *label : std::string());
+                texts[item.localId] =
+                    text && !text->empty() ? *text : (label ? *label : std::string());
             }
             it = m_texts.emplace(bundleId, std::move(texts)).first;
         }
@@ -83,38 +90,50 @@ private:
 
 const char* visemeGroupingName(VisemeGrouping grouping) {
     switch (grouping) {
-    case VisemeGrouping::kPhoneme: return "phoneme";
-    case VisemeGrouping::kPhonemeStress: return "phoneme+stress";
-    case VisemeGrouping::kPhonemeCondition: return "phoneme+condition";
-    case VisemeGrouping::kPhonemeStressCondition: return "phoneme+stress+condition";
+        case VisemeGrouping::kPhoneme:
+            return "phoneme";
+        case VisemeGrouping::kPhonemeStress:
+            return "phoneme+stress";
+        case VisemeGrouping::kPhonemeCondition:
+            return "phoneme+condition";
+        case VisemeGrouping::kPhonemeStressCondition:
+            return "phoneme+stress+condition";
     }
     return "phoneme";
 }
 
 std::optional<VisemeGrouping> visemeGroupingFromName(std::string_view name) {
-    for (VisemeGrouping g : {VisemeGrouping::kPhoneme, VisemeGrouping::kPhonemeStress, VisemeGrouping::kPhonemeCondition,
-                             VisemeGrouping::kPhonemeStressCondition}) {
+    for (VisemeGrouping g :
+         {VisemeGrouping::kPhoneme, VisemeGrouping::kPhonemeStress,
+          VisemeGrouping::kPhonemeCondition, VisemeGrouping::kPhonemeStressCondition}) {
         if (name == visemeGroupingName(g)) return g;
     }
     return std::nullopt;
 }
 
 bool groupsByStress(VisemeGrouping grouping) {
-    return grouping == VisemeGrouping::kPhonemeStress || grouping == VisemeGrouping::kPhonemeStressCondition;
+    return grouping == VisemeGrouping::kPhonemeStress ||
+           grouping == VisemeGrouping::kPhonemeStressCondition;
 }
 
 bool groupsByCondition(VisemeGrouping grouping) {
-    return grouping == VisemeGrouping::kPhonemeCondition || grouping == VisemeGrouping::kPhonemeStressCondition;
+    return grouping == VisemeGrouping::kPhonemeCondition ||
+           grouping == VisemeGrouping::kPhonemeStressCondition;
 }
 
-std::string visemeGroupKey(const std::string& phoneme, int stress, const std::string& condition, VisemeGrouping grouping) {
+std::string visemeGroupKey(const std::string& phoneme,
+                           int stress,
+                           const std::string& condition,
+                           VisemeGrouping grouping) {
     std::string key = phoneme;
     if (groupsByStress(grouping) && stress >= 0) key += std::to_string(stress);
     if (groupsByCondition(grouping)) key += "/" + condition;
     return key;
 }
 
-std::optional<BundleFit> bundleFit(db::Corpus& corpus, schema::RowId bundleId, const std::string& selector) {
+std::optional<BundleFit> bundleFit(db::Corpus& corpus,
+                                   schema::RowId bundleId,
+                                   const std::string& selector) {
     std::optional<BundleFit> chosen;
     const bool byId = isTakeNumber(selector);
     for (const db::TakeSummary& take : corpus.takes().list(bundleId)) {
@@ -127,11 +146,15 @@ std::optional<BundleFit> bundleFit(db::Corpus& corpus, schema::RowId bundleId, c
     return chosen;
 }
 
-std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus, db::eql::QueryEngine& engine, const VisemeLibraryOptions& options,
-                                         std::size_t& hitsWithTimes, std::size_t& withoutFit,
+std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus,
+                                         db::eql::QueryEngine& engine,
+                                         const VisemeLibraryOptions& options,
+                                         std::size_t& hitsWithTimes,
+                                         std::size_t& withoutFit,
                                          std::vector<VisemeFitSource>* fits) {
     if (options.points < 2 || options.points > 1000)
-        throw Error(ErrorKind::kInvalidArgument, "--points", fmt::format("{} is not within 2..1000", options.points));
+        throw Error(ErrorKind::kInvalidArgument, "--points",
+                    fmt::format("{} is not within 2..1000", options.points));
     const db::eql::ResultList rows = engine.query(options.query, options.queryOptions);
     TrackSource source(corpus);
     WordIndex words(corpus, options.wordLevel);
@@ -149,7 +172,8 @@ std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus, db::eql::QueryEngin
         if (!span || row.type == "EVENT") continue;
         ++hitsWithTimes;
         auto f = fitOf.find(row.bundleId);
-        if (f == fitOf.end()) f = fitOf.emplace(row.bundleId, bundleFit(corpus, row.bundleId, options.fit)).first;
+        if (f == fitOf.end())
+            f = fitOf.emplace(row.bundleId, bundleFit(corpus, row.bundleId, options.fit)).first;
         if (!f->second) {
             ++withoutFit;
             continue;
@@ -175,10 +199,13 @@ std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus, db::eql::QueryEngin
         const auto n = static_cast<std::size_t>(options.points);
         hit.trajectory.assign(n, fitting::RigParameters{});
         for (int p = 0; p < kLibraryParameters; ++p) {
-            const SampledTrack& track = source.get(row.bundleId, "param:" + names[static_cast<std::size_t>(p)] + suffix);
-            hit.midpoint[static_cast<std::size_t>(p)] = interpolateAt(track, (hit.start + hit.end) / 2, 0);
+            const SampledTrack& track =
+                source.get(row.bundleId, "param:" + names[static_cast<std::size_t>(p)] + suffix);
+            hit.midpoint[static_cast<std::size_t>(p)] =
+                interpolateAt(track, (hit.start + hit.end) / 2, 0);
             for (std::size_t i = 0; i < n; ++i) {
-                const double t = hit.start + static_cast<double>(i) * (hit.end - hit.start) / static_cast<double>(n - 1);
+                const double t = hit.start + static_cast<double>(i) * (hit.end - hit.start) /
+                                                 static_cast<double>(n - 1);
                 hit.trajectory[i][static_cast<std::size_t>(p)] = interpolateAt(track, t, 0);
             }
         }
@@ -200,16 +227,20 @@ std::vector<VisemeHit> collectVisemeHits(db::Corpus& corpus, db::eql::QueryEngin
         }
         hits.push_back(std::move(hit));
     }
-    if (fits) std::sort(fits->begin(), fits->end(), [](const auto& a, const auto& b) { return a.fitId < b.fitId; });
+    if (fits)
+        std::sort(fits->begin(), fits->end(),
+                  [](const auto& a, const auto& b) { return a.fitId < b.fitId; });
     return hits;
 }
 
-std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits, VisemeGrouping grouping,
+std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
+                                             VisemeGrouping grouping,
                                              const std::vector<bool>* include) {
     std::map<std::string, std::vector<std::size_t>> members;
     for (std::size_t i = 0; i < hits.size(); ++i) {
         if (include && !(*include)[i]) continue;
-        members[visemeGroupKey(hits[i].phoneme, hits[i].stress, hits[i].condition, grouping)].push_back(i);
+        members[visemeGroupKey(hits[i].phoneme, hits[i].stress, hits[i].condition, grouping)]
+            .push_back(i);
     }
     std::vector<VisemeGroup> out;
     std::vector<double> values;
@@ -234,7 +265,10 @@ std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
         for (std::size_t k = 0; k < points; ++k) {
             for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) {
                 values.clear();
-                for (std::size_t i : idx) values.push_back(k < hits[i].trajectory.size() ? hits[i].trajectory[k][p] : std::numeric_limits<double>::quiet_NaN());
+                for (std::size_t i : idx)
+                    values.push_back(k < hits[i].trajectory.size()
+                                         ? hits[i].trajectory[k][p]
+                                         : std::numeric_limits<double>::quiet_NaN());
                 g.trajectory[k][p] = fitting::summarise(values);
             }
         }
@@ -243,19 +277,22 @@ std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
         std::vector<const fitting::RigParameters*> complete;
         for (std::size_t i : idx) {
             const auto& m = hits[i].midpoint;
-            if (std::all_of(m.begin(), m.end(), [](double v) { return std::isfinite(v); })) complete.push_back(&m);
+            if (std::all_of(m.begin(), m.end(), [](double v) { return std::isfinite(v); }))
+                complete.push_back(&m);
         }
         g.covarianceN = complete.size();
         for (auto& r : g.covariance) r.fill(std::numeric_limits<double>::quiet_NaN());
         if (complete.size() >= 2) {
             for (const auto* m : complete)
-                for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) mean[p] += (*m)[p];
+                for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p)
+                    mean[p] += (*m)[p];
             for (double& v : mean) v /= static_cast<double>(complete.size());
             for (std::size_t a = 0; a < static_cast<std::size_t>(kLibraryParameters); ++a) {
                 for (std::size_t b = a; b < static_cast<std::size_t>(kLibraryParameters); ++b) {
                     double s = 0.0;
                     for (const auto* m : complete) s += ((*m)[a] - mean[a]) * ((*m)[b] - mean[b]);
-                    g.covariance[a][b] = g.covariance[b][a] = s / static_cast<double>(complete.size() - 1);
+                    g.covariance[a][b] = g.covariance[b][a] =
+                        s / static_cast<double>(complete.size() - 1);
                 }
             }
         }
@@ -264,7 +301,8 @@ std::vector<VisemeGroup> summariseVisemeHits(const std::vector<VisemeHit>& hits,
     return out;
 }
 
-VisemeLibrary buildVisemeLibrary(const std::filesystem::path& corpusFile, const VisemeLibraryOptions& options) {
+VisemeLibrary buildVisemeLibrary(const std::filesystem::path& corpusFile,
+                                 const VisemeLibraryOptions& options) {
     db::eql::QueryEngine engine(corpusFile);
     db::Corpus corpus = db::Corpus::open(corpusFile, db::OpenMode::kReadOnly);
     VisemeLibrary lib;
@@ -277,28 +315,35 @@ VisemeLibrary buildVisemeLibrary(const std::filesystem::path& corpusFile, const 
     lib.grouping = options.grouping;
     lib.points = options.points;
     lib.fitSelector = options.fit;
-    const std::vector<VisemeHit> hits = collectVisemeHits(corpus, engine, options, lib.hits, lib.hitsWithoutFit, &lib.fits);
+    const std::vector<VisemeHit> hits =
+        collectVisemeHits(corpus, engine, options, lib.hits, lib.hitsWithoutFit, &lib.fits);
     if (hits.empty()) {
-        throw Error(ErrorKind::kNotFound, fmt::format("query '{}'", options.query),
-                    lib.hits == 0 ? "has no hits with times"
-                                  : fmt::format("its {} hits are in bundles without a fit{} (run prosodb fit first)", lib.hits,
-                                                options.fit.empty() ? "" : " '" + options.fit + "'"));
+        throw Error(
+            ErrorKind::kNotFound, fmt::format("query '{}'", options.query),
+            lib.hits == 0
+                ? "has no hits with times"
+                : fmt::format("its {} hits are in bundles without a fit{} (run prosodb fit first)",
+                              lib.hits, options.fit.empty() ? "" : " '" + options.fit + "'"));
     }
     lib.groups = summariseVisemeHits(hits, options.grouping);
     return lib;
 }
 
-fitting::VisemeTable visemeTableFromLibrary(const std::vector<VisemeGroup>& groups, const fitting::VisemeTable& base,
+fitting::VisemeTable visemeTableFromLibrary(const std::vector<VisemeGroup>& groups,
+                                            const fitting::VisemeTable& base,
                                             VisemeGrouping grouping) {
     fitting::VisemeTable table = base;
     table.phonemes.clear();
     for (const VisemeGroup& g : groups) {
         const auto known = base.phonemes.find(g.phoneme);
         fitting::Viseme v;
-        if (known != base.phonemes.end()) v = known->second;
-        else v.target = base.rest.target;
+        if (known != base.phonemes.end())
+            v = known->second;
+        else
+            v.target = base.rest.target;
         for (std::size_t p = 0; p < static_cast<std::size_t>(kLibraryParameters); ++p) {
-            if (g.midpoint[p].n > 0 && std::isfinite(g.midpoint[p].mean)) v.target[p] = g.midpoint[p].mean;
+            if (g.midpoint[p].n > 0 && std::isfinite(g.midpoint[p].mean))
+                v.target[p] = g.midpoint[p].mean;
         }
         table.phonemes[g.key] = v;
     }

@@ -14,7 +14,9 @@ namespace {
 
 constexpr std::size_t kJsonParameters = fitting::kRigParameters;
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json summaryJson(const fitting::SampleSummary& s) {
     return {{"n", s.n}, {"mean", number(s.n ? s.mean : NAN)}, {"sd", number(s.n > 1 ? s.sd : NAN)}};
@@ -32,8 +34,10 @@ nlohmann::json visemeSyntheticNoteJson(const std::optional<std::string>& note) {
     return note ? nlohmann::json(syntheticMarkerText(*note)) : nlohmann::json(nullptr);
 }
 
-std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic) {
-    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].push_back(i == 0 ? "synthetic" : synthetic ? "true" : "false");
+std::vector<std::vector<std::string>> withSyntheticColumn(
+    std::vector<std::vector<std::string>> rows, bool synthetic) {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        rows[i].push_back(i == 0 ? "synthetic" : synthetic ? "true" : "false");
     return rows;
 }
 
@@ -45,8 +49,10 @@ nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {
     j["corpus"] = {{"path", lib.corpusPath}, {"name", lib.corpusName}, {"uuid", lib.corpusUuid}};
     j["query"] = lib.query;
     j["grouping"] = visemeGroupingName(lib.grouping);
-    j["fit_selector"] = lib.fitSelector.empty() ? nlohmann::json(nullptr) : nlohmann::json(lib.fitSelector);
-    j["midpoint"] = "value at (start + end) / 2, linearly interpolated between the two fitted frames around it";
+    j["fit_selector"] =
+        lib.fitSelector.empty() ? nlohmann::json(nullptr) : nlohmann::json(lib.fitSelector);
+    j["midpoint"] =
+        "value at (start + end) / 2, linearly interpolated between the two fitted frames around it";
     j["points"] = lib.points;
     j["hits"] = lib.hits;
     j["hits_without_fit"] = lib.hitsWithoutFit;
@@ -58,8 +64,14 @@ nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {
     for (const VisemeFitSource& f : lib.fits) {
         nlohmann::json settings = nlohmann::json::parse(f.settings, nullptr, false);
         if (settings.is_discarded()) settings = f.settings;
-        fits.push_back({{"id", f.fitId}, {"take", f.takeId}, {"take_name", f.takeName}, {"bundle", f.bundle},
-                        {"method", f.method}, {"settings", settings}, {"created", f.created}, {"rig", f.rigId}});
+        fits.push_back({{"id", f.fitId},
+                        {"take", f.takeId},
+                        {"take_name", f.takeName},
+                        {"bundle", f.bundle},
+                        {"method", f.method},
+                        {"settings", settings},
+                        {"created", f.created},
+                        {"rig", f.rigId}});
         if (std::find(rigIds.begin(), rigIds.end(), f.rigId) == rigIds.end()) {
             rigIds.push_back(f.rigId);
             rigs.push_back({{"id", f.rigId}, {"name", f.rigName}, {"sha256", f.rigSha256}});
@@ -68,7 +80,8 @@ nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {
     j["fits"] = fits;
     j["rigs"] = rigs;
     std::vector<double> timesNorm;
-    for (int i = 0; i < lib.points; ++i) timesNorm.push_back(static_cast<double>(i) / (lib.points - 1));
+    for (int i = 0; i < lib.points; ++i)
+        timesNorm.push_back(static_cast<double>(i) / (lib.points - 1));
     j["times_norm"] = timesNorm;
     nlohmann::json groups = nlohmann::json::array();
     for (const VisemeGroup& g : lib.groups) {
@@ -79,7 +92,8 @@ nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {
         o["condition"] = g.condition ? nlohmann::json(*g.condition) : nlohmann::json(nullptr);
         o["n"] = g.n;
         o["duration_ms"] = summaryJson(g.durationMs);
-        nlohmann::json mean = nlohmann::json::array(), sd = nlohmann::json::array(), n = nlohmann::json::array();
+        nlohmann::json mean = nlohmann::json::array(), sd = nlohmann::json::array(),
+                       n = nlohmann::json::array();
         for (const auto& s : g.midpoint) {
             mean.push_back(number(s.n ? s.mean : NAN));
             sd.push_back(number(s.n > 1 ? s.sd : NAN));
@@ -112,19 +126,27 @@ nlohmann::json visemeLibraryJson(const VisemeLibrary& lib) {
 
 std::vector<std::vector<std::string>> visemeLibraryCsvRows(const VisemeLibrary& lib) {
     const auto& names = fitting::rigParameterNames();
-    std::vector<std::string> header{"key", "phoneme", "stress", "condition", "n", "parameter", "mid_mean", "mid_sd", "mid_n"};
+    std::vector<std::string> header{"key",       "phoneme",  "stress", "condition", "n",
+                                    "parameter", "mid_mean", "mid_sd", "mid_n"};
     for (int i = 0; i < lib.points; ++i) header.push_back(fmt::format("traj_{}", i));
     for (const std::string& name : names) header.push_back("cov_" + name);
     std::vector<std::vector<std::string>> rows{header};
     for (const VisemeGroup& g : lib.groups) {
         for (std::size_t p = 0; p < kJsonParameters; ++p) {
             const auto& s = g.midpoint[p];
-            std::vector<std::string> row{g.key, g.phoneme, g.stress ? std::to_string(*g.stress) : "NA",
-                                         g.condition ? *g.condition : "NA", std::to_string(g.n), names[p],
-                                         visemeCsvNumber(s.n ? s.mean : NAN), visemeCsvNumber(s.n > 1 ? s.sd : NAN),
+            std::vector<std::string> row{g.key,
+                                         g.phoneme,
+                                         g.stress ? std::to_string(*g.stress) : "NA",
+                                         g.condition ? *g.condition : "NA",
+                                         std::to_string(g.n),
+                                         names[p],
+                                         visemeCsvNumber(s.n ? s.mean : NAN),
+                                         visemeCsvNumber(s.n > 1 ? s.sd : NAN),
                                          std::to_string(s.n)};
-            for (const auto& point : g.trajectory) row.push_back(visemeCsvNumber(point[p].n ? point[p].mean : NAN));
-            for (std::size_t q = 0; q < kJsonParameters; ++q) row.push_back(visemeCsvNumber(g.covariance[p][q]));
+            for (const auto& point : g.trajectory)
+                row.push_back(visemeCsvNumber(point[p].n ? point[p].mean : NAN));
+            for (std::size_t q = 0; q < kJsonParameters; ++q)
+                row.push_back(visemeCsvNumber(g.covariance[p][q]));
             rows.push_back(std::move(row));
         }
     }
@@ -136,15 +158,32 @@ namespace {
 nlohmann::json errorJson(const PredictionError& e) {
     nlohmann::json each = nlohmann::json::array();
     for (double v : e.parameterRms) each.push_back(number(v));
-    return {{"frames", e.frames},           {"parameter_rms", number(e.parameterRmsAll)}, {"parameter_rms_each", each},
-            {"marker_samples", e.markerSamples}, {"marker_rms_mm", number(e.markerRmsMm)},    {"fit_marker_rms_mm", number(e.fitMarkerRmsMm)}};
+    return {{"frames", e.frames},
+            {"parameter_rms", number(e.parameterRmsAll)},
+            {"parameter_rms_each", each},
+            {"marker_samples", e.markerSamples},
+            {"marker_rms_mm", number(e.markerRmsMm)},
+            {"fit_marker_rms_mm", number(e.fitMarkerRmsMm)}};
 }
 
-std::vector<std::string> errorCells(const std::string& section, const std::string& name, std::size_t tokens, std::size_t segments,
-                                    std::size_t pooled, std::size_t table, const PredictionError& e) {
-    std::vector<std::string> row{section, name, std::to_string(tokens), std::to_string(segments), std::to_string(e.frames),
-                                 std::to_string(pooled), std::to_string(table), visemeCsvNumber(e.parameterRmsAll),
-                                 std::to_string(e.markerSamples), visemeCsvNumber(e.markerRmsMm), visemeCsvNumber(e.fitMarkerRmsMm)};
+std::vector<std::string> errorCells(const std::string& section,
+                                    const std::string& name,
+                                    std::size_t tokens,
+                                    std::size_t segments,
+                                    std::size_t pooled,
+                                    std::size_t table,
+                                    const PredictionError& e) {
+    std::vector<std::string> row{section,
+                                 name,
+                                 std::to_string(tokens),
+                                 std::to_string(segments),
+                                 std::to_string(e.frames),
+                                 std::to_string(pooled),
+                                 std::to_string(table),
+                                 visemeCsvNumber(e.parameterRmsAll),
+                                 std::to_string(e.markerSamples),
+                                 visemeCsvNumber(e.markerRmsMm),
+                                 visemeCsvNumber(e.fitMarkerRmsMm)};
     for (double v : e.parameterRms) row.push_back(visemeCsvNumber(v));
     return row;
 }
@@ -184,19 +223,25 @@ nlohmann::json visemeEvaluationJson(const VisemeEvaluation& ev) {
 }
 
 std::vector<std::vector<std::string>> visemeEvaluationCsvRows(const VisemeEvaluation& ev) {
-    std::vector<std::string> header{"section", "name", "tokens", "segments", "frames", "pooled_fallbacks", "table_fallbacks",
-                                    "param_rms", "marker_samples", "marker_rms_mm", "fit_marker_rms_mm"};
+    std::vector<std::string> header{"section",          "name",
+                                    "tokens",           "segments",
+                                    "frames",           "pooled_fallbacks",
+                                    "table_fallbacks",  "param_rms",
+                                    "marker_samples",   "marker_rms_mm",
+                                    "fit_marker_rms_mm"};
     for (const std::string& name : fitting::rigParameterNames()) header.push_back("rms_" + name);
     std::vector<std::vector<std::string>> rows{header};
     std::size_t tokens = 0, segments = 0, pooled = 0, table = 0;
     for (const WordEvaluation& w : ev.words) {
-        rows.push_back(errorCells("word", w.word, w.tokens, w.segments, w.pooledFallbacks, w.tableFallbacks, w.error));
+        rows.push_back(errorCells("word", w.word, w.tokens, w.segments, w.pooledFallbacks,
+                                  w.tableFallbacks, w.error));
         tokens += w.tokens;
         segments += w.segments;
         pooled += w.pooledFallbacks;
         table += w.tableFallbacks;
     }
-    for (const PhonemeEvaluation& p : ev.phonemes) rows.push_back(errorCells("phoneme", p.key, 0, p.segments, 0, 0, p.error));
+    for (const PhonemeEvaluation& p : ev.phonemes)
+        rows.push_back(errorCells("phoneme", p.key, 0, p.segments, 0, 0, p.error));
     rows.push_back(errorCells("all", "", tokens, segments, pooled, table, ev.overall));
     return rows;
 }

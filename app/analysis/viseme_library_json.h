@@ -1,4 +1,5 @@
-// app/analysis/viseme_library_json.h: a viseme library as its versioned JSON document (docs/viseme-library.md) and as CSV rows.
+// app/analysis/viseme_library_json.h: a viseme library as its versioned JSON document
+// (docs/viseme-library.md) and as CSV rows.
 #pragma once
 
 #include <optional>
@@ -43,7 +44,8 @@ nlohmann::json visemeSyntheticNoteJson(const std::optional<std::string>& note);
 // `rows` (a header row, then data rows) with a last column "synthetic": `synthetic` ("true" or
 // "false") on every data row, for tables whose every row pools the same takes (a viseme
 // library's groups pool all of its fits).
-std::vector<std::vector<std::string>> withSyntheticColumn(std::vector<std::vector<std::string>> rows, bool synthetic);
+std::vector<std::vector<std::string>> withSyntheticColumn(
+    std::vector<std::vector<std::string>> rows, bool synthetic);
 
 // A number as CSV data: the shortest text that reads back as the same double, "NA" for NaN.
 std::string visemeCsvNumber(double value);

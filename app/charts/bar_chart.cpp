@@ -11,7 +11,6 @@
 #include <QPen>
 #include <QScatterSeries>
 #include <QValueAxis>
-
 #include <algorithm>
 #include <cmath>
 
@@ -76,19 +75,24 @@ CategoryLabels categoryLabels(const std::vector<std::string>& categories) {
             const std::size_t cut = prefix.rfind(':', prefix.size() - 2);
             prefix = cut == std::string::npos ? std::string() : prefix.substr(0, cut + 1);
         }
-        while (!suffix.empty() && (c.size() < suffix.size() || c.compare(c.size() - suffix.size(), suffix.size(), suffix) != 0)) {
+        while (!suffix.empty() &&
+               (c.size() < suffix.size() ||
+                c.compare(c.size() - suffix.size(), suffix.size(), suffix) != 0)) {
             const std::size_t cut = suffix.find(':', 1);
             suffix = cut == std::string::npos ? std::string() : suffix.substr(cut);
         }
     }
     std::vector<std::string> stripped;
     for (const std::string& c : categories) {
-        if (c.size() <= prefix.size() + suffix.size()) return out;  // A name would vanish: keep them whole.
+        if (c.size() <= prefix.size() + suffix.size())
+            return out;  // A name would vanish: keep them whole.
         stripped.push_back(c.substr(prefix.size(), c.size() - prefix.size() - suffix.size()));
     }
     if (prefix.empty() && suffix.empty()) return out;
     out.labels = std::move(stripped);
-    out.title = prefix.empty() ? "*" + suffix : suffix.empty() ? prefix.substr(0, prefix.size() - 1) : prefix + "*" + suffix;
+    out.title = prefix.empty()   ? "*" + suffix
+                : suffix.empty() ? prefix.substr(0, prefix.size() - 1)
+                                 : prefix + "*" + suffix;
     return out;
 }
 
@@ -110,7 +114,8 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
     xAxis->setTitleText(toQString(labels.title));
     xAxis->setTitleFont(chartFont(kAxisTitlePoints));
     xAxis->setTitleBrush(QColor(0x22, 0x22, 0x22));
-    xAxis->setLabelsFont(chartFont(panel.categories.size() > kManyCategories ? kLabelPoints : kAxisTitlePoints));
+    xAxis->setLabelsFont(
+        chartFont(panel.categories.size() > kManyCategories ? kLabelPoints : kAxisTitlePoints));
     xAxis->setLabelsColor(QColor(0x22, 0x22, 0x22));
     xAxis->setLinePen(QPen(QColor(0x22, 0x22, 0x22), 1.0));
     xAxis->setGridLineVisible(false);
@@ -126,7 +131,8 @@ std::unique_ptr<QChart> buildBarChart(const BarPanel& panel) {
         xAxis->setTitleText({});
         if (!labels.title.empty())
             chart->setTitle(chart->title().isEmpty() ? toQString(labels.title)
-                                                     : chart->title() + QStringLiteral(" (") + toQString(labels.title) + ")");
+                                                     : chart->title() + QStringLiteral(" (") +
+                                                           toQString(labels.title) + ")");
     } else if (longest * panel.categories.size() > kUpright) {
         xAxis->setLabelsAngle(-40);
     }

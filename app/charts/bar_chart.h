@@ -3,7 +3,6 @@
 #pragma once
 
 #include <QChart>
-
 #include <memory>
 #include <string>
 #include <vector>

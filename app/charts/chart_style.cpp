@@ -5,7 +5,6 @@
 #include <QLegend>
 #include <QPen>
 #include <QValueAxis>
-
 #include <algorithm>
 #include <cmath>
 
@@ -25,7 +24,9 @@ QColor seriesColour(const std::optional<Rgb>& own, std::size_t index) {
     return QColor(c.r, c.g, c.b);
 }
 
-QString toQString(const std::string& utf8) { return QString::fromUtf8(utf8.data(), static_cast<qsizetype>(utf8.size())); }
+QString toQString(const std::string& utf8) {
+    return QString::fromUtf8(utf8.data(), static_cast<qsizetype>(utf8.size()));
+}
 
 QFont chartFont(double points, bool bold) {
     // The generic family, which fontconfig resolves on screen and which an SVG viewer

@@ -34,14 +34,17 @@ std::string seconds(double s) {
 
 ComparisonFigure comparisonFigure(const analysis::Comparison& c) {
     ComparisonFigure figure;
-    figure.caption = c.contextSeconds > 0
-                         ? fmt::format("bands and error bars: ± 1 sd; curves include {} s of context", seconds(c.contextSeconds))
-                         : "bands and error bars: ± 1 sd";
+    figure.caption =
+        c.contextSeconds > 0
+            ? fmt::format("bands and error bars: ± 1 sd; curves include {} s of context",
+                          seconds(c.contextSeconds))
+            : "bands and error bars: ± 1 sd";
     for (const auto& curve : c.curves) {
         CurvePanel panel;
         panel.title = curve.track;
         panel.xLabel = "normalised time (%)";
-        panel.yLabel = curve.unit.empty() ? curve.track : fmt::format("{} ({})", curve.track, curve.unit);
+        panel.yLabel =
+            curve.unit.empty() ? curve.track : fmt::format("{} ({})", curve.track, curve.unit);
         for (std::size_t g = 0; g < curve.groups.size(); ++g) {
             CurveSeries series;
             series.name = fmt::format("{} (n = {})", c.groups[g].label, c.groups[g].n);
@@ -58,13 +61,17 @@ ComparisonFigure comparisonFigure(const analysis::Comparison& c) {
     std::vector<std::string> order;
     for (const auto& m : c.measures) {
         std::string key = m.unit;
-        if (m.name.rfind("param:", 0) == 0) key = m.name.substr(m.name.rfind(':') + 1) == "mid" ? "param mid" : "param extreme";
+        if (m.name.rfind("param:", 0) == 0)
+            key = m.name.substr(m.name.rfind(':') + 1) == "mid" ? "param mid" : "param extreme";
         if (!panels.count(key)) {
             order.push_back(key);
             BarPanel& panel = panels[key];
             panel.title = measurePanelTitle(key);
-            panel.yLabel = key.rfind("param", 0) == 0 ? "parameter value" : fmt::format("value ({})", m.unit.empty() ? "-" : m.unit);
-            for (const auto& g : c.groups) panel.groups.push_back({g.label, {}, {}, std::nullopt, {}});
+            panel.yLabel = key.rfind("param", 0) == 0
+                               ? "parameter value"
+                               : fmt::format("value ({})", m.unit.empty() ? "-" : m.unit);
+            for (const auto& g : c.groups)
+                panel.groups.push_back({g.label, {}, {}, std::nullopt, {}});
         }
         BarPanel& panel = panels[key];
         panel.categories.push_back(m.name);
@@ -78,15 +85,22 @@ ComparisonFigure comparisonFigure(const analysis::Comparison& c) {
 }
 
 void markFigureSynthetic(ComparisonFigure& figure) {
-    figure.title = analysis::syntheticMarkerText(std::string(analysis::kSyntheticMark) + ": prosodb synth-mocap");
+    figure.title = analysis::syntheticMarkerText(std::string(analysis::kSyntheticMark) +
+                                                 ": prosodb synth-mocap");
 }
 
 void markPanelSynthetic(Panel& panel) {
-    std::visit([](auto& p) { p.title += std::string(p.title.empty() ? "" : " ") + "(" + analysis::kSyntheticDataMarker + ")"; },
-               panel);
+    std::visit(
+        [](auto& p) {
+            p.title += std::string(p.title.empty() ? "" : " ") + "(" +
+                       analysis::kSyntheticDataMarker + ")";
+        },
+        panel);
 }
 
-void markSynthetic(ComparisonFigure& figure, const analysis::Comparison& c, const analysis::SyntheticComparison& synthetic) {
+void markSynthetic(ComparisonFigure& figure,
+                   const analysis::Comparison& c,
+                   const analysis::SyntheticComparison& synthetic) {
     markFigureSynthetic(figure);
     const auto has = [](const std::vector<std::string>& names, const std::string& name) {
         return std::find(names.begin(), names.end(), name) != names.end();

@@ -2,9 +2,9 @@
 // same for `prosodb compare --plot`, the demo report and the studio's compare view.
 #pragma once
 
-#include "app/charts/figure.h"
 #include "app/analysis/group_comparison.h"
 #include "app/analysis/synthetic_mark.h"
+#include "app/charts/figure.h"
 
 namespace prosodb::charts {
 
@@ -26,6 +26,8 @@ void markPanelSynthetic(Panel& panel);
 // Marks a figure made by comparisonFigure(c) where it shows what came from synthetic takes: its
 // title, the panels of those curves (the first panels, one per curve) and the bar panels holding
 // those measures.
-void markSynthetic(ComparisonFigure& figure, const analysis::Comparison& c, const analysis::SyntheticComparison& synthetic);
+void markSynthetic(ComparisonFigure& figure,
+                   const analysis::Comparison& c,
+                   const analysis::SyntheticComparison& synthetic);
 
 }  // namespace prosodb::charts

@@ -5,7 +5,6 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QVBoxLayout>
-
 #include <memory>
 
 #include "app/charts/chart_style.h"
@@ -15,7 +14,10 @@
 namespace prosodb::charts {
 
 ComparisonView::ComparisonView(QWidget* parent)
-    : QWidget(parent), m_title(new QLabel(this)), m_caption(new QLabel(this)), m_grid(new QGridLayout) {
+    : QWidget(parent),
+      m_title(new QLabel(this)),
+      m_caption(new QLabel(this)),
+      m_grid(new QGridLayout) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     m_title->setAlignment(Qt::AlignHCenter);
@@ -75,15 +77,18 @@ void ComparisonView::clear() {
 
 void ComparisonView::exportFigure(const std::filesystem::path& path, const PlotSize& size) const {
     if (m_figure.panels.empty())
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, path.string(), "the compare view shows no figure to export");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, path.string(),
+                            "the compare view shows no figure to export");
     writeFigure(m_figure, path, size);
 }
 
-void ComparisonView::exportPanel(std::size_t index, const std::filesystem::path& path, const PlotSize& size) const {
+void ComparisonView::exportPanel(std::size_t index,
+                                 const std::filesystem::path& path,
+                                 const PlotSize& size) const {
     if (index >= m_figure.panels.size())
         throw schema::Error(schema::ErrorKind::kInvalidArgument, path.string(),
-                            "the compare view shows " + std::to_string(m_figure.panels.size()) + " panels, not a panel " +
-                                std::to_string(index + 1));
+                            "the compare view shows " + std::to_string(m_figure.panels.size()) +
+                                " panels, not a panel " + std::to_string(index + 1));
     ComparisonFigure one;
     one.caption = m_figure.caption;
     one.panels = {m_figure.panels[index]};

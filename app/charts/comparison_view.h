@@ -4,7 +4,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <filesystem>
 #include <vector>
 
@@ -39,7 +38,9 @@ public:
     void exportFigure(const std::filesystem::path& path, const PlotSize& size = {}) const;
     // Writes panel `index` of the shown figure alone (with the figure's caption), as exportFigure.
     // Throws as exportFigure, and schema::Error (kInvalidArgument) for an index past the panels.
-    void exportPanel(std::size_t index, const std::filesystem::path& path, const PlotSize& size = {}) const;
+    void exportPanel(std::size_t index,
+                     const std::filesystem::path& path,
+                     const PlotSize& size = {}) const;
 
 private:
     ComparisonFigure m_figure;

@@ -20,7 +20,8 @@ void addCount(BarGroup& group, std::size_t count) {
 
 }  // namespace
 
-ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const std::string& title) {
+ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage,
+                                const std::string& title) {
     const auto& names = importers::arpabetPhonemes();
     BarPanel phonemes;
     phonemes.title = "phonemes";
@@ -37,7 +38,8 @@ ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const
     vowels.title = "vowels × stress";
     vowels.yLabel = "tokens";
     vowels.flagLabel = "no token";
-    for (int s = 0; s < 3; ++s) vowels.groups.push_back({fmt::format("stress {}", s), {}, {}, std::nullopt, {}});
+    for (int s = 0; s < 3; ++s)
+        vowels.groups.push_back({fmt::format("stress {}", s), {}, {}, std::nullopt, {}});
     for (std::size_t v = 0; v < importers::kArpabetVowels; ++v) {
         vowels.categories.emplace_back(names[v]);
         for (std::size_t s = 0; s < 3; ++s) addCount(vowels.groups[s], coverage.vowelStress[v][s]);
@@ -53,10 +55,11 @@ ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const
     if (missing.empty() && missingStress.empty()) {
         figure.caption = "every phoneme and vowel-stress pair has a token";
     } else {
-        figure.caption = fmt::format("no token (▲): {} phoneme{}{}{}; {} vowel-stress pair{}{}{}", missing.size(),
-                                     missing.size() == 1 ? "" : "s", missing.empty() ? "" : ": ", joined(missing),
-                                     missingStress.size(), missingStress.size() == 1 ? "" : "s",
-                                     missingStress.empty() ? "" : ": ", joined(missingStress));
+        figure.caption =
+            fmt::format("no token (▲): {} phoneme{}{}{}; {} vowel-stress pair{}{}{}",
+                        missing.size(), missing.size() == 1 ? "" : "s", missing.empty() ? "" : ": ",
+                        joined(missing), missingStress.size(), missingStress.size() == 1 ? "" : "s",
+                        missingStress.empty() ? "" : ": ", joined(missingStress));
     }
     return figure;
 }

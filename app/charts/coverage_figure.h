@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "app/charts/figure.h"
 #include "app/analysis/phoneme_coverage.h"
+#include "app/charts/figure.h"
 
 namespace prosodb::charts {
 
@@ -14,6 +14,7 @@ namespace prosodb::charts {
 // "stress 0", "stress 1", "stress 2"). Every bar of 0 tokens is flagged "no token". Titled
 // `title`; the caption lists the phonemes and vowel-stress pairs without a token ("every phoneme
 // and vowel-stress pair has a token" when none lacks one). Bars have no error bars.
-ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage, const std::string& title);
+ComparisonFigure coverageFigure(const analysis::PhonemeCoverage& coverage,
+                                const std::string& title);
 
 }  // namespace prosodb::charts

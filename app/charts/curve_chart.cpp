@@ -7,7 +7,6 @@
 #include <QLineSeries>
 #include <QPen>
 #include <QValueAxis>
-
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -83,7 +82,9 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
             }
         }
         if (cs.sd.empty()) continue;
-        const auto bandRuns = runs(cs.x.size(), [&](std::size_t i) { return std::isfinite(cs.mean[i]) && std::isfinite(cs.sd[i]); });
+        const auto bandRuns = runs(cs.x.size(), [&](std::size_t i) {
+            return std::isfinite(cs.mean[i]) && std::isfinite(cs.sd[i]);
+        });
         for (const auto& [first, last] : bandRuns) {
             auto* band = new QAreaSeries;
             auto* upper = new QLineSeries(band);
@@ -109,7 +110,8 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
         pen.setCapStyle(Qt::RoundCap);
         pen.setJoinStyle(Qt::RoundJoin);
         auto lineRuns = runs(cs.x.size(), [&](std::size_t i) { return std::isfinite(cs.mean[i]); });
-        if (lineRuns.empty()) lineRuns.emplace_back(0, 0);  // An empty line keeps the group in the legend.
+        if (lineRuns.empty())
+            lineRuns.emplace_back(0, 0);  // An empty line keeps the group in the legend.
         bool first = true;
         for (const auto& [begin, end] : lineRuns) {
             auto* line = new QLineSeries;

@@ -1,11 +1,11 @@
 // app/charts/figure.cpp: checking a figure before any Qt object is made for it.
 #include "app/charts/figure.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
+
+#include <fmt/format.h>
 
 #include "schema/error.h"
 
@@ -22,23 +22,30 @@ using schema::ErrorKind;
     throw Error(ErrorKind::kInvalidArgument, "figure", fmt::format("{}: {}", name, what));
 }
 
-bool validSd(double sd) { return std::isnan(sd) || (std::isfinite(sd) && sd >= 0.0); }
+bool validSd(double sd) {
+    return std::isnan(sd) || (std::isfinite(sd) && sd >= 0.0);
+}
 
 void checkCurves(std::size_t index, const CurvePanel& panel) {
     if (panel.series.empty()) fail(index, panel.title, "has no series");
     for (const CurveSeries& s : panel.series) {
         const std::string who = fmt::format("series '{}'", s.name);
         if (s.mean.size() != s.x.size())
-            fail(index, panel.title, fmt::format("{} has {} x values but {} means", who, s.x.size(), s.mean.size()));
+            fail(index, panel.title,
+                 fmt::format("{} has {} x values but {} means", who, s.x.size(), s.mean.size()));
         if (!s.sd.empty() && s.sd.size() != s.x.size())
-            fail(index, panel.title, fmt::format("{} has {} x values but {} sds", who, s.x.size(), s.sd.size()));
+            fail(index, panel.title,
+                 fmt::format("{} has {} x values but {} sds", who, s.x.size(), s.sd.size()));
         for (std::size_t i = 0; i < s.x.size(); ++i) {
             if (!std::isfinite(s.x[i]))
-                fail(index, panel.title, fmt::format("{}: x value {} at point {} is not finite", who, s.x[i], i));
+                fail(index, panel.title,
+                     fmt::format("{}: x value {} at point {} is not finite", who, s.x[i], i));
             if (std::isinf(s.mean[i]))
-                fail(index, panel.title, fmt::format("{}: mean {} at point {} is infinite", who, s.mean[i], i));
+                fail(index, panel.title,
+                     fmt::format("{}: mean {} at point {} is infinite", who, s.mean[i], i));
             if (!s.sd.empty() && !validSd(s.sd[i]))
-                fail(index, panel.title, fmt::format("{}: sd {} at point {} is not ≥ 0", who, s.sd[i], i));
+                fail(index, panel.title,
+                     fmt::format("{}: sd {} at point {} is not ≥ 0", who, s.sd[i], i));
         }
     }
 }
@@ -50,18 +57,23 @@ void checkBars(std::size_t index, const BarPanel& panel) {
         const std::string who = fmt::format("group '{}'", g.name);
         const std::size_t n = panel.categories.size();
         if (g.mean.size() != n)
-            fail(index, panel.title, fmt::format("{} has {} means for {} categories", who, g.mean.size(), n));
+            fail(index, panel.title,
+                 fmt::format("{} has {} means for {} categories", who, g.mean.size(), n));
         if (!g.sd.empty() && g.sd.size() != n)
-            fail(index, panel.title, fmt::format("{} has {} sds for {} categories", who, g.sd.size(), n));
+            fail(index, panel.title,
+                 fmt::format("{} has {} sds for {} categories", who, g.sd.size(), n));
         if (!g.flagged.empty() && g.flagged.size() != n)
-            fail(index, panel.title, fmt::format("{} has {} flags for {} categories", who, g.flagged.size(), n));
+            fail(index, panel.title,
+                 fmt::format("{} has {} flags for {} categories", who, g.flagged.size(), n));
         for (std::size_t c = 0; c < n; ++c) {
             if (std::isinf(g.mean[c]))
                 fail(index, panel.title,
-                     fmt::format("{}: mean {} of '{}' is infinite", who, g.mean[c], panel.categories[c]));
+                     fmt::format("{}: mean {} of '{}' is infinite", who, g.mean[c],
+                                 panel.categories[c]));
             if (!g.sd.empty() && !validSd(g.sd[c]))
-                fail(index, panel.title,
-                     fmt::format("{}: sd {} of '{}' is not ≥ 0", who, g.sd[c], panel.categories[c]));
+                fail(
+                    index, panel.title,
+                    fmt::format("{}: sd {} of '{}' is not ≥ 0", who, g.sd[c], panel.categories[c]));
         }
     }
 }
@@ -77,27 +89,36 @@ int figureColumns(const ComparisonFigure& figure) {
 }
 
 void validateFigure(const ComparisonFigure& figure) {
-    if (figure.panels.empty()) throw Error(ErrorKind::kInvalidArgument, "figure", "has no panels to draw");
+    if (figure.panels.empty())
+        throw Error(ErrorKind::kInvalidArgument, "figure", "has no panels to draw");
     if (figure.columns < 0)
-        throw Error(ErrorKind::kInvalidArgument, "figure", fmt::format("{} columns is negative", figure.columns));
+        throw Error(ErrorKind::kInvalidArgument, "figure",
+                    fmt::format("{} columns is negative", figure.columns));
     for (std::size_t i = 0; i < figure.panels.size(); ++i) {
         const Panel& panel = figure.panels[i];
         std::visit(
             [&](const auto& p) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>) checkCurves(i, p);
-                else checkBars(i, p);
+                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+                    checkCurves(i, p);
+                else
+                    checkBars(i, p);
             },
             panel);
     }
 }
 
 bool panelHasData(const Panel& panel) {
-    auto finite = [](const std::vector<double>& v) { return std::any_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); }); };
+    auto finite = [](const std::vector<double>& v) {
+        return std::any_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
+    };
     return std::visit(
         [&](const auto& p) {
             if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
-                return std::any_of(p.series.begin(), p.series.end(), [&](const CurveSeries& s) { return finite(s.mean); });
-            else return std::any_of(p.groups.begin(), p.groups.end(), [&](const BarGroup& g) { return finite(g.mean); });
+                return std::any_of(p.series.begin(), p.series.end(),
+                                   [&](const CurveSeries& s) { return finite(s.mean); });
+            else
+                return std::any_of(p.groups.begin(), p.groups.end(),
+                                   [&](const BarGroup& g) { return finite(g.mean); });
         },
         panel);
 }

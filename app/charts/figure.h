@@ -21,19 +21,19 @@ struct Rgb {
 
 // One group's curve: the mean drawn as a line, mean − sd … mean + sd as a translucent band.
 struct CurveSeries {
-    std::string name;           // Legend entry, e.g. "AH1 (n = 42)".
-    std::vector<double> x;      // In the panel's x unit; finite. Usually increasing.
-    std::vector<double> mean;   // One per x, in the panel's y unit; NaN where the group has no
-                                // value (an F0 point unvoiced in every hit): the line breaks there.
-    std::vector<double> sd;     // One per x, ≥ 0, or empty for no band; NaN: no band at that point.
+    std::string name;          // Legend entry, e.g. "AH1 (n = 42)".
+    std::vector<double> x;     // In the panel's x unit; finite. Usually increasing.
+    std::vector<double> mean;  // One per x, in the panel's y unit; NaN where the group has no
+                               // value (an F0 point unvoiced in every hit): the line breaks there.
+    std::vector<double> sd;  // One per x, ≥ 0, or empty for no band; NaN: no band at that point.
     std::optional<Rgb> colour;  // Default: the palette colour of the series' index in its panel.
 };
 
 // Curves against a shared x axis (time-normalised points, or milliseconds from the onset).
 struct CurvePanel {
-    std::string title;    // Above the plot, e.g. "F0"; empty: none.
-    std::string xLabel;   // Axis title with its unit, e.g. "normalised time (%)".
-    std::string yLabel;   // Axis title with its unit, e.g. "F0 (Hz)".
+    std::string title;   // Above the plot, e.g. "F0"; empty: none.
+    std::string xLabel;  // Axis title with its unit, e.g. "normalised time (%)".
+    std::string yLabel;  // Axis title with its unit, e.g. "F0 (Hz)".
     std::vector<CurveSeries> series;
 };
 
@@ -55,7 +55,7 @@ struct BarPanel {
     std::string yLabel;                   // Axis title with its unit, e.g. "duration (ms)".
     std::vector<std::string> categories;  // Cluster labels under the x axis, e.g. "mean F0".
     std::vector<BarGroup> groups;
-    std::string flagLabel;                // The legend entry of the flags; empty: "flagged".
+    std::string flagLabel;  // The legend entry of the flags; empty: "flagged".
 };
 
 using Panel = std::variant<CurvePanel, BarPanel>;
@@ -65,7 +65,7 @@ struct ComparisonFigure {
     std::string title;    // Above every panel; empty: none.
     std::string caption;  // Below every panel, e.g. "bands and error bars: ± 1 sd"; empty: none.
     std::vector<Panel> panels;
-    int columns = 0;      // Panels per row, ≥ 0; 0 chooses: 1 for one panel, 2 up to four, 3 beyond.
+    int columns = 0;  // Panels per row, ≥ 0; 0 chooses: 1 for one panel, 2 up to four, 3 beyond.
 };
 
 // The number of panels per row `figure` is drawn with (its columns, or the automatic choice),
@@ -74,10 +74,10 @@ int figureColumns(const ComparisonFigure& figure);
 
 // Checks that `figure` can be drawn: at least one panel; every curve panel with a series, every
 // bar panel with a category and a group; every series and group with as many values (and
-// flags) as its x points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A panel whose
-// means are all NaN (a group without hits, a track no hit has) is valid: it is drawn empty,
-// titled "no data". Throws schema::Error (kInvalidArgument, where "figure")
-// naming the panel (by number from 1 and title), the series and the problem.
+// flags) as its x points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A
+// panel whose means are all NaN (a group without hits, a track no hit has) is valid: it is drawn
+// empty, titled "no data". Throws schema::Error (kInvalidArgument, where "figure") naming the panel
+// (by number from 1 and title), the series and the problem.
 void validateFigure(const ComparisonFigure& figure);
 
 // Whether `panel` has at least one finite mean to draw.

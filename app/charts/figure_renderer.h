@@ -3,7 +3,6 @@
 
 #include <QImage>
 #include <QSizeF>
-
 #include <filesystem>
 
 #include "app/charts/figure.h"
@@ -21,10 +20,14 @@ QImage renderFigureImage(const ComparisonFigure& figure, const PlotSize& size);
 
 // Writes the image of `figure` as a PNG file at `path`. Throws as renderFigureImage, and
 // schema::Error (kIo, where `path`) when the file cannot be written; no partial file remains.
-void writeFigurePng(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& size);
+void writeFigurePng(const ComparisonFigure& figure,
+                    const std::filesystem::path& path,
+                    const PlotSize& size);
 
 // Writes `figure` as an SVG file at `path`, its text as text and its curves as paths, sized in
 // inches as the PNG of the same PlotSize. Throws as writeFigurePng.
-void writeFigureSvg(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& size);
+void writeFigureSvg(const ComparisonFigure& figure,
+                    const std::filesystem::path& path,
+                    const PlotSize& size);
 
 }  // namespace prosodb::charts

@@ -23,8 +23,12 @@ constexpr double kPadding = 6.0;
 constexpr double kCaptionPoints = 8.0;
 
 // Adds `text` centred horizontally in [0, width] at `top`; returns the height it takes.
-double addCentredText(QGraphicsScene& scene, const std::string& text, const QFont& font, QColor colour,
-                      double width, double top) {
+double addCentredText(QGraphicsScene& scene,
+                      const std::string& text,
+                      const QFont& font,
+                      QColor colour,
+                      double width,
+                      double top) {
     if (text.empty()) return 0.0;
     auto* item = scene.addSimpleText(toQString(text), font);
     item->setBrush(colour);
@@ -38,8 +42,10 @@ double addCentredText(QGraphicsScene& scene, const std::string& text, const QFon
 std::unique_ptr<QChart> buildPanelChart(const Panel& panel) {
     return std::visit(
         [](const auto& p) -> std::unique_ptr<QChart> {
-            if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>) return buildCurveChart(p);
-            else return buildBarChart(p);
+            if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+                return buildCurveChart(p);
+            else
+                return buildBarChart(p);
         },
         panel);
 }
@@ -47,16 +53,18 @@ std::unique_ptr<QChart> buildPanelChart(const Panel& panel) {
 FigureScene::FigureScene(const ComparisonFigure& figure, QSizeF logicalSize) {
     validateFigure(figure);
     if (!(logicalSize.width() >= kMinimumSide && logicalSize.height() >= kMinimumSide))
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "figure",
-                            fmt::format("a layout of {} × {} logical pixels is under {} × {}", logicalSize.width(),
-                                        logicalSize.height(), kMinimumSide, kMinimumSide));
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "figure",
+            fmt::format("a layout of {} × {} logical pixels is under {} × {}", logicalSize.width(),
+                        logicalSize.height(), kMinimumSide, kMinimumSide));
     const double width = logicalSize.width();
     const double height = logicalSize.height();
     m_scene.setSceneRect(0, 0, width, height);
     m_scene.setBackgroundBrush(Qt::white);
 
     double top = kPadding;
-    top += addCentredText(m_scene, figure.title, chartFont(kTitlePoints + 1.0, true), QColor(0x11, 0x11, 0x11), width, top);
+    top += addCentredText(m_scene, figure.title, chartFont(kTitlePoints + 1.0, true),
+                          QColor(0x11, 0x11, 0x11), width, top);
     double bottom = height;
     if (!figure.caption.empty()) {
         QFont font = chartFont(kCaptionPoints);
@@ -72,7 +80,8 @@ FigureScene::FigureScene(const ComparisonFigure& figure, QSizeF logicalSize) {
     const double cellWidth = width / columns;
     const double cellHeight = std::max(1.0, (bottom - top) / rows);
     for (int i = 0; i < count; ++i) {
-        const QRectF cell((i % columns) * cellWidth, top + (i / columns) * cellHeight, cellWidth, cellHeight);
+        const QRectF cell((i % columns) * cellWidth, top + (i / columns) * cellHeight, cellWidth,
+                          cellHeight);
         std::unique_ptr<QChart> chart = buildPanelChart(figure.panels[static_cast<std::size_t>(i)]);
         QChart* raw = chart.release();
         m_scene.addItem(raw);  // The scene owns its items from here.

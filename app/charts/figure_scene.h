@@ -6,7 +6,6 @@
 #include <QGraphicsScene>
 #include <QRectF>
 #include <QSizeF>
-
 #include <memory>
 #include <vector>
 

@@ -2,13 +2,12 @@
 #include "app/charts/gui_application.h"
 
 #include <QApplication>
-
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdlib>
 #include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "schema/error.h"
 
@@ -27,8 +26,9 @@ struct GuiApplicationScope::Impl {
 GuiApplicationScope::GuiApplicationScope() {
     if (QCoreApplication* existing = QCoreApplication::instance()) {
         if (!qobject_cast<QApplication*>(existing))
-            throw schema::Error(schema::ErrorKind::kUnsupported, "charts",
-                                "the program runs a Qt application without widgets, which cannot draw charts");
+            throw schema::Error(
+                schema::ErrorKind::kUnsupported, "charts",
+                "the program runs a Qt application without widgets, which cannot draw charts");
         return;
     }
     prepareQtEnvironment();
@@ -49,7 +49,8 @@ void prepareQtEnvironment() {
     struct stat info {};
     if (mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
     // Qt refuses (and warns about) a folder that is not the user's own with mode 0700; so do we.
-    if (stat(dir.c_str(), &info) != 0 || info.st_uid != getuid() || (info.st_mode & 0777) != 0700) return;
+    if (stat(dir.c_str(), &info) != 0 || info.st_uid != getuid() || (info.st_mode & 0777) != 0700)
+        return;
     setenv("XDG_RUNTIME_DIR", dir.c_str(), 0);
 }
 

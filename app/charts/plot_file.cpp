@@ -1,11 +1,11 @@
 // app/charts/plot_file.cpp: choosing the file format of a plot by its extension.
 #include "app/charts/plot_file.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cctype>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "app/charts/figure_renderer.h"
 #include "app/charts/gui_application.h"
@@ -13,7 +13,9 @@
 
 namespace prosodb::charts {
 
-void writeFigure(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& size) {
+void writeFigure(const ComparisonFigure& figure,
+                 const std::filesystem::path& path,
+                 const PlotSize& size) {
     std::string extension = path.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -27,8 +29,10 @@ void writeFigure(const ComparisonFigure& figure, const std::filesystem::path& pa
         throw e.within(path.string());
     }
     const GuiApplicationScope app;
-    if (extension == ".png") writeFigurePng(figure, path, size);
-    else writeFigureSvg(figure, path, size);
+    if (extension == ".png")
+        writeFigurePng(figure, path, size);
+    else
+        writeFigureSvg(figure, path, size);
 }
 
 }  // namespace prosodb::charts

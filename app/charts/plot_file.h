@@ -13,9 +13,9 @@ namespace prosodb::charts {
 // A width or height of 0 is automatic: 4 inches per column and 3 per row of panels at `dpi`,
 // with room for the title and caption (a figure of 2 × 2 panels at 300 dpi: 2400 × 1950 px).
 struct PlotSize {
-    int widthPx = 0;      // 0 (automatic) or 64 … 10000.
-    int heightPx = 0;     // 0 (automatic) or 64 … 10000.
-    double dpi = 300.0;   // 24 … 1200.
+    int widthPx = 0;     // 0 (automatic) or 64 … 10000.
+    int heightPx = 0;    // 0 (automatic) or 64 … 10000.
+    double dpi = 300.0;  // 24 … 1200.
 };
 
 // `size` with its automatic width and height worked out for `figure` (clamped to 64 … 10000 px).
@@ -32,6 +32,8 @@ void validatePlotSize(const PlotSize& size);
 // kInvalidArgument for another extension, an invalid figure (validateFigure) or size; kIo when
 // the file cannot be written (no partial file is left behind); kUnsupported when the program
 // runs a QCoreApplication without widgets.
-void writeFigure(const ComparisonFigure& figure, const std::filesystem::path& path, const PlotSize& size = {});
+void writeFigure(const ComparisonFigure& figure,
+                 const std::filesystem::path& path,
+                 const PlotSize& size = {});
 
 }  // namespace prosodb::charts

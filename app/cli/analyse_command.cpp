@@ -23,17 +23,22 @@ void addAnalyseCommand(CLI::App& app) {
         int jobs = 1;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* command = app.add_subcommand(
-        "analyse",
-        "Compute tracks f0 and intensity (Praat's algorithms) for the corpus's bundles; re-running with the same "
-        "settings does nothing, with other settings replaces the tracks");
+    CLI::App* command =
+        app.add_subcommand("analyse",
+                           "Compute tracks f0 and intensity (Praat's algorithms) for the corpus's "
+                           "bundles; re-running with the same "
+                           "settings does nothing, with other settings replaces the tracks");
     command->add_option("CORPUS", o->corpus, "Corpus file")->required();
-    command->add_flag("--f0", o->f0, "Compute track f0 (both tracks when neither --f0 nor --intensity is given)");
+    command->add_flag("--f0", o->f0,
+                      "Compute track f0 (both tracks when neither --f0 nor --intensity is given)");
     command->add_flag("--intensity", o->intensity, "Compute track intensity");
     addPitchOptions(*command, o->pitch, "--f0-method");
     addIntensityOptions(*command, o->intensityOptions, "intensity-");
-    command->add_option("--bundle", o->bundle, "Only bundles whose session/name matches this regular expression");
-    command->add_option("--jobs", o->jobs, "Bundles analysed at once")->default_str("1")->check(CLI::PositiveNumber);
+    command->add_option("--bundle", o->bundle,
+                        "Only bundles whose session/name matches this regular expression");
+    command->add_option("--jobs", o->jobs, "Bundles analysed at once")
+        ->default_str("1")
+        ->check(CLI::PositiveNumber);
     command->callback([o] {
         pipeline::AnalyseOptions options;
         options.f0 = o->f0 || !o->intensity;
@@ -45,12 +50,15 @@ void addAnalyseCommand(CLI::App& app) {
         db::Corpus corpus = db::Corpus::open(o->corpus);
         const bool progress = showProgress();
         const auto report = pipeline::analyseCorpus(
-            corpus, options, [progress](std::size_t done, std::size_t all, const std::string& bundle) {
-                if (progress) std::cerr << "\ranalysing " << done << "/" << all << " " << bundle << "\x1b[K";
+            corpus, options,
+            [progress](std::size_t done, std::size_t all, const std::string& bundle) {
+                if (progress)
+                    std::cerr << "\ranalysing " << done << "/" << all << " " << bundle << "\x1b[K";
             });
         if (progress) std::cerr << '\n';
-        std::cerr << "analysed " << report.bundles << (report.bundles == 1 ? " bundle" : " bundles") << ": " << report.written
-                  << " tracks written, " << report.unchanged << " already up to date\n";
+        std::cerr << "analysed " << report.bundles << (report.bundles == 1 ? " bundle" : " bundles")
+                  << ": " << report.written << " tracks written, " << report.unchanged
+                  << " already up to date\n";
     });
 }
 

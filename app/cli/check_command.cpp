@@ -25,24 +25,29 @@ void addCheckCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "check", "Verify a corpus: integrity, schema version, links against their definitions, segment "
-                 "overlaps and gaps, derived times, dominance closure, media sizes and hashes, track, take "
-                 "and fit shapes. Exits 1 when it finds an error");
+        "check",
+        "Verify a corpus: integrity, schema version, links against their definitions, segment "
+        "overlaps and gaps, derived times, dominance closure, media sizes and hashes, track, take "
+        "and fit shapes. Exits 1 when it finds an error");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_flag("--repair", options->repair, "Rebuild what can be derived (dominance closure, derived times)");
-    command->add_flag("--no-hash", options->noHash, "Check media sizes only, not their SHA-256 (faster)");
+    command->add_flag("--repair", options->repair,
+                      "Rebuild what can be derived (dominance closure, derived times)");
+    command->add_flag("--no-hash", options->noHash,
+                      "Check media sizes only, not their SHA-256 (faster)");
     addFormatOption(*command, options->format);
     command->callback([options] {
         db::Corpus corpus = db::Corpus::open(options->corpus);
         if (options->repair) {
             const std::size_t bundles = corpus.checker().repair();
-            std::cerr << "rebuilt the dominance closure and derived times of " << bundles << " bundles\n";
+            std::cerr << "rebuilt the dominance closure and derived times of " << bundles
+                      << " bundles\n";
         }
         std::vector<db::CheckProblem> problems = corpus.checker().run();
         for (const schema::Bundle& b : corpus.sessions().bundles()) {
             const pipeline::MediaStatus media = pipeline::checkMedia(corpus, b, !options->noHash);
             if (!media.message.empty()) {
-                problems.push_back({db::Severity::kError, "bundle " + b.sessionName + "/" + b.name, media.message});
+                problems.push_back({db::Severity::kError, "bundle " + b.sessionName + "/" + b.name,
+                                    media.message});
             }
         }
         std::size_t errors = 0;
@@ -52,16 +57,21 @@ void addCheckCommand(CLI::App& app) {
             const char* severity = p.severity == db::Severity::kError ? "error" : "warning";
             if (p.severity == db::Severity::kError) ++errors;
             std::string message = p.message + (p.repairable ? " (--repair rebuilds it)" : "");
-            rows.push_back({{"severity", severity}, {"place", p.place}, {"problem", p.message}, {"repairable", p.repairable}});
+            rows.push_back({{"severity", severity},
+                            {"place", p.place},
+                            {"problem", p.message},
+                            {"repairable", p.repairable}});
             table.add({severity, p.place, message});
         }
         if (options->format == Format::kJson) {
-            printJson(std::cout, {{"errors", errors}, {"warnings", problems.size() - errors}, {"problems", rows}});
+            printJson(
+                std::cout,
+                {{"errors", errors}, {"warnings", problems.size() - errors}, {"problems", rows}});
         } else if (!table.empty()) {
             table.print(std::cout);
         }
-        std::cerr << "checked " << options->corpus << ": " << errors << " errors, " << problems.size() - errors
-                  << " warnings\n";
+        std::cerr << "checked " << options->corpus << ": " << errors << " errors, "
+                  << problems.size() - errors << " warnings\n";
         if (errors > 0) {
             throw schema::Error(schema::ErrorKind::kCorrupt, "corpus " + options->corpus,
                                 std::to_string(errors) + " errors found");

@@ -1,4 +1,5 @@
-// app/cli/comparison_output.h: a group comparison as JSON, tidy CSV rows, text tables and a chart figure, marked where it comes from synthetic motion capture.
+// app/cli/comparison_output.h: a group comparison as JSON, tidy CSV rows, text tables and a chart
+// figure, marked where it comes from synthetic motion capture.
 #pragma once
 
 #include <iosfwd>
@@ -26,17 +27,21 @@ namespace prosodb::cli {
 // Groups, curves (per point, per group: n, mean, sd) and measures with their pair tests;
 // non-finite numbers as null. "synthetic_note" (first) is syntheticMarkerText of the note, or
 // null; each curve and measure has "synthetic": true or false.
-nlohmann::ordered_json comparisonJson(const analysis::Comparison& c,
-                                      const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
+nlohmann::ordered_json comparisonJson(
+    const analysis::Comparison& c,
+    const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
 // One header row, then one row per (section, name, group or pair, point) value: R's tidy layout.
 // The last column, `synthetic`, is true on the rows of synthetic measures and curves, else false.
-std::vector<std::vector<std::string>> comparisonRows(const analysis::Comparison& c,
-                                                     const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
+std::vector<std::vector<std::string>> comparisonRows(
+    const analysis::Comparison& c,
+    const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
 // The groups, the measures with their tests, and the curves, as aligned text tables. With
 // `synthetic`, a first line of syntheticMarkerText saying that the measures and curves marked
 // " *" (after their names) come from it.
-void printComparisonTables(std::ostream& out, const analysis::Comparison& c,
-                           const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
+void printComparisonTables(
+    std::ostream& out,
+    const analysis::Comparison& c,
+    const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
 
 #ifdef PROSODB_COMPARE_PLOT
 // Curves as mean ± sd bands, measures as bars with error bars grouped by unit (the studio's
@@ -44,8 +49,9 @@ void printComparisonTables(std::ostream& out, const analysis::Comparison& c,
 // ("SYNTHETIC motion capture (prosodb synth-mocap), not a recording"), and the panels of
 // synthetic curves and the bar panels holding synthetic measures with " (SYNTHETIC motion
 // capture)" after their titles.
-charts::ComparisonFigure comparisonFigure(const analysis::Comparison& c,
-                                          const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
+charts::ComparisonFigure comparisonFigure(
+    const analysis::Comparison& c,
+    const std::optional<analysis::SyntheticComparison>& synthetic = std::nullopt);
 #endif
 
 }  // namespace prosodb::cli

@@ -1,4 +1,5 @@
-// app/cli/delimited_output.h: rows of cells as CSV (RFC 4180 quoting), TSV or an aligned table, for the analysis commands.
+// app/cli/delimited_output.h: rows of cells as CSV (RFC 4180 quoting), TSV or an aligned table, for
+// the analysis commands.
 #pragma once
 
 #include <iosfwd>

@@ -1,7 +1,6 @@
-// app/cli/demo_report.cpp: the report files, written from the demo's result with the same code as `prosodb compare`.
+// app/cli/demo_report.cpp: the report files, written from the demo's result with the same code as
+// `prosodb compare`.
 #include "app/cli/demo_report.h"
-
-#include <fmt/format.h>
 
 #include <cmath>
 #include <fstream>
@@ -9,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "app/analysis/synthetic_mark.h"
+#include "app/analysis/viseme_library_json.h"
 #include "app/cli/comparison_output.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
-#include "app/analysis/synthetic_mark.h"
-#include "app/analysis/viseme_library_json.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -34,17 +35,27 @@ std::string html(const std::string& text) {
     std::string out;
     for (char c : text) {
         switch (c) {
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '&': out += "&amp;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
 }
 
-const analysis::MeasureComparison* findMeasure(const analysis::Comparison& c, const std::string& name) {
+const analysis::MeasureComparison* findMeasure(const analysis::Comparison& c,
+                                               const std::string& name) {
     for (const auto& m : c.measures) {
         if (m.name == name) return &m;
     }
@@ -55,21 +66,27 @@ const analysis::MeasureComparison* findMeasure(const analysis::Comparison& c, co
 std::string stressFinding(const pipeline::DemoResult& r) {
     const double factor = r.stressScale0 > 0 ? r.stressScale1 / r.stressScale0 : NAN;
     std::string text = fmt::format(
-        "The synthesiser scales a vowel's movement away from rest by {} when it carries primary stress and by {} "
+        "The synthesiser scales a vowel's movement away from rest by {} when it carries primary "
+        "stress and by {} "
         "when it is unstressed: stressed vowels move {}x as far.",
         formatNumber(r.stressScale1), formatNumber(r.stressScale0), formatNumber(factor, 3));
     const auto* jaw = findMeasure(r.stress, "param:OPEN_JAW:mid");
-    if (!jaw || jaw->groups.size() < 2 || jaw->pairs.empty()) return text + " (The corpus has no fitted OPEN_JAW to compare.)";
+    if (!jaw || jaw->groups.size() < 2 || jaw->pairs.empty())
+        return text + " (The corpus has no fitted OPEN_JAW to compare.)";
     const auto& a = jaw->groups[0];
     const auto& b = jaw->groups[1];
     const auto& pair = jaw->pairs[0];
     return text + fmt::format(
-        " Fitted OPEN_JAW at the vowel's midpoint: AH0 {} ± {} (n = {}), AH1 {} ± {} (n = {}); AH1/AH0 = {}; "
-        "Welch's t = {}, df = {}, p = {}; Cohen's d (AH0 − AH1) = {}.",
-        formatNumber(a.mean, 3), formatNumber(a.sd, 3), a.n, formatNumber(b.mean, 3), formatNumber(b.sd, 3), b.n,
-        formatNumber(a.mean != 0 ? b.mean / a.mean : NAN, 3), formatNumber(pair.welch.t, 3),
-        formatNumber(pair.welch.df, 3), pair.welch.p < 1e-4 ? fmt::format("{:.2e}", pair.welch.p) : formatNumber(pair.welch.p, 3),
-        formatNumber(pair.cohensD, 3));
+                      " Fitted OPEN_JAW at the vowel's midpoint: AH0 {} ± {} (n = {}), AH1 {} ± {} "
+                      "(n = {}); AH1/AH0 = {}; "
+                      "Welch's t = {}, df = {}, p = {}; Cohen's d (AH0 − AH1) = {}.",
+                      formatNumber(a.mean, 3), formatNumber(a.sd, 3), a.n, formatNumber(b.mean, 3),
+                      formatNumber(b.sd, 3), b.n,
+                      formatNumber(a.mean != 0 ? b.mean / a.mean : NAN, 3),
+                      formatNumber(pair.welch.t, 3), formatNumber(pair.welch.df, 3),
+                      pair.welch.p < 1e-4 ? fmt::format("{:.2e}", pair.welch.p)
+                                          : formatNumber(pair.welch.p, 3),
+                      formatNumber(pair.cohensD, 3));
 }
 
 // What the library's evaluation found, matching stress against the other stress.
@@ -77,12 +94,17 @@ std::string visemeFinding(const pipeline::DemoResult& r) {
     const auto& m = r.evaluationMatching.overall;
     const auto& o = r.evaluationOpposite.overall;
     return fmt::format(
-        "A viseme library per phoneme and stress ({} groups) predicted each of {} words from a library built "
-        "from the other words, through the synthesiser's coarticulation model and the fitted rig. Predicted "
-        "against fitted parameters: RMS {} (vowels from their own stress's group) and {} (from the other "
-        "stress's); against the measured markers: {} mm and {} mm, where the fit itself is {} mm from them.",
-        r.visemes.groups.size(), r.evaluationMatching.words.size(), formatNumber(m.parameterRmsAll, 3),
-        formatNumber(o.parameterRmsAll, 3), formatNumber(m.markerRmsMm, 3), formatNumber(o.markerRmsMm, 3),
+        "A viseme library per phoneme and stress ({} groups) predicted each of {} words from a "
+        "library built "
+        "from the other words, through the synthesiser's coarticulation model and the fitted rig. "
+        "Predicted "
+        "against fitted parameters: RMS {} (vowels from their own stress's group) and {} (from the "
+        "other "
+        "stress's); against the measured markers: {} mm and {} mm, where the fit itself is {} mm "
+        "from them.",
+        r.visemes.groups.size(), r.evaluationMatching.words.size(),
+        formatNumber(m.parameterRmsAll, 3), formatNumber(o.parameterRmsAll, 3),
+        formatNumber(m.markerRmsMm, 3), formatNumber(o.markerRmsMm, 3),
         formatNumber(m.fitMarkerRmsMm, 3));
 }
 
@@ -102,8 +124,10 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
 
     {
         std::ofstream out = openFile(r.reportDir / "ah0_vs_ah1.csv");
-        for (const auto& row : comparisonRows(r.stress, synthetic)) writeDelimitedLine(out, row, Delimited::kCsv);
-        files.emplace_back("ah0_vs_ah1.csv", "AH0 vs AH1: every number of the comparison, one per row (tidy CSV)");
+        for (const auto& row : comparisonRows(r.stress, synthetic))
+            writeDelimitedLine(out, row, Delimited::kCsv);
+        files.emplace_back("ah0_vs_ah1.csv",
+                           "AH0 vs AH1: every number of the comparison, one per row (tidy CSV)");
     }
     {
         std::ofstream out = openFile(r.reportDir / "ah0_vs_ah1.json");
@@ -114,7 +138,8 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
     const charts::ComparisonFigure figure = comparisonFigure(r.stress, synthetic);
     charts::writeFigure(figure, r.reportDir / "ah0_vs_ah1.png");
     charts::writeFigure(figure, r.reportDir / "ah0_vs_ah1.svg");
-    files.emplace_back("ah0_vs_ah1.png", "AH0 vs AH1: mean ± sd curves and the measures as bars (PNG)");
+    files.emplace_back("ah0_vs_ah1.png",
+                       "AH0 vs AH1: mean ± sd curves and the measures as bars (PNG)");
     files.emplace_back("ah0_vs_ah1.svg", "the same figure as SVG");
 #endif
     {
@@ -128,18 +153,26 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
         nlohmann::json library = analysis::visemeLibraryJson(r.visemes);
         library["synthetic_note"] = note;
         out << library.dump(2) << '\n';
-        writeRows(r.reportDir / "visemes.csv", analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(r.visemes), visemesNote.has_value()));
-        files.emplace_back("visemes.json", "the viseme library per phoneme and stress (docs/viseme-library.md)");
+        writeRows(r.reportDir / "visemes.csv",
+                  analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(r.visemes),
+                                                visemesNote.has_value()));
+        files.emplace_back("visemes.json",
+                           "the viseme library per phoneme and stress (docs/viseme-library.md)");
         files.emplace_back("visemes.csv", "the same library as CSV");
         std::ofstream matching = openFile(r.reportDir / "visemes_evaluation.json");
         nlohmann::json evaluation = analysis::visemeEvaluationJson(r.evaluationMatching);
         evaluation["synthetic_note"] = note;
         matching << evaluation.dump(2) << '\n';
-        writeRows(r.reportDir / "visemes_evaluation.csv",
-                  analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationMatching), visemesNote.has_value()));
-        writeRows(r.reportDir / "visemes_evaluation_opposite_stress.csv",
-                  analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationOpposite), visemesNote.has_value()));
-        files.emplace_back("visemes_evaluation.json", "leave-one-word-out errors per word and per phoneme (JSON)");
+        writeRows(
+            r.reportDir / "visemes_evaluation.csv",
+            analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationMatching),
+                                          visemesNote.has_value()));
+        writeRows(
+            r.reportDir / "visemes_evaluation_opposite_stress.csv",
+            analysis::withSyntheticColumn(analysis::visemeEvaluationCsvRows(r.evaluationOpposite),
+                                          visemesNote.has_value()));
+        files.emplace_back("visemes_evaluation.json",
+                           "leave-one-word-out errors per word and per phoneme (JSON)");
         files.emplace_back("visemes_evaluation.csv", "the same as CSV");
         files.emplace_back("visemes_evaluation_opposite_stress.csv",
                            "the same with vowels predicted from the other stress's group");
@@ -147,36 +180,48 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
     {
         std::ofstream out = openFile(r.reportDir / "stages.csv");
         writeDelimitedLine(out, {"stage", "seconds", "summary"}, Delimited::kCsv);
-        for (const auto& s : r.stages) writeDelimitedLine(out, {s.name, dataNumber(s.seconds), s.summary}, Delimited::kCsv);
+        for (const auto& s : r.stages)
+            writeDelimitedLine(out, {s.name, dataNumber(s.seconds), s.summary}, Delimited::kCsv);
         files.emplace_back("stages.csv", "how long each stage took (wall clock)");
     }
 
     const fs::path index = r.reportDir / "index.html";
     std::ofstream out = openFile(index);
-    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>prosodb demo report</title>\n"
+    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>prosodb demo "
+           "report</title>\n"
            "<style>body{font-family:sans-serif;max-width:60em;margin:2em auto;line-height:1.4}"
-           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .6em;text-align:left}"
-           ".synthetic{background:#fff3cd;border:1px solid #e0c060;padding:.6em}</style></head><body>\n"
+           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em "
+           ".6em;text-align:left}"
+           ".synthetic{background:#fff3cd;border:1px solid "
+           "#e0c060;padding:.6em}</style></head><body>\n"
            "<h1>prosodb demo: the thesis's prosody corpus</h1>\n"
-           "<p class=\"synthetic\"><b>The motion capture of this corpus is SYNTHETIC.</b> It was made by prosodb's "
-           "synthesiser (Cohen–Massaro coarticulation over viseme targets, rendered through the default face rig, "
-           "with head motion, a rigid reference object, marker noise and dropouts) from Festival's phoneme timings. "
-           "The speech is Festival's (kal_diphone), not a recording. The effects below are the synthesiser's, "
+           "<p class=\"synthetic\"><b>The motion capture of this corpus is SYNTHETIC.</b> It was "
+           "made by prosodb's "
+           "synthesiser (Cohen–Massaro coarticulation over viseme targets, rendered through the "
+           "default face rig, "
+           "with head motion, a rigid reference object, marker noise and dropouts) from Festival's "
+           "phoneme timings. "
+           "The speech is Festival's (kal_diphone), not a recording. The effects below are the "
+           "synthesiser's, "
            "recovered by the same analysis a recorded corpus would get.</p>\n";
-    out << fmt::format("<p>Corpus: <code>{}</code>: {} bundles, {} motion-capture takes, {} fits.</p>\n",
-                       html(r.corpus.string()), r.bundles, r.takes, r.fits);
+    out << fmt::format(
+        "<p>Corpus: <code>{}</code>: {} bundles, {} motion-capture takes, {} fits.</p>\n",
+        html(r.corpus.string()), r.bundles, r.takes, r.fits);
     out << "<h2>AH0 vs AH1</h2>\n<p>" << html(stressFinding(r)) << "</p>\n";
 #ifdef PROSODB_COMPARE_PLOT
-    out << "<p><img src=\"ah0_vs_ah1.png\" alt=\"AH0 vs AH1 curves and measures\" style=\"max-width:100%\"></p>\n";
+    out << "<p><img src=\"ah0_vs_ah1.png\" alt=\"AH0 vs AH1 curves and measures\" "
+           "style=\"max-width:100%\"></p>\n";
 #endif
     out << "<h2>Viseme library</h2>\n<p>" << html(visemeFinding(r)) << "</p>\n";
     out << "<h2>Files</h2>\n<ul>\n";
     for (const auto& [file, what] : files) {
         out << fmt::format("<li><a href=\"{0}\">{0}</a>: {1}</li>\n", html(file), html(what));
     }
-    out << "</ul>\n<h2>Stages</h2>\n<table><tr><th>stage</th><th>seconds</th><th>what it did</th></tr>\n";
+    out << "</ul>\n<h2>Stages</h2>\n<table><tr><th>stage</th><th>seconds</th><th>what it "
+           "did</th></tr>\n";
     for (const auto& s : r.stages) {
-        out << fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{}</td></tr>\n", html(s.name), s.seconds, html(s.summary));
+        out << fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{}</td></tr>\n", html(s.name),
+                           s.seconds, html(s.summary));
     }
     out << "</table>\n</body></html>\n";
     if (!out) throw Error(ErrorKind::kIo, index.string(), "cannot write the file");

@@ -1,4 +1,5 @@
-// app/cli/demo_report.h: the demo's report folder: comparison CSV/JSON/PNG/SVG, stage timings and an index page.
+// app/cli/demo_report.h: the demo's report folder: comparison CSV/JSON/PNG/SVG, stage timings and
+// an index page.
 #pragma once
 
 #include <filesystem>

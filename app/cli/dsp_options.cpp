@@ -1,11 +1,11 @@
 // app/cli/dsp_options.cpp: Praat's parameters as options.
 #include "app/cli/dsp_options.h"
 
-
 namespace prosodb::cli {
 
 dsp::PitchSettings PitchOptions::settings() const {
-    dsp::PitchSettings s = method == "filtered-ac" ? dsp::PitchSettings::filteredAcDefaults() : dsp::PitchSettings{};
+    dsp::PitchSettings s =
+        method == "filtered-ac" ? dsp::PitchSettings::filteredAcDefaults() : dsp::PitchSettings{};
     auto apply = [](auto& target, const auto& value) {
         if (value) target = *value;
     };
@@ -24,23 +24,45 @@ dsp::PitchSettings PitchOptions::settings() const {
     return s;
 }
 
-void addPitchOptions(CLI::App& command, PitchOptions& o, const std::string& methodOption, const std::string& timeStepOption) {
-    command.add_option(methodOption, o.method,
-                       "Pitch method: ac (Praat's raw autocorrelation) or filtered-ac (Praat 6.4's filtered "
-                       "autocorrelation; its defaults: floor 50, ceiling 800, silence 0.09, voicing 0.5, octave cost 0.055)")
+void addPitchOptions(CLI::App& command,
+                     PitchOptions& o,
+                     const std::string& methodOption,
+                     const std::string& timeStepOption) {
+    command
+        .add_option(
+            methodOption, o.method,
+            "Pitch method: ac (Praat's raw autocorrelation) or filtered-ac (Praat 6.4's filtered "
+            "autocorrelation; its defaults: floor 50, ceiling 800, silence 0.09, voicing 0.5, "
+            "octave cost 0.055)")
         ->check(CLI::IsMember({"ac", "filtered-ac"}))
         ->default_str("ac");
-    command.add_option(timeStepOption, o.timeStep, "Pitch time step in seconds; 0 = 0.75 / pitch floor")->default_str("0");
-    command.add_option("--pitch-floor", o.pitchFloor, "Pitch floor in Hz (ac: 75, filtered-ac: 50)");
-    command.add_option("--pitch-ceiling", o.pitchCeiling, "Pitch ceiling (filtered-ac: top) in Hz (ac: 600, filtered-ac: 800)");
-    command.add_option("--max-candidates", o.maxCandidates, "Maximum number of candidates per frame")->default_str("15");
-    command.add_flag("--very-accurate", o.veryAccurate, "Gaussian window of 6 periods instead of Hanning of 3");
-    command.add_option("--silence-threshold", o.silenceThreshold, "Silence threshold (ac: 0.03, filtered-ac: 0.09)");
-    command.add_option("--voicing-threshold", o.voicingThreshold, "Voicing threshold (ac: 0.45, filtered-ac: 0.50)");
-    command.add_option("--octave-cost", o.octaveCost, "Octave cost per octave (ac: 0.01, filtered-ac: 0.055)");
-    command.add_option("--octave-jump-cost", o.octaveJumpCost, "Octave-jump cost")->default_str("0.35");
-    command.add_option("--voiced-unvoiced-cost", o.voicedUnvoicedCost, "Voiced/unvoiced cost")->default_str("0.14");
-    command.add_option("--attenuation-at-top", o.attenuationAtTop, "Filtered-ac only: low-pass gain at the top")->default_str("0.03");
+    command
+        .add_option(timeStepOption, o.timeStep,
+                    "Pitch time step in seconds; 0 = 0.75 / pitch floor")
+        ->default_str("0");
+    command.add_option("--pitch-floor", o.pitchFloor,
+                       "Pitch floor in Hz (ac: 75, filtered-ac: 50)");
+    command.add_option("--pitch-ceiling", o.pitchCeiling,
+                       "Pitch ceiling (filtered-ac: top) in Hz (ac: 600, filtered-ac: 800)");
+    command
+        .add_option("--max-candidates", o.maxCandidates, "Maximum number of candidates per frame")
+        ->default_str("15");
+    command.add_flag("--very-accurate", o.veryAccurate,
+                     "Gaussian window of 6 periods instead of Hanning of 3");
+    command.add_option("--silence-threshold", o.silenceThreshold,
+                       "Silence threshold (ac: 0.03, filtered-ac: 0.09)");
+    command.add_option("--voicing-threshold", o.voicingThreshold,
+                       "Voicing threshold (ac: 0.45, filtered-ac: 0.50)");
+    command.add_option("--octave-cost", o.octaveCost,
+                       "Octave cost per octave (ac: 0.01, filtered-ac: 0.055)");
+    command.add_option("--octave-jump-cost", o.octaveJumpCost, "Octave-jump cost")
+        ->default_str("0.35");
+    command.add_option("--voiced-unvoiced-cost", o.voicedUnvoicedCost, "Voiced/unvoiced cost")
+        ->default_str("0.14");
+    command
+        .add_option("--attenuation-at-top", o.attenuationAtTop,
+                    "Filtered-ac only: low-pass gain at the top")
+        ->default_str("0.03");
 }
 
 dsp::IntensitySettings IntensityOptions::settings() const {
@@ -53,17 +75,26 @@ dsp::IntensitySettings IntensityOptions::settings() const {
 }
 
 void addIntensityOptions(CLI::App& command, IntensityOptions& o, const std::string& prefix) {
-    command.add_option("--" + prefix + "minimum-pitch", o.minimumPitch, "Intensity: minimum pitch in Hz (window 6.4 / it)")
+    command
+        .add_option("--" + prefix + "minimum-pitch", o.minimumPitch,
+                    "Intensity: minimum pitch in Hz (window 6.4 / it)")
         ->default_str("100");
-    command.add_option("--" + prefix + "time-step", o.timeStep, "Intensity: time step in seconds; 0 = 0.8 / minimum pitch")
+    command
+        .add_option("--" + prefix + "time-step", o.timeStep,
+                    "Intensity: time step in seconds; 0 = 0.8 / minimum pitch")
         ->default_str("0");
-    command.add_flag("--" + prefix + "keep-mean", o.keepMean, "Intensity: do not subtract each window's mean");
+    command.add_flag("--" + prefix + "keep-mean", o.keepMean,
+                     "Intensity: do not subtract each window's mean");
 }
 
 void addTrackFormatOption(CLI::App& command, TrackFormat& format) {
-    command.add_option_function<std::string>(
-               "--format", [&format](const std::string& name) { format = name == "json" ? TrackFormat::kJson : TrackFormat::kCsv; },
-               "Output format: csv or json")
+    command
+        .add_option_function<std::string>(
+            "--format",
+            [&format](const std::string& name) {
+                format = name == "json" ? TrackFormat::kJson : TrackFormat::kCsv;
+            },
+            "Output format: csv or json")
         ->check(CLI::IsMember({"csv", "json"}))
         ->default_str("csv");
 }

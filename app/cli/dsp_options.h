@@ -15,8 +15,8 @@ namespace prosodb::cli {
 // Options left unset take the chosen method's Praat defaults (raw ac and filtered ac differ).
 struct PitchOptions {
     std::string method = "ac";  // "ac" or "filtered-ac".
-    std::optional<double> timeStep, pitchFloor, pitchCeiling, silenceThreshold, voicingThreshold, octaveCost,
-        octaveJumpCost, voicedUnvoicedCost, attenuationAtTop;
+    std::optional<double> timeStep, pitchFloor, pitchCeiling, silenceThreshold, voicingThreshold,
+        octaveCost, octaveJumpCost, voicedUnvoicedCost, attenuationAtTop;
     std::optional<int> maxCandidates;
     bool veryAccurate = false;
 
@@ -27,7 +27,9 @@ struct PitchOptions {
 // --method (or `methodOption`, e.g. "--f0-method"), --time-step, --pitch-floor, --pitch-ceiling,
 // --max-candidates, --very-accurate, --silence-threshold, --voicing-threshold, --octave-cost,
 // --octave-jump-cost, --voiced-unvoiced-cost, --attenuation-at-top.
-void addPitchOptions(CLI::App& command, PitchOptions& options, const std::string& methodOption = "--method",
+void addPitchOptions(CLI::App& command,
+                     PitchOptions& options,
+                     const std::string& methodOption = "--method",
                      const std::string& timeStepOption = "--time-step");
 
 struct IntensityOptions {

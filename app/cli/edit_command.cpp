@@ -47,18 +47,24 @@ std::string defaultUser() {
 
 void addLevelOptions(CLI::App& command, EditOptions& o) {
     command.add_option("--bundle", o.bundle, "Bundle name")->required();
-    command.add_option("--session", o.session, "Session of the bundle, when its name is in several");
+    command.add_option("--session", o.session,
+                       "Session of the bundle, when its name is in several");
     command.add_option("--level", o.level, "Level of the item")->required();
 }
 
 void addItemOptions(CLI::App& command, EditOptions& o) {
     addLevelOptions(command, o);
-    command.add_option("--item", o.item, "Bundle-local item id (the item_id column of `prosodb query`)")->required();
+    command
+        .add_option("--item", o.item,
+                    "Bundle-local item id (the item_id column of `prosodb query`)")
+        ->required();
 }
 
 void addTargetOptions(CLI::App& command, EditOptions& o) {
-    auto* sample = command.add_option("--to-sample", o.toSample, "New position, in samples of the bundle's audio");
-    auto* seconds = command.add_option("--to", o.toSeconds, "New position, in seconds (rounded to the nearest sample)");
+    auto* sample = command.add_option("--to-sample", o.toSample,
+                                      "New position, in samples of the bundle's audio");
+    auto* seconds = command.add_option("--to", o.toSeconds,
+                                       "New position, in seconds (rounded to the nearest sample)");
     sample->excludes(seconds);
 }
 
@@ -66,37 +72,45 @@ void addTargetOptions(CLI::App& command, EditOptions& o) {
 // sample earlier in emuR's time convention.
 std::int64_t targetSample(const EditOptions& o, double rateHz, bool boundary) {
     if (o.toSample) return *o.toSample;
-    if (!o.toSeconds) throw Error(ErrorKind::kInvalidArgument, "edit", "say where to with --to SECONDS or --to-sample N");
+    if (!o.toSeconds)
+        throw Error(ErrorKind::kInvalidArgument, "edit",
+                    "say where to with --to SECONDS or --to-sample N");
     return schema::secondsToSample(*o.toSeconds + (boundary ? 0.5 / rateHz : 0.0), rateHz);
 }
 
 void printRecord(const schema::EditRecord& r, const char* verb) {
-    std::cerr << verb << " edit " << r.id << " (" << r.operation << " by " << r.user << " at " << r.time << ")\n";
+    std::cerr << verb << " edit " << r.id << " (" << r.operation << " by " << r.user << " at "
+              << r.time << ")\n";
 }
 
 void addEditCommand(CLI::App& app) {
     auto o = std::make_shared<EditOptions>();
-    CLI::App* edit = app.add_subcommand(
-        "edit", "Edit annotations with validation, each edit logged for undo and redo (which survive a restart)");
+    CLI::App* edit = app.add_subcommand("edit",
+                                        "Edit annotations with validation, each edit logged for "
+                                        "undo and redo (which survive a restart)");
     edit->add_option("CORPUS", o->corpus, "Corpus file")->required();
     edit->add_option("--user", o->user, "Who edits, for the log (default: $USER)");
     edit->require_subcommand(1);
 
-    auto open = [o] {
-        return db::Corpus::open(o->corpus);
+    auto open = [o] { return db::Corpus::open(o->corpus); };
+    auto editor = [o](db::Corpus& corpus) {
+        return db::AnnotationEditor(corpus, o->user.empty() ? defaultUser() : o->user);
     };
-    auto editor = [o](db::Corpus& corpus) { return db::AnnotationEditor(corpus, o->user.empty() ? defaultUser() : o->user); };
 
-    CLI::App* move = edit->add_subcommand("move-boundary", "Move a segment's start or end boundary (a contiguous neighbour follows)");
+    CLI::App* move = edit->add_subcommand(
+        "move-boundary", "Move a segment's start or end boundary (a contiguous neighbour follows)");
     addItemOptions(*move, *o);
-    move->add_option("--side", o->side, "Which boundary of the item: start or end")->check(CLI::IsMember({"start", "end"}));
+    move->add_option("--side", o->side, "Which boundary of the item: start or end")
+        ->check(CLI::IsMember({"start", "end"}));
     addTargetOptions(*move, *o);
     move->callback([o, open, editor] {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
         const auto side = o->side == "start" ? db::BoundarySide::kStart : db::BoundarySide::kEnd;
-        const auto id = editor(corpus).moveBoundary(b.id, o->level, o->item, side, targetSample(*o, b.sampleRate, true));
-        std::cerr << "edit " << id << ": moved the " << o->side << " of " << o->level << " item " << o->item << "\n";
+        const auto id = editor(corpus).moveBoundary(b.id, o->level, o->item, side,
+                                                    targetSample(*o, b.sampleRate, true));
+        std::cerr << "edit " << id << ": moved the " << o->side << " of " << o->level << " item "
+                  << o->item << "\n";
     });
 
     CLI::App* event = edit->add_subcommand("move-event", "Move an event");
@@ -105,11 +119,13 @@ void addEditCommand(CLI::App& app) {
     event->callback([o, open, editor] {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
-        const auto id = editor(corpus).moveEvent(b.id, o->level, o->item, targetSample(*o, b.sampleRate, false));
+        const auto id = editor(corpus).moveEvent(b.id, o->level, o->item,
+                                                 targetSample(*o, b.sampleRate, false));
         std::cerr << "edit " << id << ": moved " << o->level << " event " << o->item << "\n";
     });
 
-    CLI::App* label = edit->add_subcommand("set-label", "Set an item's label (legal labels are enforced)");
+    CLI::App* label =
+        edit->add_subcommand("set-label", "Set an item's label (legal labels are enforced)");
     addItemOptions(*label, *o);
     label->add_option("--attribute", o->attribute, "Attribute to set (default: the level's own)");
     label->add_option("LABEL", o->label, "The new label")->required();
@@ -117,38 +133,48 @@ void addEditCommand(CLI::App& app) {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
         const auto id = editor(corpus).setLabel(b.id, o->level, o->item, o->attribute, o->label);
-        std::cerr << "edit " << id << ": set the label of " << o->level << " item " << o->item << "\n";
+        std::cerr << "edit " << id << ": set the label of " << o->level << " item " << o->item
+                  << "\n";
     });
 
-    CLI::App* split = edit->add_subcommand("split", "Split a segment in two at a new boundary (the new item follows it)");
+    CLI::App* split = edit->add_subcommand(
+        "split", "Split a segment in two at a new boundary (the new item follows it)");
     addItemOptions(*split, *o);
     addTargetOptions(*split, *o);
-    split->add_option("LABEL", o->label, "The new item's label (legal labels are enforced)")->required();
+    split->add_option("LABEL", o->label, "The new item's label (legal labels are enforced)")
+        ->required();
     split->callback([o, open, editor] {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
-        const auto r = editor(corpus).splitSegment(b.id, o->level, o->item, targetSample(*o, b.sampleRate, true), o->label);
-        std::cerr << "edit " << r.edit << ": split " << o->level << " item " << o->item << ", new item " << r.localId << "\n";
+        const auto r = editor(corpus).splitSegment(b.id, o->level, o->item,
+                                                   targetSample(*o, b.sampleRate, true), o->label);
+        std::cerr << "edit " << r.edit << ": split " << o->level << " item " << o->item
+                  << ", new item " << r.localId << "\n";
     });
 
-    CLI::App* merge = edit->add_subcommand("merge", "Delete the boundary after a segment, merging it with the next one");
+    CLI::App* merge = edit->add_subcommand(
+        "merge", "Delete the boundary after a segment, merging it with the next one");
     addItemOptions(*merge, *o);
-    merge->add_option("--label", o->mergedLabel, "The merged item's label (default: the two labels joined)");
+    merge->add_option("--label", o->mergedLabel,
+                      "The merged item's label (default: the two labels joined)");
     merge->callback([o, open, editor] {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
         const auto id = editor(corpus).mergeSegments(b.id, o->level, o->item, o->mergedLabel);
-        std::cerr << "edit " << id << ": merged " << o->level << " item " << o->item << " with the next one\n";
+        std::cerr << "edit " << id << ": merged " << o->level << " item " << o->item
+                  << " with the next one\n";
     });
 
-    CLI::App* add = edit->add_subcommand("add-event", "Add an event (linked to the item above that holds its time)");
+    CLI::App* add = edit->add_subcommand(
+        "add-event", "Add an event (linked to the item above that holds its time)");
     addLevelOptions(*add, *o);
     addTargetOptions(*add, *o);
     add->add_option("LABEL", o->label, "The event's label (legal labels are enforced)")->required();
     add->callback([o, open, editor] {
         db::Corpus corpus = open();
         const schema::Bundle b = pipeline::findBundle(corpus, o->session, o->bundle);
-        const auto r = editor(corpus).addEvent(b.id, o->level, targetSample(*o, b.sampleRate, false), o->label);
+        const auto r = editor(corpus).addEvent(b.id, o->level,
+                                               targetSample(*o, b.sampleRate, false), o->label);
         std::cerr << "edit " << r.edit << ": added " << o->level << " event " << r.localId << "\n";
     });
 
@@ -177,14 +203,16 @@ void addEditCommand(CLI::App& app) {
     CLI::App* log = edit->add_subcommand("log", "The edit history: who changed what, when");
     log->add_option("--bundle", o->bundle, "Only this bundle's edits");
     log->add_option("--session", o->session, "Session of the bundle");
-    log->add_option("--limit", o->limit, "At most this many of the newest edits")->capture_default_str();
+    log->add_option("--limit", o->limit, "At most this many of the newest edits")
+        ->capture_default_str();
     addFormatOption(*log, o->format);
     log->callback([o] {
         db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
         std::optional<schema::RowId> bundleId;
         if (!o->bundle.empty()) bundleId = pipeline::findBundle(corpus, o->session, o->bundle).id;
         json rows = json::array();
-        Table table({"id", "time", "user", "bundle", "operation", "state", "change", "before", "after"});
+        Table table(
+            {"id", "time", "user", "bundle", "operation", "state", "change", "before", "after"});
         for (const auto& r : corpus.editLog().entries(bundleId, o->limit)) {
             std::string bundle;
             if (r.bundleId) {
@@ -192,10 +220,17 @@ void addEditCommand(CLI::App& app) {
                 bundle = b.sessionName + "/" + b.name;
             }
             const char* state = r.undone ? "undone" : "done";
-            rows.push_back({{"id", r.id}, {"time", r.time}, {"user", r.user}, {"bundle", bundle},
-                            {"operation", r.operation}, {"state", state}, {"change", db::describeEdit(r)},
-                            {"before", json::parse(r.before)}, {"after", json::parse(r.after)}});
-            table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state, db::describeEdit(r), r.before, r.after});
+            rows.push_back({{"id", r.id},
+                            {"time", r.time},
+                            {"user", r.user},
+                            {"bundle", bundle},
+                            {"operation", r.operation},
+                            {"state", state},
+                            {"change", db::describeEdit(r)},
+                            {"before", json::parse(r.before)},
+                            {"after", json::parse(r.after)}});
+            table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state,
+                       db::describeEdit(r), r.before, r.after});
         }
         if (o->format == Format::kJson) {
             printJson(std::cout, rows);

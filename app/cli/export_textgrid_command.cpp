@@ -17,8 +17,9 @@ void addExportTextGrid(CLI::App& parent) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = parent.add_subcommand(
-        "textgrid", "Write each bundle as DIR/<bundle>.TextGrid (long text form): SEGMENT and ITEM levels as "
-                    "interval tiers, EVENT levels as point tiers, further attributes as tiers of their own");
+        "textgrid",
+        "Write each bundle as DIR/<bundle>.TextGrid (long text form): SEGMENT and ITEM levels as "
+        "interval tiers, EVENT levels as point tiers, further attributes as tiers of their own");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("DIR", options->dir, "Folder to write (created when new)")->required();
     command->callback([options] {

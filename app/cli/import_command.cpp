@@ -20,11 +20,14 @@ void addAudio(CLI::App& import) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = import.add_subcommand(
-        "audio", "Import audio files (WAV, FLAC, AIFF; any rate; mono or multichannel) as bundles "
-                 "named after each file, all in one transaction");
+        "audio",
+        "Import audio files (WAV, FLAC, AIFF; any rate; mono or multichannel) as bundles "
+        "named after each file, all in one transaction");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("FILE", options->files, "Audio files")->required();
-    command->add_option("--session", options->import.session, "Session to add the bundles to (created when new)")
+    command
+        ->add_option("--session", options->import.session,
+                     "Session to add the bundles to (created when new)")
         ->default_str("0000");
     command->add_option("--speaker", options->import.speaker, "Speaker of a new session");
     command->add_option("--condition", options->import.condition,
@@ -38,7 +41,9 @@ void addAudio(CLI::App& import) {
         const auto bundles = pipeline::importAudio(
             corpus, files, options->import,
             [progress](std::size_t done, std::size_t all, const std::filesystem::path& file) {
-                if (progress) std::cerr << "\rimporting " << done << "/" << all << ": " << file.filename().string() << "\x1b[K";
+                if (progress)
+                    std::cerr << "\rimporting " << done << "/" << all << ": "
+                              << file.filename().string() << "\x1b[K";
             });
         if (progress) std::cerr << '\n';
         std::cerr << "imported " << bundles.size() << (bundles.size() == 1 ? " bundle" : " bundles")

@@ -20,11 +20,14 @@ void addImportEmuDb(CLI::App& import) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = import.add_subcommand(
-        "emudb", "Import an emuDB folder (<name>_emuDB: _DBconfig.json, sessions, bundles, _annot.json, media, "
-                 "SSFF tracks) in one transaction; an empty corpus takes the emuDB's hierarchy");
+        "emudb",
+        "Import an emuDB folder (<name>_emuDB: _DBconfig.json, sessions, bundles, _annot.json, "
+        "media, "
+        "SSFF tracks) in one transaction; an empty corpus takes the emuDB's hierarchy");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("DIR", options->folder, "The emuDB folder")->required();
-    command->add_flag("--embed", options->embed, "Store the audio inside the corpus instead of referring to the files");
+    command->add_flag("--embed", options->embed,
+                      "Store the audio inside the corpus instead of referring to the files");
     command->add_flag("--no-tracks", options->noTracks, "Skip the SSFF track files");
     command->callback([options] {
         db::Corpus corpus = db::Corpus::open(options->corpus);
@@ -33,13 +36,17 @@ void addImportEmuDb(CLI::App& import) {
         settings.embed = options->embed;
         settings.tracks = !options->noTracks;
         const auto summary = pipeline::importEmuDb(
-            corpus, options->folder, settings, [progress](std::size_t done, std::size_t all, const std::string& name) {
-                if (progress) std::cerr << "\rimporting " << done << "/" << all << ": " << name << "\x1b[K";
+            corpus, options->folder, settings,
+            [progress](std::size_t done, std::size_t all, const std::string& name) {
+                if (progress)
+                    std::cerr << "\rimporting " << done << "/" << all << ": " << name << "\x1b[K";
             });
         if (progress) std::cerr << '\n';
-        std::cerr << "imported " << summary.bundles << " bundles in " << summary.sessions << " sessions: "
-                  << summary.items << " items, " << summary.links << " links, " << summary.tracks << " tracks"
-                  << (summary.hierarchyReplaced ? "; the corpus now has the emuDB's hierarchy" : "") << '\n';
+        std::cerr << "imported " << summary.bundles << " bundles in " << summary.sessions
+                  << " sessions: " << summary.items << " items, " << summary.links << " links, "
+                  << summary.tracks << " tracks"
+                  << (summary.hierarchyReplaced ? "; the corpus now has the emuDB's hierarchy" : "")
+                  << '\n';
     });
 }
 

@@ -21,26 +21,36 @@ void addImportTextGrid(CLI::App& import) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = import.add_subcommand(
-        "textgrid", "Import Praat TextGrids as the annotation of bundles named after each file (created from "
-                    "audio when new), linking levels by time; all in one transaction");
+        "textgrid",
+        "Import Praat TextGrids as the annotation of bundles named after each file (created from "
+        "audio when new), linking levels by time; all in one transaction");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("FILE", options->files, "TextGrid files")->required();
-    command->add_option("--session", options->import.session, "Session of the bundles (created when new)")->default_str("0000");
-    command->add_option("--tier", options->import.tierMap,
-                        "TIER=LEVEL or TIER=LEVEL:ATTRIBUTE (repeatable); by default a tier goes to the level, "
-                        "else the attribute, of its own name");
-    command->add_option("--audio", options->audio, "Audio files for new bundles, matched by file stem "
-                                                   "(default: <stem>.wav beside each TextGrid)");
+    command
+        ->add_option("--session", options->import.session,
+                     "Session of the bundles (created when new)")
+        ->default_str("0000");
+    command->add_option(
+        "--tier", options->import.tierMap,
+        "TIER=LEVEL or TIER=LEVEL:ATTRIBUTE (repeatable); by default a tier goes to the level, "
+        "else the attribute, of its own name");
+    command->add_option("--audio", options->audio,
+                        "Audio files for new bundles, matched by file stem "
+                        "(default: <stem>.wav beside each TextGrid)");
     command->callback([options] {
         db::Corpus corpus = db::Corpus::open(options->corpus);
         pipeline::TextGridImportOptions settings = options->import;
         settings.audio.assign(options->audio.begin(), options->audio.end());
         std::vector<std::filesystem::path> files(options->files.begin(), options->files.end());
         const auto summary = pipeline::importTextGrids(corpus, files, settings);
-        const std::set<std::string> skipped(summary.skippedTiers.begin(), summary.skippedTiers.end());
-        for (const std::string& tier : skipped) warn("tier \"" + tier + "\" matches no level or attribute; skipped (map it with --tier)");
-        std::cerr << "imported " << summary.bundles << " TextGrids (" << summary.newBundles << " new bundles): " << summary.items
-                  << " items, " << summary.links << " links\n";
+        const std::set<std::string> skipped(summary.skippedTiers.begin(),
+                                            summary.skippedTiers.end());
+        for (const std::string& tier : skipped)
+            warn("tier \"" + tier +
+                 "\" matches no level or attribute; skipped (map it with --tier)");
+        std::cerr << "imported " << summary.bundles << " TextGrids (" << summary.newBundles
+                  << " new bundles): " << summary.items << " items, " << summary.links
+                  << " links\n";
     });
 }
 

@@ -56,15 +56,17 @@ json summarize(db::Corpus& corpus) {
     }
     out["sessions"] = json::array();
     for (const schema::Session& s : corpus.sessions().sessions()) {
-        out["sessions"].push_back({{"name", s.name},
-                                   {"speaker", s.speakerName.empty() ? json(nullptr) : json(s.speakerName)},
-                                   {"condition", s.condition},
-                                   {"repetition", s.repetition},
-                                   {"bundles", bundlesPerSession[s.id]}});
+        out["sessions"].push_back(
+            {{"name", s.name},
+             {"speaker", s.speakerName.empty() ? json(nullptr) : json(s.speakerName)},
+             {"condition", s.condition},
+             {"repetition", s.repetition},
+             {"bundles", bundlesPerSession[s.id]}});
     }
     out["levels"] = json::array();
     for (const db::LevelCount& l : corpus.hierarchy().itemCounts()) {
-        out["levels"].push_back({{"name", l.level}, {"type", schema::levelTypeName(l.type)}, {"items", l.items}});
+        out["levels"].push_back(
+            {{"name", l.level}, {"type", schema::levelTypeName(l.type)}, {"items", l.items}});
     }
     out["tracks"] = json::array();
     for (const db::TrackSummary& t : corpus.tracks().list()) {
@@ -110,7 +112,9 @@ std::string cell(const json& value) {
 }
 
 // One table per non-empty section, with the given columns (dotted names reach into objects).
-void printSection(std::ostream& out, const std::string& title, const json& rows,
+void printSection(std::ostream& out,
+                  const std::string& title,
+                  const json& rows,
                   const std::vector<std::string>& columns) {
     out << '\n' << title << " (" << rows.size() << ")\n";
     if (rows.empty()) return;
@@ -138,7 +142,9 @@ struct Lists {
 
 // Rows grouped by one column's value, in first-seen order: that value, how many rows, and the
 // sum of an integer column (none when `sumColumn` is empty).
-json groupRows(const json& rows, const std::string& keyColumn, const std::string& sumColumn,
+json groupRows(const json& rows,
+               const std::string& keyColumn,
+               const std::string& sumColumn,
                const std::vector<std::string>& sameColumns) {
     json groups = json::array();
     std::map<std::string, std::size_t> index;
@@ -153,7 +159,8 @@ json groupRows(const json& rows, const std::string& keyColumn, const std::string
         }
         json& g = groups[it->second];
         g["count"] = g["count"].get<std::int64_t>() + 1;
-        if (!sumColumn.empty()) g[sumColumn] = g[sumColumn].get<std::int64_t>() + row[sumColumn].get<std::int64_t>();
+        if (!sumColumn.empty())
+            g[sumColumn] = g[sumColumn].get<std::int64_t>() + row[sumColumn].get<std::int64_t>();
         // A column whose value differs within the group shows "mixed" rather than the first value.
         for (const std::string& c : sameColumns)
             if (g[c] != row[c]) g[c] = "mixed";
@@ -171,7 +178,8 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     std::map<std::string, std::string> sessionOfBundle;
     std::map<std::string, double> secondsPerSession;
     for (const json& b : summary["bundles"]) {
-        const std::string name = b["session"].get<std::string>() + "/" + b["name"].get<std::string>();
+        const std::string name =
+            b["session"].get<std::string>() + "/" + b["name"].get<std::string>();
         sessionOfBundle[name] = b["session"];
         secondsPerSession[b["session"]] += b["duration"].get<double>();
     }
@@ -183,7 +191,8 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
         sessionOfTake[t["id"].get<std::int64_t>()] = session;
     }
     std::map<std::string, int> fitsPerSession;
-    for (const json& f : summary["fits"]) ++fitsPerSession[sessionOfTake[f["take"].get<std::int64_t>()]];
+    for (const json& f : summary["fits"])
+        ++fitsPerSession[sessionOfTake[f["take"].get<std::int64_t>()]];
     json sessions = json::array();
     for (json s : summary["sessions"]) {
         const std::string name = s["name"];
@@ -192,15 +201,19 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
         s["fits"] = fitsPerSession[name];
         sessions.push_back(s);
     }
-    printSection(out, "sessions", sessions,
-                 {"name", "speaker", "condition", "repetition", "bundles", "duration", "takes", "fits"});
+    printSection(
+        out, "sessions", sessions,
+        {"name", "speaker", "condition", "repetition", "bundles", "duration", "takes", "fits"});
     printSection(out, "levels", summary["levels"], {"name", "type", "items"});
     if (!lists.tracks) {
-        printSection(out, "tracks by name", groupRows(summary["tracks"], "name", "", {"frame_rate", "columns", "unit", "algorithm"}),
+        printSection(out, "tracks by name",
+                     groupRows(summary["tracks"], "name", "",
+                               {"frame_rate", "columns", "unit", "algorithm"}),
                      {"name", "count", "frame_rate", "columns", "unit", "algorithm"});
     }
     if (!lists.takes) {
-        printSection(out, "takes by derivation", groupRows(summary["takes"], "derivation", "frames", {"frame_rate", "markers"}),
+        printSection(out, "takes by derivation",
+                     groupRows(summary["takes"], "derivation", "frames", {"frame_rate", "markers"}),
                      {"derivation", "count", "frames", "frame_rate", "markers"});
     }
     if (!lists.fits) {
@@ -210,11 +223,13 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     if (lists.bundles) {
         json bundles = json::array();
         for (json b : summary["bundles"]) {
-            b["media"] = b["media"]["embedded"].get<bool>() ? json("(embedded)") : b["media"]["path"];
+            b["media"] =
+                b["media"]["embedded"].get<bool>() ? json("(embedded)") : b["media"]["path"];
             bundles.push_back(b);
         }
-        printSection(out, "bundles", bundles,
-                     {"session", "name", "sample_rate", "channels", "samples", "duration", "media"});
+        printSection(
+            out, "bundles", bundles,
+            {"session", "name", "sample_rate", "channels", "samples", "duration", "media"});
     }
     if (lists.tracks) {
         printSection(out, "tracks", summary["tracks"],
@@ -225,7 +240,8 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
                      {"id", "bundle", "name", "derivation", "frame_rate", "frames", "markers"});
     }
     if (lists.fits) {
-        printSection(out, "fits", summary["fits"], {"id", "take", "rig", "method", "frames", "noise_floor"});
+        printSection(out, "fits", summary["fits"],
+                     {"id", "take", "rig", "method", "frames", "noise_floor"});
     }
     std::vector<std::string> unlisted;
     if (!lists.bundles) unlisted.push_back("--bundles");
@@ -233,7 +249,8 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     if (!lists.takes) unlisted.push_back("--takes");
     if (!lists.fits) unlisted.push_back("--fits");
     if (!unlisted.empty()) {
-        out << "\n(" << fmt::format("{}", fmt::join(unlisted, ", ")) << " or --all list them one by one)\n";
+        out << "\n(" << fmt::format("{}", fmt::join(unlisted, ", "))
+            << " or --all list them one by one)\n";
     }
 }
 
@@ -246,15 +263,18 @@ void addInfoCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "info", "Summarise a corpus: sessions (bundles, duration, takes, fits), levels with item counts, "
-                "tracks, takes and fits by kind; --bundles, --tracks, --takes, --fits or --all list them");
+        "info",
+        "Summarise a corpus: sessions (bundles, duration, takes, fits), levels with item counts, "
+        "tracks, takes and fits by kind; --bundles, --tracks, --takes, --fits or --all list them");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     addFormatOption(*command, options->format);
-    command->add_flag("--bundles", options->lists.bundles, "List every bundle (session, rate, channels, duration, media)");
+    command->add_flag("--bundles", options->lists.bundles,
+                      "List every bundle (session, rate, channels, duration, media)");
     command->add_flag("--tracks", options->lists.tracks, "List every track of every bundle");
     command->add_flag("--takes", options->lists.takes, "List every motion-capture take");
     command->add_flag("--fits", options->lists.fits, "List every fit");
-    command->add_flag("--all", options->all, "List bundles, tracks, takes and fits (the JSON form always does)");
+    command->add_flag("--all", options->all,
+                      "List bundles, tracks, takes and fits (the JSON form always does)");
     command->callback([options] {
         if (options->all) options->lists = {true, true, true, true};
         db::Corpus corpus = db::Corpus::open(options->corpus, db::OpenMode::kReadOnly);

@@ -16,17 +16,19 @@ void addInitCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "init", "Create an empty corpus with the default hierarchy (Utterance > Phrase > Word > "
-                "Syllable > Phoneme > Phonetic)");
-    command->add_option("CORPUS", options->corpus, "Corpus file to create (e.g. study.prosodb)")->required();
+        "init",
+        "Create an empty corpus with the default hierarchy (Utterance > Phrase > Word > "
+        "Syllable > Phoneme > Phonetic)");
+    command->add_option("CORPUS", options->corpus, "Corpus file to create (e.g. study.prosodb)")
+        ->required();
     command->add_option("--name", options->name, "Corpus name (default: the file's stem)");
     command->callback([options] {
         db::CreateOptions create;
         create.name = options->name;
         db::Corpus corpus = db::Corpus::create(options->corpus, create);
         const db::CorpusMeta meta = corpus.meta();
-        std::cerr << "created corpus " << meta.name << " (" << options->corpus << ", schema version "
-                  << meta.schemaVersion << ")\n";
+        std::cerr << "created corpus " << meta.name << " (" << options->corpus
+                  << ", schema version " << meta.schemaVersion << ")\n";
     });
 }
 

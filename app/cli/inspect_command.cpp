@@ -62,7 +62,8 @@ std::string cellText(const json& value) {
     if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
     if (value.is_number()) return formatNumber(value.get<double>());
     if (value.is_null()) return "-";
-    if (value.is_array() && std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_primitive(); })) {
+    if (value.is_array() &&
+        std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_primitive(); })) {
         std::string text;
         for (const json& v : value) text += (text.empty() ? "" : " ") + cellText(v);
         return text;
@@ -95,7 +96,10 @@ const CommandRegistration kInspect{"", 40, addInspectCommand};
 
 }  // namespace
 
-InspectorRegistration::InspectorRegistration(std::string kind, int order, Accepts accepts, Inspect inspect) {
+InspectorRegistration::InspectorRegistration(std::string kind,
+                                             int order,
+                                             Accepts accepts,
+                                             Inspect inspect) {
     inspectors().push_back({std::move(kind), order, std::move(accepts), std::move(inspect)});
 }
 
@@ -104,7 +108,8 @@ json inspectFile(const std::filesystem::path& path) {
     std::stable_sort(ordered.begin(), ordered.end(),
                      [](const Inspector& a, const Inspector& b) { return a.order < b.order; });
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw schema::Error(schema::ErrorKind::kIo, path.string(), "no such file");
+    if (!std::filesystem::exists(path, ec))
+        throw schema::Error(schema::ErrorKind::kIo, path.string(), "no such file");
     for (const Inspector& inspector : ordered) {
         if (inspector.accepts(path)) return inspector.inspect(path);
     }

@@ -1,4 +1,5 @@
-// app/cli/inspect_lexicon.cpp: `prosodb inspect` for CMU dictionary files (Festival's cmudict-0.4.out, plain cmudict).
+// app/cli/inspect_lexicon.cpp: `prosodb inspect` for CMU dictionary files (Festival's
+// cmudict-0.4.out, plain cmudict).
 #include <fstream>
 
 #include "app/cli/inspectors.h"
@@ -44,7 +45,8 @@ json inspectCmuDictionary(const fs::path& file) {
     return out;
 }
 
-const InspectorRegistration kCmuDictionary{"cmu-dictionary", 40, looksLikeCmuDictionary, inspectCmuDictionary};
+const InspectorRegistration kCmuDictionary{"cmu-dictionary", 40, looksLikeCmuDictionary,
+                                           inspectCmuDictionary};
 
 }  // namespace
 

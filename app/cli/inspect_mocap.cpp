@@ -14,12 +14,15 @@ namespace {
 using nlohmann::json;
 
 // Missing samples of each marker that has any, by name.
-json missingPerMarker(const std::vector<std::string>& names, const std::vector<std::uint8_t>& valid, std::int64_t frames) {
+json missingPerMarker(const std::vector<std::string>& names,
+                      const std::vector<std::uint8_t>& valid,
+                      std::int64_t frames) {
     json missing = json::object();
     const std::size_t m = names.size();
     for (std::size_t p = 0; p < m; ++p) {
         std::int64_t n = 0;
-        for (std::int64_t f = 0; f < frames; ++f) n += valid[static_cast<std::size_t>(f) * m + p] == 0;
+        for (std::int64_t f = 0; f < frames; ++f)
+            n += valid[static_cast<std::size_t>(f) * m + p] == 0;
         if (n > 0) missing[names[p]] = n;
     }
     return missing;

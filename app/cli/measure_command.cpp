@@ -22,18 +22,24 @@ void addMeasureCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "measure", "Store distances between markers of a take (lip aperture, mouth width, jaw opening, lip "
-                   "protrusion) as tracks of its bundle named <take>.<measure>");
+        "measure",
+        "Store distances between markers of a take (lip aperture, mouth width, jaw opening, lip "
+        "protrusion) as tracks of its bundle named <take>.<measure>");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_option("--take", options->take, "Id of the take, usually a head-aligned one")->required();
-    command->add_option("--measure", options->measures,
-                        "NAME=A,B: the distance from marker A to marker B in mm (A1+A2 for a midpoint); "
-                        "lip_protrusion is given relative to its median, e.g. "
-                        "--measure lip_aperture=sk:ULIP,sk:LLIP --measure lip_protrusion=jig1:LOWV,sk:ULIP+sk:LLIP")
+    command->add_option("--take", options->take, "Id of the take, usually a head-aligned one")
+        ->required();
+    command
+        ->add_option(
+            "--measure", options->measures,
+            "NAME=A,B: the distance from marker A to marker B in mm (A1+A2 for a midpoint); "
+            "lip_protrusion is given relative to its median, e.g. "
+            "--measure lip_aperture=sk:ULIP,sk:LLIP --measure "
+            "lip_protrusion=jig1:LOWV,sk:ULIP+sk:LLIP")
         ->required();
     command->callback([options] {
         std::vector<fitting::MarkerMeasure> measures;
-        for (const std::string& text : options->measures) measures.push_back(fitting::parseMarkerMeasure(text));
+        for (const std::string& text : options->measures)
+            measures.push_back(fitting::parseMarkerMeasure(text));
         db::Corpus corpus = db::Corpus::open(options->corpus);
         const auto tracks = pipeline::storeTakeMeasures(corpus, options->take, measures);
         Table table({"track", "frames", "missing", "mean_mm"}, {false, true, true, true});

@@ -1,12 +1,11 @@
 // app/cli/output.cpp: tables, JSON and messages.
 #include "app/cli/output.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 namespace prosodb::cli {
 
@@ -46,11 +45,17 @@ void Table::print(std::ostream& out) const {
     for (const auto& row : m_rows) line(row);
 }
 
-void printJson(std::ostream& out, const nlohmann::json& value) { out << value.dump(2) << '\n'; }
+void printJson(std::ostream& out, const nlohmann::json& value) {
+    out << value.dump(2) << '\n';
+}
 
-void warn(const std::string& message) { std::cerr << "prosodb: warning: " << message << '\n'; }
+void warn(const std::string& message) {
+    std::cerr << "prosodb: warning: " << message << '\n';
+}
 
-bool showProgress() { return isatty(STDERR_FILENO) != 0; }
+bool showProgress() {
+    return isatty(STDERR_FILENO) != 0;
+}
 
 std::string formatNumber(double value, int digits) {
     std::string s = fmt::format("{:.{}f}", value, digits);

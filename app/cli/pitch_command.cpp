@@ -15,7 +15,10 @@ namespace prosodb::cli {
 namespace {
 
 // Times to the microsecond would round Praat's 16 kHz half-sample times; nine decimals keep them.
-void printTrack(const std::string& file, const schema::Track& track, const std::string& column, TrackFormat format) {
+void printTrack(const std::string& file,
+                const schema::Track& track,
+                const std::string& column,
+                TrackFormat format) {
     const auto frames = static_cast<std::size_t>(track.frames());
     const double step = 1.0 / track.frameRate;
     if (format == TrackFormat::kJson) {
@@ -36,7 +39,8 @@ void printTrack(const std::string& file, const schema::Track& track, const std::
     }
     std::string out = "time," + column + "\n";
     for (std::size_t i = 0; i < frames; ++i)
-        out += fmt::format("{:.9f},{:.6f}\n", track.startTime + static_cast<double>(i) * step, track.values[i]);
+        out += fmt::format("{:.9f},{:.6f}\n", track.startTime + static_cast<double>(i) * step,
+                           track.values[i]);
     std::cout << out;
 }
 
@@ -49,15 +53,20 @@ void addPitchCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "pitch", "Print F0 of an audio file as Praat's To Pitch computes it: time,f0 (0 = unvoiced)");
+        "pitch",
+        "Print F0 of an audio file as Praat's To Pitch computes it: time,f0 (0 = unvoiced)");
     command->add_option("FILE", o->file, "Audio file")->required();
     addPitchOptions(*command, o->pitch);
-    command->add_option("--jobs", o->jobs, "Threads, each taking a stretch of the file")->default_str("1")->check(CLI::PositiveNumber);
+    command->add_option("--jobs", o->jobs, "Threads, each taking a stretch of the file")
+        ->default_str("1")
+        ->check(CLI::PositiveNumber);
     addTrackFormatOption(*command, o->format);
     command->callback([o] {
         const dsp::PitchSettings settings = o->pitch.settings();
         const dsp::Sound sound = pipeline::loadSound(o->file);
-        printTrack(o->file, pipeline::f0Track(dsp::analysePitch(sound, settings, o->jobs), settings), "f0", o->format);
+        printTrack(o->file,
+                   pipeline::f0Track(dsp::analysePitch(sound, settings, o->jobs), settings), "f0",
+                   o->format);
     });
 }
 
@@ -68,15 +77,18 @@ void addIntensityCommand(CLI::App& app) {
         TrackFormat format = TrackFormat::kCsv;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* command = app.add_subcommand(
-        "intensity", "Print the intensity of an audio file (dB) as Praat's To Intensity computes it: time,intensity");
+    CLI::App* command = app.add_subcommand("intensity",
+                                           "Print the intensity of an audio file (dB) as Praat's "
+                                           "To Intensity computes it: time,intensity");
     command->add_option("FILE", o->file, "Audio file")->required();
     addIntensityOptions(*command, o->intensity, "");
     addTrackFormatOption(*command, o->format);
     command->callback([o] {
         const dsp::IntensitySettings settings = o->intensity.settings();
         const dsp::Sound sound = pipeline::loadSound(o->file);
-        printTrack(o->file, pipeline::intensityTrack(dsp::analyseIntensity(sound, settings), settings), "intensity", o->format);
+        printTrack(o->file,
+                   pipeline::intensityTrack(dsp::analyseIntensity(sound, settings), settings),
+                   "intensity", o->format);
     });
 }
 

@@ -23,21 +23,27 @@ void addQueryCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "query", "Run an EQL2 query (EMU's query language, with emuR's semantics) and print the hits in "
-                 "emuR's columns and order: labels, start, end (ms), session, bundle, item ids, level, "
-                 "attribute, seq_idx, type, sample_start, sample_end, sample_rate");
+        "query",
+        "Run an EQL2 query (EMU's query language, with emuR's semantics) and print the hits in "
+        "emuR's columns and order: labels, start, end (ms), session, bundle, item ids, level, "
+        "attribute, seq_idx, type, sample_start, sample_end, sample_rate");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_option("EQL", options->eql,
-                        "The query, e.g. 'Phonetic == n', '[Syllable == S ^ #Phonetic == s]', "
-                        "'Num(Word, Syllable) >= 2'")
+    command
+        ->add_option("EQL", options->eql,
+                     "The query, e.g. 'Phonetic == n', '[Syllable == S ^ #Phonetic == s]', "
+                     "'Num(Word, Syllable) >= 2'")
         ->required();
     addResultFormatOption(*command, options->format);
-    command->add_option("--session", options->session, "Only sessions whose name matches this regular expression");
-    command->add_option("--bundle", options->bundle, "Only bundles whose name matches this regular expression");
-    command->add_option("--time-ref", options->timeRef,
-                        "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several "
-                        "(emuR's timeRefSegmentLevel)");
-    command->add_flag("--no-times", options->noTimes, "Leave ITEM-level rows without times (faster)");
+    command->add_option("--session", options->session,
+                        "Only sessions whose name matches this regular expression");
+    command->add_option("--bundle", options->bundle,
+                        "Only bundles whose name matches this regular expression");
+    command->add_option(
+        "--time-ref", options->timeRef,
+        "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several "
+        "(emuR's timeRefSegmentLevel)");
+    command->add_flag("--no-times", options->noTimes,
+                      "Leave ITEM-level rows without times (faster)");
     command->add_flag("--explain", options->explain, "Print the generated SQL on stderr");
     command->callback([options] {
         db::eql::QueryEngine engine(options->corpus);

@@ -29,8 +29,9 @@ std::pair<std::int64_t, std::int64_t> parseSeq(const std::string& text) {
         }
         return {offset, length};
     } catch (const std::logic_error&) {
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "--seq",
-                            "'" + text + "' is not OFFSET or OFFSET,LENGTH (whole numbers, e.g. -1 or -2,5)");
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "--seq",
+            "'" + text + "' is not OFFSET or OFFSET,LENGTH (whole numbers, e.g. -1 or -2,5)");
     }
 }
 
@@ -50,29 +51,37 @@ void addRequeryCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand(
-        "requery", "Run an EQL2 query, then move each hit along its level (--seq, emuR's requery_seq) or to "
-                   "another level of the hierarchy (--hier, requery_hier): one output row per hit");
+        "requery",
+        "Run an EQL2 query, then move each hit along its level (--seq, emuR's requery_seq) or to "
+        "another level of the hierarchy (--hier, requery_hier): one output row per hit");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("EQL", options->eql, "The query whose hits are requeried")->required();
-    auto* seq = command->add_option("--seq", options->seq,
-                                    "OFFSET[,LENGTH]: LENGTH (default 1) items starting OFFSET items from the "
-                                    "hit's first (or, with --from end, last) item");
+    auto* seq = command->add_option(
+        "--seq", options->seq,
+        "OFFSET[,LENGTH]: LENGTH (default 1) items starting OFFSET items from the "
+        "hit's first (or, with --from end, last) item");
     command->add_option("--from", options->from, "Where --seq counts from: start or end")
         ->check(CLI::IsMember({"start", "end"}))
         ->needs(seq);
-    command->add_flag("--ignore-out-of-bounds", options->ignoreOutOfBounds,
-                      "Give NA rows instead of failing where --seq leaves the bundle's level")
+    command
+        ->add_flag("--ignore-out-of-bounds", options->ignoreOutOfBounds,
+                   "Give NA rows instead of failing where --seq leaves the bundle's level")
         ->needs(seq);
-    auto* hier = command->add_option("--hier", options->hier, "The level (or attribute) to move each hit to");
-    command->add_flag("--no-collapse", options->noCollapse,
-                      "With --hier, one row per linked item instead of one a->b->c row per hit")
+    auto* hier = command->add_option("--hier", options->hier,
+                                     "The level (or attribute) to move each hit to");
+    command
+        ->add_flag("--no-collapse", options->noCollapse,
+                   "With --hier, one row per linked item instead of one a->b->c row per hit")
         ->needs(hier);
     seq->excludes(hier);
     hier->excludes(seq);
     addResultFormatOption(*command, options->format);
-    command->add_option("--session", options->session, "Only sessions whose name matches this regular expression");
-    command->add_option("--bundle", options->bundle, "Only bundles whose name matches this regular expression");
-    command->add_option("--time-ref", options->timeRef, "The SEGMENT level ITEM-level times come from");
+    command->add_option("--session", options->session,
+                        "Only sessions whose name matches this regular expression");
+    command->add_option("--bundle", options->bundle,
+                        "Only bundles whose name matches this regular expression");
+    command->add_option("--time-ref", options->timeRef,
+                        "The SEGMENT level ITEM-level times come from");
     command->callback([options] {
         if (options->seq.empty() && options->hier.empty()) {
             throw CLI::RequiredError("--seq or --hier");

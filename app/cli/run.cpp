@@ -30,10 +30,11 @@ CommandRegistration::CommandRegistration(std::string parent, int order, AddComma
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{"prosodb: an audio-visual speech prosody corpus database.\n"
-                 "Audio, EMU-style annotation hierarchies, F0 and intensity, facial motion capture and\n"
-                 "fitted lip-model parameters in one corpus file, with a query language over them.",
-                 "prosodb"};
+    CLI::App app{
+        "prosodb: an audio-visual speech prosody corpus database.\n"
+        "Audio, EMU-style annotation hierarchies, F0 and intensity, facial motion capture and\n"
+        "fitted lip-model parameters in one corpus file, with a query language over them.",
+        "prosodb"};
     app.set_version_flag("--version", schema::projectVersion());
     app.require_subcommand(1);
     std::vector<Entry> entries = registry();

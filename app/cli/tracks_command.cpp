@@ -1,4 +1,5 @@
-// app/cli/tracks_command.cpp: `prosodb tracks CORPUS 'EQL' --track NAME`, emuR's get_trackdata for a query's hits.
+// app/cli/tracks_command.cpp: `prosodb tracks CORPUS 'EQL' --track NAME`, emuR's get_trackdata for
+// a query's hits.
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -7,11 +8,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/analysis/track_extraction.h"
 #include "app/cli/commands.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
-#include "app/analysis/track_extraction.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 
@@ -27,7 +28,9 @@ std::vector<std::string> header(const analysis::TrackData& data) {
     return h;
 }
 
-std::vector<std::string> cells(const analysis::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
+std::vector<std::string> cells(const analysis::TrackData& data,
+                               const db::eql::ResultList& rows,
+                               std::size_t f) {
     std::vector<std::string> out{std::to_string(data.row[f] + 1)};
     for (std::string& c : resultCells(rows[data.row[f]])) out.push_back(std::move(c));
     // Times to the ns, as the result's start and end columns; values exactly.
@@ -39,9 +42,13 @@ std::vector<std::string> cells(const analysis::TrackData& data, const db::eql::R
     return out;
 }
 
-nlohmann::ordered_json trackNumber(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+nlohmann::ordered_json trackNumber(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
-nlohmann::ordered_json frameJson(const analysis::TrackData& data, const db::eql::ResultList& rows, std::size_t f) {
+nlohmann::ordered_json frameJson(const analysis::TrackData& data,
+                                 const db::eql::ResultList& rows,
+                                 std::size_t f) {
     using json = nlohmann::ordered_json;
     const db::eql::ResultRow& r = rows[data.row[f]];
     auto opt = [](const auto& v) { return v ? json(*v) : json(nullptr); };
@@ -64,34 +71,40 @@ nlohmann::ordered_json frameJson(const analysis::TrackData& data, const db::eql:
            {"times_orig", trackNumber(data.timesOrig[f])},
            {"times_rel", trackNumber(data.timesRel[f])},
            {"times_norm", trackNumber(data.timesNorm[f])}};
-    for (int c = 0; c < data.columns; ++c) o[fmt::format("T{}", c + 1)] = trackNumber(data.at(f, c));
+    for (int c = 0; c < data.columns; ++c)
+        o[fmt::format("T{}", c + 1)] = trackNumber(data.at(f, c));
     return o;
 }
 
-void print(std::ostream& out, const analysis::TrackData& data, const db::eql::ResultList& rows, ResultFormat format) {
+void print(std::ostream& out,
+           const analysis::TrackData& data,
+           const db::eql::ResultList& rows,
+           ResultFormat format) {
     switch (format) {
-    case ResultFormat::kJson: {
-        nlohmann::ordered_json all = nlohmann::ordered_json::array();
-        for (std::size_t f = 0; f < data.frames(); ++f) all.push_back(frameJson(data, rows, f));
-        out << all.dump(2) << '\n';
-        return;
-    }
-    case ResultFormat::kCsv:
-    case ResultFormat::kTsv: {
-        const Delimited kind = format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
-        writeDelimitedLine(out, header(data), kind);
-        for (std::size_t f = 0; f < data.frames(); ++f) writeDelimitedLine(out, cells(data, rows, f), kind);
-        return;
-    }
-    case ResultFormat::kTable: {
-        const std::vector<std::string> h = header(data);
-        std::vector<bool> numeric(h.size(), true);
-        for (std::size_t i : {1, 4, 5, 8, 9, 12}) numeric[i] = false;  // labels, session, bundle, level, attribute, type
-        Table table(h, numeric);
-        for (std::size_t f = 0; f < data.frames(); ++f) table.add(cells(data, rows, f));
-        table.print(out);
-        return;
-    }
+        case ResultFormat::kJson: {
+            nlohmann::ordered_json all = nlohmann::ordered_json::array();
+            for (std::size_t f = 0; f < data.frames(); ++f) all.push_back(frameJson(data, rows, f));
+            out << all.dump(2) << '\n';
+            return;
+        }
+        case ResultFormat::kCsv:
+        case ResultFormat::kTsv: {
+            const Delimited kind = format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
+            writeDelimitedLine(out, header(data), kind);
+            for (std::size_t f = 0; f < data.frames(); ++f)
+                writeDelimitedLine(out, cells(data, rows, f), kind);
+            return;
+        }
+        case ResultFormat::kTable: {
+            const std::vector<std::string> h = header(data);
+            std::vector<bool> numeric(h.size(), true);
+            for (std::size_t i : {1, 4, 5, 8, 9, 12})
+                numeric[i] = false;  // labels, session, bundle, level, attribute, type
+            Table table(h, numeric);
+            for (std::size_t f = 0; f < data.frames(); ++f) table.add(cells(data, rows, f));
+            table.print(out);
+            return;
+        }
     }
 }
 
@@ -110,33 +123,47 @@ void addTracksCommand(CLI::App& app) {
         ResultFormat format = ResultFormat::kTable;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* command = app.add_subcommand(
-        "tracks", "Run an EQL2 query and print a track's frames within each hit, as emuR's get_trackdata: one row "
-                  "per frame with sl_rowIdx, the hit's columns, times_orig, times_rel (ms), times_norm and T1..Tn");
+    CLI::App* command = app.add_subcommand("tracks",
+                                           "Run an EQL2 query and print a track's frames within "
+                                           "each hit, as emuR's get_trackdata: one row "
+                                           "per frame with sl_rowIdx, the hit's columns, "
+                                           "times_orig, times_rel (ms), times_norm and T1..Tn");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
     command->add_option("EQL", options->eql, "The query, e.g. 'Phonetic == i:'")->required();
-    command->add_option("--track", options->track,
-                        "The track: a stored one (f0, intensity, fm, or fm:1 for its second column), a fitted "
-                        "parameter param:OPEN_JAW[@FIT], a marker coordinate marker:NAME:x|y|z[@TAKE], or a "
-                        "measure stored by prosodb measure (lip_aperture or aperture, jaw_opening or jaw, ...)")
+    command
+        ->add_option(
+            "--track", options->track,
+            "The track: a stored one (f0, intensity, fm, or fm:1 for its second column), a fitted "
+            "parameter param:OPEN_JAW[@FIT], a marker coordinate marker:NAME:x|y|z[@TAKE], or a "
+            "measure stored by prosodb measure (lip_aperture or aperture, jaw_opening or jaw, ...)")
         ->required();
-    auto* cut = command->add_option("--cut", options->cut,
-                                    "Only the frame nearest this fraction of each segment, 0..1 (0.5: the midpoint)");
-    command->add_option("--npoints", options->npoints,
-                        "With --cut (or for EVENT hits): this many frames around that frame (odd: centred; even: "
-                        "one more after)")
+    auto* cut = command->add_option(
+        "--cut", options->cut,
+        "Only the frame nearest this fraction of each segment, 0..1 (0.5: the midpoint)");
+    command
+        ->add_option("--npoints", options->npoints,
+                     "With --cut (or for EVENT hits): this many frames around that frame (odd: "
+                     "centred; even: "
+                     "one more after)")
         ->check(CLI::PositiveNumber);
-    auto* normalise = command->add_option("--normalise,--normalize", options->normalise,
-                                          "This many time-normalised points per hit (>= 2), linearly interpolated")
-                          ->check(CLI::Range(2, 100000));
+    auto* normalise =
+        command
+            ->add_option("--normalise,--normalize", options->normalise,
+                         "This many time-normalised points per hit (>= 2), linearly interpolated")
+            ->check(CLI::Range(2, 100000));
     cut->excludes(normalise);
     normalise->excludes(cut);
-    command->add_option("--context", options->context, "Seconds of context before and after each hit (not with --cut)")
+    command
+        ->add_option("--context", options->context,
+                     "Seconds of context before and after each hit (not with --cut)")
         ->check(CLI::NonNegativeNumber);
-    command->add_option("--session", options->session, "Only sessions whose name matches this regular expression");
-    command->add_option("--bundle", options->bundle, "Only bundles whose name matches this regular expression");
-    command->add_option("--time-ref", options->timeRef,
-                        "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several");
+    command->add_option("--session", options->session,
+                        "Only sessions whose name matches this regular expression");
+    command->add_option("--bundle", options->bundle,
+                        "Only bundles whose name matches this regular expression");
+    command->add_option(
+        "--time-ref", options->timeRef,
+        "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several");
     addResultFormatOption(*command, options->format);
     command->callback([options, cut] {
         if (options->npoints > 1 && cut->count() == 0 && options->normalise) {
@@ -158,14 +185,17 @@ void addTracksCommand(CLI::App& app) {
         extraction.npoints = options->npoints;
         extraction.normalise = options->normalise;
         extraction.contextSeconds = options->context;
-        const analysis::TrackData data = analysis::extractTrack(source, rows, options->track, extraction);
+        const analysis::TrackData data =
+            analysis::extractTrack(source, rows, options->track, extraction);
         if (!data.emptyRows.empty()) {
             std::string list;
-            for (std::size_t i = 0; i < data.emptyRows.size() && i < 10; ++i) list += (i ? ", " : "") + std::to_string(data.emptyRows[i] + 1);
+            for (std::size_t i = 0; i < data.emptyRows.size() && i < 10; ++i)
+                list += (i ? ", " : "") + std::to_string(data.emptyRows[i] + 1);
             if (data.emptyRows.size() > 10) list += ", ...";
-            warn(fmt::format("{} of {} hits gave no frame of track {} (no times, or shorter than a frame step): "
-                             "sl_rowIdx {}",
-                             data.emptyRows.size(), rows.size(), options->track, list));
+            warn(fmt::format(
+                "{} of {} hits gave no frame of track {} (no times, or shorter than a frame step): "
+                "sl_rowIdx {}",
+                data.emptyRows.size(), rows.size(), options->track, list));
         }
         print(std::cout, data, rows, options->format);
     });

@@ -19,23 +19,27 @@ namespace prosodb::pipeline {
 
 AlignResult alignTake(db::Corpus& corpus, schema::RowId takeId, const AlignOptions& options) {
     const schema::MocapTake source = corpus.takes().get(takeId);
-    const std::vector<std::string>& reference = options.reference.empty() ? fitting::defaultHeadReference() : options.reference;
+    const std::vector<std::string>& reference =
+        options.reference.empty() ? fitting::defaultHeadReference() : options.reference;
     fitting::RigidTrackOptions trackOptions;
     trackOptions.neutralStart = options.neutralStart;
     trackOptions.neutralEnd = options.neutralEnd;
     trackOptions.outlierFactor = options.outlierFactor;
-    const auto where = [&](const schema::Error& e) { return e.within("take " + std::to_string(takeId)); };
+    const auto where = [&](const schema::Error& e) {
+        return e.within("take " + std::to_string(takeId));
+    };
     AlignResult result;
     fitting::RigidTrack track;
     try {
-        track = fitting::trackRigid(source, fitting::markerIndices(source, reference), trackOptions);
+        track =
+            fitting::trackRigid(source, fitting::markerIndices(source, reference), trackOptions);
         if (options.noiseObject.empty()) {
             result.noise = fitting::estimateNoise(track);
             result.noiseSource = "reference";
         } else {
             fitting::RigidTrackOptions objectOptions = trackOptions;
-            result.noise = fitting::estimateNoise(
-                fitting::trackRigid(source, fitting::markerIndices(source, options.noiseObject), objectOptions));
+            result.noise = fitting::estimateNoise(fitting::trackRigid(
+                source, fitting::markerIndices(source, options.noiseObject), objectOptions));
             result.noiseSource = "object";
         }
     } catch (const schema::Error& e) {
@@ -54,10 +58,13 @@ AlignResult alignTake(db::Corpus& corpus, schema::RowId takeId, const AlignOptio
     result.solvedFrames = track.solvedFrames();
     result.rejected = track.rejected;
     std::vector<float> solved;
-    for (float r : track.residuals) if (std::isfinite(r)) solved.push_back(r);
+    for (float r : track.residuals)
+        if (std::isfinite(r)) solved.push_back(r);
     if (!solved.empty()) {
         result.maxResidualMm = *std::max_element(solved.begin(), solved.end());
-        std::nth_element(solved.begin(), solved.begin() + static_cast<std::ptrdiff_t>(solved.size() / 2), solved.end());
+        std::nth_element(solved.begin(),
+                         solved.begin() + static_cast<std::ptrdiff_t>(solved.size() / 2),
+                         solved.end());
         result.medianResidualMm = solved[solved.size() / 2];
     }
     const nlohmann::json settings = {
@@ -68,14 +75,21 @@ AlignResult alignTake(db::Corpus& corpus, schema::RowId takeId, const AlignOptio
         {"fill_gaps", options.fillGaps},
         {"lowpass_hz", options.lowpassHz},
         {"lowpass_order", options.lowpassOrder},
-        {"noise_mm", {{"x", result.noise.x}, {"y", result.noise.y}, {"z", result.noise.z}, {"rms", result.noise.rms},
-                      {"source", result.noiseSource}, {"frames", result.noise.frames}}},
+        {"noise_mm",
+         {{"x", result.noise.x},
+          {"y", result.noise.y},
+          {"z", result.noise.z},
+          {"rms", result.noise.rms},
+          {"source", result.noiseSource},
+          {"frames", result.noise.frames}}},
         {"solved_frames", result.solvedFrames},
         {"rejected_samples", result.rejected},
         {"gaps_filled", result.gapsFilled},
         {"residual_mm", {{"median", result.medianResidualMm}, {"max", result.maxResidualMm}}}};
-    // A take aligned from a synthetic one is as synthetic: it keeps the mark, so that what shows it can say so.
-    derived.settings = analysis::withSyntheticNote(settings.dump(), analysis::takeSyntheticNote(corpus, takeId));
+    // A take aligned from a synthetic one is as synthetic: it keeps the mark, so that what shows it
+    // can say so.
+    derived.settings =
+        analysis::withSyntheticNote(settings.dump(), analysis::takeSyntheticNote(corpus, takeId));
     db::Transaction transaction = corpus.transaction();
     derived.id = corpus.takes().add(derived);
     transaction.commit();

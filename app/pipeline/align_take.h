@@ -1,4 +1,5 @@
-// app/pipeline/align_take.h: a stored take made head-fixed, gap-filled and low-passed, as a derived take.
+// app/pipeline/align_take.h: a stored take made head-fixed, gap-filled and low-passed, as a derived
+// take.
 #pragma once
 
 #include <cstdint>
@@ -12,15 +13,17 @@
 namespace prosodb::pipeline {
 
 struct AlignOptions {
-    std::vector<std::string> reference;    // Head-reference markers; empty: the thesis jig.
-    std::vector<std::string> noiseObject;  // A rigid object's markers; empty: noise from the reference residual.
-    std::int64_t neutralStart = 0;         // Frames [start, end) of the neutral stretch; end < 0: the whole take.
+    std::vector<std::string> reference;  // Head-reference markers; empty: the thesis jig.
+    std::vector<std::string>
+        noiseObject;  // A rigid object's markers; empty: noise from the reference residual.
+    std::int64_t neutralStart =
+        0;  // Frames [start, end) of the neutral stretch; end < 0: the whole take.
     std::int64_t neutralEnd = -1;
-    double outlierFactor = 4.0;            // × the take's median reference residual; see RigidTrackOptions.
-    int fillGaps = 0;                      // Longest gap filled, frames; 0: none.
-    double lowpassHz = 0.0;                // Butterworth cut-off; 0: no filtering.
-    int lowpassOrder = 4;                  // Even, 2-8.
-    std::string name;                      // Empty: "<source name>-aligned".
+    double outlierFactor = 4.0;  // × the take's median reference residual; see RigidTrackOptions.
+    int fillGaps = 0;            // Longest gap filled, frames; 0: none.
+    double lowpassHz = 0.0;      // Butterworth cut-off; 0: no filtering.
+    int lowpassOrder = 4;        // Even, 2-8.
+    std::string name;            // Empty: "<source name>-aligned".
 };
 
 struct AlignResult {

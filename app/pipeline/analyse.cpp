@@ -2,18 +2,17 @@
 // writes the tracks from the calling thread (a Corpus is not thread-safe).
 #include "app/pipeline/analyse.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <chrono>
+#include <exception>
 #include <optional>
 #include <regex>
 #include <thread>
 #include <vector>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "app/pipeline/media_check.h"
 #include "db/session_store.h"
@@ -31,7 +30,8 @@ using schema::ErrorKind;
 
 dsp::Sound loadSound(const fs::path& file) {
     const schema::AudioData audio = importers::readAudio(file);
-    if (audio.info.frames == 0) throw Error(ErrorKind::kParse, file.string(), "the file holds no samples");
+    if (audio.info.frames == 0)
+        throw Error(ErrorKind::kParse, file.string(), "the file holds no samples");
     return dsp::Sound(audio.samples, audio.info.channels, audio.info.sampleRate);
 }
 
@@ -47,7 +47,8 @@ schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& se
     return t;
 }
 
-schema::Track intensityTrack(const dsp::IntensityTrack& intensity, const dsp::IntensitySettings& settings) {
+schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
+                             const dsp::IntensitySettings& settings) {
     schema::Track t;
     t.name = "intensity";
     t.startTime = intensity.firstTime;
@@ -63,8 +64,8 @@ namespace {
 
 struct Job {
     schema::Bundle bundle;
-    std::string label;              // "session/bundle"
-    fs::path file;                  // Empty when embedded.
+    std::string label;                // "session/bundle"
+    fs::path file;                    // Empty when embedded.
     std::vector<std::uint8_t> bytes;  // Embedded media.
     bool f0 = false, intensity = false;
     std::vector<schema::Track> tracks;
@@ -76,7 +77,8 @@ dsp::Sound loadJob(Job& job) {
     // libsndfile reads from files: embedded media goes through a private temporary copy.
     const fs::path copy = fs::temp_directory_path() /
                           fmt::format("prosodb-analyse-{}-{}.media", ::getpid(), job.bundle.id);
-    importers::writeTextFile(copy, std::string_view(reinterpret_cast<const char*>(job.bytes.data()), job.bytes.size()));
+    importers::writeTextFile(
+        copy, std::string_view(reinterpret_cast<const char*>(job.bytes.data()), job.bytes.size()));
     job.bytes.clear();
     try {
         dsp::Sound sound = loadSound(copy);
@@ -92,9 +94,12 @@ dsp::Sound loadJob(Job& job) {
 void runJob(Job& job, const AnalyseOptions& options) {
     try {
         const dsp::Sound sound = loadJob(job);
-        if (job.f0) job.tracks.push_back(f0Track(dsp::analysePitch(sound, options.pitch), options.pitch));
+        if (job.f0)
+            job.tracks.push_back(f0Track(dsp::analysePitch(sound, options.pitch), options.pitch));
         if (job.intensity)
-            job.tracks.push_back(intensityTrack(dsp::analyseIntensity(sound, options.intensitySettings), options.intensitySettings));
+            job.tracks.push_back(
+                intensityTrack(dsp::analyseIntensity(sound, options.intensitySettings),
+                               options.intensitySettings));
         for (auto& t : job.tracks) t.bundleId = job.bundle.id;
     } catch (const Error& e) {
         job.error = std::make_exception_ptr(e.within("bundle " + job.label));
@@ -104,7 +109,10 @@ void runJob(Job& job, const AnalyseOptions& options) {
 }
 
 // True when the stored track was made by the same algorithm with the same settings.
-bool upToDate(db::Corpus& corpus, schema::RowId bundle, const std::string& name, const std::string& algorithm,
+bool upToDate(db::Corpus& corpus,
+              schema::RowId bundle,
+              const std::string& name,
+              const std::string& algorithm,
               const std::string& settings) {
     for (const db::TrackSummary& s : corpus.tracks().list(bundle))
         if (s.name == name && s.algorithm == algorithm) {
@@ -116,9 +124,14 @@ bool upToDate(db::Corpus& corpus, schema::RowId bundle, const std::string& name,
 
 }  // namespace
 
-AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, const AnalyseProgress& progress) {
-    if (options.jobs < 1) throw Error(ErrorKind::kInvalidArgument, "analyse", fmt::format("--jobs {} is not positive", options.jobs));
-    if (!options.f0 && !options.intensity) throw Error(ErrorKind::kInvalidArgument, "analyse", "nothing to analyse");
+AnalyseReport analyseCorpus(db::Corpus& corpus,
+                            const AnalyseOptions& options,
+                            const AnalyseProgress& progress) {
+    if (options.jobs < 1)
+        throw Error(ErrorKind::kInvalidArgument, "analyse",
+                    fmt::format("--jobs {} is not positive", options.jobs));
+    if (!options.f0 && !options.intensity)
+        throw Error(ErrorKind::kInvalidArgument, "analyse", "nothing to analyse");
     if (options.f0) options.pitch.validate();
     if (options.intensity) options.intensitySettings.validate();
     std::optional<std::regex> pattern;
@@ -126,11 +139,15 @@ AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, c
         try {
             pattern.emplace(options.bundlePattern);
         } catch (const std::regex_error& e) {
-            throw Error(ErrorKind::kInvalidArgument, "--bundle", fmt::format("{:?} is not a regular expression: {}", options.bundlePattern, e.what()));
+            throw Error(ErrorKind::kInvalidArgument, "--bundle",
+                        fmt::format("{:?} is not a regular expression: {}", options.bundlePattern,
+                                    e.what()));
         }
     }
-    const std::string f0Algorithm = options.pitch.method == dsp::PitchMethod::kRawAc ? "praat-ac" : "praat-filtered-ac";
-    const std::string f0Settings = options.pitch.toJson(), intensitySettings = options.intensitySettings.toJson();
+    const std::string f0Algorithm =
+        options.pitch.method == dsp::PitchMethod::kRawAc ? "praat-ac" : "praat-filtered-ac";
+    const std::string f0Settings = options.pitch.toJson(),
+                      intensitySettings = options.intensitySettings.toJson();
 
     AnalyseReport report;
     std::vector<Job> jobs;
@@ -142,7 +159,8 @@ AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, c
         job.bundle = bundle;
         job.label = label;
         job.f0 = options.f0 && !upToDate(corpus, bundle.id, "f0", f0Algorithm, f0Settings);
-        job.intensity = options.intensity && !upToDate(corpus, bundle.id, "intensity", "praat-intensity", intensitySettings);
+        job.intensity = options.intensity && !upToDate(corpus, bundle.id, "intensity",
+                                                       "praat-intensity", intensitySettings);
         report.unchanged += (options.f0 && !job.f0) + (options.intensity && !job.intensity);
         if (!job.f0 && !job.intensity) continue;
         const MediaStatus media = checkMedia(corpus, bundle, false);
@@ -156,7 +174,8 @@ AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, c
     }
 
     std::atomic<std::size_t> next{0}, done{0};
-    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(options.jobs), jobs.size());
+    const std::size_t threads =
+        std::min<std::size_t>(static_cast<std::size_t>(options.jobs), jobs.size());
     if (threads <= 1) {
         for (std::size_t i = 0; i < jobs.size(); ++i) {
             if (progress) progress(i, jobs.size(), jobs[i].label);
@@ -176,7 +195,9 @@ AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, c
         std::exception_ptr stopped;
         while (done < jobs.size() && !stopped) {
             try {
-                if (progress) progress(done, jobs.size(), jobs[std::clamp<std::size_t>(next.load(), 1, jobs.size()) - 1].label);
+                if (progress)
+                    progress(done, jobs.size(),
+                             jobs[std::clamp<std::size_t>(next.load(), 1, jobs.size()) - 1].label);
                 std::this_thread::sleep_for(std::chrono::milliseconds(50));
             } catch (...) {
                 stopped = std::current_exception();

@@ -23,7 +23,8 @@ dsp::Sound loadSound(const std::filesystem::path& file);
 // "praat-filtered-ac") and "intensity" (dB; algorithm "praat-intensity"), one column,
 // startTime = the first frame's centre, frameRate = 1 / time step.
 schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& settings);
-schema::Track intensityTrack(const dsp::IntensityTrack& intensity, const dsp::IntensitySettings& settings);
+schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
+                             const dsp::IntensitySettings& settings);
 
 struct AnalyseOptions {
     bool f0 = true;
@@ -48,6 +49,8 @@ using AnalyseProgress = std::function<void(std::size_t, std::size_t, const std::
 // a bundle too short for the window, a bad regex: kInvalidArgument) leaves the corpus as it
 // was. A track with the same algorithm and settings is left alone; one with other settings
 // is replaced.
-AnalyseReport analyseCorpus(db::Corpus& corpus, const AnalyseOptions& options, const AnalyseProgress& progress = {});
+AnalyseReport analyseCorpus(db::Corpus& corpus,
+                            const AnalyseOptions& options,
+                            const AnalyseProgress& progress = {});
 
 }  // namespace prosodb::pipeline

@@ -1,4 +1,5 @@
-// app/pipeline/demo.h: builds the demo corpus (the thesis's prosody study) step by step, as a user would.
+// app/pipeline/demo.h: builds the demo corpus (the thesis's prosody study) step by step, as a user
+// would.
 #pragma once
 
 #include <cstddef>
@@ -21,9 +22,9 @@ struct DemoOptions {
     // many sessions as it takes (conditions in the thesis's order, repetitions counted up).
     // 0: the thesis's corpus. Excludes `items` and `sessions`.
     std::size_t bundles = 0;
-    unsigned seed = 1;                   // Motion-capture noise, dropouts and head motion.
-    double noiseMm = 0.2;                // Synthetic marker noise per axis, mm.
-    int jobs = 1;                        // Bundles analysed at once (F0, intensity).
+    unsigned seed = 1;     // Motion-capture noise, dropouts and head motion.
+    double noiseMm = 0.2;  // Synthetic marker noise per axis, mm.
+    int jobs = 1;          // Bundles analysed at once (F0, intensity).
 };
 
 // What one stage did and how long it took (wall clock).
@@ -40,10 +41,11 @@ struct DemoResult {
     std::size_t bundles = 0;
     std::size_t takes = 0;  // Synthetic takes imported (their aligned takes not counted).
     std::size_t fits = 0;
-    analysis::Comparison stress;      // "Phoneme == AH0" vs "Phoneme == AH1".
-    double stressScale0 = 0.0;  // The synthesiser's stress factors on unstressed and stressed
-    double stressScale1 = 0.0;  // vowels' deviation from rest: the effect the comparison should find.
-    analysis::VisemeLibrary visemes;      // Per phoneme and stress, from every Phoneme of the corpus.
+    analysis::Comparison stress;  // "Phoneme == AH0" vs "Phoneme == AH1".
+    double stressScale0 = 0.0;    // The synthesiser's stress factors on unstressed and stressed
+    double stressScale1 =
+        0.0;  // vowels' deviation from rest: the effect the comparison should find.
+    analysis::VisemeLibrary visemes;  // Per phoneme and stress, from every Phoneme of the corpus.
     // Leave one word out, predicting vowels from the library group of their own stress and
     // from that of the other stress.
     analysis::VisemeEvaluation evaluationMatching;
@@ -51,7 +53,8 @@ struct DemoResult {
 };
 
 // (stage, done, total): called between steps from the calling thread.
-using DemoProgress = std::function<void(const std::string& stage, std::size_t done, std::size_t total)>;
+using DemoProgress =
+    std::function<void(const std::string& stage, std::size_t done, std::size_t total)>;
 
 // Replaces what an earlier demo left in `dir` (demo.prosodb, audio/, mocap/, report/; nothing
 // else), then: creates the corpus with the thesis's hierarchy; synthesises every prompt in each

@@ -25,10 +25,13 @@ using schema::ErrorKind;
 
 namespace {
 
-bool isWav(const schema::MediaRef& media) { return media.format.rfind("WAV", 0) == 0; }
+bool isWav(const schema::MediaRef& media) {
+    return media.format.rfind("WAV", 0) == 0;
+}
 
 void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
-    importers::writeTextFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    importers::writeTextFile(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void exportMedia(db::Corpus& corpus, const schema::Bundle& bundle, const fs::path& wav) {
@@ -38,12 +41,16 @@ void exportMedia(db::Corpus& corpus, const schema::Bundle& bundle, const fs::pat
     if (bundle.media.embedded) {
         bytes = corpus.sessions().embeddedMedia(bundle.id);
     } else {
-        source = fs::path(bundle.media.path).is_absolute() ? fs::path(bundle.media.path) : corpus.mediaRoot() / bundle.media.path;
+        source = fs::path(bundle.media.path).is_absolute() ? fs::path(bundle.media.path)
+                                                           : corpus.mediaRoot() / bundle.media.path;
         std::error_code ec;
-        if (!fs::exists(source, ec)) throw Error(ErrorKind::kNotFound, where, fmt::format("media file {} is missing", source.string()));
+        if (!fs::exists(source, ec))
+            throw Error(ErrorKind::kNotFound, where,
+                        fmt::format("media file {} is missing", source.string()));
         bytes = importers::readFileBytes(source);
     }
-    if (static_cast<std::int64_t>(bytes.size()) != bundle.media.size || importers::sha256(bytes) != bundle.media.sha256) {
+    if (static_cast<std::int64_t>(bytes.size()) != bundle.media.size ||
+        importers::sha256(bytes) != bundle.media.sha256) {
         throw Error(ErrorKind::kCorrupt, where,
                     fmt::format("media {} differs from what the corpus recorded (size or SHA-256)",
                                 source.empty() ? std::string("(embedded)") : source.string()));
@@ -63,8 +70,11 @@ void exportMedia(db::Corpus& corpus, const schema::Bundle& bundle, const fs::pat
 }
 
 // Writes the bundle's tracks, one SSFF file per file extension; adds their definitions.
-std::size_t exportTracks(db::Corpus& corpus, const schema::Bundle& bundle, const fs::path& dir,
-                         std::vector<importers::EmuSsffTrackDef>& definitions, std::set<std::string>& defined) {
+std::size_t exportTracks(db::Corpus& corpus,
+                         const schema::Bundle& bundle,
+                         const fs::path& dir,
+                         std::vector<importers::EmuSsffTrackDef>& definitions,
+                         std::set<std::string>& defined) {
     std::vector<schema::Track> tracks;
     for (const db::TrackSummary& s : corpus.tracks().list(bundle.id)) {
         if (auto t = corpus.tracks().find(bundle.id, s.name)) tracks.push_back(std::move(*t));
@@ -73,9 +83,11 @@ std::size_t exportTracks(db::Corpus& corpus, const schema::Bundle& bundle, const
     for (const schema::Track& t : tracks) {
         const importers::SsffPlace place = importers::ssffPlace(t);
         byFile[place.fileExtension].push_back(&t);
-        // Extra columns imported under "<ext>.<column>" come back by that name without a definition.
+        // Extra columns imported under "<ext>.<column>" come back by that name without a
+        // definition.
         const bool extraColumn = t.name == place.fileExtension + "." + place.column;
-        if (!extraColumn && defined.insert(t.name).second) definitions.push_back({t.name, place.column, place.fileExtension});
+        if (!extraColumn && defined.insert(t.name).second)
+            definitions.push_back({t.name, place.column, place.fileExtension});
     }
     for (const auto& [extension, group] : byFile) {
         const fs::path file = dir / (bundle.name + "." + extension);
@@ -90,13 +102,16 @@ std::size_t exportTracks(db::Corpus& corpus, const schema::Bundle& bundle, const
 
 }  // namespace
 
-EmuDbExportSummary exportEmuDb(db::Corpus& corpus, const fs::path& target, const EmuDbExportOptions& options) {
+EmuDbExportSummary exportEmuDb(db::Corpus& corpus,
+                               const fs::path& target,
+                               const EmuDbExportOptions& options) {
     const db::CorpusMeta meta = corpus.meta();
     const std::string targetName = target.filename().string();
     EmuDbExportSummary summary;
     importers::EmuDbConfig config;
     const std::string suffix = "_emuDB";
-    if (targetName.size() > suffix.size() && targetName.compare(targetName.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    if (targetName.size() > suffix.size() &&
+        targetName.compare(targetName.size() - suffix.size(), suffix.size(), suffix) == 0) {
         summary.folder = target;
         config.name = targetName.substr(0, targetName.size() - suffix.size());
     } else {
@@ -105,16 +120,20 @@ EmuDbExportSummary exportEmuDb(db::Corpus& corpus, const fs::path& target, const
     }
     std::error_code ec;
     if (fs::exists(summary.folder, ec) && !fs::is_empty(summary.folder, ec)) {
-        throw Error(ErrorKind::kConflict, summary.folder.string(), "exists and is not empty; choose a new folder");
+        throw Error(ErrorKind::kConflict, summary.folder.string(),
+                    "exists and is not empty; choose a new folder");
     }
     fs::create_directories(summary.folder, ec);
-    if (ec) throw Error(ErrorKind::kIo, summary.folder.string(), "cannot create folder: " + ec.message());
+    if (ec)
+        throw Error(ErrorKind::kIo, summary.folder.string(),
+                    "cannot create folder: " + ec.message());
     config.uuid = meta.uuid;
     config.hierarchy = corpus.hierarchy().definitions();
 
     std::set<std::string> defined;
     for (const schema::Bundle& bundle : corpus.sessions().bundles()) {
-        const fs::path dir = summary.folder / (bundle.sessionName + "_ses") / (bundle.name + "_bndl");
+        const fs::path dir =
+            summary.folder / (bundle.sessionName + "_ses") / (bundle.name + "_bndl");
         fs::create_directories(dir, ec);
         if (ec) throw Error(ErrorKind::kIo, dir.string(), "cannot create folder: " + ec.message());
         exportMedia(corpus, bundle, dir / (bundle.name + ".wav"));
@@ -123,13 +142,16 @@ EmuDbExportSummary exportEmuDb(db::Corpus& corpus, const fs::path& target, const
         annot.annotates = bundle.name + ".wav";
         annot.sampleRate = bundle.sampleRate;
         annot.annotation = corpus.hierarchy().readAnnotation(bundle.id);
-        importers::writeTextFile(dir / (bundle.name + "_annot.json"), importers::emuAnnotationJson(annot, config.hierarchy));
-        if (options.tracks) summary.trackFiles += exportTracks(corpus, bundle, dir, config.ssffTracks, defined);
+        importers::writeTextFile(dir / (bundle.name + "_annot.json"),
+                                 importers::emuAnnotationJson(annot, config.hierarchy));
+        if (options.tracks)
+            summary.trackFiles += exportTracks(corpus, bundle, dir, config.ssffTracks, defined);
         summary.items += annot.annotation.items.size();
         summary.links += annot.annotation.links.size();
         ++summary.bundles;
     }
-    importers::writeTextFile(summary.folder / (config.name + "_DBconfig.json"), importers::emuDbConfigJson(config));
+    importers::writeTextFile(summary.folder / (config.name + "_DBconfig.json"),
+                             importers::emuDbConfigJson(config));
     return summary;
 }
 

@@ -28,7 +28,8 @@ struct EmuDbExportSummary {
 // target/<corpus name>_emuDB. kConflict when the folder exists and is not empty, kNotFound or
 // kCorrupt when a bundle's media is missing or differs from what the corpus recorded, kIo
 // when writing fails. A failed export may leave a partial folder behind.
-EmuDbExportSummary exportEmuDb(db::Corpus& corpus, const std::filesystem::path& target,
+EmuDbExportSummary exportEmuDb(db::Corpus& corpus,
+                               const std::filesystem::path& target,
                                const EmuDbExportOptions& options = {});
 
 }  // namespace prosodb::pipeline

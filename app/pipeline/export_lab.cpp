@@ -18,14 +18,19 @@ namespace fs = std::filesystem;
 using schema::Error;
 using schema::ErrorKind;
 
-std::size_t exportLabFiles(db::Corpus& corpus, const fs::path& dir, const LabExportOptions& options) {
+std::size_t exportLabFiles(db::Corpus& corpus,
+                           const fs::path& dir,
+                           const LabExportOptions& options) {
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     std::vector<const schema::LevelDef*> levels;
     if (!options.level.empty()) {
         const schema::LevelDef* level = def.findLevel(options.level);
-        if (!level) throw Error(ErrorKind::kNotFound, "--level " + options.level, "the corpus has no such level");
+        if (!level)
+            throw Error(ErrorKind::kNotFound, "--level " + options.level,
+                        "the corpus has no such level");
         if (level->type == schema::LevelType::kItem) {
-            throw Error(ErrorKind::kInvalidArgument, "--level " + options.level, "is an ITEM level, which a label file cannot hold");
+            throw Error(ErrorKind::kInvalidArgument, "--level " + options.level,
+                        "is an ITEM level, which a label file cannot hold");
         }
         levels.push_back(level);
     } else {
@@ -34,7 +39,8 @@ std::size_t exportLabFiles(db::Corpus& corpus, const fs::path& dir, const LabExp
         }
     }
     std::map<std::string, int> perExtension;
-    for (const schema::LevelDef* level : levels) ++perExtension[level->type == schema::LevelType::kEvent ? "tone" : "lab"];
+    for (const schema::LevelDef* level : levels)
+        ++perExtension[level->type == schema::LevelType::kEvent ? "tone" : "lab"];
     std::map<std::string, std::string> suffix;
     for (const schema::LevelDef* level : levels) {
         const std::string ext = level->type == schema::LevelType::kEvent ? "tone" : "lab";
@@ -45,7 +51,8 @@ std::size_t exportLabFiles(db::Corpus& corpus, const fs::path& dir, const LabExp
         try {
             pattern.emplace(options.bundleRegex);
         } catch (const std::regex_error& e) {
-            throw Error(ErrorKind::kInvalidArgument, "--bundle " + options.bundleRegex, std::string("is not a regular expression: ") + e.what());
+            throw Error(ErrorKind::kInvalidArgument, "--bundle " + options.bundleRegex,
+                        std::string("is not a regular expression: ") + e.what());
         }
     }
     const bool perSession = corpus.sessions().sessions().size() > 1;
@@ -55,13 +62,16 @@ std::size_t exportLabFiles(db::Corpus& corpus, const fs::path& dir, const LabExp
         const fs::path folder = perSession ? dir / bundle.sessionName : dir;
         std::error_code ec;
         fs::create_directories(folder, ec);
-        if (ec) throw Error(ErrorKind::kIo, folder.string(), "cannot create folder: " + ec.message());
+        if (ec)
+            throw Error(ErrorKind::kIo, folder.string(), "cannot create folder: " + ec.message());
         for (const schema::LevelDef* level : levels) {
-            const std::vector<schema::Item> items = corpus.hierarchy().items(bundle.id, level->name);
+            const std::vector<schema::Item> items =
+                corpus.hierarchy().items(bundle.id, level->name);
             if (items.empty()) continue;
             importers::LabFile lab;
             try {
-                lab = importers::labFromItems(items, *level, level->name, bundle.sampleRate, bundle.name);
+                lab = importers::labFromItems(items, *level, level->name, bundle.sampleRate,
+                                              bundle.name);
             } catch (const Error& e) {
                 throw e.within(fmt::format("bundle {}/{}", bundle.sessionName, bundle.name));
             }

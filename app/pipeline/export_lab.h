@@ -21,6 +21,8 @@ struct LabExportOptions {
 // comes first: <bundle>.<Level>.lab. Bundles with no items on a level get no file for it.
 // Returns the number of files; kNotFound for an unknown level, kInvalidArgument for an ITEM
 // level or a bad regex, kIo when writing fails.
-std::size_t exportLabFiles(db::Corpus& corpus, const std::filesystem::path& dir, const LabExportOptions& options = {});
+std::size_t exportLabFiles(db::Corpus& corpus,
+                           const std::filesystem::path& dir,
+                           const LabExportOptions& options = {});
 
 }  // namespace prosodb::pipeline

@@ -22,7 +22,8 @@ namespace {
 
 double timeOf(std::int64_t sample, double rate) {
     double t = static_cast<double>(sample) / rate;
-    while (static_cast<std::int64_t>(std::floor(t * rate)) < sample) t = std::nextafter(t, INFINITY);
+    while (static_cast<std::int64_t>(std::floor(t * rate)) < sample)
+        t = std::nextafter(t, INFINITY);
     return t;
 }
 
@@ -32,8 +33,11 @@ struct Span {
     const schema::Item* item = nullptr;
 };
 
-importers::TextGridTier intervalTier(const std::string& name, const std::string& attribute, const std::vector<Span>& spans,
-                                     std::int64_t samples, double rate) {
+importers::TextGridTier intervalTier(const std::string& name,
+                                     const std::string& attribute,
+                                     const std::vector<Span>& spans,
+                                     std::int64_t samples,
+                                     double rate) {
     importers::TextGridTier tier;
     tier.name = name;
     tier.xmax = timeOf(samples, rate);
@@ -41,14 +45,17 @@ importers::TextGridTier intervalTier(const std::string& name, const std::string&
     for (const Span& s : spans) {
         if (s.begin > at) tier.intervals.push_back({timeOf(at, rate), timeOf(s.begin, rate), ""});
         const std::string* label = s.item->label(attribute);
-        tier.intervals.push_back({timeOf(s.begin, rate), timeOf(s.end, rate), label ? *label : std::string()});
+        tier.intervals.push_back(
+            {timeOf(s.begin, rate), timeOf(s.end, rate), label ? *label : std::string()});
         at = s.end;
     }
     if (at < samples) tier.intervals.push_back({timeOf(at, rate), tier.xmax, ""});
     return tier;
 }
 
-importers::TextGrid gridOf(const schema::Annotation& annotation, const schema::HierarchyDef& def, const schema::Bundle& bundle) {
+importers::TextGrid gridOf(const schema::Annotation& annotation,
+                           const schema::HierarchyDef& def,
+                           const schema::Bundle& bundle) {
     std::map<std::string, std::vector<const schema::Item*>> byLevel;
     for (const schema::Item& item : annotation.items) byLevel[item.level].push_back(&item);
     const double rate = bundle.sampleRate;
@@ -65,7 +72,8 @@ importers::TextGrid gridOf(const schema::Annotation& annotation, const schema::H
                 tier.xmax = grid.xmax;
                 for (const schema::Item* item : items) {
                     const std::string* label = item->label(a.name);
-                    tier.points.push_back({timeOf(item->samplePoint.value_or(0), rate), label ? *label : std::string()});
+                    tier.points.push_back({timeOf(item->samplePoint.value_or(0), rate),
+                                           label ? *label : std::string()});
                 }
                 grid.tiers.push_back(std::move(tier));
             }
@@ -90,7 +98,8 @@ importers::TextGrid gridOf(const schema::Annotation& annotation, const schema::H
             if (s.begin >= s.end) continue;
             spans.push_back(s);
         }
-        for (const schema::AttributeDef& a : level.attributes) grid.tiers.push_back(intervalTier(a.name, a.name, spans, samples, rate));
+        for (const schema::AttributeDef& a : level.attributes)
+            grid.tiers.push_back(intervalTier(a.name, a.name, spans, samples, rate));
     }
     return grid;
 }
@@ -105,8 +114,10 @@ std::size_t exportTextGrids(db::Corpus& corpus, const fs::path& dir) {
         const fs::path folder = perSession ? dir / bundle.sessionName : dir;
         std::error_code ec;
         fs::create_directories(folder, ec);
-        if (ec) throw Error(ErrorKind::kIo, folder.string(), "cannot create folder: " + ec.message());
-        importers::writeTextGrid(folder / (bundle.name + ".TextGrid"), gridOf(corpus.hierarchy().readAnnotation(bundle.id), def, bundle));
+        if (ec)
+            throw Error(ErrorKind::kIo, folder.string(), "cannot create folder: " + ec.message());
+        importers::writeTextGrid(folder / (bundle.name + ".TextGrid"),
+                                 gridOf(corpus.hierarchy().readAnnotation(bundle.id), def, bundle));
         ++files;
     }
     return files;

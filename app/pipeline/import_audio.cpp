@@ -58,18 +58,21 @@ schema::RowId sessionFor(db::Corpus& corpus, const AudioImportOptions& options) 
 
 }  // namespace
 
-std::vector<schema::Bundle> importAudio(db::Corpus& corpus, const std::vector<fs::path>& files,
+std::vector<schema::Bundle> importAudio(db::Corpus& corpus,
+                                        const std::vector<fs::path>& files,
                                         const AudioImportOptions& options,
                                         const ImportProgress& progress) {
     if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import audio", "no files given");
-    if (options.session.empty()) throw Error(ErrorKind::kInvalidArgument, "import audio", "session name is empty");
+    if (options.session.empty())
+        throw Error(ErrorKind::kInvalidArgument, "import audio", "session name is empty");
     std::vector<Prepared> prepared;
     std::set<std::string> names;
     for (const fs::path& file : files) {
         prepared.push_back(prepare(file, corpus.mediaRoot(), options.embed));
         if (!names.insert(prepared.back().bundle.name).second) {
             throw Error(ErrorKind::kConflict, file.string(),
-                        fmt::format("another file given also makes bundle {}", prepared.back().bundle.name));
+                        fmt::format("another file given also makes bundle {}",
+                                    prepared.back().bundle.name));
         }
     }
     db::Transaction transaction = corpus.transaction();

@@ -38,16 +38,22 @@ bool sameAttributes(const schema::LevelDef& a, const schema::LevelDef& b) {
     return true;
 }
 
-void checkCompatible(const schema::HierarchyDef& corpus, const schema::HierarchyDef& emu, const std::string& where) {
+void checkCompatible(const schema::HierarchyDef& corpus,
+                     const schema::HierarchyDef& emu,
+                     const std::string& where) {
     for (const schema::LevelDef& level : emu.levels) {
         const schema::LevelDef* have = corpus.findLevel(level.name);
         if (!have) {
             throw Error(ErrorKind::kConflict, where,
-                        fmt::format("level {} is not defined in the corpus, which already holds items of another hierarchy", level.name));
+                        fmt::format("level {} is not defined in the corpus, which already holds "
+                                    "items of another hierarchy",
+                                    level.name));
         }
         if (have->type != level.type || !sameAttributes(*have, level)) {
             throw Error(ErrorKind::kConflict, where,
-                        fmt::format("level {} differs from the corpus's (type or attributes), which already holds items", level.name));
+                        fmt::format("level {} differs from the corpus's (type or attributes), "
+                                    "which already holds items",
+                                    level.name));
         }
     }
 }
@@ -61,27 +67,36 @@ struct PreparedBundle {
 };
 
 // The part of a bundle's import that needs no corpus: it runs on worker threads.
-PreparedBundle prepareBundle(const importers::EmuDbLayout& layout, const importers::EmuBundleDir& dir,
-                             const importers::EmuDbConfig& config, const schema::HierarchyDef& corpusDef,
-                             const db::Corpus& corpus, const EmuDbImportOptions& options) {
+PreparedBundle prepareBundle(const importers::EmuDbLayout& layout,
+                             const importers::EmuBundleDir& dir,
+                             const importers::EmuDbConfig& config,
+                             const schema::HierarchyDef& corpusDef,
+                             const db::Corpus& corpus,
+                             const EmuDbImportOptions& options) {
     const fs::path annotFile = layout.annotFile(dir);
-    importers::EmuBundleAnnotation annot = importers::readEmuAnnotation(annotFile, config.hierarchy);
+    importers::EmuBundleAnnotation annot =
+        importers::readEmuAnnotation(annotFile, config.hierarchy);
     if (annot.name != dir.name) {
-        throw Error(ErrorKind::kParse, annotFile.string(),
-                    fmt::format("\"name\" is {}, but the folder is for bundle {}", annot.name, dir.name));
+        throw Error(
+            ErrorKind::kParse, annotFile.string(),
+            fmt::format("\"name\" is {}, but the folder is for bundle {}", annot.name, dir.name));
     }
-    const fs::path media = dir.dir / (annot.annotates.empty() ? dir.name + "." + config.mediaExtension : annot.annotates);
+    const fs::path media =
+        dir.dir /
+        (annot.annotates.empty() ? dir.name + "." + config.mediaExtension : annot.annotates);
     PreparedBundle out;
     out.bundle = bundleFromMedia(media, corpus.mediaRoot(), options.embed, out.bytes);
     if (out.bundle.sampleRate != annot.sampleRate) {
         throw Error(ErrorKind::kParse, annotFile.string(),
-                    fmt::format("sampleRate {} Hz differs from the {} Hz of {}", annot.sampleRate, out.bundle.sampleRate,
-                                media.filename().string()));
+                    fmt::format("sampleRate {} Hz differs from the {} Hz of {}", annot.sampleRate,
+                                out.bundle.sampleRate, media.filename().string()));
     }
     out.bundle.name = dir.name;
-    const std::string where = fmt::format("corpus {}: bundle {}/{}", corpus.path().filename().string(), dir.session, dir.name);
+    const std::string where = fmt::format("corpus {}: bundle {}/{}",
+                                          corpus.path().filename().string(), dir.session, dir.name);
     try {
-        out.annotation = db::prepareAnnotation(corpusDef, std::move(annot.annotation), out.bundle.samples, where);
+        out.annotation = db::prepareAnnotation(corpusDef, std::move(annot.annotation),
+                                               out.bundle.samples, where);
     } catch (const Error& e) {
         throw e.within(annotFile.string());
     }
@@ -117,7 +132,9 @@ std::size_t putSsffTracks(db::Corpus& corpus, schema::RowId bundleId, SsffFileTr
     return stored;
 }
 
-EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const EmuDbImportOptions& options,
+EmuDbImportSummary importEmuDb(db::Corpus& corpus,
+                               const fs::path& folder,
+                               const EmuDbImportOptions& options,
                                const EmuDbProgress& progress) {
     const importers::EmuDbLayout layout = importers::scanEmuDb(folder);
     const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
@@ -140,7 +157,9 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
     const schema::HierarchyDef corpusDef = hierarchy.definitions();
 
     std::map<std::string, schema::RowId> sessionIds;
-    const auto prepare = [&](std::size_t i) { return prepareBundle(layout, layout.bundles[i], config, corpusDef, corpus, options); };
+    const auto prepare = [&](std::size_t i) {
+        return prepareBundle(layout, layout.bundles[i], config, corpusDef, corpus, options);
+    };
     const auto store = [&](std::size_t i, PreparedBundle&& b) {
         const importers::EmuBundleDir& dir = layout.bundles[i];
         auto [it, isNew] = sessionIds.try_emplace(dir.session, 0);
@@ -164,9 +183,12 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus, const fs::path& folder, const
         summary.links += b.annotation.annotation.links.size();
         summary.tracks += putSsffTracks(corpus, b.bundle.id, b.tracks);
         ++summary.bundles;
-        if (progress) progress(i + 1, layout.bundles.size(), fmt::format("bundle {}/{}", dir.session, dir.name));
+        if (progress)
+            progress(i + 1, layout.bundles.size(),
+                     fmt::format("bundle {}/{}", dir.session, dir.name));
     };
-    platform::orderedParallel<PreparedBundle>(layout.bundles.size(), platform::importThreads(), kPreparedWindow, prepare, store);
+    platform::orderedParallel<PreparedBundle>(layout.bundles.size(), platform::importThreads(),
+                                              kPreparedWindow, prepare, store);
     summary.sessions = sessionIds.size();
     transaction.commit();
     return summary;

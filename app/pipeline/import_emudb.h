@@ -14,8 +14,8 @@
 namespace prosodb::pipeline {
 
 struct EmuDbImportOptions {
-    bool embed = false;   // Store the media bytes in the corpus instead of a relative path.
-    bool tracks = true;   // Import the SSFF files of the track definitions as corpus tracks.
+    bool embed = false;  // Store the media bytes in the corpus instead of a relative path.
+    bool tracks = true;  // Import the SSFF files of the track definitions as corpus tracks.
 };
 
 struct EmuDbImportSummary {
@@ -39,8 +39,10 @@ using EmuDbProgress = std::function<void(std::size_t, std::size_t, const std::st
 // Everything happens in one transaction: any failure (kParse naming file and place, kIo,
 // kConflict for a bundle that exists, the store's refusal naming the bundle) leaves the
 // corpus as it was. A missing SSFF file is skipped (emuR computes them on demand).
-EmuDbImportSummary importEmuDb(db::Corpus& corpus, const std::filesystem::path& emuDbFolder,
-                               const EmuDbImportOptions& options = {}, const EmuDbProgress& progress = {});
+EmuDbImportSummary importEmuDb(db::Corpus& corpus,
+                               const std::filesystem::path& emuDbFolder,
+                               const EmuDbImportOptions& options = {},
+                               const EmuDbProgress& progress = {});
 
 // Tracks read from SSFF files (importers::readSsffTracks), each with the file it came from.
 using SsffFileTracks = std::vector<std::pair<std::filesystem::path, std::vector<schema::Track>>>;

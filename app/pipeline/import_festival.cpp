@@ -1,4 +1,5 @@
-// app/pipeline/import_festival.cpp: run Festival once over all lines, then store waves and hierarchies in one transaction.
+// app/pipeline/import_festival.cpp: run Festival once over all lines, then store waves and
+// hierarchies in one transaction.
 #include "app/pipeline/import_festival.h"
 
 #include <cmath>
@@ -28,10 +29,10 @@ using schema::ErrorKind;
 
 namespace {
 
-
 std::string readText(const fs::path& file) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw Error(ErrorKind::kNotFound, file.string(), "no such text file");
+    if (!fs::exists(file, ec))
+        throw Error(ErrorKind::kNotFound, file.string(), "no such text file");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error(ErrorKind::kIo, file.string(), "cannot be opened for reading");
     std::ostringstream s;
@@ -49,33 +50,45 @@ std::vector<FestivalText> sourceLines(const std::vector<fs::path>& files) {
             if (!line.empty() && line.back() == '\r') line.pop_back();
             const std::size_t first = line.find_first_not_of(" \t");
             if (first == std::string::npos || line[first] == '#') continue;
-            out.push_back({fmt::format("{}_{:03}", file.stem().string(), n), line.substr(first), fmt::format("{}:{}", file.string(), n)});
+            out.push_back({fmt::format("{}_{:03}", file.stem().string(), n), line.substr(first),
+                           fmt::format("{}:{}", file.string(), n)});
         }
     }
-    if (out.empty()) throw Error(ErrorKind::kInvalidArgument, "import festival", "the text files have no lines to synthesise");
+    if (out.empty())
+        throw Error(ErrorKind::kInvalidArgument, "import festival",
+                    "the text files have no lines to synthesise");
     return out;
 }
 
 void checkTexts(const std::vector<FestivalText>& texts) {
-    if (texts.empty()) throw Error(ErrorKind::kInvalidArgument, "import festival", "no utterances to synthesise");
+    if (texts.empty())
+        throw Error(ErrorKind::kInvalidArgument, "import festival", "no utterances to synthesise");
     std::set<std::string> names;
     for (const FestivalText& t : texts) {
         const std::string where = t.where.empty() ? "bundle " + t.bundle : t.where;
         if (t.bundle.empty()) throw Error(ErrorKind::kInvalidArgument, where, "empty bundle name");
-        if (t.text.find_first_not_of(" \t") == std::string::npos) throw Error(ErrorKind::kInvalidArgument, where, "empty text");
-        if (!names.insert(t.bundle).second) throw Error(ErrorKind::kConflict, where, fmt::format("another utterance also makes bundle {}", t.bundle));
+        if (t.text.find_first_not_of(" \t") == std::string::npos)
+            throw Error(ErrorKind::kInvalidArgument, where, "empty text");
+        if (!names.insert(t.bundle).second)
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("another utterance also makes bundle {}", t.bundle));
     }
 }
 
 void requireThesisLevels(const schema::HierarchyDef& def) {
     for (const char* name : {"Utterance", "Phrase", "Word", "Syllable", "Phoneme", "Phonetic"}) {
         const schema::LevelDef* level = def.findLevel(name);
-        if (!level) throw Error(ErrorKind::kInvalidArgument, "import festival", fmt::format("the corpus has no level {} (Festival fills the thesis hierarchy)", name));
+        if (!level)
+            throw Error(
+                ErrorKind::kInvalidArgument, "import festival",
+                fmt::format("the corpus has no level {} (Festival fills the thesis hierarchy)",
+                            name));
         const bool segment = level->type == schema::LevelType::kSegment;
         if (segment != (std::string(name) == "Phonetic")) {
-            throw Error(ErrorKind::kInvalidArgument, "import festival",
-                        fmt::format("level {} is {}, not the thesis hierarchy's {}", name, schema::levelTypeName(level->type),
-                                    segment ? "ITEM" : "SEGMENT"));
+            throw Error(
+                ErrorKind::kInvalidArgument, "import festival",
+                fmt::format("level {} is {}, not the thesis hierarchy's {}", name,
+                            schema::levelTypeName(level->type), segment ? "ITEM" : "SEGMENT"));
         }
     }
 }
@@ -102,11 +115,13 @@ schema::RowId festivalSessionFor(db::Corpus& corpus, const FestivalImportOptions
     if (auto existing = corpus.sessions().findSession(options.session)) {
         if (!options.speaker.empty() && existing->speakerName != options.speaker) {
             throw Error(ErrorKind::kConflict, where,
-                        fmt::format("exists with speaker '{}'; --speaker {} contradicts it", existing->speakerName, options.speaker));
+                        fmt::format("exists with speaker '{}'; --speaker {} contradicts it",
+                                    existing->speakerName, options.speaker));
         }
         if (!options.condition.empty() && existing->condition != options.condition) {
             throw Error(ErrorKind::kConflict, where,
-                        fmt::format("exists with condition '{}'; --condition {} contradicts it", existing->condition, options.condition));
+                        fmt::format("exists with condition '{}'; --condition {} contradicts it",
+                                    existing->condition, options.condition));
         }
         return existing->id;
     }
@@ -124,9 +139,12 @@ public:
     explicit Staging(const fs::path& parent) {
         std::error_code ec;
         fs::create_directories(parent, ec);
-        if (ec) throw Error(ErrorKind::kIo, parent.string(), "cannot create the folder: " + ec.message());
+        if (ec)
+            throw Error(ErrorKind::kIo, parent.string(),
+                        "cannot create the folder: " + ec.message());
         std::string pattern = (parent / ".prosodb-festival-XXXXXX").string();
-        if (!mkdtemp(pattern.data())) throw Error(ErrorKind::kIo, parent.string(), "cannot create a scratch folder");
+        if (!mkdtemp(pattern.data()))
+            throw Error(ErrorKind::kIo, parent.string(), "cannot create a scratch folder");
         m_dir = pattern;
     }
     ~Staging() {
@@ -143,7 +161,9 @@ public:
     void place(const fs::path& from, const fs::path& to) {
         std::error_code ec;
         fs::rename(from, to, ec);
-        if (ec) throw Error(ErrorKind::kIo, to.string(), "cannot move the wave into place: " + ec.message());
+        if (ec)
+            throw Error(ErrorKind::kIo, to.string(),
+                        "cannot move the wave into place: " + ec.message());
         m_placed.push_back(to);
     }
     void commit() { m_committed = true; }
@@ -179,33 +199,43 @@ std::optional<fs::path> findFestival() {
     return std::nullopt;
 }
 
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<fs::path>& textFiles, const FestivalImportOptions& options,
+FestivalImportSummary importFestival(db::Corpus& corpus,
+                                     const std::vector<fs::path>& textFiles,
+                                     const FestivalImportOptions& options,
                                      const FestivalProgress& progress) {
     return importFestival(corpus, sourceLines(textFiles), options, progress);
 }
 
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<FestivalText>& lines, const FestivalImportOptions& options,
+FestivalImportSummary importFestival(db::Corpus& corpus,
+                                     const std::vector<FestivalText>& lines,
+                                     const FestivalImportOptions& options,
                                      const FestivalProgress& progress) {
-    if (options.session.empty()) throw Error(ErrorKind::kInvalidArgument, "import festival", "session name is empty");
+    if (options.session.empty())
+        throw Error(ErrorKind::kInvalidArgument, "import festival", "session name is empty");
     importers::validateFestivalControls(options.controls);
     checkTexts(lines);
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     requireThesisLevels(def);
     for (const FestivalText& line : lines) {
         if (corpus.sessions().findBundle(options.session, line.bundle)) {
-            throw Error(ErrorKind::kConflict, line.where, fmt::format("session {} already has bundle {}", options.session, line.bundle));
+            throw Error(
+                ErrorKind::kConflict, line.where,
+                fmt::format("session {} already has bundle {}", options.session, line.bundle));
         }
     }
     fs::path festival = options.festival;
     if (festival.empty()) {
         const auto found = findFestival();
-        if (!found) throw Error(ErrorKind::kNotFound, "festival", "is not installed or not on PATH (apt install festival festlex-cmu)");
+        if (!found)
+            throw Error(ErrorKind::kNotFound, "festival",
+                        "is not installed or not on PATH (apt install festival festlex-cmu)");
         festival = *found;
     }
     FestivalImportSummary summary;
-    const fs::path mediaDir = options.mediaDir.empty()
-                                  ? corpus.mediaRoot() / (corpus.path().stem().string() + "_festival") / options.session
-                                  : options.mediaDir;
+    const fs::path mediaDir =
+        options.mediaDir.empty()
+            ? corpus.mediaRoot() / (corpus.path().stem().string() + "_festival") / options.session
+            : options.mediaDir;
     std::vector<fs::path> finalWaves;
     if (!options.embed) {
         summary.mediaDir = mediaDir;
@@ -213,14 +243,17 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
             finalWaves.push_back(mediaDir / (line.bundle + ".wav"));
             std::error_code ec;
             if (fs::exists(finalWaves.back(), ec)) {
-                throw Error(ErrorKind::kConflict, finalWaves.back().string(), "exists already; remove it or choose another --media-dir");
+                throw Error(ErrorKind::kConflict, finalWaves.back().string(),
+                            "exists already; remove it or choose another --media-dir");
             }
         }
     }
     Staging staging(options.embed ? fs::temp_directory_path() : mediaDir);
     std::vector<importers::FestivalLine> jobs;
-    for (std::size_t i = 0; i < lines.size(); ++i) jobs.push_back({lines[i].text, staging.dir() / fmt::format("{}.wav", i + 1)});
-    const fs::path script = staging.dir() / "synthesise.scm", dump = staging.dir() / "structure.txt", log = staging.dir() / "festival.log";
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        jobs.push_back({lines[i].text, staging.dir() / fmt::format("{}.wav", i + 1)});
+    const fs::path script = staging.dir() / "synthesise.scm",
+                   dump = staging.dir() / "structure.txt", log = staging.dir() / "festival.log";
     {
         std::ofstream out(script, std::ios::binary);
         out << importers::festivalScript(jobs, dump, options.controls);
@@ -229,16 +262,21 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
     if (progress) progress(0, lines.size(), "festival");
     platform::runProgram(festival, {"--batch", script.string()}, log);
     std::error_code ec;
-    if (!fs::exists(dump, ec)) throw Error(ErrorKind::kIo, festival.string(), "wrote no structure: " + platform::logTail(log, 600));
+    if (!fs::exists(dump, ec))
+        throw Error(ErrorKind::kIo, festival.string(),
+                    "wrote no structure: " + platform::logTail(log, 600));
     std::vector<importers::FestivalUtterance> utterances;
     try {
         utterances = importers::parseFestivalDump(readText(dump), "festival output");
     } catch (const Error& e) {
         if (e.kind() == ErrorKind::kUnsupported) throw;
-        throw Error(e.kind(), e.where(), e.message() + "; festival said: " + platform::logTail(log, 400));
+        throw Error(e.kind(), e.where(),
+                    e.message() + "; festival said: " + platform::logTail(log, 400));
     }
     if (utterances.size() != lines.size()) {
-        throw Error(ErrorKind::kIo, festival.string(), fmt::format("timed {} of {} lines: {}", utterances.size(), lines.size(), platform::logTail(log, 400)));
+        throw Error(ErrorKind::kIo, festival.string(),
+                    fmt::format("timed {} of {} lines: {}", utterances.size(), lines.size(),
+                                platform::logTail(log, 400)));
     }
 
     db::Transaction transaction = corpus.transaction();
@@ -249,10 +287,13 @@ FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<Festi
         schema::Annotation annotation = importers::festivalAnnotation(utterances[i], line.where);
         keepKnownAttributes(annotation, def);
         const schema::AudioInfo info = importers::readAudioInfo(wave);
-        if (std::llround(info.sampleRate) != std::llround(utterances[i].sampleRate) || info.frames != utterances[i].samples) {
-            throw Error(ErrorKind::kIo, line.where,
-                        fmt::format("Festival's wave ({} samples at {} Hz) is not the one it timed ({} at {} Hz)", info.frames,
-                                    info.sampleRate, utterances[i].samples, utterances[i].sampleRate));
+        if (std::llround(info.sampleRate) != std::llround(utterances[i].sampleRate) ||
+            info.frames != utterances[i].samples) {
+            throw Error(
+                ErrorKind::kIo, line.where,
+                fmt::format(
+                    "Festival's wave ({} samples at {} Hz) is not the one it timed ({} at {} Hz)",
+                    info.frames, info.sampleRate, utterances[i].samples, utterances[i].sampleRate));
         }
         summary.clippedSamples += clippedSamples(wave);
         schema::Bundle b;

@@ -1,4 +1,5 @@
-// app/pipeline/import_festival.h: text lines synthesised by Festival into bundles with the thesis hierarchy.
+// app/pipeline/import_festival.h: text lines synthesised by Festival into bundles with the thesis
+// hierarchy.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +21,7 @@ struct FestivalImportOptions {
     importers::FestivalControls controls;
     // Folder the waves are written to; empty: <corpus folder>/<corpus stem>_festival/<session>.
     std::filesystem::path mediaDir;
-    bool embed = false;            // Store the waves inside the corpus (no files are left).
+    bool embed = false;              // Store the waves inside the corpus (no files are left).
     std::filesystem::path festival;  // The festival program; empty: findFestival().
 };
 
@@ -28,8 +29,9 @@ struct FestivalImportSummary {
     std::vector<std::string> bundles;  // Names of the bundles made, in line order.
     std::size_t items = 0;
     std::size_t links = 0;
-    std::size_t clippedSamples = 0;    // Samples at Festival's clipping level, ±32766 (a --gain too high).
-    std::filesystem::path mediaDir;    // Where the waves went (empty when embedded).
+    std::size_t clippedSamples =
+        0;  // Samples at Festival's clipping level, ±32766 (a --gain too high).
+    std::filesystem::path mediaDir;  // Where the waves went (empty when embedded).
 };
 
 // One utterance to synthesise: the bundle it becomes, its text, and where it came from (for
@@ -59,12 +61,16 @@ std::optional<std::filesystem::path> findFestival();
 // stored with (bundles done, lines, bundle); what it throws ends the import as a failure does.
 using FestivalProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<std::filesystem::path>& textFiles,
-                                     const FestivalImportOptions& options, const FestivalProgress& progress = {});
+FestivalImportSummary importFestival(db::Corpus& corpus,
+                                     const std::vector<std::filesystem::path>& textFiles,
+                                     const FestivalImportOptions& options,
+                                     const FestivalProgress& progress = {});
 
 // The same for utterances given directly (the demo names its bundles itself). kInvalidArgument
 // for none, an empty bundle name or text; kConflict for two with one bundle name.
-FestivalImportSummary importFestival(db::Corpus& corpus, const std::vector<FestivalText>& texts,
-                                     const FestivalImportOptions& options, const FestivalProgress& progress = {});
+FestivalImportSummary importFestival(db::Corpus& corpus,
+                                     const std::vector<FestivalText>& texts,
+                                     const FestivalImportOptions& options,
+                                     const FestivalProgress& progress = {});
 
 }  // namespace prosodb::pipeline

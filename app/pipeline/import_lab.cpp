@@ -24,25 +24,36 @@ using schema::ErrorKind;
 
 namespace {
 
-const schema::LevelDef& targetLevel(const schema::HierarchyDef& def, const LabImportOptions& options, const fs::path& file) {
+const schema::LevelDef& targetLevel(const schema::HierarchyDef& def,
+                                    const LabImportOptions& options,
+                                    const fs::path& file) {
     if (!options.level.empty()) {
         const schema::LevelDef* level = def.findLevel(options.level);
-        if (!level) throw Error(ErrorKind::kNotFound, "--level " + options.level, "the corpus has no such level");
+        if (!level)
+            throw Error(ErrorKind::kNotFound, "--level " + options.level,
+                        "the corpus has no such level");
         if (level->type == schema::LevelType::kItem) {
-            throw Error(ErrorKind::kInvalidArgument, "--level " + options.level, "is an ITEM level; a label file needs a SEGMENT or EVENT level");
+            throw Error(ErrorKind::kInvalidArgument, "--level " + options.level,
+                        "is an ITEM level; a label file needs a SEGMENT or EVENT level");
         }
         return *level;
     }
-    const schema::LevelType wanted = file.extension() == ".tone" ? schema::LevelType::kEvent : schema::LevelType::kSegment;
+    const schema::LevelType wanted =
+        file.extension() == ".tone" ? schema::LevelType::kEvent : schema::LevelType::kSegment;
     for (const schema::LevelDef& level : def.levels) {
         if (level.type == wanted) return level;
     }
     throw Error(ErrorKind::kNotFound, file.string(),
-                fmt::format("the corpus has no {} level for it (name one with --level)", schema::levelTypeName(wanted)));
+                fmt::format("the corpus has no {} level for it (name one with --level)",
+                            schema::levelTypeName(wanted)));
 }
 
-schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::string& sessionName, const std::string& name,
-                         const fs::path& file, bool& created) {
+schema::Bundle bundleFor(db::Corpus& corpus,
+                         schema::RowId session,
+                         const std::string& sessionName,
+                         const std::string& name,
+                         const fs::path& file,
+                         bool& created) {
     if (auto b = corpus.sessions().findBundle(sessionName, name)) {
         created = false;
         return *b;
@@ -51,7 +62,8 @@ schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::s
     std::error_code ec;
     if (!fs::exists(media, ec)) {
         throw Error(ErrorKind::kNotFound, file.string(),
-                    fmt::format("session {} has no bundle {} and there is no audio {} to make one", sessionName, name, media.string()));
+                    fmt::format("session {} has no bundle {} and there is no audio {} to make one",
+                                sessionName, name, media.string()));
     }
     std::vector<std::uint8_t> unused;
     schema::Bundle b = bundleFromMedia(media, corpus.mediaRoot(), false, unused);
@@ -64,10 +76,13 @@ schema::Bundle bundleFor(db::Corpus& corpus, schema::RowId session, const std::s
 
 }  // namespace
 
-LabImportSummary importLabFiles(db::Corpus& corpus, const std::vector<fs::path>& files, const LabImportOptions& options) {
+LabImportSummary importLabFiles(db::Corpus& corpus,
+                                const std::vector<fs::path>& files,
+                                const LabImportOptions& options) {
     if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import lab", "no files given");
     if (!options.bundle.empty() && files.size() > 1) {
-        throw Error(ErrorKind::kInvalidArgument, "--bundle " + options.bundle, fmt::format("names one bundle but {} files are given", files.size()));
+        throw Error(ErrorKind::kInvalidArgument, "--bundle " + options.bundle,
+                    fmt::format("names one bundle but {} files are given", files.size()));
     }
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     LabImportSummary summary;
@@ -85,11 +100,14 @@ LabImportSummary importLabFiles(db::Corpus& corpus, const std::vector<fs::path>&
         const schema::LevelDef& level = targetLevel(def, options, file);
         const std::string name = options.bundle.empty() ? file.stem().string() : options.bundle;
         if (!done.insert({name, level.name}).second) {
-            throw Error(ErrorKind::kInvalidArgument, file.string(), fmt::format("is the second file for level {} of bundle {}", level.name, name));
+            throw Error(
+                ErrorKind::kInvalidArgument, file.string(),
+                fmt::format("is the second file for level {} of bundle {}", level.name, name));
         }
         const importers::LabFile lab = importers::readLabFile(file);
         bool created = false;
-        const schema::Bundle bundle = bundleFor(corpus, session, options.session, name, file, created);
+        const schema::Bundle bundle =
+            bundleFor(corpus, session, options.session, name, file, created);
         schema::Annotation annotation = corpus.hierarchy().readAnnotation(bundle.id);
         std::int64_t nextId = 1;
         std::vector<schema::Item*> old;
@@ -97,8 +115,8 @@ LabImportSummary importLabFiles(db::Corpus& corpus, const std::vector<fs::path>&
             nextId = std::max(nextId, item.localId + 1);
             if (item.level == level.name) old.push_back(&item);
         }
-        std::vector<schema::Item> fresh =
-            importers::labItems(lab, level, {bundle.sampleRate, options.timeFactor}, nextId, file.string());
+        std::vector<schema::Item> fresh = importers::labItems(
+            lab, level, {bundle.sampleRate, options.timeFactor}, nextId, file.string());
         if (!old.empty() && old.size() == fresh.size()) {
             for (std::size_t k = 0; k < fresh.size(); ++k) {
                 old[k]->sampleStart = fresh[k].sampleStart;
@@ -117,9 +135,12 @@ LabImportSummary importLabFiles(db::Corpus& corpus, const std::vector<fs::path>&
         } else {
             std::set<std::int64_t> removed;
             for (const schema::Item* item : old) removed.insert(item->localId);
-            std::erase_if(annotation.items, [&](const schema::Item& item) { return item.level == level.name; });
+            std::erase_if(annotation.items,
+                          [&](const schema::Item& item) { return item.level == level.name; });
             const std::size_t before = annotation.links.size();
-            std::erase_if(annotation.links, [&](const schema::Link& l) { return removed.count(l.fromId) || removed.count(l.toId); });
+            std::erase_if(annotation.links, [&](const schema::Link& l) {
+                return removed.count(l.fromId) || removed.count(l.toId);
+            });
             summary.droppedLinks += before - annotation.links.size();
             for (schema::Item& item : fresh) annotation.items.push_back(std::move(item));
         }

@@ -21,10 +21,10 @@ struct LabImportOptions {
 
 struct LabImportSummary {
     std::size_t files = 0;
-    std::size_t newBundles = 0;   // Created from <stem>.wav beside the file.
+    std::size_t newBundles = 0;  // Created from <stem>.wav beside the file.
     std::size_t items = 0;
-    std::size_t keptIds = 0;      // Files whose marks matched the level's items one to one.
-    std::size_t droppedLinks = 0; // Links to replaced items, removed.
+    std::size_t keptIds = 0;       // Files whose marks matched the level's items one to one.
+    std::size_t droppedLinks = 0;  // Links to replaced items, removed.
 };
 
 // Each file becomes the items of the level in its bundle (importers::labItems: EMU's
@@ -36,7 +36,8 @@ struct LabImportSummary {
 // "file:line: ...", kNotFound for a missing level or audio, kInvalidArgument for an ITEM
 // level or --bundle with several files, the store's refusals naming the file) leave the
 // corpus unchanged.
-LabImportSummary importLabFiles(db::Corpus& corpus, const std::vector<std::filesystem::path>& files,
+LabImportSummary importLabFiles(db::Corpus& corpus,
+                                const std::vector<std::filesystem::path>& files,
                                 const LabImportOptions& options);
 
 }  // namespace prosodb::pipeline

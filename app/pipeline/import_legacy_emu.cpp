@@ -24,20 +24,26 @@ using schema::ErrorKind;
 
 namespace {
 
-void checkTemplateCompatible(const schema::HierarchyDef& corpus, const schema::HierarchyDef& tpl, const std::string& where) {
+void checkTemplateCompatible(const schema::HierarchyDef& corpus,
+                             const schema::HierarchyDef& tpl,
+                             const std::string& where) {
     for (const schema::LevelDef& level : tpl.levels) {
         const schema::LevelDef* have = corpus.findLevel(level.name);
-        bool same = have && have->type == level.type && have->attributes.size() == level.attributes.size();
-        for (std::size_t i = 0; same && i < level.attributes.size(); ++i) same = have->attributes[i].name == level.attributes[i].name;
+        bool same =
+            have && have->type == level.type && have->attributes.size() == level.attributes.size();
+        for (std::size_t i = 0; same && i < level.attributes.size(); ++i)
+            same = have->attributes[i].name == level.attributes[i].name;
         if (!same) {
             throw Error(ErrorKind::kConflict, where,
-                        fmt::format("level {} is missing from the corpus or differs in type or attributes, and the corpus already holds items",
+                        fmt::format("level {} is missing from the corpus or differs in type or "
+                                    "attributes, and the corpus already holds items",
                                     level.name));
         }
     }
 }
 
-std::string searched(const importers::LegacyDatabaseLayout& layout, const LegacyEmuImportOptions& options) {
+std::string searched(const importers::LegacyDatabaseLayout& layout,
+                     const LegacyEmuImportOptions& options) {
     std::string out;
     for (const fs::path& d : options.mediaDirs) out += d.string() + ", ";
     const std::string* path = layout.tpl.pathFor(layout.tpl.mediaExtension());
@@ -47,9 +53,12 @@ std::string searched(const importers::LegacyDatabaseLayout& layout, const Legacy
 
 }  // namespace
 
-LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templateFile, const LegacyEmuImportOptions& options,
+LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus,
+                                       const fs::path& templateFile,
+                                       const LegacyEmuImportOptions& options,
                                        const LegacyEmuProgress& progress) {
-    const importers::LegacyDatabaseLayout layout = importers::scanLegacyDatabase(templateFile, options.mediaDirs, options.session);
+    const importers::LegacyDatabaseLayout layout =
+        importers::scanLegacyDatabase(templateFile, options.mediaDirs, options.session);
     const importers::LegacyTemplate& tpl = layout.tpl;
     const std::vector<importers::EmuSsffTrackDef> ssffDefs = tpl.ssffTracks();
     LegacyEmuImportSummary summary;
@@ -83,16 +92,18 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
         }
         if (files.media.empty()) {
             throw Error(ErrorKind::kNotFound, where,
-                        fmt::format("no media file {}.{} in {} (give its folder with --media-dir)", files.name, tpl.mediaExtension(),
-                                    searched(layout, options)));
+                        fmt::format("no media file {}.{} in {} (give its folder with --media-dir)",
+                                    files.name, tpl.mediaExtension(), searched(layout, options)));
         }
         std::vector<std::uint8_t> bytes;
-        schema::Bundle bundle = bundleFromMedia(files.media, corpus.mediaRoot(), options.embed, bytes);
+        schema::Bundle bundle =
+            bundleFromMedia(files.media, corpus.mediaRoot(), options.embed, bytes);
         bundle.name = files.name;
         bundle.sessionId = it->second;
 
         std::vector<importers::LegacyLabSource> labs;
-        for (const auto& [def, path] : files.labs) labs.push_back({def, importers::readLabFile(path), path.string()});
+        for (const auto& [def, path] : files.labs)
+            labs.push_back({def, importers::readLabFile(path), path.string()});
         importers::HlbFile hlb;
         if (!files.hlb.empty()) {
             hlb = importers::readHlbFile(files.hlb);
@@ -100,8 +111,9 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
             summary.bundlesWithoutHlb.push_back(files.session + "/" + files.name);
         }
         importers::LegacyAnnotationStats stats;
-        const schema::Annotation annotation = importers::legacyAnnotation(tpl, files.hlb.empty() ? nullptr : &hlb, files.hlb.string(), labs,
-                                                                          bundle.sampleRate, &stats);
+        const schema::Annotation annotation =
+            importers::legacyAnnotation(tpl, files.hlb.empty() ? nullptr : &hlb, files.hlb.string(),
+                                        labs, bundle.sampleRate, &stats);
         try {
             bundle.id = corpus.sessions().addBundle(bundle, bytes);
             hierarchy.writeAnnotation(bundle.id, annotation);
@@ -111,7 +123,9 @@ LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const fs::path& templ
         if (options.tracks) {
             SsffFileTracks tracks;
             for (const auto& [def, file] : files.tracks) {
-                tracks.emplace_back(file, importers::readSsffTracks(file, {def->name, def->name, def->extension}, ssffDefs));
+                tracks.emplace_back(
+                    file, importers::readSsffTracks(file, {def->name, def->name, def->extension},
+                                                    ssffDefs));
             }
             summary.tracks += putSsffTracks(corpus, bundle.id, tracks);
         }

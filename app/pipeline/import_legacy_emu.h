@@ -1,4 +1,5 @@
-// app/pipeline/import_legacy_emu.h: a whole legacy EMU database (.tpl, .hlb, .lab, .tone, media) into a corpus.
+// app/pipeline/import_legacy_emu.h: a whole legacy EMU database (.tpl, .hlb, .lab, .tone, media)
+// into a corpus.
 #pragma once
 
 #include <cstddef>
@@ -25,9 +26,9 @@ struct LegacyEmuImportSummary {
     std::size_t bundles = 0;
     std::size_t items = 0;
     std::size_t links = 0;
-    std::size_t droppedLinks = 0;   // Legacy EMU's redundant (transitive) links, not stored.
-    std::size_t tracks = 0;         // Corpus tracks made from SSFF files (one per column).
-    bool hierarchyReplaced = false; // The corpus was empty and took the template's definitions.
+    std::size_t droppedLinks = 0;    // Legacy EMU's redundant (transitive) links, not stored.
+    std::size_t tracks = 0;          // Corpus tracks made from SSFF files (one per column).
+    bool hierarchyReplaced = false;  // The corpus was empty and took the template's definitions.
     std::vector<std::string> bundlesWithoutHlb;  // Imported from their label files only.
 };
 
@@ -41,10 +42,12 @@ using LegacyEmuProgress = std::function<void(std::size_t, std::size_t, const std
 // (kNotFound naming the bundle and the folders searched; pass mediaDirs); its media is
 // checked (libsndfile) and hashed. Each SSFF file of a "track" line (found as the media is;
 // a missing one is skipped, as emuR computes them on demand) becomes one track per column,
-// named as the emuDB import names them (importers/ssff_tracks.h). One transaction: any failure (kParse "file:line: ...",
-// kNotFound, kConflict for a bundle that exists, the store's refusal naming the file) leaves
-// the corpus unchanged.
-LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus, const std::filesystem::path& templateFile,
-                                       const LegacyEmuImportOptions& options = {}, const LegacyEmuProgress& progress = {});
+// named as the emuDB import names them (importers/ssff_tracks.h). One transaction: any failure
+// (kParse "file:line: ...", kNotFound, kConflict for a bundle that exists, the store's refusal
+// naming the file) leaves the corpus unchanged.
+LegacyEmuImportSummary importLegacyEmu(db::Corpus& corpus,
+                                       const std::filesystem::path& templateFile,
+                                       const LegacyEmuImportOptions& options = {},
+                                       const LegacyEmuProgress& progress = {});
 
 }  // namespace prosodb::pipeline

@@ -10,10 +10,10 @@
 namespace prosodb::pipeline {
 
 struct MocapImportOptions {
-    std::string bundle;      // Required: the bundle the take belongs to.
-    std::string session;     // Empty: the bundle is looked for in every session and must be unique.
-    double offset = 0.0;     // Seconds on the bundle's time axis of the take's first frame.
-    std::string name;        // Empty: the file's stem.
+    std::string bundle;   // Required: the bundle the take belongs to.
+    std::string session;  // Empty: the bundle is looked for in every session and must be unique.
+    double offset = 0.0;  // Seconds on the bundle's time axis of the take's first frame.
+    std::string name;     // Empty: the file's stem.
 };
 
 // Reads a C3D or TRC file (told apart by their first bytes, not the extension) as a take
@@ -26,11 +26,14 @@ schema::MocapTake readMocapFile(const std::filesystem::path& file);
 // the corpus unchanged). kNotFound for an unknown bundle, kConflict when the name is taken or
 // the bundle name is found in several sessions without --session, kInvalidArgument for a
 // non-finite offset or an empty bundle name.
-schema::MocapTake importMocap(db::Corpus& corpus, const std::filesystem::path& file,
+schema::MocapTake importMocap(db::Corpus& corpus,
+                              const std::filesystem::path& file,
                               const MocapImportOptions& options);
 
 // The bundle named `bundle` in `session`, or in any session when `session` is empty.
 // kNotFound when there is none, kConflict when the name is in several sessions.
-schema::Bundle findBundle(db::Corpus& corpus, const std::string& session, const std::string& bundle);
+schema::Bundle findBundle(db::Corpus& corpus,
+                          const std::string& session,
+                          const std::string& bundle);
 
 }  // namespace prosodb::pipeline

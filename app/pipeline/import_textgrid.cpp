@@ -1,8 +1,6 @@
 // app/pipeline/import_textgrid.cpp: tiers to levels, intervals to samples, containment to links.
 #include "app/pipeline/import_textgrid.h"
 
-#include "app/pipeline/media_check.h"
-
 #include <cmath>
 #include <map>
 #include <optional>
@@ -10,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/media_check.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
@@ -41,14 +40,18 @@ struct Placed {
 // Plain floor, no tolerance: it is what converted the ae legacy TextGrids into the ae emuDB
 // (1.13 s × 20000 Hz gives sample 22599 there), and the TextGrid export writes times that floor
 // back onto their own sample.
-std::int64_t sampleFloor(double seconds, double rate) { return static_cast<std::int64_t>(std::floor(seconds * rate)); }
+std::int64_t sampleFloor(double seconds, double rate) {
+    return static_cast<std::int64_t>(std::floor(seconds * rate));
+}
 
-std::map<std::string, Target> parseTierMap(const std::vector<std::string>& specs, const schema::HierarchyDef& def) {
+std::map<std::string, Target> parseTierMap(const std::vector<std::string>& specs,
+                                           const schema::HierarchyDef& def) {
     std::map<std::string, Target> out;
     for (const std::string& spec : specs) {
         const std::size_t eq = spec.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
-            throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, "expected TIER=LEVEL or TIER=LEVEL:ATTRIBUTE");
+            throw Error(ErrorKind::kInvalidArgument, "--tier " + spec,
+                        "expected TIER=LEVEL or TIER=LEVEL:ATTRIBUTE");
         }
         std::string rhs = spec.substr(eq + 1);
         Target t;
@@ -56,10 +59,14 @@ std::map<std::string, Target> parseTierMap(const std::vector<std::string>& specs
         t.level = rhs.substr(0, colon);
         t.attribute = colon == std::string::npos ? t.level : rhs.substr(colon + 1);
         const schema::LevelDef* level = def.findLevel(t.level);
-        if (!level) throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, fmt::format("the corpus has no level {}", t.level));
+        if (!level)
+            throw Error(ErrorKind::kInvalidArgument, "--tier " + spec,
+                        fmt::format("the corpus has no level {}", t.level));
         bool known = false;
         for (const auto& a : level->attributes) known |= a.name == t.attribute;
-        if (!known) throw Error(ErrorKind::kInvalidArgument, "--tier " + spec, fmt::format("level {} has no attribute {}", t.level, t.attribute));
+        if (!known)
+            throw Error(ErrorKind::kInvalidArgument, "--tier " + spec,
+                        fmt::format("level {} has no attribute {}", t.level, t.attribute));
         out[spec.substr(0, eq)] = t;
     }
     return out;
@@ -89,8 +96,12 @@ schema::RowId sessionId(db::Corpus& corpus, const std::string& name) {
     return corpus.sessions().addSession(s);
 }
 
-schema::Bundle gridBundleFor(db::Corpus& corpus, schema::RowId session, const std::string& sessionName, const fs::path& grid,
-                         const TextGridImportOptions& options, bool& created) {
+schema::Bundle gridBundleFor(db::Corpus& corpus,
+                             schema::RowId session,
+                             const std::string& sessionName,
+                             const fs::path& grid,
+                             const TextGridImportOptions& options,
+                             bool& created) {
     const std::string name = grid.stem().string();
     if (auto b = corpus.sessions().findBundle(sessionName, name)) {
         created = false;
@@ -99,9 +110,11 @@ schema::Bundle gridBundleFor(db::Corpus& corpus, schema::RowId session, const st
     const fs::path media = audioFor(grid, options.audio);
     std::error_code ec;
     if (!fs::exists(media, ec)) {
-        throw Error(ErrorKind::kNotFound, grid.string(),
-                    fmt::format("session {} has no bundle {} and there is no audio {} (give it with --audio)", sessionName, name,
-                                media.string()));
+        throw Error(
+            ErrorKind::kNotFound, grid.string(),
+            fmt::format(
+                "session {} has no bundle {} and there is no audio {} (give it with --audio)",
+                sessionName, name, media.string()));
     }
     std::vector<std::uint8_t> unused;
     schema::Bundle b = bundleFromMedia(media, corpus.mediaRoot(), false, unused);
@@ -113,15 +126,20 @@ schema::Bundle gridBundleFor(db::Corpus& corpus, schema::RowId session, const st
 }
 
 // The grid's annotation under the corpus hierarchy, with links from containment.
-schema::Annotation annotate(const importers::TextGrid& grid, const schema::HierarchyDef& def, double rate,
-                            const std::map<std::string, Target>& explicitMap, const std::string& where,
+schema::Annotation annotate(const importers::TextGrid& grid,
+                            const schema::HierarchyDef& def,
+                            double rate,
+                            const std::map<std::string, Target>& explicitMap,
+                            const std::string& where,
                             std::vector<std::string>& skipped) {
     std::map<std::string, std::vector<Placed>> byLevel;
     std::vector<std::pair<const importers::TextGridTier*, Target>> attributeTiers;
     std::int64_t nextId = 1;
     for (const importers::TextGridTier& tier : grid.tiers) {
         auto it = explicitMap.find(tier.name);
-        const std::optional<Target> target = it != explicitMap.end() ? std::optional<Target>(it->second) : defaultTarget(tier.name, def);
+        const std::optional<Target> target = it != explicitMap.end()
+                                                 ? std::optional<Target>(it->second)
+                                                 : defaultTarget(tier.name, def);
         if (!target) {
             skipped.push_back(tier.name);
             continue;
@@ -130,7 +148,8 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
         const std::string tierAt = fmt::format("{}: tier \"{}\"", where, tier.name);
         if (tier.interval == (level.type == schema::LevelType::kEvent)) {
             throw Error(ErrorKind::kInvalidArgument, tierAt,
-                        fmt::format("is {} tier but level {} is {}", tier.interval ? "an interval" : "a point", level.name,
+                        fmt::format("is {} tier but level {} is {}",
+                                    tier.interval ? "an interval" : "a point", level.name,
                                     schema::levelTypeName(level.type)));
         }
         if (target->attribute != level.name) {
@@ -138,7 +157,9 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
             continue;
         }
         std::vector<Placed>& items = byLevel[level.name];
-        if (!items.empty()) throw Error(ErrorKind::kInvalidArgument, tierAt, fmt::format("is the second tier for level {}", level.name));
+        if (!items.empty())
+            throw Error(ErrorKind::kInvalidArgument, tierAt,
+                        fmt::format("is the second tier for level {}", level.name));
         if (tier.interval) {
             for (std::size_t k = 0; k < tier.intervals.size(); ++k) {
                 const importers::TextGridInterval& iv = tier.intervals[k];
@@ -148,7 +169,8 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
                 p.end = sampleFloor(iv.xmax, rate);
                 if (p.end <= p.begin) {
                     throw Error(ErrorKind::kParse, fmt::format("{} interval {}", tierAt, k + 1),
-                                fmt::format("from {} s to {} s is shorter than one sample at {} Hz", iv.xmin, iv.xmax, rate));
+                                fmt::format("from {} s to {} s is shorter than one sample at {} Hz",
+                                            iv.xmin, iv.xmax, rate));
                 }
                 if (level.type == schema::LevelType::kSegment) {
                     p.item.sampleStart = p.begin;
@@ -184,10 +206,12 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
         const auto& target = entry.second;
         auto& items = byLevel[target.level];
         auto label = [&](std::int64_t mid, const std::string& text) {
-            if (Placed* p = containing(items, mid)) p->item.labels.push_back({target.attribute, text});
+            if (Placed* p = containing(items, mid))
+                p->item.labels.push_back({target.attribute, text});
         };
         for (const auto& iv : tier->intervals) {
-            if (!iv.text.empty()) label((sampleFloor(iv.xmin, rate) + sampleFloor(iv.xmax, rate)) / 2, iv.text);
+            if (!iv.text.empty())
+                label((sampleFloor(iv.xmin, rate) + sampleFloor(iv.xmax, rate)) / 2, iv.text);
         }
         for (const auto& pt : tier->points) label(std::llround(pt.time * rate), pt.mark);
     }
@@ -195,9 +219,12 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
     for (const schema::LinkDef& link : def.links) {
         auto super = byLevel.find(link.superLevel);
         auto sub = byLevel.find(link.subLevel);
-        if (super == byLevel.end() || sub == byLevel.end() || def.findLevel(link.superLevel)->type == schema::LevelType::kEvent) continue;
+        if (super == byLevel.end() || sub == byLevel.end() ||
+            def.findLevel(link.superLevel)->type == schema::LevelType::kEvent)
+            continue;
         for (const Placed& child : sub->second) {
-            if (const Placed* parent = containing(super->second, (child.begin + child.end - 1) / 2)) {
+            if (const Placed* parent =
+                    containing(super->second, (child.begin + child.end - 1) / 2)) {
                 out.links.push_back({parent->item.localId, child.item.localId, {}});
             }
         }
@@ -210,9 +237,12 @@ schema::Annotation annotate(const importers::TextGrid& grid, const schema::Hiera
 
 }  // namespace
 
-TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::path>& files, const TextGridImportOptions& options,
+TextGridImportSummary importTextGrids(db::Corpus& corpus,
+                                      const std::vector<fs::path>& files,
+                                      const TextGridImportOptions& options,
                                       const TextGridProgress& progress) {
-    if (files.empty()) throw Error(ErrorKind::kInvalidArgument, "import textgrid", "no files given");
+    if (files.empty())
+        throw Error(ErrorKind::kInvalidArgument, "import textgrid", "no files given");
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     const std::map<std::string, Target> tierMap = parseTierMap(options.tierMap, def);
     TextGridImportSummary summary;
@@ -221,8 +251,10 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<fs::
     for (const fs::path& file : files) {
         const importers::TextGrid grid = importers::readTextGrid(file);
         bool created = false;
-        const schema::Bundle bundle = gridBundleFor(corpus, session, options.session, file, options, created);
-        const schema::Annotation annotation = annotate(grid, def, bundle.sampleRate, tierMap, file.string(), summary.skippedTiers);
+        const schema::Bundle bundle =
+            gridBundleFor(corpus, session, options.session, file, options, created);
+        const schema::Annotation annotation =
+            annotate(grid, def, bundle.sampleRate, tierMap, file.string(), summary.skippedTiers);
         try {
             corpus.hierarchy().writeAnnotation(bundle.id, annotation);
         } catch (const Error& e) {

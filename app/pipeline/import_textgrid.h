@@ -42,7 +42,9 @@ struct TextGridImportSummary {
 // ends the import and rolls it back.
 using TextGridProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
-TextGridImportSummary importTextGrids(db::Corpus& corpus, const std::vector<std::filesystem::path>& files,
-                                      const TextGridImportOptions& options, const TextGridProgress& progress = {});
+TextGridImportSummary importTextGrids(db::Corpus& corpus,
+                                      const std::vector<std::filesystem::path>& files,
+                                      const TextGridImportOptions& options,
+                                      const TextGridProgress& progress = {});
 
 }  // namespace prosodb::pipeline

@@ -14,11 +14,16 @@ namespace fs = std::filesystem;
 
 const char* mediaStateName(MediaState state) {
     switch (state) {
-        case MediaState::kOk: return "ok";
-        case MediaState::kEmbedded: return "embedded";
-        case MediaState::kMissing: return "missing";
-        case MediaState::kSizeChanged: return "size changed";
-        case MediaState::kContentChanged: return "content changed";
+        case MediaState::kOk:
+            return "ok";
+        case MediaState::kEmbedded:
+            return "embedded";
+        case MediaState::kMissing:
+            return "missing";
+        case MediaState::kSizeChanged:
+            return "size changed";
+        case MediaState::kContentChanged:
+            return "content changed";
     }
     return "ok";
 }
@@ -32,7 +37,9 @@ std::string corpusMediaPath(const fs::path& file, const fs::path& root) {
     return relative.generic_string();
 }
 
-schema::Bundle bundleFromMedia(const fs::path& media, const fs::path& corpusRoot, bool embed,
+schema::Bundle bundleFromMedia(const fs::path& media,
+                               const fs::path& corpusRoot,
+                               bool embed,
                                std::vector<std::uint8_t>& bytes) {
     const schema::AudioInfo info = importers::readAudioInfo(media);
     schema::Bundle b;
@@ -65,21 +72,22 @@ MediaStatus checkMedia(const db::Corpus& corpus, const schema::Bundle& bundle, b
     const auto size = fs::file_size(status.file, ec);
     if (ec) {
         status.state = MediaState::kMissing;
-        status.message = fmt::format("media file {} of bundle {}/{} is missing", status.file.string(),
-                                     bundle.sessionName, bundle.name);
+        status.message = fmt::format("media file {} of bundle {}/{} is missing",
+                                     status.file.string(), bundle.sessionName, bundle.name);
         return status;
     }
     if (static_cast<std::int64_t>(size) != bundle.media.size) {
         status.state = MediaState::kSizeChanged;
-        status.message = fmt::format("media file {} of bundle {}/{} is {} bytes, but {} were imported",
-                                     status.file.string(), bundle.sessionName, bundle.name, size,
-                                     bundle.media.size);
+        status.message = fmt::format(
+            "media file {} of bundle {}/{} is {} bytes, but {} were imported", status.file.string(),
+            bundle.sessionName, bundle.name, size, bundle.media.size);
         return status;
     }
     if (hash && importers::sha256File(status.file) != bundle.media.sha256) {
         status.state = MediaState::kContentChanged;
-        status.message = fmt::format("media file {} of bundle {}/{} has changed since import (SHA-256 differs)",
-                                     status.file.string(), bundle.sessionName, bundle.name);
+        status.message =
+            fmt::format("media file {} of bundle {}/{} has changed since import (SHA-256 differs)",
+                        status.file.string(), bundle.sessionName, bundle.name);
     }
     return status;
 }

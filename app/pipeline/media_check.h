@@ -15,7 +15,7 @@ enum class MediaState { kOk, kEmbedded, kMissing, kSizeChanged, kContentChanged 
 struct MediaStatus {
     MediaState state = MediaState::kOk;
     std::filesystem::path file;  // Where the media is looked for (empty when embedded).
-    std::string message;         // Empty when kOk or kEmbedded; otherwise names the file and the problem.
+    std::string message;  // Empty when kOk or kEmbedded; otherwise names the file and the problem.
 };
 
 // Looks the file up relative to the corpus folder and compares its size with the stored
@@ -29,8 +29,10 @@ std::string corpusMediaPath(const std::filesystem::path& file, const std::filesy
 // A bundle for the audio file `media` (rate, samples, channels, format, size, SHA-256), its
 // path relative to `corpusRoot`, or with `embed` its bytes put in `bytes` for addBundle.
 // Session and name are left to the caller. kIo / kParse / kUnsupported as readAudioInfo fails.
-schema::Bundle bundleFromMedia(const std::filesystem::path& media, const std::filesystem::path& corpusRoot,
-                               bool embed, std::vector<std::uint8_t>& bytes);
+schema::Bundle bundleFromMedia(const std::filesystem::path& media,
+                               const std::filesystem::path& corpusRoot,
+                               bool embed,
+                               std::vector<std::uint8_t>& bytes);
 
 // "ok", "embedded", "missing", "size changed", "content changed".
 const char* mediaStateName(MediaState state);

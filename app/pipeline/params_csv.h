@@ -1,4 +1,5 @@
-// app/pipeline/params_csv.h: parameter trajectories as CSV (a time column, one column per rig parameter, optional error columns).
+// app/pipeline/params_csv.h: parameter trajectories as CSV (a time column, one column per rig
+// parameter, optional error columns).
 #pragma once
 
 #include <filesystem>
@@ -11,8 +12,8 @@ namespace prosodb::pipeline {
 
 // Trajectories of the 19 parameters over time.
 struct ParamTrajectory {
-    std::vector<double> times;                    // Seconds, one per row.
-    std::vector<fitting::RigParameters> values;   // One per row.
+    std::vector<double> times;                   // Seconds, one per row.
+    std::vector<fitting::RigParameters> values;  // One per row.
 };
 
 // Reads a CSV with a header row: `time` (seconds) and any of the parameter names
@@ -29,7 +30,8 @@ struct ExtraColumn {
 
 // Writes `time`, the 19 parameters and the extra columns; NaN as an empty cell. kIo when it
 // cannot be written; kInvalidArgument when a column's length differs from the times'.
-void writeParamsCsv(const std::filesystem::path& file, const ParamTrajectory& trajectory,
+void writeParamsCsv(const std::filesystem::path& file,
+                    const ParamTrajectory& trajectory,
                     const std::vector<ExtraColumn>& extra = {});
 
 }  // namespace prosodb::pipeline

@@ -1,4 +1,5 @@
-// app/pipeline/phone_labels.h: phoneme timings for the synthesiser from a TextGrid, a .lab file or a corpus bundle's Phoneme level.
+// app/pipeline/phone_labels.h: phoneme timings for the synthesiser from a TextGrid, a .lab file or
+// a corpus bundle's Phoneme level.
 #pragma once
 
 #include <filesystem>
@@ -32,7 +33,9 @@ PhoneLabels readTextGridPhones(const std::filesystem::path& file);
 // Phonetic) use their derived span (derivedStart, derivedEnd) instead. Items without times
 // are skipped. kNotFound for an unknown bundle or no Phoneme level, kInvalidArgument when the
 // level has no timed items.
-PhoneLabels readBundlePhones(db::Corpus& corpus, const std::string& session, const std::string& bundle);
+PhoneLabels readBundlePhones(db::Corpus& corpus,
+                             const std::string& session,
+                             const std::string& bundle);
 
 // An ESPS/EMU .lab file (importers/lab_file.h): each mark ends the segment it labels, the
 // first mark only starts the first segment, a later "H#" ends a gap. Times are seconds.

@@ -10,9 +10,11 @@
 
 namespace prosodb::pipeline {
 
-std::vector<schema::Track> storeTakeMeasures(db::Corpus& corpus, schema::RowId takeId,
+std::vector<schema::Track> storeTakeMeasures(db::Corpus& corpus,
+                                             schema::RowId takeId,
                                              const std::vector<fitting::MarkerMeasure>& measures) {
-    if (measures.empty()) throw schema::Error(schema::ErrorKind::kInvalidArgument, "measure", "no measures given");
+    if (measures.empty())
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "measure", "no measures given");
     const schema::MocapTake take = corpus.takes().get(takeId);
     std::vector<schema::Track> tracks;
     for (const fitting::MarkerMeasure& m : measures) {
@@ -23,8 +25,11 @@ std::vector<schema::Track> storeTakeMeasures(db::Corpus& corpus, schema::RowId t
         t.frameRate = take.frameRate;
         t.unit = "mm";
         t.algorithm = "mocap-distance";
-        t.settings = nlohmann::json{{"take", takeId}, {"from", m.from}, {"to", m.to},
-                                    {"relative_to_median", m.relativeToMedian}}.dump();
+        t.settings = nlohmann::json{{"take", takeId},
+                                    {"from", m.from},
+                                    {"to", m.to},
+                                    {"relative_to_median", m.relativeToMedian}}
+                         .dump();
         try {
             t.values = fitting::computeMeasure(take, m);
         } catch (const schema::Error& e) {

@@ -1,4 +1,5 @@
-// app/pipeline/take_measures.h: derived articulatory measures of a take, stored as tracks of its bundle.
+// app/pipeline/take_measures.h: derived articulatory measures of a take, stored as tracks of its
+// bundle.
 #pragma once
 
 #include <vector>
@@ -14,7 +15,8 @@ namespace prosodb::pipeline {
 // the take's, start time the take's audio offset, NaN where a marker is missing, algorithm
 // "mocap-distance" with the take and markers in its settings JSON. All in one transaction; a
 // track of the same name is replaced. kNotFound for an unknown take or marker.
-std::vector<schema::Track> storeTakeMeasures(db::Corpus& corpus, schema::RowId takeId,
+std::vector<schema::Track> storeTakeMeasures(db::Corpus& corpus,
+                                             schema::RowId takeId,
                                              const std::vector<fitting::MarkerMeasure>& measures);
 
 }  // namespace prosodb::pipeline

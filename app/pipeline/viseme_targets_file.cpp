@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/platform/data_dir.h"
 #include "app/pipeline/rig_file.h"
+#include "app/platform/data_dir.h"
 #include "schema/error.h"
 
 namespace prosodb::pipeline {
@@ -23,9 +23,12 @@ public:
     explicit TargetsReader(std::string where) : m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw schema::Error(schema::ErrorKind::kParse, m_where, (path.empty() ? "" : path + ": ") + what);
+        throw schema::Error(schema::ErrorKind::kParse, m_where,
+                            (path.empty() ? "" : path + ": ") + what);
     }
-    void object(const json& v, const std::string& path, std::initializer_list<const char*> allowed) const {
+    void object(const json& v,
+                const std::string& path,
+                std::initializer_list<const char*> allowed) const {
         if (!v.is_object()) fail(path, "expected an object");
         for (auto it = v.begin(); it != v.end(); ++it) {
             bool known = false;
@@ -37,13 +40,17 @@ public:
         if (!v.is_number()) fail(path, "expected a number");
         return v.get<double>();
     }
-    double number(const json& object, const std::string& path, const char* key, double fallback) const {
+    double number(const json& object,
+                  const std::string& path,
+                  const char* key,
+                  double fallback) const {
         if (!object.contains(key)) return fallback;
         return number(object.at(key), path + "." + key);
     }
     int parameter(const std::string& name, const std::string& path) const {
         auto index = fitting::findRigParameter(name);
-        if (!index) fail(path, "unknown parameter \"" + name + "\" (expected OPEN_JAW ... INCISIVE_INF)");
+        if (!index)
+            fail(path, "unknown parameter \"" + name + "\" (expected OPEN_JAW ... INCISIVE_INF)");
         return *index;
     }
 
@@ -59,9 +66,14 @@ struct Defaults {
     double exponent = 1.0;
 };
 
-fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::string& path, const Defaults& d,
+fitting::Viseme parseViseme(const TargetsReader& r,
+                            const json& v,
+                            const std::string& path,
+                            const Defaults& d,
                             const fitting::RigParameters& rest) {
-    r.object(v, path, {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent", "dominance", "note"});
+    r.object(v, path,
+             {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent",
+              "dominance", "note"});
     fitting::Dominance listed, unlisted;
     listed.alpha = r.number(v, path, "alpha", d.alpha);
     unlisted.alpha = r.number(v, path, "alpha_unlisted", d.alphaUnlisted);
@@ -73,7 +85,8 @@ fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::st
     out.dominance.fill(unlisted);
     if (v.contains("targets")) {
         const json& targets = v["targets"];
-        if (!targets.is_object()) r.fail(path + ".targets", "expected an object of parameter: value");
+        if (!targets.is_object())
+            r.fail(path + ".targets", "expected an object of parameter: value");
         for (auto it = targets.begin(); it != targets.end(); ++it) {
             const std::string p = path + ".targets." + it.key();
             const auto k = static_cast<std::size_t>(r.parameter(it.key(), p));
@@ -83,7 +96,9 @@ fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::st
     }
     if (v.contains("dominance")) {
         const json& overrides = v["dominance"];
-        if (!overrides.is_object()) r.fail(path + ".dominance", "expected an object of parameter: {alpha, theta_before, ...}");
+        if (!overrides.is_object())
+            r.fail(path + ".dominance",
+                   "expected an object of parameter: {alpha, theta_before, ...}");
         for (auto it = overrides.begin(); it != overrides.end(); ++it) {
             const std::string p = path + ".dominance." + it.key();
             const auto k = static_cast<std::size_t>(r.parameter(it.key(), p));
@@ -108,15 +123,18 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
     } catch (const json::exception& e) {
         r.fail("", std::string("not JSON: ") + e.what());
     }
-    r.object(doc, "", {"format", "version", "description", "defaults", "rest", "silence_labels", "stress", "conditions",
-                       "phonemes"});
+    r.object(doc, "",
+             {"format", "version", "description", "defaults", "rest", "silence_labels", "stress",
+              "conditions", "phonemes"});
     if (doc.contains("format") && doc["format"] != "prosodb-viseme-targets")
         r.fail("format", "expected \"prosodb-viseme-targets\"");
-    if (doc.contains("version") && doc["version"] != 1) r.fail("version", "only version 1 is supported");
+    if (doc.contains("version") && doc["version"] != 1)
+        r.fail("version", "only version 1 is supported");
     Defaults d;
     if (doc.contains("defaults")) {
         const json& v = doc["defaults"];
-        r.object(v, "defaults", {"alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent"});
+        r.object(v, "defaults",
+                 {"alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent"});
         d.alpha = r.number(v, "defaults", "alpha", d.alpha);
         d.alphaUnlisted = r.number(v, "defaults", "alpha_unlisted", d.alphaUnlisted);
         d.thetaBefore = r.number(v, "defaults", "theta_before", d.thetaBefore);
@@ -133,13 +151,16 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
                                          : d.alpha;
         table.rest = parseViseme(r, doc["rest"], "rest", restDefaults, zero);
     } else {
-        table.rest = parseViseme(r, json::object(), "rest", Defaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
+        table.rest =
+            parseViseme(r, json::object(), "rest",
+                        Defaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
     }
     if (doc.contains("silence_labels")) {
         const json& labels = doc["silence_labels"];
         if (!labels.is_array()) r.fail("silence_labels", "expected an array of strings");
         for (std::size_t i = 0; i < labels.size(); ++i) {
-            if (!labels[i].is_string()) r.fail("silence_labels[" + std::to_string(i) + "]", "expected a string");
+            if (!labels[i].is_string())
+                r.fail("silence_labels[" + std::to_string(i) + "]", "expected a string");
             table.silenceLabels.push_back(labels[i].get<std::string>());
         }
     } else {
@@ -149,14 +170,16 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
         const json& s = doc["stress"];
         r.object(s, "stress", {"0", "1", "2", "unmarked"});
         for (std::size_t i = 0; i < 3; ++i)
-            table.stressScale[i] = r.number(s, "stress", std::to_string(i).c_str(), table.stressScale[i]);
+            table.stressScale[i] =
+                r.number(s, "stress", std::to_string(i).c_str(), table.stressScale[i]);
         table.unmarkedStress = r.number(s, "stress", "unmarked", table.unmarkedStress);
     }
     table.conditionScale = {{"normal", 1.0}};
     if (doc.contains("conditions")) {
         const json& c = doc["conditions"];
         if (!c.is_object()) r.fail("conditions", "expected an object of condition: scale");
-        for (auto it = c.begin(); it != c.end(); ++it) table.conditionScale[it.key()] = r.number(it.value(), "conditions." + it.key());
+        for (auto it = c.begin(); it != c.end(); ++it)
+            table.conditionScale[it.key()] = r.number(it.value(), "conditions." + it.key());
     }
     if (!doc.contains("phonemes")) r.fail("", "missing member \"phonemes\"");
     const json& phonemes = doc["phonemes"];
@@ -164,8 +187,11 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
     for (auto it = phonemes.begin(); it != phonemes.end(); ++it) {
         const fitting::PhoneSegment split = fitting::phoneSegment(it.key(), 0, 1);
         if (split.stress >= 0 || split.label != it.key())
-            r.fail("phonemes." + it.key(), "phoneme names carry no stress digit or spaces (stress is scaled by \"stress\")");
-        table.phonemes[it.key()] = parseViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
+            r.fail(
+                "phonemes." + it.key(),
+                "phoneme names carry no stress digit or spaces (stress is scaled by \"stress\")");
+        table.phonemes[it.key()] =
+            parseViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
     }
     try {
         fitting::validateVisemeTable(table);
@@ -175,13 +201,17 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
     return table;
 }
 
-std::filesystem::path defaultVisemeTargetsPath() { return platform::shippedRigDir() / "viseme_targets.json"; }
+std::filesystem::path defaultVisemeTargetsPath() {
+    return platform::shippedRigDir() / "viseme_targets.json";
+}
 
 fitting::VisemeTable loadVisemeTargets(const std::string& nameOrPath) {
     const std::filesystem::path path =
         nameOrPath == "default" ? defaultVisemeTargetsPath() : std::filesystem::path(nameOrPath);
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw schema::Error(schema::ErrorKind::kIo, path.string(), "cannot read the viseme-target file");
+    if (!in)
+        throw schema::Error(schema::ErrorKind::kIo, path.string(),
+                            "cannot read the viseme-target file");
     std::ostringstream text;
     text << in.rdbuf();
     return parseVisemeTargets(text.str(), path.string());

@@ -1,4 +1,5 @@
-// app/platform/data_dir.cpp: the shipped data files found from the environment or the program's own place.
+// app/platform/data_dir.cpp: the shipped data files found from the environment or the program's own
+// place.
 #include "app/platform/data_dir.h"
 
 #include <cstdlib>
@@ -37,17 +38,19 @@ std::filesystem::path shippedRigDir() {
     // An explicit choice is honoured or reported, never silently replaced by the shipped rigs.
     if (const char* dir = std::getenv(kRigDirVariable); dir && *dir) {
         if (holdsDefaultRig(dir)) return dir;
-        throw schema::Error(schema::ErrorKind::kNotFound, "default rig",
-                            std::string("no ") + kDefaultRigFile + " in " + dir + " ($" + kRigDirVariable + ")");
+        throw schema::Error(
+            schema::ErrorKind::kNotFound, "default rig",
+            std::string("no ") + kDefaultRigFile + " in " + dir + " ($" + kRigDirVariable + ")");
     }
     const std::filesystem::path exeDir = executableDir();
     const std::filesystem::path dir = (exeDir / PROSODB_RIGS_FROM_BIN).lexically_normal();
     if (!exeDir.empty() && holdsDefaultRig(dir)) return dir;
-    const std::string place = exeDir.empty() ? std::string("the program's directory (/proc/self/exe is unreadable)")
-                                             : dir.string() + " (beside the program)";
+    const std::string place =
+        exeDir.empty() ? std::string("the program's directory (/proc/self/exe is unreadable)")
+                       : dir.string() + " (beside the program)";
     throw schema::Error(schema::ErrorKind::kNotFound, "default rig",
-                        std::string("no ") + kDefaultRigFile + " in " + place + ", and $" + kRigDirVariable +
-                            " is not set to a directory holding one");
+                        std::string("no ") + kDefaultRigFile + " in " + place + ", and $" +
+                            kRigDirVariable + " is not set to a directory holding one");
 }
 
 }  // namespace prosodb::platform

@@ -1,4 +1,5 @@
-// app/platform/data_dir.h: where a program finds the data files prosodb ships (the rigs of fitting/rigs).
+// app/platform/data_dir.h: where a program finds the data files prosodb ships (the rigs of
+// fitting/rigs).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-// app/platform/ordered_parallel.h: prepare items on worker threads, consume them in order on the caller's.
+// app/platform/ordered_parallel.h: prepare items on worker threads, consume them in order on the
+// caller's.
 #pragma once
 
 #include <algorithm>
@@ -21,7 +22,11 @@ namespace prosodb::platform {
 // prepare or consume, stops the workers and is rethrown once they have finished; what was
 // consumed before it stays consumed. threads <= 1 prepares on the calling thread.
 template <typename T, typename Prepare, typename Consume>
-void orderedParallel(std::size_t count, std::size_t threads, std::size_t window, const Prepare& prepare, const Consume& consume) {
+void orderedParallel(std::size_t count,
+                     std::size_t threads,
+                     std::size_t window,
+                     const Prepare& prepare,
+                     const Consume& consume) {
     PROSODB_ASSERT(window >= 1, "orderedParallel keeps at least one prepared value waiting");
     if (threads <= 1 || count <= 1) {
         for (std::size_t i = 0; i < count; ++i) consume(i, prepare(i));
@@ -94,6 +99,8 @@ void orderedParallel(std::size_t count, std::size_t threads, std::size_t window,
 }
 
 // The worker threads an import uses: the machine's cores (at least 1).
-inline std::size_t importThreads() { return std::max(1u, std::thread::hardware_concurrency()); }
+inline std::size_t importThreads() {
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 }  // namespace prosodb::platform

@@ -1,17 +1,17 @@
-// app/platform/subprocess.cpp: posix_spawn with its file actions, and the checks of what it returns.
+// app/platform/subprocess.cpp: posix_spawn with its file actions, and the checks of what it
+// returns.
 #include "app/platform/subprocess.h"
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "schema/error.h"
 
@@ -54,7 +54,8 @@ public:
         storage.insert(storage.end(), arguments.begin(), arguments.end());
         std::vector<char*> argv = spawnArgv(storage);
         pid_t pid = 0;
-        const int rc = posix_spawn(&pid, storage.front().c_str(), &m_actions, &m_attributes, argv.data(), environ);
+        const int rc = posix_spawn(&pid, storage.front().c_str(), &m_actions, &m_attributes,
+                                   argv.data(), environ);
         if (rc != 0) {
             throw Error(ErrorKind::kIo, program.string(),
                         fmt::format("cannot be started: {}", std::generic_category().message(rc)));
@@ -79,11 +80,13 @@ std::string logTail(const std::filesystem::path& file, std::size_t maxBytes) {
     return text.empty() ? "(no output)" : text;
 }
 
-void runProgram(const std::filesystem::path& program, const std::vector<std::string>& arguments,
+void runProgram(const std::filesystem::path& program,
+                const std::vector<std::string>& arguments,
                 const std::filesystem::path& log) {
     SpawnSetup setup;
     posix_spawn_file_actions_addopen(setup.actions(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(setup.actions(), STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(setup.actions(), STDOUT_FILENO, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(setup.actions(), STDOUT_FILENO, STDERR_FILENO);
     const pid_t pid = setup.spawn(program, arguments);
     int status = 0;
@@ -96,12 +99,14 @@ void runProgram(const std::filesystem::path& program, const std::vector<std::str
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         throw Error(ErrorKind::kIo, program.string(),
                     fmt::format("failed ({}): {}",
-                                WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)) : "killed by a signal",
+                                WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status))
+                                                  : "killed by a signal",
                                 logTail(log, 600)));
     }
 }
 
-void startDetached(const std::filesystem::path& program, const std::vector<std::string>& arguments) {
+void startDetached(const std::filesystem::path& program,
+                   const std::vector<std::string>& arguments) {
     SpawnSetup setup;
     posix_spawnattr_setflags(setup.attributes(), POSIX_SPAWN_SETSID);
     setup.spawn(program, arguments);

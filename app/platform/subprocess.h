@@ -1,4 +1,5 @@
-// app/platform/subprocess.h: running other programs (Festival, the studio), the one place prosodb starts a process.
+// app/platform/subprocess.h: running other programs (Festival, the studio), the one place prosodb
+// starts a process.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +14,8 @@ namespace prosodb::platform {
 // waits for it. kIo naming the program when it cannot be started (with the system's reason),
 // when it exits with a status other than 0 or is killed by a signal (with the last 600 bytes
 // of its log), or when waiting for it fails.
-void runProgram(const std::filesystem::path& program, const std::vector<std::string>& arguments,
+void runProgram(const std::filesystem::path& program,
+                const std::vector<std::string>& arguments,
                 const std::filesystem::path& log);
 
 // Starts `program` with `arguments` in a session of its own, so that it outlives the caller

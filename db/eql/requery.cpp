@@ -25,19 +25,27 @@ ResultRow missingRow(const ResultRow& from) {
 
 std::size_t attributeOf(const Catalog& c, const ResultRow& row, std::size_t index) {
     for (std::size_t i = 0; i < c.attributes.size(); ++i) {
-        if (c.attributes[i].name == row.attribute && c.levels[c.attributes[i].level].name == row.level) return i;
+        if (c.attributes[i].name == row.attribute &&
+            c.levels[c.attributes[i].level].name == row.level)
+            return i;
     }
-    throw schema::Error(ErrorKind::kNotFound, fmt::format("requery row {}", index + 1),
-                        fmt::format("the corpus has no attribute {} on level {}", row.attribute, row.level));
+    throw schema::Error(
+        ErrorKind::kNotFound, fmt::format("requery row {}", index + 1),
+        fmt::format("the corpus has no attribute {} on level {}", row.attribute, row.level));
 }
 
 }  // namespace
 
 namespace {
 
-std::optional<schema::RowId> itemAt(internal::Database& db, std::unique_ptr<internal::Statement>& q,
-                                    std::int64_t levelId, schema::RowId bundleId, std::int64_t seqIdx) {
-    if (!q) q = std::make_unique<internal::Statement>(db, "SELECT id FROM item WHERE level_id = ?1 AND bundle_id = ?2 AND seq_idx = ?3");
+std::optional<schema::RowId> itemAt(internal::Database& db,
+                                    std::unique_ptr<internal::Statement>& q,
+                                    std::int64_t levelId,
+                                    schema::RowId bundleId,
+                                    std::int64_t seqIdx) {
+    if (!q)
+        q = std::make_unique<internal::Statement>(
+            db, "SELECT id FROM item WHERE level_id = ?1 AND bundle_id = ?2 AND seq_idx = ?3");
     q->reset();
     q->bind(1, levelId).bind(2, bundleId).bind(3, seqIdx);
     if (!q->step()) return std::nullopt;
@@ -69,19 +77,23 @@ ResultList QueryEngine::requerySeq(const ResultList& rows, const SeqRequery& how
         const std::int64_t first =
             (how.fromEnd ? row.endItemSeqIdx : row.startItemSeqIdx) - kEmuRSeqIdxBase + how.offset;
         const std::int64_t last = first + how.length - 1;
-        const auto firstId = first < 0 ? std::nullopt : itemAt(e.db, e.m_itemAt, levelId, row.bundleId, first);
-        const auto lastId = firstId ? itemAt(e.db, e.m_itemAt, levelId, row.bundleId, last) : std::nullopt;
+        const auto firstId =
+            first < 0 ? std::nullopt : itemAt(e.db, e.m_itemAt, levelId, row.bundleId, first);
+        const auto lastId =
+            firstId ? itemAt(e.db, e.m_itemAt, levelId, row.bundleId, last) : std::nullopt;
         if (!firstId || !lastId) {
             if (!how.ignoreOutOfBounds) {
-                throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("requery row {}", i + 1),
-                                    fmt::format("items {} to {} of level {} are out of bounds in bundle {}/{}",
-                                                first + kEmuRSeqIdxBase, last + kEmuRSeqIdxBase, row.level,
-                                                row.session, row.bundle));
+                throw schema::Error(
+                    ErrorKind::kInvalidArgument, fmt::format("requery row {}", i + 1),
+                    fmt::format("items {} to {} of level {} are out of bounds in bundle {}/{}",
+                                first + kEmuRSeqIdxBase, last + kEmuRSeqIdxBase, row.level,
+                                row.session, row.bundle));
             }
             out.push_back(missingRow(row));
             continue;
         }
-        out.push_back(e.rowFor(*firstId, *lastId, attribute, e.timeSource(level, std::nullopt, true)));
+        out.push_back(
+            e.rowFor(*firstId, *lastId, attribute, e.timeSource(level, std::nullopt, true)));
     }
     return out;
 }
@@ -92,8 +104,9 @@ ResultList QueryEngine::requeryHier(const ResultList& rows, const HierRequery& h
     const Catalog& c = e.catalog();
     const CatalogAttribute* target = c.findAttribute(how.level);
     if (!target) {
-        throw schema::Error(ErrorKind::kNotFound, fmt::format("requery level '{}'", how.level),
-                            fmt::format("no such level or attribute; the attributes are: {}", c.attributeNames()));
+        throw schema::Error(
+            ErrorKind::kNotFound, fmt::format("requery level '{}'", how.level),
+            fmt::format("no such level or attribute; the attributes are: {}", c.attributeNames()));
     }
     const std::size_t targetAttribute = static_cast<std::size_t>(target - c.attributes.data());
     const std::size_t targetLevel = target->level;
@@ -102,17 +115,21 @@ ResultList QueryEngine::requeryHier(const ResultList& rows, const HierRequery& h
     // As emuR's query_hierarchyWalk: the lowest and highest seq_idx of the `to` level's items
     // linked to any item of a chain (from..last on its level), so that an item with nothing
     // linked on the way (a Word without a Tone) adds nothing.
-    internal::Statement walkDown(e.db, "SELECT min(c.seq_idx), max(c.seq_idx) FROM item ui "
-                                       "JOIN dominance d ON d.ancestor_id = ui.id JOIN item c ON c.id = d.descendant_id "
-                                       "WHERE ui.level_id = ?1 AND ui.bundle_id = ?2 AND ui.seq_idx BETWEEN ?3 AND ?4 "
-                                       "AND c.level_id = ?5");
-    internal::Statement walkUp(e.db, "SELECT min(c.seq_idx), max(c.seq_idx) FROM item ui "
-                                     "JOIN dominance d ON d.descendant_id = ui.id JOIN item c ON c.id = d.ancestor_id "
-                                     "WHERE ui.level_id = ?1 AND ui.bundle_id = ?2 AND ui.seq_idx BETWEEN ?3 AND ?4 "
-                                     "AND c.level_id = ?5");
+    internal::Statement walkDown(
+        e.db,
+        "SELECT min(c.seq_idx), max(c.seq_idx) FROM item ui "
+        "JOIN dominance d ON d.ancestor_id = ui.id JOIN item c ON c.id = d.descendant_id "
+        "WHERE ui.level_id = ?1 AND ui.bundle_id = ?2 AND ui.seq_idx BETWEEN ?3 AND ?4 "
+        "AND c.level_id = ?5");
+    internal::Statement walkUp(
+        e.db,
+        "SELECT min(c.seq_idx), max(c.seq_idx) FROM item ui "
+        "JOIN dominance d ON d.descendant_id = ui.id JOIN item c ON c.id = d.ancestor_id "
+        "WHERE ui.level_id = ?1 AND ui.bundle_id = ?2 AND ui.seq_idx BETWEEN ?3 AND ?4 "
+        "AND c.level_id = ?5");
     using Span = std::optional<std::pair<std::int64_t, std::int64_t>>;
-    auto walk = [&](bool down, std::int64_t fromLevelId, schema::RowId bundleId, std::int64_t lo, std::int64_t hi,
-                    std::int64_t toLevelId) -> Span {
+    auto walk = [&](bool down, std::int64_t fromLevelId, schema::RowId bundleId, std::int64_t lo,
+                    std::int64_t hi, std::int64_t toLevelId) -> Span {
         internal::Statement& q = down ? walkDown : walkUp;
         q.reset();
         q.bind(1, fromLevelId).bind(2, bundleId).bind(3, lo).bind(4, hi).bind(5, toLevelId);
@@ -144,9 +161,10 @@ ResultList QueryEngine::requeryHier(const ResultList& rows, const HierRequery& h
         } else {
             const bool down = c.dominates(level, targetLevel);
             if (!down && !c.dominates(targetLevel, level)) {
-                throw schema::Error(ErrorKind::kInvalidArgument, fmt::format("requery row {}", i + 1),
-                                    fmt::format("levels {} and {} are not linked by the hierarchy", row.level,
-                                                c.levels[targetLevel].name));
+                throw schema::Error(ErrorKind::kInvalidArgument,
+                                    fmt::format("requery row {}", i + 1),
+                                    fmt::format("levels {} and {} are not linked by the hierarchy",
+                                                row.level, c.levels[targetLevel].name));
             }
             span = walk(down, levelId, row.bundleId, first, last, targetLevelId);
             if (!down && anyChain && span) {

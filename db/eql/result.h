@@ -51,8 +51,9 @@ struct ResultRow {
 // The column names of a result, in emuR's order (without db_uuid).
 inline const std::vector<std::string>& resultColumns() {
     static const std::vector<std::string> kColumns{
-        "labels", "start", "end", "session", "bundle", "start_item_id", "end_item_id", "level", "attribute",
-        "start_item_seq_idx", "end_item_seq_idx", "type", "sample_start", "sample_end", "sample_rate"};
+        "labels",           "start",       "end",          "session",    "bundle",
+        "start_item_id",    "end_item_id", "level",        "attribute",  "start_item_seq_idx",
+        "end_item_seq_idx", "type",        "sample_start", "sample_end", "sample_rate"};
     return kColumns;
 }
 

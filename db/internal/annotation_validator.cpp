@@ -24,7 +24,9 @@ namespace {
     throw Error(ErrorKind::kInvalidArgument, where, message);
 }
 
-std::string itemName(const Item& item) { return fmt::format("item {} ({})", item.localId, item.level); }
+std::string itemName(const Item& item) {
+    return fmt::format("item {} ({})", item.localId, item.level);
+}
 
 void checkLabels(const LevelDef& level, const Item& item, const std::string& where) {
     std::set<std::string> seen;
@@ -32,8 +34,8 @@ void checkLabels(const LevelDef& level, const Item& item, const std::string& whe
         auto attribute = std::find_if(level.attributes.begin(), level.attributes.end(),
                                       [&](const auto& a) { return a.name == label.attribute; });
         if (attribute == level.attributes.end()) {
-            refuse(where, fmt::format("{}: level {} has no attribute {}", itemName(item), level.name,
-                                      label.attribute));
+            refuse(where, fmt::format("{}: level {} has no attribute {}", itemName(item),
+                                      level.name, label.attribute));
         }
         if (!seen.insert(label.attribute).second) {
             refuse(where, fmt::format("{}: attribute {} is labelled twice", itemName(item),
@@ -48,46 +50,56 @@ void checkLabels(const LevelDef& level, const Item& item, const std::string& whe
     }
 }
 
-void checkTimes(const LevelDef& level, const Item& item, std::int64_t samples,
+void checkTimes(const LevelDef& level,
+                const Item& item,
+                std::int64_t samples,
                 const std::string& where) {
     if (level.type == LevelType::kSegment) {
         if (!item.sampleStart || !item.sampleDur) {
-            refuse(where, fmt::format("{}: a SEGMENT needs a start and a duration", itemName(item)));
+            refuse(where,
+                   fmt::format("{}: a SEGMENT needs a start and a duration", itemName(item)));
         }
         if (*item.sampleStart < 0 || *item.sampleDur < 0 ||
             *item.sampleStart + *item.sampleDur > samples) {
-            refuse(where, fmt::format("{}: samples {}..{} lie outside the audio (0..{})",
-                                      itemName(item), *item.sampleStart,
-                                      *item.sampleStart + *item.sampleDur, samples));
+            refuse(where,
+                   fmt::format("{}: samples {}..{} lie outside the audio (0..{})", itemName(item),
+                               *item.sampleStart, *item.sampleStart + *item.sampleDur, samples));
         }
     } else if (level.type == LevelType::kEvent) {
-        if (!item.samplePoint) refuse(where, fmt::format("{}: an EVENT needs a point", itemName(item)));
+        if (!item.samplePoint)
+            refuse(where, fmt::format("{}: an EVENT needs a point", itemName(item)));
         if (*item.samplePoint < 0 || *item.samplePoint > samples) {
-            refuse(where, fmt::format("{}: sample {} lies outside the audio (0..{})", itemName(item),
-                                      *item.samplePoint, samples));
+            refuse(where, fmt::format("{}: sample {} lies outside the audio (0..{})",
+                                      itemName(item), *item.samplePoint, samples));
         }
     }
 }
 
 // Segments of a level may leave gaps but never overlap; events never go backwards.
-void checkOrder(const LevelDef& level, const Item& previous, const Item& item,
+void checkOrder(const LevelDef& level,
+                const Item& previous,
+                const Item& item,
                 const std::string& where) {
     if (level.type == LevelType::kSegment &&
         *item.sampleStart <= *previous.sampleStart + *previous.sampleDur) {
-        refuse(where, fmt::format("{} starts at sample {}, inside the previous segment (item {}, "
-                                  "samples {}..{})",
-                                  itemName(item), *item.sampleStart, previous.localId,
-                                  *previous.sampleStart, *previous.sampleStart + *previous.sampleDur));
+        refuse(where,
+               fmt::format("{} starts at sample {}, inside the previous segment (item {}, "
+                           "samples {}..{})",
+                           itemName(item), *item.sampleStart, previous.localId,
+                           *previous.sampleStart, *previous.sampleStart + *previous.sampleDur));
     }
     if (level.type == LevelType::kEvent && *item.samplePoint < *previous.samplePoint) {
-        refuse(where, fmt::format("{} at sample {} comes before the previous event (item {}, sample {})",
-                                  itemName(item), *item.samplePoint, previous.localId,
-                                  *previous.samplePoint));
+        refuse(where,
+               fmt::format("{} at sample {} comes before the previous event (item {}, sample {})",
+                           itemName(item), *item.samplePoint, previous.localId,
+                           *previous.samplePoint));
     }
 }
 
-void checkLinks(const schema::HierarchyDef& def, const schema::Annotation& annotation,
-                const std::unordered_map<std::int64_t, const Item*>& byId, const std::string& where) {
+void checkLinks(const schema::HierarchyDef& def,
+                const schema::Annotation& annotation,
+                const std::unordered_map<std::int64_t, const Item*>& byId,
+                const std::string& where) {
     std::set<std::pair<std::int64_t, std::int64_t>> seen;
     // (sub item, super level) -> parent, and (super item, sub level) -> child, for the 1:n rules.
     std::map<std::pair<std::int64_t, std::string>, std::int64_t> parentOf, childOf;
@@ -104,8 +116,8 @@ void checkLinks(const schema::HierarchyDef& def, const schema::Annotation& annot
             return l.superLevel == super.level && l.subLevel == sub.level;
         });
         if (linkDef == def.links.end()) {
-            refuse(where, fmt::format("link {} -> {}: no link is defined from {} to {}", link.fromId,
-                                      link.toId, super.level, sub.level));
+            refuse(where, fmt::format("link {} -> {}: no link is defined from {} to {}",
+                                      link.fromId, link.toId, super.level, sub.level));
         }
         if (!seen.insert({link.fromId, link.toId}).second) {
             refuse(where, fmt::format("link {} -> {} appears twice", link.fromId, link.toId));
@@ -122,9 +134,10 @@ void checkLinks(const schema::HierarchyDef& def, const schema::Annotation& annot
         if (linkDef->type == schema::LinkType::kOneToOne) {
             auto [it, fresh] = childOf.insert({{super.localId, sub.level}, sub.localId});
             if (!fresh) {
-                refuse(where, fmt::format("{} has two children on {} (items {} and {}) but the link "
-                                          "is ONE_TO_ONE",
-                                          itemName(super), sub.level, it->second, sub.localId));
+                refuse(where,
+                       fmt::format("{} has two children on {} (items {} and {}) but the link "
+                                   "is ONE_TO_ONE",
+                                   itemName(super), sub.level, it->second, sub.localId));
             }
         }
     }
@@ -132,13 +145,16 @@ void checkLinks(const schema::HierarchyDef& def, const schema::Annotation& annot
 
 }  // namespace
 
-void validateAnnotation(const schema::HierarchyDef& def, const schema::Annotation& annotation,
-                        std::int64_t samples, const std::string& where) {
+void validateAnnotation(const schema::HierarchyDef& def,
+                        const schema::Annotation& annotation,
+                        std::int64_t samples,
+                        const std::string& where) {
     std::unordered_map<std::int64_t, const Item*> byId;
     std::unordered_map<std::string, const Item*> lastOfLevel;
     for (const Item& item : annotation.items) {
         const LevelDef* level = def.findLevel(item.level);
-        if (!level) refuse(where, fmt::format("{}: no level {} is defined", itemName(item), item.level));
+        if (!level)
+            refuse(where, fmt::format("{}: no level {} is defined", itemName(item), item.level));
         if (!byId.insert({item.localId, &item}).second) {
             refuse(where, fmt::format("item id {} is used twice", item.localId));
         }

@@ -22,23 +22,27 @@ struct Span {
 
 }  // namespace
 
-DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def, const schema::Annotation& annotation) {
+DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def,
+                                 const schema::Annotation& annotation) {
     std::unordered_map<std::int64_t, std::size_t> index;
     index.reserve(annotation.items.size());
-    for (std::size_t i = 0; i < annotation.items.size(); ++i) index[annotation.items[i].localId] = i;
+    for (std::size_t i = 0; i < annotation.items.size(); ++i)
+        index[annotation.items[i].localId] = i;
     std::vector<std::vector<std::size_t>> children(annotation.items.size());
     for (const schema::Link& link : annotation.links) {
         children[index.at(link.fromId)].push_back(index.at(link.toId));
     }
     std::vector<LevelType> type(annotation.items.size(), LevelType::kItem);
     for (std::size_t i = 0; i < annotation.items.size(); ++i) {
-        if (const schema::LevelDef* level = def.findLevel(annotation.items[i].level)) type[i] = level->type;
+        if (const schema::LevelDef* level = def.findLevel(annotation.items[i].level))
+            type[i] = level->type;
     }
 
     // descendants[i] is filled once, the first time item i is reached.
     std::vector<std::vector<std::size_t>> descendants(annotation.items.size());
     std::vector<bool> done(annotation.items.size(), false);
-    std::function<const std::vector<std::size_t>&(std::size_t)> visit = [&](std::size_t i) -> const std::vector<std::size_t>& {
+    std::function<const std::vector<std::size_t>&(std::size_t)> visit =
+        [&](std::size_t i) -> const std::vector<std::size_t>& {
         if (done[i]) return descendants[i];
         std::vector<std::size_t> all;
         for (std::size_t c : children[i]) {
@@ -57,7 +61,9 @@ DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def, const schema::
     out.times.resize(annotation.items.size());
     for (std::size_t i = 0; i < annotation.items.size(); ++i) {
         const auto& below = visit(i);
-        for (std::size_t d : below) out.dominance.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(d));
+        for (std::size_t d : below)
+            out.dominance.emplace_back(static_cast<std::uint32_t>(i),
+                                       static_cast<std::uint32_t>(d));
         if (type[i] != LevelType::kItem) continue;
         Span segments;
         Span events;

@@ -24,6 +24,7 @@ struct DerivedHierarchy {
 };
 
 // Computed in memory from a validated annotation (links form no cycle, ids exist).
-DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def, const schema::Annotation& annotation);
+DerivedHierarchy deriveHierarchy(const schema::HierarchyDef& def,
+                                 const schema::Annotation& annotation);
 
 }  // namespace prosodb::db::internal

@@ -1,11 +1,11 @@
 // db/internal/edit_state.cpp: item states as JSON and their replay.
 #include "db/internal/edit_state.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <set>
 #include <tuple>
+
+#include <fmt/format.h>
 
 #include "schema/error.h"
 
@@ -19,11 +19,16 @@ namespace {
 
 using LinkKey = std::tuple<std::int64_t, std::int64_t, std::string>;
 
-bool touches(const schema::Link& link, std::int64_t localId) { return link.fromId == localId || link.toId == localId; }
+bool touches(const schema::Link& link, std::int64_t localId) {
+    return link.fromId == localId || link.toId == localId;
+}
 
-std::vector<schema::Item>::iterator find(schema::Annotation& a, const std::string& level, std::int64_t localId) {
-    return std::find_if(a.items.begin(), a.items.end(),
-                        [&](const schema::Item& i) { return i.level == level && i.localId == localId; });
+std::vector<schema::Item>::iterator find(schema::Annotation& a,
+                                         const std::string& level,
+                                         std::int64_t localId) {
+    return std::find_if(a.items.begin(), a.items.end(), [&](const schema::Item& i) {
+        return i.level == level && i.localId == localId;
+    });
 }
 
 std::optional<std::int64_t> optional(const json& state, const char* key) {
@@ -35,10 +40,13 @@ void setState(schema::Item& item, const json& state) {
     item.sampleDur = optional(state, "dur");
     item.samplePoint = optional(state, "point");
     item.labels.clear();
-    for (const auto& [attribute, value] : state["labels"].items()) item.labels.push_back({attribute, value.get<std::string>()});
+    for (const auto& [attribute, value] : state["labels"].items())
+        item.labels.push_back({attribute, value.get<std::string>()});
 }
 
-std::int64_t timeOf(const schema::Item& item) { return item.sampleStart.value_or(item.samplePoint.value_or(0)); }
+std::int64_t timeOf(const schema::Item& item) {
+    return item.sampleStart.value_or(item.samplePoint.value_or(0));
+}
 
 // Before the first item of the level that lies later, else after the level's last item.
 void insertByTime(schema::Annotation& a, schema::Item item) {
@@ -80,19 +88,25 @@ json absentState(const std::string& level, std::int64_t localId) {
     return {{"level", level}, {"id", localId}, {"absent", true}};
 }
 
-void replayStates(schema::Annotation& a, const json& expected, const json& target, const std::string& where) {
+void replayStates(schema::Annotation& a,
+                  const json& expected,
+                  const json& target,
+                  const std::string& where) {
     for (const json& state : expected) {
         const std::string level = state["level"];
         const std::int64_t id = state["id"];
         const auto it = find(a, level, id);
         const bool absent = state.value("absent", false);
         if (absent && it == a.items.end()) continue;
-        if (it == a.items.end()) throw Error(ErrorKind::kNotFound, where, fmt::format("no item {} on level {}", id, level));
+        if (it == a.items.end())
+            throw Error(ErrorKind::kNotFound, where,
+                        fmt::format("no item {} on level {}", id, level));
         const json now = absent ? json() : itemState(a, *it, state.contains("links"));
         if (absent || now != state) {
-            throw Error(ErrorKind::kConflict, where,
-                        fmt::format("item {} on level {} has changed since this edit (now {}, expected {})", id, level,
-                                    absent ? "present" : now.dump(), state.dump()));
+            throw Error(
+                ErrorKind::kConflict, where,
+                fmt::format("item {} on level {} has changed since this edit (now {}, expected {})",
+                            id, level, absent ? "present" : now.dump(), state.dump()));
         }
     }
     // Links go after the items, whose removal drops theirs, so that the ends of every link exist.

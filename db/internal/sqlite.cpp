@@ -23,16 +23,21 @@ namespace {
 ErrorKind kindOf(int rc) {
     switch (rc & 0xff) {
         case SQLITE_BUSY:
-        case SQLITE_LOCKED: return ErrorKind::kBusy;
+        case SQLITE_LOCKED:
+            return ErrorKind::kBusy;
         case SQLITE_CORRUPT:
-        case SQLITE_NOTADB: return ErrorKind::kCorrupt;
-        case SQLITE_CONSTRAINT: return ErrorKind::kConflict;
+        case SQLITE_NOTADB:
+            return ErrorKind::kCorrupt;
+        case SQLITE_CONSTRAINT:
+            return ErrorKind::kConflict;
         case SQLITE_CANTOPEN:
         case SQLITE_IOERR:
         case SQLITE_FULL:
         case SQLITE_READONLY:
-        case SQLITE_PERM: return ErrorKind::kIo;
-        default: return ErrorKind::kIo;
+        case SQLITE_PERM:
+            return ErrorKind::kIo;
+        default:
+            return ErrorKind::kIo;
     }
 }
 
@@ -44,7 +49,8 @@ std::vector<std::uint8_t> rawBytes(std::span<const T> values) {
 }
 
 template <typename T>
-std::vector<T> fromRaw(const std::vector<std::uint8_t>& bytes, const Database& db,
+std::vector<T> fromRaw(const std::vector<std::uint8_t>& bytes,
+                       const Database& db,
                        std::string_view what) {
     if (bytes.size() % sizeof(T) != 0) {
         throw Error(ErrorKind::kCorrupt, db.label(),
@@ -71,7 +77,9 @@ Database::Database(const std::string& path, int openFlags, std::string label)
     sqlite3_busy_timeout(m_db, 5000);
 }
 
-Database::~Database() { sqlite3_close_v2(m_db); }
+Database::~Database() {
+    sqlite3_close_v2(m_db);
+}
 
 void Database::exec(std::string_view sql) {
     char* message = nullptr;
@@ -126,12 +134,14 @@ void Database::rollbackLevel() noexcept {
 }
 
 Statement::Statement(Database& db, std::string_view sql) : m_db(db) {
-    const int rc = sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()),
-                                      &m_stmt, nullptr);
+    const int rc =
+        sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &m_stmt, nullptr);
     db.check(rc, "prepare");
 }
 
-Statement::~Statement() { sqlite3_finalize(m_stmt); }
+Statement::~Statement() {
+    sqlite3_finalize(m_stmt);
+}
 
 Statement& Statement::bind(int index, std::int64_t value) {
     m_db.check(sqlite3_bind_int64(m_stmt, index, value), "bind");
@@ -184,7 +194,8 @@ namespace {
 
 // Column reads need a current row (step() returned true) and a column of it.
 void assertColumn(sqlite3_stmt* statement, int column) {
-    PROSODB_ASSERT(column >= 0 && column < sqlite3_data_count(statement), "a column of the statement's current row");
+    PROSODB_ASSERT(column >= 0 && column < sqlite3_data_count(statement),
+                   "a column of the statement's current row");
 }
 
 }  // namespace
@@ -224,15 +235,21 @@ std::vector<std::uint8_t> Statement::blob(int column) const {
     return p ? std::vector<std::uint8_t>(p, p + n) : std::vector<std::uint8_t>();
 }
 
-std::vector<std::uint8_t> toBytes(std::span<const double> values) { return rawBytes(values); }
-std::vector<std::uint8_t> toBytes(std::span<const float> values) { return rawBytes(values); }
+std::vector<std::uint8_t> toBytes(std::span<const double> values) {
+    return rawBytes(values);
+}
+std::vector<std::uint8_t> toBytes(std::span<const float> values) {
+    return rawBytes(values);
+}
 
-std::vector<double> doublesFromBytes(const std::vector<std::uint8_t>& bytes, const Database& db,
+std::vector<double> doublesFromBytes(const std::vector<std::uint8_t>& bytes,
+                                     const Database& db,
                                      std::string_view what) {
     return fromRaw<double>(bytes, db, what);
 }
 
-std::vector<float> floatsFromBytes(const std::vector<std::uint8_t>& bytes, const Database& db,
+std::vector<float> floatsFromBytes(const std::vector<std::uint8_t>& bytes,
+                                   const Database& db,
                                    std::string_view what) {
     return fromRaw<float>(bytes, db, what);
 }

@@ -1,14 +1,14 @@
 // db/internal/sqlite.h: a thin RAII layer over the SQLite C API, private to db/.
 #pragma once
 
-#include <sqlite3.h>
-
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <sqlite3.h>
 
 namespace prosodb::db::internal {
 
@@ -65,7 +65,9 @@ public:
     Statement& bind(int index, double value);
     Statement& bind(int index, std::string_view value);
     Statement& bind(int index, const char* value) { return bind(index, std::string_view(value)); }
-    Statement& bind(int index, const std::string& value) { return bind(index, std::string_view(value)); }
+    Statement& bind(int index, const std::string& value) {
+        return bind(index, std::string_view(value));
+    }
     Statement& bindBlob(int index, std::span<const std::uint8_t> bytes);
     Statement& bindNull(int index);
     template <typename T>
@@ -113,9 +115,11 @@ private:
 // Values as little-endian bytes for blobs, and back; fromBytes fails on a size mismatch.
 std::vector<std::uint8_t> toBytes(std::span<const double> values);
 std::vector<std::uint8_t> toBytes(std::span<const float> values);
-std::vector<double> doublesFromBytes(const std::vector<std::uint8_t>& bytes, const Database& db,
+std::vector<double> doublesFromBytes(const std::vector<std::uint8_t>& bytes,
+                                     const Database& db,
                                      std::string_view what);
-std::vector<float> floatsFromBytes(const std::vector<std::uint8_t>& bytes, const Database& db,
+std::vector<float> floatsFromBytes(const std::vector<std::uint8_t>& bytes,
+                                   const Database& db,
                                    std::string_view what);
 
 // Now as ISO 8601 UTC with seconds ("2026-12-12T18:25:03Z").

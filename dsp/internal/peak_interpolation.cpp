@@ -1,9 +1,7 @@
-// dsp/internal/peak_interpolation.cpp: windowed sinc, its analytic derivatives, Newton peak refinement,
-// and Brent minimisation (golden section with parabolic steps, after Brent 1973 as in netlib's
-// fminbr) as the fallback.
+// dsp/internal/peak_interpolation.cpp: windowed sinc, its analytic derivatives, Newton peak
+// refinement, and Brent minimisation (golden section with parabolic steps, after Brent 1973 as in
+// netlib's fminbr) as the fallback.
 #include "dsp/internal/peak_interpolation.h"
-
-#include <immintrin.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -12,6 +10,8 @@
 #include <memory>
 #include <numbers>
 #include <vector>
+
+#include <immintrin.h>
 
 namespace prosodb::dsp {
 
@@ -32,7 +32,8 @@ struct SincTable {
 
 const SincTable& tableFor(long depth) {
     thread_local std::vector<std::unique_ptr<SincTable>> tables;
-    if (static_cast<std::size_t>(depth) >= tables.size()) tables.resize(static_cast<std::size_t>(depth) + 1);
+    if (static_cast<std::size_t>(depth) >= tables.size())
+        tables.resize(static_cast<std::size_t>(depth) + 1);
     auto& slot = tables[static_cast<std::size_t>(depth)];
     if (!slot) {
         slot = std::make_unique<SincTable>();
@@ -63,9 +64,15 @@ using Vec4 = double __attribute__((vector_size(32)));
 
 // The sum over k < count of ys[k] (sign + cw signCos - sw signSin) / (u0 + k). The terms are
 // independent, so four-wide vectors (AVX2 where the CPU has it) carry them.
-__attribute__((target_clones("avx2", "default")))
-double kernelSum(const double* ys, const double* sign, const double* signCos, const double* signSin, const double* index,
-                 long count, double u0, double cw, double sw) {
+__attribute__((target_clones("avx2", "default"))) double kernelSum(const double* ys,
+                                                                   const double* sign,
+                                                                   const double* signCos,
+                                                                   const double* signSin,
+                                                                   const double* index,
+                                                                   long count,
+                                                                   double u0,
+                                                                   double cw,
+                                                                   double sw) {
     Vec4 acc = {0.0, 0.0, 0.0, 0.0};
     long k = 0;
     Vec4 s, c, n, y, i;
@@ -78,21 +85,30 @@ double kernelSum(const double* ys, const double* sign, const double* signCos, co
         acc += y * (s + cw * c - sw * n) / (u0 + i);
     }
     double sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (; k < count; ++k) sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
+    for (; k < count; ++k)
+        sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
     return sum;
 }
 
 // The same sum eight-wide with AVX-512, where the division (the slow part) becomes a 14-bit
 // reciprocal estimate refined by two Newton steps, accurate to about one unit in the last place.
-__attribute__((target("avx512f,fma")))
-double kernelSumAvx512(const double* ys, const double* sign, const double* signCos, const double* signSin,
-                       const double* index, long count, double u0, double cw, double sw) {
+__attribute__((target("avx512f,fma"))) double kernelSumAvx512(const double* ys,
+                                                              const double* sign,
+                                                              const double* signCos,
+                                                              const double* signSin,
+                                                              const double* index,
+                                                              long count,
+                                                              double u0,
+                                                              double cw,
+                                                              double sw) {
     __m512d acc = _mm512_setzero_pd();
-    const __m512d vcw = _mm512_set1_pd(cw), vsw = _mm512_set1_pd(sw), vu0 = _mm512_set1_pd(u0), two = _mm512_set1_pd(2.0);
+    const __m512d vcw = _mm512_set1_pd(cw), vsw = _mm512_set1_pd(sw), vu0 = _mm512_set1_pd(u0),
+                  two = _mm512_set1_pd(2.0);
     long k = 0;
     for (; k + 8 <= count; k += 8) {
-        const __m512d window = _mm512_fnmadd_pd(vsw, _mm512_loadu_pd(signSin + k),
-                                                _mm512_fmadd_pd(vcw, _mm512_loadu_pd(signCos + k), _mm512_loadu_pd(sign + k)));
+        const __m512d window = _mm512_fnmadd_pd(
+            vsw, _mm512_loadu_pd(signSin + k),
+            _mm512_fmadd_pd(vcw, _mm512_loadu_pd(signCos + k), _mm512_loadu_pd(sign + k)));
         const __m512d d = _mm512_add_pd(vu0, _mm512_loadu_pd(index + k));
         __m512d r = _mm512_maskz_rcp14_pd(0xFF, d);
         r = _mm512_mul_pd(r, _mm512_fnmadd_pd(d, r, two));
@@ -101,13 +117,22 @@ double kernelSumAvx512(const double* ys, const double* sign, const double* signC
     }
     alignas(64) double lanes[8];
     _mm512_store_pd(lanes, acc);
-    double sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
-    for (; k < count; ++k) sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
+    double sum = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
+                 ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+    for (; k < count; ++k)
+        sum += ys[k] * (sign[k] + cw * signCos[k] - sw * signSin[k]) / (u0 + index[k]);
     return sum;
 }
 
-using KernelSum = double (*)(const double*, const double*, const double*, const double*, const double*, long, double,
-                             double, double);
+using KernelSum = double (*)(const double*,
+                             const double*,
+                             const double*,
+                             const double*,
+                             const double*,
+                             long,
+                             double,
+                             double,
+                             double);
 
 KernelSum bestKernelSum() {
     static const KernelSum best = __builtin_cpu_supports("avx512f") ? kernelSumAvx512 : kernelSum;
@@ -122,7 +147,15 @@ struct SideSums {
     double a = 0.0, b = 0.0, c = 0.0, e = 0.0, f = 0.0, h = 0.0;
 };
 
-void addTerm(SideSums& s, double y, double sign, double signCos, double signSin, double index, double u0, double cw, double sw) {
+void addTerm(SideSums& s,
+             double y,
+             double sign,
+             double signCos,
+             double signSin,
+             double index,
+             double u0,
+             double cw,
+             double sw) {
     const double r = 1.0 / (u0 + index);
     const double pw = sign + cw * signCos - sw * signSin, qw = sw * signCos + cw * signSin;
     const double t1 = y * r, t2 = t1 * r;
@@ -134,9 +167,15 @@ void addTerm(SideSums& s, double y, double sign, double signCos, double signSin,
     s.e += t2 * r * pw;
 }
 
-__attribute__((target_clones("avx2", "default")))
-SideSums derivativeSums(const double* ys, const double* sign, const double* signCos, const double* signSin, const double* index,
-                        long count, double u0, double cw, double sw) {
+__attribute__((target_clones("avx2", "default"))) SideSums derivativeSums(const double* ys,
+                                                                          const double* sign,
+                                                                          const double* signCos,
+                                                                          const double* signSin,
+                                                                          const double* index,
+                                                                          long count,
+                                                                          double u0,
+                                                                          double cw,
+                                                                          double sw) {
     Vec4 a = {0, 0, 0, 0}, b = a, c = a, e = a, f = a, h = a;
     long k = 0;
     Vec4 s, co, si, y, i;
@@ -158,7 +197,8 @@ SideSums derivativeSums(const double* ys, const double* sign, const double* sign
     }
     auto total = [](const Vec4& v) { return (v[0] + v[1]) + (v[2] + v[3]); };
     SideSums out{total(a), total(b), total(c), total(e), total(f), total(h)};
-    for (; k < count; ++k) addTerm(out, ys[k], sign[k], signCos[k], signSin[k], index[k], u0, cw, sw);
+    for (; k < count; ++k)
+        addTerm(out, ys[k], sign[k], signCos[k], signSin[k], index[k], u0, cw, sw);
     return out;
 }
 
@@ -166,18 +206,27 @@ SideSums derivativeSums(const double* ys, const double* sign, const double* sign
 __attribute__((target("avx512f"))) double laneSum(__m512d v) {
     alignas(64) double lanes[8];
     _mm512_store_pd(lanes, v);
-    return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+    return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) +
+           ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
 }
 
 // The same eight-wide with AVX-512, the reciprocal as in kernelSumAvx512.
-__attribute__((target("avx512f,fma")))
-SideSums derivativeSumsAvx512(const double* ys, const double* sign, const double* signCos, const double* signSin,
-                              const double* index, long count, double u0, double cw, double sw) {
+__attribute__((target("avx512f,fma"))) SideSums derivativeSumsAvx512(const double* ys,
+                                                                     const double* sign,
+                                                                     const double* signCos,
+                                                                     const double* signSin,
+                                                                     const double* index,
+                                                                     long count,
+                                                                     double u0,
+                                                                     double cw,
+                                                                     double sw) {
     __m512d a = _mm512_setzero_pd(), b = a, c = a, e = a, f = a, h = a;
-    const __m512d vcw = _mm512_set1_pd(cw), vsw = _mm512_set1_pd(sw), vu0 = _mm512_set1_pd(u0), two = _mm512_set1_pd(2.0);
+    const __m512d vcw = _mm512_set1_pd(cw), vsw = _mm512_set1_pd(sw), vu0 = _mm512_set1_pd(u0),
+                  two = _mm512_set1_pd(2.0);
     long k = 0;
     for (; k + 8 <= count; k += 8) {
-        const __m512d s = _mm512_loadu_pd(sign + k), co = _mm512_loadu_pd(signCos + k), si = _mm512_loadu_pd(signSin + k);
+        const __m512d s = _mm512_loadu_pd(sign + k), co = _mm512_loadu_pd(signCos + k),
+                      si = _mm512_loadu_pd(signSin + k);
         const __m512d pw = _mm512_fnmadd_pd(vsw, si, _mm512_fmadd_pd(vcw, co, s));
         const __m512d qw = _mm512_fmadd_pd(vcw, si, _mm512_mul_pd(vsw, co));
         const __m512d d = _mm512_add_pd(vu0, _mm512_loadu_pd(index + k));
@@ -193,15 +242,24 @@ SideSums derivativeSumsAvx512(const double* ys, const double* sign, const double
         e = _mm512_fmadd_pd(_mm512_mul_pd(t2, r), pw, e);
     }
     SideSums out{laneSum(a), laneSum(b), laneSum(c), laneSum(e), laneSum(f), laneSum(h)};
-    for (; k < count; ++k) addTerm(out, ys[k], sign[k], signCos[k], signSin[k], index[k], u0, cw, sw);
+    for (; k < count; ++k)
+        addTerm(out, ys[k], sign[k], signCos[k], signSin[k], index[k], u0, cw, sw);
     return out;
 }
 
-using DerivativeSums = SideSums (*)(const double*, const double*, const double*, const double*, const double*, long, double,
-                                    double, double);
+using DerivativeSums = SideSums (*)(const double*,
+                                    const double*,
+                                    const double*,
+                                    const double*,
+                                    const double*,
+                                    long,
+                                    double,
+                                    double,
+                                    double);
 
 DerivativeSums bestDerivativeSums() {
-    static const DerivativeSums best = __builtin_cpu_supports("avx512f") ? derivativeSumsAvx512 : derivativeSums;
+    static const DerivativeSums best =
+        __builtin_cpu_supports("avx512f") ? derivativeSumsAvx512 : derivativeSums;
     return best;
 }
 
@@ -219,8 +277,11 @@ WindowPhases windowPhases(const SincTable& t, double a, long depth) {
         // eleventh power is exact to below half a unit in the last place, and needs no libm call.
         const double p2 = leftPhase * leftPhase;
         sl = leftPhase *
-             (1.0 + p2 * (-1.0 / 6 + p2 * (1.0 / 120 + p2 * (-1.0 / 5040 + p2 * (1.0 / 362880 + p2 * (-1.0 / 39916800))))));
-        cl = 1.0 + p2 * (-0.5 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320 + p2 * (-1.0 / 3628800)))));
+             (1.0 + p2 * (-1.0 / 6 +
+                          p2 * (1.0 / 120 + p2 * (-1.0 / 5040 +
+                                                  p2 * (1.0 / 362880 + p2 * (-1.0 / 39916800))))));
+        cl = 1.0 + p2 * (-0.5 + p2 * (1.0 / 24 + p2 * (-1.0 / 720 + p2 * (1.0 / 40320 +
+                                                                          p2 * (-1.0 / 3628800)))));
     } else {
         cl = std::cos(leftPhase);
         sl = std::sin(leftPhase);
@@ -238,9 +299,10 @@ double sincSides(const double* left, const double* right, long count, double a, 
     const SincTable& t = tableFor(depth);
     const WindowPhases w = windowPhases(t, a, depth);
     const KernelSum sum = bestKernelSum();
-    const double leftSum = sum(left, t.rsign.data(), t.rsignCos.data(), t.rsignSin.data(), t.rindex.data(), count, a, w.cl, w.sl);
-    const double rightSum =
-        sum(right, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), count, 1.0 - a, w.cr, w.sr);
+    const double leftSum = sum(left, t.rsign.data(), t.rsignCos.data(), t.rsignSin.data(),
+                               t.rindex.data(), count, a, w.cl, w.sl);
+    const double rightSum = sum(right, t.sign.data(), t.signCos.data(), t.signSin.data(),
+                                t.index.data(), count, 1.0 - a, w.cr, w.sr);
     return 0.5 * std::sin(kPi * a) / kPi * (leftSum + rightSum);
 }
 
@@ -258,14 +320,18 @@ double interpolateSinc(std::span<const double> y, double x, int depth) {
     maxDepth = std::min(maxDepth, size - midleft);
     const double* p = y.data() - 1;  // 1-based view
     if (maxDepth <= 0) return p[std::lround(std::floor(x + 0.5))];
-    if (maxDepth == 1) return p[midleft] + (x - static_cast<double>(midleft)) * (p[midright] - p[midleft]);
+    if (maxDepth == 1)
+        return p[midleft] + (x - static_cast<double>(midleft)) * (p[midright] - p[midleft]);
     if (maxDepth == 2) {
         const double yl = p[midleft], yr = p[midright];
         const double dyl = 0.5 * (yr - p[midleft - 1]), dyr = 0.5 * (p[midright + 1] - yl);
-        const double fil = x - static_cast<double>(midleft), fir = static_cast<double>(midright) - x;
-        return yl * fir + yr * fil - fil * fir * (0.5 * (dyr - dyl) + (fil - 0.5) * (dyl + dyr - 2 * (yr - yl)));
+        const double fil = x - static_cast<double>(midleft),
+                     fir = static_cast<double>(midright) - x;
+        return yl * fir + yr * fil -
+               fil * fir * (0.5 * (dyr - dyl) + (fil - 0.5) * (dyl + dyr - 2 * (yr - yl)));
     }
-    return sincSides(p + (midleft - maxDepth + 1), p + midright, maxDepth, x - static_cast<double>(midleft), maxDepth);
+    return sincSides(p + (midleft - maxDepth + 1), p + midright, maxDepth,
+                     x - static_cast<double>(midleft), maxDepth);
 }
 
 namespace {
@@ -295,7 +361,8 @@ double minimiseBrent(const F& f, double a, double b, double tol, double* fx) {
                 p = -p;
             else
                 q = -q;
-            if (std::fabs(p) < std::fabs(newStep * q) && p > q * (a - x + 2.0 * tolAct) && p < q * (b - x - 2.0 * tolAct))
+            if (std::fabs(p) < std::fabs(newStep * q) && p > q * (a - x + 2.0 * tolAct) &&
+                p < q * (b - x - 2.0 * tolAct))
                 newStep = p / q;
         }
         if (std::fabs(newStep) < tolAct) newStep = newStep > 0.0 ? tolAct : -tolAct;
@@ -306,16 +373,22 @@ double minimiseBrent(const F& f, double a, double b, double tol, double* fx) {
                 b = x;
             else
                 a = x;
-            v = w; w = x; x = t;
-            fv = fw; fw = *fx; *fx = ft;
+            v = w;
+            w = x;
+            x = t;
+            fv = fw;
+            fw = *fx;
+            *fx = ft;
         } else {
             if (t < x)
                 a = t;
             else
                 b = t;
             if (ft <= fw || w == x) {
-                v = w; w = t;
-                fv = fw; fw = ft;
+                v = w;
+                w = t;
+                fv = fw;
+                fw = ft;
             } else if (ft <= fv || v == x || v == w) {
                 v = t;
                 fv = ft;
@@ -350,10 +423,10 @@ SincShape sincShape(std::span<const double> y, double x, int depth) {
     const SincTable& t = tableFor(maxDepth);
     const WindowPhases w = windowPhases(t, a, maxDepth);
     const DerivativeSums sums = bestDerivativeSums();
-    const SideSums left = sums(p + (midleft - maxDepth + 1), t.rsign.data(), t.rsignCos.data(), t.rsignSin.data(),
-                               t.rindex.data(), maxDepth, a, w.cl, w.sl);
-    const SideSums right =
-        sums(p + midright, t.sign.data(), t.signCos.data(), t.signSin.data(), t.index.data(), maxDepth, 1.0 - a, w.cr, w.sr);
+    const SideSums left = sums(p + (midleft - maxDepth + 1), t.rsign.data(), t.rsignCos.data(),
+                               t.rsignSin.data(), t.rindex.data(), maxDepth, a, w.cl, w.sl);
+    const SideSums right = sums(p + midright, t.sign.data(), t.signCos.data(), t.signSin.data(),
+                                t.index.data(), maxDepth, 1.0 - a, w.cr, w.sr);
     const double windowDepth = static_cast<double>(maxDepth) + 0.5;
     const double s = std::sin(kPi * a), c = std::cos(kPi * a);
     // Per side, with u the distance from x, S = sin(pi u) / (pi u) and the window
@@ -363,9 +436,11 @@ SincShape sincShape(std::span<const double> y, double x, int depth) {
         double g0, g1, g2;
     };
     auto derivatives = [&](const SideSums& d, double cs) {
-        return Derivatives{0.5 * s / kPi * d.a, 0.5 * (cs * d.a - s / kPi * d.b - s / windowDepth * d.c),
-                           0.5 * (-kPi * s * d.a - 2.0 * cs * d.b + 2.0 * s / kPi * d.e - 2.0 * kPi * cs / windowDepth * d.c +
-                                  2.0 * s / windowDepth * d.f - s * kPi / (windowDepth * windowDepth) * (d.a - d.h))};
+        return Derivatives{0.5 * s / kPi * d.a,
+                           0.5 * (cs * d.a - s / kPi * d.b - s / windowDepth * d.c),
+                           0.5 * (-kPi * s * d.a - 2.0 * cs * d.b + 2.0 * s / kPi * d.e -
+                                  2.0 * kPi * cs / windowDepth * d.c + 2.0 * s / windowDepth * d.f -
+                                  s * kPi / (windowDepth * windowDepth) * (d.a - d.h))};
     };
     const Derivatives l = derivatives(left, c), r = derivatives(right, -c);
     // Moving x right lengthens the left distances and shortens the right ones.
@@ -381,8 +456,9 @@ Peak refineMaximumByBrent(std::span<const double> y, long index, int depth) {
     if (index <= 1) return {1.0, y[0]};
     if (index >= size) return {static_cast<double>(size), y[static_cast<std::size_t>(size - 1)]};
     double fx = 0.0;
-    const double x = minimiseBrent([&](double at) { return -interpolateSinc(y, at, depth); },
-                                   static_cast<double>(index - 1), static_cast<double>(index + 1), 1e-10, &fx);
+    const double x =
+        minimiseBrent([&](double at) { return -interpolateSinc(y, at, depth); },
+                      static_cast<double>(index - 1), static_cast<double>(index + 1), 1e-10, &fx);
     return {x, -fx};
 }
 

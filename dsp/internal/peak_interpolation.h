@@ -1,4 +1,5 @@
-// dsp/internal/peak_interpolation.h: Praat's windowed-sinc interpolation, its derivatives, peak refinement.
+// dsp/internal/peak_interpolation.h: Praat's windowed-sinc interpolation, its derivatives, peak
+// refinement.
 #pragma once
 
 #include <span>

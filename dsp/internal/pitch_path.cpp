@@ -1,13 +1,16 @@
 // dsp/internal/pitch_path.cpp: Praat's Pitch_pathFinder (fon/Pitch.cpp), a Viterbi search that
 // maximises candidate strengths minus octave-jump and voicing-change costs.
+#include "dsp/internal/pitch_path.h"
+
 #include <cmath>
 #include <vector>
 
-#include "dsp/internal/pitch_path.h"
-
 namespace prosodb::dsp::pitch_detail {
 
-void findPath(const CandidateTable& table, double timeStep, double ceiling, const PitchSettings& settings,
+void findPath(const CandidateTable& table,
+              double timeStep,
+              double ceiling,
+              const PitchSettings& settings,
               PitchTrack& track) {
     const std::size_t frames = table.count.size();
     const auto stride = static_cast<std::size_t>(table.stride);
@@ -31,15 +34,18 @@ void findPath(const CandidateTable& table, double timeStep, double ceiling, cons
             if (voiced(f)) octave[i * stride + static_cast<std::size_t>(c)] = std::log2(f);
         }
     for (std::size_t i = 0; i < frames; ++i) {
-        double unvoicedStrength = settings.silenceThreshold <= 0.0
-                                      ? 0.0
-                                      : 2.0 - table.intensity[i] / (settings.silenceThreshold / (1.0 + settings.voicingThreshold));
+        double unvoicedStrength =
+            settings.silenceThreshold <= 0.0
+                ? 0.0
+                : 2.0 - table.intensity[i] /
+                            (settings.silenceThreshold / (1.0 + settings.voicingThreshold));
         unvoicedStrength = settings.voicingThreshold + std::max(0.0, unvoicedStrength);
         for (int c = 0; c < table.count[i]; ++c) {
             const Candidate& cand = table.candidates[i * stride + static_cast<std::size_t>(c)];
             const bool isVoiced = voiced(cand.frequency);
             delta[i * stride + static_cast<std::size_t>(c)] =
-                isVoiced ? cand.strength - settings.octaveCost * std::log2(ceiling / cand.frequency) : unvoicedStrength;
+                isVoiced ? cand.strength - settings.octaveCost * std::log2(ceiling / cand.frequency)
+                         : unvoicedStrength;
         }
     }
     for (std::size_t i = 1; i < frames; ++i) {

@@ -1,4 +1,5 @@
-// dsp/internal/pitch_path.h: the candidate table of the pitch analysis and its Viterbi path finder, private to dsp.
+// dsp/internal/pitch_path.h: the candidate table of the pitch analysis and its Viterbi path finder,
+// private to dsp.
 #pragma once
 
 #include <vector>
@@ -21,7 +22,10 @@ struct CandidateTable {
 };
 
 // Praat's Pitch_pathFinder: Viterbi over the candidates; fills frequency/strength.
-void findPath(const CandidateTable& table, double timeStep, double ceiling, const PitchSettings& settings,
+void findPath(const CandidateTable& table,
+              double timeStep,
+              double ceiling,
+              const PitchSettings& settings,
               PitchTrack& track);
 
 }  // namespace prosodb::dsp::pitch_detail

@@ -1,12 +1,11 @@
 // dsp/internal/real_fft.cpp: FFTW plans cached by size.
 #include "dsp/internal/real_fft.h"
 
-#include <fftw3.h>
-
 #include <map>
 #include <memory>
 #include <mutex>
 
+#include <fftw3.h>
 #include <fmt/format.h>
 
 #include "schema/error.h"
@@ -65,7 +64,8 @@ const Plans& plansFor(std::size_t n) {
 
 RealFft::RealFft(std::size_t n) : m_n(n) {
     if (n < 2 || n % 2 != 0 || n > (1u << 30))
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fft", fmt::format("size {} is not even and at least 2", n));
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fft",
+                            fmt::format("size {} is not even and at least 2", n));
     m_plans = &plansFor(n);
     m_real = fftw_alloc_real(n);
     m_spectrum = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(n / 2 + 1));

@@ -27,7 +27,8 @@ public:
 
     // real -> spectrum, unnormalised (FFTW's sign -1).
     void forward();
-    // spectrum -> real, unnormalised (a forward then a backward multiplies by n); destroys spectrum.
+    // spectrum -> real, unnormalised (a forward then a backward multiplies by n); destroys
+    // spectrum.
     void backward();
 
 private:

@@ -13,8 +13,9 @@ namespace prosodb::importers {
 namespace {
 
 float ieeeFromLittle(const std::uint8_t* p) {
-    const std::uint32_t u = static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-                            (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+    const std::uint32_t u =
+        static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+        (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
     return std::bit_cast<float>(u);
 }
 
@@ -22,9 +23,12 @@ float ieeeFromLittle(const std::uint8_t* p) {
 
 const char* c3dProcessorName(C3dProcessor processor) {
     switch (processor) {
-        case C3dProcessor::kIntel: return "intel";
-        case C3dProcessor::kDec: return "dec";
-        case C3dProcessor::kMips: return "mips";
+        case C3dProcessor::kIntel:
+            return "intel";
+        case C3dProcessor::kDec:
+            return "dec";
+        case C3dProcessor::kMips:
+            return "mips";
     }
     return "unknown";
 }
@@ -32,8 +36,8 @@ const char* c3dProcessorName(C3dProcessor processor) {
 void C3dBytes::require(std::size_t offset, std::size_t length, const char* what) const {
     if (offset > m_bytes.size() || length > m_bytes.size() - offset) {
         throw schema::Error(schema::ErrorKind::kParse, fmt::format("{}: byte {}", m_file, offset),
-                            fmt::format("{} ({} bytes) runs past the end of the file ({} bytes)", what, length,
-                                        m_bytes.size()));
+                            fmt::format("{} ({} bytes) runs past the end of the file ({} bytes)",
+                                        what, length, m_bytes.size()));
     }
 }
 
@@ -66,7 +70,8 @@ std::uint16_t C3dBytes::u16At(std::size_t offset) const {
 float C3dBytes::f32At(std::size_t offset) const {
     const std::uint8_t* p = m_bytes.data() + offset;
     switch (m_processor) {
-        case C3dProcessor::kIntel: return ieeeFromLittle(p);
+        case C3dProcessor::kIntel:
+            return ieeeFromLittle(p);
         case C3dProcessor::kMips: {
             const std::uint8_t le[4] = {p[3], p[2], p[1], p[0]};
             return ieeeFromLittle(le);
@@ -97,11 +102,18 @@ void C3dByteWriter::f32(float v) {
     if (m_processor == C3dProcessor::kDec) v *= 4.0f;
     const auto u = std::bit_cast<std::uint32_t>(v);
     const std::uint8_t le[4] = {static_cast<std::uint8_t>(u), static_cast<std::uint8_t>(u >> 8),
-                                static_cast<std::uint8_t>(u >> 16), static_cast<std::uint8_t>(u >> 24)};
+                                static_cast<std::uint8_t>(u >> 16),
+                                static_cast<std::uint8_t>(u >> 24)};
     switch (m_processor) {
-        case C3dProcessor::kIntel: m_bytes.insert(m_bytes.end(), le, le + 4); break;
-        case C3dProcessor::kMips: m_bytes.insert(m_bytes.end(), {le[3], le[2], le[1], le[0]}); break;
-        case C3dProcessor::kDec: m_bytes.insert(m_bytes.end(), {le[2], le[3], le[0], le[1]}); break;
+        case C3dProcessor::kIntel:
+            m_bytes.insert(m_bytes.end(), le, le + 4);
+            break;
+        case C3dProcessor::kMips:
+            m_bytes.insert(m_bytes.end(), {le[3], le[2], le[1], le[0]});
+            break;
+        case C3dProcessor::kDec:
+            m_bytes.insert(m_bytes.end(), {le[2], le[3], le[0], le[1]});
+            break;
     }
 }
 

@@ -1,4 +1,5 @@
-// importers/internal/c3d_codec.h: 16-bit integers and floats in a C3D file's processor format (byte order, VAX floats).
+// importers/internal/c3d_codec.h: 16-bit integers and floats in a C3D file's processor format (byte
+// order, VAX floats).
 #pragma once
 
 #include <cstddef>
@@ -24,9 +25,13 @@ public:
     const std::string& file() const { return m_file; }
 
     std::uint8_t u8(std::size_t offset, const char* what) const;
-    std::int8_t i8(std::size_t offset, const char* what) const { return static_cast<std::int8_t>(u8(offset, what)); }
+    std::int8_t i8(std::size_t offset, const char* what) const {
+        return static_cast<std::int8_t>(u8(offset, what));
+    }
     std::uint16_t u16(std::size_t offset, const char* what) const;
-    std::int16_t i16(std::size_t offset, const char* what) const { return static_cast<std::int16_t>(u16(offset, what)); }
+    std::int16_t i16(std::size_t offset, const char* what) const {
+        return static_cast<std::int16_t>(u16(offset, what));
+    }
     float f32(std::size_t offset, const char* what) const;
     std::string text(std::size_t offset, std::size_t length, const char* what) const;
     // Throws unless [offset, offset + length) lies in the file.

@@ -51,14 +51,18 @@ C3dParameters C3dParameters::parse(const C3dBytes& bytes, std::size_t start) {
     std::vector<RawParameter> raw;
     // The section's own block count bounds it; a count of 0 (seen in old files) means "to the end".
     const std::size_t blocks = bytes.u8(start + 2, "parameter block count");
-    const std::size_t end = blocks == 0 ? bytes.size() : std::min(bytes.size(), start + 512 * blocks);
+    const std::size_t end =
+        blocks == 0 ? bytes.size() : std::min(bytes.size(), start + 512 * blocks);
     std::size_t pos = start + 4;
-    const auto where = [&](std::size_t offset) { return fmt::format("{}: byte {}", bytes.file(), offset); };
+    const auto where = [&](std::size_t offset) {
+        return fmt::format("{}: byte {}", bytes.file(), offset);
+    };
     while (pos + 2 <= end) {
         const int nameLength = std::abs(static_cast<int>(bytes.i8(pos, "parameter name length")));
         if (nameLength == 0) break;
         const int id = bytes.i8(pos + 1, "parameter group id");
-        const std::string name = upper(bytes.text(pos + 2, static_cast<std::size_t>(nameLength), "parameter name"));
+        const std::string name =
+            upper(bytes.text(pos + 2, static_cast<std::size_t>(nameLength), "parameter name"));
         const std::size_t offsetAt = pos + 2 + static_cast<std::size_t>(nameLength);
         const int next = bytes.i16(offsetAt, "parameter offset");
         std::size_t body = offsetAt + 2;
@@ -72,17 +76,21 @@ C3dParameters C3dParameters::parse(const C3dBytes& bytes, std::size_t start) {
             p.offset = pos;
             p.type = bytes.i8(body, "parameter type");
             if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4) {
-                throw schema::Error(schema::ErrorKind::kParse, where(body),
-                                    fmt::format("parameter {} has type {}, not -1, 1, 2 or 4", name, p.type));
+                throw schema::Error(
+                    schema::ErrorKind::kParse, where(body),
+                    fmt::format("parameter {} has type {}, not -1, 1, 2 or 4", name, p.type));
             }
             const int ndims = bytes.u8(body + 1, "parameter dimension count");
             if (ndims > 7) {
-                throw schema::Error(schema::ErrorKind::kParse, where(body + 1),
-                                    fmt::format("parameter {} has {} dimensions; at most 7 are allowed", name, ndims));
+                throw schema::Error(
+                    schema::ErrorKind::kParse, where(body + 1),
+                    fmt::format("parameter {} has {} dimensions; at most 7 are allowed", name,
+                                ndims));
             }
             std::size_t elements = 1;
             for (int d = 0; d < ndims; ++d) {
-                const int dim = bytes.u8(body + 2 + static_cast<std::size_t>(d), "parameter dimension");
+                const int dim =
+                    bytes.u8(body + 2 + static_cast<std::size_t>(d), "parameter dimension");
                 p.dims.push_back(dim);
                 elements *= static_cast<std::size_t>(dim);
             }
@@ -91,9 +99,10 @@ C3dParameters C3dParameters::parse(const C3dBytes& bytes, std::size_t start) {
             // Dimensions are bytes, so at most 255^7 elements: checked against the file before
             // anything is allocated.
             if (elements > bytes.size() / width) {
-                throw schema::Error(schema::ErrorKind::kParse, where(data),
-                                    fmt::format("parameter {} claims {} values, more than the file holds", name,
-                                                elements));
+                throw schema::Error(
+                    schema::ErrorKind::kParse, where(data),
+                    fmt::format("parameter {} claims {} values, more than the file holds", name,
+                                elements));
             }
             bytes.require(data, elements * width, "parameter data");
             if (p.type == -1) {
@@ -102,9 +111,12 @@ C3dParameters C3dParameters::parse(const C3dBytes& bytes, std::size_t start) {
                 p.numbers.reserve(elements);
                 for (std::size_t i = 0; i < elements; ++i) {
                     const std::size_t at = data + i * width;
-                    if (p.type == 1) p.numbers.push_back(bytes.i8(at, "parameter data"));
-                    else if (p.type == 2) p.numbers.push_back(bytes.i16(at, "parameter data"));
-                    else p.numbers.push_back(bytes.f32(at, "parameter data"));
+                    if (p.type == 1)
+                        p.numbers.push_back(bytes.i8(at, "parameter data"));
+                    else if (p.type == 2)
+                        p.numbers.push_back(bytes.i16(at, "parameter data"));
+                    else
+                        p.numbers.push_back(bytes.f32(at, "parameter data"));
                 }
             }
             const std::size_t description = data + elements * width;
@@ -120,15 +132,18 @@ C3dParameters C3dParameters::parse(const C3dBytes& bytes, std::size_t start) {
             // the record's own length still finds its successor.
             pos = packedEnd;
         } else {
-            throw schema::Error(schema::ErrorKind::kParse, where(offsetAt),
-                                fmt::format("record {} points {} bytes on, outside the parameter section "
-                                            "(bytes {} to {})", name, next, start, end));
+            throw schema::Error(
+                schema::ErrorKind::kParse, where(offsetAt),
+                fmt::format("record {} points {} bytes on, outside the parameter section "
+                            "(bytes {} to {})",
+                            name, next, start, end));
         }
     }
     C3dParameters result;
     for (RawParameter& r : raw) {
         const auto group = groups.find(r.groupId);
-        r.parameter.group = group == groups.end() ? fmt::format("GROUP{}", r.groupId) : group->second;
+        r.parameter.group =
+            group == groups.end() ? fmt::format("GROUP{}", r.groupId) : group->second;
         std::string key = r.parameter.group + ":" + r.parameter.name;
         result.m_byKey.emplace(std::move(key), std::move(r.parameter));
     }
@@ -144,13 +159,15 @@ const C3dParameter* C3dParameters::find(const std::string& group, const std::str
     return it == m_byKey.end() ? nullptr : &it->second;
 }
 
-std::optional<double> C3dParameters::number(const std::string& group, const std::string& name) const {
+std::optional<double> C3dParameters::number(const std::string& group,
+                                            const std::string& name) const {
     const C3dParameter* p = find(group, name);
     if (p == nullptr || p->numbers.empty()) return std::nullopt;
     return p->numbers.front();
 }
 
-std::optional<double> C3dParameters::count(const std::string& group, const std::string& name) const {
+std::optional<double> C3dParameters::count(const std::string& group,
+                                           const std::string& name) const {
     const C3dParameter* p = find(group, name);
     if (p == nullptr || p->numbers.empty()) return std::nullopt;
     const double v = p->numbers.front();
@@ -158,7 +175,8 @@ std::optional<double> C3dParameters::count(const std::string& group, const std::
     return v;
 }
 
-std::vector<std::string> C3dParameters::strings(const std::string& group, const std::string& name) const {
+std::vector<std::string> C3dParameters::strings(const std::string& group,
+                                                const std::string& name) const {
     std::vector<std::string> out;
     for (int k = 1;; ++k) {
         const C3dParameter* p = find(group, k == 1 ? name : fmt::format("{}{}", name, k));
@@ -169,7 +187,8 @@ std::vector<std::string> C3dParameters::strings(const std::string& group, const 
     return out;
 }
 
-std::vector<double> C3dParameters::numbers(const std::string& group, const std::string& name) const {
+std::vector<double> C3dParameters::numbers(const std::string& group,
+                                           const std::string& name) const {
     std::vector<double> out;
     for (int k = 1;; ++k) {
         const C3dParameter* p = find(group, k == 1 ? name : fmt::format("{}{}", name, k));

@@ -1,4 +1,5 @@
-// importers/internal/c3d_parameters.h: a C3D parameter section, parsed into groups of typed parameters.
+// importers/internal/c3d_parameters.h: a C3D parameter section, parsed into groups of typed
+// parameters.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,5 @@
-// importers/internal/label_text.cpp: bounded reads, line and field splitting, strict number parsing.
+// importers/internal/label_text.cpp: bounded reads, line and field splitting, strict number
+// parsing.
 #include "importers/internal/label_text.h"
 
 #include <charconv>
@@ -21,8 +22,9 @@ std::string readBoundedText(const std::filesystem::path& path, std::uintmax_t ma
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) throw Error(ErrorKind::kIo, path.string(), "cannot open for reading: " + ec.message());
     if (size > maxBytes) {
-        throw Error(ErrorKind::kParse, path.string(),
-                    fmt::format("is {} bytes; label files over {} bytes are refused", size, maxBytes));
+        throw Error(
+            ErrorKind::kParse, path.string(),
+            fmt::format("is {} bytes; label files over {} bytes are refused", size, maxBytes));
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(ErrorKind::kIo, path.string(), "cannot open for reading");

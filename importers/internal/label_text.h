@@ -23,7 +23,8 @@ std::vector<std::string_view> whitespaceFields(std::string_view line);
 // The line without leading and trailing spaces, tabs and carriage returns.
 std::string_view trimmed(std::string_view line);
 
-// A whole decimal integer (an optional '-' then digits, nothing else) within int64; false otherwise.
+// A whole decimal integer (an optional '-' then digits, nothing else) within int64; false
+// otherwise.
 bool parseInt64(std::string_view text, std::int64_t& value);
 // A finite number in decimal or exponent form (nothing else); false otherwise.
 bool parseFiniteDouble(std::string_view text, double& value);

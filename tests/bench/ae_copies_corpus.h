@@ -1,11 +1,12 @@
 // tests/bench/ae_copies_corpus.h: the ae database copied 1,430 times (10,010 bundles, 1.05 million
-// items), the corpus emuR's figures in issue 4 were measured on, shared by the benchmarks that need it.
-// Header-only: tests/bench builds one program per *_bench.cpp.
+// items), the corpus emuR's figures in issue 4 were measured on, shared by the benchmarks that need
+// it. Header-only: tests/bench builds one program per *_bench.cpp.
 #pragma once
 
 #include <filesystem>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
 
 #include "app/pipeline/import_emudb.h"
@@ -16,7 +17,6 @@
 #include "db/transaction.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::testing {
 
@@ -47,7 +47,8 @@ inline constexpr AeCopiesQuery kAeCopiesQueries[] = {
 // writing it takes a quarter of a minute; it is rebuilt when missing, of the wrong size or of an
 // older schema. The name says its page size (16 KiB since db/corpus.cpp chose it).
 inline std::filesystem::path aeCopiesCachePath() {
-    return std::filesystem::temp_directory_path() / fmt::format("prosodb-eql-bench-ae{}-p16k.prosodb", kAeCopies);
+    return std::filesystem::temp_directory_path() /
+           fmt::format("prosodb-eql-bench-ae{}-p16k.prosodb", kAeCopies);
 }
 
 inline bool aeCopiesComplete(const std::filesystem::path& path) {
@@ -72,7 +73,8 @@ inline void buildAeCopies(const std::filesystem::path& path) {
     pipeline::importEmuDb(source, ae, options);
     const std::vector<schema::Bundle> bundles = source.sessions().bundles();
     std::vector<schema::Annotation> annotations;
-    for (const schema::Bundle& b : bundles) annotations.push_back(source.hierarchy().readAnnotation(b.id));
+    for (const schema::Bundle& b : bundles)
+        annotations.push_back(source.hierarchy().readAnnotation(b.id));
 
     const fs::path part = path.string() + ".part";
     fs::remove(part);
@@ -105,7 +107,8 @@ inline const std::filesystem::path* aeCopiesCorpus() {
     static std::filesystem::path path;
     if (!tried) {
         tried = true;
-        if (sharedData().empty() || !std::filesystem::exists(sharedData() / "emu-ae/ae_emuDB")) return nullptr;
+        if (sharedData().empty() || !std::filesystem::exists(sharedData() / "emu-ae/ae_emuDB"))
+            return nullptr;
         path = aeCopiesCachePath();
         if (!aeCopiesComplete(path)) buildAeCopies(path);
     }

@@ -1,11 +1,12 @@
-// tests/bench/cmu_dictionary_bench.cpp: reading Debian's Festival CMU dictionary (105,901 entries), and
-// the coverage of a word list against it, the two costs of `prosodb lexicon` and `prosodb coverage`.
-#include <benchmark/benchmark.h>
-
+// tests/bench/cmu_dictionary_bench.cpp: reading Debian's Festival CMU dictionary (105,901 entries),
+// and the coverage of a word list against it, the two costs of `prosodb lexicon` and `prosodb
+// coverage`.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "app/analysis/phoneme_coverage.h"
 #include "importers/cmu_dictionary.h"
@@ -37,8 +38,9 @@ void BM_ParseFestivalDictionary(benchmark::State& state) {
         benchmark::DoNotOptimize(entries);
     }
     state.counters["entries"] = static_cast<double>(entries);
-    state.counters["MB/s"] = benchmark::Counter(static_cast<double>(text.size()) * static_cast<double>(state.iterations()) / 1e6,
-                                               benchmark::Counter::kIsRate);
+    state.counters["MB/s"] = benchmark::Counter(
+        static_cast<double>(text.size()) * static_cast<double>(state.iterations()) / 1e6,
+        benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ParseFestivalDictionary)->Unit(benchmark::kMillisecond);
 
@@ -51,15 +53,17 @@ void BM_CoverageOfSentences(benchmark::State& state) {
     }
     const auto d = importers::CmuDictionary::parse(dictionaryText(), kDebian.string());
     std::string text;
-    for (int i = 0; i < 10000; ++i) text += "Twinkle, twinkle, little star, how I wonder what you are\n";
+    for (int i = 0; i < 10000; ++i)
+        text += "Twinkle, twinkle, little star, how I wonder what you are\n";
     std::size_t tokens = 0;
     for (auto _ : state) {
         const auto c = analysis::phonemeCoverage(d, text);
         tokens = c.tokens;
         benchmark::DoNotOptimize(tokens);
     }
-    state.counters["tokens/s"] = benchmark::Counter(static_cast<double>(tokens) * static_cast<double>(state.iterations()),
-                                                   benchmark::Counter::kIsRate);
+    state.counters["tokens/s"] =
+        benchmark::Counter(static_cast<double>(tokens) * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CoverageOfSentences)->Unit(benchmark::kMillisecond);
 

@@ -4,23 +4,22 @@
 //   taskset -c 0 build/<dir>/bench/dsp_bench
 // Praat's rows are skipped when praat is not installed. The *Cpu rows give Praat's CPU time for
 // the analysis, to set against the CPU column of ours when the machine is loaded.
-#include <benchmark/benchmark.h>
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
 
-#include <fmt/format.h>
-
-#include "dsp/intensity.h"
-#include "dsp/pitch.h"
 #include "tests/support/praat.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/voice.h"
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include "dsp/intensity.h"
+#include "dsp/pitch.h"
 
 namespace {
 
@@ -41,7 +40,8 @@ Corpus& corpus() {
         for (int k = 0; segments.size() < 400; ++k) {
             const double base = 90.0 + 15.0 * (k % 11);
             segments.push_back({0.08 + 0.02 * (k % 5), 0, 0});
-            segments.push_back({0.35 + 0.05 * (k % 7), base, base * (k % 2 ? 1.6 : 0.7), 0.3 + 0.1 * (k % 8)});
+            segments.push_back(
+                {0.35 + 0.05 * (k % 7), base, base * (k % 2 ? 1.6 : 0.7), 0.3 + 0.1 * (k % 8)});
         }
         double total = 0;
         std::vector<testing::VoiceSegment> sixty;
@@ -91,7 +91,8 @@ void praatTimed(benchmark::State& state, const std::string& command) {
     }
     const auto& file = corpus().files.at(static_cast<int>(state.range(0)));
     const std::string script = fmt::format(
-        "Read from file: {}\nstopwatch\n{}\nt = stopwatch\nwriteFile: out$, fixed$(t, 9)\n", testing::praatQuoted(file), command);
+        "Read from file: {}\nstopwatch\n{}\nt = stopwatch\nwriteFile: out$, fixed$(t, 9)\n",
+        testing::praatQuoted(file), command);
     for (auto _ : state) {
         const auto rows = testing::runPraatTable(*praat, script, corpus().dir.path());
         state.SetIterationTime(rows.at(0).at(0));
@@ -101,7 +102,9 @@ void praatTimed(benchmark::State& state, const std::string& command) {
 double childCpuSeconds() {
     rusage usage{};
     getrusage(RUSAGE_CHILDREN, &usage);
-    auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    auto seconds = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
     return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
@@ -117,7 +120,9 @@ void praatCpu(benchmark::State& state, const std::string& command) {
     constexpr int kRuns = 5;
     const auto& file = corpus().files.at(static_cast<int>(state.range(0)));
     const std::string read = fmt::format("Read from file: {}\n", testing::praatQuoted(file));
-    std::string analyse = read + fmt::format("for i to {}\n  selectObject: 1\n  {}\n  Remove\nendfor\n", kRuns, command);
+    std::string analyse =
+        read +
+        fmt::format("for i to {}\n  selectObject: 1\n  {}\n  Remove\nendfor\n", kRuns, command);
     for (auto _ : state) {
         double before = childCpuSeconds();
         testing::runPraatTable(*praat, read + "writeFile: out$, \"0\"\n", corpus().dir.path());
@@ -129,20 +134,49 @@ void praatCpu(benchmark::State& state, const std::string& command) {
     }
 }
 
-constexpr const char* kPraatPitch = "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600";
+constexpr const char* kPraatPitch =
+    "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600";
 constexpr const char* kPraatIntensity = "To Intensity: 100, 0, \"yes\"";
 
-void praatPitch(benchmark::State& state) { praatTimed(state, kPraatPitch); }
-void praatIntensity(benchmark::State& state) { praatTimed(state, kPraatIntensity); }
-void praatPitchCpu(benchmark::State& state) { praatCpu(state, kPraatPitch); }
-void praatIntensityCpu(benchmark::State& state) { praatCpu(state, kPraatIntensity); }
+void praatPitch(benchmark::State& state) {
+    praatTimed(state, kPraatPitch);
+}
+void praatIntensity(benchmark::State& state) {
+    praatTimed(state, kPraatIntensity);
+}
+void praatPitchCpu(benchmark::State& state) {
+    praatCpu(state, kPraatPitch);
+}
+void praatIntensityCpu(benchmark::State& state) {
+    praatCpu(state, kPraatIntensity);
+}
 
 BENCHMARK(ourPitch)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
-BENCHMARK(praatPitch)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatPitch)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(ourIntensity)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
-BENCHMARK(praatIntensity)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
-BENCHMARK(praatPitchCpu)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
-BENCHMARK(praatIntensityCpu)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatIntensity)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(praatPitchCpu)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(praatIntensityCpu)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(ourFilteredPitch)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
 
 }  // namespace

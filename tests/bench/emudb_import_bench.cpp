@@ -1,10 +1,10 @@
 // tests/bench/emudb_import_bench.cpp: importing the ae emuDB copied 1,430 times (10,010 bundles,
 // 1.05 million items), and the parts of that time: JSON reading alone, media checks alone.
-#include <benchmark/benchmark.h>
-
 #include <filesystem>
 #include <map>
 
+#include "tests/support/temp_dir.h"
+#include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "app/pipeline/import_emudb.h"
@@ -12,7 +12,6 @@
 #include "importers/audio_file.h"
 #include "importers/emudb.h"
 #include "importers/file_hash.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -38,7 +37,8 @@ const fs::path& bigEmuDb(int copies = kCopies) {
             const fs::path to = session / b.path().filename();
             fs::create_directories(to);
             const std::string name = b.path().filename().string().substr(0, 8);
-            for (const std::string file : {name + ".wav", name + "_annot.json"}) fs::create_symlink(b.path() / file, to / file);
+            for (const std::string file : {name + ".wav", name + "_annot.json"})
+                fs::create_symlink(b.path() / file, to / file);
         }
     }
     return root;
@@ -67,7 +67,13 @@ void BM_ImportAeCopies(benchmark::State& state) {
     }
 }
 // 143 copies (1,001 bundles) for profiling; 1,430 copies is the figure.
-BENCHMARK(BM_ImportAeCopies)->Arg(143)->Arg(kCopies)->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ImportAeCopies)
+    ->Arg(143)
+    ->Arg(kCopies)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ReadAeCopiesAnnotationsOnly(benchmark::State& state) {
     if (!haveAe(state)) return;
@@ -76,7 +82,9 @@ void BM_ReadAeCopiesAnnotationsOnly(benchmark::State& state) {
         const importers::EmuDbLayout layout = importers::scanEmuDb(root);
         const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
         std::size_t items = 0;
-        for (const auto& b : layout.bundles) items += importers::readEmuAnnotation(layout.annotFile(b), config.hierarchy).annotation.items.size();
+        for (const auto& b : layout.bundles)
+            items += importers::readEmuAnnotation(layout.annotFile(b), config.hierarchy)
+                         .annotation.items.size();
         state.counters["items"] = static_cast<double>(items);
     }
 }

@@ -1,13 +1,12 @@
 // tests/bench/eql_bench.cpp: EQL queries, warm, on the ae database copied 1,430 times (10,010
 // bundles, 1.05 million items), the corpus emuR's figures in issue 4 were measured on.
-#include <benchmark/benchmark.h>
-
 #include <filesystem>
 
+#include "tests/bench/ae_copies_corpus.h"
+#include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "db/eql/query_engine.h"
-#include "tests/bench/ae_copies_corpus.h"
 
 namespace {
 

@@ -1,4 +1,6 @@
 // tests/bench/mocap_bench.cpp: reading and aligning a 10-minute, 90-marker take at 120 fps.
+#include "tests/support/mocap_synth.h"
+#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 
 #include "fitting/gap_filling.h"
@@ -8,8 +10,6 @@
 #include "fitting/rigid_tracker.h"
 #include "importers/c3d_reader.h"
 #include "importers/c3d_writer.h"
-#include "tests/support/mocap_synth.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -25,7 +25,8 @@ const testing::SyntheticTake& tenMinutes() {
         testing::SyntheticTake s = testing::makeSyntheticTake(o);
         const std::size_t m = s.take.markerCount();
         for (std::size_t f = 0; f < static_cast<std::size_t>(o.frames); f += 97) {
-            for (std::size_t g = f; g < f + 5 && g < static_cast<std::size_t>(o.frames); ++g) s.take.valid[g * m + 7 + f % 79] = 0;
+            for (std::size_t g = f; g < f + 5 && g < static_cast<std::size_t>(o.frames); ++g)
+                s.take.valid[g * m + 7 + f % 79] = 0;
         }
         return s;
     }();
@@ -71,7 +72,8 @@ void BM_AlignNoiseGapsLowpass(benchmark::State& state) {
     const auto object = fitting::markerIndices(s.take, s.object);
     for (auto _ : state) {
         const fitting::RigidTrack track = fitting::trackRigid(s.take, jig);
-        const fitting::NoiseEstimate noise = fitting::estimateNoise(fitting::trackRigid(s.take, object));
+        const fitting::NoiseEstimate noise =
+            fitting::estimateNoise(fitting::trackRigid(s.take, object));
         schema::MocapTake aligned = fitting::applyHeadTrack(s.take, track);
         fitting::fillGaps(aligned, 10);
         fitting::lowpassTake(aligned, 12.0);

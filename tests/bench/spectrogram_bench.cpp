@@ -4,17 +4,16 @@
 // the analysis only. Run pinned to one core:
 //   taskset -c 0 build/<dir>/bench/spectrogram_bench
 // Praat's rows are skipped when praat is not installed.
-#include <benchmark/benchmark.h>
-
 #include <map>
 
-#include <fmt/format.h>
-
-#include "dsp/spectrogram.h"
 #include "tests/support/praat.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/voice.h"
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include "dsp/spectrogram.h"
 
 namespace {
 
@@ -59,7 +58,8 @@ void ourSpectrogram(benchmark::State& state) {
         benchmark::DoNotOptimize(s.power.data());
     }
     state.counters["audio_s"] = sound.duration();
-    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // A studio tile: 512 frames through one analyser from float samples (the studio's type).
@@ -75,7 +75,8 @@ void ourTileFrames(benchmark::State& state) {
             benchmark::DoNotOptimize(bands.data());
         }
     }
-    state.counters["frames/s"] = benchmark::Counter(kFrames, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["frames/s"] =
+        benchmark::Counter(kFrames, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void praatSpectrogram(benchmark::State& state) {
@@ -86,7 +87,8 @@ void praatSpectrogram(benchmark::State& state) {
     }
     const auto& file = corpus().files.at(static_cast<int>(state.range(0)));
     const std::string script = fmt::format(
-        "Read from file: {}\nstopwatch\nTo Spectrogram: 0.005, 5000, 0.002, 20, \"Gaussian\"\nt = stopwatch\n"
+        "Read from file: {}\nstopwatch\nTo Spectrogram: 0.005, 5000, 0.002, 20, \"Gaussian\"\nt = "
+        "stopwatch\n"
         "writeFile: out$, fixed$(t, 9)\n",
         testing::praatQuoted(file));
     for (auto _ : state) {
@@ -96,7 +98,12 @@ void praatSpectrogram(benchmark::State& state) {
 }
 
 BENCHMARK(ourSpectrogram)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
-BENCHMARK(praatSpectrogram)->Arg(16000)->Arg(44100)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatSpectrogram)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(ourTileFrames)->Arg(16000)->Arg(44100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -3,19 +3,18 @@
 // closure computing, prepared statements, one transaction, foreign keys off, the secondary
 // indexes dropped and built again by one sort each, as db::BulkLoad does. It bounds from below
 // what any importer on this store can reach (docs/benchmarks.md, emuDB import).
-#include <benchmark/benchmark.h>
-#include <sqlite3.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
+#include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <sqlite3.h>
 
 #include "db/corpus.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -36,14 +35,20 @@ void check(int rc, sqlite3* db, const char* what) {
     }
 }
 
-void exec(sqlite3* db, const std::string& sql) { check(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), db, sql.c_str()); }
+void exec(sqlite3* db, const std::string& sql) {
+    check(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), db, sql.c_str());
+}
 
 // Bundle b's share of a total spread over all bundles.
-std::int64_t share(std::int64_t total, std::int64_t b) { return (b + 1) * total / kBundles - b * total / kBundles; }
+std::int64_t share(std::int64_t total, std::int64_t b) {
+    return (b + 1) * total / kBundles - b * total / kBundles;
+}
 
 class Statement {
 public:
-    Statement(sqlite3* db, const char* sql) : m_db(db) { check(sqlite3_prepare_v2(db, sql, -1, &m_stmt, nullptr), db, sql); }
+    Statement(sqlite3* db, const char* sql) : m_db(db) {
+        check(sqlite3_prepare_v2(db, sql, -1, &m_stmt, nullptr), db, sql);
+    }
     ~Statement() { sqlite3_finalize(m_stmt); }
     Statement(const Statement&) = delete;
     Statement& operator=(const Statement&) = delete;
@@ -79,11 +84,14 @@ void writeRows(const fs::path& file, Rows rows) {
     std::vector<std::string> indexes;
     {
         sqlite3_stmt* q = nullptr;
-        check(sqlite3_prepare_v2(db,
-                                 "SELECT name, sql FROM sqlite_master WHERE type = 'index' AND sql IS NOT NULL AND "
-                                 "tbl_name IN ('item', 'label', 'link', 'dominance') AND sql NOT LIKE 'CREATE UNIQUE%'",
-                                 -1, &q, nullptr),
-              db, "indexes");
+        check(
+            sqlite3_prepare_v2(
+                db,
+                "SELECT name, sql FROM sqlite_master WHERE type = 'index' AND sql IS NOT NULL AND "
+                "tbl_name IN ('item', 'label', 'link', 'dominance') AND sql NOT LIKE 'CREATE "
+                "UNIQUE%'",
+                -1, &q, nullptr),
+            db, "indexes");
         while (sqlite3_step(q) == SQLITE_ROW) {
             names.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(q, 0)));
             indexes.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(q, 1)));
@@ -93,10 +101,16 @@ void writeRows(const fs::path& file, Rows rows) {
     for (const std::string& name : names) exec(db, "DROP INDEX " + name);
     exec(db, "BEGIN");
     exec(db, "INSERT INTO session (id, name) VALUES (1, 's')");
-    Statement bundle(db, "INSERT INTO bundle (id, session_id, name, media_path, media_format, media_size, media_sha256, "
-                         "sample_rate, samples, channels) VALUES (?1, 1, ?1, 'a.wav', 'WAV', 1, 'x', 20000, 1, 1)");
-    Statement item(db, "INSERT INTO item (id, bundle_id, level_id, local_id, seq_idx, sample_start, sample_dur, "
-                       "sample_point, derived_start, derived_end) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, NULL, ?8, ?9)");
+    Statement bundle(
+        db,
+        "INSERT INTO bundle (id, session_id, name, media_path, media_format, media_size, "
+        "media_sha256, "
+        "sample_rate, samples, channels) VALUES (?1, 1, ?1, 'a.wav', 'WAV', 1, 'x', 20000, 1, 1)");
+    Statement item(
+        db,
+        "INSERT INTO item (id, bundle_id, level_id, local_id, seq_idx, sample_start, sample_dur, "
+        "sample_point, derived_start, derived_end) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, NULL, ?8, "
+        "?9)");
     Statement label(db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?1, ?2, ?3)");
     Statement link(db, "INSERT INTO link (from_id, to_id, label) VALUES (?1, ?2, NULL)");
     Statement dominance(db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?1, ?2)");
@@ -107,7 +121,11 @@ void writeRows(const fs::path& file, Rows rows) {
         const std::int64_t n = share(kItems, b);
         for (std::int64_t i = 0; i < n; ++i) {
             const std::int64_t level = i * kLevels / n;  // Level-major, as the store writes them.
-            item.bind(1, firstId + i).bind(2, b + 1).bind(3, level + 1).bind(4, i).bind(5, i - level * n / kLevels);
+            item.bind(1, firstId + i)
+                .bind(2, b + 1)
+                .bind(3, level + 1)
+                .bind(4, i)
+                .bind(5, i - level * n / kLevels);
             item.bind(6, i * 100).bind(7, 100).bind(8, i * 100).bind(9, i * 100 + 99).run();
         }
         const std::int64_t labels = share(kLabels, b);
@@ -117,11 +135,14 @@ void writeRows(const fs::path& file, Rows rows) {
         // Pairs (a, d), a < n / 2 <= d, in key order and distinct.
         const std::int64_t half = n / 2;
         const std::int64_t links = share(kLinks, b);
-        for (std::int64_t k = 0; k < links; ++k) link.bind(1, firstId + k / (n - half)).bind(2, firstId + half + k % (n - half)).run();
+        for (std::int64_t k = 0; k < links; ++k)
+            link.bind(1, firstId + k / (n - half)).bind(2, firstId + half + k % (n - half)).run();
         if (rows == Rows::kWithClosure) {
             const std::int64_t pairs = share(kDominance, b);
             for (std::int64_t k = 0; k < pairs; ++k) {
-                dominance.bind(1, firstId + k / (n - half)).bind(2, firstId + half + k % (n - half)).run();
+                dominance.bind(1, firstId + k / (n - half))
+                    .bind(2, firstId + half + k % (n - half))
+                    .run();
             }
         }
         firstId += n;
@@ -141,7 +162,13 @@ void BM_SqliteFloorAeCopies(benchmark::State& state) {
     state.counters["closure"] = rows == Rows::kWithClosure ? static_cast<double>(kDominance) : 0.0;
 }
 // 0: item, label and link rows only; 1: and their secondary indexes; 2: and the dominance closure.
-BENCHMARK(BM_SqliteFloorAeCopies)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SqliteFloorAeCopies)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -1,14 +1,14 @@
 // tests/bench/store_bench.cpp: writing and reading a million items with labels and links.
-#include <benchmark/benchmark.h>
-
 #include <vector>
+
+#include "tests/support/annotation_generator.h"
+#include "tests/support/temp_dir.h"
+#include <benchmark/benchmark.h>
 
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
-#include "tests/support/annotation_generator.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -52,7 +52,8 @@ void BM_WriteItems(benchmark::State& state) {
         t.commit();
     }
     state.counters["items"] = static_cast<double>(bundles * kItemsPerBundle);
-    state.counters["links"] = static_cast<double>(bundles * static_cast<std::int64_t>(annotation.links.size()));
+    state.counters["links"] =
+        static_cast<double>(bundles * static_cast<std::int64_t>(annotation.links.size()));
     state.SetItemsProcessed(state.iterations() * bundles * kItemsPerBundle);
 }
 

@@ -1,16 +1,17 @@
-// tests/bench/tracks_bench.cpp: track extraction (emuR's get_trackdata) for queries on the ae database with its
-// SSFF tracks: every Phonetic segment's formant frames, cut points, time-normalised points and the 257-bin spectrum.
-#include <benchmark/benchmark.h>
-
+// tests/bench/tracks_bench.cpp: track extraction (emuR's get_trackdata) for queries on the ae
+// database with its SSFF tracks: every Phonetic segment's formant frames, cut points,
+// time-normalised points and the 257-bin spectrum.
 #include <filesystem>
 #include <memory>
 #include <optional>
 
-#include "app/pipeline/import_emudb.h"
+#include "tests/support/temp_dir.h"
+#include <benchmark/benchmark.h>
+
 #include "app/analysis/track_extraction.h"
+#include "app/pipeline/import_emudb.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -40,7 +41,10 @@ const Ae* ae() {
 }
 
 // A fresh TrackSource each iteration, so the figure includes reading the tracks from the corpus.
-void run(benchmark::State& state, const char* eql, const char* track, const analysis::ExtractionOptions& options) {
+void run(benchmark::State& state,
+         const char* eql,
+         const char* track,
+         const analysis::ExtractionOptions& options) {
     const Ae* corpus = ae();
     if (!corpus) {
         state.SkipWithError("needs ../shared/data/emu-ae/ae_emuDB");
@@ -58,10 +62,13 @@ void run(benchmark::State& state, const char* eql, const char* track, const anal
     }
     state.counters["rows"] = static_cast<double>(rows.size());
     state.counters["frames"] = static_cast<double>(frames);
-    state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows.size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["rows/s"] = benchmark::Counter(static_cast<double>(rows.size()),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_FormantFramesOfEveryPhone(benchmark::State& state) { run(state, "Phonetic =~ .*", "fm", {}); }
+void BM_FormantFramesOfEveryPhone(benchmark::State& state) {
+    run(state, "Phonetic =~ .*", "fm", {});
+}
 BENCHMARK(BM_FormantFramesOfEveryPhone)->Unit(benchmark::kMillisecond);
 
 void BM_FormantAtTheMidpoint(benchmark::State& state) {
@@ -79,7 +86,9 @@ void BM_FormantNormalisedTo21Points(benchmark::State& state) {
 }
 BENCHMARK(BM_FormantNormalisedTo21Points)->Unit(benchmark::kMillisecond);
 
-void BM_SpectrumFramesOfVowels(benchmark::State& state) { run(state, "Phonetic == vowel", "dft", {}); }
+void BM_SpectrumFramesOfVowels(benchmark::State& state) {
+    run(state, "Phonetic == vowel", "dft", {});
+}
 BENCHMARK(BM_SpectrumFramesOfVowels)->Unit(benchmark::kMillisecond);
 
 }  // namespace

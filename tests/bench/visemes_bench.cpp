@@ -1,14 +1,15 @@
-// tests/bench/visemes_bench.cpp: viseme library, leave-one-word-out evaluation and parameter impact on synthesised corpora of growing size.
-#include <benchmark/benchmark.h>
-
+// tests/bench/visemes_bench.cpp: viseme library, leave-one-word-out evaluation and parameter impact
+// on synthesised corpora of growing size.
 #include <map>
 #include <memory>
+
+#include "tests/app/analysis/viseme_corpus.h"
+#include "tests/support/temp_dir.h"
+#include <benchmark/benchmark.h>
 
 #include "app/analysis/parameter_impact.h"
 #include "app/analysis/viseme_evaluation.h"
 #include "app/analysis/viseme_library.h"
-#include "tests/app/analysis/viseme_corpus.h"
-#include "tests/support/temp_dir.h"
 
 namespace {
 
@@ -41,7 +42,8 @@ void BM_VisemeLibrary(benchmark::State& state) {
         benchmark::DoNotOptimize(lib.groups.data());
     }
     state.counters["hits"] = static_cast<double>(hits);
-    state.counters["hits_per_s"] = benchmark::Counter(static_cast<double>(hits), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["hits_per_s"] = benchmark::Counter(
+        static_cast<double>(hits), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_VisemeLibrary)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 
@@ -58,7 +60,8 @@ void BM_VisemeEvaluation(benchmark::State& state) {
         benchmark::DoNotOptimize(e.words.data());
     }
     state.counters["frames"] = static_cast<double>(frames);
-    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["frames_per_s"] = benchmark::Counter(
+        static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_VisemeEvaluation)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 
@@ -71,7 +74,8 @@ void BM_ParameterImpact(benchmark::State& state) {
         benchmark::DoNotOptimize(r.parameters.data());
     }
     state.counters["frames"] = static_cast<double>(frames);
-    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["frames_per_s"] = benchmark::Counter(
+        static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ParameterImpact)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
 

@@ -1,5 +1,5 @@
 // tests/charts/bar_chart_test.cpp: grouped bars, and error bars at mean ± sd over the right bar.
-#include <gtest/gtest.h>
+#include "app/charts/bar_chart.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -8,13 +8,13 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QValueAxis>
-
 #include <limits>
 
-#include "app/charts/bar_chart.h"
+#include "tests/charts/chart_render.h"
+#include <gtest/gtest.h>
+
 #include "app/charts/chart_style.h"
 #include "schema/error.h"
-#include "tests/charts/chart_render.h"
 
 namespace prosodb {
 namespace {
@@ -102,14 +102,26 @@ TEST_F(BarChartTest, ErrorBarsAreDrawnAtTheHeightsOfMeanPlusAndMinusSdOverTheirB
             // Beside the stem but inside the bar (a bar is 0.35 categories wide).
             const double side = centre + 0.12;
             const QPoint top = r.pixelOf(side, mean, bars);
-            EXPECT_GT(testing::countPixels(r.image, fill, 30, QRect(top + QPoint(-1, 3), QSize(3, 3))), 0) << "bar below its mean";
-            EXPECT_EQ(testing::countPixels(r.image, fill, 30, QRect(top + QPoint(-1, -6), QSize(3, 3))), 0) << "no bar above its mean";
+            EXPECT_GT(
+                testing::countPixels(r.image, fill, 30, QRect(top + QPoint(-1, 3), QSize(3, 3))), 0)
+                << "bar below its mean";
+            EXPECT_EQ(
+                testing::countPixels(r.image, fill, 30, QRect(top + QPoint(-1, -6), QSize(3, 3))),
+                0)
+                << "no bar above its mean";
             // The stem: dark at mean + sd and mean − sd, nothing dark a little beyond either end.
             const QPoint upper = r.pixelOf(centre, mean + sd, bars);
             const QPoint lower = r.pixelOf(centre, mean - sd, bars);
-            EXPECT_GT(testing::countPixels(r.image, ink, 60, QRect(upper - QPoint(1, 1), QSize(3, 3))), 0) << "upper end";
-            EXPECT_GT(testing::countPixels(r.image, ink, 60, QRect(lower - QPoint(1, 1), QSize(3, 3))), 0) << "lower end";
-            EXPECT_EQ(testing::countPixels(r.image, ink, 60, QRect(upper + QPoint(-1, -7), QSize(3, 3))), 0) << "above the top";
+            EXPECT_GT(
+                testing::countPixels(r.image, ink, 60, QRect(upper - QPoint(1, 1), QSize(3, 3))), 0)
+                << "upper end";
+            EXPECT_GT(
+                testing::countPixels(r.image, ink, 60, QRect(lower - QPoint(1, 1), QSize(3, 3))), 0)
+                << "lower end";
+            EXPECT_EQ(
+                testing::countPixels(r.image, ink, 60, QRect(upper + QPoint(-1, -7), QSize(3, 3))),
+                0)
+                << "above the top";
             EXPECT_GT(lower.y() - upper.y(), 10);
         }
     }
@@ -166,7 +178,8 @@ charts::BarPanel panelWith(const std::vector<std::string>& categories) {
 }
 
 TEST_F(BarChartTest, LongCategoryLabelsAreSlanted) {
-    auto chart = charts::buildBarChart(panelWith({"lip_aperture:peak", "jaw_opening:mid", "mouth_width:peak", "lip_protrusion:mid"}));
+    auto chart = charts::buildBarChart(panelWith(
+        {"lip_aperture:peak", "jaw_opening:mid", "mouth_width:peak", "lip_protrusion:mid"}));
     EXPECT_EQ(chart->axes(Qt::Horizontal).value(0)->labelsAngle(), -40);
 }
 
@@ -203,7 +216,8 @@ TEST(CategoryLabelsTest, SharedSuffixIsCutAtAColon) {
 }
 
 TEST(CategoryLabelsTest, NamesSharingNothingOrOnlyPartOfAWordStayWhole) {
-    EXPECT_EQ(charts::categoryLabels({"vowel", "syllable"}).labels, (std::vector<std::string>{"vowel", "syllable"}));
+    EXPECT_EQ(charts::categoryLabels({"vowel", "syllable"}).labels,
+              (std::vector<std::string>{"vowel", "syllable"}));
     const auto l = charts::categoryLabels({"param:A:mid", "param_b:mid"});
     EXPECT_EQ(l.labels, (std::vector<std::string>{"param:A", "param_b"}));
     EXPECT_EQ(l.title, "*:mid");

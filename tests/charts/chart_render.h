@@ -5,11 +5,11 @@
 #include <QChart>
 #include <QImage>
 #include <QPainter>
-
 #include <memory>
 
-#include "app/charts/figure_scene.h"
 #include "tests/charts/qt_app.h"
+
+#include "app/charts/figure_scene.h"
 
 namespace prosodb::testing {
 

@@ -1,8 +1,7 @@
 // tests/charts/charts_environment_test.cpp: deletes the tests' QApplication after the last test,
 // while Qt's globals still exist.
-#include <gtest/gtest.h>
-
 #include "tests/charts/qt_app.h"
+#include <gtest/gtest.h>
 
 namespace {
 

@@ -11,12 +11,14 @@ namespace {
 analysis::Comparison twoGroups() {
     analysis::Comparison c;
     c.points = 3;
-    c.groups = {{"AH0", "Phoneme == AH0", 12, {12, 60.0, 10.0}}, {"AH1", "Phoneme == AH1", 9, {9, 95.0, 14.0}}};
+    c.groups = {{"AH0", "Phoneme == AH0", 12, {12, 60.0, 10.0}},
+                {"AH1", "Phoneme == AH1", 9, {9, 95.0, 14.0}}};
     analysis::CurveBand f0;
     f0.track = "f0";
     f0.unit = "Hz";
     f0.x = {0.0, 0.5, 1.0};
-    f0.groups = {{{12, 110, 5}, {12, 112, 5}, {12, 108, 5}}, {{9, 120, 6}, {9, 130, 6}, {9, 118, 6}}};
+    f0.groups = {{{12, 110, 5}, {12, 112, 5}, {12, 108, 5}},
+                 {{9, 120, 6}, {9, 130, 6}, {9, 118, 6}}};
     c.curves.push_back(f0);
     auto measure = [&](const std::string& name, const std::string& unit, double a, double b) {
         analysis::MeasureComparison m;
@@ -61,7 +63,8 @@ TEST(ComparisonFigure, TheCaptionSaysWhatTheBandsAreAndTheContext) {
     analysis::Comparison c = twoGroups();
     EXPECT_EQ(charts::comparisonFigure(c).caption, "bands and error bars: ± 1 sd");
     c.contextSeconds = 0.25;
-    EXPECT_EQ(charts::comparisonFigure(c).caption, "bands and error bars: ± 1 sd; curves include 0.25 s of context");
+    EXPECT_EQ(charts::comparisonFigure(c).caption,
+              "bands and error bars: ± 1 sd; curves include 0.25 s of context");
 }
 
 }  // namespace

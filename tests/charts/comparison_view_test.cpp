@@ -1,19 +1,19 @@
 // tests/charts/comparison_view_test.cpp: the studio's on-screen figure, drawn by the same builders.
-#include <gtest/gtest.h>
+#include "app/charts/comparison_view.h"
 
 #include <QChartView>
 #include <QGridLayout>
 #include <QImage>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
-#include "app/charts/comparison_view.h"
-#include "schema/error.h"
 #include "tests/charts/qt_app.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {

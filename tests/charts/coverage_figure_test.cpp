@@ -2,13 +2,13 @@
 // without a token flagged and named in the caption.
 #include "app/charts/coverage_figure.h"
 
-#include <gtest/gtest.h>
-
 #include <QScatterSeries>
 
-#include "app/charts/bar_chart.h"
-#include "app/analysis/label_coverage.h"
 #include "tests/charts/qt_app.h"
+#include <gtest/gtest.h>
+
+#include "app/analysis/label_coverage.h"
+#include "app/charts/bar_chart.h"
 
 namespace prosodb {
 namespace {
@@ -49,7 +49,8 @@ TEST(CoverageFigure, ThirtyNinePhonemesAndFifteenVowelsByStress) {
 TEST(CoverageFigure, BarsWithoutATokenAreFlaggedAndNamed) {
     const charts::ComparisonFigure figure = charts::coverageFigure(almostComplete(), "corpus");
     const auto& phonemes = std::get<charts::BarPanel>(figure.panels[0]);
-    for (std::size_t i = 0; i < 39; ++i) EXPECT_EQ(phonemes.groups[0].flagged[i], phonemes.categories[i] == "ZH") << i;
+    for (std::size_t i = 0; i < 39; ++i)
+        EXPECT_EQ(phonemes.groups[0].flagged[i], phonemes.categories[i] == "ZH") << i;
     const auto& vowels = std::get<charts::BarPanel>(figure.panels[1]);
     EXPECT_TRUE(vowels.groups[2].flagged[2]);
     EXPECT_FALSE(vowels.groups[1].flagged[2]);
@@ -66,7 +67,8 @@ TEST(CoverageFigure, AFullCoverageSaysSo) {
             labels.push_back(p);
         }
     }
-    EXPECT_EQ(charts::coverageFigure(analysis::labelCoverage(labels), "").caption, "every phoneme and vowel-stress pair has a token");
+    EXPECT_EQ(charts::coverageFigure(analysis::labelCoverage(labels), "").caption,
+              "every phoneme and vowel-stress pair has a token");
 }
 
 TEST(CoverageFigure, FlagsAreDrawnAsOneScatterSeriesAtTheFlaggedBars) {

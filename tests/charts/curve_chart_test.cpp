@@ -1,19 +1,19 @@
 // tests/charts/curve_chart_test.cpp: mean lines over ± sd bands, their axes and their legend.
-#include <gtest/gtest.h>
+#include "app/charts/curve_chart.h"
 
 #include <QAreaSeries>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QValueAxis>
-
 #include <limits>
 
+#include "tests/charts/chart_render.h"
+#include <gtest/gtest.h>
+
 #include "app/charts/chart_style.h"
-#include "app/charts/curve_chart.h"
 #include "app/charts/palette.h"
 #include "schema/error.h"
-#include "tests/charts/chart_render.h"
 
 namespace prosodb {
 namespace {
@@ -126,7 +126,8 @@ TEST_F(CurveChartTest, MeanLinesAndBandsAreDrawnWhereTheirValuesMap) {
     EXPECT_GT(testing::countPixels(r.image, b, 40, QRect(onB - QPoint(2, 2), QSize(5, 5))), 0);
     const QColor bandA = testing::overWhite(a, charts::kBandOpacity);
     const QPoint inBandA = r.pixelOf(50.0, 123.5, mean0);
-    EXPECT_GT(testing::countPixels(r.image, bandA, 8, QRect(inBandA - QPoint(1, 1), QSize(3, 3))), 0);
+    EXPECT_GT(testing::countPixels(r.image, bandA, 8, QRect(inBandA - QPoint(1, 1), QSize(3, 3))),
+              0);
     // Above both bands the plot is white (or a grey grid line).
     const QColor above = r.image.pixelColor(r.pixelOf(50.0, 170.0, mean0) + QPoint(3, 0));
     EXPECT_EQ(above.red(), above.blue()) << above.name().toStdString();

@@ -1,21 +1,21 @@
 // tests/charts/figure_renderer_test.cpp: figures written offscreen as PNG and SVG files.
-#include <gtest/gtest.h>
+#include "app/charts/figure_renderer.h"
 
 #include <QFile>
 #include <QImage>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
-#include "app/charts/chart_style.h"
-#include "app/charts/figure_renderer.h"
-#include "app/charts/plot_file.h"
-#include "schema/error.h"
 #include "tests/charts/qt_app.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "app/charts/chart_style.h"
+#include "app/charts/plot_file.h"
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -35,7 +35,9 @@ std::string slurp(const std::filesystem::path& path) {
 
 // The most `element`s any <g> whose attributes contain `attribute` holds, as QSvgGenerator
 // writes a group per pen and brush and the shapes drawn with them inside it.
-std::size_t mostElementsInGroup(const std::string& svg, const std::string& attribute, const std::string& element) {
+std::size_t mostElementsInGroup(const std::string& svg,
+                                const std::string& attribute,
+                                const std::string& element) {
     std::size_t most = 0;
     for (std::size_t g = svg.find("<g "); g != std::string::npos; g = svg.find("<g ", g + 1)) {
         const std::size_t open = svg.find('>', g);
@@ -43,14 +45,17 @@ std::size_t mostElementsInGroup(const std::string& svg, const std::string& attri
         if (open == std::string::npos || close == std::string::npos) break;
         if (svg.substr(g, open - g).find(attribute) == std::string::npos) continue;
         std::size_t n = 0;
-        for (std::size_t e = svg.find(element, open); e != std::string::npos && e < close; e = svg.find(element, e + 1)) ++n;
+        for (std::size_t e = svg.find(element, open); e != std::string::npos && e < close;
+             e = svg.find(element, e + 1))
+            ++n;
         most = std::max(most, n);
     }
     return most;
 }
 
 // The error writeFigure throws, or an Error of kind kCorrupt saying it threw none.
-schema::Error writeError(const charts::ComparisonFigure& figure, const std::filesystem::path& path,
+schema::Error writeError(const charts::ComparisonFigure& figure,
+                         const std::filesystem::path& path,
                          const charts::PlotSize& size = {}) {
     try {
         charts::writeFigure(figure, path, size);
@@ -110,7 +115,8 @@ TEST_F(FigureRendererTest, ImageScalesWithDpiNotLayout) {
     const QImage small = charts::renderFigureImage(testing::twoGroupFigure(), {600, 400, 96.0});
     const QImage large = charts::renderFigureImage(testing::twoGroupFigure(), {1200, 800, 192.0});
     const QColor b = charts::seriesColour({}, 1);
-    const double ratio = static_cast<double>(testing::countPixels(large, b, 12)) / testing::countPixels(small, b, 12);
+    const double ratio = static_cast<double>(testing::countPixels(large, b, 12)) /
+                         testing::countPixels(small, b, 12);
     EXPECT_NEAR(ratio, 4.0, 0.8);
 }
 
@@ -119,16 +125,21 @@ TEST_F(FigureRendererTest, SvgHasAxisTitlesWithUnitsLegendNamesAndCurvePaths) {
     charts::writeFigure(testing::twoGroupFigure(), path, {1200, 700, 150.0});
     const std::string svg = slurp(path);
     ASSERT_NE(svg.find("<svg"), std::string::npos);
-    for (const char* text : {"F0 (Hz)", "normalised time (%)", "duration (ms)", "AH0 (n = 12)", "AH1 (n = 9)", "AH0 vs AH1",
-                             "vowel", "syllable"})
+    for (const char* text : {"F0 (Hz)", "normalised time (%)", "duration (ms)", "AH0 (n = 12)",
+                             "AH1 (n = 9)", "AH0 vs AH1", "vowel", "syllable"})
         EXPECT_NE(svg.find(text), std::string::npos) << text;
     // Text names the generic family, which every SVG viewer resolves to a sans-serif face.
     EXPECT_NE(svg.find("font-family=\"sans-serif\""), std::string::npos);
     // Each mean line: a group stroked in its colour holding its 20 segments; each band: a
     // translucent fill of that colour around a path through its 2 × 21 points.
     for (const char* colour : {"#0072b2", "#d55e00"}) {
-        EXPECT_GE(mostElementsInGroup(svg, std::string("stroke=\"") + colour + "\"", "<polyline"), 20u) << colour;
-        EXPECT_EQ(mostElementsInGroup(svg, std::string("fill=\"") + colour + "\" fill-opacity=\"0.22", "<path"), 1u) << colour;
+        EXPECT_GE(mostElementsInGroup(svg, std::string("stroke=\"") + colour + "\"", "<polyline"),
+                  20u)
+            << colour;
+        EXPECT_EQ(mostElementsInGroup(
+                      svg, std::string("fill=\"") + colour + "\" fill-opacity=\"0.22", "<path"),
+                  1u)
+            << colour;
     }
 }
 
@@ -138,7 +149,9 @@ TEST_F(FigureRendererTest, SvgIsSizedInInchesAsThePng) {
     const std::string svg = slurp(path);
     // 1500 px at 300 dpi is 5 inches, 127 mm; 900 px is 3 inches, 76.2 mm.
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(svg, m, std::regex("width=\"([0-9.]+)mm\" height=\"([0-9.]+)mm\""))) << svg.substr(0, 400);
+    ASSERT_TRUE(
+        std::regex_search(svg, m, std::regex("width=\"([0-9.]+)mm\" height=\"([0-9.]+)mm\"")))
+        << svg.substr(0, 400);
     EXPECT_NEAR(std::stod(m[1]), 127.0, 0.6);
     EXPECT_NEAR(std::stod(m[2]), 76.2, 0.6);
 }
@@ -181,7 +194,8 @@ TEST_F(FigureRendererTest, EmptyFigureIsRefusedNamingThePath) {
 }
 
 TEST_F(FigureRendererTest, HugeSizeIsRefusedBeforeAnyAllocation) {
-    const schema::Error e = writeError(testing::twoGroupFigure(), m_dir / "plot.png", {100000, 100000, 300.0});
+    const schema::Error e =
+        writeError(testing::twoGroupFigure(), m_dir / "plot.png", {100000, 100000, 300.0});
     EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
     EXPECT_NE(e.message().find("width 100000 px"), std::string::npos) << e.message();
 }

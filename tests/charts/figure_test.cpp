@@ -1,13 +1,14 @@
 // tests/charts/figure_test.cpp: which figures can be drawn, checked before any Qt object exists.
-#include <gtest/gtest.h>
+#include "app/charts/figure.h"
 
 #include <cmath>
 #include <limits>
 
-#include "app/charts/figure.h"
+#include "tests/charts/qt_app.h"
+#include <gtest/gtest.h>
+
 #include "app/charts/palette.h"
 #include "schema/error.h"
-#include "tests/charts/qt_app.h"
 
 namespace {
 
@@ -36,16 +37,21 @@ ComparisonFigure withPanel(prosodb::charts::Panel panel) {
     return f;
 }
 
-TEST(FigureTest, TwoGroupFigureIsAccepted) { EXPECT_EQ(refusal(prosodb::testing::twoGroupFigure()), ""); }
+TEST(FigureTest, TwoGroupFigureIsAccepted) {
+    EXPECT_EQ(refusal(prosodb::testing::twoGroupFigure()), "");
+}
 
-TEST(FigureTest, FigureWithoutPanelsIsRefused) { EXPECT_NE(refusal(ComparisonFigure{}).find("no panels"), std::string::npos); }
+TEST(FigureTest, FigureWithoutPanelsIsRefused) {
+    EXPECT_NE(refusal(ComparisonFigure{}).find("no panels"), std::string::npos);
+}
 
 TEST(FigureTest, SeriesWithFewerMeansThanPointsIsRefusedNamingPanelAndSeries) {
     auto panel = prosodb::testing::f0Panel();
     panel.series[1].mean.pop_back();
     const std::string message = refusal(withPanel(panel));
     EXPECT_NE(message.find("panel 1 'F0'"), std::string::npos) << message;
-    EXPECT_NE(message.find("series 'AH1 (n = 9)' has 21 x values but 20 means"), std::string::npos) << message;
+    EXPECT_NE(message.find("series 'AH1 (n = 9)' has 21 x values but 20 means"), std::string::npos)
+        << message;
 }
 
 TEST(FigureTest, NegativeSdIsRefusedWithItsPoint) {
@@ -57,7 +63,8 @@ TEST(FigureTest, NegativeSdIsRefusedWithItsPoint) {
 TEST(FigureTest, NonFiniteXIsRefused) {
     auto panel = prosodb::testing::f0Panel();
     panel.series[0].x[3] = kNaN;
-    EXPECT_NE(refusal(withPanel(panel)).find("x value nan at point 3 is not finite"), std::string::npos);
+    EXPECT_NE(refusal(withPanel(panel)).find("x value nan at point 3 is not finite"),
+              std::string::npos);
 }
 
 TEST(FigureTest, NaNMeansAndSdsAreGapsNotErrors) {
@@ -88,7 +95,9 @@ TEST(FigureTest, BarGroupWithWrongNumberOfMeansIsRefused) {
     panel.groups[0].mean.push_back(1.0);
     panel.title.clear();
     const std::string message = refusal(withPanel(panel));
-    EXPECT_NE(message.find("panel 1: group 'AH0 (n = 12)' has 3 means for 2 categories"), std::string::npos) << message;
+    EXPECT_NE(message.find("panel 1: group 'AH0 (n = 12)' has 3 means for 2 categories"),
+              std::string::npos)
+        << message;
 }
 
 TEST(FigureTest, BarPanelWithoutCategoriesIsRefused) {
@@ -116,7 +125,8 @@ TEST(FigureTest, AutomaticColumnsAreOneTwoThenThree) {
 TEST(PaletteTest, EightDistinctColoursThenRepeats) {
     for (std::size_t i = 0; i < prosodb::charts::kPaletteSize; ++i) {
         for (std::size_t j = i + 1; j < prosodb::charts::kPaletteSize; ++j)
-            EXPECT_FALSE(prosodb::charts::paletteColour(i) == prosodb::charts::paletteColour(j)) << i << ", " << j;
+            EXPECT_FALSE(prosodb::charts::paletteColour(i) == prosodb::charts::paletteColour(j))
+                << i << ", " << j;
     }
     EXPECT_EQ(prosodb::charts::paletteColour(8), prosodb::charts::paletteColour(0));
 }

@@ -1,16 +1,16 @@
 // tests/charts/gui_application_test.cpp: plotting from a program that has no Qt application, as
 // the CLI does, and alongside the application a program already has, as the studio does.
-#include <gtest/gtest.h>
+#include "app/charts/gui_application.h"
 
 #include <QImage>
-
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/charts/gui_application.h"
-#include "app/charts/plot_file.h"
 #include "tests/charts/qt_app.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "app/charts/plot_file.h"
 
 namespace prosodb {
 namespace {
@@ -24,7 +24,8 @@ namespace {
     const auto path = dir / "plot.png";
     charts::writeFigure(testing::twoGroupFigure(), path, {500, 300, 96.0});
     QImage image;
-    const bool drawn = image.load(QString::fromStdString(path.string())) && image.size() == QSize(500, 300);
+    const bool drawn =
+        image.load(QString::fromStdString(path.string())) && image.size() == QSize(500, 300);
     const bool gone = QCoreApplication::instance() == nullptr;
     // _Exit: the child's Qt and font caches are not ours to tear down or leak-check.
     std::_Exit(drawn && gone ? 0 : 3);

@@ -5,7 +5,6 @@
 #include <QApplication>
 #include <QColor>
 #include <QImage>
-
 #include <cmath>
 #include <numbers>
 
@@ -59,7 +58,8 @@ inline charts::BarPanel durationPanel() {
     panel.title = "Duration";
     panel.yLabel = "duration (ms)";
     panel.categories = {"vowel", "syllable"};
-    panel.groups = {{"AH0 (n = 12)", {62.0, 180.0}, {11.0, 25.0}, {}, {}}, {"AH1 (n = 9)", {95.0, 240.0}, {14.0, 30.0}, {}, {}}};
+    panel.groups = {{"AH0 (n = 12)", {62.0, 180.0}, {11.0, 25.0}, {}, {}},
+                    {"AH1 (n = 9)", {95.0, 240.0}, {14.0, 30.0}, {}, {}}};
     return panel;
 }
 
@@ -78,7 +78,8 @@ inline int countPixels(const QImage& image, QColor colour, int tolerance, QRect 
     for (int y = r.top(); y <= r.bottom(); ++y) {
         for (int x = r.left(); x <= r.right(); ++x) {
             const QColor c = image.pixelColor(x, y);
-            if (std::abs(c.red() - colour.red()) <= tolerance && std::abs(c.green() - colour.green()) <= tolerance &&
+            if (std::abs(c.red() - colour.red()) <= tolerance &&
+                std::abs(c.green() - colour.green()) <= tolerance &&
                 std::abs(c.blue() - colour.blue()) <= tolerance)
                 ++n;
         }
@@ -88,7 +89,9 @@ inline int countPixels(const QImage& image, QColor colour, int tolerance, QRect 
 
 // `colour` at `opacity` over white, as a translucent band shows where nothing else overlaps it.
 inline QColor overWhite(QColor colour, double opacity) {
-    auto mix = [&](int c) { return static_cast<int>(std::lround(c * opacity + 255.0 * (1.0 - opacity))); };
+    auto mix = [&](int c) {
+        return static_cast<int>(std::lround(c * opacity + 255.0 * (1.0 - opacity)));
+    };
     return QColor(mix(colour.red()), mix(colour.green()), mix(colour.blue()));
 }
 

@@ -1,16 +1,15 @@
 // tests/db/annotation_editor_test.cpp: validated edits, their log, undo and redo across restarts.
 #include "db/annotation_editor.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {
@@ -38,7 +37,8 @@ protected:
 
     bool exists(const std::string& level, std::int64_t localId) {
         const auto items = corpus->hierarchy().items(bundleId, level);
-        return std::any_of(items.begin(), items.end(), [&](const auto& i) { return i.localId == localId; });
+        return std::any_of(items.begin(), items.end(),
+                           [&](const auto& i) { return i.localId == localId; });
     }
 
     // A Tone EVENT level below Syllable, as in ae.
@@ -68,7 +68,9 @@ TEST_F(AnnotationEditorTest, ItemLevelTimesFollowAMovedBoundary) {
 }
 
 TEST_F(AnnotationEditorTest, ABoundaryThatWouldCrossTheNeighboursEndIsRefusedAndChangesNothing) {
-    EXPECT_EQ(errorKindOf([&] { editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 250); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 250);
+              }),
               schema::ErrorKind::kInvalidArgument);
     EXPECT_EQ(*item("Phonetic", kFirstPhone).sampleDur, 100);
     EXPECT_EQ(*item("Phonetic", kFirstPhone + 1).sampleStart, 101);
@@ -76,24 +78,31 @@ TEST_F(AnnotationEditorTest, ABoundaryThatWouldCrossTheNeighboursEndIsRefusedAnd
 }
 
 TEST_F(AnnotationEditorTest, ABoundaryThatWouldEmptyASegmentIsRefused) {
-    EXPECT_EQ(errorKindOf([&] { editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 1); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 1);
+              }),
               schema::ErrorKind::kInvalidArgument);
 }
 
 TEST_F(AnnotationEditorTest, ABoundaryOutsideTheAudioIsRefused) {
     const std::int64_t last = 100;
-    EXPECT_EQ(errorKindOf([&] { editor().moveBoundary(bundleId, "Phonetic", last, BoundarySide::kEnd, 58089 + 10); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  editor().moveBoundary(bundleId, "Phonetic", last, BoundarySide::kEnd, 58089 + 10);
+              }),
               schema::ErrorKind::kInvalidArgument);
     EXPECT_EQ(*item("Phonetic", last).sampleDur, 100);
 }
 
 TEST_F(AnnotationEditorTest, BoundariesMoveOnlyOnSegmentLevels) {
-    EXPECT_EQ(errorKindOf([&] { editor().moveBoundary(bundleId, "Word", 3, BoundarySide::kEnd, 100); }),
-              schema::ErrorKind::kInvalidArgument);
+    EXPECT_EQ(
+        errorKindOf([&] { editor().moveBoundary(bundleId, "Word", 3, BoundarySide::kEnd, 100); }),
+        schema::ErrorKind::kInvalidArgument);
 }
 
 TEST_F(AnnotationEditorTest, AnUnknownItemIsNotFound) {
-    EXPECT_EQ(errorKindOf([&] { editor().moveBoundary(bundleId, "Phonetic", 9999, BoundarySide::kEnd, 100); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  editor().moveBoundary(bundleId, "Phonetic", 9999, BoundarySide::kEnd, 100);
+              }),
               schema::ErrorKind::kNotFound);
 }
 
@@ -158,14 +167,16 @@ TEST_F(AnnotationEditorTest, SplittingASegmentMakesANewItemAfterItUnderTheSamePa
     EXPECT_EQ(*right.sampleDur, 60);  // Ends at sample 100, where the split item did.
     EXPECT_EQ(*right.label("Phonetic"), "x");
     EXPECT_EQ(right.seqIdx, 1);
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Phoneme"), std::vector<std::int64_t>{17});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Phoneme"),
+              std::vector<std::int64_t>{17});
     EXPECT_EQ(item("Phoneme", 17).derivedEnd, 100);
     EXPECT_EQ(corpus->editLog().entries().back().operation, "split");
 }
 
 TEST_F(AnnotationEditorTest, ASplitLeavingAPartOfOneSampleIsRefusedAndChangesNothing) {
-    EXPECT_EQ(errorKindOf([&] { editor().splitSegment(bundleId, "Phonetic", kFirstPhone, 100, "x"); }),
-              schema::ErrorKind::kInvalidArgument);
+    EXPECT_EQ(
+        errorKindOf([&] { editor().splitSegment(bundleId, "Phonetic", kFirstPhone, 100, "x"); }),
+        schema::ErrorKind::kInvalidArgument);
     EXPECT_FALSE(exists("Phonetic", kLastPhone + 1));
     EXPECT_EQ(*item("Phonetic", kFirstPhone).sampleDur, 100);
     EXPECT_TRUE(corpus->editLog().entries().empty());
@@ -180,7 +191,8 @@ TEST_F(AnnotationEditorTest, UndoOfASplitRemovesTheNewItemAndRedoAfterReopeningR
     corpus.emplace(Corpus::open(dir / "c.prosodb"));
     ASSERT_TRUE(editor().redo());
     EXPECT_EQ(*item("Phonetic", added.localId).sampleStart, 40);
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Phoneme"), std::vector<std::int64_t>{17});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Phoneme"),
+              std::vector<std::int64_t>{17});
 }
 
 TEST_F(AnnotationEditorTest, MergingDeletesTheBoundaryAndTheMergedItemKeepsBothParents) {
@@ -190,7 +202,8 @@ TEST_F(AnnotationEditorTest, MergingDeletesTheBoundaryAndTheMergedItemKeepsBothP
     EXPECT_EQ(*merged.sampleStart, 0);
     EXPECT_EQ(*merged.sampleDur, 201);  // To the end of item 60, sample 201.
     EXPECT_EQ(*merged.label("Phonetic"), "Ph0Ph1");
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone, "Phoneme"), (std::vector<std::int64_t>{17, 18}));
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone, "Phoneme"),
+              (std::vector<std::int64_t>{17, 18}));
     EXPECT_EQ(item("Phoneme", 18).derivedStart, 0);
 }
 
@@ -213,7 +226,8 @@ TEST_F(AnnotationEditorTest, MergingSegmentsOfDifferentParentsOnAOneToManyLinkIs
                {0, 4, "Phone", 1, 100, 99, {}, {}, {}, {{"Phone", "y"}}}};
     a.links = {{1, 3, ""}, {2, 4, ""}};
     corpus->hierarchy().writeAnnotation(bundleId, a);
-    EXPECT_EQ(errorKindOf([&] { editor().mergeSegments(bundleId, "Phone", 3); }), schema::ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] { editor().mergeSegments(bundleId, "Phone", 3); }),
+              schema::ErrorKind::kInvalidArgument);
     EXPECT_TRUE(exists("Phone", 4));
 }
 
@@ -224,15 +238,18 @@ TEST_F(AnnotationEditorTest, UndoOfAMergeRestoresBothSegmentsAndTheirLinks) {
     EXPECT_EQ(*item("Phonetic", kFirstPhone).label("Phonetic"), "Ph0");
     EXPECT_EQ(*item("Phonetic", kFirstPhone + 1).sampleStart, 101);
     EXPECT_EQ(item("Phonetic", kFirstPhone + 1).seqIdx, 1);
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone, "Phoneme"), std::vector<std::int64_t>{17});
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone + 1, "Phoneme"), std::vector<std::int64_t>{18});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone, "Phoneme"),
+              std::vector<std::int64_t>{17});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, kFirstPhone + 1, "Phoneme"),
+              std::vector<std::int64_t>{18});
 }
 
 TEST_F(AnnotationEditorTest, AnAddedEventIsLinkedToTheSyllableThatHoldsItsTime) {
     addToneLevel();
     const NewItem added = editor().addEvent(bundleId, "Tone", 600, "H*");
     EXPECT_EQ(*item("Tone", added.localId).samplePoint, 600);
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Syllable"), std::vector<std::int64_t>{8});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Syllable"),
+              std::vector<std::int64_t>{8});
 }
 
 TEST_F(AnnotationEditorTest, AnEventOutsideTheAudioIsRefused) {
@@ -249,7 +266,8 @@ TEST_F(AnnotationEditorTest, ADeletedEventComesBackWithItsLinkOnUndo) {
     EXPECT_FALSE(exists("Tone", added.localId));
     ASSERT_TRUE(editor().undo());
     EXPECT_EQ(*item("Tone", added.localId).label("Tone"), "H*");
-    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Syllable"), std::vector<std::int64_t>{8});
+    EXPECT_EQ(corpus->hierarchy().ancestors(bundleId, added.localId, "Syllable"),
+              std::vector<std::int64_t>{8});
 }
 
 TEST_F(AnnotationEditorTest, EventsAreAddedOnlyOnEventLevels) {
@@ -263,16 +281,20 @@ TEST_F(AnnotationEditorTest, TheLogDescribesEachEditItemByItem) {
     editor().mergeSegments(bundleId, "Phonetic", kFirstPhone + 2);
     const auto log = corpus->editLog().entries();
     ASSERT_EQ(log.size(), 3u);
-    EXPECT_EQ(describeEdit(log[0]), "Phonetic 59: dur 100 -> 149; Phonetic 60: start 101 -> 150, dur 100 -> 51");
-    EXPECT_EQ(describeEdit(log[1]), fmt::format("Phonetic 61: dur 100 -> 47; added Phonetic {} at 250+52 'x'",
-                                                added.localId));
-    EXPECT_EQ(describeEdit(log[2]), fmt::format("Phonetic 61: dur 47 -> 100, label 'Ph2' -> 'Ph2x'; deleted "
-                                                "Phonetic {} 'x'",
-                                                added.localId));
+    EXPECT_EQ(describeEdit(log[0]),
+              "Phonetic 59: dur 100 -> 149; Phonetic 60: start 101 -> 150, dur 100 -> 51");
+    EXPECT_EQ(
+        describeEdit(log[1]),
+        fmt::format("Phonetic 61: dur 100 -> 47; added Phonetic {} at 250+52 'x'", added.localId));
+    EXPECT_EQ(describeEdit(log[2]),
+              fmt::format("Phonetic 61: dur 47 -> 100, label 'Ph2' -> 'Ph2x'; deleted "
+                          "Phonetic {} 'x'",
+                          added.localId));
 }
 
 TEST_F(AnnotationEditorTest, AnEmptyUserIsRefused) {
-    EXPECT_EQ(errorKindOf([&] { AnnotationEditor(*corpus, ""); }), schema::ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] { AnnotationEditor(*corpus, ""); }),
+              schema::ErrorKind::kInvalidArgument);
 }
 
 }  // namespace

@@ -1,16 +1,16 @@
 // tests/db/bulk_load_test.cpp: a bulk load is all or nothing, indexes and foreign keys included.
 #include "db/bulk_load.h"
 
-#include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <string>
 #include <vector>
 
-#include "db/hierarchy_store.h"
 #include "tests/db/corpus_fixture.h"
 #include "tests/support/annotation_generator.h"
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "db/hierarchy_store.h"
 
 namespace prosodb::db {
 namespace {
@@ -20,9 +20,11 @@ protected:
     // Rows of a query, read through a second connection (what another process sees), joined by ",".
     std::vector<std::string> rows(const std::string& sql) {
         sqlite3* db = nullptr;
-        EXPECT_EQ(sqlite3_open_v2((dir / "c.prosodb").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+        EXPECT_EQ(sqlite3_open_v2((dir / "c.prosodb").c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
+                  SQLITE_OK);
         sqlite3_stmt* q = nullptr;
-        EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &q, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+        EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &q, nullptr), SQLITE_OK)
+            << sqlite3_errmsg(db);
         std::vector<std::string> out;
         while (sqlite3_step(q) == SQLITE_ROW) {
             std::string row;
@@ -37,14 +39,19 @@ protected:
         sqlite3_close(db);
         return out;
     }
-    std::vector<std::string> indexes() { return rows("SELECT name, sql FROM sqlite_master WHERE type = 'index' ORDER BY name"); }
-    std::int64_t count(const std::string& table) { return std::stoll(rows("SELECT count(*) FROM " + table).at(0)); }
+    std::vector<std::string> indexes() {
+        return rows("SELECT name, sql FROM sqlite_master WHERE type = 'index' ORDER BY name");
+    }
+    std::int64_t count(const std::string& table) {
+        return std::stoll(rows("SELECT count(*) FROM " + table).at(0));
+    }
     // The items of the last level (Phonetic) in the corpus's bundle.
     std::int64_t phonetic() { return corpus->hierarchy().itemCounts(bundleId).back().items; }
 };
 
 std::int64_t phoneticIn(const schema::Annotation& a) {
-    return std::count_if(a.items.begin(), a.items.end(), [](const schema::Item& i) { return i.level == "Phonetic"; });
+    return std::count_if(a.items.begin(), a.items.end(),
+                         [](const schema::Item& i) { return i.level == "Phonetic"; });
 }
 
 TEST_F(BulkLoadTest, RollbackLeavesNoItemsAndEveryIndexAsItWas) {
@@ -88,7 +95,9 @@ TEST_F(BulkLoadTest, ForeignKeysCascadeAgainAfterTheLoad) {
 TEST_F(BulkLoadTest, RefusesToReplaceABundlesItemsSinceNothingWouldCascade) {
     corpus->hierarchy().writeAnnotation(bundleId, testing::thesisAnnotation(40));
     BulkLoad load = corpus->bulkLoad();
-    EXPECT_EQ(errorKindOf([&] { corpus->hierarchy().writeAnnotation(bundleId, testing::thesisAnnotation(20)); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  corpus->hierarchy().writeAnnotation(bundleId, testing::thesisAnnotation(20));
+              }),
               schema::ErrorKind::kConflict);
     EXPECT_EQ(phonetic(), phoneticIn(testing::thesisAnnotation(40)));
 }

@@ -1,13 +1,13 @@
 // tests/db/corpus_checker_test.cpp: what `prosodb check` finds, and what repair rebuilds.
 #include "db/corpus_checker.h"
 
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include "db/hierarchy_store.h"
 #include "db/track_store.h"
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {
@@ -22,7 +22,8 @@ protected:
     void damage(const std::string& sql) {
         sqlite3* db = nullptr;
         ASSERT_EQ(sqlite3_open((dir / "c.prosodb").c_str(), &db), SQLITE_OK);
-        ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+        ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+            << sqlite3_errmsg(db);
         sqlite3_close(db);
     }
     std::vector<CheckProblem> errors() {
@@ -34,7 +35,9 @@ protected:
     }
 };
 
-TEST_F(CorpusCheckerTest, SoundCorpusHasNoErrors) { EXPECT_TRUE(errors().empty()); }
+TEST_F(CorpusCheckerTest, SoundCorpusHasNoErrors) {
+    EXPECT_TRUE(errors().empty());
+}
 
 TEST_F(CorpusCheckerTest, MissingClosureRowsAreFoundAndRepaired) {
     damage("DELETE FROM dominance WHERE ancestor_id % 3 = 0 OR descendant_id % 5 = 0");
@@ -56,19 +59,25 @@ TEST_F(CorpusCheckerTest, WrongDerivedTimesAreFoundAndRepaired) {
 }
 
 TEST_F(CorpusCheckerTest, OverlappingSegmentIsFoundWithItsPlace) {
-    damage("UPDATE item SET sample_start = sample_start - 50 WHERE local_id = "
-           "(SELECT local_id FROM item i JOIN level_def l ON l.id = i.level_id WHERE l.name = 'Phonetic' "
-           "AND i.seq_idx = 3)");
+    damage(
+        "UPDATE item SET sample_start = sample_start - 50 WHERE local_id = "
+        "(SELECT local_id FROM item i JOIN level_def l ON l.id = i.level_id WHERE l.name = "
+        "'Phonetic' "
+        "AND i.seq_idx = 3)");
     bool overlap = false;
-    for (const auto& p : errors()) overlap |= p.message.find("inside the previous segment") != std::string::npos;
+    for (const auto& p : errors())
+        overlap |= p.message.find("inside the previous segment") != std::string::npos;
     EXPECT_TRUE(overlap);
 }
 
 TEST_F(CorpusCheckerTest, LinkBetweenUndefinedLevelsIsFound) {
-    damage("INSERT INTO link (from_id, to_id) SELECT u.id, p.id FROM item u, item p "
-           "WHERE u.local_id = 1 AND p.local_id = (SELECT max(local_id) FROM item)");
+    damage(
+        "INSERT INTO link (from_id, to_id) SELECT u.id, p.id FROM item u, item p "
+        "WHERE u.local_id = 1 AND p.local_id = (SELECT max(local_id) FROM item)");
     bool found = false;
-    for (const auto& p : errors()) found |= p.message.find("no link is defined from Utterance to Phonetic") != std::string::npos;
+    for (const auto& p : errors())
+        found |=
+            p.message.find("no link is defined from Utterance to Phonetic") != std::string::npos;
     EXPECT_TRUE(found);
 }
 
@@ -95,7 +104,8 @@ TEST_F(CorpusCheckerTest, GapBetweenSegmentsIsAWarningOnly) {
     corpus->hierarchy().writeAnnotation(bundleId, a);
     EXPECT_TRUE(errors().empty());
     bool gap = false;
-    for (const auto& p : corpus->checker().run()) gap |= p.message.find("gap of 20 samples") != std::string::npos;
+    for (const auto& p : corpus->checker().run())
+        gap |= p.message.find("gap of 20 samples") != std::string::npos;
     EXPECT_TRUE(gap);
 }
 

@@ -1,14 +1,14 @@
 // tests/db/corpus_fixture.h: a fresh corpus in a temporary folder, with one session and bundle.
 #pragma once
 
-#include <gtest/gtest.h>
-
 #include <optional>
+
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "db/corpus.h"
 #include "db/session_store.h"
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::db {
 

@@ -1,19 +1,19 @@
 // tests/db/corpus_test.cpp: creating, opening, refusing and migrating corpus files.
 #include "db/corpus.h"
 
-#include <gtest/gtest.h>
-#include <sqlite3.h>
-
 #include <filesystem>
 #include <fstream>
+
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::db {
 namespace {
@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 void runSql(const fs::path& path, const std::string& sql) {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+        << sqlite3_errmsg(db);
     sqlite3_close(db);
 }
 
@@ -84,7 +85,8 @@ TEST(CorpusTest, CreateWithABadHierarchyLeavesNoFile) {
     testing::TempDir dir;
     CreateOptions options;
     options.hierarchy.levels.push_back({"Word", schema::LevelType::kItem, {{"Text", {}, {}}}});
-    EXPECT_EQ(errorKindOf([&] { Corpus::create(dir / "c.prosodb", options); }), ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] { Corpus::create(dir / "c.prosodb", options); }),
+              ErrorKind::kInvalidArgument);
     EXPECT_FALSE(fs::exists(dir / "c.prosodb"));
 }
 
@@ -150,7 +152,9 @@ TEST(CorpusTest, ReadOnlyCorpusRefusesWrites) {
     testing::TempDir dir;
     Corpus::create(dir / "c.prosodb");
     Corpus corpus = Corpus::open(dir / "c.prosodb", OpenMode::kReadOnly);
-    EXPECT_EQ(errorKindOf([&] { corpus.sessions().addSession({0, "s", {}, "", "normal", 1, "{}"}); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  corpus.sessions().addSession({0, "s", {}, "", "normal", 1, "{}"});
+              }),
               ErrorKind::kIo);
 }
 

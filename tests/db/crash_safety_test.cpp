@@ -1,21 +1,21 @@
 // tests/db/crash_safety_test.cpp: a writer killed mid-transaction leaves the state before or after.
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <random>
-#include <thread>
-
 #include "db/annotation_editor.h"
+#include "db/corpus_checker.h"
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
-#include "db/corpus_checker.h"
 #include "db/transaction.h"
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {
@@ -57,7 +57,8 @@ protected:
                 Corpus c = Corpus::open(dir / "c.prosodb");
                 AnnotationEditor editor(c, "crash-test");
                 for (std::int64_t i = 0;; ++i) {
-                    editor.moveBoundary(bundleId, "Phonetic", 59, BoundarySide::kEnd, 120 + (i * 7) % 60);
+                    editor.moveBoundary(bundleId, "Phonetic", 59, BoundarySide::kEnd,
+                                        120 + (i * 7) % 60);
                 }
             } catch (...) {
                 _exit(3);
@@ -71,7 +72,9 @@ protected:
         sqlite3_open(path.c_str(), &db);
         sqlite3_stmt* q = nullptr;
         sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &q, nullptr);
-        std::string result = sqlite3_step(q) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(q, 0)) : "";
+        std::string result = sqlite3_step(q) == SQLITE_ROW
+                                 ? reinterpret_cast<const char*>(sqlite3_column_text(q, 0))
+                                 : "";
         sqlite3_finalize(q);
         sqlite3_close(db);
         return result;
@@ -96,7 +99,8 @@ TEST_F(CrashSafetyTest, ImportKilledAtRandomPointsLeavesTheCorpusBeforeOrAfter) 
             bundlesBefore = c.sessions().bundles().size();
         }
         const pid_t pid = startImport();
-        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(5, 900)(random)));
+        std::this_thread::sleep_for(
+            std::chrono::milliseconds(std::uniform_int_distribution<int>(5, 900)(random)));
         kill(pid, SIGKILL);
         int status = 0;
         waitpid(pid, &status, 0);
@@ -131,11 +135,13 @@ TEST_F(CrashSafetyTest, EditsKilledAtRandomPointsLeaveEachEditWholeWithItsLogEnt
     std::mt19937 random(20261213);
     for (int round = 0; round < 10; ++round) {
         const pid_t pid = startEdits();
-        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(20, 400)(random)));
+        std::this_thread::sleep_for(
+            std::chrono::milliseconds(std::uniform_int_distribution<int>(20, 400)(random)));
         kill(pid, SIGKILL);
         int status = 0;
         waitpid(pid, &status, 0);
-        ASSERT_TRUE(WIFSIGNALED(status)) << "the editing child stopped by itself, status " << status;
+        ASSERT_TRUE(WIFSIGNALED(status))
+            << "the editing child stopped by itself, status " << status;
 
         ASSERT_EQ(integrity(dir / "c.prosodb"), "ok") << "round " << round;
         Corpus c = Corpus::open(dir / "c.prosodb");
@@ -147,11 +153,13 @@ TEST_F(CrashSafetyTest, EditsKilledAtRandomPointsLeaveEachEditWholeWithItsLogEnt
         } else {
             // The newest logged edit is exactly the state on disk: edit and entry landed together.
             EXPECT_NE(log[0].after.find("\"dur\":" + std::to_string(end - 1)), std::string::npos)
-                << "round " << round << ": on disk the boundary is at " << end << ", the log says " << log[0].after;
+                << "round " << round << ": on disk the boundary is at " << end << ", the log says "
+                << log[0].after;
             EXPECT_EQ(*phones[1].sampleStart, end) << "round " << round;
         }
         for (const CheckProblem& p : c.checker().run()) {
-            EXPECT_NE(p.severity, Severity::kError) << "round " << round << ": " << p.place << ": " << p.message;
+            EXPECT_NE(p.severity, Severity::kError)
+                << "round " << round << ": " << p.place << ": " << p.message;
         }
     }
     // The kills came after edits had landed, or the test proved nothing about edits.

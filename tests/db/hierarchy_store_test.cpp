@@ -1,10 +1,10 @@
 // tests/db/hierarchy_store_test.cpp: definitions, items, links, dominance and derived times.
 #include "db/hierarchy_store.h"
 
+#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/transaction.h"
-#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {
@@ -32,16 +32,16 @@ Item segment(std::int64_t id, const std::string& label, std::int64_t start, std:
 // "amongst her": one utterance, phrase, two words, three syllables, phonemes and phones.
 Annotation amongstHer() {
     Annotation a;
-    a.items = {item(1, "Utterance", ""), item(2, "Phrase", "L%"), item(3, "Word", "C"),
-               item(4, "Word", "F"), item(5, "Syllable", "W"), item(6, "Syllable", "S"),
-               item(7, "Syllable", "W"), item(10, "Phoneme", "V"), item(11, "Phoneme", "m"),
-               item(12, "Phoneme", "H"), item(13, "Phoneme", "@:"),
-               segment(20, "V", 3749, 1389), segment(21, "m", 5139, 1664),
-               segment(22, "H", 6804, 1200), segment(23, "@:", 8005, 900)};
+    a.items = {
+        item(1, "Utterance", ""),     item(2, "Phrase", "L%"),      item(3, "Word", "C"),
+        item(4, "Word", "F"),         item(5, "Syllable", "W"),     item(6, "Syllable", "S"),
+        item(7, "Syllable", "W"),     item(10, "Phoneme", "V"),     item(11, "Phoneme", "m"),
+        item(12, "Phoneme", "H"),     item(13, "Phoneme", "@:"),    segment(20, "V", 3749, 1389),
+        segment(21, "m", 5139, 1664), segment(22, "H", 6804, 1200), segment(23, "@:", 8005, 900)};
     a.items[2].labels.push_back({"Text", "amongst"});
     a.items[3].labels.push_back({"Text", "her"});
-    a.links = {{1, 2, ""},   {2, 3, ""},   {2, 4, ""},   {3, 5, ""},   {3, 6, ""},
-               {4, 7, ""},   {5, 10, ""},  {6, 11, ""},  {7, 12, ""},  {7, 13, ""},
+    a.links = {{1, 2, ""},   {2, 3, ""},   {2, 4, ""},   {3, 5, ""},  {3, 6, ""},
+               {4, 7, ""},   {5, 10, ""},  {6, 11, ""},  {7, 12, ""}, {7, 13, ""},
                {10, 20, ""}, {11, 21, ""}, {12, 22, ""}, {13, 23, ""}};
     return a;
 }
@@ -72,7 +72,8 @@ TEST_F(HierarchyStoreTest, AnnotationReadsBackItemForItem) {
 
 TEST_F(HierarchyStoreTest, DominanceReachesAcrossEveryLevelInBothDirections) {
     store().writeAnnotation(bundleId, amongstHer());
-    EXPECT_EQ(store().descendants(bundleId, 1, "Phonetic"), (std::vector<std::int64_t>{20, 21, 22, 23}));
+    EXPECT_EQ(store().descendants(bundleId, 1, "Phonetic"),
+              (std::vector<std::int64_t>{20, 21, 22, 23}));
     EXPECT_EQ(store().descendants(bundleId, 4, "Phoneme"), (std::vector<std::int64_t>{12, 13}));
     EXPECT_EQ(store().ancestors(bundleId, 22, "Word"), (std::vector<std::int64_t>{4}));
     EXPECT_EQ(store().ancestors(bundleId, 21, "Utterance"), (std::vector<std::int64_t>{1}));
@@ -192,14 +193,16 @@ TEST_F(HierarchyStoreTest, LabelOutsideTheLegalLabelsIsRefused) {
     const auto bundle = c.sessions().addBundle(b);
     Annotation a;
     a.items = {item(1, "Word", "C"), item(2, "Word", "X")};
-    EXPECT_EQ(errorKindOf([&] { c.hierarchy().writeAnnotation(bundle, a); }), ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] { c.hierarchy().writeAnnotation(bundle, a); }),
+              ErrorKind::kInvalidArgument);
     a.items.pop_back();
     EXPECT_NO_THROW(c.hierarchy().writeAnnotation(bundle, a));
 }
 
 TEST_F(HierarchyStoreTest, DefinitionsCannotBeReplacedOnceItemsExist) {
     store().writeAnnotation(bundleId, amongstHer());
-    EXPECT_EQ(errorKindOf([&] { store().setDefinitions(schema::thesisHierarchy()); }), ErrorKind::kConflict);
+    EXPECT_EQ(errorKindOf([&] { store().setDefinitions(schema::thesisHierarchy()); }),
+              ErrorKind::kConflict);
 }
 
 TEST_F(HierarchyStoreTest, DefinitionsWithLabelGroupsAndEventsRoundTrip) {
@@ -214,7 +217,8 @@ TEST_F(HierarchyStoreTest, DefinitionsWithLabelGroupsAndEventsRoundTrip) {
     const schema::HierarchyDef back = store().definitions();
     ASSERT_EQ(back.levels.size(), 3u);
     EXPECT_EQ(back.levels[2].type, LevelType::kEvent);
-    EXPECT_EQ(back.levels[1].attributes[0].labelGroups[0].values, (std::vector<std::string>{"m", "n"}));
+    EXPECT_EQ(back.levels[1].attributes[0].labelGroups[0].values,
+              (std::vector<std::string>{"m", "n"}));
     EXPECT_EQ(back.levels[2].attributes[0].legalLabels, (std::vector<std::string>{"H*", "L*"}));
     EXPECT_EQ(back.links[1].type, schema::LinkType::kOneToOne);
     EXPECT_EQ(back.labelGroups[0].name, "vowel");
@@ -239,7 +243,9 @@ TEST_F(HierarchyStoreTest, AddedLevelAndLinkJoinTheDefinitions) {
     a.links.push_back({6, 30, ""});
     store().writeAnnotation(bundleId, a);
     EXPECT_EQ(store().ancestors(bundleId, 30, "Word"), (std::vector<std::int64_t>{3}));
-    EXPECT_EQ(errorKindOf([&] { store().addLevel({"Tone", LevelType::kEvent, {{"Tone", {}, {}}}}); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  store().addLevel({"Tone", LevelType::kEvent, {{"Tone", {}, {}}}});
+              }),
               ErrorKind::kInvalidArgument);
 }
 

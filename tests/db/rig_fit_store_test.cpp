@@ -1,4 +1,5 @@
 // tests/db/rig_fit_store_test.cpp: rigs, fits and the edit log.
+#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/edit_log.h"
@@ -6,7 +7,6 @@
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "db/transaction.h"
-#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {
@@ -56,7 +56,10 @@ TEST_F(RigFitStoreTest, RigIsFoundByNameWithItsJsonAndHash) {
 TEST_F(RigFitStoreTest, RigWithABadHashOrATakenNameIsRefused) {
     addRig();
     EXPECT_EQ(errorKindOf([&] { addRig(); }), ErrorKind::kConflict);
-    EXPECT_EQ(errorKindOf([&] { corpus->rigs().add({0, "x", "{}", "ABC", ""}); }), ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] {
+                  corpus->rigs().add({0, "x", "{}", "ABC", ""});
+              }),
+              ErrorKind::kInvalidArgument);
 }
 
 TEST_F(RigFitStoreTest, FitReadsBackFrameByFrame) {
@@ -87,8 +90,10 @@ TEST_F(RigFitStoreTest, RemovingTheTakeRemovesItsFits) {
 
 TEST_F(RigFitStoreTest, EditLogKeepsEntriesInOrderAndTracksUndo) {
     EditLog& log = corpus->editLog();
-    const auto first = log.append({0, "", "anna", bundleId, "move-boundary", R"({"sample":100})", R"({"sample":120})", false});
-    log.append({0, "", "anna", bundleId, "set-label", R"({"label":"a"})", R"({"label":"b"})", false});
+    const auto first = log.append({0, "", "anna", bundleId, "move-boundary", R"({"sample":100})",
+                                   R"({"sample":120})", false});
+    log.append(
+        {0, "", "anna", bundleId, "set-label", R"({"label":"a"})", R"({"label":"b"})", false});
     auto entries = log.entries(bundleId);
     ASSERT_EQ(entries.size(), 2u);
     EXPECT_EQ(entries[0].operation, "move-boundary");
@@ -99,7 +104,9 @@ TEST_F(RigFitStoreTest, EditLogKeepsEntriesInOrderAndTracksUndo) {
     EXPECT_EQ(log.entries().size(), 1u);
     EXPECT_EQ(log.entries(std::nullopt, 1).size(), 1u);
     EXPECT_EQ(errorKindOf([&] { log.setUndone(first, false); }), ErrorKind::kNotFound);
-    EXPECT_EQ(errorKindOf([&] { log.append({0, "", "", bundleId, "x", "{}", "{}", false}); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  log.append({0, "", "", bundleId, "x", "{}", "{}", false});
+              }),
               ErrorKind::kInvalidArgument);
 }
 

@@ -1,9 +1,8 @@
 // tests/db/session_store_test.cpp: speakers, sessions and bundles.
 #include "db/session_store.h"
 
-#include <gtest/gtest.h>
-
 #include "tests/db/corpus_fixture.h"
+#include <gtest/gtest.h>
 
 namespace prosodb::db {
 namespace {
@@ -27,19 +26,24 @@ TEST_F(SessionStoreTest, SessionKeepsSpeakerConditionAndRepetition) {
 }
 
 TEST_F(SessionStoreTest, DuplicateSessionNameIsAConflict) {
-    EXPECT_EQ(errorKindOf([&] { corpus->sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"}); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  corpus->sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
+              }),
               ErrorKind::kConflict);
 }
 
 TEST_F(SessionStoreTest, RepetitionBelowOneIsRefused) {
-    EXPECT_EQ(errorKindOf([&] { corpus->sessions().addSession({0, "s", {}, "", "normal", 0, "{}"}); }),
+    EXPECT_EQ(errorKindOf([&] {
+                  corpus->sessions().addSession({0, "s", {}, "", "normal", 0, "{}"});
+              }),
               ErrorKind::kInvalidArgument);
 }
 
 TEST_F(SessionStoreTest, SpeakerIsAddedOnceAndFoundAgain) {
     const auto a = corpus->sessions().ensureSpeaker("JS");
     EXPECT_EQ(corpus->sessions().ensureSpeaker("JS"), a);
-    EXPECT_EQ(errorKindOf([&] { corpus->sessions().ensureSpeaker(""); }), ErrorKind::kInvalidArgument);
+    EXPECT_EQ(errorKindOf([&] { corpus->sessions().ensureSpeaker(""); }),
+              ErrorKind::kInvalidArgument);
 }
 
 TEST_F(SessionStoreTest, BundleReadsBackWithRateSamplesChannelsAndMedia) {
@@ -107,7 +111,8 @@ TEST_F(SessionStoreTest, BundlesListBySessionAndName) {
 TEST_F(SessionStoreTest, RemovedBundleIsGoneAndUnknownOneIsNotFound) {
     corpus->sessions().removeBundle(bundleId);
     EXPECT_TRUE(corpus->sessions().bundles().empty());
-    EXPECT_EQ(errorKindOf([&] { corpus->sessions().removeBundle(bundleId); }), ErrorKind::kNotFound);
+    EXPECT_EQ(errorKindOf([&] { corpus->sessions().removeBundle(bundleId); }),
+              ErrorKind::kNotFound);
 }
 
 }  // namespace

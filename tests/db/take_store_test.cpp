@@ -1,9 +1,8 @@
 // tests/db/take_store_test.cpp: motion-capture takes, raw and derived.
 #include "db/take_store.h"
 
-#include <gtest/gtest.h>
-
 #include "tests/db/corpus_fixture.h"
+#include <gtest/gtest.h>
 
 namespace prosodb::db {
 namespace {
@@ -21,7 +20,8 @@ protected:
         t.frames = frames;
         t.markerNames = {"jig1:LOH", "sk:\"ULIP\"", "sk:LLIP"};
         t.audioOffset = -0.25;
-        for (std::int64_t i = 0; i < frames * 9; ++i) t.positions.push_back(static_cast<float>(i) * 0.5f);
+        for (std::int64_t i = 0; i < frames * 9; ++i)
+            t.positions.push_back(static_cast<float>(i) * 0.5f);
         t.valid.assign(static_cast<std::size_t>(frames * 3), 1);
         t.valid[1] = 0;
         return t;

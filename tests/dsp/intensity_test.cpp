@@ -1,10 +1,11 @@
 // tests/dsp/intensity_test.cpp: Praat's intensity on signals whose answer is known.
-#include <gtest/gtest.h>
+#include "dsp/intensity.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "dsp/intensity.h"
+#include <gtest/gtest.h>
+
 #include "schema/error.h"
 
 namespace prosodb::dsp {
@@ -17,7 +18,9 @@ Sound sineSound(double hz, double amplitude, double rate, double seconds, double
     return Sound(std::move(x), rate);
 }
 
-double expectedDb(double amplitude) { return 10.0 * std::log10(amplitude * amplitude / 2.0 / 4.0e-10); }
+double expectedDb(double amplitude) {
+    return 10.0 * std::log10(amplitude * amplitude / 2.0 / 4.0e-10);
+}
 
 TEST(IntensityTest, SineOfKnownAmplitudeGivesItsIntensityWithinAHundredthOfADecibel) {
     for (double rate : {16000.0, 44100.0}) {
@@ -35,7 +38,8 @@ TEST(IntensityTest, SubtractingTheMeanRemovesADcOffset) {
 TEST(IntensityTest, KeepingTheMeanCountsTheDcOffset) {
     IntensitySettings settings;
     settings.subtractMean = false;
-    const IntensityTrack track = analyseIntensity(sineSound(1000.0, 0.3, 16000, 1.0, 0.2), settings);
+    const IntensityTrack track =
+        analyseIntensity(sineSound(1000.0, 0.3, 16000, 1.0, 0.2), settings);
     const double expected = 10.0 * std::log10((0.3 * 0.3 / 2.0 + 0.2 * 0.2) / 4.0e-10);
     for (double db : track.db) EXPECT_NEAR(db, expected, 0.01);
 }
@@ -51,14 +55,16 @@ TEST(IntensityTest, FramesArePlacedAsPraatPlacesThem) {
 }
 
 TEST(IntensityTest, DigitalSilenceGivesMinus300Decibels) {
-    const IntensityTrack track = analyseIntensity(Sound(std::vector<double>(16000, 0.0), 16000), {});
+    const IntensityTrack track =
+        analyseIntensity(Sound(std::vector<double>(16000, 0.0), 16000), {});
     for (double db : track.db) EXPECT_EQ(db, -300.0);
 }
 
 TEST(IntensityTest, StereoPoolsTheEnergyOfBothChannels) {
     std::vector<float> interleaved(32000);
     for (std::size_t i = 0; i < 16000; ++i) {
-        const double v = 0.3 * std::sin(2 * std::numbers::pi * 1000.0 * static_cast<double>(i) / 16000.0);
+        const double v =
+            0.3 * std::sin(2 * std::numbers::pi * 1000.0 * static_cast<double>(i) / 16000.0);
         interleaved[2 * i] = static_cast<float>(v);
         interleaved[2 * i + 1] = static_cast<float>(v);
     }

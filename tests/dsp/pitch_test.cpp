@@ -1,5 +1,5 @@
 // tests/dsp/pitch_test.cpp: Praat's pitch on signals with a known F0 contour.
-#include <gtest/gtest.h>
+#include "dsp/pitch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,11 @@
 #include <limits>
 #include <numbers>
 
-#include "dsp/internal/peak_interpolation.h"
-#include "dsp/pitch.h"
-#include "schema/error.h"
 #include "tests/support/voice.h"
+#include <gtest/gtest.h>
+
+#include "dsp/internal/peak_interpolation.h"
+#include "schema/error.h"
 
 namespace prosodb::dsp {
 namespace {
@@ -21,10 +22,16 @@ using testing::VoiceSegment;
 constexpr double kClean = std::numeric_limits<double>::infinity();
 
 struct Errors {
-    long voicedFrames = 0, grossErrors = 0;  // Among frames steadily voiced in the truth.
+    long voicedFrames = 0, grossErrors = 0;    // Among frames steadily voiced in the truth.
     long steadyFrames = 0, voicingErrors = 0;  // Among frames not straddling a voicing edge.
-    double gpe() const { return voicedFrames ? static_cast<double>(grossErrors) / static_cast<double>(voicedFrames) : 0.0; }
-    double vde() const { return steadyFrames ? static_cast<double>(voicingErrors) / static_cast<double>(steadyFrames) : 0.0; }
+    double gpe() const {
+        return voicedFrames ? static_cast<double>(grossErrors) / static_cast<double>(voicedFrames)
+                            : 0.0;
+    }
+    double vde() const {
+        return steadyFrames ? static_cast<double>(voicingErrors) / static_cast<double>(steadyFrames)
+                            : 0.0;
+    }
 };
 
 // Gross errors: |f/f0 - 1| > 20 % on frames voiced in both; voicing errors away from edges
@@ -42,19 +49,21 @@ Errors score(const Voice& voice, const PitchTrack& track) {
             if (std::fabs(f / truth - 1.0) > 0.2) ++e.grossErrors;
         }
     }
-    std::cout << "[ scores ] " << e.voicedFrames << " voiced frames, GPE " << 100.0 * e.gpe() << " %, " << e.steadyFrames
-              << " scored frames, VDE " << 100.0 * e.vde() << " %\n";
+    std::cout << "[ scores ] " << e.voicedFrames << " voiced frames, GPE " << 100.0 * e.gpe()
+              << " %, " << e.steadyFrames << " scored frames, VDE " << 100.0 * e.vde() << " %\n";
     return e;
 }
 
-const std::vector<VoiceSegment> kContour = {{0.2, 0, 0},         {0.7, 90, 280, 1.0},  {0.15, 0, 0},
-                                            {0.6, 300, 100, 0.7}, {0.1, 0, 0},         {0.5, 150, 150, 0.4},
-                                            {0.4, 110, 220, 0.9}, {0.4, 220, 110, 0.9}, {0.2, 0, 0}};
+const std::vector<VoiceSegment> kContour = {
+    {0.2, 0, 0},          {0.7, 90, 280, 1.0},  {0.15, 0, 0},
+    {0.6, 300, 100, 0.7}, {0.1, 0, 0},          {0.5, 150, 150, 0.4},
+    {0.4, 110, 220, 0.9}, {0.4, 220, 110, 0.9}, {0.2, 0, 0}};
 
 TEST(PitchTest, PureToneGivesItsFrequencyWithinATenthOfAHertz) {
     const double rate = 16000;
     std::vector<double> x(16000);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.5 * std::sin(2 * std::numbers::pi * 200.0 * static_cast<double>(i) / rate);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = 0.5 * std::sin(2 * std::numbers::pi * 200.0 * static_cast<double>(i) / rate);
     const PitchTrack track = analysePitch(Sound(std::move(x), rate), {});
     ASSERT_GT(track.frames(), 90);
     for (double f : track.frequency) EXPECT_NEAR(f, 200.0, 0.1);
@@ -120,14 +129,17 @@ TEST(PitchTest, TwoEqualChannelsWithATopOctaveToneGiveTheMonoTrackAt44kHz) {
     }
     const PitchTrack one = analysePitch(Sound(mono, 1, rate), {});
     const PitchTrack two = analysePitch(Sound(stereo, 2, rate), {});
-    EXPECT_GT(std::count_if(one.frequency.begin(), one.frequency.end(), [](double f) { return f > 0; }), 30);
+    EXPECT_GT(
+        std::count_if(one.frequency.begin(), one.frequency.end(), [](double f) { return f > 0; }),
+        30);
     EXPECT_EQ(one.frequency, two.frequency);
     EXPECT_EQ(one.strength, two.strength);
 }
 
 TEST(PitchTest, FilteredAutocorrelationTracksAVoiceWithItsOwnDefaults) {
     const Voice voice = testing::synthVoice(kContour, 16000, kClean);
-    const Errors e = score(voice, analysePitch(Sound(voice.samples, 16000), PitchSettings::filteredAcDefaults()));
+    const Errors e = score(
+        voice, analysePitch(Sound(voice.samples, 16000), PitchSettings::filteredAcDefaults()));
     EXPECT_GT(e.voicedFrames, 150);
     EXPECT_LT(e.gpe(), 0.01);
 }
@@ -150,7 +162,8 @@ TEST(PeakInterpolationTest, SincThroughASampledSlowSineGivesItsValueBetweenSampl
 
 TEST(PeakInterpolationTest, RefiningFindsTheMaximumOfASampledCosineBetweenSamples) {
     std::vector<double> y(400);
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] = std::cos(0.05 * (static_cast<double>(i + 1) - 200.3));
+    for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = std::cos(0.05 * (static_cast<double>(i + 1) - 200.3));
     const Peak peak = refineMaximum(y, 200, 70);
     EXPECT_NEAR(peak.position, 200.3, 1e-3);
     EXPECT_NEAR(peak.value, 1.0, 1e-4);

@@ -1,20 +1,20 @@
 // tests/dsp/praat_parity_test.cpp: frame-by-frame agreement with Debian's praat on real speech
 // (the ae wavs) and on synthetic voices: intensity within 0.01 dB; F0 within 0.1 Hz on at
 // least 99 % of the frames voiced in both; voicing identical on at least 99 % of frames.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <numbers>
-#include <fmt/format.h>
 
-#include "dsp/intensity.h"
-#include "dsp/pitch.h"
 #include "tests/support/praat.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/voice.h"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "dsp/intensity.h"
+#include "dsp/pitch.h"
 
 namespace prosodb::dsp {
 namespace {
@@ -39,8 +39,9 @@ std::string pitchScript(const std::filesystem::path& wav, const PitchSettings& s
         "  text$ = text$ + fixed$(t, 9) + \",\" + fixed$(f, 9) + newline$\n"
         "endfor\n"
         "writeFile: out$, text$\n",
-        praatQuoted(wav), s.timeStep, s.pitchFloor, s.maxCandidates, s.veryAccurate ? "yes" : "no", s.silenceThreshold,
-        s.voicingThreshold, s.octaveCost, s.octaveJumpCost, s.voicedUnvoicedCost, s.pitchCeiling);
+        praatQuoted(wav), s.timeStep, s.pitchFloor, s.maxCandidates, s.veryAccurate ? "yes" : "no",
+        s.silenceThreshold, s.voicingThreshold, s.octaveCost, s.octaveJumpCost,
+        s.voicedUnvoicedCost, s.pitchCeiling);
 }
 
 // Praat 6.3.07 has no "To Pitch (filtered autocorrelation)..." (added in 6.4); its low-pass
@@ -59,8 +60,9 @@ std::string filteredPitchScript(const std::filesystem::path& wav, const PitchSet
         "  text$ = text$ + fixed$(t, 9) + \",\" + fixed$(f, 9) + newline$\n"
         "endfor\n"
         "writeFile: out$, text$\n",
-        praatQuoted(wav), cutoff, s.timeStep, s.pitchFloor, s.maxCandidates, s.veryAccurate ? "yes" : "no", s.silenceThreshold,
-        s.voicingThreshold, s.octaveCost, s.octaveJumpCost, s.voicedUnvoicedCost, s.pitchCeiling);
+        praatQuoted(wav), cutoff, s.timeStep, s.pitchFloor, s.maxCandidates,
+        s.veryAccurate ? "yes" : "no", s.silenceThreshold, s.voicingThreshold, s.octaveCost,
+        s.octaveJumpCost, s.voicedUnvoicedCost, s.pitchCeiling);
 }
 
 std::string intensityScript(const std::filesystem::path& wav, const IntensitySettings& s) {
@@ -83,16 +85,21 @@ struct PitchAgreement {
     double maxDifference = 0.0;
 };
 
-void comparePitch(const std::filesystem::path& praat, const std::filesystem::path& wav, const PitchSettings& settings,
+void comparePitch(const std::filesystem::path& praat,
+                  const std::filesystem::path& wav,
+                  const PitchSettings& settings,
                   const testing::TempDir& dir) {
-    const auto rows = runPraatTable(
-        praat, settings.method == PitchMethod::kFilteredAc ? filteredPitchScript(wav, settings) : pitchScript(wav, settings),
-        dir.path());
+    const auto rows = runPraatTable(praat,
+                                    settings.method == PitchMethod::kFilteredAc
+                                        ? filteredPitchScript(wav, settings)
+                                        : pitchScript(wav, settings),
+                                    dir.path());
     const PitchTrack ours = analysePitch(load(wav), settings);
     ASSERT_EQ(static_cast<long>(rows.size()), ours.frames()) << wav;
     PitchAgreement a;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        ASSERT_NEAR(rows[i][0], ours.firstTime + static_cast<double>(i) * ours.timeStep, 1e-9) << "frame " << i;
+        ASSERT_NEAR(rows[i][0], ours.firstTime + static_cast<double>(i) * ours.timeStep, 1e-9)
+            << "frame " << i;
         const bool praatVoiced = !std::isnan(rows[i][1]);
         const bool ourVoiced = ours.frequency[i] > 0.0;
         ++a.frames;
@@ -106,28 +113,37 @@ void comparePitch(const std::filesystem::path& praat, const std::filesystem::pat
         a.maxDifference = std::max(a.maxDifference, d);
         if (d <= 0.1) ++a.within;
     }
-    std::cout << fmt::format("[ parity ] {}: {} frames, {} voiced in both, {} voicing mismatches, {} beyond 0.1 Hz, max {:.2e} Hz\n",
-                             wav.filename().string(), a.frames, a.bothVoiced, a.voicingMismatch, a.bothVoiced - a.within,
-                             a.maxDifference);
+    std::cout << fmt::format(
+        "[ parity ] {}: {} frames, {} voiced in both, {} voicing mismatches, {} beyond 0.1 Hz, max "
+        "{:.2e} Hz\n",
+        wav.filename().string(), a.frames, a.bothVoiced, a.voicingMismatch, a.bothVoiced - a.within,
+        a.maxDifference);
     EXPECT_LE(a.voicingMismatch, a.frames / 100) << wav;
     EXPECT_GE(a.within * 100, a.bothVoiced * 99) << wav;
 }
 
-void compareIntensity(const std::filesystem::path& praat, const std::filesystem::path& wav, const IntensitySettings& settings,
+void compareIntensity(const std::filesystem::path& praat,
+                      const std::filesystem::path& wav,
+                      const IntensitySettings& settings,
                       const testing::TempDir& dir) {
     const auto rows = runPraatTable(praat, intensityScript(wav, settings), dir.path());
     const IntensityTrack ours = analyseIntensity(load(wav), settings);
     ASSERT_EQ(static_cast<long>(rows.size()), ours.frames()) << wav;
     double worst = 0.0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        ASSERT_NEAR(rows[i][0], ours.firstTime + static_cast<double>(i) * ours.timeStep, 1e-9) << "frame " << i;
+        ASSERT_NEAR(rows[i][0], ours.firstTime + static_cast<double>(i) * ours.timeStep, 1e-9)
+            << "frame " << i;
         worst = std::max(worst, std::fabs(rows[i][1] - ours.db[i]));
     }
-    std::cout << fmt::format("[ parity ] {}: {} intensity frames, max difference {:.2e} dB\n", wav.filename().string(), rows.size(), worst);
+    std::cout << fmt::format("[ parity ] {}: {} intensity frames, max difference {:.2e} dB\n",
+                             wav.filename().string(), rows.size(), worst);
     EXPECT_LE(worst, 0.01) << wav;
 }
 
-std::filesystem::path writeSynthetic(const testing::TempDir& dir, const std::string& name, double rate, double snrDb) {
+std::filesystem::path writeSynthetic(const testing::TempDir& dir,
+                                     const std::string& name,
+                                     double rate,
+                                     double snrDb) {
     const auto voice = testing::synthVoice({{0.15, 0, 0},
                                             {0.6, 110, 220, 1.0},
                                             {0.1, 0, 0},
@@ -170,14 +186,17 @@ TEST(PraatParityTest, PitchMatchesPraatOnSyntheticVoicesAt16And44kHzCleanAndNois
     testing::TempDir dir;
     for (double rate : {16000.0, 44100.0})
         for (double snr : {std::numeric_limits<double>::infinity(), 10.0, 0.0})
-            comparePitch(praat, writeSynthetic(dir, fmt::format("synth_{}_{}.wav", rate, snr), rate, snr), PitchSettings{}, dir);
+            comparePitch(praat,
+                         writeSynthetic(dir, fmt::format("synth_{}_{}.wav", rate, snr), rate, snr),
+                         PitchSettings{}, dir);
 }
 
 TEST(PraatParityTest, IntensityMatchesPraatOnSyntheticVoicesAt16And44kHz) {
     PROSODB_REQUIRE_PRAAT(praat);
     testing::TempDir dir;
     for (double rate : {16000.0, 44100.0})
-        compareIntensity(praat, writeSynthetic(dir, fmt::format("synth_{}.wav", rate), rate, 20.0), IntensitySettings{}, dir);
+        compareIntensity(praat, writeSynthetic(dir, fmt::format("synth_{}.wav", rate), rate, 20.0),
+                         IntensitySettings{}, dir);
 }
 
 // A tone at 0.45 of the sample rate makes autocorrelation peaks at lag 2, which Praat refines
@@ -186,7 +205,9 @@ TEST(PraatParityTest, PitchMatchesPraatOnAVoiceWithATopOctaveToneAt44kHz) {
     PROSODB_REQUIRE_PRAAT(praat);
     testing::TempDir dir;
     const double rate = 44100;
-    auto voice = testing::synthVoice({{0.1, 0, 0}, {0.6, 120, 200, 1.0}, {0.1, 0, 0}, {0.5, 220, 150, 0.6}, {0.1, 0, 0}}, rate, 30.0);
+    auto voice = testing::synthVoice(
+        {{0.1, 0, 0}, {0.6, 120, 200, 1.0}, {0.1, 0, 0}, {0.5, 220, 150, 0.6}, {0.1, 0, 0}}, rate,
+        30.0);
     for (std::size_t i = 0; i < voice.samples.size(); ++i)
         voice.samples[i] += 0.1 * std::sin(2 * std::numbers::pi * 0.45 * static_cast<double>(i));
     const std::vector<float> samples(voice.samples.begin(), voice.samples.end());

@@ -1,6 +1,6 @@
 // tests/dsp/spectrogram_test.cpp: Praat's spectrogram on signals with known spectra, its frame
 // and band layout, error paths, and value-by-value parity with Debian's praat.
-#include <gtest/gtest.h>
+#include "dsp/spectrogram.h"
 
 #include <cmath>
 #include <fstream>
@@ -9,14 +9,14 @@
 #include <random>
 #include <sstream>
 
-#include <fmt/format.h>
-
-#include "dsp/spectrogram.h"
-#include "schema/error.h"
 #include "tests/support/praat.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/voice.h"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb::dsp {
 namespace {
@@ -24,7 +24,8 @@ namespace {
 Sound sineOfSamples(double hz, double rate, long samples, double amplitude) {
     std::vector<double> x(static_cast<std::size_t>(samples));
     for (std::size_t i = 0; i < x.size(); ++i)
-        x[i] = amplitude * std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / rate + 0.3);
+        x[i] =
+            amplitude * std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / rate + 0.3);
     return Sound(std::move(x), rate);
 }
 
@@ -85,8 +86,10 @@ TEST(SpectrogramTest, FramesAreCentredInTheSoundAsPraatPlacesThem) {
 TEST(SpectrogramTest, SineEnergyIsInTheBandContainingItsFrequency) {
     for (double hz : {250.0, 1000.0, 1530.0, 4321.0}) {
         const Spectrogram s = analyseSpectrogram(sineOfSamples(hz, 16000, 16000, 0.5));
-        const int expected = static_cast<int>(std::lround((hz - s.firstFrequency) / s.frequencyStep));
-        for (std::int64_t f = 0; f < s.frames; ++f) ASSERT_EQ(loudestBand(s, f), expected) << hz << " Hz, frame " << f;
+        const int expected =
+            static_cast<int>(std::lround((hz - s.firstFrequency) / s.frequencyStep));
+        for (std::int64_t f = 0; f < s.frames; ++f)
+            ASSERT_EQ(loudestBand(s, f), expected) << hz << " Hz, frame " << f;
     }
 }
 
@@ -100,12 +103,15 @@ TEST(SpectrogramTest, GaussianMainLobeFallsOffAsTheWindowsTransformWithinATenthO
         for (int k = 1; k <= 8; ++k) {
             const double df = k * s.frequencyStep;
             const double expectedDb = -10 * std::log10(std::exp(1.0)) * (df / sigma) * (df / sigma);
-            EXPECT_NEAR(10 * std::log10(s.at(f, centre + k) / s.at(f, centre)), expectedDb, 0.1) << "k " << k;
-            EXPECT_NEAR(10 * std::log10(s.at(f, centre - k) / s.at(f, centre)), expectedDb, 0.1) << "k " << -k;
+            EXPECT_NEAR(10 * std::log10(s.at(f, centre + k) / s.at(f, centre)), expectedDb, 0.1)
+                << "k " << k;
+            EXPECT_NEAR(10 * std::log10(s.at(f, centre - k) / s.at(f, centre)), expectedDb, 0.1)
+                << "k " << -k;
         }
 }
 
-TEST(SpectrogramTest, SineOfAmplitudeAPutsAQuarterOfASquaredTimesTheFftSizeIntoTheBandsWithinOnePartPerMillion) {
+TEST(SpectrogramTest,
+     SineOfAmplitudeAPutsAQuarterOfASquaredTimesTheFftSizeIntoTheBandsWithinOnePartPerMillion) {
     // Parseval: the one-sided bins hold half of N Σ (x w)^2, and Σ (x w)^2 = A^2 Σ w^2 / 2 when
     // the window spans many periods; the values are divided by Σ w^2.
     const double amplitude = 0.3;
@@ -125,10 +131,12 @@ TEST(SpectrogramTest, UnitSineAtABandCentreGivesTheAnalysersUnitSineValueWithinA
         SpectrogramAnalyser analyser(16000, settings);
         const SpectrogramLayout& l = analyser.layout();
         const int band = static_cast<int>(2000 / l.frequencyStep);
-        const Sound sound = sineOfSamples(l.firstFrequency + band * l.frequencyStep, 16000, 4000, 1.0);
+        const Sound sound =
+            sineOfSamples(l.firstFrequency + band * l.frequencyStep, 16000, 4000, 1.0);
         std::vector<double> bands(static_cast<std::size_t>(l.bands));
         analyser.frame(sound, 0.1, bands);
-        EXPECT_NEAR(bands[static_cast<std::size_t>(band)] / analyser.unitSineValue(), 1.0, 1e-6) << step;
+        EXPECT_NEAR(bands[static_cast<std::size_t>(band)] / analyser.unitSineValue(), 1.0, 1e-6)
+            << step;
     }
 }
 
@@ -158,7 +166,8 @@ TEST(SpectrogramTest, IdenticalStereoChannelsGiveTheMonoSpectrogram) {
     const Spectrogram one = analyseSpectrogram(Sound(std::move(rounded), 16000));
     const Spectrogram two = analyseSpectrogram(Sound(interleaved, 2, 16000));
     ASSERT_EQ(one.power.size(), two.power.size());
-    for (std::size_t i = 0; i < one.power.size(); ++i) ASSERT_NEAR(two.power[i], one.power[i], 1e-12 * one.power[i] + 1e-300);
+    for (std::size_t i = 0; i < one.power.size(); ++i)
+        ASSERT_NEAR(two.power[i], one.power[i], 1e-12 * one.power[i] + 1e-300);
 }
 
 TEST(SpectrogramTest, ThreadsGiveTheSameValues) {
@@ -176,7 +185,8 @@ TEST(SpectrogramTest, AnalyserFrameInsideTheSoundEqualsTheWholeAnalysisAndReadsZ
     std::vector<double> bands(static_cast<std::size_t>(whole.bands));
     std::vector<float> floats(sound.channel(0).begin(), sound.channel(0).end());
     analyser.frame(sound.channel(0), whole.frameTime(17), bands);
-    for (int b = 0; b < whole.bands; ++b) ASSERT_EQ(bands[static_cast<std::size_t>(b)], whole.at(17, b));
+    for (int b = 0; b < whole.bands; ++b)
+        ASSERT_EQ(bands[static_cast<std::size_t>(b)], whole.at(17, b));
     // Float samples: the same up to the float rounding of the input (about 1e-7 relative).
     analyser.frame(floats, whole.frameTime(17), bands);
     EXPECT_NEAR(bands[64] / whole.at(17, 64), 1.0, 1e-6);
@@ -208,7 +218,8 @@ TEST(SpectrogramTest, BadSettingsAndShortSoundsAreRefusedWithTheirValues) {
     }
     SpectrogramAnalyser analyser(16000, {});
     std::vector<double> wrong(3);
-    EXPECT_THROW(analyser.frame(sineOfSamples(100, 16000, 1000, 0.5).channel(0), 0.03, wrong), schema::Error);
+    EXPECT_THROW(analyser.frame(sineOfSamples(100, 16000, 1000, 0.5).channel(0), 0.03, wrong),
+                 schema::Error);
 }
 
 // Praat's matrix text file: "ooTextFile", "Matrix", then xmin xmax nx dx x1, ymin ymax ny dy y1,
@@ -219,19 +230,24 @@ struct PraatMatrix {
     std::vector<double> z;  // ny × nx
 };
 
-PraatMatrix praatSpectrogram(const std::filesystem::path& praat, const std::filesystem::path& wav, const SpectrogramSettings& s,
-                             const char* shape, const testing::TempDir& dir) {
-    testing::runPraatTable(praat,
-                           fmt::format("Read from file: {}\nTo Spectrogram: {}, {}, {}, {}, \"{}\"\nTo Matrix\n"
-                                       "Save as matrix text file: out$ + \".txt\"\nwriteFile: out$, \"\"\n",
-                                       testing::praatQuoted(wav), s.windowLength, s.maximumFrequency, s.timeStep,
-                                       s.frequencyStep, shape),
-                           dir.path());
+PraatMatrix praatSpectrogram(const std::filesystem::path& praat,
+                             const std::filesystem::path& wav,
+                             const SpectrogramSettings& s,
+                             const char* shape,
+                             const testing::TempDir& dir) {
+    testing::runPraatTable(
+        praat,
+        fmt::format("Read from file: {}\nTo Spectrogram: {}, {}, {}, {}, \"{}\"\nTo Matrix\n"
+                    "Save as matrix text file: out$ + \".txt\"\nwriteFile: out$, \"\"\n",
+                    testing::praatQuoted(wav), s.windowLength, s.maximumFrequency, s.timeStep,
+                    s.frequencyStep, shape),
+        dir.path());
     std::ifstream in(dir / "out.csv.txt");
     std::string tag, kind;
     PraatMatrix m;
     double xmin, xmax, ymin, ymax;
-    in >> tag >> kind >> xmin >> xmax >> m.nx >> m.dx >> m.x1 >> ymin >> ymax >> m.ny >> m.dy >> m.y1;
+    in >> tag >> kind >> xmin >> xmax >> m.nx >> m.dx >> m.x1 >> ymin >> ymax >> m.ny >> m.dy >>
+        m.y1;
     m.z.resize(static_cast<std::size_t>(m.nx * m.ny));
     for (double& v : m.z) in >> v;
     EXPECT_TRUE(in) << "could not read Praat's matrix of " << wav;
@@ -240,8 +256,11 @@ PraatMatrix praatSpectrogram(const std::filesystem::path& praat, const std::file
 
 // Values agree within 1e-9 relative, or 1e-13 of the frame's loudest band (far below it FFT
 // rounding, ours and Praat's, dominates: that is 130 dB down).
-void compareSpectrogram(const std::filesystem::path& praat, const std::filesystem::path& wav, const SpectrogramSettings& s,
-                        const char* shape, const testing::TempDir& dir) {
+void compareSpectrogram(const std::filesystem::path& praat,
+                        const std::filesystem::path& wav,
+                        const SpectrogramSettings& s,
+                        const char* shape,
+                        const testing::TempDir& dir) {
     const PraatMatrix p = praatSpectrogram(praat, wav, s, shape, dir);
     const auto data = testing::readWav(wav);
     const Spectrogram ours = analyseSpectrogram(Sound(data.samples, data.channels, data.rate), s);
@@ -255,7 +274,8 @@ void compareSpectrogram(const std::filesystem::path& praat, const std::filesyste
     long beyond = 0;
     for (std::int64_t f = 0; f < ours.frames; ++f) {
         double peak = 0.0;
-        for (int b = 0; b < ours.bands; ++b) peak = std::max(peak, p.z[static_cast<std::size_t>(b * p.nx + f)]);
+        for (int b = 0; b < ours.bands; ++b)
+            peak = std::max(peak, p.z[static_cast<std::size_t>(b * p.nx + f)]);
         for (int b = 0; b < ours.bands; ++b) {
             const double theirs = p.z[static_cast<std::size_t>(b * p.nx + f)], mine = ours.at(f, b);
             const double d = std::fabs(theirs - mine);
@@ -264,8 +284,10 @@ void compareSpectrogram(const std::filesystem::path& praat, const std::filesyste
             if (d > 1e-9 * theirs && d > 1e-13 * peak) ++beyond;
         }
     }
-    std::cout << fmt::format("[ parity ] {}: {} × {} values, worst relative {:.2e}, worst re frame peak {:.2e}, {} beyond\n",
-                             wav.filename().string(), ours.frames, ours.bands, worstRelative, worstOfPeak, beyond);
+    std::cout << fmt::format(
+        "[ parity ] {}: {} × {} values, worst relative {:.2e}, worst re frame peak {:.2e}, {} "
+        "beyond\n",
+        wav.filename().string(), ours.frames, ours.bands, worstRelative, worstOfPeak, beyond);
     EXPECT_EQ(beyond, 0) << wav;
 }
 
@@ -279,7 +301,8 @@ TEST(SpectrogramParityTest, DefaultSpectrogramMatchesPraatOnAnAeWav) {
 TEST(SpectrogramParityTest, HanningSpectrogramWithWideBandsMatchesPraatOnA44kHzVoice) {
     PROSODB_REQUIRE_PRAAT(praat);
     testing::TempDir dir;
-    const auto voice = testing::synthVoice({{0.1, 0, 0}, {0.5, 110, 220, 1.0}, {0.1, 0, 0}}, 44100, 20.0);
+    const auto voice =
+        testing::synthVoice({{0.1, 0, 0}, {0.5, 110, 220, 1.0}, {0.1, 0, 0}}, 44100, 20.0);
     const std::vector<float> samples(voice.samples.begin(), voice.samples.end());
     const auto wav = dir / "voice.wav";
     testing::writeAudio(wav, samples, 44100, 1);
@@ -294,11 +317,13 @@ TEST(SpectrogramParityTest, HanningSpectrogramWithWideBandsMatchesPraatOnA44kHzV
 TEST(SpectrogramParityTest, StereoSpectrogramAveragesTheChannelsPowersAsPraatDoes) {
     PROSODB_REQUIRE_PRAAT(praat);
     testing::TempDir dir;
-    const auto voice = testing::synthVoice({{0.05, 0, 0}, {0.3, 140, 180, 1.0}, {0.05, 0, 0}}, 16000, 25.0);
+    const auto voice =
+        testing::synthVoice({{0.05, 0, 0}, {0.3, 140, 180, 1.0}, {0.05, 0, 0}}, 16000, 25.0);
     std::vector<float> stereo;
     for (std::size_t i = 0; i < voice.samples.size(); ++i) {
         stereo.push_back(static_cast<float>(voice.samples[i]));
-        stereo.push_back(static_cast<float>(0.3 * std::sin(2 * std::numbers::pi * 2500.0 * static_cast<double>(i) / 16000)));
+        stereo.push_back(static_cast<float>(
+            0.3 * std::sin(2 * std::numbers::pi * 2500.0 * static_cast<double>(i) / 16000)));
     }
     const auto wav = dir / "stereo.wav";
     testing::writeAudio(wav, stereo, 16000, 2);

@@ -1,17 +1,18 @@
 // tests/fitting/coarticulation_test.cpp: known answers of the Cohen-Massaro dominance blend.
+#include "fitting/coarticulation.h"
+
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "fitting/coarticulation.h"
 #include "schema/error.h"
 
 namespace prosodb::fitting {
 namespace {
 
-constexpr std::size_t kJaw = 0;    // OPEN_JAW
-constexpr std::size_t kOrb = 3;    // ORB_ORIS
+constexpr std::size_t kJaw = 0;  // OPEN_JAW
+constexpr std::size_t kOrb = 3;  // ORB_ORIS
 
 Viseme viseme(double jaw, double orb, double alpha, double theta) {
     Viseme v;
@@ -51,7 +52,8 @@ double at(const Trajectory& tr, double t, std::size_t p) {
 
 TEST(CoarticulationTest, ALongSegmentReachesItsTargetWithinAThousandth) {
     const Coarticulation model(table());
-    const auto tr = model.trajectory({seg("sil", 0, 0.5), seg("AA", 0.5, 1.5), seg("sil", 1.5, 2.0)});
+    const auto tr =
+        model.trajectory({seg("sil", 0, 0.5), seg("AA", 0.5, 1.5), seg("sil", 1.5, 2.0)});
     EXPECT_NEAR(at(tr, 1.0, kJaw), 0.4, 1e-3);
     EXPECT_NEAR(at(tr, 1.0, kOrb), 0.0, 1e-3);
 }
@@ -86,12 +88,14 @@ TEST(CoarticulationTest, AnticipationAndCarryOverUseTheirOwnRates) {
     VisemeTable t = table();
     t.phonemes["W"].dominance.fill(Dominance{1.0, 5.0, 40.0, 1.0});
     const Coarticulation model(t);
-    const std::vector<PhoneSegment> segments{seg("AA", 0.0, 0.2), seg("W", 0.2, 0.3), seg("AA", 0.3, 0.5)};
+    const std::vector<PhoneSegment> segments{seg("AA", 0.0, 0.2), seg("W", 0.2, 0.3),
+                                             seg("AA", 0.3, 0.5)};
     const auto targets = model.scaledTargets(segments, 1.0);
     // 0.1 s before and after the glide's centre: rounding is anticipated far more than it lingers.
     const double before = model.valueAt(segments, targets, 0.15)[kOrb];
     const double after = model.valueAt(segments, targets, 0.35)[kOrb];
-    const double dW = std::exp(-5.0 * 0.1), dA = std::exp(-20.0 * 0.05), dA2 = std::exp(-20.0 * 0.25);
+    const double dW = std::exp(-5.0 * 0.1), dA = std::exp(-20.0 * 0.05),
+                 dA2 = std::exp(-20.0 * 0.25);
     EXPECT_NEAR(before, 0.8 * dW / (dW + dA + dA2), 1e-12);
     EXPECT_LT(after, before / 5);
 }
@@ -99,7 +103,8 @@ TEST(CoarticulationTest, AnticipationAndCarryOverUseTheirOwnRates) {
 TEST(CoarticulationTest, AShortSegmentBetweenTwoOthersUndershootsItsTarget) {
     const Coarticulation model(table());
     const auto peak = [&](double duration) {
-        const auto tr = model.trajectory({seg("AA", 0, 0.12), seg("W", 0.12, 0.12 + duration), seg("AA", 0.12 + duration, 0.24 + duration)});
+        const auto tr = model.trajectory({seg("AA", 0, 0.12), seg("W", 0.12, 0.12 + duration),
+                                          seg("AA", 0.12 + duration, 0.24 + duration)});
         return at(tr, 0.12 + duration / 2, kOrb);
     };
     // With equal alphas and θ = 20/s the neighbours' centres 80 ms away weigh e^−1.6 each: a
@@ -113,13 +118,15 @@ TEST(CoarticulationTest, AShortSegmentBetweenTwoOthersUndershootsItsTarget) {
 
 TEST(CoarticulationTest, ABilabialWithHighDominanceClosesTheJawBetweenOpenVowels) {
     const Coarticulation model(table());
-    const auto tr = model.trajectory({seg("AA", 0, 0.15), seg("B", 0.15, 0.22), seg("AA", 0.22, 0.37)});
+    const auto tr =
+        model.trajectory({seg("AA", 0, 0.15), seg("B", 0.15, 0.22), seg("AA", 0.22, 0.37)});
     EXPECT_LT(at(tr, 0.185, kJaw), 0.1 * 0.4);
 }
 
 TEST(CoarticulationTest, StressScalesTheDeviationFromRestByItsFactor) {
     const Coarticulation model(table());
-    const auto targets = model.scaledTargets({seg("AA", 0, 1, 0), seg("AA", 1, 2, 1), seg("AA", 2, 3, 2), seg("AA", 3, 4)}, 1.0);
+    const auto targets = model.scaledTargets(
+        {seg("AA", 0, 1, 0), seg("AA", 1, 2, 1), seg("AA", 2, 3, 2), seg("AA", 3, 4)}, 1.0);
     const double rest = 0.02, deviation = 0.4 - rest;
     EXPECT_NEAR(targets[0][kJaw], rest + 0.8 * deviation, 1e-15);
     EXPECT_NEAR(targets[1][kJaw], rest + 1.2 * deviation, 1e-15);
@@ -130,7 +137,8 @@ TEST(CoarticulationTest, StressScalesTheDeviationFromRestByItsFactor) {
 TEST(CoarticulationTest, StressedAndUnstressedPeaksDifferByTheRatioOfTheirFactors) {
     const Coarticulation model(table());
     const auto peak = [&](int stress) {
-        const auto tr = model.trajectory({seg("sil", 0, 0.5), seg("AA", 0.5, 1.1, stress), seg("sil", 1.1, 1.6)});
+        const auto tr = model.trajectory(
+            {seg("sil", 0, 0.5), seg("AA", 0.5, 1.1, stress), seg("sil", 1.1, 1.6)});
         return at(tr, 0.8, kJaw) - 0.02;
     };
     EXPECT_NEAR(peak(1) / peak(0), 1.2 / 0.8, 1e-3);
@@ -146,7 +154,8 @@ TEST(CoarticulationTest, TheConditionScaleMultipliesTheStressFactor) {
 
 TEST(CoarticulationTest, TheSameInputsGiveIdenticalTrajectories) {
     const Coarticulation a(table()), b(table());
-    const std::vector<PhoneSegment> s{seg("sil", 0, 0.3), seg("W", 0.3, 0.37), seg("AA", 0.37, 0.5, 1), seg("B", 0.5, 0.56),
+    const std::vector<PhoneSegment> s{seg("sil", 0, 0.3),      seg("W", 0.3, 0.37),
+                                      seg("AA", 0.37, 0.5, 1), seg("B", 0.5, 0.56),
                                       seg("AA", 0.56, 0.7, 0), seg("sil", 0.7, 1.0)};
     const auto x = a.trajectory(s), y = b.trajectory(s), z = a.trajectory(s);
     ASSERT_EQ(x.values.size(), y.values.size());
@@ -158,7 +167,8 @@ TEST(CoarticulationTest, TheSameInputsGiveIdenticalTrajectories) {
 
 TEST(CoarticulationTest, ALongSilenceStaysFiniteAtRest) {
     const Coarticulation model(table());
-    const auto tr = model.trajectory({seg("AA", 0, 0.2), seg("sil", 0.2, 200.2), seg("AA", 200.2, 200.4)}, {10.0, 1.0});
+    const auto tr = model.trajectory(
+        {seg("AA", 0, 0.2), seg("sil", 0.2, 200.2), seg("AA", 200.2, 200.4)}, {10.0, 1.0});
     for (const auto& v : tr.values) ASSERT_TRUE(std::isfinite(v[kJaw]));
     EXPECT_NEAR(at(tr, 100.2, kJaw), 0.02, 1e-12);
 }

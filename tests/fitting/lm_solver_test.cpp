@@ -1,14 +1,15 @@
-// tests/fitting/lm_solver_test.cpp: the projected LM recovers known parameters from rendered, noisy frames.
+// tests/fitting/lm_solver_test.cpp: the projected LM recovers known parameters from rendered, noisy
+// frames.
 #include "fitting/lm_solver.h"
 
 #include <cmath>
 
+#include "tests/fitting/rig_synth.h"
+#include "tests/fitting/test_rig.h"
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
-#include "tests/fitting/rig_synth.h"
-#include "tests/fitting/test_rig.h"
 
 namespace prosodb::fitting {
 namespace {
@@ -25,7 +26,8 @@ TEST(LmSolverTest, RecoversEveryParameterToWithinAQuarterAboveItsCramerRaoPrecis
     const TakeFit fit = LmSolver(rig).fit(frames.observations);
     const auto rms = testing::parameterRmsError(fit, frames.truth);
     const auto bound = testing::cramerRaoRms(rig, frames, 0.2);
-    for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 1.25 * bound[j]) << rigParameterNames()[j];
+    for (std::size_t j = 0; j < rms.size(); ++j)
+        EXPECT_LT(rms[j], 1.25 * bound[j]) << rigParameterNames()[j];
 }
 
 TEST(LmSolverTest, ProgressIsToldBeforeEachFrameAndWhatItThrowsEndsTheFit) {
@@ -51,7 +53,8 @@ TEST(LmSolverTest, ProgressIsToldBeforeEachFrameAndWhatItThrowsEndsTheFit) {
 TEST(LmSolverTest, RecoversEveryParameterWithinTwoHundredthsAtAFiftiethOfAMillimetreNoise) {
     const FaceRig rig(testing::makeTestRig());
     const auto frames = testing::renderRigFrames(rig, 120, 0.02, 0.0, 13);
-    const auto rms = testing::parameterRmsError(LmSolver(rig).fit(frames.observations), frames.truth);
+    const auto rms =
+        testing::parameterRmsError(LmSolver(rig).fit(frames.observations), frames.truth);
     for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 0.02) << rigParameterNames()[j];
 }
 
@@ -78,10 +81,13 @@ RigDefinition rigWithHeadMarkers() {
 
 TEST(LmSolverTest, HeadPoseFitUndoesARigidMotionOfTheWholeFrame) {
     const FaceRig rig(rigWithHeadMarkers());
-    for (std::size_t i = rig.markerCount() - 6; i < rig.markerCount(); ++i) ASSERT_TRUE(rig.isHeadRigid(i)) << i;
+    for (std::size_t i = rig.markerCount() - 6; i < rig.markerCount(); ++i)
+        ASSERT_TRUE(rig.isHeadRigid(i)) << i;
     auto frames = testing::renderRigFrames(rig, 4, 0.0, 0.0, 11);
     // What a jig's pose error would leave: 0.8° about a tilted axis and 1.5 mm, about the origin.
-    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.8 * 3.141592653589793 / 180, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(0.8 * 3.141592653589793 / 180, Eigen::Vector3d(1, 2, -1).normalized())
+            .toRotationMatrix();
     const Eigen::Vector3d shift(1.5, -0.5, 0.8);
     for (std::size_t s = 0; s < frames.observations.positions.size(); s += 3) {
         Eigen::Map<Eigen::Vector3d> p(frames.observations.positions.data() + s);
@@ -98,9 +104,14 @@ TEST(LmSolverTest, HeadPoseFitUndoesARigidMotionOfTheWholeFrame) {
         EXPECT_LT(fit.error(static_cast<std::int64_t>(f), 1), 1e-4) << f;
         const HeadPose& pose = fit.headPoses[f];
         ASSERT_TRUE(pose.fitted);
-        EXPECT_LT((Eigen::AngleAxisd(pose.rotation.norm(), pose.rotation.normalized()).toRotationMatrix() - turn).norm(), 1e-6);
+        EXPECT_LT((Eigen::AngleAxisd(pose.rotation.norm(), pose.rotation.normalized())
+                       .toRotationMatrix() -
+                   turn)
+                      .norm(),
+                  1e-6);
         EXPECT_LT((pose.translation - translation).norm(), 1e-4);
-        for (std::size_t j = 0; j < kRigParameters; ++j) EXPECT_NEAR(fit.values[f][j], frames.truth[f][j], 1e-4) << j;
+        for (std::size_t j = 0; j < kRigParameters; ++j)
+            EXPECT_NEAR(fit.values[f][j], frames.truth[f][j], 1e-4) << j;
     }
 }
 
@@ -109,7 +120,8 @@ TEST(LmSolverTest, HeadPoseIsHeldWhereFewerThanThreeHeadRigidMarkersAreSeen) {
     auto frames = testing::renderRigFrames(rig, 2, 0.05, 0.0, 12);
     const std::size_t m = rig.markerCount();
     for (std::size_t i = 0; i < m; ++i)
-        if (rig.isHeadRigid(i) && rig.markerNames()[i] != "fore" && rig.markerNames()[i] != "nose") frames.observations.valid[m + i] = 0;
+        if (rig.isHeadRigid(i) && rig.markerNames()[i] != "fore" && rig.markerNames()[i] != "nose")
+            frames.observations.valid[m + i] = 0;
     LmOptions options;
     options.headPose = true;
     const TakeFit fit = LmSolver(rig, options).fit(frames.observations);
@@ -137,7 +149,8 @@ TEST(LmSolverTest, MissingMarkersAreDroppedFromTheResidual) {
     const TakeFit fit = LmSolver(rig).fit(frames.observations);
     const auto rms = testing::parameterRmsError(fit, frames.truth);
     const auto bound = testing::cramerRaoRms(rig, frames, 0.2);
-    for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 1.25 * bound[j]) << rigParameterNames()[j];
+    for (std::size_t j = 0; j < rms.size(); ++j)
+        EXPECT_LT(rms[j], 1.25 * bound[j]) << rigParameterNames()[j];
 }
 
 TEST(LmSolverTest, ParametersAtRestStayOnTheirLowerBound) {
@@ -157,16 +170,19 @@ TEST(LmSolverTest, HuberLossKeepsAWildMarkerFromDraggingTheFit) {
     auto frames = testing::renderRigFrames(rig, 60, 0.1, 0.0, 8);
     auto dropped = frames;
     for (std::int64_t f = 0; f < frames.observations.frames; ++f) {
-        frames.observations.positions[static_cast<std::size_t>(f) * rig.markerCount() * 3 + 3 * 3 + 1] += 15.0;
+        frames.observations
+            .positions[static_cast<std::size_t>(f) * rig.markerCount() * 3 + 3 * 3 + 1] += 15.0;
         dropped.observations.valid[static_cast<std::size_t>(f) * rig.markerCount() + 3] = 0;
     }
     LmOptions robust;
     robust.huberMm = 0.5;
     auto worst = [&](const LmOptions& options, const testing::RigFrames& input) {
-        const auto rms = testing::parameterRmsError(LmSolver(rig, options).fit(input.observations), input.truth);
+        const auto rms =
+            testing::parameterRmsError(LmSolver(rig, options).fit(input.observations), input.truth);
         return *std::max_element(rms.begin(), rms.end());
     };
-    const double plain = worst({}, frames), huber = worst(robust, frames), ideal = worst({}, dropped);
+    const double plain = worst({}, frames), huber = worst(robust, frames),
+                 ideal = worst({}, dropped);
     EXPECT_LT(huber, 4.0 * ideal) << "plain " << plain;
     EXPECT_GT(plain, 3.0 * huber);
 }
@@ -178,15 +194,16 @@ TEST(LmSolverTest, LargeSmoothnessWeightHoldsTheFitNearThePreviousFrame) {
     options.smooth = 1e8;
     const LmSolver solver(rig, options);
     const RigParameters previous = rig.rest();
-    const LmFrameResult r = solver.solveFrame(frames.observations.frame(1), frames.observations.validity(1),
-                                              previous, &previous);
+    const LmFrameResult r = solver.solveFrame(frames.observations.frame(1),
+                                              frames.observations.validity(1), previous, &previous);
     for (std::size_t j = 0; j < r.k.size(); ++j) EXPECT_NEAR(r.k[j], previous[j], 1e-3);
 }
 
 TEST(LmSolverTest, AFrameWithoutMarkersIsNaNWithItsOutcome) {
     const FaceRig rig(testing::makeTestRig());
     auto frames = testing::renderRigFrames(rig, 3, 0.1, 0.0, 10);
-    std::fill_n(frames.observations.valid.begin() + static_cast<std::ptrdiff_t>(rig.markerCount()), rig.markerCount(), 0);
+    std::fill_n(frames.observations.valid.begin() + static_cast<std::ptrdiff_t>(rig.markerCount()),
+                rig.markerCount(), 0);
     const TakeFit fit = LmSolver(rig).fit(frames.observations);
     EXPECT_EQ(fit.outcomes[1], FitOutcome::kNoMarkers);
     EXPECT_TRUE(std::isnan(fit.values[1][0]));

@@ -1,9 +1,11 @@
-// tests/fitting/marker_measure_test.cpp: distances between markers and midpoints, missing frames, parsing.
+// tests/fitting/marker_measure_test.cpp: distances between markers and midpoints, missing frames,
+// parsing.
+#include "fitting/marker_measure.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "fitting/marker_measure.h"
 #include "schema/error.h"
 
 namespace prosodb::fitting {
@@ -16,7 +18,8 @@ schema::MocapTake lips() {
     t.frames = 11;
     t.markerNames = {"sk:ULIP", "sk:LLIP", "sk:LC", "sk:RC"};
     for (int f = 0; f < 11; ++f) {
-        t.positions.insert(t.positions.end(), {0, 0, 0, 0, static_cast<float>(-2 - f), 0, -25, -3, 0, 25, -3, 0});
+        t.positions.insert(t.positions.end(),
+                           {0, 0, 0, 0, static_cast<float>(-2 - f), 0, -25, -3, 0, 25, -3, 0});
         t.valid.insert(t.valid.end(), {1, 1, 1, 1});
     }
     return t;

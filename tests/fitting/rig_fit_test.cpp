@@ -30,10 +30,12 @@ TEST(NoiseFloorTest, FitFloorAveragesFramesWithTheirOwnMarkersAndUnknownsAndSkip
     fit.outcomes = {FitOutcome::kConverged, FitOutcome::kConverged, FitOutcome::kNoMarkers};
     fit.headPoses.resize(3);
     fit.headPoses[0].fitted = true;
-    const double expected = (expectedResidualRms(0.3, 40, 25) + expectedResidualRms(0.3, 30, 19)) / 2;
+    const double expected =
+        (expectedResidualRms(0.3, 40, 25) + expectedResidualRms(0.3, 30, 19)) / 2;
     EXPECT_NEAR(fitNoiseFloor(fit, obs, 0.3), expected, 1e-12);
     fit.headPoses.clear();
-    EXPECT_NEAR(fitNoiseFloor(fit, obs, 0.3), (expectedResidualRms(0.3, 40) + expectedResidualRms(0.3, 30)) / 2, 1e-12);
+    EXPECT_NEAR(fitNoiseFloor(fit, obs, 0.3),
+                (expectedResidualRms(0.3, 40) + expectedResidualRms(0.3, 30)) / 2, 1e-12);
     fit.outcomes.assign(3, FitOutcome::kNoMarkers);
     EXPECT_TRUE(std::isnan(fitNoiseFloor(fit, obs, 0.3)));
 }
@@ -59,7 +61,8 @@ TEST(RemoveHeadPosesTest, EachFramesMarkersAreMovedByTheInverseOfItsPose) {
     EXPECT_NEAR(obs.positions[2], 0, 1e-12);
     EXPECT_NEAR(obs.positions[3], 0, 1e-12);
     EXPECT_NEAR(obs.positions[5], 20, 1e-12);
-    EXPECT_EQ(std::vector<double>(obs.positions.begin() + 6, obs.positions.end()), second);  // Not fitted: unmoved.
+    EXPECT_EQ(std::vector<double>(obs.positions.begin() + 6, obs.positions.end()),
+              second);  // Not fitted: unmoved.
     poses.pop_back();
     EXPECT_THROW(removeHeadPoses(obs, poses, pivot), schema::Error);
 }

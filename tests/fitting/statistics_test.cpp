@@ -1,18 +1,19 @@
-// tests/fitting/statistics_test.cpp: Welch's t, its df and p, Cohen's d against values worked out by hand.
+// tests/fitting/statistics_test.cpp: Welch's t, its df and p, Cohen's d against values worked out
+// by hand.
 //
 // The expected numbers below come from the textbook formulas evaluated by hand (shown in the
 // comments), not from our code. p values use the closed forms of Student's t for even ν
 // (θ = atan(t / √ν): P(|T| < t) = sin θ for ν = 2, sin θ (1 + cos²θ / 2) for ν = 4) and, for a
 // fractional df, an independent Simpson integration of the t density in this file.
-#include <gtest/gtest.h>
+#include "fitting/statistics.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
 
-#include "fitting/statistics.h"
+#include <gtest/gtest.h>
 
 namespace prosodb::fitting {
 namespace {
@@ -21,7 +22,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // 1 − 2 ∫₀^|t| f(u) du with Student's density f, by composite Simpson with 20,000 intervals.
 double simpsonTwoSidedP(double t, double nu) {
-    const double c = std::exp(std::lgamma((nu + 1) / 2) - std::lgamma(nu / 2)) / std::sqrt(nu * M_PI);
+    const double c =
+        std::exp(std::lgamma((nu + 1) / 2) - std::lgamma(nu / 2)) / std::sqrt(nu * M_PI);
     auto f = [&](double u) { return c * std::pow(1 + u * u / nu, -(nu + 1) / 2); };
     const int n = 20000;
     const double h = std::fabs(t) / n;
@@ -84,7 +86,8 @@ TEST(StatisticsTest, WelchPAtAFractionalDfMatchesAnIndependentIntegrationOfTheDe
 // A = {0, 2}, B = {3, 5}: s² = 2 each, t = −3 / √(1 + 1) = −2.1213203, df = 2² / (1 + 1) = 2.
 // For ν = 2, P(|T| < t) = t / √(t² + 2), so p = 1 − (3/√2) / √6.5 = 1 − 3/√13 = 0.1679497.
 TEST(StatisticsTest, WelchPAtTwoDegreesOfFreedomMatchesTheClosedForm) {
-    const WelchTest w = welchTest(summarise(std::vector<double>{0, 2}), summarise(std::vector<double>{3, 5}));
+    const WelchTest w =
+        welchTest(summarise(std::vector<double>{0, 2}), summarise(std::vector<double>{3, 5}));
     EXPECT_NEAR(w.t, -3.0 / std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(w.df, 2.0, 1e-12);
     EXPECT_NEAR(w.p, 1 - 3 / std::sqrt(13.0), 1e-10);
@@ -94,7 +97,8 @@ TEST(StatisticsTest, WelchPAtTwoDegreesOfFreedomMatchesTheClosedForm) {
 // For ν = 4, P(|T| < t) = sin θ (1 + cos²θ / 2) with sin θ = t/√(t² + 4), cos²θ = 4/(t² + 4):
 // t² = 13.5, so p = 1 − √(13.5/17.5) (1 + 2/17.5) = 0.0213 (to 4 places).
 TEST(StatisticsTest, WelchPAtFourDegreesOfFreedomMatchesTheClosedForm) {
-    const WelchTest w = welchTest(summarise(std::vector<double>{1, 2, 3}), summarise(std::vector<double>{4, 5, 6}));
+    const WelchTest w =
+        welchTest(summarise(std::vector<double>{1, 2, 3}), summarise(std::vector<double>{4, 5, 6}));
     EXPECT_NEAR(w.t, -3.0 / std::sqrt(2.0 / 3.0), 1e-12);
     EXPECT_NEAR(w.df, 4.0, 1e-12);
     const double expected = 1 - std::sqrt(13.5 / 17.5) * (1 + 2 / 17.5);
@@ -120,17 +124,20 @@ TEST(StatisticsTest, CohensDUsesThePooledSd) {
 // Unequal n: A = {1, 3} (s² = 2), B = {2, 4, 6, 8} (s² = 20/3): pooled s² = (2 + 20) / 4 = 5.5,
 // d = (2 − 5) / √5.5 = −1.2792043.
 TEST(StatisticsTest, CohensDWeightsTheVariancesByTheirDegreesOfFreedom) {
-    EXPECT_NEAR(cohensD(summarise(std::vector<double>{1, 3}), summarise(std::vector<double>{2, 4, 6, 8})),
-                -3.0 / std::sqrt(5.5), 1e-12);
+    EXPECT_NEAR(
+        cohensD(summarise(std::vector<double>{1, 3}), summarise(std::vector<double>{2, 4, 6, 8})),
+        -3.0 / std::sqrt(5.5), 1e-12);
 }
 
 TEST(StatisticsTest, TooFewSamplesGiveNaNNotACrash) {
-    const WelchTest w = welchTest(summarise(std::vector<double>{1}), summarise(std::vector<double>{2, 3, 4}));
+    const WelchTest w =
+        welchTest(summarise(std::vector<double>{1}), summarise(std::vector<double>{2, 3, 4}));
     EXPECT_EQ(w.status, TestStatus::kTooFewSamples);
     EXPECT_TRUE(std::isnan(w.t));
     EXPECT_TRUE(std::isnan(w.df));
     EXPECT_TRUE(std::isnan(w.p));
-    EXPECT_TRUE(std::isnan(cohensD(summarise(std::vector<double>{}), summarise(std::vector<double>{2, 3}))));
+    EXPECT_TRUE(std::isnan(
+        cohensD(summarise(std::vector<double>{}), summarise(std::vector<double>{2, 3}))));
 }
 
 TEST(StatisticsTest, IdenticalConstantGroupsShowNoDifference) {
@@ -144,7 +151,8 @@ TEST(StatisticsTest, IdenticalConstantGroupsShowNoDifference) {
 }
 
 TEST(StatisticsTest, DifferentConstantGroupsGiveAnInfiniteTAndPZero) {
-    const SampleSummary a = summarise(std::vector<double>{4, 4, 4}), b = summarise(std::vector<double>{5, 5});
+    const SampleSummary a = summarise(std::vector<double>{4, 4, 4}),
+                        b = summarise(std::vector<double>{5, 5});
     const WelchTest w = welchTest(a, b);
     EXPECT_EQ(w.status, TestStatus::kZeroVariance);
     EXPECT_EQ(w.t, -std::numeric_limits<double>::infinity());
@@ -157,11 +165,13 @@ TEST(StatisticsTest, PIsOneAtTZeroAndRejectsBadDf) {
     EXPECT_TRUE(std::isnan(twoSidedTP(1.0, 0.0)));
     EXPECT_TRUE(std::isnan(twoSidedTP(kNaN, 3.0)));
     // ν = ∞ is the normal: P(|Z| > 1.959964) = 0.05.
-    EXPECT_NEAR(twoSidedTP(1.959963984540054, std::numeric_limits<double>::infinity()), 0.05, 1e-12);
+    EXPECT_NEAR(twoSidedTP(1.959963984540054, std::numeric_limits<double>::infinity()), 0.05,
+                1e-12);
 }
 
 TEST(StatisticsTest, TinyPValuesKeepTheirPrecision) {
-    // ν = 2: p = 1 − t/√(t² + 2) = 2 / (√(t² + 2) (√(t² + 2) + t)); at t = 1e4 that is 1.99999998e-8.
+    // ν = 2: p = 1 − t/√(t² + 2) = 2 / (√(t² + 2) (√(t² + 2) + t)); at t = 1e4 that
+    // is 1.99999998e-8.
     const double t = 1e4;
     const double s = std::sqrt(t * t + 2);
     EXPECT_NEAR(twoSidedTP(t, 2.0) / (2 / (s * (s + t))), 1.0, 1e-9);
@@ -185,7 +195,8 @@ TEST(StatisticsTest, WelchPValuesOfGroupsWithNoEffectAreUniform) {
     double ks = 0.0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
         const double n = static_cast<double>(ps.size());
-        ks = std::max({ks, std::fabs(ps[i] - static_cast<double>(i) / n), std::fabs(ps[i] - static_cast<double>(i + 1) / n)});
+        ks = std::max({ks, std::fabs(ps[i] - static_cast<double>(i) / n),
+                       std::fabs(ps[i] - static_cast<double>(i + 1) / n)});
     }
     EXPECT_LT(ks, 1.63 / std::sqrt(4000.0));
     const auto below = std::count_if(ps.begin(), ps.end(), [](double p) { return p < 0.05; });

@@ -1,4 +1,5 @@
-// tests/fitting/trajectory_filter_test.cpp: spline gap filling and the zero-phase Butterworth low-pass.
+// tests/fitting/trajectory_filter_test.cpp: spline gap filling and the zero-phase Butterworth
+// low-pass.
 #include <cmath>
 #include <numbers>
 
@@ -20,7 +21,8 @@ schema::MocapTake circle(long frames) {
     t.valid.assign(static_cast<std::size_t>(frames), 1);
     for (long f = 0; f < frames; ++f) {
         const double a = 2 * std::numbers::pi * f / 120.0;
-        t.positions.insert(t.positions.end(), {static_cast<float>(10 * std::cos(a)), static_cast<float>(10 * std::sin(a)), 1.0f});
+        t.positions.insert(t.positions.end(), {static_cast<float>(10 * std::cos(a)),
+                                               static_cast<float>(10 * std::sin(a)), 1.0f});
     }
     return t;
 }
@@ -32,7 +34,8 @@ TEST(GapFillingTest, ShortGapIsFilledCloseToTheTruePath) {
     EXPECT_EQ(fillGaps(t, 10), 8);
     for (std::size_t f = 100; f < 108; ++f) {
         EXPECT_EQ(t.valid[f], 1);
-        for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(t.positions[f * 3 + k], truth.positions[f * 3 + k], 0.01) << f;
+        for (std::size_t k = 0; k < 3; ++k)
+            EXPECT_NEAR(t.positions[f * 3 + k], truth.positions[f * 3 + k], 0.01) << f;
     }
 }
 
@@ -52,7 +55,8 @@ TEST(GapFillingTest, GapAtTheStartHasNothingToInterpolateFrom) {
 TEST(LowpassTest, ToneWellBelowTheCutoffPassesUnchangedInPhase) {
     const ButterworthLowpass filter(20.0, 120.0, 4);
     std::vector<double> x(1200);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(2 * std::numbers::pi * 2.0 * static_cast<double>(i) / 120.0);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = std::sin(2 * std::numbers::pi * 2.0 * static_cast<double>(i) / 120.0);
     std::vector<double> y = x;
     filter.filtfilt(y);
     for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(y[i], x[i], 2e-3) << i;
@@ -64,7 +68,8 @@ TEST(LowpassTest, ToneAboveTheCutoffIsAttenuatedByTheButterworthGain) {
     const double gain = filter.zeroPhaseGain(hz);
     EXPECT_LT(gain, 0.01);
     std::vector<double> x(2400);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / 120.0);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = std::sin(2 * std::numbers::pi * hz * static_cast<double>(i) / 120.0);
     std::vector<double> y = x;
     filter.filtfilt(y);
     for (std::size_t i = 600; i < 1800; ++i) EXPECT_NEAR(y[i], gain * x[i], 1e-4) << i;

@@ -1,7 +1,8 @@
 // tests/fuzz/fuzz_emudb_annotation.cpp: emuDB _annot.json files, against the ae hierarchy's shape.
+#include "tests/fuzz/fuzz_target.h"
+
 #include "importers/emudb.h"
 #include "schema/hierarchy.h"
-#include "tests/fuzz/fuzz_target.h"
 
 namespace {
 
@@ -13,17 +14,21 @@ prosodb::schema::HierarchyDef aeHierarchy() {
     auto level = [](const char* name, LevelType type) {
         return prosodb::schema::LevelDef{name, type, {{name, {}, {}}}};
     };
-    def.levels = {level("Utterance", LevelType::kItem), level("Intonational", LevelType::kItem),
+    def.levels = {level("Utterance", LevelType::kItem),    level("Intonational", LevelType::kItem),
                   level("Intermediate", LevelType::kItem), level("Word", LevelType::kItem),
-                  level("Syllable", LevelType::kItem), level("Phoneme", LevelType::kItem),
-                  level("Phonetic", LevelType::kSegment), level("Tone", LevelType::kEvent),
+                  level("Syllable", LevelType::kItem),     level("Phoneme", LevelType::kItem),
+                  level("Phonetic", LevelType::kSegment),  level("Tone", LevelType::kEvent),
                   level("Foot", LevelType::kItem)};
     def.levels[3].attributes.push_back({"Accent", {}, {}});
     def.levels[3].attributes.push_back({"Text", {}, {}});
-    def.links = {{"Utterance", "Intonational", LinkType::kOneToMany}, {"Intonational", "Intermediate", LinkType::kOneToMany},
-                 {"Intermediate", "Word", LinkType::kOneToMany},      {"Word", "Syllable", LinkType::kOneToMany},
-                 {"Syllable", "Phoneme", LinkType::kOneToMany},       {"Phoneme", "Phonetic", LinkType::kManyToMany},
-                 {"Syllable", "Tone", LinkType::kOneToMany},          {"Intonational", "Foot", LinkType::kOneToMany},
+    def.links = {{"Utterance", "Intonational", LinkType::kOneToMany},
+                 {"Intonational", "Intermediate", LinkType::kOneToMany},
+                 {"Intermediate", "Word", LinkType::kOneToMany},
+                 {"Word", "Syllable", LinkType::kOneToMany},
+                 {"Syllable", "Phoneme", LinkType::kOneToMany},
+                 {"Phoneme", "Phonetic", LinkType::kManyToMany},
+                 {"Syllable", "Tone", LinkType::kOneToMany},
+                 {"Intonational", "Foot", LinkType::kOneToMany},
                  {"Foot", "Syllable", LinkType::kOneToMany}};
     return def;
 }
@@ -32,7 +37,9 @@ prosodb::schema::HierarchyDef aeHierarchy() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const prosodb::schema::HierarchyDef hierarchy = aeHierarchy();
-    prosodb::fuzz::expectOnlyErrors(
-        [&] { prosodb::importers::parseEmuAnnotation(prosodb::fuzz::text(data, size), "fuzz_annot.json", hierarchy); });
+    prosodb::fuzz::expectOnlyErrors([&] {
+        prosodb::importers::parseEmuAnnotation(prosodb::fuzz::text(data, size), "fuzz_annot.json",
+                                               hierarchy);
+    });
     return 0;
 }

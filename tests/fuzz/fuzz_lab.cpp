@@ -1,10 +1,13 @@
-// tests/fuzz/fuzz_lab.cpp: ESPS/xlabel label files, parsed and converted as SEGMENT and EVENT levels.
-#include "importers/lab_file.h"
+// tests/fuzz/fuzz_lab.cpp: ESPS/xlabel label files, parsed and converted as SEGMENT and EVENT
+// levels.
 #include "tests/fuzz/fuzz_target.h"
+
+#include "importers/lab_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace prosodb;
-    static const schema::LevelDef kSegment{"Phonetic", schema::LevelType::kSegment, {{"Phonetic", {}, {}}}};
+    static const schema::LevelDef kSegment{
+        "Phonetic", schema::LevelType::kSegment, {{"Phonetic", {}, {}}}};
     static const schema::LevelDef kEvent{"Tone", schema::LevelType::kEvent, {{"Tone", {}, {}}}};
     fuzz::expectOnlyErrors([&] {
         const importers::LabFile lab = importers::parseLabFile(fuzz::text(data, size), "fuzz.lab");

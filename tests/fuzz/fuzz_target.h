@@ -11,7 +11,9 @@
 
 namespace prosodb::fuzz {
 
-inline std::span<const std::uint8_t> bytes(const std::uint8_t* data, std::size_t size) { return {data, size}; }
+inline std::span<const std::uint8_t> bytes(const std::uint8_t* data, std::size_t size) {
+    return {data, size};
+}
 inline std::string_view text(const std::uint8_t* data, std::size_t size) {
     return {reinterpret_cast<const char*>(data), size};
 }

@@ -1,12 +1,12 @@
 // tests/fuzz/fuzz_trc.cpp: TRC (Motion Analysis) text files, read through a temporary file since
 // the reader takes a path.
-#include <unistd.h>
-
 #include <cstdio>
 #include <string>
 
-#include "importers/trc_file.h"
 #include "tests/fuzz/fuzz_target.h"
+#include <unistd.h>
+
+#include "importers/trc_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const std::string path = "/tmp/prosodb-fuzz-" + std::to_string(getpid()) + ".trc";

@@ -1,4 +1,5 @@
-// tests/importers/arpabet_test.cpp: phoneme names with stress digits, and Festival's radio phones in ARPAbet.
+// tests/importers/arpabet_test.cpp: phoneme names with stress digits, and Festival's radio phones
+// in ARPAbet.
 #include "importers/arpabet.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,8 @@ TEST(ArpabetTest, VowelsNeedAStressDigitAndConsonantsRefuseOne) {
 
 TEST(ArpabetTest, TheInventoryHasFifteenVowelsAndTwentyFourConsonants) {
     int vowels = 0;
-    for (std::size_t i = 0; i < importers::kArpabetPhonemes; ++i) vowels += importers::ArpabetPhone{static_cast<int>(i), 0}.isVowel();
+    for (std::size_t i = 0; i < importers::kArpabetPhonemes; ++i)
+        vowels += importers::ArpabetPhone{static_cast<int>(i), 0}.isVowel();
     EXPECT_EQ(vowels, 15);
     EXPECT_EQ(importers::arpabetPhonemes()[15], "B");
     EXPECT_EQ(importers::arpabetPhonemes()[38], "ZH");

@@ -1,14 +1,14 @@
 // tests/importers/audio_file_test.cpp: audio through libsndfile, and what it refuses.
 #include "importers/audio_file.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "importers/file_hash.h"
 #include "schema/error.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
@@ -65,8 +65,9 @@ TEST(AudioFileTest, TruncatedWavIsRefused) {
 TEST(AudioFileTest, TruncatedFlacIsRefused) {
     testing::TempDir dir;
     testing::writeAudio(dir / "full.flac", testing::sine(200, 16000, 32000, 1, 0.3), 16000, 1);
-    testing::truncateCopy(dir / "full.flac", dir / "cut.flac",
-                          static_cast<std::size_t>(std::filesystem::file_size(dir / "full.flac") / 2));
+    testing::truncateCopy(
+        dir / "full.flac", dir / "cut.flac",
+        static_cast<std::size_t>(std::filesystem::file_size(dir / "full.flac") / 2));
     EXPECT_EQ(kindOfReading(dir / "cut.flac"), ErrorKind::kParse);
 }
 
@@ -102,7 +103,8 @@ TEST(FileHashTest, Sha256OfKnownBytes) {
               "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
     testing::TempDir dir;
     testing::writeText(dir / "abc", abc);
-    EXPECT_EQ(sha256File(dir / "abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(sha256File(dir / "abc"),
+              "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
     EXPECT_EQ(readFileBytes(dir / "abc").size(), 3u);
     EXPECT_THROW(sha256File(dir / "none"), schema::Error);
 }

@@ -1,16 +1,17 @@
-// tests/importers/c3d_damaged_test.cpp: damaged C3D files give errors naming the byte offset, never crashes.
+// tests/importers/c3d_damaged_test.cpp: damaged C3D files give errors naming the byte offset, never
+// crashes.
 #include <algorithm>
 #include <random>
 #include <string>
 
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
 #include "importers/c3d_writer.h"
 #include "importers/file_hash.h"
 #include "schema/error.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
@@ -36,10 +37,13 @@ std::string c3dErrorOf(const std::vector<std::uint8_t>& bytes, const C3dReadOpti
 }
 
 // Overwrites the int16 value of an Intel parameter named `name` (the first one found).
-void patchParameter(std::vector<std::uint8_t>& bytes, const std::string& name, std::uint16_t value) {
+void patchParameter(std::vector<std::uint8_t>& bytes,
+                    const std::string& name,
+                    std::uint16_t value) {
     const auto it = std::search(bytes.begin() + 512, bytes.end(), name.begin(), name.end());
     ASSERT_NE(it, bytes.end());
-    const auto at = static_cast<std::size_t>(it - bytes.begin()) + name.size() + 4;  // offset, type, ndims
+    const auto at =
+        static_cast<std::size_t>(it - bytes.begin()) + name.size() + 4;  // offset, type, ndims
     bytes[at] = static_cast<std::uint8_t>(value & 0xff);
     bytes[at + 1] = static_cast<std::uint8_t>(value >> 8);
 }

@@ -1,12 +1,13 @@
-// tests/importers/c3d_reader_test.cpp: the C3D reader on the real files of ../shared/data, against their SOURCE.txt.
+// tests/importers/c3d_reader_test.cpp: the C3D reader on the real files of ../shared/data, against
+// their SOURCE.txt.
+#include "importers/c3d_reader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include <gtest/gtest.h>
-
-#include "importers/c3d_reader.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 namespace prosodb::importers {
 namespace {
@@ -16,7 +17,8 @@ std::size_t invalidOf(const C3dData& d, const std::string& label) {
     if (it == d.labels.end()) return SIZE_MAX;
     const auto p = static_cast<std::size_t>(it - d.labels.begin());
     std::size_t n = 0;
-    for (std::int64_t f = 0; f < d.frames; ++f) n += d.valid[static_cast<std::size_t>(f) * d.points() + p] == 0;
+    for (std::int64_t f = 0; f < d.frames; ++f)
+        n += d.valid[static_cast<std::size_t>(f) * d.points() + p] == 0;
     return n;
 }
 
@@ -109,7 +111,9 @@ TEST(C3dReaderTest, MotionAnalysisWalkHasTheListedCountsAndEvents) {
     EXPECT_FALSE(d.analog.unsignedFormat);
     ASSERT_EQ(d.events.size(), 8u);
     for (const C3dEvent& e : d.events) {
-        EXPECT_TRUE(e.context == "LHS" || e.context == "RHS" || e.context == "LTO" || e.context == "RTO") << e.context;
+        EXPECT_TRUE(e.context == "LHS" || e.context == "RHS" || e.context == "LTO" ||
+                    e.context == "RTO")
+            << e.context;
         EXPECT_GE(e.timeSeconds, 0.0);
     }
 }
@@ -143,7 +147,8 @@ TEST(C3dReaderTest, ViconZerowireHasTenFootEvents) {
     PROSODB_SHARED_FILE(file, "c3d/vicon_zerowire.c3d");
     const C3dData d = readC3d(file);
     ASSERT_EQ(d.events.size(), 10u);
-    for (const C3dEvent& e : d.events) EXPECT_TRUE(e.label == "Foot Strike" || e.label == "Foot Off") << e.label;
+    for (const C3dEvent& e : d.events)
+        EXPECT_TRUE(e.label == "Foot Strike" || e.label == "Foot Off") << e.label;
 }
 
 TEST(C3dReaderTest, SimiBasketballReportsEverySampleMissing) {
@@ -170,9 +175,9 @@ TEST(C3dReaderTest, NaturalPointFacialSingHasTheListedMissingPerMarker) {
     EXPECT_DOUBLE_EQ(d.frameRate, 100.0);
     EXPECT_EQ(d.analog.channels(), 0u);
     EXPECT_EQ(d.invalidSamples(), 3716u);
-    const std::map<std::string, std::size_t> missing = {{"section3-1", 33},  {"section4-1", 42}, {"section4-2", 110},
-                                                        {"section5-1", 254}, {"section6-1", 257}, {"section13-2", 55},
-                                                        {"Unlabeled1", 2965}, {"root-1", 0}};
+    const std::map<std::string, std::size_t> missing = {
+        {"section3-1", 33},  {"section4-1", 42},  {"section4-2", 110},  {"section5-1", 254},
+        {"section6-1", 257}, {"section13-2", 55}, {"Unlabeled1", 2965}, {"root-1", 0}};
     for (const auto& [label, count] : missing) EXPECT_EQ(invalidOf(d, label), count) << label;
 }
 

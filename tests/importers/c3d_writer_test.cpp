@@ -1,14 +1,16 @@
-// tests/importers/c3d_writer_test.cpp: C3D written by us reads back as written, in every processor format.
+// tests/importers/c3d_writer_test.cpp: C3D written by us reads back as written, in every processor
+// format.
+#include "importers/c3d_writer.h"
+
 #include <cmath>
 #include <fstream>
 
+#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
-#include "importers/c3d_writer.h"
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
@@ -27,12 +29,14 @@ C3dData synthetic(std::int64_t frames, std::int64_t firstFrame = 1) {
     d.valid.assign(n, 1);
     d.residuals.assign(n, 0.5f);
     d.cameraMasks.assign(n, 5);
-    for (std::size_t i = 0; i < n * 3; ++i) d.positions[i] = static_cast<float>(100.0 * std::sin(0.01 * static_cast<double>(i)));
+    for (std::size_t i = 0; i < n * 3; ++i)
+        d.positions[i] = static_cast<float>(100.0 * std::sin(0.01 * static_cast<double>(i)));
     for (std::size_t f = 3; f < 7 && f < static_cast<std::size_t>(frames); ++f) {
         d.valid[f * 3 + 1] = 0;
         d.residuals[f * 3 + 1] = -1.0f;
         d.cameraMasks[f * 3 + 1] = 0;
-        for (int k = 0; k < 3; ++k) d.positions[(f * 3 + 1) * 3 + static_cast<std::size_t>(k)] = 0.0f;
+        for (int k = 0; k < 3; ++k)
+            d.positions[(f * 3 + 1) * 3 + static_cast<std::size_t>(k)] = 0.0f;
     }
     d.analog.labels = {"Mic", "EGG"};
     d.analog.units = {"V", "V"};
@@ -42,7 +46,8 @@ C3dData synthetic(std::int64_t frames, std::int64_t firstFrame = 1) {
     d.analog.samplesPerFrame = 2;
     d.analog.rate = 240.0;
     d.analog.raw.resize(static_cast<std::size_t>(frames) * 4);
-    for (std::size_t i = 0; i < d.analog.raw.size(); ++i) d.analog.raw[i] = static_cast<float>(static_cast<int>(i % 2000) - 1000);
+    for (std::size_t i = 0; i < d.analog.raw.size(); ++i)
+        d.analog.raw[i] = static_cast<float>(static_cast<int>(i % 2000) - 1000);
     d.events = {{"Start", "General", 0.25}, {"Stop", "General", 75.5}};
     d.headerEvents = {{"ONE", "", 0.1}, {"TWO", "", 0.2}};
     return d;
@@ -57,7 +62,8 @@ void expectSame(const C3dData& a, const C3dData& b, float tolerance) {
     ASSERT_EQ(a.valid, b.valid);
     ASSERT_EQ(a.positions.size(), b.positions.size());
     float worst = 0;
-    for (std::size_t i = 0; i < a.positions.size(); ++i) worst = std::max(worst, std::abs(a.positions[i] - b.positions[i]));
+    for (std::size_t i = 0; i < a.positions.size(); ++i)
+        worst = std::max(worst, std::abs(a.positions[i] - b.positions[i]));
     EXPECT_LE(worst, tolerance);
     ASSERT_EQ(a.analog.channels(), b.analog.channels());
     EXPECT_EQ(a.analog.labels, b.analog.labels);
@@ -72,7 +78,8 @@ void expectSame(const C3dData& a, const C3dData& b, float tolerance) {
         EXPECT_NEAR(a.events[i].timeSeconds, b.events[i].timeSeconds, 1e-4);
     }
     ASSERT_EQ(a.headerEvents.size(), b.headerEvents.size());
-    for (std::size_t i = 0; i < a.headerEvents.size(); ++i) EXPECT_EQ(a.headerEvents[i].label, b.headerEvents[i].label);
+    for (std::size_t i = 0; i < a.headerEvents.size(); ++i)
+        EXPECT_EQ(a.headerEvents[i].label, b.headerEvents[i].label);
 }
 
 C3dData roundTrip(const C3dData& d, C3dProcessor processor, bool floatStorage) {
@@ -112,8 +119,9 @@ TEST(C3dWriterTest, MoreThan65535FramesAndALateFirstFrameSurviveThroughTrialAndL
 }
 
 TEST(C3dWriterTest, RealFilesReadBackThroughEveryFormat) {
-    for (const char* name : {"c3d/sample02_pc_int.c3d", "c3d/sample02_dec_real.c3d", "c3d/motionanalysis_walk1.c3d",
-                             "c3d/vicon_zerowire.c3d", "c3d/simi_basketball_allinvalid.c3d"}) {
+    for (const char* name :
+         {"c3d/sample02_pc_int.c3d", "c3d/sample02_dec_real.c3d", "c3d/motionanalysis_walk1.c3d",
+          "c3d/vicon_zerowire.c3d", "c3d/simi_basketball_allinvalid.c3d"}) {
         PROSODB_SHARED_FILE(file, name);
         SCOPED_TRACE(name);
         const C3dData d = readC3d(file);

@@ -1,13 +1,14 @@
-// tests/importers/cmu_dictionary_test.cpp: both dictionary forms, lookups, syllables, and malformed input.
+// tests/importers/cmu_dictionary_test.cpp: both dictionary forms, lookups, syllables, and malformed
+// input.
 #include "importers/cmu_dictionary.h"
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "schema/error.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -104,14 +105,16 @@ TEST(CmuDictionaryTest, PlainFormIgnoresATrailingHashComment) {
 }
 
 TEST(CmuDictionaryTest, NgNeverStartsASyllable) {
-    const auto s = importers::syllabify({*importers::parseArpabet("S"), *importers::parseArpabet("IH1"), *importers::parseArpabet("NG"),
-                                         *importers::parseArpabet("ER0")});
+    const auto s =
+        importers::syllabify({*importers::parseArpabet("S"), *importers::parseArpabet("IH1"),
+                              *importers::parseArpabet("NG"), *importers::parseArpabet("ER0")});
     ASSERT_EQ(s.size(), 2u);
     EXPECT_EQ(s[0].phones.size(), 3u);
 }
 
 TEST(CmuDictionaryTest, FestivalUnknownPhoneNamesItsLine) {
-    EXPECT_EQ(parseError("MNCL\n(\"a\" dt (((ax) 0)))\n(\"b\" nil (((q iy) 1)))\n"), "d.dict:3: unknown phone 'q'");
+    EXPECT_EQ(parseError("MNCL\n(\"a\" dt (((ax) 0)))\n(\"b\" nil (((q iy) 1)))\n"),
+              "d.dict:3: unknown phone 'q'");
 }
 
 TEST(CmuDictionaryTest, FestivalBadStressNamesItsLine) {
@@ -120,11 +123,13 @@ TEST(CmuDictionaryTest, FestivalBadStressNamesItsLine) {
 }
 
 TEST(CmuDictionaryTest, FestivalUnterminatedStringNamesItsLine) {
-    EXPECT_EQ(parseError("(\"a\" dt (((ax) 0)))\n(\"b nil (((b iy) 1)))\n"), "d.dict:2: unterminated string");
+    EXPECT_EQ(parseError("(\"a\" dt (((ax) 0)))\n(\"b nil (((b iy) 1)))\n"),
+              "d.dict:2: unterminated string");
 }
 
 TEST(CmuDictionaryTest, FestivalMissingClosingParenthesisIsReportedAtTheEnd) {
-    EXPECT_EQ(parseError("(\"a\" dt (((ax) 0))\n"), "d.dict:2: expected ')' closing the entry, found the end of the file");
+    EXPECT_EQ(parseError("(\"a\" dt (((ax) 0))\n"),
+              "d.dict:2: expected ')' closing the entry, found the end of the file");
 }
 
 TEST(CmuDictionaryTest, FestivalEntryWithoutSyllablesIsRefused) {
@@ -136,7 +141,8 @@ TEST(CmuDictionaryTest, FestivalPauseIsNotAPhoneOfAWord) {
 }
 
 TEST(CmuDictionaryTest, PlainVowelWithoutStressDigitNamesItsLine) {
-    EXPECT_EQ(parseError(";;; x\nABOUT  AH0 B AW1 T\nBEE  B IY\n"), "d.dict:3: vowel 'IY' lacks its stress digit 0, 1 or 2");
+    EXPECT_EQ(parseError(";;; x\nABOUT  AH0 B AW1 T\nBEE  B IY\n"),
+              "d.dict:3: vowel 'IY' lacks its stress digit 0, 1 or 2");
 }
 
 TEST(CmuDictionaryTest, PlainConsonantWithStressDigitIsAnUnknownPhone) {
@@ -144,7 +150,8 @@ TEST(CmuDictionaryTest, PlainConsonantWithStressDigitIsAnUnknownPhone) {
 }
 
 TEST(CmuDictionaryTest, PlainWordWithoutPhonesNamesItsLine) {
-    EXPECT_EQ(parseError("ABOUT  AH0 B AW1 T\nLONELY\n"), "d.dict:2: word \"LONELY\" has no phones");
+    EXPECT_EQ(parseError("ABOUT  AH0 B AW1 T\nLONELY\n"),
+              "d.dict:2: word \"LONELY\" has no phones");
 }
 
 TEST(CmuDictionaryTest, OverlongLineIsRefusedWithItsLine) {
@@ -155,7 +162,8 @@ TEST(CmuDictionaryTest, OverlongLineIsRefusedWithItsLine) {
 TEST(CmuDictionaryTest, EntryWithTooManySyllablesIsRefused) {
     std::string syllables;
     for (std::size_t i = 0; i <= CmuDictionary::kMaxSyllables; ++i) syllables += "((b ax) 0) ";
-    EXPECT_EQ(parseError("(\"long\" nil (" + syllables + "))\n"), "d.dict:1: entry has more than 32 syllables");
+    EXPECT_EQ(parseError("(\"long\" nil (" + syllables + "))\n"),
+              "d.dict:1: entry has more than 32 syllables");
 }
 
 TEST(CmuDictionaryTest, MissingFileIsNotFound) {
@@ -171,7 +179,8 @@ TEST(CmuDictionaryTest, MissingFileIsNotFound) {
 
 TEST(CmuDictionaryTest, DebianFestivalDictionaryHasItsHundredThousandEntries) {
     const fs::path file = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
-    if (!fs::exists(file)) GTEST_SKIP() << "needs Debian's festlex-cmu (" << file << "), which is not installed";
+    if (!fs::exists(file))
+        GTEST_SKIP() << "needs Debian's festlex-cmu (" << file << "), which is not installed";
     const CmuDictionary d = CmuDictionary::read(file);
     EXPECT_EQ(d.form(), CmuDictionaryForm::kFestival);
     EXPECT_EQ(d.entries().size(), 105901u);  // Lines of the file, minus its MNCL header.

@@ -1,12 +1,13 @@
-// tests/importers/emudb_test.cpp: emuDB config and annotation files of the ae database, round trips, errors.
+// tests/importers/emudb_test.cpp: emuDB config and annotation files of the ae database, round
+// trips, errors.
 #include "importers/emudb.h"
-
-#include <gtest/gtest.h>
 
 #include <map>
 
-#include "schema/error.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb::importers {
 namespace {
@@ -19,7 +20,8 @@ const char* kAe = "emu-ae/ae_emuDB";
 // A two-level hierarchy for the error tests: Word (ITEM) over Phone (SEGMENT).
 schema::HierarchyDef smallHierarchy() {
     schema::HierarchyDef def;
-    def.levels = {{"Word", LevelType::kItem, {{"Word", {}, {}}}}, {"Phone", LevelType::kSegment, {{"Phone", {}, {}}}}};
+    def.levels = {{"Word", LevelType::kItem, {{"Word", {}, {}}}},
+                  {"Phone", LevelType::kSegment, {{"Phone", {}, {}}}}};
     def.links = {{"Word", "Phone", schema::LinkType::kOneToMany}};
     return def;
 }
@@ -74,7 +76,8 @@ TEST(EmuDbTest, AeConfigKeepsPhoneticLabelGroupsAndTrackDefinitions) {
     const auto& groups = config.hierarchy.findLevel("Phonetic")->attributes[0].labelGroups;
     std::vector<std::string> names;
     for (const auto& g : groups) names.push_back(g.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"vowel", "stop", "nasal", "fricative", "approximant", "other"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"vowel", "stop", "nasal", "fricative", "approximant",
+                                               "other"}));
     ASSERT_EQ(config.ssffTracks.size(), 2u);
     EXPECT_EQ(config.ssffTracks[1].name, "fm");
     EXPECT_EQ(config.ssffTracks[1].fileExtension, "fms");
@@ -94,7 +97,8 @@ TEST(EmuDbTest, Msajc003HasItsKnownItemsAndLinks) {
     PROSODB_SHARED_FILE(root, kAe);
     const EmuDbLayout layout = scanEmuDb(root);
     const EmuDbConfig config = readEmuDbConfig(layout.configFile);
-    const EmuBundleAnnotation b = readEmuAnnotation(layout.annotFile(layout.bundles[0]), config.hierarchy);
+    const EmuBundleAnnotation b =
+        readEmuAnnotation(layout.annotFile(layout.bundles[0]), config.hierarchy);
     EXPECT_EQ(b.name, "msajc003");
     EXPECT_EQ(b.annotates, "msajc003.wav");
     EXPECT_EQ(b.sampleRate, 20000.0);
@@ -125,9 +129,9 @@ TEST(EmuDbTest, AllAeBundlesHoldTheIssuesCountsPerLevelAnd785Links) {
         for (const auto& item : b.annotation.items) ++counts[item.level];
         links += b.annotation.links.size();
     }
-    const std::map<std::string, int> expected{{"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18},
-                                              {"Word", 54},     {"Syllable", 83},    {"Phoneme", 223},
-                                              {"Phonetic", 253}, {"Tone", 54},       {"Foot", 37}};
+    const std::map<std::string, int> expected{
+        {"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18}, {"Word", 54}, {"Syllable", 83},
+        {"Phoneme", 223}, {"Phonetic", 253},   {"Tone", 54},         {"Foot", 37}};
     EXPECT_EQ(counts, expected);
     EXPECT_EQ(links, 785u);
 }
@@ -136,8 +140,10 @@ TEST(EmuDbTest, AnnotationJsonRoundTripsItemForItem) {
     PROSODB_SHARED_FILE(root, kAe);
     const EmuDbLayout layout = scanEmuDb(root);
     const EmuDbConfig config = readEmuDbConfig(layout.configFile);
-    const EmuBundleAnnotation a = readEmuAnnotation(layout.annotFile(layout.bundles[3]), config.hierarchy);
-    const EmuBundleAnnotation b = parseEmuAnnotation(emuAnnotationJson(a, config.hierarchy), "mem", config.hierarchy);
+    const EmuBundleAnnotation a =
+        readEmuAnnotation(layout.annotFile(layout.bundles[3]), config.hierarchy);
+    const EmuBundleAnnotation b =
+        parseEmuAnnotation(emuAnnotationJson(a, config.hierarchy), "mem", config.hierarchy);
     ASSERT_EQ(a.annotation.items.size(), b.annotation.items.size());
     std::map<std::int64_t, const schema::Item*> byId;
     for (const auto& item : b.annotation.items) byId[item.localId] = &item;
@@ -149,7 +155,8 @@ TEST(EmuDbTest, AnnotationJsonRoundTripsItemForItem) {
         EXPECT_EQ(x.sampleDur, y->sampleDur);
         EXPECT_EQ(x.samplePoint, y->samplePoint);
         ASSERT_EQ(x.labels.size(), y->labels.size());
-        for (std::size_t i = 0; i < x.labels.size(); ++i) EXPECT_EQ(x.labels[i].value, y->labels[i].value);
+        for (std::size_t i = 0; i < x.labels.size(); ++i)
+            EXPECT_EQ(x.labels[i].value, y->labels[i].value);
     }
     ASSERT_EQ(a.annotation.links.size(), b.annotation.links.size());
     for (std::size_t i = 0; i < a.annotation.links.size(); ++i) {
@@ -171,7 +178,8 @@ TEST(EmuDbTest, ConfigJsonRoundTripsTheHierarchy) {
         EXPECT_EQ(a.hierarchy.levels[i].type, b.hierarchy.levels[i].type);
         EXPECT_EQ(a.hierarchy.levels[i].attributes.size(), b.hierarchy.levels[i].attributes.size());
         for (std::size_t k = 0; k < a.hierarchy.levels[i].attributes.size(); ++k) {
-            EXPECT_EQ(a.hierarchy.levels[i].attributes[k].labelGroups.size(), b.hierarchy.levels[i].attributes[k].labelGroups.size());
+            EXPECT_EQ(a.hierarchy.levels[i].attributes[k].labelGroups.size(),
+                      b.hierarchy.levels[i].attributes[k].labelGroups.size());
         }
     }
     EXPECT_EQ(a.hierarchy.links.size(), b.hierarchy.links.size());
@@ -183,7 +191,9 @@ TEST(EmuDbTest, DefaultWebAppConfigShowsTimedLevels) {
     config.name = "x";
     config.hierarchy = smallHierarchy();
     const std::string text = emuDbConfigJson(config);
-    EXPECT_NE(text.find("\"levelCanvases\": {\n          \"order\": [\n            \"Phone\"\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"levelCanvases\": {\n          \"order\": [\n            \"Phone\"\n"),
+              std::string::npos)
+        << text;
 }
 
 TEST(EmuDbTest, WellFormedSmallAnnotationParses) {
@@ -195,7 +205,8 @@ TEST(EmuDbTest, WellFormedSmallAnnotationParses) {
 TEST(EmuDbTest, LinkToMissingIdIsRefusedNamingTheLink) {
     std::string text = kGoodAnnot;
     text.replace(text.find("\"toID\":3"), 8, "\"toID\":9");
-    EXPECT_NE(annotErrorOf(text).find("b_annot.json: links[1]: links to id 9, which no item has"), std::string::npos);
+    EXPECT_NE(annotErrorOf(text).find("b_annot.json: links[1]: links to id 9, which no item has"),
+              std::string::npos);
 }
 
 TEST(EmuDbTest, JsonSyntaxErrorIsRefusedWithItsLine) {
@@ -213,13 +224,15 @@ TEST(EmuDbTest, TruncatedFileIsRefused) {
 TEST(EmuDbTest, SegmentWithoutDurationIsRefusedNamingTheItem) {
     std::string text = kGoodAnnot;
     text.replace(text.find("\"sampleDur\":99,"), 15, "");
-    EXPECT_NE(annotErrorOf(text).find("levels[1].items[0] (id 2): has no \"sampleDur\""), std::string::npos);
+    EXPECT_NE(annotErrorOf(text).find("levels[1].items[0] (id 2): has no \"sampleDur\""),
+              std::string::npos);
 }
 
 TEST(EmuDbTest, LevelTypeDifferentFromConfigIsRefused) {
     std::string text = kGoodAnnot;
     text.replace(text.find("\"SEGMENT\""), 9, "\"EVENT\"");
-    EXPECT_NE(annotErrorOf(text).find("level Phone has type EVENT, but the DBconfig says SEGMENT"), std::string::npos);
+    EXPECT_NE(annotErrorOf(text).find("level Phone has type EVENT, but the DBconfig says SEGMENT"),
+              std::string::npos);
 }
 
 TEST(EmuDbTest, RepeatedIdIsRefused) {
@@ -231,7 +244,9 @@ TEST(EmuDbTest, RepeatedIdIsRefused) {
 TEST(EmuDbTest, UndefinedAttributeIsRefused) {
     std::string text = kGoodAnnot;
     text.replace(text.find("{\"name\":\"Word\",\"value\""), 15, "{\"name\":\"Gloss\",");
-    EXPECT_NE(annotErrorOf(text).find("attribute Gloss is not defined for level Word"), std::string::npos) << annotErrorOf(text);
+    EXPECT_NE(annotErrorOf(text).find("attribute Gloss is not defined for level Word"),
+              std::string::npos)
+        << annotErrorOf(text);
 }
 
 TEST(EmuDbTest, FolderWithoutConfigIsNotAnEmuDb) {

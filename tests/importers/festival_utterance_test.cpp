@@ -1,12 +1,13 @@
-// tests/importers/festival_utterance_test.cpp: a saved Festival dump parsed, mapped to ARPAbet and to the thesis hierarchy.
+// tests/importers/festival_utterance_test.cpp: a saved Festival dump parsed, mapped to ARPAbet and
+// to the thesis hierarchy.
 #include "importers/festival_utterance.h"
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "importers/festival_script.h"
 #include "schema/error.h"
@@ -19,13 +20,16 @@ using importers::FestivalUtterance;
 
 // Festival 2.5 with kal_diphone on "Is that Susan?" and "He said "hello" \ 1999 times, didn't he?".
 std::string fixture() {
-    std::ifstream in(fs::path(PROSODB_FIXTURES) / "festival_two_utterances.festival_dump", std::ios::binary);
+    std::ifstream in(fs::path(PROSODB_FIXTURES) / "festival_two_utterances.festival_dump",
+                     std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
 }
 
-std::vector<std::string> labels(const schema::Annotation& a, const std::string& level, const std::string& attribute = "") {
+std::vector<std::string> labels(const schema::Annotation& a,
+                                const std::string& level,
+                                const std::string& attribute = "") {
     std::vector<std::string> out;
     for (const auto& item : a.items) {
         if (item.level == level) out.push_back(*item.label(attribute.empty() ? level : attribute));
@@ -42,7 +46,9 @@ std::string dumpError(const std::string& body) {
     return "no error";
 }
 
-const std::string kUtteranceHead = "utterance 1\ntext a\nrate 16000\nsamples 16000\nphrase 1 BB\nword 1 1 dt a\nsyllable 1 1 0 0\n";
+const std::string kUtteranceHead =
+    "utterance 1\ntext a\nrate 16000\nsamples 16000\nphrase 1 BB\nword 1 1 dt a\nsyllable 1 1 0 "
+    "0\n";
 
 TEST(FestivalUtteranceTest, DumpGivesEachUtterancesRelations) {
     const auto u = importers::parseFestivalDump(fixture(), "dump");
@@ -71,23 +77,28 @@ TEST(FestivalUtteranceTest, WordsKeepPartOfSpeechAndTheirToken) {
 }
 
 TEST(FestivalUtteranceTest, PhonesMapToArpabetWithTheirSyllablesStress) {
-    const auto a = importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[0], "u1");
-    EXPECT_EQ(labels(a, "Phoneme"), (std::vector<std::string>{"IH1", "Z", "DH", "AE1", "T", "S", "UW1", "Z", "AH0", "N"}));
-    EXPECT_EQ(labels(a, "Phonetic"),
-              (std::vector<std::string>{"pau", "ih", "z", "dh", "ae", "t", "s", "uw", "z", "ax", "n", "pau"}));
+    const auto a =
+        importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[0], "u1");
+    EXPECT_EQ(labels(a, "Phoneme"), (std::vector<std::string>{"IH1", "Z", "DH", "AE1", "T", "S",
+                                                              "UW1", "Z", "AH0", "N"}));
+    EXPECT_EQ(labels(a, "Phonetic"), (std::vector<std::string>{"pau", "ih", "z", "dh", "ae", "t",
+                                                               "s", "uw", "z", "ax", "n", "pau"}));
 }
 
 TEST(FestivalUtteranceTest, SyllablesCarryStressAndPitchAccent) {
-    const auto a = importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[0], "u1");
+    const auto a =
+        importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[0], "u1");
     EXPECT_EQ(labels(a, "Syllable"), (std::vector<std::string>{"S", "S", "S", "W"}));
     EXPECT_EQ(labels(a, "Syllable", "Pitch_Accent"), (std::vector<std::string>{"", "", "H*", ""}));
     EXPECT_EQ(labels(a, "Word", "Accent"), (std::vector<std::string>{"W", "W", "S"}));
 }
 
 TEST(FestivalUtteranceTest, PhrasesAreLabelledWithTheirBoundaryTones) {
-    const auto a = importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[1], "u2");
+    const auto a =
+        importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[1], "u2");
     EXPECT_EQ(labels(a, "Phrase"), (std::vector<std::string>{"L-H%", "L-L%", "H-H%"}));
-    EXPECT_EQ(labels(a, "Utterance"), (std::vector<std::string>{"He said \"hello\" \\ 1999 times, didn't he?"}));
+    EXPECT_EQ(labels(a, "Utterance"),
+              (std::vector<std::string>{"He said \"hello\" \\ 1999 times, didn't he?"}));
 }
 
 TEST(FestivalUtteranceTest, SegmentsAbutAndEndWhereFestivalSaid) {
@@ -107,7 +118,8 @@ TEST(FestivalUtteranceTest, SegmentsAbutAndEndWhereFestivalSaid) {
 }
 
 TEST(FestivalUtteranceTest, EveryPhonemeHangsUnderItsSyllableWordPhraseAndUtterance) {
-    const auto a = importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[1], "u2");
+    const auto a =
+        importers::festivalAnnotation(importers::parseFestivalDump(fixture(), "dump")[1], "u2");
     std::map<std::int64_t, std::int64_t> parent;
     std::map<std::int64_t, std::string> level;
     for (const auto& item : a.items) level[item.localId] = item.level;
@@ -122,15 +134,19 @@ TEST(FestivalUtteranceTest, EveryPhonemeHangsUnderItsSyllableWordPhraseAndUttera
         if (item.level != "Phoneme") continue;
         ++phonemes;
         std::vector<std::string> chain;
-        for (std::int64_t id = item.localId; parent.count(id); id = parent[id]) chain.push_back(level[parent[id]]);
-        EXPECT_EQ(chain, (std::vector<std::string>{"Syllable", "Word", "Phrase", "Utterance"})) << item.localId;
+        for (std::int64_t id = item.localId; parent.count(id); id = parent[id])
+            chain.push_back(level[parent[id]]);
+        EXPECT_EQ(chain, (std::vector<std::string>{"Syllable", "Word", "Phrase", "Utterance"}))
+            << item.localId;
     }
     EXPECT_EQ(phonemes, 41u);  // 45 segments, 4 of them pauses, no syllabic consonant.
 }
 
 TEST(FestivalUtteranceTest, SyllabicConsonantGivesTwoPhonemesOfOneSegment) {
-    const auto u = importers::parseFestivalDump(
-        "prosodb-festival-dump 1\n" + kUtteranceHead + "segment 1 0.1 b\nsegment 1 0.2 el\nend\ndone\n", "f");
+    const auto u =
+        importers::parseFestivalDump("prosodb-festival-dump 1\n" + kUtteranceHead +
+                                         "segment 1 0.1 b\nsegment 1 0.2 el\nend\ndone\n",
+                                     "f");
     const auto a = importers::festivalAnnotation(u[0], "f");
     EXPECT_EQ(labels(a, "Phoneme"), (std::vector<std::string>{"B", "AH0", "L"}));
     std::size_t toSecond = 0;
@@ -148,19 +164,23 @@ TEST(FestivalUtteranceTest, MissingHeaderIsRefused) {
 }
 
 TEST(FestivalUtteranceTest, DumpWithoutDoneIsTruncated) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 ax\nend\n"), "f.dump:10: truncated: no final \"done\" (Festival stopped early)");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 ax\nend\n"),
+              "f.dump:10: truncated: no final \"done\" (Festival stopped early)");
 }
 
 TEST(FestivalUtteranceTest, UtteranceWithoutEndIsTruncated) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 ax\n"), "f.dump:9: truncated: the last utterance has no \"end\"");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 ax\n"),
+              "f.dump:9: truncated: the last utterance has no \"end\"");
 }
 
 TEST(FestivalUtteranceTest, IdOutOfSequenceNamesItsLine) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "syllable 3 1 0 0\n"), "f.dump:9: syllable id 3 is out of sequence (expected 2)");
+    EXPECT_EQ(dumpError(kUtteranceHead + "syllable 3 1 0 0\n"),
+              "f.dump:9: syllable id 3 is out of sequence (expected 2)");
 }
 
 TEST(FestivalUtteranceTest, ReferenceToAMissingSyllableNamesItsLine) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 2 0.1 ax\n"), "f.dump:9: syllable 2 does not exist (there are 1)");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 2 0.1 ax\n"),
+              "f.dump:9: syllable 2 does not exist (there are 1)");
 }
 
 TEST(FestivalUtteranceTest, EndTimesMustIncrease) {
@@ -169,15 +189,18 @@ TEST(FestivalUtteranceTest, EndTimesMustIncrease) {
 }
 
 TEST(FestivalUtteranceTest, PhoneOutsideTheRadioSetNamesItsLine) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 qq\n"), "f.dump:9: phone 'qq' is not in Festival's radio phone set");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 0.1 qq\n"),
+              "f.dump:9: phone 'qq' is not in Festival's radio phone set");
 }
 
 TEST(FestivalUtteranceTest, PhoneOutsideAnySyllableIsRefused) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 0 0.1 ax\n"), "f.dump:9: phone 'ax' belongs to no syllable");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 0 0.1 ax\n"),
+              "f.dump:9: phone 'ax' belongs to no syllable");
 }
 
 TEST(FestivalUtteranceTest, MalformedNumberNamesItsLine) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 zero ax\n"), "f.dump:9: end time 'zero' is not a number");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 1 zero ax\n"),
+              "f.dump:9: end time 'zero' is not a number");
 }
 
 TEST(FestivalUtteranceTest, ScriptErrorRecordIsUnsupported) {
@@ -191,7 +214,8 @@ TEST(FestivalUtteranceTest, ScriptErrorRecordIsUnsupported) {
 }
 
 TEST(FestivalUtteranceTest, SegmentEndingAfterTheWaveIsRefused) {
-    const auto u = importers::parseFestivalDump("prosodb-festival-dump 1\n" + kUtteranceHead + "segment 1 2.0 ax\nend\ndone\n", "f");
+    const auto u = importers::parseFestivalDump(
+        "prosodb-festival-dump 1\n" + kUtteranceHead + "segment 1 2.0 ax\nend\ndone\n", "f");
     EXPECT_THROW(importers::festivalAnnotation(u[0], "f"), schema::Error);
 }
 

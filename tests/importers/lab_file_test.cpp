@@ -1,14 +1,15 @@
-// tests/importers/lab_file_test.cpp: xlabel files parsed, converted with EMU's conventions, written back, refused.
+// tests/importers/lab_file_test.cpp: xlabel files parsed, converted with EMU's conventions, written
+// back, refused.
 #include "importers/lab_file.h"
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
-#include "schema/error.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb::importers {
 namespace {
@@ -20,7 +21,9 @@ const schema::LevelDef kTone{"Tone", schema::LevelType::kEvent, {{"Tone", {}, {}
 const schema::LevelDef kWord{"Word", schema::LevelType::kItem, {{"Word", {}, {}}}};
 
 // The first four lines of ae's msajc003.lab, with its CRLF line ends.
-const std::string kAeStart = "signal msajc003\r\nnfields 1\r\n#\r\n\t0.187498\t125\tH#\r\n\t0.256994\t125\tV\r\n\t0.340238\t125\tm\r\n";
+const std::string kAeStart =
+    "signal msajc003\r\nnfields "
+    "1\r\n#\r\n\t0.187498\t125\tH#\r\n\t0.256994\t125\tV\r\n\t0.340238\t125\tm\r\n";
 
 // Where the error of a parse points ("file:line"), or "" when it does not fail.
 std::string failure(const std::string& text) {
@@ -45,7 +48,8 @@ TEST(LabFileTest, HeaderAndMarksAreReadWithCrlfLineEnds) {
 }
 
 TEST(LabFileTest, LabelsKeepInnerSpacesAndMayBeEmpty) {
-    const LabFile lab = parseLabFile("#\n 0.5 121 two words ; more\n0.75 121\n\n1e0 121 x\n", "x.lab");
+    const LabFile lab =
+        parseLabFile("#\n 0.5 121 two words ; more\n0.75 121\n\n1e0 121 x\n", "x.lab");
     ASSERT_EQ(lab.lines.size(), 3u);
     EXPECT_EQ(lab.lines[0].label, "two words ; more");
     EXPECT_EQ(lab.lines[1].label, "");
@@ -70,7 +74,8 @@ TEST(LabFileTest, SegmentLinesMarkEndsAndConvertAsEmuRFloorsThem) {
 }
 
 TEST(LabFileTest, EventLinesAreEventsRoundedToTheNearestSample) {
-    const LabFile lab = parseLabFile("signal msajc003\nnfields 1\n#\n\t0.419082\t125\tH*\n\t0.931588\t125\tL-\n", "t.tone");
+    const LabFile lab = parseLabFile(
+        "signal msajc003\nnfields 1\n#\n\t0.419082\t125\tH*\n\t0.931588\t125\tL-\n", "t.tone");
     const auto items = labItems(lab, kTone, {20000, 1000}, 181, "t.tone");
     ASSERT_EQ(items.size(), 2u);
     EXPECT_EQ(items[0].samplePoint, 8382);  // 8381.64 rounds up: the ae emuDB's Tone 181.
@@ -80,20 +85,23 @@ TEST(LabFileTest, EventLinesAreEventsRoundedToTheNearestSample) {
 
 TEST(LabFileTest, EventHalfwayBetweenSamplesRoundsToEvenAsRDoes) {
     // 0.5 s × 5 Hz = 2.5 and 0.7 s × 5 Hz = 3.5 exactly: R's round gives 2 and 4.
-    const auto items = labItems(parseLabFile("#\n0.5 1 a\n0.7 1 b\n", "t.tone"), kTone, {5, 1000}, 0, "t.tone");
+    const auto items =
+        labItems(parseLabFile("#\n0.5 1 a\n0.7 1 b\n", "t.tone"), kTone, {5, 1000}, 0, "t.tone");
     EXPECT_EQ(items[0].samplePoint, 2);
     EXPECT_EQ(items[1].samplePoint, 4);
 }
 
 TEST(LabFileTest, TimeFactorOneMeansTheFileIsInMilliseconds) {
-    const auto items = labItems(parseLabFile("#\n100 1 H#\n250 1 a\n", "ms.lab"), kPhonetic, {1000, 1}, 1, "ms.lab");
+    const auto items = labItems(parseLabFile("#\n100 1 H#\n250 1 a\n", "ms.lab"), kPhonetic,
+                                {1000, 1}, 1, "ms.lab");
     ASSERT_EQ(items.size(), 1u);
     EXPECT_EQ(items[0].sampleStart, 100);
     EXPECT_EQ(items[0].sampleDur, 149);
 }
 
 TEST(LabFileTest, LaterHashLineEndsAGapNotASegment) {
-    const auto items = labItems(parseLabFile("#\n0.1 1 H#\n0.2 1 a\n0.3 1 H#\n0.4 1 b\n", "g.lab"), kPhonetic, {1000, 1000}, 1, "g.lab");
+    const auto items = labItems(parseLabFile("#\n0.1 1 H#\n0.2 1 a\n0.3 1 H#\n0.4 1 b\n", "g.lab"),
+                                kPhonetic, {1000, 1000}, 1, "g.lab");
     ASSERT_EQ(items.size(), 2u);
     EXPECT_EQ(items[0].sampleStart, 100);
     EXPECT_EQ(items[0].sampleDur, 99);
@@ -138,10 +146,12 @@ TEST(LabFileTest, EventsWriteAndReadBackToTheSameSamples) {
         items.push_back(item);
     }
     for (double rate : {20000.0, 44100.0, 22050.0}) {
-        const auto back = labItems(parseLabFile(labFileText(labFromItems(items, kTone, "Tone", rate, "b")), "b.tone"), kTone,
-                                   {rate, 1000}, 1, "b.tone");
+        const auto back = labItems(
+            parseLabFile(labFileText(labFromItems(items, kTone, "Tone", rate, "b")), "b.tone"),
+            kTone, {rate, 1000}, 1, "b.tone");
         ASSERT_EQ(back.size(), items.size());
-        for (std::size_t i = 0; i < items.size(); ++i) EXPECT_EQ(back[i].samplePoint, items[i].samplePoint) << rate;
+        for (std::size_t i = 0; i < items.size(); ++i)
+            EXPECT_EQ(back[i].samplePoint, items[i].samplePoint) << rate;
     }
 }
 
@@ -164,9 +174,13 @@ TEST(LabFileTest, WrittenTimesUseSixDecimalsLikeEmu) {
     EXPECT_EQ(labFileText(lab), "signal unknown\nnfields 1\n#\n\t0.187498\t125\tH#\n");
 }
 
-TEST(LabFileTest, MissingHashLineIsRefusedAtTheLastLine) { EXPECT_EQ(failure("signal a\nnfields 1\n0.1 125 a\n"), "x.lab:3"); }
+TEST(LabFileTest, MissingHashLineIsRefusedAtTheLastLine) {
+    EXPECT_EQ(failure("signal a\nnfields 1\n0.1 125 a\n"), "x.lab:3");
+}
 
-TEST(LabFileTest, LineWithoutColourIsRefusedWithItsLineNumber) { EXPECT_EQ(failure("#\n0.1 125 a\n0.2\n"), "x.lab:3"); }
+TEST(LabFileTest, LineWithoutColourIsRefusedWithItsLineNumber) {
+    EXPECT_EQ(failure("#\n0.1 125 a\n0.2\n"), "x.lab:3");
+}
 
 TEST(LabFileTest, TimeThatIsNotANumberIsRefused) {
     EXPECT_EQ(failure("signal a\n#\n0.1x 125 a\n"), "x.lab:3");
@@ -174,7 +188,9 @@ TEST(LabFileTest, TimeThatIsNotANumberIsRefused) {
     EXPECT_EQ(failure("#\n-0.5 125 a\n"), "x.lab:2");
 }
 
-TEST(LabFileTest, TimesGoingBackwardsAreRefused) { EXPECT_EQ(failure("#\n0.3 1 H#\n0.2 1 a\n"), "x.lab:3"); }
+TEST(LabFileTest, TimesGoingBackwardsAreRefused) {
+    EXPECT_EQ(failure("#\n0.3 1 H#\n0.2 1 a\n"), "x.lab:3");
+}
 
 TEST(LabFileTest, SegmentShorterThanOneSampleIsRefusedWithItsLine) {
     const LabFile lab = parseLabFile("#\n0.1 1 H#\n0.10001 1 a\n", "s.lab");

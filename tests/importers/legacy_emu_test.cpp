@@ -1,14 +1,15 @@
-// tests/importers/legacy_emu_test.cpp: EMU templates and hlb files parsed, merged with label files, and refused.
+// tests/importers/legacy_emu_test.cpp: EMU templates and hlb files parsed, merged with label files,
+// and refused.
 #include "importers/legacy_emu.h"
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 
-#include "schema/error.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb::importers {
 namespace {
@@ -33,27 +34,28 @@ track fm fms
 set PrimaryExtension wav
 )";
 
-const std::string kHlb = "**EMU hierarchical labels** \n"
-                         "9\n"
-                         "Word Word Text\n"
-                         "1 C amongst\n"
-                         "\n"
-                         "Syllable Syllable\n"
-                         "2 W\n"
-                         "3 S\n"
-                         "\n"
-                         "Phonetic Phonetic\n"
-                         "4 V\n"
-                         "5 m\n"
-                         "6 V\n"
-                         "\n"
-                         "\n"
-                         "1 2 3 4 5 6\n"
-                         "2 4\n"
-                         "3 5 6\n"
-                         "3 5\n"
-                         "4\n"
-                         "0\n";
+const std::string kHlb =
+    "**EMU hierarchical labels** \n"
+    "9\n"
+    "Word Word Text\n"
+    "1 C amongst\n"
+    "\n"
+    "Syllable Syllable\n"
+    "2 W\n"
+    "3 S\n"
+    "\n"
+    "Phonetic Phonetic\n"
+    "4 V\n"
+    "5 m\n"
+    "6 V\n"
+    "\n"
+    "\n"
+    "1 2 3 4 5 6\n"
+    "2 4\n"
+    "3 5 6\n"
+    "3 5\n"
+    "4\n"
+    "0\n";
 
 std::string parseFailure(const std::string& text, bool hlb) {
     try {
@@ -88,7 +90,8 @@ TEST(LegacyTemplateTest, LevelsLinksLabelsAndLabelFilesAreRead) {
     EXPECT_EQ(tpl.hierarchy.links[1].type, schema::LinkType::kManyToMany);
     EXPECT_EQ(tpl.hierarchy.links[0].type, schema::LinkType::kOneToMany);
     ASSERT_EQ(tpl.hierarchy.levels[2].attributes[0].labelGroups.size(), 1u);
-    EXPECT_EQ(tpl.hierarchy.levels[2].attributes[0].labelGroups[0].values, (std::vector<std::string>{"m", "n"}));
+    EXPECT_EQ(tpl.hierarchy.levels[2].attributes[0].labelGroups[0].values,
+              (std::vector<std::string>{"m", "n"}));
     EXPECT_EQ(tpl.labFileFor("Tone")->extension, "tone");
     EXPECT_DOUBLE_EQ(tpl.labFileFor("Phonetic")->timeFactor, 1000);
     EXPECT_EQ(*tpl.pathFor("lab"), "labels");
@@ -103,8 +106,8 @@ TEST(LegacyTemplateTest, AeTemplateGivesTheEmuDbsNineLevelsAndNineLinks) {
     EXPECT_EQ(tpl.name, "ae");
     std::vector<std::string> names;
     for (const auto& l : tpl.hierarchy.levels) names.push_back(l.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"Utterance", "Intonational", "Intermediate", "Word", "Syllable", "Phoneme", "Phonetic",
-                                               "Tone", "Foot"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"Utterance", "Intonational", "Intermediate", "Word",
+                                               "Syllable", "Phoneme", "Phonetic", "Tone", "Foot"}));
     EXPECT_EQ(tpl.hierarchy.links.size(), 9u);
     EXPECT_EQ(tpl.hierarchy.findLevel("Phoneme")->attributes[0].labelGroups.size(), 6u);
     EXPECT_EQ(tpl.hierarchy.findLevel("Word")->attributes.size(), 3u);
@@ -116,7 +119,8 @@ TEST(LegacyTemplateTest, MalformedDirectivesAreRefusedWithTheirLine) {
     EXPECT_EQ(parseFailure("level A\nlabel A\n", false), "t.tpl:2");
     EXPECT_EQ(parseFailure("level A\nlabfile A :type SEGMENT\n", false), "t.tpl:2");
     EXPECT_EQ(parseFailure("level A\nlabfile A :type ITEM :extension lab\n", false), "t.tpl:2");
-    EXPECT_EQ(parseFailure("level A\nlabfile A :extension lab :time-factor -3\n", false), "t.tpl:2");
+    EXPECT_EQ(parseFailure("level A\nlabfile A :extension lab :time-factor -3\n", false),
+              "t.tpl:2");
     EXPECT_EQ(parseFailure("level A\nlabfile A :extension\n", false), "t.tpl:2");
     EXPECT_EQ(parseFailure("level A\nlegal Nope g a b\n", false), "t.tpl:2");
     EXPECT_EQ(parseFailure("level A\nlevel B A\nlevel B A\n", false), "t.tpl:3");
@@ -154,7 +158,8 @@ TEST(HlbFileTest, MalformedFilesAreRefusedWithTheirLine) {
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\nmany\n", true), "b.hlb:2");
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n1 y\n", true), "b.hlb:5");
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n-1 x\n", true), "b.hlb:4");
-    EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n\nA A\n2 y\n", true), "b.hlb:6");
+    EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n\nA A\n2 y\n", true),
+              "b.hlb:6");
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n\n1 7\n", true), "b.hlb:6");
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n\n1 2x\n", true), "b.hlb:6");
     EXPECT_EQ(parseFailure("**EMU hierarchical labels**\n3\nA A\n1 x\n\n8 1\n", true), "b.hlb:6");
@@ -164,7 +169,8 @@ TEST(LegacyAnnotationTest, HlbItemsTakeTheirTimesFromTheLabelFileAndKeepTheirIds
     const LegacyTemplate tpl = parseLegacyTemplate(kTemplate, "t.tpl", "t");
     const HlbFile hlb = parseHlbFile(kHlb, "b.hlb");
     LegacyAnnotationStats stats;
-    const schema::Annotation a = legacyAnnotation(tpl, &hlb, "b.hlb", phoneticLab(tpl, kLab), 1000, &stats);
+    const schema::Annotation a =
+        legacyAnnotation(tpl, &hlb, "b.hlb", phoneticLab(tpl, kLab), 1000, &stats);
     ASSERT_EQ(a.items.size(), 6u);
     EXPECT_EQ(a.items[0].level, "Word");
     EXPECT_EQ(*a.items[0].label("Text"), "amongst");
@@ -185,7 +191,8 @@ TEST(LegacyAnnotationTest, LabelFileLevelMissingFromTheHlbGetsIdsAfterTheLargest
     const LegacyTemplate tpl = parseLegacyTemplate(kTemplate, "t.tpl", "t");
     const HlbFile hlb = parseHlbFile(kHlb, "b.hlb");
     std::vector<LegacyLabSource> labs = phoneticLab(tpl, kLab);
-    labs.push_back({tpl.labFileFor("Tone"), parseLabFile("#\n0.25 1 H*\n0.35 1 L%\n", "b.tone"), "b.tone"});
+    labs.push_back(
+        {tpl.labFileFor("Tone"), parseLabFile("#\n0.25 1 H*\n0.35 1 L%\n", "b.tone"), "b.tone"});
     const schema::Annotation a = legacyAnnotation(tpl, &hlb, "b.hlb", labs, 1000);
     ASSERT_EQ(a.items.size(), 8u);
     EXPECT_EQ(a.items[6].level, "Tone");
@@ -215,7 +222,8 @@ TEST(LegacyAnnotationTest, LabelsThatDifferFromTheLabelFileAreRefusedAtTheItem) 
     const LegacyTemplate tpl = parseLegacyTemplate(kTemplate, "t.tpl", "t");
     const HlbFile hlb = parseHlbFile(kHlb, "b.hlb");
     try {
-        legacyAnnotation(tpl, &hlb, "b.hlb", phoneticLab(tpl, "#\n0.1 1 H#\n0.2 1 V\n0.3 1 n\n0.4 1 V\n"), 1000);
+        legacyAnnotation(tpl, &hlb, "b.hlb",
+                         phoneticLab(tpl, "#\n0.1 1 H#\n0.2 1 V\n0.3 1 n\n0.4 1 V\n"), 1000);
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.where(), "b.hlb:12");
@@ -252,8 +260,10 @@ TEST(LegacyDatabaseTest, BundlesAreFoundFromHlbFilesWithMediaInAnotherFolder) {
     testing::writeText(dir / "db" / "b.hlb", kHlb);
     testing::writeText(dir / "db" / "labels" / "b.lab", kLab);
     testing::writeText(dir / "db" / "other.lab", kLab);  // No hlb: not a bundle.
-    testing::writeAudio(dir / "audio" / "0000_ses" / "b_bndl" / "b.wav", testing::sine(100, 1000, 1000), 1000, 1);
-    const LegacyDatabaseLayout layout = scanLegacyDatabase(dir / "db" / "t.tpl", {dir / "audio"}, "S1");
+    testing::writeAudio(dir / "audio" / "0000_ses" / "b_bndl" / "b.wav",
+                        testing::sine(100, 1000, 1000), 1000, 1);
+    const LegacyDatabaseLayout layout =
+        scanLegacyDatabase(dir / "db" / "t.tpl", {dir / "audio"}, "S1");
     ASSERT_EQ(layout.bundles.size(), 1u);
     const LegacyBundleFiles& b = layout.bundles[0];
     EXPECT_EQ(b.name, "b");
@@ -268,7 +278,9 @@ TEST(LegacyDatabaseTest, WildcardFoldersNameTheSessions) {
     testing::TempDir dir;
     fs::create_directories(dir / "spk1");
     fs::create_directories(dir / "spk2");
-    testing::writeText(dir / "t.tpl", "level Phonetic\nlabfile Phonetic :type SEGMENT :extension lab\npath lab */\n");
+    testing::writeText(
+        dir / "t.tpl",
+        "level Phonetic\nlabfile Phonetic :type SEGMENT :extension lab\npath lab */\n");
     testing::writeText(dir / "spk1" / "a.lab", kLab);
     testing::writeText(dir / "spk2" / "a.lab", kLab);
     const LegacyDatabaseLayout layout = scanLegacyDatabase(dir / "t.tpl", {}, "0000");

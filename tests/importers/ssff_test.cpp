@@ -1,25 +1,28 @@
-// tests/importers/ssff_test.cpp: SSFF reading of emuR/wrassp files, writing, both byte orders, errors.
+// tests/importers/ssff_test.cpp: SSFF reading of emuR/wrassp files, writing, both byte orders,
+// errors.
 #include "importers/ssff.h"
-
-#include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
+#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
 
 using schema::Error;
 
-std::vector<std::uint8_t> bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
+std::vector<std::uint8_t> bytesOf(const std::string& text) {
+    return {text.begin(), text.end()};
+}
 
 const std::string kHeader =
-    "SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100.0\nStart_Time 0.0\nColumn x SHORT 2\n-----------------\n";
+    "SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100.0\nStart_Time 0.0\nColumn x SHORT "
+    "2\n-----------------\n";
 
 std::string errorOf(const std::vector<std::uint8_t>& bytes) {
     try {
@@ -42,7 +45,8 @@ SsffFile everyType(bool bigEndian) {
                  {"l", SsffType::kLong, 1, {-2147483648.0, 2147483647.0}},
                  {"f", SsffType::kFloat, 1, {0.5, -3.25}},
                  {"d", SsffType::kDouble, 1, {1e-300, 3.141592653589793}}};
-    f.variables = {{"Original_Freq", SsffType::kDouble, "20000.0", 0}, {"Comment", SsffType::kChar, "two words", 6}};
+    f.variables = {{"Original_Freq", SsffType::kDouble, "20000.0", 0},
+                   {"Comment", SsffType::kChar, "two words", 6}};
     return f;
 }
 
@@ -96,8 +100,9 @@ TEST(SsffTest, RewritingTheDftFileKeepsItsRecordBytes) {
     ASSERT_GE(rewritten.size(), data);
     EXPECT_TRUE(std::equal(rewritten.end() - data, rewritten.end(), original.end() - data));
     const std::string header(rewritten.begin(), rewritten.end() - data);
-    EXPECT_EQ(header, "SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 200.0\nStart_Time 0.0025\n"
-                      "Original_Freq FLOAT 20000.0\nColumn dft FLOAT 257\n-----------------\n");
+    EXPECT_EQ(header,
+              "SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 200.0\nStart_Time 0.0025\n"
+              "Original_Freq FLOAT 20000.0\nColumn dft FLOAT 257\n-----------------\n");
 }
 
 TEST(SsffTest, EveryTypeRoundTripsInBothByteOrders) {
@@ -109,7 +114,8 @@ TEST(SsffTest, EveryTypeRoundTripsInBothByteOrders) {
         for (std::size_t i = 0; i < f.columns.size(); ++i) {
             EXPECT_EQ(back.columns[i].name, f.columns[i].name);
             EXPECT_EQ(back.columns[i].type, f.columns[i].type);
-            EXPECT_EQ(back.columns[i].values, f.columns[i].values) << f.columns[i].name << (big ? " big" : " little");
+            EXPECT_EQ(back.columns[i].values, f.columns[i].values)
+                << f.columns[i].name << (big ? " big" : " little");
         }
         ASSERT_EQ(back.variables.size(), 2u);
         EXPECT_EQ(back.variables[1].value, "two words");
@@ -141,7 +147,8 @@ TEST(SsffTest, IntegerColumnsAreRoundedAndClampedOnWrite) {
 }
 
 TEST(SsffTest, WrongMagicIsRefusedAtLineOne) {
-    EXPECT_NE(errorOf(bytesOf("RIFF\nMachine IBM-PC\n")).find("t.ssff:1: not an SSFF file"), std::string::npos);
+    EXPECT_NE(errorOf(bytesOf("RIFF\nMachine IBM-PC\n")).find("t.ssff:1: not an SSFF file"),
+              std::string::npos);
 }
 
 TEST(SsffTest, TruncatedDataIsRefusedWithItsByteOffset) {
@@ -153,27 +160,44 @@ TEST(SsffTest, TruncatedDataIsRefusedWithItsByteOffset) {
 }
 
 TEST(SsffTest, HeaderWithoutEndMarkerIsRefused) {
-    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 1.0\n")).find("no header end line"), std::string::npos);
+    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 1.0\n"))
+                  .find("no header end line"),
+              std::string::npos);
 }
 
 TEST(SsffTest, UnknownColumnTypeIsRefusedWithItsLine) {
-    const std::string e = errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\nColumn x INT 1\n-----------------\n"));
+    const std::string e = errorOf(bytesOf(
+        "SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\nColumn x INT 1\n-----------------\n"));
     EXPECT_NE(e.find("t.ssff:4: unknown column type 'INT'"), std::string::npos) << e;
 }
 
 TEST(SsffTest, HugeFieldCountIsRefusedBeforeAllocating) {
-    const std::string e = errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\nColumn x DOUBLE 99999999999\n-----------------\n"));
+    const std::string e =
+        errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\nColumn x DOUBLE "
+                        "99999999999\n-----------------\n"));
     EXPECT_NE(e.find("t.ssff:4: field count"), std::string::npos) << e;
 }
 
 TEST(SsffTest, MissingColumnOrRateOrMachineIsRefused) {
-    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\n-----------------\n")).find("no Column"), std::string::npos);
-    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nColumn x SHORT 1\n-----------------\n")).find("no Record_Freq"), std::string::npos);
-    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nRecord_Freq 100\nColumn x SHORT 1\n-----------------\n")).find("no Machine"), std::string::npos);
+    EXPECT_NE(
+        errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 100\n-----------------\n"))
+            .find("no Column"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nColumn x SHORT 1\n-----------------\n"))
+            .find("no Record_Freq"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            bytesOf("SSFF -- (c) SHLRC\nRecord_Freq 100\nColumn x SHORT 1\n-----------------\n"))
+            .find("no Machine"),
+        std::string::npos);
 }
 
 TEST(SsffTest, NonPositiveRecordFreqIsRefused) {
-    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 0\n")).find("t.ssff:3: Record_Freq 0 Hz is not positive"), std::string::npos);
+    EXPECT_NE(errorOf(bytesOf("SSFF -- (c) SHLRC\nMachine IBM-PC\nRecord_Freq 0\n"))
+                  .find("t.ssff:3: Record_Freq 0 Hz is not positive"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-// tests/importers/textgrid_test.cpp: TextGrids in both text forms and encodings, round trips, refusals.
+// tests/importers/textgrid_test.cpp: TextGrids in both text forms and encodings, round trips,
+// refusals.
 #include "importers/textgrid.h"
 
+#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
@@ -54,7 +55,8 @@ std::string utf16(const std::string& utf8, bool big) {
         std::uint32_t cp = c;
         int extra = c < 0x80 ? 0 : c < 0xE0 ? 1 : c < 0xF0 ? 2 : 3;
         if (extra) cp = c & (0x3F >> extra);
-        for (int k = 1; k <= extra; ++k) cp = cp << 6 | (static_cast<unsigned char>(utf8[i + k]) & 0x3F);
+        for (int k = 1; k <= extra; ++k)
+            cp = cp << 6 | (static_cast<unsigned char>(utf8[i + k]) & 0x3F);
         i += 1 + extra;
         const char hi = static_cast<char>(cp >> 8), lo = static_cast<char>(cp & 0xFF);
         out += big ? std::string{hi, lo} : std::string{lo, hi};
@@ -137,8 +139,10 @@ TEST(TextGridTest, OverlappingIntervalsAreRefusedWithTheirLine) {
     std::string text = kShort;
     text.replace(text.find("0.5\n1.5"), 3, "0.4");
     const std::string e = textGridErrorOf(text);
-    EXPECT_NE(e.find("t.TextGrid:16: tier \"phones\" interval 2 starts at 0.4 s, before interval 1 ends at 0.5 s (overlap)"),
-              std::string::npos) << e;
+    EXPECT_NE(e.find("t.TextGrid:16: tier \"phones\" interval 2 starts at 0.4 s, before interval 1 "
+                     "ends at 0.5 s (overlap)"),
+              std::string::npos)
+        << e;
 }
 
 TEST(TextGridTest, TruncatedFileIsRefused) {
@@ -147,7 +151,8 @@ TEST(TextGridTest, TruncatedFileIsRefused) {
 }
 
 TEST(TextGridTest, WrongHeaderIsRefused) {
-    EXPECT_NE(textGridErrorOf("File type = \"ooTextFile\"\nObject class = \"Sound\"\n").find("t.TextGrid:2: Object class is \"Sound\""),
+    EXPECT_NE(textGridErrorOf("File type = \"ooTextFile\"\nObject class = \"Sound\"\n")
+                  .find("t.TextGrid:2: Object class is \"Sound\""),
               std::string::npos);
 }
 
@@ -161,7 +166,8 @@ TEST(TextGridTest, InvalidUtf8IsRefusedAsBadEncodingWithItsLine) {
 TEST(TextGridTest, TierCountBeyondTheFileIsRefusedBeforeAllocating) {
     std::string text = kShort;
     text.replace(text.find("<exists>\n2"), 10, "<exists>\n99999999999");
-    EXPECT_NE(textGridErrorOf(text).find("is not a whole number the file can hold"), std::string::npos);
+    EXPECT_NE(textGridErrorOf(text).find("is not a whole number the file can hold"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -1,20 +1,23 @@
-// tests/importers/trc_file_test.cpp: TRC reading (gaps, units, bad cells) and write-read round trips.
+// tests/importers/trc_file_test.cpp: TRC reading (gaps, units, bad cells) and write-read round
+// trips.
+#include "importers/trc_file.h"
+
 #include <cmath>
 
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
-#include "importers/trc_file.h"
 #include "schema/error.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {
 
 const char* kSmall =
     "PathFileType\t4\t(X/Y/Z)\tsmall.trc\r\n"
-    "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\r\n"
+    "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumF"
+    "rames\r\n"
     "120.00\t120.00\t99\t2\tm\t120.00\t7\t3\r\n"
     "Frame#\tTime\tLIP\t\t\tJAW\t\t\r\n"
     "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\r\n"
@@ -73,7 +76,9 @@ TEST(TrcFileTest, WrittenFileReadsBackIdentically) {
     d.frames = 200;
     for (std::size_t i = 0; i < 600; ++i) {
         d.valid.push_back(i % 17 == 3 ? 0 : 1);
-        for (int k = 0; k < 3; ++k) d.positions.push_back(d.valid.back() ? static_cast<float>(std::sin(0.37 * i + k) * 123.456) : 0.0f);
+        for (int k = 0; k < 3; ++k)
+            d.positions.push_back(
+                d.valid.back() ? static_cast<float>(std::sin(0.37 * i + k) * 123.456) : 0.0f);
     }
     writeTrc(dir / "t.trc", d);
     EXPECT_TRUE(looksLikeTrc(dir / "t.trc"));

@@ -1,4 +1,5 @@
-// tests/schema/assert_test.cpp: PROSODB_ASSERT aborts with its message where the build checks contracts.
+// tests/schema/assert_test.cpp: PROSODB_ASSERT aborts with its message where the build checks
+// contracts.
 #include "schema/assert.h"
 
 #include <gtest/gtest.h>
@@ -11,12 +12,17 @@ int checkedIndex(int index, int size) {
     return index;
 }
 
-TEST(AssertTest, AHeldContractLetsTheCallThrough) { EXPECT_EQ(checkedIndex(2, 3), 2); }
+TEST(AssertTest, AHeldContractLetsTheCallThrough) {
+    EXPECT_EQ(checkedIndex(2, 3), 2);
+}
 
 TEST(AssertTest, ABrokenContractAbortsNamingTheConditionAndTheMessage) {
-    if (!kAssertsEnabled) GTEST_SKIP() << "this build does not check contracts (PROSODB_ASSERTS is off: release)";
+    if (!kAssertsEnabled)
+        GTEST_SKIP() << "this build does not check contracts (PROSODB_ASSERTS is off: release)";
     GTEST_FLAG_SET(death_test_style, "threadsafe");
-    EXPECT_DEATH(checkedIndex(3, 3), "contract violated at .*assert_test.cpp:[0-9]+: index >= 0 && index < size \\(an index of the array\\)");
+    EXPECT_DEATH(checkedIndex(3, 3),
+                 "contract violated at .*assert_test.cpp:[0-9]+: index >= 0 && index < size \\(an "
+                 "index of the array\\)");
 }
 
 TEST(AssertTest, TheReleaseBuildDoesNotEvaluateTheCondition) {

@@ -15,7 +15,7 @@ schema::Annotation thesisAnnotation(std::int64_t items, std::int64_t segmentSamp
     const std::int64_t phonemes = rest / 2;
     const std::int64_t phones = rest - phonemes;
     const std::vector<std::pair<std::string, std::int64_t>> levels = {
-        {"Utterance", 1}, {"Phrase", phrases}, {"Word", words},
+        {"Utterance", 1},        {"Phrase", phrases},   {"Word", words},
         {"Syllable", syllables}, {"Phoneme", phonemes}, {"Phonetic", phones}};
     schema::Annotation a;
     a.items.reserve(static_cast<std::size_t>(items));
@@ -35,7 +35,8 @@ schema::Annotation thesisAnnotation(std::int64_t items, std::int64_t segmentSamp
             }
             a.items.push_back(std::move(item));
             if (parentCount > 0) {
-                const std::int64_t parent = parentFirst + std::min(parentCount - 1, i * parentCount / count);
+                const std::int64_t parent =
+                    parentFirst + std::min(parentCount - 1, i * parentCount / count);
                 a.links.push_back({parent, first + i, ""});
             }
         }

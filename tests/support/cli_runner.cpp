@@ -1,13 +1,13 @@
 // tests/support/cli_runner.cpp: fork, exec and collect the program's output.
 #include "tests/support/cli_runner.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace prosodb::testing {
 

@@ -1,4 +1,5 @@
-// tests/support/include_rules.cpp: classifies each file and each include by layer, then applies the rules in order.
+// tests/support/include_rules.cpp: classifies each file and each include by layer, then applies the
+// rules in order.
 #include "tests/support/include_rules.h"
 
 #include <algorithm>
@@ -42,8 +43,12 @@ const std::map<std::string, std::set<std::string>, std::less<>>& allowedLayers()
         {"analysis", {"schema", "dsp", "fitting", "db", "importers", "platform"}},
         {"pipeline", {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis"}},
         {"charts", {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis"}},
-        {"cli", {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis", "pipeline", "charts"}},
-        {"studio", {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis", "pipeline", "charts"}},
+        {"cli",
+         {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis", "pipeline",
+          "charts"}},
+        {"studio",
+         {"schema", "dsp", "fitting", "db", "importers", "platform", "analysis", "pipeline",
+          "charts"}},
     };
     return allowed;
 }
@@ -67,13 +72,16 @@ bool isInternal(std::string_view path, std::string_view layer) {
     return path.starts_with(folderOf(layer) + "internal/");
 }
 
-bool isHeader(std::string_view path) { return path.ends_with(".h"); }
+bool isHeader(std::string_view path) {
+    return path.ends_with(".h");
+}
 
 // Whether `file` (a test, fuzzer or benchmark) may see the internals of `layer`.
 bool testSeesInternals(std::string_view file, std::string_view layer) {
     if (file.starts_with("tests/fuzz/") || file.starts_with("tests/bench/")) return true;
     const std::string folder = folderOf(layer);
-    return file.starts_with("tests/" + folder) || file.starts_with("tests/" + std::string(layer) + "/");
+    return file.starts_with("tests/" + folder) ||
+           file.starts_with("tests/" + std::string(layer) + "/");
 }
 
 // The rule a project include breaks, or empty.
@@ -85,12 +93,14 @@ std::string projectRule(const std::string& file, const std::string& include) {
         if (include.starts_with("tests/")) {
             return isTest ? std::string() : "only tests include tests/ headers";
         }
-        return "includes are root-relative (schema/, dsp/, fitting/, db/, importers/, app/..., tests/)";
+        return "includes are root-relative (schema/, dsp/, fitting/, db/, importers/, app/..., "
+               "tests/)";
     }
     if (isInternal(include, includedLayer)) {
         const bool sameLayer = fileLayer == includedLayer;
         if (!sameLayer && !(isTest && testSeesInternals(file, includedLayer))) {
-            return folderOf(includedLayer) + "internal/ is private to " + includedLayer + " and its tests";
+            return folderOf(includedLayer) + "internal/ is private to " + includedLayer +
+                   " and its tests";
         }
     }
     if (isTest || fileLayer == includedLayer) return {};
@@ -108,18 +118,26 @@ std::string systemRule(const std::string& file, const std::string& include) {
         std::string_view header;
         std::string_view owner;
     };
-    static constexpr std::array<Owned, 3> kOwned{{{"sqlite3.h", "db"}, {"fftw3.h", "dsp"}, {"sndfile.h", "importers"}}};
+    static constexpr std::array<Owned, 3> kOwned{
+        {{"sqlite3.h", "db"}, {"fftw3.h", "dsp"}, {"sndfile.h", "importers"}}};
     for (const Owned& owned : kOwned) {
-        if (include != owned.header && !(owned.header == "sndfile.h" && include == "sndfile.hh")) continue;
+        if (include != owned.header && !(owned.header == "sndfile.h" && include == "sndfile.hh"))
+            continue;
         if (isTest) return {};
-        if (layer != owned.owner) return std::string(include) + " belongs to " + std::string(owned.owner) + " alone";
-        if (publicHeader) return std::string(include) + " stays out of " + layer + "'s public headers (use internal/)";
+        if (layer != owned.owner)
+            return std::string(include) + " belongs to " + std::string(owned.owner) + " alone";
+        if (publicHeader)
+            return std::string(include) + " stays out of " + layer +
+                   "'s public headers (use internal/)";
         return {};
     }
-    const bool qt = include.starts_with("Qt") || (include.size() > 1 && include[0] == 'Q' && std::isupper(static_cast<unsigned char>(include[1])));
+    const bool qt =
+        include.starts_with("Qt") || (include.size() > 1 && include[0] == 'Q' &&
+                                      std::isupper(static_cast<unsigned char>(include[1])));
     if (qt) {
-        const bool allowedHere = layer == "charts" || layer == "studio" || file.starts_with("tests/charts/") ||
-                                 file.starts_with("tests/studio/") || file.starts_with("tests/bench/");
+        const bool allowedHere =
+            layer == "charts" || layer == "studio" || file.starts_with("tests/charts/") ||
+            file.starts_with("tests/studio/") || file.starts_with("tests/bench/");
         return allowedHere ? std::string() : "Qt only in app/charts and app/studio";
     }
     if (include.starts_with("Eigen/") &&
@@ -127,7 +145,8 @@ std::string systemRule(const std::string& file, const std::string& include) {
         return "Eigen belongs to fitting and the app layers, not " + layer;
     }
     if (include.starts_with("nlohmann/") && publicHeader &&
-        (layer == "schema" || layer == "dsp" || layer == "fitting" || layer == "db" || layer == "importers")) {
+        (layer == "schema" || layer == "dsp" || layer == "fitting" || layer == "db" ||
+         layer == "importers")) {
         return "nlohmann-json stays out of " + layer + "'s public headers";
     }
     return {};
@@ -145,11 +164,12 @@ std::vector<IncludeViolation> checkIncludeRules(const fs::path& root) {
     for (const char* top : {"schema", "dsp", "fitting", "db", "importers", "app", "tests"}) {
         std::error_code ec;
         if (!fs::is_directory(root / top, ec)) continue;
-        for (auto it = fs::recursive_directory_iterator(root / top, ec); it != fs::recursive_directory_iterator();
-             it.increment(ec)) {
+        for (auto it = fs::recursive_directory_iterator(root / top, ec);
+             it != fs::recursive_directory_iterator(); it.increment(ec)) {
             if (ec) break;
             const fs::path& p = it->path();
-            if (it->is_regular_file() && (p.extension() == ".h" || p.extension() == ".cpp")) files.push_back(p);
+            if (it->is_regular_file() && (p.extension() == ".h" || p.extension() == ".cpp"))
+                files.push_back(p);
         }
     }
     std::sort(files.begin(), files.end());
@@ -164,7 +184,8 @@ std::vector<IncludeViolation> checkIncludeRules(const fs::path& root) {
             std::smatch m;
             if (!std::regex_search(text, m, includeLine)) continue;
             const std::string include = m[2];
-            const std::string rule = m[1] == "\"" ? projectRule(file, include) : systemRule(file, include);
+            const std::string rule =
+                m[1] == "\"" ? projectRule(file, include) : systemRule(file, include);
             if (!rule.empty()) violations.push_back({file, number, include, rule});
         }
     }

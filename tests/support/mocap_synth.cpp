@@ -16,11 +16,18 @@ using Vec = std::array<double, 3>;
 using Mat = std::array<double, 9>;
 
 Mat rotation(double ax, double ay, double az) {
-    const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay), cz = std::cos(az), sz = std::sin(az);
+    const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay),
+                 cz = std::cos(az), sz = std::sin(az);
     // Rz * Ry * Rx.
-    return {cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,
-            sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
-            -sy,     cy * sx,                cy * cx};
+    return {cz * cy,
+            cz * sy * sx - sz * cx,
+            cz * sy * cx + sz * sx,
+            sz * cy,
+            sz * sy * sx + cz * cx,
+            sz * sy * cx - cz * sx,
+            -sy,
+            cy * sx,
+            cy * cx};
 }
 
 }  // namespace
@@ -42,7 +49,8 @@ SyntheticTake makeSyntheticTake(const SyntheticTakeOptions& o) {
     t.name = "synthetic";
     t.frameRate = o.rateHz;
     t.frames = o.frames;
-    for (const auto* names : {&s.jig, &s.face, &s.object}) t.markerNames.insert(t.markerNames.end(), names->begin(), names->end());
+    for (const auto* names : {&s.jig, &s.face, &s.object})
+        t.markerNames.insert(t.markerNames.end(), names->begin(), names->end());
     const std::size_t m = t.markerNames.size();
     t.positions.resize(static_cast<std::size_t>(o.frames) * m * 3);
     t.valid.assign(static_cast<std::size_t>(o.frames) * m, 1);
@@ -53,14 +61,18 @@ SyntheticTake makeSyntheticTake(const SyntheticTakeOptions& o) {
     for (long f = 0; f < o.frames; ++f) {
         const double time = f / o.rateHz;
         const double w = 2 * std::numbers::pi * time;
-        const Mat r = rotation(rot * std::sin(0.31 * w), rot * std::sin(0.17 * w), rot * std::sin(0.23 * w));
-        const Vec tr = {o.maxTranslationMm * std::sin(0.11 * w), o.maxTranslationMm * std::sin(0.19 * w),
+        const Mat r =
+            rotation(rot * std::sin(0.31 * w), rot * std::sin(0.17 * w), rot * std::sin(0.23 * w));
+        const Vec tr = {o.maxTranslationMm * std::sin(0.11 * w),
+                        o.maxTranslationMm * std::sin(0.19 * w),
                         o.maxTranslationMm * std::sin(0.07 * w)};
         std::size_t j = 0;
         const auto put = [&](const Vec& head, bool onHead) {
             const std::size_t i = (static_cast<std::size_t>(f) * m + j) * 3;
             for (std::size_t k = 0; k < 3; ++k) {
-                const double lab = onHead ? r[k * 3] * head[0] + r[k * 3 + 1] * head[1] + r[k * 3 + 2] * head[2] + tr[k] : head[k];
+                const double lab = onHead ? r[k * 3] * head[0] + r[k * 3 + 1] * head[1] +
+                                                r[k * 3 + 2] * head[2] + tr[k]
+                                          : head[k];
                 s.headFixed[i + k] = static_cast<float>(head[k]);
                 t.positions[i + k] = static_cast<float>(lab + noise(random));
             }

@@ -1,4 +1,5 @@
-// tests/support/mocap_synth.h: a synthetic face take with known rigid head motion, noise and markers.
+// tests/support/mocap_synth.h: a synthetic face take with known rigid head motion, noise and
+// markers.
 #pragma once
 
 #include <string>
@@ -23,8 +24,8 @@ struct SyntheticTakeOptions {
 // 4-marker rigid object standing still beside the speaker ("obj:A"...). The head's pose is the
 // identity at frame 0 and moves smoothly after it.
 struct SyntheticTake {
-    schema::MocapTake take;           // Lab coordinates with noise; every sample valid.
-    std::vector<float> headFixed;     // frames × markers × 3: the noise-free head-frame truth.
+    schema::MocapTake take;        // Lab coordinates with noise; every sample valid.
+    std::vector<float> headFixed;  // frames × markers × 3: the noise-free head-frame truth.
     std::vector<std::string> jig, face, object;
 };
 

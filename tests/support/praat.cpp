@@ -1,15 +1,15 @@
 // tests/support/praat.cpp: praat as a subprocess, for parity tests and benchmarks.
 #include "tests/support/praat.h"
 
-#include <sndfile.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include <sndfile.h>
+#include <unistd.h>
 
 namespace prosodb::testing {
 
@@ -31,7 +31,8 @@ std::string praatQuoted(const std::filesystem::path& path) {
     return out + "\"";
 }
 
-std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praat, const std::string& scriptBody,
+std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praat,
+                                               const std::string& scriptBody,
                                                const std::filesystem::path& workDir) {
     const auto script = workDir / "run.praat";
     const auto out = workDir / "out.csv";
@@ -41,7 +42,8 @@ std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praa
         std::ofstream s(script);
         s << "out$ = " << praatQuoted(out) << "\n" << scriptBody << "\n";
     }
-    const std::string command = "'" + praat.string() + "' --run '" + script.string() + "' > /dev/null 2> '" + err.string() + "'";
+    const std::string command = "'" + praat.string() + "' --run '" + script.string() +
+                                "' > /dev/null 2> '" + err.string() + "'";
     if (std::system(command.c_str()) != 0) {
         std::ifstream e(err);
         std::stringstream text;
@@ -56,8 +58,9 @@ std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praa
         std::stringstream cells(line);
         std::string cell;
         while (std::getline(cells, cell, ','))
-            row.push_back(cell.find("undefined") != std::string::npos ? std::numeric_limits<double>::quiet_NaN()
-                                                                       : std::stod(cell));
+            row.push_back(cell.find("undefined") != std::string::npos
+                              ? std::numeric_limits<double>::quiet_NaN()
+                              : std::stod(cell));
         rows.push_back(std::move(row));
     }
     return rows;
@@ -70,7 +73,8 @@ WavData readWav(const std::filesystem::path& path) {
     WavData data;
     data.channels = info.channels;
     data.rate = info.samplerate;
-    data.samples.resize(static_cast<std::size_t>(info.frames) * static_cast<std::size_t>(info.channels));
+    data.samples.resize(static_cast<std::size_t>(info.frames) *
+                        static_cast<std::size_t>(info.channels));
     sf_readf_float(file, data.samples.data(), info.frames);
     sf_close(file);
     return data;

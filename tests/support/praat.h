@@ -13,15 +13,16 @@ namespace prosodb::testing {
 std::optional<std::filesystem::path> findPraat();
 
 // Skips the calling test, saying so, when praat is missing.
-#define PROSODB_REQUIRE_PRAAT(var)                                                    \
-    const auto var##Found = ::prosodb::testing::findPraat();                          \
+#define PROSODB_REQUIRE_PRAAT(var)                                                              \
+    const auto var##Found = ::prosodb::testing::findPraat();                                    \
     if (!var##Found) GTEST_SKIP() << "needs praat (apt install praat), which is not installed"; \
     const std::filesystem::path var = *var##Found
 
 // Runs `praat --run` on a script whose body may use the string variable out$ (a file path)
 // and writes lines of comma-separated numbers there ("--undefined--" reads as NaN). Returns
 // the rows. Throws std::runtime_error when praat fails, with its stderr.
-std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praat, const std::string& scriptBody,
+std::vector<std::vector<double>> runPraatTable(const std::filesystem::path& praat,
+                                               const std::string& scriptBody,
                                                const std::filesystem::path& workDir);
 
 // A WAV (or any libsndfile format) as interleaved floats, the way Praat scales 16-bit PCM.

@@ -1,13 +1,13 @@
 // tests/support/signals.cpp: synthetic signals and damaged files.
 #include "tests/support/signals.h"
 
-#include <sndfile.h>
-
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include <sndfile.h>
 
 namespace prosodb::testing {
 
@@ -16,13 +16,16 @@ std::vector<float> sine(double hz, double rateHz, long frames, int channels, dou
     for (long i = 0; i < frames; ++i) {
         for (int c = 0; c < channels; ++c) {
             const double phase = 2 * std::numbers::pi * hz * i / rateHz + c * std::numbers::pi / 2;
-            out[static_cast<std::size_t>(i) * channels + c] = static_cast<float>(amplitude * std::sin(phase));
+            out[static_cast<std::size_t>(i) * channels + c] =
+                static_cast<float>(amplitude * std::sin(phase));
         }
     }
     return out;
 }
 
-void writeAudio(const std::filesystem::path& path, const std::vector<float>& samples, int rateHz,
+void writeAudio(const std::filesystem::path& path,
+                const std::vector<float>& samples,
+                int rateHz,
                 int channels) {
     const std::string ext = path.extension().string();
     SF_INFO info{};
@@ -37,7 +40,9 @@ void writeAudio(const std::filesystem::path& path, const std::vector<float>& sam
     sf_close(f);
 }
 
-void truncateCopy(const std::filesystem::path& from, const std::filesystem::path& to, std::size_t bytes) {
+void truncateCopy(const std::filesystem::path& from,
+                  const std::filesystem::path& to,
+                  std::size_t bytes) {
     std::ifstream in(from, std::ios::binary);
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     data.resize(std::min(bytes, data.size()));

@@ -8,14 +8,19 @@ namespace prosodb::testing {
 
 // frames × channels samples of a sine of `hz` at `amplitude` (channel c is phase-shifted by
 // c quarter periods), interleaved.
-std::vector<float> sine(double hz, double rateHz, long frames, int channels = 1, double amplitude = 0.5);
+std::vector<float> sine(
+    double hz, double rateHz, long frames, int channels = 1, double amplitude = 0.5);
 
 // Writes samples to a file whose type follows the extension (.wav, .flac, .aiff); 16-bit PCM.
-void writeAudio(const std::filesystem::path& path, const std::vector<float>& samples, int rateHz,
+void writeAudio(const std::filesystem::path& path,
+                const std::vector<float>& samples,
+                int rateHz,
                 int channels);
 
 // Copies the first `bytes` bytes of a file, as a truncated download would leave it.
-void truncateCopy(const std::filesystem::path& from, const std::filesystem::path& to, std::size_t bytes);
+void truncateCopy(const std::filesystem::path& from,
+                  const std::filesystem::path& to,
+                  std::size_t bytes);
 
 // Writes text or raw bytes to a file.
 void writeText(const std::filesystem::path& path, const std::string& text);

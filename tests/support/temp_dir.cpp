@@ -1,12 +1,11 @@
 // tests/support/temp_dir.cpp: temporary folders and the shared data's location.
 #include "tests/support/temp_dir.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 namespace prosodb::testing {
 

@@ -24,9 +24,9 @@ private:
 // ../shared/data beside the project, or an empty path when it is not there.
 std::filesystem::path sharedData();
 // The shared file's path; the calling test is skipped, saying what is missing, when absent.
-#define PROSODB_SHARED_FILE(var, relative)                                                   \
-    const std::filesystem::path var = ::prosodb::testing::sharedData() / (relative);         \
-    if (::prosodb::testing::sharedData().empty() || !std::filesystem::exists(var))           \
+#define PROSODB_SHARED_FILE(var, relative)                                           \
+    const std::filesystem::path var = ::prosodb::testing::sharedData() / (relative); \
+    if (::prosodb::testing::sharedData().empty() || !std::filesystem::exists(var))   \
     GTEST_SKIP() << "needs ../shared/data/" << (relative) << ", which is not there"
 
 }  // namespace prosodb::testing

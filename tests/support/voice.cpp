@@ -44,7 +44,8 @@ double Voice::f0At(double t) const {
 }
 
 bool Voice::steadyAround(double t, double halfWidth) const {
-    const long from = std::lround((t - halfWidth) * rateHz), to = std::lround((t + halfWidth) * rateHz);
+    const long from = std::lround((t - halfWidth) * rateHz),
+               to = std::lround((t + halfWidth) * rateHz);
     if (from < 0 || to >= static_cast<long>(f0.size())) return false;
     const bool voiced = f0[static_cast<std::size_t>(from)] > 0.0;
     for (long i = from; i <= to; ++i)
@@ -52,7 +53,10 @@ bool Voice::steadyAround(double t, double halfWidth) const {
     return true;
 }
 
-Voice synthVoice(const std::vector<VoiceSegment>& segments, double rateHz, double snrDb, unsigned seed) {
+Voice synthVoice(const std::vector<VoiceSegment>& segments,
+                 double rateHz,
+                 double snrDb,
+                 unsigned seed) {
     Voice v;
     v.rateHz = rateHz;
     Resonator f1(600, 80, rateHz), f2(1200, 100, rateHz), f3(2500, 150, rateHz);
@@ -61,7 +65,9 @@ Voice synthVoice(const std::vector<VoiceSegment>& segments, double rateHz, doubl
         const long n = std::lround(seg.seconds * rateHz);
         for (long i = 0; i < n; ++i) {
             double f = 0.0;
-            if (seg.f0Start > 0.0) f = seg.f0Start * std::pow(seg.f0End / seg.f0Start, static_cast<double>(i) / static_cast<double>(n));
+            if (seg.f0Start > 0.0)
+                f = seg.f0Start * std::pow(seg.f0End / seg.f0Start,
+                                           static_cast<double>(i) / static_cast<double>(n));
             const double pulse = f > 0.0 ? rosenberg(phase) * seg.level : 0.0;
             if (f > 0.0) {
                 phase += f / rateHz;
@@ -89,7 +95,8 @@ Voice synthVoice(const std::vector<VoiceSegment>& segments, double rateHz, doubl
             }
         power /= static_cast<double>(std::max(1L, voiced));
         std::mt19937 rng(seed);
-        std::normal_distribution<double> noise(0.0, std::sqrt(power / std::pow(10.0, snrDb / 10.0)));
+        std::normal_distribution<double> noise(0.0,
+                                               std::sqrt(power / std::pow(10.0, snrDb / 10.0)));
         for (double& s : v.samples) s += noise(rng);
     }
     return v;

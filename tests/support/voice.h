@@ -28,6 +28,9 @@ struct Voice {
 
 // `snrDb` adds white Gaussian noise at that ratio to the power of the voiced samples
 // (no noise when snrDb is infinite); the seed makes it repeatable.
-Voice synthVoice(const std::vector<VoiceSegment>& segments, double rateHz, double snrDb, unsigned seed = 1);
+Voice synthVoice(const std::vector<VoiceSegment>& segments,
+                 double rateHz,
+                 double snrDb,
+                 unsigned seed = 1);
 
 }  // namespace prosodb::testing

@@ -67,8 +67,8 @@ struct Term {
 struct Node {
     enum class Kind { kConjunction, kSequence, kDomination };
     Kind kind = Kind::kConjunction;
-    std::vector<Term> terms;       // kConjunction only.
-    std::unique_ptr<Node> left;    // kSequence, kDomination.
+    std::vector<Term> terms;     // kConjunction only.
+    std::unique_ptr<Node> left;  // kSequence, kDomination.
     std::unique_ptr<Node> right;
     std::size_t offset = 0;
     std::size_t end = 0;

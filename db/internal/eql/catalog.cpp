@@ -15,20 +15,24 @@ Catalog Catalog::load(internal::Database& db) {
     internal::Statement levels(db, "SELECT id, name, type FROM level_def ORDER BY position");
     while (levels.step()) {
         levelById[levels.int64(0)] = c.levels.size();
-        c.levels.push_back({levels.int64(0), levels.text(1),
-                            schema::levelTypeFromName(levels.text(2)).value_or(schema::LevelType::kItem)});
+        c.levels.push_back(
+            {levels.int64(0), levels.text(1),
+             schema::levelTypeFromName(levels.text(2)).value_or(schema::LevelType::kItem)});
     }
     std::map<std::int64_t, std::size_t> attributeById;
-    internal::Statement attributes(
-        db, "SELECT a.id, a.name, a.level_id FROM attribute_def a JOIN level_def l ON l.id = a.level_id "
-            "ORDER BY l.position, a.position");
+    internal::Statement attributes(db,
+                                   "SELECT a.id, a.name, a.level_id FROM attribute_def a JOIN "
+                                   "level_def l ON l.id = a.level_id "
+                                   "ORDER BY l.position, a.position");
     while (attributes.step()) {
         attributeById[attributes.int64(0)] = c.attributes.size();
-        c.attributes.push_back({attributes.int64(0), attributes.text(1), levelById.at(attributes.int64(2)), {}});
+        c.attributes.push_back(
+            {attributes.int64(0), attributes.text(1), levelById.at(attributes.int64(2)), {}});
     }
-    internal::Statement groups(
-        db, "SELECT g.id, g.attribute_id, g.name, v.value FROM label_group g JOIN label_group_value v ON v.group_id = g.id "
-            "ORDER BY g.id, v.rowid");
+    internal::Statement groups(db,
+                               "SELECT g.id, g.attribute_id, g.name, v.value FROM label_group g "
+                               "JOIN label_group_value v ON v.group_id = g.id "
+                               "ORDER BY g.id, v.rowid");
     std::int64_t lastGroup = -1;
     while (groups.step()) {
         const std::optional<std::int64_t> attribute = groups.optInt64(1);
@@ -41,7 +45,8 @@ Catalog Catalog::load(internal::Database& db) {
         target.back().values.push_back(groups.text(3));
     }
     internal::Statement links(db, "SELECT super_level_id, sub_level_id FROM link_def ORDER BY id");
-    while (links.step()) c.links.emplace_back(levelById.at(links.int64(0)), levelById.at(links.int64(1)));
+    while (links.step())
+        c.links.emplace_back(levelById.at(links.int64(0)), levelById.at(links.int64(1)));
     return c;
 }
 

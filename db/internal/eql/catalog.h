@@ -1,4 +1,5 @@
-// db/internal/eql/catalog.h: the corpus's levels, attributes, label groups and links, as EQL sees them.
+// db/internal/eql/catalog.h: the corpus's levels, attributes, label groups and links, as EQL sees
+// them.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +40,9 @@ struct Catalog {
     // nullptr when no level has an attribute of that name (the first one wins otherwise).
     const CatalogAttribute* findAttribute(const std::string& name) const;
     const CatalogLevel* findLevel(const std::string& name) const;
-    std::size_t levelIndex(const CatalogLevel& level) const { return static_cast<std::size_t>(&level - levels.data()); }
+    std::size_t levelIndex(const CatalogLevel& level) const {
+        return static_cast<std::size_t>(&level - levels.data());
+    }
     // Every attribute name, comma-separated, for error messages.
     std::string attributeNames() const;
     // True when `upper` reaches `lower` going down the link definitions (not when equal).

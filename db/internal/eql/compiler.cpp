@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <map>
 #include <optional>
-#include <utility>
 #include <regex>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -59,15 +59,17 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(std::size_t offset, const std::string& message,
+    [[noreturn]] void fail(std::size_t offset,
+                           const std::string& message,
                            ErrorKind kind = ErrorKind::kInvalidArgument) const {
         throwQueryError(m_query.text, offset, message, kind);
     }
 
     std::string param(const std::string& value) {
         if (m_params.size() >= kMaxParams) {
-            throw schema::Error(ErrorKind::kUnsupported, "query",
-                                fmt::format("the query expands to more than {} labels", kMaxParams));
+            throw schema::Error(
+                ErrorKind::kUnsupported, "query",
+                fmt::format("the query expands to more than {} labels", kMaxParams));
         }
         m_params.push_back(value);
         return fmt::format("?{}", m_params.size());
@@ -83,8 +85,9 @@ private:
     const CatalogAttribute& attribute(const std::string& name, std::size_t offset) const {
         const CatalogAttribute* a = m_catalog.findAttribute(name);
         if (!a) {
-            fail(offset, fmt::format("unknown level attribute name '{}'; the attributes are: {}", name,
-                                     m_catalog.attributeNames()),
+            fail(offset,
+                 fmt::format("unknown level attribute name '{}'; the attributes are: {}", name,
+                             m_catalog.attributeNames()),
                  ErrorKind::kParse);
         }
         return *a;
@@ -92,16 +95,20 @@ private:
 
     NodeInfo node(const Node& n) {
         switch (n.kind) {
-        case Node::Kind::kConjunction: return conjunction(n);
-        case Node::Kind::kSequence: return sequence(n);
-        case Node::Kind::kDomination: return domination(n);
+            case Node::Kind::kConjunction:
+                return conjunction(n);
+            case Node::Kind::kSequence:
+                return sequence(n);
+            case Node::Kind::kDomination:
+                return domination(n);
         }
         fail(n.offset, "unknown node");
     }
 
     static bool sequenceFree(const Node& n) {
         if (n.kind == Node::Kind::kSequence) return false;
-        return n.kind == Node::Kind::kConjunction || (sequenceFree(*n.left) && sequenceFree(*n.right));
+        return n.kind == Node::Kind::kConjunction ||
+               (sequenceFree(*n.left) && sequenceFree(*n.right));
     }
 
     // Sequence-free queries other than a conjunction of label terms, which the SQL answers from
@@ -109,8 +116,9 @@ private:
     static bool planned(const Node& root) {
         if (!sequenceFree(root)) return false;
         if (root.kind != Node::Kind::kConjunction) return true;
-        return std::any_of(root.terms.begin(), root.terms.end(),
-                           [](const Term& t) { return !std::holds_alternative<LabelTerm>(t.body); });
+        return std::any_of(root.terms.begin(), root.terms.end(), [](const Term& t) {
+            return !std::holds_alternative<LabelTerm>(t.body);
+        });
     }
 
     // The tree of a sequence-free query for the engine (names were resolved by node() already).
@@ -131,8 +139,8 @@ private:
 
     PlanTerm planTerm(const Term& term, PlanNode& node) {
         PlanTerm t;
-        auto levels = [&](const std::string& outer, std::size_t outerOffset, const std::string& inner,
-                          std::size_t innerOffset) {
+        auto levels = [&](const std::string& outer, std::size_t outerOffset,
+                          const std::string& inner, std::size_t innerOffset) {
             const std::size_t o = attribute(outer, outerOffset).level;
             const std::size_t i = attribute(inner, innerOffset).level;
             t.outerLevelId = m_catalog.levels[o].id;
@@ -172,7 +180,8 @@ private:
         first.bind(1, attributeId);
         if (!first.step() || first.isNull(0)) return out;
         out.push_back(first.text(0));
-        internal::Statement next(m_db, "SELECT min(value) FROM label WHERE attribute_id = ?1 AND value > ?2");
+        internal::Statement next(
+            m_db, "SELECT min(value) FROM label WHERE attribute_id = ?1 AND value > ?2");
         while (true) {
             next.reset();
             next.bind(1, attributeId).bind(2, out.back());
@@ -183,7 +192,9 @@ private:
     }
 
     // The SQL condition on `column` (a label value) of a label term.
-    std::string labelCondition(const LabelTerm& t, const CatalogAttribute& a, const std::string& column) {
+    std::string labelCondition(const LabelTerm& t,
+                               const CatalogAttribute& a,
+                               const std::string& column) {
         std::vector<std::string> values;
         for (const LabelAlternative& alt : t.alternatives) {
             const schema::LabelGroup* group = nullptr;
@@ -208,8 +219,11 @@ private:
                 try {
                     patterns.emplace_back(values[i], std::regex::ECMAScript);
                 } catch (const std::regex_error& e) {
-                    const std::size_t at = i < t.alternatives.size() ? t.alternatives[i].offset : t.alternatives[0].offset;
-                    fail(at, fmt::format("'{}' is not a valid regular expression: {}", values[i], e.what()),
+                    const std::size_t at = i < t.alternatives.size() ? t.alternatives[i].offset
+                                                                     : t.alternatives[0].offset;
+                    fail(at,
+                         fmt::format("'{}' is not a valid regular expression: {}", values[i],
+                                     e.what()),
                          ErrorKind::kParse);
                 }
             }
@@ -252,57 +266,74 @@ private:
     // A CTE (pid, b, lo, hi, first, last): each outer item with the seq_idx span of its inner
     // descendants (grouped in the level index's order, so without a sort); first and last are
     // the row ids of the span's ends, valid only as SQLite's bare column of a lone min or max.
-    std::string spans(const std::string& outerName, std::size_t outerOffset, const std::string& innerName,
-                      std::size_t innerOffset, const char* function, const char* aggregates) {
+    std::string spans(const std::string& outerName,
+                      std::size_t outerOffset,
+                      const std::string& innerName,
+                      std::size_t innerOffset,
+                      const char* function,
+                      const char* aggregates) {
         const CatalogAttribute& outer = attribute(outerName, outerOffset);
         const CatalogAttribute& inner = attribute(innerName, innerOffset);
         if (!m_catalog.dominates(outer.level, inner.level)) {
-            fail(innerOffset,
-                 fmt::format("{}(): second level/attribute name '{}' (level {}) is not dominated by '{}' (level {})",
-                             function, innerName, m_catalog.levels[inner.level].name, outerName,
-                             m_catalog.levels[outer.level].name));
+            fail(innerOffset, fmt::format("{}(): second level/attribute name '{}' (level {}) is "
+                                          "not dominated by '{}' (level {})",
+                                          function, innerName, m_catalog.levels[inner.level].name,
+                                          outerName, m_catalog.levels[outer.level].name));
         }
         const std::int64_t outerLevel = m_catalog.levels[outer.level].id;
         const std::int64_t innerLevel = m_catalog.levels[inner.level].id;
-        // A direct link definition needs only the link table, which is much smaller than the closure.
+        // A direct link definition needs only the link table, which is much smaller than the
+        // closure.
         const bool direct = m_catalog.directlyLinked(outer.level, inner.level);
         return addCte(fmt::format(
             "SELECT p.id AS pid, c.bundle_id AS b, {5} "
             "FROM item p CROSS JOIN {0} d ON d.{1} = p.id CROSS JOIN item c ON c.id = d.{2} "
-            "WHERE p.level_id = {3} AND +c.level_id = {4} GROUP BY p.level_id, p.bundle_id, p.seq_idx",
-            direct ? "link" : "dominance", direct ? "from_id" : "ancestor_id", direct ? "to_id" : "descendant_id",
-            outerLevel, innerLevel, aggregates));
+            "WHERE p.level_id = {3} AND +c.level_id = {4} GROUP BY p.level_id, p.bundle_id, "
+            "p.seq_idx",
+            direct ? "link" : "dominance", direct ? "from_id" : "ancestor_id",
+            direct ? "to_id" : "descendant_id", outerLevel, innerLevel, aggregates));
     }
 
     // A CTE (id) of a function term's items.
     std::string functionItems(const Term& term) {
         if (const auto* p = std::get_if<PositionTerm>(&term.body)) {
-            const char* name = p->fn == PositionFn::kStart ? "Start" : p->fn == PositionFn::kMedial ? "Medial" : "End";
+            const char* name = p->fn == PositionFn::kStart    ? "Start"
+                               : p->fn == PositionFn::kMedial ? "Medial"
+                                                              : "End";
             // The first or last child itself comes with its min or max: no second lookup.
             if (p->value && p->fn != PositionFn::kMedial) {
                 const bool start = p->fn == PositionFn::kStart;
-                const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name,
-                                             start ? "min(c.seq_idx) AS lo, c.id AS first" : "max(c.seq_idx) AS hi, c.id AS last");
+                const std::string sp =
+                    spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name,
+                          start ? "min(c.seq_idx) AS lo, c.id AS first"
+                                : "max(c.seq_idx) AS hi, c.id AS last");
                 return addCte(fmt::format("SELECT {} AS id FROM {}", start ? "first" : "last", sp));
             }
             const std::string sp = spans(p->outer, p->outerOffset, p->inner, p->innerOffset, name,
                                          "min(c.seq_idx) AS lo, max(c.seq_idx) AS hi");
-            const std::int64_t innerLevel = m_catalog.levels[attribute(p->inner, p->innerOffset).level].id;
+            const std::int64_t innerLevel =
+                m_catalog.levels[attribute(p->inner, p->innerOffset).level].id;
             std::string cond;
             switch (p->fn) {
-            case PositionFn::kStart: cond = p->value ? "c.seq_idx = s.lo" : "c.seq_idx > s.lo AND c.seq_idx <= s.hi"; break;
-            case PositionFn::kMedial:
-                cond = p->value ? "c.seq_idx > s.lo AND c.seq_idx < s.hi" : "(c.seq_idx = s.lo OR c.seq_idx = s.hi)";
-                break;
-            case PositionFn::kEnd: cond = p->value ? "c.seq_idx = s.hi" : "c.seq_idx >= s.lo AND c.seq_idx < s.hi"; break;
+                case PositionFn::kStart:
+                    cond = p->value ? "c.seq_idx = s.lo" : "c.seq_idx > s.lo AND c.seq_idx <= s.hi";
+                    break;
+                case PositionFn::kMedial:
+                    cond = p->value ? "c.seq_idx > s.lo AND c.seq_idx < s.hi"
+                                    : "(c.seq_idx = s.lo OR c.seq_idx = s.hi)";
+                    break;
+                case PositionFn::kEnd:
+                    cond = p->value ? "c.seq_idx = s.hi" : "c.seq_idx >= s.lo AND c.seq_idx < s.hi";
+                    break;
             }
-            return addCte(fmt::format("SELECT DISTINCT c.id AS id FROM {0} s JOIN item c ON c.level_id = {1} "
-                                      "AND c.bundle_id = s.b AND {2}",
-                                      sp, innerLevel, cond));
+            return addCte(
+                fmt::format("SELECT DISTINCT c.id AS id FROM {0} s JOIN item c ON c.level_id = {1} "
+                            "AND c.bundle_id = s.b AND {2}",
+                            sp, innerLevel, cond));
         }
         const auto& c = std::get<CountTerm>(term.body);
-        const std::string sp =
-            spans(c.outer, c.outerOffset, c.inner, c.innerOffset, "Num", "min(c.seq_idx) AS lo, max(c.seq_idx) AS hi");
+        const std::string sp = spans(c.outer, c.outerOffset, c.inner, c.innerOffset, "Num",
+                                     "min(c.seq_idx) AS lo, max(c.seq_idx) AS hi");
         static constexpr const char* kOps[] = {"=", "<>", "<", "<=", ">", ">="};
         return addCte(fmt::format("SELECT pid AS id FROM {} WHERE hi - lo + 1 {} {}", sp,
                                   kOps[static_cast<int>(c.op)], c.value));
@@ -319,9 +350,10 @@ private:
                 info.level = level;
                 info.attribute = attr;
             } else if (level != info.level) {
-                fail(term.offset, fmt::format("the terms joined by '&' must be on one level: this one is on {}, "
-                                              "the first on {}",
-                                              m_catalog.levels[level].name, m_catalog.levels[info.level].name));
+                fail(term.offset,
+                     fmt::format("the terms joined by '&' must be on one level: this one is on {}, "
+                                 "the first on {}",
+                                 m_catalog.levels[level].name, m_catalog.levels[info.level].name));
             }
             const auto* label = std::get_if<LabelTerm>(&term.body);
             if (label && label->projected) {
@@ -331,13 +363,15 @@ private:
             if (label) {
                 const CatalogAttribute& a = m_catalog.attributes[attr];
                 if (i == 0) {
-                    from = fmt::format("label t WHERE t.attribute_id = {} AND {}", a.id, labelCondition(*label, a, "t.value"));
+                    from = fmt::format("label t WHERE t.attribute_id = {} AND {}", a.id,
+                                       labelCondition(*label, a, "t.value"));
                     // Estimates shape only the SQL, which a planned query does not run.
                     info.estimate = m_planned ? 0 : count("SELECT count(*) FROM " + from);
                 } else {
-                    where.push_back(fmt::format("EXISTS (SELECT 1 FROM label l WHERE l.item_id = t.item_id AND "
-                                                "l.attribute_id = {} AND {})",
-                                                a.id, labelCondition(*label, a, "l.value")));
+                    where.push_back(
+                        fmt::format("EXISTS (SELECT 1 FROM label l WHERE l.item_id = t.item_id AND "
+                                    "l.attribute_id = {} AND {})",
+                                    a.id, labelCondition(*label, a, "l.value")));
                 }
             } else {
                 const std::string items = functionItems(term);
@@ -350,8 +384,9 @@ private:
             }
         }
         info.labelled = std::holds_alternative<LabelTerm>(n.terms.front().body);
-        std::string sql = fmt::format("SELECT t.item_id AS s, t.item_id AS e, {} AS p, {} AS v FROM {}",
-                                      info.projected ? "t.item_id" : "NULL", info.labelled ? "t.value" : "NULL", from);
+        std::string sql = fmt::format(
+            "SELECT t.item_id AS s, t.item_id AS e, {} AS p, {} AS v FROM {}",
+            info.projected ? "t.item_id" : "NULL", info.labelled ? "t.value" : "NULL", from);
         for (const std::string& w : where) sql += " AND " + w;
         info.cte = addCte(sql);
         info.single = true;
@@ -363,7 +398,8 @@ private:
         info.level = left.level;
         info.attribute = left.attribute;
         info.projected = left.projected || right.projected;
-        info.projectedAttribute = left.projected ? left.projectedAttribute : right.projectedAttribute;
+        info.projectedAttribute =
+            left.projected ? left.projectedAttribute : right.projectedAttribute;
         info.estimate = std::min(left.estimate, right.estimate);
         return info;
     }
@@ -372,34 +408,39 @@ private:
         const NodeInfo left = node(*n.left);
         const NodeInfo right = node(*n.right);
         if (left.level != right.level) {
-            fail(n.operatorOffset, fmt::format("both sides of '->' must be on one level: the left is on {}, the "
-                                               "right on {}",
-                                               m_catalog.levels[left.level].name, m_catalog.levels[right.level].name));
+            fail(
+                n.operatorOffset,
+                fmt::format("both sides of '->' must be on one level: the left is on {}, the "
+                            "right on {}",
+                            m_catalog.levels[left.level].name, m_catalog.levels[right.level].name));
         }
         NodeInfo info = combined(left, right);
         // The follower is found by the (level, bundle, seq_idx) index; a single-item right side
         // is then a set lookup instead of a join.
-        const std::string follow =
-            fmt::format("FROM {0} x JOIN item ie ON ie.id = x.e JOIN item iy ON iy.level_id = ie.level_id "
-                        "AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 ",
-                        left.cte);
+        const std::string follow = fmt::format(
+            "FROM {0} x JOIN item ie ON ie.id = x.e JOIN item iy ON iy.level_id = ie.level_id "
+            "AND iy.bundle_id = ie.bundle_id AND iy.seq_idx = ie.seq_idx + 1 ",
+            left.cte);
         if (left.single && left.estimate > right.estimate) {
             // Fewer right hits: walk back from each to its predecessor and look that up.
-            const std::string back =
-                fmt::format("FROM {0} y JOIN item iy ON iy.id = y.s JOIN item ix ON ix.level_id = iy.level_id "
-                            "AND ix.bundle_id = iy.bundle_id AND ix.seq_idx = iy.seq_idx - 1 ",
-                            right.cte);
-            info.cte = addCte(fmt::format("SELECT ix.id AS s, y.e AS e, coalesce({0}, y.p) AS p {1}"
-                                          "WHERE +ix.id IN (SELECT s FROM {2})",
-                                          left.projected ? "ix.id" : "NULL", back, left.cte));
+            const std::string back = fmt::format(
+                "FROM {0} y JOIN item iy ON iy.id = y.s JOIN item ix ON ix.level_id = iy.level_id "
+                "AND ix.bundle_id = iy.bundle_id AND ix.seq_idx = iy.seq_idx - 1 ",
+                right.cte);
+            info.cte =
+                addCte(fmt::format("SELECT ix.id AS s, y.e AS e, coalesce({0}, y.p) AS p {1}"
+                                   "WHERE +ix.id IN (SELECT s FROM {2})",
+                                   left.projected ? "ix.id" : "NULL", back, left.cte));
         } else if (right.single) {
-            info.cte = addCte(fmt::format("SELECT x.s AS s, iy.id AS e, coalesce(x.p, {0}) AS p {1}"
-                                          "WHERE +iy.id IN (SELECT s FROM {2})",
-                                          right.projected ? "iy.id" : "NULL", follow, right.cte));
+            info.cte =
+                addCte(fmt::format("SELECT x.s AS s, iy.id AS e, coalesce(x.p, {0}) AS p {1}"
+                                   "WHERE +iy.id IN (SELECT s FROM {2})",
+                                   right.projected ? "iy.id" : "NULL", follow, right.cte));
         } else {
-            info.cte = addCte(fmt::format("SELECT x.s AS s, y.e AS e, coalesce(x.p, y.p) AS p {0}"
-                                          "JOIN {1} y ON y.s = iy.id",
-                                          follow, right.cte));
+            info.cte =
+                addCte(fmt::format("SELECT x.s AS s, y.e AS e, coalesce(x.p, y.p) AS p {0}"
+                                   "JOIN {1} y ON y.s = iy.id",
+                                   follow, right.cte));
         }
         return info;
     }
@@ -409,23 +450,31 @@ private:
     // any item of the chain dominates (an item without descendants there, such as a Word
     // without a Tone, adds nothing), and a lower hit matches when its first and its last item
     // lie in that span, in the same bundle. Yields the left side's hits.
-    std::string chainAbove(const NodeInfo& up, const NodeInfo& lo, bool leftAbove, std::int64_t loLevelId) {
+    std::string chainAbove(const NodeInfo& up,
+                           const NodeInfo& lo,
+                           bool leftAbove,
+                           std::int64_t loLevelId) {
         const std::string span = addCte(fmt::format(
-            "SELECT u.s AS s, u.e AS e, u.p AS p, i1.bundle_id AS b, min(c.seq_idx) AS lo, max(c.seq_idx) AS hi "
-            "FROM {0} u CROSS JOIN item i1 CROSS JOIN item i2 CROSS JOIN item ui CROSS JOIN dominance d "
+            "SELECT u.s AS s, u.e AS e, u.p AS p, i1.bundle_id AS b, min(c.seq_idx) AS lo, "
+            "max(c.seq_idx) AS hi "
+            "FROM {0} u CROSS JOIN item i1 CROSS JOIN item i2 CROSS JOIN item ui CROSS JOIN "
+            "dominance d "
             "CROSS JOIN item c WHERE i1.id = u.s AND i2.id = u.e AND ui.level_id = i1.level_id AND "
             "ui.bundle_id = i1.bundle_id AND ui.seq_idx BETWEEN i1.seq_idx AND i2.seq_idx AND "
-            "d.ancestor_id = ui.id AND c.id = d.descendant_id AND c.level_id = {1} GROUP BY u.s, u.e, u.p",
+            "d.ancestor_id = ui.id AND c.id = d.descendant_id AND c.level_id = {1} GROUP BY u.s, "
+            "u.e, u.p",
             up.cte, loLevelId));
         const std::string x = leftAbove ? "sp" : "l";
         const std::string y = leftAbove ? "l" : "sp";
         // A single lower item ends where it starts; a chain's last item is looked up.
         const std::string lastInSpan =
             lo.single ? std::string() : " AND le.id = l.e AND le.seq_idx <= sp.hi";
-        return fmt::format("SELECT DISTINCT {0}.s AS s, {0}.e AS e, coalesce({0}.p, {1}.p) AS p FROM {2} sp "
-                           "CROSS JOIN item c CROSS JOIN {3} l{4} WHERE c.level_id = {5} AND c.bundle_id = sp.b AND "
-                           "c.seq_idx BETWEEN sp.lo AND sp.hi AND l.s = c.id{6}",
-                           x, y, span, lo.cte, lo.single ? "" : " CROSS JOIN item le", loLevelId, lastInSpan);
+        return fmt::format(
+            "SELECT DISTINCT {0}.s AS s, {0}.e AS e, coalesce({0}.p, {1}.p) AS p FROM {2} sp "
+            "CROSS JOIN item c CROSS JOIN {3} l{4} WHERE c.level_id = {5} AND c.bundle_id = sp.b "
+            "AND "
+            "c.seq_idx BETWEEN sp.lo AND sp.hi AND l.s = c.id{6}",
+            x, y, span, lo.cte, lo.single ? "" : " CROSS JOIN item le", loLevelId, lastInSpan);
     }
 
     NodeInfo domination(const Node& n) {
@@ -434,11 +483,13 @@ private:
         const std::string& ln = m_catalog.levels[left.level].name;
         const std::string& rn = m_catalog.levels[right.level].name;
         if (left.level == right.level) {
-            fail(n.operatorOffset, fmt::format("both sides of '^' are on level {}: domination needs two levels", ln));
+            fail(n.operatorOffset,
+                 fmt::format("both sides of '^' are on level {}: domination needs two levels", ln));
         }
         bool leftAbove = m_catalog.dominates(left.level, right.level);
         if (!leftAbove && !m_catalog.dominates(right.level, left.level)) {
-            fail(n.operatorOffset, fmt::format("levels {} and {} are not linked by the hierarchy", ln, rn));
+            fail(n.operatorOffset,
+                 fmt::format("levels {} and {} are not linked by the hierarchy", ln, rn));
         }
         const NodeInfo& up = leftAbove ? left : right;
         const NodeInfo& lo = leftAbove ? right : left;
@@ -447,7 +498,8 @@ private:
         // ancestor per level above it, each upper item every descendant below it.
         const std::size_t upLevel = leftAbove ? left.level : right.level;
         const std::size_t loLevel = leftAbove ? right.level : left.level;
-        const double costFromLower = lo.estimate * static_cast<double>(m_catalog.levelsAbove(loLevel));
+        const double costFromLower =
+            lo.estimate * static_cast<double>(m_catalog.levelsAbove(loLevel));
         const double costFromUpper = up.estimate * m_catalog.descendantsPerItem(m_db, upLevel);
         std::string sql;
         if (!up.single) {
@@ -462,26 +514,30 @@ private:
                 ls = "l.s", le = "l.e", lp = "l.p";
                 us = ue = "d.ancestor_id";
                 up_ = up.projected ? "d.ancestor_id" : "NULL";
-                from = fmt::format("FROM {0} l CROSS JOIN dominance d WHERE d.descendant_id = l.s AND "
-                                   "+d.ancestor_id IN (SELECT s FROM {1})",
-                                   lo.cte, up.cte);
+                from = fmt::format(
+                    "FROM {0} l CROSS JOIN dominance d WHERE d.descendant_id = l.s AND "
+                    "+d.ancestor_id IN (SELECT s FROM {1})",
+                    lo.cte, up.cte);
             } else {
                 us = "u.s", ue = "u.e", up_ = "u.p";
                 ls = le = "d.descendant_id";
                 lp = lo.projected ? "d.descendant_id" : "NULL";
-                from = fmt::format("FROM {0} u CROSS JOIN dominance d WHERE d.ancestor_id = u.s AND "
-                                   "+d.descendant_id IN (SELECT s FROM {1})",
-                                   up.cte, lo.cte);
+                from = fmt::format(
+                    "FROM {0} u CROSS JOIN dominance d WHERE d.ancestor_id = u.s AND "
+                    "+d.descendant_id IN (SELECT s FROM {1})",
+                    up.cte, lo.cte);
             }
             const std::string& xs = leftAbove ? us : ls;
             const std::string& xe = leftAbove ? ue : le;
             const std::string& xp = leftAbove ? up_ : lp;
             const std::string& yp = leftAbove ? lp : up_;
             // A single upper item must dominate both ends of a lower chain.
-            sql = fmt::format("SELECT DISTINCT {0} AS s, {1} AS e, coalesce({2}, {3}) AS p {4} AND ({5} = {6} AND "
-                              "{7} = {8} OR EXISTS (SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {6} AND "
-                              "d2.descendant_id = {8}))",
-                              xs, xe, xp, yp, from, us, ue, ls, le);
+            sql = fmt::format(
+                "SELECT DISTINCT {0} AS s, {1} AS e, coalesce({2}, {3}) AS p {4} AND ({5} = {6} "
+                "AND "
+                "{7} = {8} OR EXISTS (SELECT 1 FROM dominance d2 WHERE d2.ancestor_id = {6} AND "
+                "d2.descendant_id = {8}))",
+                xs, xe, xp, yp, from, us, ue, ls, le);
         }
         info.cte = addCte(sql);
         info.estimate = left.estimate;
@@ -490,7 +546,8 @@ private:
 
     std::int64_t count(const std::string& sql) {
         internal::Statement q(m_db, sql);
-        for (std::size_t i = 0; i < m_params.size(); ++i) q.bind(static_cast<int>(i + 1), m_params[i]);
+        for (std::size_t i = 0; i < m_params.size(); ++i)
+            q.bind(static_cast<int>(i + 1), m_params[i]);
         return q.step() ? q.int64(0) : 0;
     }
 

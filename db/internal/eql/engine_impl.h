@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include "db/eql/query_engine.h"
 #include "db/internal/eql/catalog.h"
 #include "db/internal/eql/compiler.h"
 #include "db/internal/eql/item_reader.h"
-#include "db/eql/query_engine.h"
 #include "db/internal/sqlite.h"
 
 namespace prosodb::db::eql {
@@ -62,22 +62,39 @@ struct QueryEngine::Impl {
     std::vector<bool> bundleFilter(const QueryOptions& options);
     // kInvalidArgument when the level's times are ambiguous or the reference is no SEGMENT
     // level below it.
-    TimeSource timeSource(std::size_t level, const std::optional<std::string>& timeRef, bool calcTimes);
+    TimeSource timeSource(std::size_t level,
+                          const std::optional<std::string>& timeRef,
+                          bool calcTimes);
     // Fills a row (all but labels) of the chain from `first` to `last` (equal for one item).
-    void readRow(const ItemColumns& first, const ItemColumns& last, std::size_t attribute, const TimeSource& times,
+    void readRow(const ItemColumns& first,
+                 const ItemColumns& last,
+                 std::size_t attribute,
+                 const TimeSource& times,
                  ResultRow& row);
     // The rows of the ascending item ids a plan gave, in emuR's order, of the kept bundles.
-    ResultList planRows(const std::vector<schema::RowId>& ids, std::size_t attribute, const TimeSource& times,
+    ResultList planRows(const std::vector<schema::RowId>& ids,
+                        std::size_t attribute,
+                        const TimeSource& times,
                         const std::vector<bool>& keep);
     // The rows of single items (any order) with their labels (moved from), in emuR's order, of
     // the kept bundles.
-    ResultList itemRows(const std::vector<ItemColumns>& items, std::vector<std::string>& labels, std::size_t attribute,
-                        const TimeSource& times, const std::vector<bool>& keep);
+    ResultList itemRows(const std::vector<ItemColumns>& items,
+                        std::vector<std::string>& labels,
+                        std::size_t attribute,
+                        const TimeSource& times,
+                        const std::vector<bool>& keep);
     // The row of the chain from item `first` to item `last` (row ids), labels included.
-    ResultRow rowFor(schema::RowId first, schema::RowId last, std::size_t attribute, const TimeSource& times);
-    std::string chainLabels(schema::RowId bundleId, std::int64_t levelId, std::int64_t attributeId,
-                            std::int64_t firstSeq, std::int64_t lastSeq);
-    // First sample (end false) or emuR's sample_end (end true) of the item's descendants on a level.
+    ResultRow rowFor(schema::RowId first,
+                     schema::RowId last,
+                     std::size_t attribute,
+                     const TimeSource& times);
+    std::string chainLabels(schema::RowId bundleId,
+                            std::int64_t levelId,
+                            std::int64_t attributeId,
+                            std::int64_t firstSeq,
+                            std::int64_t lastSeq);
+    // First sample (end false) or emuR's sample_end (end true) of the item's descendants on a
+    // level.
     std::optional<std::int64_t> spanOn(schema::RowId item, std::int64_t levelId, bool end);
 
     std::optional<Catalog> m_catalog;

@@ -1,4 +1,5 @@
-// db/internal/eql/hit_sets.cpp: conjunctions, Num/Start/Medial/End and domination as sorted id sets.
+// db/internal/eql/hit_sets.cpp: conjunctions, Num/Start/Medial/End and domination as sorted id
+// sets.
 #include "db/internal/eql/hit_sets.h"
 
 #include <algorithm>
@@ -46,7 +47,8 @@ public:
                 continue;
             }
             std::vector<RowId> both;
-            std::set_intersection(items.begin(), items.end(), term.begin(), term.end(), std::back_inserter(both));
+            std::set_intersection(items.begin(), items.end(), term.begin(), term.end(),
+                                  std::back_inserter(both));
             items = std::move(both);
         }
         std::vector<Hit> hits;
@@ -59,7 +61,8 @@ private:
     std::vector<RowId> termItems(const PlanTerm& t) {
         if (t.kind != PlanTerm::Kind::kLabel) return functionItems(t);
         internal::Statement q(m_db, t.sql);
-        for (std::size_t i = 0; i < t.params.size(); ++i) q.bind(static_cast<int>(i + 1), t.params[i]);
+        for (std::size_t i = 0; i < t.params.size(); ++i)
+            q.bind(static_cast<int>(i + 1), t.params[i]);
         std::vector<RowId> ids;
         while (q.step()) ids.push_back(q.int64(0));
         sortUnique(ids);
@@ -68,7 +71,8 @@ private:
 
     LevelItems levelItems(std::int64_t levelId) {
         LevelItems out;
-        internal::Statement q(m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
+        internal::Statement q(
+            m_db, "SELECT id, seq_idx FROM item WHERE level_id = ?1 ORDER BY bundle_id, seq_idx");
         q.bind(1, levelId);
         while (q.step()) {
             out.id.push_back(q.int64(0));
@@ -94,10 +98,11 @@ private:
         sortUnique(outerIds);
         const IdIndex outerIndex(outerIds);
         internal::Statement q(
-            m_db, fmt::format("{} FROM json_each(?1) r CROSS JOIN {} {}",
-                              t.direct ? "SELECT d.from_id, d.to_id" : "SELECT d.ancestor_id, d.descendant_id",
-                              t.direct ? "link d ON d.from_id" : "dominance d ON d.ancestor_id",
-                              kIdRunJoin));
+            m_db,
+            fmt::format(
+                "{} FROM json_each(?1) r CROSS JOIN {} {}",
+                t.direct ? "SELECT d.from_id, d.to_id" : "SELECT d.ancestor_id, d.descendant_id",
+                t.direct ? "link d ON d.from_id" : "dominance d ON d.ancestor_id", kIdRunJoin));
         q.bind(1, idRunArray(outerIds, kRunGap).array);
         std::vector<RowId> outer;
         std::vector<std::pair<std::int32_t, std::int32_t>> span;
@@ -117,26 +122,32 @@ private:
         }
         std::vector<RowId> ids;
         auto addPlaces = [&](std::int32_t from, std::int32_t to) {
-            for (std::int32_t k = from; k <= to; ++k) ids.push_back(inner.id[static_cast<std::size_t>(k)]);
+            for (std::int32_t k = from; k <= to; ++k)
+                ids.push_back(inner.id[static_cast<std::size_t>(k)]);
         };
         for (std::size_t o = 0; o < outer.size(); ++o) {
             const auto [lo, hi] = span[o];
             if (t.kind == PlanTerm::Kind::kCount) {
-                const std::int64_t n = inner.seq[static_cast<std::size_t>(hi)] - inner.seq[static_cast<std::size_t>(lo)] + 1;
+                const std::int64_t n = inner.seq[static_cast<std::size_t>(hi)] -
+                                       inner.seq[static_cast<std::size_t>(lo)] + 1;
                 if (compare(n, t.op, t.count)) ids.push_back(outer[o]);
                 continue;
             }
             switch (t.fn) {
-            case PositionFn::kStart: t.value ? addPlaces(lo, lo) : addPlaces(lo + 1, hi); break;
-            case PositionFn::kMedial:
-                if (t.value) {
-                    addPlaces(lo + 1, hi - 1);
-                } else {
-                    addPlaces(lo, lo);
-                    addPlaces(hi, hi);
-                }
-                break;
-            case PositionFn::kEnd: t.value ? addPlaces(hi, hi) : addPlaces(lo, hi - 1); break;
+                case PositionFn::kStart:
+                    t.value ? addPlaces(lo, lo) : addPlaces(lo + 1, hi);
+                    break;
+                case PositionFn::kMedial:
+                    if (t.value) {
+                        addPlaces(lo + 1, hi - 1);
+                    } else {
+                        addPlaces(lo, lo);
+                        addPlaces(hi, hi);
+                    }
+                    break;
+                case PositionFn::kEnd:
+                    t.value ? addPlaces(hi, hi) : addPlaces(lo, hi - 1);
+                    break;
             }
         }
         sortUnique(ids);
@@ -145,12 +156,18 @@ private:
 
     static bool compare(std::int64_t n, CountOp op, std::int64_t value) {
         switch (op) {
-        case CountOp::kEqual: return n == value;
-        case CountOp::kNotEqual: return n != value;
-        case CountOp::kLess: return n < value;
-        case CountOp::kLessEqual: return n <= value;
-        case CountOp::kGreater: return n > value;
-        case CountOp::kGreaterEqual: return n >= value;
+            case CountOp::kEqual:
+                return n == value;
+            case CountOp::kNotEqual:
+                return n != value;
+            case CountOp::kLess:
+                return n < value;
+            case CountOp::kLessEqual:
+                return n <= value;
+            case CountOp::kGreater:
+                return n > value;
+            case CountOp::kGreaterEqual:
+                return n >= value;
         }
         return false;
     }
@@ -164,17 +181,22 @@ private:
     }
 
     // The (upper, lower) item pairs of the closure, read from the side with fewer rows to walk.
-    std::vector<std::pair<RowId, RowId>> closurePairs(const std::vector<RowId>& upper, std::size_t upperLevel,
-                                                      const std::vector<RowId>& lower, std::size_t lowerLevel) {
-        const double fromLower = static_cast<double>(lower.size()) * static_cast<double>(m_catalog.levelsAbove(lowerLevel));
-        const double fromUpper = static_cast<double>(upper.size()) * m_catalog.descendantsPerItem(m_db, upperLevel);
+    std::vector<std::pair<RowId, RowId>> closurePairs(const std::vector<RowId>& upper,
+                                                      std::size_t upperLevel,
+                                                      const std::vector<RowId>& lower,
+                                                      std::size_t lowerLevel) {
+        const double fromLower = static_cast<double>(lower.size()) *
+                                 static_cast<double>(m_catalog.levelsAbove(lowerLevel));
+        const double fromUpper =
+            static_cast<double>(upper.size()) * m_catalog.descendantsPerItem(m_db, upperLevel);
         const bool up = fromUpper < fromLower;
         const std::vector<RowId>& walked = up ? upper : lower;
         const IdIndex otherIndex(up ? lower : upper);
-        internal::Statement q(m_db, up ? "SELECT d.ancestor_id, d.descendant_id FROM json_each(?1) j "
-                                         "CROSS JOIN dominance d ON d.ancestor_id = j.value"
-                                       : "SELECT d.descendant_id, d.ancestor_id FROM json_each(?1) j "
-                                         "CROSS JOIN dominance d ON d.descendant_id = j.value");
+        internal::Statement q(m_db,
+                              up ? "SELECT d.ancestor_id, d.descendant_id FROM json_each(?1) j "
+                                   "CROSS JOIN dominance d ON d.ancestor_id = j.value"
+                                 : "SELECT d.descendant_id, d.ancestor_id FROM json_each(?1) j "
+                                   "CROSS JOIN dominance d ON d.descendant_id = j.value");
         q.bind(1, idArray(walked));
         std::vector<std::pair<RowId, RowId>> pairs;
         while (q.step()) {
@@ -193,8 +215,9 @@ private:
         const std::vector<Hit> right = node(*n.right);
         const std::vector<RowId> leftIds = distinctItems(left);
         const std::vector<RowId> rightIds = distinctItems(right);
-        const auto pairs = n.leftAbove ? closurePairs(leftIds, n.left->level, rightIds, n.right->level)
-                                       : closurePairs(rightIds, n.right->level, leftIds, n.left->level);
+        const auto pairs = n.leftAbove
+                               ? closurePairs(leftIds, n.left->level, rightIds, n.right->level)
+                               : closurePairs(rightIds, n.right->level, leftIds, n.left->level);
         // Hits are sorted by item: each item's hits are one range.
         auto hitsOf = [](const std::vector<Hit>& hits, RowId item) {
             return std::equal_range(hits.begin(), hits.end(), Hit{item, 0},
@@ -219,7 +242,9 @@ private:
 
 }  // namespace
 
-std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan) {
+std::vector<schema::RowId> planItems(internal::Database& db,
+                                     const Catalog& catalog,
+                                     const PlanNode& plan) {
     const std::vector<Hit> hits = Runner(db, catalog).node(plan);
     std::vector<RowId> ids;
     ids.reserve(hits.size());

@@ -1,4 +1,5 @@
-// db/internal/eql/hit_sets.h: runs a sequence-free query plan in C++ over index range scans of the store.
+// db/internal/eql/hit_sets.h: runs a sequence-free query plan in C++ over index range scans of the
+// store.
 #pragma once
 
 #include <vector>
@@ -18,6 +19,8 @@ namespace prosodb::db::eql {
 // terms read their two levels from the (level, bundle, seq_idx) index and the link table (or the
 // dominance closure) by ranges of the outer level's ids; domination walks the closure from the
 // side with fewer closure rows. Throws the store's errors only.
-std::vector<schema::RowId> planItems(internal::Database& db, const Catalog& catalog, const PlanNode& plan);
+std::vector<schema::RowId> planItems(internal::Database& db,
+                                     const Catalog& catalog,
+                                     const PlanNode& plan);
 
 }  // namespace prosodb::db::eql

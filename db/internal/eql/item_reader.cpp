@@ -11,28 +11,35 @@
 namespace prosodb::db::eql {
 
 std::string itemColumnsSql(schema::LevelType type, const char* alias) {
-    static constexpr const char* kTimes[] = {"{0}.derived_start, {0}.derived_end", "{0}.sample_start, {0}.sample_dur",
+    static constexpr const char* kTimes[] = {"{0}.derived_start, {0}.derived_end",
+                                             "{0}.sample_start, {0}.sample_dur",
                                              "{0}.sample_point, NULL"};
-    return fmt::format(fmt::runtime(std::string("{0}.id, {0}.bundle_id, {0}.local_id, {0}.seq_idx, ") +
-                                    kTimes[static_cast<std::size_t>(type)]),
-                       alias);
+    return fmt::format(
+        fmt::runtime(std::string("{0}.id, {0}.bundle_id, {0}.local_id, {0}.seq_idx, ") +
+                     kTimes[static_cast<std::size_t>(type)]),
+        alias);
 }
 
-void readItemColumns(const internal::Statement& q, int first, schema::LevelType type, ItemColumns& item) {
+void readItemColumns(const internal::Statement& q,
+                     int first,
+                     schema::LevelType type,
+                     ItemColumns& item) {
     item.id = q.int64(first);
     item.bundleId = q.int64(first + 1);
     item.localId = q.int64(first + 2);
     item.seqIdx = q.int64(first + 3);
     switch (type) {
-    case schema::LevelType::kItem:
-        item.derivedStart = q.optInt64(first + 4);
-        item.derivedEnd = q.optInt64(first + 5);
-        break;
-    case schema::LevelType::kSegment:
-        item.sampleStart = q.optInt64(first + 4);
-        item.sampleDur = q.optInt64(first + 5);
-        break;
-    case schema::LevelType::kEvent: item.samplePoint = q.optInt64(first + 4); break;
+        case schema::LevelType::kItem:
+            item.derivedStart = q.optInt64(first + 4);
+            item.derivedEnd = q.optInt64(first + 5);
+            break;
+        case schema::LevelType::kSegment:
+            item.sampleStart = q.optInt64(first + 4);
+            item.sampleDur = q.optInt64(first + 5);
+            break;
+        case schema::LevelType::kEvent:
+            item.samplePoint = q.optInt64(first + 4);
+            break;
     }
 }
 
@@ -53,9 +60,10 @@ IdRuns idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
     constexpr schema::RowId kMaxLength = schema::RowId{1} << kLengthBits;
     constexpr schema::RowId kMaxId = (schema::RowId{1} << (63 - kLengthBits)) - 1;
     if (!ids.empty() && (ids.front() < 0 || ids.back() > kMaxId)) {
-        throw schema::Error(schema::ErrorKind::kUnsupported, "query",
-                            fmt::format("item row ids from {} to {}: the engine reads ids below 2^43", ids.front(),
-                                        ids.back()));
+        throw schema::Error(
+            schema::ErrorKind::kUnsupported, "query",
+            fmt::format("item row ids from {} to {}: the engine reads ids below 2^43", ids.front(),
+                        ids.back()));
     }
     IdRuns runs;
     std::string& out = runs.array;
@@ -68,7 +76,8 @@ IdRuns idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap) {
             ++last;
         }
         if (first > 0) out += ',';
-        fmt::format_to(std::back_inserter(out), "{}", (ids[first] << kLengthBits) | (ids[last] - ids[first]));
+        fmt::format_to(std::back_inserter(out), "{}",
+                       (ids[first] << kLengthBits) | (ids[last] - ids[first]));
         first = last + 1;
     }
     out += ']';
@@ -94,7 +103,8 @@ IdIndex::IdIndex(std::span<const schema::RowId> ids) {
         return;
     }
     m_sorted.reserve(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) m_sorted.emplace_back(ids[i], static_cast<std::int32_t>(i));
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        m_sorted.emplace_back(ids[i], static_cast<std::int32_t>(i));
     std::sort(m_sorted.begin(), m_sorted.end());
 }
 
@@ -103,19 +113,23 @@ std::int64_t IdIndex::find(schema::RowId id) const {
         if (id < m_base || id - m_base >= static_cast<schema::RowId>(m_dense.size())) return -1;
         return m_dense[static_cast<std::size_t>(id - m_base)];
     }
-    const auto it = std::lower_bound(m_sorted.begin(), m_sorted.end(), std::make_pair(id, std::int32_t{-1}));
+    const auto it =
+        std::lower_bound(m_sorted.begin(), m_sorted.end(), std::make_pair(id, std::int32_t{-1}));
     return it != m_sorted.end() && it->first == id ? it->second : -1;
 }
 
-std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, schema::LevelType type) {
+std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids,
+                                           schema::LevelType type) {
     const auto typeIndex = static_cast<std::size_t>(type);
     IdRuns runs = idRunArray(ids, kRunGap);
     // A range seek costs more than a seek of one rowid: runs pay when they are much fewer.
     const bool byRuns = runs.runs * 3 < ids.size() * 2;
-    std::optional<internal::Statement>& statement = byRuns ? m_items[typeIndex] : m_itemsById[typeIndex];
+    std::optional<internal::Statement>& statement =
+        byRuns ? m_items[typeIndex] : m_itemsById[typeIndex];
     if (!statement) {
-        statement.emplace(m_db, fmt::format("SELECT {} FROM json_each(?1) r CROSS JOIN item i ON i.id {}",
-                                            itemColumnsSql(type, "i"), byRuns ? kIdRunJoin : "= r.value"));
+        statement.emplace(
+            m_db, fmt::format("SELECT {} FROM json_each(?1) r CROSS JOIN item i ON i.id {}",
+                              itemColumnsSql(type, "i"), byRuns ? kIdRunJoin : "= r.value"));
     }
     internal::Statement& q = *statement;
     q.reset();
@@ -133,19 +147,22 @@ std::vector<ItemColumns> ItemReader::items(std::span<const schema::RowId> ids, s
     if (out.size() != ids.size()) {
         std::size_t i = 0;
         while (i < out.size() && out[i].id == ids[i]) ++i;
-        throw schema::Error(schema::ErrorKind::kCorrupt, m_db.label(), fmt::format("no item with row id {}", ids[i]));
+        throw schema::Error(schema::ErrorKind::kCorrupt, m_db.label(),
+                            fmt::format("no item with row id {}", ids[i]));
     }
     return out;
 }
 
-std::vector<std::string> ItemReader::labels(std::span<const schema::RowId> ids, std::int64_t attributeId,
+std::vector<std::string> ItemReader::labels(std::span<const schema::RowId> ids,
+                                            std::int64_t attributeId,
                                             std::int64_t attributeItems) {
     std::vector<std::string> out(ids.size());
     // A seek costs about four rows of a scan.
     if (static_cast<std::int64_t>(ids.size()) * 4 < attributeItems) {
         if (!m_labelSeek) {
-            m_labelSeek.emplace(m_db, "SELECT l.item_id, l.value FROM json_each(?1) j CROSS JOIN label l "
-                                      "ON l.item_id = j.value AND l.attribute_id = ?2");
+            m_labelSeek.emplace(m_db,
+                                "SELECT l.item_id, l.value FROM json_each(?1) j CROSS JOIN label l "
+                                "ON l.item_id = j.value AND l.attribute_id = ?2");
         }
         internal::Statement& q = *m_labelSeek;
         q.reset();
@@ -158,7 +175,8 @@ std::vector<std::string> ItemReader::labels(std::span<const schema::RowId> ids, 
         }
         return out;
     }
-    if (!m_labelScan) m_labelScan.emplace(m_db, "SELECT item_id, value FROM label WHERE attribute_id = ?1");
+    if (!m_labelScan)
+        m_labelScan.emplace(m_db, "SELECT item_id, value FROM label WHERE attribute_id = ?1");
     internal::Statement& q = *m_labelScan;
     q.reset();
     q.bind(1, attributeId);

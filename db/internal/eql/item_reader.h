@@ -32,7 +32,10 @@ struct ItemColumns {
 // sample_start/dur for SEGMENT, sample_point and NULL for EVENT); only those, since a row costs
 // about a column call each. readItemColumns reads them from column `first` on.
 std::string itemColumnsSql(schema::LevelType type, const char* alias);
-void readItemColumns(const internal::Statement& q, int first, schema::LevelType type, ItemColumns& item);
+void readItemColumns(const internal::Statement& q,
+                     int first,
+                     schema::LevelType type,
+                     ItemColumns& item);
 
 // The ids as a JSON array, to bind to json_each(?N): one statement then joins them all, with
 // SQLite's per-row cost instead of a statement run per id.
@@ -50,7 +53,8 @@ struct IdRuns {
 };
 IdRuns idRunArray(std::span<const schema::RowId> ids, schema::RowId maxGap);
 inline constexpr schema::RowId kRunGap = 2;  // The engine's maxGap.
-inline constexpr const char* kIdRunJoin = "BETWEEN (r.value >> 20) AND (r.value >> 20) + (r.value & 1048575)";
+inline constexpr const char* kIdRunJoin =
+    "BETWEEN (r.value >> 20) AND (r.value >> 20) + (r.value & 1048575)";
 
 // Sorts and removes duplicates.
 void sortUnique(std::vector<schema::RowId>& ids);
@@ -81,7 +85,8 @@ public:
     // The attribute's label of each ascending, distinct id ("" when the item has none).
     // attributeItems, the items of the attribute's level, chooses between a seek per id and
     // one scan of all the attribute's labels, cheaper when the ids are a good part of them.
-    std::vector<std::string> labels(std::span<const schema::RowId> ids, std::int64_t attributeId,
+    std::vector<std::string> labels(std::span<const schema::RowId> ids,
+                                    std::int64_t attributeId,
                                     std::int64_t attributeItems);
 
 private:

@@ -15,7 +15,9 @@ namespace {
 
 constexpr std::size_t kNone = std::string_view::npos;
 
-bool isSpace(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool isSpace(char c) {
+    return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
 
 class Parser {
 public:
@@ -39,7 +41,10 @@ private:
 
     // The first offset in [b, e) where `needle` starts outside '…' quotes (and, when depth0,
     // outside brackets opened within [b, e)), or kNone.
-    std::size_t find(std::string_view needle, std::size_t b, std::size_t e, bool depth0 = false) const {
+    std::size_t find(std::string_view needle,
+                     std::size_t b,
+                     std::size_t e,
+                     bool depth0 = false) const {
         bool quoted = false;
         int depth = 0;
         for (std::size_t i = b; i < e; ++i) {
@@ -53,7 +58,8 @@ private:
                 depth += c == '[' ? 1 : -1;
                 continue;
             }
-            if ((!depth0 || depth == 0) && i + needle.size() <= e && m_q.substr(i, needle.size()) == needle) {
+            if ((!depth0 || depth == 0) && i + needle.size() <= e &&
+                m_q.substr(i, needle.size()) == needle) {
                 return i;
             }
         }
@@ -77,7 +83,8 @@ private:
             if (c == ']' && --depth == 0) close = i;
         }
         if (close == kNone) fail(b, "this '[' is never closed");
-        if (close + 1 != e) fail(trim(close + 1, e).first, "unexpected text after the closing ']' of the query");
+        if (close + 1 != e)
+            fail(trim(close + 1, e).first, "unexpected text after the closing ']' of the query");
         auto [ib, ie] = trim(b + 1, close);
         if (ib == ie) fail(b + 1, "empty brackets: expected a query inside '[ ]'");
 
@@ -102,7 +109,8 @@ private:
         node->offset = b;
         node->end = e;
         node->operatorOffset = op;
-        if (trim(ib, op).first == op) fail(op, fmt::format("expected a query before '{}'", m_q.substr(op, opLen)));
+        if (trim(ib, op).first == op)
+            fail(op, fmt::format("expected a query before '{}'", m_q.substr(op, opLen)));
         if (trim(op + opLen, ie).first == ie) {
             fail(op, fmt::format("expected a query after '{}'", m_q.substr(op, opLen)));
         }
@@ -122,8 +130,10 @@ private:
             const std::size_t amp = find("&", start, e);
             const std::size_t stop = amp == kNone ? e : amp;
             auto [tb, te] = trim(start, stop);
-            if (tb == te) fail(tb < e ? tb : e - 1, "expected a term here (a label query or a function)");
-            node->terms.push_back(find("(", tb, te) == kNone ? parseLabelTerm(tb, te) : parseFunctionTerm(tb, te));
+            if (tb == te)
+                fail(tb < e ? tb : e - 1, "expected a term here (a label query or a function)");
+            node->terms.push_back(find("(", tb, te) == kNone ? parseLabelTerm(tb, te)
+                                                             : parseFunctionTerm(tb, te));
             if (amp == kNone) break;
             start = amp + 1;
             if (trim(start, e).first == e) fail(amp, "expected a term after '&'");
@@ -132,11 +142,12 @@ private:
     }
 
     Term parseLabelTerm(std::size_t b, std::size_t e) {
-        static constexpr std::array<std::pair<std::string_view, LabelOp>, 5> kOps{{{"==", LabelOp::kEqual},
-                                                                                    {"!=", LabelOp::kNotEqual},
-                                                                                    {"=~", LabelOp::kMatch},
-                                                                                    {"!~", LabelOp::kNotMatch},
-                                                                                    {"=", LabelOp::kEqual}}};
+        static constexpr std::array<std::pair<std::string_view, LabelOp>, 5> kOps{
+            {{"==", LabelOp::kEqual},
+             {"!=", LabelOp::kNotEqual},
+             {"=~", LabelOp::kMatch},
+             {"!~", LabelOp::kNotMatch},
+             {"=", LabelOp::kEqual}}};
         LabelTerm term;
         std::size_t op = kNone;
         std::size_t opLen = 0;
@@ -148,7 +159,10 @@ private:
                 break;
             }
         }
-        if (op == kNone) fail(b, "no operator in this term: expected ==, =, !=, =~ or !~ after a level attribute name");
+        if (op == kNone)
+            fail(b,
+                 "no operator in this term: expected ==, =, !=, =~ or !~ after a level attribute "
+                 "name");
         auto [lb, le] = trim(b, op);
         if (lb < le && m_q[lb] == '#') {
             noteHash(lb);
@@ -170,8 +184,10 @@ private:
         for (std::string_view denied : kDenied) {
             const std::size_t at = find(denied, rb, re);
             if (at != kNone) {
-                fail(at, fmt::format("the label contains '{}': quote the label ('…'){}", denied,
-                                     denied == "^" || denied == "->" ? " or put the query in brackets" : ""));
+                fail(at,
+                     fmt::format(
+                         "the label contains '{}': quote the label ('…'){}", denied,
+                         denied == "^" || denied == "->" ? " or put the query in brackets" : ""));
             }
         }
         std::size_t start = rb;
@@ -180,17 +196,20 @@ private:
             const std::size_t bar = find("|", start, re);
             const std::size_t stop = bar == kNone ? re : bar;
             auto [ab, ae] = trim(start, stop);
-            if (ab == ae) fail(bar == kNone ? previousBar : bar, "empty label alternative around '|'");
+            if (ab == ae)
+                fail(bar == kNone ? previousBar : bar, "empty label alternative around '|'");
             LabelAlternative alt;
             alt.offset = ab;
             if (m_q[ab] == '\'') {
                 if (ae - ab < 2 || m_q[ae - 1] != '\'') fail(ab, "this quote is never closed");
                 alt.quoted = true;
                 alt.text = std::string(m_q.substr(ab + 1, ae - ab - 2));
-                if (alt.text.find('\'') != std::string::npos) fail(ab, "a quoted label cannot contain a quote");
+                if (alt.text.find('\'') != std::string::npos)
+                    fail(ab, "a quoted label cannot contain a quote");
             } else {
                 const std::size_t quote = m_q.substr(ab, ae - ab).find('\'');
-                if (quote != std::string_view::npos) fail(ab + quote, "a quote in the middle of an unquoted label");
+                if (quote != std::string_view::npos)
+                    fail(ab + quote, "a quote in the middle of an unquoted label");
                 alt.text = std::string(m_q.substr(ab, ae - ab));
             }
             term.alternatives.push_back(std::move(alt));
@@ -216,12 +235,15 @@ private:
         const std::size_t open = find("(", b, e);
         const std::size_t hash = find("#", b, e);
         if (hash != kNone) fail(hash, "'#' can only mark a label query, not a function");
-        auto [fname, fnameAt] = name(b, open, "a function name (Start, Medial, End or Num) before '('");
+        auto [fname, fnameAt] =
+            name(b, open, "a function name (Start, Medial, End or Num) before '('");
         const std::size_t close = find(")", open, e);
         if (close == kNone) fail(open, "this '(' is never closed");
         const std::size_t comma = find(",", open + 1, close);
-        if (comma == kNone) fail(close, "expected two level names separated by ',' in the function's brackets");
-        if (find(",", comma + 1, close) != kNone) fail(find(",", comma + 1, close), "a function takes two level names");
+        if (comma == kNone)
+            fail(close, "expected two level names separated by ',' in the function's brackets");
+        if (find(",", comma + 1, close) != kNone)
+            fail(find(",", comma + 1, close), "a function takes two level names");
         auto [outer, outerAt] = name(open + 1, comma, "a level name");
         auto [inner, innerAt] = name(comma + 1, close, "a level name");
         auto [vb, ve] = trim(close + 1, e);
@@ -252,7 +274,8 @@ private:
             if (ne - nb > 9) fail(nb, "the number is too large");
             std::int64_t value = 0;
             for (std::size_t i = nb; i < ne; ++i) {
-                if (!std::isdigit(static_cast<unsigned char>(m_q[i]))) fail(i, "expected a whole number (0, 1, 2, ...)");
+                if (!std::isdigit(static_cast<unsigned char>(m_q[i])))
+                    fail(i, "expected a whole number (0, 1, 2, ...)");
                 value = value * 10 + (m_q[i] - '0');
             }
             term.value = value;
@@ -266,7 +289,8 @@ private:
         } else if (fname == "End") {
             term.fn = PositionFn::kEnd;
         } else {
-            fail(fnameAt, fmt::format("unknown function '{}': expected Start, Medial, End or Num", fname));
+            fail(fnameAt,
+                 fmt::format("unknown function '{}': expected Start, Medial, End or Num", fname));
         }
         term.outer = outer;
         term.outerOffset = outerAt;
@@ -281,14 +305,16 @@ private:
         } else if (value == "0" || value == "F" || value == "FALSE") {
             term.value = false;
         } else {
-            fail(nb < ve ? nb : vb, fmt::format("expected 0 or 1 (F/T, FALSE/TRUE) after {}(...) =", fname));
+            fail(nb < ve ? nb : vb,
+                 fmt::format("expected 0 or 1 (F/T, FALSE/TRUE) after {}(...) =", fname));
         }
         return Term{term, b, e};
     }
 
     void noteHash(std::size_t offset) {
         if (m_hash != kNone) {
-            fail(offset, fmt::format("multiple hash tags: only one '#' is allowed per query (the first is at character {})",
+            fail(offset, fmt::format("multiple hash tags: only one '#' is allowed per query (the "
+                                     "first is at character {})",
                                      m_hash + 1));
         }
         m_hash = offset;
@@ -300,7 +326,9 @@ private:
 
 }  // namespace
 
-void throwQueryError(std::string_view query, std::size_t offset, const std::string& message,
+void throwQueryError(std::string_view query,
+                     std::size_t offset,
+                     const std::string& message,
                      schema::ErrorKind kind) {
     if (offset > query.size()) offset = query.size();
     std::string caret(offset, ' ');

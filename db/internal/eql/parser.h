@@ -1,4 +1,5 @@
-// db/internal/eql/parser.h: EQL2 text to a parse tree, splitting the way emuR's query.database.R does.
+// db/internal/eql/parser.h: EQL2 text to a parse tree, splitting the way emuR's query.database.R
+// does.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +21,9 @@ Query parseQuery(std::string_view text);
 
 // The error for the character at `offset` (0-based) of `query`, as parseQuery throws it;
 // the compiler uses it for names that do not resolve (kParse) and for semantic errors.
-[[noreturn]] void throwQueryError(std::string_view query, std::size_t offset, const std::string& message,
+[[noreturn]] void throwQueryError(std::string_view query,
+                                  std::size_t offset,
+                                  const std::string& message,
                                   schema::ErrorKind kind = schema::ErrorKind::kParse);
 
 }  // namespace prosodb::db::eql

@@ -1,18 +1,19 @@
-// tests/app/analysis/group_comparison_test.cpp: group comparison on a corpus with a known difference between two groups, and its CLI layouts.
-#include <gtest/gtest.h>
+// tests/app/analysis/group_comparison_test.cpp: group comparison on a corpus with a known
+// difference between two groups, and its CLI layouts.
+#include "app/analysis/group_comparison.h"
 
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
-#include "app/analysis/group_comparison.h"
-#include "schema/error.h"
 #include "tests/app/analysis/track_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -32,11 +33,14 @@ protected:
         testing::buildF0GroupCorpus(path);
     }
 
-    Comparison compare(const std::string& first, const std::string& second, const ComparisonOptions& options = {}) {
+    Comparison compare(const std::string& first,
+                       const std::string& second,
+                       const ComparisonOptions& options = {}) {
         return analysis::compareGroups(path, {{"", first}, {"", second}}, options);
     }
 
-    static const analysis::MeasureComparison& measure(const Comparison& c, const std::string& name) {
+    static const analysis::MeasureComparison& measure(const Comparison& c,
+                                                      const std::string& name) {
         for (const auto& m : c.measures) {
             if (m.name == name) return m;
         }
@@ -136,10 +140,13 @@ TEST_F(CompareTest, OneGroupIsNotAComparison) {
 }
 
 TEST_F(CompareTest, CsvIsOneTidyTableWithASectionColumn) {
-    const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--label", "A", "--label", "B",
-                                    "--measure", "f0:mean", "--points", "3", "--format", "csv"});
+    const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--label",
+                                    "A", "--label", "B", "--measure", "f0:mean", "--points", "3",
+                                    "--format", "csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "section,name,unit,group,group_b,point,times_norm,n,mean,sd,t,df,p,cohens_d,synthetic");
+    EXPECT_EQ(
+        r.out.substr(0, r.out.find('\n')),
+        "section,name,unit,group,group_b,point,times_norm,n,mean,sd,t,df,p,cohens_d,synthetic");
     EXPECT_NE(r.out.find("\ngroup,Phone == a,ms,A,,,,4,"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\nmeasure,f0:mean,Hz,B,,,,4,113,"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\ntest,f0:mean,Hz,A,B,,,,,,-5.47722557505"), std::string::npos) << r.out;
@@ -147,7 +154,8 @@ TEST_F(CompareTest, CsvIsOneTidyTableWithASectionColumn) {
 }
 
 TEST_F(CompareTest, JsonHoldsGroupsCurvesAndMeasuresForAChart) {
-    const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--points", "4", "--format", "json"});
+    const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b",
+                                    "--points", "4", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["points"], 4);
@@ -176,14 +184,17 @@ TEST_F(CompareTest, TheTableNamesEveryMeasureAndTest) {
 TEST_F(CompareTest, PlotWritesAPngAndAnSvgOrSaysItCannot) {
     for (const std::string name : {"plot.png", "plot.svg"}) {
         const std::filesystem::path file = dir / name;
-        const auto r = testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--plot", file.string()});
-        if (r.exitCode == 1 && r.err.find("built without the charts library") != std::string::npos) {
+        const auto r = testing::runCli(
+            {"compare", path.string(), "Phone == a", "Phone == b", "--plot", file.string()});
+        if (r.exitCode == 1 &&
+            r.err.find("built without the charts library") != std::string::npos) {
             GTEST_SKIP() << "this prosodb has no charts library (Qt): " << r.err;
         }
         ASSERT_EQ(r.exitCode, 0) << r.err;
         ASSERT_TRUE(std::filesystem::exists(file));
         std::ifstream in(file, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
         if (name == "plot.png") {
             EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
         } else {
@@ -198,7 +209,10 @@ TEST_F(CompareTest, OneQueryIsAUsageError) {
 }
 
 TEST_F(CompareTest, LabelsMustMatchTheQueries) {
-    EXPECT_EQ(testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--label", "A"}).exitCode, 2);
+    EXPECT_EQ(
+        testing::runCli({"compare", path.string(), "Phone == a", "Phone == b", "--label", "A"})
+            .exitCode,
+        2);
 }
 
 }  // namespace

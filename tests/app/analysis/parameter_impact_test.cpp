@@ -1,15 +1,16 @@
-// tests/app/analysis/parameter_impact_test.cpp: parameter impact ranks on a synthesised corpus: varied parameters above still ones, per-word ranks, the CLI layouts.
-#include <gtest/gtest.h>
+// tests/app/analysis/parameter_impact_test.cpp: parameter impact ranks on a synthesised corpus:
+// varied parameters above still ones, per-word ranks, the CLI layouts.
+#include "app/analysis/parameter_impact.h"
 
 #include <numeric>
 
-#include <nlohmann/json.hpp>
-
-#include "app/analysis/parameter_impact.h"
-#include "schema/error.h"
 #include "tests/app/analysis/viseme_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -28,7 +29,8 @@ protected:
         delete dir;
     }
 
-    static const analysis::ParameterImpactEntry& entry(const analysis::ParameterImpact& r, const std::string& name) {
+    static const analysis::ParameterImpactEntry& entry(const analysis::ParameterImpact& r,
+                                                       const std::string& name) {
         for (const auto& e : r.parameters) {
             if (e.name == name) return e;
         }
@@ -69,7 +71,8 @@ TEST_F(ParameterImpactTest, RanksArePermutationsWithTiesSharingTheirAverage) {
     // Never moved (the table has no target for them): tied, sharing the mean of their places.
     EXPECT_EQ(entry(r, "L_PLATYSMA").rank, entry(r, "R_PLATYSMA").rank);
     EXPECT_GT(entry(r, "L_PLATYSMA").rank, 12.0);
-    for (std::size_t i = 1; i < r.parameters.size(); ++i) EXPECT_LE(r.parameters[i - 1].rank, r.parameters[i].rank);
+    for (std::size_t i = 1; i < r.parameters.size(); ++i)
+        EXPECT_LE(r.parameters[i - 1].rank, r.parameters[i].rank);
 }
 
 TEST_F(ParameterImpactTest, EachWordHasItsOwnRanksAndTheirAverage) {
@@ -95,10 +98,12 @@ TEST_F(ParameterImpactTest, TheCliStatesItsMethodInEveryFormat) {
     EXPECT_NE(table.out.find("OPEN_JAW"), std::string::npos);
     const auto csv = testing::runCli({"impact", path->string(), "Word =~ .*", "--format", "csv"});
     ASSERT_EQ(csv.exitCode, 0) << csv.err;
-    EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')).substr(0, 44), "method,rank,k,parameter,impact_mm,share_perc");
+    EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')).substr(0, 44),
+              "method,rank,k,parameter,impact_mm,share_perc");
     EXPECT_NE(csv.out.find("\nablation-about-mean,1,0,OPEN_JAW,"), std::string::npos) << csv.out;
     EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 20);
-    const auto jsonRun = testing::runCli({"impact", path->string(), "Word =~ .*", "--format", "json"});
+    const auto jsonRun =
+        testing::runCli({"impact", path->string(), "Word =~ .*", "--format", "json"});
     ASSERT_EQ(jsonRun.exitCode, 0) << jsonRun.err;
     const auto j = nlohmann::json::parse(jsonRun.out);
     EXPECT_EQ(j["method"], "ablation-about-mean");

@@ -1,4 +1,5 @@
-// tests/app/analysis/track_corpus.h: small corpora with a Phone (SEGMENT) and a Tone (EVENT) level and synthetic tracks of known values.
+// tests/app/analysis/track_corpus.h: small corpora with a Phone (SEGMENT) and a Tone (EVENT) level
+// and synthetic tracks of known values.
 #pragma once
 
 #include <cstdint>
@@ -36,8 +37,12 @@ struct EventSpec {
 
 // Adds a 20 kHz bundle (media path only; nothing reads the audio) with the segments on Phone
 // and the events on Tone, returning its id.
-inline schema::RowId addPhoneBundle(db::Corpus& corpus, schema::RowId sessionId, const std::string& name, std::int64_t samples,
-                                    const std::vector<SegmentSpec>& segments, const std::vector<EventSpec>& events = {}) {
+inline schema::RowId addPhoneBundle(db::Corpus& corpus,
+                                    schema::RowId sessionId,
+                                    const std::string& name,
+                                    std::int64_t samples,
+                                    const std::vector<SegmentSpec>& segments,
+                                    const std::vector<EventSpec>& events = {}) {
     schema::Bundle b;
     b.sessionId = sessionId;
     b.name = name;
@@ -74,8 +79,14 @@ inline schema::RowId addPhoneBundle(db::Corpus& corpus, schema::RowId sessionId,
 }
 
 // Stores a track whose frame k is at startTime + k / frameRate with `columns` values per frame.
-inline void putTrack(db::Corpus& corpus, schema::RowId bundleId, const std::string& name, double startTime, double frameRate,
-                     std::vector<double> values, int columns = 1, const std::string& unit = "") {
+inline void putTrack(db::Corpus& corpus,
+                     schema::RowId bundleId,
+                     const std::string& name,
+                     double startTime,
+                     double frameRate,
+                     std::vector<double> values,
+                     int columns = 1,
+                     const std::string& unit = "") {
     schema::Track t;
     t.bundleId = bundleId;
     t.name = name;
@@ -90,7 +101,8 @@ inline void putTrack(db::Corpus& corpus, schema::RowId bundleId, const std::stri
 
 // A new corpus at `path` with phoneToneHierarchy() and one session "s1", whose id goes to
 // `sessionId`.
-inline db::Corpus createPhoneToneCorpus(const std::filesystem::path& path, schema::RowId& sessionId) {
+inline db::Corpus createPhoneToneCorpus(const std::filesystem::path& path,
+                                        schema::RowId& sessionId) {
     db::CreateOptions create;
     create.hierarchy = phoneToneHierarchy();
     db::Corpus corpus = db::Corpus::create(path, create);
@@ -108,8 +120,10 @@ inline void buildF0GroupCorpus(const std::filesystem::path& path) {
     db::Corpus corpus = createPhoneToneCorpus(path, sessionId);
     for (int i = 0; i < 8; ++i) {
         const bool a = i < 4;
-        const schema::RowId b = addPhoneBundle(corpus, sessionId, "b" + std::to_string(i), 10000, {{a ? "a" : "b", 2000, 3999}});
-        putTrack(corpus, b, "f0", 0.0, 100, std::vector<double>(50, (a ? 100.0 : 110.0) + 2.0 * (i % 4)), 1, "Hz");
+        const schema::RowId b = addPhoneBundle(corpus, sessionId, "b" + std::to_string(i), 10000,
+                                               {{a ? "a" : "b", 2000, 3999}});
+        putTrack(corpus, b, "f0", 0.0, 100,
+                 std::vector<double>(50, (a ? 100.0 : 110.0) + 2.0 * (i % 4)), 1, "Hz");
     }
 }
 

@@ -1,21 +1,22 @@
-// tests/app/analysis/track_extraction_test.cpp: track names resolved per bundle and emuR's get_trackdata rules, on
-// synthetic tracks of known values and on the ae database's SSFF tracks (frames read off the files by hand).
-#include <gtest/gtest.h>
+// tests/app/analysis/track_extraction_test.cpp: track names resolved per bundle and emuR's
+// get_trackdata rules, on synthetic tracks of known values and on the ae database's SSFF tracks
+// (frames read off the files by hand).
+#include "app/analysis/track_extraction.h"
 
 #include <cmath>
 #include <optional>
 
+#include "tests/app/analysis/track_corpus.h"
+#include "tests/db/eql/ae_fixture.h"
+#include "tests/support/cli_runner.h"
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/take_measures.h"
-#include "app/analysis/track_extraction.h"
 #include "db/fit_store.h"
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "fitting/marker_measure.h"
-#include "tests/db/eql/ae_fixture.h"
-#include "tests/app/analysis/track_corpus.h"
-#include "tests/support/cli_runner.h"
 
 namespace prosodb {
 namespace {
@@ -24,7 +25,8 @@ using analysis::ExtractionOptions;
 using analysis::TrackData;
 using schema::ErrorKind;
 
-// One 1 s bundle at 20 kHz. Phone segments (emuR times: start (s − 0.5)/20 ms, end (s + d + 0.5)/20):
+// One 1 s bundle at 20 kHz. Phone segments (emuR times: start (s − 0.5)/20 ms, end (s + d +
+// 0.5)/20):
 //   b [0, 9.975] ms, a [99.975, 199.975], e [199.975, 249.975], s [299.975, 300.975];
 // Tone H at 150.5 ms. Tracks: "ramp" at 200 Hz from 2.5 ms whose two columns are +t and −t
 // (t in ms), so a frame's value is its own time; "edge" at 200 Hz from −0.025 ms holding k,
@@ -42,9 +44,9 @@ protected:
         schema::Session session;
         session.name = "s1";
         const schema::RowId sessionId = corpus->sessions().addSession(session);
-        bundleId = testing::addPhoneBundle(*corpus, sessionId, "b1", 20000,
-                                           {{"b", 0, 199}, {"a", 2000, 1999}, {"e", 4000, 999}, {"s", 6000, 19}},
-                                           {{"H", 3010}});
+        bundleId = testing::addPhoneBundle(
+            *corpus, sessionId, "b1", 20000,
+            {{"b", 0, 199}, {"a", 2000, 1999}, {"e", 4000, 999}, {"s", 6000, 19}}, {{"H", 3010}});
         std::vector<double> ramp, edge, f0;
         for (int k = 0; k < 200; ++k) {
             const double t = 2.5 + 5.0 * k;
@@ -82,7 +84,8 @@ protected:
         aligned.name = "aligned";
         aligned.derivation = "head-aligned";
         aligned.sourceTakeId = raw.id;
-        for (std::size_t i = 1; i < aligned.positions.size(); i += 3) aligned.positions[i] -= 100.0f;
+        for (std::size_t i = 1; i < aligned.positions.size(); i += 3)
+            aligned.positions[i] -= 100.0f;
         aligned.id = corpus->takes().add(aligned);
 
         schema::Rig rig;
@@ -100,10 +103,13 @@ protected:
             fit.outcomes.push_back(f == 5 ? 2 : 0);
         }
         corpus->fits().add(fit);
-        pipeline::storeTakeMeasures(*corpus, aligned.id, {fitting::parseMarkerMeasure("lip_aperture=sk:ULIP,sk:LLIP")});
+        pipeline::storeTakeMeasures(*corpus, aligned.id,
+                                    {fitting::parseMarkerMeasure("lip_aperture=sk:ULIP,sk:LLIP")});
     }
 
-    TrackData extract(const std::string& eql, const std::string& track, const ExtractionOptions& options = {}) {
+    TrackData extract(const std::string& eql,
+                      const std::string& track,
+                      const ExtractionOptions& options = {}) {
         return analysis::extractTrack(*source, engine->query(eql), track, options);
     }
 
@@ -120,7 +126,9 @@ protected:
         return o;
     }
 
-    ErrorKind failure(const std::string& eql, const std::string& track, const ExtractionOptions& options = {}) {
+    ErrorKind failure(const std::string& eql,
+                      const std::string& track,
+                      const ExtractionOptions& options = {}) {
         try {
             extract(eql, track, options);
         } catch (const schema::Error& e) {
@@ -244,7 +252,8 @@ TEST_F(TrackExtractionTest, UnvoicedF0FramesAreMissing) {
 }
 
 TEST_F(TrackExtractionTest, InterpolationNextToAnUnvoicedFrameIsMissing) {
-    // Points every 10 ms from 99.975 ms: 0 and 1 lie between voiced frames, 2–4 touch frame 12 or 13.
+    // Points every 10 ms from 99.975 ms: 0 and 1 lie between voiced frames, 2–4 touch frame 12
+    // or 13.
     const TrackData d = extract("Phone == a", "f0", normalise(11));
     ASSERT_EQ(d.frames(), 11u);
     EXPECT_NEAR(d.at(0, 0), 109.0 + 0.9975, 1e-9);
@@ -384,21 +393,24 @@ TEST_F(TrackExtractionAeTest, TheSpectrumKeepsAll257Bins) {
 }
 
 TEST_F(TrackExtractionAeTest, CsvHasEmuRsTrackdataColumns) {
-    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm", "--bundle", "msajc003",
-                                    "--format", "csv"});
+    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm",
+                                    "--bundle", "msajc003", "--format", "csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string header =
-        "sl_rowIdx,labels,start,end,session,bundle,start_item_id,end_item_id,level,attribute,start_item_seq_idx,"
-        "end_item_seq_idx,type,sample_start,sample_end,sample_rate,times_orig,times_rel,times_norm,T1,T2,T3,T4\n";
+        "sl_rowIdx,labels,start,end,session,bundle,start_item_id,end_item_id,level,attribute,start_"
+        "item_seq_idx,"
+        "end_item_seq_idx,type,sample_start,sample_end,sample_rate,times_orig,times_rel,times_norm,"
+        "T1,T2,T3,T4\n";
     ASSERT_EQ(r.out.substr(0, header.size()), header);
     EXPECT_EQ(r.out.substr(header.size(), r.out.find('\n', header.size()) + 1 - header.size()),
-              "1,n,1031.925,1195.925,0000,msajc003,158,158,Phonetic,Phonetic,12,12,SEGMENT,20639,23918,20000,"
+              "1,n,1031.925,1195.925,0000,msajc003,158,158,Phonetic,Phonetic,12,12,SEGMENT,20639,"
+              "23918,20000,"
               "1032.5,0,0,396,1744,2430,3540\n");
 }
 
 TEST_F(TrackExtractionAeTest, JsonGivesOneObjectPerFrame) {
-    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm:0", "--bundle",
-                                    "msajc003", "--cut", "0.5", "--format", "json"});
+    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm:0",
+                                    "--bundle", "msajc003", "--cut", "0.5", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto frames = nlohmann::ordered_json::parse(r.out);
     ASSERT_EQ(frames.size(), 2u);  // msajc003 has two n
@@ -415,8 +427,8 @@ TEST_F(TrackExtractionAeTest, AnUnknownTrackExitsOneNamingTheBundle) {
 }
 
 TEST_F(TrackExtractionAeTest, CutWithNormaliseIsAUsageError) {
-    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm", "--cut", "0.5",
-                                    "--normalise", "5"});
+    const auto r = testing::runCli({"tracks", s_corpus.string(), "Phonetic == n", "--track", "fm",
+                                    "--cut", "0.5", "--normalise", "5"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
 }
 

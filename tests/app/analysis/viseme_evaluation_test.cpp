@@ -1,16 +1,17 @@
-// tests/app/analysis/viseme_evaluation_test.cpp: leave-one-word-out evaluation on a synthesised corpus with a stress effect: every word reported, matching stress beats the other stress.
-#include <gtest/gtest.h>
+// tests/app/analysis/viseme_evaluation_test.cpp: leave-one-word-out evaluation on a synthesised
+// corpus with a stress effect: every word reported, matching stress beats the other stress.
+#include "app/analysis/viseme_evaluation.h"
 
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
-#include "app/analysis/viseme_evaluation.h"
-#include "schema/error.h"
 #include "tests/app/analysis/track_corpus.h"
 #include "tests/app/analysis/viseme_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -40,7 +41,8 @@ protected:
         return analysis::evaluateVisemeLibrary(*path, lib, o);
     }
 
-    static const analysis::WordEvaluation& word(const analysis::VisemeEvaluation& e, const std::string& w) {
+    static const analysis::WordEvaluation& word(const analysis::VisemeEvaluation& e,
+                                                const std::string& w) {
         for (const auto& x : e.words) {
             if (x.word == w) return x;
         }
@@ -73,7 +75,7 @@ TEST_F(VisemeEvaluationTest, EveryWordIsReportedWithItsTokensFramesAndErrors) {
 // parameters almost exactly; only its own hits (left out) would have been exact.
 TEST_F(VisemeEvaluationTest, AMatchingLibraryPredictsTheParametersClosely) {
     const auto e = evaluate(VisemeGrouping::kPhonemeStress, StressChoice::kMatching);
-    EXPECT_LT(e.overall.parameterRms[0], 0.01);      // OPEN_JAW, range 0..1.
+    EXPECT_LT(e.overall.parameterRms[0], 0.01);  // OPEN_JAW, range 0..1.
     // Markers: what remains is the 0.05 mm noise per axis (√3 × 0.05 = 0.087 mm) and the
     // small prediction error; the perfect fit's floor is the noise alone.
     EXPECT_LT(e.overall.markerRmsMm, 0.5);
@@ -84,7 +86,8 @@ TEST_F(VisemeEvaluationTest, MatchingStressPredictsBetterThanTheOtherStress) {
     const auto matching = evaluate(VisemeGrouping::kPhonemeStress, StressChoice::kMatching);
     const auto opposite = evaluate(VisemeGrouping::kPhonemeStress, StressChoice::kOpposite);
     for (const char* w : {"about", "above", "become", "butter", "judgment", "sofa"}) {
-        EXPECT_LT(word(matching, w).error.parameterRms[0], word(opposite, w).error.parameterRms[0]) << w;
+        EXPECT_LT(word(matching, w).error.parameterRms[0], word(opposite, w).error.parameterRms[0])
+            << w;
         EXPECT_LT(word(matching, w).error.markerRmsMm, word(opposite, w).error.markerRmsMm) << w;
     }
     EXPECT_LT(2.0 * matching.overall.markerRmsMm, opposite.overall.markerRmsMm);
@@ -132,7 +135,8 @@ TEST(VisemeEvaluationErrors, ACorpusWithoutAWordLevelCannotLeaveWordsOut) {
 }
 
 TEST_F(VisemeEvaluationTest, TheCliAddsTheEvaluationToTheJson) {
-    const auto r = testing::runCli({"visemes", path->string(), "--by", "phoneme+stress", "--evaluate", "--points", "3"});
+    const auto r = testing::runCli(
+        {"visemes", path->string(), "--by", "phoneme+stress", "--evaluate", "--points", "3"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_TRUE(j.contains("evaluation"));
@@ -144,10 +148,11 @@ TEST_F(VisemeEvaluationTest, TheCliAddsTheEvaluationToTheJson) {
 }
 
 TEST_F(VisemeEvaluationTest, TheCliWritesTheEvaluationAsCsvWithAWordRowEach) {
-    const auto r = testing::runCli({"visemes", path->string(), "--by", "phoneme+stress", "--evaluate", "--opposite-stress",
-                                    "--format", "csv"});
+    const auto r = testing::runCli({"visemes", path->string(), "--by", "phoneme+stress",
+                                    "--evaluate", "--opposite-stress", "--format", "csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.out.substr(0, r.out.find('\n')).substr(0, 40), "section,name,tokens,segments,frames,pool");
+    EXPECT_EQ(r.out.substr(0, r.out.find('\n')).substr(0, 40),
+              "section,name,tokens,segments,frames,pool");
     for (const char* w : {"\nword,about,3,", "\nword,sofa,3,", "\nphoneme,AH1,0,12,", "\nall,,18,"})
         EXPECT_NE(r.out.find(w), std::string::npos) << w << "\n" << r.out;
 }

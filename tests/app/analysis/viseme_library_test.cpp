@@ -1,18 +1,19 @@
-// tests/app/analysis/viseme_library_test.cpp: viseme libraries from a synthesised corpus with a known stress effect, their JSON and CSV layouts and the CLI.
-#include <gtest/gtest.h>
+// tests/app/analysis/viseme_library_test.cpp: viseme libraries from a synthesised corpus with a
+// known stress effect, their JSON and CSV layouts and the CLI.
+#include "app/analysis/viseme_library.h"
 
 #include <cmath>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
-#include "app/analysis/viseme_library.h"
-#include "app/analysis/viseme_library_json.h"
-#include "fitting/rig_fit.h"
-#include "schema/error.h"
 #include "tests/app/analysis/viseme_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/analysis/viseme_library_json.h"
+#include "fitting/rig_fit.h"
+#include "schema/error.h"
 
 namespace prosodb {
 namespace {
@@ -31,14 +32,16 @@ protected:
         delete dir;
     }
 
-    static analysis::VisemeLibrary build(VisemeGrouping grouping, const std::string& query = "Phoneme =~ .*") {
+    static analysis::VisemeLibrary build(VisemeGrouping grouping,
+                                         const std::string& query = "Phoneme =~ .*") {
         analysis::VisemeLibraryOptions o;
         o.grouping = grouping;
         o.query = query;
         return analysis::buildVisemeLibrary(*path, o);
     }
 
-    static const analysis::VisemeGroup& group(const analysis::VisemeLibrary& lib, const std::string& key) {
+    static const analysis::VisemeGroup& group(const analysis::VisemeLibrary& lib,
+                                              const std::string& key) {
         for (const auto& g : lib.groups) {
             if (g.key == key) return g;
         }
@@ -65,8 +68,9 @@ TEST_F(VisemeLibraryTest, StressedAhOpensTheJawByTheSynthesisedFactor) {
     EXPECT_NEAR(stressed.midpoint[0].mean, 0.48, 0.002);
     EXPECT_NEAR(unstressed.midpoint[0].mean, 0.32, 0.002);
     EXPECT_NEAR(stressed.midpoint[0].mean / unstressed.midpoint[0].mean, 1.5, 0.01);
-    EXPECT_NEAR(stressed.midpoint[0].sd, 0.48 * std::sqrt(0.08 / 11.0), 0.002);  // Scales 0.9, 1, 1.1 × 4 words; divisor n − 1.
-    EXPECT_NEAR(stressed.midpoint[12].mean, 0.12, 0.001);                          // DEP_INF 0.1 × 1.2.
+    EXPECT_NEAR(stressed.midpoint[0].sd, 0.48 * std::sqrt(0.08 / 11.0),
+                0.002);  // Scales 0.9, 1, 1.1 × 4 words; divisor n − 1.
+    EXPECT_NEAR(stressed.midpoint[12].mean, 0.12, 0.001);  // DEP_INF 0.1 × 1.2.
 }
 
 TEST_F(VisemeLibraryTest, GroupingByPhonemePoolsTheStresses) {
@@ -117,13 +121,14 @@ TEST_F(VisemeLibraryTest, ProvenanceNamesTheCorpusTheFitsAndTheRig) {
     EXPECT_EQ(lib.fits[0].rigName, "default");
     EXPECT_EQ(lib.fits[0].rigSha256.size(), 64u);
     EXPECT_EQ(lib.created.size(), 20u);  // 2026-12-12T22:00:00Z
-    EXPECT_EQ(lib.hits, 120u);  // (28 phonemes + 12 pauses) × 3 sessions.
+    EXPECT_EQ(lib.hits, 120u);           // (28 phonemes + 12 pauses) × 3 sessions.
     EXPECT_EQ(lib.hitsWithoutFit, 0u);
 }
 
 TEST_F(VisemeLibraryTest, TheLibraryAsATableHasTheMidpointMeansAsTargets) {
     const auto lib = build(VisemeGrouping::kPhonemeStress);
-    const fitting::VisemeTable table = analysis::visemeTableFromLibrary(lib.groups, testing::visemeTestTable(), lib.grouping);
+    const fitting::VisemeTable table =
+        analysis::visemeTableFromLibrary(lib.groups, testing::visemeTestTable(), lib.grouping);
     ASSERT_TRUE(table.phonemes.count("AH1"));
     EXPECT_EQ(table.phonemes.at("AH1").target[0], group(lib, "AH1").midpoint[0].mean);
     EXPECT_EQ(table.phonemes.at("AH1").dominance[0].thetaBefore, 60.0);  // From the base's AH.
@@ -149,7 +154,8 @@ TEST_F(VisemeLibraryTest, HitsWithoutAFitAreCountedAndUnsolvedFramesAreMissing) 
             corpus.fits().remove(summary.id);
             if (std::string(name) == "about") continue;
             fit.id = 0;
-            std::fill(fit.outcomes.begin(), fit.outcomes.end(), static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers));
+            std::fill(fit.outcomes.begin(), fit.outcomes.end(),
+                      static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers));
             std::fill(fit.values.begin(), fit.values.end(), std::nan(""));
             corpus.fits().add(fit);
         }
@@ -159,8 +165,8 @@ TEST_F(VisemeLibraryTest, HitsWithoutAFitAreCountedAndUnsolvedFramesAreMissing) 
     const auto lib = analysis::buildVisemeLibrary(copy, o);
     EXPECT_EQ(lib.hitsWithoutFit, 6u);  // about's 4 phonemes and 2 pauses.
     const auto& ah0 = group(lib, "AH0");
-    EXPECT_EQ(ah0.n, 11u);               // about/loud is out, sofa/loud is in ...
-    EXPECT_EQ(ah0.midpoint[0].n, 10u);   // ... without values.
+    EXPECT_EQ(ah0.n, 11u);              // about/loud is out, sofa/loud is in ...
+    EXPECT_EQ(ah0.midpoint[0].n, 10u);  // ... without values.
     EXPECT_EQ(ah0.covarianceN, 10u);
     EXPECT_NEAR(ah0.midpoint[0].mean, 0.32 * (4 * 0.9 + 4 * 1.0 + 2 * 1.1) / 10, 0.002);
 }
@@ -181,16 +187,18 @@ TEST(VisemeLibraryUnfitted, ACorpusWithoutFitsSaysToRunFit) {
 }
 
 TEST(VisemeGroupingTest, NamesRoundTripAndUnknownNamesAreRefused) {
-    for (auto g : {VisemeGrouping::kPhoneme, VisemeGrouping::kPhonemeStress, VisemeGrouping::kPhonemeCondition,
-                   VisemeGrouping::kPhonemeStressCondition})
+    for (auto g : {VisemeGrouping::kPhoneme, VisemeGrouping::kPhonemeStress,
+                   VisemeGrouping::kPhonemeCondition, VisemeGrouping::kPhonemeStressCondition})
         EXPECT_EQ(analysis::visemeGroupingFromName(analysis::visemeGroupingName(g)), g);
     EXPECT_FALSE(analysis::visemeGroupingFromName("stress").has_value());
-    EXPECT_EQ(analysis::visemeGroupKey("AH", 1, "loud", VisemeGrouping::kPhonemeStressCondition), "AH1/loud");
+    EXPECT_EQ(analysis::visemeGroupKey("AH", 1, "loud", VisemeGrouping::kPhonemeStressCondition),
+              "AH1/loud");
     EXPECT_EQ(analysis::visemeGroupKey("B", -1, "loud", VisemeGrouping::kPhonemeStress), "B");
 }
 
 TEST_F(VisemeLibraryTest, TheJsonLayoutHasItsVersionProvenanceAndArrays) {
-    const auto r = testing::runCli({"visemes", path->string(), "--by", "phoneme+stress", "--points", "5"});
+    const auto r =
+        testing::runCli({"visemes", path->string(), "--by", "phoneme+stress", "--points", "5"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["format"], "prosodb-viseme-library");
@@ -202,7 +210,8 @@ TEST_F(VisemeLibraryTest, TheJsonLayoutHasItsVersionProvenanceAndArrays) {
     EXPECT_EQ(j["rigs"][0]["name"], "default");
     EXPECT_EQ(j["fits"][0]["settings"]["method"], "lm");
     EXPECT_EQ(j["times_norm"].size(), 5u);
-    const auto& ah1 = *std::find_if(j["groups"].begin(), j["groups"].end(), [](const auto& g) { return g["key"] == "AH1"; });
+    const auto& ah1 = *std::find_if(j["groups"].begin(), j["groups"].end(),
+                                    [](const auto& g) { return g["key"] == "AH1"; });
     EXPECT_EQ(ah1["stress"], 1);
     EXPECT_TRUE(ah1["condition"].is_null());
     EXPECT_EQ(ah1["n"], 12);
@@ -216,12 +225,14 @@ TEST_F(VisemeLibraryTest, TheJsonLayoutHasItsVersionProvenanceAndArrays) {
 
 TEST_F(VisemeLibraryTest, CsvHasOneRowPerGroupAndParameter) {
     const auto out = *dir / "lib.csv";
-    const auto r = testing::runCli({"visemes", path->string(), "--format", "csv", "--points", "3", "-o", out.string()});
+    const auto r = testing::runCli(
+        {"visemes", path->string(), "--format", "csv", "--points", "3", "-o", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out);
     std::string header, line;
     std::getline(in, header);
-    EXPECT_EQ(header.substr(0, 72), "key,phoneme,stress,condition,n,parameter,mid_mean,mid_sd,mid_n,traj_0,tr");
+    EXPECT_EQ(header.substr(0, 72),
+              "key,phoneme,stress,condition,n,parameter,mid_mean,mid_sd,mid_n,traj_0,tr");
     EXPECT_NE(header.find(",traj_2,cov_OPEN_JAW,"), std::string::npos);
     std::size_t rows = 0;
     bool sawAh = false;

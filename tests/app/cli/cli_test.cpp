@@ -1,13 +1,11 @@
 // tests/app/cli/cli_test.cpp: the prosodb program end to end: init, import audio, info, inspect.
-#include <gtest/gtest.h>
-
 #include <filesystem>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace prosodb {
 namespace {
@@ -27,7 +25,10 @@ protected:
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return json::parse(r.out);
     }
-    std::string tone(const std::string& name, int rate = 16000, int channels = 1, long frames = 8000) {
+    std::string tone(const std::string& name,
+                     int rate = 16000,
+                     int channels = 1,
+                     long frames = 8000) {
         const auto path = dir / name;
         testing::writeAudio(path, testing::sine(220, rate, frames, channels), rate, channels);
         return path.string();
@@ -59,8 +60,8 @@ TEST_F(CliTest, SeveralFilesOfAnyRateAndChannelsImportTogether) {
     const auto a = tone("a.wav", 44100, 2);
     const auto b = tone("b.flac", 8000, 1);
     const auto c = tone("c.aiff", 22050, 4);
-    const auto r = runCli({"import", "audio", corpus, a, b, c, "--session", "loud_1", "--speaker", "JS",
-                           "--condition", "loud"});
+    const auto r = runCli({"import", "audio", corpus, a, b, c, "--session", "loud_1", "--speaker",
+                           "JS", "--condition", "loud"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json summary = info();
     ASSERT_EQ(summary["bundles"].size(), 3u);
@@ -104,8 +105,12 @@ TEST_F(CliTest, ImportingABundleTwiceIsAConflictAndChangesNothing) {
 }
 
 TEST_F(CliTest, ConditionContradictingAnExistingSessionIsRefused) {
-    ASSERT_EQ(runCli({"import", "audio", corpus, tone("a.wav"), "--session", "s1", "--condition", "fast"}).exitCode, 0);
-    const auto r = runCli({"import", "audio", corpus, tone("b.wav"), "--session", "s1", "--condition", "slow"});
+    ASSERT_EQ(
+        runCli({"import", "audio", corpus, tone("a.wav"), "--session", "s1", "--condition", "fast"})
+            .exitCode,
+        0);
+    const auto r = runCli(
+        {"import", "audio", corpus, tone("b.wav"), "--session", "s1", "--condition", "slow"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("condition"), std::string::npos);
     EXPECT_EQ(info()["bundles"].size(), 1u);
@@ -140,13 +145,16 @@ TEST_F(CliTest, TableInfoListsLevelsWithTheirItemCounts) {
 }
 
 TEST_F(CliTest, TableInfoSummarisesSessionsAndListsBundlesOnlyWhenAsked) {
-    ASSERT_EQ(runCli({"import", "audio", corpus, tone("a.wav"), tone("b.wav"), "--session", "s1"}).exitCode, 0);
+    ASSERT_EQ(runCli({"import", "audio", corpus, tone("a.wav"), tone("b.wav"), "--session", "s1"})
+                  .exitCode,
+              0);
     const auto summary = runCli({"info", corpus});
     ASSERT_EQ(summary.exitCode, 0) << summary.err;
     EXPECT_NE(summary.out.find("sessions (1)"), std::string::npos) << summary.out;
     EXPECT_EQ(summary.out.find("bundles ("), std::string::npos) << summary.out;
     EXPECT_EQ(summary.out.find("a.wav"), std::string::npos) << summary.out;
-    EXPECT_NE(summary.out.find("--bundles"), std::string::npos) << "the summary says how to list them";
+    EXPECT_NE(summary.out.find("--bundles"), std::string::npos)
+        << "the summary says how to list them";
 
     const auto listed = runCli({"info", corpus, "--bundles"});
     ASSERT_EQ(listed.exitCode, 0) << listed.err;

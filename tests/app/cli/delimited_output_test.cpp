@@ -1,11 +1,12 @@
-// tests/app/cli/delimited_output_test.cpp: CSV quoting (RFC 4180), TSV's flattening and numbers as data, as the analysis commands print them.
+// tests/app/cli/delimited_output_test.cpp: CSV quoting (RFC 4180), TSV's flattening and numbers as
+// data, as the analysis commands print them.
 #include "app/cli/delimited_output.h"
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 namespace prosodb::cli {
 namespace {
@@ -21,7 +22,8 @@ TEST(DelimitedOutputTest, CsvLeavesPlainCellsUnquoted) {
 }
 
 TEST(DelimitedOutputTest, CsvQuotesCellsWithCommasQuotesOrLineBreaksAndDoublesQuotes) {
-    EXPECT_EQ(line({"a,b", "say \"hi\"", "two\nlines"}, Delimited::kCsv), "\"a,b\",\"say \"\"hi\"\"\",\"two\nlines\"\n");
+    EXPECT_EQ(line({"a,b", "say \"hi\"", "two\nlines"}, Delimited::kCsv),
+              "\"a,b\",\"say \"\"hi\"\"\",\"two\nlines\"\n");
 }
 
 TEST(DelimitedOutputTest, TsvTurnsTabsAndLineBreaksInsideCellsIntoSpaces) {

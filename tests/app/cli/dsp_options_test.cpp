@@ -1,9 +1,9 @@
-// tests/app/cli/dsp_options_test.cpp: Praat's pitch and intensity parameters from the command line: defaults per method, names, ranges.
+// tests/app/cli/dsp_options_test.cpp: Praat's pitch and intensity parameters from the command line:
+// defaults per method, names, ranges.
 #include "app/cli/dsp_options.h"
 
-#include <gtest/gtest.h>
-
 #include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
 
 #include "schema/error.h"
 
@@ -31,8 +31,9 @@ TEST(DspOptionsTest, UnsetPitchOptionsTakePraatsDefaultsOfTheMethod) {
 }
 
 TEST(DspOptionsTest, PitchOptionsHavePraatsNames) {
-    const dsp::PitchSettings s =
-        parsedPitch({"--pitch-floor", "50", "--pitch-ceiling", "400", "--time-step", "0.005", "--max-candidates", "10"}).settings();
+    const dsp::PitchSettings s = parsedPitch({"--pitch-floor", "50", "--pitch-ceiling", "400",
+                                              "--time-step", "0.005", "--max-candidates", "10"})
+                                     .settings();
     EXPECT_DOUBLE_EQ(s.pitchFloor, 50.0);
     EXPECT_DOUBLE_EQ(s.pitchCeiling, 400.0);
     EXPECT_DOUBLE_EQ(s.timeStep, 0.005);

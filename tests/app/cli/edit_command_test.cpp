@@ -1,12 +1,11 @@
-// tests/app/cli/edit_command_test.cpp: `prosodb edit` end to end on a fresh import of ae's msajc003.
-#include <gtest/gtest.h>
-
+// tests/app/cli/edit_command_test.cpp: `prosodb edit` end to end on a fresh import of ae's
+// msajc003.
 #include <filesystem>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace prosodb {
 namespace {
@@ -38,32 +37,42 @@ protected:
 };
 
 TEST_F(EditCliTest, MoveBoundaryMovesBothSegmentsAndTheWordsStartFollows) {
-    const auto r = runCli({"edit", corpus, "--user", "jh", "move-boundary", "--bundle", "msajc003", "--level",
-                           "Phonetic", "--item", "147", "--side", "start", "--to-sample", "3800"});
+    const auto r =
+        runCli({"edit", corpus, "--user", "jh", "move-boundary", "--bundle", "msajc003", "--level",
+                "Phonetic", "--item", "147", "--side", "start", "--to-sample", "3800"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string phones = queryCsv("Phonetic == V");
-    EXPECT_NE(phones.find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3800,5138,20000"), std::string::npos) << phones;
+    EXPECT_NE(phones.find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3800,5138,20000"),
+              std::string::npos)
+        << phones;
     const std::string words = queryCsv("Text == amongst");
     EXPECT_NE(words.find(",ITEM,3800,13483,20000"), std::string::npos) << words;
 }
 
 TEST_F(EditCliTest, ACrossingBoundaryIsRefusedWithExitCodeOneAndAMessage) {
-    const auto r = runCli({"edit", corpus, "move-boundary", "--bundle", "msajc003", "--level", "Phonetic", "--item",
-                           "147", "--side", "end", "--to-sample", "7000"});
+    const auto r = runCli({"edit", corpus, "move-boundary", "--bundle", "msajc003", "--level",
+                           "Phonetic", "--item", "147", "--side", "end", "--to-sample", "7000"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("prosodb: error: 0000/msajc003: Phonetic item 147"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("prosodb: error: 0000/msajc003: Phonetic item 147"), std::string::npos)
+        << r.err;
     EXPECT_NE(queryCsv("Phonetic == V").find(",SEGMENT,3749,5138,20000"), std::string::npos);
 }
 
 TEST_F(EditCliTest, UndoRedoAndTheLogWorkAcrossSeparateRuns) {
-    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "move-event", "--bundle", "msajc003", "--level", "Tone",
-                      "--item", "181", "--to-sample", "8400"}).exitCode, 0);
-    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "set-label", "--bundle", "msajc003", "--level", "Tone",
-                      "--item", "181", "L*"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == L*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
+    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "move-event", "--bundle", "msajc003",
+                      "--level", "Tone", "--item", "181", "--to-sample", "8400"})
+                  .exitCode,
+              0);
+    ASSERT_EQ(runCli({"edit", corpus, "--user", "jh", "set-label", "--bundle", "msajc003",
+                      "--level", "Tone", "--item", "181", "L*"})
+                  .exitCode,
+              0);
+    EXPECT_NE(queryCsv("Tone == L*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"),
+              std::string::npos);
 
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8400,8400,20000"),
+              std::string::npos);
     const auto log = runCli({"edit", corpus, "log", "--format", "json"});
     ASSERT_EQ(log.exitCode, 0) << log.err;
     const auto entries = nlohmann::json::parse(log.out);
@@ -80,41 +89,47 @@ TEST_F(EditCliTest, UndoRedoAndTheLogWorkAcrossSeparateRuns) {
 }
 
 TEST_F(EditCliTest, SplitThenMergeGivesBackTheSegmentWithTheJoinedLabel) {
-    const auto split = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
-                               "--to-sample", "4000", "zz"});
+    const auto split = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level",
+                               "Phonetic", "--item", "147", "--to-sample", "4000", "zz"});
     ASSERT_EQ(split.exitCode, 0) << split.err;
     EXPECT_NE(queryCsv("Phonetic == V").find(",SEGMENT,3749,3999,20000"), std::string::npos);
     EXPECT_NE(queryCsv("Phonetic == zz").find(",SEGMENT,4000,5138,20000"), std::string::npos);
-    const auto merge = runCli({"edit", corpus, "merge", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147"});
+    const auto merge = runCli(
+        {"edit", corpus, "merge", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147"});
     ASSERT_EQ(merge.exitCode, 0) << merge.err;
-    EXPECT_NE(queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3749,5138,20000"), std::string::npos);
+    EXPECT_NE(
+        queryCsv("Phonetic == Vzz").find(",147,147,Phonetic,Phonetic,1,1,SEGMENT,3749,5138,20000"),
+        std::string::npos);
     EXPECT_EQ(queryCsv("Phonetic == zz").find("SEGMENT"), std::string::npos);
 }
 
 TEST_F(EditCliTest, AddedAndDeletedEventsAreUndoneInTurn) {
-    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level", "Tone", "--to-sample",
-                             "9000", "!H"});
+    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level", "Tone",
+                             "--to-sample", "9000", "!H"});
     ASSERT_EQ(add.exitCode, 0) << add.err;
     EXPECT_NE(queryCsv("Tone == !H").find(",EVENT,9000,9000,20000"), std::string::npos);
-    ASSERT_EQ(runCli({"edit", corpus, "delete-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181"})
-                  .exitCode, 0);
+    ASSERT_EQ(runCli({"edit", corpus, "delete-event", "--bundle", "msajc003", "--level", "Tone",
+                      "--item", "181"})
+                  .exitCode,
+              0);
     EXPECT_EQ(queryCsv("Tone == H*").find(",181,181,"), std::string::npos);
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
-    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8382,8382,20000"), std::string::npos);
+    EXPECT_NE(queryCsv("Tone == H*").find(",181,181,Tone,Tone,1,1,EVENT,8382,8382,20000"),
+              std::string::npos);
     ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
     EXPECT_EQ(queryCsv("Tone == !H").find("EVENT"), std::string::npos);
 }
 
 TEST_F(EditCliTest, ASplitTooCloseToTheSegmentsStartIsRefused) {
-    const auto r = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic", "--item", "147",
-                           "--to-sample", "3750", "@"});
+    const auto r = runCli({"edit", corpus, "split", "--bundle", "msajc003", "--level", "Phonetic",
+                           "--item", "147", "--to-sample", "3750", "@"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("shorter than 2 samples"), std::string::npos) << r.err;
 }
 
 TEST_F(EditCliTest, AnIllegalTimeIsRefusedBeforeTouchingTheCorpus) {
-    const auto r = runCli({"edit", corpus, "move-event", "--bundle", "msajc003", "--level", "Tone", "--item", "181",
-                           "--to", "99"});
+    const auto r = runCli({"edit", corpus, "move-event", "--bundle", "msajc003", "--level", "Tone",
+                           "--item", "181", "--to", "99"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(runCli({"edit", corpus, "log", "--format", "json"}).out, "[]\n");
 }

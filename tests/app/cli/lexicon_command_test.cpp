@@ -1,12 +1,11 @@
-// tests/app/cli/lexicon_command_test.cpp: `prosodb lexicon`, `prosodb coverage` and `prosodb inspect` on dictionaries, answers worked out by hand.
-#include <gtest/gtest.h>
-
+// tests/app/cli/lexicon_command_test.cpp: `prosodb lexicon`, `prosodb coverage` and `prosodb
+// inspect` on dictionaries, answers worked out by hand.
 #include <fstream>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace prosodb {
 namespace {
@@ -15,7 +14,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::runCli;
 
-const std::string kFestival = (fs::path(PROSODB_FIXTURES) / "festival_small.cmu_dictionary").string();
+const std::string kFestival =
+    (fs::path(PROSODB_FIXTURES) / "festival_small.cmu_dictionary").string();
 const std::string kPlain = (fs::path(PROSODB_FIXTURES) / "plain_small.cmu_dictionary").string();
 const fs::path kDebian = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
 
@@ -52,7 +52,9 @@ TEST(LexiconCliTest, UnknownWordIsBadInputAfterTheKnownOnes) {
     const auto r = runCli({"lexicon", "about", "xyzzy", "--dictionary", kFestival});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.out.find("AH0 B AW1 T"), std::string::npos);
-    EXPECT_NE(r.err.find("prosodb: error: lexicon: word not in the dictionary: xyzzy"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("prosodb: error: lexicon: word not in the dictionary: xyzzy"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(LexiconCliTest, MalformedDictionaryNamesFileAndLine) {
@@ -60,30 +62,37 @@ TEST(LexiconCliTest, MalformedDictionaryNamesFileAndLine) {
     std::ofstream(dir / "bad.dict") << "ABOUT  AH0 B AW1 T\nBEE  B IY\n";
     const auto r = runCli({"lexicon", "about", "--dictionary", (dir / "bad.dict").string()});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("bad.dict:2: vowel 'IY' lacks its stress digit"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad.dict:2: vowel 'IY' lacks its stress digit"), std::string::npos)
+        << r.err;
 }
 
 TEST(LexiconCliTest, MissingDictionaryFileIsBadInput) {
     const auto r = runCli({"lexicon", "about", "--dictionary", "/nonexistent/cmudict"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("/nonexistent/cmudict: no such dictionary file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("/nonexistent/cmudict: no such dictionary file"), std::string::npos)
+        << r.err;
 }
 
 TEST(LexiconCliTest, DefaultDictionaryIsDebiansFestlexCmu) {
-    if (!fs::exists(kDebian)) GTEST_SKIP() << "needs Debian's festlex-cmu (" << kDebian << "), which is not installed";
+    if (!fs::exists(kDebian))
+        GTEST_SKIP() << "needs Debian's festlex-cmu (" << kDebian << "), which is not installed";
     const auto r = runCli({"lexicon", "judgment", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json j = json::parse(r.out);
-    EXPECT_EQ(j[0]["phonemes"], json({"JH", "AH1", "JH", "M", "AH0", "N", "T"}));  // As the thesis's Appendix A lists it.
+    EXPECT_EQ(j[0]["phonemes"], json({"JH", "AH1", "JH", "M", "AH0", "N",
+                                      "T"}));  // As the thesis's Appendix A lists it.
 }
 
 // The words are about, greenhouse, marry, ma’rry (the thesis's stress mark: counted as marry)
 // and xyzzy (not in the dictionary): AH0 B AW1 T + G R IY1 N HH AW2 S + 2 × M EH1 R IY0.
 class CoverageCliTest : public ::testing::Test {
 protected:
-    void SetUp() override { std::ofstream(dir / "words.txt") << "About greenhouse,\nmarry ma\xE2\x80\x99rry xyzzy\n"; }
+    void SetUp() override {
+        std::ofstream(dir / "words.txt") << "About greenhouse,\nmarry ma\xE2\x80\x99rry xyzzy\n";
+    }
     json coverage(const std::string& dictionary) {
-        const auto r = runCli({"coverage", (dir / "words.txt").string(), "--dictionary", dictionary, "--format", "json"});
+        const auto r = runCli({"coverage", (dir / "words.txt").string(), "--dictionary", dictionary,
+                               "--format", "json"});
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return json::parse(r.out);
     }
@@ -130,9 +139,11 @@ TEST_F(CoverageCliTest, TableFlagsPhonemesWithNoTokens) {
     EXPECT_NE(r.out.find("words: 5 tokens, 4 in the dictionary"), std::string::npos) << r.out;
     const std::size_t zh = r.out.find("\nZH ");
     ASSERT_NE(zh, std::string::npos) << r.out;
-    EXPECT_EQ(r.out.substr(zh + 1, r.out.find('\n', zh + 1) - zh - 1), "ZH" + std::string(12, ' ') + "0  NO TOKENS");
+    EXPECT_EQ(r.out.substr(zh + 1, r.out.find('\n', zh + 1) - zh - 1),
+              "ZH" + std::string(12, ' ') + "0  NO TOKENS");
     const std::size_t r3 = r.out.find("\nR ");
-    EXPECT_EQ(r.out.substr(r3 + 1, r.out.find('\n', r3 + 1) - r3 - 1), "R" + std::string(13, ' ') + "3  ");  // The empty note column keeps its separator.
+    EXPECT_EQ(r.out.substr(r3 + 1, r.out.find('\n', r3 + 1) - r3 - 1),
+              "R" + std::string(13, ' ') + "3  ");  // The empty note column keeps its separator.
     EXPECT_NE(r.out.find("not in the dictionary (1): xyzzy"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("\"xyzzy\" is not in the dictionary"), std::string::npos) << r.err;
 }
@@ -149,7 +160,8 @@ TEST(InspectDictionaryTest, InspectSummarisesBothForms) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     j = json::parse(r.out);
     EXPECT_EQ(j["form"], "plain");
-    EXPECT_EQ(j["syllables"], 17);  // 2 + 2 + 2 + 2 + 2 + 2 + 1 + 4 (the 8 entries' syllables, by hand).
+    EXPECT_EQ(j["syllables"],
+              17);  // 2 + 2 + 2 + 2 + 2 + 2 + 1 + 4 (the 8 entries' syllables, by hand).
 }
 
 }  // namespace

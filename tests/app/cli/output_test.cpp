@@ -1,11 +1,11 @@
-// tests/app/cli/output_test.cpp: the shared output options and forms: --format, aligned tables, JSON, numbers for people (up to 6 decimals).
+// tests/app/cli/output_test.cpp: the shared output options and forms: --format, aligned tables,
+// JSON, numbers for people (up to 6 decimals).
 #include "app/cli/output.h"
-
-#include <gtest/gtest.h>
 
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace prosodb::cli {

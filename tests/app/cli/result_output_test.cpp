@@ -1,11 +1,11 @@
-// tests/app/cli/result_output_test.cpp: EQL hits in emuR's columns as CSV, TSV and JSON, with NA for what is missing.
+// tests/app/cli/result_output_test.cpp: EQL hits in emuR's columns as CSV, TSV and JSON, with NA
+// for what is missing.
 #include "app/cli/result_output.h"
-
-#include <gtest/gtest.h>
 
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace prosodb::cli {
@@ -40,15 +40,19 @@ std::string printed(const db::eql::ResultList& rows, ResultFormat format) {
 TEST(ResultOutputTest, CsvHasEmuRsColumnsInEmuRsOrder) {
     const std::string csv = printed({segmentRow()}, ResultFormat::kCsv);
     EXPECT_EQ(csv,
-              "labels,start,end,session,bundle,start_item_id,end_item_id,level,attribute,start_item_seq_idx,"
+              "labels,start,end,session,bundle,start_item_id,end_item_id,level,attribute,start_"
+              "item_seq_idx,"
               "end_item_seq_idx,type,sample_start,sample_end,sample_rate\n"
-              "n,1031.875,1195.8125,0000,msajc003,147,147,Phonetic,Phonetic,2,2,SEGMENT,20637,23915,20000\n");
+              "n,1031.875,1195.8125,0000,msajc003,147,147,Phonetic,Phonetic,2,2,SEGMENT,20637,"
+              "23915,20000\n");
 }
 
 TEST(ResultOutputTest, TsvSeparatesTheSameCellsByTabs) {
     const std::string tsv = printed({segmentRow()}, ResultFormat::kTsv);
-    EXPECT_EQ(tsv.substr(tsv.find('\n') + 1),
-              "n\t1031.875\t1195.8125\t0000\tmsajc003\t147\t147\tPhonetic\tPhonetic\t2\t2\tSEGMENT\t20637\t23915\t20000\n");
+    EXPECT_EQ(
+        tsv.substr(tsv.find('\n') + 1),
+        "n\t1031.875\t1195."
+        "8125\t0000\tmsajc003\t147\t147\tPhonetic\tPhonetic\t2\t2\tSEGMENT\t20637\t23915\t20000\n");
 }
 
 TEST(ResultOutputTest, AnItemWithoutTimesHasNaCellsAndJsonNulls) {
@@ -70,13 +74,17 @@ TEST(ResultOutputTest, AnItemWithoutTimesHasNaCellsAndJsonNulls) {
 }
 
 TEST(ResultOutputTest, NoHitsGiveAHeaderAloneOrAnEmptyArray) {
-    EXPECT_EQ(printed({}, ResultFormat::kCsv).find('\n') + 1, printed({}, ResultFormat::kCsv).size());
+    EXPECT_EQ(printed({}, ResultFormat::kCsv).find('\n') + 1,
+              printed({}, ResultFormat::kCsv).size());
     EXPECT_EQ(nlohmann::json::parse(printed({}, ResultFormat::kJson)), nlohmann::json::array());
 }
 
 TEST(ResultOutputTest, TheFormatOptionTakesTheFourFormsAndRejectsOthers) {
-    for (const auto& [name, expected] : std::vector<std::pair<std::string, ResultFormat>>{
-             {"table", ResultFormat::kTable}, {"csv", ResultFormat::kCsv}, {"tsv", ResultFormat::kTsv}, {"json", ResultFormat::kJson}}) {
+    for (const auto& [name, expected] :
+         std::vector<std::pair<std::string, ResultFormat>>{{"table", ResultFormat::kTable},
+                                                           {"csv", ResultFormat::kCsv},
+                                                           {"tsv", ResultFormat::kTsv},
+                                                           {"json", ResultFormat::kJson}}) {
         CLI::App app("test");
         ResultFormat format = ResultFormat::kTable;
         addResultFormatOption(app, format);

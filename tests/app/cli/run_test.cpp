@@ -1,12 +1,13 @@
-// tests/app/cli/run_test.cpp: the program's entry point: exit codes for success, bad usage and bad input, and where it writes.
-#include <gtest/gtest.h>
-
+// tests/app/cli/run_test.cpp: the program's entry point: exit codes for success, bad usage and bad
+// input, and where it writes.
 #include <string>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
 #include "app/cli/commands.h"
 #include "schema/version.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb::cli {
 namespace {

@@ -1,18 +1,18 @@
-// tests/app/cli/synthetic_output_test.cpp: `prosodb compare` and `prosodb visemes` mark, in every output format, what they read from synthetic motion capture, and nothing else.
-#include <gtest/gtest.h>
-
+// tests/app/cli/synthetic_output_test.cpp: `prosodb compare` and `prosodb visemes` mark, in every
+// output format, what they read from synthetic motion capture, and nothing else.
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include "app/analysis/synthetic_mark.h"
 #include "tests/app/analysis/viseme_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/analysis/synthetic_mark.h"
 
 namespace prosodb {
 namespace {
@@ -29,25 +29,33 @@ protected:
             testing::VisemeCorpusOptions options;
             options.conditions = {"normal"};
             options.marked = marked;
-            testing::buildVisemeCorpus(*dir / (marked ? "marked.prosodb" : "captured.prosodb"), options);
+            testing::buildVisemeCorpus(*dir / (marked ? "marked.prosodb" : "captured.prosodb"),
+                                       options);
         }
     }
     static void TearDownTestSuite() { delete dir; }
 
     // AH0 against AH1: the jaw's curve, the durations and the jaw at the midpoint, unless
     // `durationOnly`.
-    static testing::CliResult compare(const std::string& corpus, const std::string& format, bool durationOnly = false) {
-        std::vector<std::string> args{"compare", (*dir / corpus).string(), "Phoneme == AH0", "Phoneme == AH1", "--points", "3",
-                                      "--measure", "duration", "--format", format};
+    static testing::CliResult compare(const std::string& corpus,
+                                      const std::string& format,
+                                      bool durationOnly = false) {
+        std::vector<std::string> args{"compare",        (*dir / corpus).string(),
+                                      "Phoneme == AH0", "Phoneme == AH1",
+                                      "--points",       "3",
+                                      "--measure",      "duration",
+                                      "--format",       format};
         if (!durationOnly) {
-            for (const char* a : {"--measure", "param:OPEN_JAW:mid", "--track", "param:OPEN_JAW"}) args.emplace_back(a);
+            for (const char* a : {"--measure", "param:OPEN_JAW:mid", "--track", "param:OPEN_JAW"})
+                args.emplace_back(a);
         }
         return testing::runCli(args);
     }
 
     // The value of the last column (`synthetic`) of each CSV or TSV row, by the row's first
     // two cells ("measure,param:OPEN_JAW:mid"); the header under "section,name".
-    static std::map<std::string, std::set<std::string>> lastColumn(const std::string& text, char separator) {
+    static std::map<std::string, std::set<std::string>> lastColumn(const std::string& text,
+                                                                   char separator) {
         std::map<std::string, std::set<std::string>> out;
         std::istringstream lines(text);
         for (std::string line; std::getline(lines, line);) {
@@ -70,8 +78,11 @@ testing::TempDir* SyntheticOutputTest::dir = nullptr;
 TEST_F(SyntheticOutputTest, TheTableSaysFirstThatItIsSyntheticAndStarsWhatIs) {
     const auto r = compare("marked.prosodb", "table");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.out.rfind(std::string(kSyntheticDataMarker) + " (prosodb synth-mocap", 0), 0u) << r.out;
-    EXPECT_NE(r.out.find("not a recording; the measures and curves marked * come from it"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.rfind(std::string(kSyntheticDataMarker) + " (prosodb synth-mocap", 0), 0u)
+        << r.out;
+    EXPECT_NE(r.out.find("not a recording; the measures and curves marked * come from it"),
+              std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("param:OPEN_JAW:mid *"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("curve param:OPEN_JAW *,"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("duration *"), std::string::npos) << r.out;
@@ -159,17 +170,21 @@ TEST_F(SyntheticOutputTest, JsonOfACaptureHasANullNoteAndNoFlagSet) {
 TEST_F(SyntheticOutputTest, ThePlotIsTitledSyntheticOnlyForSyntheticTakes) {
     for (const std::string corpus : {"marked", "captured"}) {
         const std::filesystem::path file = *dir / (corpus + ".svg");
-        const auto r = testing::runCli({"compare", (*dir / (corpus + ".prosodb")).string(), "Phoneme == AH0", "Phoneme == AH1",
-                                        "--measure", "duration", "--measure", "param:OPEN_JAW:mid", "--track", "param:OPEN_JAW",
-                                        "--points", "3", "--plot", file.string()});
-        if (r.exitCode == 1 && r.err.find("built without the charts library") != std::string::npos) {
+        const auto r = testing::runCli(
+            {"compare", (*dir / (corpus + ".prosodb")).string(), "Phoneme == AH0", "Phoneme == AH1",
+             "--measure", "duration", "--measure", "param:OPEN_JAW:mid", "--track",
+             "param:OPEN_JAW", "--points", "3", "--plot", file.string()});
+        if (r.exitCode == 1 &&
+            r.err.find("built without the charts library") != std::string::npos) {
             GTEST_SKIP() << "this prosodb has no charts library (Qt): " << r.err;
         }
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const std::string svg = read(file);
         ASSERT_NE(svg.find("<svg"), std::string::npos);
         if (corpus == "marked") {
-            EXPECT_NE(svg.find(std::string(kSyntheticDataMarker) + " (prosodb synth-mocap), not a recording"), std::string::npos);
+            EXPECT_NE(svg.find(std::string(kSyntheticDataMarker) +
+                               " (prosodb synth-mocap), not a recording"),
+                      std::string::npos);
         } else {
             EXPECT_EQ(svg.find("SYNTHETIC"), std::string::npos);
         }
@@ -178,18 +193,21 @@ TEST_F(SyntheticOutputTest, ThePlotIsTitledSyntheticOnlyForSyntheticTakes) {
 
 TEST_F(SyntheticOutputTest, VisemeCsvHasASyntheticColumnTrueOnlyForSyntheticTakes) {
     for (const std::string corpus : {"marked", "captured"}) {
-        const auto r = testing::runCli({"visemes", (*dir / (corpus + ".prosodb")).string(), "--format", "csv", "--points", "3",
-                                        "--query", "Phoneme == AH1"});
+        const auto r =
+            testing::runCli({"visemes", (*dir / (corpus + ".prosodb")).string(), "--format", "csv",
+                             "--points", "3", "--query", "Phoneme == AH1"});
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const auto column = lastColumn(r.out, ',');
         EXPECT_EQ(column.at("key,phoneme"), std::set<std::string>{"synthetic"}) << r.out;
-        EXPECT_EQ(column.at("AH,AH"), std::set<std::string>{corpus == "marked" ? "true" : "false"}) << corpus;
+        EXPECT_EQ(column.at("AH,AH"), std::set<std::string>{corpus == "marked" ? "true" : "false"})
+            << corpus;
     }
 }
 
 TEST_F(SyntheticOutputTest, VisemeEvaluationCsvIsMarkedToo) {
-    const auto r = testing::runCli({"visemes", (*dir / "marked.prosodb").string(), "--format", "csv", "--points", "3",
-                                    "--evaluate", "--query", "Phoneme == AH1"});
+    const auto r =
+        testing::runCli({"visemes", (*dir / "marked.prosodb").string(), "--format", "csv",
+                         "--points", "3", "--evaluate", "--query", "Phoneme == AH1"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto column = lastColumn(r.out, ',');
     EXPECT_EQ(column.at("section,name"), std::set<std::string>{"synthetic"}) << r.out;
@@ -198,7 +216,8 @@ TEST_F(SyntheticOutputTest, VisemeEvaluationCsvIsMarkedToo) {
 
 TEST_F(SyntheticOutputTest, VisemeJsonCarriesTheNoteOnlyForSyntheticTakes) {
     for (const std::string corpus : {"marked", "captured"}) {
-        const auto r = testing::runCli({"visemes", (*dir / (corpus + ".prosodb")).string(), "--points", "3", "--query", "Phoneme == AH1"});
+        const auto r = testing::runCli({"visemes", (*dir / (corpus + ".prosodb")).string(),
+                                        "--points", "3", "--query", "Phoneme == AH1"});
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
         if (corpus == "marked") {
@@ -213,7 +232,8 @@ TEST_F(SyntheticOutputTest, VisemeJsonCarriesTheNoteOnlyForSyntheticTakes) {
 TEST(SyntheticMarkerText, NamesTheSynthesisWithoutItsLeadingMark) {
     EXPECT_EQ(analysis::syntheticMarkerText("SYNTHETIC: prosodb synth-mocap, seed 7"),
               "SYNTHETIC motion capture (prosodb synth-mocap, seed 7), not a recording");
-    EXPECT_EQ(analysis::syntheticMarkerText("SYNTHETIC"), "SYNTHETIC motion capture, not a recording");
+    EXPECT_EQ(analysis::syntheticMarkerText("SYNTHETIC"),
+              "SYNTHETIC motion capture, not a recording");
 }
 
 }  // namespace

@@ -1,23 +1,23 @@
-// tests/app/pipeline/analyse_test.cpp: `prosodb analyse` through the pipeline (tracks stored with their
-// settings, re-runs, replacement, failures leaving the corpus unchanged) and `prosodb pitch` /
-// `prosodb intensity` through the program.
-#include <gtest/gtest.h>
+// tests/app/pipeline/analyse_test.cpp: `prosodb analyse` through the pipeline (tracks stored with
+// their settings, re-runs, replacement, failures leaving the corpus unchanged) and `prosodb pitch`
+// / `prosodb intensity` through the program.
+#include "app/pipeline/analyse.h"
 
 #include <algorithm>
 #include <filesystem>
 
+#include "tests/support/cli_runner.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/analyse.h"
 #include "app/pipeline/import_audio.h"
 #include "db/corpus.h"
 #include "db/session_store.h"
 #include "db/track_store.h"
 #include "schema/error.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 
 namespace prosodb {
 namespace {
@@ -32,7 +32,8 @@ protected:
         db::Corpus::create(corpusPath);
     }
     fs::path voice(const std::string& name, double f0, int rate = 16000) {
-        const auto v = testing::synthVoice({{0.1, 0, 0}, {0.8, f0, f0, 1.0}, {0.1, 0, 0}}, rate, 30.0);
+        const auto v =
+            testing::synthVoice({{0.1, 0, 0}, {0.8, f0, f0, 1.0}, {0.1, 0, 0}}, rate, 30.0);
         const auto path = dir / name;
         testing::writeAudio(path, std::vector<float>(v.samples.begin(), v.samples.end()), rate, 1);
         return path;
@@ -104,7 +105,8 @@ TEST_F(AnalyseTest, EmbeddedMediaIsAnalysedLikeAFile) {
     import({voice("e.wav", 150)}, true);
     db::Corpus c = db::Corpus::open(corpusPath);
     pipeline::analyseCorpus(c, {});
-    EXPECT_NEAR(voicedMedian(*c.tracks().find(c.sessions().findBundle("0000", "e")->id, "f0")), 150.0, 1.0);
+    EXPECT_NEAR(voicedMedian(*c.tracks().find(c.sessions().findBundle("0000", "e")->id, "f0")),
+                150.0, 1.0);
 }
 
 TEST_F(AnalyseTest, TheBundlePatternSelectsBundles) {
@@ -122,13 +124,15 @@ TEST_F(AnalyseTest, SeveralJobsStoreTheSameTracksAsOne) {
     pipeline::AnalyseOptions one;
     pipeline::analyseCorpus(c, one);
     std::vector<std::vector<double>> before;
-    for (const auto& b : c.sessions().bundles()) before.push_back(c.tracks().find(b.id, "f0")->values);
+    for (const auto& b : c.sessions().bundles())
+        before.push_back(c.tracks().find(b.id, "f0")->values);
     pipeline::AnalyseOptions three = one;
     three.jobs = 3;
     three.pitch.timeStep = 0.01;  // other settings, so the tracks are recomputed
     pipeline::analyseCorpus(c, three);
     std::size_t i = 0;
-    for (const auto& b : c.sessions().bundles()) EXPECT_EQ(c.tracks().find(b.id, "f0")->values, before[i++]);
+    for (const auto& b : c.sessions().bundles())
+        EXPECT_EQ(c.tracks().find(b.id, "f0")->values, before[i++]);
 }
 
 TEST_F(AnalyseTest, WhatProgressThrowsWithSeveralJobsStopsTheWorkersAndStoresNothing) {
@@ -137,7 +141,10 @@ TEST_F(AnalyseTest, WhatProgressThrowsWithSeveralJobsStopsTheWorkersAndStoresNot
     pipeline::AnalyseOptions options;
     options.jobs = 2;
     struct Stop {};
-    EXPECT_THROW(pipeline::analyseCorpus(c, options, [](std::size_t, std::size_t, const std::string&) { throw Stop{}; }), Stop);
+    EXPECT_THROW(
+        pipeline::analyseCorpus(c, options,
+                                [](std::size_t, std::size_t, const std::string&) { throw Stop{}; }),
+        Stop);
     EXPECT_TRUE(c.tracks().list().empty());
 }
 
@@ -166,7 +173,8 @@ TEST_F(AnalyseTest, PitchCommandPrintsPraatsFrameTimesAndF0AsCsv) {
 }
 
 TEST_F(AnalyseTest, IntensityCommandPrintsJsonWithTheSettings) {
-    const auto r = testing::runCli({"intensity", voice("a.wav", 120).string(), "--format", "json", "--minimum-pitch", "200"});
+    const auto r = testing::runCli(
+        {"intensity", voice("a.wav", 120).string(), "--format", "json", "--minimum-pitch", "200"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json out = json::parse(r.out);
     EXPECT_EQ(out["settings"]["minimum_pitch"], 200.0);

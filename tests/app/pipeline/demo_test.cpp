@@ -1,16 +1,16 @@
-// tests/app/pipeline/demo_test.cpp: `prosodb demo` end to end on a few prompts in two sessions (needs Festival).
-#include <gtest/gtest.h>
-
+// tests/app/pipeline/demo_test.cpp: `prosodb demo` end to end on a few prompts in two sessions
+// (needs Festival).
 #include <filesystem>
-#include <set>
 #include <fstream>
+#include <set>
 #include <sstream>
 
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/import_festival.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
@@ -32,15 +32,21 @@ protected:
     static void SetUpTestSuite() {
         if (!pipeline::findFestival()) return;
         s_dir = std::make_unique<testing::TempDir>();
-        s_run = runCli({"demo", (*s_dir / "demo").string(), "--items", "5", "--sessions", "normal_1,loud", "--no-studio"});
+        s_run = runCli({"demo", (*s_dir / "demo").string(), "--items", "5", "--sessions",
+                        "normal_1,loud", "--no-studio"});
     }
     static void TearDownTestSuite() { s_dir.reset(); }
     void SetUp() override {
-        if (!s_dir) GTEST_SKIP() << "needs Festival (Debian packages festival, festvox-kallpc16k), which is not installed";
+        if (!s_dir)
+            GTEST_SKIP() << "needs Festival (Debian packages festival, festvox-kallpc16k), which "
+                            "is not installed";
         ASSERT_EQ(s_run.exitCode, 0) << s_run.err;
     }
     static std::filesystem::path dir() { return *s_dir / "demo"; }
-    static json info() { return json::parse(runCli({"info", (dir() / "demo.prosodb").string(), "--format", "json"}).out); }
+    static json info() {
+        return json::parse(
+            runCli({"info", (dir() / "demo.prosodb").string(), "--format", "json"}).out);
+    }
 
     static inline std::unique_ptr<testing::TempDir> s_dir;
     static inline testing::CliResult s_run;
@@ -48,12 +54,17 @@ protected:
 
 TEST_F(DemoTest, SaysThatItsMotionCaptureIsSyntheticAndWhereTheReportIs) {
     EXPECT_NE(s_run.err.find("SYNTHETIC"), std::string::npos) << s_run.err;
-    EXPECT_NE(s_run.err.find("the report is " + (dir() / "report" / "index.html").string()), std::string::npos) << s_run.err;
-    EXPECT_NE(readText(dir() / "report" / "index.html").find("motion capture of this corpus is SYNTHETIC"), std::string::npos);
+    EXPECT_NE(s_run.err.find("the report is " + (dir() / "report" / "index.html").string()),
+              std::string::npos)
+        << s_run.err;
+    EXPECT_NE(readText(dir() / "report" / "index.html")
+                  .find("motion capture of this corpus is SYNTHETIC"),
+              std::string::npos);
 }
 
 TEST_F(DemoTest, ItsMotionCaptureFilesSayTheyAreSynthetic) {
-    const auto r = runCli({"inspect", (dir() / "mocap" / "normal_1" / "ws_marry.c3d").string(), "--format", "json"});
+    const auto r = runCli(
+        {"inspect", (dir() / "mocap" / "normal_1" / "ws_marry.c3d").string(), "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json summary = json::parse(r.out);
     ASSERT_TRUE(summary.contains("synthetic")) << r.out;
@@ -95,8 +106,8 @@ TEST_F(DemoTest, TheReportShowsTheStressEffectTheSynthesiserPutIn) {
         EXPECT_GT(m["groups"][1]["mean"].get<double>(), m["groups"][0]["mean"].get<double>());
     }
     EXPECT_TRUE(found);
-    for (const char* file : {"ah0_vs_ah1.csv", "stages.csv", "index.html", "visemes.json", "visemes.csv",
-                             "visemes_evaluation.json", "visemes_evaluation.csv"}) {
+    for (const char* file : {"ah0_vs_ah1.csv", "stages.csv", "index.html", "visemes.json",
+                             "visemes.csv", "visemes_evaluation.json", "visemes_evaluation.csv"}) {
         EXPECT_GT(std::filesystem::file_size(dir() / "report" / file), 100u) << file;
     }
 }
@@ -106,7 +117,8 @@ TEST_F(DemoTest, TheReportHasAVisemeLibraryPerPhonemeAndStressAndItsEvaluationPe
     EXPECT_EQ(library["format"], "prosodb-viseme-library");
     const json evaluation = json::parse(readText(dir() / "report" / "visemes_evaluation.json"));
     EXPECT_EQ(evaluation["words"].size(), 5u);  // marry, judgment, later, about, become.
-    EXPECT_NE(readText(dir() / "report" / "index.html").find("predicted each of 5 words"), std::string::npos);
+    EXPECT_NE(readText(dir() / "report" / "index.html").find("predicted each of 5 words"),
+              std::string::npos);
 }
 
 TEST_F(DemoTest, TheReportsDataFilesSayWhatComesFromItsSyntheticMotionCapture) {
@@ -116,10 +128,15 @@ TEST_F(DemoTest, TheReportsDataFilesSayWhatComesFromItsSyntheticMotionCapture) {
     // The fitted parameters are marked; duration, f0 and intensity, read from the audio, are not.
     for (const auto& m : c["measures"]) {
         const std::string name = m["name"];
-        EXPECT_EQ(m["synthetic"], name.rfind("param:", 0) == 0 || name.rfind("jaw_", 0) == 0 || name.rfind("lip_", 0) == 0) << name;
+        EXPECT_EQ(m["synthetic"], name.rfind("param:", 0) == 0 || name.rfind("jaw_", 0) == 0 ||
+                                      name.rfind("lip_", 0) == 0)
+            << name;
     }
-    EXPECT_TRUE(json::parse(readText(dir() / "report" / "visemes.json"))["synthetic_note"].is_string());
-    EXPECT_TRUE(json::parse(readText(dir() / "report" / "visemes_evaluation.json"))["synthetic_note"].is_string());
+    EXPECT_TRUE(
+        json::parse(readText(dir() / "report" / "visemes.json"))["synthetic_note"].is_string());
+    EXPECT_TRUE(
+        json::parse(readText(dir() / "report" / "visemes_evaluation.json"))["synthetic_note"]
+            .is_string());
     for (const char* file : {"ah0_vs_ah1.csv", "visemes.csv", "visemes_evaluation.csv"}) {
         const std::string text = readText(dir() / "report" / file);
         const std::string header = text.substr(0, text.find('\n'));
@@ -130,31 +147,37 @@ TEST_F(DemoTest, TheReportsDataFilesSayWhatComesFromItsSyntheticMotionCapture) {
 
 TEST_F(DemoTest, RunningAgainReplacesThePreviousDemo) {
     const auto other = *s_dir / "again";
-    const auto first = runCli({"demo", other.string(), "--items", "1", "--sessions", "normal_1", "--no-studio"});
+    const auto first =
+        runCli({"demo", other.string(), "--items", "1", "--sessions", "normal_1", "--no-studio"});
     ASSERT_EQ(first.exitCode, 0) << first.err;
-    const auto again = runCli({"demo", other.string(), "--items", "1", "--sessions", "soft", "--no-studio"});
+    const auto again =
+        runCli({"demo", other.string(), "--items", "1", "--sessions", "soft", "--no-studio"});
     ASSERT_EQ(again.exitCode, 0) << again.err;
-    const json i = json::parse(runCli({"info", (other / "demo.prosodb").string(), "--format", "json"}).out);
+    const json i =
+        json::parse(runCli({"info", (other / "demo.prosodb").string(), "--format", "json"}).out);
     ASSERT_EQ(i["sessions"].size(), 1u);
     EXPECT_EQ(i["sessions"][0]["condition"], "soft");
 }
 
 TEST_F(DemoTest, ALargeCorpusHasTheAskedNumberOfBundles) {
 #if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "skipped under AddressSanitizer, where 75 demo bundles take minutes; the release suite runs it "
+    GTEST_SKIP() << "skipped under AddressSanitizer, where 75 demo bundles take minutes; the "
+                    "release suite runs it "
                     "(the small demo covers the same code under the sanitizers)";
 #endif
     const auto big = *s_dir / "big";
     const auto r = runCli({"demo", big.string(), "--bundles", "75", "--seed", "2", "--no-studio"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const json i = json::parse(runCli({"info", (big / "demo.prosodb").string(), "--format", "json"}).out);
+    const json i =
+        json::parse(runCli({"info", (big / "demo.prosodb").string(), "--format", "json"}).out);
     EXPECT_EQ(i["bundles"].size(), 75u);
     ASSERT_EQ(i["sessions"].size(), 2u);  // 71 prompts, then 4 more in the second session.
     EXPECT_EQ(i["fits"].size(), 75u);
 }
 
 TEST_F(DemoTest, AnUnknownSessionIsRefused) {
-    const auto r = runCli({"demo", (*s_dir / "other").string(), "--sessions", "whispered", "--no-studio"});
+    const auto r =
+        runCli({"demo", (*s_dir / "other").string(), "--sessions", "whispered", "--no-studio"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("no session whispered"), std::string::npos) << r.err;
 }

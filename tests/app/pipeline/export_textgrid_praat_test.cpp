@@ -1,4 +1,7 @@
-// tests/app/pipeline/export_textgrid_praat_test.cpp: TextGrids we export, opened and saved again by Praat, re-import identically.
+// tests/app/pipeline/export_textgrid_praat_test.cpp: TextGrids we export, opened and saved again by
+// Praat, re-import identically.
+#include "tests/support/praat.h"
+#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/export_textgrid.h"
@@ -8,15 +11,14 @@
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "importers/emudb.h"
-#include "tests/support/praat.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
 
 namespace fs = std::filesystem;
 
-const char* kPraatBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015", "msajc022", "msajc023", "msajc057"};
+const char* kPraatBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015",
+                               "msajc022", "msajc023", "msajc057"};
 
 // Everything an import stores for a bundle, in a form gtest can compare and print.
 std::vector<std::string> describe(db::Corpus& corpus, const std::string& bundle) {
@@ -24,14 +26,18 @@ std::vector<std::string> describe(db::Corpus& corpus, const std::string& bundle)
     std::vector<std::string> out;
     if (!b) return {"no bundle " + bundle};
     const schema::Annotation a = corpus.hierarchy().readAnnotation(b->id);
-    auto opt = [](const std::optional<std::int64_t>& v) { return v ? std::to_string(*v) : std::string("-"); };
+    auto opt = [](const std::optional<std::int64_t>& v) {
+        return v ? std::to_string(*v) : std::string("-");
+    };
     for (const auto& item : a.items) {
-        std::string line = item.level + " #" + std::to_string(item.localId) + " seq " + std::to_string(item.seqIdx) + " @" +
-                           opt(item.sampleStart) + "+" + opt(item.sampleDur) + " ^" + opt(item.samplePoint);
+        std::string line = item.level + " #" + std::to_string(item.localId) + " seq " +
+                           std::to_string(item.seqIdx) + " @" + opt(item.sampleStart) + "+" +
+                           opt(item.sampleDur) + " ^" + opt(item.samplePoint);
         for (const auto& l : item.labels) line += " " + l.attribute + "=" + l.value;
         out.push_back(line);
     }
-    for (const auto& link : a.links) out.push_back("link " + std::to_string(link.fromId) + "->" + std::to_string(link.toId));
+    for (const auto& link : a.links)
+        out.push_back("link " + std::to_string(link.fromId) + "->" + std::to_string(link.toId));
     return out;
 }
 
@@ -52,7 +58,8 @@ TEST(TextGridPraatTest, PraatsResavedTextGridsReimportIdentically) {
         script += "Save as text file: " + testing::praatQuoted(dir / "praat" / name) + "\nRemove\n";
     }
     script += "writeFileLine: out$, \"7\"\n";
-    ASSERT_EQ(testing::runPraatTable(praat, script, dir.path()), (std::vector<std::vector<double>>{{7}}));
+    ASSERT_EQ(testing::runPraatTable(praat, script, dir.path()),
+              (std::vector<std::vector<double>>{{7}}));
 
     auto reimport = [&](const std::string& folder) {
         db::CreateOptions create;
@@ -61,7 +68,8 @@ TEST(TextGridPraatTest, PraatsResavedTextGridsReimportIdentically) {
         pipeline::TextGridImportOptions options;
         std::vector<fs::path> grids;
         for (const char* b : kPraatBundles) {
-            options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") / (std::string(b) + ".wav"));
+            options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") /
+                                    (std::string(b) + ".wav"));
             grids.push_back(dir / folder / (std::string(b) + ".TextGrid"));
         }
         pipeline::importTextGrids(corpus, grids, options);

@@ -1,11 +1,14 @@
-// tests/app/pipeline/import_emudb_test.cpp: the ae emuDB into a corpus, out again and back, and refusals.
+// tests/app/pipeline/import_emudb_test.cpp: the ae emuDB into a corpus, out again and back, and
+// refusals.
 #include "app/pipeline/import_emudb.h"
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "app/pipeline/export_emudb.h"
 #include "db/corpus.h"
@@ -13,8 +16,6 @@
 #include "db/session_store.h"
 #include "db/track_store.h"
 #include "schema/error.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
@@ -36,7 +37,8 @@ protected:
     }
     static std::size_t linkCount(db::Corpus& corpus) {
         std::size_t n = 0;
-        for (const auto& b : corpus.sessions().bundles()) n += corpus.hierarchy().readAnnotation(b.id).links.size();
+        for (const auto& b : corpus.sessions().bundles())
+            n += corpus.hierarchy().readAnnotation(b.id).links.size();
         return n;
     }
 
@@ -49,7 +51,9 @@ std::map<std::string, std::int64_t> countsOf(db::Corpus& corpus) {
     return out;
 }
 
-void expectSameAnnotation(const schema::Annotation& a, const schema::Annotation& b, const std::string& bundle) {
+void expectSameAnnotation(const schema::Annotation& a,
+                          const schema::Annotation& b,
+                          const std::string& bundle) {
     ASSERT_EQ(a.items.size(), b.items.size()) << bundle;
     for (std::size_t i = 0; i < a.items.size(); ++i) {
         const schema::Item& x = a.items[i];
@@ -82,9 +86,9 @@ TEST_F(EmuDbImportTest, AeGivesOneSessionSevenBundlesAndTheIssuesCounts) {
     EXPECT_TRUE(summary.hierarchyReplaced);
     EXPECT_EQ(corpus.sessions().sessions().size(), 1u);
     EXPECT_EQ(corpus.sessions().bundles().size(), 7u);
-    const std::map<std::string, std::int64_t> expected{{"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18},
-                                                       {"Word", 54},     {"Syllable", 83},    {"Phoneme", 223},
-                                                       {"Phonetic", 253}, {"Tone", 54},       {"Foot", 37}};
+    const std::map<std::string, std::int64_t> expected{
+        {"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18}, {"Word", 54}, {"Syllable", 83},
+        {"Phoneme", 223}, {"Phonetic", 253},   {"Tone", 54},         {"Foot", 37}};
     EXPECT_EQ(countsOf(corpus), expected);
     EXPECT_EQ(linkCount(corpus), 785u);
     EXPECT_EQ(summary.links, 785u);
@@ -211,11 +215,14 @@ TEST_F(EmuDbImportTest, LinkToAMissingIdLeavesTheCorpusUnchanged) {
         pipeline::importEmuDb(corpus, copy);
         FAIL() << "import succeeded";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("msajc057_annot.json: links[0]: links to id 999999"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("msajc057_annot.json: links[0]: links to id 999999"),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_TRUE(corpus.sessions().bundles().empty());
     EXPECT_TRUE(corpus.sessions().sessions().empty());
-    EXPECT_NE(corpus.hierarchy().definitions().findLevel("Phrase"), nullptr);  // Still the thesis's hierarchy.
+    EXPECT_NE(corpus.hierarchy().definitions().findLevel("Phrase"),
+              nullptr);  // Still the thesis's hierarchy.
 }
 
 TEST_F(EmuDbImportTest, ImportingTheSameEmuDbTwiceIsRefusedAndChangesNothing) {
@@ -236,7 +243,8 @@ TEST_F(EmuDbImportTest, CorpusWithItemsOfAnotherHierarchyRefusesTheEmuDb) {
     std::ifstream in(config);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     in.close();
-    for (std::size_t at = text.find("\"Tone\""); at != std::string::npos; at = text.find("\"Tone\"", at)) {
+    for (std::size_t at = text.find("\"Tone\""); at != std::string::npos;
+         at = text.find("\"Tone\"", at)) {
         text.replace(at, 6, "\"Tones\"");
     }
     std::ofstream(config, std::ios::trunc) << text;
@@ -254,7 +262,9 @@ TEST_F(EmuDbImportTest, CliImportsAeAndReportsTheCounts) {
     ASSERT_EQ(testing::runCli({"init", corpus}).exitCode, 0);
     const auto r = testing::runCli({"import", "emudb", corpus, ae.string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.err.find("imported 7 bundles in 1 sessions: 736 items, 785 links, 35 tracks"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("imported 7 bundles in 1 sessions: 736 items, 785 links, 35 tracks"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST_F(EmuDbImportTest, CliRefusesAFolderThatIsNotAnEmuDbWithExitOne) {
@@ -275,7 +285,8 @@ TEST_F(EmuDbImportTest, CliExportWritesAnEmuDbFolder) {
     const auto r = testing::runCli({"export", "emudb", corpus, (dir / "ae_emuDB").string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "ae_emuDB" / "ae_DBconfig.json"));
-    EXPECT_TRUE(fs::exists(dir / "ae_emuDB" / "0000_ses" / "msajc010_bndl" / "msajc010_annot.json"));
+    EXPECT_TRUE(
+        fs::exists(dir / "ae_emuDB" / "0000_ses" / "msajc010_bndl" / "msajc010_annot.json"));
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
-// tests/app/pipeline/import_festival_test.cpp: Festival run on text lines, its structure and waves stored in a corpus.
+// tests/app/pipeline/import_festival_test.cpp: Festival run on text lines, its structure and waves
+// stored in a corpus.
 #include "app/pipeline/import_festival.h"
-
-#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "app/pipeline/media_check.h"
 #include "db/corpus.h"
@@ -15,15 +17,15 @@
 #include "importers/arpabet.h"
 #include "importers/audio_file.h"
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
 
 namespace fs = std::filesystem;
 
-#define PROSODB_REQUIRE_FESTIVAL()                 \
-    if (!pipeline::findFestival()) GTEST_SKIP() << "needs festival (apt install festival festlex-cmu), which is not on PATH"
+#define PROSODB_REQUIRE_FESTIVAL() \
+    if (!pipeline::findFestival()) \
+    GTEST_SKIP() << "needs festival (apt install festival festlex-cmu), which is not on PATH"
 
 class FestivalImportTest : public ::testing::Test {
 protected:
@@ -56,7 +58,8 @@ protected:
 TEST_F(FestivalImportTest, EachLineBecomesABundleWithItsWave) {
     PROSODB_REQUIRE_FESTIVAL();
     db::Corpus c = corpus();
-    const auto summary = pipeline::importFestival(c, {textFile("lines.txt", "Is that Susan?\n\n# a comment\nabout\n")}, {});
+    const auto summary = pipeline::importFestival(
+        c, {textFile("lines.txt", "Is that Susan?\n\n# a comment\nabout\n")}, {});
     EXPECT_EQ(summary.bundles, (std::vector<std::string>{"lines_001", "lines_004"}));
     for (const std::string& name : summary.bundles) {
         const auto b = c.sessions().findBundle("0000", name);
@@ -106,7 +109,8 @@ TEST_F(FestivalImportTest, WordsDominateSyllablesPhonemesAndPhoneticSegments) {
     for (const auto& s : h.items(b->id, "Phonetic")) {
         const bool pause = *s.label("Phonetic") == "pau";
         pauses += pause;
-        EXPECT_EQ(h.ancestors(b->id, s.localId, "Word").size(), pause ? 0u : 1u) << *s.label("Phonetic");
+        EXPECT_EQ(h.ancestors(b->id, s.localId, "Word").size(), pause ? 0u : 1u)
+            << *s.label("Phonetic");
     }
     EXPECT_EQ(phonetic + pauses, h.items(b->id, "Phonetic").size());
     // Word times derive from their segments: "come" ends where its last phone ends.
@@ -173,12 +177,14 @@ TEST_F(FestivalImportTest, DurationStretchMakesTheBundleLonger) {
     pipeline::importFestival(c, {text}, slow);
     const auto normal = c.sessions().findBundle("0000", "w_001");
     const auto stretched = c.sessions().findBundle("slow", "w_001");
-    const double ratio = static_cast<double>(stretched->samples) / static_cast<double>(normal->samples);
+    const double ratio =
+        static_cast<double>(stretched->samples) / static_cast<double>(normal->samples);
     EXPECT_NEAR(ratio, 1.5, 0.15);
     const auto n = c.hierarchy().items(normal->id, "Phonetic");
     const auto s = c.hierarchy().items(stretched->id, "Phonetic");
     ASSERT_EQ(n.size(), s.size());
-    EXPECT_NEAR(static_cast<double>(*s[2].sampleDur) / static_cast<double>(*n[2].sampleDur), 1.5, 0.05);
+    EXPECT_NEAR(static_cast<double>(*s[2].sampleDur) / static_cast<double>(*n[2].sampleDur), 1.5,
+                0.05);
 }
 
 TEST_F(FestivalImportTest, F0MeanMovesThePitchOfTheWave) {
@@ -220,17 +226,21 @@ TEST_F(FestivalImportTest, FailedImportLeavesNoBundlesAndNoWaves) {
     pipeline::importFestival(c, {textFile("a.txt", "mat\n")}, first);
     pipeline::FestivalImportOptions contradicting;
     contradicting.condition = "fast";  // Session 0000 exists as normal.
-    EXPECT_THROW(pipeline::importFestival(c, {textFile("b.txt", "mass\n")}, contradicting), schema::Error);
+    EXPECT_THROW(pipeline::importFestival(c, {textFile("b.txt", "mass\n")}, contradicting),
+                 schema::Error);
     EXPECT_EQ(c.sessions().bundles().size(), 1u);
     std::size_t files = 0;
-    for (const auto& entry : fs::recursive_directory_iterator(dir / "c_festival")) files += entry.is_regular_file();
+    for (const auto& entry : fs::recursive_directory_iterator(dir / "c_festival"))
+        files += entry.is_regular_file();
     EXPECT_EQ(files, 1u);
 }
 
 TEST_F(FestivalImportTest, GivenUtterancesKeepTheirBundleNames) {
     PROSODB_REQUIRE_FESTIVAL();
     db::Corpus c = corpus();
-    const auto summary = pipeline::importFestival(c, std::vector<pipeline::FestivalText>{{"marry_1", "marry", ""}, {"marry_2", "marry", ""}}, {});
+    const auto summary = pipeline::importFestival(
+        c, std::vector<pipeline::FestivalText>{{"marry_1", "marry", ""}, {"marry_2", "marry", ""}},
+        {});
     EXPECT_EQ(summary.bundles, (std::vector<std::string>{"marry_1", "marry_2"}));
     const auto a = c.sessions().findBundle("0000", "marry_1");
     const auto b = c.sessions().findBundle("0000", "marry_2");
@@ -255,7 +265,8 @@ TEST_F(FestivalImportTest, EmbeddedWavesAreStoredInTheCorpusAndLeaveNoFiles) {
 TEST_F(FestivalImportTest, TwoUtterancesWithOneBundleNameAreAConflict) {
     db::Corpus c = corpus();
     try {
-        pipeline::importFestival(c, std::vector<pipeline::FestivalText>{{"x", "one", "a:1"}, {"x", "two", "a:2"}}, {});
+        pipeline::importFestival(
+            c, std::vector<pipeline::FestivalText>{{"x", "one", "a:1"}, {"x", "two", "a:2"}}, {});
         FAIL() << "no error";
     } catch (const schema::Error& e) {
         EXPECT_EQ(e.kind(), schema::ErrorKind::kConflict);

@@ -1,13 +1,17 @@
-// tests/app/pipeline/import_legacy_emu_test.cpp: the ae legacy EMU files against the ae emuDB item by item and query by
-// query; the thesis's a01 files; lab import and export; refusals that leave the corpus as it was.
+// tests/app/pipeline/import_legacy_emu_test.cpp: the ae legacy EMU files against the ae emuDB item
+// by item and query by query; the thesis's a01 files; lab import and export; refusals that leave
+// the corpus as it was.
 #include "app/pipeline/import_legacy_emu.h"
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "app/pipeline/export_lab.h"
 #include "app/pipeline/import_audio.h"
@@ -20,9 +24,6 @@
 #include "db/track_store.h"
 #include "importers/lab_file.h"
 #include "schema/error.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
@@ -67,7 +68,9 @@ protected:
     // The ae emuDB and its legacy files, both imported once per suite.
     static void SetUpTestSuite() {
         const fs::path data = testing::sharedData();
-        if (data.empty() || !fs::exists(data / "emu-ae-legacy/ae.tpl") || !fs::exists(data / "emu-ae/ae_emuDB")) return;
+        if (data.empty() || !fs::exists(data / "emu-ae-legacy/ae.tpl") ||
+            !fs::exists(data / "emu-ae/ae_emuDB"))
+            return;
         s_dir = std::make_unique<testing::TempDir>();
         db::Corpus legacy = db::Corpus::create(*s_dir / "legacy.prosodb");
         pipeline::LegacyEmuImportOptions options;
@@ -79,7 +82,9 @@ protected:
     static void TearDownTestSuite() { s_dir.reset(); }
 
     void requireAe() {
-        if (!s_dir) GTEST_SKIP() << "needs ../shared/data/emu-ae-legacy and ../shared/data/emu-ae/ae_emuDB, which are not there";
+        if (!s_dir)
+            GTEST_SKIP() << "needs ../shared/data/emu-ae-legacy and "
+                            "../shared/data/emu-ae/ae_emuDB, which are not there";
     }
     static fs::path legacyFile() { return *s_dir / "legacy.prosodb"; }
     static fs::path emuFile() { return *s_dir / "emu.prosodb"; }
@@ -120,14 +125,15 @@ protected:
 TEST_F(LegacyImportTest, AeLegacyFilesGiveTheIssuesCountsAnd785Links) {
     requireAe();
     db::Corpus corpus = db::Corpus::open(legacyFile(), db::OpenMode::kReadOnly);
-    const std::map<std::string, std::int64_t> expected{{"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18},
-                                                       {"Word", 54},     {"Syllable", 83},    {"Phoneme", 223},
-                                                       {"Phonetic", 253}, {"Tone", 54},       {"Foot", 37}};
+    const std::map<std::string, std::int64_t> expected{
+        {"Utterance", 7}, {"Intonational", 7}, {"Intermediate", 18}, {"Word", 54}, {"Syllable", 83},
+        {"Phoneme", 223}, {"Phonetic", 253},   {"Tone", 54},         {"Foot", 37}};
     EXPECT_EQ(itemCountsOf(corpus), expected);
     EXPECT_EQ(s_summary.bundles, 7u);  // msadb089.lab has no .hlb: not a bundle.
     EXPECT_EQ(s_summary.sessions, 1u);
     EXPECT_EQ(s_summary.links, 785u);
-    EXPECT_EQ(s_summary.droppedLinks, 3165u);  // Legacy EMU lists every dominated item (counted with a separate script).
+    EXPECT_EQ(s_summary.droppedLinks,
+              3165u);  // Legacy EMU lists every dominated item (counted with a separate script).
     EXPECT_TRUE(s_summary.hierarchyReplaced);
     EXPECT_TRUE(s_summary.bundlesWithoutHlb.empty());
 }
@@ -287,7 +293,8 @@ TEST_F(LegacyImportTest, LinkToAMissingIdIsRefusedAtItsLineAndNothingIsStored) {
     requireAe();
     const fs::path copy = copyOfLegacy();
     edit(copy / "msajc012.hlb", "\n2 107 ", "\n2 9999 107 ");
-    expectRefused(copy / "ae.tpl", (copy / "msajc012.hlb").string() + ":" + std::to_string(lineOf(copy / "msajc012.hlb", "2 9999")));
+    expectRefused(copy / "ae.tpl", (copy / "msajc012.hlb").string() + ":" +
+                                       std::to_string(lineOf(copy / "msajc012.hlb", "2 9999")));
 }
 
 TEST_F(LegacyImportTest, TruncatedLabelFileIsRefusedAtItsHlbBlockAndNothingIsStored) {
@@ -302,7 +309,8 @@ TEST_F(LegacyImportTest, TruncatedLabelFileIsRefusedAtItsHlbBlockAndNothingIsSto
         pipeline::importLegacyEmu(corpus, copy / "ae.tpl", aeMedia());
         FAIL() << "import did not fail";
     } catch (const Error& e) {
-        EXPECT_EQ(e.where(), hlb.string() + ":" + std::to_string(lineOf(hlb, "Phonetic Phonetic"))) << e.what();
+        EXPECT_EQ(e.where(), hlb.string() + ":" + std::to_string(lineOf(hlb, "Phonetic Phonetic")))
+            << e.what();
     }
     db::Corpus corpus = db::Corpus::open(dir / "t.prosodb", db::OpenMode::kReadOnly);
     EXPECT_TRUE(corpus.sessions().bundles().empty());
@@ -358,7 +366,8 @@ TEST_F(LegacyImportTest, ExportLabThenImportGivesThePhoneticAndToneLevelsBack) {
     EXPECT_EQ(summary.keptIds, 14u);
     EXPECT_EQ(summary.droppedLinks, 0u);
     for (const auto& b : copy.sessions().bundles()) {
-        const auto before = source.hierarchy().readAnnotation(source.sessions().findBundle(b.sessionName, b.name)->id);
+        const auto before = source.hierarchy().readAnnotation(
+            source.sessions().findBundle(b.sessionName, b.name)->id);
         const auto after = copy.hierarchy().readAnnotation(b.id);
         ASSERT_EQ(before.items.size(), after.items.size());
         for (std::size_t i = 0; i < before.items.size(); ++i) {
@@ -376,9 +385,11 @@ class A01Test : public ::testing::Test {
 protected:
     // The thesis's a01 files with a 19 s, 16 kHz recording made up for them (the thesis has none).
     void SetUp() override {
-        for (const char* f : {"a01.lab", "a01.hlb", "a01.tpl"}) fs::copy_file(kFixtures / f, dir / f);
+        for (const char* f : {"a01.lab", "a01.hlb", "a01.tpl"})
+            fs::copy_file(kFixtures / f, dir / f);
         fs::create_directories(dir / "audio");
-        testing::writeAudio(dir / "audio" / "a01.wav", testing::sine(150, 16000, 19 * 16000), 16000, 1);
+        testing::writeAudio(dir / "audio" / "a01.wav", testing::sine(150, 16000, 19 * 16000), 16000,
+                            1);
     }
     testing::TempDir dir;
 };
@@ -390,8 +401,9 @@ TEST_F(A01Test, ThesisFilesImportWithItsHierarchyAndTimes) {
     options.session = "S1";
     const auto summary = pipeline::importLegacyEmu(corpus, dir / "a01.tpl", options);
     EXPECT_EQ(summary.bundles, 1u);
-    const std::map<std::string, std::int64_t> expected{{"Utterance", 16}, {"Phrase", 17}, {"Word", 16},
-                                                       {"Syllable", 24},  {"Phoneme", 47}, {"Phonetic", 47}};
+    const std::map<std::string, std::int64_t> expected{{"Utterance", 16}, {"Phrase", 17},
+                                                       {"Word", 16},      {"Syllable", 24},
+                                                       {"Phoneme", 47},   {"Phonetic", 47}};
     EXPECT_EQ(itemCountsOf(corpus), expected);
     const auto bundle = corpus.sessions().findBundle("S1", "a01");
     ASSERT_TRUE(bundle);
@@ -405,7 +417,8 @@ TEST_F(A01Test, ThesisFilesImportWithItsHierarchyAndTimes) {
     const auto syllables = corpus.hierarchy().items(bundle->id, "Syllable");
     EXPECT_EQ(syllables[0].localId, 0);
     EXPECT_EQ(*syllables[0].label("Pitch_Accent"), "y");
-    EXPECT_EQ(corpus.hierarchy().descendants(bundle->id, 1, "Phonetic"), (std::vector<std::int64_t>{94, 95, 96, 97}));
+    EXPECT_EQ(corpus.hierarchy().descendants(bundle->id, 1, "Phonetic"),
+              (std::vector<std::int64_t>{94, 95, 96, 97}));
 }
 
 TEST_F(A01Test, ImportLabFillsTheThesisPhoneticLevelOfAnAudioBundle) {
@@ -451,10 +464,13 @@ TEST_F(A01Test, LabelFileOnAnItemLevelIsRefused) {
 TEST_F(A01Test, CliImportsExportsAndInspectsLegacyFiles) {
     const std::string corpus = (dir / "c.prosodb").string();
     ASSERT_EQ(testing::runCli({"init", corpus}).exitCode, 0);
-    const auto imported = testing::runCli({"import", "legacy-emu", corpus, (dir / "a01.tpl").string(), "--media-dir", (dir / "audio").string()});
+    const auto imported =
+        testing::runCli({"import", "legacy-emu", corpus, (dir / "a01.tpl").string(), "--media-dir",
+                         (dir / "audio").string()});
     EXPECT_EQ(imported.exitCode, 0) << imported.err;
     EXPECT_NE(imported.err.find("imported 1 bundles"), std::string::npos) << imported.err;
-    const auto exported = testing::runCli({"export", "lab", corpus, (dir / "out").string(), "--bundle", "^a0"});
+    const auto exported =
+        testing::runCli({"export", "lab", corpus, (dir / "out").string(), "--bundle", "^a0"});
     EXPECT_EQ(exported.exitCode, 0) << exported.err;
     const importers::LabFile back = importers::readLabFile(dir / "out" / "a01.lab");
     EXPECT_EQ(back.lines.size(), 48u);  // H# and 47 phones, as in the thesis's file.
@@ -471,12 +487,17 @@ TEST_F(A01Test, CliReportsABadHlbLineAndExitsWithOne) {
     const std::string corpus = (dir / "c.prosodb").string();
     ASSERT_EQ(testing::runCli({"init", corpus}).exitCode, 0);
     edit(dir / "a01.hlb", "\n48 EH1\n", "\n48 EH1\n48 twice\n");
-    const auto r = testing::runCli({"import", "legacy-emu", corpus, (dir / "a01.tpl").string(), "--media-dir", (dir / "audio").string()});
+    const auto r = testing::runCli({"import", "legacy-emu", corpus, (dir / "a01.tpl").string(),
+                                    "--media-dir", (dir / "audio").string()});
     EXPECT_EQ(r.exitCode, 1);
-    const std::string where = (dir / "a01.hlb").string() + ":" + std::to_string(lineOf(dir / "a01.hlb", "48 twice"));
-    EXPECT_NE(r.err.find("prosodb: error: " + where + ": item id 48 is used twice"), std::string::npos) << r.err;
+    const std::string where =
+        (dir / "a01.hlb").string() + ":" + std::to_string(lineOf(dir / "a01.hlb", "48 twice"));
+    EXPECT_NE(r.err.find("prosodb: error: " + where + ": item id 48 is used twice"),
+              std::string::npos)
+        << r.err;
     const auto info = testing::runCli({"import", "lab", corpus, (dir / "a01.lab").string()});
-    EXPECT_EQ(info.exitCode, 1);  // The corpus has no bundle a01 (the failed import left none) and no a01.wav beside the file.
+    EXPECT_EQ(info.exitCode, 1);  // The corpus has no bundle a01 (the failed import left none) and
+                                  // no a01.wav beside the file.
 }
 
 }  // namespace

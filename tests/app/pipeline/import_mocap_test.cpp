@@ -1,12 +1,18 @@
-// tests/app/pipeline/import_mocap_test.cpp: motion capture end to end: inspect, import mocap, align, through the pipeline and the CLI.
+// tests/app/pipeline/import_mocap_test.cpp: motion capture end to end: inspect, import mocap,
+// align, through the pipeline and the CLI.
+#include "app/pipeline/import_mocap.h"
+
 #include <cmath>
 #include <filesystem>
 
+#include "tests/support/cli_runner.h"
+#include "tests/support/mocap_synth.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/align_take.h"
-#include "app/pipeline/import_mocap.h"
 #include "app/pipeline/take_measures.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
@@ -14,10 +20,6 @@
 #include "importers/c3d_writer.h"
 #include "importers/trc_file.h"
 #include "schema/error.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/mocap_synth.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
@@ -85,7 +87,8 @@ TEST_F(MocapTest, InspectSummarisesATrcFileWithItsMissingSamplesPerMarker) {
 
 TEST_F(MocapTest, ImportedTakeKeepsItsMarkersRateOffsetAndValidity) {
     PROSODB_SHARED_FILE(file, "face-mocap/naturalpoint_facial_sing.c3d");
-    const auto r = runCli({"import", "mocap", corpus, file.string(), "--bundle", "sing", "--offset", "0.25"});
+    const auto r =
+        runCli({"import", "mocap", corpus, file.string(), "--bundle", "sing", "--offset", "0.25"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
     const auto takes = c.takes().list();
@@ -101,7 +104,8 @@ TEST_F(MocapTest, ImportedTakeKeepsItsMarkersRateOffsetAndValidity) {
 TEST_F(MocapTest, DamagedFileFailsNamingTheByteAndLeavesTheCorpusUnchanged) {
     PROSODB_SHARED_FILE(file, "c3d/sample02_pc_int.c3d");
     testing::truncateCopy(file, dir / "cut.c3d", 30000);
-    const auto r = runCli({"import", "mocap", corpus, (dir / "cut.c3d").string(), "--bundle", "sing"});
+    const auto r =
+        runCli({"import", "mocap", corpus, (dir / "cut.c3d").string(), "--bundle", "sing"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("cut.c3d: byte "), std::string::npos) << r.err;
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
@@ -132,8 +136,9 @@ TEST_F(MocapTest, TrcInMetresIsStoredInMillimetres) {
 TEST_F(MocapTest, FacialSingAlignsOnItsRootMarkersAndReportsTheResidualOfEveryFrame) {
     PROSODB_SHARED_FILE(file, "face-mocap/naturalpoint_facial_sing.c3d");
     ASSERT_EQ(runCli({"import", "mocap", corpus, file.string(), "--bundle", "sing"}).exitCode, 0);
-    const auto r = runCli({"align", corpus, "--take", "1", "--reference", "root-1,root-2,root-3,root-4,root-5,root-6",
-                           "--fill-gaps", "10", "--lowpass", "12", "--residuals", "--format", "json"});
+    const auto r = runCli({"align", corpus, "--take", "1", "--reference",
+                           "root-1,root-2,root-3,root-4,root-5,root-6", "--fill-gaps", "10",
+                           "--lowpass", "12", "--residuals", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json s = json::parse(r.out);
     ASSERT_EQ(s["residuals"].size(), 3000u);
@@ -169,9 +174,13 @@ TEST_F(MocapTest, MeasureOfAnAlignedTakeIsStoredAsATrackMatchingTheTruth) {
     testing::SyntheticTakeOptions o;
     o.noiseMm = 0.05;
     const auto s = testing::makeSyntheticTake(o);
-    ASSERT_EQ(runCli({"import", "mocap", corpus, syntheticC3d(s), "--bundle", "sing", "--offset", "1.5"}).exitCode, 0);
+    ASSERT_EQ(
+        runCli({"import", "mocap", corpus, syntheticC3d(s), "--bundle", "sing", "--offset", "1.5"})
+            .exitCode,
+        0);
     ASSERT_EQ(runCli({"align", corpus, "--take", "1"}).exitCode, 0);
-    const auto r = runCli({"measure", corpus, "--take", "2", "--measure", "lip_aperture=sk:F3,sk:F8"});
+    const auto r =
+        runCli({"measure", corpus, "--take", "2", "--measure", "lip_aperture=sk:F3,sk:F8"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
     const auto track = c.tracks().find(c.takes().get(2).bundleId, "synthetic-aligned.lip_aperture");

@@ -1,9 +1,11 @@
-// tests/app/pipeline/import_textgrid_test.cpp: the ae TextGrids into a corpus with the ae hierarchy.
+// tests/app/pipeline/import_textgrid_test.cpp: the ae TextGrids into a corpus with the ae
+// hierarchy.
 #include "app/pipeline/import_textgrid.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
 
 #include "app/pipeline/export_textgrid.h"
 #include "app/pipeline/import_emudb.h"
@@ -12,14 +14,14 @@
 #include "db/session_store.h"
 #include "importers/emudb.h"
 #include "schema/error.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {
 
 namespace fs = std::filesystem;
 
-const char* kBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015", "msajc022", "msajc023", "msajc057"};
+const char* kBundles[] = {"msajc003", "msajc010", "msajc012", "msajc015",
+                          "msajc022", "msajc023", "msajc057"};
 
 class TextGridImportTest : public ::testing::Test {
 protected:
@@ -30,7 +32,9 @@ protected:
     }
     pipeline::TextGridImportOptions withAudio(const fs::path& ae) {
         pipeline::TextGridImportOptions options;
-        for (const char* b : kBundles) options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") / (std::string(b) + ".wav"));
+        for (const char* b : kBundles)
+            options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") /
+                                    (std::string(b) + ".wav"));
         return options;
     }
     testing::TempDir dir;
@@ -50,7 +54,8 @@ TEST_F(TextGridImportTest, AeTextGridsGiveTheEmuDbsPhoneticSegments) {
         const auto bundle = corpus.sessions().findBundle("0000", b);
         ASSERT_TRUE(bundle);
         const auto mine = corpus.hierarchy().items(bundle->id, "Phonetic");
-        const auto emu = importers::readEmuAnnotation(ae / "0000_ses" / (std::string(b) + "_bndl") / (std::string(b) + "_annot.json"), def);
+        const auto emu = importers::readEmuAnnotation(
+            ae / "0000_ses" / (std::string(b) + "_bndl") / (std::string(b) + "_annot.json"), def);
         std::vector<const schema::Item*> theirs;
         for (const auto& item : emu.annotation.items) {
             if (item.level == "Phonetic") theirs.push_back(&item);
@@ -59,7 +64,8 @@ TEST_F(TextGridImportTest, AeTextGridsGiveTheEmuDbsPhoneticSegments) {
         for (std::size_t i = 0; i < mine.size(); ++i, ++compared) {
             EXPECT_EQ(mine[i].sampleStart, theirs[i]->sampleStart) << b << " segment " << i;
             EXPECT_EQ(mine[i].sampleDur, theirs[i]->sampleDur) << b << " segment " << i;
-            EXPECT_EQ(*mine[i].label("Phonetic"), *theirs[i]->label("Phonetic")) << b << " segment " << i;
+            EXPECT_EQ(*mine[i].label("Phonetic"), *theirs[i]->label("Phonetic"))
+                << b << " segment " << i;
         }
     }
     EXPECT_EQ(compared, 253u);
@@ -98,8 +104,10 @@ TEST_F(TextGridImportTest, OverlappingTextGridLeavesTheCorpusUnchanged) {
     // The first tier's second interval now starts before the first one ends.
     text.replace(xmin, text.find('\n', xmin) - xmin, "xmin = 0.0001 ");
     std::ofstream(dir / "msajc010.TextGrid") << text;
-    EXPECT_THROW(pipeline::importTextGrids(corpus, {legacy / "msajc003.TextGrid", dir / "msajc010.TextGrid"}, withAudio(ae)),
-                 schema::Error);
+    EXPECT_THROW(
+        pipeline::importTextGrids(corpus, {legacy / "msajc003.TextGrid", dir / "msajc010.TextGrid"},
+                                  withAudio(ae)),
+        schema::Error);
     EXPECT_TRUE(corpus.sessions().bundles().empty());
 }
 
@@ -110,14 +118,15 @@ TEST_F(TextGridImportTest, ProgressIsToldOfEachFileAndWhatItThrowsRollsTheImport
     const std::vector<fs::path> files{legacy / "msajc003.TextGrid", legacy / "msajc010.TextGrid"};
     std::vector<std::size_t> done;
     struct Stop {};
-    EXPECT_THROW(pipeline::importTextGrids(corpus, files, withAudio(ae),
-                                           [&](std::size_t n, std::size_t total, const std::string& file) {
-                                               EXPECT_EQ(total, 2u);
-                                               EXPECT_EQ(file, files[n - 1].string());
-                                               done.push_back(n);
-                                               if (n == 2) throw Stop{};
-                                           }),
-                 Stop);
+    EXPECT_THROW(
+        pipeline::importTextGrids(corpus, files, withAudio(ae),
+                                  [&](std::size_t n, std::size_t total, const std::string& file) {
+                                      EXPECT_EQ(total, 2u);
+                                      EXPECT_EQ(file, files[n - 1].string());
+                                      done.push_back(n);
+                                      if (n == 2) throw Stop{};
+                                  }),
+        Stop);
     EXPECT_EQ(done, (std::vector<std::size_t>{1, 2}));
     EXPECT_TRUE(corpus.sessions().bundles().empty());
 }

@@ -1,7 +1,6 @@
-// tests/app/platform/subprocess_test.cpp: running programs: their log, their exit status and failures to start, as errors naming the program.
+// tests/app/platform/subprocess_test.cpp: running programs: their log, their exit status and
+// failures to start, as errors naming the program.
 #include "app/platform/subprocess.h"
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <fstream>
@@ -10,8 +9,10 @@
 #include <string>
 #include <thread>
 
-#include "schema/error.h"
 #include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
+#include "schema/error.h"
 
 namespace prosodb::platform {
 namespace {
@@ -24,7 +25,8 @@ std::string readAll(const std::filesystem::path& file) {
 }
 
 // The error runProgram throws, or nullopt when it returns.
-std::optional<schema::Error> runError(const std::filesystem::path& program, const std::vector<std::string>& arguments,
+std::optional<schema::Error> runError(const std::filesystem::path& program,
+                                      const std::vector<std::string>& arguments,
                                       const std::filesystem::path& log) {
     try {
         runProgram(program, arguments, log);
@@ -48,7 +50,8 @@ TEST(SubprocessTest, AProgramReadsAnEmptyStandardInput) {
 
 TEST(SubprocessTest, AFailingProgramIsAnErrorWithItsStatusAndTheEndOfItsLog) {
     testing::TempDir dir;
-    const std::optional<schema::Error> e = runError("/bin/sh", {"-c", "echo something went wrong; exit 3"}, dir / "log.txt");
+    const std::optional<schema::Error> e =
+        runError("/bin/sh", {"-c", "echo something went wrong; exit 3"}, dir / "log.txt");
     ASSERT_TRUE(e);
     EXPECT_EQ(e->kind(), schema::ErrorKind::kIo);
     EXPECT_EQ(e->where(), "/bin/sh");
@@ -57,7 +60,8 @@ TEST(SubprocessTest, AFailingProgramIsAnErrorWithItsStatusAndTheEndOfItsLog) {
 
 TEST(SubprocessTest, AProgramKilledByASignalIsAnError) {
     testing::TempDir dir;
-    const std::optional<schema::Error> e = runError("/bin/sh", {"-c", "kill -9 $$"}, dir / "log.txt");
+    const std::optional<schema::Error> e =
+        runError("/bin/sh", {"-c", "kill -9 $$"}, dir / "log.txt");
     ASSERT_TRUE(e);
     EXPECT_EQ(e->kind(), schema::ErrorKind::kIo);
     EXPECT_EQ(e->message(), "failed (killed by a signal): (no output)");
@@ -76,7 +80,8 @@ TEST(SubprocessTest, ADetachedProgramRunsWithoutBeingWaitedFor) {
     testing::TempDir dir;
     const auto mark = dir / "ran.txt";
     startDetached("/bin/sh", {"-c", "echo ran > '" + mark.string() + "'"});
-    for (int i = 0; i < 500 && readAll(mark) != "ran\n"; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 500 && readAll(mark) != "ran\n"; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     EXPECT_EQ(readAll(mark), "ran\n");
 }
 

@@ -1,18 +1,19 @@
-// tests/db/eql/ae_fixture.h: the ae emuDB imported once per test suite (by the prosodb program, so that db_tests links the db layer alone), with a query engine on it.
+// tests/db/eql/ae_fixture.h: the ae emuDB imported once per test suite (by the prosodb program, so
+// that db_tests links the db layer alone), with a query engine on it.
 #pragma once
-
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
 
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
+#include <gtest/gtest.h>
+
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 #include "schema/error.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 
@@ -25,7 +26,8 @@ protected:
         s_dir = std::make_unique<testing::TempDir>();
         s_corpus = *s_dir / "ae.prosodb";
         db::Corpus::create(s_corpus);
-        const testing::CliResult imported = testing::runCli({"import", "emudb", s_corpus.string(), ae.string()});
+        const testing::CliResult imported =
+            testing::runCli({"import", "emudb", s_corpus.string(), ae.string()});
         ASSERT_EQ(imported.exitCode, 0) << imported.err;
     }
     static void TearDownTestSuite() { s_dir.reset(); }

@@ -1,5 +1,6 @@
-// tests/db/eql/query_engine_ae_test.cpp: EQL queries on the ae database against answers worked out by hand
-// from its _annot.json files (counts, ids, seq_idx and sample positions read off the files).
+// tests/db/eql/query_engine_ae_test.cpp: EQL queries on the ae database against answers worked out
+// by hand from its _annot.json files (counts, ids, seq_idx and sample positions read off the
+// files).
 #include "tests/db/eql/ae_fixture.h"
 
 namespace prosodb {
@@ -43,7 +44,8 @@ TEST_F(EqlAeTest, RowsComeInSessionBundleAndSeqIdxOrder) {
     ASSERT_EQ(rows.size(), 253u);
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const bool ordered = rows[i - 1].bundle < rows[i].bundle ||
-                             (rows[i - 1].bundle == rows[i].bundle && rows[i - 1].startItemSeqIdx < rows[i].startItemSeqIdx);
+                             (rows[i - 1].bundle == rows[i].bundle &&
+                              rows[i - 1].startItemSeqIdx < rows[i].startItemSeqIdx);
         ASSERT_TRUE(ordered) << "row " << i;
     }
 }
@@ -57,7 +59,9 @@ TEST_F(EqlAeTest, AlternativesAndLabelGroupsMatchAnyOfTheirLabels) {
     EXPECT_EQ(q("Phoneme == vowel").size(), 83u);
 }
 
-TEST_F(EqlAeTest, QuotedGroupNameIsALiteralLabel) { EXPECT_EQ(q("Phonetic == 'nasal'").size(), 0u); }
+TEST_F(EqlAeTest, QuotedGroupNameIsALiteralLabel) {
+    EXPECT_EQ(q("Phonetic == 'nasal'").size(), 0u);
+}
 
 TEST_F(EqlAeTest, NotEqualMatchesNoneOfTheAlternatives) {
     EXPECT_EQ(q("Phonetic != n").size(), 241u);
@@ -74,7 +78,9 @@ TEST_F(EqlAeTest, RegexIsAnUnanchoredSearchAsInEmuR) {
     EXPECT_EQ(d[2].labels, "dH");
 }
 
-TEST_F(EqlAeTest, NegatedRegexKeepsLabelsWithNoMatch) { EXPECT_EQ(q("Phonetic !~ '[aeiouAEIOU@]'").size(), 169u); }
+TEST_F(EqlAeTest, NegatedRegexKeepsLabelsWithNoMatch) {
+    EXPECT_EQ(q("Phonetic !~ '[aeiouAEIOU@]'").size(), 169u);
+}
 
 TEST_F(EqlAeTest, ItemLevelTimesComeFromTheSegmentsBelow) {
     const ResultList rows = q("Text == amongst");
@@ -85,8 +91,8 @@ TEST_F(EqlAeTest, ItemLevelTimesComeFromTheSegmentsBelow) {
     EXPECT_EQ(r.attribute, "Text");
     EXPECT_EQ(r.type, "ITEM");
     EXPECT_EQ(r.startItemId, 2);
-    EXPECT_EQ(*r.sampleStart, 3749);   // Phonetic 147 V
-    EXPECT_EQ(*r.sampleEnd, 13483);    // Phonetic 153 H: 11934 + 1549
+    EXPECT_EQ(*r.sampleStart, 3749);  // Phonetic 147 V
+    EXPECT_EQ(*r.sampleEnd, 13483);   // Phonetic 153 H: 11934 + 1549
     EXPECT_DOUBLE_EQ(*r.startMs, 187.425);
     EXPECT_DOUBLE_EQ(*r.endMs, 674.175);
 }
@@ -202,7 +208,9 @@ TEST_F(EqlAeTest, DominationThroughManyToManyLinks) {
     EXPECT_EQ(rows[0].startItemId, 119);
 }
 
-TEST_F(EqlAeTest, DominationOfEvents) { EXPECT_EQ(q("[Syllable == S ^ Tone == H*]").size(), 20u); }
+TEST_F(EqlAeTest, DominationOfEvents) {
+    EXPECT_EQ(q("[Syllable == S ^ Tone == H*]").size(), 20u);
+}
 
 TEST_F(EqlAeTest, NumCountsTheDominatedSpan) {
     const ResultList two = q("Num(Word, Syllable) >= 2");
@@ -251,13 +259,19 @@ TEST_F(EqlAeTest, UnknownAttributeIsAParseErrorPointingAtIt) {
     EXPECT_EQ(failure("Num(Word, Sylable) > 1"), std::make_pair(ErrorKind::kParse, 11));
 }
 
-TEST_F(EqlAeTest, BadRegexPointsAtTheLabel) { EXPECT_EQ(failure("Phonetic =~ 'a('"), std::make_pair(ErrorKind::kParse, 13)); }
+TEST_F(EqlAeTest, BadRegexPointsAtTheLabel) {
+    EXPECT_EQ(failure("Phonetic =~ 'a('"), std::make_pair(ErrorKind::kParse, 13));
+}
 
 TEST_F(EqlAeTest, SemanticErrorsPointAtTheOperator) {
-    EXPECT_EQ(failure("[Phonetic == s ^ Phonetic == n]"), std::make_pair(ErrorKind::kInvalidArgument, 16));
-    EXPECT_EQ(failure("[Phonetic == s -> Phoneme == n]"), std::make_pair(ErrorKind::kInvalidArgument, 16));
-    EXPECT_EQ(failure("[Tone == H* ^ Phoneme == s]"), std::make_pair(ErrorKind::kInvalidArgument, 13));
-    EXPECT_EQ(failure("[Phonetic == s & Phoneme == s]"), std::make_pair(ErrorKind::kInvalidArgument, 18));
+    EXPECT_EQ(failure("[Phonetic == s ^ Phonetic == n]"),
+              std::make_pair(ErrorKind::kInvalidArgument, 16));
+    EXPECT_EQ(failure("[Phonetic == s -> Phoneme == n]"),
+              std::make_pair(ErrorKind::kInvalidArgument, 16));
+    EXPECT_EQ(failure("[Tone == H* ^ Phoneme == s]"),
+              std::make_pair(ErrorKind::kInvalidArgument, 13));
+    EXPECT_EQ(failure("[Phonetic == s & Phoneme == s]"),
+              std::make_pair(ErrorKind::kInvalidArgument, 18));
     EXPECT_EQ(failure("Num(Syllable, Word) >= 1"), std::make_pair(ErrorKind::kInvalidArgument, 15));
 }
 

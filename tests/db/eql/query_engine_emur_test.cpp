@@ -1,6 +1,7 @@
-// tests/db/eql/query_engine_emur_test.cpp: every case of tests/fixtures/emur_ae_queries (queries, sequences,
-// dominance with sequences on either side, nested, with '#', requery_seq and requery_hier of
-// such results) on ae, compared with emuR's answers column by column and row by row.
+// tests/db/eql/query_engine_emur_test.cpp: every case of tests/fixtures/emur_ae_queries (queries,
+// sequences, dominance with sequences on either side, nested, with '#', requery_seq and
+// requery_hier of such results) on ae, compared with emuR's answers column by column and row by
+// row.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,10 +10,9 @@
 #include <sstream>
 #include <tuple>
 
-#include <fmt/format.h>
-
 #include "tests/db/eql/ae_fixture.h"
 #include "tests/support/cli_runner.h"
+#include <fmt/format.h>
 
 namespace prosodb {
 namespace {
@@ -35,11 +35,15 @@ constexpr const char* kAeUuid = "0fc618dc-8980-414d-8c7a-144a649ce199";
 struct Case {
     std::string name;
     std::string query;
-    std::string requery;  // Empty, "seq:OFFSET,LENGTH,START|END,TRUE|FALSE" or "hier:LEVEL,TRUE|FALSE".
+    std::string
+        requery;  // Empty, "seq:OFFSET,LENGTH,START|END,TRUE|FALSE" or "hier:LEVEL,TRUE|FALSE".
 };
 
-// gtest names each case's test by this (else by the object's bytes, which change from build to build).
-void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+// gtest names each case's test by this (else by the object's bytes, which change from build to
+// build).
+void PrintTo(const Case& c, std::ostream* out) {
+    *out << c.name;
+}
 
 std::vector<std::string> split(const std::string& text, char by) {
     std::vector<std::string> out;
@@ -108,7 +112,8 @@ std::vector<Row> readEmuR(const std::string& name) {
     while (std::getline(in, line)) {
         const std::vector<std::string> cells = csvCells(line);
         Row row;
-        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i)
+            row[header[i]] = cells[i];
         rows.push_back(row);
     }
     return rows;
@@ -119,8 +124,12 @@ std::vector<Row> readEmuR(const std::string& name) {
 Row prosodbRow(const ResultRow& r) {
     Row row;
     auto text = [](const std::string& s) { return '"' + s; };
-    auto number = [](const std::optional<double>& v) { return v ? fmt::format("{}", *v) : std::string("NA"); };
-    auto integer = [](const std::optional<std::int64_t>& v) { return v ? std::to_string(*v) : std::string("NA"); };
+    auto number = [](const std::optional<double>& v) {
+        return v ? fmt::format("{}", *v) : std::string("NA");
+    };
+    auto integer = [](const std::optional<std::int64_t>& v) {
+        return v ? std::to_string(*v) : std::string("NA");
+    };
     if (r.missing) {
         for (const std::string& c : db::eql::resultColumns()) row[c] = "NA";
         return row;
@@ -175,10 +184,12 @@ protected:
 // docs say) by session, bundle and place. Everything else comes in the same order.
 void toProsodbOrder(std::vector<Row>& rows) {
     auto key = [](const Row& r) {
-        return std::make_tuple(r.at("session"), r.at("bundle"), std::stoll(r.at("start_item_seq_idx")),
+        return std::make_tuple(r.at("session"), r.at("bundle"),
+                               std::stoll(r.at("start_item_seq_idx")),
                                std::stoll(r.at("end_item_seq_idx")));
     };
-    std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) { return key(a) < key(b); });
+    std::stable_sort(rows.begin(), rows.end(),
+                     [&](const Row& a, const Row& b) { return key(a) < key(b); });
 }
 
 TEST_P(EqlEmuRTest, EveryColumnOfEveryRowIsEmuRs) {
@@ -197,22 +208,25 @@ TEST_P(EqlEmuRTest, EveryColumnOfEveryRowIsEmuRs) {
         EXPECT_TRUE(uuid == "NA" || uuid == std::string("\"") + kAeUuid) << uuid;
         for (const std::string& column : db::eql::resultColumns()) {
             EXPECT_TRUE(sameCell(column, emur[i].at(column), mine.at(column)))
-                << c.name << " row " << i + 1 << " column " << column << ": emuR " << emur[i].at(column)
-                << ", prosodb " << mine.at(column);
+                << c.name << " row " << i + 1 << " column " << column << ": emuR "
+                << emur[i].at(column) << ", prosodb " << mine.at(column);
         }
     }
 }
 
-// The same through `prosodb query` and `prosodb requery --format csv`, which emuR-style scripts read.
+// The same through `prosodb query` and `prosodb requery --format csv`, which emuR-style scripts
+// read.
 TEST_P(EqlEmuRTest, CliCsvIsEmuRs) {
     const Case& c = GetParam();
     std::vector<Row> emur = readEmuR(c.name);
     if (c.name == "plain_phoneme_vowel_group") toProsodbOrder(emur);
-    std::vector<std::string> args{c.requery.empty() ? "query" : "requery", s_corpus.string(), c.query};
+    std::vector<std::string> args{c.requery.empty() ? "query" : "requery", s_corpus.string(),
+                                  c.query};
     if (!c.requery.empty()) {
         const std::vector<std::string> a = split(c.requery.substr(c.requery.find(':') + 1), ',');
         if (c.requery.rfind("seq:", 0) == 0) {
-            args.insert(args.end(), {"--seq", a.at(0) + "," + a.at(1), "--from", a.at(2) == "END" ? "end" : "start"});
+            args.insert(args.end(), {"--seq", a.at(0) + "," + a.at(1), "--from",
+                                     a.at(2) == "END" ? "end" : "start"});
             if (a.at(3) == "TRUE") args.emplace_back("--ignore-out-of-bounds");
         } else {
             args.insert(args.end(), {"--hier", a.at(0)});
@@ -236,13 +250,18 @@ TEST_P(EqlEmuRTest, CliCsvIsEmuRs) {
             std::string ours = cells[k];
             if (!ours.empty() && ours[0] == '"') ours.erase(0, 1);
             EXPECT_TRUE(sameCell(header[k], theirs, ours))
-                << c.name << " row " << i + 1 << " column " << header[k] << ": emuR " << theirs << ", prosodb " << ours;
+                << c.name << " row " << i + 1 << " column " << header[k] << ": emuR " << theirs
+                << ", prosodb " << ours;
         }
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(EmuRAe, EqlEmuRTest, ::testing::ValuesIn(readCases()),
-                         [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
+INSTANTIATE_TEST_SUITE_P(EmuRAe,
+                         EqlEmuRTest,
+                         ::testing::ValuesIn(readCases()),
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                             return param.param.name;
+                         });
 
 }  // namespace
 }  // namespace prosodb

@@ -1,13 +1,14 @@
-// tests/db/internal/eql/hit_sets_test.cpp: queries the engine runs as a plan (functions, domination), on
-// the generated thesis hierarchy, with answers worked out from the generator's linking rule.
-#include <gtest/gtest.h>
-
+// tests/db/internal/eql/hit_sets_test.cpp: queries the engine runs as a plan (functions,
+// domination), on the generated thesis hierarchy, with answers worked out from the generator's
+// linking rule.
 #include <vector>
+
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
+#include <gtest/gtest.h>
 
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db::eql {
 namespace {
@@ -27,7 +28,8 @@ protected:
     // The store's places (from 0) of the hits; rows number them as emuR does, from 1.
     std::vector<std::int64_t> seqOf(const std::string& eql) {
         std::vector<std::int64_t> out;
-        for (const ResultRow& r : engine->query(eql)) out.push_back(r.startItemSeqIdx - db::eql::kEmuRSeqIdxBase);
+        for (const ResultRow& r : engine->query(eql))
+            out.push_back(r.startItemSeqIdx - db::eql::kEmuRSeqIdxBase);
         return out;
     }
 
@@ -41,9 +43,11 @@ TEST_F(EqlHitSetsTest, NumComparesEachWordsSyllableCount) {
 }
 
 TEST_F(EqlHitSetsTest, StartMedialAndEndPickEachWordsSyllablesByPlace) {
-    EXPECT_EQ(seqOf("Start(Word, Syllable) == 1"), (std::vector<std::int64_t>{0, 3, 5, 8, 10, 13, 15, 18}));
+    EXPECT_EQ(seqOf("Start(Word, Syllable) == 1"),
+              (std::vector<std::int64_t>{0, 3, 5, 8, 10, 13, 15, 18}));
     EXPECT_EQ(seqOf("Medial(Word, Syllable) == 1"), (std::vector<std::int64_t>{1, 6, 11, 16}));
-    EXPECT_EQ(seqOf("End(Word, Syllable) == 1"), (std::vector<std::int64_t>{2, 4, 7, 9, 12, 14, 17, 19}));
+    EXPECT_EQ(seqOf("End(Word, Syllable) == 1"),
+              (std::vector<std::int64_t>{2, 4, 7, 9, 12, 14, 17, 19}));
     EXPECT_EQ(seqOf("End(Word, Syllable) == 0").size(), 12u);
 }
 
@@ -64,8 +68,10 @@ TEST_F(EqlHitSetsTest, ProjectedDominationGivesTheDominatedItems) {
 TEST_F(EqlHitSetsTest, FunctionsCombineWithDominationAndLabels) {
     EXPECT_EQ(seqOf("[Num(Word, Syllable) == 3 ^ #Syllable =~ .*]"),
               (std::vector<std::int64_t>{0, 1, 2, 5, 6, 7, 10, 11, 12, 15, 16, 17}));
-    EXPECT_EQ(seqOf("[Num(Word, Syllable) == 2 ^ Start(Word, Syllable) == 1]"), (std::vector<std::int64_t>{1, 3, 5, 7}));
-    EXPECT_EQ(seqOf("[Syllable =~ Sy1.* & Start(Word, Syllable) == 1]"), (std::vector<std::int64_t>{10, 13, 15, 18}));
+    EXPECT_EQ(seqOf("[Num(Word, Syllable) == 2 ^ Start(Word, Syllable) == 1]"),
+              (std::vector<std::int64_t>{1, 3, 5, 7}));
+    EXPECT_EQ(seqOf("[Syllable =~ Sy1.* & Start(Word, Syllable) == 1]"),
+              (std::vector<std::int64_t>{10, 13, 15, 18}));
 }
 
 }  // namespace

@@ -1,17 +1,17 @@
-// tests/db/internal/eql/item_reader_test.cpp: the EQL engine's id index, id arrays and batch item reads.
-#include <gtest/gtest.h>
-
-#include <sqlite3.h>
+// tests/db/internal/eql/item_reader_test.cpp: the EQL engine's id index, id arrays and batch item
+// reads.
+#include "db/internal/eql/item_reader.h"
 
 #include <vector>
 
-#include <fmt/format.h>
-
-#include "db/internal/eql/item_reader.h"
-#include "db/hierarchy_store.h"
-#include "db/internal/sqlite.h"
 #include "tests/db/corpus_fixture.h"
 #include "tests/support/annotation_generator.h"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "db/hierarchy_store.h"
+#include "db/internal/sqlite.h"
 
 namespace prosodb::db::eql {
 namespace {
@@ -72,12 +72,14 @@ class EqlItemReaderTest : public CorpusFixture {
 protected:
     void SetUp() override {
         CorpusFixture::SetUp();
-        // 85 Phonetic segments: item i starts at i * 101 samples, lasts 100, is labelled "Ph<i % 40>".
+        // 85 Phonetic segments: item i starts at i * 101 samples, lasts 100, is labelled "Ph<i %
+        // 40>".
         corpus->hierarchy().writeAnnotation(bundleId, testing::thesisAnnotation(200, 100));
         db.emplace((dir / "c.prosodb").string(), SQLITE_OPEN_READONLY, "c.prosodb");
-        internal::Statement q(*db, "SELECT i.id, a.id FROM item i JOIN level_def l ON l.id = i.level_id "
-                                   "JOIN attribute_def a ON a.level_id = l.id AND a.position = 0 "
-                                   "WHERE l.name = 'Phonetic' ORDER BY i.seq_idx");
+        internal::Statement q(*db,
+                              "SELECT i.id, a.id FROM item i JOIN level_def l ON l.id = i.level_id "
+                              "JOIN attribute_def a ON a.level_id = l.id AND a.position = 0 "
+                              "WHERE l.name = 'Phonetic' ORDER BY i.seq_idx");
         while (q.step()) {
             phonetic.push_back(q.int64(0));
             attribute = q.int64(1);
@@ -110,8 +112,8 @@ TEST_F(EqlItemReaderTest, ReadsIdsOfOneRunWithTheRowsBetweenThemSkipped) {
     ItemReader reader(*db);
     // phonetic[1] and [2] lie inside the run from [0] to [3] and are not asked for.
     ASSERT_EQ(phonetic[3] - phonetic[0], 3) << "the level was written as one run of ids";
-    const std::vector<ItemColumns> items =
-        reader.items(std::vector<schema::RowId>{phonetic[0], phonetic[3]}, schema::LevelType::kSegment);
+    const std::vector<ItemColumns> items = reader.items(
+        std::vector<schema::RowId>{phonetic[0], phonetic[3]}, schema::LevelType::kSegment);
     ASSERT_EQ(items.size(), 2u);
     EXPECT_EQ(items[0].seqIdx, 0);
     EXPECT_EQ(items[1].seqIdx, 3);

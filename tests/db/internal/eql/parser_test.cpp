@@ -1,13 +1,17 @@
-// tests/db/internal/eql/parser_test.cpp: the EQL2 parser: emuR's splitting rules and errors that point.
+// tests/db/internal/eql/parser_test.cpp: the EQL2 parser: emuR's splitting rules and errors that
+// point.
+#include "db/internal/eql/parser.h"
+
 #include <gtest/gtest.h>
 
-#include "db/internal/eql/parser.h"
 #include "schema/error.h"
 
 namespace prosodb::db::eql {
 namespace {
 
-const LabelTerm& label(const Node& n, std::size_t i = 0) { return std::get<LabelTerm>(n.terms.at(i).body); }
+const LabelTerm& label(const Node& n, std::size_t i = 0) {
+    return std::get<LabelTerm>(n.terms.at(i).body);
+}
 
 // The 1-based character the parser's error points at, or 0 when it did not fail.
 int errorCharacter(const std::string& query, std::string* message = nullptr) {
@@ -114,19 +118,25 @@ TEST(EqlParserTest, PositionFunctionsTakeTwoLevelsAndATruthValue) {
     EXPECT_EQ(t.inner, "Syllable");
     EXPECT_EQ(t.innerOffset, 12u);
     EXPECT_TRUE(t.value);
-    EXPECT_FALSE(std::get<PositionTerm>(parseQuery("Medial(Word,Syllable)==F").root->terms[0].body).value);
-    EXPECT_EQ(std::get<PositionTerm>(parseQuery("End(Word,Syllable) = TRUE").root->terms[0].body).fn, PositionFn::kEnd);
+    EXPECT_FALSE(
+        std::get<PositionTerm>(parseQuery("Medial(Word,Syllable)==F").root->terms[0].body).value);
+    EXPECT_EQ(
+        std::get<PositionTerm>(parseQuery("End(Word,Syllable) = TRUE").root->terms[0].body).fn,
+        PositionFn::kEnd);
 }
 
 TEST(EqlParserTest, NumTakesEveryComparison) {
-    const auto op = [](const std::string& q) { return std::get<CountTerm>(parseQuery(q).root->terms.at(0).body).op; };
+    const auto op = [](const std::string& q) {
+        return std::get<CountTerm>(parseQuery(q).root->terms.at(0).body).op;
+    };
     EXPECT_EQ(op("Num(Word, Syllable) >= 2"), CountOp::kGreaterEqual);
     EXPECT_EQ(op("Num(Word, Syllable) > 2"), CountOp::kGreater);
     EXPECT_EQ(op("Num(Word, Syllable) <= 2"), CountOp::kLessEqual);
     EXPECT_EQ(op("Num(Word, Syllable) < 2"), CountOp::kLess);
     EXPECT_EQ(op("Num(Word, Syllable) != 2"), CountOp::kNotEqual);
     EXPECT_EQ(op("Num(Word, Syllable) = 2"), CountOp::kEqual);
-    EXPECT_EQ(std::get<CountTerm>(parseQuery("Num(Word, Syllable) == 12").root->terms[0].body).value, 12);
+    EXPECT_EQ(
+        std::get<CountTerm>(parseQuery("Num(Word, Syllable) == 12").root->terms[0].body).value, 12);
 }
 
 TEST(EqlParserTest, ConjunctionMayMixLabelAndFunctionTerms) {
@@ -157,13 +167,21 @@ TEST(EqlParserTest, UnclosedBracketPointsAtIt) {
     EXPECT_EQ(errorCharacter("[Phonetic == a ^ [Phoneme == b]"), 1);
 }
 
-TEST(EqlParserTest, TextAfterTheClosingBracketIsRejected) { EXPECT_EQ(errorCharacter("[Phonetic == a] x"), 17); }
+TEST(EqlParserTest, TextAfterTheClosingBracketIsRejected) {
+    EXPECT_EQ(errorCharacter("[Phonetic == a] x"), 17);
+}
 
-TEST(EqlParserTest, StrayClosingBracketIsRejected) { EXPECT_EQ(errorCharacter("Phonetic == a]"), 14); }
+TEST(EqlParserTest, StrayClosingBracketIsRejected) {
+    EXPECT_EQ(errorCharacter("Phonetic == a]"), 14);
+}
 
-TEST(EqlParserTest, QueryWithBracketsMustStartWithOne) { EXPECT_EQ(errorCharacter("Phonetic == a ^ [Word == b]"), 1); }
+TEST(EqlParserTest, QueryWithBracketsMustStartWithOne) {
+    EXPECT_EQ(errorCharacter("Phonetic == a ^ [Word == b]"), 1);
+}
 
-TEST(EqlParserTest, UnclosedQuotePointsAtIt) { EXPECT_EQ(errorCharacter("Phonetic == 'abc"), 13); }
+TEST(EqlParserTest, UnclosedQuotePointsAtIt) {
+    EXPECT_EQ(errorCharacter("Phonetic == 'abc"), 13);
+}
 
 TEST(EqlParserTest, EmptyAlternativeIsRejected) {
     EXPECT_EQ(errorCharacter("Phonetic == a |"), 15);
