@@ -1,51 +1,23 @@
 // fitting/coarticulation.h: Cohen & Massaro (1993) dominance coarticulation, from phoneme timings to the 19 rig parameters' trajectories.
 #pragma once
 
-#include <array>
-#include <functional>
-#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "fitting/rig_definition.h"
+#include "schema/viseme_table.h"
 
 namespace prosodb::fitting {
 
-// How strongly, and for how long around its centre, a segment pulls one parameter towards
-// its target: D(τ) = alpha × exp(−theta × |τ|^exponent), τ in seconds from the segment's
-// centre, thetaBefore while the centre is still ahead (anticipation), thetaAfter once it has
-// passed (carry-over). alpha > 0 (dimensionless), theta > 0 (1/s^exponent), exponent in
-// (0, 4].
-struct Dominance {
-    double alpha = 1.0;
-    double thetaBefore = 12.0;
-    double thetaAfter = 12.0;
-    double exponent = 1.0;
-};
-
-// One viseme: a target per parameter (in the parameter's own units, as the rig's bounds) and
-// the dominance of each parameter's target.
-struct Viseme {
-    RigParameters target{};
-    std::array<Dominance, kRigParameters> dominance{};
-};
-
-// The per-phoneme visemes, the rest viseme that silences use, and the prosodic scalings.
-// Phoneme keys are ARPAbet without the stress digit ("AH", "B"); lookup is case-sensitive.
-struct VisemeTable {
-    std::map<std::string, Viseme, std::less<>> phonemes;
-    Viseme rest;                                   // Its targets are the neutral pose.
-    std::vector<std::string> silenceLabels;        // Labels that mean "rest" ("", "sil", "pau"...).
-    // Factor on a segment's deviation from rest by its stress digit: [0], [1], [2]; unmarked
-    // segments (consonants, silences) use unmarkedStress.
-    std::array<double, 3> stressScale{0.8, 1.2, 1.0};
-    double unmarkedStress = 1.0;
-    std::map<std::string, double, std::less<>> conditionScale;  // "normal" → 1, "loud" → 1.25 ...
-};
+// The table's values are schema types (schema/viseme_table.h), so that importers can read
+// viseme-target files without fitting; the model names them as its own.
+using schema::Dominance;
+using schema::Viseme;
+using schema::VisemeTable;
 
 // kInvalidArgument ("viseme table") naming the phoneme and parameter for a non-finite target,
-// a dominance outside the ranges above, or a negative or non-finite scale.
+// a dominance outside the ranges of schema::Dominance, or a negative or non-finite scale.
 void validateVisemeTable(const VisemeTable& table);
 
 // A phoneme interval. stress: 0 unstressed, 1 primary, 2 secondary, −1 unmarked.

@@ -39,30 +39,30 @@ FaceRig::FaceRig(RigDefinition definition) : m_definition(std::move(definition))
     validateRig(m_definition);
     const RigDefinition& d = m_definition;
     const std::size_t n = d.markers.size();
-    m_jawAxis = d.jaw.axis.normalized();
-    m_jawPivot = d.jaw.pivot;
-    for (const RigLipRoll& r : d.rolls) m_rollAxis.push_back(r.axis.normalized());
+    m_jawAxis = toEigen(d.jaw.axis).normalized();
+    m_jawPivot = toEigen(d.jaw.pivot);
+    for (const RigLipRoll& r : d.rolls) m_rollAxis.push_back(toEigen(r.axis).normalized());
     m_linear = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * n), kRigParameters);
     m_rollFalloff.assign(d.rolls.size(), std::vector<double>(n, 0.0));
     for (std::size_t i = 0; i < n; ++i) {
         const VirtualMarker& v = d.markers[i];
         m_names.push_back(v.name);
-        m_rest.push_back(v.rest);
+        m_rest.push_back(toEigen(v.rest));
         m_jawWeight.push_back(v.jawWeight ? *v.jawWeight
-                                          : smoothstep((d.jaw.weightTopY - v.rest.y()) /
+                                          : smoothstep((d.jaw.weightTopY - v.rest.y) /
                                                        (d.jaw.weightTopY - d.jaw.weightBottomY)));
-        m_sphincterFalloff.push_back(zoneFalloff(v.rest, d.sphincter.centre, d.sphincter.radii));
+        m_sphincterFalloff.push_back(zoneFalloff(m_rest[i], toEigen(d.sphincter.centre), toEigen(d.sphincter.radii)));
         for (std::size_t r = 0; r < d.rolls.size(); ++r)
-            m_rollFalloff[r][i] = zoneFalloff(v.rest, d.rolls[r].zoneCentre, d.rolls[r].zoneRadii);
+            m_rollFalloff[r][i] = zoneFalloff(m_rest[i], toEigen(d.rolls[r].zoneCentre), toEigen(d.rolls[r].zoneRadii));
         const auto row = static_cast<Eigen::Index>(3 * i);
         for (const RigLinearMuscle& m : d.muscles) {
             for (int side = 0; side < (m.mirrored ? 2 : 1); ++side) {
-                Eigen::Vector3d insertion = m.insertion, attachment = m.attachment;
+                Eigen::Vector3d insertion = toEigen(m.insertion), attachment = toEigen(m.attachment);
                 if (side == 1) {
                     insertion.x() = -insertion.x();
                     attachment.x() = -attachment.x();
                 }
-                const double f = zoneFalloff(v.rest, insertion, Eigen::Vector3d::Constant(m.radiusMm));
+                const double f = zoneFalloff(m_rest[i], insertion, Eigen::Vector3d::Constant(m.radiusMm));
                 if (f == 0.0) continue;
                 m_linear.block<3, 1>(row, m.parameter) += f * m.strengthMm * (attachment - insertion).normalized();
             }
@@ -113,14 +113,14 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
         Eigen::Vector3d dOpen = Eigen::Vector3d::Zero();
         if (w > 0.0) {
             const Eigen::Vector3d rotated = rotate(m_jawAxis, w * k[0] * openRate, p0 - m_jawPivot);
-            pj = m_jawPivot + rotated + w * (k[1] * d.jaw.inPerUnit + k[2] * d.jaw.sidePerUnit);
+            pj = m_jawPivot + rotated + w * (k[1] * toEigen(d.jaw.inPerUnit) + k[2] * toEigen(d.jaw.sidePerUnit));
             dOpen = w * openRate * m_jawAxis.cross(rotated);
         }
         Eigen::Vector3d p = pj;
         const double fs = m_sphincterFalloff[i];
         Eigen::Vector3d sphincterUnit = Eigen::Vector3d::Zero();
         if (fs > 0.0) {
-            const Eigen::Vector3d q = pj - s.centre;
+            const Eigen::Vector3d q = pj - toEigen(s.centre);
             sphincterUnit = fs * Eigen::Vector3d(-s.gainX * q.x(), -s.gainY * q.y(), s.protrusionMm);
             p += ks * sphincterUnit;
         }
@@ -129,7 +129,7 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
             if (fr == 0.0) continue;
             const RigLipRoll& roll = d.rolls[r];
             const double rate = fr * roll.maxAngleDeg * kDegToRad;
-            const Eigen::Vector3d v = p0 - roll.pivot;
+            const Eigen::Vector3d v = p0 - toEigen(roll.pivot);
             const Eigen::Vector3d rotated = rotate(m_rollAxis[r], rate * k[static_cast<std::size_t>(roll.parameter)], v);
             p += rotated - v;
             if (jacobian) jacobian->block<3, 1>(row, roll.parameter) += rate * m_rollAxis[r].cross(rotated);
@@ -140,7 +140,7 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
             // The sphincter acts on the jaw-displaced point, so the jaw columns carry its share too.
             const Eigen::Vector3d g(-s.gainX, -s.gainY, 0.0);
             const double c = ks * fs;
-            const Eigen::Vector3d dIn = w * d.jaw.inPerUnit, dSide = w * d.jaw.sidePerUnit;
+            const Eigen::Vector3d dIn = w * toEigen(d.jaw.inPerUnit), dSide = w * toEigen(d.jaw.sidePerUnit);
             jacobian->block<3, 1>(row, 0) += dOpen + c * g.cwiseProduct(dOpen);
             jacobian->block<3, 1>(row, 1) += dIn + c * g.cwiseProduct(dIn);
             jacobian->block<3, 1>(row, 2) += dSide + c * g.cwiseProduct(dSide);

@@ -89,7 +89,7 @@ bool LmSolver::poseObservable(const std::uint8_t* valid) const {
     for (std::size_t i = 0; i < m_rig.markerCount(); ++i) {
         if (!valid[i] || !m_rig.isHeadRigid(i)) continue;
         rigid.conservativeResize(3, rigid.cols() + 1);
-        rigid.col(rigid.cols() - 1) = m_rig.definition().markers[i].rest;
+        rigid.col(rigid.cols() - 1) = toEigen(m_rig.definition().markers[i].rest);
     }
     if (rigid.cols() < 3) return false;
     const Eigen::Matrix3Xd centred = rigid.colwise() - rigid.rowwise().mean();

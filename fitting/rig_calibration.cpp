@@ -82,7 +82,7 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         const auto median = neutralMedian(take, *index, options.start, end);
         if (!median) continue;
         from.push_back(*median);
-        to.push_back(v->rest);
+        to.push_back(toEigen(v->rest));
     }
     if (from.size() < 3)
         throw schema::Error(schema::ErrorKind::kInvalidArgument, where,
@@ -117,7 +117,7 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         }
         VirtualMarker v;
         v.name = take.markerNames[i];
-        v.rest = out.scale * out.rotation * *median + out.translation;
+        v.rest = toVec3(out.scale * out.rotation * *median + out.translation);
         // A marker the rig has by name keeps its jaw weight (or its height rule): the nearest
         // weighted marker can lie across the lips (sk:LOUL is 9 mm from sk:LOLL).
         const auto same = std::find_if(rig.markers.begin(), rig.markers.end(),
@@ -126,7 +126,7 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         if (same != rig.markers.end()) v.jawWeight = same->jawWeight;
         else
             for (const VirtualMarker& r : rig.markers) {
-                const double d = (r.rest - v.rest).norm();
+                const double d = (toEigen(r.rest) - toEigen(v.rest)).norm();
                 if (r.jawWeight && d <= nearest) {
                     nearest = d;
                     v.jawWeight = r.jawWeight;

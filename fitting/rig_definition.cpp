@@ -1,4 +1,4 @@
-// fitting/rig_definition.cpp: parameter names and rig validation.
+// fitting/rig_definition.cpp: rig validation.
 #include "fitting/rig_definition.h"
 
 #include <cmath>
@@ -16,51 +16,36 @@ namespace {
     throw schema::Error(schema::ErrorKind::kInvalidArgument, "rig " + rig.name, what);
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const schema::Vec3& v) { return toEigen(v).allFinite(); }
 
 void checkParameter(const RigDefinition& rig, int parameter, const std::string& part) {
     if (parameter < 0 || parameter >= kRigParameters)
         invalid(rig, fmt::format("{}: parameter index {} is outside 0-18", part, parameter));
 }
 
-void checkRadii(const RigDefinition& rig, const Eigen::Vector3d& radii, const std::string& part) {
-    if (!finite(radii) || radii.minCoeff() <= 0) invalid(rig, part + ": radii must be positive mm");
+void checkRadii(const RigDefinition& rig, const schema::Vec3& radii, const std::string& part) {
+    if (!finite(radii) || toEigen(radii).minCoeff() <= 0) invalid(rig, part + ": radii must be positive mm");
 }
 
 }  // namespace
 
-const std::array<std::string, kRigParameters>& rigParameterNames() {
-    static const std::array<std::string, kRigParameters> names{
-        "OPEN_JAW", "JAW_IN",    "JAW_SIDE",   "ORB_ORIS",  "L_RIS",       "R_RIS",       "L_PLATYSMA",
-        "R_PLATYSMA", "L_ZYG",   "R_ZYG",      "L_LEV_SUP", "R_LEV_SUP",   "DEP_INF",     "DEP_ORIS",
-        "MENTALIS", "L_BUCCINATOR", "R_BUCCINATOR", "INCISIVE_SUP", "INCISIVE_INF"};
-    return names;
-}
-
-std::optional<int> findRigParameter(std::string_view name) {
-    const auto& names = rigParameterNames();
-    for (int i = 0; i < kRigParameters; ++i)
-        if (names[static_cast<std::size_t>(i)] == name) return i;
-    return std::nullopt;
-}
-
 void validateRig(const RigDefinition& rig) {
     std::array<bool, kRigParameters> driven{};
     const RigJaw& jaw = rig.jaw;
-    if (!finite(jaw.pivot) || !finite(jaw.axis) || jaw.axis.norm() < 1e-9) invalid(rig, "jaw: the hinge axis is zero or not finite");
+    if (!finite(jaw.pivot) || !finite(jaw.axis) || toEigen(jaw.axis).norm() < 1e-9) invalid(rig, "jaw: the hinge axis is zero or not finite");
     if (!std::isfinite(jaw.maxOpenDeg) || !finite(jaw.inPerUnit) || !finite(jaw.sidePerUnit))
         invalid(rig, "jaw: a value is not finite");
     if (!(jaw.weightTopY > jaw.weightBottomY)) invalid(rig, "jaw: weight_top_y must be above weight_bottom_y");
     if (jaw.maxOpenDeg != 0) driven[0] = true;
-    if (jaw.inPerUnit.norm() > 0) driven[1] = true;
-    if (jaw.sidePerUnit.norm() > 0) driven[2] = true;
+    if (toEigen(jaw.inPerUnit).norm() > 0) driven[1] = true;
+    if (toEigen(jaw.sidePerUnit).norm() > 0) driven[2] = true;
     for (const RigLinearMuscle& m : rig.muscles) {
         const std::string part = "muscle " + m.name;
         checkParameter(rig, m.parameter, part);
         if (!finite(m.attachment) || !finite(m.insertion) || !std::isfinite(m.strengthMm))
             invalid(rig, part + ": a value is not finite");
         if (!(m.radiusMm > 0)) invalid(rig, part + ": radius_mm must be positive");
-        if ((m.attachment - m.insertion).norm() < 1e-6) invalid(rig, part + ": attachment and insertion coincide");
+        if ((toEigen(m.attachment) - toEigen(m.insertion)).norm() < 1e-6) invalid(rig, part + ": attachment and insertion coincide");
         if (m.strengthMm != 0) driven[static_cast<std::size_t>(m.parameter)] = true;
     }
     const RigSphincter& s = rig.sphincter;
@@ -74,7 +59,7 @@ void validateRig(const RigDefinition& rig) {
         checkParameter(rig, r.parameter, part);
         checkRadii(rig, r.zoneRadii, part);
         if (!finite(r.pivot) || !finite(r.zoneCentre) || !std::isfinite(r.maxAngleDeg) || !finite(r.axis) ||
-            r.axis.norm() < 1e-9)
+            toEigen(r.axis).norm() < 1e-9)
             invalid(rig, part + ": the axis is zero or a value is not finite");
         if (r.maxAngleDeg != 0) driven[static_cast<std::size_t>(r.parameter)] = true;
     }

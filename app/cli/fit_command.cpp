@@ -11,13 +11,13 @@
 #include "app/cli/output.h"
 #include "app/pipeline/fit_take.h"
 #include "app/pipeline/import_mocap.h"
-#include "app/pipeline/params_csv.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
 #include "fitting/head_alignment.h"
 #include "fitting/noise_estimate.h"
 #include "fitting/rigid_tracker.h"
+#include "importers/params_csv.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -160,19 +160,19 @@ void runFile(FitCliOptions& o) {
     const auto begin = std::chrono::steady_clock::now();
     const pipeline::TakeFitResult r = pipeline::fitMocapTake(take, rig, o.fit);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    pipeline::ParamTrajectory trajectory;
+    schema::ParamTrajectory trajectory;
     for (std::int64_t f = 0; f < r.fit.frames; ++f) trajectory.times.push_back(take.audioOffset + static_cast<double>(f) / take.frameRate);
     trajectory.values = r.fit.values;
-    std::vector<pipeline::ExtraColumn> extra;
+    std::vector<importers::ExtraColumn> extra;
     for (int s = 0; s < r.fit.stages; ++s) {
-        pipeline::ExtraColumn c{"error_" + r.fit.stageNames[static_cast<std::size_t>(s)] + "_mm", {}};
+        importers::ExtraColumn c{"error_" + r.fit.stageNames[static_cast<std::size_t>(s)] + "_mm", {}};
         for (std::int64_t f = 0; f < r.fit.frames; ++f) c.values.push_back(r.fit.error(f, s));
         extra.push_back(std::move(c));
     }
-    pipeline::ExtraColumn outcome{"outcome", {}};
+    importers::ExtraColumn outcome{"outcome", {}};
     for (fitting::FitOutcome v : r.fit.outcomes) outcome.values.push_back(static_cast<double>(v));
     extra.push_back(std::move(outcome));
-    pipeline::writeParamsCsv(o.output, trajectory, extra);
+    importers::writeParamsCsv(o.output, trajectory, extra);
     std::cerr << fmt::format("fitted {} frames of {} with {} ({} markers matched); parameters in {}\n", r.fit.frames,
                              o.mocap, o.fit.method, r.matchedMarkers, o.output);
     if (o.frames) printFrames(r.fit, take.audioOffset, take.frameRate);

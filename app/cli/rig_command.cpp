@@ -6,10 +6,10 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
-#include "app/pipeline/params_csv.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/rig_render.h"
 #include "fitting/face_rig.h"
+#include "importers/params_csv.h"
 
 namespace prosodb::cli {
 
@@ -33,7 +33,7 @@ void addRigCommand(CLI::App& app) {
     render->add_option("-o,--output", r->output, "Output .c3d or .trc")->required();
     render->callback([r] {
         const fitting::FaceRig faceRig(pipeline::loadRig(r->rig));
-        const pipeline::ParamTrajectory trajectory = pipeline::readParamsCsv(r->params);
+        const schema::ParamTrajectory trajectory = importers::readParamsCsv(r->params);
         const schema::MocapTake take = pipeline::renderTrajectory(faceRig, trajectory);
         pipeline::writeMocapFile(r->output, take);
         std::cerr << fmt::format("rendered {} frames of {} markers at {} Hz to {}\n", take.frames, take.markerCount(),

@@ -7,10 +7,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
 #include "app/pipeline/phone_labels.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
-#include "app/pipeline/viseme_targets_file.h"
 #include "db/corpus.h"
+#include "importers/params_csv.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -46,7 +46,7 @@ void runSynthMocap(const SynthOptions& o) {
     pipeline::checkPhoneLabels(labels, model);
     const pipeline::SynthMocap synth = pipeline::synthesiseMocap(rig, model, labels.segments, o.synth);
     pipeline::writeSyntheticC3d(o.output, synth);
-    if (!o.truth.empty()) pipeline::writeParamsCsv(o.truth, synth.truth);
+    if (!o.truth.empty()) importers::writeParamsCsv(o.truth, synth.truth);
 
     std::size_t missing = 0;
     for (std::uint8_t v : synth.take.valid) missing += v == 0;

@@ -9,10 +9,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/viseme_evaluation.h"
 #include "app/pipeline/viseme_library.h"
 #include "app/pipeline/viseme_library_json.h"
-#include "app/pipeline/viseme_targets_file.h"
 #include "app/pipeline/synthetic_mark.h"
 #include "schema/error.h"
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synthetic_mark.h"
 #include "db/fit_store.h"
 #include "db/rig_store.h"
@@ -16,6 +16,7 @@
 #include "fitting/grid_search.h"
 #include "fitting/lm_solver.h"
 #include "importers/file_hash.h"
+#include "importers/rig_file.h"
 #include "schema/error.h"
 
 namespace prosodb::pipeline {
@@ -161,7 +162,7 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
                         const fitting::FrameProgress& progress) {
     const schema::MocapTake take = corpus.takes().get(takeId);
     fitting::RigDefinition rig;
-    if (auto stored = corpus.rigs().find(rigName)) rig = parseRig(stored->json, "rig " + rigName);
+    if (auto stored = corpus.rigs().find(rigName)) rig = rigFromJson(stored->json, "rig " + rigName);
     else rig = loadRig(rigName);
     StoredFit out;
     try {
@@ -172,7 +173,7 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
     const TakeFitResult& r = out.result;
 
     schema::Rig rigRow;
-    rigRow.json = rigToJson(r.rig);
+    rigRow.json = importers::rigToJson(r.rig);
     rigRow.sha256 = hashOf(rigRow.json);
     rigRow.name = r.rig.name;
     std::optional<schema::Rig> existing = corpus.rigs().find(rigRow.name);

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/pipeline/fit_take.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "db/track_store.h"
@@ -44,7 +44,7 @@ std::vector<std::size_t> movingMarkers(const fitting::FaceRig& rig) {
 
 FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId) {
     const schema::Rig stored = corpus.rigs().get(rigId);
-    fitting::FaceRig rig(parseRig(stored.json, "rig " + stored.name));
+    fitting::FaceRig rig(rigFromJson(stored.json, "rig " + stored.name));
     std::vector<std::size_t> moving = movingMarkers(rig);
     return FittedRig{std::move(rig), std::move(moving)};
 }

@@ -21,7 +21,7 @@ struct FittedRig {
     std::vector<std::size_t> moving;
 };
 
-// Rig `rigId` of the corpus (kNotFound when absent; parse errors of parseRig).
+// Rig `rigId` of the corpus (kNotFound when absent; errors of rigFromJson, app/pipeline/rig_lookup.h).
 FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
 
 // The take's markers in the rig's order and frame: mapped by the calibration the fit's

@@ -11,7 +11,7 @@
 
 namespace prosodb::pipeline {
 
-schema::MocapTake renderTrajectory(const fitting::FaceRig& rig, const ParamTrajectory& trajectory) {
+schema::MocapTake renderTrajectory(const fitting::FaceRig& rig, const schema::ParamTrajectory& trajectory) {
     const std::size_t rows = trajectory.times.size();
     if (rows == 0 || trajectory.values.size() != rows)
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "rig render", "no parameter rows to render");

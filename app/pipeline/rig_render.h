@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
-#include "app/pipeline/params_csv.h"
 #include "fitting/face_rig.h"
 #include "schema/mocap.h"
+#include "schema/param_trajectory.h"
 
 namespace prosodb::pipeline {
 
@@ -13,7 +13,7 @@ namespace prosodb::pipeline {
 // (mm). The frame rate is (rows − 1) / (last − first time), or 120 Hz for one row; audioOffset
 // is the first time. kInvalidArgument for no rows or rows whose spacing varies by more than
 // 1% (a take has one frame rate).
-schema::MocapTake renderTrajectory(const fitting::FaceRig& rig, const ParamTrajectory& trajectory);
+schema::MocapTake renderTrajectory(const fitting::FaceRig& rig, const schema::ParamTrajectory& trajectory);
 
 // Writes a take as C3D (float storage, Intel) or TRC (mm), chosen by the extension (.c3d,
 // .trc; any case). kInvalidArgument for another extension; kIo when it cannot be written.

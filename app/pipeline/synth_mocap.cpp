@@ -75,13 +75,13 @@ double conditionScale(const fitting::VisemeTable& table, const std::string& cond
                         fmt::format("unknown condition \"{}\" (the viseme targets know: {})", condition, known));
 }
 
-ParamTrajectory synthesiseParameters(const fitting::FaceRig& rig, const fitting::Coarticulation& model,
+schema::ParamTrajectory synthesiseParameters(const fitting::FaceRig& rig, const fitting::Coarticulation& model,
                                      const std::vector<fitting::PhoneSegment>& segments, double scale, double frameRate) {
     fitting::CoarticulationOptions options;
     options.frameRate = frameRate;
     options.conditionScale = scale;
     const fitting::Trajectory t = model.trajectory(segments, options);
-    ParamTrajectory out;
+    schema::ParamTrajectory out;
     out.times.reserve(t.values.size());
     out.values.reserve(t.values.size());
     for (std::size_t f = 0; f < t.values.size(); ++f) {

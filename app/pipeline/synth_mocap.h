@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/params_csv.h"
 #include "fitting/coarticulation.h"
 #include "fitting/face_rig.h"
 #include "importers/c3d_data.h"
 #include "schema/mocap.h"
+#include "schema/param_trajectory.h"
 
 namespace prosodb::pipeline {
 
@@ -36,7 +36,7 @@ struct SynthMocap {
     // Lab coordinates (mm) of the rig's virtual markers, then the object's; noisy, with
     // dropouts. During the neutral stretch the lab frame is the rig's head frame.
     schema::MocapTake take;
-    ParamTrajectory truth;                   // The parameters rendered, clamped to the rig's bounds.
+    schema::ParamTrajectory truth;           // The parameters rendered, clamped to the rig's bounds.
     std::vector<std::string> objectMarkers;  // Empty without a reference object.
     // Leading frames before the first phoneme with every parameter within 0.005 of rest; the
     // head is still during them: the stretch for `prosodb align --neutral-end` and
@@ -51,7 +51,7 @@ double conditionScale(const fitting::VisemeTable& table, const std::string& cond
 
 // The noise-free parameter trajectory of the segments at `frameRate`, clamped to the rig's
 // bounds. Errors as fitting::Coarticulation::trajectory.
-ParamTrajectory synthesiseParameters(const fitting::FaceRig& rig, const fitting::Coarticulation& model,
+schema::ParamTrajectory synthesiseParameters(const fitting::FaceRig& rig, const fitting::Coarticulation& model,
                                      const std::vector<fitting::PhoneSegment>& segments, double conditionScale,
                                      double frameRate = 120.0);
 

@@ -8,8 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "app/pipeline/rig_file.h"
-#include "app/pipeline/viseme_targets_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "schema/error.h"
 #include "tests/support/temp_dir.h"
 

@@ -8,8 +8,7 @@
 
 #include "app/pipeline/fit_take.h"
 #include "app/pipeline/fitted_rig.h"
-#include "app/pipeline/params_csv.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/rig_render.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
@@ -20,6 +19,8 @@
 #include "fitting/head_alignment.h"
 #include "fitting/noise_estimate.h"
 #include "fitting/rigid_tracker.h"
+#include "importers/params_csv.h"
+#include "importers/rig_file.h"
 #include "schema/error.h"
 #include "tests/fitting/rig_synth.h"
 #include "tests/fitting/rig_take_synth.h"
@@ -83,31 +84,13 @@ TEST(RigFileTest, DefaultRigHasTheThesisSeventyFiveMarkersAndEveryParameterMoves
 
 TEST(RigFileTest, RigJsonReadsBackToTheSameModel) {
     const fitting::FaceRig a(defaultRig());
-    const fitting::FaceRig b(pipeline::parseRig(pipeline::rigToJson(defaultRig()), "round trip"));
+    const fitting::FaceRig b(pipeline::rigFromJson(importers::rigToJson(defaultRig()), "round trip"));
     fitting::RigParameters k;
     for (std::size_t j = 0; j < k.size(); ++j) k[j] = 0.05 * static_cast<double>(j % 7);
     Eigen::VectorXd pa, pb;
     a.evaluate(k, pa);
     b.evaluate(k, pb);
     EXPECT_LT((pa - pb).cwiseAbs().maxCoeff(), 1e-9);
-}
-
-TEST(RigFileTest, AnUnknownParameterNameIsAParseErrorNamingItsPath) {
-    nlohmann::json doc = nlohmann::json::parse(pipeline::rigToJson(defaultRig()));
-    doc["muscles"][2]["parameter"] = "L_SMILE";
-    try {
-        pipeline::parseRig(doc.dump(), "bad.json");
-        FAIL() << "no error";
-    } catch (const schema::Error& e) {
-        EXPECT_EQ(e.kind(), schema::ErrorKind::kParse);
-        EXPECT_NE(std::string(e.what()).find("muscles[2].parameter"), std::string::npos) << e.what();
-    }
-}
-
-TEST(RigFileTest, AMissingBoundIsRefused) {
-    nlohmann::json doc = nlohmann::json::parse(pipeline::rigToJson(defaultRig()));
-    doc["bounds"].erase("MENTALIS");
-    EXPECT_THROW(pipeline::parseRig(doc.dump(), "bad.json"), schema::Error);
 }
 
 TEST(RigFitTest, LmReachesTheCramerRaoPrecisionOnAHeadFixedNoisyTakeWithDropouts) {
@@ -220,7 +203,8 @@ TEST(RigFitTest, CalibrationByLandmarkRolesRemovesAMisplacedRigsOffset) {
     fitting::RigDefinition wrong = defaultRig();
     std::mt19937 random(3);
     std::normal_distribution<double> offset(0.0, 2.0);
-    for (auto& v : wrong.markers) v.rest += Eigen::Vector3d(offset(random), offset(random), offset(random));
+    for (auto& v : wrong.markers)
+        v.rest = fitting::toVec3(fitting::toEigen(v.rest) + Eigen::Vector3d(offset(random), offset(random), offset(random)));
     pipeline::FitOptions plain;
     plain.noiseMm = 0.1;
     pipeline::FitOptions calibrated = plain;
@@ -273,7 +257,7 @@ TEST_F(RigCliTest, RenderedParametersFitBackThroughTheFileCommand) {
     const auto fitted = dir / "fitted.csv";
     const auto f = runCli({"fit", "--mocap", c3d.string(), "-o", fitted.string(), "--format", "json"});
     ASSERT_EQ(f.exitCode, 0) << f.err;
-    const pipeline::ParamTrajectory back = pipeline::readParamsCsv(fitted);
+    const schema::ParamTrajectory back = importers::readParamsCsv(fitted);
     ASSERT_EQ(back.values.size(), 24u);
     for (int row = 0; row < 24; ++row) {
         EXPECT_NEAR(back.values[static_cast<std::size_t>(row)][0], 0.01 * row, 1e-3);

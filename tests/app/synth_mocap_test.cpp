@@ -10,11 +10,9 @@
 
 #include "app/pipeline/fit_take.h"
 #include "app/pipeline/import_textgrid.h"
-#include "app/pipeline/params_csv.h"
 #include "app/pipeline/phone_labels.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
-#include "app/pipeline/viseme_targets_file.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
 #include "db/track_store.h"
@@ -22,6 +20,7 @@
 #include "fitting/noise_estimate.h"
 #include "fitting/rigid_tracker.h"
 #include "importers/c3d_reader.h"
+#include "importers/params_csv.h"
 #include "schema/error.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/signals.h"
@@ -85,7 +84,7 @@ TEST(SynthMocapTest, BilabialsCloseTheLipsInTheRenderedMarkers) {
 }
 
 TEST(SynthMocapTest, StressedAhOpensTheJawMoreThanUnstressedAh) {
-    const pipeline::ParamTrajectory t = clean().truth;
+    const schema::ParamTrajectory t = clean().truth;
     const auto jaw = [&](double time) { return t.values[static_cast<std::size_t>(std::lround(time * 120))][0]; };
     EXPECT_GT(jaw(1.59), 1.3 * jaw(0.54));  // AH1 of "become" against AH0 of "about".
 }
@@ -249,7 +248,7 @@ std::array<double, fitting::kRigParameters> recover(const fs::path& dir, const s
     const auto f = runCli({"fit", corpus, "--take", "2"});
     EXPECT_EQ(f.exitCode, 0) << f.err;
 
-    const pipeline::ParamTrajectory truth = pipeline::readParamsCsv(truthCsv);
+    const schema::ParamTrajectory truth = importers::readParamsCsv(truthCsv);
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
     const schema::RowId bundle = c.takes().get(2).bundleId;
     const auto& names = fitting::rigParameterNames();

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
 #include "app/pipeline/synthetic_mark.h"
 #include "db/corpus.h"
@@ -18,6 +18,7 @@
 #include "fitting/coarticulation.h"
 #include "fitting/face_rig.h"
 #include "importers/file_hash.h"
+#include "importers/rig_file.h"
 #include "schema/hierarchy.h"
 
 namespace prosodb::testing {
@@ -111,7 +112,7 @@ inline void buildVisemeCorpus(const std::filesystem::path& path, const VisemeCor
     const fitting::Coarticulation model(visemeTestTable());
     schema::Rig rigRow;
     rigRow.name = definition.name;
-    rigRow.json = pipeline::rigToJson(definition);
+    rigRow.json = importers::rigToJson(definition);
     rigRow.sha256 = importers::sha256({reinterpret_cast<const std::uint8_t*>(rigRow.json.data()), rigRow.json.size()});
     const schema::RowId rigId = corpus.rigs().add(rigRow);
     constexpr double kRate = 16000.0;

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "fitting/face_rig.h"
 #include "fitting/grid_search.h"
 #include "fitting/head_alignment.h"

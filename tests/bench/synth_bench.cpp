@@ -5,9 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
-#include "app/pipeline/viseme_targets_file.h"
 
 namespace {
 

@@ -24,7 +24,7 @@ TEST(FaceRigTest, RestParametersLeaveMarkersAtRest) {
     Eigen::VectorXd p;
     rig.evaluate(rig.rest(), p);
     for (std::size_t i = 0; i < rig.markerCount(); ++i)
-        EXPECT_LT((p.segment<3>(static_cast<Eigen::Index>(3 * i)) - rig.definition().markers[i].rest).norm(), 1e-12);
+        EXPECT_LT((p.segment<3>(static_cast<Eigen::Index>(3 * i)) - toEigen(rig.definition().markers[i].rest)).norm(), 1e-12);
 }
 
 TEST(FaceRigTest, EveryParameterMovesSomeMarkerByAtLeastAMillimetre) {
@@ -50,11 +50,11 @@ TEST(FaceRigTest, FullJawOpeningRotatesAJawMarkerByFortyDegreesAboutTheHinge) {
     k[0] = 1.0;
     Eigen::VectorXd p;
     rig.evaluate(k, p);
-    const Eigen::Vector3d before = d.markers.back().rest - d.jaw.pivot;
-    const Eigen::Vector3d after = p.tail<3>() - d.jaw.pivot;
+    const Eigen::Vector3d before = toEigen(d.markers.back().rest) - toEigen(d.jaw.pivot);
+    const Eigen::Vector3d after = p.tail<3>() - toEigen(d.jaw.pivot);
     const double angle = std::acos(before.dot(after) / (before.norm() * after.norm())) * 180.0 / std::acos(-1.0);
     EXPECT_NEAR(angle, 40.0, 1e-9);
-    EXPECT_LT(p.tail<3>().y(), d.markers.back().rest.y());
+    EXPECT_LT(p.tail<3>().y(), d.markers.back().rest.y);
 }
 
 TEST(FaceRigTest, AnalyticJacobianMatchesCentralDifferencesWithinOneMicrometrePerUnit) {

@@ -67,7 +67,8 @@ TEST(RigCalibrationTest, CalibrationRemovesAMisplacedRigsOffsetError) {
     const schema::MocapTake take = captureTake(truthRig, Eigen::Isometry3d::Identity());
     std::mt19937 random(9);
     std::normal_distribution<double> offset(0.0, 2.0);
-    for (VirtualMarker& v : misplaced.markers) v.rest += Eigen::Vector3d(offset(random), offset(random), offset(random));
+    for (VirtualMarker& v : misplaced.markers)
+        v.rest = toVec3(toEigen(v.rest) + Eigen::Vector3d(offset(random), offset(random), offset(random)));
     const FaceRig wrong(misplaced);
     const TakeFit before = LmSolver(wrong).fit(observationsFromTake(wrong, take));
 

@@ -11,14 +11,14 @@ namespace prosodb::testing {
 // Markers on two rings around the mouth (radii 10 and 22 mm), on the chin and the cheeks;
 // muscles after the default rig's layout, so that every parameter moves several markers.
 inline fitting::RigDefinition makeTestRig() {
-    using V = Eigen::Vector3d;
+    using V = schema::Vec3;
     fitting::RigDefinition rig;
     rig.name = "test";
     auto lr = [&](const std::string& name, V attachment, V insertion, double radius, double strength) {
         const int left = *fitting::findRigParameter("L_" + name), right = *fitting::findRigParameter("R_" + name);
         rig.muscles.push_back({"L_" + name, left, attachment, insertion, radius, strength, false});
-        rig.muscles.push_back({"R_" + name, right, V(-attachment.x(), attachment.y(), attachment.z()),
-                               V(-insertion.x(), insertion.y(), insertion.z()), radius, strength, false});
+        rig.muscles.push_back({"R_" + name, right, V{-attachment.x, attachment.y, attachment.z},
+                               V{-insertion.x, insertion.y, insertion.z}, radius, strength, false});
     };
     lr("RIS", {72, -2, -42}, {25, 0, -8}, 24, 9);
     lr("PLATYSMA", {58, -85, -30}, {25, -3, -8}, 26, 9);

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/pipeline/params_csv.h"
+#include "importers/params_csv.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -14,6 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::fwrite(data, 1, size, f);
         std::fclose(f);
     }
-    prosodb::fuzz::expectOnlyErrors([&] { prosodb::pipeline::readParamsCsv(path); });
+    prosodb::fuzz::expectOnlyErrors([&] { prosodb::importers::readParamsCsv(path); });
     return 0;
 }

@@ -2,14 +2,15 @@
 // markers), parsed and validated, then written back and parsed again.
 #include <string>
 
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
+#include "importers/rig_file.h"
 #include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {
-        const auto rig = prosodb::pipeline::parseRig(std::string(prosodb::fuzz::text(data, size)), "fuzz.json");
+        const auto rig = prosodb::pipeline::rigFromJson(std::string(prosodb::fuzz::text(data, size)), "fuzz.json");
         // A rig the parser accepted must survive its own writer.
-        prosodb::pipeline::parseRig(prosodb::pipeline::rigToJson(rig), "fuzz-again.json");
+        prosodb::pipeline::rigFromJson(prosodb::importers::rigToJson(rig), "fuzz-again.json");
     });
     return 0;
 }

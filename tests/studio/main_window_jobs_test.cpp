@@ -11,7 +11,7 @@
 
 #include "app/pipeline/import_audio.h"
 #include "app/pipeline/import_mocap.h"
-#include "app/pipeline/rig_file.h"
+#include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/rig_render.h"
 #include "app/studio/background_job.h"
 #include "app/studio/corpus_browser.h"

@@ -1,5 +1,5 @@
-// app/pipeline/params_csv.cpp: reading and writing parameter CSV files.
-#include "app/pipeline/params_csv.h"
+// importers/params_csv.cpp: reading and writing parameter CSV files.
+#include "importers/params_csv.h"
 
 #include <charconv>
 #include <cmath>
@@ -10,11 +10,11 @@
 
 #include "schema/error.h"
 
-namespace prosodb::pipeline {
+namespace prosodb::importers {
 
 namespace {
 
-std::vector<std::string> splitCells(const std::string& line) {
+std::vector<std::string> csvCells(const std::string& line) {
     std::vector<std::string> cells;
     std::string cell;
     for (char c : line) {
@@ -33,7 +33,7 @@ std::vector<std::string> splitCells(const std::string& line) {
     return cells;
 }
 
-std::optional<double> parseNumber(const std::string& s) {
+std::optional<double> csvNumber(const std::string& s) {
     double v = 0;
     const char* end = s.data() + s.size();
     auto [ptr, ec] = std::from_chars(s.data(), end, v);
@@ -43,36 +43,36 @@ std::optional<double> parseNumber(const std::string& s) {
 
 }  // namespace
 
-ParamTrajectory readParamsCsv(const std::filesystem::path& file) {
+schema::ParamTrajectory readParamsCsv(const std::filesystem::path& file) {
     std::ifstream in(file);
     if (!in) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot read the parameter CSV");
     const auto where = [&](long line) { return fmt::format("{}:{}", file.string(), line); };
     std::string line;
     long lineNumber = 1;
     if (!std::getline(in, line)) throw schema::Error(schema::ErrorKind::kParse, where(1), "empty file: expected a header row");
-    const std::vector<std::string> header = splitCells(line);
+    const std::vector<std::string> header = csvCells(line);
     std::optional<std::size_t> timeColumn;
     std::vector<std::pair<std::size_t, int>> parameterColumns;
     for (std::size_t c = 0; c < header.size(); ++c) {
         if (header[c] == "time") timeColumn = c;
-        else if (auto p = fitting::findRigParameter(header[c])) parameterColumns.emplace_back(c, *p);
+        else if (auto p = schema::findRigParameter(header[c])) parameterColumns.emplace_back(c, *p);
     }
     if (!timeColumn) throw schema::Error(schema::ErrorKind::kParse, where(1), "no `time` column in the header");
-    ParamTrajectory out;
+    schema::ParamTrajectory out;
     while (std::getline(in, line)) {
         ++lineNumber;
         if (line.empty() || line == "\r") continue;
-        const std::vector<std::string> cells = splitCells(line);
+        const std::vector<std::string> cells = csvCells(line);
         if (cells.size() != header.size())
             throw schema::Error(schema::ErrorKind::kParse, where(lineNumber),
                                 fmt::format("{} cells where the header has {}", cells.size(), header.size()));
-        const auto time = parseNumber(cells[*timeColumn]);
+        const auto time = csvNumber(cells[*timeColumn]);
         if (!time) throw schema::Error(schema::ErrorKind::kParse, where(lineNumber), "time \"" + cells[*timeColumn] + "\" is not a number");
         if (!out.times.empty() && *time <= out.times.back())
             throw schema::Error(schema::ErrorKind::kParse, where(lineNumber), "times must increase");
-        fitting::RigParameters k{};
+        schema::RigParameters k{};
         for (const auto& [column, parameter] : parameterColumns) {
-            const auto v = parseNumber(cells[column]);
+            const auto v = csvNumber(cells[column]);
             if (!v)
                 throw schema::Error(schema::ErrorKind::kParse, where(lineNumber),
                                     header[column] + " \"" + cells[column] + "\" is not a number");
@@ -84,7 +84,7 @@ ParamTrajectory readParamsCsv(const std::filesystem::path& file) {
     return out;
 }
 
-void writeParamsCsv(const std::filesystem::path& file, const ParamTrajectory& trajectory,
+void writeParamsCsv(const std::filesystem::path& file, const schema::ParamTrajectory& trajectory,
                     const std::vector<ExtraColumn>& extra) {
     if (trajectory.values.size() != trajectory.times.size())
         throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "values and times differ in length");
@@ -94,7 +94,7 @@ void writeParamsCsv(const std::filesystem::path& file, const ParamTrajectory& tr
     std::ofstream out(file);
     if (!out) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot write the parameter CSV");
     out << "time";
-    for (const std::string& name : fitting::rigParameterNames()) out << ',' << name;
+    for (const std::string& name : schema::rigParameterNames()) out << ',' << name;
     for (const ExtraColumn& c : extra) out << ',' << c.name;
     out << '\n';
     auto cell = [&](double v) {
@@ -110,4 +110,4 @@ void writeParamsCsv(const std::filesystem::path& file, const ParamTrajectory& tr
     if (!out) throw schema::Error(schema::ErrorKind::kIo, file.string(), "writing failed");
 }
 
-}  // namespace prosodb::pipeline
+}  // namespace prosodb::importers

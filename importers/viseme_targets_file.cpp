@@ -1,57 +1,33 @@
-// app/pipeline/viseme_targets_file.cpp: viseme-target JSON reading with nlohmann-json.
-#include "app/pipeline/viseme_targets_file.h"
+// importers/viseme_targets_file.cpp: viseme-target JSON reading with nlohmann-json.
+#include "importers/viseme_targets_file.h"
 
-#include <cstdlib>
+#include <cctype>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
+#include <string_view>
 
-#include <nlohmann/json.hpp>
-
-#include "app/pipeline/data_dir.h"
-#include "app/pipeline/rig_file.h"
+#include "importers/internal/json_path.h"
 #include "schema/error.h"
 
-namespace prosodb::pipeline {
+namespace prosodb::importers {
 
 namespace {
 
+using internal::JsonPathReader;
 using nlohmann::json;
 
-class TargetsReader {
-public:
-    explicit TargetsReader(std::string where) : m_where(std::move(where)) {}
+// False for a name with surrounding white space or a final stress digit (0-2 after a letter),
+// the rule by which fitting::phoneSegment splits a label: such a key would never be looked up.
+bool isBarePhoneme(std::string_view name) {
+    if (!name.empty() && (std::isspace(static_cast<unsigned char>(name.front())) ||
+                          std::isspace(static_cast<unsigned char>(name.back()))))
+        return false;
+    return !(name.size() >= 2 && name.back() >= '0' && name.back() <= '2' &&
+             std::isalpha(static_cast<unsigned char>(name[name.size() - 2])));
+}
 
-    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw schema::Error(schema::ErrorKind::kParse, m_where, (path.empty() ? "" : path + ": ") + what);
-    }
-    void object(const json& v, const std::string& path, std::initializer_list<const char*> allowed) const {
-        if (!v.is_object()) fail(path, "expected an object");
-        for (auto it = v.begin(); it != v.end(); ++it) {
-            bool known = false;
-            for (const char* key : allowed) known = known || it.key() == key;
-            if (!known) fail(path.empty() ? it.key() : path + "." + it.key(), "unknown member");
-        }
-    }
-    double number(const json& v, const std::string& path) const {
-        if (!v.is_number()) fail(path, "expected a number");
-        return v.get<double>();
-    }
-    double number(const json& object, const std::string& path, const char* key, double fallback) const {
-        if (!object.contains(key)) return fallback;
-        return number(object.at(key), path + "." + key);
-    }
-    int parameter(const std::string& name, const std::string& path) const {
-        auto index = fitting::findRigParameter(name);
-        if (!index) fail(path, "unknown parameter \"" + name + "\" (expected OPEN_JAW ... INCISIVE_INF)");
-        return *index;
-    }
-
-private:
-    std::string m_where;
-};
-
-struct Defaults {
+// The document's "defaults", which each viseme's own members override.
+struct TargetDefaults {
     double alpha = 1.0;
     double alphaUnlisted = 0.5;
     double thetaBefore = 20.0;
@@ -59,16 +35,16 @@ struct Defaults {
     double exponent = 1.0;
 };
 
-fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::string& path, const Defaults& d,
-                            const fitting::RigParameters& rest) {
+schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::string& path, const TargetDefaults& d,
+                            const schema::RigParameters& rest) {
     r.object(v, path, {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent", "dominance", "note"});
-    fitting::Dominance listed, unlisted;
+    schema::Dominance listed, unlisted;
     listed.alpha = r.number(v, path, "alpha", d.alpha);
     unlisted.alpha = r.number(v, path, "alpha_unlisted", d.alphaUnlisted);
     listed.thetaBefore = unlisted.thetaBefore = r.number(v, path, "theta_before", d.thetaBefore);
     listed.thetaAfter = unlisted.thetaAfter = r.number(v, path, "theta_after", d.thetaAfter);
     listed.exponent = unlisted.exponent = r.number(v, path, "exponent", d.exponent);
-    fitting::Viseme out;
+    schema::Viseme out;
     out.target = rest;
     out.dominance.fill(unlisted);
     if (v.contains("targets")) {
@@ -76,7 +52,7 @@ fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::st
         if (!targets.is_object()) r.fail(path + ".targets", "expected an object of parameter: value");
         for (auto it = targets.begin(); it != targets.end(); ++it) {
             const std::string p = path + ".targets." + it.key();
-            const auto k = static_cast<std::size_t>(r.parameter(it.key(), p));
+            const auto k = static_cast<std::size_t>(r.rigParameter(it.key(), p));
             out.target[k] = r.number(it.value(), p);
             out.dominance[k] = listed;
         }
@@ -86,9 +62,9 @@ fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::st
         if (!overrides.is_object()) r.fail(path + ".dominance", "expected an object of parameter: {alpha, theta_before, ...}");
         for (auto it = overrides.begin(); it != overrides.end(); ++it) {
             const std::string p = path + ".dominance." + it.key();
-            const auto k = static_cast<std::size_t>(r.parameter(it.key(), p));
+            const auto k = static_cast<std::size_t>(r.rigParameter(it.key(), p));
             r.object(it.value(), p, {"alpha", "theta_before", "theta_after", "exponent"});
-            fitting::Dominance& dom = out.dominance[k];
+            schema::Dominance& dom = out.dominance[k];
             dom.alpha = r.number(it.value(), p, "alpha", dom.alpha);
             dom.thetaBefore = r.number(it.value(), p, "theta_before", dom.thetaBefore);
             dom.thetaAfter = r.number(it.value(), p, "theta_after", dom.thetaAfter);
@@ -100,20 +76,15 @@ fitting::Viseme parseViseme(const TargetsReader& r, const json& v, const std::st
 
 }  // namespace
 
-fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::string& where) {
-    TargetsReader r(where);
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::exception& e) {
-        r.fail("", std::string("not JSON: ") + e.what());
-    }
+schema::VisemeTable parseVisemeTargets(const std::string& text, const std::string& where) {
+    const JsonPathReader r(where);
+    json doc = r.parse(text);
     r.object(doc, "", {"format", "version", "description", "defaults", "rest", "silence_labels", "stress", "conditions",
                        "phonemes"});
     if (doc.contains("format") && doc["format"] != "prosodb-viseme-targets")
         r.fail("format", "expected \"prosodb-viseme-targets\"");
     if (doc.contains("version") && doc["version"] != 1) r.fail("version", "only version 1 is supported");
-    Defaults d;
+    TargetDefaults d;
     if (doc.contains("defaults")) {
         const json& v = doc["defaults"];
         r.object(v, "defaults", {"alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent"});
@@ -123,17 +94,17 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
         d.thetaAfter = r.number(v, "defaults", "theta_after", d.thetaAfter);
         d.exponent = r.number(v, "defaults", "exponent", d.exponent);
     }
-    fitting::VisemeTable table;
-    const fitting::RigParameters zero{};
+    schema::VisemeTable table;
+    const schema::RigParameters zero{};
     if (doc.contains("rest")) {
         // The rest viseme's listed and unlisted parameters share one dominance.
-        Defaults restDefaults = d;
+        TargetDefaults restDefaults = d;
         restDefaults.alphaUnlisted = doc["rest"].is_object() && doc["rest"].contains("alpha")
                                          ? r.number(doc["rest"]["alpha"], "rest.alpha")
                                          : d.alpha;
-        table.rest = parseViseme(r, doc["rest"], "rest", restDefaults, zero);
+        table.rest = readViseme(r, doc["rest"], "rest", restDefaults, zero);
     } else {
-        table.rest = parseViseme(r, json::object(), "rest", Defaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
+        table.rest = readViseme(r, json::object(), "rest", TargetDefaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
     }
     if (doc.contains("silence_labels")) {
         const json& labels = doc["silence_labels"];
@@ -162,24 +133,14 @@ fitting::VisemeTable parseVisemeTargets(const std::string& text, const std::stri
     const json& phonemes = doc["phonemes"];
     if (!phonemes.is_object()) r.fail("phonemes", "expected an object of phoneme: viseme");
     for (auto it = phonemes.begin(); it != phonemes.end(); ++it) {
-        const fitting::PhoneSegment split = fitting::phoneSegment(it.key(), 0, 1);
-        if (split.stress >= 0 || split.label != it.key())
+        if (!isBarePhoneme(it.key()))
             r.fail("phonemes." + it.key(), "phoneme names carry no stress digit or spaces (stress is scaled by \"stress\")");
-        table.phonemes[it.key()] = parseViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
-    }
-    try {
-        fitting::validateVisemeTable(table);
-    } catch (const schema::Error& e) {
-        throw e.within(where);
+        table.phonemes[it.key()] = readViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
     }
     return table;
 }
 
-std::filesystem::path defaultVisemeTargetsPath() { return shippedRigDir() / "viseme_targets.json"; }
-
-fitting::VisemeTable loadVisemeTargets(const std::string& nameOrPath) {
-    const std::filesystem::path path =
-        nameOrPath == "default" ? defaultVisemeTargetsPath() : std::filesystem::path(nameOrPath);
+schema::VisemeTable readVisemeTargetsFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw schema::Error(schema::ErrorKind::kIo, path.string(), "cannot read the viseme-target file");
     std::ostringstream text;
@@ -187,4 +148,4 @@ fitting::VisemeTable loadVisemeTargets(const std::string& nameOrPath) {
     return parseVisemeTargets(text.str(), path.string());
 }
 
-}  // namespace prosodb::pipeline
+}  // namespace prosodb::importers
