@@ -36,7 +36,7 @@ struct TargetDefaults {
 };
 
 schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::string& path, const TargetDefaults& d,
-                            const schema::RigParameters& rest) {
+                          const schema::RigParameters& rest) {
     r.object(v, path, {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent", "dominance", "note"});
     schema::Dominance listed, unlisted;
     listed.alpha = r.number(v, path, "alpha", d.alpha);
