@@ -7,5 +7,3 @@ target_include_directories(prosodb_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prosodb_analysis
   PUBLIC prosodb::schema prosodb::db prosodb::importers prosodb::dsp prosodb::fitting
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt prosodb_warnings)
-# Until the rig JSON reader moves to importers (issue 21), fitted_rig.cpp calls pipeline::parseRig.
-target_link_libraries(prosodb_analysis PRIVATE prosodb_pipeline)

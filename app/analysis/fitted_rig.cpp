@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/rig_file.h"
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "db/track_store.h"
 #include "fitting/rig_calibration.h"
+#include "importers/rig_file.h"
 #include "schema/error.h"
 #include "schema/fit.h"
 
@@ -42,9 +42,22 @@ std::vector<std::size_t> movingMarkers(const fitting::FaceRig& rig) {
     return out;
 }
 
+fitting::RigDefinition validatedRig(fitting::RigDefinition rig, const std::string& where) {
+    try {
+        fitting::validateRig(rig);
+    } catch (const schema::Error& e) {
+        throw e.within(where);
+    }
+    return rig;
+}
+
+fitting::RigDefinition rigFromJson(const std::string& json, const std::string& where) {
+    return validatedRig(importers::parseRig(json, where), where);
+}
+
 FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId) {
     const schema::Rig stored = corpus.rigs().get(rigId);
-    fitting::FaceRig rig(pipeline::parseRig(stored.json, "rig " + stored.name));
+    fitting::FaceRig rig(rigFromJson(stored.json, "rig " + stored.name));
     std::vector<std::size_t> moving = movingMarkers(rig);
     return FittedRig{std::move(rig), std::move(moving)};
 }

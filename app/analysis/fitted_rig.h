@@ -7,6 +7,7 @@
 
 #include "db/corpus.h"
 #include "fitting/face_rig.h"
+#include "fitting/rig_definition.h"
 #include "fitting/rig_fit.h"
 
 namespace prosodb::analysis {
@@ -15,13 +16,20 @@ namespace prosodb::analysis {
 // others at rest): the face, without the head jig or other still markers.
 std::vector<std::size_t> movingMarkers(const fitting::FaceRig& rig);
 
+// `rig` checked by fitting::validateRig, its errors within `where`.
+fitting::RigDefinition validatedRig(fitting::RigDefinition rig, const std::string& where);
+
+// A rig document (importers::parseRig), checked by fitting::validateRig: kParse as
+// importers::parseRig; kInvalidArgument from validateRig, within `where`.
+fitting::RigDefinition rigFromJson(const std::string& json, const std::string& where);
+
 // A stored rig compiled, with its moving markers.
 struct FittedRig {
     fitting::FaceRig rig;
     std::vector<std::size_t> moving;
 };
 
-// Rig `rigId` of the corpus (kNotFound when absent; parse errors of parseRig).
+// Rig `rigId` of the corpus (kNotFound when absent; errors of rigFromJson).
 FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
 
 // The take's markers in the rig's order and frame: mapped by the calibration the fit's

@@ -9,11 +9,11 @@
 #include "app/cli/commands.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
+#include "app/analysis/synthetic_mark.h"
 #include "app/analysis/viseme_evaluation.h"
 #include "app/analysis/viseme_library.h"
 #include "app/analysis/viseme_library_json.h"
-#include "app/pipeline/viseme_targets_file.h"
-#include "app/analysis/synthetic_mark.h"
+#include "app/pipeline/rig_lookup.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
