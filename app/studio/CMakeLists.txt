@@ -1,8 +1,11 @@
-# prosodb-studio: the Qt6 Widgets + Charts desktop program.
-file(GLOB studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# prosodb-studio: the Qt6 Widgets + Charts desktop program. Its sources sit in folders by role
+# (models/, views/, views/layers/, panels/, dialogs/, jobs/) and all build into one static
+# library, so that adding a folder adds no target and no link step.
+file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(studio_sources)
-  file(GLOB studio_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-  list(FILTER studio_sources EXCLUDE REGEX "/main\\.cpp$")
+  # The headers are listed too, so that AUTOMOC finds the Q_OBJECT classes in every folder.
+  file(GLOB_RECURSE studio_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  list(FILTER studio_sources EXCLUDE REGEX "/app/studio/main\\.cpp$")
   add_library(prosodb_studio_lib STATIC ${studio_sources} ${studio_headers})
   set_target_properties(prosodb_studio_lib PROPERTIES AUTOMOC ON)
   target_include_directories(prosodb_studio_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/studio/waveform_pyramid.h"
+#include "app/studio/models/waveform_pyramid.h"
 
 namespace prosodb::studio {
 

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "app/pipeline/analyse.h"
-#include "app/studio/background_job.h"
+#include "app/studio/jobs/background_job.h"
 #include "db/eql/result.h"
 #include "schema/session.h"
 

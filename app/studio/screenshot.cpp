@@ -5,12 +5,12 @@
 #include <QDockWidget>
 #include <QPixmap>
 
-#include "app/studio/compare_panel.h"
-#include "app/studio/corpus_browser.h"
+#include "app/studio/panels/compare_panel.h"
+#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/main_window.h"
-#include "app/studio/query_bar.h"
-#include "app/studio/results_panel.h"
-#include "app/studio/signal_view.h"
+#include "app/studio/panels/query_bar.h"
+#include "app/studio/panels/results_panel.h"
+#include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 
 namespace prosodb::studio {

@@ -11,10 +11,10 @@
 #include <fmt/format.h>
 
 #include "app/pipeline/media_check.h"
-#include "app/studio/boundary_editor.h"
-#include "app/studio/edit_history_panel.h"
+#include "app/studio/views/boundary_editor.h"
+#include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/main_window.h"
-#include "app/studio/signal_view.h"
+#include "app/studio/views/signal_view.h"
 #include "db/annotation_editor.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"

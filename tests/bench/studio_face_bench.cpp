@@ -7,8 +7,8 @@
 
 #include <memory>
 
-#include "app/studio/face_frame.h"
-#include "app/studio/face_view.h"
+#include "app/studio/models/face_frame.h"
+#include "app/studio/views/face_view.h"
 #include "db/corpus.h"
 #include "tests/studio/face_corpus.h"
 

@@ -9,10 +9,10 @@
 
 #include <memory>
 
-#include "app/studio/corpus_browser.h"
-#include "app/studio/corpus_tree_model.h"
+#include "app/studio/panels/corpus_browser.h"
+#include "app/studio/models/corpus_tree_model.h"
 #include "app/studio/main_window.h"
-#include "app/studio/results_panel.h"
+#include "app/studio/panels/results_panel.h"
 #include "tests/bench/ae_copies_corpus.h"
 
 namespace {

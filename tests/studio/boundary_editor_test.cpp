@@ -1,7 +1,7 @@
 // tests/studio/boundary_editor_test.cpp: editing in the signal view, offscreen, on a private copy
 // of the ae corpus: drags, snaps, keys, refusals, undo/redo across a reopen, the history dock,
 // and the same edits by the CLI giving the same corpus.
-#include "app/studio/boundary_editor.h"
+#include "app/studio/views/boundary_editor.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <string>
 
-#include "app/studio/edit_history_panel.h"
+#include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/main_window.h"
-#include "app/studio/signal_view.h"
-#include "app/studio/tier_layer.h"
+#include "app/studio/views/signal_view.h"
+#include "app/studio/views/layers/tier_layer.h"
 #include "db/corpus.h"
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"

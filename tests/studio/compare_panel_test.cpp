@@ -1,6 +1,6 @@
 // tests/studio/compare_panel_test.cpp: the compare view on a small corpus with a known F0
 // difference: its choices, a background run, what its charts and table hold, and its exports.
-#include "app/studio/compare_panel.h"
+#include "app/studio/panels/compare_panel.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "app/charts/comparison_view.h"
-#include "app/studio/compare_panel_table.h"
+#include "app/studio/panels/compare_panel_table.h"
 #include "app/studio/main_window.h"
-#include "app/studio/synthetic_banner.h"
+#include "app/studio/panels/synthetic_banner.h"
 #include "schema/error.h"
 #include "tests/app/track_corpus.h"
 #include "tests/app/viseme_corpus.h"

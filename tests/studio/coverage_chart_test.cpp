@@ -1,6 +1,6 @@
 // tests/studio/coverage_chart_test.cpp: the coverage chart from a corpus level and from a word
 // list, its flags, and its export.
-#include "app/studio/coverage_chart.h"
+#include "app/studio/panels/coverage_chart.h"
 
 #include <gtest/gtest.h>
 

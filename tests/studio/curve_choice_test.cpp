@@ -5,9 +5,9 @@
 #include <cmath>
 #include <memory>
 
-#include "app/studio/curve_choice.h"
-#include "app/studio/time_axis.h"
-#include "app/studio/track_layer.h"
+#include "app/studio/models/curve_choice.h"
+#include "app/studio/models/time_axis.h"
+#include "app/studio/views/layers/track_layer.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {

@@ -1,6 +1,6 @@
 // tests/studio/face_view_test.cpp: the face view in the main window, offscreen: it follows the cursor and playback, and
 // paints measured and fitted markers.
-#include "app/studio/face_view.h"
+#include "app/studio/views/face_view.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,9 @@
 
 #include "app/studio/audio_player.h"
 #include "app/studio/main_window.h"
-#include "app/studio/signal_view.h"
-#include "app/studio/synthetic_banner.h"
-#include "app/studio/time_axis.h"
+#include "app/studio/views/signal_view.h"
+#include "app/studio/panels/synthetic_banner.h"
+#include "app/studio/models/time_axis.h"
 #include "db/take_store.h"
 #include "tests/studio/face_corpus.h"
 #include "tests/studio/qt_app.h"

@@ -1,5 +1,5 @@
 // tests/studio/query_bar_test.cpp: history, completion and error marking of the EQL bar.
-#include "app/studio/query_bar.h"
+#include "app/studio/panels/query_bar.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // tests/studio/signal_view_test.cpp: the signal view's mouse handling and playback refusal.
-#include "app/studio/signal_view.h"
+#include "app/studio/views/signal_view.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "app/studio/audio_player.h"
 #include "app/studio/main_window.h"
-#include "app/studio/waveform_layer.h"
+#include "app/studio/views/layers/waveform_layer.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {

@@ -1,5 +1,5 @@
 // tests/studio/spectrogram_tile_test.cpp: known answers of the spectrogram frames.
-#include "app/studio/spectrogram_tile.h"
+#include "app/studio/models/spectrogram_tile.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // tests/studio/time_axis_test.cpp: zoom, scroll and clamping of the shared time axis.
-#include "app/studio/time_axis.h"
+#include "app/studio/models/time_axis.h"
 
 #include <gtest/gtest.h>
 

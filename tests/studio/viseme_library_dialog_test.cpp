@@ -1,7 +1,7 @@
 // tests/studio/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
 // corpus with perfect fits: its groups and their n, the trajectory preview, exports equal to
 // what the pipeline (and so `prosodb visemes`) writes, and the synthetic mark of all three.
-#include "app/studio/viseme_library_dialog.h"
+#include "app/studio/dialogs/viseme_library_dialog.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "schema/error.h"
-#include "app/studio/synthetic_banner.h"
+#include "app/studio/panels/synthetic_banner.h"
 #include "tests/app/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 

@@ -1,5 +1,5 @@
 // tests/studio/waveform_pyramid_test.cpp: the min/max pyramid against brute force.
-#include "app/studio/waveform_pyramid.h"
+#include "app/studio/models/waveform_pyramid.h"
 
 #include <gtest/gtest.h>
 
