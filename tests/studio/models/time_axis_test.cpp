@@ -1,4 +1,4 @@
-// tests/studio/time_axis_test.cpp: zoom, scroll and clamping of the shared time axis.
+// tests/studio/models/time_axis_test.cpp: zoom, scroll and clamping of the shared time axis.
 #include "app/studio/models/time_axis.h"
 
 #include <gtest/gtest.h>

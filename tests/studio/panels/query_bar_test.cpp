@@ -1,4 +1,4 @@
-// tests/studio/query_bar_test.cpp: history, completion and error marking of the EQL bar.
+// tests/studio/panels/query_bar_test.cpp: history, completion and error marking of the EQL bar.
 #include "app/studio/panels/query_bar.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// tests/studio/spectrogram_tile_test.cpp: known answers of the spectrogram frames.
+// tests/studio/models/spectrogram_tile_test.cpp: known answers of the spectrogram frames.
 #include "app/studio/models/spectrogram_tile.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// tests/studio/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
+// tests/studio/dialogs/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
 // corpus with perfect fits: its groups and their n, the trajectory preview, exports equal to
 // what the pipeline (and so `prosodb visemes`) writes, and the synthetic mark of all three.
 #include "app/studio/dialogs/viseme_library_dialog.h"

@@ -1,4 +1,4 @@
-// tests/studio/waveform_pyramid_test.cpp: the min/max pyramid against brute force.
+// tests/studio/models/waveform_pyramid_test.cpp: the min/max pyramid against brute force.
 #include "app/studio/models/waveform_pyramid.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// tests/studio/signal_view_test.cpp: the signal view's mouse handling and playback refusal.
+// tests/studio/views/signal_view_test.cpp: the signal view's mouse handling and playback refusal.
 #include "app/studio/views/signal_view.h"
 
 #include <gtest/gtest.h>

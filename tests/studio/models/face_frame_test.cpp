@@ -1,4 +1,4 @@
-// tests/studio/face_frame_test.cpp: the face at a time, checked against the stored take, the stored fit and the rig.
+// tests/studio/models/face_frame_test.cpp: the face at a time, checked against the stored take, the stored fit and the rig.
 #include "app/studio/models/face_frame.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// tests/studio/boundary_editor_test.cpp: editing in the signal view, offscreen, on a private copy
+// tests/studio/views/boundary_editor_test.cpp: editing in the signal view, offscreen, on a private copy
 // of the ae corpus: drags, snaps, keys, refusals, undo/redo across a reopen, the history dock,
 // and the same edits by the CLI giving the same corpus.
 #include "app/studio/views/boundary_editor.h"

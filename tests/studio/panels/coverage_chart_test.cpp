@@ -1,4 +1,4 @@
-// tests/studio/coverage_chart_test.cpp: the coverage chart from a corpus level and from a word
+// tests/studio/panels/coverage_chart_test.cpp: the coverage chart from a corpus level and from a word
 // list, its flags, and its export.
 #include "app/studio/panels/coverage_chart.h"
 

@@ -1,4 +1,4 @@
-// tests/studio/face_view_test.cpp: the face view in the main window, offscreen: it follows the cursor and playback, and
+// tests/studio/views/face_view_test.cpp: the face view in the main window, offscreen: it follows the cursor and playback, and
 // paints measured and fitted markers.
 #include "app/studio/views/face_view.h"
 

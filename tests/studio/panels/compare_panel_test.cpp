@@ -1,4 +1,4 @@
-// tests/studio/compare_panel_test.cpp: the compare view on a small corpus with a known F0
+// tests/studio/panels/compare_panel_test.cpp: the compare view on a small corpus with a known F0
 // difference: its choices, a background run, what its charts and table hold, and its exports.
 #include "app/studio/panels/compare_panel.h"
 

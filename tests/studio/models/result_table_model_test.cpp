@@ -1,4 +1,4 @@
-// tests/studio/result_table_model_test.cpp: the results model's own sorting and filtering: order,
+// tests/studio/models/result_table_model_test.cpp: the results model's own sorting and filtering: order,
 // stability, case folding, number cells, missing rows, and agreement with the cells' display text.
 #include "app/studio/models/result_table_model.h"
 

@@ -1,4 +1,4 @@
-// tests/studio/curve_choice_test.cpp: which tracks become curves, in which order and colour, and
+// tests/studio/models/curve_choice_test.cpp: which tracks become curves, in which order and colour, and
 // which a choice of patterns picks.
 #include <gtest/gtest.h>
 
