@@ -25,6 +25,7 @@
 #include "app/studio/views/boundary_editor.h"
 #include "app/studio/panels/compare_panel.h"
 #include "app/studio/models/bundle_data.h"
+#include "app/studio/models/corpus_session.h"
 #include "app/studio/panels/corpus_browser.h"
 #include "app/studio/models/corpus_tree_model.h"
 #include "app/studio/panels/coverage_chart.h"
@@ -64,9 +65,10 @@ int errorCharacter(const schema::Error& e) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_browser(new CorpusBrowser), m_queryBar(new QueryBar), m_results(new ResultsPanel),
+    : QMainWindow(parent), m_session(std::make_unique<CorpusSession>()), m_browser(new CorpusBrowser),
+      m_queryBar(new QueryBar), m_results(new ResultsPanel),
       m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)),
-      m_history(new EditHistoryPanel(this)), m_compare(new ComparePanel),
+      m_history(new EditHistoryPanel(m_session.get(), this)), m_compare(new ComparePanel),
       m_compareDock(new QDockWidget(tr("Compare"), this)), m_visemes(new VisemeLibraryDialog(this)),
       m_coverage(new CoverageChart(this)), m_progress(new QProgressBar),
       m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
@@ -107,6 +109,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_face->follow(m_signal->axis());
     buildMenus();
     buildEditing();
+    followSession();
 
     connect(m_queryBar, &QueryBar::queryRequested, this, &MainWindow::runQuery);
     connect(m_results, &ResultsPanel::rowActivated, this, &MainWindow::openHit);
@@ -118,10 +121,29 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 // Spectrogram tiles still queued are dropped and running ones finished while the layers and
-// the application they report to still exist.
+// the application they report to still exist. The session goes with the members, before the
+// child widgets; those that keep it hold a QPointer.
 MainWindow::~MainWindow() {
     QThreadPool::globalInstance()->clear();
     QThreadPool::globalInstance()->waitForDone();
+}
+
+bool MainWindow::hasCorpus() const { return m_session->isOpen(); }
+
+void MainWindow::clearShown() {
+    m_signal->clear();
+    m_face->clear();
+    m_results->setResults({});
+}
+
+// What is shown came from the corpus being closed; the panels that read by path read the new
+// file (each on its own connection), the editor and the history look the corpus up as they go.
+void MainWindow::followSession() {
+    connect(m_session.get(), &CorpusSession::aboutToClose, this, &MainWindow::clearShown);
+    m_signal->editor()->setSession(m_session.get(), qEnvironmentVariable("USER"));
+    m_compare->followSession(*m_session);
+    m_visemes->followSession(*m_session);
+    m_coverage->followSession(*m_session);
 }
 
 void MainWindow::buildMenus() {
@@ -192,28 +214,22 @@ void MainWindow::chooseCorpus() {
 bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive) {
     QElapsedTimer timer;
     timer.start();
+    const bool replacing = m_session->isOpen();
     try {
-        auto corpus = std::make_unique<db::Corpus>(db::Corpus::open(file));
-        auto engine = std::make_unique<db::eql::QueryEngine>(file);
-        m_signal->clear();
-        m_face->clear();
-        m_results->setResults({});
-        m_engine = std::move(engine);
-        m_corpus = std::move(corpus);
+        m_session->open(file);
     } catch (const schema::Error& e) {
         m_error = QString::fromStdString(e.where() + ": " + e.message());
         if (interactive) QMessageBox::critical(this, tr("Cannot open corpus"), m_error);
         return false;
     }
-    m_browser->load(*m_corpus);
-    m_signal->editor()->setCorpus(m_corpus.get(), qEnvironmentVariable("USER"));
-    m_history->setCorpus(m_corpus.get());
-    m_compare->setCorpus(file);
-    m_visemes->setCorpus(file);
-    m_coverage->setCorpus(file);
+    // A replaced corpus's bundle and rows went on aboutToClose; the first corpus starts from
+    // views cleared the same way (the results table sizes its columns to the headers).
+    if (!replacing) clearShown();
+    db::Corpus& corpus = *m_session->corpus();
+    m_browser->load(corpus);
     updateVocabulary();
     // Shown for corpora with motion capture; the View menu toggles it.
-    m_faceDock->setVisible(!m_corpus->takes().list().empty());
+    m_faceDock->setVisible(!corpus.takes().list().empty());
     for (QAction* a : m_jobActions) a->setEnabled(!m_job->running());
     setWindowTitle(tr("%1 — prosodb studio").arg(QString::fromStdString(file.filename().string())));
     m_openMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
@@ -226,7 +242,7 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
 
 void MainWindow::updateVocabulary() {
     QStringList words{QStringLiteral("Start"), QStringLiteral("Medial"), QStringLiteral("End"), QStringLiteral("Num")};
-    const schema::HierarchyDef def = m_corpus->hierarchy().definitions();
+    const schema::HierarchyDef def = m_session->corpus()->hierarchy().definitions();
     for (const schema::LevelDef& level : def.levels) {
         for (const schema::AttributeDef& a : level.attributes) {
             words << QString::fromStdString(a.name);
@@ -238,7 +254,8 @@ void MainWindow::updateVocabulary() {
 }
 
 int MainWindow::runQuery(const QString& eql) {
-    if (!m_engine) {
+    db::eql::QueryEngine* engine = m_session->engine();
+    if (!engine) {
         m_queryBar->showError(tr("no corpus is open"), 0);
         return -1;
     }
@@ -247,7 +264,7 @@ int MainWindow::runQuery(const QString& eql) {
     timer.start();
     db::eql::ResultList rows;
     try {
-        rows = m_engine->query(eql.toStdString());
+        rows = engine->query(eql.toStdString());
     } catch (const schema::Error& e) {
         const QString message = QString::fromStdString(e.message());
         m_queryBar->showError(message.section(u'\n', 0, 0), errorCharacter(e));
@@ -264,10 +281,11 @@ int MainWindow::runQuery(const QString& eql) {
 }
 
 bool MainWindow::openBundle(schema::RowId bundleId) {
-    if (!m_corpus) return false;
+    if (!m_session->isOpen()) return false;
+    db::Corpus& corpus = *m_session->corpus();
     try {
-        m_signal->setBundle(loadBundle(*m_corpus, bundleId));
-        m_face->setBundle(*m_corpus, bundleId);
+        m_signal->setBundle(loadBundle(corpus, bundleId));
+        m_face->setBundle(corpus, bundleId);
     } catch (const schema::Error& e) {
         m_error = QString::fromStdString(e.where() + ": " + e.message());
         m_status->setText(m_error);
@@ -281,10 +299,10 @@ bool MainWindow::openBundle(schema::RowId bundleId) {
 }
 
 bool MainWindow::openBundleByName(const QString& name) {
-    if (!m_corpus) return false;
+    if (!m_session->isOpen()) return false;
     const QString session = name.contains(u'/') ? name.section(u'/', 0, 0) : QString();
     const QString bundle = name.section(u'/', -1);
-    for (const schema::Bundle& b : m_corpus->sessions().bundles()) {
+    for (const schema::Bundle& b : m_session->corpus()->sessions().bundles()) {
         if (QString::fromStdString(b.name) == bundle && (session.isEmpty() || QString::fromStdString(b.sessionName) == session)) {
             return openBundle(b.id);
         }
@@ -322,8 +340,8 @@ void MainWindow::showAnalyseDialog() {
 }
 
 void MainWindow::showFitDialog(bool align, bool fit) {
-    if (!m_corpus) return;
-    auto* dialog = new FitDialog(*m_corpus, align, fit, this);
+    if (!m_session->isOpen()) return;
+    auto* dialog = new FitDialog(*m_session->corpus(), align, fit, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this, dialog] { startFit(dialog->request()); });
     dialog->open();
@@ -353,8 +371,10 @@ bool MainWindow::startFit(const FitRequest& request) {
 }
 
 bool MainWindow::startJob(const QString& title, CorpusWork work) {
-    if (!m_corpus) return false;
-    const std::filesystem::path file = m_corpus->path();
+    if (!m_session->isOpen()) return false;
+    // The job opens its own connection to the file: it runs on after the session replaces or
+    // closes its corpus, and reloadAfterJob then reads whichever corpus is open.
+    const std::filesystem::path file = m_session->path();
     const bool started = m_job->start(title, [file, work = std::move(work)](const JobProgress& progress) {
         db::Corpus corpus = db::Corpus::open(file);
         return work(corpus, progress);
@@ -382,7 +402,7 @@ void MainWindow::jobProgress(int done, int total, const QString& what) {
 void MainWindow::jobFinished(bool ok, const QString& message, bool cancelled) {
     m_progress->setVisible(false);
     m_cancel->setVisible(false);
-    for (QAction* a : m_jobActions) a->setEnabled(m_corpus != nullptr);
+    for (QAction* a : m_jobActions) a->setEnabled(m_session->isOpen());
     m_jobOk = ok;
     m_jobMessage = message;
     m_status->setText(message);
@@ -398,14 +418,14 @@ void MainWindow::jobFinished(bool ok, const QString& message, bool cancelled) {
 // New bundles, sessions, levels and tracks show once the browser, the query engine and the
 // shown bundle are read again.
 void MainWindow::reloadAfterJob() {
-    if (!m_corpus) return;
+    if (!m_session->isOpen()) return;
     try {
-        m_engine = std::make_unique<db::eql::QueryEngine>(m_corpus->path());
+        m_session->reopenEngine();
     } catch (const schema::Error& e) {
         m_status->setText(QString::fromStdString(e.where() + ": " + e.message()));
     }
     const schema::RowId shown = m_signal->bundle() ? m_signal->bundle()->bundle.id : 0;
-    m_browser->load(*m_corpus);
+    m_browser->load(*m_session->corpus());
     updateVocabulary();
     if (shown) openBundle(shown);
 }

@@ -1,6 +1,6 @@
 // app/studio/main_window.h: the studio's window: corpus browser, query bar, results table and
 // signal view, and the background work started from its menus. It delegates each panel to
-// its own class and holds only the open corpus and its query engine.
+// its own class and holds the corpus session, which owns the open corpus and its query engine.
 #pragma once
 
 #include <QMainWindow>
@@ -22,10 +22,7 @@ class QPushButton;
 
 namespace prosodb::db {
 class Corpus;
-namespace eql {
-class QueryEngine;
 }
-}  // namespace prosodb::db
 
 namespace prosodb::studio {
 
@@ -33,6 +30,7 @@ enum class ImportKind;
 struct FitRequest;
 struct ImportRequest;
 class ComparePanel;
+class CorpusSession;
 class CoverageChart;
 class VisemeLibraryDialog;
 class CorpusBrowser;
@@ -48,10 +46,13 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    // Opens a corpus, replacing the open one. false, with the reason in errorMessage() and a
-    // dialog when `interactive`, when it cannot be opened.
+    // Opens a corpus, replacing the open one (through the session, which tells the panels
+    // first). false, with the reason in errorMessage() and a dialog when `interactive`, when it
+    // cannot be opened; the open corpus then stays.
     bool openCorpus(const std::filesystem::path& file, bool interactive = true);
-    bool hasCorpus() const { return m_corpus != nullptr; }
+    bool hasCorpus() const;
+    // The owner of the open corpus; it lives as long as the window.
+    CorpusSession* session() const { return m_session.get(); }
     // Runs an EQL query and shows its rows; a bad query marks the query bar and returns -1.
     int runQuery(const QString& eql);
     // Shows a bundle in the signal view; false when the corpus has no such bundle.
@@ -61,9 +62,10 @@ public:
     // Opens the hit's bundle and shows its segment selected.
     bool openHit(const db::eql::ResultRow& row);
     // Background jobs (one at a time; false when one runs or no corpus is open). Each opens
-    // its own connection to the corpus and writes in one transaction, so a failure or a cancel
-    // leaves the corpus as it was. When a job ends the browser, the query vocabulary and the
-    // shown bundle are read again, and a failure is shown in a dialog (file, place, problem).
+    // its own connection to the corpus's file and writes in one transaction, so a failure or a
+    // cancel leaves the corpus as it was, and opening another corpus meanwhile does not reach
+    // it. When a job ends the browser, the query vocabulary and the shown bundle are read again
+    // (from the corpus open then), and a failure is shown in a dialog (file, place, problem).
     // The menus' dialogs end in these.
     bool startAnalysis(const pipeline::AnalyseOptions& options = {});
     bool startImport(const ImportRequest& request);
@@ -101,6 +103,11 @@ private:
     void buildMenus();
     // The Edit menu and the editing wiring: undo/redo, snapping toggles, the history dock.
     void buildEditing();
+    // Connects the panels to the session: what they drop when its corpus closes, what they
+    // read when one opens.
+    void followSession();
+    // Empties the signal view, the face view and the results table.
+    void clearShown();
     void chooseCorpus();
     void updateVocabulary();
     void showImportDialog(ImportKind kind);
@@ -111,8 +118,8 @@ private:
     void jobFinished(bool ok, const QString& message, bool cancelled);
     void reloadAfterJob();
 
-    std::unique_ptr<db::Corpus> m_corpus;
-    std::unique_ptr<db::eql::QueryEngine> m_engine;
+    // First, so that it exists before the panels that observe it are made.
+    std::unique_ptr<CorpusSession> m_session;
     CorpusBrowser* m_browser;
     QueryBar* m_queryBar;
     ResultsPanel* m_results;

@@ -27,6 +27,7 @@
 #include "app/pipeline/synthetic_mark.h"
 #include "app/pipeline/viseme_library_json.h"
 #include "app/studio/jobs/background_job.h"
+#include "app/studio/models/corpus_session.h"
 #include "app/studio/models/result_table_model.h"
 #include "app/studio/panels/synthetic_banner.h"
 #include "db/corpus.h"
@@ -137,6 +138,11 @@ void VisemeLibraryDialog::setCorpus(const std::filesystem::path& file) {
     m_exportJson->setEnabled(false);
     m_exportCsv->setEnabled(false);
     m_corpus = file;
+}
+
+void VisemeLibraryDialog::followSession(CorpusSession& session) {
+    connect(&session, &CorpusSession::aboutToClose, this, [this] { setCorpus({}); });
+    connect(&session, &CorpusSession::opened, this, [this, s = &session] { setCorpus(s->path()); });
 }
 
 pipeline::VisemeLibraryOptions VisemeLibraryDialog::options() const {

@@ -28,6 +28,8 @@ class ComparisonView;
 
 namespace prosodb::studio {
 
+class CorpusSession;
+
 class BackgroundJob;
 
 // What a build of the dialog gives.
@@ -45,6 +47,9 @@ public:
     // Uses the corpus at `file` (empty: none) and forgets the library shown; a build still
     // running for the previous corpus is dropped.
     void setCorpus(const std::filesystem::path& file);
+    // Follows `session`: setCorpus(session.path()) whenever it opens a corpus, setCorpus({})
+    // when that corpus is about to close. The connections end with the session or the dialog.
+    void followSession(CorpusSession& session);
 
     // The controls as library options: query (default "Phoneme =~ .*"), grouping (phoneme),
     // points (11), fit selector (empty: each bundle's latest fit).

@@ -27,6 +27,7 @@
 #include "app/charts/comparison_figure.h"
 #include "app/charts/comparison_view.h"
 #include "app/studio/jobs/background_job.h"
+#include "app/studio/models/corpus_session.h"
 #include "app/studio/panels/compare_panel_table.h"
 #include "app/studio/panels/synthetic_banner.h"
 #include "db/corpus.h"
@@ -243,6 +244,11 @@ bool ComparePanel::setCorpus(const std::filesystem::path& file) {
     }
     m_status->setText(tr("Write two or more queries and press Compare."));
     return true;
+}
+
+void ComparePanel::followSession(CorpusSession& session) {
+    connect(&session, &CorpusSession::aboutToClose, this, [this] { setCorpus({}); });
+    connect(&session, &CorpusSession::opened, this, [this, s = &session] { setCorpus(s->path()); });
 }
 
 void ComparePanel::addGroup(const QString& label, const QString& eql) {

@@ -33,6 +33,8 @@ class ComparisonView;
 
 namespace prosodb::studio {
 
+class CorpusSession;
+
 class BackgroundJob;
 class ComparisonTableModel;
 
@@ -72,6 +74,9 @@ public:
     // comparison still running for the previous corpus is cancelled and its result dropped.
     // false, with the reason in statusText(), when the corpus cannot be read.
     bool setCorpus(const std::filesystem::path& file);
+    // Follows `session`: setCorpus(session.path()) whenever it opens a corpus, setCorpus({})
+    // when that corpus is about to close. The connections end with the session or the panel.
+    void followSession(CorpusSession& session);
 
     // The group rows: label (may be empty) and query; rows without a query are not groups.
     void setGroups(const std::vector<pipeline::ComparisonGroup>& groups);

@@ -15,6 +15,7 @@
 #include "app/charts/comparison_view.h"
 #include "app/charts/coverage_figure.h"
 #include "app/pipeline/label_coverage.h"
+#include "app/studio/models/corpus_session.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "schema/error.h"
@@ -81,6 +82,11 @@ bool CoverageChart::setCorpus(const std::filesystem::path& file) {
     for (int i = 0; i < names.size(); ++i) m_source->insertItem(i, tr("level %1 of the corpus").arg(names[i]), names[i]);
     m_source->setCurrentIndex(0);
     return true;
+}
+
+void CoverageChart::followSession(CorpusSession& session) {
+    connect(&session, &CorpusSession::aboutToClose, this, [this] { setCorpus({}); });
+    connect(&session, &CorpusSession::opened, this, [this, s = &session] { setCorpus(s->path()); });
 }
 
 void CoverageChart::showEvent(QShowEvent* event) {

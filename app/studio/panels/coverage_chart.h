@@ -22,6 +22,8 @@ class ComparisonView;
 
 namespace prosodb::studio {
 
+class CorpusSession;
+
 // A window of its own (Qt::Window) when given a parent. Counting runs on the UI thread: a query
 // of one level's labels, or a dictionary read (Festival's CMU dictionary: well under a second).
 class CoverageChart : public QWidget {
@@ -34,6 +36,9 @@ public:
     // window calls this on every corpus it opens). false, with the reason in statusText(), when
     // it cannot be read.
     bool setCorpus(const std::filesystem::path& file);
+    // Follows `session`: setCorpus(session.path()) whenever it opens a corpus, setCorpus({})
+    // when that corpus is about to close. The connections end with the session or the chart.
+    void followSession(CorpusSession& session);
     // The corpus's level names the source list offers.
     QStringList levels() const;
 

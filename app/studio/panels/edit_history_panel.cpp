@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "app/studio/models/corpus_session.h"
 #include "db/corpus.h"
 #include "db/edit_log.h"
 #include "db/session_store.h"
@@ -34,7 +35,8 @@ void showState(QTreeWidgetItem* row, bool undone, const std::string& operation) 
 
 }  // namespace
 
-EditHistoryPanel::EditHistoryPanel(QWidget* parent) : QDockWidget(tr("Edit history"), parent), m_list(new QTreeWidget) {
+EditHistoryPanel::EditHistoryPanel(CorpusSession* session, QWidget* parent)
+    : QDockWidget(tr("Edit history"), parent), m_list(new QTreeWidget), m_session(session) {
     setObjectName(QStringLiteral("editHistory"));
     m_list->setRootIsDecorated(false);
     m_list->setUniformRowHeights(true);
@@ -44,12 +46,13 @@ EditHistoryPanel::EditHistoryPanel(QWidget* parent) : QDockWidget(tr("Edit histo
     connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible && m_stale) reload();
     });
-}
-
-void EditHistoryPanel::setCorpus(db::Corpus* corpus) {
-    m_list->clear();
-    m_rows.clear();
-    m_corpus = corpus;
+    if (!session) return;
+    // The rows describe the old corpus's log: they go with it, and the new one's are read.
+    connect(session, &CorpusSession::aboutToClose, this, [this] {
+        m_list->clear();
+        m_rows.clear();
+    });
+    connect(session, &CorpusSession::opened, this, &EditHistoryPanel::refresh);
     refresh();
 }
 
@@ -60,10 +63,11 @@ void EditHistoryPanel::refresh() {
 
 void EditHistoryPanel::reload() {
     m_stale = false;
-    if (!m_corpus) return;
+    if (!m_session || !m_session->isOpen()) return;
+    db::Corpus& corpus = *m_session->corpus();
     const bool first = m_rows.empty();
     std::set<schema::RowId> present;
-    const auto entries = m_corpus->editLog().entries(std::nullopt, kMaxRows);
+    const auto entries = corpus.editLog().entries(std::nullopt, kMaxRows);
     // Newest first: entries come oldest first, so each new one goes to the top.
     for (const schema::EditRecord& e : entries) {
         present.insert(e.id);
@@ -75,7 +79,7 @@ void EditHistoryPanel::reload() {
         row->setText(kId, QString::number(e.id));
         row->setText(kTime, QString::fromStdString(e.time));
         row->setText(kUser, QString::fromStdString(e.user));
-        row->setText(kBundle, e.bundleId ? bundleName(*m_corpus, *e.bundleId) : QString());
+        row->setText(kBundle, e.bundleId ? bundleName(corpus, *e.bundleId) : QString());
         row->setText(kChange, QString::fromStdString(db::describeEdit(e)));
         showState(row, e.undone, e.operation);
         m_list->insertTopLevelItem(0, row);

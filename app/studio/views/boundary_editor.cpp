@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "app/studio/models/bundle_data.h"
+#include "app/studio/models/corpus_session.h"
 #include "db/annotation_editor.h"
 #include "db/corpus.h"
 #include "db/edit_log.h"
@@ -35,8 +36,8 @@ std::optional<std::pair<std::int64_t, std::int64_t>> spanOf(const schema::Item& 
 
 BoundaryEditor::BoundaryEditor(QObject* parent) : QObject(parent) {}
 
-void BoundaryEditor::setCorpus(db::Corpus* corpus, const QString& user) {
-    m_corpus = corpus;
+void BoundaryEditor::setSession(CorpusSession* session, const QString& user) {
+    m_session = session;
     m_user = user.isEmpty() ? QStringLiteral("studio") : user;
 }
 
@@ -159,21 +160,24 @@ bool BoundaryEditor::refuse(const QString& message) {
 }
 
 bool BoundaryEditor::run(const std::function<void(db::AnnotationEditor&)>& edit) {
-    if (!m_corpus || !m_data) return refuse(tr("No bundle is open to edit."));
+    if (!hasCorpus() || !m_data) return refuse(tr("No bundle is open to edit."));
+    db::Corpus& corpus = *m_session->corpus();
     try {
-        db::AnnotationEditor editor(*m_corpus, m_user.toStdString());
+        db::AnnotationEditor editor(corpus, m_user.toStdString());
         edit(editor);
     } catch (const schema::Error& e) {
         return refuse(QString::fromStdString(e.where() + ": " + e.message()));
     }
     reread();
-    const auto log = m_corpus->editLog().entries(m_data->bundle.id, 1);
+    const auto log = corpus.editLog().entries(m_data->bundle.id, 1);
     emit edited(m_data->bundle.id, log.empty() ? QString() : QString::fromStdString(db::describeEdit(log.back())));
     return true;
 }
 
+bool BoundaryEditor::hasCorpus() const { return m_session && m_session->isOpen(); }
+
 void BoundaryEditor::reread() {
-    emit annotationChanged(m_corpus->hierarchy().readAnnotation(m_data->bundle.id));
+    emit annotationChanged(m_session->corpus()->hierarchy().readAnnotation(m_data->bundle.id));
 }
 
 bool BoundaryEditor::moveBoundary(const Boundary& b, std::int64_t sample) {
@@ -273,10 +277,10 @@ bool BoundaryEditor::setLabel(const QString& level, std::int64_t localId, const 
 }
 
 bool BoundaryEditor::runUndo(bool redo) {
-    if (!m_corpus) return refuse(tr("No corpus is open."));
+    if (!hasCorpus()) return refuse(tr("No corpus is open."));
     std::optional<schema::EditRecord> record;
     try {
-        db::AnnotationEditor editor(*m_corpus, m_user.toStdString());
+        db::AnnotationEditor editor(*m_session->corpus(), m_user.toStdString());
         record = redo ? editor.redo() : editor.undo();
     } catch (const schema::Error& e) {
         return refuse(QString::fromStdString(e.where() + ": " + e.message()));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <QStringList>
 
@@ -18,12 +19,12 @@ class QKeyEvent;
 
 namespace prosodb::db {
 class AnnotationEditor;
-class Corpus;
 }
 
 namespace prosodb::studio {
 
 struct BundleData;
+class CorpusSession;
 
 // A boundary of a SEGMENT level, or an EVENT. `sample` is the first sample after a boundary
 // (a segment ending there has its last sample at sample - 1) or the event's point.
@@ -40,8 +41,8 @@ enum class SnapTarget { kZeroCrossing, kLevelAbove, kLevelBelow };
 // Every edit goes through db::AnnotationEditor (one transaction, validated, logged), so the
 // store is the truth: after an edit the open bundle's annotation is read again and handed to
 // the view through annotationChanged. A refused edit changes nothing and emits refused() with
-// the store's message; no edit throws. Edits do nothing (refused) until a corpus and a bundle
-// are set. Not thread-safe: GUI thread only.
+// the store's message; no edit throws. Edits do nothing (refused) until a session with an open
+// corpus and a bundle are set. Not thread-safe: GUI thread only.
 class BoundaryEditor : public QObject {
     Q_OBJECT
 public:
@@ -50,8 +51,9 @@ public:
 
     explicit BoundaryEditor(QObject* parent = nullptr);
 
-    // The corpus edits go to (nullptr: none; it must outlive its use here) and who edits.
-    void setCorpus(db::Corpus* corpus, const QString& user);
+    // Where edits go: the corpus open in `session` at the time of each edit (nullptr, or a
+    // session destroyed before the editor: none), and who edits (empty: "studio").
+    void setSession(CorpusSession* session, const QString& user);
     // The bundle shown (nullptr: none), kept until the next call; levels in display order, top
     // to bottom. Clears the preselection.
     void setBundle(const BundleData* data, std::vector<QString> levelOrder);
@@ -119,6 +121,8 @@ private:
     // Runs one edit of the open bundle, turning a schema::Error into refused().
     bool run(const std::function<void(db::AnnotationEditor&)>& edit);
     bool runUndo(bool redo);
+    // Whether a session with an open corpus is set: what every edit needs first.
+    bool hasCorpus() const;
     void reread();
     bool refuse(const QString& message);
     const schema::Item* itemAt(const QString& level, std::int64_t sample) const;
@@ -126,7 +130,7 @@ private:
     bool editLabel(std::optional<double> cursorSeconds);
     bool addAtCursor(std::optional<double> cursorSeconds);
 
-    db::Corpus* m_corpus = nullptr;
+    QPointer<CorpusSession> m_session;
     QString m_user;
     const BundleData* m_data = nullptr;
     std::vector<QString> m_levelOrder;

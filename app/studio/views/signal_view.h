@@ -56,7 +56,7 @@ public:
     const std::vector<TierLayer*>& tiers() const { return m_tiers; }
     TierLayer* tier(const QString& level) const;
     AudioPlayer* player() const { return m_player; }
-    // Edits the open bundle once it has a corpus (BoundaryEditor::setCorpus).
+    // Edits the open bundle once it has a session (BoundaryEditor::setSession).
     BoundaryEditor* editor() const { return m_editor; }
 
     // Shows the bundle's annotation as stored now: the tiers take their items again, keeping the
