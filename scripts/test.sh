@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: the release build (warnings are errors), the whole suite
-# under AddressSanitizer + UndefinedBehaviorSanitizer, and every fuzz target for a bounded time
-# (scripts/fuzz.sh). Ends with ctest's summary of the release build. Prints each step's time, so
-# that the budget (45 minutes from a clean clone on 2 cores; docs/reliability.md) can be watched.
+# Sets up, checks the formatting (scripts/format.sh --check), builds and runs every test: the
+# release build (warnings are errors), the whole suite under AddressSanitizer +
+# UndefinedBehaviorSanitizer, and every fuzz target for a bounded time (scripts/fuzz.sh). Ends
+# with ctest's summary of the release build. Prints each step's time, so that the budget (45
+# minutes from a clean clone on 2 cores; docs/reliability.md) can be watched.
 # Benchmarks are not built here (the bench preset builds them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +22,9 @@ timed() {  # label, command...
   "${@:2}"
   echo "== $1: $((SECONDS - t0)) s"
 }
+
+echo "== format"
+timed "format check" ./scripts/format.sh --check
 
 for preset in release asan; do
   echo "== $preset: configure and build"
