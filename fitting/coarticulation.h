@@ -1,4 +1,5 @@
-// fitting/coarticulation.h: Cohen & Massaro (1993) dominance coarticulation, from phoneme timings to the 19 rig parameters' trajectories.
+// fitting/coarticulation.h: Cohen & Massaro (1993) dominance coarticulation, from phoneme timings
+// to the 19 rig parameters' trajectories.
 #pragma once
 
 #include <string>
@@ -33,8 +34,9 @@ struct PhoneSegment {
 PhoneSegment phoneSegment(std::string_view label, double start, double end);
 
 struct CoarticulationOptions {
-    double frameRate = 120.0;     // Hz, > 0: frame f is at segments.front().start + f / frameRate.
-    double conditionScale = 1.0;  // Factor on every deviation from rest (see VisemeTable::conditionScale).
+    double frameRate = 120.0;  // Hz, > 0: frame f is at segments.front().start + f / frameRate.
+    double conditionScale =
+        1.0;  // Factor on every deviation from rest (see VisemeTable::conditionScale).
 };
 
 // Parameter values per frame. Values are not clamped: with scales above 1 a target can pass
@@ -44,7 +46,9 @@ struct Trajectory {
     double frameRate = 120.0;
     std::vector<RigParameters> values;
 
-    double time(std::size_t frame) const { return startTime + static_cast<double>(frame) / frameRate; }
+    double time(std::size_t frame) const {
+        return startTime + static_cast<double>(frame) / frameRate;
+    }
 };
 
 // The dominance model over a table. Each segment contributes its viseme's targets, scaled
@@ -68,17 +72,20 @@ public:
     // kInvalidArgument naming the segment (its 1-based number, label and times) for an unknown
     // label, an end not after its start, a segment that starts before its predecessor ends
     // (beyond 1 µs), or non-finite times.
-    std::vector<RigParameters> scaledTargets(const std::vector<PhoneSegment>& segments, double conditionScale) const;
+    std::vector<RigParameters> scaledTargets(const std::vector<PhoneSegment>& segments,
+                                             double conditionScale) const;
 
     // The value at time t (seconds) of the blend over `segments` with their scaled targets;
     // the segments must be ones scaledTargets accepted (ordered, not overlapping).
-    RigParameters valueAt(const std::vector<PhoneSegment>& segments, const std::vector<RigParameters>& targets,
+    RigParameters valueAt(const std::vector<PhoneSegment>& segments,
+                          const std::vector<RigParameters>& targets,
                           double t) const;
 
     // Frames from the first segment's start to the last one's end (inclusive of the last
     // frame at or before it). Errors as scaledTargets; kInvalidArgument for no segments, a
     // frame rate that is not positive, or more than 100 million frames.
-    Trajectory trajectory(const std::vector<PhoneSegment>& segments, const CoarticulationOptions& options = {}) const;
+    Trajectory trajectory(const std::vector<PhoneSegment>& segments,
+                          const CoarticulationOptions& options = {}) const;
 
 private:
     VisemeTable m_table;

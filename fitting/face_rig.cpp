@@ -28,7 +28,9 @@ Eigen::Vector3d rotate(const Eigen::Vector3d& axis, double angle, const Eigen::V
 
 }  // namespace
 
-double zoneFalloff(const Eigen::Vector3d& p, const Eigen::Vector3d& centre, const Eigen::Vector3d& radii) {
+double zoneFalloff(const Eigen::Vector3d& p,
+                   const Eigen::Vector3d& centre,
+                   const Eigen::Vector3d& radii) {
     const double r2 = (p - centre).cwiseQuotient(radii).squaredNorm();
     if (r2 >= 1.0) return 0.0;
     const double u = 1.0 - r2;
@@ -51,31 +53,38 @@ FaceRig::FaceRig(RigDefinition definition) : m_definition(std::move(definition))
         m_jawWeight.push_back(v.jawWeight ? *v.jawWeight
                                           : smoothstep((d.jaw.weightTopY - v.rest.y) /
                                                        (d.jaw.weightTopY - d.jaw.weightBottomY)));
-        m_sphincterFalloff.push_back(zoneFalloff(m_rest[i], toEigen(d.sphincter.centre), toEigen(d.sphincter.radii)));
+        m_sphincterFalloff.push_back(
+            zoneFalloff(m_rest[i], toEigen(d.sphincter.centre), toEigen(d.sphincter.radii)));
         for (std::size_t r = 0; r < d.rolls.size(); ++r)
-            m_rollFalloff[r][i] = zoneFalloff(m_rest[i], toEigen(d.rolls[r].zoneCentre), toEigen(d.rolls[r].zoneRadii));
+            m_rollFalloff[r][i] = zoneFalloff(m_rest[i], toEigen(d.rolls[r].zoneCentre),
+                                              toEigen(d.rolls[r].zoneRadii));
         const auto row = static_cast<Eigen::Index>(3 * i);
         for (const RigLinearMuscle& m : d.muscles) {
             for (int side = 0; side < (m.mirrored ? 2 : 1); ++side) {
-                Eigen::Vector3d insertion = toEigen(m.insertion), attachment = toEigen(m.attachment);
+                Eigen::Vector3d insertion = toEigen(m.insertion),
+                                attachment = toEigen(m.attachment);
                 if (side == 1) {
                     insertion.x() = -insertion.x();
                     attachment.x() = -attachment.x();
                 }
-                const double f = zoneFalloff(m_rest[i], insertion, Eigen::Vector3d::Constant(m.radiusMm));
+                const double f =
+                    zoneFalloff(m_rest[i], insertion, Eigen::Vector3d::Constant(m.radiusMm));
                 if (f == 0.0) continue;
-                m_linear.block<3, 1>(row, m.parameter) += f * m.strengthMm * (attachment - insertion).normalized();
+                m_linear.block<3, 1>(row, m.parameter) +=
+                    f * m.strengthMm * (attachment - insertion).normalized();
             }
         }
         bool rolled = false;
-        for (const std::vector<double>& falloff : m_rollFalloff) rolled = rolled || falloff[i] > 0.0;
+        for (const std::vector<double>& falloff : m_rollFalloff)
+            rolled = rolled || falloff[i] > 0.0;
         m_headRigid.push_back(m_jawWeight[i] <= 0.0 && m_sphincterFalloff[i] <= 0.0 && !rolled &&
                               m_linear.middleRows<3>(row).isZero(0.0));
     }
 }
 
 std::size_t FaceRig::findMarker(const std::string& name) const {
-    return static_cast<std::size_t>(std::find(m_names.begin(), m_names.end(), name) - m_names.begin());
+    return static_cast<std::size_t>(std::find(m_names.begin(), m_names.end(), name) -
+                                    m_names.begin());
 }
 
 RigParameters FaceRig::clamp(const RigParameters& k) const {
@@ -89,11 +98,15 @@ void FaceRig::evaluate(const RigParameters& k, Eigen::VectorXd& positions) const
     evaluateImpl(k, positions, nullptr);
 }
 
-void FaceRig::evaluate(const RigParameters& k, Eigen::VectorXd& positions, Eigen::MatrixXd& jacobian) const {
+void FaceRig::evaluate(const RigParameters& k,
+                       Eigen::VectorXd& positions,
+                       Eigen::MatrixXd& jacobian) const {
     evaluateImpl(k, positions, &jacobian);
 }
 
-void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, Eigen::MatrixXd* jacobian) const {
+void FaceRig::evaluateImpl(const RigParameters& k,
+                           Eigen::VectorXd& positions,
+                           Eigen::MatrixXd* jacobian) const {
     const RigDefinition& d = m_definition;
     const std::size_t n = m_rest.size();
     const auto rows = static_cast<Eigen::Index>(3 * n);
@@ -113,7 +126,8 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
         Eigen::Vector3d dOpen = Eigen::Vector3d::Zero();
         if (w > 0.0) {
             const Eigen::Vector3d rotated = rotate(m_jawAxis, w * k[0] * openRate, p0 - m_jawPivot);
-            pj = m_jawPivot + rotated + w * (k[1] * toEigen(d.jaw.inPerUnit) + k[2] * toEigen(d.jaw.sidePerUnit));
+            pj = m_jawPivot + rotated +
+                 w * (k[1] * toEigen(d.jaw.inPerUnit) + k[2] * toEigen(d.jaw.sidePerUnit));
             dOpen = w * openRate * m_jawAxis.cross(rotated);
         }
         Eigen::Vector3d p = pj;
@@ -121,7 +135,8 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
         Eigen::Vector3d sphincterUnit = Eigen::Vector3d::Zero();
         if (fs > 0.0) {
             const Eigen::Vector3d q = pj - toEigen(s.centre);
-            sphincterUnit = fs * Eigen::Vector3d(-s.gainX * q.x(), -s.gainY * q.y(), s.protrusionMm);
+            sphincterUnit =
+                fs * Eigen::Vector3d(-s.gainX * q.x(), -s.gainY * q.y(), s.protrusionMm);
             p += ks * sphincterUnit;
         }
         for (std::size_t r = 0; r < d.rolls.size(); ++r) {
@@ -130,17 +145,21 @@ void FaceRig::evaluateImpl(const RigParameters& k, Eigen::VectorXd& positions, E
             const RigLipRoll& roll = d.rolls[r];
             const double rate = fr * roll.maxAngleDeg * kDegToRad;
             const Eigen::Vector3d v = p0 - toEigen(roll.pivot);
-            const Eigen::Vector3d rotated = rotate(m_rollAxis[r], rate * k[static_cast<std::size_t>(roll.parameter)], v);
+            const Eigen::Vector3d rotated =
+                rotate(m_rollAxis[r], rate * k[static_cast<std::size_t>(roll.parameter)], v);
             p += rotated - v;
-            if (jacobian) jacobian->block<3, 1>(row, roll.parameter) += rate * m_rollAxis[r].cross(rotated);
+            if (jacobian)
+                jacobian->block<3, 1>(row, roll.parameter) += rate * m_rollAxis[r].cross(rotated);
         }
         positions.segment<3>(row) += p;
         if (!jacobian) continue;
         if (w > 0.0) {
-            // The sphincter acts on the jaw-displaced point, so the jaw columns carry its share too.
+            // The sphincter acts on the jaw-displaced point, so the jaw columns carry its share
+            // too.
             const Eigen::Vector3d g(-s.gainX, -s.gainY, 0.0);
             const double c = ks * fs;
-            const Eigen::Vector3d dIn = w * toEigen(d.jaw.inPerUnit), dSide = w * toEigen(d.jaw.sidePerUnit);
+            const Eigen::Vector3d dIn = w * toEigen(d.jaw.inPerUnit),
+                                  dSide = w * toEigen(d.jaw.sidePerUnit);
             jacobian->block<3, 1>(row, 0) += dOpen + c * g.cwiseProduct(dOpen);
             jacobian->block<3, 1>(row, 1) += dIn + c * g.cwiseProduct(dIn);
             jacobian->block<3, 1>(row, 2) += dSide + c * g.cwiseProduct(dSide);

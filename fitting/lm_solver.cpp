@@ -1,4 +1,5 @@
-// fitting/lm_solver.cpp: projected Levenberg–Marquardt with an active set, Huber reweighting, a temporal prior and an optional head pose.
+// fitting/lm_solver.cpp: projected Levenberg–Marquardt with an active set, Huber reweighting, a
+// temporal prior and an optional head pose.
 #include "fitting/lm_solver.h"
 
 #include <algorithm>
@@ -24,7 +25,9 @@ using VectorN = Eigen::Matrix<double, kUnknowns, 1>;
 using MatrixN = Eigen::Matrix<double, kUnknowns, kUnknowns>;
 
 // The per-marker weight of the Huber loss at distance d (IRLS), and its cost.
-double huberWeight(double d, double delta) { return (delta <= 0 || d <= delta) ? 1.0 : delta / d; }
+double huberWeight(double d, double delta) {
+    return (delta <= 0 || d <= delta) ? 1.0 : delta / d;
+}
 double huberCost(double d2, double delta) {
     if (delta <= 0) return d2;
     const double d = std::sqrt(d2);
@@ -33,7 +36,8 @@ double huberCost(double d2, double delta) {
 
 Eigen::Matrix3d rotationOf(const Eigen::Vector3d& w) {
     const double angle = w.norm();
-    return angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+    return angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                     : Eigen::Matrix3d::Identity();
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
@@ -42,24 +46,27 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     return s;
 }
 
-
 }  // namespace
 
 LmSolver::LmSolver(const FaceRig& rig, const LmOptions& options) : m_rig(rig), m_options(options) {
-    if (options.maxIterations < 1 || !(options.tolerance > 0) || !(options.smooth >= 0) || !(options.huberMm >= 0) ||
-        !(options.restartFactor >= 0))
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm",
-                            "options need max iterations >= 1, tolerance > 0 and non-negative smooth, huber and "
-                            "restart factor");
+    if (options.maxIterations < 1 || !(options.tolerance > 0) || !(options.smooth >= 0) ||
+        !(options.huberMm >= 0) || !(options.restartFactor >= 0))
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "lm",
+            "options need max iterations >= 1, tolerance > 0 and non-negative smooth, huber and "
+            "restart factor");
     // Rotating about the markers' centroid keeps the pose's rotation and translation nearly
     // uncorrelated, so the damping treats them evenly.
     Eigen::VectorXd rest;
     m_rig.evaluate(m_rig.rest(), rest);
-    for (std::size_t i = 0; i < m_rig.markerCount(); ++i) m_pivot += rest.segment<3>(static_cast<Eigen::Index>(3 * i));
+    for (std::size_t i = 0; i < m_rig.markerCount(); ++i)
+        m_pivot += rest.segment<3>(static_cast<Eigen::Index>(3 * i));
     if (m_rig.markerCount() > 0) m_pivot /= static_cast<double>(m_rig.markerCount());
 }
 
-void LmSolver::place(const RigParameters& k, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation,
+void LmSolver::place(const RigParameters& k,
+                     const Eigen::Matrix3d& rotation,
+                     const Eigen::Vector3d& translation,
                      Eigen::VectorXd& positions) const {
     m_rig.evaluate(k, positions);
     if (!m_options.headPose) return;
@@ -69,19 +76,26 @@ void LmSolver::place(const RigParameters& k, const Eigen::Matrix3d& rotation, co
     }
 }
 
-double LmSolver::cost(const double* measured, const std::uint8_t* valid, const RigParameters& k,
-                      const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation, const RigParameters* previous,
+double LmSolver::cost(const double* measured,
+                      const std::uint8_t* valid,
+                      const RigParameters& k,
+                      const Eigen::Matrix3d& rotation,
+                      const Eigen::Vector3d& translation,
+                      const RigParameters* previous,
                       Eigen::VectorXd& positions) const {
     place(k, rotation, translation, positions);
     double c = 0;
     for (std::size_t i = 0; i < m_rig.markerCount(); ++i) {
         if (!valid[i]) continue;
         const auto row = static_cast<Eigen::Index>(3 * i);
-        const double d2 = (Eigen::Map<const Eigen::Vector3d>(measured + 3 * i) - positions.segment<3>(row)).squaredNorm();
+        const double d2 =
+            (Eigen::Map<const Eigen::Vector3d>(measured + 3 * i) - positions.segment<3>(row))
+                .squaredNorm();
         c += huberCost(d2, m_options.huberMm);
     }
     if (previous && m_options.smooth > 0)
-        for (std::size_t j = 0; j < k.size(); ++j) c += m_options.smooth * (k[j] - (*previous)[j]) * (k[j] - (*previous)[j]);
+        for (std::size_t j = 0; j < k.size(); ++j)
+            c += m_options.smooth * (k[j] - (*previous)[j]) * (k[j] - (*previous)[j]);
     return c;
 }
 
@@ -98,9 +112,13 @@ bool LmSolver::poseObservable(const std::uint8_t* valid) const {
     return sv(0) > 0 && sv(1) >= 1e-3 * sv(0);
 }
 
-LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* valid, const RigParameters& start,
-                                   const RigParameters* previous, const HeadPose* startPose) const {
-    PROSODB_ASSERT(measured != nullptr && valid != nullptr, "a frame is markerCount() x 3 positions and as many flags");
+LmFrameResult LmSolver::solveFrame(const double* measured,
+                                   const std::uint8_t* valid,
+                                   const RigParameters& start,
+                                   const RigParameters* previous,
+                                   const HeadPose* startPose) const {
+    PROSODB_ASSERT(measured != nullptr && valid != nullptr,
+                   "a frame is markerCount() x 3 positions and as many flags");
     LmFrameResult result;
     const std::size_t m = m_rig.markerCount();
     if (std::none_of(valid, valid + m, [](std::uint8_t v) { return v != 0; })) {
@@ -136,15 +154,18 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
             if (!posed) {
                 const Eigen::Vector3d e = measuredI - m_positions.segment<3>(row);
                 const double w = huberWeight(e.norm(), m_options.huberMm);
-                h.topLeftCorner<kRigParameters, kRigParameters>().noalias() += w * block.transpose() * block;
+                h.topLeftCorner<kRigParameters, kRigParameters>().noalias() +=
+                    w * block.transpose() * block;
                 g.head<kRigParameters>().noalias() += w * block.transpose() * e;
                 continue;
             }
             const Eigen::Vector3d arm = m_positions.segment<3>(row) - m_pivot;
-            const Eigen::Vector3d e = rotation.transpose() * (measuredI - translation - m_pivot) - arm;
+            const Eigen::Vector3d e =
+                rotation.transpose() * (measuredI - translation - m_pivot) - arm;
             const double w = huberWeight(e.norm(), m_options.huberMm);
             const Eigen::Matrix3d s = skew(arm);
-            h.topLeftCorner<kRigParameters, kRigParameters>().noalias() += w * block.transpose() * block;
+            h.topLeftCorner<kRigParameters, kRigParameters>().noalias() +=
+                w * block.transpose() * block;
             h.block<kRigParameters, 3>(0, kRotation).noalias() -= w * block.transpose() * s;
             h.block<kRigParameters, 3>(0, kTranslation).noalias() += w * block.transpose();
             h.block<3, 3>(kRotation, kRotation).noalias() += w * s.transpose() * s;
@@ -159,7 +180,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
         if (smooth)
             for (int j = 0; j < kRigParameters; ++j) {
                 h(j, j) += m_options.smooth;
-                g[j] += m_options.smooth * ((*previous)[static_cast<std::size_t>(j)] - k[static_cast<std::size_t>(j)]);
+                g[j] += m_options.smooth *
+                        ((*previous)[static_cast<std::size_t>(j)] - k[static_cast<std::size_t>(j)]);
             }
         // Parameters at a bound whose descent direction points out of the box are held; the
         // pose has no bounds.
@@ -173,7 +195,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
             if (!atLower && !atUpper) freeIndex[static_cast<std::size_t>(free++)] = j;
         }
         if (posed)
-            for (int j = kRigParameters; j < kUnknowns; ++j) freeIndex[static_cast<std::size_t>(free++)] = j;
+            for (int j = kRigParameters; j < kUnknowns; ++j)
+                freeIndex[static_cast<std::size_t>(free++)] = j;
         if (free == 0) {
             result.outcome = FitOutcome::kConverged;
             break;
@@ -184,7 +207,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
         for (int a = 0; a < free; ++a) {
             gf[a] = g[freeIndex[static_cast<std::size_t>(a)]];
             for (int b = 0; b < free; ++b)
-                hf(a, b) = h(freeIndex[static_cast<std::size_t>(a)], freeIndex[static_cast<std::size_t>(b)]);
+                hf(a, b) = h(freeIndex[static_cast<std::size_t>(a)],
+                             freeIndex[static_cast<std::size_t>(b)]);
             meanDiagonal += hf(a, a);
         }
         meanDiagonal = std::max(meanDiagonal / free, 1e-12);
@@ -193,7 +217,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
         while (lambda < 1e12) {
             Eigen::MatrixXd a = hf;
             // A floor on the damping keeps unobservable parameters (no marker in their zone) still.
-            for (int j = 0; j < free; ++j) a(j, j) += lambda * std::max(hf(j, j), 1e-6 * meanDiagonal) + 1e-12 * meanDiagonal;
+            for (int j = 0; j < free; ++j)
+                a(j, j) += lambda * std::max(hf(j, j), 1e-6 * meanDiagonal) + 1e-12 * meanDiagonal;
             const Eigen::VectorXd delta = a.ldlt().solve(gf);
             RigParameters trial = k;
             Eigen::Vector3d turn = Eigen::Vector3d::Zero(), shift = Eigen::Vector3d::Zero();
@@ -206,15 +231,18 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
                     turn[index - kRotation] = delta[j];
                 } else {
                     const auto u = static_cast<std::size_t>(index);
-                    trial[u] = std::clamp(k[u] + delta[j], m_rig.lowerBound(index), m_rig.upperBound(index));
+                    trial[u] = std::clamp(k[u] + delta[j], m_rig.lowerBound(index),
+                                          m_rig.upperBound(index));
                     largestStep = std::max(largestStep, std::abs(trial[u] - k[u]));
                     continue;
                 }
                 largestStep = std::max(largestStep, std::abs(delta[j]));
             }
-            const Eigen::Matrix3d trialRotation = posed ? Eigen::Matrix3d(rotation * rotationOf(turn)) : rotation;
+            const Eigen::Matrix3d trialRotation =
+                posed ? Eigen::Matrix3d(rotation * rotationOf(turn)) : rotation;
             const Eigen::Vector3d trialTranslation = translation + rotation * shift;
-            const double trialCost = cost(measured, valid, trial, trialRotation, trialTranslation, previous, m_trial);
+            const double trialCost =
+                cost(measured, valid, trial, trialRotation, trialTranslation, previous, m_trial);
             if (trialCost < current) {
                 const double gain = current - trialCost;
                 k = trial;
@@ -231,7 +259,8 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
         }
         result.iterations = it + 1;
         if (!accepted) {
-            result.outcome = largestStep < m_options.tolerance ? FitOutcome::kConverged : FitOutcome::kStalled;
+            result.outcome =
+                largestStep < m_options.tolerance ? FitOutcome::kConverged : FitOutcome::kStalled;
             break;
         }
         if (largestStep < m_options.tolerance) {
@@ -253,11 +282,15 @@ LmFrameResult LmSolver::solveFrame(const double* measured, const std::uint8_t* v
 
 TakeFit LmSolver::fit(const RigObservations& observations, const FrameProgress& progress) const {
     if (observations.markers != m_rig.markerCount())
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm", "observations do not match the rig's markers");
-    PROSODB_ASSERT(observations.frames >= 0 &&
-                       observations.positions.size() == static_cast<std::size_t>(observations.frames) * observations.markers * 3 &&
-                       observations.valid.size() == static_cast<std::size_t>(observations.frames) * observations.markers,
-                   "RigObservations holds frames x markers x 3 positions and frames x markers flags");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "lm",
+                            "observations do not match the rig's markers");
+    PROSODB_ASSERT(
+        observations.frames >= 0 &&
+            observations.positions.size() ==
+                static_cast<std::size_t>(observations.frames) * observations.markers * 3 &&
+            observations.valid.size() ==
+                static_cast<std::size_t>(observations.frames) * observations.markers,
+        "RigObservations holds frames x markers x 3 positions and frames x markers flags");
     TakeFit out;
     out.frames = observations.frames;
     out.stages = 2;
@@ -279,11 +312,13 @@ TakeFit LmSolver::fit(const RigObservations& observations, const FrameProgress& 
         const auto fi = static_cast<std::int64_t>(f);
         if (progress) progress(fi, observations.frames);
         const bool warm = m_options.warmStart && havePrevious;
-        LmFrameResult r = solveFrame(observations.frame(fi), observations.validity(fi), warm ? previous : rest,
-                                     havePrevious ? &previous : nullptr, warm ? &previousPose : nullptr);
+        LmFrameResult r =
+            solveFrame(observations.frame(fi), observations.validity(fi), warm ? previous : rest,
+                       havePrevious ? &previous : nullptr, warm ? &previousPose : nullptr);
         if (havePrevious && m_options.restartFactor > 0 && r.outcome != FitOutcome::kNoMarkers &&
             r.finalRmsMm > std::max(1.0, m_options.restartFactor * previousError)) {
-            LmFrameResult cold = solveFrame(observations.frame(fi), observations.validity(fi), rest, nullptr);
+            LmFrameResult cold =
+                solveFrame(observations.frame(fi), observations.validity(fi), rest, nullptr);
             ++out.restarts;
             out.iterations += cold.iterations;
             if (cold.finalRmsMm < r.finalRmsMm) {
@@ -291,7 +326,8 @@ TakeFit LmSolver::fit(const RigObservations& observations, const FrameProgress& 
             }
         }
         out.values[f] = r.k;
-        out.errors[2 * f] = frameRmsError(restPositions, observations.frame(fi), observations.validity(fi), m_rig.markerCount());
+        out.errors[2 * f] = frameRmsError(restPositions, observations.frame(fi),
+                                          observations.validity(fi), m_rig.markerCount());
         out.errors[2 * f + 1] = r.finalRmsMm;
         out.outcomes[f] = r.outcome;
         if (m_options.headPose) out.headPoses[f] = r.pose;

@@ -14,7 +14,9 @@ namespace prosodb::fitting {
 
 namespace {
 
-std::optional<Eigen::Vector3d> neutralMedian(const schema::MocapTake& take, std::size_t marker, std::int64_t start,
+std::optional<Eigen::Vector3d> neutralMedian(const schema::MocapTake& take,
+                                             std::size_t marker,
+                                             std::int64_t start,
                                              std::int64_t end) {
     std::array<std::vector<double>, 3> axes;
     const std::size_t n = take.markerCount();
@@ -40,13 +42,16 @@ std::optional<Eigen::Vector3d> neutralMedian(const schema::MocapTake& take, std:
 
 }  // namespace
 
-RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& take, const CalibrationOptions& options) {
+RigCalibration calibrateRig(const RigDefinition& rig,
+                            const schema::MocapTake& take,
+                            const CalibrationOptions& options) {
     const std::string where = "calibrate take " + take.name;
     const std::int64_t end = options.end < 0 ? take.frames : std::min(options.end, take.frames);
     if (options.start < 0 || options.start >= end)
         throw schema::Error(schema::ErrorKind::kInvalidArgument, where,
-                            "the neutral stretch [" + std::to_string(options.start) + ", " + std::to_string(end) +
-                                ") holds no frame of the take's " + std::to_string(take.frames));
+                            "the neutral stretch [" + std::to_string(options.start) + ", " +
+                                std::to_string(end) + ") holds no frame of the take's " +
+                                std::to_string(take.frames));
     auto rigMarker = [&](const std::string& name) -> const VirtualMarker* {
         for (const VirtualMarker& v : rig.markers)
             if (v.name == name) return &v;
@@ -71,14 +76,20 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
             auto role = std::find_if(rig.landmarks.begin(), rig.landmarks.end(),
                                      [&](const auto& l) { return l.first == rigSide; });
             if (role == rig.landmarks.end())
-                throw schema::Error(schema::ErrorKind::kNotFound, where,
-                                    "\"" + rigSide + "\" is neither a landmark role nor a virtual marker of rig " + rig.name);
+                throw schema::Error(
+                    schema::ErrorKind::kNotFound, where,
+                    "\"" + rigSide + "\" is neither a landmark role nor a virtual marker of rig " +
+                        rig.name);
             virtualName = role->second;
         }
         const VirtualMarker* v = rigMarker(virtualName);
-        if (!v) throw schema::Error(schema::ErrorKind::kNotFound, where, "rig " + rig.name + " has no marker " + virtualName);
+        if (!v)
+            throw schema::Error(schema::ErrorKind::kNotFound, where,
+                                "rig " + rig.name + " has no marker " + virtualName);
         const auto index = takeMarker(captureName);
-        if (!index) throw schema::Error(schema::ErrorKind::kNotFound, where, "the take has no marker " + captureName);
+        if (!index)
+            throw schema::Error(schema::ErrorKind::kNotFound, where,
+                                "the take has no marker " + captureName);
         const auto median = neutralMedian(take, *index, options.start, end);
         if (!median) continue;
         from.push_back(*median);
@@ -86,8 +97,10 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
     }
     if (from.size() < 3)
         throw schema::Error(schema::ErrorKind::kInvalidArgument, where,
-                            std::to_string(from.size()) + " landmarks are seen in the neutral stretch; 3 are needed");
-    Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(from.size())), dst(3, static_cast<Eigen::Index>(from.size()));
+                            std::to_string(from.size()) +
+                                " landmarks are seen in the neutral stretch; 3 are needed");
+    Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(from.size())),
+        dst(3, static_cast<Eigen::Index>(from.size()));
     for (std::size_t i = 0; i < from.size(); ++i) {
         src.col(static_cast<Eigen::Index>(i)) = from[i];
         dst.col(static_cast<Eigen::Index>(i)) = to[i];
@@ -95,7 +108,8 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
     const Eigen::Matrix3Xd centred = src.colwise() - src.rowwise().mean();
     const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(centred);
     if (svd.singularValues()[1] < 1e-3 * svd.singularValues()[0])
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, where, "the landmarks are collinear");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, where,
+                            "the landmarks are collinear");
     const Eigen::Matrix4d transform = Eigen::umeyama(src, dst, options.scale);
     RigCalibration out;
     out.scale = options.scale ? transform.block<3, 1>(0, 0).norm() : 1.0;
@@ -123,7 +137,8 @@ RigCalibration calibrateRig(const RigDefinition& rig, const schema::MocapTake& t
         const auto same = std::find_if(rig.markers.begin(), rig.markers.end(),
                                        [&](const VirtualMarker& r) { return r.name == v.name; });
         double nearest = options.jawWeightRadiusMm;
-        if (same != rig.markers.end()) v.jawWeight = same->jawWeight;
+        if (same != rig.markers.end())
+            v.jawWeight = same->jawWeight;
         else
             for (const VirtualMarker& r : rig.markers) {
                 const double d = (toEigen(r.rest) - toEigen(v.rest)).norm();

@@ -45,31 +45,41 @@ std::optional<double> csvNumber(const std::string& s) {
 
 schema::ParamTrajectory readParamsCsv(const std::filesystem::path& file) {
     std::ifstream in(file);
-    if (!in) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot read the parameter CSV");
+    if (!in)
+        throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot read the parameter CSV");
     const auto where = [&](long line) { return fmt::format("{}:{}", file.string(), line); };
     std::string line;
     long lineNumber = 1;
-    if (!std::getline(in, line)) throw schema::Error(schema::ErrorKind::kParse, where(1), "empty file: expected a header row");
+    if (!std::getline(in, line))
+        throw schema::Error(schema::ErrorKind::kParse, where(1),
+                            "empty file: expected a header row");
     const std::vector<std::string> header = csvCells(line);
     std::optional<std::size_t> timeColumn;
     std::vector<std::pair<std::size_t, int>> parameterColumns;
     for (std::size_t c = 0; c < header.size(); ++c) {
-        if (header[c] == "time") timeColumn = c;
-        else if (auto p = schema::findRigParameter(header[c])) parameterColumns.emplace_back(c, *p);
+        if (header[c] == "time")
+            timeColumn = c;
+        else if (auto p = schema::findRigParameter(header[c]))
+            parameterColumns.emplace_back(c, *p);
     }
-    if (!timeColumn) throw schema::Error(schema::ErrorKind::kParse, where(1), "no `time` column in the header");
+    if (!timeColumn)
+        throw schema::Error(schema::ErrorKind::kParse, where(1), "no `time` column in the header");
     schema::ParamTrajectory out;
     while (std::getline(in, line)) {
         ++lineNumber;
         if (line.empty() || line == "\r") continue;
         const std::vector<std::string> cells = csvCells(line);
         if (cells.size() != header.size())
-            throw schema::Error(schema::ErrorKind::kParse, where(lineNumber),
-                                fmt::format("{} cells where the header has {}", cells.size(), header.size()));
+            throw schema::Error(
+                schema::ErrorKind::kParse, where(lineNumber),
+                fmt::format("{} cells where the header has {}", cells.size(), header.size()));
         const auto time = csvNumber(cells[*timeColumn]);
-        if (!time) throw schema::Error(schema::ErrorKind::kParse, where(lineNumber), "time \"" + cells[*timeColumn] + "\" is not a number");
+        if (!time)
+            throw schema::Error(schema::ErrorKind::kParse, where(lineNumber),
+                                "time \"" + cells[*timeColumn] + "\" is not a number");
         if (!out.times.empty() && *time <= out.times.back())
-            throw schema::Error(schema::ErrorKind::kParse, where(lineNumber), "times must increase");
+            throw schema::Error(schema::ErrorKind::kParse, where(lineNumber),
+                                "times must increase");
         schema::RigParameters k{};
         for (const auto& [column, parameter] : parameterColumns) {
             const auto v = csvNumber(cells[column]);
@@ -84,15 +94,20 @@ schema::ParamTrajectory readParamsCsv(const std::filesystem::path& file) {
     return out;
 }
 
-void writeParamsCsv(const std::filesystem::path& file, const schema::ParamTrajectory& trajectory,
+void writeParamsCsv(const std::filesystem::path& file,
+                    const schema::ParamTrajectory& trajectory,
                     const std::vector<ExtraColumn>& extra) {
     if (trajectory.values.size() != trajectory.times.size())
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "values and times differ in length");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(),
+                            "values and times differ in length");
     for (const ExtraColumn& c : extra)
         if (c.values.size() != trajectory.times.size())
-            throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "column " + c.name + " has the wrong length");
+            throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(),
+                                "column " + c.name + " has the wrong length");
     std::ofstream out(file);
-    if (!out) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot write the parameter CSV");
+    if (!out)
+        throw schema::Error(schema::ErrorKind::kIo, file.string(),
+                            "cannot write the parameter CSV");
     out << "time";
     for (const std::string& name : schema::rigParameterNames()) out << ',' << name;
     for (const ExtraColumn& c : extra) out << ',' << c.name;

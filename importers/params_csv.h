@@ -1,4 +1,5 @@
-// importers/params_csv.h: parameter trajectories as CSV (a time column, one column per rig parameter, optional extra columns).
+// importers/params_csv.h: parameter trajectories as CSV (a time column, one column per rig
+// parameter, optional extra columns).
 #pragma once
 
 #include <filesystem>
@@ -23,7 +24,8 @@ struct ExtraColumn {
 
 // Writes `time`, the 19 parameters and the extra columns; NaN as an empty cell. kIo when it
 // cannot be written; kInvalidArgument when a column's length differs from the times'.
-void writeParamsCsv(const std::filesystem::path& file, const schema::ParamTrajectory& trajectory,
+void writeParamsCsv(const std::filesystem::path& file,
+                    const schema::ParamTrajectory& trajectory,
                     const std::vector<ExtraColumn>& extra = {});
 
 }  // namespace prosodb::importers

@@ -16,11 +16,15 @@ using nlohmann::json;
 
 schema::Vec3 rigVec(const JsonPathReader& r, const json& v, const std::string& path) {
     if (!v.is_array() || v.size() != 3) r.fail(path, "expected an array of 3 numbers (mm)");
-    return {r.number(v[0], path + "[0]"), r.number(v[1], path + "[1]"), r.number(v[2], path + "[2]")};
+    return {r.number(v[0], path + "[0]"), r.number(v[1], path + "[1]"),
+            r.number(v[2], path + "[2]")};
 }
 
 // object[key], or `fallback` when the member is absent.
-schema::Vec3 rigVec(const JsonPathReader& r, const json& object, const std::string& path, const char* key,
+schema::Vec3 rigVec(const JsonPathReader& r,
+                    const json& object,
+                    const std::string& path,
+                    const char* key,
                     const schema::Vec3& fallback) {
     if (!object.contains(key)) return fallback;
     return rigVec(r, object.at(key), path + "." + key);
@@ -32,7 +36,9 @@ int parameterMember(const JsonPathReader& r, const json& object, const std::stri
     return r.rigParameter(r.text(r.member(object, path, "parameter"), at), at);
 }
 
-json rigVecJson(const schema::Vec3& v) { return json::array({v.x, v.y, v.z}); }
+json rigVecJson(const schema::Vec3& v) {
+    return json::array({v.x, v.y, v.z});
+}
 
 }  // namespace
 
@@ -40,7 +46,8 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
     const JsonPathReader r(where);
     json doc = r.parse(text);
     if (!doc.is_object()) r.fail("", "a rig is a JSON object");
-    if (doc.contains("format") && doc["format"] != "prosodb-rig") r.fail("format", "expected \"prosodb-rig\"");
+    if (doc.contains("format") && doc["format"] != "prosodb-rig")
+        r.fail("format", "expected \"prosodb-rig\"");
     if (doc.contains("units") && doc["units"] != "mm") r.fail("units", "only \"mm\" is supported");
     schema::RigDefinition rig;
     rig.name = r.text(r.member(doc, "", "name"), "name");
@@ -49,9 +56,11 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
         const json& frame = doc["head_frame"];
         if (frame.contains("landmarks")) {
             const json& lm = frame["landmarks"];
-            if (!lm.is_object()) r.fail("head_frame.landmarks", "expected an object of role: marker");
+            if (!lm.is_object())
+                r.fail("head_frame.landmarks", "expected an object of role: marker");
             for (auto it = lm.begin(); it != lm.end(); ++it)
-                rig.landmarks.emplace_back(it.key(), r.text(it.value(), "head_frame.landmarks." + it.key()));
+                rig.landmarks.emplace_back(it.key(),
+                                           r.text(it.value(), "head_frame.landmarks." + it.key()));
         }
     }
     const json& jaw = r.member(doc, "", "jaw");
@@ -70,7 +79,9 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
         const json& m = muscles[i];
         schema::RigLinearMuscle muscle;
         muscle.parameter = parameterMember(r, m, p);
-        muscle.name = m.contains("name") ? r.text(m["name"], p + ".name") : schema::rigParameterNames()[static_cast<std::size_t>(muscle.parameter)];
+        muscle.name = m.contains("name")
+                          ? r.text(m["name"], p + ".name")
+                          : schema::rigParameterNames()[static_cast<std::size_t>(muscle.parameter)];
         muscle.attachment = rigVec(r, r.member(m, p, "attachment"), p + ".attachment");
         muscle.insertion = rigVec(r, r.member(m, p, "insertion"), p + ".insertion");
         muscle.radiusMm = r.number(r.member(m, p, "radius_mm"), p + ".radius_mm");
@@ -87,7 +98,8 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
     rig.sphincter.radii = rigVec(r, r.member(s, "sphincter", "radii_mm"), "sphincter.radii_mm");
     rig.sphincter.gainX = r.number(s, "sphincter", "gain_x", rig.sphincter.gainX);
     rig.sphincter.gainY = r.number(s, "sphincter", "gain_y", rig.sphincter.gainY);
-    rig.sphincter.protrusionMm = r.number(s, "sphincter", "protrusion_mm", rig.sphincter.protrusionMm);
+    rig.sphincter.protrusionMm =
+        r.number(s, "sphincter", "protrusion_mm", rig.sphincter.protrusionMm);
 
     const json& rolls = r.member(doc, "", "lip_rolls");
     if (!rolls.is_array()) r.fail("lip_rolls", "expected an array");
@@ -96,7 +108,9 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
         const json& l = rolls[i];
         schema::RigLipRoll roll;
         roll.parameter = parameterMember(r, l, p);
-        roll.name = l.contains("name") ? r.text(l["name"], p + ".name") : schema::rigParameterNames()[static_cast<std::size_t>(roll.parameter)];
+        roll.name = l.contains("name")
+                        ? r.text(l["name"], p + ".name")
+                        : schema::rigParameterNames()[static_cast<std::size_t>(roll.parameter)];
         roll.pivot = rigVec(r, r.member(l, p, "pivot"), p + ".pivot");
         roll.axis = rigVec(r, l, p, "axis", roll.axis);
         roll.maxAngleDeg = r.number(r.member(l, p, "max_angle_deg"), p + ".max_angle_deg");
@@ -123,7 +137,8 @@ schema::RigDefinition parseRig(const std::string& text, const std::string& where
         schema::VirtualMarker v;
         v.name = r.text(r.member(markers[i], p, "name"), p + ".name");
         v.rest = rigVec(r, r.member(markers[i], p, "rest"), p + ".rest");
-        if (markers[i].contains("jaw_weight")) v.jawWeight = r.number(markers[i]["jaw_weight"], p + ".jaw_weight");
+        if (markers[i].contains("jaw_weight"))
+            v.jawWeight = r.number(markers[i]["jaw_weight"], p + ".jaw_weight");
         rig.markers.push_back(std::move(v));
     }
     return rig;
@@ -139,7 +154,8 @@ std::string rigToJson(const schema::RigDefinition& rig) {
     doc["units"] = "mm";
     json landmarks = json::object();
     for (const auto& [role, marker] : rig.landmarks) landmarks[role] = marker;
-    doc["head_frame"] = {{"x", "speaker's left"}, {"y", "up"}, {"z", "forward"}, {"landmarks", landmarks}};
+    doc["head_frame"] = {
+        {"x", "speaker's left"}, {"y", "up"}, {"z", "forward"}, {"landmarks", landmarks}};
     doc["jaw"] = {{"pivot", rigVecJson(rig.jaw.pivot)},
                   {"axis", rigVecJson(rig.jaw.axis)},
                   {"max_open_deg", rig.jaw.maxOpenDeg},
@@ -149,22 +165,34 @@ std::string rigToJson(const schema::RigDefinition& rig) {
                   {"weight_bottom_y", rig.jaw.weightBottomY}};
     json muscles = json::array();
     for (const auto& m : rig.muscles)
-        muscles.push_back({{"name", m.name}, {"parameter", names[static_cast<std::size_t>(m.parameter)]},
-                           {"attachment", rigVecJson(m.attachment)}, {"insertion", rigVecJson(m.insertion)},
-                           {"radius_mm", m.radiusMm}, {"strength_mm", m.strengthMm}, {"mirrored", m.mirrored}});
+        muscles.push_back({{"name", m.name},
+                           {"parameter", names[static_cast<std::size_t>(m.parameter)]},
+                           {"attachment", rigVecJson(m.attachment)},
+                           {"insertion", rigVecJson(m.insertion)},
+                           {"radius_mm", m.radiusMm},
+                           {"strength_mm", m.strengthMm},
+                           {"mirrored", m.mirrored}});
     doc["muscles"] = muscles;
     const auto& s = rig.sphincter;
-    doc["sphincter"] = {{"parameter", names[static_cast<std::size_t>(s.parameter)]}, {"centre", rigVecJson(s.centre)},
-                        {"radii_mm", rigVecJson(s.radii)}, {"gain_x", s.gainX}, {"gain_y", s.gainY},
+    doc["sphincter"] = {{"parameter", names[static_cast<std::size_t>(s.parameter)]},
+                        {"centre", rigVecJson(s.centre)},
+                        {"radii_mm", rigVecJson(s.radii)},
+                        {"gain_x", s.gainX},
+                        {"gain_y", s.gainY},
                         {"protrusion_mm", s.protrusionMm}};
     json rolls = json::array();
     for (const auto& l : rig.rolls)
-        rolls.push_back({{"name", l.name}, {"parameter", names[static_cast<std::size_t>(l.parameter)]},
-                         {"pivot", rigVecJson(l.pivot)}, {"axis", rigVecJson(l.axis)}, {"max_angle_deg", l.maxAngleDeg},
-                         {"zone_centre", rigVecJson(l.zoneCentre)}, {"zone_radii_mm", rigVecJson(l.zoneRadii)}});
+        rolls.push_back({{"name", l.name},
+                         {"parameter", names[static_cast<std::size_t>(l.parameter)]},
+                         {"pivot", rigVecJson(l.pivot)},
+                         {"axis", rigVecJson(l.axis)},
+                         {"max_angle_deg", l.maxAngleDeg},
+                         {"zone_centre", rigVecJson(l.zoneCentre)},
+                         {"zone_radii_mm", rigVecJson(l.zoneRadii)}});
     doc["lip_rolls"] = rolls;
     json bounds = json::object();
-    for (std::size_t i = 0; i < names.size(); ++i) bounds[names[i]] = json::array({rig.lower[i], rig.upper[i]});
+    for (std::size_t i = 0; i < names.size(); ++i)
+        bounds[names[i]] = json::array({rig.lower[i], rig.upper[i]});
     doc["bounds"] = bounds;
     json markers = json::array();
     for (const auto& v : rig.markers) {

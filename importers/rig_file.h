@@ -1,4 +1,5 @@
-// importers/rig_file.h: face rig JSON documents (docs/rig-format.md) to and from schema::RigDefinition.
+// importers/rig_file.h: face rig JSON documents (docs/rig-format.md) to and from
+// schema::RigDefinition.
 #pragma once
 
 #include <filesystem>

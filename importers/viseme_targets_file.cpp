@@ -35,9 +35,14 @@ struct TargetDefaults {
     double exponent = 1.0;
 };
 
-schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::string& path, const TargetDefaults& d,
+schema::Viseme readViseme(const JsonPathReader& r,
+                          const json& v,
+                          const std::string& path,
+                          const TargetDefaults& d,
                           const schema::RigParameters& rest) {
-    r.object(v, path, {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent", "dominance", "note"});
+    r.object(v, path,
+             {"targets", "alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent",
+              "dominance", "note"});
     schema::Dominance listed, unlisted;
     listed.alpha = r.number(v, path, "alpha", d.alpha);
     unlisted.alpha = r.number(v, path, "alpha_unlisted", d.alphaUnlisted);
@@ -49,7 +54,8 @@ schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::str
     out.dominance.fill(unlisted);
     if (v.contains("targets")) {
         const json& targets = v["targets"];
-        if (!targets.is_object()) r.fail(path + ".targets", "expected an object of parameter: value");
+        if (!targets.is_object())
+            r.fail(path + ".targets", "expected an object of parameter: value");
         for (auto it = targets.begin(); it != targets.end(); ++it) {
             const std::string p = path + ".targets." + it.key();
             const auto k = static_cast<std::size_t>(r.rigParameter(it.key(), p));
@@ -59,7 +65,9 @@ schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::str
     }
     if (v.contains("dominance")) {
         const json& overrides = v["dominance"];
-        if (!overrides.is_object()) r.fail(path + ".dominance", "expected an object of parameter: {alpha, theta_before, ...}");
+        if (!overrides.is_object())
+            r.fail(path + ".dominance",
+                   "expected an object of parameter: {alpha, theta_before, ...}");
         for (auto it = overrides.begin(); it != overrides.end(); ++it) {
             const std::string p = path + ".dominance." + it.key();
             const auto k = static_cast<std::size_t>(r.rigParameter(it.key(), p));
@@ -79,15 +87,18 @@ schema::Viseme readViseme(const JsonPathReader& r, const json& v, const std::str
 schema::VisemeTable parseVisemeTargets(const std::string& text, const std::string& where) {
     const JsonPathReader r(where);
     json doc = r.parse(text);
-    r.object(doc, "", {"format", "version", "description", "defaults", "rest", "silence_labels", "stress", "conditions",
-                       "phonemes"});
+    r.object(doc, "",
+             {"format", "version", "description", "defaults", "rest", "silence_labels", "stress",
+              "conditions", "phonemes"});
     if (doc.contains("format") && doc["format"] != "prosodb-viseme-targets")
         r.fail("format", "expected \"prosodb-viseme-targets\"");
-    if (doc.contains("version") && doc["version"] != 1) r.fail("version", "only version 1 is supported");
+    if (doc.contains("version") && doc["version"] != 1)
+        r.fail("version", "only version 1 is supported");
     TargetDefaults d;
     if (doc.contains("defaults")) {
         const json& v = doc["defaults"];
-        r.object(v, "defaults", {"alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent"});
+        r.object(v, "defaults",
+                 {"alpha", "alpha_unlisted", "theta_before", "theta_after", "exponent"});
         d.alpha = r.number(v, "defaults", "alpha", d.alpha);
         d.alphaUnlisted = r.number(v, "defaults", "alpha_unlisted", d.alphaUnlisted);
         d.thetaBefore = r.number(v, "defaults", "theta_before", d.thetaBefore);
@@ -104,13 +115,16 @@ schema::VisemeTable parseVisemeTargets(const std::string& text, const std::strin
                                          : d.alpha;
         table.rest = readViseme(r, doc["rest"], "rest", restDefaults, zero);
     } else {
-        table.rest = readViseme(r, json::object(), "rest", TargetDefaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
+        table.rest = readViseme(
+            r, json::object(), "rest",
+            TargetDefaults{d.alpha, d.alpha, d.thetaBefore, d.thetaAfter, d.exponent}, zero);
     }
     if (doc.contains("silence_labels")) {
         const json& labels = doc["silence_labels"];
         if (!labels.is_array()) r.fail("silence_labels", "expected an array of strings");
         for (std::size_t i = 0; i < labels.size(); ++i) {
-            if (!labels[i].is_string()) r.fail("silence_labels[" + std::to_string(i) + "]", "expected a string");
+            if (!labels[i].is_string())
+                r.fail("silence_labels[" + std::to_string(i) + "]", "expected a string");
             table.silenceLabels.push_back(labels[i].get<std::string>());
         }
     } else {
@@ -120,29 +134,36 @@ schema::VisemeTable parseVisemeTargets(const std::string& text, const std::strin
         const json& s = doc["stress"];
         r.object(s, "stress", {"0", "1", "2", "unmarked"});
         for (std::size_t i = 0; i < 3; ++i)
-            table.stressScale[i] = r.number(s, "stress", std::to_string(i).c_str(), table.stressScale[i]);
+            table.stressScale[i] =
+                r.number(s, "stress", std::to_string(i).c_str(), table.stressScale[i]);
         table.unmarkedStress = r.number(s, "stress", "unmarked", table.unmarkedStress);
     }
     table.conditionScale = {{"normal", 1.0}};
     if (doc.contains("conditions")) {
         const json& c = doc["conditions"];
         if (!c.is_object()) r.fail("conditions", "expected an object of condition: scale");
-        for (auto it = c.begin(); it != c.end(); ++it) table.conditionScale[it.key()] = r.number(it.value(), "conditions." + it.key());
+        for (auto it = c.begin(); it != c.end(); ++it)
+            table.conditionScale[it.key()] = r.number(it.value(), "conditions." + it.key());
     }
     if (!doc.contains("phonemes")) r.fail("", "missing member \"phonemes\"");
     const json& phonemes = doc["phonemes"];
     if (!phonemes.is_object()) r.fail("phonemes", "expected an object of phoneme: viseme");
     for (auto it = phonemes.begin(); it != phonemes.end(); ++it) {
         if (!isBarePhoneme(it.key()))
-            r.fail("phonemes." + it.key(), "phoneme names carry no stress digit or spaces (stress is scaled by \"stress\")");
-        table.phonemes[it.key()] = readViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
+            r.fail(
+                "phonemes." + it.key(),
+                "phoneme names carry no stress digit or spaces (stress is scaled by \"stress\")");
+        table.phonemes[it.key()] =
+            readViseme(r, it.value(), "phonemes." + it.key(), d, table.rest.target);
     }
     return table;
 }
 
 schema::VisemeTable readVisemeTargetsFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw schema::Error(schema::ErrorKind::kIo, path.string(), "cannot read the viseme-target file");
+    if (!in)
+        throw schema::Error(schema::ErrorKind::kIo, path.string(),
+                            "cannot read the viseme-target file");
     std::ostringstream text;
     text << in.rdbuf();
     return parseVisemeTargets(text.str(), path.string());

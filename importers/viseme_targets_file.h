@@ -1,4 +1,5 @@
-// importers/viseme_targets_file.h: viseme-target JSON documents (docs/viseme-targets.md) to schema::VisemeTable.
+// importers/viseme_targets_file.h: viseme-target JSON documents (docs/viseme-targets.md) to
+// schema::VisemeTable.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-// schema/param_trajectory.h: the 19 rig parameters sampled at given times (a synthesis's truth, a fit's result, a parameter CSV's rows).
+// schema/param_trajectory.h: the 19 rig parameters sampled at given times (a synthesis's truth, a
+// fit's result, a parameter CSV's rows).
 #pragma once
 
 #include <vector>
@@ -9,8 +10,8 @@ namespace prosodb::schema {
 
 // Trajectories of the 19 parameters over time: one row per time.
 struct ParamTrajectory {
-    std::vector<double> times;           // Seconds, one per row.
-    std::vector<RigParameters> values;   // One per row.
+    std::vector<double> times;          // Seconds, one per row.
+    std::vector<RigParameters> values;  // One per row.
 
     bool operator==(const ParamTrajectory&) const = default;
 };

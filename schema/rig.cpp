@@ -5,9 +5,10 @@ namespace prosodb::schema {
 
 const std::array<std::string, kRigParameters>& rigParameterNames() {
     static const std::array<std::string, kRigParameters> names{
-        "OPEN_JAW", "JAW_IN",    "JAW_SIDE",   "ORB_ORIS",  "L_RIS",       "R_RIS",       "L_PLATYSMA",
-        "R_PLATYSMA", "L_ZYG",   "R_ZYG",      "L_LEV_SUP", "R_LEV_SUP",   "DEP_INF",     "DEP_ORIS",
-        "MENTALIS", "L_BUCCINATOR", "R_BUCCINATOR", "INCISIVE_SUP", "INCISIVE_INF"};
+        "OPEN_JAW",     "JAW_IN",       "JAW_SIDE",     "ORB_ORIS",    "L_RIS",
+        "R_RIS",        "L_PLATYSMA",   "R_PLATYSMA",   "L_ZYG",       "R_ZYG",
+        "L_LEV_SUP",    "R_LEV_SUP",    "DEP_INF",      "DEP_ORIS",    "MENTALIS",
+        "L_BUCCINATOR", "R_BUCCINATOR", "INCISIVE_SUP", "INCISIVE_INF"};
     return names;
 }
 

@@ -1,4 +1,5 @@
-// schema/rig.h: a face rig as plain values (jaw, muscles, bounds, virtual markers) and the 19 parameter names; the model that moves it is fitting::FaceRig.
+// schema/rig.h: a face rig as plain values (jaw, muscles, bounds, virtual markers) and the 19
+// parameter names; the model that moves it is fitting::FaceRig.
 #pragma once
 
 #include <array>
@@ -35,10 +36,10 @@ struct Vec3 {
 // w × (JAW_IN × inPerUnit + JAW_SIDE × sidePerUnit).
 struct RigJaw {
     Vec3 pivot{0, 20, -85};
-    Vec3 axis{1, 0, 0};          // Normalised by the model; positive rotation opens.
+    Vec3 axis{1, 0, 0};  // Normalised by the model; positive rotation opens.
     double maxOpenDeg = 40.0;
-    Vec3 inPerUnit{0, 0, -10};   // mm per unit of JAW_IN.
-    Vec3 sidePerUnit{8, 0, 0};   // mm per unit of JAW_SIDE.
+    Vec3 inPerUnit{0, 0, -10};  // mm per unit of JAW_IN.
+    Vec3 sidePerUnit{8, 0, 0};  // mm per unit of JAW_SIDE.
     // Markers without their own jaw weight get a smoothstep of height: 0 at or above
     // weightTopY, 1 at or below weightBottomY (mm, weightTopY > weightBottomY).
     double weightTopY = 3.0;

@@ -1,4 +1,5 @@
-// schema/viseme_table.h: a table of visemes (per-phoneme targets and dominances of the 19 rig parameters) with its prosodic scalings, as plain values; fitting::Coarticulation blends it.
+// schema/viseme_table.h: a table of visemes (per-phoneme targets and dominances of the 19 rig
+// parameters) with its prosodic scalings, as plain values; fitting::Coarticulation blends it.
 #pragma once
 
 #include <array>
@@ -39,8 +40,8 @@ struct Viseme {
 // The ranges above are checked by fitting::validateVisemeTable.
 struct VisemeTable {
     std::map<std::string, Viseme, std::less<>> phonemes;
-    Viseme rest;                                   // Its targets are the neutral pose.
-    std::vector<std::string> silenceLabels;        // Labels that mean "rest" ("", "sil", "pau"...).
+    Viseme rest;                             // Its targets are the neutral pose.
+    std::vector<std::string> silenceLabels;  // Labels that mean "rest" ("", "sil", "pau"...).
     // Factor on a segment's deviation from rest by its stress digit: [0], [1], [2]; unmarked
     // segments (consonants, silences) use unmarkedStress.
     std::array<double, 3> stressScale{0.8, 1.2, 1.0};

@@ -1,4 +1,5 @@
-// app/analysis/fitted_rig.h: the rig a stored fit was made with, the markers it moves, and the fit's take in that rig's frame.
+// app/analysis/fitted_rig.h: the rig a stored fit was made with, the markers it moves, and the
+// fit's take in that rig's frame.
 #pragma once
 
 #include <cstddef>
@@ -38,8 +39,11 @@ FittedRig loadFittedRig(db::Corpus& corpus, schema::RowId rigId);
 // frame moved by the inverse of its pose (fitting::removeHeadPoses), so that the rig's markers
 // at the fitted parameters meet them. kCorrupt naming the fit when its calibration or head
 // pivot is malformed.
-fitting::RigObservations fitObservations(db::Corpus& corpus, const fitting::FaceRig& rig, schema::RowId takeId,
-                                         const std::string& fitSettings, schema::RowId fitId);
+fitting::RigObservations fitObservations(db::Corpus& corpus,
+                                         const fitting::FaceRig& rig,
+                                         schema::RowId takeId,
+                                         const std::string& fitSettings,
+                                         schema::RowId fitId);
 
 // Whether the fit's settings say the solver fitted a head-pose correction per frame with the
 // parameters (lm's head_pose). The poses are stored (kHeadPoseTrack) and fitObservations

@@ -1,11 +1,12 @@
-// app/pipeline/demo.cpp: the demo's stages, each calling the same pipeline steps the CLI commands run.
+// app/pipeline/demo.cpp: the demo's stages, each calling the same pipeline steps the CLI commands
+// run.
 #include "app/pipeline/demo.h"
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <system_error>
+
+#include <fmt/format.h>
 
 #include "app/pipeline/align_take.h"
 #include "app/pipeline/analyse.h"
@@ -56,7 +57,8 @@ importers::FestivalControls controlsFor(const std::string& condition) {
 // Removes only what a demo makes, so that a DIR holding other files keeps them.
 void clearPreviousDemo(const fs::path& dir) {
     std::error_code ec;
-    for (const char* file : {"demo.prosodb", "demo.prosodb-wal", "demo.prosodb-shm", "demo.prosodb-journal"}) {
+    for (const char* file :
+         {"demo.prosodb", "demo.prosodb-wal", "demo.prosodb-shm", "demo.prosodb-journal"}) {
         fs::remove(dir / file, ec);
     }
     for (const char* folder : {"audio", "mocap", "report"}) fs::remove_all(dir / folder, ec);
@@ -66,7 +68,8 @@ class StageClock {
 public:
     StageClock(DemoResult& result, std::string name) : m_result(result), m_name(std::move(name)) {}
     void done(std::string summary) {
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
         m_result.stages.push_back({m_name, seconds, std::move(summary)});
     }
 
@@ -94,7 +97,8 @@ std::vector<DemoSession> largeCorpusSessions(std::size_t bundles, std::size_t pr
 std::vector<DemoSession> chosenSessions(const DemoOptions& options) {
     if (options.bundles > 0) {
         if (!options.sessions.empty() || options.items > 0) {
-            throw Error(ErrorKind::kInvalidArgument, "demo", "a large corpus (--bundles) takes neither --items nor --sessions");
+            throw Error(ErrorKind::kInvalidArgument, "demo",
+                        "a large corpus (--bundles) takes neither --items nor --sessions");
         }
         return largeCorpusSessions(options.bundles, thesisItems().size());
     }
@@ -104,8 +108,11 @@ std::vector<DemoSession> chosenSessions(const DemoOptions& options) {
         auto it = std::find_if(thesisSessions().begin(), thesisSessions().end(),
                                [&](const DemoSession& s) { return s.name == name; });
         if (it == thesisSessions().end()) {
-            throw Error(ErrorKind::kInvalidArgument, "demo",
-                        fmt::format("no session {} (the thesis's are normal_1, normal_2, loud, soft, fast, slow)", name));
+            throw Error(
+                ErrorKind::kInvalidArgument, "demo",
+                fmt::format(
+                    "no session {} (the thesis's are normal_1, normal_2, loud, soft, fast, slow)",
+                    name));
         }
         out.push_back(*it);
     }
@@ -123,7 +130,8 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
     if (options.items > 0 && options.items < items.size()) items.resize(options.items);
     if (!findFestival()) {
         throw Error(ErrorKind::kNotFound, "demo",
-                    "Festival is not installed (Debian packages festival, festvox-kallpc16k; scripts/setup.sh installs them)");
+                    "Festival is not installed (Debian packages festival, festvox-kallpc16k; "
+                    "scripts/setup.sh installs them)");
     }
 
     DemoResult result;
@@ -157,20 +165,23 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
     }
     const std::vector<schema::Bundle> bundles = corpus.sessions().bundles();
     result.bundles = bundles.size();
-    speech.done(fmt::format("{} bundles: {} prompts in {} sessions", bundles.size(), items.size(), sessions.size()));
+    speech.done(fmt::format("{} bundles: {} prompts in {} sessions", bundles.size(), items.size(),
+                            sessions.size()));
 
     const fitting::RigDefinition rigDefinition = loadRig("default");
     const fitting::FaceRig rig(rigDefinition);
     const fitting::Coarticulation model(loadVisemeTargets("default"));
     result.stressScale0 = model.table().stressScale[0];
     result.stressScale1 = model.table().stressScale[1];
-    StageClock mocap(result, "motion capture (SYNTHETIC: coarticulation, default rig, C3D, import, align)");
+    StageClock mocap(result,
+                     "motion capture (SYNTHETIC: coarticulation, default rig, C3D, import, align)");
     std::vector<std::pair<schema::RowId, std::int64_t>> aligned;  // (aligned take, neutral frames)
     // Distances between the default rig's markers: mid upper to mid lower lip, nose tip to
     // chin, mouth corner to mouth corner.
-    const std::vector<fitting::MarkerMeasure> measures = {fitting::parseMarkerMeasure("lip_aperture=sk:MUL,sk:MLL"),
-                                                          fitting::parseMarkerMeasure("jaw_opening=sk:NOSE,sk:CHIN"),
-                                                          fitting::parseMarkerMeasure("mouth_width=sk:LMTH,sk:RMTH")};
+    const std::vector<fitting::MarkerMeasure> measures = {
+        fitting::parseMarkerMeasure("lip_aperture=sk:MUL,sk:MLL"),
+        fitting::parseMarkerMeasure("jaw_opening=sk:NOSE,sk:CHIN"),
+        fitting::parseMarkerMeasure("mouth_width=sk:LMTH,sk:RMTH")};
     for (std::size_t b = 0; b < bundles.size(); ++b) {
         const schema::Bundle& bundle = bundles[b];
         report("motion capture (synthetic)", b, bundles.size());
@@ -183,7 +194,8 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
             synthOptions.noiseMm = options.noiseMm;
             synthOptions.seed = options.seed * 7919u + static_cast<unsigned>(b);
             const SynthMocap synth = synthesiseMocap(rig, model, phones.segments, synthOptions);
-            const fs::path file = options.dir / "mocap" / bundle.sessionName / (bundle.name + ".c3d");
+            const fs::path file =
+                options.dir / "mocap" / bundle.sessionName / (bundle.name + ".c3d");
             fs::create_directories(file.parent_path());
             writeSyntheticC3d(file, synth);
             MocapImportOptions import;
@@ -203,9 +215,11 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
             throw e.within(where);
         }
     }
-    mocap.done(fmt::format("{} synthetic takes at 120 fps, {} mm noise, head motion, dropouts, a rigid object; "
-                           "head motion removed, noise estimated from the object; lip aperture, jaw opening, mouth width",
-                           result.takes, options.noiseMm));
+    mocap.done(fmt::format(
+        "{} synthetic takes at 120 fps, {} mm noise, head motion, dropouts, a rigid object; "
+        "head motion removed, noise estimated from the object; lip aperture, jaw opening, mouth "
+        "width",
+        result.takes, options.noiseMm));
 
     StageClock fit(result, "calibration and fitting (lm)");
     for (std::size_t i = 0; i < aligned.size(); ++i) {
@@ -221,17 +235,20 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
     StageClock acoustics(result, "F0 and intensity");
     AnalyseOptions analyse;
     analyse.jobs = std::max(1, options.jobs);
-    const AnalyseReport analysed = analyseCorpus(corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
-        report("F0 and intensity", done, total);
-    });
+    const AnalyseReport analysed = analyseCorpus(
+        corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
+            report("F0 and intensity", done, total);
+        });
     acoustics.done(fmt::format("{} tracks for {} bundles", analysed.written, analysed.bundles));
 
     StageClock compare(result, "AH0 vs AH1");
     report("comparison", 0, 1);
     analysis::ComparisonOptions compareOptions;
     compareOptions.tracks = {"f0", "intensity", "param:OPEN_JAW", "jaw_opening", "lip_aperture"};
-    result.stress = analysis::compareGroups(result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
-    compare.done(fmt::format("{} AH0 and {} AH1 segments", result.stress.groups[0].n, result.stress.groups[1].n));
+    result.stress = analysis::compareGroups(
+        result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
+    compare.done(fmt::format("{} AH0 and {} AH1 segments", result.stress.groups[0].n,
+                             result.stress.groups[1].n));
 
     StageClock visemes(result, "viseme library and its leave-one-word-out evaluation");
     report("viseme library", 0, 1);
@@ -243,8 +260,9 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
     result.evaluationMatching = analysis::evaluateVisemeLibrary(result.corpus, library, evaluation);
     evaluation.stress = analysis::StressChoice::kOpposite;
     result.evaluationOpposite = analysis::evaluateVisemeLibrary(result.corpus, library, evaluation);
-    visemes.done(fmt::format("{} phoneme+stress groups; {} words predicted each from a library of the others",
-                             result.visemes.groups.size(), result.evaluationMatching.words.size()));
+    visemes.done(fmt::format(
+        "{} phoneme+stress groups; {} words predicted each from a library of the others",
+        result.visemes.groups.size(), result.evaluationMatching.words.size()));
     return result;
 }
 

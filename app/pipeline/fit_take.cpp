@@ -34,7 +34,8 @@ std::string hashOf(const std::string& text) {
 std::vector<std::string> noiseObject(const schema::MocapTake& take) {
     const nlohmann::json settings = nlohmann::json::parse(take.settings, nullptr, false);
     std::vector<std::string> out;
-    if (settings.is_discarded() || !settings.is_object() || !settings.contains("noise_object")) return out;
+    if (settings.is_discarded() || !settings.is_object() || !settings.contains("noise_object"))
+        return out;
     for (const auto& name : settings["noise_object"])
         if (name.is_string()) out.push_back(name.get<std::string>());
     return out;
@@ -52,15 +53,18 @@ nlohmann::json headPoseSummary(const fitting::TakeFit& fit) {
         ++n;
     }
     return {{"frames", n},
-            {"rms_rotation_deg", n ? std::sqrt(turn / static_cast<double>(n)) * kDegreesPerRadian : 0.0},
+            {"rms_rotation_deg",
+             n ? std::sqrt(turn / static_cast<double>(n)) * kDegreesPerRadian : 0.0},
             {"rms_translation_mm", n ? std::sqrt(shift / static_cast<double>(n)) : 0.0}};
 }
 
 // The take without the named markers.
-schema::MocapTake withoutMarkers(const schema::MocapTake& take, const std::vector<std::string>& names) {
+schema::MocapTake withoutMarkers(const schema::MocapTake& take,
+                                 const std::vector<std::string>& names) {
     std::vector<std::size_t> keep;
     for (std::size_t i = 0; i < take.markerCount(); ++i)
-        if (std::find(names.begin(), names.end(), take.markerNames[i]) == names.end()) keep.push_back(i);
+        if (std::find(names.begin(), names.end(), take.markerNames[i]) == names.end())
+            keep.push_back(i);
     schema::MocapTake out = take;
     out.markerNames.clear();
     for (std::size_t i : keep) out.markerNames.push_back(take.markerNames[i]);
@@ -70,8 +74,9 @@ schema::MocapTake withoutMarkers(const schema::MocapTake& take, const std::vecto
     for (std::size_t f = 0; f < frames; ++f)
         for (std::size_t j = 0; j < keep.size(); ++j) {
             out.valid[f * keep.size() + j] = take.valid[f * n + keep[j]];
-            std::copy_n(take.positions.begin() + static_cast<std::ptrdiff_t>((f * n + keep[j]) * 3), 3,
-                        out.positions.begin() + static_cast<std::ptrdiff_t>((f * keep.size() + j) * 3));
+            std::copy_n(
+                take.positions.begin() + static_cast<std::ptrdiff_t>((f * n + keep[j]) * 3), 3,
+                out.positions.begin() + static_cast<std::ptrdiff_t>((f * keep.size() + j) * 3));
         }
     return out;
 }
@@ -80,17 +85,22 @@ schema::MocapTake withoutMarkers(const schema::MocapTake& take, const std::vecto
 
 std::optional<double> takeNoise(const schema::MocapTake& take) {
     const nlohmann::json settings = nlohmann::json::parse(take.settings, nullptr, false);
-    if (settings.is_discarded() || !settings.is_object() || !settings.contains("noise_mm")) return std::nullopt;
+    if (settings.is_discarded() || !settings.is_object() || !settings.contains("noise_mm"))
+        return std::nullopt;
     const auto& noise = settings["noise_mm"];
-    if (!noise.is_object() || !noise.contains("rms") || !noise["rms"].is_number()) return std::nullopt;
+    if (!noise.is_object() || !noise.contains("rms") || !noise["rms"].is_number())
+        return std::nullopt;
     const double v = noise["rms"].get<double>();
     return std::isfinite(v) && v >= 0 ? std::optional<double>(v) : std::nullopt;
 }
 
-TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefinition& rig, const FitOptions& options,
+TakeFitResult fitMocapTake(const schema::MocapTake& take,
+                           const fitting::RigDefinition& rig,
+                           const FitOptions& options,
                            const fitting::FrameProgress& progress) {
     if (options.method != "lm" && options.method != "grid")
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fit", "method \"" + options.method + "\" is not lm or grid");
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, "fit",
+                            "method \"" + options.method + "\" is not lm or grid");
     TakeFitResult out;
     nlohmann::json settings = {{"method", options.method}};
     const schema::MocapTake* observed = &take;
@@ -115,19 +125,25 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
         nlohmann::json rotation = nlohmann::json::array();
         for (int r = 0; r < 3; ++r)
             for (int col = 0; col < 3; ++col) rotation.push_back(cal.rotation(r, col));
-        settings["calibration"] = {{"start", options.calibrateStart}, {"end", options.calibrateEnd},
-                                   {"landmarks", options.landmarks}, {"landmark_rms_mm", cal.landmarkRmsMm},
-                                   {"landmark_count", cal.landmarkCount}, {"scale", cal.scale},
-                                   {"rotation", rotation},
-                                   {"translation_mm", {cal.translation.x(), cal.translation.y(), cal.translation.z()}},
-                                   {"unplaced", cal.unplaced}};
+        settings["calibration"] = {
+            {"start", options.calibrateStart},
+            {"end", options.calibrateEnd},
+            {"landmarks", options.landmarks},
+            {"landmark_rms_mm", cal.landmarkRmsMm},
+            {"landmark_count", cal.landmarkCount},
+            {"scale", cal.scale},
+            {"rotation", rotation},
+            {"translation_mm", {cal.translation.x(), cal.translation.y(), cal.translation.z()}},
+            {"unplaced", cal.unplaced}};
     } else {
         out.rig = rig;
     }
     const fitting::FaceRig faceRig(out.rig);
     const fitting::RigObservations observations = fitting::observationsFromTake(faceRig, *observed);
     for (const std::string& name : faceRig.markerNames())
-        if (std::find(take.markerNames.begin(), take.markerNames.end(), name) != take.markerNames.end()) ++out.matchedMarkers;
+        if (std::find(take.markerNames.begin(), take.markerNames.end(), name) !=
+            take.markerNames.end())
+            ++out.matchedMarkers;
     if (options.method == "lm") {
         fitting::LmOptions lm;
         lm.smooth = options.smooth;
@@ -140,7 +156,8 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
         settings["head_pose"] = options.headPose;
         if (options.headPose) {
             settings["head_pose_correction"] = headPoseSummary(out.fit);
-            settings["head_pivot_mm"] = {out.fit.headPivot.x(), out.fit.headPivot.y(), out.fit.headPivot.z()};
+            settings["head_pivot_mm"] = {out.fit.headPivot.x(), out.fit.headPivot.y(),
+                                         out.fit.headPivot.z()};
         }
     } else {
         out.fit = fitting::fitGrid(faceRig, observations, fitting::thesisGridStages(), progress);
@@ -159,12 +176,17 @@ TakeFitResult fitMocapTake(const schema::MocapTake& take, const fitting::RigDefi
     return out;
 }
 
-StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::string& rigName, const FitOptions& options,
+StoredFit fitStoredTake(db::Corpus& corpus,
+                        schema::RowId takeId,
+                        const std::string& rigName,
+                        const FitOptions& options,
                         const fitting::FrameProgress& progress) {
     const schema::MocapTake take = corpus.takes().get(takeId);
     fitting::RigDefinition rig;
-    if (auto stored = corpus.rigs().find(rigName)) rig = analysis::rigFromJson(stored->json, "rig " + rigName);
-    else rig = loadRig(rigName);
+    if (auto stored = corpus.rigs().find(rigName))
+        rig = analysis::rigFromJson(stored->json, "rig " + rigName);
+    else
+        rig = loadRig(rigName);
     StoredFit out;
     try {
         out.result = fitMocapTake(take, rig, options, progress);
@@ -192,9 +214,11 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
     fit.frames = r.fit.frames;
     fit.parameters = fitting::kRigParameters;
     fit.stages = r.fit.stages;
-    for (const fitting::RigParameters& k : r.fit.values) fit.values.insert(fit.values.end(), k.begin(), k.end());
+    for (const fitting::RigParameters& k : r.fit.values)
+        fit.values.insert(fit.values.end(), k.begin(), k.end());
     fit.errors = r.fit.errors;
-    for (fitting::FitOutcome o : r.fit.outcomes) fit.outcomes.push_back(static_cast<std::uint8_t>(o));
+    for (fitting::FitOutcome o : r.fit.outcomes)
+        fit.outcomes.push_back(static_cast<std::uint8_t>(o));
     fit.noiseFloor = r.noiseFloorMm;
 
     const auto& names = fitting::rigParameterNames();
@@ -210,7 +234,8 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
         } else {
             t.name = "fit:error_mm";
             t.unit = "mm";
-            for (std::int64_t f = 0; f < r.fit.frames; ++f) t.values.push_back(r.fit.error(f, r.fit.stages - 1));
+            for (std::int64_t f = 0; f < r.fit.frames; ++f)
+                t.values.push_back(r.fit.error(f, r.fit.stages - 1));
         }
         out.tracks.push_back(std::move(t));
     }
@@ -239,7 +264,9 @@ StoredFit fitStoredTake(db::Corpus& corpus, schema::RowId takeId, const std::str
     fit.rigId = rigRow.id;
     fit.id = corpus.fits().add(fit);
     for (schema::Track& t : out.tracks) {
-        t.settings = analysis::withSyntheticNote(nlohmann::json{{"take", takeId}, {"fit", fit.id}, {"rig", rigRow.name}}.dump(), synthetic);
+        t.settings = analysis::withSyntheticNote(
+            nlohmann::json{{"take", takeId}, {"fit", fit.id}, {"rig", rigRow.name}}.dump(),
+            synthetic);
         t.id = corpus.tracks().put(t);
     }
     transaction.commit();

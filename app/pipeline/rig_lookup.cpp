@@ -1,4 +1,5 @@
-// app/pipeline/rig_lookup.cpp: shipped rig files by name; the importers read them, fitting checks them.
+// app/pipeline/rig_lookup.cpp: shipped rig files by name; the importers read them, fitting checks
+// them.
 #include "app/pipeline/rig_lookup.h"
 
 #include "app/analysis/fitted_rig.h"
@@ -9,14 +10,19 @@
 
 namespace prosodb::pipeline {
 
-std::filesystem::path defaultRigPath() { return platform::shippedRigDir() / "default_rig.json"; }
+std::filesystem::path defaultRigPath() {
+    return platform::shippedRigDir() / "default_rig.json";
+}
 
 fitting::RigDefinition loadRig(const std::string& nameOrPath) {
-    const std::filesystem::path path = nameOrPath == "default" ? defaultRigPath() : std::filesystem::path(nameOrPath);
+    const std::filesystem::path path =
+        nameOrPath == "default" ? defaultRigPath() : std::filesystem::path(nameOrPath);
     return analysis::validatedRig(importers::readRigFile(path), path.string());
 }
 
-std::filesystem::path defaultVisemeTargetsPath() { return platform::shippedRigDir() / "viseme_targets.json"; }
+std::filesystem::path defaultVisemeTargetsPath() {
+    return platform::shippedRigDir() / "viseme_targets.json";
+}
 
 fitting::VisemeTable loadVisemeTargets(const std::string& nameOrPath) {
     const std::filesystem::path path =

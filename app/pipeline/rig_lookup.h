@@ -1,4 +1,5 @@
-// app/pipeline/rig_lookup.h: the rig and viseme-target files by name ("default" is the shipped one) or path, read and checked against the model's rules.
+// app/pipeline/rig_lookup.h: the rig and viseme-target files by name ("default" is the shipped one)
+// or path, read and checked against the model's rules.
 #pragma once
 
 #include <filesystem>

@@ -7,7 +7,6 @@
 #include <QBuffer>
 #include <QMediaDevices>
 #include <QTimer>
-
 #include <algorithm>
 #include <cmath>
 
@@ -15,14 +14,17 @@
 
 namespace prosodb::studio {
 
-AudioPlayer::AudioPlayer(QObject* parent) : QObject(parent), m_buffer(new QBuffer(this)), m_timer(new QTimer(this)) {
+AudioPlayer::AudioPlayer(QObject* parent)
+    : QObject(parent), m_buffer(new QBuffer(this)), m_timer(new QTimer(this)) {
     m_timer->setInterval(30);
     connect(m_timer, &QTimer::timeout, this, [this] {
         if (auto p = position()) emit positionChanged(*p);
     });
 }
 
-AudioPlayer::~AudioPlayer() { stop(); }
+AudioPlayer::~AudioPlayer() {
+    stop();
+}
 
 void AudioPlayer::setSignal(std::shared_ptr<const WaveformPyramid> samples, double rateHz) {
     stop();
@@ -34,8 +36,10 @@ bool AudioPlayer::play(double startSeconds, double endSeconds) {
     stop();
     if (!m_samples || m_rateHz <= 0) return false;
     const std::int64_t n = m_samples->samples();
-    const auto first = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(startSeconds * m_rateHz)), 0, n);
-    const auto last = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(endSeconds * m_rateHz)), 0, n);
+    const auto first = std::clamp<std::int64_t>(
+        static_cast<std::int64_t>(std::floor(startSeconds * m_rateHz)), 0, n);
+    const auto last =
+        std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(endSeconds * m_rateHz)), 0, n);
     if (last <= first) return false;
     const QAudioDevice device = QMediaDevices::defaultAudioOutput();
     QAudioFormat format;
@@ -48,7 +52,8 @@ bool AudioPlayer::play(double startSeconds, double endSeconds) {
     auto* out = reinterpret_cast<qint16*>(pcm.data());
     const std::span<const float> raw = m_samples->raw();
     for (std::int64_t i = first; i < last; ++i) {
-        out[i - first] = static_cast<qint16>(std::lround(std::clamp(raw[static_cast<std::size_t>(i)], -1.0f, 1.0f) * 32767));
+        out[i - first] = static_cast<qint16>(
+            std::lround(std::clamp(raw[static_cast<std::size_t>(i)], -1.0f, 1.0f) * 32767));
     }
     m_buffer->close();
     m_buffer->setData(pcm);
@@ -75,7 +80,9 @@ void AudioPlayer::stop() {
     emit stopped();
 }
 
-bool AudioPlayer::playing() const { return m_sink != nullptr; }
+bool AudioPlayer::playing() const {
+    return m_sink != nullptr;
+}
 
 std::optional<double> AudioPlayer::position() const {
     if (!m_sink) return std::nullopt;

@@ -1,6 +1,5 @@
 // app/studio/main.cpp: prosodb-studio [CORPUS] [--screenshot FILE.png ...].
 #include <QApplication>
-
 #include <cstdio>
 
 #include "app/charts/gui_application.h"
@@ -15,10 +14,14 @@ int main(int argc, char** argv) {
     QString error;
     const std::optional<StudioOptions> options = parseStudioOptions(arguments, &error);
     if (!options) {
-        // --help and --version are answers, printed to stdout with success; anything else is bad usage.
-        const bool answer = arguments.contains(QStringLiteral("--help")) || arguments.contains(QStringLiteral("-h")) ||
-                            arguments.contains(QStringLiteral("--version")) || arguments.contains(QStringLiteral("-v"));
-        std::fprintf(answer ? stdout : stderr, "%s%s\n", answer ? "" : "prosodb-studio: error: ", error.toLocal8Bit().constData());
+        // --help and --version are answers, printed to stdout with success; anything else is bad
+        // usage.
+        const bool answer = arguments.contains(QStringLiteral("--help")) ||
+                            arguments.contains(QStringLiteral("-h")) ||
+                            arguments.contains(QStringLiteral("--version")) ||
+                            arguments.contains(QStringLiteral("-v"));
+        std::fprintf(answer ? stdout : stderr, "%s%s\n",
+                     answer ? "" : "prosodb-studio: error: ", error.toLocal8Bit().constData());
         return answer ? 0 : 2;
     }
     // A screenshot needs no display.
@@ -32,10 +35,12 @@ int main(int argc, char** argv) {
     // A failed step is reported, and the screenshot still shows the window as it then is (a
     // query error marked in the bar), which is what a bug report needs; the exit code says 1.
     const bool prepared = prepareWindow(window, *options, &error);
-    if (!prepared) std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
+    if (!prepared)
+        std::fprintf(stderr, "prosodb-studio: error: %s\n", error.toLocal8Bit().constData());
     if (options->timings) {
-        std::fprintf(stderr, "open %.1f ms, query %.1f ms (engine %.1f ms, table %.1f ms)\n", window.lastOpenMs(),
-                     window.lastQueryMs(), window.lastEngineMs(), window.lastQueryMs() - window.lastEngineMs());
+        std::fprintf(stderr, "open %.1f ms, query %.1f ms (engine %.1f ms, table %.1f ms)\n",
+                     window.lastOpenMs(), window.lastQueryMs(), window.lastEngineMs(),
+                     window.lastQueryMs() - window.lastEngineMs());
     }
     if (!options->screenshot.isEmpty()) {
         if (!renderScreenshot(window, *options, &error)) {

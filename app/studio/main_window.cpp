@@ -7,8 +7,8 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QInputDialog>
-#include <QLineEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -21,25 +21,25 @@
 #include "app/pipeline/analyse.h"
 #include "app/pipeline/import_festival.h"
 #include "app/studio/dialogs/analyse_dialog.h"
+#include "app/studio/dialogs/fit_dialog.h"
+#include "app/studio/dialogs/import_dialog.h"
+#include "app/studio/dialogs/viseme_library_dialog.h"
 #include "app/studio/jobs/background_job.h"
-#include "app/studio/views/boundary_editor.h"
-#include "app/studio/panels/compare_panel.h"
+#include "app/studio/jobs/fit_request.h"
+#include "app/studio/jobs/import_request.h"
 #include "app/studio/models/bundle_data.h"
 #include "app/studio/models/corpus_session.h"
-#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/models/corpus_tree_model.h"
+#include "app/studio/panels/compare_panel.h"
+#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/panels/coverage_chart.h"
 #include "app/studio/panels/edit_history_panel.h"
-#include "app/studio/views/face_view.h"
-#include "app/studio/dialogs/fit_dialog.h"
-#include "app/studio/jobs/fit_request.h"
-#include "app/studio/dialogs/import_dialog.h"
-#include "app/studio/jobs/import_request.h"
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
-#include "app/studio/views/signal_view.h"
+#include "app/studio/views/boundary_editor.h"
+#include "app/studio/views/face_view.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
-#include "app/studio/dialogs/viseme_library_dialog.h"
+#include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
@@ -65,13 +65,23 @@ int errorCharacter(const schema::Error& e) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_session(std::make_unique<CorpusSession>()), m_browser(new CorpusBrowser),
-      m_queryBar(new QueryBar), m_results(new ResultsPanel),
-      m_signal(new SignalView), m_face(new FaceView), m_faceDock(new QDockWidget(tr("Face"), this)), m_job(new BackgroundJob(this)),
-      m_history(new EditHistoryPanel(m_session.get(), this)), m_compare(new ComparePanel),
-      m_compareDock(new QDockWidget(tr("Compare"), this)), m_visemes(new VisemeLibraryDialog(this)),
-      m_coverage(new CoverageChart(this)), m_progress(new QProgressBar),
-      m_cancel(new QPushButton(tr("Cancel"))), m_status(new QLabel) {
+    : QMainWindow(parent),
+      m_session(std::make_unique<CorpusSession>()),
+      m_browser(new CorpusBrowser),
+      m_queryBar(new QueryBar),
+      m_results(new ResultsPanel),
+      m_signal(new SignalView),
+      m_face(new FaceView),
+      m_faceDock(new QDockWidget(tr("Face"), this)),
+      m_job(new BackgroundJob(this)),
+      m_history(new EditHistoryPanel(m_session.get(), this)),
+      m_compare(new ComparePanel),
+      m_compareDock(new QDockWidget(tr("Compare"), this)),
+      m_visemes(new VisemeLibraryDialog(this)),
+      m_coverage(new CoverageChart(this)),
+      m_progress(new QProgressBar),
+      m_cancel(new QPushButton(tr("Cancel"))),
+      m_status(new QLabel) {
     setWindowTitle(tr("prosodb studio"));
     auto* right = new QSplitter(Qt::Vertical);
     right->addWidget(m_results);
@@ -128,7 +138,9 @@ MainWindow::~MainWindow() {
     QThreadPool::globalInstance()->waitForDone();
 }
 
-bool MainWindow::hasCorpus() const { return m_session->isOpen(); }
+bool MainWindow::hasCorpus() const {
+    return m_session->isOpen();
+}
 
 void MainWindow::clearShown() {
     m_signal->clear();
@@ -158,10 +170,14 @@ void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open corpus…"), QKeySequence::Open, this, &MainWindow::chooseCorpus);
     QMenu* import = file->addMenu(tr("&Import"));
-    jobAction(import, tr("&Audio files…"), "importAudio", [this] { showImportDialog(ImportKind::kAudio); });
-    jobAction(import, tr("&emuDB…"), "importEmuDb", [this] { showImportDialog(ImportKind::kEmuDb); });
-    jobAction(import, tr("&TextGrids…"), "importTextGrid", [this] { showImportDialog(ImportKind::kTextGrid); });
-    jobAction(import, tr("&Motion capture (C3D, TRC)…"), "importMocap", [this] { showImportDialog(ImportKind::kMocap); });
+    jobAction(import, tr("&Audio files…"), "importAudio",
+              [this] { showImportDialog(ImportKind::kAudio); });
+    jobAction(import, tr("&emuDB…"), "importEmuDb",
+              [this] { showImportDialog(ImportKind::kEmuDb); });
+    jobAction(import, tr("&TextGrids…"), "importTextGrid",
+              [this] { showImportDialog(ImportKind::kTextGrid); });
+    jobAction(import, tr("&Motion capture (C3D, TRC)…"), "importMocap",
+              [this] { showImportDialog(ImportKind::kMocap); });
     QAction* festival = jobAction(import, tr("&Festival speech from text…"), "importFestival",
                                   [this] { showImportDialog(ImportKind::kFestival); });
     if (!pipeline::findFestival()) {
@@ -176,8 +192,10 @@ void MainWindow::buildMenus() {
     analyse->addAction(tr("&Viseme library…"), m_visemes, &QWidget::show);
     analyse->addAction(tr("Phoneme &coverage…"), m_coverage, &QWidget::show);
     QMenu* fit = menuBar()->addMenu(tr("F&it"));
-    jobAction(fit, tr("&Align takes on the head…"), "alignTakes", [this] { showFitDialog(true, false); });
-    jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes", [this] { showFitDialog(false, true); });
+    jobAction(fit, tr("&Align takes on the head…"), "alignTakes",
+              [this] { showFitDialog(true, false); });
+    jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes",
+              [this] { showFitDialog(false, true); });
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* narrow = view->addAction(tr("&Narrow-band spectrogram"));
     narrow->setCheckable(true);
@@ -188,12 +206,15 @@ void MainWindow::buildMenus() {
         QStringList current;
         for (const std::string& p : m_signal->curvePatterns()) current << QString::fromStdString(p);
         bool ok = false;
-        const QString text = QInputDialog::getText(
-            this, tr("Curves"), tr("Tracks to draw, comma-separated (f0, intensity, param:*, *.lip_aperture, marker…):"),
-            QLineEdit::Normal, current.join(QStringLiteral(", ")), &ok);
+        const QString text =
+            QInputDialog::getText(this, tr("Curves"),
+                                  tr("Tracks to draw, comma-separated (f0, intensity, param:*, "
+                                     "*.lip_aperture, marker…):"),
+                                  QLineEdit::Normal, current.join(QStringLiteral(", ")), &ok);
         if (!ok) return;
         std::vector<std::string> patterns;
-        for (const QString& p : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) patterns.push_back(p.trimmed().toStdString());
+        for (const QString& p : text.split(QLatin1Char(','), Qt::SkipEmptyParts))
+            patterns.push_back(p.trimmed().toStdString());
         m_signal->setCurvePatterns(std::move(patterns));
     });
     m_faceDock->toggleViewAction()->setText(tr("&Face view"));
@@ -203,11 +224,14 @@ void MainWindow::buildMenus() {
     compare->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
     view->addAction(compare);
     view->addSeparator();
-    view->addAction(tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))->setEnabled(false);
+    view->addAction(
+            tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))
+        ->setEnabled(false);
 }
 
 void MainWindow::chooseCorpus() {
-    const QString file = QFileDialog::getOpenFileName(this, tr("Open corpus"), QString(), tr("Corpora (*.prosodb)"));
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Open corpus"), QString(), tr("Corpora (*.prosodb)"));
     if (!file.isEmpty()) openCorpus(file.toStdString());
 }
 
@@ -241,12 +265,14 @@ bool MainWindow::openCorpus(const std::filesystem::path& file, bool interactive)
 }
 
 void MainWindow::updateVocabulary() {
-    QStringList words{QStringLiteral("Start"), QStringLiteral("Medial"), QStringLiteral("End"), QStringLiteral("Num")};
+    QStringList words{QStringLiteral("Start"), QStringLiteral("Medial"), QStringLiteral("End"),
+                      QStringLiteral("Num")};
     const schema::HierarchyDef def = m_session->corpus()->hierarchy().definitions();
     for (const schema::LevelDef& level : def.levels) {
         for (const schema::AttributeDef& a : level.attributes) {
             words << QString::fromStdString(a.name);
-            for (const schema::LabelGroup& g : a.labelGroups) words << QString::fromStdString(g.name);
+            for (const schema::LabelGroup& g : a.labelGroups)
+                words << QString::fromStdString(g.name);
         }
     }
     for (const schema::LabelGroup& g : def.labelGroups) words << QString::fromStdString(g.name);
@@ -303,7 +329,8 @@ bool MainWindow::openBundleByName(const QString& name) {
     const QString session = name.contains(u'/') ? name.section(u'/', 0, 0) : QString();
     const QString bundle = name.section(u'/', -1);
     for (const schema::Bundle& b : m_session->corpus()->sessions().bundles()) {
-        if (QString::fromStdString(b.name) == bundle && (session.isEmpty() || QString::fromStdString(b.sessionName) == session)) {
+        if (QString::fromStdString(b.name) == bundle &&
+            (session.isEmpty() || QString::fromStdString(b.sessionName) == session)) {
             return openBundle(b.id);
         }
     }
@@ -348,7 +375,8 @@ void MainWindow::showFitDialog(bool align, bool fit) {
 }
 
 bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
-    return startJob(tr("F0 and intensity"), [options](db::Corpus& corpus, const JobProgress& progress) {
+    return startJob(tr("F0 and intensity"), [options](db::Corpus& corpus,
+                                                      const JobProgress& progress) {
         const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, options, progress);
         return tr("analysed %1 bundles: %2 tracks written, %3 already up to date")
             .arg(report.bundles)
@@ -358,9 +386,10 @@ bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
 }
 
 bool MainWindow::startImport(const ImportRequest& request) {
-    return startJob(importTitle(request.kind), [request](db::Corpus& corpus, const JobProgress& progress) {
-        return runImport(corpus, request, progress);
-    });
+    return startJob(importTitle(request.kind),
+                    [request](db::Corpus& corpus, const JobProgress& progress) {
+                        return runImport(corpus, request, progress);
+                    });
 }
 
 bool MainWindow::startFit(const FitRequest& request) {
@@ -375,10 +404,11 @@ bool MainWindow::startJob(const QString& title, CorpusWork work) {
     // The job opens its own connection to the file: it runs on after the session replaces or
     // closes its corpus, and reloadAfterJob then reads whichever corpus is open.
     const std::filesystem::path file = m_session->path();
-    const bool started = m_job->start(title, [file, work = std::move(work)](const JobProgress& progress) {
-        db::Corpus corpus = db::Corpus::open(file);
-        return work(corpus, progress);
-    });
+    const bool started =
+        m_job->start(title, [file, work = std::move(work)](const JobProgress& progress) {
+            db::Corpus corpus = db::Corpus::open(file);
+            return work(corpus, progress);
+        });
     if (!started) {
         m_status->setText(tr("%1 is still running").arg(m_job->title()));
         return false;
@@ -409,7 +439,8 @@ void MainWindow::jobFinished(bool ok, const QString& message, bool cancelled) {
     if (ok) reloadAfterJob();
     if (!ok && !cancelled) {
         // Not exec(): the window, its tests and the next job do not wait for the dialog.
-        auto* box = new QMessageBox(QMessageBox::Warning, tr("%1 failed").arg(m_job->title()), message, QMessageBox::Ok, this);
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("%1 failed").arg(m_job->title()),
+                                    message, QMessageBox::Ok, this);
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->open();
     }
@@ -430,14 +461,17 @@ void MainWindow::reloadAfterJob() {
     if (shown) openBundle(shown);
 }
 
-QString MainWindow::statusText() const { return m_status->text(); }
+QString MainWindow::statusText() const {
+    return m_status->text();
+}
 
 void MainWindow::buildEditing() {
     BoundaryEditor* editor = m_signal->editor();
     QMenu* edit = new QMenu(tr("&Edit"), this);
     menuBar()->insertMenu(menuBar()->actions().value(1), edit);
     edit->addAction(tr("&Undo"), QKeySequence::Undo, editor, &BoundaryEditor::undo);
-    edit->addAction(tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), editor, &BoundaryEditor::redo);
+    edit->addAction(tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), editor,
+                    &BoundaryEditor::redo);
     edit->addSeparator();
     QAction* zero = edit->addAction(tr("Snap drags to &zero crossings"));
     zero->setCheckable(true);
@@ -449,18 +483,22 @@ void MainWindow::buildEditing() {
     QAction* history = m_history->toggleViewAction();
     history->setText(tr("Edit &history"));
     edit->addAction(history);
-    edit->addAction(tr("Keys: drag or ←/→ (Shift: 1 ms) a boundary, x/t/b snap, Enter add, Backspace delete, F2 label"))
+    edit->addAction(tr("Keys: drag or ←/→ (Shift: 1 ms) a boundary, x/t/b snap, Enter add, "
+                       "Backspace delete, F2 label"))
         ->setEnabled(false);
     addDockWidget(Qt::RightDockWidgetArea, m_history);
     m_history->hide();
 
-    connect(editor, &BoundaryEditor::refused, this, [this](const QString& message) { m_status->setText(tr("Refused: %1").arg(message)); });
-    connect(editor, &BoundaryEditor::edited, this, [this](schema::RowId bundleId, const QString& what) {
-        m_history->refresh();
-        m_status->setText(what);
-        // An undo can reach a bundle other than the one shown: show it.
-        if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId) openBundle(bundleId);
-    });
+    connect(editor, &BoundaryEditor::refused, this,
+            [this](const QString& message) { m_status->setText(tr("Refused: %1").arg(message)); });
+    connect(editor, &BoundaryEditor::edited, this,
+            [this](schema::RowId bundleId, const QString& what) {
+                m_history->refresh();
+                m_status->setText(what);
+                // An undo can reach a bundle other than the one shown: show it.
+                if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId)
+                    openBundle(bundleId);
+            });
 }
 
 }  // namespace prosodb::studio

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <QMainWindow>
-
 #include <filesystem>
 #include <functional>
 #include <memory>

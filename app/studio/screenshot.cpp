@@ -5,9 +5,9 @@
 #include <QDockWidget>
 #include <QPixmap>
 
+#include "app/studio/main_window.h"
 #include "app/studio/panels/compare_panel.h"
 #include "app/studio/panels/corpus_browser.h"
-#include "app/studio/main_window.h"
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
 #include "app/studio/views/signal_view.h"
@@ -29,13 +29,15 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
     if (!options.compare.isEmpty()) {
         std::vector<analysis::ComparisonGroup> groups;
         for (qsizetype i = 0; i < options.compare.size(); ++i) {
-            const QString label = i < options.compareLabels.size() ? options.compareLabels[i] : QString();
+            const QString label =
+                i < options.compareLabels.size() ? options.compareLabels[i] : QString();
             groups.push_back({label.toStdString(), options.compare[i].toStdString()});
         }
         window.compareDock()->show();
         window.comparePanel()->setGroups(groups);
         // A comparison of a few hundred hits takes seconds; a screenshot waits for it.
-        if (!window.comparePanel()->run() || !window.comparePanel()->waitForResult(600000) || !window.comparePanel()->hasResult()) {
+        if (!window.comparePanel()->run() || !window.comparePanel()->waitForResult(600000) ||
+            !window.comparePanel()->hasResult()) {
             *error = QStringLiteral("compare: %1").arg(window.comparePanel()->statusText());
             return false;
         }

@@ -4,7 +4,6 @@
 #include <QSize>
 #include <QString>
 #include <QStringList>
-
 #include <optional>
 
 namespace prosodb::studio {
@@ -13,13 +12,13 @@ namespace prosodb::studio {
 // [--open BUNDLE] [--view NAME]] [--compare EQL --compare EQL ... [--compare-label NAME ...]]
 // [--timings]
 struct StudioOptions {
-    QString corpus;       // Empty: start without one.
-    QString screenshot;   // Render to this PNG offscreen and exit.
+    QString corpus;      // Empty: start without one.
+    QString screenshot;  // Render to this PNG offscreen and exit.
     QSize size{1600, 1000};
     QString query;
-    QString open;         // "session/bundle" or a bundle name; default with --query: the first hit.
+    QString open;  // "session/bundle" or a bundle name; default with --query: the first hit.
     QString view = QStringLiteral("main");  // main, signal, results, browser or compare.
-    bool timings = false; // Print how long opening the corpus and the query took, to stderr.
+    bool timings = false;  // Print how long opening the corpus and the query took, to stderr.
     // The signal view's curves (curve_choice.h patterns, comma-separated on the command line);
     // empty: SignalView::kDefaultCurves.
     QStringList curves;
@@ -33,9 +32,11 @@ struct StudioOptions {
 QStringList screenshotViews();
 
 // Parses arguments (argv[0] first). nullopt with `error` set to the text to print for --help
-// (the usage) and --version (the project version, as prosodb --version prints it), and for bad usage: an unknown
-// option, a size not of the form WxH with both in 100…10000, an unknown view, a single
-// --compare, --compare-label not once per --compare, or --query/--open/--compare/--view/--size without --screenshot or a corpus.
+// (the usage) and --version (the project version, as prosodb --version prints it), and for bad
+// usage: an unknown option, a size not of the form WxH with both in 100…10000, an unknown view, a
+// single
+// --compare, --compare-label not once per --compare, or --query/--open/--compare/--view/--size
+// without --screenshot or a corpus.
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error);
 
 }  // namespace prosodb::studio

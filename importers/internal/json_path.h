@@ -1,4 +1,6 @@
-// importers/internal/json_path.h: reading nlohmann-json values with the JSON path of each, so that the rig and viseme-target readers' errors say where ("muscles[2].radius_mm"). Private to importers.
+// importers/internal/json_path.h: reading nlohmann-json values with the JSON path of each, so that
+// the rig and viseme-target readers' errors say where ("muscles[2].radius_mm"). Private to
+// importers.
 #pragma once
 
 #include <initializer_list>
@@ -21,7 +23,8 @@ public:
     explicit JsonPathReader(std::string where) : m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-        throw schema::Error(schema::ErrorKind::kParse, m_where, (path.empty() ? "" : path + ": ") + what);
+        throw schema::Error(schema::ErrorKind::kParse, m_where,
+                            (path.empty() ? "" : path + ": ") + what);
     }
 
     // The document; "not JSON: <parser's message>" when it is not.
@@ -42,7 +45,9 @@ public:
     }
 
     // Refuses a value that is not an object, or has a member not in `allowed`.
-    void object(const json& v, const std::string& path, std::initializer_list<const char*> allowed) const {
+    void object(const json& v,
+                const std::string& path,
+                std::initializer_list<const char*> allowed) const {
         if (!v.is_object()) fail(path, "expected an object");
         for (auto it = v.begin(); it != v.end(); ++it) {
             bool known = false;
@@ -57,7 +62,10 @@ public:
     }
 
     // object[key] as a number, or `fallback` when there is no such member.
-    double number(const json& object, const std::string& path, const char* key, double fallback) const {
+    double number(const json& object,
+                  const std::string& path,
+                  const char* key,
+                  double fallback) const {
         if (!object.contains(key)) return fallback;
         return number(object.at(key), path + "." + key);
     }
@@ -70,7 +78,8 @@ public:
     // The index (0-18) of a rig parameter name.
     int rigParameter(const std::string& name, const std::string& path) const {
         auto index = schema::findRigParameter(name);
-        if (!index) fail(path, "unknown parameter \"" + name + "\" (expected OPEN_JAW ... INCISIVE_INF)");
+        if (!index)
+            fail(path, "unknown parameter \"" + name + "\" (expected OPEN_JAW ... INCISIVE_INF)");
         return *index;
     }
 

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
+
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::testing {
 namespace {

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <vector>
 
-#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
 
 #include "app/pipeline/import_emudb.h"
@@ -17,6 +16,7 @@
 #include "db/transaction.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::testing {
 

@@ -10,16 +10,16 @@
 #include <map>
 #include <memory>
 
-#include "tests/support/praat.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <sys/resource.h>
 
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
+#include "tests/support/praat.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
 
 namespace {
 

@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <map>
 
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -12,6 +11,7 @@
 #include "importers/audio_file.h"
 #include "importers/emudb.h"
 #include "importers/file_hash.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

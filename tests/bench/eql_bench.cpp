@@ -2,11 +2,11 @@
 // bundles, 1.05 million items), the corpus emuR's figures in issue 4 were measured on.
 #include <filesystem>
 
-#include "tests/bench/ae_copies_corpus.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "db/eql/query_engine.h"
+#include "tests/bench/ae_copies_corpus.h"
 
 namespace {
 

@@ -1,4 +1,5 @@
-// tests/bench/fit_bench.cpp: frames per second of the rig fits (lm and the thesis's grid) on a synthesised take, with their accuracy as counters.
+// tests/bench/fit_bench.cpp: frames per second of the rig fits (lm and the thesis's grid) on a
+// synthesised take, with their accuracy as counters.
 #include <cmath>
 
 #include <benchmark/benchmark.h>
@@ -31,8 +32,10 @@ struct Fixture {
         fitting::RigidTrackOptions track;
         track.neutralEnd = o.restFrames;
         const auto head = fitting::trackRigid(
-            synthetic.take, fitting::markerIndices(synthetic.take, fitting::defaultHeadReference()), track);
-        observations = fitting::observationsFromTake(rig, fitting::applyHeadTrack(synthetic.take, head));
+            synthetic.take, fitting::markerIndices(synthetic.take, fitting::defaultHeadReference()),
+            track);
+        observations =
+            fitting::observationsFromTake(rig, fitting::applyHeadTrack(synthetic.take, head));
     }
 };
 
@@ -47,15 +50,17 @@ void report(benchmark::State& state, const Fixture& f, const fitting::TakeFit& f
     double worst = 0, sum = 0, err = 0;
     for (std::size_t j = 0; j < fitting::kRigParameters; ++j) {
         double s = 0;
-        for (std::size_t t = 0; t < fit.values.size(); ++t) s += std::pow(fit.values[t][j] - f.synthetic.truth[t][j], 2);
+        for (std::size_t t = 0; t < fit.values.size(); ++t)
+            s += std::pow(fit.values[t][j] - f.synthetic.truth[t][j], 2);
         const double rms = std::sqrt(s / static_cast<double>(fit.values.size()));
         worst = std::max(worst, rms);
         sum += rms;
         state.counters["rms_" + fitting::rigParameterNames()[j]] = rms;
     }
     for (std::int64_t t = 0; t < fit.frames; ++t) err += fit.error(t, fit.stages - 1);
-    state.counters["fps"] = benchmark::Counter(static_cast<double>(fit.frames) * static_cast<double>(state.iterations()),
-                                               benchmark::Counter::kIsRate);
+    state.counters["fps"] = benchmark::Counter(
+        static_cast<double>(fit.frames) * static_cast<double>(state.iterations()),
+        benchmark::Counter::kIsRate);
     state.counters["worst_param_rms"] = worst;
     state.counters["mean_param_rms"] = sum / fitting::kRigParameters;
     state.counters["mean_error_mm"] = err / static_cast<double>(fit.frames);
@@ -76,7 +81,8 @@ void BM_FitLm(benchmark::State& state) {
         benchmark::DoNotOptimize(fit.values.data());
     }
     report(state, f, fit);
-    state.counters["iterations_per_frame"] = static_cast<double>(fit.iterations) / static_cast<double>(fit.frames);
+    state.counters["iterations_per_frame"] =
+        static_cast<double>(fit.iterations) / static_cast<double>(fit.frames);
 }
 BENCHMARK(BM_FitLm)->ArgsProduct({{1, 2, 5}, {1, 0}})->Unit(benchmark::kMillisecond);
 

@@ -1,6 +1,4 @@
 // tests/bench/mocap_bench.cpp: reading and aligning a 10-minute, 90-marker take at 120 fps.
-#include "tests/support/mocap_synth.h"
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 
 #include "fitting/gap_filling.h"
@@ -10,6 +8,8 @@
 #include "fitting/rigid_tracker.h"
 #include "importers/c3d_reader.h"
 #include "importers/c3d_writer.h"
+#include "tests/support/mocap_synth.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

@@ -6,14 +6,14 @@
 // Praat's rows are skipped when praat is not installed.
 #include <map>
 
-#include "tests/support/praat.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "dsp/spectrogram.h"
+#include "tests/support/praat.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
 
 namespace {
 

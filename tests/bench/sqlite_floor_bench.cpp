@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <sqlite3.h>
 
 #include "db/corpus.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

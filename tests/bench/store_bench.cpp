@@ -1,14 +1,14 @@
 // tests/bench/store_bench.cpp: writing and reading a million items with labels and links.
 #include <vector>
 
-#include "tests/support/annotation_generator.h"
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
+#include "tests/support/annotation_generator.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

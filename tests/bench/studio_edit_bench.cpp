@@ -1,19 +1,17 @@
 // tests/bench/studio_edit_bench.cpp: a boundary edit in the studio on a 10,000-bundle corpus,
 // from the call to the store until the signal view has repainted, offscreen.
-#include <benchmark/benchmark.h>
-
 #include <QApplication>
-
 #include <filesystem>
 #include <memory>
 #include <vector>
 
+#include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "app/pipeline/media_check.h"
-#include "app/studio/views/boundary_editor.h"
-#include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/main_window.h"
+#include "app/studio/panels/edit_history_panel.h"
+#include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/signal_view.h"
 #include "db/annotation_editor.h"
 #include "db/corpus.h"
@@ -32,21 +30,26 @@ using namespace prosodb;
 
 constexpr int kSessions = 100;
 constexpr int kBundlesPerSession = 100;
-// 150 items a bundle (64 Phonetic segments of 401 samples, 1.28 s of the 1.32 s of audio at 20 kHz):
-// 1.5 million items.
+// 150 items a bundle (64 Phonetic segments of 401 samples, 1.28 s of the 1.32 s of audio at 20
+// kHz): 1.5 million items.
 constexpr std::int64_t kItems = 150;
 constexpr std::int64_t kSegmentSamples = 400;
 constexpr double kRate = 20000;
 
 // Cached under the system's temporary folder between runs: writing it takes about a minute.
-fs::path cacheDir() { return fs::temp_directory_path() / "prosodb-studio-edit-bench"; }
-fs::path corpusPath() { return cacheDir() / fmt::format("edit{}.prosodb", kSessions * kBundlesPerSession); }
+fs::path cacheDir() {
+    return fs::temp_directory_path() / "prosodb-studio-edit-bench";
+}
+fs::path corpusPath() {
+    return cacheDir() / fmt::format("edit{}.prosodb", kSessions * kBundlesPerSession);
+}
 
 bool complete(const fs::path& path) {
     if (!fs::exists(path)) return false;
     try {
         db::Corpus corpus = db::Corpus::open(path, db::OpenMode::kReadOnly);
-        return corpus.sessions().bundles().size() == static_cast<std::size_t>(kSessions * kBundlesPerSession);
+        return corpus.sessions().bundles().size() ==
+               static_cast<std::size_t>(kSessions * kBundlesPerSession);
     } catch (const schema::Error&) {
         return false;
     }
@@ -58,10 +61,12 @@ void buildCorpus(const fs::path& path) {
     fs::create_directories(cacheDir());
     const schema::Annotation annotation = testing::thesisAnnotation(kItems, kSegmentSamples);
     std::vector<testing::VoiceSegment> parts;
-    for (int i = 0; i < 8; ++i) parts.push_back({0.165, i % 2 ? 0.0 : 120.0, i % 2 ? 0.0 : 180.0, 1.0});
+    for (int i = 0; i < 8; ++i)
+        parts.push_back({0.165, i % 2 ? 0.0 : 120.0, i % 2 ? 0.0 : 180.0, 1.0});
     const testing::Voice voice = testing::synthVoice(parts, kRate, 30.0);
     const fs::path wav = cacheDir() / "voice.wav";
-    testing::writeAudio(wav, std::vector<float>(voice.samples.begin(), voice.samples.end()), static_cast<int>(kRate), 1);
+    testing::writeAudio(wav, std::vector<float>(voice.samples.begin(), voice.samples.end()),
+                        static_cast<int>(kRate), 1);
     std::vector<std::uint8_t> unused;
     const fs::path part = path.string() + ".part";
     fs::remove(part);
@@ -101,12 +106,14 @@ Studio* openStudio() {
     studio->window = std::make_unique<studio::MainWindow>();
     studio->window->resize(1600, 1000);
     studio->window->show();
-    if (!studio->window->openCorpus(corpusPath(), false) || !studio->window->openBundleByName("050/b050_050")) {
+    if (!studio->window->openCorpus(corpusPath(), false) ||
+        !studio->window->openBundleByName("050/b050_050")) {
         return nullptr;
     }
     studio::SignalView* view = studio->window->signalView();
     // The end of the sixth segment: samples 6 * 401 = 2406 on.
-    const auto b = view->editor()->nearest("Phonetic", (6 * (kSegmentSamples + 1) - 0.5) / kRate, 1e-3);
+    const auto b =
+        view->editor()->nearest("Phonetic", (6 * (kSegmentSamples + 1) - 0.5) / kRate, 1e-3);
     if (!b || !b->left || !b->right) return nullptr;
     studio->boundary = *b;
     view->showSpan(0.0, 0.4);
@@ -154,7 +161,8 @@ void BM_StoreMoveBoundary(benchmark::State& state) {
     bool away = false;
     for (auto _ : state) {
         away = !away;
-        editor.moveBoundary(bundle, "Phonetic", item, db::BoundarySide::kEnd, away ? home + 40 : home);
+        editor.moveBoundary(bundle, "Phonetic", item, db::BoundarySide::kEnd,
+                            away ? home + 40 : home);
     }
     if (away) editor.moveBoundary(bundle, "Phonetic", item, db::BoundarySide::kEnd, home);
 }

@@ -1,11 +1,11 @@
-// tests/bench/studio_face_bench.cpp: the face view's costs: reading a bundle's take and fit, one frame (a rig rendering), and a cursor move redrawn.
-#include <benchmark/benchmark.h>
-
+// tests/bench/studio_face_bench.cpp: the face view's costs: reading a bundle's take and fit, one
+// frame (a rig rendering), and a cursor move redrawn.
 #include <QApplication>
 #include <QImage>
 #include <QPainter>
-
 #include <memory>
+
+#include <benchmark/benchmark.h>
 
 #include "app/studio/models/face_frame.h"
 #include "app/studio/views/face_view.h"
@@ -16,10 +16,12 @@ namespace prosodb::studio {
 namespace {
 
 // Reading the bundle: its takes and fits listed, the fit, the stored rig compiled, the take
-// mapped to the rig's markers (tests/studio/face_corpus.h: 27 frames at 30 fps, 79 markers, 75 in the rig).
+// mapped to the rig's markers (tests/studio/face_corpus.h: 27 frames at 30 fps, 79 markers, 75 in
+// the rig).
 void BM_FaceFramesLoad(benchmark::State& state) {
     db::Corpus corpus = db::Corpus::open(testing::faceCorpus().file, db::OpenMode::kReadOnly);
-    for (auto _ : state) benchmark::DoNotOptimize(FaceFrames::load(corpus, testing::faceCorpus().talk));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(FaceFrames::load(corpus, testing::faceCorpus().talk));
 }
 BENCHMARK(BM_FaceFramesLoad)->Unit(benchmark::kMillisecond);
 
@@ -45,7 +47,8 @@ void BM_FaceViewCursorMove(benchmark::State& state) {
     const std::int64_t frames = view.frames().frames();
     std::int64_t f = 0;
     for (auto _ : state) {
-        view.setTime(view.frames().startTime() + static_cast<double>(f) / view.frames().frameRate());
+        view.setTime(view.frames().startTime() +
+                     static_cast<double>(f) / view.frames().frameRate());
         QPainter painter(&image);
         view.render(&painter);
         f = (f + 1) % frames;

@@ -1,17 +1,16 @@
-// tests/bench/studio_open_bench.cpp: the studio on 10,010 bundles (ae copied 1,430 times), offscreen
-// at 1600×1000: opening the corpus with the browser filled, a query's rows painted in the results
-// table, and sorting and filtering a 190,190-row result.
-#include <benchmark/benchmark.h>
-
+// tests/bench/studio_open_bench.cpp: the studio on 10,010 bundles (ae copied 1,430 times),
+// offscreen at 1600×1000: opening the corpus with the browser filled, a query's rows painted in the
+// results table, and sorting and filtering a 190,190-row result.
 #include <QApplication>
 #include <QTableView>
 #include <QTreeView>
-
 #include <memory>
 
-#include "app/studio/panels/corpus_browser.h"
-#include "app/studio/models/corpus_tree_model.h"
+#include <benchmark/benchmark.h>
+
 #include "app/studio/main_window.h"
+#include "app/studio/models/corpus_tree_model.h"
+#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/panels/results_panel.h"
 #include "tests/bench/ae_copies_corpus.h"
 
@@ -47,7 +46,9 @@ studio::MainWindow* openWindow(benchmark::State& state) {
 }
 
 // Paints what the table shows now, as the next frame would.
-void paintTable(studio::MainWindow& w) { w.results()->view()->viewport()->repaint(); }
+void paintTable(studio::MainWindow& w) {
+    w.results()->view()->viewport()->repaint();
+}
 
 void BM_StudioOpen(benchmark::State& state) {
     const std::filesystem::path* corpus = testing::aeCopiesCorpus();
@@ -131,12 +132,20 @@ void registerBenchmarks() {
     // Issue 4's label, regex, sequence and domination queries, and the large domination.
     for (const testing::AeCopiesQuery& c : testing::kAeCopiesQueries) {
         const std::string name = c.name;
-        if (name != "label" && name != "regex" && name != "sequence3_segment" && name != "dominance_syllable_s") continue;
-        benchmark::RegisterBenchmark(("BM_StudioQuery/" + name).c_str(), BM_StudioQuery, c.eql)->Unit(benchmark::kMillisecond);
+        if (name != "label" && name != "regex" && name != "sequence3_segment" &&
+            name != "dominance_syllable_s")
+            continue;
+        benchmark::RegisterBenchmark(("BM_StudioQuery/" + name).c_str(), BM_StudioQuery, c.eql)
+            ->Unit(benchmark::kMillisecond);
     }
-    benchmark::RegisterBenchmark("BM_StudioQuery/dominance_190k", BM_StudioQuery, kLarge)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_StudioSortLarge", BM_StudioSortLarge)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_StudioFilterLarge", BM_StudioFilterLarge)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_StudioQuery/dominance_190k", BM_StudioQuery, kLarge)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_StudioSortLarge", BM_StudioSortLarge)
+        ->Arg(0)
+        ->Arg(1)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_StudioFilterLarge", BM_StudioFilterLarge)
+        ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

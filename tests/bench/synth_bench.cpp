@@ -1,9 +1,10 @@
-// tests/bench/synth_bench.cpp: frames synthesised per second: the coarticulation alone, and the whole synthesiser.
-#include <benchmark/benchmark.h>
-
+// tests/bench/synth_bench.cpp: frames synthesised per second: the coarticulation alone, and the
+// whole synthesiser.
 #include <random>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
@@ -58,7 +59,8 @@ void BM_Coarticulation(benchmark::State& state) {
         frames += t.values.size();
         benchmark::DoNotOptimize(t.values.data());
     }
-    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+    state.counters["frames_per_s"] =
+        benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Coarticulation)->Unit(benchmark::kMillisecond);
 
@@ -71,7 +73,8 @@ void BM_SynthesiseTake(benchmark::State& state) {
         frames += static_cast<std::size_t>(synth.take.frames);
         benchmark::DoNotOptimize(synth.take.positions.data());
     }
-    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+    state.counters["frames_per_s"] =
+        benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SynthesiseTake)->Unit(benchmark::kMillisecond);
 

@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include "app/pipeline/import_textgrid.h"
 #include "db/corpus.h"
 #include "importers/textgrid.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

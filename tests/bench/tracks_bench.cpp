@@ -5,13 +5,13 @@
 #include <memory>
 #include <optional>
 
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 
 #include "app/analysis/track_extraction.h"
 #include "app/pipeline/import_emudb.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

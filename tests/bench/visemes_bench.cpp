@@ -3,13 +3,13 @@
 #include <map>
 #include <memory>
 
-#include "tests/app/analysis/viseme_corpus.h"
-#include "tests/support/temp_dir.h"
 #include <benchmark/benchmark.h>
 
 #include "app/analysis/parameter_impact.h"
 #include "app/analysis/viseme_evaluation.h"
 #include "app/analysis/viseme_library.h"
+#include "tests/app/analysis/viseme_corpus.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 

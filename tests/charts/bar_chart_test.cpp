@@ -10,11 +10,11 @@
 #include <QValueAxis>
 #include <limits>
 
-#include "tests/charts/chart_render.h"
 #include <gtest/gtest.h>
 
 #include "app/charts/chart_style.h"
 #include "schema/error.h"
+#include "tests/charts/chart_render.h"
 
 namespace prosodb {
 namespace {

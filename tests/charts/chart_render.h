@@ -7,9 +7,8 @@
 #include <QPainter>
 #include <memory>
 
-#include "tests/charts/qt_app.h"
-
 #include "app/charts/figure_scene.h"
+#include "tests/charts/qt_app.h"
 
 namespace prosodb::testing {
 

@@ -1,7 +1,8 @@
 // tests/charts/charts_environment_test.cpp: deletes the tests' QApplication after the last test,
 // while Qt's globals still exist.
-#include "tests/charts/qt_app.h"
 #include <gtest/gtest.h>
+
+#include "tests/charts/qt_app.h"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <iterator>
 #include <string>
 
-#include "tests/charts/qt_app.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/charts/qt_app.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

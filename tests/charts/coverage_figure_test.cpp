@@ -4,11 +4,11 @@
 
 #include <QScatterSeries>
 
-#include "tests/charts/qt_app.h"
 #include <gtest/gtest.h>
 
 #include "app/analysis/label_coverage.h"
 #include "app/charts/bar_chart.h"
+#include "tests/charts/qt_app.h"
 
 namespace prosodb {
 namespace {

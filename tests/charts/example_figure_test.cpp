@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "tests/charts/qt_app.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/charts/chart_style.h"
 #include "app/charts/plot_file.h"
+#include "tests/charts/qt_app.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -9,13 +9,13 @@
 #include <regex>
 #include <sstream>
 
-#include "tests/charts/qt_app.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/charts/chart_style.h"
 #include "app/charts/plot_file.h"
 #include "schema/error.h"
+#include "tests/charts/qt_app.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

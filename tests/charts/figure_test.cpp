@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/charts/qt_app.h"
 #include <gtest/gtest.h>
 
 #include "app/charts/palette.h"
 #include "schema/error.h"
+#include "tests/charts/qt_app.h"
 
 namespace {
 

@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "tests/charts/qt_app.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/charts/plot_file.h"
+#include "tests/charts/qt_app.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

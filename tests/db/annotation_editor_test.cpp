@@ -3,13 +3,13 @@
 
 #include <algorithm>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {

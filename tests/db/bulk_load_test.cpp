@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include "db/hierarchy_store.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {

@@ -1,13 +1,13 @@
 // tests/db/corpus_checker_test.cpp: what `prosodb check` finds, and what repair rebuilds.
 #include "db/corpus_checker.h"
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include "db/hierarchy_store.h"
 #include "db/track_store.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {

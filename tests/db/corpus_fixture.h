@@ -3,12 +3,12 @@
 
 #include <optional>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "db/corpus.h"
 #include "db/session_store.h"
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::db {
 

@@ -4,9 +4,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -14,6 +11,9 @@
 #include "db/session_store.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::db {
 namespace {

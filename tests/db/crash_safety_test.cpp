@@ -3,8 +3,6 @@
 #include <random>
 #include <thread>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -16,6 +14,8 @@
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
 #include "db/transaction.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {

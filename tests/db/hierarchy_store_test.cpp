@@ -1,10 +1,10 @@
 // tests/db/hierarchy_store_test.cpp: definitions, items, links, dominance and derived times.
 #include "db/hierarchy_store.h"
 
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/transaction.h"
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

@@ -1,5 +1,4 @@
 // tests/db/rig_fit_store_test.cpp: rigs, fits and the edit log.
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/edit_log.h"
@@ -7,6 +6,7 @@
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "db/transaction.h"
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

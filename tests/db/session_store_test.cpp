@@ -1,8 +1,9 @@
 // tests/db/session_store_test.cpp: speakers, sessions and bundles.
 #include "db/session_store.h"
 
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
+
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

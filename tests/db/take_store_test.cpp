@@ -1,8 +1,9 @@
 // tests/db/take_store_test.cpp: motion-capture takes, raw and derived.
 #include "db/take_store.h"
 
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
+
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

@@ -1,10 +1,10 @@
 // tests/db/track_store_test.cpp: tracks stored, replaced, listed and refused.
 #include "db/track_store.h"
 
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/session_store.h"
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

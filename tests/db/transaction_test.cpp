@@ -1,10 +1,10 @@
 // tests/db/transaction_test.cpp: all-or-nothing writes, nesting, and a second writer.
 #include "db/transaction.h"
 
-#include "tests/db/corpus_fixture.h"
 #include <gtest/gtest.h>
 
 #include "db/session_store.h"
+#include "tests/db/corpus_fixture.h"
 
 namespace prosodb::db {
 namespace {

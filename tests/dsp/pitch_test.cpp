@@ -7,11 +7,11 @@
 #include <limits>
 #include <numbers>
 
-#include "tests/support/voice.h"
 #include <gtest/gtest.h>
 
 #include "dsp/internal/peak_interpolation.h"
 #include "schema/error.h"
+#include "tests/support/voice.h"
 
 namespace prosodb::dsp {
 namespace {

@@ -6,15 +6,15 @@
 #include <limits>
 #include <numbers>
 
-#include "tests/support/praat.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
+#include "tests/support/praat.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
 
 namespace prosodb::dsp {
 namespace {

@@ -9,14 +9,14 @@
 #include <random>
 #include <sstream>
 
-#include "tests/support/praat.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/praat.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
 
 namespace prosodb::dsp {
 namespace {

@@ -24,7 +24,10 @@ TEST(FaceRigTest, RestParametersLeaveMarkersAtRest) {
     Eigen::VectorXd p;
     rig.evaluate(rig.rest(), p);
     for (std::size_t i = 0; i < rig.markerCount(); ++i)
-        EXPECT_LT((p.segment<3>(static_cast<Eigen::Index>(3 * i)) - toEigen(rig.definition().markers[i].rest)).norm(), 1e-12);
+        EXPECT_LT((p.segment<3>(static_cast<Eigen::Index>(3 * i)) -
+                   toEigen(rig.definition().markers[i].rest))
+                      .norm(),
+                  1e-12);
 }
 
 TEST(FaceRigTest, EveryParameterMovesSomeMarkerByAtLeastAMillimetre) {
@@ -37,7 +40,8 @@ TEST(FaceRigTest, EveryParameterMovesSomeMarkerByAtLeastAMillimetre) {
         rig.evaluate(k, moved);
         double largest = 0;
         for (std::size_t i = 0; i < rig.markerCount(); ++i)
-            largest = std::max(largest, (moved - rest).segment<3>(static_cast<Eigen::Index>(3 * i)).norm());
+            largest = std::max(largest,
+                               (moved - rest).segment<3>(static_cast<Eigen::Index>(3 * i)).norm());
         EXPECT_GT(largest, 1.0) << rigParameterNames()[static_cast<std::size_t>(j)];
     }
 }
@@ -52,7 +56,8 @@ TEST(FaceRigTest, FullJawOpeningRotatesAJawMarkerByFortyDegreesAboutTheHinge) {
     rig.evaluate(k, p);
     const Eigen::Vector3d before = toEigen(d.markers.back().rest) - toEigen(d.jaw.pivot);
     const Eigen::Vector3d after = p.tail<3>() - toEigen(d.jaw.pivot);
-    const double angle = std::acos(before.dot(after) / (before.norm() * after.norm())) * 180.0 / std::acos(-1.0);
+    const double angle =
+        std::acos(before.dot(after) / (before.norm() * after.norm())) * 180.0 / std::acos(-1.0);
     EXPECT_NEAR(angle, 40.0, 1e-9);
     EXPECT_LT(p.tail<3>().y(), d.markers.back().rest.y);
 }
@@ -71,7 +76,8 @@ TEST(FaceRigTest, AnalyticJacobianMatchesCentralDifferencesWithinOneMicrometrePe
         rig.evaluate(a, plus);
         rig.evaluate(b, minus);
         const Eigen::VectorXd numeric = (plus - minus) / (2 * h);
-        EXPECT_LT((numeric - j.col(c)).cwiseAbs().maxCoeff(), 1e-3) << rigParameterNames()[static_cast<std::size_t>(c)];
+        EXPECT_LT((numeric - j.col(c)).cwiseAbs().maxCoeff(), 1e-3)
+            << rigParameterNames()[static_cast<std::size_t>(c)];
     }
 }
 
@@ -84,7 +90,8 @@ TEST(FaceRigTest, OrbicularisNarrowsTheOpeningMoreWhenTheJawIsOpen) {
         Eigen::VectorXd p;
         rig.evaluate(k, p);
         const std::size_t top = rig.findMarker("m0_3"), bottom = rig.findMarker("m0_9");
-        return p[static_cast<Eigen::Index>(3 * top + 1)] - p[static_cast<Eigen::Index>(3 * bottom + 1)];
+        return p[static_cast<Eigen::Index>(3 * top + 1)] -
+               p[static_cast<Eigen::Index>(3 * bottom + 1)];
     };
     const double closedChange = aperture(0.0, 0.0) - aperture(0.0, 1.0);
     const double openChange = aperture(0.5, 0.0) - aperture(0.5, 1.0);

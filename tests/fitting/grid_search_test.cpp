@@ -1,11 +1,11 @@
 // tests/fitting/grid_search_test.cpp: the thesis's six-step grid search.
 #include "fitting/grid_search.h"
 
-#include "tests/fitting/rig_synth.h"
-#include "tests/fitting/test_rig.h"
 #include <gtest/gtest.h>
 
 #include "fitting/lm_solver.h"
+#include "tests/fitting/rig_synth.h"
+#include "tests/fitting/test_rig.h"
 
 namespace prosodb::fitting {
 namespace {

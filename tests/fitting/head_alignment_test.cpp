@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "tests/support/mocap_synth.h"
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "fitting/noise_estimate.h"
 #include "fitting/rigid_tracker.h"
 #include "schema/error.h"
+#include "tests/support/mocap_synth.h"
 
 namespace prosodb::fitting {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "tests/fitting/rig_synth.h"
-#include "tests/fitting/test_rig.h"
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/fitting/rig_synth.h"
+#include "tests/fitting/test_rig.h"
 
 namespace prosodb::fitting {
 namespace {

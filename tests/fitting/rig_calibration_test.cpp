@@ -1,4 +1,5 @@
-// tests/fitting/rig_calibration_test.cpp: calibration to a neutral stretch removes a mis-placed rig's offset error.
+// tests/fitting/rig_calibration_test.cpp: calibration to a neutral stretch removes a mis-placed
+// rig's offset error.
 #include "fitting/rig_calibration.h"
 
 #include <random>
@@ -31,11 +32,16 @@ schema::MocapTake captureTake(const FaceRig& rig, const Eigen::Isometry3d& rigTo
     std::normal_distribution<double> gauss(0.0, 0.1);
     for (std::size_t f = 0; f < 90; ++f)
         for (std::size_t i = 0; i < m; ++i) {
-            Eigen::Vector3d p = f < 30 ? Eigen::Vector3d(rest.segment<3>(static_cast<Eigen::Index>(3 * i)) +
-                                                         Eigen::Vector3d(gauss(random), gauss(random), gauss(random)))
-                                       : Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(frames.observations.frame(static_cast<std::int64_t>(f)) + 3 * i));
+            Eigen::Vector3d p =
+                f < 30
+                    ? Eigen::Vector3d(rest.segment<3>(static_cast<Eigen::Index>(3 * i)) +
+                                      Eigen::Vector3d(gauss(random), gauss(random), gauss(random)))
+                    : Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(
+                          frames.observations.frame(static_cast<std::int64_t>(f)) + 3 * i));
             p = rigToCapture * p;
-            for (std::size_t a = 0; a < 3; ++a) take.positions[(f * m + i) * 3 + a] = static_cast<float>(p[static_cast<Eigen::Index>(a)]);
+            for (std::size_t a = 0; a < 3; ++a)
+                take.positions[(f * m + i) * 3 + a] =
+                    static_cast<float>(p[static_cast<Eigen::Index>(a)]);
         }
     return take;
 }
@@ -53,7 +59,10 @@ TEST(RigCalibrationTest, LandmarksRegisterTheCaptureToTheRigFrameWithinTheNoise)
     const schema::MocapTake take = captureTake(rig, somePose());
     CalibrationOptions options;
     options.end = 30;
-    options.landmarks = {{"nose_tip", "nose"}, {"chin", "chin"}, {"mouth_left", "m0_0"}, {"mouth_right", "m0_6"},
+    options.landmarks = {{"nose_tip", "nose"},
+                         {"chin", "chin"},
+                         {"mouth_left", "m0_0"},
+                         {"mouth_right", "m0_6"},
                          {"lcheek", "lcheek"}};
     const RigCalibration c = calibrateRig(d, take, options);
     EXPECT_EQ(c.landmarkCount, 5u);
@@ -68,7 +77,8 @@ TEST(RigCalibrationTest, CalibrationRemovesAMisplacedRigsOffsetError) {
     std::mt19937 random(9);
     std::normal_distribution<double> offset(0.0, 2.0);
     for (VirtualMarker& v : misplaced.markers)
-        v.rest = toVec3(toEigen(v.rest) + Eigen::Vector3d(offset(random), offset(random), offset(random)));
+        v.rest = toVec3(toEigen(v.rest) +
+                        Eigen::Vector3d(offset(random), offset(random), offset(random)));
     const FaceRig wrong(misplaced);
     const TakeFit before = LmSolver(wrong).fit(observationsFromTake(wrong, take));
 
@@ -76,7 +86,8 @@ TEST(RigCalibrationTest, CalibrationRemovesAMisplacedRigsOffsetError) {
     options.end = 30;
     const RigCalibration c = calibrateRig(misplaced, take, options);
     const FaceRig calibrated(c.rig);
-    const TakeFit after = LmSolver(calibrated).fit(observationsFromTake(calibrated, takeInRigFrame(take, c)));
+    const TakeFit after =
+        LmSolver(calibrated).fit(observationsFromTake(calibrated, takeInRigFrame(take, c)));
     const double floor = expectedResidualRms(0.1, calibrated.markerCount());
     double sumBefore = 0, sumAfter = 0;
     for (std::int64_t f = 0; f < 30; ++f) {

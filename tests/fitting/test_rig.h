@@ -1,4 +1,5 @@
-// tests/fitting/test_rig.h: a small rig built in code (every part, all 19 parameters) for the fitting layer's tests.
+// tests/fitting/test_rig.h: a small rig built in code (every part, all 19 parameters) for the
+// fitting layer's tests.
 #pragma once
 
 #include <cmath>
@@ -14,8 +15,10 @@ inline fitting::RigDefinition makeTestRig() {
     using V = schema::Vec3;
     fitting::RigDefinition rig;
     rig.name = "test";
-    auto lr = [&](const std::string& name, V attachment, V insertion, double radius, double strength) {
-        const int left = *fitting::findRigParameter("L_" + name), right = *fitting::findRigParameter("R_" + name);
+    auto lr = [&](const std::string& name, V attachment, V insertion, double radius,
+                  double strength) {
+        const int left = *fitting::findRigParameter("L_" + name),
+                  right = *fitting::findRigParameter("R_" + name);
         rig.muscles.push_back({"L_" + name, left, attachment, insertion, radius, strength, false});
         rig.muscles.push_back({"R_" + name, right, V{-attachment.x, attachment.y, attachment.z},
                                V{-insertion.x, insertion.y, insertion.z}, radius, strength, false});
@@ -29,7 +32,8 @@ inline fitting::RigDefinition makeTestRig() {
     rig.muscles.push_back({"DEP_ORIS", 13, {31, -42, -12}, {24, -2, -8}, 15, 8, true});
     rig.muscles.push_back({"MENTALIS", 14, {0, 10, 24}, {0, -24, 0}, 22, 6, false});
     rig.rolls.push_back({"INCISIVE_SUP", 17, {0, 13, -6}, {1, 0, 0}, 25, {0, 6, 1}, {26, 8, 12}});
-    rig.rolls.push_back({"INCISIVE_INF", 18, {0, -14, -6}, {1, 0, 0}, -25, {0, -6, 0}, {26, 8, 12}});
+    rig.rolls.push_back(
+        {"INCISIVE_INF", 18, {0, -14, -6}, {1, 0, 0}, -25, {0, -6, 0}, {26, 8, 12}});
     for (int i = 0; i < fitting::kRigParameters; ++i) {
         rig.lower[static_cast<std::size_t>(i)] = 0;
         rig.upper[static_cast<std::size_t>(i)] = 1;
@@ -56,7 +60,8 @@ inline fitting::RigDefinition makeTestRig() {
     rig.markers.push_back({"rcheek", {-40, 0, -20}, std::nullopt});
     rig.markers.push_back({"ljaw", {30, -27, -18}, std::nullopt});
     rig.markers.push_back({"rjaw", {-30, -27, -18}, std::nullopt});
-    rig.landmarks = {{"nose_tip", "nose"}, {"chin", "chin"}, {"mouth_left", "m0_0"}, {"mouth_right", "m0_6"}};
+    rig.landmarks = {
+        {"nose_tip", "nose"}, {"chin", "chin"}, {"mouth_left", "m0_0"}, {"mouth_right", "m0_6"}};
     return rig;
 }
 

@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_c3d.cpp: C3D motion-capture files.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/c3d_reader.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors(

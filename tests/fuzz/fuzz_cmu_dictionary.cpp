@@ -1,8 +1,7 @@
 // tests/fuzz/fuzz_cmu_dictionary.cpp: CMU dictionaries, Festival's Scheme form and the plain text
 // form.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/cmu_dictionary.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {

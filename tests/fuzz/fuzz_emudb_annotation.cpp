@@ -1,8 +1,7 @@
 // tests/fuzz/fuzz_emudb_annotation.cpp: emuDB _annot.json files, against the ae hierarchy's shape.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/emudb.h"
 #include "schema/hierarchy.h"
+#include "tests/fuzz/fuzz_target.h"
 
 namespace {
 

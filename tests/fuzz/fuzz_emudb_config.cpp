@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_emudb_config.cpp: emuDB _DBconfig.json files.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/emudb.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {

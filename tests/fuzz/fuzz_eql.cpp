@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_eql.cpp: EQL2 queries through the parser.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "db/internal/eql/parser.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors(

@@ -1,8 +1,7 @@
 // tests/fuzz/fuzz_festival_dump.cpp: the Festival utterance dump, and its conversion to the thesis
 // hierarchy.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/festival_utterance.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {

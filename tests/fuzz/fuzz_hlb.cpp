@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_hlb.cpp: EMU hlb files, parsed and merged under the ae database's template.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/legacy_emu.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace prosodb;

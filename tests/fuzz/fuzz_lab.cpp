@@ -1,8 +1,7 @@
 // tests/fuzz/fuzz_lab.cpp: ESPS/xlabel label files, parsed and converted as SEGMENT and EVENT
 // levels.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/lab_file.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace prosodb;

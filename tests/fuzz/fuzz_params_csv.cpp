@@ -1,9 +1,9 @@
 // tests/fuzz/fuzz_params_csv.cpp: parameter-trajectory CSV files (a time column and one column
 // per rig parameter), read through a temporary file since the reader takes a path.
-#include <unistd.h>
-
 #include <cstdio>
 #include <string>
+
+#include <unistd.h>
 
 #include "importers/params_csv.h"
 #include "tests/fuzz/fuzz_target.h"

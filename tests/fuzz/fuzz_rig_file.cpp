@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {
-        const auto rig = prosodb::analysis::rigFromJson(std::string(prosodb::fuzz::text(data, size)), "fuzz.json");
+        const auto rig = prosodb::analysis::rigFromJson(
+            std::string(prosodb::fuzz::text(data, size)), "fuzz.json");
         // A rig the parser accepted must survive its own writer.
         prosodb::analysis::rigFromJson(prosodb::importers::rigToJson(rig), "fuzz-again.json");
     });

@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_ssff.cpp: SSFF track files.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/ssff.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors(

@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_textgrid.cpp: Praat TextGrids, long and short, UTF-8 and UTF-16.
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/textgrid.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {

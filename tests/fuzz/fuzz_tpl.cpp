@@ -1,7 +1,6 @@
 // tests/fuzz/fuzz_tpl.cpp: EMU legacy templates (.tpl).
-#include "tests/fuzz/fuzz_target.h"
-
 #include "importers/legacy_template.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     prosodb::fuzz::expectOnlyErrors([&] {

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <string>
 
-#include "tests/fuzz/fuzz_target.h"
 #include <unistd.h>
 
 #include "importers/trc_file.h"
+#include "tests/fuzz/fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const std::string path = "/tmp/prosodb-fuzz-" + std::to_string(getpid()) + ".trc";

@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "importers/file_hash.h"
 #include "schema/error.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

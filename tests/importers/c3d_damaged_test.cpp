@@ -4,14 +4,14 @@
 #include <random>
 #include <string>
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
 #include "importers/c3d_writer.h"
 #include "importers/file_hash.h"
 #include "schema/error.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
+
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <fstream>
 
-#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <map>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

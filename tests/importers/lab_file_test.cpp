@@ -5,11 +5,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -1,4 +1,5 @@
-// tests/importers/params_csv_test.cpp: parameter CSV files: what the writer writes, reading it back, and refusals naming file and line.
+// tests/importers/params_csv_test.cpp: parameter CSV files: what the writer writes, reading it
+// back, and refusals naming file and line.
 #include "importers/params_csv.h"
 
 #include <cmath>
@@ -40,13 +41,14 @@ TEST(ParamsCsvTest, TheWriterWritesTimeTheNineteenParametersAndExtraColumnsWithN
     t.values = {schema::RigParameters{}, schema::RigParameters{}};
     t.values[1][0] = 0.25;
     t.values[1][18] = -1.0 / 3.0;
-    importers::writeParamsCsv(dir / "p.csv", t, {{"outcome", {0, std::numeric_limits<double>::quiet_NaN()}}});
+    importers::writeParamsCsv(dir / "p.csv", t,
+                              {{"outcome", {0, std::numeric_limits<double>::quiet_NaN()}}});
     std::string header = "time";
     for (const std::string& name : schema::rigParameterNames()) header += "," + name;
     std::string zeros;
     for (int i = 0; i < 17; ++i) zeros += ",0";
-    EXPECT_EQ(csvFileText(dir / "p.csv"), header + ",outcome\n" + "0.000000," + "0" + zeros + ",0,0\n" +
-                                           "0.008333,0.25" + zeros + ",-0.333333,\n");
+    EXPECT_EQ(csvFileText(dir / "p.csv"), header + ",outcome\n" + "0.000000," + "0" + zeros +
+                                              ",0,0\n" + "0.008333,0.25" + zeros + ",-0.333333,\n");
 }
 
 TEST(ParamsCsvTest, WhatTheWriterWritesReadsBackToSixSignificantDigits) {
@@ -84,7 +86,8 @@ TEST(ParamsCsvTest, RefusalsNameTheFileTheLineAndTheProblem) {
     EXPECT_EQ(e.where(), file + ":3");
     EXPECT_EQ(e.message(), "3 cells where the header has 2");
     EXPECT_EQ(csvReadError(dir, "time,OPEN_JAW\n0,0.1\n0,0.2\n").message(), "times must increase");
-    EXPECT_EQ(csvReadError(dir, "time,OPEN_JAW\n0,nan\n").message(), "OPEN_JAW \"nan\" is not a number");
+    EXPECT_EQ(csvReadError(dir, "time,OPEN_JAW\n0,nan\n").message(),
+              "OPEN_JAW \"nan\" is not a number");
     EXPECT_EQ(csvReadError(dir, "time,OPEN_JAW\nt,1\n").message(), "time \"t\" is not a number");
     EXPECT_EQ(csvReadError(dir, "").message(), "empty file: expected a header row");
 }

@@ -1,4 +1,5 @@
-// tests/importers/rig_file_test.cpp: the rig JSON reader and writer: round trips, the shipped rig's serialisation, defaults, and refusals naming file, JSON path and problem.
+// tests/importers/rig_file_test.cpp: the rig JSON reader and writer: round trips, the shipped rig's
+// serialisation, defaults, and refusals naming file, JSON path and problem.
 #include "importers/rig_file.h"
 
 #include <filesystem>
@@ -28,16 +29,19 @@ std::string rigFileText(const std::filesystem::path& path) {
 std::string minimalRig(const std::string& muscles = "", const std::string& bounds = "") {
     std::string b = bounds;
     if (b.empty()) {
-        for (const std::string& name : schema::rigParameterNames()) b += (b.empty() ? "" : ", ") + ("\"" + name + "\": [0, 1]");
+        for (const std::string& name : schema::rigParameterNames())
+            b += (b.empty() ? "" : ", ") + ("\"" + name + "\": [0, 1]");
         b = "{" + b + "}";
     }
-    const std::string m = muscles.empty()
-                              ? R"([{"parameter": "MENTALIS", "attachment": [0, 10, 24], "insertion": [0, -24, 0],
+    const std::string m =
+        muscles.empty()
+            ? R"([{"parameter": "MENTALIS", "attachment": [0, 10, 24], "insertion": [0, -24, 0],
                                     "radius_mm": 22, "strength_mm": 6}])"
-                              : muscles;
+            : muscles;
     return R"({"name": "minimal", "jaw": {"pivot": [0, 20, -85]}, "muscles": )" + m +
            R"(, "sphincter": {"parameter": "ORB_ORIS", "centre": [0, 0, 0], "radii_mm": [32, 18, 22]},
-              "lip_rolls": [], "bounds": )" + b + R"(, "markers": [{"name": "chin", "rest": [0, -38, -1]}]})";
+              "lip_rolls": [], "bounds": )" +
+           b + R"(, "markers": [{"name": "chin", "rest": [0, -38, -1]}]})";
 }
 
 schema::Error rigParseError(const std::string& json) {
@@ -53,12 +57,15 @@ schema::Error rigParseError(const std::string& json) {
 TEST(RigFileTest, TheShippedDefaultRigSerialisesByteForByteAsBeforeTheMoveToImporters) {
     // default_rig_serialised.json is rigToJson(parseRig(fitting/rigs/default_rig.json)) as
     // app/pipeline/rig_file.cpp wrote it at 33d964d, before the rig file moved here.
-    const schema::RigDefinition rig = importers::readRigFile(kSourceDir / "fitting/rigs/default_rig.json");
-    EXPECT_EQ(importers::rigToJson(rig), rigFileText(std::filesystem::path(PROSODB_FIXTURES) / "default_rig_serialised.json"));
+    const schema::RigDefinition rig =
+        importers::readRigFile(kSourceDir / "fitting/rigs/default_rig.json");
+    EXPECT_EQ(importers::rigToJson(rig),
+              rigFileText(std::filesystem::path(PROSODB_FIXTURES) / "default_rig_serialised.json"));
 }
 
 TEST(RigFileTest, TheShippedDefaultRigReadsBackEqual) {
-    const schema::RigDefinition rig = importers::readRigFile(kSourceDir / "fitting/rigs/default_rig.json");
+    const schema::RigDefinition rig =
+        importers::readRigFile(kSourceDir / "fitting/rigs/default_rig.json");
     EXPECT_EQ(rig.name, "default");
     EXPECT_FALSE(rig.muscles.empty());
     EXPECT_FALSE(rig.markers.empty());
@@ -112,13 +119,16 @@ TEST(RigFileTest, AnUnknownParameterNameIsAParseErrorNamingFilePathAndName) {
             {"parameter": "L_SMILE", "attachment": [1, 0, 0], "insertion": [0, 0, 0], "radius_mm": 1, "strength_mm": 1}])"));
     EXPECT_EQ(e.kind(), schema::ErrorKind::kParse);
     EXPECT_EQ(e.where(), "bad.json");
-    EXPECT_EQ(e.message(), "muscles[2].parameter: unknown parameter \"L_SMILE\" (expected OPEN_JAW ... INCISIVE_INF)");
+    EXPECT_EQ(
+        e.message(),
+        "muscles[2].parameter: unknown parameter \"L_SMILE\" (expected OPEN_JAW ... INCISIVE_INF)");
 }
 
 TEST(RigFileTest, AMissingBoundIsRefusedNamingTheParameter) {
     std::string bounds;
     for (const std::string& name : schema::rigParameterNames())
-        if (name != "MENTALIS") bounds += (bounds.empty() ? "" : ", ") + ("\"" + name + "\": [0, 1]");
+        if (name != "MENTALIS")
+            bounds += (bounds.empty() ? "" : ", ") + ("\"" + name + "\": [0, 1]");
     const schema::Error e = rigParseError(minimalRig("", "{" + bounds + "}"));
     EXPECT_EQ(e.kind(), schema::ErrorKind::kParse);
     EXPECT_EQ(e.message(), "bounds: missing member \"MENTALIS\"");
@@ -126,8 +136,10 @@ TEST(RigFileTest, AMissingBoundIsRefusedNamingTheParameter) {
 
 TEST(RigFileTest, AnUnknownBoundIsRefused) {
     std::string bounds = "\"LIP_SMACK\": [0, 1]";
-    for (const std::string& name : schema::rigParameterNames()) bounds += ", \"" + name + "\": [0, 1]";
-    EXPECT_EQ(rigParseError(minimalRig("", "{" + bounds + "}")).message(), "bounds.LIP_SMACK: unknown parameter");
+    for (const std::string& name : schema::rigParameterNames())
+        bounds += ", \"" + name + "\": [0, 1]";
+    EXPECT_EQ(rigParseError(minimalRig("", "{" + bounds + "}")).message(),
+              "bounds.LIP_SMACK: unknown parameter");
 }
 
 TEST(RigFileTest, AVectorOfTwoNumbersIsRefusedWithItsUnit) {
@@ -147,7 +159,8 @@ TEST(RigFileTest, MalformedJsonIsAParseErrorAtTheTop) {
     EXPECT_EQ(e.kind(), schema::ErrorKind::kParse);
     EXPECT_EQ(e.message().rfind("not JSON: ", 0), 0u) << e.message();
     EXPECT_EQ(rigParseError("[1, 2]").message(), "a rig is a JSON object");
-    EXPECT_EQ(rigParseError(R"({"format": "other"})").message(), "format: expected \"prosodb-rig\"");
+    EXPECT_EQ(rigParseError(R"({"format": "other"})").message(),
+              "format: expected \"prosodb-rig\"");
 }
 
 TEST(RigFileTest, AnUnreadableFileIsAnIoErrorNamingIt) {
@@ -177,7 +190,8 @@ TEST(RigFileTest, AFilesParseErrorsNameThePath) {
 TEST(RigFileTest, TheModelsRulesAreNotTheReadersToCheck) {
     // An upper bound below the lower one parses; fitting::validateRig refuses it.
     std::string bounds;
-    for (const std::string& name : schema::rigParameterNames()) bounds += (bounds.empty() ? "" : ", ") + ("\"" + name + "\": [1, 0]");
+    for (const std::string& name : schema::rigParameterNames())
+        bounds += (bounds.empty() ? "" : ", ") + ("\"" + name + "\": [1, 0]");
     EXPECT_EQ(importers::parseRig(minimalRig("", "{" + bounds + "}"), "t.json").lower[0], 1.0);
 }
 

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <string>
 
-#include "tests/support/temp_dir.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -2,10 +2,10 @@
 // refusals.
 #include "importers/textgrid.h"
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "importers/c3d_reader.h"
 #include "schema/error.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::importers {
 namespace {

@@ -1,5 +1,6 @@
-// tests/studio/face_corpus.h: a small corpus with synthetic motion capture, made once per test run by the steps of
-// prosodb synth-mocap, import mocap, align and fit. Header-only: the studio test program globs only *_test.cpp files.
+// tests/studio/face_corpus.h: a small corpus with synthetic motion capture, made once per test run
+// by the steps of prosodb synth-mocap, import mocap, align and fit. Header-only: the studio test
+// program globs only *_test.cpp files.
 #pragma once
 
 #include <filesystem>
@@ -47,22 +48,27 @@ inline const FaceCorpus& faceCorpus() {
             wavs.push_back(*dir / (std::string(name) + ".wav"));
             writeAudio(wavs.back(), sine(200, 16000, 16000 * 9 / 10), 16000, 1);
         }
-        const std::vector<schema::Bundle> bundles = pipeline::importAudio(c, wavs, pipeline::AudioImportOptions{});
+        const std::vector<schema::Bundle> bundles =
+            pipeline::importAudio(c, wavs, pipeline::AudioImportOptions{});
         out.talk = bundles[0].id;
         out.aligned = bundles[1].id;
         out.silent = bundles[2].id;
 
         const fitting::FaceRig rig(pipeline::loadRig("default"));
         const fitting::Coarticulation model(pipeline::loadVisemeTargets("default"));
-        const std::vector<fitting::PhoneSegment> segments{
-            {"", 0.0, 0.3}, {"B", 0.3, 0.38}, {"AA", 0.38, 0.58, 1}, {"M", 0.58, 0.66}, {"", 0.66, 0.9}};
+        const std::vector<fitting::PhoneSegment> segments{{"", 0.0, 0.3},
+                                                          {"B", 0.3, 0.38},
+                                                          {"AA", 0.38, 0.58, 1},
+                                                          {"M", 0.58, 0.66},
+                                                          {"", 0.66, 0.9}};
         pipeline::SynthMocapOptions synthOptions;
         // 30 fps keeps the fit short under the sanitizers; dropouts are frequent and short, so
         // that 0.9 s has unseen markers.
         synthOptions.frameRate = 30.0;
         synthOptions.dropoutRate = 2.0;
         synthOptions.dropoutFrames = 3.0;
-        const pipeline::SynthMocap synth = pipeline::synthesiseMocap(rig, model, segments, synthOptions);
+        const pipeline::SynthMocap synth =
+            pipeline::synthesiseMocap(rig, model, segments, synthOptions);
         const fs::path c3d = *dir / "take.c3d";
         pipeline::writeSyntheticC3d(c3d, synth);
         pipeline::AlignOptions align;
@@ -76,7 +82,8 @@ inline const FaceCorpus& faceCorpus() {
             if (raw.bundleId == out.talk) out.alignedTake = result.take.id;
             if (raw.bundleId == out.aligned) out.unfittedTake = result.take.id;
         }
-        out.fitId = pipeline::fitStoredTake(c, out.alignedTake, "default", pipeline::FitOptions{}).fit.id;
+        out.fitId =
+            pipeline::fitStoredTake(c, out.alignedTake, "default", pipeline::FitOptions{}).fit.id;
         return out;
     }();
     return corpus;

@@ -1,25 +1,24 @@
-// tests/studio/main_window_jobs_test.cpp: imports and fits started from the studio's menus, offscreen:
-// the dialog, the background job, what the corpus and the browser hold afterwards, cancel and failure.
-#include "app/studio/main_window.h"
-
-#include <gtest/gtest.h>
-
+// tests/studio/main_window_jobs_test.cpp: imports and fits started from the studio's menus,
+// offscreen: the dialog, the background job, what the corpus and the browser hold afterwards,
+// cancel and failure.
 #include <QAction>
 #include <QMessageBox>
-
 #include <fstream>
+
+#include <gtest/gtest.h>
 
 #include "app/pipeline/import_audio.h"
 #include "app/pipeline/import_mocap.h"
 #include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/rig_render.h"
-#include "app/studio/jobs/background_job.h"
-#include "app/studio/panels/corpus_browser.h"
-#include "app/studio/models/corpus_tree_model.h"
 #include "app/studio/dialogs/fit_dialog.h"
 #include "app/studio/dialogs/import_dialog.h"
-#include "app/studio/views/signal_view.h"
+#include "app/studio/jobs/background_job.h"
+#include "app/studio/main_window.h"
+#include "app/studio/models/corpus_tree_model.h"
+#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/views/layers/track_layer.h"
+#include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
 #include "db/session_store.h"
@@ -53,7 +52,8 @@ protected:
     // Waits for the job and for its finished() to reach the window; false when it did not end.
     static bool finish(MainWindow& w) {
         if (!w.job()->wait(60000)) return false;
-        for (int i = 0; i < 500 && w.lastJobMessage().isEmpty(); ++i) QApplication::processEvents(QEventLoop::AllEvents, 10);
+        for (int i = 0; i < 500 && w.lastJobMessage().isEmpty(); ++i)
+            QApplication::processEvents(QEventLoop::AllEvents, 10);
         return !w.lastJobMessage().isEmpty();
     }
 
@@ -122,9 +122,12 @@ TEST_F(MainWindowJobsTest, AFailedTextGridImportNamesTheFileAndLineAndChangesNot
     testing::writeAudio(dir / "bad.wav", testing::sine(200, 16000, 16000), 16000, 1);
     {
         std::ofstream good(dir / "good.TextGrid");
-        good << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 1\ntiers? <exists>\nsize = 1\n"
-                "item []:\n    item [1]:\n        class = \"IntervalTier\"\n        name = \"Word\"\n        xmin = 0\n"
-                "        xmax = 1\n        intervals: size = 1\n        intervals [1]:\n            xmin = 0\n"
+        good << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = "
+                "1\ntiers? <exists>\nsize = 1\n"
+                "item []:\n    item [1]:\n        class = \"IntervalTier\"\n        name = "
+                "\"Word\"\n        xmin = 0\n"
+                "        xmax = 1\n        intervals: size = 1\n        intervals [1]:\n           "
+                " xmin = 0\n"
                 "            xmax = 1\n            text = \"hello\"\n";
         std::ofstream bad(dir / "bad.TextGrid");
         bad << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = oops\n";
@@ -137,7 +140,8 @@ TEST_F(MainWindowJobsTest, AFailedTextGridImportNamesTheFileAndLineAndChangesNot
     ASSERT_TRUE(importThroughMenu(w, "importTextGrid", r));
     EXPECT_FALSE(w.lastJobOk());
     // The file ends after "xmax = oops", on line 6.
-    EXPECT_TRUE(w.lastJobMessage().contains("bad.TextGrid:6: expected a number (xmax)")) << w.lastJobMessage().toStdString();
+    EXPECT_TRUE(w.lastJobMessage().contains("bad.TextGrid:6: expected a number (xmax)"))
+        << w.lastJobMessage().toStdString();
     const auto* box = w.findChild<QMessageBox*>();
     ASSERT_NE(box, nullptr);
     EXPECT_EQ(box->text(), w.lastJobMessage());
@@ -154,7 +158,8 @@ TEST_F(MainWindowJobsTest, MocapImportAndFitFromTheMenusStoreTheFitAndShowItsCur
     testing::RigTakeOptions o;
     o.frames = 120;
     o.restFrames = 30;
-    const testing::RigTake s = testing::makeRigTake(fitting::FaceRig(pipeline::loadRig("default")), o);
+    const testing::RigTake s =
+        testing::makeRigTake(fitting::FaceRig(pipeline::loadRig("default")), o);
     pipeline::writeMocapFile(dir / "take.c3d", s.take);
     MainWindow w;
     ASSERT_TRUE(w.openCorpus(file, false));
@@ -190,7 +195,8 @@ TEST_F(MainWindowJobsTest, MocapImportAndFitFromTheMenusStoreTheFitAndShowItsCur
     EXPECT_NEAR(jaw->values[100], s.truth[100][0], 0.05);
     // The open bundle was read again: the default curves include the fitted OPEN_JAW.
     bool shown = false;
-    for (const TrackLayer* t : w.signalView()->trackLayers()) shown |= t->track().name == "param:OPEN_JAW";
+    for (const TrackLayer* t : w.signalView()->trackLayers())
+        shown |= t->track().name == "param:OPEN_JAW";
     EXPECT_TRUE(shown);
 }
 
@@ -199,7 +205,8 @@ TEST_F(MainWindowJobsTest, ACancelledFitStoresNeitherTheAlignedTakeNorAFit) {
     testing::RigTakeOptions o;
     o.frames = 60;
     o.restFrames = 20;
-    const testing::RigTake s = testing::makeRigTake(fitting::FaceRig(pipeline::loadRig("default")), o);
+    const testing::RigTake s =
+        testing::makeRigTake(fitting::FaceRig(pipeline::loadRig("default")), o);
     {
         db::Corpus c = db::Corpus::open(file);
         pipeline::importAudio(c, {dir / "talk.wav"}, pipeline::AudioImportOptions{});
@@ -210,8 +217,9 @@ TEST_F(MainWindowJobsTest, ACancelledFitStoresNeitherTheAlignedTakeNorAFit) {
     }
     MainWindow w;
     ASSERT_TRUE(w.openCorpus(file, false));
-    QObject::connect(w.job(), &BackgroundJob::progress, w.job(), [&](int, int, const QString&) { w.job()->cancel(); },
-                     Qt::DirectConnection);
+    QObject::connect(
+        w.job(), &BackgroundJob::progress, w.job(),
+        [&](int, int, const QString&) { w.job()->cancel(); }, Qt::DirectConnection);
     FitRequest f;
     f.takes = {1};
     f.align = true;

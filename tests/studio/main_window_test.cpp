@@ -2,24 +2,23 @@
 // open a hit, zoom and scroll, and what the widgets then hold.
 #include "app/studio/main_window.h"
 
-#include <gtest/gtest.h>
-
 #include <QImage>
-
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "app/studio/jobs/background_job.h"
-#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/models/corpus_tree_model.h"
+#include "app/studio/panels/corpus_browser.h"
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
 #include "app/studio/screenshot.h"
-#include "app/studio/views/signal_view.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
 #include "app/studio/views/layers/tier_layer.h"
 #include "app/studio/views/layers/track_layer.h"
 #include "app/studio/views/layers/waveform_layer.h"
+#include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 #include "db/track_store.h"
 #include "tests/studio/qt_app.h"
@@ -96,7 +95,8 @@ TEST_F(MainWindowTest, ExportWritesTheVisibleRowsAsCsv) {
     buffer << in.rdbuf();
     const std::string text = buffer.str();
     EXPECT_EQ(text.substr(0, 23), "labels,start,end,sessio");
-    EXPECT_NE(text.find("n,894.975,1022.975,0000,msajc012,158,158,Phonetic,Phonetic,9,9,SEGMENT,17900,20459,20000\n"),
+    EXPECT_NE(text.find("n,894.975,1022.975,0000,msajc012,158,158,Phonetic,Phonetic,9,9,SEGMENT,"
+                        "17900,20459,20000\n"),
               std::string::npos);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
 }
@@ -230,11 +230,15 @@ TEST_F(MainWindowTest, CancelledAnalysisLeavesTheCorpusAsItWas) {
     ASSERT_TRUE(w.openCorpus(file, false));
     bool ok = true;
     QString message;
-    QObject::connect(w.job(), &BackgroundJob::finished, &w, [&](bool o, const QString& m) { ok = o; message = m; });
+    QObject::connect(w.job(), &BackgroundJob::finished, &w, [&](bool o, const QString& m) {
+        ok = o;
+        message = m;
+    });
     ASSERT_TRUE(w.startAnalysis());
     w.job()->cancel();
     ASSERT_TRUE(w.job()->wait(60000));
-    for (int i = 0; i < 500 && message.isEmpty(); ++i) QApplication::processEvents(QEventLoop::AllEvents, 10);
+    for (int i = 0; i < 500 && message.isEmpty(); ++i)
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
     EXPECT_FALSE(ok);
     EXPECT_TRUE(message.contains("cancelled")) << message.toStdString();
     db::Corpus c = db::Corpus::open(file, db::OpenMode::kReadOnly);
@@ -256,7 +260,8 @@ TEST_F(MainWindowTest, BackgroundAnalysisAddsTheF0LayerWhenItFinishes) {
     ASSERT_TRUE(w.openBundleByName("msajc003"));
     EXPECT_TRUE(w.signalView()->trackLayers().empty());
     bool done = false;
-    QObject::connect(w.job(), &BackgroundJob::finished, &w, [&](bool, const QString&) { done = true; });
+    QObject::connect(w.job(), &BackgroundJob::finished, &w,
+                     [&](bool, const QString&) { done = true; });
     ASSERT_TRUE(w.startAnalysis());
     ASSERT_TRUE(w.job()->wait(60000));
     for (int i = 0; i < 500 && !done; ++i) QApplication::processEvents(QEventLoop::AllEvents, 10);

@@ -5,7 +5,6 @@
 #include <QApplication>
 #include <QKeyEvent>
 #include <QWidget>
-
 #include <filesystem>
 #include <memory>
 
@@ -52,15 +51,18 @@ inline const std::filesystem::path& aeCorpus() {
 }
 
 // Sends a key press and release to `widget` as typing would (Qt Test is not linked).
-inline void pressKey(QWidget* widget, int key, const QString& text = {}, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+inline void pressKey(QWidget* widget,
+                     int key,
+                     const QString& text = {},
+                     Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
     QKeyEvent press(QEvent::KeyPress, key, modifiers, text);
     QApplication::sendEvent(widget, &press);
     QKeyEvent release(QEvent::KeyRelease, key, modifiers, text);
     QApplication::sendEvent(widget, &release);
 }
 
-#define PROSODB_AE_CORPUS(var)                                                                 \
-    const std::filesystem::path var = ::prosodb::testing::aeCorpus();                          \
+#define PROSODB_AE_CORPUS(var)                                        \
+    const std::filesystem::path var = ::prosodb::testing::aeCorpus(); \
     if (var.empty()) GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there"
 
 }  // namespace prosodb::testing

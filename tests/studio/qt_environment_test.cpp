@@ -1,8 +1,8 @@
 // tests/studio/qt_environment_test.cpp: deletes the tests' QApplication after the last test,
 // while Qt's globals still exist.
-#include <gtest/gtest.h>
-
 #include <QThreadPool>
+
+#include <gtest/gtest.h>
 
 #include "tests/studio/qt_app.h"
 
@@ -17,6 +17,7 @@ public:
     }
 };
 
-[[maybe_unused]] ::testing::Environment* const kQtApp = ::testing::AddGlobalTestEnvironment(new QtAppEnvironment);
+[[maybe_unused]] ::testing::Environment* const kQtApp =
+    ::testing::AddGlobalTestEnvironment(new QtAppEnvironment);
 
 }  // namespace

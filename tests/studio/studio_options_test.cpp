@@ -15,8 +15,9 @@ std::optional<StudioOptions> parse(QStringList args, QString* error) {
 
 TEST(StudioOptionsTest, ScreenshotTakesSizeQueryBundleAndView) {
     QString error;
-    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--size", "800x600", "--query", "Phonetic == n",
-                          "--open", "0000/msajc003", "--view", "signal"}, &error);
+    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--size", "800x600", "--query",
+                          "Phonetic == n", "--open", "0000/msajc003", "--view", "signal"},
+                         &error);
     ASSERT_TRUE(o) << error.toStdString();
     EXPECT_EQ(o->corpus, "c.prosodb");
     EXPECT_EQ(o->screenshot, "a.png");
@@ -62,8 +63,10 @@ TEST(StudioOptionsTest, QueryWithoutCorpusIsRefused) {
 
 TEST(StudioOptionsTest, CompareTakesTwoOrMoreQueriesWithOptionalLabels) {
     QString error;
-    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--view", "compare", "--compare", "Phoneme == AH0", "--compare",
-                          "Phoneme == AH1", "--compare-label", "AH0", "--compare-label", "AH1"}, &error);
+    const auto o = parse(
+        {"c.prosodb", "--screenshot", "a.png", "--view", "compare", "--compare", "Phoneme == AH0",
+         "--compare", "Phoneme == AH1", "--compare-label", "AH0", "--compare-label", "AH1"},
+        &error);
     ASSERT_TRUE(o) << error.toStdString();
     EXPECT_EQ(o->view, "compare");
     EXPECT_EQ(o->compare, (QStringList{"Phoneme == AH0", "Phoneme == AH1"}));
@@ -74,7 +77,9 @@ TEST(StudioOptionsTest, OneCompareQueryOrUnmatchedLabelsAreRefused) {
     QString error;
     EXPECT_FALSE(parse({"c.prosodb", "--compare", "Phoneme == AH0"}, &error));
     EXPECT_TRUE(error.contains("two or more"));
-    EXPECT_FALSE(parse({"c.prosodb", "--compare", "A == a", "--compare", "A == b", "--compare-label", "a"}, &error));
+    EXPECT_FALSE(
+        parse({"c.prosodb", "--compare", "A == a", "--compare", "A == b", "--compare-label", "a"},
+              &error));
     EXPECT_TRUE(error.contains("1 --compare-label for 2"));
     EXPECT_FALSE(parse({"--compare", "A == a", "--compare", "A == b"}, &error));
 }

@@ -27,8 +27,14 @@ QDoubleSpinBox* hertzBox() {
 }  // namespace
 
 AnalyseDialog::AnalyseDialog(QWidget* parent)
-    : QDialog(parent), m_f0(new QCheckBox(tr("F0 (track f0)"))), m_intensity(new QCheckBox(tr("Intensity (track intensity)"))),
-      m_method(new QComboBox), m_floor(hertzBox()), m_ceiling(hertzBox()), m_bundles(new QLineEdit), m_jobs(new QSpinBox),
+    : QDialog(parent),
+      m_f0(new QCheckBox(tr("F0 (track f0)"))),
+      m_intensity(new QCheckBox(tr("Intensity (track intensity)"))),
+      m_method(new QComboBox),
+      m_floor(hertzBox()),
+      m_ceiling(hertzBox()),
+      m_bundles(new QLineEdit),
+      m_jobs(new QSpinBox),
       m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel)) {
     setWindowTitle(tr("Analyse F0 and intensity"));
     m_method->addItem(tr("raw autocorrelation (Praat's ac)"));
@@ -48,7 +54,8 @@ AnalyseDialog::AnalyseDialog(QWidget* parent)
     layout->addWidget(m_buttons);
     setOptions(pipeline::AnalyseOptions{});
     connect(m_method, &QComboBox::currentIndexChanged, this, [this](int index) {
-        const dsp::PitchSettings d = index == 1 ? dsp::PitchSettings::filteredAcDefaults() : dsp::PitchSettings{};
+        const dsp::PitchSettings d =
+            index == 1 ? dsp::PitchSettings::filteredAcDefaults() : dsp::PitchSettings{};
         m_floor->setValue(d.pitchFloor);
         m_ceiling->setValue(d.pitchCeiling);
     });
@@ -81,6 +88,9 @@ void AnalyseDialog::setOptions(const pipeline::AnalyseOptions& o) {
     update();
 }
 
-void AnalyseDialog::update() { m_buttons->button(QDialogButtonBox::Ok)->setEnabled(m_f0->isChecked() || m_intensity->isChecked()); }
+void AnalyseDialog::update() {
+    m_buttons->button(QDialogButtonBox::Ok)
+        ->setEnabled(m_f0->isChecked() || m_intensity->isChecked());
+}
 
 }  // namespace prosodb::studio

@@ -1,4 +1,5 @@
-// app/studio/dialogs/analyse_dialog.h: the options of `prosodb analyse` (F0, intensity), asked before the job starts.
+// app/studio/dialogs/analyse_dialog.h: the options of `prosodb analyse` (F0, intensity), asked
+// before the job starts.
 #pragma once
 
 #include <QDialog>

@@ -12,7 +12,6 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-
 #include <map>
 
 #include "db/corpus.h"
@@ -51,22 +50,35 @@ QDoubleSpinBox* numberBox(double maximum, int decimals, const QString& suffix) {
 }  // namespace
 
 FitDialog::FitDialog(db::Corpus& corpus, bool align, bool fit, QWidget* parent)
-    : QDialog(parent), m_takes(new QListWidget), m_align(new QGroupBox(tr("Head-align first (prosodb align)"))),
-      m_reference(new QLineEdit), m_neutralEnd(frameBox(-1, tr("whole take"))), m_fillGaps(frameBox(0, tr("none"))),
-      m_lowpass(numberBox(1000, 2, tr(" Hz"))), m_fit(new QGroupBox(tr("Fit the rig (prosodb fit)"))), m_rig(new QComboBox),
-      m_method(new QComboBox), m_smooth(numberBox(1e6, 3, QString())), m_huber(numberBox(1000, 2, tr(" mm"))),
-      m_calibrate(new QCheckBox(tr("Calibrate the rig on the neutral frames first"))), m_calibrateEnd(frameBox(-1, tr("whole take"))),
-      m_landmarks(new QLineEdit), m_scale(new QCheckBox(tr("Calibration fits a scale too"))),
+    : QDialog(parent),
+      m_takes(new QListWidget),
+      m_align(new QGroupBox(tr("Head-align first (prosodb align)"))),
+      m_reference(new QLineEdit),
+      m_neutralEnd(frameBox(-1, tr("whole take"))),
+      m_fillGaps(frameBox(0, tr("none"))),
+      m_lowpass(numberBox(1000, 2, tr(" Hz"))),
+      m_fit(new QGroupBox(tr("Fit the rig (prosodb fit)"))),
+      m_rig(new QComboBox),
+      m_method(new QComboBox),
+      m_smooth(numberBox(1e6, 3, QString())),
+      m_huber(numberBox(1000, 2, tr(" mm"))),
+      m_calibrate(new QCheckBox(tr("Calibrate the rig on the neutral frames first"))),
+      m_calibrateEnd(frameBox(-1, tr("whole take"))),
+      m_landmarks(new QLineEdit),
+      m_scale(new QCheckBox(tr("Calibration fits a scale too"))),
       m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel)) {
     setWindowTitle(fit ? tr("Fit takes") : tr("Align takes"));
     std::map<schema::RowId, std::string> bundles;
-    for (const schema::Bundle& b : corpus.sessions().bundles()) bundles[b.id] = b.sessionName + "/" + b.name;
+    for (const schema::Bundle& b : corpus.sessions().bundles())
+        bundles[b.id] = b.sessionName + "/" + b.name;
     for (const db::TakeSummary& t : corpus.takes().list()) {
-        auto* item = new QListWidgetItem(tr("take %1: %2 (%3, %4 frames%5)")
-                                             .arg(t.id)
-                                             .arg(QString::fromStdString(t.name), QString::fromStdString(bundles[t.bundleId]))
-                                             .arg(t.frames)
-                                             .arg(t.derivation.empty() ? QString() : ", " + QString::fromStdString(t.derivation)));
+        auto* item = new QListWidgetItem(
+            tr("take %1: %2 (%3, %4 frames%5)")
+                .arg(t.id)
+                .arg(QString::fromStdString(t.name), QString::fromStdString(bundles[t.bundleId]))
+                .arg(t.frames)
+                .arg(t.derivation.empty() ? QString()
+                                          : ", " + QString::fromStdString(t.derivation)));
         item->setData(kTakeIdRole, QVariant::fromValue<qlonglong>(t.id));
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
         // Aligning starts from raw takes; fitting alone from the aligned ones.
@@ -120,10 +132,12 @@ FitRequest FitDialog::request() const {
     FitRequest r;
     for (int i = 0; i < m_takes->count(); ++i) {
         const QListWidgetItem* item = m_takes->item(i);
-        if (item->checkState() == Qt::Checked) r.takes.push_back(item->data(kTakeIdRole).toLongLong());
+        if (item->checkState() == Qt::Checked)
+            r.takes.push_back(item->data(kTakeIdRole).toLongLong());
     }
     r.align = m_align->isChecked();
-    for (const QString& m : splitList(m_reference->text())) r.alignOptions.reference.push_back(m.toStdString());
+    for (const QString& m : splitList(m_reference->text()))
+        r.alignOptions.reference.push_back(m.toStdString());
     r.alignOptions.neutralEnd = m_neutralEnd->value();
     r.alignOptions.fillGaps = m_fillGaps->value();
     r.alignOptions.lowpassHz = m_lowpass->value();
@@ -135,7 +149,8 @@ FitRequest FitDialog::request() const {
     r.fitOptions.calibrate = m_calibrate->isChecked();
     r.fitOptions.calibrateEnd = m_calibrateEnd->value();
     for (const QString& l : splitList(m_landmarks->text())) {
-        r.fitOptions.landmarks.emplace_back(l.section(u'=', 0, 0).trimmed().toStdString(), l.section(u'=', 1).trimmed().toStdString());
+        r.fitOptions.landmarks.emplace_back(l.section(u'=', 0, 0).trimmed().toStdString(),
+                                            l.section(u'=', 1).trimmed().toStdString());
     }
     r.fitOptions.scale = m_scale->isChecked();
     return r;
@@ -145,7 +160,9 @@ void FitDialog::setRequest(const FitRequest& r) {
     for (int i = 0; i < m_takes->count(); ++i) {
         QListWidgetItem* item = m_takes->item(i);
         const schema::RowId id = item->data(kTakeIdRole).toLongLong();
-        item->setCheckState(std::find(r.takes.begin(), r.takes.end(), id) != r.takes.end() ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(std::find(r.takes.begin(), r.takes.end(), id) != r.takes.end()
+                                ? Qt::Checked
+                                : Qt::Unchecked);
     }
     m_align->setChecked(r.align);
     QStringList reference;
@@ -162,19 +179,24 @@ void FitDialog::setRequest(const FitRequest& r) {
     m_calibrate->setChecked(r.fitOptions.calibrate);
     m_calibrateEnd->setValue(static_cast<int>(r.fitOptions.calibrateEnd));
     QStringList landmarks;
-    for (const auto& [role, marker] : r.fitOptions.landmarks) landmarks << QString::fromStdString(role + "=" + marker);
+    for (const auto& [role, marker] : r.fitOptions.landmarks)
+        landmarks << QString::fromStdString(role + "=" + marker);
     m_landmarks->setText(landmarks.join(QStringLiteral(", ")));
     m_scale->setChecked(r.fitOptions.scale);
     update();
 }
 
-int FitDialog::takeCount() const { return m_takes->count(); }
+int FitDialog::takeCount() const {
+    return m_takes->count();
+}
 
 bool FitDialog::acceptable() const {
     const FitRequest r = request();
     return !r.takes.empty() && (r.align || r.fit);
 }
 
-void FitDialog::update() { m_buttons->button(QDialogButtonBox::Ok)->setEnabled(acceptable()); }
+void FitDialog::update() {
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(acceptable());
+}
 
 }  // namespace prosodb::studio

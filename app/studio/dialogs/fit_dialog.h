@@ -1,4 +1,5 @@
-// app/studio/dialogs/fit_dialog.h: which takes to head-align and fit, and how, asked before the job starts.
+// app/studio/dialogs/fit_dialog.h: which takes to head-align and fit, and how, asked before the job
+// starts.
 #pragma once
 
 #include <QDialog>
@@ -26,7 +27,8 @@ namespace prosodb::studio {
 class FitDialog : public QDialog {
     Q_OBJECT
 public:
-    // Reads the takes and stored rigs of `corpus` once. `align` and `fit` set which groups start on.
+    // Reads the takes and stored rigs of `corpus` once. `align` and `fit` set which groups start
+    // on.
     FitDialog(db::Corpus& corpus, bool align, bool fit, QWidget* parent = nullptr);
 
     FitRequest request() const;

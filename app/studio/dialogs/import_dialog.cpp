@@ -47,22 +47,32 @@ QString joinWords(const std::vector<std::string>& words) {
 
 QString filesLabel(ImportKind kind) {
     switch (kind) {
-        case ImportKind::kAudio: return ImportDialog::tr("Audio files");
-        case ImportKind::kEmuDb: return ImportDialog::tr("emuDB folder");
-        case ImportKind::kTextGrid: return ImportDialog::tr("TextGrid files");
-        case ImportKind::kMocap: return ImportDialog::tr("C3D or TRC files");
-        case ImportKind::kFestival: return ImportDialog::tr("Text files (one utterance a line)");
+        case ImportKind::kAudio:
+            return ImportDialog::tr("Audio files");
+        case ImportKind::kEmuDb:
+            return ImportDialog::tr("emuDB folder");
+        case ImportKind::kTextGrid:
+            return ImportDialog::tr("TextGrid files");
+        case ImportKind::kMocap:
+            return ImportDialog::tr("C3D or TRC files");
+        case ImportKind::kFestival:
+            return ImportDialog::tr("Text files (one utterance a line)");
     }
     return {};
 }
 
 QString filesFilter(ImportKind kind) {
     switch (kind) {
-        case ImportKind::kAudio: return ImportDialog::tr("Audio (*.wav *.flac *.aiff *.aif *.ogg);;All files (*)");
-        case ImportKind::kTextGrid: return ImportDialog::tr("TextGrids (*.TextGrid *.textgrid);;All files (*)");
-        case ImportKind::kMocap: return ImportDialog::tr("Motion capture (*.c3d *.trc);;All files (*)");
-        case ImportKind::kFestival: return ImportDialog::tr("Text (*.txt);;All files (*)");
-        case ImportKind::kEmuDb: return {};
+        case ImportKind::kAudio:
+            return ImportDialog::tr("Audio (*.wav *.flac *.aiff *.aif *.ogg);;All files (*)");
+        case ImportKind::kTextGrid:
+            return ImportDialog::tr("TextGrids (*.TextGrid *.textgrid);;All files (*)");
+        case ImportKind::kMocap:
+            return ImportDialog::tr("Motion capture (*.c3d *.trc);;All files (*)");
+        case ImportKind::kFestival:
+            return ImportDialog::tr("Text (*.txt);;All files (*)");
+        case ImportKind::kEmuDb:
+            return {};
     }
     return {};
 }
@@ -70,7 +80,9 @@ QString filesFilter(ImportKind kind) {
 }  // namespace
 
 ImportDialog::ImportDialog(ImportKind kind, QWidget* parent)
-    : QDialog(parent), m_kind(kind), m_files(new QLineEdit),
+    : QDialog(parent),
+      m_kind(kind),
+      m_files(new QLineEdit),
       m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel)) {
     setWindowTitle(importTitle(kind));
     auto* form = new QFormLayout;
@@ -100,7 +112,8 @@ ImportDialog::ImportDialog(ImportKind kind, QWidget* parent)
         line(m_condition, tr("Condition of a new session"), tr("normal"));
     }
     if (kind == ImportKind::kTextGrid) {
-        line(m_tierMap, tr("Tier mapping"), tr("TIER=LEVEL or TIER=LEVEL:ATTRIBUTE, comma-separated"));
+        line(m_tierMap, tr("Tier mapping"),
+             tr("TIER=LEVEL or TIER=LEVEL:ATTRIBUTE, comma-separated"));
         line(m_audio, tr("Audio for new bundles"), tr("<stem>.wav beside each TextGrid"));
     }
     if (kind == ImportKind::kFestival) line(m_voice, tr("Voice"), tr("Festival's default"));
@@ -117,7 +130,8 @@ ImportDialog::ImportDialog(ImportKind kind, QWidget* parent)
     layout->addWidget(m_buttons);
     ImportRequest defaults;
     defaults.kind = kind;
-    if (kind == ImportKind::kMocap) defaults.session.clear();  // As `prosodb import mocap`: any session.
+    if (kind == ImportKind::kMocap)
+        defaults.session.clear();  // As `prosodb import mocap`: any session.
     setRequest(defaults);
     connect(browseButton, &QPushButton::clicked, this, &ImportDialog::browse);
     connect(m_files, &QLineEdit::textChanged, this, &ImportDialog::update);
@@ -172,11 +186,14 @@ void ImportDialog::browse() {
         const QString dir = QFileDialog::getExistingDirectory(this, filesLabel(m_kind));
         if (!dir.isEmpty()) chosen << dir;
     } else {
-        chosen = QFileDialog::getOpenFileNames(this, filesLabel(m_kind), QString(), filesFilter(m_kind));
+        chosen =
+            QFileDialog::getOpenFileNames(this, filesLabel(m_kind), QString(), filesFilter(m_kind));
     }
     if (!chosen.isEmpty()) m_files->setText(chosen.join(QStringLiteral("; ")));
 }
 
-void ImportDialog::update() { m_buttons->button(QDialogButtonBox::Ok)->setEnabled(acceptable()); }
+void ImportDialog::update() {
+    m_buttons->button(QDialogButtonBox::Ok)->setEnabled(acceptable());
+}
 
 }  // namespace prosodb::studio

@@ -1,4 +1,5 @@
-// app/studio/dialogs/import_dialog.h: the options of one kind of import, asked before the job starts.
+// app/studio/dialogs/import_dialog.h: the options of one kind of import, asked before the job
+// starts.
 #pragma once
 
 #include <QDialog>

@@ -15,17 +15,16 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <utility>
 
-#include "app/charts/comparison_figure.h"
-#include "app/charts/comparison_view.h"
 #include "app/analysis/synthetic_mark.h"
 #include "app/analysis/viseme_library_json.h"
+#include "app/charts/comparison_figure.h"
+#include "app/charts/comparison_view.h"
 #include "app/studio/jobs/background_job.h"
 #include "app/studio/models/corpus_session.h"
 #include "app/studio/models/result_table_model.h"
@@ -38,12 +37,13 @@ namespace prosodb::studio {
 
 namespace {
 
-constexpr analysis::VisemeGrouping kGroupings[] = {analysis::VisemeGrouping::kPhoneme, analysis::VisemeGrouping::kPhonemeStress,
-                                                   analysis::VisemeGrouping::kPhonemeCondition,
-                                                   analysis::VisemeGrouping::kPhonemeStressCondition};
+constexpr analysis::VisemeGrouping kGroupings[] = {
+    analysis::VisemeGrouping::kPhoneme, analysis::VisemeGrouping::kPhonemeStress,
+    analysis::VisemeGrouping::kPhonemeCondition, analysis::VisemeGrouping::kPhonemeStressCondition};
 
 QTableWidgetItem* numberItem(double value, int decimals) {
-    auto* item = new QTableWidgetItem(std::isnan(value) ? QStringLiteral("NA") : QString::number(value, 'f', decimals));
+    auto* item = new QTableWidgetItem(std::isnan(value) ? QStringLiteral("NA")
+                                                        : QString::number(value, 'f', decimals));
     item->setData(Qt::UserRole, value);
     item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     return item;
@@ -59,16 +59,28 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
-    : QDialog(parent), m_job(new BackgroundJob(this)), m_query(new QLineEdit(QStringLiteral("Phoneme =~ .*"))),
-      m_grouping(new QComboBox), m_points(new QSpinBox), m_fit(new QLineEdit), m_build(new QPushButton(tr("Build library"))),
-      m_status(new QLabel), m_syntheticBanner(makeSyntheticBanner()), m_groups(new QTableWidget), m_parameter(new QComboBox), m_preview(new charts::ComparisonView),
-      m_exportJson(new QPushButton(tr("Export JSON…"))), m_exportCsv(new QPushButton(tr("Export CSV…"))) {
+    : QDialog(parent),
+      m_job(new BackgroundJob(this)),
+      m_query(new QLineEdit(QStringLiteral("Phoneme =~ .*"))),
+      m_grouping(new QComboBox),
+      m_points(new QSpinBox),
+      m_fit(new QLineEdit),
+      m_build(new QPushButton(tr("Build library"))),
+      m_status(new QLabel),
+      m_syntheticBanner(makeSyntheticBanner()),
+      m_groups(new QTableWidget),
+      m_parameter(new QComboBox),
+      m_preview(new charts::ComparisonView),
+      m_exportJson(new QPushButton(tr("Export JSON…"))),
+      m_exportCsv(new QPushButton(tr("Export CSV…"))) {
     setWindowTitle(tr("Viseme library"));
-    for (analysis::VisemeGrouping g : kGroupings) m_grouping->addItem(QString::fromUtf8(analysis::visemeGroupingName(g)));
+    for (analysis::VisemeGrouping g : kGroupings)
+        m_grouping->addItem(QString::fromUtf8(analysis::visemeGroupingName(g)));
     m_points->setRange(2, 1000);
     m_points->setValue(11);
     m_fit->setPlaceholderText(tr("latest fit; or lm, grid, a fit id"));
-    for (const std::string& p : fitting::rigParameterNames()) m_parameter->addItem(QString::fromStdString(p));
+    for (const std::string& p : fitting::rigParameterNames())
+        m_parameter->addItem(QString::fromStdString(p));
 
     auto* form = new QFormLayout;
     form->addRow(tr("Query"), m_query);
@@ -91,7 +103,9 @@ VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
     m_groups->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_groups->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_groups->verticalHeader()->setVisible(false);
-    m_groups->setToolTip(tr("Parameter columns: the mean at the temporal midpoint. Select groups to preview their trajectories."));
+    m_groups->setToolTip(
+        tr("Parameter columns: the mean at the temporal midpoint. Select groups to preview their "
+           "trajectories."));
 
     auto* previewPane = new QWidget;
     auto* previewLayout = new QVBoxLayout(previewPane);
@@ -118,8 +132,10 @@ VisemeLibraryDialog::VisemeLibraryDialog(QWidget* parent)
 
     connect(m_build, &QPushButton::clicked, this, &VisemeLibraryDialog::build);
     connect(m_job, &BackgroundJob::finished, this, &VisemeLibraryDialog::jobFinished);
-    connect(m_groups, &QTableWidget::itemSelectionChanged, this, &VisemeLibraryDialog::updatePreview);
-    connect(m_parameter, &QComboBox::currentIndexChanged, this, &VisemeLibraryDialog::updatePreview);
+    connect(m_groups, &QTableWidget::itemSelectionChanged, this,
+            &VisemeLibraryDialog::updatePreview);
+    connect(m_parameter, &QComboBox::currentIndexChanged, this,
+            &VisemeLibraryDialog::updatePreview);
     connect(m_exportJson, &QPushButton::clicked, this, [this] { chooseFile(true); });
     connect(m_exportCsv, &QPushButton::clicked, this, [this] { chooseFile(false); });
     m_status->setText(tr("Build a library from the corpus's fitted parameters."));
@@ -165,7 +181,8 @@ void VisemeLibraryDialog::setOptions(const analysis::VisemeLibraryOptions& optio
 
 bool VisemeLibraryDialog::build() {
     if (m_corpus.empty() || m_job->running()) {
-        m_status->setText(m_corpus.empty() ? tr("No corpus is open.") : tr("A library is being built."));
+        m_status->setText(m_corpus.empty() ? tr("No corpus is open.")
+                                           : tr("A library is being built."));
         return false;
     }
     auto slot = std::make_shared<std::optional<VisemeLibraryRun>>();
@@ -184,11 +201,17 @@ bool VisemeLibraryDialog::build() {
     return true;
 }
 
-bool VisemeLibraryDialog::waitForResult(int timeoutMs) { return m_job->waitAndDeliver(timeoutMs, this); }
+bool VisemeLibraryDialog::waitForResult(int timeoutMs) {
+    return m_job->waitAndDeliver(timeoutMs, this);
+}
 
-QString VisemeLibraryDialog::statusText() const { return m_status->text(); }
+QString VisemeLibraryDialog::statusText() const {
+    return m_status->text();
+}
 
-QString VisemeLibraryDialog::syntheticBanner() const { return m_syntheticBanner->isHidden() ? QString() : m_syntheticBanner->text(); }
+QString VisemeLibraryDialog::syntheticBanner() const {
+    return m_syntheticBanner->isHidden() ? QString() : m_syntheticBanner->text();
+}
 
 void VisemeLibraryDialog::jobFinished(bool ok, const QString& message) {
     m_build->setEnabled(true);
@@ -218,24 +241,28 @@ void VisemeLibraryDialog::showLibrary(VisemeLibraryRun run) {
         m_groups->setItem(r, 1, n);
         m_groups->setItem(r, 2, numberItem(g.durationMs.mean, 1));
         for (std::size_t k = 0; k < fitting::kRigParameters; ++k) {
-            m_groups->setItem(r, 3 + static_cast<int>(k), numberItem(g.midpoint[k].n ? g.midpoint[k].mean : std::nan(""), 3));
+            m_groups->setItem(r, 3 + static_cast<int>(k),
+                              numberItem(g.midpoint[k].n ? g.midpoint[k].mean : std::nan(""), 3));
         }
     }
     m_groups->resizeColumnsToContents();
     m_exportJson->setEnabled(true);
     m_exportCsv->setEnabled(true);
-    m_status->setText(tr("%1 groups from %2 hits (%3 without a fit, left out), %4 fits; grouped by %5. Select groups to preview them.")
-                          .arg(groups.size())
-                          .arg(m_library->hits)
-                          .arg(m_library->hitsWithoutFit)
-                          .arg(m_library->fits.size())
-                          .arg(QString::fromUtf8(analysis::visemeGroupingName(m_library->grouping))));
+    m_status->setText(
+        tr("%1 groups from %2 hits (%3 without a fit, left out), %4 fits; grouped by %5. Select "
+           "groups to preview them.")
+            .arg(groups.size())
+            .arg(m_library->hits)
+            .arg(m_library->hitsWithoutFit)
+            .arg(m_library->fits.size())
+            .arg(QString::fromUtf8(analysis::visemeGroupingName(m_library->grouping))));
     if (!groups.empty()) m_groups->selectRow(0);
 }
 
 void VisemeLibraryDialog::updatePreview() {
     std::vector<int> rows;
-    for (const QModelIndex& index : m_groups->selectionModel()->selectedRows()) rows.push_back(index.row());
+    for (const QModelIndex& index : m_groups->selectionModel()->selectedRows())
+        rows.push_back(index.row());
     std::sort(rows.begin(), rows.end());
     previewGroups(rows, m_parameter->currentIndex());
 }
@@ -258,7 +285,9 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
         series.name = g.key + " (n = " + std::to_string(g.n) + ")";
         const std::size_t points = g.trajectory.size();
         for (std::size_t i = 0; i < points; ++i) {
-            series.x.push_back(points > 1 ? 100.0 * static_cast<double>(i) / static_cast<double>(points - 1) : 0.0);
+            series.x.push_back(points > 1 ? 100.0 * static_cast<double>(i) /
+                                                static_cast<double>(points - 1)
+                                          : 0.0);
             series.mean.push_back(g.trajectory[i][k].mean);
             series.sd.push_back(g.trajectory[i][k].sd);
         }
@@ -279,31 +308,40 @@ void VisemeLibraryDialog::previewGroups(const std::vector<int>& rows, int parame
 }
 
 void VisemeLibraryDialog::exportJson(const std::filesystem::path& file) const {
-    if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
+    if (!m_library)
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(),
+                            "no viseme library has been built");
     nlohmann::json document = analysis::visemeLibraryJson(*m_library);
     document["synthetic_note"] = analysis::visemeSyntheticNoteJson(m_synthetic);
     writeText(file, document.dump(1) + "\n");
 }
 
 void VisemeLibraryDialog::exportCsv(const std::filesystem::path& file) const {
-    if (!m_library) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "no viseme library has been built");
+    if (!m_library)
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(),
+                            "no viseme library has been built");
     std::ostringstream text;
-    for (const auto& row : analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(*m_library), m_synthetic.has_value()))
+    for (const auto& row : analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(*m_library),
+                                                         m_synthetic.has_value()))
         writeCsvLine(text, row);
     writeText(file, text.str());
 }
 
 void VisemeLibraryDialog::chooseFile(bool json) {
-    const QString file = QFileDialog::getSaveFileName(this, json ? tr("Export viseme library (JSON)") : tr("Export viseme library (CSV)"),
-                                                      json ? QStringLiteral("visemes.json") : QStringLiteral("visemes.csv"),
-                                                      json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        this, json ? tr("Export viseme library (JSON)") : tr("Export viseme library (CSV)"),
+        json ? QStringLiteral("visemes.json") : QStringLiteral("visemes.csv"),
+        json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
     if (file.isEmpty()) return;
     try {
-        if (json) exportJson(file.toStdString());
-        else exportCsv(file.toStdString());
+        if (json)
+            exportJson(file.toStdString());
+        else
+            exportCsv(file.toStdString());
         m_status->setText(tr("Wrote %1").arg(file));
     } catch (const schema::Error& e) {
-        QMessageBox::warning(this, tr("Export viseme library"), QString::fromStdString(e.where() + ": " + e.message()));
+        QMessageBox::warning(this, tr("Export viseme library"),
+                             QString::fromStdString(e.where() + ": " + e.message()));
     }
 }
 

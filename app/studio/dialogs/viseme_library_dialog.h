@@ -6,7 +6,6 @@
 #pragma once
 
 #include <QDialog>
-
 #include <filesystem>
 #include <memory>
 #include <optional>

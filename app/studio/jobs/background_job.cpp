@@ -18,7 +18,9 @@ BackgroundJob::~BackgroundJob() {
     }
 }
 
-bool BackgroundJob::running() const { return m_thread && !m_thread->isFinished(); }
+bool BackgroundJob::running() const {
+    return m_thread && !m_thread->isFinished();
+}
 
 bool BackgroundJob::start(const QString& title, Work work) {
     if (running()) return false;
@@ -27,9 +29,11 @@ bool BackgroundJob::start(const QString& title, Work work) {
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     auto cancel = m_cancel;
     m_thread = QThread::create([this, cancel, work = std::move(work)] {
-        const JobProgress progress = [this, cancel](std::size_t done, std::size_t total, const std::string& what) {
+        const JobProgress progress = [this, cancel](std::size_t done, std::size_t total,
+                                                    const std::string& what) {
             if (cancel->load()) throw JobCancelled{};
-            emit this->progress(static_cast<int>(done), static_cast<int>(total), QString::fromStdString(what));
+            emit this->progress(static_cast<int>(done), static_cast<int>(total),
+                                QString::fromStdString(what));
         };
         bool ok = false, cancelled = false;
         QString message;
@@ -55,7 +59,9 @@ void BackgroundJob::cancel() {
     if (m_cancel) m_cancel->store(true);
 }
 
-bool BackgroundJob::wait(int timeoutMs) { return !m_thread || m_thread->wait(QDeadlineTimer(timeoutMs)); }
+bool BackgroundJob::wait(int timeoutMs) {
+    return !m_thread || m_thread->wait(QDeadlineTimer(timeoutMs));
+}
 
 bool BackgroundJob::waitAndDeliver(int timeoutMs, QObject* receiver) {
     if (!wait(timeoutMs)) return false;

@@ -4,7 +4,6 @@
 
 #include <QObject>
 #include <QString>
-
 #include <atomic>
 #include <cstddef>
 #include <functional>

@@ -1,9 +1,8 @@
-// app/studio/jobs/fit_request.h: what an align or fit started from the studio's Fit menu asks for, and
-// running it through the pipeline functions `prosodb align` and `prosodb fit` use.
+// app/studio/jobs/fit_request.h: what an align or fit started from the studio's Fit menu asks for,
+// and running it through the pipeline functions `prosodb align` and `prosodb fit` use.
 #pragma once
 
 #include <QString>
-
 #include <string>
 #include <vector>
 

@@ -2,7 +2,6 @@
 #include "app/studio/models/bundle_data.h"
 
 #include <QTemporaryFile>
-
 #include <algorithm>
 
 #include "app/pipeline/media_check.h"
@@ -21,7 +20,9 @@ std::vector<float> mixDown(const schema::AudioData& audio) {
     std::vector<float> mono(audio.samples.size() / static_cast<std::size_t>(channels));
     for (std::size_t f = 0; f < mono.size(); ++f) {
         float sum = 0.0f;
-        for (int c = 0; c < channels; ++c) sum += audio.samples[f * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
+        for (int c = 0; c < channels; ++c)
+            sum +=
+                audio.samples[f * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
         mono[f] = sum / static_cast<float>(channels);
     }
     return mono;
@@ -32,9 +33,10 @@ schema::AudioData readEmbedded(db::Corpus& corpus, const schema::Bundle& bundle)
     const std::vector<std::uint8_t> bytes = corpus.sessions().embeddedMedia(bundle.id);
     QTemporaryFile file;
     if (!file.open() ||
-        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size())) !=
-            static_cast<qint64>(bytes.size())) {
-        throw schema::Error(schema::ErrorKind::kIo, "bundle " + bundle.sessionName + "/" + bundle.name,
+        file.write(reinterpret_cast<const char*>(bytes.data()),
+                   static_cast<qint64>(bytes.size())) != static_cast<qint64>(bytes.size())) {
+        throw schema::Error(schema::ErrorKind::kIo,
+                            "bundle " + bundle.sessionName + "/" + bundle.name,
                             "cannot write the embedded audio to a temporary file");
     }
     file.flush();
@@ -56,7 +58,8 @@ BundleData loadBundle(db::Corpus& corpus, schema::RowId bundleId) {
     data.definitions = corpus.hierarchy().definitions();
     data.annotation = corpus.hierarchy().readAnnotation(bundleId);
     for (const db::TrackSummary& summary : corpus.tracks().list(bundleId)) {
-        if (auto track = corpus.tracks().find(bundleId, summary.name)) data.tracks.push_back(std::move(*track));
+        if (auto track = corpus.tracks().find(bundleId, summary.name))
+            data.tracks.push_back(std::move(*track));
     }
     const pipeline::MediaStatus media = pipeline::checkMedia(corpus, data.bundle, false);
     try {

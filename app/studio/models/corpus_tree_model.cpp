@@ -41,7 +41,8 @@ void CorpusTreeModel::load(db::Corpus& corpus) {
     };
     std::unordered_map<schema::RowId, int> speakerNode;
     for (const schema::Speaker& s : speakers) {
-        speakerNode[s.id] = add({CorpusNodeKind::kSpeaker, s.id, -1, 0, QString::fromStdString(s.name), {}, {}});
+        speakerNode[s.id] =
+            add({CorpusNodeKind::kSpeaker, s.id, -1, 0, QString::fromStdString(s.name), {}, {}});
     }
     int noSpeaker = -1;
     std::unordered_map<schema::RowId, int> sessionNode;
@@ -50,22 +51,38 @@ void CorpusTreeModel::load(db::Corpus& corpus) {
         if (s.speakerId && speakerNode.count(*s.speakerId)) {
             parent = speakerNode[*s.speakerId];
         } else {
-            if (noSpeaker < 0) noSpeaker = add({CorpusNodeKind::kSpeaker, 0, -1, 0, tr("(no speaker)"), {}, {}});
+            if (noSpeaker < 0)
+                noSpeaker = add({CorpusNodeKind::kSpeaker, 0, -1, 0, tr("(no speaker)"), {}, {}});
             parent = noSpeaker;
         }
-        const QString detail = QString::fromStdString(s.condition) + tr(", repetition %1").arg(s.repetition);
-        sessionNode[s.id] = add({CorpusNodeKind::kSession, s.id, parent, 0, QString::fromStdString(s.name), detail, {}});
+        const QString detail =
+            QString::fromStdString(s.condition) + tr(", repetition %1").arg(s.repetition);
+        sessionNode[s.id] = add({CorpusNodeKind::kSession,
+                                 s.id,
+                                 parent,
+                                 0,
+                                 QString::fromStdString(s.name),
+                                 detail,
+                                 {}});
     }
     m_bundles = 0;
     for (const schema::Bundle& b : bundles) {
         auto it = sessionNode.find(b.sessionId);
         if (it == sessionNode.end()) continue;
-        const QString detail = tr("%1 s, %2 Hz").arg(b.durationSeconds(), 0, 'f', 2).arg(b.sampleRate, 0, 'f', 0);
-        add({CorpusNodeKind::kBundle, b.id, it->second, 0, QString::fromStdString(b.name), detail, {}});
+        const QString detail =
+            tr("%1 s, %2 Hz").arg(b.durationSeconds(), 0, 'f', 2).arg(b.sampleRate, 0, 'f', 0);
+        add({CorpusNodeKind::kBundle,
+             b.id,
+             it->second,
+             0,
+             QString::fromStdString(b.name),
+             detail,
+             {}});
         ++m_bundles;
     }
     for (Node& n : m_nodes) {
-        if (n.kind == CorpusNodeKind::kSpeaker) n.detail = tr("%n session(s)", nullptr, static_cast<int>(n.children.size()));
+        if (n.kind == CorpusNodeKind::kSpeaker)
+            n.detail = tr("%n session(s)", nullptr, static_cast<int>(n.children.size()));
     }
     endResetModel();
 }
@@ -82,7 +99,8 @@ QModelIndex CorpusTreeModel::bundleIndex(schema::RowId bundleId) const {
 QModelIndex CorpusTreeModel::index(int row, int column, const QModelIndex& parent) const {
     if (row < 0 || column < 0 || column >= 2) return {};
     const std::vector<int>& list =
-        parent.isValid() ? m_nodes[static_cast<std::size_t>(parent.internalId())].children : m_roots;
+        parent.isValid() ? m_nodes[static_cast<std::size_t>(parent.internalId())].children
+                         : m_roots;
     if (row >= static_cast<int>(list.size())) return {};
     return createIndex(row, column, static_cast<quintptr>(list[static_cast<std::size_t>(row)]));
 }
@@ -100,16 +118,22 @@ int CorpusTreeModel::rowCount(const QModelIndex& parent) const {
     return static_cast<int>(m_nodes[static_cast<std::size_t>(parent.internalId())].children.size());
 }
 
-int CorpusTreeModel::columnCount(const QModelIndex&) const { return 2; }
+int CorpusTreeModel::columnCount(const QModelIndex&) const {
+    return 2;
+}
 
 QVariant CorpusTreeModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) return {};
     const Node& n = m_nodes[static_cast<std::size_t>(index.internalId())];
     switch (role) {
-        case Qt::DisplayRole: return index.column() == 0 ? n.name : n.detail;
-        case kRowIdRole: return QVariant::fromValue<qlonglong>(n.id);
-        case kKindRole: return static_cast<int>(n.kind);
-        default: return {};
+        case Qt::DisplayRole:
+            return index.column() == 0 ? n.name : n.detail;
+        case kRowIdRole:
+            return QVariant::fromValue<qlonglong>(n.id);
+        case kKindRole:
+            return static_cast<int>(n.kind);
+        default:
+            return {};
     }
 }
 

@@ -1,9 +1,8 @@
-// app/studio/models/corpus_tree_model.h: speakers > sessions (condition, repetition) > bundles, as a
-// Qt item model read once from the corpus.
+// app/studio/models/corpus_tree_model.h: speakers > sessions (condition, repetition) > bundles, as
+// a Qt item model read once from the corpus.
 #pragma once
 
 #include <QAbstractItemModel>
-
 #include <vector>
 
 #include "db/corpus.h"
@@ -37,7 +36,9 @@ public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section,
+                        Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
 
 private:
     struct Node {

@@ -32,7 +32,8 @@ std::pair<int, std::string> orderOf(const schema::Track& t, CurveKind kind) {
     if (kind == CurveKind::kAcoustic) return {t.name == "f0" ? 0 : 1, t.name};
     if (kind == CurveKind::kParameter) {
         if (t.name == kFitError) return {fitting::kRigParameters + 1, t.name};
-        const auto index = fitting::findRigParameter(t.name.substr(std::char_traits<char>::length(kParameterPrefix)));
+        const auto index = fitting::findRigParameter(
+            t.name.substr(std::char_traits<char>::length(kParameterPrefix)));
         return {index ? *index : fitting::kRigParameters, t.name};
     }
     return {0, t.name};
@@ -49,12 +50,13 @@ std::vector<CurveSpec> availableCurves(const std::vector<schema::Track>& tracks)
     std::vector<const schema::Track*> sorted;
     for (const schema::Track& t : tracks)
         if (t.columns >= 1 && t.frames() > 0) sorted.push_back(&t);
-    std::stable_sort(sorted.begin(), sorted.end(), [](const schema::Track* a, const schema::Track* b) {
-        const CurveKind ka = kindOf(*a);
-        const CurveKind kb = kindOf(*b);
-        if (ka != kb) return static_cast<int>(ka) < static_cast<int>(kb);
-        return orderOf(*a, ka) < orderOf(*b, kb);
-    });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const schema::Track* a, const schema::Track* b) {
+                         const CurveKind ka = kindOf(*a);
+                         const CurveKind kb = kindOf(*b);
+                         if (ka != kb) return static_cast<int>(ka) < static_cast<int>(kb);
+                         return orderOf(*a, ka) < orderOf(*b, kb);
+                     });
     std::vector<CurveSpec> out;
     std::map<CurveKind, std::size_t> nextColour;
     for (const schema::Track* t : sorted) {
@@ -104,22 +106,26 @@ bool curvePatternMatches(const std::string& pattern, const std::string& label) {
     return p == pattern.size();
 }
 
-std::vector<CurveSpec> chooseCurves(const std::vector<CurveSpec>& available, const std::vector<std::string>& patterns) {
+std::vector<CurveSpec> chooseCurves(const std::vector<CurveSpec>& available,
+                                    const std::vector<std::string>& patterns) {
     static const std::vector<std::string> kDefault{"f0", "intensity"};
     const std::vector<std::string>& chosen = patterns.empty() ? kDefault : patterns;
     std::vector<CurveSpec> out;
     for (const CurveSpec& spec : available) {
-        if (std::any_of(chosen.begin(), chosen.end(), [&](const std::string& p) { return curvePatternMatches(p, spec.label); }))
+        if (std::any_of(chosen.begin(), chosen.end(),
+                        [&](const std::string& p) { return curvePatternMatches(p, spec.label); }))
             out.push_back(spec);
     }
     return out;
 }
 
-std::vector<TrackLayer*> makeCurveLayers(TimeAxis* axis, const std::vector<schema::Track>& tracks,
+std::vector<TrackLayer*> makeCurveLayers(TimeAxis* axis,
+                                         const std::vector<schema::Track>& tracks,
                                          const std::vector<CurveSpec>& chosen) {
     std::vector<TrackLayer*> layers;
     for (const CurveSpec& spec : chosen) {
-        const auto t = std::find_if(tracks.begin(), tracks.end(), [&](const schema::Track& x) { return x.name == spec.track; });
+        const auto t = std::find_if(tracks.begin(), tracks.end(),
+                                    [&](const schema::Track& x) { return x.name == spec.track; });
         if (t == tracks.end() || spec.column >= t->columns) continue;
         layers.push_back(new TrackLayer(axis, *t, spec.column, spec.colour, spec.gap));
     }

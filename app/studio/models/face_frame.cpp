@@ -19,14 +19,17 @@ namespace prosodb::studio {
 
 namespace {
 
-
-bool headAligned(const db::TakeSummary& take) { return take.derivation.rfind("head-aligned", 0) == 0; }
+bool headAligned(const db::TakeSummary& take) {
+    return take.derivation.rfind("head-aligned", 0) == 0;
+}
 
 // The take drawn when no fit is there: the newest head-aligned one, else the newest.
 const db::TakeSummary* preferredTake(const std::vector<db::TakeSummary>& takes) {
     const db::TakeSummary* best = nullptr;
     for (const db::TakeSummary& t : takes) {
-        if (!best || (headAligned(t) && !headAligned(*best)) || (headAligned(t) == headAligned(*best) && t.id > best->id)) best = &t;
+        if (!best || (headAligned(t) && !headAligned(*best)) ||
+            (headAligned(t) == headAligned(*best) && t.id > best->id))
+            best = &t;
     }
     return best;
 }
@@ -46,8 +49,9 @@ void grow(FaceBox& box, const FacePoint& p, bool& first) {
 }  // namespace
 
 const std::vector<std::string>& mouthOutlineMarkers() {
-    static const std::vector<std::string> names{"sk:LMTH", "sk:LOUL", "sk:LIUL", "sk:MUL", "sk:RIUL", "sk:ROUL",
-                                                "sk:RMTH", "sk:ROLL", "sk:RILL", "sk:MLL", "sk:LILL", "sk:LOLL"};
+    static const std::vector<std::string> names{"sk:LMTH", "sk:LOUL", "sk:LIUL", "sk:MUL",
+                                                "sk:RIUL", "sk:ROUL", "sk:RMTH", "sk:ROLL",
+                                                "sk:RILL", "sk:MLL",  "sk:LILL", "sk:LOLL"};
     return names;
 }
 
@@ -57,7 +61,9 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
     FaceFrames out;
     const std::vector<db::TakeSummary> takes = corpus.takes().list(bundleId);
     if (takes.empty()) {
-        out.m_status = "this bundle has no motion capture take (prosodb import mocap, then prosodb align and fit)";
+        out.m_status =
+            "this bundle has no motion capture take (prosodb import mocap, then prosodb align and "
+            "fit)";
         return out;
     }
     std::optional<db::FitSummary> newest;
@@ -86,12 +92,14 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
     } else {
         const schema::Fit fit = corpus.fits().get(newest->id);
         if (fit.parameters != fitting::kRigParameters || fit.stages < 1) {
-            throw schema::Error(schema::ErrorKind::kCorrupt, fmt::format("fit {}", fit.id),
-                                fmt::format("has {} parameters and {} stages, not {} and at least 1", fit.parameters, fit.stages,
-                                            fitting::kRigParameters));
+            throw schema::Error(
+                schema::ErrorKind::kCorrupt, fmt::format("fit {}", fit.id),
+                fmt::format("has {} parameters and {} stages, not {} and at least 1",
+                            fit.parameters, fit.stages, fitting::kRigParameters));
         }
         analysis::FittedRig fitted = analysis::loadFittedRig(corpus, fit.rigId);
-        const fitting::RigObservations observations = analysis::fitObservations(corpus, fitted.rig, chosen.id, fit.settings, fit.id);
+        const fitting::RigObservations observations =
+            analysis::fitObservations(corpus, fitted.rig, chosen.id, fit.settings, fit.id);
         out.m_names = fitted.rig.markerNames();
         out.m_frames = observations.frames;
         out.m_positions = observations.positions;
@@ -101,18 +109,23 @@ FaceFrames FaceFrames::load(db::Corpus& corpus, schema::RowId bundleId) {
         out.m_solved.resize(static_cast<std::size_t>(fit.frames), 1);
         out.m_storedError.resize(static_cast<std::size_t>(fit.frames));
         for (std::size_t f = 0; f < out.m_solved.size(); ++f) {
-            if (f < fit.outcomes.size()) out.m_solved[f] = fit.outcomes[f] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
-            out.m_storedError[f] = fit.errors[f * static_cast<std::size_t>(fit.stages) + static_cast<std::size_t>(fit.stages - 1)];
+            if (f < fit.outcomes.size())
+                out.m_solved[f] =
+                    fit.outcomes[f] != static_cast<std::uint8_t>(fitting::FitOutcome::kNoMarkers);
+            out.m_storedError[f] = fit.errors[f * static_cast<std::size_t>(fit.stages) +
+                                              static_cast<std::size_t>(fit.stages - 1)];
         }
         if (auto note = analysis::settingsSyntheticNote(fit.settings)) out.m_syntheticNote = *note;
-        out.m_fitDescription = fmt::format("fit {} ({}), rig {}", fit.id, fit.method, fitted.rig.definition().name);
+        out.m_fitDescription =
+            fmt::format("fit {} ({}), rig {}", fit.id, fit.method, fitted.rig.definition().name);
         out.m_rig = std::make_shared<const fitting::FaceRig>(std::move(fitted.rig));
         out.m_headPose = analysis::fitCorrectedHeadPose(fit.settings);
         out.m_status.clear();
     }
     for (const std::string& name : mouthOutlineMarkers()) {
         const auto it = std::find(out.m_names.begin(), out.m_names.end(), name);
-        if (it != out.m_names.end()) out.m_outline.push_back(static_cast<std::size_t>(it - out.m_names.begin()));
+        if (it != out.m_names.end())
+            out.m_outline.push_back(static_cast<std::size_t>(it - out.m_names.begin()));
     }
     if (out.m_outline.size() < 3) out.m_outline.clear();
     out.computeBoxes();
@@ -152,7 +165,8 @@ FaceFrame FaceFrames::frame(std::int64_t f) const {
     if (!m_rig || f >= m_fitFrames || !m_solved[fi]) return out;
     out.storedErrorMm = m_storedError[fi];
     fitting::RigParameters k{};
-    std::copy_n(m_parameters.begin() + static_cast<std::ptrdiff_t>(fi * fitting::kRigParameters), fitting::kRigParameters, k.begin());
+    std::copy_n(m_parameters.begin() + static_cast<std::ptrdiff_t>(fi * fitting::kRigParameters),
+                fitting::kRigParameters, k.begin());
     Eigen::VectorXd positions;
     m_rig->evaluate(k, positions);
     out.fitted.resize(markers);
@@ -160,10 +174,12 @@ FaceFrame FaceFrames::frame(std::int64_t f) const {
     double sum = 0.0;
     int seen = 0;
     for (std::size_t m = 0; m < markers; ++m) {
-        for (std::size_t a = 0; a < 3; ++a) out.fitted[m][a] = positions[static_cast<Eigen::Index>(3 * m + a)];
+        for (std::size_t a = 0; a < 3; ++a)
+            out.fitted[m][a] = positions[static_cast<Eigen::Index>(3 * m + a)];
         if (!out.measuredValid[m]) continue;
-        const double d = std::hypot(out.fitted[m][0] - out.measured[m][0], out.fitted[m][1] - out.measured[m][1],
-                                    out.fitted[m][2] - out.measured[m][2]);
+        const double d =
+            std::hypot(out.fitted[m][0] - out.measured[m][0], out.fitted[m][1] - out.measured[m][1],
+                       out.fitted[m][2] - out.measured[m][2]);
         sum += d * d;
         ++seen;
         if (seen == 1 || d > out.maxErrorMm) {
@@ -190,7 +206,8 @@ void FaceFrames::computeBoxes() {
         Eigen::VectorXd rest;
         m_rig->evaluate(m_rig->rest(), rest);
         for (std::size_t m = 0; m < markers; ++m) {
-            const FacePoint p{rest[static_cast<Eigen::Index>(3 * m)], rest[static_cast<Eigen::Index>(3 * m + 1)],
+            const FacePoint p{rest[static_cast<Eigen::Index>(3 * m)],
+                              rest[static_cast<Eigen::Index>(3 * m + 1)],
                               rest[static_cast<Eigen::Index>(3 * m + 2)]};
             grow(m_faceBox, p, firstFace);
             if (inOutline[m]) grow(m_mouthBox, p, firstMouth);

@@ -1,4 +1,5 @@
-// app/studio/models/face_frame.h: what the face view draws of a bundle at a time, the measured markers of its take and the fitted rig's virtual markers; Qt-free so tests can check it.
+// app/studio/models/face_frame.h: what the face view draws of a bundle at a time, the measured
+// markers of its take and the fitted rig's virtual markers; Qt-free so tests can check it.
 #pragma once
 
 #include <array>
@@ -20,12 +21,15 @@ using FacePoint = std::array<double, 3>;
 
 // The face at one take frame. Marker k is FaceFrames::markerNames()[k].
 struct FaceFrame {
-    std::int64_t frame = -1;                  // Take frame shown (0-based); -1 when there is none.
-    double time = 0.0;                        // Seconds on the bundle's clock of that frame.
-    std::vector<FacePoint> measured;          // One per marker.
-    std::vector<std::uint8_t> measuredValid;  // 1 = seen in this frame; unseen markers are not drawn.
-    std::vector<FacePoint> fitted;            // One per marker; empty without a fit or when the solver had no markers.
-    std::optional<fitting::RigParameters> parameters;  // The fit's 19 at this frame (k0 … k18), when fitted is set.
+    std::int64_t frame = -1;          // Take frame shown (0-based); -1 when there is none.
+    double time = 0.0;                // Seconds on the bundle's clock of that frame.
+    std::vector<FacePoint> measured;  // One per marker.
+    std::vector<std::uint8_t>
+        measuredValid;  // 1 = seen in this frame; unseen markers are not drawn.
+    std::vector<FacePoint>
+        fitted;  // One per marker; empty without a fit or when the solver had no markers.
+    std::optional<fitting::RigParameters>
+        parameters;  // The fit's 19 at this frame (k0 … k18), when fitted is set.
     // RMS and largest distance (mm) between measured and fitted over the markers seen; NaN
     // without both. maxErrorMarker indexes the marker with the largest distance.
     double rmsErrorMm = std::numeric_limits<double>::quiet_NaN();
@@ -89,9 +93,9 @@ public:
     double lowerBound(int k) const { return m_rig ? m_rig->lowerBound(k) : 0.0; }
     double upperBound(int k) const { return m_rig ? m_rig->upperBound(k) : 1.0; }
     std::int64_t frames() const { return m_frames; }
-    double frameRate() const { return m_frameRate; }   // Hz.
-    double startTime() const { return m_startTime; }   // Seconds of frame 0 on the bundle's clock.
-    double endTime() const;                             // Seconds of the last frame.
+    double frameRate() const { return m_frameRate; }  // Hz.
+    double startTime() const { return m_startTime; }  // Seconds of frame 0 on the bundle's clock.
+    double endTime() const;                           // Seconds of the last frame.
 
     // The frame nearest `seconds` on the bundle's clock (round((t − start) × rate)); times up
     // to half a frame beyond either end give the end frame; nullopt further out or without a take.
@@ -123,8 +127,8 @@ private:
     std::int64_t m_frames = 0;
     double m_frameRate = 120.0;
     double m_startTime = 0.0;
-    std::vector<double> m_positions;     // frames × markers × 3, mm.
-    std::vector<std::uint8_t> m_valid;   // frames × markers.
+    std::vector<double> m_positions;    // frames × markers × 3, mm.
+    std::vector<std::uint8_t> m_valid;  // frames × markers.
     std::shared_ptr<const fitting::FaceRig> m_rig;
     bool m_headPose = false;
     std::int64_t m_fitFrames = 0;

@@ -1,4 +1,5 @@
-// app/studio/models/result_table_model.cpp: cells, sorting and filtering on indices, and CSV of query results.
+// app/studio/models/result_table_model.cpp: cells, sorting and filtering on indices, and CSV of
+// query results.
 #include "app/studio/models/result_table_model.h"
 
 #include <algorithm>
@@ -17,66 +18,99 @@ namespace {
 
 using db::eql::ResultRow;
 
-QString optionalNumber(const std::optional<double>& v) { return v ? QString::number(*v, 'f', 3) : QString(); }
-QString optionalInt(const std::optional<std::int64_t>& v) { return v ? QString::number(*v) : QString(); }
+QString optionalNumber(const std::optional<double>& v) {
+    return v ? QString::number(*v, 'f', 3) : QString();
+}
+QString optionalInt(const std::optional<std::int64_t>& v) {
+    return v ? QString::number(*v) : QString();
+}
 
 // A missing row (no hit in its bundle) shows only its session, bundle and sample rate, and
 // sorts by what it shows: empty text, -1 for numbers.
-bool hidden(const ResultRow& r, int column) { return r.missing && column != 3 && column != 4 && column != 14; }
+bool hidden(const ResultRow& r, int column) {
+    return r.missing && column != 3 && column != 4 && column != 14;
+}
 
-bool isTextColumn(int column) { return column == 0 || column == 3 || column == 4 || column == 7 || column == 8 || column == 11; }
+bool isTextColumn(int column) {
+    return column == 0 || column == 3 || column == 4 || column == 7 || column == 8 || column == 11;
+}
 
 // The string a text column sorts by.
 const std::string& textKey(const ResultRow& r, int column) {
     static const std::string kEmpty;
     if (hidden(r, column)) return kEmpty;
     switch (column) {
-        case 0: return r.labels;
-        case 3: return r.session;
-        case 4: return r.bundle;
-        case 7: return r.level;
-        case 8: return r.attribute;
-        case 11: return r.type;
-        default: return kEmpty;
+        case 0:
+            return r.labels;
+        case 3:
+            return r.session;
+        case 4:
+            return r.bundle;
+        case 7:
+            return r.level;
+        case 8:
+            return r.attribute;
+        case 11:
+            return r.type;
+        default:
+            return kEmpty;
     }
 }
 
 double numberKey(const ResultRow& r, int column) {
     if (hidden(r, column)) return -1.0;
     switch (column) {
-        case 1: return r.startMs.value_or(-1.0);
-        case 2: return r.endMs.value_or(-1.0);
-        case 5: return static_cast<double>(r.startItemId);
-        case 6: return static_cast<double>(r.endItemId);
-        case 9: return static_cast<double>(r.startItemSeqIdx);
-        case 10: return static_cast<double>(r.endItemSeqIdx);
-        case 12: return static_cast<double>(r.sampleStart.value_or(-1));
-        case 13: return static_cast<double>(r.sampleEnd.value_or(-1));
-        case 14: return r.sampleRate;
-        default: return 0.0;
+        case 1:
+            return r.startMs.value_or(-1.0);
+        case 2:
+            return r.endMs.value_or(-1.0);
+        case 5:
+            return static_cast<double>(r.startItemId);
+        case 6:
+            return static_cast<double>(r.endItemId);
+        case 9:
+            return static_cast<double>(r.startItemSeqIdx);
+        case 10:
+            return static_cast<double>(r.endItemSeqIdx);
+        case 12:
+            return static_cast<double>(r.sampleStart.value_or(-1));
+        case 13:
+            return static_cast<double>(r.sampleEnd.value_or(-1));
+        case 14:
+            return r.sampleRate;
+        default:
+            return 0.0;
     }
 }
 
-char asciiLower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+char asciiLower(char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 // Case-insensitive search of one text in a row's cells that makes no QString per cell: string
 // fields are searched in place, numbers are formatted only when the text could be part of one.
 // Text with non-ASCII letters falls back to QString's Unicode case folding.
 class CellMatcher {
 public:
-    explicit CellMatcher(const QString& text) : m_text(text), m_folded(text.toLower().toStdString()) {
+    explicit CellMatcher(const QString& text)
+        : m_text(text), m_folded(text.toLower().toStdString()) {
         for (const QChar c : text) m_ascii &= c.unicode() < 0x80;
-        m_numeric = std::all_of(m_folded.begin(), m_folded.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e'; });
+        m_numeric = std::all_of(m_folded.begin(), m_folded.end(), [](char c) {
+            return (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e';
+        });
     }
 
     bool matches(const ResultRow& r) const {
         if (!m_ascii) {
             for (int c = 0; c < static_cast<int>(db::eql::resultColumns().size()); ++c)
-                if (ResultTableModel::cellText(r, c).contains(m_text, Qt::CaseInsensitive)) return true;
+                if (ResultTableModel::cellText(r, c).contains(m_text, Qt::CaseInsensitive))
+                    return true;
             return false;
         }
         if (contains(r.session) || contains(r.bundle)) return true;
-        if (!r.missing && (contains(r.labels) || contains(r.level) || contains(r.attribute) || contains(r.type))) return true;
+        if (!r.missing &&
+            (contains(r.labels) || contains(r.level) || contains(r.attribute) || contains(r.type)))
+            return true;
         return m_numeric && numberMatches(r);
     }
 
@@ -95,7 +129,8 @@ private:
         sep();
         if (r.endMs) fmt::format_to(std::back_inserter(b), "{:.3f}", *r.endMs);
         sep();
-        fmt::format_to(std::back_inserter(b), "{}|{}|{}|{}|", r.startItemId, r.endItemId, r.startItemSeqIdx, r.endItemSeqIdx);
+        fmt::format_to(std::back_inserter(b), "{}|{}|{}|{}|", r.startItemId, r.endItemId,
+                       r.startItemSeqIdx, r.endItemSeqIdx);
         if (r.sampleStart) fmt::format_to(std::back_inserter(b), "{}", *r.sampleStart);
         sep();
         if (r.sampleEnd) fmt::format_to(std::back_inserter(b), "{}", *r.sampleEnd);
@@ -178,7 +213,8 @@ void ResultTableModel::sortOrder() {
         distinct.reserve(rank.size());
         for (const auto& entry : rank) distinct.push_back(entry.first);
         std::sort(distinct.begin(), distinct.end());
-        for (std::size_t k = 0; k < distinct.size(); ++k) rank[distinct[k]] = static_cast<double>(k);
+        for (std::size_t k = 0; k < distinct.size(); ++k)
+            rank[distinct[k]] = static_cast<double>(k);
         for (const std::size_t i : m_order) keyed.emplace_back(rank[textKey(m_rows[i], column)], i);
     } else {
         for (const std::size_t i : m_order) keyed.emplace_back(numberKey(m_rows[i], column), i);
@@ -187,7 +223,9 @@ void ResultTableModel::sortOrder() {
     if (m_sortOrder == Qt::AscendingOrder) {
         std::sort(keyed.begin(), keyed.end());
     } else {
-        std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+        std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+            return a.first > b.first || (a.first == b.first && a.second < b.second);
+        });
     }
     for (std::size_t k = 0; k < keyed.size(); ++k) m_order[k] = keyed[k].second;
 }
@@ -198,7 +236,8 @@ void ResultTableModel::sort(int column, Qt::SortOrder order) {
     // Selections and current cells follow their rows.
     const QModelIndexList before = persistentIndexList();
     std::vector<std::size_t> sources;
-    for (const QModelIndex& i : before) sources.push_back(m_order[static_cast<std::size_t>(i.row())]);
+    for (const QModelIndex& i : before)
+        sources.push_back(m_order[static_cast<std::size_t>(i.row())]);
     m_sortColumn = column;
     m_sortOrder = order;
     sortOrder();
@@ -206,7 +245,8 @@ void ResultTableModel::sort(int column, Qt::SortOrder order) {
         std::vector<int> position(m_rows.size(), -1);
         for (std::size_t r = 0; r < m_order.size(); ++r) position[m_order[r]] = static_cast<int>(r);
         QModelIndexList after;
-        for (qsizetype k = 0; k < before.size(); ++k) after << index(position[sources[static_cast<std::size_t>(k)]], before[k].column());
+        for (qsizetype k = 0; k < before.size(); ++k)
+            after << index(position[sources[static_cast<std::size_t>(k)]], before[k].column());
         changePersistentIndexList(before, after);
     }
     emit layoutChanged({}, QAbstractItemModel::VerticalSortHint);
@@ -223,22 +263,38 @@ int ResultTableModel::columnCount(const QModelIndex& parent) const {
 QString ResultTableModel::cellText(const db::eql::ResultRow& r, int column) {
     if (hidden(r, column)) return {};
     switch (column) {
-        case 0: return QString::fromStdString(r.labels);
-        case 1: return optionalNumber(r.startMs);
-        case 2: return optionalNumber(r.endMs);
-        case 3: return QString::fromStdString(r.session);
-        case 4: return QString::fromStdString(r.bundle);
-        case 5: return QString::number(r.startItemId);
-        case 6: return QString::number(r.endItemId);
-        case 7: return QString::fromStdString(r.level);
-        case 8: return QString::fromStdString(r.attribute);
-        case 9: return QString::number(r.startItemSeqIdx);
-        case 10: return QString::number(r.endItemSeqIdx);
-        case 11: return QString::fromStdString(r.type);
-        case 12: return optionalInt(r.sampleStart);
-        case 13: return optionalInt(r.sampleEnd);
-        case 14: return QString::number(r.sampleRate, 'g', 10);
-        default: return {};
+        case 0:
+            return QString::fromStdString(r.labels);
+        case 1:
+            return optionalNumber(r.startMs);
+        case 2:
+            return optionalNumber(r.endMs);
+        case 3:
+            return QString::fromStdString(r.session);
+        case 4:
+            return QString::fromStdString(r.bundle);
+        case 5:
+            return QString::number(r.startItemId);
+        case 6:
+            return QString::number(r.endItemId);
+        case 7:
+            return QString::fromStdString(r.level);
+        case 8:
+            return QString::fromStdString(r.attribute);
+        case 9:
+            return QString::number(r.startItemSeqIdx);
+        case 10:
+            return QString::number(r.endItemSeqIdx);
+        case 11:
+            return QString::fromStdString(r.type);
+        case 12:
+            return optionalInt(r.sampleStart);
+        case 13:
+            return optionalInt(r.sampleEnd);
+        case 14:
+            return QString::number(r.sampleRate, 'g', 10);
+        default:
+            return {};
     }
 }
 
@@ -248,7 +304,8 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::TextAlignmentRole) {
         const int c = index.column();
         const bool numeric = c == 1 || c == 2 || c == 5 || c == 6 || c == 9 || c == 10 || c >= 12;
-        return QVariant::fromValue(numeric ? Qt::AlignRight | Qt::AlignVCenter : Qt::AlignLeft | Qt::AlignVCenter);
+        return QVariant::fromValue(numeric ? Qt::AlignRight | Qt::AlignVCenter
+                                           : Qt::AlignLeft | Qt::AlignVCenter);
     }
     return {};
 }
@@ -267,7 +324,8 @@ void writeResultsCsv(std::ostream& out, const db::eql::ResultList& rows) {
     out << '\n';
     for (const db::eql::ResultRow& r : rows) {
         for (std::size_t c = 0; c < columns.size(); ++c) {
-            out << (c ? "," : "") << csvField(ResultTableModel::cellText(r, static_cast<int>(c)).toStdString());
+            out << (c ? "," : "")
+                << csvField(ResultTableModel::cellText(r, static_cast<int>(c)).toStdString());
         }
         out << '\n';
     }

@@ -1,9 +1,8 @@
-// app/studio/models/result_table_model.h: a query's rows (emuR's columns) as a Qt table model that sorts
-// and filters itself, and their export to CSV.
+// app/studio/models/result_table_model.h: a query's rows (emuR's columns) as a Qt table model that
+// sorts and filters itself, and their export to CSV.
 #pragma once
 
 #include <QAbstractTableModel>
-
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -26,7 +25,9 @@ public:
     void setRows(db::eql::ResultList rows);
     const db::eql::ResultList& allRows() const { return m_rows; }
     // Visible row r, 0 <= r < rowCount().
-    const db::eql::ResultRow& row(int r) const { return m_rows[m_order[static_cast<std::size_t>(r)]]; }
+    const db::eql::ResultRow& row(int r) const {
+        return m_rows[m_order[static_cast<std::size_t>(r)]];
+    }
 
     // Rows with `text` (case-insensitive) in the display text of any cell; empty: every row.
     void setFilter(const QString& text);
@@ -37,7 +38,9 @@ public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section,
+                        Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
 
     // One cell as text, as the table shows it and CSV writes it.
     static QString cellText(const db::eql::ResultRow& row, int column);

@@ -8,11 +8,16 @@
 
 namespace prosodb::studio {
 
-SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double rateHz, const SpectrogramSettings& settings,
-                                       double stepSeconds, std::int64_t firstFrame, int frameCount) {
+SpectrogramTile computeSpectrogramTile(std::span<const float> samples,
+                                       double rateHz,
+                                       const SpectrogramSettings& settings,
+                                       double stepSeconds,
+                                       std::int64_t firstFrame,
+                                       int frameCount) {
     if (!(rateHz > 0) || !(stepSeconds > 0) || !(settings.windowSeconds > 0) || frameCount < 0) {
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "spectrogram",
-                            "rate, step and window must be positive and the frame count not negative");
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "spectrogram",
+            "rate, step and window must be positive and the frame count not negative");
     }
     dsp::SpectrogramSettings praat;
     praat.windowLength = settings.windowSeconds;
@@ -28,14 +33,17 @@ SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double ra
     tile.bins = layout.bands;
     tile.binHz = layout.frequencyStep;
     tile.firstHz = layout.firstFrequency;
-    tile.db.assign(static_cast<std::size_t>(frameCount) * static_cast<std::size_t>(tile.bins), -200.0f);
+    tile.db.assign(static_cast<std::size_t>(frameCount) * static_cast<std::size_t>(tile.bins),
+                   -200.0f);
     std::vector<double> bands(static_cast<std::size_t>(tile.bins));
     const double reference = analyser.unitSineValue();
     for (int f = 0; f < frameCount; ++f) {
         analyser.frame(samples, (static_cast<double>(firstFrame + f) + 0.5) * stepSeconds, bands);
         for (int b = 0; b < tile.bins; ++b) {
-            tile.db[static_cast<std::size_t>(f) * static_cast<std::size_t>(tile.bins) + static_cast<std::size_t>(b)] =
-                static_cast<float>(10.0 * std::log10(bands[static_cast<std::size_t>(b)] / reference + 1e-20));
+            tile.db[static_cast<std::size_t>(f) * static_cast<std::size_t>(tile.bins) +
+                    static_cast<std::size_t>(b)] =
+                static_cast<float>(
+                    10.0 * std::log10(bands[static_cast<std::size_t>(b)] / reference + 1e-20));
         }
     }
     return tile;

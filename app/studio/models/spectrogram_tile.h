@@ -23,17 +23,24 @@ struct SpectrogramTile {
     std::int64_t firstFrame = 0;
     int frames = 0;
     int bins = 0;
-    double binHz = 0.0;   // Praat's frequency step.
-    double firstHz = 0.0; // Centre of band 0.
+    double binHz = 0.0;    // Praat's frequency step.
+    double firstHz = 0.0;  // Centre of band 0.
     std::vector<float> db;
-    float at(int frame, int bin) const { return db[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bins) + static_cast<std::size_t>(bin)]; }
+    float at(int frame, int bin) const {
+        return db[static_cast<std::size_t>(frame) * static_cast<std::size_t>(bins) +
+                  static_cast<std::size_t>(bin)];
+    }
 };
 
 // Frames k = firstFrame … firstFrame + frameCount - 1, frame k centred at (k + 0.5) × stepSeconds;
 // sample i sits at (i + 0.5) / rateHz; samples outside the signal count as zero. The window,
 // FFT size and bands are Praat's (docs/dsp.md). kInvalidArgument (schema::Error) for a
 // non-positive rate, step or window, or a negative frame count.
-SpectrogramTile computeSpectrogramTile(std::span<const float> samples, double rateHz, const SpectrogramSettings& settings,
-                                       double stepSeconds, std::int64_t firstFrame, int frameCount);
+SpectrogramTile computeSpectrogramTile(std::span<const float> samples,
+                                       double rateHz,
+                                       const SpectrogramSettings& settings,
+                                       double stepSeconds,
+                                       std::int64_t firstFrame,
+                                       int frameCount);
 
 }  // namespace prosodb::studio

@@ -18,7 +18,8 @@ void TimeAxis::reset(double durationSeconds) {
 void TimeAxis::setVisible(TimeSpan span) {
     const double length = std::clamp(span.length(), std::min(kMinSpan, m_duration), m_duration);
     // A span shorter than the minimum grows around its centre.
-    const double start = std::clamp(span.start - (length - span.length()) / 2, 0.0, m_duration - length);
+    const double start =
+        std::clamp(span.start - (length - span.length()) / 2, 0.0, m_duration - length);
     const TimeSpan next{start, start + length};
     if (next.start == m_visible.start && next.end == m_visible.end) return;
     m_visible = next;
@@ -41,7 +42,9 @@ void TimeAxis::scroll(double fraction) {
     setVisible({m_visible.start + shift, m_visible.end + shift});
 }
 
-void TimeAxis::showAll() { setVisible({0.0, m_duration}); }
+void TimeAxis::showAll() {
+    setVisible({0.0, m_duration});
+}
 
 void TimeAxis::zoomToSelection() {
     if (m_selection && m_selection->length() > 0) setVisible(*m_selection);

@@ -8,7 +8,9 @@ namespace prosodb::studio {
 
 namespace {
 
-MinMax merge(MinMax a, MinMax b) { return {std::min(a.min, b.min), std::max(a.max, b.max)}; }
+MinMax merge(MinMax a, MinMax b) {
+    return {std::min(a.min, b.min), std::max(a.max, b.max)};
+}
 
 }  // namespace
 
@@ -33,7 +35,8 @@ WaveformPyramid::WaveformPyramid(std::vector<float> samples) : m_samples(std::mo
 
 MinMax WaveformPyramid::sampleRange(std::int64_t first, std::int64_t last) const {
     if (first >= last) return {};
-    MinMax r{m_samples[static_cast<std::size_t>(first)], m_samples[static_cast<std::size_t>(first)]};
+    MinMax r{m_samples[static_cast<std::size_t>(first)],
+             m_samples[static_cast<std::size_t>(first)]};
     for (std::int64_t i = first + 1; i < last; ++i) {
         const float v = m_samples[static_cast<std::size_t>(i)];
         r.min = std::min(r.min, v);
@@ -42,12 +45,15 @@ MinMax WaveformPyramid::sampleRange(std::int64_t first, std::int64_t last) const
     return r;
 }
 
-MinMax WaveformPyramid::blockRange(int level, std::int64_t firstBlock, std::int64_t lastBlock) const {
+MinMax WaveformPyramid::blockRange(int level,
+                                   std::int64_t firstBlock,
+                                   std::int64_t lastBlock) const {
     const std::vector<MinMax>& blocks = m_levels[static_cast<std::size_t>(level)];
     lastBlock = std::min<std::int64_t>(lastBlock, static_cast<std::int64_t>(blocks.size()));
     if (firstBlock >= lastBlock) return {};
     MinMax r = blocks[static_cast<std::size_t>(firstBlock)];
-    for (std::int64_t b = firstBlock + 1; b < lastBlock; ++b) r = merge(r, blocks[static_cast<std::size_t>(b)]);
+    for (std::int64_t b = firstBlock + 1; b < lastBlock; ++b)
+        r = merge(r, blocks[static_cast<std::size_t>(b)]);
     return r;
 }
 
@@ -59,7 +65,8 @@ MinMax WaveformPyramid::range(std::int64_t first, std::int64_t last) const {
     const std::int64_t lastBlock = last / kBaseBlock;
     if (firstBlock >= lastBlock) return sampleRange(first, last);
     // Whole blocks: climb while a pair of the level below can be merged, as in a segment tree.
-    MinMax r = merge(sampleRange(first, firstBlock * kBaseBlock), sampleRange(lastBlock * kBaseBlock, last));
+    MinMax r = merge(sampleRange(first, firstBlock * kBaseBlock),
+                     sampleRange(lastBlock * kBaseBlock, last));
     bool any = first < firstBlock * kBaseBlock || lastBlock * kBaseBlock < last;
     std::int64_t lo = firstBlock;
     std::int64_t hi = lastBlock;

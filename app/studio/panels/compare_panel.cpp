@@ -1,4 +1,5 @@
-// app/studio/panels/compare_panel.cpp: the compare view's controls, its background run and its exports.
+// app/studio/panels/compare_panel.cpp: the compare view's controls, its background run and its
+// exports.
 #include "app/studio/panels/compare_panel.h"
 
 #include <QDoubleSpinBox>
@@ -18,7 +19,6 @@
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
-
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -88,7 +88,8 @@ CompareChoices compareChoices(const std::filesystem::path& corpusFile) {
     std::set<std::string> measures;
     for (const db::TrackSummary& t : corpus.tracks().list()) {
         const std::size_t dot = t.name.rfind('.');
-        if (t.algorithm == kMeasureAlgorithm && dot != std::string::npos && dot + 1 < t.name.size()) {
+        if (t.algorithm == kMeasureAlgorithm && dot != std::string::npos &&
+            dot + 1 < t.name.size()) {
             measures.insert(t.name.substr(dot + 1));
         } else {
             stored.insert(t.name);
@@ -100,7 +101,9 @@ CompareChoices compareChoices(const std::filesystem::path& corpusFile) {
         out.tracks.push_back({name, chosen});
         stored.erase(name);
     };
-    auto measure = [&](const std::string& name, bool chosen) { out.measures.push_back({name, chosen}); };
+    auto measure = [&](const std::string& name, bool chosen) {
+        out.measures.push_back({name, chosen});
+    };
     measure("duration", true);
     for (const char* acoustic : {"f0", "intensity"}) {
         if (!stored.count(acoustic)) continue;
@@ -120,7 +123,8 @@ CompareChoices compareChoices(const std::filesystem::path& corpusFile) {
             track("param:" + p, p == "OPEN_JAW");
             measure("param:" + p + ":mid", true);
         }
-        for (const std::string& p : fitting::rigParameterNames()) measure("param:" + p + ":extreme", false);
+        for (const std::string& p : fitting::rigParameterNames())
+            measure("param:" + p + ":extreme", false);
     }
     if (stored.count("fit:error_mm")) {
         track("fit:error_mm", false);
@@ -128,15 +132,27 @@ CompareChoices compareChoices(const std::filesystem::path& corpusFile) {
     }
     // Other stored tracks (imported SSFF, formants) as they are; parameter tracks of unknown
     // names as well.
-    for (const std::string& name : std::vector<std::string>(stored.begin(), stored.end())) track(name, false);
+    for (const std::string& name : std::vector<std::string>(stored.begin(), stored.end()))
+        track(name, false);
     return out;
 }
 
 ComparePanel::ComparePanel(QWidget* parent)
-    : QWidget(parent), m_job(new BackgroundJob(this)), m_groupRows(new QVBoxLayout), m_tracks(choiceList()),
-      m_measures(choiceList()), m_extraMeasures(new QLineEdit), m_points(new QSpinBox), m_context(new QDoubleSpinBox),
-      m_run(new QPushButton(tr("Compare"))), m_status(new QLabel), m_summary(new QLabel), m_view(new charts::ComparisonView),
-      m_table(new ComparisonTableModel(this)), m_tableView(new QTableView), m_exportChart(new QToolButton),
+    : QWidget(parent),
+      m_job(new BackgroundJob(this)),
+      m_groupRows(new QVBoxLayout),
+      m_tracks(choiceList()),
+      m_measures(choiceList()),
+      m_extraMeasures(new QLineEdit),
+      m_points(new QSpinBox),
+      m_context(new QDoubleSpinBox),
+      m_run(new QPushButton(tr("Compare"))),
+      m_status(new QLabel),
+      m_summary(new QLabel),
+      m_view(new charts::ComparisonView),
+      m_table(new ComparisonTableModel(this)),
+      m_tableView(new QTableView),
+      m_exportChart(new QToolButton),
       m_exportTable(new QPushButton(tr("Export table (CSV)…"))) {
     auto* groupsBox = new QGroupBox(tr("Groups (EQL queries)"));
     auto* groupsLayout = new QVBoxLayout(groupsBox);
@@ -261,7 +277,8 @@ void ComparePanel::addGroup(const QString& label, const QString& eql) {
     name->setMaximumWidth(90);
     auto* query = new QLineEdit(eql);
     query->setObjectName(QStringLiteral("query"));
-    query->setPlaceholderText(m_groupRows->count() == 0 ? tr("e.g. Phoneme == AH0") : tr("e.g. Phoneme == AH1"));
+    query->setPlaceholderText(m_groupRows->count() == 0 ? tr("e.g. Phoneme == AH0")
+                                                        : tr("e.g. Phoneme == AH1"));
     connect(query, &QLineEdit::returnPressed, this, &ComparePanel::run);
     auto* remove = new QToolButton;
     remove->setText(QStringLiteral("×"));
@@ -278,7 +295,8 @@ void ComparePanel::setGroups(const std::vector<analysis::ComparisonGroup>& group
         delete item->widget();
         delete item;
     }
-    for (const analysis::ComparisonGroup& g : groups) addGroup(QString::fromStdString(g.label), QString::fromStdString(g.eql));
+    for (const analysis::ComparisonGroup& g : groups)
+        addGroup(QString::fromStdString(g.label), QString::fromStdString(g.eql));
     for (std::size_t i = groups.size(); i < 2; ++i) addGroup();
 }
 
@@ -289,17 +307,30 @@ std::vector<analysis::ComparisonGroup> ComparePanel::groups() const {
         const auto* query = row ? row->findChild<QLineEdit*>(QStringLiteral("query")) : nullptr;
         if (!query || query->text().trimmed().isEmpty()) continue;
         const auto* name = row->findChild<QLineEdit*>(QStringLiteral("label"));
-        out.push_back({name->text().trimmed().toStdString(), query->text().trimmed().toStdString()});
+        out.push_back(
+            {name->text().trimmed().toStdString(), query->text().trimmed().toStdString()});
     }
     return out;
 }
 
-QStringList ComparePanel::chosenTracks() const { return listNames(m_tracks, true); }
-QStringList ComparePanel::chosenMeasures() const { return listNames(m_measures, true); }
-QStringList ComparePanel::chooseTracks(const QStringList& names) { return checkNames(m_tracks, names); }
-QStringList ComparePanel::chooseMeasures(const QStringList& names) { return checkNames(m_measures, names); }
-QStringList ComparePanel::availableTracks() const { return listNames(m_tracks, false); }
-QStringList ComparePanel::availableMeasures() const { return listNames(m_measures, false); }
+QStringList ComparePanel::chosenTracks() const {
+    return listNames(m_tracks, true);
+}
+QStringList ComparePanel::chosenMeasures() const {
+    return listNames(m_measures, true);
+}
+QStringList ComparePanel::chooseTracks(const QStringList& names) {
+    return checkNames(m_tracks, names);
+}
+QStringList ComparePanel::chooseMeasures(const QStringList& names) {
+    return checkNames(m_measures, names);
+}
+QStringList ComparePanel::availableTracks() const {
+    return listNames(m_tracks, false);
+}
+QStringList ComparePanel::availableMeasures() const {
+    return listNames(m_measures, false);
+}
 
 analysis::ComparisonOptions ComparePanel::options() const {
     analysis::ComparisonOptions o;
@@ -307,7 +338,9 @@ analysis::ComparisonOptions ComparePanel::options() const {
     for (const QString& m : chosenMeasures()) o.measures.push_back(m.toStdString());
     for (const QString& m : m_extraMeasures->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         const std::string name = m.trimmed().toStdString();
-        if (!name.empty() && std::find(o.measures.begin(), o.measures.end(), name) == o.measures.end()) o.measures.push_back(name);
+        if (!name.empty() &&
+            std::find(o.measures.begin(), o.measures.end(), name) == o.measures.end())
+            o.measures.push_back(name);
     }
     o.points = m_points->value();
     o.contextSeconds = m_context->value();
@@ -318,10 +351,14 @@ bool ComparePanel::run() {
     const std::vector<analysis::ComparisonGroup> groups = this->groups();
     const analysis::ComparisonOptions options = this->options();
     QString refusal;
-    if (m_corpus.empty()) refusal = tr("No corpus is open.");
-    else if (groups.size() < 2) refusal = tr("Write at least two queries.");
-    else if (options.tracks.empty() && options.measures.empty()) refusal = tr("Choose a track or a measure.");
-    else if (m_job->running()) refusal = tr("A comparison is running.");
+    if (m_corpus.empty())
+        refusal = tr("No corpus is open.");
+    else if (groups.size() < 2)
+        refusal = tr("Write at least two queries.");
+    else if (options.tracks.empty() && options.measures.empty())
+        refusal = tr("Choose a track or a measure.");
+    else if (m_job->running())
+        refusal = tr("A comparison is running.");
     if (!refusal.isEmpty()) {
         m_status->setText(refusal);
         return false;
@@ -340,11 +377,17 @@ bool ComparePanel::run() {
     return true;
 }
 
-bool ComparePanel::running() const { return m_job->running(); }
+bool ComparePanel::running() const {
+    return m_job->running();
+}
 
-bool ComparePanel::waitForResult(int timeoutMs) { return m_job->waitAndDeliver(timeoutMs, this); }
+bool ComparePanel::waitForResult(int timeoutMs) {
+    return m_job->waitAndDeliver(timeoutMs, this);
+}
 
-QString ComparePanel::statusText() const { return m_status->text(); }
+QString ComparePanel::statusText() const {
+    return m_status->text();
+}
 
 void ComparePanel::jobFinished(bool ok, const QString& message) {
     m_run->setEnabled(true);
@@ -390,9 +433,11 @@ void ComparePanel::showComparison(CompareRun run) {
     rebuildExportMenu();
     m_exportChart->setEnabled(true);
     m_exportTable->setEnabled(true);
-    m_status->setText(empty.isEmpty() ? tr("%n chart(s), %1 table row(s).", nullptr, static_cast<int>(figure.panels.size()))
-                                            .arg(m_table->rowCount())
-                                      : tr("No hits with times: %1.").arg(empty.join(QStringLiteral(", "))));
+    m_status->setText(
+        empty.isEmpty()
+            ? tr("%n chart(s), %1 table row(s).", nullptr, static_cast<int>(figure.panels.size()))
+                  .arg(m_table->rowCount())
+            : tr("No hits with times: %1.").arg(empty.join(QStringLiteral(", "))));
 }
 
 void ComparePanel::rebuildExportMenu() {
@@ -408,13 +453,19 @@ void ComparePanel::rebuildExportMenu() {
     }
 }
 
-void ComparePanel::exportChart(int index, const std::filesystem::path& file, const charts::PlotSize& size) const {
-    if (index < 0) m_view->exportFigure(file, size);
-    else m_view->exportPanel(static_cast<std::size_t>(index), file, size);
+void ComparePanel::exportChart(int index,
+                               const std::filesystem::path& file,
+                               const charts::PlotSize& size) const {
+    if (index < 0)
+        m_view->exportFigure(file, size);
+    else
+        m_view->exportPanel(static_cast<std::size_t>(index), file, size);
 }
 
 void ComparePanel::exportTable(const std::filesystem::path& file) const {
-    if (!m_result) throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(), "the compare view shows no comparison to export");
+    if (!m_result)
+        throw schema::Error(schema::ErrorKind::kInvalidArgument, file.string(),
+                            "the compare view shows no comparison to export");
     std::ofstream out(file, std::ios::binary);
     if (out) writeComparisonTableCsv(out, *m_result);
     out.close();
@@ -423,25 +474,29 @@ void ComparePanel::exportTable(const std::filesystem::path& file) const {
 
 void ComparePanel::chooseChartFile(int index) {
     QString selected;
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export chart"), QStringLiteral("compare.png"),
-                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"), &selected);
+    const QString file =
+        QFileDialog::getSaveFileName(this, tr("Export chart"), QStringLiteral("compare.png"),
+                                     tr("PNG image (*.png);;SVG drawing (*.svg)"), &selected);
     if (file.isEmpty()) return;
     try {
         exportChart(index, file.toStdString());
         m_status->setText(tr("Wrote %1").arg(file));
     } catch (const schema::Error& e) {
-        QMessageBox::warning(this, tr("Export chart"), QString::fromStdString(e.where() + ": " + e.message()));
+        QMessageBox::warning(this, tr("Export chart"),
+                             QString::fromStdString(e.where() + ": " + e.message()));
     }
 }
 
 void ComparePanel::chooseTableFile() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export table"), QStringLiteral("compare.csv"), tr("CSV (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Export table"), QStringLiteral("compare.csv"), tr("CSV (*.csv)"));
     if (file.isEmpty()) return;
     try {
         exportTable(file.toStdString());
         m_status->setText(tr("Wrote %1").arg(file));
     } catch (const schema::Error& e) {
-        QMessageBox::warning(this, tr("Export table"), QString::fromStdString(e.where() + ": " + e.message()));
+        QMessageBox::warning(this, tr("Export table"),
+                             QString::fromStdString(e.where() + ": " + e.message()));
     }
 }
 

@@ -7,15 +7,14 @@
 
 #include <QStringList>
 #include <QWidget>
-
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "app/charts/plot_file.h"
 #include "app/analysis/group_comparison.h"
 #include "app/analysis/synthetic_mark.h"
+#include "app/charts/plot_file.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -42,7 +41,8 @@ class ComparisonTableModel;
 // it could compare, each with whether it is chosen by default.
 struct CompareChoices {
     struct Choice {
-        std::string name;      // A TrackSource name ("f0", "jaw_opening", "param:OPEN_JAW") or a measure ("f0:mean").
+        std::string name;  // A TrackSource name ("f0", "jaw_opening", "param:OPEN_JAW") or a
+                           // measure ("f0:mean").
         bool chosen = false;
     };
     std::vector<Choice> tracks;
@@ -55,7 +55,8 @@ struct CompareChoices {
 // name; chosen: f0, intensity, param:OPEN_JAW. Measures: duration; mean, peak and min of f0,
 // intensity and the derived measures; mid and extreme of each parameter; chosen: duration, the
 // means and peaks of f0 and intensity, and every parameter at its midpoint (seven panels with
-// the three curves, which two rows hold). Throws the corpus's schema::Error when it cannot be opened.
+// the three curves, which two rows hold). Throws the corpus's schema::Error when it cannot be
+// opened.
 CompareChoices compareChoices(const std::filesystem::path& corpusFile);
 
 // What a run of the compare view gives.
@@ -122,7 +123,9 @@ public:
     // PNG or SVG by the extension, at `size` (default: the charts' automatic size). Writes the
     // table as writeComparisonTableCsv. Both throw schema::Error: kInvalidArgument when nothing
     // is shown, for an index past the panels or a bad size, kIo when the file cannot be written.
-    void exportChart(int index, const std::filesystem::path& file, const charts::PlotSize& size = {}) const;
+    void exportChart(int index,
+                     const std::filesystem::path& file,
+                     const charts::PlotSize& size = {}) const;
     void exportTable(const std::filesystem::path& file) const;
 
 signals:

@@ -1,10 +1,9 @@
-// app/studio/panels/compare_panel_table.h: the compare view's statistics table: per measure and pair of
-// groups, each group's n, mean and sd, then Welch's t, df and p and Cohen's d, as a Qt model and
-// as CSV.
+// app/studio/panels/compare_panel_table.h: the compare view's statistics table: per measure and
+// pair of groups, each group's n, mean and sd, then Welch's t, df and p and Cohen's d, as a Qt
+// model and as CSV.
 #pragma once
 
 #include <QAbstractTableModel>
-
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -22,7 +21,23 @@ class ComparisonTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     static constexpr int kValueRole = Qt::UserRole;
-    enum Column { kMeasure, kUnit, kGroupA, kNA, kMeanA, kSdA, kGroupB, kNB, kMeanB, kSdB, kT, kDf, kP, kD, kColumns };
+    enum Column {
+        kMeasure,
+        kUnit,
+        kGroupA,
+        kNA,
+        kMeanA,
+        kSdA,
+        kGroupB,
+        kNB,
+        kMeanB,
+        kSdB,
+        kT,
+        kDf,
+        kP,
+        kD,
+        kColumns
+    };
 
     explicit ComparisonTableModel(QObject* parent = nullptr);
 
@@ -32,7 +47,9 @@ public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section,
+                        Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
 
 private:
     struct Row {

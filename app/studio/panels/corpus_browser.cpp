@@ -6,7 +6,6 @@
 #include <QSortFilterProxyModel>
 #include <QTreeView>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 #include "app/studio/models/corpus_tree_model.h"
@@ -14,8 +13,11 @@
 namespace prosodb::studio {
 
 CorpusBrowser::CorpusBrowser(QWidget* parent)
-    : QWidget(parent), m_model(new CorpusTreeModel(this)), m_proxy(new QSortFilterProxyModel(this)),
-      m_view(new QTreeView(this)), m_filter(new QLineEdit(this)) {
+    : QWidget(parent),
+      m_model(new CorpusTreeModel(this)),
+      m_proxy(new QSortFilterProxyModel(this)),
+      m_view(new QTreeView(this)),
+      m_filter(new QLineEdit(this)) {
     m_proxy->setSourceModel(m_model);
     m_proxy->setRecursiveFilteringEnabled(true);
     m_proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
@@ -33,7 +35,9 @@ CorpusBrowser::CorpusBrowser(QWidget* parent)
     connect(m_filter, &QLineEdit::textChanged, this, &CorpusBrowser::setFilter);
     auto open = [this](const QModelIndex& index) {
         const QModelIndex source = m_proxy->mapToSource(index);
-        if (source.data(CorpusTreeModel::kKindRole).toInt() != static_cast<int>(CorpusNodeKind::kBundle)) return;
+        if (source.data(CorpusTreeModel::kKindRole).toInt() !=
+            static_cast<int>(CorpusNodeKind::kBundle))
+            return;
         emit bundleActivated(source.data(CorpusTreeModel::kRowIdRole).toLongLong());
     };
     connect(m_view, &QTreeView::activated, this, open);
@@ -53,7 +57,9 @@ void CorpusBrowser::load(db::Corpus& corpus) {
     m_view->header()->resizeSection(0, std::max(m_view->header()->sectionSize(0), 170));
 }
 
-void CorpusBrowser::clear() { m_model->clear(); }
+void CorpusBrowser::clear() {
+    m_model->clear();
+}
 
 void CorpusBrowser::setFilter(const QString& text) {
     if (m_filter->text() != text) m_filter->setText(text);
@@ -70,8 +76,8 @@ void CorpusBrowser::select(schema::RowId bundleId) {
 
 schema::RowId CorpusBrowser::selectedBundle() const {
     const QModelIndex source = m_proxy->mapToSource(m_view->currentIndex());
-    if (!source.isValid() ||
-        source.data(CorpusTreeModel::kKindRole).toInt() != static_cast<int>(CorpusNodeKind::kBundle)) {
+    if (!source.isValid() || source.data(CorpusTreeModel::kKindRole).toInt() !=
+                                 static_cast<int>(CorpusNodeKind::kBundle)) {
         return 0;
     }
     return source.data(CorpusTreeModel::kRowIdRole).toLongLong();

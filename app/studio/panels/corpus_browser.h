@@ -1,4 +1,5 @@
-// app/studio/panels/corpus_browser.h: the corpus tree (speakers, sessions, bundles) with a name filter.
+// app/studio/panels/corpus_browser.h: the corpus tree (speakers, sessions, bundles) with a name
+// filter.
 #pragma once
 
 #include <QWidget>

@@ -8,13 +8,12 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QVBoxLayout>
-
 #include <fstream>
 #include <sstream>
 
+#include "app/analysis/label_coverage.h"
 #include "app/charts/comparison_view.h"
 #include "app/charts/coverage_figure.h"
-#include "app/analysis/label_coverage.h"
 #include "app/studio/models/corpus_session.h"
 #include "db/corpus.h"
 #include "db/hierarchy_store.h"
@@ -24,7 +23,9 @@ namespace prosodb::studio {
 
 namespace {
 
-QString errorText(const schema::Error& e) { return QString::fromStdString(e.where() + ": " + e.message()); }
+QString errorText(const schema::Error& e) {
+    return QString::fromStdString(e.where() + ": " + e.message());
+}
 
 QString listed(const std::vector<std::string>& items) {
     QStringList out;
@@ -35,8 +36,12 @@ QString listed(const std::vector<std::string>& items) {
 }  // namespace
 
 CoverageChart::CoverageChart(QWidget* parent)
-    : QWidget(parent, parent ? Qt::Window : Qt::WindowFlags()), m_source(new QComboBox), m_export(new QPushButton(tr("Export chart…"))),
-      m_status(new QLabel), m_details(new QLabel), m_view(new charts::ComparisonView) {
+    : QWidget(parent, parent ? Qt::Window : Qt::WindowFlags()),
+      m_source(new QComboBox),
+      m_export(new QPushButton(tr("Export chart…"))),
+      m_status(new QLabel),
+      m_details(new QLabel),
+      m_view(new charts::ComparisonView) {
     setWindowTitle(tr("Phoneme coverage"));
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Count")));
@@ -56,7 +61,8 @@ CoverageChart::CoverageChart(QWidget* parent)
     m_source->addItem(tr("a word list file…"), QStringLiteral("file"));
     connect(m_source, &QComboBox::activated, this, &CoverageChart::sourceChosen);
     connect(m_export, &QPushButton::clicked, this, &CoverageChart::chooseExportFile);
-    m_status->setText(tr("Count a level of the corpus or the words of a word list (CMU dictionary)."));
+    m_status->setText(
+        tr("Count a level of the corpus or the words of a word list (CMU dictionary)."));
 }
 
 bool CoverageChart::setCorpus(const std::filesystem::path& file) {
@@ -71,7 +77,8 @@ bool CoverageChart::setCorpus(const std::filesystem::path& file) {
     QStringList names;
     try {
         db::Corpus corpus = db::Corpus::open(file, db::OpenMode::kReadOnly);
-        for (const schema::LevelDef& level : corpus.hierarchy().definitions().levels) names << QString::fromStdString(level.name);
+        for (const schema::LevelDef& level : corpus.hierarchy().definitions().levels)
+            names << QString::fromStdString(level.name);
     } catch (const schema::Error& e) {
         m_corpus.clear();
         m_status->setText(errorText(e));
@@ -79,7 +86,8 @@ bool CoverageChart::setCorpus(const std::filesystem::path& file) {
     }
     // Phoneme first: it holds the ARPAbet labels in the thesis's hierarchy.
     if (names.removeAll(QStringLiteral("Phoneme")) > 0) names.prepend(QStringLiteral("Phoneme"));
-    for (int i = 0; i < names.size(); ++i) m_source->insertItem(i, tr("level %1 of the corpus").arg(names[i]), names[i]);
+    for (int i = 0; i < names.size(); ++i)
+        m_source->insertItem(i, tr("level %1 of the corpus").arg(names[i]), names[i]);
     m_source->setCurrentIndex(0);
     return true;
 }
@@ -97,7 +105,8 @@ void CoverageChart::showEvent(QShowEvent* event) {
 QStringList CoverageChart::levels() const {
     QStringList out;
     for (int i = 0; i < m_source->count(); ++i) {
-        if (m_source->itemData(i).toString() != QStringLiteral("file")) out << m_source->itemData(i).toString();
+        if (m_source->itemData(i).toString() != QStringLiteral("file"))
+            out << m_source->itemData(i).toString();
     }
     return out;
 }
@@ -108,8 +117,9 @@ bool CoverageChart::showLevel(const QString& level) {
         return false;
     }
     try {
-        showCoverage(analysis::corpusPhonemeCoverage(m_corpus, level.toStdString()),
-                     tr("%1: level %2").arg(QString::fromStdString(m_corpus.filename().string()), level));
+        showCoverage(
+            analysis::corpusPhonemeCoverage(m_corpus, level.toStdString()),
+            tr("%1: level %2").arg(QString::fromStdString(m_corpus.filename().string()), level));
     } catch (const schema::Error& e) {
         m_status->setText(errorText(e));
         return false;
@@ -117,14 +127,18 @@ bool CoverageChart::showLevel(const QString& level) {
     return true;
 }
 
-bool CoverageChart::showWordList(const std::filesystem::path& file, const std::filesystem::path& dictionary) {
+bool CoverageChart::showWordList(const std::filesystem::path& file,
+                                 const std::filesystem::path& dictionary) {
     try {
         std::ifstream in(file, std::ios::binary);
-        if (!in) throw schema::Error(schema::ErrorKind::kIo, file.string(), "cannot be opened for reading");
+        if (!in)
+            throw schema::Error(schema::ErrorKind::kIo, file.string(),
+                                "cannot be opened for reading");
         std::ostringstream text;
         text << in.rdbuf();
         const importers::CmuDictionary cmu = analysis::loadCmuDictionary(dictionary);
-        showCoverage(analysis::phonemeCoverage(cmu, text.str()), QString::fromStdString(file.filename().string()));
+        showCoverage(analysis::phonemeCoverage(cmu, text.str()),
+                     QString::fromStdString(file.filename().string()));
     } catch (const schema::Error& e) {
         m_status->setText(errorText(e));
         return false;
@@ -132,11 +146,15 @@ bool CoverageChart::showWordList(const std::filesystem::path& file, const std::f
     return true;
 }
 
-QString CoverageChart::statusText() const { return m_status->text(); }
+QString CoverageChart::statusText() const {
+    return m_status->text();
+}
 
 void CoverageChart::showCoverage(analysis::PhonemeCoverage coverage, const QString& source) {
-    m_view->setFigure(charts::coverageFigure(coverage, tr("Phoneme coverage: %1").arg(source).toStdString()));
-    m_status->setText(tr("%1 tokens, %2 of them phonemes; %3 of 39 phonemes and %4 of 45 vowel-stress pairs have none.")
+    m_view->setFigure(
+        charts::coverageFigure(coverage, tr("Phoneme coverage: %1").arg(source).toStdString()));
+    m_status->setText(tr("%1 tokens, %2 of them phonemes; %3 of 39 phonemes and %4 of 45 "
+                         "vowel-stress pairs have none.")
                           .arg(coverage.tokens)
                           .arg(coverage.found)
                           .arg(coverage.missingPhonemes().size())
@@ -154,16 +172,19 @@ void CoverageChart::sourceChosen(int index) {
         showLevel(choice);
         return;
     }
-    const QString file = QFileDialog::getOpenFileName(this, tr("Word list"), QString(), tr("Text (*.txt);;All files (*)"));
+    const QString file = QFileDialog::getOpenFileName(this, tr("Word list"), QString(),
+                                                      tr("Text (*.txt);;All files (*)"));
     if (!file.isEmpty()) showWordList(file.toStdString());
 }
 
-void CoverageChart::exportChart(const std::filesystem::path& file, const charts::PlotSize& size) const {
+void CoverageChart::exportChart(const std::filesystem::path& file,
+                                const charts::PlotSize& size) const {
     m_view->exportFigure(file, size);
 }
 
 void CoverageChart::chooseExportFile() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export coverage chart"), QStringLiteral("coverage.png"),
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export coverage chart"),
+                                                      QStringLiteral("coverage.png"),
                                                       tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (file.isEmpty()) return;
     try {

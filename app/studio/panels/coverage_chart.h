@@ -1,16 +1,15 @@
-// app/studio/panels/coverage_chart.h: the phoneme coverage chart for corpus design: tokens of the 39
-// ARPAbet phonemes and of the 15 vowels by stress, phonemes and pairs without a token flagged,
+// app/studio/panels/coverage_chart.h: the phoneme coverage chart for corpus design: tokens of the
+// 39 ARPAbet phonemes and of the 15 vowels by stress, phonemes and pairs without a token flagged,
 // counted from a level of the open corpus or from a word list through the CMU dictionary (as
 // `prosodb coverage`), exported as PNG or SVG.
 #pragma once
 
 #include <QWidget>
-
 #include <filesystem>
 #include <optional>
 
-#include "app/charts/plot_file.h"
 #include "app/analysis/phoneme_coverage.h"
+#include "app/charts/plot_file.h"
 
 class QComboBox;
 class QLabel;
@@ -48,7 +47,8 @@ public:
     // Counts the words of a text file with their first pronunciation in `dictionary` (empty: the
     // default, analysis::defaultCmuDictionaryPath). false, with the reason in statusText(),
     // when the file or the dictionary cannot be read.
-    bool showWordList(const std::filesystem::path& file, const std::filesystem::path& dictionary = {});
+    bool showWordList(const std::filesystem::path& file,
+                      const std::filesystem::path& dictionary = {});
 
     bool hasCoverage() const { return m_coverage.has_value(); }
     // Only with hasCoverage().

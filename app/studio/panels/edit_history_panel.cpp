@@ -3,7 +3,6 @@
 
 #include <QHeaderView>
 #include <QTreeWidget>
-
 #include <set>
 
 #include "app/studio/models/corpus_session.h"
@@ -28,8 +27,10 @@ QString bundleName(db::Corpus& corpus, schema::RowId id) {
 }
 
 void showState(QTreeWidgetItem* row, bool undone, const std::string& operation) {
-    row->setText(kOperation, QString::fromStdString(operation) + (undone ? EditHistoryPanel::tr(" (undone)") : QString()));
-    for (int c = 0; c < kColumns; ++c) row->setForeground(c, undone ? QColor(140, 140, 140) : QColor(20, 20, 20));
+    row->setText(kOperation, QString::fromStdString(operation) +
+                                 (undone ? EditHistoryPanel::tr(" (undone)") : QString()));
+    for (int c = 0; c < kColumns; ++c)
+        row->setForeground(c, undone ? QColor(140, 140, 140) : QColor(20, 20, 20));
     row->setData(kOperation, Qt::UserRole, undone);
 }
 
@@ -40,7 +41,8 @@ EditHistoryPanel::EditHistoryPanel(CorpusSession* session, QWidget* parent)
     setObjectName(QStringLiteral("editHistory"));
     m_list->setRootIsDecorated(false);
     m_list->setUniformRowHeights(true);
-    m_list->setHeaderLabels({tr("#"), tr("When (UTC)"), tr("Who"), tr("Bundle"), tr("Edit"), tr("What changed")});
+    m_list->setHeaderLabels(
+        {tr("#"), tr("When (UTC)"), tr("Who"), tr("Bundle"), tr("Edit"), tr("What changed")});
     m_list->header()->setStretchLastSection(true);
     setWidget(m_list);
     connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
@@ -72,7 +74,8 @@ void EditHistoryPanel::reload() {
     for (const schema::EditRecord& e : entries) {
         present.insert(e.id);
         if (auto it = m_rows.find(e.id); it != m_rows.end()) {
-            if (it->second->data(kOperation, Qt::UserRole).toBool() != e.undone) showState(it->second, e.undone, e.operation);
+            if (it->second->data(kOperation, Qt::UserRole).toBool() != e.undone)
+                showState(it->second, e.undone, e.operation);
             continue;
         }
         auto* row = new QTreeWidgetItem;

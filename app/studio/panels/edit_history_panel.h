@@ -1,9 +1,9 @@
-// app/studio/panels/edit_history_panel.h: the dock listing the corpus's edit log: who changed what, when.
+// app/studio/panels/edit_history_panel.h: the dock listing the corpus's edit log: who changed what,
+// when.
 #pragma once
 
 #include <QDockWidget>
 #include <QPointer>
-
 #include <map>
 
 #include "schema/session.h"

@@ -13,20 +13,24 @@
 #include <QStringListModel>
 #include <QTextCharFormat>
 #include <QVBoxLayout>
-
 #include <algorithm>
 
 namespace prosodb::studio {
 
 namespace {
 
-bool isWordChar(QChar c) { return c.isLetterOrNumber() || c == u'_'; }
+bool isWordChar(QChar c) {
+    return c.isLetterOrNumber() || c == u'_';
+}
 
 }  // namespace
 
 QueryBar::QueryBar(QWidget* parent)
-    : QWidget(parent), m_edit(new QLineEdit(this)), m_error(new QLabel(this)),
-      m_completer(new QCompleter(this)), m_words(new QStringListModel(this)) {
+    : QWidget(parent),
+      m_edit(new QLineEdit(this)),
+      m_error(new QLabel(this)),
+      m_completer(new QCompleter(this)),
+      m_words(new QStringListModel(this)) {
     m_edit->setPlaceholderText(tr("EQL query, e.g. [Syllable == S ^ #Phoneme =~ ^a]"));
     m_edit->setClearButtonEnabled(true);
     QFont mono = m_edit->font();
@@ -61,10 +65,13 @@ QueryBar::QueryBar(QWidget* parent)
         clearError();
         updateCompletion();
     });
-    connect(m_completer, qOverload<const QString&>(&QCompleter::activated), this, &QueryBar::insertCompletion);
+    connect(m_completer, qOverload<const QString&>(&QCompleter::activated), this,
+            &QueryBar::insertCompletion);
 }
 
-QString QueryBar::text() const { return m_edit->text(); }
+QString QueryBar::text() const {
+    return m_edit->text();
+}
 
 void QueryBar::setText(const QString& text) {
     clearError();
@@ -77,7 +84,9 @@ void QueryBar::setVocabulary(QStringList words) {
     m_words->setStringList(words);
 }
 
-QStringList QueryBar::vocabulary() const { return m_words->stringList(); }
+QStringList QueryBar::vocabulary() const {
+    return m_words->stringList();
+}
 
 int QueryBar::wordStart(int cursor) const {
     const QString t = m_edit->text();
@@ -102,7 +111,8 @@ void QueryBar::updateCompletion() {
     const QString prefix = m_edit->text().mid(start, cursor - start);
     // Labels after an operator are the user's own words: complete only names, never values.
     const QString before = m_edit->text().left(start).trimmed();
-    const bool afterOperator = before.endsWith(u'=') || before.endsWith(u'~') || before.endsWith(u'|');
+    const bool afterOperator =
+        before.endsWith(u'=') || before.endsWith(u'~') || before.endsWith(u'|');
     if (prefix.isEmpty() || afterOperator || completionsAt(cursor).isEmpty()) {
         m_completer->popup()->hide();
         return;
@@ -153,7 +163,9 @@ void QueryBar::clearError() {
     applyErrorFormat();
 }
 
-QString QueryBar::errorText() const { return m_error->text(); }
+QString QueryBar::errorText() const {
+    return m_error->text();
+}
 
 // QLineEdit draws text formats only as input-method attributes; an empty pre-edit string
 // carries them without changing the text.
@@ -173,7 +185,8 @@ void QueryBar::applyErrorFormat() {
 }
 
 bool QueryBar::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == m_edit && event->type() == QEvent::KeyPress && !m_completer->popup()->isVisible()) {
+    if (watched == m_edit && event->type() == QEvent::KeyPress &&
+        !m_completer->popup()->isVisible()) {
         const auto* key = static_cast<QKeyEvent*>(event);
         if (key->key() == Qt::Key_Up || key->key() == Qt::Key_Down) {
             stepHistory(key->key() == Qt::Key_Up ? -1 : 1);

@@ -10,7 +10,6 @@
 #include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
-
 #include <fstream>
 
 #include "app/studio/models/result_table_model.h"
@@ -18,7 +17,10 @@
 namespace prosodb::studio {
 
 ResultsPanel::ResultsPanel(QWidget* parent)
-    : QWidget(parent), m_model(new ResultTableModel(this)), m_view(new QTableView(this)), m_filter(new QLineEdit(this)),
+    : QWidget(parent),
+      m_model(new ResultTableModel(this)),
+      m_view(new QTableView(this)),
+      m_filter(new QLineEdit(this)),
       m_summary(new QLabel(this)) {
     // The model sorts and filters itself (result_table_model.h): a QSortFilterProxyModel would
     // make a QString per cell compared, seconds on a 190,000-row result.
@@ -48,8 +50,10 @@ ResultsPanel::ResultsPanel(QWidget* parent)
 
     connect(m_filter, &QLineEdit::textChanged, this, &ResultsPanel::setFilter);
     connect(exportButton, &QPushButton::clicked, this, &ResultsPanel::exportWithDialog);
-    connect(m_view, &QTableView::activated, this, [this](const QModelIndex& index) { activate(index.row()); });
-    connect(m_view, &QTableView::clicked, this, [this](const QModelIndex& index) { activate(index.row()); });
+    connect(m_view, &QTableView::activated, this,
+            [this](const QModelIndex& index) { activate(index.row()); });
+    connect(m_view, &QTableView::clicked, this,
+            [this](const QModelIndex& index) { activate(index.row()); });
     updateSummary();
 }
 
@@ -62,9 +66,13 @@ void ResultsPanel::setResults(db::eql::ResultList rows, double elapsedMs) {
     updateSummary();
 }
 
-int ResultsPanel::visibleRows() const { return m_model->rowCount(); }
+int ResultsPanel::visibleRows() const {
+    return m_model->rowCount();
+}
 
-const db::eql::ResultRow& ResultsPanel::visibleRow(int row) const { return m_model->row(row); }
+const db::eql::ResultRow& ResultsPanel::visibleRow(int row) const {
+    return m_model->row(row);
+}
 
 void ResultsPanel::setFilter(const QString& text) {
     if (m_filter->text() != text) m_filter->setText(text);
@@ -72,7 +80,9 @@ void ResultsPanel::setFilter(const QString& text) {
     updateSummary();
 }
 
-void ResultsPanel::sortByColumn(int column, Qt::SortOrder order) { m_view->sortByColumn(column, order); }
+void ResultsPanel::sortByColumn(int column, Qt::SortOrder order) {
+    m_view->sortByColumn(column, order);
+}
 
 void ResultsPanel::activate(int visibleRow) {
     if (visibleRow < 0 || visibleRow >= visibleRows()) return;
@@ -94,8 +104,8 @@ bool ResultsPanel::exportCsv(const QString& file, QString* error) const {
 }
 
 void ResultsPanel::exportWithDialog() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export results"), QStringLiteral("results.csv"),
-                                                      tr("CSV files (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Export results"), QStringLiteral("results.csv"), tr("CSV files (*.csv)"));
     if (file.isEmpty()) return;
     QString error;
     if (!exportCsv(file, &error)) QMessageBox::warning(this, tr("Export failed"), error);

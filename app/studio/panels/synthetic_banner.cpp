@@ -13,7 +13,8 @@ QLabel* makeSyntheticBanner(QWidget* parent) {
     auto* banner = new QLabel(parent);
     banner->setObjectName(QStringLiteral("syntheticBanner"));
     banner->setWordWrap(true);
-    banner->setStyleSheet(QStringLiteral("QLabel { background: %1; border: 1px solid %2; color: black; font-weight: bold; padding: 4px; }")
+    banner->setStyleSheet(QStringLiteral("QLabel { background: %1; border: 1px solid %2; color: "
+                                         "black; font-weight: bold; padding: 4px; }")
                               .arg(kSyntheticBackground.name(), kSyntheticBorder.name()));
     banner->hide();
     return banner;

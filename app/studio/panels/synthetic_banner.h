@@ -1,9 +1,9 @@
-// app/studio/panels/synthetic_banner.h: the "SYNTHETIC motion capture" marker the studio shows wherever what it draws comes from a synthetic take.
+// app/studio/panels/synthetic_banner.h: the "SYNTHETIC motion capture" marker the studio shows
+// wherever what it draws comes from a synthetic take.
 #pragma once
 
 #include <QColor>
 #include <QString>
-
 #include <optional>
 #include <string>
 

@@ -2,7 +2,6 @@
 #include "app/studio/views/boundary_editor.h"
 
 #include <QKeyEvent>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -26,7 +25,8 @@ bool contiguous(const schema::Item& a, const schema::Item& b) {
 
 // First and last sample an item covers, when it has times.
 std::optional<std::pair<std::int64_t, std::int64_t>> spanOf(const schema::Item& i) {
-    if (i.sampleStart && i.sampleDur) return std::pair(*i.sampleStart, *i.sampleStart + *i.sampleDur);
+    if (i.sampleStart && i.sampleDur)
+        return std::pair(*i.sampleStart, *i.sampleStart + *i.sampleDur);
     if (i.samplePoint) return std::pair(*i.samplePoint, *i.samplePoint);
     if (i.derivedStart && i.derivedEnd) return std::pair(*i.derivedStart, *i.derivedEnd);
     return std::nullopt;
@@ -50,7 +50,8 @@ void BoundaryEditor::setBundle(const BundleData* data, std::vector<QString> leve
 
 void BoundaryEditor::preselect(std::optional<Boundary> boundary) {
     const bool same = boundary.has_value() == m_preselected.has_value() &&
-                      (!boundary || (boundary->level == m_preselected->level && boundary->sample == m_preselected->sample));
+                      (!boundary || (boundary->level == m_preselected->level &&
+                                     boundary->sample == m_preselected->sample));
     m_preselected = std::move(boundary);
     if (!same) emit preselectionChanged();
 }
@@ -64,7 +65,8 @@ double BoundaryEditor::secondsOf(const Boundary& b) const {
 std::int64_t BoundaryEditor::sampleAt(schema::LevelType type, double seconds) const {
     const double rate = m_data ? m_data->bundle.sampleRate : 1.0;
     // A boundary at t seconds is half a sample before its first sample (schema/time.h).
-    return schema::secondsToSample(seconds + (type == schema::LevelType::kEvent ? 0.0 : 0.5 / rate), rate);
+    return schema::secondsToSample(seconds + (type == schema::LevelType::kEvent ? 0.0 : 0.5 / rate),
+                                   rate);
 }
 
 std::vector<Boundary> BoundaryEditor::boundaries(const QString& level) const {
@@ -74,7 +76,8 @@ std::vector<Boundary> BoundaryEditor::boundaries(const QString& level) const {
     if (!def || def->type == schema::LevelType::kItem) return out;
     std::vector<const schema::Item*> items;
     for (const schema::Item& i : m_data->annotation.items) {
-        if (i.level == def->name && (i.samplePoint || (i.sampleStart && i.sampleDur))) items.push_back(&i);
+        if (i.level == def->name && (i.samplePoint || (i.sampleStart && i.sampleDur)))
+            items.push_back(&i);
     }
     std::sort(items.begin(), items.end(), [](auto* a, auto* b) { return a->seqIdx < b->seqIdx; });
     for (std::size_t k = 0; k < items.size(); ++k) {
@@ -84,16 +87,19 @@ std::vector<Boundary> BoundaryEditor::boundaries(const QString& level) const {
             continue;
         }
         const bool joined = k > 0 && contiguous(*items[k - 1], i);
-        out.push_back({level, def->type, *i.sampleStart, joined ? std::optional(items[k - 1]->localId) : std::nullopt,
-                       i.localId});
+        out.push_back({level, def->type, *i.sampleStart,
+                       joined ? std::optional(items[k - 1]->localId) : std::nullopt, i.localId});
         if (k + 1 == items.size() || !contiguous(i, *items[k + 1])) {
-            out.push_back({level, def->type, *i.sampleStart + *i.sampleDur + 1, i.localId, std::nullopt});
+            out.push_back(
+                {level, def->type, *i.sampleStart + *i.sampleDur + 1, i.localId, std::nullopt});
         }
     }
     return out;
 }
 
-std::optional<Boundary> BoundaryEditor::nearest(const QString& level, double seconds, double maxSeconds) const {
+std::optional<Boundary> BoundaryEditor::nearest(const QString& level,
+                                                double seconds,
+                                                double maxSeconds) const {
     std::optional<Boundary> best;
     double bestDistance = maxSeconds;
     for (const Boundary& b : boundaries(level)) {
@@ -111,7 +117,8 @@ std::optional<std::int64_t> BoundaryEditor::nearestZeroCrossing(std::int64_t sam
     const auto& m = m_data->mono;
     const auto n = static_cast<std::int64_t>(m.size());
     auto crosses = [&](std::int64_t i) {
-        return i >= 1 && i < n && (m[static_cast<std::size_t>(i - 1)] < 0) != (m[static_cast<std::size_t>(i)] < 0);
+        return i >= 1 && i < n &&
+               (m[static_cast<std::size_t>(i - 1)] < 0) != (m[static_cast<std::size_t>(i)] < 0);
     };
     const std::int64_t s = std::clamp<std::int64_t>(sample, 1, n - 1);
     for (std::int64_t d = 0; s - d >= 1 || s + d < n; ++d) {
@@ -121,7 +128,8 @@ std::optional<std::int64_t> BoundaryEditor::nearestZeroCrossing(std::int64_t sam
     return std::nullopt;
 }
 
-std::optional<std::int64_t> BoundaryEditor::nearestOnNeighbourLevel(const QString& level, std::int64_t sample,
+std::optional<std::int64_t> BoundaryEditor::nearestOnNeighbourLevel(const QString& level,
+                                                                    std::int64_t sample,
                                                                     bool above) const {
     if (!m_data) return std::nullopt;
     std::vector<QString> timed;
@@ -130,7 +138,8 @@ std::optional<std::int64_t> BoundaryEditor::nearestOnNeighbourLevel(const QStrin
         if (def && def->type != schema::LevelType::kItem) timed.push_back(l);
     }
     const auto at = std::find(timed.begin(), timed.end(), level);
-    if (at == timed.end() || (above && at == timed.begin()) || (!above && at + 1 == timed.end())) return std::nullopt;
+    if (at == timed.end() || (above && at == timed.begin()) || (!above && at + 1 == timed.end()))
+        return std::nullopt;
     std::optional<std::int64_t> best;
     for (const Boundary& b : boundaries(above ? *(at - 1) : *(at + 1))) {
         if (!best || std::abs(b.sample - sample) < std::abs(*best - sample)) best = b.sample;
@@ -138,7 +147,10 @@ std::optional<std::int64_t> BoundaryEditor::nearestOnNeighbourLevel(const QStrin
     return best;
 }
 
-std::int64_t BoundaryEditor::dragTarget(const QString& level, std::int64_t sample, bool zeroCrossing, bool levels,
+std::int64_t BoundaryEditor::dragTarget(const QString& level,
+                                        std::int64_t sample,
+                                        bool zeroCrossing,
+                                        bool levels,
                                         std::int64_t tolerance) const {
     if (zeroCrossing || m_snapZero) {
         if (auto z = nearestZeroCrossing(sample)) return *z;
@@ -147,7 +159,9 @@ std::int64_t BoundaryEditor::dragTarget(const QString& level, std::int64_t sampl
         std::optional<std::int64_t> best;
         for (bool above : {true, false}) {
             const auto s = nearestOnNeighbourLevel(level, sample, above);
-            if (s && std::abs(*s - sample) <= tolerance && (!best || std::abs(*s - sample) < std::abs(*best - sample))) best = s;
+            if (s && std::abs(*s - sample) <= tolerance &&
+                (!best || std::abs(*s - sample) < std::abs(*best - sample)))
+                best = s;
         }
         if (best) return *best;
     }
@@ -170,11 +184,14 @@ bool BoundaryEditor::run(const std::function<void(db::AnnotationEditor&)>& edit)
     }
     reread();
     const auto log = corpus.editLog().entries(m_data->bundle.id, 1);
-    emit edited(m_data->bundle.id, log.empty() ? QString() : QString::fromStdString(db::describeEdit(log.back())));
+    emit edited(m_data->bundle.id,
+                log.empty() ? QString() : QString::fromStdString(db::describeEdit(log.back())));
     return true;
 }
 
-bool BoundaryEditor::hasCorpus() const { return m_session && m_session->isOpen(); }
+bool BoundaryEditor::hasCorpus() const {
+    return m_session && m_session->isOpen();
+}
 
 void BoundaryEditor::reread() {
     emit annotationChanged(m_session->corpus()->hierarchy().readAnnotation(m_data->bundle.id));
@@ -208,13 +225,16 @@ bool BoundaryEditor::movePreselectedBy(std::int64_t samples) {
 bool BoundaryEditor::snapPreselected(SnapTarget target) {
     if (!m_preselected) return refuse(tr("No boundary is preselected: point at one first."));
     const Boundary b = *m_preselected;
-    const std::optional<std::int64_t> to = target == SnapTarget::kZeroCrossing
-                                               ? nearestZeroCrossing(b.sample)
-                                               : nearestOnNeighbourLevel(b.level, b.sample, target == SnapTarget::kLevelAbove);
+    const std::optional<std::int64_t> to =
+        target == SnapTarget::kZeroCrossing
+            ? nearestZeroCrossing(b.sample)
+            : nearestOnNeighbourLevel(b.level, b.sample, target == SnapTarget::kLevelAbove);
     if (!to) {
-        return refuse(target == SnapTarget::kZeroCrossing ? tr("The audio has no zero crossing to snap to.")
-                                                          : tr("There is no timed level %1 %2 to snap to.")
-                                                                .arg(target == SnapTarget::kLevelAbove ? tr("above") : tr("below"), b.level));
+        return refuse(
+            target == SnapTarget::kZeroCrossing
+                ? tr("The audio has no zero crossing to snap to.")
+                : tr("There is no timed level %1 %2 to snap to.")
+                      .arg(target == SnapTarget::kLevelAbove ? tr("above") : tr("below"), b.level));
     }
     if (*to == b.sample) return true;
     return moveBoundary(b, *to);
@@ -224,40 +244,49 @@ const schema::Item* BoundaryEditor::itemAt(const QString& level, std::int64_t sa
     if (!m_data) return nullptr;
     for (const schema::Item& i : m_data->annotation.items) {
         const auto span = spanOf(i);
-        if (QString::fromStdString(i.level) == level && span && span->first <= sample && sample <= span->second) return &i;
+        if (QString::fromStdString(i.level) == level && span && span->first <= sample &&
+            sample <= span->second)
+            return &i;
     }
     return nullptr;
 }
 
 bool BoundaryEditor::addBoundary(const QString& level, std::int64_t sample, const QString& label) {
-    const schema::LevelDef* def = m_data ? m_data->definitions.findLevel(level.toStdString()) : nullptr;
+    const schema::LevelDef* def =
+        m_data ? m_data->definitions.findLevel(level.toStdString()) : nullptr;
     if (!def) return refuse(tr("No level %1 to add to.").arg(level));
     if (def->type == schema::LevelType::kItem) {
         return refuse(tr("%1 is an ITEM level: its times come from the levels below.").arg(level));
     }
     if (def->type == schema::LevelType::kEvent) {
-        return run([&](db::AnnotationEditor& e) { e.addEvent(m_data->bundle.id, def->name, sample, label.toStdString()); });
+        return run([&](db::AnnotationEditor& e) {
+            e.addEvent(m_data->bundle.id, def->name, sample, label.toStdString());
+        });
     }
     const schema::Item* item = itemAt(level, sample);
     if (!item) {
-        return refuse(tr("No %1 segment at %2 s to split.")
-                          .arg(level)
-                          .arg(schema::segmentStartSeconds(sample, m_data->bundle.sampleRate), 0, 'f', 4));
+        return refuse(
+            tr("No %1 segment at %2 s to split.")
+                .arg(level)
+                .arg(schema::segmentStartSeconds(sample, m_data->bundle.sampleRate), 0, 'f', 4));
     }
     const std::int64_t localId = item->localId;
     const bool done = run([&](db::AnnotationEditor& e) {
         e.splitSegment(m_data->bundle.id, def->name, localId, sample, label.toStdString());
     });
-    if (done) preselect(nearest(level, schema::segmentStartSeconds(sample, m_data->bundle.sampleRate), 0.0));
+    if (done)
+        preselect(
+            nearest(level, schema::segmentStartSeconds(sample, m_data->bundle.sampleRate), 0.0));
     return done;
 }
 
 bool BoundaryEditor::deleteBoundary(const Boundary& b) {
     const std::string level = b.level.toStdString();
     if (b.type == schema::LevelType::kSegment && !(b.left && b.right)) {
-        return refuse(tr("The boundary at %1 s has a %2 segment on one side only: there is nothing to merge.")
-                          .arg(secondsOf(b), 0, 'f', 4)
-                          .arg(b.level));
+        return refuse(
+            tr("The boundary at %1 s has a %2 segment on one side only: there is nothing to merge.")
+                .arg(secondsOf(b), 0, 'f', 4)
+                .arg(b.level));
     }
     const bool done = run([&](db::AnnotationEditor& e) {
         if (b.type == schema::LevelType::kEvent) {
@@ -285,49 +314,66 @@ bool BoundaryEditor::runUndo(bool redo) {
     } catch (const schema::Error& e) {
         return refuse(QString::fromStdString(e.where() + ": " + e.message()));
     }
-    if (!record) return refuse(redo ? tr("There is no undone edit to redo.") : tr("There is no edit to undo."));
+    if (!record)
+        return refuse(redo ? tr("There is no undone edit to redo.")
+                           : tr("There is no edit to undo."));
     preselect(std::nullopt);
     if (m_data && record->bundleId == m_data->bundle.id) reread();
     const QString what = QString::fromStdString(db::describeEdit(*record));
-    if (record->bundleId) emit edited(*record->bundleId, (redo ? tr("redid: %1") : tr("undid: %1")).arg(what));
+    if (record->bundleId)
+        emit edited(*record->bundleId, (redo ? tr("redid: %1") : tr("undid: %1")).arg(what));
     return true;
 }
 
-bool BoundaryEditor::undo() { return runUndo(false); }
-bool BoundaryEditor::redo() { return runUndo(true); }
+bool BoundaryEditor::undo() {
+    return runUndo(false);
+}
+bool BoundaryEditor::redo() {
+    return runUndo(true);
+}
 
 QStringList BoundaryEditor::legalLabels(const QString& level) const {
     QStringList out;
-    const schema::LevelDef* def = m_data ? m_data->definitions.findLevel(level.toStdString()) : nullptr;
+    const schema::LevelDef* def =
+        m_data ? m_data->definitions.findLevel(level.toStdString()) : nullptr;
     if (def && !def->attributes.empty()) {
-        for (const std::string& l : def->attributes.front().legalLabels) out << QString::fromStdString(l);
+        for (const std::string& l : def->attributes.front().legalLabels)
+            out << QString::fromStdString(l);
     }
     return out;
 }
 
 bool BoundaryEditor::addAtCursor(std::optional<double> cursorSeconds) {
-    if (m_currentLevel.isEmpty()) return refuse(tr("Point at a tier first: Enter adds a boundary there."));
-    if (!cursorSeconds) return refuse(tr("Click where the boundary goes first: Enter adds it at the cursor."));
-    const schema::LevelDef* def = m_data ? m_data->definitions.findLevel(m_currentLevel.toStdString()) : nullptr;
+    if (m_currentLevel.isEmpty())
+        return refuse(tr("Point at a tier first: Enter adds a boundary there."));
+    if (!cursorSeconds)
+        return refuse(tr("Click where the boundary goes first: Enter adds it at the cursor."));
+    const schema::LevelDef* def =
+        m_data ? m_data->definitions.findLevel(m_currentLevel.toStdString()) : nullptr;
     if (!def) return refuse(tr("No bundle is open to edit."));
     if (!m_prompt) return refuse(tr("No way to ask for the new item's label."));
-    const auto label = m_prompt(tr("Label of the new %1 item").arg(m_currentLevel), legalLabels(m_currentLevel), QString());
+    const auto label = m_prompt(tr("Label of the new %1 item").arg(m_currentLevel),
+                                legalLabels(m_currentLevel), QString());
     if (!label) return false;
     return addBoundary(m_currentLevel, sampleAt(def->type, *cursorSeconds), *label);
 }
 
 bool BoundaryEditor::editLabel(std::optional<double> cursorSeconds) {
     const schema::Item* item = nullptr;
-    if (m_preselected && m_preselected->type == schema::LevelType::kEvent && m_preselected->level == m_currentLevel) {
+    if (m_preselected && m_preselected->type == schema::LevelType::kEvent &&
+        m_preselected->level == m_currentLevel) {
         item = itemAt(m_currentLevel, m_preselected->sample);
     } else if (cursorSeconds && m_data) {
         item = itemAt(m_currentLevel, sampleAt(schema::LevelType::kSegment, *cursorSeconds));
     }
-    if (!item) return refuse(tr("No item on %1 at the cursor to label.").arg(m_currentLevel.isEmpty() ? tr("any tier") : m_currentLevel));
+    if (!item)
+        return refuse(tr("No item on %1 at the cursor to label.")
+                          .arg(m_currentLevel.isEmpty() ? tr("any tier") : m_currentLevel));
     if (!m_prompt) return refuse(tr("No way to ask for the label."));
     const std::string* current = item->label(item->level);
     const std::int64_t localId = item->localId;
-    const auto label = m_prompt(tr("Label of %1 item %2").arg(m_currentLevel).arg(localId), legalLabels(m_currentLevel),
+    const auto label = m_prompt(tr("Label of %1 item %2").arg(m_currentLevel).arg(localId),
+                                legalLabels(m_currentLevel),
                                 current ? QString::fromStdString(*current) : QString());
     if (!label) return false;
     return setLabel(m_currentLevel, localId, *label);
@@ -340,11 +386,21 @@ bool BoundaryEditor::handleKey(const QKeyEvent& event, std::optional<double> cur
     const double rate = m_data ? m_data->bundle.sampleRate : 1000.0;
     const std::int64_t step = shift ? std::max<std::int64_t>(1, std::llround(rate / 1000.0)) : 1;
     switch (event.key()) {
-        case Qt::Key_Left: movePreselectedBy(-step); return true;
-        case Qt::Key_Right: movePreselectedBy(step); return true;
-        case Qt::Key_X: snapPreselected(SnapTarget::kZeroCrossing); return true;
-        case Qt::Key_T: snapPreselected(SnapTarget::kLevelAbove); return true;
-        case Qt::Key_B: snapPreselected(SnapTarget::kLevelBelow); return true;
+        case Qt::Key_Left:
+            movePreselectedBy(-step);
+            return true;
+        case Qt::Key_Right:
+            movePreselectedBy(step);
+            return true;
+        case Qt::Key_X:
+            snapPreselected(SnapTarget::kZeroCrossing);
+            return true;
+        case Qt::Key_T:
+            snapPreselected(SnapTarget::kLevelAbove);
+            return true;
+        case Qt::Key_B:
+            snapPreselected(SnapTarget::kLevelBelow);
+            return true;
         case Qt::Key_Backspace:
         case Qt::Key_Delete:
             if (m_preselected) {
@@ -354,9 +410,14 @@ bool BoundaryEditor::handleKey(const QKeyEvent& event, std::optional<double> cur
             }
             return true;
         case Qt::Key_Return:
-        case Qt::Key_Enter: addAtCursor(cursorSeconds); return true;
-        case Qt::Key_F2: editLabel(cursorSeconds); return true;
-        default: return false;
+        case Qt::Key_Enter:
+            addAtCursor(cursorSeconds);
+            return true;
+        case Qt::Key_F2:
+            editLabel(cursorSeconds);
+            return true;
+        default:
+            return false;
     }
 }
 

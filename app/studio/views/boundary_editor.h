@@ -6,7 +6,6 @@
 #include <QPointer>
 #include <QString>
 #include <QStringList>
-
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -46,8 +45,10 @@ enum class SnapTarget { kZeroCrossing, kLevelAbove, kLevelBelow };
 class BoundaryEditor : public QObject {
     Q_OBJECT
 public:
-    // Asks for a label: title, the legal labels (empty: any) and the current label; nullopt cancels.
-    using LabelPrompt = std::function<std::optional<QString>(const QString&, const QStringList&, const QString&)>;
+    // Asks for a label: title, the legal labels (empty: any) and the current label; nullopt
+    // cancels.
+    using LabelPrompt =
+        std::function<std::optional<QString>(const QString&, const QStringList&, const QString&)>;
 
     explicit BoundaryEditor(QObject* parent = nullptr);
 
@@ -82,11 +83,16 @@ public:
     std::optional<std::int64_t> nearestZeroCrossing(std::int64_t sample) const;
     // The nearest boundary or event position on the timed level above or below `level` in
     // display order; nullopt when there is no such level or it has no items.
-    std::optional<std::int64_t> nearestOnNeighbourLevel(const QString& level, std::int64_t sample, bool above) const;
+    std::optional<std::int64_t> nearestOnNeighbourLevel(const QString& level,
+                                                        std::int64_t sample,
+                                                        bool above) const;
     // Where a drag released at `sample` lands: snapped to the nearest zero crossing when
     // zeroCrossing (or the toggle), else to a neighbour level's boundary within tolerance
     // samples when levels (or the toggle).
-    std::int64_t dragTarget(const QString& level, std::int64_t sample, bool zeroCrossing, bool levels,
+    std::int64_t dragTarget(const QString& level,
+                            std::int64_t sample,
+                            bool zeroCrossing,
+                            bool levels,
                             std::int64_t tolerance) const;
 
     // The edits; true when done, false when refused (refused() says why).

@@ -3,12 +3,11 @@
 
 #include <QPainter>
 #include <QPainterPath>
-
 #include <algorithm>
 #include <cmath>
 
-#include "app/studio/panels/synthetic_banner.h"
 #include "app/studio/models/time_axis.h"
+#include "app/studio/panels/synthetic_banner.h"
 #include "fitting/rig_definition.h"
 #include "schema/error.h"
 
@@ -28,11 +27,15 @@ struct Projection {
     double scale = 1.0;  // Pixels per mm.
 
     QPointF at(const FacePoint& p) const {
-        const double width = (box.high[static_cast<std::size_t>(horizontal)] - box.low[static_cast<std::size_t>(horizontal)]) * scale;
+        const double width = (box.high[static_cast<std::size_t>(horizontal)] -
+                              box.low[static_cast<std::size_t>(horizontal)]) *
+                             scale;
         const double height = (box.high[1] - box.low[1]) * scale;
         const double left = rect.left() + (rect.width() - width) / 2;
         const double bottom = rect.bottom() - (rect.height() - height) / 2;
-        return {left + (p[static_cast<std::size_t>(horizontal)] - box.low[static_cast<std::size_t>(horizontal)]) * scale,
+        return {left + (p[static_cast<std::size_t>(horizontal)] -
+                        box.low[static_cast<std::size_t>(horizontal)]) *
+                           scale,
                 bottom - (p[1] - box.low[1]) * scale};
     }
 };
@@ -49,11 +52,14 @@ FaceBox padded(FaceBox box, double mm, double titleMm) {
 }
 
 double span(const FaceBox& box, int axis) {
-    return std::max(box.high[static_cast<std::size_t>(axis)] - box.low[static_cast<std::size_t>(axis)], 1.0);
+    return std::max(
+        box.high[static_cast<std::size_t>(axis)] - box.low[static_cast<std::size_t>(axis)], 1.0);
 }
 
 // The outline through the markers in order, closed, broken where one is not drawn.
-QPainterPath outlinePath(const Projection& view, const std::vector<std::size_t>& outline, const std::vector<FacePoint>& points,
+QPainterPath outlinePath(const Projection& view,
+                         const std::vector<std::size_t>& outline,
+                         const std::vector<FacePoint>& points,
                          const std::vector<std::uint8_t>* valid) {
     QPainterPath path;
     const std::size_t n = outline.size();
@@ -66,8 +72,13 @@ QPainterPath outlinePath(const Projection& view, const std::vector<std::size_t>&
     return path;
 }
 
-void drawPanel(QPainter& p, const Projection& view, const FaceFrames& frames, const FaceFrame& frame, const QString& title,
-               double markerRadius, bool labelLips) {
+void drawPanel(QPainter& p,
+               const Projection& view,
+               const FaceFrames& frames,
+               const FaceFrame& frame,
+               const QString& title,
+               double markerRadius,
+               bool labelLips) {
     p.setPen(QColor(200, 200, 200));
     p.setBrush(Qt::white);
     p.drawRect(view.rect);
@@ -94,12 +105,14 @@ void drawPanel(QPainter& p, const Projection& view, const FaceFrames& frames, co
     if (frame.hasFitted()) {
         p.setPen(QPen(FaceView::kFittedColour, 1.3));
         const double r = markerRadius + 0.8;
-        for (const FacePoint& point : frame.fitted) p.drawRect(QRectF(view.at(point) - QPointF(r, r), QSizeF(2 * r, 2 * r)));
+        for (const FacePoint& point : frame.fitted)
+            p.drawRect(QRectF(view.at(point) - QPointF(r, r), QSizeF(2 * r, 2 * r)));
     }
     p.setPen(Qt::NoPen);
     p.setBrush(FaceView::kMeasuredColour);
     for (std::size_t m = 0; m < frame.measured.size(); ++m) {
-        if (frame.measuredValid[m]) p.drawEllipse(view.at(frame.measured[m]), markerRadius, markerRadius);
+        if (frame.measuredValid[m])
+            p.drawEllipse(view.at(frame.measured[m]), markerRadius, markerRadius);
     }
     if (labelLips) {
         QFont small = p.font();
@@ -126,7 +139,10 @@ void drawPanel(QPainter& p, const Projection& view, const FaceFrames& frames, co
 
 // The fit's 19 parameters at the frame in two columns, each a bar over its bounds filled from 0
 // (or the nearer bound) to the value.
-void drawParameters(QPainter& p, const QRectF& area, const FaceFrames& frames, const FaceFrame& frame) {
+void drawParameters(QPainter& p,
+                    const QRectF& area,
+                    const FaceFrames& frames,
+                    const FaceFrame& frame) {
     p.save();
     QFont small = p.font();
     small.setPointSizeF(small.pointSizeF() * 0.8);
@@ -134,32 +150,43 @@ void drawParameters(QPainter& p, const QRectF& area, const FaceFrames& frames, c
     const QFontMetricsF metrics(small);
     const double rowHeight = std::max(metrics.height(), area.height() / (kParameterRows + 1));
     p.setPen(QColor(90, 90, 90));
-    p.drawText(QRectF(area.left(), area.top(), area.width(), rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
+    p.drawText(QRectF(area.left(), area.top(), area.width(), rowHeight),
+               Qt::AlignLeft | Qt::AlignVCenter,
                QObject::tr("fitted parameters at this frame (bars span each parameter's bounds)"));
     const double columnWidth = (area.width() - kMargin) / 2;
     const auto& names = fitting::rigParameterNames();
     double nameWidth = 0.0;
-    for (const std::string& name : names) nameWidth = std::max(nameWidth, metrics.horizontalAdvance(QStringLiteral("k18 %1 ").arg(QString::fromStdString(name))));
+    for (const std::string& name : names)
+        nameWidth = std::max(
+            nameWidth,
+            metrics.horizontalAdvance(QStringLiteral("k18 %1 ").arg(QString::fromStdString(name))));
     const double valueWidth = metrics.horizontalAdvance(QStringLiteral(" -0.000"));
     for (int k = 0; k < fitting::kRigParameters; ++k) {
         const double left = area.left() + (k < kParameterRows ? 0.0 : columnWidth + kMargin);
         const double top = area.top() + rowHeight * (1 + k % kParameterRows);
         p.setPen(QColor(90, 90, 90));
         p.drawText(QRectF(left, top, nameWidth, rowHeight), Qt::AlignLeft | Qt::AlignVCenter,
-                   QStringLiteral("k%1 %2").arg(k).arg(QString::fromStdString(names[static_cast<std::size_t>(k)])));
-        const QRectF bar(left + nameWidth, top + rowHeight * 0.2, columnWidth - nameWidth - valueWidth, rowHeight * 0.6);
+                   QStringLiteral("k%1 %2").arg(k).arg(
+                       QString::fromStdString(names[static_cast<std::size_t>(k)])));
+        const QRectF bar(left + nameWidth, top + rowHeight * 0.2,
+                         columnWidth - nameWidth - valueWidth, rowHeight * 0.6);
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(230, 230, 230));
         p.drawRect(bar);
         if (!frame.parameters) continue;
         const double lo = frames.lowerBound(k), hi = frames.upperBound(k);
         const double value = (*frame.parameters)[static_cast<std::size_t>(k)];
-        const auto xOf = [&](double v) { return bar.left() + (std::clamp(v, lo, hi) - lo) / std::max(hi - lo, 1e-12) * bar.width(); };
+        const auto xOf = [&](double v) {
+            return bar.left() +
+                   (std::clamp(v, lo, hi) - lo) / std::max(hi - lo, 1e-12) * bar.width();
+        };
         const double from = xOf(std::clamp(0.0, lo, hi)), to = xOf(value);
         p.setBrush(FaceView::kFittedColour);
-        p.drawRect(QRectF(std::min(from, to), bar.top(), std::max(std::abs(to - from), 1.0), bar.height()));
+        p.drawRect(QRectF(std::min(from, to), bar.top(), std::max(std::abs(to - from), 1.0),
+                          bar.height()));
         p.setPen(QColor(90, 90, 90));
-        p.drawText(QRectF(bar.right(), top, valueWidth, rowHeight), Qt::AlignRight | Qt::AlignVCenter, QString::number(value, 'f', 3));
+        p.drawText(QRectF(bar.right(), top, valueWidth, rowHeight),
+                   Qt::AlignRight | Qt::AlignVCenter, QString::number(value, 'f', 3));
     }
     p.restore();
 }
@@ -171,7 +198,9 @@ std::pair<Projection, Projection> layoutRow(const QRectF& row, const FaceBox& bo
     const double scale = std::min((row.width() - gap) / across, row.height() / span(box, 1));
     const double frontWidth = (row.width() - gap) * span(box, 0) / across;
     Projection front{QRectF(row.left(), row.top(), frontWidth, row.height()), 0, box, scale};
-    Projection profile{QRectF(row.left() + frontWidth + gap, row.top(), row.width() - frontWidth - gap, row.height()), 2, box, scale};
+    Projection profile{QRectF(row.left() + frontWidth + gap, row.top(),
+                              row.width() - frontWidth - gap, row.height()),
+                       2, box, scale};
     return {front, profile};
 }
 
@@ -191,7 +220,10 @@ void FaceView::setBundle(db::Corpus& corpus, schema::RowId bundleId) {
         m_error = QString::fromStdString(e.where() + ": " + e.message());
     }
     m_current = FaceFrame{};
-    if (m_axis) followAxis(); else setTime(std::nullopt);
+    if (m_axis)
+        followAxis();
+    else
+        setTime(std::nullopt);
     update();
 }
 
@@ -227,8 +259,10 @@ void FaceView::followAxis() {
 void FaceView::setTime(std::optional<double> seconds) {
     m_time = seconds;
     std::int64_t wanted = -1;
-    if (seconds) wanted = m_frames.frameAt(*seconds).value_or(-1);
-    else if (m_frames.frames() > 0) wanted = 0;
+    if (seconds)
+        wanted = m_frames.frameAt(*seconds).value_or(-1);
+    else if (m_frames.frames() > 0)
+        wanted = 0;
     // The same frame again draws nothing new; outside the take the caption names the time.
     if (wanted >= 0 && wanted == m_current.frame) return;
     if (wanted != m_current.frame) m_current = m_frames.frame(wanted);
@@ -240,8 +274,9 @@ QString FaceView::caption() const {
     if (!m_frames.hasTake()) return QString::fromStdString(m_frames.status());
     QStringList lines;
     QString source = QString::fromStdString(m_frames.takeDescription());
-    source += m_frames.hasFit() ? QStringLiteral(" · ") + QString::fromStdString(m_frames.fitDescription())
-                                : QStringLiteral(" · ") + QString::fromStdString(m_frames.status());
+    source += m_frames.hasFit()
+                  ? QStringLiteral(" · ") + QString::fromStdString(m_frames.fitDescription())
+                  : QStringLiteral(" · ") + QString::fromStdString(m_frames.status());
     lines << source;
     if (!m_current.valid()) {
         lines << tr("cursor at %1 s is outside the take (%2–%3 s)")
@@ -250,7 +285,8 @@ QString FaceView::caption() const {
                      .arg(m_frames.endTime(), 0, 'f', 3);
         return lines.join(u'\n');
     }
-    const auto unseen = std::count(m_current.measuredValid.begin(), m_current.measuredValid.end(), std::uint8_t{0});
+    const auto unseen =
+        std::count(m_current.measuredValid.begin(), m_current.measuredValid.end(), std::uint8_t{0});
     lines << tr("frame %1 of %2 at %3 s · %4 of %5 markers seen")
                  .arg(m_current.frame)
                  .arg(m_frames.frames())
@@ -262,8 +298,9 @@ QString FaceView::caption() const {
                      .arg(m_current.rmsErrorMm, 0, 'f', 2)
                      .arg(m_current.maxErrorMm, 0, 'f', 2)
                      .arg(QString::fromStdString(m_frames.markerNames()[m_current.maxErrorMarker]));
-        lines << (m_frames.headPoseCorrected() ? tr("the solver's: %1 mm; its head-pose correction undone")
-                                               : tr("the solver's: %1 mm"))
+        lines << (m_frames.headPoseCorrected()
+                      ? tr("the solver's: %1 mm; its head-pose correction undone")
+                      : tr("the solver's: %1 mm"))
                      .arg(m_current.storedErrorMm, 0, 'f', 2);
     } else if (m_frames.hasFit()) {
         lines << tr("the fit has no solution at this frame (no markers seen)");
@@ -272,7 +309,8 @@ QString FaceView::caption() const {
 }
 
 QString FaceView::syntheticBanner() const {
-    return m_error.isEmpty() && m_frames.synthetic() ? syntheticBannerText(m_frames.syntheticNote()) : QString();
+    return m_error.isEmpty() && m_frames.synthetic() ? syntheticBannerText(m_frames.syntheticNote())
+                                                     : QString();
 }
 
 void FaceView::paintEvent(QPaintEvent*) {
@@ -283,7 +321,8 @@ void FaceView::paintEvent(QPaintEvent*) {
         QFont bold = font();
         bold.setBold(true);
         const int flags = Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap;
-        const QRectF text = QFontMetricsF(bold).boundingRect(all.adjusted(6, 0, -6, 0), flags, banner);
+        const QRectF text =
+            QFontMetricsF(bold).boundingRect(all.adjusted(6, 0, -6, 0), flags, banner);
         const QRectF band(all.left(), all.top(), all.width(), text.height() + 8);
         p.setPen(kSyntheticBorder);
         p.setBrush(kSyntheticBackground);
@@ -295,20 +334,25 @@ void FaceView::paintEvent(QPaintEvent*) {
         all.setTop(band.bottom() + kMargin);
     }
     const QString text = caption();
-    const QRectF captionRect(all.left(), all.top(), all.width(), metrics.height() * (text.count(u'\n') + 1) + 4);
+    const QRectF captionRect(all.left(), all.top(), all.width(),
+                             metrics.height() * (text.count(u'\n') + 1) + 4);
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(captionRect, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, text);
     if (!m_frames.hasTake()) return;
 
     const double legendHeight = metrics.height() + 6;
-    const double parametersHeight = m_frames.hasFit() ? (kParameterRows + 1) * metrics.height() * 0.9 + kMargin : 0.0;
-    const QRectF body(all.left(), captionRect.bottom() + kMargin, all.width(),
-                      all.bottom() - legendHeight - parametersHeight - captionRect.bottom() - 2 * kMargin);
+    const double parametersHeight =
+        m_frames.hasFit() ? (kParameterRows + 1) * metrics.height() * 0.9 + kMargin : 0.0;
+    const QRectF body(
+        all.left(), captionRect.bottom() + kMargin, all.width(),
+        all.bottom() - legendHeight - parametersHeight - captionRect.bottom() - 2 * kMargin);
     // Each row asks for the height its boxes need at the full width, and gets its share.
     const FaceBox face = padded(m_frames.faceBox(), 6.0, 10.0);
     const FaceBox mouth = padded(m_frames.mouthBox(), 0.0, 4.0);
-    const double faceWant = span(face, 1) * (body.width() - kMargin) / (span(face, 0) + span(face, 2));
-    const double mouthWant = span(mouth, 1) * (body.width() - kMargin) / (span(mouth, 0) + span(mouth, 2));
+    const double faceWant =
+        span(face, 1) * (body.width() - kMargin) / (span(face, 0) + span(face, 2));
+    const double mouthWant =
+        span(mouth, 1) * (body.width() - kMargin) / (span(mouth, 0) + span(mouth, 2));
     const double share = std::min(1.0, (body.height() - kMargin) / (faceWant + mouthWant));
     const QRectF faceRow(body.left(), body.top(), body.width(), faceWant * share);
     const QRectF mouthRow(body.left(), faceRow.bottom() + kMargin, body.width(), mouthWant * share);
@@ -334,11 +378,13 @@ void FaceView::paintEvent(QPaintEvent*) {
     p.setBrush(Qt::NoBrush);
     p.drawRect(QRectF(x - 4.2, y - 4.2, 8.4, 8.4));
     p.setPen(palette().color(QPalette::WindowText));
-    p.drawText(QPointF(x + 8, y + metrics.ascent() / 2 - 1), m_frames.hasFit() ? tr("fitted rig, dashed outline") : tr("fitted rig: none"));
+    p.drawText(QPointF(x + 8, y + metrics.ascent() / 2 - 1),
+               m_frames.hasFit() ? tr("fitted rig, dashed outline") : tr("fitted rig: none"));
     p.setRenderHint(QPainter::Antialiasing, false);
     if (m_frames.hasFit()) {
         const double top = y + legendHeight / 2 + kMargin;
-        drawParameters(p, QRectF(all.left(), top, all.width(), parametersHeight - kMargin), m_frames, m_current);
+        drawParameters(p, QRectF(all.left(), top, all.width(), parametersHeight - kMargin),
+                       m_frames, m_current);
     }
 }
 

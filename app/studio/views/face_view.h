@@ -1,9 +1,9 @@
-// app/studio/views/face_view.h: the face at the signal view's cursor: measured and fitted markers, front and profile, with the mouth outline.
+// app/studio/views/face_view.h: the face at the signal view's cursor: measured and fitted markers,
+// front and profile, with the mouth outline.
 #pragma once
 
 #include <QColor>
 #include <QWidget>
-
 #include <optional>
 
 #include "app/studio/models/face_frame.h"

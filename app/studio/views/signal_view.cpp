@@ -10,19 +10,18 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QVBoxLayout>
-
 #include <algorithm>
 #include <cmath>
 
 #include "app/studio/audio_player.h"
-#include "app/studio/views/boundary_editor.h"
 #include "app/studio/models/curve_choice.h"
+#include "app/studio/models/waveform_pyramid.h"
+#include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
 #include "app/studio/views/layers/tier_layer.h"
-#include "app/studio/views/time_ruler.h"
 #include "app/studio/views/layers/track_layer.h"
 #include "app/studio/views/layers/waveform_layer.h"
-#include "app/studio/models/waveform_pyramid.h"
+#include "app/studio/views/time_ruler.h"
 
 namespace prosodb::studio {
 
@@ -33,8 +32,12 @@ constexpr int kScrollUnits = 100000;  // Scroll bar steps over the whole signal.
 }  // namespace
 
 SignalView::SignalView(QWidget* parent)
-    : QWidget(parent), m_header(new QLabel(this)), m_layers(new QVBoxLayout), m_scroll(new QScrollBar(Qt::Horizontal, this)),
-      m_player(new AudioPlayer(this)), m_editor(new BoundaryEditor(this)) {
+    : QWidget(parent),
+      m_header(new QLabel(this)),
+      m_layers(new QVBoxLayout),
+      m_scroll(new QScrollBar(Qt::Horizontal, this)),
+      m_player(new AudioPlayer(this)),
+      m_editor(new BoundaryEditor(this)) {
     setFocusPolicy(Qt::StrongFocus);
     m_header->setContentsMargins(4, 2, 4, 2);
     auto* stack = new QWidget;
@@ -63,14 +66,19 @@ SignalView::SignalView(QWidget* parent)
         const double start = static_cast<double>(value) / kScrollUnits * m_axis.duration();
         m_axis.setVisible({start, start + length});
     });
-    connect(m_player, &AudioPlayer::positionChanged, this, [this](double t) { m_axis.setCursor(t); });
+    connect(m_player, &AudioPlayer::positionChanged, this,
+            [this](double t) { m_axis.setCursor(t); });
     connect(m_editor, &BoundaryEditor::annotationChanged, this, &SignalView::refreshAnnotation);
-    m_editor->setLabelPrompt([this](const QString& title, const QStringList& legal, const QString& current) -> std::optional<QString> {
+    m_editor->setLabelPrompt([this](const QString& title, const QStringList& legal,
+                                    const QString& current) -> std::optional<QString> {
         bool ok = false;
         // Legal labels are offered as the only choices, so an illegal one cannot be typed.
-        const QString label = legal.isEmpty()
-                                  ? QInputDialog::getText(this, tr("Label"), title, QLineEdit::Normal, current, &ok)
-                                  : QInputDialog::getItem(this, tr("Label"), title, legal, std::max(0, static_cast<int>(legal.indexOf(current))), false, &ok);
+        const QString label =
+            legal.isEmpty()
+                ? QInputDialog::getText(this, tr("Label"), title, QLineEdit::Normal, current, &ok)
+                : QInputDialog::getItem(this, tr("Label"), title, legal,
+                                        std::max(0, static_cast<int>(legal.indexOf(current))),
+                                        false, &ok);
         return ok ? std::optional(label) : std::nullopt;
     });
     m_header->setText(tr("No bundle open: pick one in the corpus browser or open a query hit."));
@@ -78,8 +86,8 @@ SignalView::SignalView(QWidget* parent)
 
 SignalView::~SignalView() = default;
 
-const std::vector<std::string> SignalView::kDefaultCurves = {"f0", "intensity", "*.lip_aperture", "*.jaw_opening",
-                                                             "param:OPEN_JAW", "param:ORB_ORIS"};
+const std::vector<std::string> SignalView::kDefaultCurves = {
+    "f0", "intensity", "*.lip_aperture", "*.jaw_opening", "param:OPEN_JAW", "param:ORB_ORIS"};
 
 void SignalView::setCurvePatterns(std::vector<std::string> patterns) {
     m_curvePatterns = std::move(patterns);
@@ -116,10 +124,13 @@ void SignalView::setBundle(BundleData bundleData) {
     m_axis.reset(d.bundle.durationSeconds());
 
     QString header = tr("<b>%1/%2</b> — %3 s, %4 Hz")
-                         .arg(QString::fromStdString(d.bundle.sessionName), QString::fromStdString(d.bundle.name))
+                         .arg(QString::fromStdString(d.bundle.sessionName),
+                              QString::fromStdString(d.bundle.name))
                          .arg(d.bundle.durationSeconds(), 0, 'f', 3)
                          .arg(rate, 0, 'f', 0);
-    if (!d.mediaWarning.empty()) header += tr(" — <span style='color:#b00020'>%1</span>").arg(QString::fromStdString(d.mediaWarning).toHtmlEscaped());
+    if (!d.mediaWarning.empty())
+        header += tr(" — <span style='color:#b00020'>%1</span>")
+                      .arg(QString::fromStdString(d.mediaWarning).toHtmlEscaped());
     m_header->setText(header);
 
     auto add = [this](QWidget* w) {
@@ -132,7 +143,8 @@ void SignalView::setBundle(BundleData bundleData) {
     m_spectrogram = new SpectrogramLayer(&m_axis);
     add(m_spectrogram);
     m_spectrogram->setSignal(m_pyramid, rate);
-    for (TrackLayer* layer : makeCurveLayers(&m_axis, d.tracks, chooseCurves(availableCurves(d.tracks), m_curvePatterns))) {
+    for (TrackLayer* layer : makeCurveLayers(
+             &m_axis, d.tracks, chooseCurves(availableCurves(d.tracks), m_curvePatterns))) {
         m_tracks.push_back(layer);
         add(layer);
     }
@@ -166,21 +178,26 @@ void SignalView::refreshAnnotation(const schema::Annotation& annotation) {
     if (!m_data) return;
     m_data->annotation = annotation;
     for (TierLayer* tier : m_tiers) tier->setAnnotation(annotation);
-    const bool missing = std::any_of(annotation.items.begin(), annotation.items.end(), [this](const schema::Item& i) {
-        const schema::LevelDef* def = m_data->definitions.findLevel(i.level);
-        return def && def->type != schema::LevelType::kItem && !tier(QString::fromStdString(i.level));
-    });
+    const bool missing = std::any_of(
+        annotation.items.begin(), annotation.items.end(), [this](const schema::Item& i) {
+            const schema::LevelDef* def = m_data->definitions.findLevel(i.level);
+            return def && def->type != schema::LevelType::kItem &&
+                   !tier(QString::fromStdString(i.level));
+        });
     if (!missing) return;
     // The tier may be the one whose mouse handler made this edit, so the tiers are rebuilt later.
-    QMetaObject::invokeMethod(this, [this] {
-        if (!m_data) return;
-        for (TierLayer* t : m_tiers) {
-            std::erase(m_owned, static_cast<QWidget*>(t));
-            t->deleteLater();
-        }
-        m_tiers.clear();
-        buildTiers();
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            if (!m_data) return;
+            for (TierLayer* t : m_tiers) {
+                std::erase(m_owned, static_cast<QWidget*>(t));
+                t->deleteLater();
+            }
+            m_tiers.clear();
+            buildTiers();
+        },
+        Qt::QueuedConnection);
 }
 
 TierLayer* SignalView::tier(const QString& level) const {
@@ -208,7 +225,9 @@ bool SignalView::waitForTiles(int timeoutMs) {
     return true;
 }
 
-bool SignalView::play(double startSeconds, double endSeconds) { return m_player->play(startSeconds, endSeconds); }
+bool SignalView::play(double startSeconds, double endSeconds) {
+    return m_player->play(startSeconds, endSeconds);
+}
 
 void SignalView::syncScrollBar() {
     m_syncing = true;
@@ -233,19 +252,39 @@ void SignalView::keyPressEvent(QKeyEvent* event) {
     }
     const TimeSpan v = m_axis.visible();
     switch (event->key()) {
-        case Qt::Key_W: m_axis.zoom(0.5); break;
-        case Qt::Key_S: m_axis.zoom(2.0); break;
-        case Qt::Key_A: m_axis.scroll(-0.25); break;
-        case Qt::Key_D: m_axis.scroll(0.25); break;
-        case Qt::Key_E: m_axis.zoomToSelection(); break;
-        case Qt::Key_Q: m_axis.showAll(); break;
-        case Qt::Key_Space: play(v.start, v.end); break;
+        case Qt::Key_W:
+            m_axis.zoom(0.5);
+            break;
+        case Qt::Key_S:
+            m_axis.zoom(2.0);
+            break;
+        case Qt::Key_A:
+            m_axis.scroll(-0.25);
+            break;
+        case Qt::Key_D:
+            m_axis.scroll(0.25);
+            break;
+        case Qt::Key_E:
+            m_axis.zoomToSelection();
+            break;
+        case Qt::Key_Q:
+            m_axis.showAll();
+            break;
+        case Qt::Key_Space:
+            play(v.start, v.end);
+            break;
         case Qt::Key_C:
             if (auto sel = m_axis.selection()) play(sel->start, sel->end);
             break;
-        case Qt::Key_F: play(0, m_axis.duration()); break;
-        case Qt::Key_Escape: m_player->stop(); break;
-        default: QWidget::keyPressEvent(event); return;
+        case Qt::Key_F:
+            play(0, m_axis.duration());
+            break;
+        case Qt::Key_Escape:
+            m_player->stop();
+            break;
+        default:
+            QWidget::keyPressEvent(event);
+            return;
     }
     event->accept();
 }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <QWidget>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,7 +40,8 @@ public:
     // "param:*", "*.lip_aperture"); the default is kDefaultCurves. Re-lays the open bundle.
     void setCurvePatterns(std::vector<std::string> patterns);
     const std::vector<std::string>& curvePatterns() const { return m_curvePatterns; }
-    // F0 and intensity, the derived lip and jaw measures, and the fitted jaw opening and lip rounding.
+    // F0 and intensity, the derived lip and jaw measures, and the fitted jaw opening and lip
+    // rounding.
     static const std::vector<std::string> kDefaultCurves;
     void clear();
     const BundleData* bundle() const { return m_data.get(); }

@@ -2,7 +2,6 @@
 #include "app/studio/views/time_ruler.h"
 
 #include <QPainter>
-
 #include <cmath>
 
 #include "app/studio/models/time_axis.h"
@@ -37,7 +36,8 @@ void TimeRuler::paintContent(QPainter& p) {
     for (double t = std::ceil(v.start / step) * step; t <= v.end; t += step) {
         const double x = xAt(t);
         p.drawLine(QPointF(x, height() - 6), QPointF(x, height()));
-        p.drawText(QPointF(x + 3, height() - 8), QString::number(t, 'f', decimals) + QStringLiteral(" s"));
+        p.drawText(QPointF(x + 3, height() - 8),
+                   QString::number(t, 'f', decimals) + QStringLiteral(" s"));
     }
 }
 

@@ -1,11 +1,11 @@
 // tests/app/analysis/label_coverage_test.cpp: a corpus's own phoneme labels counted for coverage.
 #include "app/analysis/label_coverage.h"
 
-#include "tests/app/analysis/track_corpus.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/app/analysis/track_corpus.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

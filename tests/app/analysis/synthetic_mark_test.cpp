@@ -1,9 +1,10 @@
-// tests/app/analysis/synthetic_mark_test.cpp: the synthetic mark from import through align and fit, found up a derived take's sources, and the curves that read motion capture.
+// tests/app/analysis/synthetic_mark_test.cpp: the synthetic mark from import through align and fit,
+// found up a derived take's sources, and the curves that read motion capture.
 #include "app/analysis/synthetic_mark.h"
 
-#include <gtest/gtest.h>
-
 #include <memory>
+
+#include <gtest/gtest.h>
 
 #include "app/pipeline/align_take.h"
 #include "app/pipeline/fit_take.h"
@@ -41,7 +42,9 @@ protected:
         const fitting::Coarticulation model(loadVisemeTargets("default"));
         SynthMocapOptions options;
         options.frameRate = 30.0;  // Keeps the fit short.
-        SynthMocap synth = synthesiseMocap(rig, model, {{"", 0.0, 0.3}, {"B", 0.3, 0.38}, {"AA", 0.38, 0.58, 1}, {"", 0.58, 0.9}}, options);
+        SynthMocap synth = synthesiseMocap(
+            rig, model, {{"", 0.0, 0.3}, {"B", 0.3, 0.38}, {"AA", 0.38, 0.58, 1}, {"", 0.58, 0.9}},
+            options);
         note = new std::string(synth.description);
         writeSyntheticC3d(*dir / "synth.c3d", synth);
         synth.description.clear();
@@ -52,7 +55,8 @@ protected:
         for (const char* bundle : {"synth", "capture"}) {
             MocapImportOptions import;
             import.bundle = bundle;
-            const schema::MocapTake raw = importMocap(c, *dir / (std::string(bundle) + ".c3d"), import);
+            const schema::MocapTake raw =
+                importMocap(c, *dir / (std::string(bundle) + ".c3d"), import);
             const schema::MocapTake aligned = alignTake(c, raw.id, align).take;
             (std::string(bundle) == "synth" ? ids.synthRaw : ids.captureRaw) = raw.id;
             (std::string(bundle) == "synth" ? ids.synthAligned : ids.captureAligned) = aligned.id;
@@ -67,7 +71,8 @@ protected:
     }
 
     struct Ids {
-        schema::RowId synthBundle = 0, synthRaw = 0, synthAligned = 0, captureBundle = 0, captureRaw = 0, captureAligned = 0, fit = 0;
+        schema::RowId synthBundle = 0, synthRaw = 0, synthAligned = 0, captureBundle = 0,
+                      captureRaw = 0, captureAligned = 0, fit = 0;
     };
     static testing::TempDir* dir;
     static std::filesystem::path* path;
@@ -129,17 +134,23 @@ TEST_F(SyntheticMarkTest, ACapturedTakeAndWhatIsAlignedFromItAreNotSynthetic) {
 }
 
 TEST(SyntheticMarkNamesTest, CurvesAndMeasuresOfMotionCaptureAreToldFromAcousticOnes) {
-    for (const char* name : {"param:OPEN_JAW", "param:OPEN_JAW:mid", "marker:sk:MUL:y", "fit:error_mm", "jaw", "jaw_opening:peak",
-                             "lip_aperture@aligned", "chin:mean"})
+    for (const char* name :
+         {"param:OPEN_JAW", "param:OPEN_JAW:mid", "marker:sk:MUL:y", "fit:error_mm", "jaw",
+          "jaw_opening:peak", "lip_aperture@aligned", "chin:mean"})
         EXPECT_TRUE(analysis::readsMotionCapture(name, {"chin"})) << name;
     for (const char* name : {"f0", "f0:mean", "intensity:peak", "fm:1", "duration"})
         EXPECT_FALSE(analysis::readsMotionCapture(name, {"chin"})) << name;
 }
 
 TEST(SyntheticMarkNamesTest, TheNoteIsAddedToSettingsAndReadBack) {
-    EXPECT_EQ(analysis::settingsSyntheticNote(analysis::withSyntheticNote(R"({"method":"lm"})", "SYNTHETIC: x")), "SYNTHETIC: x");
-    EXPECT_EQ(analysis::withSyntheticNote(R"({"method":"lm"})", std::nullopt), R"({"method":"lm"})");
-    EXPECT_EQ(analysis::settingsSyntheticNote(analysis::withSyntheticNote("not json", "SYNTHETIC: y")), "SYNTHETIC: y");
+    EXPECT_EQ(analysis::settingsSyntheticNote(
+                  analysis::withSyntheticNote(R"({"method":"lm"})", "SYNTHETIC: x")),
+              "SYNTHETIC: x");
+    EXPECT_EQ(analysis::withSyntheticNote(R"({"method":"lm"})", std::nullopt),
+              R"({"method":"lm"})");
+    EXPECT_EQ(
+        analysis::settingsSyntheticNote(analysis::withSyntheticNote("not json", "SYNTHETIC: y")),
+        "SYNTHETIC: y");
     EXPECT_FALSE(analysis::settingsSyntheticNote(R"({"synthetic":true})"));
     EXPECT_FALSE(analysis::settingsSyntheticNote("[]"));
 }

@@ -6,9 +6,6 @@
 #include <cmath>
 #include <optional>
 
-#include "tests/app/analysis/track_corpus.h"
-#include "tests/db/eql/ae_fixture.h"
-#include "tests/support/cli_runner.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +14,9 @@
 #include "db/rig_store.h"
 #include "db/take_store.h"
 #include "fitting/marker_measure.h"
+#include "tests/app/analysis/track_corpus.h"
+#include "tests/db/eql/ae_fixture.h"
+#include "tests/support/cli_runner.h"
 
 namespace prosodb {
 namespace {

@@ -1,4 +1,5 @@
-// tests/app/analysis/viseme_corpus.h: a small corpus of words synthesised with the coarticulation model and the default rig, with perfect fits, for the viseme library tests.
+// tests/app/analysis/viseme_corpus.h: a small corpus of words synthesised with the coarticulation
+// model and the default rig, with perfect fits, for the viseme library tests.
 #pragma once
 
 #include <filesystem>
@@ -6,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis/synthetic_mark.h"
 #include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/synth_mocap.h"
-#include "app/analysis/synthetic_mark.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
 #include "db/hierarchy_store.h"
@@ -86,10 +87,11 @@ inline schema::HierarchyDef wordPhonemeHierarchy() {
 }
 
 struct VisemeCorpusOptions {
-    std::vector<std::string> conditions{"soft", "normal", "loud"};  // One session each per repetition.
-    int repetitions = 1;        // Sessions "s_<condition>", then "s_<condition>_2" ...
-    double noiseMm = 0.05;      // Marker noise of the synthesised takes, per axis.
-    bool fitted = true;         // Store a (perfect) fit of every take.
+    std::vector<std::string> conditions{"soft", "normal",
+                                        "loud"};  // One session each per repetition.
+    int repetitions = 1;    // Sessions "s_<condition>", then "s_<condition>_2" ...
+    double noiseMm = 0.05;  // Marker noise of the synthesised takes, per axis.
+    bool fitted = true;     // Store a (perfect) fit of every take.
     // Mark the takes synthetic, as importing prosodb synth-mocap's C3D does; unmarked, they stand
     // for a capture.
     bool marked = false;
@@ -103,7 +105,8 @@ struct VisemeCorpusOptions {
 // take), a fit whose parameters are the synthesis truth, stored with the default rig, as
 // fitStoredTake would store it. The fit is "perfect" by construction, so tests of the library
 // measure the library, not the solver.
-inline void buildVisemeCorpus(const std::filesystem::path& path, const VisemeCorpusOptions& options = {}) {
+inline void buildVisemeCorpus(const std::filesystem::path& path,
+                              const VisemeCorpusOptions& options = {}) {
     db::CreateOptions create;
     create.hierarchy = wordPhonemeHierarchy();
     db::Corpus corpus = db::Corpus::create(path, create);
@@ -113,89 +116,94 @@ inline void buildVisemeCorpus(const std::filesystem::path& path, const VisemeCor
     schema::Rig rigRow;
     rigRow.name = definition.name;
     rigRow.json = importers::rigToJson(definition);
-    rigRow.sha256 = importers::sha256({reinterpret_cast<const std::uint8_t*>(rigRow.json.data()), rigRow.json.size()});
+    rigRow.sha256 = importers::sha256(
+        {reinterpret_cast<const std::uint8_t*>(rigRow.json.data()), rigRow.json.size()});
     const schema::RowId rigId = corpus.rigs().add(rigRow);
     constexpr double kRate = 16000.0;
     unsigned seed = 1;
     for (int repetition = 1; repetition <= options.repetitions; ++repetition)
-    for (const std::string& condition : options.conditions) {
-        schema::Session session;
-        session.name = "s_" + condition + (repetition > 1 ? "_" + std::to_string(repetition) : "");
-        session.repetition = repetition;
-        session.condition = condition;
-        const schema::RowId sessionId = corpus.sessions().addSession(session);
-        for (const auto& [word, phonemes] : visemeTestWords()) {
-            std::vector<std::pair<std::string, double>> spans{{"pau", 0.3}};
-            for (const std::string& p : phonemes) {
-                const bool vowel = p.back() >= '0' && p.back() <= '9';
-                spans.push_back({p, vowel ? 0.16 : 0.08});
-            }
-            spans.push_back({"pau", 0.3});
-            std::vector<fitting::PhoneSegment> segments;
-            schema::Annotation annotation;
-            schema::Item w;
-            w.localId = 1;
-            w.level = "Word";
-            w.labels = {{"Word", word}, {"Text", word}};
-            annotation.items.push_back(w);
-            std::int64_t sample = 0;
-            for (std::size_t i = 0; i < spans.size(); ++i) {
-                const auto samples = static_cast<std::int64_t>(spans[i].second * kRate);
-                schema::Item item;
-                item.localId = static_cast<std::int64_t>(i) + 2;
-                item.level = "Phoneme";
-                item.seqIdx = static_cast<std::int64_t>(i);
-                item.sampleStart = sample;
-                item.sampleDur = samples - 1;
-                item.labels = {{"Phoneme", spans[i].first}};
-                annotation.items.push_back(item);
-                if (spans[i].first != "pau") annotation.links.push_back({1, item.localId, ""});
-                segments.push_back(fitting::phoneSegment(spans[i].first, sample / kRate, (sample + samples) / kRate));
-                sample += samples;
-            }
-            schema::Bundle b;
-            b.sessionId = sessionId;
-            b.name = word;
-            b.sampleRate = kRate;
-            b.samples = sample;
-            b.media.path = word + ".wav";
-            b.media.format = "WAV";
-            b.media.size = 2 * sample + 44;
-            b.media.sha256 = std::string(64, 'a');
-            const schema::RowId bundleId = corpus.sessions().addBundle(b);
-            corpus.hierarchy().writeAnnotation(bundleId, annotation);
+        for (const std::string& condition : options.conditions) {
+            schema::Session session;
+            session.name =
+                "s_" + condition + (repetition > 1 ? "_" + std::to_string(repetition) : "");
+            session.repetition = repetition;
+            session.condition = condition;
+            const schema::RowId sessionId = corpus.sessions().addSession(session);
+            for (const auto& [word, phonemes] : visemeTestWords()) {
+                std::vector<std::pair<std::string, double>> spans{{"pau", 0.3}};
+                for (const std::string& p : phonemes) {
+                    const bool vowel = p.back() >= '0' && p.back() <= '9';
+                    spans.push_back({p, vowel ? 0.16 : 0.08});
+                }
+                spans.push_back({"pau", 0.3});
+                std::vector<fitting::PhoneSegment> segments;
+                schema::Annotation annotation;
+                schema::Item w;
+                w.localId = 1;
+                w.level = "Word";
+                w.labels = {{"Word", word}, {"Text", word}};
+                annotation.items.push_back(w);
+                std::int64_t sample = 0;
+                for (std::size_t i = 0; i < spans.size(); ++i) {
+                    const auto samples = static_cast<std::int64_t>(spans[i].second * kRate);
+                    schema::Item item;
+                    item.localId = static_cast<std::int64_t>(i) + 2;
+                    item.level = "Phoneme";
+                    item.seqIdx = static_cast<std::int64_t>(i);
+                    item.sampleStart = sample;
+                    item.sampleDur = samples - 1;
+                    item.labels = {{"Phoneme", spans[i].first}};
+                    annotation.items.push_back(item);
+                    if (spans[i].first != "pau") annotation.links.push_back({1, item.localId, ""});
+                    segments.push_back(fitting::phoneSegment(spans[i].first, sample / kRate,
+                                                             (sample + samples) / kRate));
+                    sample += samples;
+                }
+                schema::Bundle b;
+                b.sessionId = sessionId;
+                b.name = word;
+                b.sampleRate = kRate;
+                b.samples = sample;
+                b.media.path = word + ".wav";
+                b.media.format = "WAV";
+                b.media.size = 2 * sample + 44;
+                b.media.sha256 = std::string(64, 'a');
+                const schema::RowId bundleId = corpus.sessions().addBundle(b);
+                corpus.hierarchy().writeAnnotation(bundleId, annotation);
 
-            pipeline::SynthMocapOptions synth;
-            synth.condition = condition;
-            synth.noiseMm = options.noiseMm;
-            synth.dropoutRate = 0;
-            synth.headRotationDeg = 0;
-            synth.headTranslationMm = 0;
-            synth.referenceObject = false;
-            synth.seed = seed++;
-            pipeline::SynthMocap s = pipeline::synthesiseMocap(rig, model, segments, synth);
-            s.take.bundleId = bundleId;
-            s.take.name = "synth";
-            if (options.marked) s.take.settings = analysis::withSyntheticNote("{}", s.description);
-            const schema::RowId takeId = corpus.takes().add(s.take);
-            if (!options.fitted) continue;
-            schema::Fit fit;
-            fit.takeId = takeId;
-            fit.rigId = rigId;
-            fit.method = "lm";
-            fit.settings = R"({"method":"lm","note":"synthesis truth"})";
-            fit.frames = s.take.frames;
-            fit.parameters = fitting::kRigParameters;
-            fit.stages = 1;
-            for (std::int64_t f = 0; f < fit.frames; ++f) {
-                const auto& k = s.truth.values[static_cast<std::size_t>(std::min<std::int64_t>(f, static_cast<std::int64_t>(s.truth.values.size()) - 1))];
-                fit.values.insert(fit.values.end(), k.begin(), k.end());
-                fit.errors.push_back(0.0);
-                fit.outcomes.push_back(0);
+                pipeline::SynthMocapOptions synth;
+                synth.condition = condition;
+                synth.noiseMm = options.noiseMm;
+                synth.dropoutRate = 0;
+                synth.headRotationDeg = 0;
+                synth.headTranslationMm = 0;
+                synth.referenceObject = false;
+                synth.seed = seed++;
+                pipeline::SynthMocap s = pipeline::synthesiseMocap(rig, model, segments, synth);
+                s.take.bundleId = bundleId;
+                s.take.name = "synth";
+                if (options.marked)
+                    s.take.settings = analysis::withSyntheticNote("{}", s.description);
+                const schema::RowId takeId = corpus.takes().add(s.take);
+                if (!options.fitted) continue;
+                schema::Fit fit;
+                fit.takeId = takeId;
+                fit.rigId = rigId;
+                fit.method = "lm";
+                fit.settings = R"({"method":"lm","note":"synthesis truth"})";
+                fit.frames = s.take.frames;
+                fit.parameters = fitting::kRigParameters;
+                fit.stages = 1;
+                for (std::int64_t f = 0; f < fit.frames; ++f) {
+                    const auto& k = s.truth.values[static_cast<std::size_t>(std::min<std::int64_t>(
+                        f, static_cast<std::int64_t>(s.truth.values.size()) - 1))];
+                    fit.values.insert(fit.values.end(), k.begin(), k.end());
+                    fit.errors.push_back(0.0);
+                    fit.outcomes.push_back(0);
+                }
+                corpus.fits().add(fit);
             }
-            corpus.fits().add(fit);
         }
-    }
 }
 
 }  // namespace prosodb::testing

@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "tests/app/analysis/track_corpus.h"
-#include "tests/app/analysis/viseme_corpus.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "schema/error.h"
+#include "tests/app/analysis/track_corpus.h"
+#include "tests/app/analysis/viseme_corpus.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -5,15 +5,15 @@
 #include <cmath>
 #include <fstream>
 
-#include "tests/app/analysis/viseme_corpus.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "app/analysis/viseme_library_json.h"
 #include "fitting/rig_fit.h"
 #include "schema/error.h"
+#include "tests/app/analysis/viseme_corpus.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

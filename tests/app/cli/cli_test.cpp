@@ -1,11 +1,12 @@
 // tests/app/cli/cli_test.cpp: the prosodb program end to end: init, import audio, info, inspect.
 #include <filesystem>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
 #include "tests/support/cli_runner.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace prosodb {
 namespace {

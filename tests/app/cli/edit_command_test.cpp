@@ -2,10 +2,11 @@
 // msajc003.
 #include <filesystem>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -2,10 +2,11 @@
 // inspect` on dictionaries, answers worked out by hand.
 #include <fstream>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -1,10 +1,11 @@
 // tests/app/cli/query_command_test.cpp: `prosodb query` and `prosodb requery` end to end on ae.
 #include <filesystem>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

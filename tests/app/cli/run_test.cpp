@@ -3,11 +3,11 @@
 #include <string>
 #include <vector>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/cli/commands.h"
 #include "schema/version.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::cli {
 namespace {

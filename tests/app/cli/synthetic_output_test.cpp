@@ -6,13 +6,13 @@
 #include <set>
 #include <sstream>
 
-#include "tests/app/analysis/viseme_corpus.h"
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "app/analysis/synthetic_mark.h"
+#include "tests/app/analysis/viseme_corpus.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -6,10 +6,6 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
-#include "tests/support/voice.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,6 +14,10 @@
 #include "db/session_store.h"
 #include "db/track_store.h"
 #include "schema/error.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/voice.h"
 
 namespace prosodb {
 namespace {

@@ -1,7 +1,5 @@
 // tests/app/pipeline/export_textgrid_praat_test.cpp: TextGrids we export, opened and saved again by
 // Praat, re-import identically.
-#include "tests/support/praat.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/export_textgrid.h"
@@ -11,6 +9,8 @@
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "importers/emudb.h"
+#include "tests/support/praat.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -1,4 +1,7 @@
-// tests/app/pipeline/fit_take_test.cpp: the default rig file, fitting synthesised takes (lm and grid), calibration, and the fit/rig commands.
+// tests/app/pipeline/fit_take_test.cpp: the default rig file, fitting synthesised takes (lm and
+// grid), calibration, and the fit/rig commands.
+#include "app/pipeline/fit_take.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -6,7 +9,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/pipeline/fit_take.h"
 #include "app/analysis/fitted_rig.h"
 #include "app/pipeline/rig_lookup.h"
 #include "app/pipeline/rig_render.h"
@@ -42,17 +44,22 @@ const fitting::RigDefinition& defaultRig() {
 schema::MocapTake aligned(const schema::MocapTake& take, long restFrames, double* noise = nullptr) {
     fitting::RigidTrackOptions o;
     o.neutralEnd = restFrames;
-    const auto track = fitting::trackRigid(take, fitting::markerIndices(take, fitting::defaultHeadReference()), o);
+    const auto track =
+        fitting::trackRigid(take, fitting::markerIndices(take, fitting::defaultHeadReference()), o);
     if (noise) *noise = fitting::estimateNoise(track).rms;
     return fitting::applyHeadTrack(take, track);
 }
 
-std::array<double, fitting::kRigParameters> rmsPerParameter(const fitting::TakeFit& fit, const testing::RigTake& s, long from) {
+std::array<double, fitting::kRigParameters> rmsPerParameter(const fitting::TakeFit& fit,
+                                                            const testing::RigTake& s,
+                                                            long from) {
     std::array<double, fitting::kRigParameters> rms{};
     long n = 0;
     for (long f = from; f < fit.frames; ++f, ++n)
         for (std::size_t j = 0; j < rms.size(); ++j)
-            rms[j] += std::pow(fit.values[static_cast<std::size_t>(f)][j] - s.truth[static_cast<std::size_t>(f)][j], 2);
+            rms[j] += std::pow(fit.values[static_cast<std::size_t>(f)][j] -
+                                   s.truth[static_cast<std::size_t>(f)][j],
+                               2);
     for (double& r : rms) r = std::sqrt(r / static_cast<double>(n));
     return rms;
 }
@@ -76,7 +83,8 @@ TEST(RigFileTest, DefaultRigHasTheThesisSeventyFiveMarkersAndEveryParameterMoves
         fitting::RigParameters k = rig.rest();
         k[static_cast<std::size_t>(j)] = rig.upperBound(j);
         rig.evaluate(k, moved);
-        EXPECT_GT((moved - rest).cwiseAbs().maxCoeff(), 0.5) << fitting::rigParameterNames()[static_cast<std::size_t>(j)];
+        EXPECT_GT((moved - rest).cwiseAbs().maxCoeff(), 0.5)
+            << fitting::rigParameterNames()[static_cast<std::size_t>(j)];
     }
     EXPECT_DOUBLE_EQ(rig.lowerBound(1), -0.2);
     EXPECT_DOUBLE_EQ(rig.upperBound(1), 0.2);
@@ -84,7 +92,8 @@ TEST(RigFileTest, DefaultRigHasTheThesisSeventyFiveMarkersAndEveryParameterMoves
 
 TEST(RigFileTest, RigJsonReadsBackToTheSameModel) {
     const fitting::FaceRig a(defaultRig());
-    const fitting::FaceRig b(analysis::rigFromJson(importers::rigToJson(defaultRig()), "round trip"));
+    const fitting::FaceRig b(
+        analysis::rigFromJson(importers::rigToJson(defaultRig()), "round trip"));
     fitting::RigParameters k;
     for (std::size_t j = 0; j < k.size(); ++j) k[j] = 0.05 * static_cast<double>(j % 7);
     Eigen::VectorXd pa, pb;
@@ -105,8 +114,10 @@ TEST(RigFitTest, LmReachesTheCramerRaoPrecisionOnAHeadFixedNoisyTakeWithDropouts
     options.headPose = false;
     const pipeline::TakeFitResult r = pipeline::fitMocapTake(s.take, defaultRig(), options);
     const auto rms = rmsPerParameter(r.fit, s, 0);
-    const auto bound = testing::cramerRaoRms(rig, {fitting::observationsFromTake(rig, s.take), s.truth}, o.noiseMm);
-    for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 1.3 * bound[j]) << fitting::rigParameterNames()[j];
+    const auto bound = testing::cramerRaoRms(
+        rig, {fitting::observationsFromTake(rig, s.take), s.truth}, o.noiseMm);
+    for (std::size_t j = 0; j < rms.size(); ++j)
+        EXPECT_LT(rms[j], 1.3 * bound[j]) << fitting::rigParameterNames()[j];
 }
 
 // The jig alignment leaves a pose error in every frame; refitted with the parameters (the
@@ -116,9 +127,11 @@ TEST(RigFitTest, LmRecoversEveryParameterOfAHeadMovingTakeWithinTwoTenths) {
     testing::RigTakeOptions o;
     o.noiseMm = 0.2;
     const testing::RigTake s = testing::makeRigTake(rig, o);
-    const pipeline::TakeFitResult r = pipeline::fitMocapTake(aligned(s.take, o.restFrames), defaultRig(), {});
+    const pipeline::TakeFitResult r =
+        pipeline::fitMocapTake(aligned(s.take, o.restFrames), defaultRig(), {});
     const auto rms = rmsPerParameter(r.fit, s, 0);
-    for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 0.2) << fitting::rigParameterNames()[j];
+    for (std::size_t j = 0; j < rms.size(); ++j)
+        EXPECT_LT(rms[j], 0.2) << fitting::rigParameterNames()[j];
 }
 
 TEST(RigFitTest, LmRecoversEveryParameterWithinTwoHundredthsAtFiftiethMillimetreNoise) {
@@ -127,9 +140,11 @@ TEST(RigFitTest, LmRecoversEveryParameterWithinTwoHundredthsAtFiftiethMillimetre
     o.frames = 240;
     o.noiseMm = 0.02;
     const testing::RigTake s = testing::makeRigTake(rig, o);
-    const pipeline::TakeFitResult r = pipeline::fitMocapTake(aligned(s.take, o.restFrames), defaultRig(), {});
+    const pipeline::TakeFitResult r =
+        pipeline::fitMocapTake(aligned(s.take, o.restFrames), defaultRig(), {});
     const auto rms = rmsPerParameter(r.fit, s, 0);
-    for (std::size_t j = 0; j < rms.size(); ++j) EXPECT_LT(rms[j], 0.02) << fitting::rigParameterNames()[j];
+    for (std::size_t j = 0; j < rms.size(); ++j)
+        EXPECT_LT(rms[j], 0.02) << fitting::rigParameterNames()[j];
 }
 
 TEST(RigFitTest, LmFrameErrorIsWithinTenPercentOfTheNoiseFloor) {
@@ -204,14 +219,18 @@ TEST(RigFitTest, CalibrationByLandmarkRolesRemovesAMisplacedRigsOffset) {
     std::mt19937 random(3);
     std::normal_distribution<double> offset(0.0, 2.0);
     for (auto& v : wrong.markers)
-        v.rest = fitting::toVec3(fitting::toEigen(v.rest) + Eigen::Vector3d(offset(random), offset(random), offset(random)));
+        v.rest = fitting::toVec3(fitting::toEigen(v.rest) +
+                                 Eigen::Vector3d(offset(random), offset(random), offset(random)));
     pipeline::FitOptions plain;
     plain.noiseMm = 0.1;
     pipeline::FitOptions calibrated = plain;
     calibrated.calibrate = true;
     calibrated.calibrateEnd = o.restFrames;
-    calibrated.landmarks = {{"nose_tip", "sk:NOSE"}, {"nose_bridge", "sk:BRDG"}, {"mouth_left", "sk:LMTH"},
-                            {"mouth_right", "sk:RMTH"}, {"chin", "sk:CHIN"}};
+    calibrated.landmarks = {{"nose_tip", "sk:NOSE"},
+                            {"nose_bridge", "sk:BRDG"},
+                            {"mouth_left", "sk:LMTH"},
+                            {"mouth_right", "sk:RMTH"},
+                            {"chin", "sk:CHIN"}};
     const auto before = pipeline::fitMocapTake(take, wrong, plain);
     const auto after = pipeline::fitMocapTake(take, wrong, calibrated);
     ASSERT_TRUE(after.noiseFloorMm);
@@ -237,7 +256,10 @@ protected:
         testing::writeAudio(dir / "talk.wav", testing::sine(200, 16000, 16000 * 3), 16000, 1);
         EXPECT_EQ(runCli({"import", "audio", corpus, (dir / "talk.wav").string()}).exitCode, 0);
         pipeline::writeMocapFile(dir / "take.c3d", take);
-        EXPECT_EQ(runCli({"import", "mocap", corpus, (dir / "take.c3d").string(), "--bundle", "talk"}).exitCode, 0);
+        EXPECT_EQ(
+            runCli({"import", "mocap", corpus, (dir / "take.c3d").string(), "--bundle", "talk"})
+                .exitCode,
+            0);
         const auto a = runCli({"align", corpus, "--take", "1", "--neutral-end", "30"});
         EXPECT_EQ(a.exitCode, 0) << a.err;
         return corpus;
@@ -249,13 +271,15 @@ TEST_F(RigCliTest, RenderedParametersFitBackThroughTheFileCommand) {
     {
         std::ofstream out(params);
         out << "time,OPEN_JAW,ORB_ORIS,L_ZYG\n";
-        for (int f = 0; f < 24; ++f) out << f / 120.0 << "," << 0.01 * f << "," << 0.3 << "," << 0.5 - 0.01 * f << "\n";
+        for (int f = 0; f < 24; ++f)
+            out << f / 120.0 << "," << 0.01 * f << "," << 0.3 << "," << 0.5 - 0.01 * f << "\n";
     }
     const auto c3d = dir / "render.c3d";
     const auto r = runCli({"rig", "render", "--params", params.string(), "-o", c3d.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto fitted = dir / "fitted.csv";
-    const auto f = runCli({"fit", "--mocap", c3d.string(), "-o", fitted.string(), "--format", "json"});
+    const auto f =
+        runCli({"fit", "--mocap", c3d.string(), "-o", fitted.string(), "--format", "json"});
     ASSERT_EQ(f.exitCode, 0) << f.err;
     const schema::ParamTrajectory back = importers::readParamsCsv(fitted);
     ASSERT_EQ(back.values.size(), 24u);
@@ -296,7 +320,8 @@ TEST_F(RigCliTest, AStoredFitsObservationsMeetItsRigWithTheFitsOwnErrors) {
     testing::RigTakeOptions o;
     o.frames = 120;
     o.restFrames = 30;
-    const std::string corpus = alignedCorpus(testing::makeRigTake(fitting::FaceRig(defaultRig()), o).take);
+    const std::string corpus =
+        alignedCorpus(testing::makeRigTake(fitting::FaceRig(defaultRig()), o).take);
     ASSERT_EQ(runCli({"fit", corpus, "--take", "2"}).exitCode, 0);
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
     const schema::Fit fit = c.fits().get(c.fits().list().at(0).id);
@@ -304,15 +329,19 @@ TEST_F(RigCliTest, AStoredFitsObservationsMeetItsRigWithTheFitsOwnErrors) {
     ASSERT_TRUE(poses.has_value());
     EXPECT_EQ(poses->columns, 6);
     const analysis::FittedRig fitted = analysis::loadFittedRig(c, fit.rigId);
-    const fitting::RigObservations observations = analysis::fitObservations(c, fitted.rig, 2, fit.settings, fit.id);
+    const fitting::RigObservations observations =
+        analysis::fitObservations(c, fitted.rig, 2, fit.settings, fit.id);
     Eigen::VectorXd p;
     double worst = 0;
     for (std::int64_t f = 0; f < fit.frames; ++f) {
         fitting::RigParameters k;
-        std::copy_n(fit.values.begin() + f * fitting::kRigParameters, fitting::kRigParameters, k.begin());
+        std::copy_n(fit.values.begin() + f * fitting::kRigParameters, fitting::kRigParameters,
+                    k.begin());
         fitted.rig.evaluate(k, p);
-        const double e = fitting::frameRmsError(p, observations.frame(f), observations.validity(f), fitted.rig.markerCount());
-        worst = std::max(worst, std::abs(e - fit.errors[static_cast<std::size_t>(f * fit.stages + 1)]));
+        const double e = fitting::frameRmsError(p, observations.frame(f), observations.validity(f),
+                                                fitted.rig.markerCount());
+        worst =
+            std::max(worst, std::abs(e - fit.errors[static_cast<std::size_t>(f * fit.stages + 1)]));
     }
     EXPECT_LT(worst, 1e-6);
 }
@@ -325,7 +354,8 @@ TEST_F(RigCliTest, FitWithoutATakeOrFileIsBadUsage) {
 TEST_F(RigCliTest, RenderOfUnevenTimesIsRefusedNamingTheRow) {
     const auto params = dir / "uneven.csv";
     std::ofstream(params) << "time,OPEN_JAW\n0,0\n0.01,0.1\n0.05,0.2\n";
-    const auto r = runCli({"rig", "render", "--params", params.string(), "-o", (dir / "x.trc").string()});
+    const auto r =
+        runCli({"rig", "render", "--params", params.string(), "-o", (dir / "x.trc").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("row 2"), std::string::npos) << r.err;
 }

@@ -6,8 +6,6 @@
 #include <fstream>
 #include <map>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/export_emudb.h"
@@ -16,6 +14,8 @@
 #include "db/session_store.h"
 #include "db/track_store.h"
 #include "schema/error.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

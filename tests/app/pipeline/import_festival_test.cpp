@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/media_check.h"
@@ -17,6 +16,7 @@
 #include "importers/arpabet.h"
 #include "importers/audio_file.h"
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -8,9 +8,6 @@
 #include <map>
 #include <set>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/export_lab.h"
@@ -24,6 +21,9 @@
 #include "db/track_store.h"
 #include "importers/lab_file.h"
 #include "schema/error.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

@@ -5,10 +5,6 @@
 #include <cmath>
 #include <filesystem>
 
-#include "tests/support/cli_runner.h"
-#include "tests/support/mocap_synth.h"
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +16,10 @@
 #include "importers/c3d_writer.h"
 #include "importers/trc_file.h"
 #include "schema/error.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/mocap_synth.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

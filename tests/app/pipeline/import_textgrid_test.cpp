@@ -4,7 +4,6 @@
 
 #include <fstream>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/export_textgrid.h"
@@ -14,6 +13,7 @@
 #include "db/session_store.h"
 #include "importers/emudb.h"
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb {
 namespace {

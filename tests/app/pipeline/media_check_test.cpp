@@ -1,13 +1,13 @@
 // tests/app/pipeline/media_check_test.cpp: media found, missing, resized or changed since import.
 #include "app/pipeline/media_check.h"
 
-#include "tests/support/signals.h"
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "app/pipeline/import_audio.h"
 #include "db/session_store.h"
 #include "schema/error.h"
+#include "tests/support/signals.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::pipeline {
 namespace {

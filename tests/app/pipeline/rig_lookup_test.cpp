@@ -1,4 +1,5 @@
-// tests/app/pipeline/rig_lookup_test.cpp: rigs and viseme-target tables read by the pipeline are checked against the model's rules, the errors naming file, part and problem.
+// tests/app/pipeline/rig_lookup_test.cpp: rigs and viseme-target tables read by the pipeline are
+// checked against the model's rules, the errors naming file, part and problem.
 #include "app/pipeline/rig_lookup.h"
 
 #include <fstream>

@@ -1,4 +1,7 @@
-// tests/app/pipeline/synth_mocap_test.cpp: synthetic motion capture from phoneme timings, end to end through import, align and fit.
+// tests/app/pipeline/synth_mocap_test.cpp: synthetic motion capture from phoneme timings, end to
+// end through import, align and fit.
+#include "app/pipeline/synth_mocap.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,7 +15,6 @@
 #include "app/pipeline/import_textgrid.h"
 #include "app/pipeline/phone_labels.h"
 #include "app/pipeline/rig_lookup.h"
-#include "app/pipeline/synth_mocap.h"
 #include "db/corpus.h"
 #include "db/take_store.h"
 #include "db/track_store.h"
@@ -56,20 +58,27 @@ pipeline::SynthMocap clean(const std::string& condition = "normal") {
 }
 
 // Distance (mm) between two markers of the take at time t (seconds).
-double distance(const schema::MocapTake& take, const std::string& a, const std::string& b, double t) {
+double distance(const schema::MocapTake& take,
+                const std::string& a,
+                const std::string& b,
+                double t) {
     const auto f = static_cast<std::size_t>(std::lround((t - take.audioOffset) * take.frameRate));
     const auto index = [&](const std::string& name) {
-        return static_cast<std::size_t>(std::find(take.markerNames.begin(), take.markerNames.end(), name) - take.markerNames.begin());
+        return static_cast<std::size_t>(
+            std::find(take.markerNames.begin(), take.markerNames.end(), name) -
+            take.markerNames.begin());
     };
     const float* p = take.positions.data() + (f * take.markerCount() + index(a)) * 3;
     const float* q = take.positions.data() + (f * take.markerCount() + index(b)) * 3;
-    return std::sqrt(std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) + std::pow(p[2] - q[2], 2));
+    return std::sqrt(std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) +
+                     std::pow(p[2] - q[2], 2));
 }
 
 TEST(SynthMocapTest, TheDefaultTargetsCoverTheCmuPhonemeSet) {
-    for (const char* p : {"AA", "AE", "AH", "AO", "AW", "AY", "B",  "CH", "D",  "DH", "EH", "ER", "EY",
-                          "F",  "G",  "HH", "IH", "IY", "JH", "K",  "L",  "M",  "N",  "NG", "OW", "OY",
-                          "P",  "R",  "S",  "SH", "T",  "TH", "UH", "UW", "V",  "W",  "Y",  "Z",  "ZH"})
+    for (const char* p :
+         {"AA", "AE", "AH", "AO", "AW", "AY", "B",  "CH", "D", "DH", "EH", "ER", "EY",
+          "F",  "G",  "HH", "IH", "IY", "JH", "K",  "L",  "M", "N",  "NG", "OW", "OY",
+          "P",  "R",  "S",  "SH", "T",  "TH", "UH", "UW", "V", "W",  "Y",  "Z",  "ZH"})
         EXPECT_NE(model().find(p), nullptr) << p;
 }
 
@@ -77,7 +86,8 @@ TEST(SynthMocapTest, BilabialsCloseTheLipsInTheRenderedMarkers) {
     const pipeline::SynthMocap s = clean();
     const double rest = distance(s.take, "sk:MUL", "sk:MLL", 0.1);
     // The B of "about" (0.58-0.66 s), and the B (1.30-1.37) and M (1.66-1.76) of "become".
-    for (double t : {0.62, 1.335, 1.71}) EXPECT_LT(std::abs(distance(s.take, "sk:MUL", "sk:MLL", t) - rest), 1.5) << t;
+    for (double t : {0.62, 1.335, 1.71})
+        EXPECT_LT(std::abs(distance(s.take, "sk:MUL", "sk:MLL", t) - rest), 1.5) << t;
     // The open vowels between them part the lips by far more.
     EXPECT_GT(distance(s.take, "sk:MUL", "sk:MLL", 0.76) - rest, 8.0);
     EXPECT_GT(distance(s.take, "sk:MUL", "sk:MLL", 1.59) - rest, 6.0);
@@ -85,7 +95,9 @@ TEST(SynthMocapTest, BilabialsCloseTheLipsInTheRenderedMarkers) {
 
 TEST(SynthMocapTest, StressedAhOpensTheJawMoreThanUnstressedAh) {
     const schema::ParamTrajectory t = clean().truth;
-    const auto jaw = [&](double time) { return t.values[static_cast<std::size_t>(std::lround(time * 120))][0]; };
+    const auto jaw = [&](double time) {
+        return t.values[static_cast<std::size_t>(std::lround(time * 120))][0];
+    };
     EXPECT_GT(jaw(1.59), 1.3 * jaw(0.54));  // AH1 of "become" against AH0 of "about".
 }
 
@@ -115,7 +127,8 @@ TEST(SynthMocapTest, TheSameSeedGivesTheSameTakeAndAnotherSeedAnother) {
 TEST(SynthMocapTest, TheReferenceObjectStaysStillToWithinItsNoise) {
     pipeline::SynthMocapOptions o;
     o.noiseMm = 0.1;
-    const auto s = pipeline::synthesiseMocap(rig(), model(), pipeline::readPhoneLabels(kGrid).segments, o);
+    const auto s =
+        pipeline::synthesiseMocap(rig(), model(), pipeline::readPhoneLabels(kGrid).segments, o);
     ASSERT_EQ(s.objectMarkers.size(), 4u);
     const double first = distance(s.take, "obj:A", "obj:B", 0.0);
     EXPECT_NEAR(first, 45.0, 0.6);
@@ -128,10 +141,12 @@ TEST(SynthMocapTest, TheBundlesPhonemeLevelGivesTheTextGridsSegments) {
     testing::TempDir dir;
     db::CreateOptions create;
     create.hierarchy = schema::HierarchyDef{};
-    create.hierarchy.levels = {schema::LevelDef{"Phoneme", schema::LevelType::kSegment, {schema::AttributeDef{"Phoneme", {}, {}}}}};
+    create.hierarchy.levels = {schema::LevelDef{
+        "Phoneme", schema::LevelType::kSegment, {schema::AttributeDef{"Phoneme", {}, {}}}}};
     db::Corpus corpus = db::Corpus::create(dir / "c.prosodb", create);
     fs::copy_file(kGrid, dir / "about_become.TextGrid");
-    testing::writeAudio(dir / "about_become.wav", testing::sine(200, 16000, 16000 * 22 / 10), 16000, 1);
+    testing::writeAudio(dir / "about_become.wav", testing::sine(200, 16000, 16000 * 22 / 10), 16000,
+                        1);
     pipeline::TextGridImportOptions options;
     options.tierMap = {"phones=Phoneme"};
     pipeline::importTextGrids(corpus, {dir / "about_become.TextGrid"}, options);
@@ -139,8 +154,11 @@ TEST(SynthMocapTest, TheBundlesPhonemeLevelGivesTheTextGridsSegments) {
     const auto fromGrid = pipeline::readPhoneLabels(kGrid);
     ASSERT_EQ(fromBundle.segments.size(), fromGrid.segments.size());
     for (std::size_t i = 0; i < fromGrid.segments.size(); ++i) {
-        const std::string expected = fromGrid.segments[i].label == "sil" ? "" : fromGrid.segments[i].label;
-        EXPECT_EQ(fromBundle.segments[i].label == "sil" ? "" : fromBundle.segments[i].label, expected) << i;
+        const std::string expected =
+            fromGrid.segments[i].label == "sil" ? "" : fromGrid.segments[i].label;
+        EXPECT_EQ(fromBundle.segments[i].label == "sil" ? "" : fromBundle.segments[i].label,
+                  expected)
+            << i;
         EXPECT_EQ(fromBundle.segments[i].stress, fromGrid.segments[i].stress) << i;
         EXPECT_NEAR(fromBundle.segments[i].start, fromGrid.segments[i].start, 1.0 / 16000) << i;
         EXPECT_NEAR(fromBundle.segments[i].end, fromGrid.segments[i].end, 1.0 / 16000) << i;
@@ -157,7 +175,8 @@ TEST(SynthMocapTest, AnUnknownPhonemeIsRefusedNamingTheTierAndInterval) {
         pipeline::checkPhoneLabels(pipeline::readPhoneLabels(dir / "bad.TextGrid"), model());
         FAIL() << "no error";
     } catch (const schema::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("tier \"phones\" interval 4"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("tier \"phones\" interval 4"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("\"QQ\""), std::string::npos) << e.what();
     }
 }
@@ -165,19 +184,20 @@ TEST(SynthMocapTest, AnUnknownPhonemeIsRefusedNamingTheTierAndInterval) {
 TEST(SynthMocapTest, TheThesisLabFileGivesArpabetSegmentsWithPausesAsRest) {
     const auto labels = pipeline::readPhoneLabels(fs::path(PROSODB_FIXTURES) / "a01.lab");
     ASSERT_GE(labels.segments.size(), 47u);
-    EXPECT_EQ(labels.segments[0].label, "M");      // "m", 2.137369-2.234768 s.
+    EXPECT_EQ(labels.segments[0].label, "M");  // "m", 2.137369-2.234768 s.
     EXPECT_DOUBLE_EQ(labels.segments[0].start, 2.137369);
     EXPECT_DOUBLE_EQ(labels.segments[0].end, 2.234768);
-    EXPECT_EQ(labels.segments[1].label, "EH");     // Radio vowels carry no stress of their own.
+    EXPECT_EQ(labels.segments[1].label, "EH");  // Radio vowels carry no stress of their own.
     EXPECT_EQ(labels.segments[1].stress, -1);
-    EXPECT_EQ(labels.segments[4].label, "");       // "pau".
+    EXPECT_EQ(labels.segments[4].label, "");  // "pau".
     EXPECT_NE(labels.origins[0].find("a01.lab:5"), std::string::npos) << labels.origins[0];
     EXPECT_NO_THROW(pipeline::checkPhoneLabels(labels, model()));
 }
 
 TEST(SynthMocapTest, ALabFileWhoseTimesGoBackwardsFailsNamingTheLine) {
     testing::TempDir dir;
-    std::ofstream(dir / "bad.lab") << "signal bad\nnfields 1\n#\n\t0.5\t125\tH#\n\t0.6\t125\tb\n\t0.55\t125\taa\n";
+    std::ofstream(dir / "bad.lab")
+        << "signal bad\nnfields 1\n#\n\t0.5\t125\tH#\n\t0.6\t125\tb\n\t0.55\t125\taa\n";
     try {
         pipeline::readPhoneLabels(dir / "bad.lab");
         FAIL() << "no error";
@@ -207,10 +227,14 @@ TEST_F(SynthMocapCliTest, TheWrittenTakeIsMarkedSyntheticAndSaysSo) {
 
 TEST_F(SynthMocapCliTest, AMalformedTextGridFailsNamingTheFileAndLine) {
     const auto bad = dir / "bad.TextGrid";
-    std::ofstream(bad) << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 1\ntiers? <exists>\n"
-                          "size = 1\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n        name = \"phones\"\n"
-                          "        xmin = 0\n        xmax = 1\n        intervals: size = 1\n        intervals [1]:\n"
-                          "            xmin = 0.8\n            xmax = 0.2\n            text = \"AA1\"\n";
+    std::ofstream(bad)
+        << "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 1\ntiers? "
+           "<exists>\n"
+           "size = 1\nitem []:\n    item [1]:\n        class = \"IntervalTier\"\n        name = "
+           "\"phones\"\n"
+           "        xmin = 0\n        xmax = 1\n        intervals: size = 1\n        intervals "
+           "[1]:\n"
+           "            xmin = 0.8\n            xmax = 0.2\n            text = \"AA1\"\n";
     const auto r = runCli({"synth-mocap", bad.string(), "-o", (dir / "x.c3d").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find(bad.string() + ":1"), std::string::npos) << r.err;
@@ -223,7 +247,8 @@ TEST_F(SynthMocapCliTest, NoLabelsAndNoBundleIsBadUsage) {
 }
 
 TEST_F(SynthMocapCliTest, AnUnknownConditionIsRefusedListingTheKnownOnes) {
-    const auto r = runCli({"synth-mocap", kGrid.string(), "-o", (dir / "x.c3d").string(), "--condition", "shouted"});
+    const auto r = runCli(
+        {"synth-mocap", kGrid.string(), "-o", (dir / "x.c3d").string(), "--condition", "shouted"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("loud"), std::string::npos) << r.err;
 }
@@ -237,13 +262,14 @@ std::array<double, fitting::kRigParameters> recover(const fs::path& dir, const s
     testing::writeAudio(dir / "talk.wav", testing::sine(200, 16000, 16000 * 22 / 10), 16000, 1);
     EXPECT_EQ(runCli({"import", "audio", corpus, (dir / "talk.wav").string()}).exitCode, 0);
     const auto c3d = dir / "take.c3d", truthCsv = dir / "truth.csv";
-    const auto s = runCli({"synth-mocap", kGrid.string(), "-o", c3d.string(), "--truth", truthCsv.string(), "--noise", noise,
-                           "--seed", "3", "--format", "json"});
+    const auto s = runCli({"synth-mocap", kGrid.string(), "-o", c3d.string(), "--truth",
+                           truthCsv.string(), "--noise", noise, "--seed", "3", "--format", "json"});
     EXPECT_EQ(s.exitCode, 0) << s.err;
     const auto summary = nlohmann::json::parse(s.out);
     EXPECT_EQ(runCli({"import", "mocap", corpus, c3d.string(), "--bundle", "talk"}).exitCode, 0);
-    const auto a = runCli({"align", corpus, "--take", "1", "--neutral-end", std::to_string(summary["neutral_frames"].get<int>()),
-                           "--noise-object", "obj:A,obj:B,obj:C,obj:D"});
+    const auto a = runCli({"align", corpus, "--take", "1", "--neutral-end",
+                           std::to_string(summary["neutral_frames"].get<int>()), "--noise-object",
+                           "obj:A,obj:B,obj:C,obj:D"});
     EXPECT_EQ(a.exitCode, 0) << a.err;
     const auto f = runCli({"fit", corpus, "--take", "2"});
     EXPECT_EQ(f.exitCode, 0) << f.err;
@@ -257,7 +283,8 @@ std::array<double, fitting::kRigParameters> recover(const fs::path& dir, const s
         EXPECT_TRUE(track.has_value()) << names[j];
         if (!track || track->values.size() != truth.values.size()) return {};
         double sum = 0;
-        for (std::size_t r = 0; r < truth.values.size(); ++r) sum += std::pow(track->values[r] - truth.values[r][j], 2);
+        for (std::size_t r = 0; r < truth.values.size(); ++r)
+            sum += std::pow(track->values[r] - truth.values[r][j], 2);
         rms[j] = std::sqrt(sum / static_cast<double>(truth.values.size()));
     }
     return rms;
@@ -282,13 +309,18 @@ TEST_F(SynthMocapCliTest, ImportAlignAndFitRecoverTheTruthAtAFifthOfAMillimetreO
 TEST(SynthMocapFitTest, ACalibratedFitOfAnAlignedTakeLeavesTheObjectOutAndMeetsTheNoiseFloor) {
     pipeline::SynthMocapOptions o;
     o.seed = 3;
-    const auto s = pipeline::synthesiseMocap(rig(), model(), pipeline::readPhoneLabels(kGrid).segments, o);
+    const auto s =
+        pipeline::synthesiseMocap(rig(), model(), pipeline::readPhoneLabels(kGrid).segments, o);
     fitting::RigidTrackOptions track;
     track.neutralEnd = s.neutralFrames;
-    const auto head = fitting::trackRigid(s.take, fitting::markerIndices(s.take, fitting::defaultHeadReference()), track);
-    const auto noise = fitting::estimateNoise(fitting::trackRigid(s.take, fitting::markerIndices(s.take, s.objectMarkers), track));
+    const auto head = fitting::trackRigid(
+        s.take, fitting::markerIndices(s.take, fitting::defaultHeadReference()), track);
+    const auto noise = fitting::estimateNoise(
+        fitting::trackRigid(s.take, fitting::markerIndices(s.take, s.objectMarkers), track));
     schema::MocapTake aligned = fitting::applyHeadTrack(s.take, head);
-    aligned.settings = nlohmann::json{{"noise_object", s.objectMarkers}, {"noise_mm", {{"rms", noise.rms}}}}.dump();
+    aligned.settings =
+        nlohmann::json{{"noise_object", s.objectMarkers}, {"noise_mm", {{"rms", noise.rms}}}}
+            .dump();
     pipeline::FitOptions options;
     options.calibrate = true;
     options.calibrateEnd = s.neutralFrames;

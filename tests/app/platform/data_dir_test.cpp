@@ -1,12 +1,13 @@
-// tests/app/platform/data_dir_test.cpp: where programs find the shipped rigs ($PROSODB_RIG_DIR, else beside their own bin directory).
+// tests/app/platform/data_dir_test.cpp: where programs find the shipped rigs ($PROSODB_RIG_DIR,
+// else beside their own bin directory).
 #include "app/platform/data_dir.h"
-
-#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "app/pipeline/rig_lookup.h"
 #include "schema/error.h"
@@ -23,8 +24,10 @@ public:
         ::setenv("PROSODB_RIG_DIR", value.c_str(), 1);
     }
     ~RigDirVariable() {
-        if (m_old) ::setenv("PROSODB_RIG_DIR", m_old->c_str(), 1);
-        else ::unsetenv("PROSODB_RIG_DIR");
+        if (m_old)
+            ::setenv("PROSODB_RIG_DIR", m_old->c_str(), 1);
+        else
+            ::unsetenv("PROSODB_RIG_DIR");
     }
     RigDirVariable(const RigDirVariable&) = delete;
     RigDirVariable& operator=(const RigDirVariable&) = delete;

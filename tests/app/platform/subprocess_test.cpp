@@ -9,10 +9,10 @@
 #include <string>
 #include <thread>
 
-#include "tests/support/temp_dir.h"
 #include <gtest/gtest.h>
 
 #include "schema/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace prosodb::platform {
 namespace {

@@ -10,9 +10,10 @@
 #include <sstream>
 #include <tuple>
 
+#include <fmt/format.h>
+
 #include "tests/db/eql/ae_fixture.h"
 #include "tests/support/cli_runner.h"
-#include <fmt/format.h>
 
 namespace prosodb {
 namespace {

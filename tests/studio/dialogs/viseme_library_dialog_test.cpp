@@ -1,22 +1,21 @@
-// tests/studio/dialogs/viseme_library_dialog_test.cpp: the viseme library dialog on a small synthesised
-// corpus with perfect fits: its groups and their n, the trajectory preview, exports equal to
-// what the pipeline (and so `prosodb visemes`) writes, and the synthetic mark of all three.
+// tests/studio/dialogs/viseme_library_dialog_test.cpp: the viseme library dialog on a small
+// synthesised corpus with perfect fits: its groups and their n, the trajectory preview, exports
+// equal to what the pipeline (and so `prosodb visemes`) writes, and the synthetic mark of all
+// three.
 #include "app/studio/dialogs/viseme_library_dialog.h"
 
-#include <gtest/gtest.h>
-
 #include <QTableWidget>
-
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/charts/comparison_view.h"
 #include "app/analysis/synthetic_mark.h"
 #include "app/analysis/viseme_library_json.h"
-#include "schema/error.h"
+#include "app/charts/comparison_view.h"
 #include "app/studio/panels/synthetic_banner.h"
+#include "schema/error.h"
 #include "tests/app/analysis/viseme_corpus.h"
 #include "tests/studio/qt_app.h"
 
@@ -94,14 +93,17 @@ protected:
     static Exported exportBoth(const VisemeLibraryDialog& dialog, const std::string& name) {
         dialog.exportJson(*dir / (name + ".json"));
         dialog.exportCsv(*dir / (name + ".csv"));
-        return {nlohmann::json::parse(read(*dir / (name + ".json"))), csvCells(read(*dir / (name + ".csv")))};
+        return {nlohmann::json::parse(read(*dir / (name + ".json"))),
+                csvCells(read(*dir / (name + ".csv")))};
     }
 
     // The CSV's last column is "synthetic", `value` on every data row.
-    static void expectSyntheticColumn(const std::vector<std::vector<std::string>>& rows, const std::string& value) {
+    static void expectSyntheticColumn(const std::vector<std::vector<std::string>>& rows,
+                                      const std::string& value) {
         ASSERT_GT(rows.size(), 1u);
         EXPECT_EQ(rows.front().back(), "synthetic");
-        for (std::size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r].back(), value) << "line " << r + 1;
+        for (std::size_t r = 1; r < rows.size(); ++r)
+            EXPECT_EQ(rows[r].back(), value) << "line " << r + 1;
     }
 
     static testing::TempDir* dir;
@@ -126,7 +128,8 @@ TEST_F(VisemeLibraryDialogTest, TheTableListsEachGroupWithItsNumberOfHits) {
     }
     ASSERT_GE(ah1, 0);
     EXPECT_EQ(table->item(ah1, 1)->data(Qt::UserRole).toULongLong(), 8u);
-    EXPECT_DOUBLE_EQ(table->item(ah1, 3)->data(Qt::UserRole).toDouble(), groups[static_cast<std::size_t>(ah1)].midpoint[0].mean);
+    EXPECT_DOUBLE_EQ(table->item(ah1, 3)->data(Qt::UserRole).toDouble(),
+                     groups[static_cast<std::size_t>(ah1)].midpoint[0].mean);
 }
 
 TEST_F(VisemeLibraryDialogTest, ThePreviewDrawsTheSelectedGroupsMeanTrajectory) {
@@ -156,14 +159,16 @@ TEST_F(VisemeLibraryDialogTest, ExportsAreThePipelinesJsonAndCsv) {
     // The CSV is the pipeline's rows with the synthetic column, as the CLI writes them.
     analysis::VisemeLibraryOptions options;
     options.grouping = analysis::VisemeGrouping::kPhonemeStress;
-    const auto rows = analysis::withSyntheticColumn(analysis::visemeLibraryCsvRows(analysis::buildVisemeLibrary(*path, options)), false);
+    const auto rows = analysis::withSyntheticColumn(
+        analysis::visemeLibraryCsvRows(analysis::buildVisemeLibrary(*path, options)), false);
     std::istringstream csv(read(*dir / "v.csv"));
     std::string line;
     std::size_t lines = 0;
     while (std::getline(csv, line)) {
         ASSERT_LT(lines, rows.size());
         std::string expected;
-        for (std::size_t c = 0; c < rows[lines].size(); ++c) expected += (c ? "," : "") + rows[lines][c];
+        for (std::size_t c = 0; c < rows[lines].size(); ++c)
+            expected += (c ? "," : "") + rows[lines][c];
         EXPECT_EQ(line, expected) << "line " << lines + 1;
         ++lines;
     }
@@ -194,18 +199,22 @@ TEST_F(VisemeLibraryDialogTest, ALibraryOfUnmarkedTakesHasNoSyntheticBanner) {
     EXPECT_TRUE(dialog.syntheticBanner().isEmpty()) << dialog.syntheticBanner().toStdString();
     dialog.previewGroups({0}, 0);
     EXPECT_TRUE(dialog.preview()->figure().title.empty());
-    EXPECT_EQ(std::get<charts::CurvePanel>(dialog.preview()->figure().panels[0]).title, "OPEN_JAW trajectory");
+    EXPECT_EQ(std::get<charts::CurvePanel>(dialog.preview()->figure().panels[0]).title,
+              "OPEN_JAW trajectory");
 }
 
 TEST_F(VisemeLibraryDialogTest, ALibraryOfSynthesisedTakesSaysSoInItsBannerAndPreview) {
     VisemeLibraryDialog dialog;
     buildMarked(dialog);
-    EXPECT_TRUE(dialog.syntheticBanner().startsWith(kSyntheticMarker)) << dialog.syntheticBanner().toStdString();
-    EXPECT_TRUE(dialog.syntheticBanner().contains("prosodb synth-mocap")) << dialog.syntheticBanner().toStdString();
+    EXPECT_TRUE(dialog.syntheticBanner().startsWith(kSyntheticMarker))
+        << dialog.syntheticBanner().toStdString();
+    EXPECT_TRUE(dialog.syntheticBanner().contains("prosodb synth-mocap"))
+        << dialog.syntheticBanner().toStdString();
     dialog.previewGroups({0}, 0);
     const charts::ComparisonFigure& figure = dialog.preview()->figure();
     EXPECT_EQ(figure.title.rfind(kSyntheticMarker, 0), 0u) << figure.title;
-    EXPECT_NE(std::get<charts::CurvePanel>(figure.panels[0]).title.find(kSyntheticMarker), std::string::npos);
+    EXPECT_NE(std::get<charts::CurvePanel>(figure.panels[0]).title.find(kSyntheticMarker),
+              std::string::npos);
     // Opening another corpus forgets the banner with the library.
     dialog.setCorpus(*path);
     EXPECT_TRUE(dialog.syntheticBanner().isEmpty());
@@ -215,7 +224,8 @@ TEST_F(VisemeLibraryDialogTest, ExportsOfALibraryOfSynthesisedTakesCarryTheCliSy
     VisemeLibraryDialog dialog;
     buildMarked(dialog);
     const Exported exported = exportBoth(dialog, "marked");
-    ASSERT_TRUE(exported.json.at("synthetic_note").is_string()) << exported.json.at("synthetic_note").dump();
+    ASSERT_TRUE(exported.json.at("synthetic_note").is_string())
+        << exported.json.at("synthetic_note").dump();
     const std::string note = exported.json.at("synthetic_note").get<std::string>();
     EXPECT_EQ(note.rfind(analysis::kSyntheticDataMarker, 0), 0u) << note;
     EXPECT_NE(note.find("prosodb synth-mocap"), std::string::npos) << note;
@@ -227,7 +237,8 @@ TEST_F(VisemeLibraryDialogTest, ExportsOfALibraryOfUnmarkedTakesSayTheyAreNotSyn
     buildByStress(dialog);
     const Exported exported = exportBoth(dialog, "unmarked");
     ASSERT_TRUE(exported.json.contains("synthetic_note"));
-    EXPECT_TRUE(exported.json.at("synthetic_note").is_null()) << exported.json.at("synthetic_note").dump();
+    EXPECT_TRUE(exported.json.at("synthetic_note").is_null())
+        << exported.json.at("synthetic_note").dump();
     expectSyntheticColumn(exported.csv, "false");
 }
 

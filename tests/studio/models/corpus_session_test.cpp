@@ -2,10 +2,10 @@
 // they reach through it goes, and what they see once the new one is open.
 #include "app/studio/models/corpus_session.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "db/corpus.h"
 #include "schema/error.h"
@@ -48,7 +48,8 @@ TEST_F(CorpusSessionTest, ReplacingTheCorpusEmitsAboutToCloseWhileTheOldCorpusIs
 TEST_F(CorpusSessionTest, ObserversOfOpenedSeeTheNewCorpusAndItsEngine) {
     session.open(first);
     std::vector<std::string> events;
-    QObject::connect(&session, &CorpusSession::aboutToClose, [&] { events.push_back("aboutToClose"); });
+    QObject::connect(&session, &CorpusSession::aboutToClose,
+                     [&] { events.push_back("aboutToClose"); });
     QObject::connect(&session, &CorpusSession::opened, [&] {
         events.push_back("opened");
         ASSERT_NE(session.corpus(), nullptr);
@@ -73,7 +74,8 @@ TEST_F(CorpusSessionTest, ClosingWithNoCorpusOpenEmitsNothing) {
 TEST_F(CorpusSessionTest, ClosingEmitsAboutToCloseThenLeavesNoCorpus) {
     session.open(first);
     bool openDuringSignal = false;
-    QObject::connect(&session, &CorpusSession::aboutToClose, [&] { openDuringSignal = session.isOpen(); });
+    QObject::connect(&session, &CorpusSession::aboutToClose,
+                     [&] { openDuringSignal = session.isOpen(); });
     session.close();
     EXPECT_TRUE(openDuringSignal);
     EXPECT_FALSE(session.isOpen());

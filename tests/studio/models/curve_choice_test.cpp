@@ -1,11 +1,12 @@
-// tests/studio/models/curve_choice_test.cpp: which tracks become curves, in which order and colour, and
-// which a choice of patterns picks.
-#include <gtest/gtest.h>
+// tests/studio/models/curve_choice_test.cpp: which tracks become curves, in which order and colour,
+// and which a choice of patterns picks.
+#include "app/studio/models/curve_choice.h"
 
 #include <cmath>
 #include <memory>
 
-#include "app/studio/models/curve_choice.h"
+#include <gtest/gtest.h>
+
 #include "app/studio/models/time_axis.h"
 #include "app/studio/views/layers/track_layer.h"
 #include "tests/studio/qt_app.h"
@@ -13,7 +14,10 @@
 namespace prosodb::studio {
 namespace {
 
-schema::Track track(const std::string& name, int columns = 1, const std::string& algorithm = "", const std::string& unit = "") {
+schema::Track track(const std::string& name,
+                    int columns = 1,
+                    const std::string& algorithm = "",
+                    const std::string& unit = "") {
     schema::Track t;
     t.name = name;
     t.columns = columns;
@@ -44,8 +48,9 @@ std::vector<std::string> labels(const std::vector<CurveSpec>& curves) {
 
 TEST(CurveChoiceTest, CurvesComeAcousticThenMeasuresThenParametersInRigOrderThenOthers) {
     EXPECT_EQ(labels(availableCurves(bundleTracks())),
-              (std::vector<std::string>{"f0", "intensity", "take1.jaw_opening", "take1.lip_aperture", "param:OPEN_JAW",
-                                        "param:L_RIS", "fit:error_mm", "fm[0]", "fm[1]"}));
+              (std::vector<std::string>{"f0", "intensity", "take1.jaw_opening",
+                                        "take1.lip_aperture", "param:OPEN_JAW", "param:L_RIS",
+                                        "fit:error_mm", "fm[0]", "fm[1]"}));
 }
 
 TEST(CurveChoiceTest, KindsFollowNameAndAlgorithm) {
@@ -61,7 +66,8 @@ TEST(CurveChoiceTest, KindsFollowNameAndAlgorithm) {
 TEST(CurveChoiceTest, OnlyF0TreatsZeroAsAGap) {
     const auto curves = availableCurves(bundleTracks());
     EXPECT_EQ(curves[0].gap, 0.0);
-    for (std::size_t i = 1; i < curves.size(); ++i) EXPECT_TRUE(std::isnan(curves[i].gap)) << curves[i].label;
+    for (std::size_t i = 1; i < curves.size(); ++i)
+        EXPECT_TRUE(std::isnan(curves[i].gap)) << curves[i].label;
 }
 
 TEST(CurveChoiceTest, CurvesOfOneKindGetDistinctColours) {
@@ -80,12 +86,15 @@ TEST(CurveChoiceTest, TracksWithoutFramesAreLeftOut) {
 }
 
 TEST(CurveChoiceTest, NoPatternsChooseF0AndIntensity) {
-    EXPECT_EQ(labels(chooseCurves(availableCurves(bundleTracks()), {})), (std::vector<std::string>{"f0", "intensity"}));
+    EXPECT_EQ(labels(chooseCurves(availableCurves(bundleTracks()), {})),
+              (std::vector<std::string>{"f0", "intensity"}));
 }
 
 TEST(CurveChoiceTest, WildcardsChooseParametersAndMeasures) {
-    const auto chosen = chooseCurves(availableCurves(bundleTracks()), {"param:*", "*.lip_aperture"});
-    EXPECT_EQ(labels(chosen), (std::vector<std::string>{"take1.lip_aperture", "param:OPEN_JAW", "param:L_RIS"}));
+    const auto chosen =
+        chooseCurves(availableCurves(bundleTracks()), {"param:*", "*.lip_aperture"});
+    EXPECT_EQ(labels(chosen),
+              (std::vector<std::string>{"take1.lip_aperture", "param:OPEN_JAW", "param:L_RIS"}));
 }
 
 TEST(CurveChoiceTest, PatternsMatchWholeLabels) {

@@ -1,10 +1,11 @@
-// tests/studio/models/face_frame_test.cpp: the face at a time, checked against the stored take, the stored fit and the rig.
+// tests/studio/models/face_frame_test.cpp: the face at a time, checked against the stored take, the
+// stored fit and the rig.
 #include "app/studio/models/face_frame.h"
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "app/analysis/fitted_rig.h"
 #include "db/corpus.h"
@@ -18,7 +19,8 @@ namespace {
 class FaceFrameTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        corpus = std::make_unique<db::Corpus>(db::Corpus::open(testing::faceCorpus().file, db::OpenMode::kReadOnly));
+        corpus = std::make_unique<db::Corpus>(
+            db::Corpus::open(testing::faceCorpus().file, db::OpenMode::kReadOnly));
         frames = FaceFrames::load(*corpus, testing::faceCorpus().talk);
         take = corpus->takes().get(testing::faceCorpus().alignedTake);
         fit = corpus->fits().get(testing::faceCorpus().fitId);
@@ -30,7 +32,9 @@ protected:
     }
 
     std::size_t takeIndex(const std::string& name) const {
-        return static_cast<std::size_t>(std::find(take.markerNames.begin(), take.markerNames.end(), name) - take.markerNames.begin());
+        return static_cast<std::size_t>(
+            std::find(take.markerNames.begin(), take.markerNames.end(), name) -
+            take.markerNames.begin());
     }
 
     std::unique_ptr<db::Corpus> corpus;
@@ -45,9 +49,11 @@ TEST_F(FaceFrameTest, ABundleWithAFitShowsTheFittedTakeAndItsFit) {
     EXPECT_TRUE(frames.status().empty()) << frames.status();
     EXPECT_EQ(frames.frames(), take.frames);
     EXPECT_DOUBLE_EQ(frames.frameRate(), 30.0);
-    EXPECT_NE(frames.takeDescription().find(take.name), std::string::npos) << frames.takeDescription();
+    EXPECT_NE(frames.takeDescription().find(take.name), std::string::npos)
+        << frames.takeDescription();
     EXPECT_NE(frames.fitDescription().find("lm"), std::string::npos) << frames.fitDescription();
-    EXPECT_EQ(frames.markerNames().size(), 75u);  // The rig's markers; the take's 4 object markers are not the face.
+    EXPECT_EQ(frames.markerNames().size(),
+              75u);  // The rig's markers; the take's 4 object markers are not the face.
 }
 
 TEST_F(FaceFrameTest, TheMarkersAtATimeAreTheStoredFramesWithinHalfAFrame) {
@@ -56,17 +62,23 @@ TEST_F(FaceFrameTest, TheMarkersAtATimeAreTheStoredFramesWithinHalfAFrame) {
     const schema::MocapTake stored = corpus->takes().get(testing::faceCorpus().unfittedTake);
     const std::int64_t f = stored.frames / 2;
     for (double fraction : {-0.45, 0.0, 0.45}) {
-        const FaceFrame frame = shown.at(stored.audioOffset + (static_cast<double>(f) + fraction) / stored.frameRate);
+        const FaceFrame frame =
+            shown.at(stored.audioOffset + (static_cast<double>(f) + fraction) / stored.frameRate);
         ASSERT_EQ(frame.frame, f) << fraction;
-        EXPECT_NEAR(frame.time, stored.audioOffset + static_cast<double>(f) / stored.frameRate, 1e-12);
+        EXPECT_NEAR(frame.time, stored.audioOffset + static_cast<double>(f) / stored.frameRate,
+                    1e-12);
         for (std::size_t m = 0; m < shown.markerNames().size(); ++m) {
-            const auto k = static_cast<std::size_t>(
-                std::find(stored.markerNames.begin(), stored.markerNames.end(), shown.markerNames()[m]) - stored.markerNames.begin());
+            const auto k = static_cast<std::size_t>(std::find(stored.markerNames.begin(),
+                                                              stored.markerNames.end(),
+                                                              shown.markerNames()[m]) -
+                                                    stored.markerNames.begin());
             ASSERT_LT(k, stored.markerCount()) << shown.markerNames()[m];
             const std::size_t sample = static_cast<std::size_t>(f) * stored.markerCount() + k;
             ASSERT_EQ(frame.measuredValid[m], stored.valid[sample]) << shown.markerNames()[m];
             for (std::size_t a = 0; a < 3; ++a)
-                EXPECT_EQ(frame.measured[m][a], static_cast<double>(stored.positions[sample * 3 + a])) << shown.markerNames()[m];
+                EXPECT_EQ(frame.measured[m][a],
+                          static_cast<double>(stored.positions[sample * 3 + a]))
+                    << shown.markerNames()[m];
         }
     }
 }
@@ -75,7 +87,8 @@ TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters
     const analysis::FittedRig rig = analysis::loadFittedRig(*corpus, fit.rigId);
     for (std::int64_t f : {std::int64_t{0}, take.frames / 3, take.frames - 1}) {
         fitting::RigParameters k{};
-        for (int j = 0; j < fitting::kRigParameters; ++j) k[static_cast<std::size_t>(j)] = fit.values[static_cast<std::size_t>(f * 19 + j)];
+        for (int j = 0; j < fitting::kRigParameters; ++j)
+            k[static_cast<std::size_t>(j)] = fit.values[static_cast<std::size_t>(f * 19 + j)];
         Eigen::VectorXd expected;
         rig.rig.evaluate(k, expected);
         const FaceFrame frame = frames.frame(f);
@@ -84,7 +97,8 @@ TEST_F(FaceFrameTest, TheVirtualMarkersAreTheRigsRenderingOfThatFramesParameters
         ASSERT_TRUE(frame.parameters.has_value());
         EXPECT_EQ(*frame.parameters, k) << f;
         for (std::size_t m = 0; m < frame.fitted.size(); ++m) {
-            for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(frame.fitted[m][a], expected[static_cast<Eigen::Index>(3 * m + a)]) << f;
+            for (std::size_t a = 0; a < 3; ++a)
+                EXPECT_EQ(frame.fitted[m][a], expected[static_cast<Eigen::Index>(3 * m + a)]) << f;
         }
     }
 }
@@ -99,8 +113,10 @@ TEST_F(FaceFrameTest, WithTheHeadPoseRefitTheMarkersAreShownAsTheSolverMatchedTh
         const double stored = fit.errors[static_cast<std::size_t>(f * fit.stages + fit.stages - 1)];
         EXPECT_DOUBLE_EQ(frame.storedErrorMm, stored) << f;
         EXPECT_NEAR(frame.rmsErrorMm, stored, 1e-6) << f;
-        const std::size_t sample = static_cast<std::size_t>(f) * take.markerCount() + takeIndex(frames.markerNames()[0]);
-        moved = std::max(moved, std::abs(frame.measured[0][0] - static_cast<double>(take.positions[sample * 3])));
+        const std::size_t sample =
+            static_cast<std::size_t>(f) * take.markerCount() + takeIndex(frames.markerNames()[0]);
+        moved = std::max(moved, std::abs(frame.measured[0][0] -
+                                         static_cast<double>(take.positions[sample * 3])));
     }
     EXPECT_GT(moved, 1e-3);
 }
@@ -123,7 +139,8 @@ TEST_F(FaceFrameTest, AMarkerUnseenInAFrameIsMarkedSoAndLeftOutOfTheError) {
     const FaceFrame shown = frames.frame(frame);
     EXPECT_EQ(shown.measuredValid[marker], 0);
     EXPECT_NE(shown.maxErrorMarker, marker);
-    const auto seen = std::count(shown.measuredValid.begin(), shown.measuredValid.end(), std::uint8_t{1});
+    const auto seen =
+        std::count(shown.measuredValid.begin(), shown.measuredValid.end(), std::uint8_t{1});
     EXPECT_LT(seen, static_cast<long>(shown.measured.size()));
 }
 
@@ -135,8 +152,9 @@ TEST_F(FaceFrameTest, MovingTheTimeChangesTheFrameAndTheLips) {
     ASSERT_TRUE(open.valid());
     EXPECT_EQ(rest.frame, *frames.frameAt(0.15));
     EXPECT_GT(open.frame, rest.frame);
-    const auto mll = static_cast<std::size_t>(std::find(frames.markerNames().begin(), frames.markerNames().end(), "sk:MLL") -
-                                              frames.markerNames().begin());
+    const auto mll = static_cast<std::size_t>(
+        std::find(frames.markerNames().begin(), frames.markerNames().end(), "sk:MLL") -
+        frames.markerNames().begin());
     // The jaw drops the lower lip by millimetres in the vowel.
     EXPECT_LT(open.fitted[mll][1], rest.fitted[mll][1] - 3.0);
 }
@@ -152,7 +170,8 @@ TEST_F(FaceFrameTest, TimesBeyondHalfAFrameOutsideTheTakeHaveNoFrame) {
 
 TEST_F(FaceFrameTest, TheMouthOutlineIsTheTwelveLipMarkersInOrder) {
     ASSERT_EQ(frames.mouthOutline().size(), 12u);
-    for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(frames.markerNames()[frames.mouthOutline()[i]], mouthOutlineMarkers()[i]);
+    for (std::size_t i = 0; i < 12; ++i)
+        EXPECT_EQ(frames.markerNames()[frames.mouthOutline()[i]], mouthOutlineMarkers()[i]);
     // Around the mouth: the upper lip's markers above the corners, the lower lip's below.
     const FaceFrame rest = frames.at(0.1);
     const auto y = [&](std::size_t i) { return rest.fitted[frames.mouthOutline()[i]][1]; };
@@ -182,7 +201,8 @@ TEST_F(FaceFrameTest, ABundleWithoutAFitShowsItsHeadAlignedTakeAlone) {
     EXPECT_TRUE(alone.hasTake());
     EXPECT_FALSE(alone.hasFit());
     EXPECT_NE(alone.status().find("no fit"), std::string::npos) << alone.status();
-    EXPECT_NE(alone.takeDescription().find("head-aligned"), std::string::npos) << alone.takeDescription();
+    EXPECT_NE(alone.takeDescription().find("head-aligned"), std::string::npos)
+        << alone.takeDescription();
     EXPECT_EQ(alone.markerNames().size(), 79u);  // The take's own markers, object included.
     const FaceFrame frame = alone.at(0.48);
     ASSERT_TRUE(frame.valid());

@@ -1,11 +1,12 @@
-// tests/studio/models/result_table_model_test.cpp: the results model's own sorting and filtering: order,
-// stability, case folding, number cells, missing rows, and agreement with the cells' display text.
+// tests/studio/models/result_table_model_test.cpp: the results model's own sorting and filtering:
+// order, stability, case folding, number cells, missing rows, and agreement with the cells' display
+// text.
 #include "app/studio/models/result_table_model.h"
-
-#include <gtest/gtest.h>
 
 #include <QItemSelectionModel>
 #include <QPersistentModelIndex>
+
+#include <gtest/gtest.h>
 
 #include "db/eql/query_engine.h"
 #include "tests/studio/qt_app.h"
@@ -45,8 +46,8 @@ protected:
         missing.bundle = "Beta";
         missing.labels = "zz";
         missing.sampleRate = 44100;
-        model.setRows({hit("n", 894.975, "msajc012"), hit("B", 10.5, "msajc003"), hit("a", 300, "msajc010"),
-                       hit("n", 12.25, "msajc003"), missing});
+        model.setRows({hit("n", 894.975, "msajc012"), hit("B", 10.5, "msajc003"),
+                       hit("a", 300, "msajc010"), hit("n", 12.25, "msajc003"), missing});
     }
     ResultTableModel model;
 };
@@ -105,7 +106,8 @@ TEST_F(ResultTableModelTest, NewRowsKeepTheSortAndTheFilter) {
 
 TEST_F(ResultTableModelTest, ASelectedRowStaysSelectedWhenTheTableIsSorted) {
     QItemSelectionModel selection(&model);
-    selection.select(model.index(2, 0), QItemSelectionModel::Select | QItemSelectionModel::Rows);  // "a"
+    selection.select(model.index(2, 0),
+                     QItemSelectionModel::Select | QItemSelectionModel::Rows);  // "a"
     model.sort(0, Qt::AscendingOrder);
     const QModelIndexList rows = selection.selectedRows();
     ASSERT_EQ(rows.size(), 1);
@@ -119,12 +121,15 @@ TEST_F(ResultTableModelTest, FilteredRowsAreThoseWhoseDisplayedCellsContainTheTe
     const db::eql::ResultList all = engine.query("[Syllable =~ .* ^ #Phonetic =~ .*]");
     ASSERT_GT(all.size(), 100u);
     model.setRows(all);
-    for (const QString& needle : {QStringLiteral("msajc0"), QStringLiteral("4.9"), QStringLiteral("20000"), QStringLiteral("S"),
-                                 QStringLiteral("-"), QStringLiteral("1"), QStringLiteral("seg"), QStringLiteral("ITEM")}) {
+    for (const QString& needle :
+         {QStringLiteral("msajc0"), QStringLiteral("4.9"), QStringLiteral("20000"),
+          QStringLiteral("S"), QStringLiteral("-"), QStringLiteral("1"), QStringLiteral("seg"),
+          QStringLiteral("ITEM")}) {
         int expected = 0;
         for (const db::eql::ResultRow& r : all) {
             bool any = false;
-            for (int c = 0; c < model.columnCount() && !any; ++c) any = ResultTableModel::cellText(r, c).contains(needle, Qt::CaseInsensitive);
+            for (int c = 0; c < model.columnCount() && !any; ++c)
+                any = ResultTableModel::cellText(r, c).contains(needle, Qt::CaseInsensitive);
             expected += any;
         }
         model.setFilter(needle);

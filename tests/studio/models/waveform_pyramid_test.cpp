@@ -1,10 +1,10 @@
 // tests/studio/models/waveform_pyramid_test.cpp: the min/max pyramid against brute force.
 #include "app/studio/models/waveform_pyramid.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace prosodb::studio {
 namespace {
@@ -39,9 +39,11 @@ TEST(WaveformPyramidTest, OneSpikeShowsInExactlyOneColumnAtEveryZoom) {
     signal[654321] = 0.9f;
     const WaveformPyramid pyramid(signal);
     for (int columns : {100, 1000, 1600, 5000}) {
-        const std::vector<MinMax> c = pyramid.columns(0, static_cast<double>(signal.size()), columns);
+        const std::vector<MinMax> c =
+            pyramid.columns(0, static_cast<double>(signal.size()), columns);
         ASSERT_EQ(static_cast<int>(c.size()), columns);
-        const auto spikes = std::count_if(c.begin(), c.end(), [](const MinMax& m) { return m.max == 0.9f; });
+        const auto spikes =
+            std::count_if(c.begin(), c.end(), [](const MinMax& m) { return m.max == 0.9f; });
         EXPECT_EQ(spikes, 1) << columns << " columns";
     }
 }

@@ -2,17 +2,16 @@
 // difference: its choices, a background run, what its charts and table hold, and its exports.
 #include "app/studio/panels/compare_panel.h"
 
-#include <gtest/gtest.h>
-
 #include <QImage>
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "app/charts/comparison_view.h"
-#include "app/studio/panels/compare_panel_table.h"
 #include "app/studio/main_window.h"
+#include "app/studio/panels/compare_panel_table.h"
 #include "app/studio/panels/synthetic_banner.h"
 #include "schema/error.h"
 #include "tests/app/analysis/track_corpus.h"
@@ -74,10 +73,13 @@ TEST_F(ComparePanelTest, ARunShowsEachGroupWithItsNumberOfHits) {
 TEST_F(ComparePanelTest, TheTableHoldsThePipelinesStatistics) {
     ComparePanel panel;
     runAB(panel);
-    const analysis::Comparison expected = analysis::compareGroups(path, {{"a", "Phone == a"}, {"b", "Phone == b"}}, panel.options());
+    const analysis::Comparison expected =
+        analysis::compareGroups(path, {{"a", "Phone == a"}, {"b", "Phone == b"}}, panel.options());
     const ComparisonTableModel& table = *panel.table();
     ASSERT_EQ(table.rowCount(), static_cast<int>(expected.measures.size()));
-    auto value = [&](int row, int column) { return table.data(table.index(row, column), ComparisonTableModel::kValueRole); };
+    auto value = [&](int row, int column) {
+        return table.data(table.index(row, column), ComparisonTableModel::kValueRole);
+    };
     for (int r = 0; r < table.rowCount(); ++r) {
         const analysis::MeasureComparison& m = expected.measures[static_cast<std::size_t>(r)];
         EXPECT_EQ(value(r, ComparisonTableModel::kMeasure).toString().toStdString(), m.name);
@@ -103,7 +105,8 @@ TEST_F(ComparePanelTest, ChartsExportAsPngAndSvgAndTheTableAsCsv) {
     const QImage png(QString::fromStdString((dir / "f0.png").string()));
     EXPECT_FALSE(png.isNull());
     std::ifstream svgFile(dir / "all.svg");
-    const std::string svg((std::istreambuf_iterator<char>(svgFile)), std::istreambuf_iterator<char>());
+    const std::string svg((std::istreambuf_iterator<char>(svgFile)),
+                          std::istreambuf_iterator<char>());
     EXPECT_NE(svg.find("<svg"), std::string::npos);
     EXPECT_NE(svg.find("a (n = 4)"), std::string::npos);
 
@@ -111,7 +114,9 @@ TEST_F(ComparePanelTest, ChartsExportAsPngAndSvgAndTheTableAsCsv) {
     std::string header;
     std::string line;
     std::getline(csv, header);
-    EXPECT_EQ(header, "measure,unit,group_a,n_a,mean_a,sd_a,group_b,n_b,mean_b,sd_b,t,df,p,cohens_d,status");
+    EXPECT_EQ(
+        header,
+        "measure,unit,group_a,n_a,mean_a,sd_a,group_b,n_b,mean_b,sd_b,t,df,p,cohens_d,status");
     std::vector<std::string> rows;
     while (std::getline(csv, line)) rows.push_back(line);
     ASSERT_EQ(rows.size(), 3u);
@@ -168,7 +173,10 @@ protected:
     void SetUp() override { testing::ensureQtApp(); }
 
     // AH0 against AH1 with the jaw's curve, the durations and the jaw at the midpoint.
-    static void runAh(ComparePanel& panel, const std::string& corpus, const QStringList& tracks, const QStringList& measures) {
+    static void runAh(ComparePanel& panel,
+                      const std::string& corpus,
+                      const QStringList& tracks,
+                      const QStringList& measures) {
         ASSERT_TRUE(panel.setCorpus(*dir / corpus)) << panel.statusText().toStdString();
         panel.setGroups({{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}});
         EXPECT_TRUE(panel.chooseTracks(tracks).isEmpty());
@@ -191,7 +199,8 @@ protected:
 
 testing::TempDir* ComparePanelSyntheticTest::dir = nullptr;
 
-TEST_F(ComparePanelSyntheticTest, FittedCurvesOfSynthesisedTakesAreMarkedInTheTitleCaptionAndTheirPanels) {
+TEST_F(ComparePanelSyntheticTest,
+       FittedCurvesOfSynthesisedTakesAreMarkedInTheTitleCaptionAndTheirPanels) {
     ComparePanel panel;
     runAh(panel, "marked.prosodb", {"param:OPEN_JAW"}, {"duration", "param:OPEN_JAW:mid"});
     ASSERT_TRUE(panel.synthetic());
@@ -200,10 +209,13 @@ TEST_F(ComparePanelSyntheticTest, FittedCurvesOfSynthesisedTakesAreMarkedInTheTi
     const charts::ComparisonFigure& figure = panel.view()->figure();
     EXPECT_EQ(figure.title.rfind(kSyntheticMarker, 0), 0u) << figure.title;
     EXPECT_NE(figure.title.find("prosodb synth-mocap"), std::string::npos) << figure.title;
-    ASSERT_EQ(figure.panels.size(), 3u);  // The curve, the durations, the parameters at the midpoint.
-    EXPECT_NE(title(figure.panels[0]).find(kSyntheticMarker), std::string::npos) << title(figure.panels[0]);
+    ASSERT_EQ(figure.panels.size(),
+              3u);  // The curve, the durations, the parameters at the midpoint.
+    EXPECT_NE(title(figure.panels[0]).find(kSyntheticMarker), std::string::npos)
+        << title(figure.panels[0]);
     EXPECT_EQ(title(figure.panels[1]), "duration");
-    EXPECT_NE(title(figure.panels[2]).find(kSyntheticMarker), std::string::npos) << title(figure.panels[2]);
+    EXPECT_NE(title(figure.panels[2]).find(kSyntheticMarker), std::string::npos)
+        << title(figure.panels[2]);
 }
 
 TEST_F(ComparePanelSyntheticTest, ExportedFiguresAndPanelsOfSynthesisedTakesCarryTheMarker) {
@@ -214,7 +226,8 @@ TEST_F(ComparePanelSyntheticTest, ExportedFiguresAndPanelsOfSynthesisedTakesCarr
     panel.exportChart(1, *dir / "duration.svg", {400, 300, 96});
     panel.exportChart(-1, *dir / "all.png", {700, 300, 96});
     EXPECT_NE(read(*dir / "all.svg").find(kSyntheticMarker), std::string::npos);
-    // A panel exported alone has its own title: the jaw's says it, the durations' (from the audio's annotation) do not.
+    // A panel exported alone has its own title: the jaw's says it, the durations' (from the audio's
+    // annotation) do not.
     EXPECT_NE(read(*dir / "jaw.svg").find(kSyntheticMarker), std::string::npos);
     EXPECT_EQ(read(*dir / "duration.svg").find("SYNTHETIC"), std::string::npos);
     EXPECT_FALSE(QImage(QString::fromStdString((*dir / "all.png").string())).isNull());
@@ -226,7 +239,8 @@ TEST_F(ComparePanelSyntheticTest, TheSameCurvesOfUnmarkedTakesAreNotMarked) {
     EXPECT_FALSE(panel.synthetic());
     const charts::ComparisonFigure& figure = panel.view()->figure();
     EXPECT_TRUE(figure.title.empty()) << figure.title;
-    for (const charts::Panel& p : figure.panels) EXPECT_EQ(title(p).find("SYNTHETIC"), std::string::npos) << title(p);
+    for (const charts::Panel& p : figure.panels)
+        EXPECT_EQ(title(p).find("SYNTHETIC"), std::string::npos) << title(p);
     panel.exportChart(-1, *dir / "captured.svg", {700, 300, 96});
     EXPECT_EQ(read(*dir / "captured.svg").find("SYNTHETIC"), std::string::npos);
 }

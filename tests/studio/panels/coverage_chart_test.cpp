@@ -1,12 +1,11 @@
-// tests/studio/panels/coverage_chart_test.cpp: the coverage chart from a corpus level and from a word
-// list, its flags, and its export.
+// tests/studio/panels/coverage_chart_test.cpp: the coverage chart from a corpus level and from a
+// word list, its flags, and its export.
 #include "app/studio/panels/coverage_chart.h"
 
-#include <gtest/gtest.h>
-
 #include <QImage>
-
 #include <fstream>
+
+#include <gtest/gtest.h>
 
 #include "app/charts/comparison_view.h"
 #include "schema/error.h"
@@ -23,7 +22,9 @@ protected:
         path = dir / "c.prosodb";
         schema::RowId session = 0;
         db::Corpus corpus = testing::createPhoneToneCorpus(path, session);
-        testing::addPhoneBundle(corpus, session, "x", 10000, {{"AH0", 0, 999}, {"AH1", 1000, 999}, {"B", 2000, 999}, {"pau", 3000, 999}});
+        testing::addPhoneBundle(
+            corpus, session, "x", 10000,
+            {{"AH0", 0, 999}, {"AH1", 1000, 999}, {"B", 2000, 999}, {"pau", 3000, 999}});
     }
 
     testing::TempDir dir;
@@ -42,7 +43,8 @@ TEST_F(CoverageChartTest, TheCorpusLevelsAreOfferedAndCounted) {
     EXPECT_EQ(phonemes.groups[0].mean[2], 2.0);  // AH.
     EXPECT_FALSE(phonemes.groups[0].flagged[2]);
     EXPECT_TRUE(phonemes.groups[0].flagged[0]);  // AA: no token.
-    EXPECT_TRUE(chart.statusText().contains("37 of 39 phonemes")) << chart.statusText().toStdString();
+    EXPECT_TRUE(chart.statusText().contains("37 of 39 phonemes"))
+        << chart.statusText().toStdString();
 }
 
 TEST_F(CoverageChartTest, AnUnknownLevelIsReported) {
@@ -57,7 +59,8 @@ TEST_F(CoverageChartTest, AWordListIsCountedThroughTheDictionary) {
     std::ofstream(dictionary) << "ABOUT  AH0 B AW1 T\nBOOK  B UH1 K\n";
     std::ofstream(dir / "words.txt") << "About a book.\n";
     CoverageChart chart;
-    ASSERT_TRUE(chart.showWordList(dir / "words.txt", dictionary)) << chart.statusText().toStdString();
+    ASSERT_TRUE(chart.showWordList(dir / "words.txt", dictionary))
+        << chart.statusText().toStdString();
     EXPECT_EQ(chart.coverage().tokens, 3u);
     EXPECT_EQ(chart.coverage().found, 2u);
     EXPECT_EQ(chart.coverage().outOfDictionary, std::vector<std::string>{"a"});

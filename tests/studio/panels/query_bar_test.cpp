@@ -1,9 +1,9 @@
 // tests/studio/panels/query_bar_test.cpp: history, completion and error marking of the EQL bar.
 #include "app/studio/panels/query_bar.h"
 
-#include <gtest/gtest.h>
-
 #include <QLineEdit>
+
+#include <gtest/gtest.h>
 
 #include "tests/studio/qt_app.h"
 
@@ -38,7 +38,8 @@ TEST_F(QueryBarTest, CompletionOffersTheNamesStartingWithTheWordUnderTheCursor) 
     QueryBar bar;
     bar.setVocabulary({"Phonetic", "Phoneme", "Word", "Syllable"});
     bar.setText("[Syllable == S ^ Pho");
-    EXPECT_EQ(bar.completionsAt(static_cast<int>(bar.text().size())), (QStringList{"Phoneme", "Phonetic"}));
+    EXPECT_EQ(bar.completionsAt(static_cast<int>(bar.text().size())),
+              (QStringList{"Phoneme", "Phonetic"}));
     EXPECT_EQ(bar.completionsAt(3), (QStringList{"Syllable"}));  // The "Sy" of "[Sy".
     EXPECT_TRUE(bar.completionsAt(0).isEmpty());
 }

@@ -1,23 +1,22 @@
-// tests/studio/views/boundary_editor_test.cpp: editing in the signal view, offscreen, on a private copy
-// of the ae corpus: drags, snaps, keys, refusals, undo/redo across a reopen, the history dock,
+// tests/studio/views/boundary_editor_test.cpp: editing in the signal view, offscreen, on a private
+// copy of the ae corpus: drags, snaps, keys, refusals, undo/redo across a reopen, the history dock,
 // and the same edits by the CLI giving the same corpus.
 #include "app/studio/views/boundary_editor.h"
-
-#include <gtest/gtest.h>
 
 #include <QAction>
 #include <QMenuBar>
 #include <QMouseEvent>
 #include <QTreeWidget>
-
 #include <atomic>
 #include <filesystem>
 #include <string>
 
-#include "app/studio/panels/edit_history_panel.h"
+#include <gtest/gtest.h>
+
 #include "app/studio/main_window.h"
-#include "app/studio/views/signal_view.h"
+#include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/views/layers/tier_layer.h"
+#include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
@@ -73,10 +72,17 @@ protected:
     BoundaryEditor* editor() const { return view()->editor(); }
     TierLayer* tier(const char* level) const { return view()->tier(QString::fromLatin1(level)); }
 
-    double xOf(TierLayer* t, double seconds) const { return view()->axis()->xAt(seconds, t->width()); }
-    double secondsAtX(TierLayer* t, double x) const { return view()->axis()->timeAt(x, t->width()); }
+    double xOf(TierLayer* t, double seconds) const {
+        return view()->axis()->xAt(seconds, t->width());
+    }
+    double secondsAtX(TierLayer* t, double x) const {
+        return view()->axis()->timeAt(x, t->width());
+    }
 
-    static void mouse(QWidget* w, QEvent::Type type, double x, Qt::MouseButtons buttons,
+    static void mouse(QWidget* w,
+                      QEvent::Type type,
+                      double x,
+                      Qt::MouseButtons buttons,
                       Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
         const QPointF at(x, w->height() / 2.0);
         const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
@@ -85,7 +91,10 @@ protected:
     }
 
     // Hovers over the boundary at `seconds` on the tier, then drags it to x + dx pixels.
-    void drag(TierLayer* t, double seconds, double dx, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    void drag(TierLayer* t,
+              double seconds,
+              double dx,
+              Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
         const double x = xOf(t, seconds);
         mouse(t, QEvent::MouseMove, x + 1, Qt::NoButton);
         mouse(t, QEvent::MouseButtonPress, x + 1, Qt::LeftButton);
@@ -105,9 +114,13 @@ protected:
         return {};
     }
 
-    std::size_t logSize() const { return db::Corpus::open(corpus, db::OpenMode::kReadOnly).editLog().entries().size(); }
+    std::size_t logSize() const {
+        return db::Corpus::open(corpus, db::OpenMode::kReadOnly).editLog().entries().size();
+    }
 
-    static double boundarySeconds(std::int64_t sample) { return (static_cast<double>(sample) - 0.5) / 20000.0; }
+    static double boundarySeconds(std::int64_t sample) {
+        return (static_cast<double>(sample) - 0.5) / 20000.0;
+    }
 
     QAction* editAction(const QString& text) const {
         for (QAction* menu : window->menuBar()->actions()) {
@@ -145,11 +158,13 @@ TEST_F(BoundaryEditorTest, TheBoundaryNearestTheMouseIsPreselected) {
 TEST_F(BoundaryEditorTest, DraggingABoundaryStoresItAndTheWordAndTheTiersFollow) {
     TierLayer* phonetic = tier("Phonetic");
     const double x = xOf(phonetic, boundarySeconds(kVStart));
-    const std::int64_t expected = editor()->sampleAt(schema::LevelType::kSegment, secondsAtX(phonetic, x + 40));
+    const std::int64_t expected =
+        editor()->sampleAt(schema::LevelType::kSegment, secondsAtX(phonetic, x + 40));
     drag(phonetic, boundarySeconds(kVStart), 40);
     ASSERT_GT(expected, kVStart + 100);  // 40 pixels at about 4 samples a pixel.
     EXPECT_EQ(*stored("Phonetic", kV).sampleStart, expected);
-    EXPECT_EQ(*stored("Phonetic", kV).sampleStart + *stored("Phonetic", kV).sampleDur, 5138);  // Its end stays.
+    EXPECT_EQ(*stored("Phonetic", kV).sampleStart + *stored("Phonetic", kV).sampleDur,
+              5138);  // Its end stays.
     // The view shows the store: the Phonetic and Word tiers took their times again.
     auto shownStart = [](TierLayer* t, const QString& label) {
         for (const TierItem& i : t->items()) {
@@ -158,7 +173,8 @@ TEST_F(BoundaryEditorTest, DraggingABoundaryStoresItAndTheWordAndTheTiersFollow)
         return -1.0;
     };
     EXPECT_NEAR(shownStart(phonetic, "V"), boundarySeconds(expected), 1e-9);
-    const auto word = tier("Word")->itemAt(boundarySeconds(expected) + 1e-4);  // "amongst", labelled C.
+    const auto word =
+        tier("Word")->itemAt(boundarySeconds(expected) + 1e-4);  // "amongst", labelled C.
     ASSERT_TRUE(word);
     EXPECT_NEAR(word->start, boundarySeconds(expected), 1e-9);
     EXPECT_FALSE(tier("Word")->itemAt(boundarySeconds(kVStart) + 1e-4));
@@ -169,7 +185,8 @@ TEST_F(BoundaryEditorTest, ACtrlDragSnapsToTheNearestZeroCrossing) {
     TierLayer* phonetic = tier("Phonetic");
     ASSERT_FALSE(view()->bundle()->mono.empty());
     const double x = xOf(phonetic, boundarySeconds(kVStart));
-    const std::int64_t raw = editor()->sampleAt(schema::LevelType::kSegment, secondsAtX(phonetic, x + 30));
+    const std::int64_t raw =
+        editor()->sampleAt(schema::LevelType::kSegment, secondsAtX(phonetic, x + 30));
     drag(phonetic, boundarySeconds(kVStart), 30, Qt::ControlModifier);
     const std::int64_t s = *stored("Phonetic", kV).sampleStart;
     const auto& mono = view()->bundle()->mono;
@@ -177,7 +194,9 @@ TEST_F(BoundaryEditorTest, ACtrlDragSnapsToTheNearestZeroCrossing) {
     // No crossing lies nearer the released position.
     for (std::int64_t i = std::min(s, raw) + 1; i < std::max(s, raw); ++i) {
         if (std::abs(i - raw) < std::abs(s - raw)) {
-            EXPECT_EQ(mono[static_cast<std::size_t>(i - 1)] < 0, mono[static_cast<std::size_t>(i)] < 0) << i;
+            EXPECT_EQ(mono[static_cast<std::size_t>(i - 1)] < 0,
+                      mono[static_cast<std::size_t>(i)] < 0)
+                << i;
         }
     }
 }
@@ -205,7 +224,8 @@ TEST_F(BoundaryEditorTest, ARefusedDragShowsWhyAndChangesNothing) {
     // Past the end of V (sample 5138): 1,600 samples at about 4 a pixel.
     drag(phonetic, boundarySeconds(kVStart), 420);
     EXPECT_TRUE(window->statusText().startsWith("Refused")) << window->statusText().toStdString();
-    EXPECT_TRUE(window->statusText().contains("would cross or empty item 147")) << window->statusText().toStdString();
+    EXPECT_TRUE(window->statusText().contains("would cross or empty item 147"))
+        << window->statusText().toStdString();
     EXPECT_EQ(*stored("Phonetic", kV).sampleStart, kVStart);
     EXPECT_EQ(logSize(), 0u);
 }
@@ -220,10 +240,12 @@ TEST_F(BoundaryEditorTest, ArrowKeysMoveByASampleAndWithShiftByAMillisecond) {
 }
 
 TEST_F(BoundaryEditorTest, EnterSplitsAtTheCursorAndBackspaceMergesAgain) {
-    editor()->setLabelPrompt([](const QString&, const QStringList&, const QString&) { return QStringLiteral("zz"); });
+    editor()->setLabelPrompt(
+        [](const QString&, const QStringList&, const QString&) { return QStringLiteral("zz"); });
     TierLayer* phonetic = tier("Phonetic");
     const double at = boundarySeconds(4400);
-    mouse(phonetic, QEvent::MouseMove, xOf(phonetic, at), Qt::NoButton);  // Makes Phonetic the current level.
+    mouse(phonetic, QEvent::MouseMove, xOf(phonetic, at),
+          Qt::NoButton);  // Makes Phonetic the current level.
     view()->axis()->setCursor(at);
     pressKey(view(), Qt::Key_Return);
     EXPECT_EQ(*stored("Phonetic", kV).sampleDur, 4399 - kVStart);
@@ -242,12 +264,14 @@ TEST_F(BoundaryEditorTest, UndoAndRedoFromTheEditMenuSurviveReopeningTheCorpus) 
     reopen();
     editAction("&Undo")->trigger();
     EXPECT_EQ(*stored("Phonetic", kV).sampleStart, kVStart);
-    EXPECT_NEAR(tier("Phonetic")->itemAt(boundarySeconds(kVStart) + 1e-4)->start, boundarySeconds(kVStart), 1e-9);
+    EXPECT_NEAR(tier("Phonetic")->itemAt(boundarySeconds(kVStart) + 1e-4)->start,
+                boundarySeconds(kVStart), 1e-9);
     reopen();
     editAction("&Redo")->trigger();
     EXPECT_EQ(*stored("Phonetic", kV).sampleStart, moved);
     editAction("&Redo")->trigger();
-    EXPECT_TRUE(window->statusText().contains("no undone edit")) << window->statusText().toStdString();
+    EXPECT_TRUE(window->statusText().contains("no undone edit"))
+        << window->statusText().toStdString();
 }
 
 TEST_F(BoundaryEditorTest, TheHistoryDockListsWhoChangedWhat) {
@@ -259,7 +283,9 @@ TEST_F(BoundaryEditorTest, TheHistoryDockListsWhoChangedWhat) {
     EXPECT_EQ(row->text(2), qEnvironmentVariable("USER", "studio"));
     EXPECT_EQ(row->text(3), "0000/msajc003");
     EXPECT_EQ(row->text(4), "move-boundary");
-    EXPECT_TRUE(row->text(5).startsWith(QString("Phonetic 147: start 3749 -> %1").arg(*stored("Phonetic", kV).sampleStart))) << row->text(5).toStdString();
+    EXPECT_TRUE(row->text(5).startsWith(
+        QString("Phonetic 147: start 3749 -> %1").arg(*stored("Phonetic", kV).sampleStart)))
+        << row->text(5).toStdString();
     editAction("&Undo")->trigger();
     EXPECT_EQ(list->topLevelItem(0)->text(4), "move-boundary (undone)");
     // A new edit drops the undone one from the log, and from the list.
@@ -279,7 +305,8 @@ TEST_F(BoundaryEditorTest, AHiddenHistoryDockReadsTheLogWhenShown) {
 // The studio's edits and the CLI's with the same samples leave the two copies alike.
 TEST_F(BoundaryEditorTest, TheSameEditsByTheCliGiveTheSameCorpus) {
     // studio_tests does not depend on the CLI target, so a build of it alone lacks the program.
-    if (!fs::exists(PROSODB_CLI)) GTEST_SKIP() << "needs the prosodb program, " << PROSODB_CLI << ", which is not built";
+    if (!fs::exists(PROSODB_CLI))
+        GTEST_SKIP() << "needs the prosodb program, " << PROSODB_CLI << ", which is not built";
     const fs::path twin = corpus.string() + ".cli.prosodb";
     fs::copy_file(testing::aeCorpus(), twin, fs::copy_options::overwrite_existing);
     drag(tier("Phonetic"), boundarySeconds(kVStart), 40);
@@ -292,7 +319,8 @@ TEST_F(BoundaryEditorTest, TheSameEditsByTheCliGiveTheSameCorpus) {
         const auto r = testing::runCli(args);
         EXPECT_EQ(r.exitCode, 0) << r.err;
     };
-    const std::vector<std::string> item{"--bundle", "msajc003", "--level", "Phonetic", "--item", std::to_string(kV)};
+    const std::vector<std::string> item{"--bundle", "msajc003", "--level",
+                                        "Phonetic", "--item",   std::to_string(kV)};
     auto with = [&](std::vector<std::string> head, std::vector<std::string> tail) {
         head.insert(head.end(), item.begin(), item.end());
         head.insert(head.end(), tail.begin(), tail.end());
@@ -312,17 +340,21 @@ TEST_F(BoundaryEditorTest, TheSameEditsByTheCliGiveTheSameCorpus) {
         for (std::size_t i = 0; i < x.items.size(); ++i) {
             const schema::Item& p = x.items[i];
             const schema::Item& q = y.items[i];
-            EXPECT_TRUE(p.localId == q.localId && p.level == q.level && p.seqIdx == q.seqIdx && p.sampleStart == q.sampleStart &&
-                        p.sampleDur == q.sampleDur && p.samplePoint == q.samplePoint && p.derivedStart == q.derivedStart &&
+            EXPECT_TRUE(p.localId == q.localId && p.level == q.level && p.seqIdx == q.seqIdx &&
+                        p.sampleStart == q.sampleStart && p.sampleDur == q.sampleDur &&
+                        p.samplePoint == q.samplePoint && p.derivedStart == q.derivedStart &&
                         p.derivedEnd == q.derivedEnd && p.labels.size() == q.labels.size())
                 << bundle.name << " item " << p.localId;
             for (std::size_t l = 0; l < p.labels.size() && l < q.labels.size(); ++l) {
-                EXPECT_EQ(p.labels[l].value, q.labels[l].value) << bundle.name << " item " << p.localId;
+                EXPECT_EQ(p.labels[l].value, q.labels[l].value)
+                    << bundle.name << " item " << p.localId;
             }
         }
         ASSERT_EQ(x.links.size(), y.links.size()) << bundle.name;
         for (std::size_t i = 0; i < x.links.size(); ++i) {
-            EXPECT_TRUE(x.links[i].fromId == y.links[i].fromId && x.links[i].toId == y.links[i].toId) << bundle.name;
+            EXPECT_TRUE(x.links[i].fromId == y.links[i].fromId &&
+                        x.links[i].toId == y.links[i].toId)
+                << bundle.name;
         }
     }
     std::vector<std::string> ops;
@@ -338,7 +370,8 @@ TEST(BoundaryEditorAloneTest, EditsWithoutACorpusAreRefused) {
     QObject::connect(&editor, &BoundaryEditor::refused, [&](const QString& m) { message = m; });
     EXPECT_FALSE(editor.undo());
     EXPECT_FALSE(message.isEmpty());
-    EXPECT_FALSE(editor.moveBoundary(Boundary{"Phonetic", schema::LevelType::kSegment, 10, std::nullopt, 1}, 20));
+    EXPECT_FALSE(editor.moveBoundary(
+        Boundary{"Phonetic", schema::LevelType::kSegment, 10, std::nullopt, 1}, 20));
 }
 
 }  // namespace

@@ -1,22 +1,21 @@
-// tests/studio/views/face_view_test.cpp: the face view in the main window, offscreen: it follows the cursor and playback, and
-// paints measured and fitted markers.
+// tests/studio/views/face_view_test.cpp: the face view in the main window, offscreen: it follows
+// the cursor and playback, and paints measured and fitted markers.
 #include "app/studio/views/face_view.h"
-
-#include <gtest/gtest.h>
 
 #include <QAction>
 #include <QDockWidget>
 #include <QImage>
 #include <QMenu>
 #include <QMenuBar>
-
 #include <memory>
+
+#include <gtest/gtest.h>
 
 #include "app/studio/audio_player.h"
 #include "app/studio/main_window.h"
-#include "app/studio/views/signal_view.h"
-#include "app/studio/panels/synthetic_banner.h"
 #include "app/studio/models/time_axis.h"
+#include "app/studio/panels/synthetic_banner.h"
+#include "app/studio/views/signal_view.h"
 #include "db/take_store.h"
 #include "tests/studio/face_corpus.h"
 #include "tests/studio/qt_app.h"
@@ -29,7 +28,8 @@ protected:
     void SetUp() override {
         testing::ensureQtApp();
         window = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window->openCorpus(testing::faceCorpus().file, false)) << window->errorMessage().toStdString();
+        ASSERT_TRUE(window->openCorpus(testing::faceCorpus().file, false))
+            << window->errorMessage().toStdString();
     }
 
     std::unique_ptr<MainWindow> window;
@@ -43,7 +43,8 @@ int pixelsOf(FaceView* view, const QColor& colour, int rows = -1, int tolerance 
     for (int y = 0; y < (rows < 0 ? image.height() : rows); ++y) {
         for (int x = 0; x < image.width(); ++x) {
             const QColor c = image.pixelColor(x, y);
-            if (std::abs(c.red() - colour.red()) < tolerance && std::abs(c.green() - colour.green()) < tolerance &&
+            if (std::abs(c.red() - colour.red()) < tolerance &&
+                std::abs(c.green() - colour.green()) < tolerance &&
                 std::abs(c.blue() - colour.blue()) < tolerance)
                 ++count;
         }
@@ -80,9 +81,12 @@ TEST_F(FaceViewTest, TheViewFollowsTheSignalViewsCursor) {
     window->signalView()->axis()->setCursor(0.48);
     EXPECT_EQ(face->current().frame, *face->frames().frameAt(0.48));
     EXPECT_NE(*face->frames().frameAt(0.48), *face->frames().frameAt(0.15));
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("frame %1 ").arg(face->current().frame))) << face->caption().toStdString();
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("marker error"))) << face->caption().toStdString();
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("head-pose correction undone"))) << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("frame %1 ").arg(face->current().frame)))
+        << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("marker error")))
+        << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("head-pose correction undone")))
+        << face->caption().toStdString();
 }
 
 TEST_F(FaceViewTest, WithoutACursorTheViewShowsTheMiddleOfTheSelection) {
@@ -106,7 +110,8 @@ TEST_F(FaceViewTest, ACursorOutsideTheTakeShowsNoFrameAndSaysWhere) {
     FaceView* face = window->faceView();
     face->setTime(face->frames().endTime() + 1.0);
     EXPECT_FALSE(face->current().valid());
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("outside the take"))) << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("outside the take")))
+        << face->caption().toStdString();
 }
 
 TEST_F(FaceViewTest, ThePaintedViewHasMeasuredAndFittedMarkers) {
@@ -127,12 +132,14 @@ TEST_F(FaceViewTest, ABundleWithoutAFitPaintsNoFittedMarkers) {
     EXPECT_GT(pixelsOf(face, FaceView::kMeasuredColour), 300);
     // The legend's hollow square is the only fitted colour left.
     EXPECT_LT(pixelsOf(face, FaceView::kFittedColour), 60);
-    EXPECT_TRUE(face->caption().contains(QStringLiteral("no fit"))) << face->caption().toStdString();
+    EXPECT_TRUE(face->caption().contains(QStringLiteral("no fit")))
+        << face->caption().toStdString();
 }
 
 TEST_F(FaceViewTest, ABundleWithoutATakeSaysSo) {
     ASSERT_TRUE(window->openBundle(testing::faceCorpus().silent));
-    EXPECT_TRUE(window->faceView()->caption().contains(QStringLiteral("no motion capture"))) << window->faceView()->caption().toStdString();
+    EXPECT_TRUE(window->faceView()->caption().contains(QStringLiteral("no motion capture")))
+        << window->faceView()->caption().toStdString();
     EXPECT_FALSE(window->faceView()->current().valid());
 }
 
@@ -140,8 +147,10 @@ TEST_F(FaceViewTest, AFitOfASynthesisedTakeIsShownUnderTheSyntheticBanner) {
     ASSERT_TRUE(window->openBundle(testing::faceCorpus().talk));
     FaceView* face = window->faceView();
     ASSERT_TRUE(face->frames().hasFit());
-    EXPECT_TRUE(face->syntheticBanner().startsWith(kSyntheticMarker)) << face->syntheticBanner().toStdString();
-    EXPECT_TRUE(face->syntheticBanner().contains("prosodb synth-mocap")) << face->syntheticBanner().toStdString();
+    EXPECT_TRUE(face->syntheticBanner().startsWith(kSyntheticMarker))
+        << face->syntheticBanner().toStdString();
+    EXPECT_TRUE(face->syntheticBanner().contains("prosodb synth-mocap"))
+        << face->syntheticBanner().toStdString();
     face->resize(480, 760);
     EXPECT_GT(pixelsOf(face, kSyntheticBackground, 60, 4), 4000);
 }
@@ -149,7 +158,8 @@ TEST_F(FaceViewTest, AFitOfASynthesisedTakeIsShownUnderTheSyntheticBanner) {
 TEST_F(FaceViewTest, AnAlignedSynthesisedTakeWithoutAFitIsShownUnderTheBannerToo) {
     ASSERT_TRUE(window->openBundle(testing::faceCorpus().aligned));
     EXPECT_FALSE(window->faceView()->frames().hasFit());
-    EXPECT_TRUE(window->faceView()->syntheticBanner().startsWith(kSyntheticMarker)) << window->faceView()->syntheticBanner().toStdString();
+    EXPECT_TRUE(window->faceView()->syntheticBanner().startsWith(kSyntheticMarker))
+        << window->faceView()->syntheticBanner().toStdString();
 }
 
 TEST(FaceViewCaptureTest, ATakeWithoutTheSyntheticMarkHasNoBanner) {
@@ -157,10 +167,13 @@ TEST(FaceViewCaptureTest, ATakeWithoutTheSyntheticMarkHasNoBanner) {
     testing::TempDir dir;
     db::Corpus corpus = db::Corpus::create(dir / "c.prosodb");
     testing::writeAudio(dir / "capture.wav", testing::sine(200, 16000, 16000 * 9 / 10), 16000, 1);
-    const schema::Bundle bundle = pipeline::importAudio(corpus, {dir / "capture.wav"}, pipeline::AudioImportOptions{}).front();
+    const schema::Bundle bundle =
+        pipeline::importAudio(corpus, {dir / "capture.wav"}, pipeline::AudioImportOptions{})
+            .front();
     // The face corpus's raw take as a capture system would have stored it: without the mark.
     db::Corpus face = db::Corpus::open(testing::faceCorpus().file, db::OpenMode::kReadOnly);
-    schema::MocapTake take = face.takes().get(*face.takes().get(testing::faceCorpus().alignedTake).sourceTakeId);
+    schema::MocapTake take =
+        face.takes().get(*face.takes().get(testing::faceCorpus().alignedTake).sourceTakeId);
     take.bundleId = bundle.id;
     take.settings = "{}";
     corpus.takes().add(take);

@@ -1,10 +1,10 @@
 // tests/studio/views/signal_view_test.cpp: the signal view's mouse handling and playback refusal.
 #include "app/studio/views/signal_view.h"
 
-#include <gtest/gtest.h>
-
 #include <QMouseEvent>
 #include <QWheelEvent>
+
+#include <gtest/gtest.h>
 
 #include "app/studio/audio_player.h"
 #include "app/studio/main_window.h"
@@ -63,7 +63,8 @@ TEST_F(SignalViewTest, TheWheelZoomsAroundThePointer) {
     const double anchor = axis->timeAt(x, layer->width());
     const double before = axis->visible().length();
     const QPointF at(x, 10);
-    QWheelEvent e(at, layer->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QWheelEvent e(at, layer->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                  Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(layer, &e);
     EXPECT_NEAR(axis->visible().length(), before * 0.8, 1e-9);
     EXPECT_NEAR(axis->timeAt(x, layer->width()), anchor, 1e-9);

@@ -4,7 +4,6 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
-
 #include <cmath>
 
 #include "app/studio/models/time_axis.h"
@@ -21,8 +20,12 @@ LayerWidget::LayerWidget(TimeAxis* axis, QString title, int height, QWidget* par
     connect(axis, &TimeAxis::cursorChanged, this, qOverload<>(&QWidget::update));
 }
 
-double LayerWidget::xAt(double seconds) const { return m_axis->xAt(seconds, width()); }
-double LayerWidget::timeAt(double x) const { return m_axis->timeAt(x, width()); }
+double LayerWidget::xAt(double seconds) const {
+    return m_axis->xAt(seconds, width());
+}
+double LayerWidget::timeAt(double x) const {
+    return m_axis->timeAt(x, width());
+}
 
 void LayerWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
@@ -80,7 +83,8 @@ void LayerWidget::mouseReleaseEvent(QMouseEvent* event) {
 // The wheel zooms around the pointer; with Shift (or a horizontal wheel) it scrolls.
 void LayerWidget::wheelEvent(QWheelEvent* event) {
     const QPoint delta = event->angleDelta();
-    const bool horizontal = (event->modifiers() & Qt::ShiftModifier) || std::abs(delta.x()) > std::abs(delta.y());
+    const bool horizontal =
+        (event->modifiers() & Qt::ShiftModifier) || std::abs(delta.x()) > std::abs(delta.y());
     const double steps = (horizontal ? (delta.x() ? delta.x() : delta.y()) : delta.y()) / 120.0;
     if (horizontal) {
         m_axis->scroll(-0.1 * steps);

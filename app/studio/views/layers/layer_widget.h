@@ -1,9 +1,9 @@
-// app/studio/views/layers/layer_widget.h: the base of every signal-view layer: a strip drawn against the
-// shared time axis, with selection by dragging, the cursor by clicking and zoom by the wheel.
+// app/studio/views/layers/layer_widget.h: the base of every signal-view layer: a strip drawn
+// against the shared time axis, with selection by dragging, the cursor by clicking and zoom by the
+// wheel.
 #pragma once
 
 #include <QWidget>
-
 #include <optional>
 
 namespace prosodb::studio {

@@ -5,7 +5,6 @@
 #include <QPainter>
 #include <QPointer>
 #include <QThreadPool>
-
 #include <algorithm>
 #include <cmath>
 
@@ -47,7 +46,9 @@ int SpectrogramLayer::levelForView() const {
     return level;
 }
 
-double SpectrogramLayer::stepForView() const { return kFinestStep * std::ldexp(1.0, levelForView()); }
+double SpectrogramLayer::stepForView() const {
+    return kFinestStep * std::ldexp(1.0, levelForView());
+}
 
 void SpectrogramLayer::requestVisibleTiles() {
     if (!m_pyramid || m_pyramid->samples() == 0 || m_rateHz <= 0) return;
@@ -56,7 +57,8 @@ void SpectrogramLayer::requestVisibleTiles() {
     const double tileSeconds = step * kTileFrames;
     const TimeSpan v = axis()->visible();
     const auto first = static_cast<std::int64_t>(std::floor(v.start / tileSeconds));
-    const auto last = static_cast<std::int64_t>(std::floor(std::min(v.end, axis()->duration()) / tileSeconds));
+    const auto last =
+        static_cast<std::int64_t>(std::floor(std::min(v.end, axis()->duration()) / tileSeconds));
     SpectrogramSettings settings;
     settings.maxFrequencyHz = kMaxFrequencyHz;
     settings.windowSeconds = m_narrow ? 0.03 : 0.005;
@@ -72,9 +74,12 @@ void SpectrogramLayer::requestVisibleTiles() {
             SpectrogramTile tile = computeSpectrogramTile(signal->raw(), rate, settings, step,
                                                           key.index * kTileFrames, kTileFrames);
             // Delivered on the UI thread, where the QPointer check is safe.
-            QMetaObject::invokeMethod(qApp, [self, key, generation, tile = std::move(tile)] {
-                if (self) self->tileDone(key, generation, tile);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                qApp,
+                [self, key, generation, tile = std::move(tile)] {
+                    if (self) self->tileDone(key, generation, tile);
+                },
+                Qt::QueuedConnection);
         });
     }
 }
@@ -83,13 +88,17 @@ void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& 
     if (generation != m_generation) return;
     m_pending.remove(key);
     for (int f = 0; f < tile.frames; ++f) {
-        for (int b = 0; b < tile.bins; ++b) m_referenceDb = std::max(m_referenceDb, tile.at(f, b) + emphasisDb(tile.firstHz + b * tile.binHz));
+        for (int b = 0; b < tile.bins; ++b)
+            m_referenceDb =
+                std::max(m_referenceDb, tile.at(f, b) + emphasisDb(tile.firstHz + b * tile.binHz));
     }
     m_tiles.insert(key, Cached{tile, {}, 0.0});
     update();
 }
 
-double SpectrogramLayer::emphasisDb(double hz) { return kPreEmphasis * std::log2(std::max(hz, 50.0) / 1000.0); }
+double SpectrogramLayer::emphasisDb(double hz) {
+    return kPreEmphasis * std::log2(std::max(hz, 50.0) / 1000.0);
+}
 
 QImage SpectrogramLayer::toImage(const SpectrogramTile& tile) const {
     QImage image(tile.frames, tile.bins, QImage::Format_Grayscale8);
@@ -98,7 +107,8 @@ QImage SpectrogramLayer::toImage(const SpectrogramTile& tile) const {
         const double emphasis = emphasisDb(tile.firstHz + tile.binHz * b);
         uchar* line = image.scanLine(tile.bins - 1 - b);
         for (int f = 0; f < tile.frames; ++f) {
-            const double v = std::clamp((tile.at(f, b) + emphasis - floor) / kDynamicRange, 0.0, 1.0);
+            const double v =
+                std::clamp((tile.at(f, b) + emphasis - floor) / kDynamicRange, 0.0, 1.0);
             line[f] = static_cast<uchar>(std::lround(255 * (1 - v)));
         }
     }
@@ -124,7 +134,8 @@ void SpectrogramLayer::paintContent(QPainter& p) {
         const double x0 = xAt(static_cast<double>(index) * tileSeconds);
         const double x1 = xAt(static_cast<double>(index + 1) * tileSeconds);
         // Below 10 kHz sampling the spectrum stops at Nyquist, under the layer's 5 kHz top.
-        const double top = std::min(1.0, (it->tile.firstHz + it->tile.bins * it->tile.binHz) / kMaxFrequencyHz);
+        const double top =
+            std::min(1.0, (it->tile.firstHz + it->tile.bins * it->tile.binHz) / kMaxFrequencyHz);
         p.drawImage(QRectF(x0, height() * (1 - top), x1 - x0, height() * top), it->image);
     }
 }

@@ -1,15 +1,14 @@
-// app/studio/views/layers/spectrogram_layer.h: the spectrogram, computed in tiles on the global thread
-// pool for the zoom level in view and drawn as they arrive (Praat's grey scale).
+// app/studio/views/layers/spectrogram_layer.h: the spectrogram, computed in tiles on the global
+// thread pool for the zoom level in view and drawn as they arrive (Praat's grey scale).
 #pragma once
 
 #include <QHash>
 #include <QImage>
 #include <QSet>
-
 #include <memory>
 
-#include "app/studio/views/layers/layer_widget.h"
 #include "app/studio/models/spectrogram_tile.h"
+#include "app/studio/views/layers/layer_widget.h"
 
 namespace prosodb::studio {
 
@@ -68,7 +67,7 @@ private:
     // The top of the grey scale: the loudest (pre-emphasised) bin of the tiles so far, as
     // Praat autoscales to the maximum; images drawn against a lower one are redrawn.
     double m_referenceDb = -200.0;
-    int m_generation = 0;        // Bumped on every new signal or band, so stale tiles are dropped.
+    int m_generation = 0;  // Bumped on every new signal or band, so stale tiles are dropped.
     QHash<Key, Cached> m_tiles;
     QSet<Key> m_pending;
 };

@@ -3,12 +3,11 @@
 
 #include <QMouseEvent>
 #include <QPainter>
-
 #include <algorithm>
 #include <cmath>
 
-#include "app/studio/views/boundary_editor.h"
 #include "app/studio/models/time_axis.h"
+#include "app/studio/views/boundary_editor.h"
 #include "schema/time.h"
 
 namespace prosodb::studio {
@@ -17,19 +16,27 @@ namespace {
 
 QString typeSuffix(schema::LevelType type) {
     switch (type) {
-        case schema::LevelType::kSegment: return QStringLiteral("");
-        case schema::LevelType::kEvent: return QStringLiteral(" ·");
-        case schema::LevelType::kItem: return QStringLiteral(" ⌒");
+        case schema::LevelType::kSegment:
+            return QStringLiteral("");
+        case schema::LevelType::kEvent:
+            return QStringLiteral(" ·");
+        case schema::LevelType::kItem:
+            return QStringLiteral(" ⌒");
     }
     return {};
 }
 
 }  // namespace
 
-TierLayer::TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema::Annotation& annotation,
-                     double rateHz, QWidget* parent)
+TierLayer::TierLayer(TimeAxis* axis,
+                     const schema::LevelDef& level,
+                     const schema::Annotation& annotation,
+                     double rateHz,
+                     QWidget* parent)
     : LayerWidget(axis, QString::fromStdString(level.name) + typeSuffix(level.type), 26, parent),
-      m_level(QString::fromStdString(level.name)), m_type(level.type), m_rate(rateHz) {
+      m_level(QString::fromStdString(level.name)),
+      m_type(level.type),
+      m_rate(rateHz) {
     setMaximumHeight(30);
     setAnnotation(annotation);
 }
@@ -51,7 +58,8 @@ void TierLayer::setAnnotation(const schema::Annotation& annotation) {
         } else if (m_type == schema::LevelType::kEvent && item.samplePoint) {
             t.start = t.end = schema::eventSeconds(*item.samplePoint, rateHz);
         } else if (m_type == schema::LevelType::kItem && item.derivedStart && item.derivedEnd) {
-            // derivedEnd is the last sample spanned: the span ends where a segment ending there would.
+            // derivedEnd is the last sample spanned: the span ends where a segment ending there
+            // would.
             t.start = schema::segmentStartSeconds(*item.derivedStart, rateHz);
             t.end = schema::segmentEndSeconds(*item.derivedEnd, 0, rateHz);
         } else {
@@ -59,18 +67,22 @@ void TierLayer::setAnnotation(const schema::Annotation& annotation) {
         }
         m_items.push_back(std::move(t));
     }
-    std::stable_sort(m_items.begin(), m_items.end(), [](const TierItem& a, const TierItem& b) { return a.start < b.start; });
+    std::stable_sort(m_items.begin(), m_items.end(),
+                     [](const TierItem& a, const TierItem& b) { return a.start < b.start; });
     update();
 }
 
 void TierLayer::setEditor(BoundaryEditor* editor) {
     m_editor = editor;
     setMouseTracking(editor != nullptr);
-    if (editor) connect(editor, &BoundaryEditor::preselectionChanged, this, qOverload<>(&QWidget::update));
+    if (editor)
+        connect(editor, &BoundaryEditor::preselectionChanged, this, qOverload<>(&QWidget::update));
 }
 
 std::optional<TierItem> TierLayer::itemAt(double seconds) const {
-    const double slack = m_type == schema::LevelType::kEvent ? 4 * axis()->visible().length() / std::max(1, width()) : 0;
+    const double slack = m_type == schema::LevelType::kEvent
+                             ? 4 * axis()->visible().length() / std::max(1, width())
+                             : 0;
     for (const TierItem& t : m_items) {
         if (seconds >= t.start - slack && seconds <= t.end + slack) return t;
     }
@@ -79,8 +91,9 @@ std::optional<TierItem> TierLayer::itemAt(double seconds) const {
 
 int TierLayer::itemsInView() const {
     const TimeSpan v = axis()->visible();
-    return static_cast<int>(std::count_if(m_items.begin(), m_items.end(),
-                                          [&](const TierItem& t) { return t.end >= v.start && t.start <= v.end; }));
+    return static_cast<int>(std::count_if(m_items.begin(), m_items.end(), [&](const TierItem& t) {
+        return t.end >= v.start && t.start <= v.end;
+    }));
 }
 
 void TierLayer::paintContent(QPainter& p) {
@@ -115,7 +128,8 @@ void TierLayer::paintContent(QPainter& p) {
         }
         // An item reaching past the edges keeps its label in the part that is in view.
         const QRectF shown = box.intersected(QRectF(rect()));
-        const QString text = metrics.elidedText(t.label, Qt::ElideRight, static_cast<int>(shown.width()) - 2);
+        const QString text =
+            metrics.elidedText(t.label, Qt::ElideRight, static_cast<int>(shown.width()) - 2);
         p.setPen(QColor(20, 20, 20));
         p.drawText(shown, Qt::AlignCenter, text);
     }
@@ -158,7 +172,9 @@ void TierLayer::mouseMoveEvent(QMouseEvent* event) {
     if (m_editor && !(event->buttons() & Qt::LeftButton)) {
         m_editor->setCurrentLevel(m_level);
         const double grab = kGrabPixels * axis()->visible().length() / std::max(1, width());
-        m_editor->preselect(m_type == schema::LevelType::kItem ? std::nullopt : m_editor->nearest(m_level, t, grab));
+        m_editor->preselect(m_type == schema::LevelType::kItem
+                                ? std::nullopt
+                                : m_editor->nearest(m_level, t, grab));
     }
     LayerWidget::mouseMoveEvent(event);
 }
@@ -177,10 +193,11 @@ void TierLayer::mouseReleaseEvent(QMouseEvent* event) {
         return;
     }
     const Boundary b = *m_editor->preselected();
-    const std::int64_t tolerance = std::llround(kGrabPixels * axis()->visible().length() / std::max(1, width()) * m_rate);
-    const std::int64_t target = m_editor->dragTarget(m_level, m_editor->sampleAt(m_type, t),
-                                                     event->modifiers() & Qt::ControlModifier,
-                                                     event->modifiers() & Qt::AltModifier, tolerance);
+    const std::int64_t tolerance =
+        std::llround(kGrabPixels * axis()->visible().length() / std::max(1, width()) * m_rate);
+    const std::int64_t target = m_editor->dragTarget(
+        m_level, m_editor->sampleAt(m_type, t), event->modifiers() & Qt::ControlModifier,
+        event->modifiers() & Qt::AltModifier, tolerance);
     if (target != b.sample) m_editor->moveBoundary(b, target);
     update();
 }

@@ -1,9 +1,8 @@
-// app/studio/views/layers/tier_layer.h: one annotation level as a tier: SEGMENT items as intervals, EVENT
-// items as points, ITEM levels spanning their derived times.
+// app/studio/views/layers/tier_layer.h: one annotation level as a tier: SEGMENT items as intervals,
+// EVENT items as points, ITEM levels spanning their derived times.
 #pragma once
 
 #include <QString>
-
 #include <optional>
 #include <vector>
 
@@ -27,7 +26,10 @@ class TierLayer : public LayerWidget {
 public:
     // Takes the level's items out of `annotation` (those of other levels are ignored); ITEM
     // items without derived times are left out. Labels are the level's first attribute.
-    TierLayer(TimeAxis* axis, const schema::LevelDef& level, const schema::Annotation& annotation, double rateHz,
+    TierLayer(TimeAxis* axis,
+              const schema::LevelDef& level,
+              const schema::Annotation& annotation,
+              double rateHz,
               QWidget* parent = nullptr);
 
     // Takes the level's items again (after an edit) and repaints.

@@ -1,5 +1,5 @@
-// app/studio/views/layers/track_layer.h: one column of a stored track (F0, intensity, an SSFF track) as a
-// curve against the shared time axis, with its value range on the left.
+// app/studio/views/layers/track_layer.h: one column of a stored track (F0, intensity, an SSFF
+// track) as a curve against the shared time axis, with its value range on the left.
 #pragma once
 
 #include <QColor>
@@ -13,7 +13,11 @@ class TrackLayer : public LayerWidget {
     Q_OBJECT
 public:
     // `gapValue`: values equal to it are gaps (F0's 0 for unvoiced frames); NaN: none.
-    TrackLayer(TimeAxis* axis, const schema::Track& track, int column, QColor colour, double gapValue,
+    TrackLayer(TimeAxis* axis,
+               const schema::Track& track,
+               int column,
+               QColor colour,
+               double gapValue,
                QWidget* parent = nullptr);
 
     const schema::Track& track() const { return m_track; }

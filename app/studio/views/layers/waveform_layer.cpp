@@ -1,9 +1,9 @@
-// app/studio/views/layers/waveform_layer.cpp: min/max columns, or a line through the samples when zoomed in.
+// app/studio/views/layers/waveform_layer.cpp: min/max columns, or a line through the samples when
+// zoomed in.
 #include "app/studio/views/layers/waveform_layer.h"
 
 #include <QPainter>
 #include <QPainterPath>
-
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +11,8 @@
 
 namespace prosodb::studio {
 
-WaveformLayer::WaveformLayer(TimeAxis* axis, QWidget* parent) : LayerWidget(axis, tr("Waveform"), 110, parent) {}
+WaveformLayer::WaveformLayer(TimeAxis* axis, QWidget* parent)
+    : LayerWidget(axis, tr("Waveform"), 110, parent) {}
 
 void WaveformLayer::setSignal(std::shared_ptr<const WaveformPyramid> pyramid, double rateHz) {
     m_pyramid = std::move(pyramid);
@@ -37,18 +38,24 @@ void WaveformLayer::paintContent(QPainter& p) {
         p.setPen(ink);
         for (int x = 0; x < width(); ++x) {
             const MinMax& c = cols[static_cast<std::size_t>(x)];
-            p.drawLine(QPointF(x + 0.5, mid - c.max * scale), QPointF(x + 0.5, mid - c.min * scale));
+            p.drawLine(QPointF(x + 0.5, mid - c.max * scale),
+                       QPointF(x + 0.5, mid - c.min * scale));
         }
         return;
     }
     // Fewer samples than pixels: a polyline through them, with dots once they are far apart.
     const std::span<const float> raw = m_pyramid->raw();
     const auto lo = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(first)));
-    const auto hi = std::min<std::int64_t>(m_pyramid->samples() - 1, static_cast<std::int64_t>(std::ceil(last)));
+    const auto hi = std::min<std::int64_t>(m_pyramid->samples() - 1,
+                                           static_cast<std::int64_t>(std::ceil(last)));
     QPainterPath path;
     for (std::int64_t k = lo; k <= hi; ++k) {
-        const QPointF at(xAt((static_cast<double>(k) + 0.5) / m_rateHz), mid - raw[static_cast<std::size_t>(k)] * scale);
-        if (k == lo) path.moveTo(at); else path.lineTo(at);
+        const QPointF at(xAt((static_cast<double>(k) + 0.5) / m_rateHz),
+                         mid - raw[static_cast<std::size_t>(k)] * scale);
+        if (k == lo)
+            path.moveTo(at);
+        else
+            path.lineTo(at);
     }
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(QPen(ink, 1.2));
@@ -56,7 +63,9 @@ void WaveformLayer::paintContent(QPainter& p) {
     if (hi > lo && width() / static_cast<double>(hi - lo) > 6) {
         p.setBrush(ink);
         for (std::int64_t k = lo; k <= hi; ++k) {
-            p.drawEllipse(QPointF(xAt((static_cast<double>(k) + 0.5) / m_rateHz), mid - raw[static_cast<std::size_t>(k)] * scale), 2, 2);
+            p.drawEllipse(QPointF(xAt((static_cast<double>(k) + 0.5) / m_rateHz),
+                                  mid - raw[static_cast<std::size_t>(k)] * scale),
+                          2, 2);
         }
     }
 }

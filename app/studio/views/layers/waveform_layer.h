@@ -1,10 +1,11 @@
-// app/studio/views/layers/waveform_layer.h: the waveform, drawn column by column from the min/max pyramid.
+// app/studio/views/layers/waveform_layer.h: the waveform, drawn column by column from the min/max
+// pyramid.
 #pragma once
 
 #include <memory>
 
-#include "app/studio/views/layers/layer_widget.h"
 #include "app/studio/models/waveform_pyramid.h"
+#include "app/studio/views/layers/layer_widget.h"
 
 namespace prosodb::studio {
 

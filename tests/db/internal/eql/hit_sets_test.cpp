@@ -3,12 +3,12 @@
 // linking rule.
 #include <vector>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <gtest/gtest.h>
 
 #include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db::eql {
 namespace {

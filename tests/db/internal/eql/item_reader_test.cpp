@@ -4,14 +4,14 @@
 
 #include <vector>
 
-#include "tests/db/corpus_fixture.h"
-#include "tests/support/annotation_generator.h"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include "db/hierarchy_store.h"
 #include "db/internal/sqlite.h"
+#include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db::eql {
 namespace {
