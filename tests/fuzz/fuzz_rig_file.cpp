@@ -2,7 +2,7 @@
 // markers), parsed and validated, then written back and parsed again.
 #include <string>
 
-#include "app/pipeline/rig_lookup.h"
+#include "app/analysis/fitted_rig.h"
 #include "importers/rig_file.h"
 #include "tests/fuzz/fuzz_target.h"
 
