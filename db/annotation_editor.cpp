@@ -202,6 +202,8 @@ RowId AnnotationEditor::moveBoundary(RowId bundleId,
         }
         right->sampleStart = sample;
         right->sampleDur = end - sample;
+        // A boundary a person placed is checked: it leaves the aligner's review list.
+        right->confidence.reset();
     }
     const RowId id =
         apply(bundleId, "move-boundary", before.dump(), statesOf(a, touched, false).dump(), where);
@@ -220,6 +222,7 @@ RowId AnnotationEditor::moveEvent(RowId bundleId,
     schema::Item* item = findItem(a, level, localId, where);
     const json before = statesOf(a, {item}, false);
     item->samplePoint = samplePoint;
+    item->confidence.reset();
     const RowId id =
         apply(bundleId, "move-event", before.dump(), statesOf(a, {item}, false).dump(), where);
     t.commit();

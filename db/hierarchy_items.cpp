@@ -39,7 +39,7 @@ BundleRef bundleRef(internal::Database& db, RowId bundleId) {
 }
 
 // Reads items of a query whose columns are: id, local_id, level name, seq_idx, sample_start,
-// sample_dur, sample_point, derived_start, derived_end; labels are added by the caller.
+// sample_dur, sample_point, derived_start, derived_end, confidence; labels are added by the caller.
 schema::Item readItem(const Statement& q) {
     schema::Item item;
     item.id = q.int64(0);
@@ -51,12 +51,14 @@ schema::Item readItem(const Statement& q) {
     item.samplePoint = q.optInt64(6);
     item.derivedStart = q.optInt64(7);
     item.derivedEnd = q.optInt64(8);
+    if (!q.isNull(9)) item.confidence = q.real(9);
     return item;
 }
 
 constexpr const char* kItemColumns =
     "SELECT i.id, i.local_id, l.name, i.seq_idx, i.sample_start, i.sample_dur, i.sample_point, "
-    "i.derived_start, i.derived_end FROM item i JOIN level_def l ON l.id = i.level_id ";
+    "i.derived_start, i.derived_end, i.confidence FROM item i JOIN level_def l ON l.id = "
+    "i.level_id ";
 
 void attachLabels(internal::Database& db, RowId bundleId, std::vector<schema::Item>& items) {
     std::unordered_map<RowId, schema::Item*> byRow;
@@ -131,8 +133,8 @@ struct HierarchyStore::Writer {
           any(db, "SELECT 1 FROM item WHERE bundle_id = ? LIMIT 1"),
           item(db,
                "INSERT INTO item (bundle_id, level_id, local_id, seq_idx, sample_start, "
-               "sample_dur, sample_point, "
-               "derived_start, derived_end) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+               "sample_dur, sample_point, derived_start, derived_end, confidence) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
           label(db, "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)"),
           link(db, "INSERT INTO link (from_id, to_id, label) VALUES (?, ?, ?)"),
           dominance(db, "INSERT INTO dominance (ancestor_id, descendant_id) VALUES (?, ?)") {}
@@ -215,7 +217,8 @@ void HierarchyStore::writePrepared(RowId bundleId, const PreparedAnnotation& p) 
             .bind(4, p.seqIdx[i])
             .bind(5, item.sampleStart)
             .bind(6, item.sampleDur)
-            .bind(7, item.samplePoint);
+            .bind(7, item.samplePoint)
+            .bind(10, item.confidence);
         if (const auto& t = p.times[i]) w.item.bind(8, t->first).bind(9, t->second);
         w.item.run();
         rows[i] = sqlite3_last_insert_rowid(m_db.handle());
@@ -258,7 +261,9 @@ void HierarchyStore::updateItems(RowId bundleId,
     while (attributes.step())
         attributeIds[attributes.text(0) + '\x1f' + attributes.text(2)] = attributes.int64(1);
     Statement times(
-        m_db, "UPDATE item SET sample_start = ?, sample_dur = ?, sample_point = ? WHERE id = ?");
+        m_db,
+        "UPDATE item SET sample_start = ?, sample_dur = ?, sample_point = ?, confidence = ? "
+        "WHERE id = ?");
     Statement clearLabels(m_db, "DELETE FROM label WHERE item_id = ?");
     Statement insertLabel(m_db,
                           "INSERT INTO label (item_id, attribute_id, value) VALUES (?, ?, ?)");
@@ -269,7 +274,8 @@ void HierarchyStore::updateItems(RowId bundleId,
             times.bind(1, item.sampleStart)
                 .bind(2, item.sampleDur)
                 .bind(3, item.samplePoint)
-                .bind(4, item.id)
+                .bind(4, item.confidence)
+                .bind(5, item.id)
                 .run();
             clearLabels.bind(1, item.id).run();
             for (const schema::Label& label : item.labels) {

@@ -34,8 +34,8 @@ schema::Session readSession(const Statement& q) {
 constexpr const char* kBundleColumns =
     "SELECT b.id, b.session_id, s.name, b.name, ifnull(b.media_path, ''), b.media_blob IS NOT "
     "NULL, "
-    "b.media_format, b.media_size, b.media_sha256, b.sample_rate, b.samples, b.channels "
-    "FROM bundle b JOIN session s ON s.id = b.session_id ";
+    "b.media_format, b.media_size, b.media_sha256, b.sample_rate, b.samples, b.channels, "
+    "ifnull(b.prompt, '') FROM bundle b JOIN session s ON s.id = b.session_id ";
 
 schema::Bundle readBundle(const Statement& q) {
     schema::Bundle b;
@@ -51,6 +51,7 @@ schema::Bundle readBundle(const Statement& q) {
     b.sampleRate = q.real(9);
     b.samples = q.int64(10);
     b.channels = static_cast<int>(q.int64(11));
+    b.prompt = q.text(12);
     return b;
 }
 
@@ -149,8 +150,8 @@ RowId SessionStore::addBundle(const schema::Bundle& b,
     }
     Statement insert(m_db,
                      "INSERT INTO bundle (session_id, name, media_path, media_format, media_size, "
-                     "media_sha256, media_blob, sample_rate, samples, channels) "
-                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                     "media_sha256, media_blob, sample_rate, samples, channels, prompt) "
+                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, b.sessionId).bind(2, b.name);
     if (b.media.embedded) {
         insert.bindNull(3).bindBlob(7, embeddedBytes);
@@ -162,9 +163,28 @@ RowId SessionStore::addBundle(const schema::Bundle& b,
         .bind(6, b.media.sha256)
         .bind(8, b.sampleRate)
         .bind(9, b.samples)
-        .bind(10, b.channels)
-        .run();
+        .bind(10, b.channels);
+    if (b.prompt.empty()) {
+        insert.bindNull(11);
+    } else {
+        insert.bind(11, b.prompt);
+    }
+    insert.run();
     return sqlite3_last_insert_rowid(m_db.handle());
+}
+
+void SessionStore::setPrompt(RowId bundleId, const std::string& prompt) {
+    Statement update(m_db, "UPDATE bundle SET prompt = ? WHERE id = ?");
+    if (prompt.empty()) {
+        update.bindNull(1);
+    } else {
+        update.bind(1, prompt);
+    }
+    update.bind(2, bundleId).run();
+    if (sqlite3_changes(m_db.handle()) == 0) {
+        throw Error(ErrorKind::kNotFound, m_db.label(),
+                    fmt::format("no bundle with id {}", bundleId));
+    }
 }
 
 std::optional<schema::Bundle> SessionStore::findBundle(const std::string& session,

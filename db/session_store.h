@@ -45,6 +45,9 @@ public:
         std::optional<schema::RowId> sessionId = std::nullopt) const;
     // The embedded media bytes of a bundle; empty when its media is a file.
     std::vector<std::uint8_t> embeddedMedia(schema::RowId bundleId) const;
+    // Sets the text the bundle's speaker read (schema::Bundle::prompt); empty clears it.
+    // kNotFound when there is no such bundle.
+    void setPrompt(schema::RowId bundleId, const std::string& prompt);
     // Removes a bundle with its items, tracks, takes and fits. kNotFound when there is none.
     void removeBundle(schema::RowId bundleId);
 

@@ -79,6 +79,9 @@ struct Item {
     std::optional<std::int64_t> derivedStart;
     std::optional<std::int64_t> derivedEnd;
     std::vector<Label> labels;
+    // An aligner's confidence in the boundary at sampleStart (SEGMENT) or samplePoint (EVENT),
+    // in [0, 1]; nullopt when no aligner placed it or a person has moved it since.
+    std::optional<double> confidence;
 
     // The label of the given attribute, or nullptr.
     const std::string* label(const std::string& attribute) const;

@@ -47,6 +47,8 @@ struct Bundle {
     double sampleRate = 0.0;   // Hz, > 0.
     std::int64_t samples = 0;  // Frames per channel.
     int channels = 1;
+    // The text the speaker read, from a prompt list (`prosodb segment --prompts`); empty: none.
+    std::string prompt;
 
     double durationSeconds() const { return sampleRate > 0 ? samples / sampleRate : 0.0; }
 };

@@ -39,6 +39,9 @@ void setState(schema::Item& item, const json& state) {
     item.sampleStart = optional(state, "start");
     item.sampleDur = optional(state, "dur");
     item.samplePoint = optional(state, "point");
+    item.confidence = state.contains("confidence")
+                          ? std::optional(state["confidence"].get<double>())
+                          : std::nullopt;
     item.labels.clear();
     for (const auto& [attribute, value] : state["labels"].items())
         item.labels.push_back({attribute, value.get<std::string>()});
@@ -69,6 +72,7 @@ json itemState(const schema::Annotation& annotation, const schema::Item& item, b
     if (item.sampleStart) state["start"] = *item.sampleStart;
     if (item.sampleDur) state["dur"] = *item.sampleDur;
     if (item.samplePoint) state["point"] = *item.samplePoint;
+    if (item.confidence) state["confidence"] = *item.confidence;
     json labels = json::object();
     for (const auto& l : item.labels) labels[l.attribute] = l.value;
     state["labels"] = labels;

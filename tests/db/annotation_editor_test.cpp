@@ -126,6 +126,20 @@ TEST_F(AnnotationEditorTest, UndoRestoresTheBoundaryAndRedoMovesItAgain) {
     EXPECT_FALSE(editor().redo());
 }
 
+TEST_F(AnnotationEditorTest, MovingABoundaryClearsTheAlignersConfidenceAndUndoRestoresIt) {
+    schema::Annotation a = testing::thesisAnnotation(100);
+    for (schema::Item& i : a.items) {
+        if (i.level == "Phonetic") i.confidence = 0.25;
+    }
+    corpus->hierarchy().writeAnnotation(bundleId, a);
+    ASSERT_EQ(item("Phonetic", kFirstPhone + 1).confidence, 0.25);
+    editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 150);
+    EXPECT_FALSE(item("Phonetic", kFirstPhone + 1).confidence.has_value());
+    EXPECT_EQ(item("Phonetic", kFirstPhone).confidence, 0.25);  // Its start did not move.
+    ASSERT_TRUE(editor().undo());
+    EXPECT_EQ(item("Phonetic", kFirstPhone + 1).confidence, 0.25);
+}
+
 TEST_F(AnnotationEditorTest, UndoAndRedoSurviveReopeningTheCorpus) {
     editor().moveBoundary(bundleId, "Phonetic", kFirstPhone, BoundarySide::kEnd, 150);
     editor().setLabel(bundleId, "Phonetic", kFirstPhone, "", "x");
@@ -220,10 +234,10 @@ TEST_F(AnnotationEditorTest, MergingSegmentsOfDifferentParentsOnAOneToManyLinkIs
     def.links = {{"Word", "Phone", schema::LinkType::kOneToMany}};
     corpus->hierarchy().setDefinitions(def);
     schema::Annotation a;
-    a.items = {{0, 1, "Word", 0, {}, {}, {}, {}, {}, {{"Word", "a"}}},
-               {0, 2, "Word", 1, {}, {}, {}, {}, {}, {{"Word", "b"}}},
-               {0, 3, "Phone", 0, 0, 99, {}, {}, {}, {{"Phone", "x"}}},
-               {0, 4, "Phone", 1, 100, 99, {}, {}, {}, {{"Phone", "y"}}}};
+    a.items = {{0, 1, "Word", 0, {}, {}, {}, {}, {}, {{"Word", "a"}}, {}},
+               {0, 2, "Word", 1, {}, {}, {}, {}, {}, {{"Word", "b"}}, {}},
+               {0, 3, "Phone", 0, 0, 99, {}, {}, {}, {{"Phone", "x"}}, {}},
+               {0, 4, "Phone", 1, 100, 99, {}, {}, {}, {{"Phone", "y"}}, {}}};
     a.links = {{1, 3, ""}, {2, 4, ""}};
     corpus->hierarchy().writeAnnotation(bundleId, a);
     EXPECT_EQ(errorKindOf([&] { editor().mergeSegments(bundleId, "Phone", 3); }),

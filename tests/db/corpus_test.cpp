@@ -148,6 +148,45 @@ TEST(CorpusTest, OpenMigratesAVersionZeroCorpusForward) {
     EXPECT_NO_THROW(corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"}));
 }
 
+TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
+    testing::TempDir dir;
+    {
+        Corpus corpus = Corpus::create(dir / "c.prosodb");
+        const schema::RowId session =
+            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
+        schema::Bundle b;
+        b.sessionId = session;
+        b.name = "b1";
+        b.sampleRate = 16000;
+        b.samples = 1000;
+        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
+        const schema::RowId bundle = corpus.sessions().addBundle(b);
+        schema::Item phone;
+        phone.localId = 1;
+        phone.level = "Phonetic";
+        phone.sampleStart = 0;
+        phone.sampleDur = 499;
+        phone.labels = {{"Phonetic", "ax"}};
+        corpus.hierarchy().writeAnnotation(bundle, {{phone}, {}});
+    }
+    // What a corpus of schema version 1 (before segmentation) looks like.
+    runSql(dir / "c.prosodb",
+           "ALTER TABLE item DROP COLUMN confidence; ALTER TABLE bundle DROP COLUMN prompt; "
+           "PRAGMA user_version = 1");
+    EXPECT_EQ(errorKindOf([&] { Corpus::open(dir / "c.prosodb", OpenMode::kReadOnly); }),
+              ErrorKind::kUnsupported);
+    Corpus corpus = Corpus::open(dir / "c.prosodb");
+    EXPECT_EQ(corpus.meta().schemaVersion, schema::currentSchemaVersion());
+    const schema::Bundle b = *corpus.sessions().findBundle("0000", "b1");
+    EXPECT_EQ(b.prompt, "");
+    const auto phones = corpus.hierarchy().items(b.id, "Phonetic");
+    ASSERT_EQ(phones.size(), 1u);
+    EXPECT_EQ(*phones[0].label("Phonetic"), "ax");
+    EXPECT_FALSE(phones[0].confidence.has_value());
+    corpus.sessions().setPrompt(b.id, "a");
+    EXPECT_EQ(corpus.sessions().bundle(b.id).prompt, "a");
+}
+
 TEST(CorpusTest, ReadOnlyCorpusRefusesWrites) {
     testing::TempDir dir;
     Corpus::create(dir / "c.prosodb");

@@ -60,6 +60,17 @@ TEST_F(SessionStoreTest, BundleReadsBackWithRateSamplesChannelsAndMedia) {
     EXPECT_FALSE(corpus->sessions().findBundle("0001", "msajc003").has_value());
 }
 
+TEST_F(SessionStoreTest, APromptIsKeptOnTheBundleAndCanBeCleared) {
+    EXPECT_EQ(corpus->sessions().bundle(bundleId).prompt, "");
+    corpus->sessions().setPrompt(bundleId, "amongst her friends she was considered beautiful");
+    EXPECT_EQ(corpus->sessions().bundle(bundleId).prompt,
+              "amongst her friends she was considered beautiful");
+    corpus->sessions().setPrompt(bundleId, "");
+    EXPECT_EQ(corpus->sessions().bundle(bundleId).prompt, "");
+    EXPECT_EQ(errorKindOf([&] { corpus->sessions().setPrompt(bundleId + 99, "x"); }),
+              schema::ErrorKind::kNotFound);
+}
+
 TEST_F(SessionStoreTest, DuplicateBundleInASessionIsAConflict) {
     EXPECT_EQ(errorKindOf([&] { addBundle("msajc003", 10); }), ErrorKind::kConflict);
 }
