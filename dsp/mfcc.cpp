@@ -19,7 +19,9 @@ namespace {
 
 constexpr double kMfccLogFloor = 1e-4;  // sphinxbase's LOG_FLOOR, added before the log.
 
-float mfccMel(float hz) { return static_cast<float>(2595.0 * std::log10(1.0 + hz / 700.0)); }
+float mfccMel(float hz) {
+    return static_cast<float>(2595.0 * std::log10(1.0 + hz / 700.0));
+}
 float mfccMelInverse(float mel) {
     return static_cast<float>(700.0 * (std::pow(10.0, mel / 2595.0) - 1.0));
 }
@@ -41,7 +43,8 @@ std::vector<MfccFilter> mfccFilters(const MfccSettings& s, double rateHz) {
         float edges[3];
         for (int j = 0; j < 3; ++j) {
             edges[j] = mfccMelInverse(static_cast<float>(i + j) * melStep + melMin);
-            if (s.roundFilters) edges[j] = static_cast<float>(static_cast<int>(edges[j] / binHz + 0.5f)) * binHz;
+            if (s.roundFilters)
+                edges[j] = static_cast<float>(static_cast<int>(edges[j] / binHz + 0.5f)) * binHz;
         }
         MfccFilter& f = filters[static_cast<std::size_t>(i)];
         f.firstBin = -1;
@@ -124,7 +127,7 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
     FeatureMatrix out;
     out.dims = s.cepstra;
     out.step = static_cast<double>(shift) / rate;
-    out.firstTime = 0.5 * window / rate;
+    out.firstTime = sound.firstSampleTime() + 0.5 * (window - 1) / rate;
     if (n < window) return out;
     std::int64_t frames = 1 + (n - window) / shift;
     if (n - frames * shift > 0) ++frames;  // sphinx_fe's last, zero-padded frame.
@@ -137,8 +140,9 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
         hamming[static_cast<std::size_t>(i)] =
             0.54 - 0.46 * std::cos(2.0 * std::numbers::pi * i / (window - 1.0));
     const std::vector<MfccFilter> filters = mfccFilters(s, rate);
-    std::vector<std::vector<double>> cosines(static_cast<std::size_t>(s.cepstra),
-                                             std::vector<double>(static_cast<std::size_t>(s.filters)));
+    std::vector<std::vector<double>> cosines(
+        static_cast<std::size_t>(s.cepstra),
+        std::vector<double>(static_cast<std::size_t>(s.filters)));
     for (int i = 0; i < s.cepstra; ++i)
         for (int j = 0; j < s.filters; ++j)
             cosines[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
@@ -169,7 +173,8 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
             mean /= window;
             for (int i = 0; i < window; ++i) buf[static_cast<std::size_t>(i)] -= mean;
         }
-        for (int i = 0; i < window; ++i) buf[static_cast<std::size_t>(i)] *= hamming[static_cast<std::size_t>(i)];
+        for (int i = 0; i < window; ++i)
+            buf[static_cast<std::size_t>(i)] *= hamming[static_cast<std::size_t>(i)];
         fft.forward();
         const auto spectrum = fft.spectrum();
         for (std::size_t k = 0; k < power.size(); ++k) power[k] = std::norm(spectrum[k]);
@@ -188,19 +193,22 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
             switch (s.transform) {
                 case CepstralTransform::kLegacy:
                     for (int j = 0; j < s.filters; ++j)
-                        c += logMel[static_cast<std::size_t>(j)] * cosine[static_cast<std::size_t>(j)] *
+                        c += logMel[static_cast<std::size_t>(j)] *
+                             cosine[static_cast<std::size_t>(j)] *
                              (j == 0 ? (i == 0 ? 0.5 : 1.0) : (i == 0 ? 1.0 : 2.0));
                     c /= i == 0 ? nf : 2.0 * nf;
                     break;
                 case CepstralTransform::kDct:
                 case CepstralTransform::kHtk:
                     for (int j = 0; j < s.filters; ++j)
-                        c += logMel[static_cast<std::size_t>(j)] * cosine[static_cast<std::size_t>(j)];
+                        c += logMel[static_cast<std::size_t>(j)] *
+                             cosine[static_cast<std::size_t>(j)];
                     c *= (i == 0 && s.transform == CepstralTransform::kDct) ? std::sqrt(1.0 / nf)
                                                                             : std::sqrt(2.0 / nf);
                     break;
             }
-            cep[static_cast<std::size_t>(i)] = static_cast<float>(c * lifter[static_cast<std::size_t>(i)]);
+            cep[static_cast<std::size_t>(i)] =
+                static_cast<float>(c * lifter[static_cast<std::size_t>(i)]);
         }
     }
     return out;

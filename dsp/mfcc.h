@@ -20,11 +20,11 @@ struct MfccSettings {
     int fftSize = 512;                // A power of two >= the window in samples.
     double preEmphasis = 0.97;        // 0 = none.
     double lowerHz = 133.33334;
-    double upperHz = 6855.4976;       // <= half the sample rate.
+    double upperHz = 6855.4976;  // <= half the sample rate.
     int filters = 40;
-    int cepstra = 13;                 // 1..filters.
+    int cepstra = 13;  // 1..filters.
     CepstralTransform transform = CepstralTransform::kLegacy;
-    int lifter = 0;                   // Sinusoidal lifter length; 0 = none.
+    int lifter = 0;  // Sinusoidal lifter length; 0 = none.
     bool unitArea = true;
     bool roundFilters = true;
     bool removeDc = false;

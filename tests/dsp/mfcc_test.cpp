@@ -1,5 +1,7 @@
 // tests/dsp/mfcc_test.cpp: our cepstra against sphinx_fe's for the same 16-bit file, and the
 // 1s_c_d_dd features' known answers.
+#include "dsp/mfcc.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,7 +10,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "dsp/mfcc.h"
 #include "dsp/sphinx_features.h"
 #include "schema/error.h"
 #include "tests/support/temp_dir.h"
@@ -57,13 +58,13 @@ struct Quantised {
 };
 
 Quantised speechLike(double seconds) {
-    const testing::Voice v =
-        testing::synthVoice({{0.2, 0.0, 0.0}, {seconds - 0.4, 120.0, 180.0}, {0.2, 0.0, 0.0}},
-                            16000.0, 30.0, 7);
+    const testing::Voice v = testing::synthVoice(
+        {{0.2, 0.0, 0.0}, {seconds - 0.4, 120.0, 180.0}, {0.2, 0.0, 0.0}}, 16000.0, 30.0, 7);
     Quantised q;
     std::vector<double> mono;
     for (double x : v.samples) {
-        const auto k = static_cast<std::int16_t>(std::clamp(std::lround(x * 32768.0), -32768L, 32767L));
+        const auto k =
+            static_cast<std::int16_t>(std::clamp(std::lround(x * 32768.0), -32768L, 32767L));
         q.ints.push_back(k);
         mono.push_back(k / 32768.0);
     }
@@ -139,10 +140,10 @@ TEST(MfccTest, DynamicFeaturesAreCmnDeltasAndDeltaDeltasWithRepeatedEdges) {
     const FeatureMatrix f = sphinxDynamicFeatures(cep, fe);
     ASSERT_EQ(f.dims, 3);
     EXPECT_FLOAT_EQ(f.row(4)[0], 16.0f - 17.5f);
-    EXPECT_FLOAT_EQ(f.row(4)[1], 36.0f - 4.0f);                      // c[6] - c[2].
-    EXPECT_FLOAT_EQ(f.row(4)[2], (49.0f - 9.0f) - (25.0f - 1.0f));   // c[7]-c[3] - (c[5]-c[1]).
-    EXPECT_FLOAT_EQ(f.row(0)[1], 4.0f - 0.0f);                       // c[2] - c[0] (padded).
-    EXPECT_FLOAT_EQ(f.row(7)[1], 49.0f - 25.0f);                     // c[7] (padded) - c[5].
+    EXPECT_FLOAT_EQ(f.row(4)[1], 36.0f - 4.0f);                     // c[6] - c[2].
+    EXPECT_FLOAT_EQ(f.row(4)[2], (49.0f - 9.0f) - (25.0f - 1.0f));  // c[7]-c[3] - (c[5]-c[1]).
+    EXPECT_FLOAT_EQ(f.row(0)[1], 4.0f - 0.0f);                      // c[2] - c[0] (padded).
+    EXPECT_FLOAT_EQ(f.row(7)[1], 49.0f - 25.0f);                    // c[7] (padded) - c[5].
     fe.feature = "s2_4x";
     EXPECT_THROW(sphinxDynamicFeatures(cep, fe), schema::Error);
 }

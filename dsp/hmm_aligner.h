@@ -1,0 +1,73 @@
+// dsp/hmm_aligner.h: forced alignment of a sound to its words' phones by Viterbi over a Sphinx
+// acoustic model's triphone HMMs (pocketsphinx-en-us), with optional silences between words.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dsp/feature_matrix.h"
+#include "dsp/sound.h"
+#include "schema/acoustic_model.h"
+#include "schema/error.h"
+
+namespace prosodb::dsp {
+
+// One word of the prompt: its phones as the model's CI phones ("DH", "AH"; no stress digits).
+struct AlignmentWord {
+    std::vector<std::string> phones;  // At least one.
+};
+
+struct HmmAlignSettings {
+    // An optional silence (the model's SIL) at both ends and between words, left out when the
+    // path through it scores worse.
+    bool optionalSilence = true;
+    // Natural-log penalty added each time an optional silence between words is taken (<= 0).
+    double silencePenalty = -5.0;
+    int topN = 4;          // Gaussians kept per codebook and stream (pocketsphinx's -topn).
+    double beam = 400.0;   // Nats below the frame's best state; 0 = no pruning.
+    // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of
+    // where it is, over placements ±confidenceWindow frames, the two neighbouring states' scores
+    // scaled by confidenceScale (acoustic scores of neighbouring frames are not independent).
+    int confidenceWindow = 5;
+    int confidenceTolerance = 1;
+    double confidenceScale = 0.1;
+};
+
+struct AlignedSegment {
+    std::string phone;  // The model's CI phone ("AH", "SIL").
+    int word = -1;      // Index into the words; -1 for a silence.
+    double start = 0.0;  // Seconds on the sound's time axis.
+    double end = 0.0;
+    double startConfidence = 0.0;  // In [0, 1], of the boundary at start (1 for the first).
+};
+
+struct HmmAlignment {
+    std::vector<AlignedSegment> segments;  // In time order, covering the whole sound.
+    double logLikelihood = 0.0;            // Of the best path, natural log.
+    int frames = 0;
+};
+
+// No path reached the end of the sound: the audio and the phones do not match well enough for
+// the beam even when the beam is lifted. Its kind is kInvalidArgument.
+class AlignmentDoesNotConverge : public schema::Error {
+public:
+    using schema::Error::Error;
+};
+
+// Aligns `sound` (at the model's rate, 16 kHz for en-us) to the words. Word-position-dependent
+// triphones with cross-word context (silence at the ends), backing off to the CI phone when the
+// model lacks a triphone. Boundaries fall half-way between frame centres (10 ms frames); the first
+// segment starts at 0 and the last ends at the sound's duration. Errors: kInvalidArgument
+// (schema::Error) for no words, a word without phones, a phone the model lacks (the message names
+// it and the word), a sound at another rate or shorter than the phones' minimum duration;
+// AlignmentDoesNotConverge as above. The model must be one readSphinxModel returned.
+HmmAlignment alignHmm(const schema::AcousticModel& model, const Sound& sound16k,
+                      const std::vector<AlignmentWord>& words, const HmmAlignSettings& settings = {});
+
+// The same on features already computed (computeSphinxFeatures), for tests and callers that
+// align several prompts to one sound. `endTime` is where the last segment ends (seconds).
+HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureMatrix& features,
+                              double endTime, const std::vector<AlignmentWord>& words,
+                              const HmmAlignSettings& settings = {});
+
+}  // namespace prosodb::dsp
