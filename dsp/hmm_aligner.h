@@ -23,8 +23,8 @@ struct HmmAlignSettings {
     bool optionalSilence = true;
     // Natural-log penalty added each time an optional silence between words is taken (<= 0).
     double silencePenalty = -5.0;
-    int topN = 4;          // Gaussians kept per codebook and stream (pocketsphinx's -topn).
-    double beam = 400.0;   // Nats below the frame's best state; 0 = no pruning.
+    int topN = 4;         // Gaussians kept per codebook and stream (pocketsphinx's -topn).
+    double beam = 400.0;  // Nats below the frame's best state; 0 = no pruning.
     // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of
     // where it is, over placements ±confidenceWindow frames, the two neighbouring states' scores
     // scaled by confidenceScale (acoustic scores of neighbouring frames are not independent).
@@ -34,8 +34,8 @@ struct HmmAlignSettings {
 };
 
 struct AlignedSegment {
-    std::string phone;  // The model's CI phone ("AH", "SIL").
-    int word = -1;      // Index into the words; -1 for a silence.
+    std::string phone;   // The model's CI phone ("AH", "SIL").
+    int word = -1;       // Index into the words; -1 for a silence.
     double start = 0.0;  // Seconds on the sound's time axis.
     double end = 0.0;
     double startConfidence = 0.0;  // In [0, 1], of the boundary at start (1 for the first).
@@ -61,13 +61,17 @@ public:
 // (schema::Error) for no words, a word without phones, a phone the model lacks (the message names
 // it and the word), a sound at another rate or shorter than the phones' minimum duration;
 // AlignmentDoesNotConverge as above. The model must be one readSphinxModel returned.
-HmmAlignment alignHmm(const schema::AcousticModel& model, const Sound& sound16k,
-                      const std::vector<AlignmentWord>& words, const HmmAlignSettings& settings = {});
+HmmAlignment alignHmm(const schema::AcousticModel& model,
+                      const Sound& sound16k,
+                      const std::vector<AlignmentWord>& words,
+                      const HmmAlignSettings& settings = {});
 
 // The same on features already computed (computeSphinxFeatures), for tests and callers that
 // align several prompts to one sound. `endTime` is where the last segment ends (seconds).
-HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureMatrix& features,
-                              double endTime, const std::vector<AlignmentWord>& words,
+HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
+                              const FeatureMatrix& features,
+                              double endTime,
+                              const std::vector<AlignmentWord>& words,
                               const HmmAlignSettings& settings = {});
 
 }  // namespace prosodb::dsp
