@@ -28,15 +28,16 @@ float localDistance(std::span<const float> a, std::span<const float> b, int firs
     return std::sqrt(sum);
 }
 
-void validateDtw(const FeatureMatrix& reference, const FeatureMatrix& query,
+void validateDtw(const FeatureMatrix& reference,
+                 const FeatureMatrix& query,
                  const DtwSettings& settings) {
     const char* where = "dtw";
     if (reference.frames <= 0 || query.frames <= 0)
         throw Error(ErrorKind::kInvalidArgument, where, "a feature sequence is empty");
     if (reference.dims != query.dims) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("the sequences have {} and {} dimensions", reference.dims,
-                                query.dims));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format("the sequences have {} and {} dimensions", reference.dims, query.dims));
     }
     if (settings.firstDim < 0 || settings.firstDim >= reference.dims) {
         throw Error(ErrorKind::kInvalidArgument, where,
@@ -52,7 +53,8 @@ void validateDtw(const FeatureMatrix& reference, const FeatureMatrix& query,
 
 }  // namespace
 
-DtwPath warp(const FeatureMatrix& reference, const FeatureMatrix& query,
+DtwPath warp(const FeatureMatrix& reference,
+             const FeatureMatrix& query,
              const DtwSettings& settings) {
     validateDtw(reference, query, settings);
     const int n = reference.frames;
@@ -131,12 +133,15 @@ DtwPath warp(const FeatureMatrix& reference, const FeatureMatrix& query,
     return path;
 }
 
-WarpedBoundary warpBoundary(const DtwPath& path, const FeatureMatrix& reference,
-                            const FeatureMatrix& query, double referenceTime,
+WarpedBoundary warpBoundary(const DtwPath& path,
+                            const FeatureMatrix& reference,
+                            const FeatureMatrix& query,
+                            double referenceTime,
                             const DtwSettings& settings) {
     const int n = reference.frames;
     // The boundary lies before reference frame b (the first whose centre is later).
-    const int b = static_cast<int>(std::ceil((referenceTime - reference.firstTime) / reference.step));
+    const int b =
+        static_cast<int>(std::ceil((referenceTime - reference.firstTime) / reference.step));
     if (b <= 0) return {query.time(0) - 0.5 * query.step, 1.0};
     if (b >= n) return {query.time(query.frames - 1) + 0.5 * query.step, 1.0};
     int lastBefore = -1;

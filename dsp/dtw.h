@@ -31,7 +31,8 @@ struct DtwPath {
 // Warps `query` onto `reference`, both with the same dims. kInvalidArgument for an empty
 // sequence, different dims, settings out of range, or a band too narrow to join the corners.
 // Memory: reference frames × query frames bytes of back-pointers (30 s against 30 s: 9 MB).
-DtwPath warp(const FeatureMatrix& reference, const FeatureMatrix& query,
+DtwPath warp(const FeatureMatrix& reference,
+             const FeatureMatrix& query,
              const DtwSettings& settings = {});
 
 // A boundary carried through the warp.
@@ -44,8 +45,10 @@ struct WarpedBoundary {
 // frame centres) lies in the query: half-way between the last query frame paired with the
 // reference frame before it and the first paired with the frame after it. Times before the
 // first or after the last reference frame map to the query's ends.
-WarpedBoundary warpBoundary(const DtwPath& path, const FeatureMatrix& reference,
-                            const FeatureMatrix& query, double referenceTime,
+WarpedBoundary warpBoundary(const DtwPath& path,
+                            const FeatureMatrix& reference,
+                            const FeatureMatrix& query,
+                            double referenceTime,
                             const DtwSettings& settings = {});
 
 }  // namespace prosodb::dsp

@@ -2,6 +2,7 @@
 // and IntEvent relations.
 #include "importers/festival_script.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -66,6 +67,28 @@ std::string number(double v) {
     return fmt::format("{:.6f}", v);
 }
 
+// ("word" nil (((ph ph) 1) ((ph) 0))): Festival's radio phones are the ARPAbet phones in lower
+// case; a syllable's stress is its vowel's (Festival's CMU lexicon folds 2 into 1).
+std::string lexiconEntryScheme(const FestivalLexiconEntry& entry) {
+    std::string syllables;
+    for (const CmuSyllable& syllable : entry.syllables) {
+        std::string phones;
+        int stress = 0;
+        for (const ArpabetPhone& phone : syllable.phones) {
+            std::string name = phone.text();
+            if (phone.isVowel()) {
+                stress = std::max(stress, phone.stress > 0 ? 1 : 0);
+                name.pop_back();
+            }
+            for (char& ch : name)
+                ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            phones += (phones.empty() ? "" : " ") + name;
+        }
+        syllables += fmt::format("(({}) {})", phones, stress);
+    }
+    return fmt::format("(lex.add.entry '({} nil ({})))\n", schemeString(entry.word), syllables);
+}
+
 }  // namespace
 
 void validateFestivalControls(const FestivalControls& c) {
@@ -110,6 +133,7 @@ std::string festivalScript(const std::vector<FestivalLine>& lines,
     validateFestivalControls(controls);
     std::string s;
     if (!controls.voice.empty()) s += fmt::format("(voice_{})\n", controls.voice);
+    for (const FestivalLexiconEntry& entry : controls.lexicon) s += lexiconEntryScheme(entry);
     s += fmt::format("(set! pdb_out (fopen {} \"w\"))\n", schemeString(dump.string()));
     s += fmt::format("(set! pdb_gain {})\n", number(controls.gain));
     s += kPrelude;

@@ -7,7 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "importers/cmu_dictionary.h"
+
 namespace prosodb::importers {
+
+// A pronunciation Festival is to use instead of its own (a user lexicon's entry).
+struct FestivalLexiconEntry {
+    std::string word;  // As Festival's tokeniser gives it: lower case.
+    std::vector<CmuSyllable> syllables;
+};
 
 // Festival's own speaking-condition controls, applied to every line of a run.
 struct FestivalControls {
@@ -26,6 +34,9 @@ struct FestivalControls {
     // A Festival voice name (voice_<name> is called), e.g. "kal_diphone"; empty: Festival's
     // default. Letters, digits and '_' only.
     std::string voice;
+    // Entries added to the voice's lexicon (lex.add.entry) before any line is spoken; they take
+    // precedence over Festival's CMU lexicon and its letter-to-sound rules.
+    std::vector<FestivalLexiconEntry> lexicon;
 };
 
 // kInvalidArgument naming the control ("--duration-stretch 0") when one is out of its range.

@@ -46,11 +46,11 @@ std::string promptFileText(const std::filesystem::path& path) {
     const std::string text = readBoundedText(path, kMaxPromptListBytes);
     const std::vector<std::string_view> lines = textLines(text);
     const bool timed =
-        !lines.empty() && std::all_of(lines.begin(), lines.end(), [](std::string_view l) {
-            return trimmed(l).empty() || isTimedLabelLine(l);
-        }) && std::any_of(lines.begin(), lines.end(), [](std::string_view l) {
-            return !trimmed(l).empty();
-        });
+        !lines.empty() &&
+        std::all_of(lines.begin(), lines.end(),
+                    [](std::string_view l) { return trimmed(l).empty() || isTimedLabelLine(l); }) &&
+        std::any_of(lines.begin(), lines.end(),
+                    [](std::string_view l) { return !trimmed(l).empty(); });
     if (timed) {
         throw Error(ErrorKind::kParse, path.string(),
                     "holds timed labels (start end label), not the text that was read; "
@@ -122,9 +122,9 @@ std::vector<Prompt> parsePromptList(std::string_view text, const std::string& wh
         }
         const auto [it, added] = lineOf.emplace(bundle, i + 1);
         if (!added) {
-            throw Error(ErrorKind::kParse, place,
-                        fmt::format("bundle {} has a prompt on line {} already", bundle,
-                                    it->second));
+            throw Error(
+                ErrorKind::kParse, place,
+                fmt::format("bundle {} has a prompt on line {} already", bundle, it->second));
         }
         prompts.push_back({std::move(bundle), std::move(promptText), place});
     }

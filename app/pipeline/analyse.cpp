@@ -35,6 +35,26 @@ dsp::Sound loadSound(const fs::path& file) {
     return dsp::Sound(audio.samples, audio.info.channels, audio.info.sampleRate);
 }
 
+dsp::Sound loadMediaSound(const fs::path& file,
+                          std::vector<std::uint8_t>& bytes,
+                          schema::RowId bundleId) {
+    if (!file.empty()) return loadSound(file);
+    const fs::path copy =
+        fs::temp_directory_path() / fmt::format("prosodb-media-{}-{}.media", ::getpid(), bundleId);
+    importers::writeTextFile(
+        copy, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    bytes.clear();
+    try {
+        dsp::Sound sound = loadSound(copy);
+        fs::remove(copy);
+        return sound;
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(copy, ec);
+        throw;
+    }
+}
+
 schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& settings) {
     schema::Track t;
     t.name = "f0";
@@ -73,22 +93,7 @@ struct Job {
 };
 
 dsp::Sound loadJob(Job& job) {
-    if (!job.file.empty()) return loadSound(job.file);
-    // libsndfile reads from files: embedded media goes through a private temporary copy.
-    const fs::path copy = fs::temp_directory_path() /
-                          fmt::format("prosodb-analyse-{}-{}.media", ::getpid(), job.bundle.id);
-    importers::writeTextFile(
-        copy, std::string_view(reinterpret_cast<const char*>(job.bytes.data()), job.bytes.size()));
-    job.bytes.clear();
-    try {
-        dsp::Sound sound = loadSound(copy);
-        fs::remove(copy);
-        return sound;
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(copy, ec);
-        throw;
-    }
+    return loadMediaSound(job.file, job.bytes, job.bundle.id);
 }
 
 void runJob(Job& job, const AnalyseOptions& options) {

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "db/corpus.h"
 #include "dsp/intensity.h"
@@ -18,6 +20,12 @@ namespace prosodb::pipeline {
 
 // Reads any audio file libsndfile reads; fails as importers::readAudio does (kIo, kParse).
 dsp::Sound loadSound(const std::filesystem::path& file);
+// A bundle's audio from its media file, or from its embedded bytes when `file` is empty (they
+// go through a private temporary copy, since libsndfile reads files; `bytes` is emptied). Safe
+// on worker threads: it touches no corpus. Fails as loadSound does.
+dsp::Sound loadMediaSound(const std::filesystem::path& file,
+                          std::vector<std::uint8_t>& bytes,
+                          schema::RowId bundleId);
 
 // The analyses as stored tracks: "f0" (Hz, 0 = unvoiced; algorithm "praat-ac" or
 // "praat-filtered-ac") and "intensity" (dB; algorithm "praat-intensity"), one column,

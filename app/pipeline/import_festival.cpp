@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/festival_run.h"
 #include "app/pipeline/media_check.h"
-#include "app/platform/subprocess.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
@@ -72,41 +72,6 @@ void checkTexts(const std::vector<FestivalText>& texts) {
         if (!names.insert(t.bundle).second)
             throw Error(ErrorKind::kConflict, where,
                         fmt::format("another utterance also makes bundle {}", t.bundle));
-    }
-}
-
-void requireThesisLevels(const schema::HierarchyDef& def) {
-    for (const char* name : {"Utterance", "Phrase", "Word", "Syllable", "Phoneme", "Phonetic"}) {
-        const schema::LevelDef* level = def.findLevel(name);
-        if (!level)
-            throw Error(
-                ErrorKind::kInvalidArgument, "import festival",
-                fmt::format("the corpus has no level {} (Festival fills the thesis hierarchy)",
-                            name));
-        const bool segment = level->type == schema::LevelType::kSegment;
-        if (segment != (std::string(name) == "Phonetic")) {
-            throw Error(
-                ErrorKind::kInvalidArgument, "import festival",
-                fmt::format("level {} is {}, not the thesis hierarchy's {}", name,
-                            schema::levelTypeName(level->type), segment ? "ITEM" : "SEGMENT"));
-        }
-    }
-}
-
-// Labels of attributes the corpus does not define are dropped rather than refused.
-void keepKnownAttributes(schema::Annotation& a, const schema::HierarchyDef& def) {
-    for (schema::Item& item : a.items) {
-        const schema::LevelDef* level = def.findLevel(item.level);
-        std::vector<schema::Label> kept;
-        for (schema::Label& l : item.labels) {
-            for (const schema::AttributeDef& attribute : level->attributes) {
-                if (attribute.name == l.attribute) {
-                    kept.push_back(std::move(l));
-                    break;
-                }
-            }
-        }
-        item.labels = std::move(kept);
     }
 }
 
@@ -184,21 +149,6 @@ std::size_t clippedSamples(const fs::path& wave) {
 
 }  // namespace
 
-std::optional<fs::path> findFestival() {
-    if (const char* env = std::getenv("PROSODB_FESTIVAL"); env && *env) {
-        if (::access(env, X_OK) == 0) return fs::path(env);
-        return std::nullopt;
-    }
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "/usr/bin:/bin");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / "festival";
-        if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-    }
-    return std::nullopt;
-}
-
 FestivalImportSummary importFestival(db::Corpus& corpus,
                                      const std::vector<fs::path>& textFiles,
                                      const FestivalImportOptions& options,
@@ -215,7 +165,7 @@ FestivalImportSummary importFestival(db::Corpus& corpus,
     importers::validateFestivalControls(options.controls);
     checkTexts(lines);
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
-    requireThesisLevels(def);
+    requireThesisLevels(def, "import festival");
     for (const FestivalText& line : lines) {
         if (corpus.sessions().findBundle(options.session, line.bundle)) {
             throw Error(
@@ -223,14 +173,7 @@ FestivalImportSummary importFestival(db::Corpus& corpus,
                 fmt::format("session {} already has bundle {}", options.session, line.bundle));
         }
     }
-    fs::path festival = options.festival;
-    if (festival.empty()) {
-        const auto found = findFestival();
-        if (!found)
-            throw Error(ErrorKind::kNotFound, "festival",
-                        "is not installed or not on PATH (apt install festival festlex-cmu)");
-        festival = *found;
-    }
+    const fs::path festival = requireFestival(options.festival);
     FestivalImportSummary summary;
     const fs::path mediaDir =
         options.mediaDir.empty()
@@ -249,41 +192,17 @@ FestivalImportSummary importFestival(db::Corpus& corpus,
         }
     }
     Staging staging(options.embed ? fs::temp_directory_path() : mediaDir);
-    std::vector<importers::FestivalLine> jobs;
-    for (std::size_t i = 0; i < lines.size(); ++i)
-        jobs.push_back({lines[i].text, staging.dir() / fmt::format("{}.wav", i + 1)});
-    const fs::path script = staging.dir() / "synthesise.scm",
-                   dump = staging.dir() / "structure.txt", log = staging.dir() / "festival.log";
-    {
-        std::ofstream out(script, std::ios::binary);
-        out << importers::festivalScript(jobs, dump, options.controls);
-        if (!out) throw Error(ErrorKind::kIo, script.string(), "cannot write Festival's script");
-    }
+    std::vector<std::string> texts;
+    for (const FestivalText& line : lines) texts.push_back(line.text);
     if (progress) progress(0, lines.size(), "festival");
-    platform::runProgram(festival, {"--batch", script.string()}, log);
-    std::error_code ec;
-    if (!fs::exists(dump, ec))
-        throw Error(ErrorKind::kIo, festival.string(),
-                    "wrote no structure: " + platform::logTail(log, 600));
-    std::vector<importers::FestivalUtterance> utterances;
-    try {
-        utterances = importers::parseFestivalDump(readText(dump), "festival output");
-    } catch (const Error& e) {
-        if (e.kind() == ErrorKind::kUnsupported) throw;
-        throw Error(e.kind(), e.where(),
-                    e.message() + "; festival said: " + platform::logTail(log, 400));
-    }
-    if (utterances.size() != lines.size()) {
-        throw Error(ErrorKind::kIo, festival.string(),
-                    fmt::format("timed {} of {} lines: {}", utterances.size(), lines.size(),
-                                platform::logTail(log, 400)));
-    }
+    const FestivalRun run = runFestival(festival, texts, options.controls, staging.dir());
+    const std::vector<importers::FestivalUtterance>& utterances = run.utterances;
 
     db::Transaction transaction = corpus.transaction();
     const schema::RowId session = festivalSessionFor(corpus, options);
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const FestivalText& line = lines[i];
-        const fs::path& wave = jobs[i].wave;
+        const fs::path& wave = run.waves[i];
         schema::Annotation annotation = importers::festivalAnnotation(utterances[i], line.where);
         keepKnownAttributes(annotation, def);
         const schema::AudioInfo info = importers::readAudioInfo(wave);

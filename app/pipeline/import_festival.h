@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/pipeline/festival_run.h"
 #include "db/corpus.h"
 #include "importers/festival_script.h"
 
@@ -41,9 +42,6 @@ struct FestivalText {
     std::string text;
     std::string where;
 };
-
-// $PROSODB_FESTIVAL when set, else `festival` on PATH; nullopt when neither is executable.
-std::optional<std::filesystem::path> findFestival();
 
 // Each line of each text file that is not blank and does not start with '#' is synthesised by
 // one run of Festival (`festival --batch`, with the controls) and becomes bundle

@@ -13,7 +13,8 @@ namespace {
 
 // A sequence of "phones": each a run of one 4-dimensional vector (phone p: value p + 1 in
 // dimension p % 4, 0 elsewhere) with a little noise, 10 ms frames from 5 ms.
-FeatureMatrix phoneRuns(const std::vector<int>& phones, const std::vector<int>& lengths,
+FeatureMatrix phoneRuns(const std::vector<int>& phones,
+                        const std::vector<int>& lengths,
                         unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<float> noise(0.0f, 0.05f);
