@@ -255,6 +255,29 @@ std::vector<LevelCount> HierarchyStore::itemCounts(std::optional<RowId> bundleId
     return out;
 }
 
+std::vector<ReviewBoundary> HierarchyStore::leastConfident(std::optional<RowId> bundleId,
+                                                           std::size_t limit) const {
+    // The item's own label is the one of its level's first attribute (position 0).
+    Statement q(m_db,
+                "SELECT b.id, s.name, b.name, l.name, i.local_id, "
+                "ifnull((SELECT lb.value FROM label lb JOIN attribute_def a ON a.id = "
+                "lb.attribute_id WHERE lb.item_id = i.id AND a.position = 0), ''), "
+                "coalesce(i.sample_start, i.sample_point), b.sample_rate, i.confidence "
+                "FROM item i JOIN bundle b ON b.id = i.bundle_id "
+                "JOIN session s ON s.id = b.session_id JOIN level_def l ON l.id = i.level_id "
+                "WHERE i.confidence IS NOT NULL AND (?1 IS NULL OR i.bundle_id = ?1) "
+                "AND coalesce(i.sample_start, i.sample_point) IS NOT NULL "
+                "ORDER BY i.confidence, s.name, b.name, l.position, "
+                "coalesce(i.sample_start, i.sample_point) LIMIT ?2");
+    q.bind(1, bundleId).bind(2, limit == 0 ? std::int64_t{-1} : static_cast<std::int64_t>(limit));
+    std::vector<ReviewBoundary> out;
+    while (q.step()) {
+        out.push_back({q.int64(0), q.text(1), q.text(2), q.text(3), q.int64(4), q.text(5),
+                       q.int64(6), q.real(7), q.real(8)});
+    }
+    return out;
+}
+
 std::vector<std::int64_t> HierarchyStore::related(RowId bundleId,
                                                   std::int64_t localId,
                                                   const std::string& level,

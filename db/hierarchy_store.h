@@ -21,6 +21,19 @@ struct LevelCount {
     std::int64_t items = 0;
 };
 
+// A boundary an aligner placed, with its confidence (schema::Item::confidence).
+struct ReviewBoundary {
+    schema::RowId bundleId = 0;
+    std::string session;
+    std::string bundle;
+    std::string level;
+    std::int64_t localId = 0;
+    std::string label;        // The item's own label (its level's first attribute); "" if none.
+    std::int64_t sample = 0;  // The boundary: the item's sample_start, or its point.
+    double sampleRate = 0.0;  // Hz, the bundle's.
+    double confidence = 0.0;  // [0, 1].
+};
+
 // A bundle's annotation checked against the definitions (the rules of writeAnnotation) with
 // its dominance closure, derived times and sequence indexes computed: all of a write that
 // needs no database, so that an import can prepare bundles on worker threads. Items are
@@ -106,6 +119,11 @@ public:
     std::vector<std::int64_t> ancestors(schema::RowId bundleId,
                                         std::int64_t localId,
                                         const std::string& level) const;
+
+    // Boundaries with a confidence, least confident first (ties: session, bundle, level
+    // position, time), at most `limit` (0: all); only the bundle's when bundleId is set.
+    std::vector<ReviewBoundary> leastConfident(std::optional<schema::RowId> bundleId,
+                                               std::size_t limit) const;
 
     // Recomputes the bundle's dominance closure and derived times from its links and items.
     void rebuildDerived(schema::RowId bundleId);

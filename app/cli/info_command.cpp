@@ -46,6 +46,7 @@ json summarize(db::Corpus& corpus) {
                                   {"channels", b.channels},
                                   {"samples", b.samples},
                                   {"duration", b.durationSeconds()},
+                                  {"prompt", b.prompt.empty() ? json(nullptr) : json(b.prompt)},
                                   {"media",
                                    {{"path", b.media.embedded ? json(nullptr) : json(b.media.path)},
                                     {"embedded", b.media.embedded},
@@ -227,9 +228,9 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
                 b["media"]["embedded"].get<bool>() ? json("(embedded)") : b["media"]["path"];
             bundles.push_back(b);
         }
-        printSection(
-            out, "bundles", bundles,
-            {"session", "name", "sample_rate", "channels", "samples", "duration", "media"});
+        printSection(out, "bundles", bundles,
+                     {"session", "name", "sample_rate", "channels", "samples", "duration", "media",
+                      "prompt"});
     }
     if (lists.tracks) {
         printSection(out, "tracks", summary["tracks"],

@@ -16,7 +16,8 @@ namespace prosodb::cli {
 
 namespace {
 
-void printSegmentSummary(const pipeline::SegmentSummary& summary, Format format,
+void printSegmentSummary(const pipeline::SegmentSummary& summary,
+                         Format format,
                          pipeline::AlignerKind aligner) {
     if (format == Format::kJson) {
         nlohmann::json out{{"aligner", pipeline::alignerName(aligner)},
@@ -111,23 +112,24 @@ void addSegmentCommand(CLI::App& app) {
             corpus, options,
             [progress](std::size_t done, std::size_t all, const std::string& bundle) {
                 if (progress)
-                    std::cerr << "\rsegmenting " << done << "/" << all << " " << bundle
-                              << "\x1b[K";
+                    std::cerr << "\rsegmenting " << done << "/" << all << " " << bundle << "\x1b[K";
             });
         if (progress) std::cerr << '\n';
         printSegmentSummary(summary, o->format, options.aligner);
         if (!summary.lettersToSound.empty()) {
             std::string words;
-            for (const std::string& w : summary.lettersToSound) words += (words.empty() ? "" : ", ") + w;
-            warn(fmt::format("{} word{} in neither the lexicon nor the CMU dictionary, pronounced "
-                             "by Festival's letter-to-sound rules (check them, or add them with "
-                             "--lexicon): {}",
-                             summary.lettersToSound.size(),
-                             summary.lettersToSound.size() == 1 ? "" : "s", words));
+            for (const std::string& w : summary.lettersToSound)
+                words += (words.empty() ? "" : ", ") + w;
+            warn(
+                fmt::format("{} word{} in neither the lexicon nor the CMU dictionary, pronounced "
+                            "by Festival's letter-to-sound rules (check them, or add them with "
+                            "--lexicon): {}",
+                            summary.lettersToSound.size(),
+                            summary.lettersToSound.size() == 1 ? "" : "s", words));
         }
         for (const auto& f : summary.failed) warn(fmt::format("{}: {}", f.bundle, f.reason));
-        std::cerr << fmt::format("segmented {} bundle{} with the {} aligner", summary.segmented.size(),
-                                 summary.segmented.size() == 1 ? "" : "s",
+        std::cerr << fmt::format("segmented {} bundle{} with the {} aligner",
+                                 summary.segmented.size(), summary.segmented.size() == 1 ? "" : "s",
                                  pipeline::alignerName(options.aligner));
         if (!summary.failed.empty()) std::cerr << fmt::format("; {} failed", summary.failed.size());
         std::cerr << '\n';

@@ -1,14 +1,13 @@
 // app/pipeline/festival_run.cpp: the script written, Festival run, its dump read back.
 #include "app/pipeline/festival_run.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "app/platform/subprocess.h"
 #include "schema/error.h"

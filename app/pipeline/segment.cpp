@@ -2,8 +2,6 @@
 // worker threads and written one transaction each.
 #include "app/pipeline/segment.h"
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -14,6 +12,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <stdlib.h>
 
 #include "app/analysis/phoneme_coverage.h"
 #include "app/pipeline/analyse.h"
@@ -100,7 +99,8 @@ std::string handEditsReason(const std::vector<schema::EditRecord>& edits) {
         edits.size(), edits.size() == 1 ? "" : "s", last.operation, last.user, last.time);
 }
 
-std::vector<SegmentTask> matchPrompts(db::Corpus& corpus, const SegmentOptions& options,
+std::vector<SegmentTask> matchPrompts(db::Corpus& corpus,
+                                      const SegmentOptions& options,
                                       SegmentSummary& summary) {
     std::optional<std::regex> pattern;
     if (!options.bundlePattern.empty()) {
@@ -118,7 +118,8 @@ std::vector<SegmentTask> matchPrompts(db::Corpus& corpus, const SegmentOptions& 
         const std::size_t slash = prompt.bundle.find('/');
         const std::string name =
             slash == std::string::npos ? prompt.bundle : prompt.bundle.substr(slash + 1);
-        const std::string session = slash == std::string::npos ? "" : prompt.bundle.substr(0, slash);
+        const std::string session =
+            slash == std::string::npos ? "" : prompt.bundle.substr(0, slash);
         bool found = false;
         const auto [first, last] = byName.equal_range(name);
         for (auto it = first; it != last; ++it) {
@@ -132,17 +133,18 @@ std::vector<SegmentTask> matchPrompts(db::Corpus& corpus, const SegmentOptions& 
             tasks.push_back(std::move(task));
         }
         if (!found && (!pattern || std::regex_search(prompt.bundle, *pattern))) {
-            summary.failed.push_back(
-                {prompt.bundle, fmt::format("{}: the corpus has no bundle {}", prompt.where,
-                                            prompt.bundle)});
+            summary.failed.push_back({prompt.bundle, fmt::format("{}: the corpus has no bundle {}",
+                                                                 prompt.where, prompt.bundle)});
         }
     }
     return tasks;
 }
 
 // Refusals that need no audio; what passes gets its media located.
-std::vector<SegmentTask> checkTasks(db::Corpus& corpus, std::vector<SegmentTask> tasks,
-                                    const SegmentOptions& options, SegmentSummary& summary) {
+std::vector<SegmentTask> checkTasks(db::Corpus& corpus,
+                                    std::vector<SegmentTask> tasks,
+                                    const SegmentOptions& options,
+                                    SegmentSummary& summary) {
     std::vector<SegmentTask> kept;
     for (SegmentTask& task : tasks) {
         const auto fail = [&](std::string reason) {
@@ -197,8 +199,10 @@ struct AlignedBundle {
     SegmentedBundle report;
 };
 
-AlignedBundle alignTask(SegmentTask& task, const importers::FestivalUtterance& utterance,
-                        const fs::path& festivalWave, const SegmentOptions& options,
+AlignedBundle alignTask(SegmentTask& task,
+                        const importers::FestivalUtterance& utterance,
+                        const fs::path& festivalWave,
+                        const SegmentOptions& options,
                         const schema::AcousticModel* model) {
     const dsp::Sound recording = loadMediaSound(task.media, task.bytes, task.bundle.id);
     const RetimedUtterance retimed =
@@ -293,8 +297,8 @@ SegmentSummary segmentBundles(db::Corpus& corpus,
             [&](std::size_t i) -> Prepared {
                 SegmentTask& task = tasks[i];
                 try {
-                    return alignTask(task, run.utterances[task.text], run.waves[task.text],
-                                     options, modelPtr);
+                    return alignTask(task, run.utterances[task.text], run.waves[task.text], options,
+                                     modelPtr);
                 } catch (const Error& e) {
                     return std::string(e.what());
                 }

@@ -37,10 +37,10 @@ struct SegmentOptions {
 struct SegmentedBundle {
     std::string bundle;  // "session/bundle".
     std::size_t words = 0;
-    std::size_t phones = 0;          // Phonetic items that are not pauses.
-    std::size_t pauses = 0;          // "pau" Phonetic items.
-    double meanConfidence = 0.0;     // Of its boundaries, [0, 1].
-    std::size_t lowConfidence = 0;   // Boundaries under 0.5.
+    std::size_t phones = 0;         // Phonetic items that are not pauses.
+    std::size_t pauses = 0;         // "pau" Phonetic items.
+    double meanConfidence = 0.0;    // Of its boundaries, [0, 1].
+    std::size_t lowConfidence = 0;  // Boundaries under 0.5.
 };
 
 struct SegmentFailure {

@@ -98,7 +98,7 @@ RetimedUtterance retimeByHmm(const FestivalUtterance& u,
     const dsp::HmmAlignment alignment = dsp::alignHmm(model, atAlignRate(recording), words);
 
     RetimedUtterance out{retimedShell(u, recording), {}};
-    std::size_t next = 0;     // The next non-pause Festival segment.
+    std::size_t next = 0;      // The next non-pause Festival segment.
     std::size_t consumed = 0;  // Its phones aligned so far.
     std::optional<double> firstConfidence;
     const auto advanceToPhone = [&] {
@@ -106,9 +106,9 @@ RetimedUtterance retimeByHmm(const FestivalUtterance& u,
     };
     advanceToPhone();
     for (const dsp::AlignedSegment& a : alignment.segments) {
-        const std::optional<double> confidence =
-            out.utterance.segments.empty() && consumed == 0 ? std::nullopt
-                                                            : std::optional(a.startConfidence);
+        const std::optional<double> confidence = out.utterance.segments.empty() && consumed == 0
+                                                     ? std::nullopt
+                                                     : std::optional(a.startConfidence);
         if (a.word < 0) {
             FestivalSegment pause;
             pause.name = "pau";
@@ -118,7 +118,8 @@ RetimedUtterance retimeByHmm(const FestivalUtterance& u,
             continue;
         }
         if (next >= u.segments.size())
-            throw Error(ErrorKind::kInvalidArgument, "segment", "the aligner returned extra phones");
+            throw Error(ErrorKind::kInvalidArgument, "segment",
+                        "the aligner returned extra phones");
         if (consumed == 0) firstConfidence = confidence;
         if (++consumed < u.segments[next].phonemes.size()) continue;
         FestivalSegment seg = u.segments[next];
@@ -144,8 +145,7 @@ RetimedUtterance retimeByDtw(const FestivalUtterance& u,
     const schema::AcousticFrontEnd frontEnd = model ? model->frontEnd : dtwFrontEnd();
     const dsp::FeatureMatrix reference =
         dsp::computeSphinxFeatures(atAlignRate(loadSound(festivalWave)), frontEnd);
-    const dsp::FeatureMatrix query =
-        dsp::computeSphinxFeatures(atAlignRate(recording), frontEnd);
+    const dsp::FeatureMatrix query = dsp::computeSphinxFeatures(atAlignRate(recording), frontEnd);
     if (reference.frames == 0 || query.frames == 0)
         throw Error(ErrorKind::kInvalidArgument, "segment", "a recording is shorter than a frame");
     const dsp::DtwPath path = dsp::warp(reference, query);

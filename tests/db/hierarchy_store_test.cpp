@@ -5,6 +5,7 @@
 
 #include "db/transaction.h"
 #include "tests/db/corpus_fixture.h"
+#include "tests/support/annotation_generator.h"
 
 namespace prosodb::db {
 namespace {
@@ -247,6 +248,32 @@ TEST_F(HierarchyStoreTest, AddedLevelAndLinkJoinTheDefinitions) {
                   store().addLevel({"Tone", LevelType::kEvent, {{"Tone", {}, {}}}});
               }),
               ErrorKind::kInvalidArgument);
+}
+
+TEST_F(HierarchyStoreTest, TheLeastConfidentBoundariesComeFirstAndOnlyThoseWithAConfidence) {
+    schema::Annotation a = testing::thesisAnnotation(100);
+    int k = 0;
+    for (schema::Item& i : a.items) {
+        if (i.level != "Phonetic") continue;
+        // Phones 0..41: every third has no confidence; the others 0.9, 0.8, ... cycling.
+        if (k % 3 != 0) i.confidence = 0.1 * (1 + k % 9);
+        ++k;
+    }
+    corpus->hierarchy().writeAnnotation(bundleId, a);
+    const auto all = corpus->hierarchy().leastConfident(std::nullopt, 0);
+    EXPECT_EQ(all.size(), 28u);
+    for (std::size_t i = 1; i < all.size(); ++i)
+        EXPECT_LE(all[i - 1].confidence, all[i].confidence);
+    const auto three = corpus->hierarchy().leastConfident(bundleId, 3);
+    ASSERT_EQ(three.size(), 3u);
+    EXPECT_NEAR(three[0].confidence, 0.2, 1e-12);
+    EXPECT_EQ(three[0].level, "Phonetic");
+    EXPECT_EQ(three[0].bundle, "msajc003");
+    EXPECT_EQ(three[0].session, "0000");
+    EXPECT_EQ(three[0].sampleRate, 20000);
+    // Phone k = 1 is the first with 0.2: it starts at (1) * 101 samples.
+    EXPECT_EQ(three[0].sample, 101);
+    EXPECT_TRUE(corpus->hierarchy().leastConfident(bundleId + 7, 0).empty());
 }
 
 }  // namespace
