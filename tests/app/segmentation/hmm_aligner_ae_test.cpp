@@ -1,0 +1,144 @@
+// tests/app/segmentation/hmm_aligner_ae_test.cpp: the HMM aligner's word boundaries on the seven
+// hand-labelled ae recordings (Australian English, 20 kHz resampled to 16 kHz) against the
+// Phonetic segments under each Word.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "dsp/hmm_aligner.h"
+#include "dsp/resample.h"
+#include "importers/audio_file.h"
+#include "importers/cmu_dictionary.h"
+#include "importers/emudb.h"
+#include "importers/sphinx_model.h"
+#include "schema/time.h"
+#include "tests/support/temp_dir.h"
+
+namespace prosodb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AeWord {
+    std::string text;
+    double start = 0.0, end = 0.0;  // Seconds, from its Phonetic descendants.
+};
+
+// The Word items in order with the time span of the Phonetic segments they dominate.
+std::vector<AeWord> aeWords(const schema::Annotation& annotation, double rate) {
+    std::map<std::int64_t, const schema::Item*> byId;
+    for (const auto& item : annotation.items) byId[item.localId] = &item;
+    std::multimap<std::int64_t, std::int64_t> down;
+    for (const auto& link : annotation.links) down.emplace(link.fromId, link.toId);
+    std::vector<const schema::Item*> words;
+    for (const auto& item : annotation.items)
+        if (item.level == "Word") words.push_back(&item);
+    std::sort(words.begin(), words.end(),
+              [](const auto* a, const auto* b) { return a->seqIdx < b->seqIdx; });
+    std::vector<AeWord> out;
+    for (const schema::Item* w : words) {
+        std::int64_t first = INT64_MAX, last = INT64_MIN;
+        std::vector<std::int64_t> stack = {w->localId};
+        std::set<std::int64_t> seen;
+        while (!stack.empty()) {
+            const std::int64_t id = stack.back();
+            stack.pop_back();
+            if (!seen.insert(id).second) continue;
+            const schema::Item* item = byId[id];
+            if (item->level == "Phonetic" && item->sampleStart && item->sampleDur) {
+                first = std::min(first, *item->sampleStart);
+                last = std::max(last, *item->sampleStart + *item->sampleDur);
+                continue;
+            }
+            auto [lo, hi] = down.equal_range(id);
+            for (auto it = lo; it != hi; ++it) stack.push_back(it->second);
+        }
+        const std::string* text = w->label("Text");
+        if (first == INT64_MAX || text == nullptr) continue;
+        out.push_back({*text, schema::segmentStartSeconds(first, rate),
+                       schema::segmentEndSeconds(first, last - first - 1, rate)});
+    }
+    return out;
+}
+
+TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
+    const fs::path root = testing::sharedData() / "emu-ae/ae_emuDB";
+    const fs::path dictFile = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
+    const auto modelDir = importers::findSphinxModel();
+    if (testing::sharedData().empty() || !fs::exists(root)) GTEST_SKIP() << "needs ../shared/data/emu-ae";
+    if (!modelDir) GTEST_SKIP() << "needs pocketsphinx-en-us";
+    if (!fs::exists(dictFile)) GTEST_SKIP() << "needs festlex-cmu";
+    const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+    const importers::CmuDictionary dict = importers::CmuDictionary::read(dictFile);
+    const importers::EmuDbLayout layout = importers::scanEmuDb(root);
+    const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
+    std::vector<double> errors;  // Seconds, one per word boundary.
+    for (const auto& bundle : layout.bundles) {
+        const auto annot = importers::readEmuAnnotation(bundle.dir / (bundle.name + "_annot.json"),
+                                                        config.hierarchy);
+        const schema::AudioData audio = importers::readAudio(bundle.dir / annot.annotates);
+        const double rate = audio.info.sampleRate;
+        const std::vector<AeWord> reference = aeWords(annot.annotation, rate);
+        std::vector<dsp::AlignmentWord> words;
+        for (const AeWord& w : reference) {
+            dsp::AlignmentWord word;
+            // Festival's compiled lexicon has no contractions (its addenda hold them); the
+            // lead's lexicon step gives them Festival's pronunciation, as here.
+            if (w.text == "I'll") {
+                word.phones = {"AY", "L"};
+                words.push_back(word);
+                continue;
+            }
+            const auto prons = dict.lookup(w.text);
+            ASSERT_FALSE(prons.empty()) << w.text << " is not in the CMU dictionary";
+            for (const auto& p : prons.front()->phones()) {
+                std::string name = p.text();
+                name.erase(std::remove_if(name.begin(), name.end(), ::isdigit), name.end());
+                word.phones.push_back(name);
+            }
+            words.push_back(word);
+        }
+        const dsp::Sound sound(std::span<const float>(audio.samples), audio.info.channels, rate);
+        const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::resample(sound, 16000.0), words);
+        std::vector<double> starts(words.size(), -1.0), ends(words.size(), -1.0);
+        for (const auto& seg : a.segments) {
+            if (seg.word < 0) continue;
+            const auto w = static_cast<std::size_t>(seg.word);
+            if (starts[w] < 0) starts[w] = seg.start;
+            ends[w] = seg.end;
+        }
+        for (std::size_t w = 0; w < words.size(); ++w) {
+            errors.push_back(starts[w] - reference[w].start);
+            if (std::getenv("PROSODB_AE_DEBUG"))
+                std::printf("%s %-12s start %+.0f ms end %+.0f ms\n", bundle.name.c_str(),
+                            reference[w].text.c_str(), 1000 * (starts[w] - reference[w].start),
+                            1000 * (ends[w] - reference[w].end));
+            // A word's end is the next one's start when they touch: count that boundary once.
+            const bool touches = w + 1 < words.size() &&
+                                 std::fabs(reference[w + 1].start - reference[w].end) < 0.002;
+            if (!touches) errors.push_back(ends[w] - reference[w].end);
+        }
+    }
+    auto within = [&](double tolerance) {
+        const auto n = std::count_if(errors.begin(), errors.end(),
+                                     [&](double e) { return std::fabs(e) <= tolerance; });
+        return 100.0 * static_cast<double>(n) / static_cast<double>(errors.size());
+    };
+    double mean = 0.0;
+    for (double e : errors) mean += e;
+    mean /= static_cast<double>(errors.size());
+    std::printf("ae word boundaries: %zu, within 20 ms %.1f %%, within 50 ms %.1f %%, "
+                "mean signed error %.1f ms\n",
+                errors.size(), within(0.020), within(0.050), mean * 1000.0);
+    EXPECT_GE(within(0.020), 80.0);
+    EXPECT_GE(within(0.050), 95.0);
+}
+
+}  // namespace
+}  // namespace prosodb
