@@ -15,7 +15,7 @@ packages=(
   clang-format  # scripts/format.sh, which scripts/test.sh runs with --check
   # Optional peers: Praat for pitch and intensity comparisons, Festival for the demo corpus.
   praat festival festlex-cmu festvox-kallpc16k
-  pocketsphinx-en-us sphinxbase-utils
+  pocketsphinx-en-us sphinxbase-utils festvox-kdlpc16k  # the HMM aligner, its sphinx_fe parity test, an unseen voice
 )
 
 missing=()

@@ -33,7 +33,8 @@ const HmmBenchInput& hmmBenchInput() {
         const fs::path root = testing::sharedData() / "emu-ae/ae_emuDB";
         const fs::path dictFile = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
         const auto modelDir = importers::findSphinxModel();
-        if (testing::sharedData().empty() || !fs::exists(root) || !modelDir || !fs::exists(dictFile)) {
+        if (testing::sharedData().empty() || !fs::exists(root) || !modelDir ||
+            !fs::exists(dictFile)) {
             in.missing = "needs ../shared/data/emu-ae, pocketsphinx-en-us and festlex-cmu";
             return in;
         }
@@ -60,7 +61,8 @@ const HmmBenchInput& hmmBenchInput() {
                     } else {
                         for (const auto& p : prons.front()->phones()) {
                             std::string name = p.text();
-                            name.erase(std::remove_if(name.begin(), name.end(), ::isdigit), name.end());
+                            name.erase(std::remove_if(name.begin(), name.end(), ::isdigit),
+                                       name.end());
                             word.phones.push_back(name);
                         }
                     }

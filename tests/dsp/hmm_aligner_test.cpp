@@ -1,10 +1,11 @@
 // tests/dsp/hmm_aligner_test.cpp: known answers of the HMM aligner on a hand-made model of two
 // phones and silence whose Gaussians are far apart, on features built frame by frame.
+#include "dsp/hmm_aligner.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "dsp/hmm_aligner.h"
 #include "schema/error.h"
 
 namespace prosodb::dsp {
@@ -57,7 +58,9 @@ FeatureMatrix frames(const std::vector<std::pair<float, int>>& runs) {
     return f;
 }
 
-double boundaryAt(int frame) { return 0.0128 + (frame - 0.5) * 0.01; }
+double boundaryAt(int frame) {
+    return 0.0128 + (frame - 0.5) * 0.01;
+}
 
 TEST(HmmAlignerTest, PutsTheBoundaryAtThePlantedFrame) {
     const auto model = tinyModel();
@@ -101,8 +104,8 @@ TEST(HmmAlignerTest, TakesASilenceBetweenWordsOnlyWhereThereIsOne) {
 
 TEST(HmmAlignerTest, ASharpBoundaryIsMoreConfidentThanABlurredOne) {
     const auto model = tinyModel();
-    const auto sharp = alignHmmFeatures(model, frames({{10.0f, 15}, {-10.0f, 15}}), 0.3,
-                                        {{{"A", "B"}}});
+    const auto sharp =
+        alignHmmFeatures(model, frames({{10.0f, 15}, {-10.0f, 15}}), 0.3, {{{"A", "B"}}});
     std::vector<std::pair<float, int>> ramp = {{10.0f, 10}};
     for (int i = 0; i < 10; ++i) ramp.push_back({10.0f - 2.0f * static_cast<float>(i), 1});
     ramp.push_back({-10.0f, 10});

@@ -1,5 +1,7 @@
 // tests/importers/sphinx_model_test.cpp: pocketsphinx's en-us model read; damaged copies are
 // kParse errors naming the place, never crashes.
+#include "importers/sphinx_model.h"
+
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -7,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include "importers/sphinx_model.h"
 #include "schema/error.h"
 #include "tests/support/temp_dir.h"
 
@@ -16,8 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-#define PROSODB_SPHINX_MODEL_OR_SKIP(var)                                              \
-    const std::optional<fs::path> var = findSphinxModel();                             \
+#define PROSODB_SPHINX_MODEL_OR_SKIP(var)                  \
+    const std::optional<fs::path> var = findSphinxModel(); \
     if (!var) GTEST_SKIP() << "needs the pocketsphinx-en-us model, which is not there"
 
 const schema::AcousticModel& enUs(const fs::path& dir) {

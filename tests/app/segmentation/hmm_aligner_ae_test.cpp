@@ -71,7 +71,8 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
     const fs::path root = testing::sharedData() / "emu-ae/ae_emuDB";
     const fs::path dictFile = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
     const auto modelDir = importers::findSphinxModel();
-    if (testing::sharedData().empty() || !fs::exists(root)) GTEST_SKIP() << "needs ../shared/data/emu-ae";
+    if (testing::sharedData().empty() || !fs::exists(root))
+        GTEST_SKIP() << "needs ../shared/data/emu-ae";
     if (!modelDir) GTEST_SKIP() << "needs pocketsphinx-en-us";
     if (!fs::exists(dictFile)) GTEST_SKIP() << "needs festlex-cmu";
     const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
@@ -105,7 +106,12 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
             words.push_back(word);
         }
         const dsp::Sound sound(std::span<const float>(audio.samples), audio.info.channels, rate);
-        const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::resample(sound, 16000.0), words);
+        dsp::HmmAlignSettings settings;
+        if (const char* v = std::getenv("AE_SILPEN")) settings.silencePenalty = std::atof(v);
+        if (std::getenv("AE_NOSIL")) settings.optionalSilence = false;
+        if (const char* v = std::getenv("AE_TOPN")) settings.topN = std::atoi(v);
+        const dsp::HmmAlignment a =
+            dsp::alignHmm(model, dsp::resample(sound, 16000.0), words, settings);
         std::vector<double> starts(words.size(), -1.0), ends(words.size(), -1.0);
         for (const auto& seg : a.segments) {
             if (seg.word < 0) continue;
@@ -133,9 +139,10 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
     double mean = 0.0;
     for (double e : errors) mean += e;
     mean /= static_cast<double>(errors.size());
-    std::printf("ae word boundaries: %zu, within 20 ms %.1f %%, within 50 ms %.1f %%, "
-                "mean signed error %.1f ms\n",
-                errors.size(), within(0.020), within(0.050), mean * 1000.0);
+    std::printf(
+        "ae word boundaries: %zu, within 20 ms %.1f %%, within 50 ms %.1f %%, "
+        "mean signed error %.1f ms\n",
+        errors.size(), within(0.020), within(0.050), mean * 1000.0);
     EXPECT_GE(within(0.020), 80.0);
     EXPECT_GE(within(0.050), 95.0);
 }

@@ -1,0 +1,192 @@
+// tests/app/segmentation/hmm_aligner_festival_test.cpp: the HMM aligner's phone boundaries on
+// Festival speech of a voice not used in development (ked, festvox-kdlpc16k, 16 kHz), scored
+// against Festival's own segment times, clean and with pink noise at 20 dB SNR.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "dsp/hmm_aligner.h"
+#include "importers/audio_file.h"
+#include "importers/sphinx_model.h"
+#include "tests/support/pink_noise.h"
+#include "tests/support/temp_dir.h"
+
+namespace prosodb {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Harvard sentences (IEEE 1969), lists 1 and 2.
+const std::vector<std::string> kFestivalSentences = {
+    "The birch canoe slid on the smooth planks.",
+    "Glue the sheet to the dark blue background.",
+    "It's easy to tell the depth of a well.",
+    "These days a chicken leg is a rare dish.",
+    "Rice is often served in round bowls.",
+    "The juice of lemons makes fine punch.",
+    "The box was thrown beside the parked truck.",
+    "The hogs were fed chopped corn and garbage.",
+    "Four hours of steady work faced us.",
+    "A large size in stockings is hard to sell.",
+    "The boy was there when the sun rose.",
+    "A rod is used to catch pink salmon.",
+    "The source of the huge river is the clear spring.",
+    "Kick the ball straight and follow through.",
+    "Help the woman get back to her feet.",
+    "A pot of tea helps to pass the evening.",
+    "Smoky fires lack flame and heat.",
+    "The soft cushion broke the man's fall.",
+    "The salt breeze came across from the sea.",
+    "The girl at the booth sold fifty bonds.",
+};
+
+struct FestivalSegment {
+    std::string phone;  // Festival's name ("dh", "pau").
+    double end = 0.0;   // Seconds.
+    std::string word;   // "0" outside words.
+};
+
+std::vector<FestivalSegment> readSegs(const fs::path& file) {
+    std::ifstream in(file);
+    std::vector<FestivalSegment> out;
+    FestivalSegment s;
+    while (in >> s.phone >> s.end >> s.word) out.push_back(s);
+    return out;
+}
+
+// Festival's US phone names (radio set) as the model's CMU phones; "" for a pause.
+std::string cmuPhone(const std::string& festival) {
+    static const std::map<std::string, std::string> special = {
+        {"pau", ""}, {"h#", ""}, {"ax", "AH"}, {"axr", "ER"}, {"ix", "IH"},
+        {"el", "L"}, {"em", "M"}, {"en", "N"}, {"nx", "N"},   {"dx", "D"}};
+    if (auto it = special.find(festival); it != special.end()) return it->second;
+    std::string up;
+    for (char c : festival) up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return up;
+}
+
+struct FestivalScores {
+    std::vector<double> clean, noisy;  // Errors in seconds, one per phone boundary.
+};
+
+FestivalScores& festivalScores() {
+    static FestivalScores scores;
+    return scores;
+}
+
+// Errors of each boundary between Festival's consecutive segments (pauses included, the sound's
+// two ends not) under the alignment of `samples`.
+std::vector<double> boundaryErrors(const schema::AcousticModel& model,
+                                   const std::vector<double>& samples,
+                                   const std::vector<FestivalSegment>& segs) {
+    std::vector<dsp::AlignmentWord> words;
+    std::vector<int> phoneOf(segs.size(), -1);  // Index among the non-pause segments.
+    std::string current;
+    int phones = 0;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+        const std::string phone = cmuPhone(segs[i].phone);
+        if (phone.empty()) {
+            current.clear();
+            continue;
+        }
+        // Segments outside any word (Festival's inserted ones) stay with the word they are in.
+        const bool newWord =
+            words.empty() || current.empty() || (segs[i].word != "0" && segs[i].word != current);
+        if (newWord) words.push_back({});
+        if (segs[i].word != "0") current = segs[i].word;
+        words.back().phones.push_back(phone);
+        phoneOf[i] = phones++;
+    }
+    const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::Sound(samples, 16000.0), words);
+    std::vector<double> starts, ends;
+    for (const auto& seg : a.segments) {
+        if (seg.word < 0) continue;
+        starts.push_back(seg.start);
+        ends.push_back(seg.end);
+    }
+    std::vector<double> errors;
+    for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+        const double reference = segs[i].end;
+        double hypothesis;
+        if (phoneOf[i + 1] >= 0)
+            hypothesis = starts[static_cast<std::size_t>(phoneOf[i + 1])];
+        else if (phoneOf[i] >= 0)
+            hypothesis = ends[static_cast<std::size_t>(phoneOf[i])];
+        else
+            continue;  // Two pauses in a row.
+        errors.push_back(hypothesis - reference);
+    }
+    return errors;
+}
+
+class HmmAlignerFestivalTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        const auto modelDir = importers::findSphinxModel();
+        if (!modelDir || std::system("command -v festival >/dev/null 2>&1") != 0 ||
+            !fs::exists("/usr/share/festival/voices/english/ked_diphone"))
+            return;
+        static testing::TempDir tmp;
+        std::ofstream script(tmp / "render.scm");
+        script << "(voice_ked_diphone)\n"
+                  "(define (prosodb_dump utt base)\n"
+                  "  (utt.save.wave utt (string-append base \".wav\") 'riff)\n"
+                  "  (let ((fd (fopen (string-append base \".segs\") \"w\")))\n"
+                  "    (mapcar (lambda (seg) (format fd \"%s %f %s\\n\" (item.name seg)\n"
+                  "              (item.feat seg \"end\")\n"
+                  "              (item.feat seg \"R:SylStructure.parent.parent.name\")))\n"
+                  "            (utt.relation.items utt 'Segment))\n"
+                  "    (fclose fd)))\n";
+        for (std::size_t i = 0; i < kFestivalSentences.size(); ++i)
+            script << fmt::format("(prosodb_dump (utt.synth (Utterance Text \"{}\")) \"{}\")\n",
+                                  kFestivalSentences[i], (tmp / fmt::format("s{}", i)).string());
+        script.close();
+        const std::string command = fmt::format("festival --batch '{}' >'{}' 2>&1",
+                                                (tmp / "render.scm").string(),
+                                                (tmp / "festival.log").string());
+        if (std::system(command.c_str()) != 0) return;
+        const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+        for (std::size_t i = 0; i < kFestivalSentences.size(); ++i) {
+            const auto audio = importers::readAudio(tmp / fmt::format("s{}.wav", i));
+            const auto segs = readSegs(tmp / fmt::format("s{}.segs", i));
+            std::vector<double> samples(audio.samples.begin(), audio.samples.end());
+            for (double e : boundaryErrors(model, samples, segs)) festivalScores().clean.push_back(e);
+            for (double e : boundaryErrors(model, testing::addPinkNoise(samples, 20.0, 19 + i), segs))
+                festivalScores().noisy.push_back(e);
+        }
+    }
+};
+
+double shareWithin(const std::vector<double>& errors, double tolerance) {
+    const auto n = std::count_if(errors.begin(), errors.end(),
+                                 [&](double e) { return std::fabs(e) <= tolerance; });
+    return 100.0 * static_cast<double>(n) / static_cast<double>(errors.size());
+}
+
+TEST_F(HmmAlignerFestivalTest, PhoneBoundariesOfCleanSpeech) {
+    const auto& errors = festivalScores().clean;
+    if (errors.empty()) GTEST_SKIP() << "needs festival, festvox-kdlpc16k and pocketsphinx-en-us";
+    std::printf("Festival ked, clean: %zu phone boundaries, within 20 ms %.1f %%, 50 ms %.1f %%\n",
+                errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
+    EXPECT_GE(shareWithin(errors, 0.020), 85.0);
+    EXPECT_GE(shareWithin(errors, 0.050), 97.0);
+}
+
+TEST_F(HmmAlignerFestivalTest, PhoneBoundariesWithPinkNoiseAt20Db) {
+    const auto& errors = festivalScores().noisy;
+    if (errors.empty()) GTEST_SKIP() << "needs festival, festvox-kdlpc16k and pocketsphinx-en-us";
+    std::printf("Festival ked, pink noise 20 dB: %zu phone boundaries, within 20 ms %.1f %%, "
+                "50 ms %.1f %%\n",
+                errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
+    EXPECT_GE(shareWithin(errors, 0.020), 75.0);
+    EXPECT_GE(shareWithin(errors, 0.050), 93.0);
+}
+
+}  // namespace
+}  // namespace prosodb
