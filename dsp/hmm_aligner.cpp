@@ -51,8 +51,8 @@ int alignMinFrames(const schema::TransitionMatrix& t) {
         if (std::isfinite(t.at(i, n))) best = std::min(best, dist[static_cast<std::size_t>(i)]);
         for (int j = i + 1; j < n; ++j)
             if (std::isfinite(t.at(i, j)))
-                dist[static_cast<std::size_t>(j)] =
-                    std::min(dist[static_cast<std::size_t>(j)], dist[static_cast<std::size_t>(i)] + 1);
+                dist[static_cast<std::size_t>(j)] = std::min(dist[static_cast<std::size_t>(j)],
+                                                             dist[static_cast<std::size_t>(i)] + 1);
     }
     return best == std::numeric_limits<int>::max() ? 1 : best;
 }
@@ -104,7 +104,9 @@ std::vector<AlignNode> alignGraph(const schema::AcousticModel& model,
                                      : last        ? WordPosition::kEnd
                                                    : WordPosition::kInternal;
             const int left = !first ? phones[i - 1] : w > 0 ? ids[w - 1].back() : edge;
-            const int right = !last ? phones[i + 1] : w + 1 < words.size() ? ids[w + 1].front() : edge;
+            const int right = !last                  ? phones[i + 1]
+                              : w + 1 < words.size() ? ids[w + 1].front()
+                                                     : edge;
             const int mp = schema::findModelPhone(model, index, phones[i], left, right, pos);
             AlignNode node = makeNode(mp, phones[i], static_cast<int>(w));
             if (first) {
@@ -143,8 +145,10 @@ struct AlignPath {
     double logLikelihood = kAlignMinusInf;
 };
 
-AlignPath alignViterbi(const std::vector<AlignNode>& nodes, const FeatureMatrix& features,
-                       SenoneScorer& scorer, double beam) {
+AlignPath alignViterbi(const std::vector<AlignNode>& nodes,
+                       const FeatureMatrix& features,
+                       SenoneScorer& scorer,
+                       double beam) {
     const int n = static_cast<int>(nodes.size());
     const int states = nodes.front().tmat->states;
     const std::size_t cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(states);
@@ -185,7 +189,8 @@ AlignPath alignViterbi(const std::vector<AlignNode>& nodes, const FeatureMatrix&
                 int hist = -1;
                 if (t > 0) {
                     for (int i = std::max(0, j - 2); i <= j; ++i) {
-                        const double v = prev[base + static_cast<std::size_t>(i)] + node.tmat->at(i, j);
+                        const double v =
+                            prev[base + static_cast<std::size_t>(i)] + node.tmat->at(i, j);
                         if (v > best) {
                             best = v;
                             hist = prevHist[base + static_cast<std::size_t>(i)];
@@ -232,7 +237,8 @@ AlignPath alignViterbi(const std::vector<AlignNode>& nodes, const FeatureMatrix&
         // Cells outside [lo, end] were not written this frame: clear what the swap brings back.
         for (int k = lo; k <= end; ++k) {
             std::swap(prevExit[static_cast<std::size_t>(k)], curExit[static_cast<std::size_t>(k)]);
-            std::swap(prevExitHist[static_cast<std::size_t>(k)], curExitHist[static_cast<std::size_t>(k)]);
+            std::swap(prevExitHist[static_cast<std::size_t>(k)],
+                      curExitHist[static_cast<std::size_t>(k)]);
         }
         std::swap(prev, cur);
         std::swap(prevHist, curHist);
@@ -265,8 +271,13 @@ AlignPath alignViterbi(const std::vector<AlignNode>& nodes, const FeatureMatrix&
 
 // The posterior that the boundary between `a` (ending) and `b` (starting at frame f) lies within
 // the tolerance of f, from a's last and b's first state over the frames around f.
-double alignConfidence(const AlignNode& a, const AlignNode& b, int aStart, int f, int bEnd,
-                       const FeatureMatrix& features, SenoneScorer& scorer,
+double alignConfidence(const AlignNode& a,
+                       const AlignNode& b,
+                       int aStart,
+                       int f,
+                       int bEnd,
+                       const FeatureMatrix& features,
+                       SenoneScorer& scorer,
                        const HmmAlignSettings& settings) {
     const int from = std::max(aStart + 1, f - settings.confidenceWindow);
     const int to = std::min(bEnd - 1, f + settings.confidenceWindow);
@@ -280,8 +291,8 @@ double alignConfidence(const AlignNode& a, const AlignNode& b, int aStart, int f
     // rel(g): the score of the boundary at g less that at f.
     std::vector<double> rel(static_cast<std::size_t>(to - from + 1), 0.0);
     for (int g = f + 1; g <= to; ++g)
-        rel[static_cast<std::size_t>(g - from)] =
-            rel[static_cast<std::size_t>(g - 1 - from)] + diff[static_cast<std::size_t>(g - 1 - from)];
+        rel[static_cast<std::size_t>(g - from)] = rel[static_cast<std::size_t>(g - 1 - from)] +
+                                                  diff[static_cast<std::size_t>(g - 1 - from)];
     for (int g = f - 1; g >= from; --g)
         rel[static_cast<std::size_t>(g - from)] =
             rel[static_cast<std::size_t>(g + 1 - from)] - diff[static_cast<std::size_t>(g - from)];
@@ -301,8 +312,10 @@ double alignConfidence(const AlignNode& a, const AlignNode& b, int aStart, int f
 
 }  // namespace
 
-HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureMatrix& features,
-                              double endTime, const std::vector<AlignmentWord>& words,
+HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
+                              const FeatureMatrix& features,
+                              double endTime,
+                              const std::vector<AlignmentWord>& words,
                               const HmmAlignSettings& settings) {
     const std::vector<AlignNode> nodes = alignGraph(model, words, settings);
     if (features.dims != model.gaussians.totalLength())
@@ -313,9 +326,10 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureM
     for (const AlignNode& node : nodes)
         if (!node.optional) minFrames += alignMinFrames(*node.tmat);
     if (features.frames < minFrames)
-        throw Error(ErrorKind::kInvalidArgument, "alignment",
-                    fmt::format("{} frames ({:.3f} s) are fewer than the {} the phones need at least",
-                                features.frames, features.frames * features.step, minFrames));
+        throw Error(
+            ErrorKind::kInvalidArgument, "alignment",
+            fmt::format("{} frames ({:.3f} s) are fewer than the {} the phones need at least",
+                        features.frames, features.frames * features.step, minFrames));
     SenoneScorer scorer(model, settings.topN);
     AlignPath path = alignViterbi(nodes, features, scorer, settings.beam);
     if (path.entries.empty() && settings.beam > 0.0)
@@ -327,7 +341,13 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureM
     out.frames = features.frames;
     out.logLikelihood = path.logLikelihood;
     const std::size_t count = path.entries.size();
-    auto boundaryTime = [&](int frame) { return features.firstTime + (frame - 0.5) * features.step; };
+    const double rate = model.frontEnd.sampleRateHz;
+    const double window = std::round(model.frontEnd.windowSeconds * rate) / rate;
+    auto boundaryTime = [&](int frame) {
+        if (settings.frameStartBoundaries)
+            return features.firstTime - 0.5 * window + frame * features.step;
+        return features.firstTime + (frame - 0.5) * features.step;
+    };
     for (std::size_t i = 0; i < count; ++i) {
         const auto [k, start] = path.entries[i];
         const int stop = i + 1 < count ? path.entries[i + 1].second : features.frames;
@@ -339,16 +359,18 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureM
         seg.end = i + 1 < count ? boundaryTime(stop) : endTime;
         seg.startConfidence =
             i == 0 ? 1.0
-                   : alignConfidence(nodes[static_cast<std::size_t>(path.entries[i - 1].first)], node,
-                                     path.entries[i - 1].second, start, stop, features, scorer,
-                                     settings);
+                   : alignConfidence(nodes[static_cast<std::size_t>(path.entries[i - 1].first)],
+                                     node, path.entries[i - 1].second, start, stop, features,
+                                     scorer, settings);
         out.segments.push_back(std::move(seg));
     }
     return out;
 }
 
-HmmAlignment alignHmm(const schema::AcousticModel& model, const Sound& sound16k,
-                      const std::vector<AlignmentWord>& words, const HmmAlignSettings& settings) {
+HmmAlignment alignHmm(const schema::AcousticModel& model,
+                      const Sound& sound16k,
+                      const std::vector<AlignmentWord>& words,
+                      const HmmAlignSettings& settings) {
     const FeatureMatrix features = computeSphinxFeatures(sound16k, model.frontEnd);
     return alignHmmFeatures(model, features, sound16k.endTime(), words, settings);
 }

@@ -23,8 +23,12 @@ struct HmmAlignSettings {
     bool optionalSilence = true;
     // Natural-log penalty added each time an optional silence between words is taken (<= 0).
     double silencePenalty = -5.0;
-    int topN = 4;          // Gaussians kept per codebook and stream (pocketsphinx's -topn).
-    double beam = 400.0;   // Nats below the frame's best state; 0 = no pruning.
+    // A boundary before frame f is put where f's window starts (f × 10 ms: pocketsphinx's and
+    // Kaldi's convention), else half-way between the centres of frames f-1 and f (7.8 ms later
+    // at 16 kHz, which measured later than the reference on both the ae and Festival speech).
+    bool frameStartBoundaries = true;
+    int topN = 4;         // Gaussians kept per codebook and stream (pocketsphinx's -topn).
+    double beam = 400.0;  // Nats below the frame's best state; 0 = no pruning.
     // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of
     // where it is, over placements ±confidenceWindow frames, the two neighbouring states' scores
     // scaled by confidenceScale (acoustic scores of neighbouring frames are not independent).
@@ -34,8 +38,8 @@ struct HmmAlignSettings {
 };
 
 struct AlignedSegment {
-    std::string phone;  // The model's CI phone ("AH", "SIL").
-    int word = -1;      // Index into the words; -1 for a silence.
+    std::string phone;   // The model's CI phone ("AH", "SIL").
+    int word = -1;       // Index into the words; -1 for a silence.
     double start = 0.0;  // Seconds on the sound's time axis.
     double end = 0.0;
     double startConfidence = 0.0;  // In [0, 1], of the boundary at start (1 for the first).
@@ -56,18 +60,22 @@ public:
 
 // Aligns `sound` (at the model's rate, 16 kHz for en-us) to the words. Word-position-dependent
 // triphones with cross-word context (silence at the ends), backing off to the CI phone when the
-// model lacks a triphone. Boundaries fall half-way between frame centres (10 ms frames); the first
+// model lacks a triphone. Boundaries fall on 10 ms frames (see frameStartBoundaries); the first
 // segment starts at 0 and the last ends at the sound's duration. Errors: kInvalidArgument
 // (schema::Error) for no words, a word without phones, a phone the model lacks (the message names
 // it and the word), a sound at another rate or shorter than the phones' minimum duration;
 // AlignmentDoesNotConverge as above. The model must be one readSphinxModel returned.
-HmmAlignment alignHmm(const schema::AcousticModel& model, const Sound& sound16k,
-                      const std::vector<AlignmentWord>& words, const HmmAlignSettings& settings = {});
+HmmAlignment alignHmm(const schema::AcousticModel& model,
+                      const Sound& sound16k,
+                      const std::vector<AlignmentWord>& words,
+                      const HmmAlignSettings& settings = {});
 
 // The same on features already computed (computeSphinxFeatures), for tests and callers that
 // align several prompts to one sound. `endTime` is where the last segment ends (seconds).
-HmmAlignment alignHmmFeatures(const schema::AcousticModel& model, const FeatureMatrix& features,
-                              double endTime, const std::vector<AlignmentWord>& words,
+HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
+                              const FeatureMatrix& features,
+                              double endTime,
+                              const std::vector<AlignmentWord>& words,
                               const HmmAlignSettings& settings = {});
 
 }  // namespace prosodb::dsp

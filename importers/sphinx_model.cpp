@@ -25,8 +25,11 @@ constexpr std::int32_t kSphinxMdefNative = 0x46444d42;  // "BMDF" read little-en
 constexpr std::int32_t kSphinxMdefOther = 0x424d4446;
 constexpr int kSphinxMaxCount = 1 << 24;
 
-void sphinxCheckCount(const SphinxBytes& bytes, std::int64_t value, std::int64_t low,
-                      std::int64_t high, const char* what) {
+void sphinxCheckCount(const SphinxBytes& bytes,
+                      std::int64_t value,
+                      std::int64_t low,
+                      std::int64_t high,
+                      const char* what) {
     if (value < low || value > high)
         bytes.fail(fmt::format("{} {} is outside [{}, {}]", what, value, low, high));
 }
@@ -93,8 +96,8 @@ void readBinaryMdef(SphinxBytes& bytes, AcousticModel& model) {
         p.transitionMatrix = bytes.int32();
         const std::uint8_t* info = bytes.take(4);
         if (p.senoneSequence < 0 || p.senoneSequence >= nSseq)
-            bytes.failAt(at, fmt::format("phone {}: senone sequence {} of {}", i,
-                                         p.senoneSequence, nSseq));
+            bytes.failAt(
+                at, fmt::format("phone {}: senone sequence {} of {}", i, p.senoneSequence, nSseq));
         if (p.transitionMatrix < 0 || p.transitionMatrix >= nTmat)
             bytes.failAt(at, fmt::format("phone {}: transition matrix {} of {}", i,
                                          p.transitionMatrix, nTmat));
@@ -153,7 +156,8 @@ void readTextMdef(const std::string& text, const std::string& name, AcousticMode
         for (std::string w; fields >> w;) f.push_back(w);
         if (f.empty()) continue;
         if (!versionSeen) {
-            if (f[0] != "0.3") throw Error(ErrorKind::kParse, where, "text mdef version is not 0.3");
+            if (f[0] != "0.3")
+                throw Error(ErrorKind::kParse, where, "text mdef version is not 0.3");
             versionSeen = true;
             continue;
         }
@@ -225,7 +229,8 @@ void readMdef(const std::filesystem::path& file, AcousticModel& model) {
 
 // Defined in sphinx_model_params.cpp.
 void readSphinxGaussians(const std::filesystem::path& meansFile,
-                         const std::filesystem::path& variancesFile, AcousticModel& model);
+                         const std::filesystem::path& variancesFile,
+                         AcousticModel& model);
 void readSphinxMixtureWeights(const std::filesystem::path& dir, AcousticModel& model);
 void readSphinxTransitions(const std::filesystem::path& file, AcousticModel& model);
 void readSphinxFeatParams(const std::filesystem::path& file, AcousticModel& model);

@@ -26,7 +26,10 @@ constexpr float kParamsMixtureFloor = 1e-7f;
 constexpr float kParamsTransitionFloor = 1e-4f;
 constexpr std::int32_t kParamsMaxCount = 1 << 24;
 
-void paramsCheck(const SphinxBytes& bytes, std::int64_t value, std::int64_t low, std::int64_t high,
+void paramsCheck(const SphinxBytes& bytes,
+                 std::int64_t value,
+                 std::int64_t low,
+                 std::int64_t high,
                  const char* what) {
     if (value < low || value > high)
         bytes.fail(fmt::format("{} {} is outside [{}, {}]", what, value, low, high));
@@ -58,8 +61,8 @@ ParamsGaussianFile readGaussianFile(const std::filesystem::path& file) {
     const std::size_t countAt = bytes.offset();
     const std::int32_t n = bytes.int32();
     if (static_cast<std::int64_t>(n) != block * g.codebooks * g.densities)
-        bytes.failAt(countAt, fmt::format("{} values, {} codebooks × {} densities × {} expected",
-                                          n, g.codebooks, g.densities, block));
+        bytes.failAt(countAt, fmt::format("{} values, {} codebooks × {} densities × {} expected", n,
+                                          g.codebooks, g.densities, block));
     g.values = bytes.floats(static_cast<std::size_t>(n));
     finishS3File(bytes, checksum);
     return g;
@@ -68,7 +71,8 @@ ParamsGaussianFile readGaussianFile(const std::filesystem::path& file) {
 }  // namespace
 
 void readSphinxGaussians(const std::filesystem::path& meansFile,
-                         const std::filesystem::path& variancesFile, AcousticModel& model) {
+                         const std::filesystem::path& variancesFile,
+                         AcousticModel& model) {
     ParamsGaussianFile means = readGaussianFile(meansFile);
     ParamsGaussianFile vars = readGaussianFile(variancesFile);
     if (means.codebooks != vars.codebooks || means.densities != vars.densities ||
@@ -110,7 +114,8 @@ void readSphinxGaussians(const std::filesystem::path& meansFile,
     }
     model.senoneCodebook.assign(static_cast<std::size_t>(model.senones), 0);
     if (model.kind == AcousticModelKind::kContinuous) {
-        for (int s = 0; s < model.senones; ++s) model.senoneCodebook[static_cast<std::size_t>(s)] = s;
+        for (int s = 0; s < model.senones; ++s)
+            model.senoneCodebook[static_cast<std::size_t>(s)] = s;
     } else if (model.kind == AcousticModelKind::kPtm) {
         // A senone's codebook is its base phone's (pocketsphinx's sen2cimap).
         for (const auto& phone : model.modelPhones) {
@@ -166,18 +171,19 @@ void readSendump(const std::filesystem::path& file, AcousticModel& model) {
                                      model.senones, model.gaussians.streams()));
     const int nStreams = model.gaussians.streams();
     const std::size_t nDens = static_cast<std::size_t>(rows);
-    model.logMixtureWeights.assign(static_cast<std::size_t>(columns) *
-                                       static_cast<std::size_t>(nStreams) * nDens,
-                                   0.0f);
+    model.logMixtureWeights.assign(
+        static_cast<std::size_t>(columns) * static_cast<std::size_t>(nStreams) * nDens, 0.0f);
     for (int f = 0; f < nStreams; ++f) {
         for (std::size_t d = 0; d < nDens; ++d) {
             const std::uint8_t* row = bytes.take(static_cast<std::size_t>(columns));
             for (int s = 0; s < columns; ++s) {
-                const std::size_t k = (static_cast<std::size_t>(s) * static_cast<std::size_t>(nStreams) +
-                                       static_cast<std::size_t>(f)) *
-                                          nDens +
-                                      d;
-                model.logMixtureWeights[k] = static_cast<float>(-1024.0 * std::log(1.0001) * row[s]);
+                const std::size_t k =
+                    (static_cast<std::size_t>(s) * static_cast<std::size_t>(nStreams) +
+                     static_cast<std::size_t>(f)) *
+                        nDens +
+                    d;
+                model.logMixtureWeights[k] =
+                    static_cast<float>(-1024.0 * std::log(1.0001) * row[s]);
             }
         }
     }
@@ -205,8 +211,10 @@ void readMixtureWeights(const std::filesystem::path& file, AcousticModel& model)
         for (std::size_t c = 0; c < nc; ++c) sum += std::max(0.0f, w[start + c]);
         double floored = 0.0;
         for (std::size_t c = 0; c < nc; ++c) {
-            double v = sum > 0.0 ? std::max(0.0f, w[start + c]) / sum : 1.0 / static_cast<double>(nc);
-            w[start + c] = static_cast<float>(std::max(v, static_cast<double>(kParamsMixtureFloor)));
+            double v =
+                sum > 0.0 ? std::max(0.0f, w[start + c]) / sum : 1.0 / static_cast<double>(nc);
+            w[start + c] =
+                static_cast<float>(std::max(v, static_cast<double>(kParamsMixtureFloor)));
             floored += w[start + c];
         }
         for (std::size_t c = 0; c < nc; ++c)
@@ -233,10 +241,11 @@ void readSphinxTransitions(const std::filesystem::path& file, AcousticModel& mod
     const std::int32_t n = bytes.int32();
     const int states = model.emittingStates;
     if (count < static_cast<std::int32_t>(model.transitions.size()) || from != states ||
-        to != states + 1 || static_cast<std::int64_t>(n) != static_cast<std::int64_t>(count) * from * to)
-        bytes.failAt(at, fmt::format("{} matrices of {} × {} ({} values); the mdef needs {} of {} × {}",
-                                     count, from, to, n, model.transitions.size(), states,
-                                     states + 1));
+        to != states + 1 ||
+        static_cast<std::int64_t>(n) != static_cast<std::int64_t>(count) * from * to)
+        bytes.failAt(at,
+                     fmt::format("{} matrices of {} × {} ({} values); the mdef needs {} of {} × {}",
+                                 count, from, to, n, model.transitions.size(), states, states + 1));
     const float minusInf = -std::numeric_limits<float>::infinity();
     model.transitions.assign(static_cast<std::size_t>(count), {});
     for (auto& t : model.transitions) {
@@ -252,7 +261,9 @@ void readSphinxTransitions(const std::filesystem::path& file, AcousticModel& mod
                 // Sphinx floors the Bakis arcs (self, next, skip) even where they are zero.
                 const bool bakis = j >= i && j - i < 3;
                 if ((v > 0.0 || bakis) && v < kParamsTransitionFloor) v = kParamsTransitionFloor;
-                if (v > 0.0) t.logProb[static_cast<std::size_t>(i * to + j)] = static_cast<float>(std::log(v));
+                if (v > 0.0)
+                    t.logProb[static_cast<std::size_t>(i * to + j)] =
+                        static_cast<float>(std::log(v));
             }
         }
     }
@@ -285,24 +296,42 @@ void readSphinxFeatParams(const std::filesystem::path& file, AcousticModel& mode
             if (value == "no" || value == "false") return false;
             throw Error(ErrorKind::kParse, where, key + " \"" + value + "\" is not yes or no");
         };
-        if (key == "-lowerf") fe.lowerHz = number();
-        else if (key == "-upperf") fe.upperHz = number();
-        else if (key == "-nfilt") fe.filters = static_cast<int>(number());
-        else if (key == "-ncep") fe.cepstra = static_cast<int>(number());
-        else if (key == "-transform") fe.transform = value;
-        else if (key == "-lifter") fe.lifter = static_cast<int>(number());
-        else if (key == "-feat") fe.feature = value;
-        else if (key == "-cmn") fe.cmn = value;
-        else if (key == "-agc") fe.agc = value;
-        else if (key == "-varnorm") fe.varianceNormalise = boolean();
-        else if (key == "-samprate") fe.sampleRateHz = number();
-        else if (key == "-frate") fe.frameRateHz = number();
-        else if (key == "-wlen") fe.windowSeconds = number();
-        else if (key == "-nfft") fe.fftSize = static_cast<int>(number());
-        else if (key == "-alpha") fe.preEmphasis = number();
-        else if (key == "-unit_area") fe.unitArea = boolean();
-        else if (key == "-round_filters") fe.roundFilters = boolean();
-        else if (key == "-remove_dc") fe.removeDc = boolean();
+        if (key == "-lowerf")
+            fe.lowerHz = number();
+        else if (key == "-upperf")
+            fe.upperHz = number();
+        else if (key == "-nfilt")
+            fe.filters = static_cast<int>(number());
+        else if (key == "-ncep")
+            fe.cepstra = static_cast<int>(number());
+        else if (key == "-transform")
+            fe.transform = value;
+        else if (key == "-lifter")
+            fe.lifter = static_cast<int>(number());
+        else if (key == "-feat")
+            fe.feature = value;
+        else if (key == "-cmn")
+            fe.cmn = value;
+        else if (key == "-agc")
+            fe.agc = value;
+        else if (key == "-varnorm")
+            fe.varianceNormalise = boolean();
+        else if (key == "-samprate")
+            fe.sampleRateHz = number();
+        else if (key == "-frate")
+            fe.frameRateHz = number();
+        else if (key == "-wlen")
+            fe.windowSeconds = number();
+        else if (key == "-nfft")
+            fe.fftSize = static_cast<int>(number());
+        else if (key == "-alpha")
+            fe.preEmphasis = number();
+        else if (key == "-unit_area")
+            fe.unitArea = boolean();
+        else if (key == "-round_filters")
+            fe.roundFilters = boolean();
+        else if (key == "-remove_dc")
+            fe.removeDc = boolean();
         else if (key == "-lda" || key == "-mllr")
             throw Error(ErrorKind::kUnsupported, where, key + " transforms are not supported");
         else if (key == "-cmninit") {
@@ -322,7 +351,8 @@ void readSphinxFeatParams(const std::filesystem::path& file, AcousticModel& mode
                     int a = 0, b = 0;
                     char dash = 0;
                     std::istringstream r(range);
-                    if (!(r >> a)) throw Error(ErrorKind::kParse, where, "-svspec \"" + range + "\"");
+                    if (!(r >> a))
+                        throw Error(ErrorKind::kParse, where, "-svspec \"" + range + "\"");
                     b = a;
                     if (r >> dash && !(dash == '-' && r >> b))
                         throw Error(ErrorKind::kParse, where, "-svspec \"" + range + "\"");

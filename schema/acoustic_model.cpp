@@ -12,8 +12,8 @@ std::uint64_t acousticModelKey(int base, int left, int right, WordPosition posit
            static_cast<std::uint64_t>(position);
 }
 
-int acousticModelLookup(const TriphoneIndex& index, int base, int left, int right,
-                        WordPosition position) {
+int acousticModelLookup(
+    const TriphoneIndex& index, int base, int left, int right, WordPosition position) {
     const std::uint64_t key = acousticModelKey(base, left, right, position);
     auto it = std::lower_bound(index.keys.begin(), index.keys.end(), key);
     if (it == index.keys.end() || *it != key) return -1;
@@ -41,8 +41,12 @@ TriphoneIndex buildTriphoneIndex(const AcousticModel& model) {
     return index;
 }
 
-int findModelPhone(const AcousticModel& model, const TriphoneIndex& index, int base, int left,
-                   int right, WordPosition position) {
+int findModelPhone(const AcousticModel& model,
+                   const TriphoneIndex& index,
+                   int base,
+                   int left,
+                   int right,
+                   WordPosition position) {
     const int n = model.ciPhoneCount();
     if (base < 0 || base >= n) return base;
     if (left < 0 || right < 0 || left >= n || right >= n) return base;

@@ -23,7 +23,7 @@ enum class WordPosition : std::uint8_t {
 // computation (dsp/mfcc.h) takes its settings from this.
 struct AcousticFrontEnd {
     double sampleRateHz = 16000.0;
-    double frameRateHz = 100.0;      // Frames per second.
+    double frameRateHz = 100.0;       // Frames per second.
     double windowSeconds = 0.025625;  // Hamming window (410 samples at 16 kHz).
     int fftSize = 512;
     double preEmphasis = 0.97;
@@ -77,8 +77,8 @@ struct TransitionMatrix {
 struct GaussianCodebooks {
     int codebooks = 0;
     int densities = 0;
-    std::vector<int> streamLengths;  // Dimensions of each stream.
-    std::vector<float> means;          // [codebook][stream][density][dim].
+    std::vector<int> streamLengths;     // Dimensions of each stream.
+    std::vector<float> means;           // [codebook][stream][density][dim].
     std::vector<float> halfPrecisions;  // Same layout.
     std::vector<float> logNormalisers;  // [codebook][stream][density].
 
@@ -99,10 +99,10 @@ enum class AcousticModelKind {
 struct AcousticModel {
     AcousticModelKind kind = AcousticModelKind::kPtm;
     std::vector<std::string> phones;  // CI phone names ("AA", ..., "SIL", "+NSN+").
-    std::vector<bool> filler;          // Per CI phone: a filler (silence, noise).
-    int silence = -1;                  // The CI phone "SIL", or -1.
-    int emittingStates = 3;            // Per phone.
-    int ciSenones = 0;                 // Senones 0..ciSenones-1 belong to the CI phones.
+    std::vector<bool> filler;         // Per CI phone: a filler (silence, noise).
+    int silence = -1;                 // The CI phone "SIL", or -1.
+    int emittingStates = 3;           // Per phone.
+    int ciSenones = 0;                // Senones 0..ciSenones-1 belong to the CI phones.
     int senones = 0;
     // Per CI phone i, ciPhones[i]; the triphones follow in mdef order.
     std::vector<ModelPhone> modelPhones;
@@ -143,7 +143,11 @@ TriphoneIndex buildTriphoneIndex(const AcousticModel& model);
 // position, backing off as pocketsphinx does: fillers as contexts become silence; the exact
 // triphone; else another word position; else with a word-edge context replaced by silence; else
 // the CI phone. Returns an index into model.modelPhones (base itself for the CI phone).
-int findModelPhone(const AcousticModel& model, const TriphoneIndex& index, int base, int left,
-                   int right, WordPosition position);
+int findModelPhone(const AcousticModel& model,
+                   const TriphoneIndex& index,
+                   int base,
+                   int left,
+                   int right,
+                   WordPosition position);
 
 }  // namespace prosodb::schema

@@ -19,10 +19,10 @@ SenoneScorer::SenoneScorer(const schema::AcousticModel& model, int topN)
         m_streamOffsets.push_back(offset);
         const int length = model.gaussians.streamLengths[static_cast<std::size_t>(s)];
         for (int i = 0; i < length; ++i)
-            m_gather.push_back(fe.subvectors.empty()
-                                   ? offset + i
-                                   : fe.subvectors[static_cast<std::size_t>(s)]
-                                                  [static_cast<std::size_t>(i)]);
+            m_gather.push_back(
+                fe.subvectors.empty()
+                    ? offset + i
+                    : fe.subvectors[static_cast<std::size_t>(s)][static_cast<std::size_t>(i)]);
         offset += length;
     }
     m_x.resize(m_gather.size());
@@ -65,7 +65,8 @@ void SenoneScorer::evaluateCodebook(int cb) {
             const float* prec = g.halfPrecisions.data() + valueOffset;
             valueOffset += static_cast<std::size_t>(length);
             float v = norm[d];
-            const float worst = filled == m_topN ? topS[m_topN - 1] : -std::numeric_limits<float>::infinity();
+            const float worst =
+                filled == m_topN ? topS[m_topN - 1] : -std::numeric_limits<float>::infinity();
             int i = 0;
             for (; i < length; ++i) {
                 const float diff = x[i] - mean[i];
@@ -98,8 +99,9 @@ float SenoneScorer::score(int senone) {
             (static_cast<std::size_t>(cb) * static_cast<std::size_t>(m_streams) +
              static_cast<std::size_t>(s)) *
             static_cast<std::size_t>(m_topN);
-        const float* weights = m_model.logMixtureWeights.data() +
-                               (sen * static_cast<std::size_t>(m_streams) + static_cast<std::size_t>(s)) * nd;
+        const float* weights =
+            m_model.logMixtureWeights.data() +
+            (sen * static_cast<std::size_t>(m_streams) + static_cast<std::size_t>(s)) * nd;
         float best = -std::numeric_limits<float>::infinity();
         float terms[64];
         const int n = std::min(m_topN, 64);

@@ -35,7 +35,9 @@ SphinxBytes::SphinxBytes(const std::filesystem::path& file) : m_name(file.string
         throw Error(ErrorKind::kIo, m_name, "cannot read the file");
 }
 
-void SphinxBytes::fail(const std::string& problem) const { failAt(m_offset, problem); }
+void SphinxBytes::fail(const std::string& problem) const {
+    failAt(m_offset, problem);
+}
 
 void SphinxBytes::failAt(std::size_t offset, const std::string& problem) const {
     throw Error(ErrorKind::kParse, fmt::format("{}: offset {}", m_name, offset), problem);
@@ -64,7 +66,9 @@ std::uint32_t SphinxBytes::raw32() {
     return v;
 }
 
-std::int32_t SphinxBytes::int32() { return static_cast<std::int32_t>(raw32()); }
+std::int32_t SphinxBytes::int32() {
+    return static_cast<std::int32_t>(raw32());
+}
 
 float SphinxBytes::float32() {
     const std::uint32_t v = raw32();

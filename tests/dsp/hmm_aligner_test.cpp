@@ -46,20 +46,21 @@ schema::AcousticModel tinyModel() {
     return m;
 }
 
-// Frames of the given values, each repeated `count` times, 10 ms apart from 0.0128 s.
+// Frames of the given values, each repeated `count` times, 10 ms apart from 12.8125 ms.
 FeatureMatrix frames(const std::vector<std::pair<float, int>>& runs) {
     FeatureMatrix f;
     f.dims = 1;
     f.step = 0.01;
-    f.firstTime = 0.0128;
+    f.firstTime = 205.0 / 16000.0;
     for (const auto& [value, count] : runs)
         for (int i = 0; i < count; ++i) f.values.push_back(value);
     f.frames = static_cast<int>(f.values.size());
     return f;
 }
 
+// Frame f's window starts at f × 10 ms (frames centred 12.8125 ms into their 25.625 ms window).
 double boundaryAt(int frame) {
-    return 0.0128 + (frame - 0.5) * 0.01;
+    return 0.01 * frame;
 }
 
 TEST(HmmAlignerTest, PutsTheBoundaryAtThePlantedFrame) {

@@ -11,7 +11,8 @@ std::vector<double> pinkNoise(std::size_t n, unsigned seed = 1);
 
 // `signal` with pink noise added at `snrDb` (the ratio of the signal's mean power over the
 // whole signal to the noise's).
-std::vector<double> addPinkNoise(const std::vector<double>& signal, double snrDb,
+std::vector<double> addPinkNoise(const std::vector<double>& signal,
+                                 double snrDb,
                                  unsigned seed = 1);
 
 }  // namespace prosodb::testing

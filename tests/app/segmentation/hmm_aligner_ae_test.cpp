@@ -110,6 +110,7 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
         if (const char* v = std::getenv("AE_SILPEN")) settings.silencePenalty = std::atof(v);
         if (std::getenv("AE_NOSIL")) settings.optionalSilence = false;
         if (const char* v = std::getenv("AE_TOPN")) settings.topN = std::atoi(v);
+        if (std::getenv("AE_MID")) settings.frameStartBoundaries = false;
         const dsp::HmmAlignment a =
             dsp::alignHmm(model, dsp::resample(sound, 16000.0), words, settings);
         std::vector<double> starts(words.size(), -1.0), ends(words.size(), -1.0);

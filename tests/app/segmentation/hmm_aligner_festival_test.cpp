@@ -63,8 +63,8 @@ std::vector<FestivalSegment> readSegs(const fs::path& file) {
 // Festival's US phone names (radio set) as the model's CMU phones; "" for a pause.
 std::string cmuPhone(const std::string& festival) {
     static const std::map<std::string, std::string> special = {
-        {"pau", ""}, {"h#", ""}, {"ax", "AH"}, {"axr", "ER"}, {"ix", "IH"},
-        {"el", "L"}, {"em", "M"}, {"en", "N"}, {"nx", "N"},   {"dx", "D"}};
+        {"pau", ""}, {"h#", ""},  {"ax", "AH"}, {"axr", "ER"}, {"ix", "IH"},
+        {"el", "L"}, {"em", "M"}, {"en", "N"},  {"nx", "N"},   {"dx", "D"}};
     if (auto it = special.find(festival); it != special.end()) return it->second;
     std::string up;
     for (char c : festival) up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -147,21 +147,29 @@ protected:
             script << fmt::format("(prosodb_dump (utt.synth (Utterance Text \"{}\")) \"{}\")\n",
                                   kFestivalSentences[i], (tmp / fmt::format("s{}", i)).string());
         script.close();
-        const std::string command = fmt::format("festival --batch '{}' >'{}' 2>&1",
-                                                (tmp / "render.scm").string(),
-                                                (tmp / "festival.log").string());
+        const std::string command =
+            fmt::format("festival --batch '{}' >'{}' 2>&1", (tmp / "render.scm").string(),
+                        (tmp / "festival.log").string());
         if (std::system(command.c_str()) != 0) return;
         const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
         for (std::size_t i = 0; i < kFestivalSentences.size(); ++i) {
             const auto audio = importers::readAudio(tmp / fmt::format("s{}.wav", i));
             const auto segs = readSegs(tmp / fmt::format("s{}.segs", i));
             std::vector<double> samples(audio.samples.begin(), audio.samples.end());
-            for (double e : boundaryErrors(model, samples, segs)) festivalScores().clean.push_back(e);
-            for (double e : boundaryErrors(model, testing::addPinkNoise(samples, 20.0, 19 + i), segs))
+            for (double e : boundaryErrors(model, samples, segs))
+                festivalScores().clean.push_back(e);
+            for (double e :
+                 boundaryErrors(model, testing::addPinkNoise(samples, 20.0, 19 + i), segs))
                 festivalScores().noisy.push_back(e);
         }
     }
 };
+
+double meanMs(const std::vector<double>& errors) {
+    double sum = 0.0;
+    for (double e : errors) sum += e;
+    return 1000.0 * sum / static_cast<double>(errors.size());
+}
 
 double shareWithin(const std::vector<double>& errors, double tolerance) {
     const auto n = std::count_if(errors.begin(), errors.end(),
@@ -172,8 +180,10 @@ double shareWithin(const std::vector<double>& errors, double tolerance) {
 TEST_F(HmmAlignerFestivalTest, PhoneBoundariesOfCleanSpeech) {
     const auto& errors = festivalScores().clean;
     if (errors.empty()) GTEST_SKIP() << "needs festival, festvox-kdlpc16k and pocketsphinx-en-us";
-    std::printf("Festival ked, clean: %zu phone boundaries, within 20 ms %.1f %%, 50 ms %.1f %%\n",
-                errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
+    std::printf(
+        "Festival ked, clean: %zu phone boundaries, within 20 ms %.1f %%, 50 ms %.1f %%, "
+        "mean signed error %.1f ms\n",
+        errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050), meanMs(errors));
     EXPECT_GE(shareWithin(errors, 0.020), 85.0);
     EXPECT_GE(shareWithin(errors, 0.050), 97.0);
 }
@@ -181,9 +191,10 @@ TEST_F(HmmAlignerFestivalTest, PhoneBoundariesOfCleanSpeech) {
 TEST_F(HmmAlignerFestivalTest, PhoneBoundariesWithPinkNoiseAt20Db) {
     const auto& errors = festivalScores().noisy;
     if (errors.empty()) GTEST_SKIP() << "needs festival, festvox-kdlpc16k and pocketsphinx-en-us";
-    std::printf("Festival ked, pink noise 20 dB: %zu phone boundaries, within 20 ms %.1f %%, "
-                "50 ms %.1f %%\n",
-                errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
+    std::printf(
+        "Festival ked, pink noise 20 dB: %zu phone boundaries, within 20 ms %.1f %%, "
+        "50 ms %.1f %%\n",
+        errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
     EXPECT_GE(shareWithin(errors, 0.020), 75.0);
     EXPECT_GE(shareWithin(errors, 0.050), 93.0);
 }
