@@ -27,6 +27,11 @@ struct HmmAlignSettings {
     // Kaldi's convention), else half-way between the centres of frames f-1 and f (7.8 ms later
     // at 16 kHz, which measured later than the reference on both the ae and Festival speech).
     bool frameStartBoundaries = true;
+    // Boundary refinement: the sound is analysed on this many frame grids, shifted by
+    // 10 ms / gridOffsets from each other, each aligned, and every boundary averaged over them
+    // (silences and confidences come from the unshifted grid). 1 = one grid, no refinement; the
+    // time grows in proportion.
+    int gridOffsets = 1;
     int topN = 4;         // Gaussians kept per codebook and stream (pocketsphinx's -topn).
     double beam = 400.0;  // Nats below the frame's best state; 0 = no pruning.
     // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of

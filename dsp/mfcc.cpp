@@ -2,6 +2,7 @@
 // DCT, lifter) in double precision, its filter bank in single precision as sphinxbase builds it.
 #include "dsp/mfcc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,6 +26,67 @@ float mfccMel(float hz) {
 float mfccMelInverse(float mel) {
     return static_cast<float>(700.0 * (std::pow(10.0, mel / 2595.0) - 1.0));
 }
+
+// sphinxbase's fe_noise.c: spectral subtraction on the mel power spectrum, the noise tracked as
+// a lower envelope of the smoothed power, with temporal masking and gain smoothing.
+class MfccNoiseRemover {
+public:
+    explicit MfccNoiseRemover(int filters)
+        : m_power(static_cast<std::size_t>(filters)),
+          m_noise(m_power.size()),
+          m_floor(m_power.size()),
+          m_peak(m_power.size()),
+          m_signal(m_power.size()),
+          m_gain(m_power.size()) {}
+
+    void apply(std::vector<double>& mel) {
+        constexpr double kMaxGain = 20.0, kLambdaPower = 0.7, kLambdaT = 0.85, kMuT = 0.2;
+        constexpr int kSmooth = 4;
+        const std::size_t n = mel.size();
+        if (m_first) {
+            for (std::size_t i = 0; i < n; ++i) {
+                m_power[i] = mel[i];
+                m_noise[i] = m_floor[i] = mel[i] / kMaxGain;
+                m_peak[i] = 0.0;
+            }
+            m_first = false;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            m_power[i] = kLambdaPower * m_power[i] + (1.0 - kLambdaPower) * mel[i];
+        lowerEnvelope(m_power, m_noise);
+        for (std::size_t i = 0; i < n; ++i) m_signal[i] = std::max(1.0, m_power[i] - m_noise[i]);
+        lowerEnvelope(m_signal, m_floor);
+        for (std::size_t i = 0; i < n; ++i) {  // Temporal masking.
+            const double in = m_signal[i];
+            m_peak[i] *= kLambdaT;
+            if (m_signal[i] < kLambdaT * m_peak[i]) m_signal[i] = m_peak[i] * kMuT;
+            if (in > m_peak[i]) m_peak[i] = in;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            m_signal[i] = std::max(m_signal[i], m_floor[i]);
+            m_gain[i] = m_signal[i] < kMaxGain * m_power[i] ? m_signal[i] / m_power[i] : kMaxGain;
+            m_gain[i] = std::max(m_gain[i], 1.0 / kMaxGain);
+        }
+        const int last = static_cast<int>(n) - 1;
+        for (int i = 0; i <= last; ++i) {
+            const int lo = std::max(0, i - kSmooth), hi = std::min(last, i + kSmooth);
+            double coef = 0.0;
+            for (int j = lo; j <= hi; ++j) coef += m_gain[static_cast<std::size_t>(j)];
+            mel[static_cast<std::size_t>(i)] *= coef / (hi - lo + 1);
+        }
+    }
+
+private:
+    static void lowerEnvelope(const std::vector<double>& x, std::vector<double>& floor) {
+        constexpr double kA = 0.995, kB = 0.5;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            floor[i] = x[i] >= floor[i] ? kA * floor[i] + (1.0 - kA) * x[i]
+                                        : kB * floor[i] + (1.0 - kB) * x[i];
+    }
+
+    std::vector<double> m_power, m_noise, m_floor, m_peak, m_signal, m_gain;
+    bool m_first = true;
+};
 
 struct MfccFilter {
     int firstBin = 0;
@@ -115,6 +177,7 @@ MfccSettings mfccSettingsFor(const schema::AcousticFrontEnd& fe) {
     s.unitArea = fe.unitArea;
     s.roundFilters = fe.roundFilters;
     s.removeDc = fe.removeDc;
+    s.removeNoise = fe.removeNoise;
     return s;
 }
 
@@ -155,7 +218,8 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
 
     RealFft fft(static_cast<std::size_t>(s.fftSize));
     std::vector<double> power(static_cast<std::size_t>(s.fftSize / 2 + 1));
-    std::vector<double> logMel(static_cast<std::size_t>(s.filters));
+    std::vector<double> mel(static_cast<std::size_t>(s.filters));
+    MfccNoiseRemover noise(s.filters);
     for (std::int64_t f = 0; f < frames; ++f) {
         const std::int64_t start = f * shift;
         const int length = static_cast<int>(std::min<std::int64_t>(window, n - start));
@@ -183,8 +247,11 @@ FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& s) {
             double sum = 0.0;
             for (std::size_t k = 0; k < filter.weights.size(); ++k)
                 sum += power[static_cast<std::size_t>(filter.firstBin) + k] * filter.weights[k];
-            logMel[static_cast<std::size_t>(j)] = std::log(sum + kMfccLogFloor);
+            mel[static_cast<std::size_t>(j)] = sum;
         }
+        if (s.removeNoise) noise.apply(mel);
+        std::vector<double>& logMel = mel;
+        for (double& v : logMel) v = std::log(v + kMfccLogFloor);
         std::span<float> cep = out.row(static_cast<int>(f));
         const double nf = s.filters;
         for (int i = 0; i < s.cepstra; ++i) {

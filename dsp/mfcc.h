@@ -28,6 +28,9 @@ struct MfccSettings {
     bool unitArea = true;
     bool roundFilters = true;
     bool removeDc = false;
+    // sphinxbase's spectral subtraction on the mel energies (sphinx_fe's -remove_noise, on by
+    // default there and in pocketsphinx's decoder).
+    bool removeNoise = false;
     // Samples are multiplied by this before analysis: sphinx_fe reads 16-bit integers, and a
     // dsp::Sound holds [-1, 1], so 32768 gives sphinx_fe's cepstra for the same file.
     double inputScale = 32768.0;
@@ -36,13 +39,13 @@ struct MfccSettings {
 // The model's front end as MfccSettings; kUnsupported for an unknown transform.
 MfccSettings mfccSettingsFor(const schema::AcousticFrontEnd& frontEnd);
 
-// Cepstra of channel 0 (dither off, no noise removal, no silence removal: sphinx_fe with
-// -dither no -remove_noise no -remove_silence no). Frame k starts at sample k × shift (shift =
-// round(rate / frameRate)) and spans round(window × rate) samples, zero-padded at the end; there is
-// one frame per started shift while samples remain after the last whole frame, as sphinx_fe ends an
-// utterance. Pre-emphasis runs over the whole signal (x[-1] = 0). Times are frame centres.
-// kInvalidArgument for settings out of range (the message names the setting); an empty matrix
-// for a sound shorter than one window.
+// Cepstra of channel 0 (dither off, no silence removal: sphinx_fe with -dither no
+// -remove_silence no, and -remove_noise as settings.removeNoise). Frame k starts at sample k ×
+// shift (shift = round(rate / frameRate)) and spans round(window × rate) samples, zero-padded at
+// the end; there is one frame per started shift while samples remain after the last whole frame, as
+// sphinx_fe ends an utterance. Pre-emphasis runs over the whole signal (x[-1] = 0). Times are frame
+// centres. kInvalidArgument for settings out of range (the message names the setting); an empty
+// matrix for a sound shorter than one window.
 FeatureMatrix computeMfcc(const Sound& sound, const MfccSettings& settings);
 
 }  // namespace prosodb::dsp

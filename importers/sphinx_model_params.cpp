@@ -330,6 +330,8 @@ void readSphinxFeatParams(const std::filesystem::path& file, AcousticModel& mode
             fe.unitArea = boolean();
         else if (key == "-round_filters")
             fe.roundFilters = boolean();
+        else if (key == "-remove_noise")
+            fe.removeNoise = boolean();
         else if (key == "-remove_dc")
             fe.removeDc = boolean();
         else if (key == "-lda" || key == "-mllr")

@@ -36,6 +36,9 @@ struct AcousticFrontEnd {
     bool unitArea = true;              // Mel filters of unit area.
     bool roundFilters = true;          // Filter edges rounded to DFT bins.
     bool removeDc = false;
+    // Spectral subtraction of the noise in the mel energies (-remove_noise): sphinxbase's
+    // default, though feat.params rarely says; off here unless feat.params asks for it.
+    bool removeNoise = false;
     std::string feature = "1s_c_d_dd";  // Cepstra, deltas, delta-deltas in one stream.
     // Feature dimensions of each scoring stream ("-svspec 0-12/13-25/26-38"); empty = one stream
     // of the whole vector.

@@ -82,29 +82,46 @@ schema::AcousticFrontEnd enUsFrontEnd() {
     return fe;
 }
 
-TEST(MfccTest, MatchesSphinxFeForTheEnUsSettings) {
-    if (std::system("command -v sphinx_fe >/dev/null 2>&1") != 0)
-        GTEST_SKIP() << "needs sphinx_fe (apt install sphinxbase-utils), which is not installed";
+// The largest difference between our cepstra and sphinx_fe's for the same file.
+double sphinxFeDifference(bool removeNoise) {
     testing::TempDir tmp;
     const Quantised q = speechLike(1.2345);
     writeWav16(tmp / "x.wav", q.ints, 16000);
     const std::string command = fmt::format(
-        "sphinx_fe -i '{}' -o '{}' -mswav yes -dither no -remove_noise no -remove_silence no "
+        "sphinx_fe -i '{}' -o '{}' -mswav yes -dither no -remove_noise {} -remove_silence no "
         "-samprate 16000 -lowerf 130 -upperf 6800 -nfilt 25 -transform dct -lifter 22 "
         ">'{}' 2>&1",
-        (tmp / "x.wav").string(), (tmp / "x.mfc").string(), (tmp / "log").string());
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        (tmp / "x.wav").string(), (tmp / "x.mfc").string(), removeNoise ? "yes" : "no",
+        (tmp / "log").string());
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
     const std::vector<float> reference = readMfc(tmp / "x.mfc");
-    const FeatureMatrix ours = computeMfcc(q.sound, mfccSettingsFor(enUsFrontEnd()));
-    ASSERT_EQ(ours.dims, 13);
-    ASSERT_EQ(static_cast<std::size_t>(ours.frames) * 13, reference.size());
+    schema::AcousticFrontEnd fe = enUsFrontEnd();
+    fe.removeNoise = removeNoise;
+    const FeatureMatrix ours = computeMfcc(q.sound, mfccSettingsFor(fe));
+    EXPECT_EQ(ours.dims, 13);
+    EXPECT_EQ(static_cast<std::size_t>(ours.frames) * 13, reference.size());
     double worst = 0.0;
-    for (std::size_t i = 0; i < reference.size(); ++i)
+    for (std::size_t i = 0; i < std::min(reference.size(), ours.values.size()); ++i)
         worst = std::max(worst, std::fabs(static_cast<double>(ours.values[i] - reference[i])));
-    // Stated in docs: the largest difference over every coefficient of every frame.
-    EXPECT_LT(worst, 1e-3) << "max abs difference " << worst;
-    RecordProperty("max_abs_difference", fmt::format("{:.3g}", worst));
-    std::printf("sphinx_fe parity: %d frames, max abs difference %.3g\n", ours.frames, worst);
+    std::printf("sphinx_fe parity (remove_noise %s): %d frames, max abs difference %.3g\n",
+                removeNoise ? "yes" : "no", ours.frames, worst);
+    return worst;
+}
+
+bool haveSphinxFe() {
+    return std::system("command -v sphinx_fe >/dev/null 2>&1") == 0;
+}
+
+TEST(MfccTest, MatchesSphinxFeForTheEnUsSettings) {
+    if (!haveSphinxFe())
+        GTEST_SKIP() << "needs sphinx_fe (apt install sphinxbase-utils), which is not installed";
+    EXPECT_LT(sphinxFeDifference(false), 1e-3);
+}
+
+TEST(MfccTest, MatchesSphinxFeWithItsNoiseRemoval) {
+    if (!haveSphinxFe())
+        GTEST_SKIP() << "needs sphinx_fe (apt install sphinxbase-utils), which is not installed";
+    EXPECT_LT(sphinxFeDifference(true), 1e-3);
 }
 
 TEST(MfccTest, FramesAreCentredOnTheirWindows) {

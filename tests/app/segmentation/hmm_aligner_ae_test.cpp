@@ -75,7 +75,8 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
         GTEST_SKIP() << "needs ../shared/data/emu-ae";
     if (!modelDir) GTEST_SKIP() << "needs pocketsphinx-en-us";
     if (!fs::exists(dictFile)) GTEST_SKIP() << "needs festlex-cmu";
-    const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+    schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+    if (std::getenv("AE_NOISE")) model.frontEnd.removeNoise = true;
     const importers::CmuDictionary dict = importers::CmuDictionary::read(dictFile);
     const importers::EmuDbLayout layout = importers::scanEmuDb(root);
     const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
@@ -111,8 +112,13 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
         if (std::getenv("AE_NOSIL")) settings.optionalSilence = false;
         if (const char* v = std::getenv("AE_TOPN")) settings.topN = std::atoi(v);
         if (std::getenv("AE_MID")) settings.frameStartBoundaries = false;
+        if (const char* v = std::getenv("AE_GRIDS")) settings.gridOffsets = std::atoi(v);
         const dsp::HmmAlignment a =
             dsp::alignHmm(model, dsp::resample(sound, 16000.0), words, settings);
+        if (std::getenv("AE_SEGS"))
+            for (const auto& seg : a.segments)
+                std::printf("  %s %d %.3f %.3f %.2f\n", seg.phone.c_str(), seg.word, seg.start,
+                            seg.end, seg.startConfidence);
         std::vector<double> starts(words.size(), -1.0), ends(words.size(), -1.0);
         for (const auto& seg : a.segments) {
             if (seg.word < 0) continue;

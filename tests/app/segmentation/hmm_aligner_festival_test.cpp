@@ -103,7 +103,9 @@ std::vector<double> boundaryErrors(const schema::AcousticModel& model,
         words.back().phones.push_back(phone);
         phoneOf[i] = phones++;
     }
-    const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::Sound(samples, 16000.0), words);
+    dsp::HmmAlignSettings settings;
+    if (const char* v = std::getenv("AE_GRIDS")) settings.gridOffsets = std::atoi(v);
+    const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::Sound(samples, 16000.0), words, settings);
     std::vector<double> starts, ends;
     for (const auto& seg : a.segments) {
         if (seg.word < 0) continue;
@@ -121,6 +123,9 @@ std::vector<double> boundaryErrors(const schema::AcousticModel& model,
         else
             continue;  // Two pauses in a row.
         errors.push_back(hypothesis - reference);
+        if (std::getenv("FEST_DEBUG"))
+            std::printf("%s-%s %+.0f\n", segs[i].phone.c_str(), segs[i + 1].phone.c_str(),
+                        1000 * (hypothesis - reference));
     }
     return errors;
 }
@@ -151,7 +156,8 @@ protected:
             fmt::format("festival --batch '{}' >'{}' 2>&1", (tmp / "render.scm").string(),
                         (tmp / "festival.log").string());
         if (std::system(command.c_str()) != 0) return;
-        const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+        schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+        if (std::getenv("AE_NOISE")) model.frontEnd.removeNoise = true;
         for (std::size_t i = 0; i < kFestivalSentences.size(); ++i) {
             const auto audio = importers::readAudio(tmp / fmt::format("s{}.wav", i));
             const auto segs = readSegs(tmp / fmt::format("s{}.segs", i));
