@@ -23,6 +23,15 @@ struct HmmAlignSettings {
     bool optionalSilence = true;
     // Natural-log penalty added each time an optional silence between words is taken (<= 0).
     double silencePenalty = -5.0;
+    // A boundary before frame f is put where f's window starts (f × 10 ms: pocketsphinx's and
+    // Kaldi's convention), else half-way between the centres of frames f-1 and f (7.8 ms later
+    // at 16 kHz, which measured later than the reference on both the ae and Festival speech).
+    bool frameStartBoundaries = true;
+    // Boundary refinement: the sound is analysed on this many frame grids, shifted by
+    // 10 ms / gridOffsets from each other, each aligned, and every boundary averaged over them
+    // (silences and confidences come from the unshifted grid). 1 = one grid, no refinement; the
+    // time grows in proportion.
+    int gridOffsets = 1;
     int topN = 4;         // Gaussians kept per codebook and stream (pocketsphinx's -topn).
     double beam = 400.0;  // Nats below the frame's best state; 0 = no pruning.
     // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of
@@ -56,7 +65,7 @@ public:
 
 // Aligns `sound` (at the model's rate, 16 kHz for en-us) to the words. Word-position-dependent
 // triphones with cross-word context (silence at the ends), backing off to the CI phone when the
-// model lacks a triphone. Boundaries fall half-way between frame centres (10 ms frames); the first
+// model lacks a triphone. Boundaries fall on 10 ms frames (see frameStartBoundaries); the first
 // segment starts at 0 and the last ends at the sound's duration. Errors: kInvalidArgument
 // (schema::Error) for no words, a word without phones, a phone the model lacks (the message names
 // it and the word), a sound at another rate or shorter than the phones' minimum duration;

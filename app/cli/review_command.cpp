@@ -20,18 +20,17 @@ namespace prosodb::cli {
 namespace {
 
 void printReview(const std::vector<db::ReviewBoundary>& rows, ResultFormat format) {
-    const std::vector<std::string> header{"session", "bundle",     "level",     "item",
-                                          "label",   "time",       "sample",    "confidence"};
+    const std::vector<std::string> header{"session", "bundle", "level",  "item",
+                                          "label",   "time",   "sample", "confidence"};
     const auto cells = [](const db::ReviewBoundary& r) {
-        return std::vector<std::string>{
-            r.session,
-            r.bundle,
-            r.level,
-            std::to_string(r.localId),
-            r.label,
-            dataNumber(static_cast<double>(r.sample) / r.sampleRate),
-            std::to_string(r.sample),
-            dataNumber(r.confidence)};
+        return std::vector<std::string>{r.session,
+                                        r.bundle,
+                                        r.level,
+                                        std::to_string(r.localId),
+                                        r.label,
+                                        dataNumber(static_cast<double>(r.sample) / r.sampleRate),
+                                        std::to_string(r.sample),
+                                        dataNumber(r.confidence)};
     };
     if (format == ResultFormat::kJson) {
         nlohmann::json out = nlohmann::json::array();
