@@ -8,6 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "app/analysis/phoneme_coverage.h"
+#include "app/pipeline/aligner_annotation.h"
+#include "app/pipeline/festival_run.h"
 #include "app/pipeline/media_check.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
@@ -123,6 +126,15 @@ schema::Bundle gridBundleFor(db::Corpus& corpus,
     b.id = corpus.sessions().addBundle(b);
     created = true;
     return b;
+}
+
+bool hasThesisLevels(const schema::HierarchyDef& def) {
+    try {
+        requireThesisLevels(def, "import textgrid");
+        return true;
+    } catch (const Error&) {
+        return false;
+    }
 }
 
 // The grid's annotation under the corpus hierarchy, with links from containment.
@@ -246,15 +258,41 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
     const schema::HierarchyDef def = corpus.hierarchy().definitions();
     const std::map<std::string, Target> tierMap = parseTierMap(options.tierMap, def);
     TextGridImportSummary summary;
+    const bool thesis = hasThesisLevels(def) && options.tierMap.empty();
+    std::optional<importers::CmuDictionary> dictionary;
+    const auto lexicon = [&]() -> const importers::CmuDictionary& {
+        if (!dictionary) {
+            dictionary = importers::CmuDictionary::read(options.dictionary.empty()
+                                                            ? analysis::defaultCmuDictionaryPath()
+                                                            : options.dictionary);
+        }
+        return *dictionary;
+    };
     db::Transaction transaction = corpus.transaction();
     const schema::RowId session = sessionId(corpus, options.session);
     for (const fs::path& file : files) {
-        const importers::TextGrid grid = importers::readTextGrid(file);
+        const bool partitur = file.extension() == ".par";
+        if (partitur && !thesis) {
+            throw Error(ErrorKind::kInvalidArgument, file.string(),
+                        "a Partitur file goes into a corpus with the thesis levels, without --tier");
+        }
+        std::optional<importers::TextGrid> grid;
+        std::optional<AlignerTranscript> aligned;
+        if (partitur) {
+            aligned = alignerTranscript(importers::readPartitur(file));
+        } else {
+            grid = importers::readTextGrid(file);
+            if (thesis) aligned = alignerTranscript(*grid);
+        }
         bool created = false;
         const schema::Bundle bundle =
             gridBundleFor(corpus, session, options.session, file, options, created);
         const schema::Annotation annotation =
-            annotate(grid, def, bundle.sampleRate, tierMap, file.string(), summary.skippedTiers);
+            aligned ? alignerAnnotation(*aligned, bundle.sampleRate, bundle.samples, lexicon(),
+                                        file.string())
+                    : annotate(*grid, def, bundle.sampleRate, tierMap, file.string(),
+                               summary.skippedTiers);
+        summary.alignerFiles += aligned.has_value();
         try {
             corpus.hierarchy().writeAnnotation(bundle.id, annotation);
         } catch (const Error& e) {

@@ -19,6 +19,9 @@ struct TextGridImportOptions {
     // Audio files for bundles the corpus does not have yet, matched to TextGrids by stem; a
     // TextGrid with neither a bundle nor such a file uses <stem>.wav beside it.
     std::vector<std::filesystem::path> audio;
+    // The CMU dictionary that gives aligner output its syllables and stress; empty:
+    // analysis::defaultCmuDictionaryPath().
+    std::filesystem::path dictionary;
 };
 
 struct TextGridImportSummary {
@@ -27,6 +30,7 @@ struct TextGridImportSummary {
     std::size_t items = 0;
     std::size_t links = 0;
     std::vector<std::string> skippedTiers;  // Tier names that matched no level or attribute.
+    std::size_t alignerFiles = 0;  // Files read as an aligner's words and phones.
 };
 
 // Each TextGrid becomes the whole annotation of bundle <stem> in the session (replacing what
@@ -38,6 +42,10 @@ struct TextGridImportSummary {
 // span contains its midpoint. All files in one transaction; failures (kParse "file:line",
 // kInvalidArgument for a bad --tier or a tier whose kind does not fit its level, kNotFound
 // for missing audio, the store's refusals naming the file) leave the corpus unchanged.
+// Aligner output: into a corpus with the thesis levels and without --tier maps, a TextGrid
+// with an aligner's word and phone tiers (MFA's words/phones, WebMAUS's ORT-MAU/MAU; see
+// aligner_annotation.h) and a BAS Partitur file (.par) become the whole thesis hierarchy
+// (alignerAnnotation) instead; the dictionary is read then (kNotFound when it is missing).
 // Called after each file with (files done, files in all, file just read); what it throws
 // ends the import and rolls it back.
 using TextGridProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
