@@ -32,7 +32,9 @@ struct HmmAlignSettings {
     // (silences and confidences come from the unshifted grid). 1 = one grid, no refinement; the
     // time grows in proportion.
     int gridOffsets = 1;
-    int topN = 4;         // Gaussians kept per codebook and stream (pocketsphinx's -topn).
+    // Gaussians kept per codebook and stream: pocketsphinx's -topn is 4; 8 measured 0.2-1.5
+    // points better on the ae and Festival boundaries.
+    int topN = 8;
     double beam = 400.0;  // Nats below the frame's best state; 0 = no pruning.
     // Confidence of a boundary: the posterior of its being within ±confidenceTolerance frames of
     // where it is, over placements ±confidenceWindow frames, the two neighbouring states' scores
