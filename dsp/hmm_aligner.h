@@ -30,7 +30,7 @@ struct HmmAlignSettings {
     // Boundary refinement: the sound is analysed on this many frame grids, shifted by
     // 10 ms / gridOffsets from each other, each aligned, and every boundary averaged over them
     // (silences and confidences come from the unshifted grid). 1 = one grid, no refinement; the
-    // time grows in proportion.
+    // time grows in proportion. alignHmm only (alignHmmFeatures has one grid).
     int gridOffsets = 1;
     // Gaussians kept per codebook and stream: pocketsphinx's -topn is 4; 8 measured 0.2-1.5
     // points better on the ae and Festival boundaries.

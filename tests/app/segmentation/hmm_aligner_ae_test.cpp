@@ -145,5 +145,51 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
     EXPECT_GE(within(0.050), 90.0);
 }
 
+TEST(HmmAlignerAeTest, RefiningOverShiftedGridsKeepsTheSegmentsContiguous) {
+    const fs::path wav =
+        testing::sharedData() / "emu-ae/ae_emuDB/0000_ses/msajc003_bndl/msajc003.wav";
+    const auto modelDir = importers::findSphinxModel();
+    if (testing::sharedData().empty() || !fs::exists(wav))
+        GTEST_SKIP() << "needs ../shared/data/emu-ae";
+    if (!modelDir) GTEST_SKIP() << "needs pocketsphinx-en-us";
+    const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+    const schema::AudioData audio = importers::readAudio(wav);
+    const dsp::Sound sound = dsp::resample(dsp::Sound(std::span<const float>(audio.samples),
+                                                      audio.info.channels, audio.info.sampleRate),
+                                           16000.0);
+    // "amongst her friends she was considered beautiful".
+    const std::vector<dsp::AlignmentWord> words = {{{"AH", "M", "AH", "NG", "S", "T"}},
+                                                   {{"HH", "ER"}},
+                                                   {{"F", "R", "EH", "N", "D", "Z"}},
+                                                   {{"SH", "IY"}},
+                                                   {{"W", "AA", "Z"}},
+                                                   {{"K", "AH", "N", "S", "IH", "D", "ER", "D"}},
+                                                   {{"B", "Y", "UW", "T", "AH", "F", "AH", "L"}}};
+    dsp::HmmAlignSettings settings;
+    const dsp::HmmAlignment one = dsp::alignHmm(model, sound, words, settings);
+    settings.gridOffsets = 3;
+    const dsp::HmmAlignment three = dsp::alignHmm(model, sound, words, settings);
+    ASSERT_FALSE(three.segments.empty());
+    EXPECT_DOUBLE_EQ(three.segments.front().start, 0.0);
+    EXPECT_DOUBLE_EQ(three.segments.back().end, sound.endTime());
+    int phones = 0;
+    for (std::size_t i = 0; i < three.segments.size(); ++i) {
+        EXPECT_LT(three.segments[i].start, three.segments[i].end) << i;
+        if (i > 0) {
+            EXPECT_DOUBLE_EQ(three.segments[i].start, three.segments[i - 1].end) << i;
+        }
+        phones += three.segments[i].word >= 0;
+    }
+    EXPECT_EQ(phones, 35);
+    // Averaging moves a boundary by at most a frame or so from the unshifted grid's.
+    std::vector<double> a, b;
+    for (const auto& s : one.segments)
+        if (s.word >= 0) a.push_back(s.start);
+    for (const auto& s : three.segments)
+        if (s.word >= 0) b.push_back(s.start);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 1; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 0.02) << i;
+}
+
 }  // namespace
 }  // namespace prosodb
