@@ -3,6 +3,7 @@
 #include "dsp/hmm_aligner.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -165,6 +166,19 @@ TEST(HmmAlignerTest, ANarrowBeamStillFindsThePathByLiftingIt) {
     const auto b = alignHmmFeatures(model, f, 0.5, {{{"A"}}, {{"B"}}});
     ASSERT_EQ(a.segments.size(), b.segments.size());
     EXPECT_NEAR(a.logLikelihood, b.logLikelihood, 1e-6);
+}
+
+TEST(HmmAlignerTest, FeaturesThatNoPathCanScoreDoNotConverge) {
+    const auto model = tinyModel();
+    auto f = frames({{10.0f, 10}, {-10.0f, 10}});
+    for (int t = 8; t < 12; ++t) f.row(t)[0] = std::numeric_limits<float>::quiet_NaN();
+    try {
+        alignHmmFeatures(model, f, 0.2, {{{"A"}}, {{"B"}}});
+        FAIL();
+    } catch (const AlignmentDoesNotConverge& e) {
+        EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
+        EXPECT_NE(std::string(e.what()).find("does not converge"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
