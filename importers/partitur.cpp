@@ -52,8 +52,9 @@ PartiturFile parsePartitur(std::string_view text, const std::string& where) {
             } else if (key == "SAM") {
                 double rate = 0;
                 if (fields.size() != 1 || !parseFiniteDouble(fields[0], rate) || rate <= 0)
-                    throw Error(ErrorKind::kParse, place,
-                                fmt::format("SAM '{}' is not a positive sample rate", trimmed(rest)));
+                    throw Error(
+                        ErrorKind::kParse, place,
+                        fmt::format("SAM '{}' is not a positive sample rate", trimmed(rest)));
                 file.sampleRate = rate;
             }
             continue;
@@ -69,10 +70,11 @@ PartiturFile parsePartitur(std::string_view text, const std::string& where) {
             PartiturSegment s;
             std::int64_t word = 0;
             if (fields.size() < 4 || !parseInt64(fields[0], s.start) ||
-                !parseInt64(fields[1], s.duration) || !parseInt64(fields[2], word) ||
-                s.start < 0 || s.duration < 0 || word < -1) {
-                throw Error(ErrorKind::kParse, place,
-                            "expected `MAU: start duration word phone` (samples, word index or -1)");
+                !parseInt64(fields[1], s.duration) || !parseInt64(fields[2], word) || s.start < 0 ||
+                s.duration < 0 || word < -1) {
+                throw Error(
+                    ErrorKind::kParse, place,
+                    "expected `MAU: start duration word phone` (samples, word index or -1)");
             }
             s.word = static_cast<int>(word);
             s.phone = std::string(fields[3]);

@@ -55,15 +55,16 @@ BoundaryAgreement compareBoundaries(const std::vector<std::vector<TimedSpan>>& r
         };
         for (std::size_t i = 0; i < ref.size(); ++i) {
             count(ref[i].start, hyp[i].start);
-            const bool shared =
-                i + 1 < ref.size() && std::fabs(ref[i + 1].start - ref[i].end) < kSharedBoundarySeconds;
+            const bool shared = i + 1 < ref.size() &&
+                                std::fabs(ref[i + 1].start - ref[i].end) < kSharedBoundarySeconds;
             if (!shared) count(ref[i].end, hyp[i].end);
         }
     }
     out.boundaries = signedErrors.size();
     if (!signedErrors.empty()) {
         out.meanAbsoluteError = absoluteSum / static_cast<double>(signedErrors.size());
-        const auto mid = signedErrors.begin() + static_cast<std::ptrdiff_t>(signedErrors.size() / 2);
+        const auto mid =
+            signedErrors.begin() + static_cast<std::ptrdiff_t>(signedErrors.size() / 2);
         std::nth_element(signedErrors.begin(), mid, signedErrors.end());
         out.medianSignedError = *mid;
     }
@@ -82,8 +83,9 @@ std::vector<TimedSpan> levelSpans(const schema::Annotation& annotation,
         // Sample positions to seconds as emuR reports segment times: start at the start sample,
         // end after the last sample.
         if (item.sampleStart && item.sampleDur) {
-            spans.push_back({static_cast<double>(*item.sampleStart) / sampleRate,
-                             static_cast<double>(*item.sampleStart + *item.sampleDur + 1) / sampleRate});
+            spans.push_back(
+                {static_cast<double>(*item.sampleStart) / sampleRate,
+                 static_cast<double>(*item.sampleStart + *item.sampleDur + 1) / sampleRate});
         } else if (item.samplePoint) {
             const double t = static_cast<double>(*item.samplePoint) / sampleRate;
             spans.push_back({t, t});

@@ -22,8 +22,8 @@ struct BoundaryAgreement {
     std::size_t within20ms = 0;
     std::size_t within25ms = 0;
     std::size_t within50ms = 0;
-    double meanAbsoluteError = 0.0;  // Seconds.
-    double medianSignedError = 0.0;  // Seconds, hypothesis minus reference.
+    double meanAbsoluteError = 0.0;    // Seconds.
+    double medianSignedError = 0.0;    // Seconds, hypothesis minus reference.
     std::size_t sequencesSkipped = 0;  // Pairs whose item counts differ (not compared).
 
     double share(std::size_t within) const {

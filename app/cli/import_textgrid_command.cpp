@@ -17,15 +17,22 @@ void addImportTextGrid(CLI::App& import) {
         std::string corpus;
         std::vector<std::string> files;
         std::vector<std::string> audio;
+        std::string dictionary;
         pipeline::TextGridImportOptions import;
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = import.add_subcommand(
         "textgrid",
         "Import Praat TextGrids as the annotation of bundles named after each file (created from "
-        "audio when new), linking levels by time; all in one transaction");
+        "audio when new), linking levels by time; all in one transaction. Aligner output (MFA's "
+        "words/phones tiers, WebMAUS's ORT-MAU/MAU, BAS Partitur .par files) becomes the whole "
+        "thesis hierarchy, syllables and stress from the CMU dictionary");
     command->add_option("CORPUS", options->corpus, "Corpus file")->required();
-    command->add_option("FILE", options->files, "TextGrid files")->required();
+    command->add_option("FILE", options->files, "TextGrid or BAS Partitur (.par) files")
+        ->required();
+    command->add_option("--dictionary", options->dictionary,
+                        "CMU dictionary for aligner output's syllables and stress (default: "
+                        "Festival's cmudict-0.4.out)");
     command
         ->add_option("--session", options->import.session,
                      "Session of the bundles (created when new)")
@@ -41,6 +48,7 @@ void addImportTextGrid(CLI::App& import) {
         db::Corpus corpus = db::Corpus::open(options->corpus);
         pipeline::TextGridImportOptions settings = options->import;
         settings.audio.assign(options->audio.begin(), options->audio.end());
+        settings.dictionary = options->dictionary;
         std::vector<std::filesystem::path> files(options->files.begin(), options->files.end());
         const auto summary = pipeline::importTextGrids(corpus, files, settings);
         const std::set<std::string> skipped(summary.skippedTiers.begin(),
@@ -49,8 +57,11 @@ void addImportTextGrid(CLI::App& import) {
             warn("tier \"" + tier +
                  "\" matches no level or attribute; skipped (map it with --tier)");
         std::cerr << "imported " << summary.bundles << " TextGrids (" << summary.newBundles
-                  << " new bundles): " << summary.items << " items, " << summary.links
-                  << " links\n";
+                  << " new bundles): " << summary.items << " items, " << summary.links << " links";
+        if (summary.alignerFiles > 0)
+            std::cerr << "; " << summary.alignerFiles
+                      << " read as aligner output (words and phones) into the thesis hierarchy";
+        std::cerr << '\n';
     });
 }
 

@@ -67,8 +67,8 @@ std::vector<CmuSyllable> wordSyllables(const std::string& word,
         if (!variants.empty())
             for (const ArpabetPhone& p : variants.front()->phones())
                 if (p.isVowel()) stresses.push_back(p.stress);
-        const auto vowels = static_cast<std::size_t>(
-            std::count_if(phones.begin(), phones.end(), [](const ArpabetPhone& p) { return p.isVowel(); }));
+        const auto vowels = static_cast<std::size_t>(std::count_if(
+            phones.begin(), phones.end(), [](const ArpabetPhone& p) { return p.isVowel(); }));
         std::size_t v = 0;
         for (ArpabetPhone& p : phones) {
             if (!p.isVowel()) continue;
@@ -88,16 +88,16 @@ std::string lowerText(std::string text) {
 
 std::optional<std::string> sampaToArpabet(const std::string& sampa) {
     static const std::map<std::string, std::string> kMap{
-        {"I", "IH"},   {"E", "EH"},  {"e", "EH"},   {"{", "AE"},  {"V", "AH"},  {"Q", "AA"},
-        {"U", "UH"},   {"@", "AH"},  {"i:", "IY"},  {"i", "IY"},  {"u:", "UW"}, {"u", "UW"},
-        {"3:", "ER"},  {"3`", "ER"}, {"@`", "ER"},  {"A:", "AA"}, {"A", "AA"},  {"O:", "AO"},
-        {"O", "AO"},   {"eI", "EY"}, {"{I", "EY"},  {"aI", "AY"}, {"Ae", "AY"}, {"OI", "OY"},
-        {"oI", "OY"},  {"@U", "OW"}, {"oU", "OW"},  {"aU", "AW"}, {"{O", "AW"}, {"I@", "IH"},
-        {"e@", "EH"},  {"E@", "EH"}, {"U@", "UH"},  {"p", "P"},   {"b", "B"},   {"t", "T"},
-        {"d", "D"},    {"k", "K"},   {"g", "G"},    {"f", "F"},   {"v", "V"},   {"T", "TH"},
-        {"D", "DH"},   {"s", "S"},   {"z", "Z"},    {"S", "SH"},  {"Z", "ZH"},  {"h", "HH"},
-        {"tS", "CH"},  {"dZ", "JH"}, {"m", "M"},    {"n", "N"},   {"N", "NG"},  {"l", "L"},
-        {"r", "R"},    {"r\\", "R"}, {"w", "W"},    {"j", "Y"},   {"4", "T"},   {"?", "T"},
+        {"I", "IH"},  {"E", "EH"},  {"e", "EH"},  {"{", "AE"},  {"V", "AH"},  {"Q", "AA"},
+        {"U", "UH"},  {"@", "AH"},  {"i:", "IY"}, {"i", "IY"},  {"u:", "UW"}, {"u", "UW"},
+        {"3:", "ER"}, {"3`", "ER"}, {"@`", "ER"}, {"A:", "AA"}, {"A", "AA"},  {"O:", "AO"},
+        {"O", "AO"},  {"eI", "EY"}, {"{I", "EY"}, {"aI", "AY"}, {"Ae", "AY"}, {"OI", "OY"},
+        {"oI", "OY"}, {"@U", "OW"}, {"oU", "OW"}, {"aU", "AW"}, {"{O", "AW"}, {"I@", "IH"},
+        {"e@", "EH"}, {"E@", "EH"}, {"U@", "UH"}, {"p", "P"},   {"b", "B"},   {"t", "T"},
+        {"d", "D"},   {"k", "K"},   {"g", "G"},   {"f", "F"},   {"v", "V"},   {"T", "TH"},
+        {"D", "DH"},  {"s", "S"},   {"z", "Z"},   {"S", "SH"},  {"Z", "ZH"},  {"h", "HH"},
+        {"tS", "CH"}, {"dZ", "JH"}, {"m", "M"},   {"n", "N"},   {"N", "NG"},  {"l", "L"},
+        {"r", "R"},   {"r\\", "R"}, {"w", "W"},   {"j", "Y"},   {"4", "T"},   {"?", "T"},
     };
     const auto it = kMap.find(sampa);
     if (it == kMap.end()) return std::nullopt;
@@ -133,7 +133,8 @@ std::optional<AlignerTranscript> alignerTranscript(const importers::TextGrid& gr
     out.wordTier = words->name;
     out.phoneTier = phones->name;
     const bool arpabet = std::all_of(out.phones.begin(), out.phones.end(), [](const TimedLabel& p) {
-        return isPauseLabel(p.text) || p.text == "spn" || importers::parseArpabet(p.text).has_value();
+        return isPauseLabel(p.text) || p.text == "spn" ||
+               importers::parseArpabet(p.text).has_value();
     });
     out.alphabet = arpabet ? PhoneAlphabet::kArpabet : PhoneAlphabet::kSampa;
     return out;
@@ -153,7 +154,8 @@ AlignerTranscript alignerTranscript(const importers::PartiturFile& file) {
         auto [it, added] = spans.emplace(s.word, std::pair(start, end));
         if (!added) it->second.second = end;
     }
-    for (const auto& [index, span] : spans) out.words.push_back({file.words.at(index), span.first, span.second});
+    for (const auto& [index, span] : spans)
+        out.words.push_back({file.words.at(index), span.first, span.second});
     return out;
 }
 
@@ -180,8 +182,9 @@ schema::Annotation alignerAnnotation(const AlignerTranscript& transcript,
         const std::int64_t begin = toSample(p.start);
         const std::int64_t end = toSample(p.end);
         if (end <= begin) {
-            throw Error(ErrorKind::kParse, fmt::format("{}: tier {} phone '{}' at {} s", where,
-                                                       transcript.phoneTier, p.text, p.start),
+            throw Error(ErrorKind::kParse,
+                        fmt::format("{}: tier {} phone '{}' at {} s", where, transcript.phoneTier,
+                                    p.text, p.start),
                         fmt::format("is shorter than one sample at {} Hz", rate));
         }
         pauseUntil(begin);
@@ -191,8 +194,9 @@ schema::Annotation alignerAnnotation(const AlignerTranscript& transcript,
             if (words[w].start <= mid && mid < words[w].end) placed.word = static_cast<int>(w);
         }
         if (placed.label != "pau" && placed.word < 0) {
-            throw Error(ErrorKind::kParse, fmt::format("{}: tier {} phone '{}' at {} s", where,
-                                                       transcript.phoneTier, p.text, p.start),
+            throw Error(ErrorKind::kParse,
+                        fmt::format("{}: tier {} phone '{}' at {} s", where, transcript.phoneTier,
+                                    p.text, p.start),
                         fmt::format("lies in no interval of tier {}", transcript.wordTier));
         }
         if (placed.label == "pau" && !phones.empty() && phones.back().label == "pau") {
@@ -244,11 +248,12 @@ schema::Annotation alignerAnnotation(const AlignerTranscript& transcript,
                 phone = importers::parseArpabet(*name + (vowel ? "0" : ""));
             }
             if (!phone) {
-                throw Error(ErrorKind::kParse,
-                            fmt::format("{}: tier {} phone '{}'", where, transcript.phoneTier, label),
-                            transcript.alphabet == PhoneAlphabet::kArpabet
-                                ? "is not ARPAbet"
-                                : "is no English SAMPA symbol prosodb knows an ARPAbet phoneme for");
+                throw Error(
+                    ErrorKind::kParse,
+                    fmt::format("{}: tier {} phone '{}'", where, transcript.phoneTier, label),
+                    transcript.alphabet == PhoneAlphabet::kArpabet
+                        ? "is not ARPAbet"
+                        : "is no English SAMPA symbol prosodb knows an ARPAbet phoneme for");
             }
             arpabet.push_back(*phone);
             placed.push_back(k);

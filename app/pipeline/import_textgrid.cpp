@@ -273,8 +273,9 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
     for (const fs::path& file : files) {
         const bool partitur = file.extension() == ".par";
         if (partitur && !thesis) {
-            throw Error(ErrorKind::kInvalidArgument, file.string(),
-                        "a Partitur file goes into a corpus with the thesis levels, without --tier");
+            throw Error(
+                ErrorKind::kInvalidArgument, file.string(),
+                "a Partitur file goes into a corpus with the thesis levels, without --tier");
         }
         std::optional<importers::TextGrid> grid;
         std::optional<AlignerTranscript> aligned;

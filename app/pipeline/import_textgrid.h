@@ -30,7 +30,7 @@ struct TextGridImportSummary {
     std::size_t items = 0;
     std::size_t links = 0;
     std::vector<std::string> skippedTiers;  // Tier names that matched no level or attribute.
-    std::size_t alignerFiles = 0;  // Files read as an aligner's words and phones.
+    std::size_t alignerFiles = 0;           // Files read as an aligner's words and phones.
 };
 
 // Each TextGrid becomes the whole annotation of bundle <stem> in the session (replacing what

@@ -20,7 +20,8 @@ TEST(BoundaryAgreementTest, ASharedBoundaryCountsOnceAndEachErrorFallsInItsToler
 }
 
 TEST(BoundaryAgreementTest, SequencesOfDifferentLengthsAreSkippedAndCounted) {
-    const BoundaryAgreement a = compareBoundaries({{{0, 1}}, {{0, 1}, {1, 2}}}, {{{0, 1}}, {{0, 2}}});
+    const BoundaryAgreement a =
+        compareBoundaries({{{0, 1}}, {{0, 1}, {1, 2}}}, {{{0, 1}}, {{0, 2}}});
     EXPECT_EQ(a.sequencesSkipped, 1u);
     EXPECT_EQ(a.boundaries, 2u);
     EXPECT_EQ(a.within10ms, 2u);

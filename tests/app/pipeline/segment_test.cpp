@@ -71,7 +71,8 @@ protected:
     }
 
     schema::Annotation annotation(const std::string& bundle) {
-        return corpus->hierarchy().readAnnotation(corpus->sessions().findBundle("0000", bundle)->id);
+        return corpus->hierarchy().readAnnotation(
+            corpus->sessions().findBundle("0000", bundle)->id);
     }
 
     std::vector<std::string> labels(const std::string& bundle, const std::string& level) {
@@ -142,7 +143,8 @@ TEST_F(SegmentTest, ASegmentedBundleIsRefusedWithoutReplaceAndLeftAsItWas) {
     const std::size_t items = annotation("msajc003").items.size();
     const SegmentSummary again = segmentBundles(*corpus, options);
     ASSERT_EQ(again.failed.size(), 1u);
-    EXPECT_NE(again.failed[0].reason.find("--replace"), std::string::npos) << again.failed[0].reason;
+    EXPECT_NE(again.failed[0].reason.find("--replace"), std::string::npos)
+        << again.failed[0].reason;
     EXPECT_EQ(annotation("msajc003").items.size(), items);
 }
 
@@ -167,8 +169,8 @@ TEST_F(SegmentTest, HandEditsAreReplacedOnlyWithForce) {
 
 TEST_F(SegmentTest, FailingBundlesAreReportedByNameAndTheOthersWritten) {
     SegmentOptions options = importAe(3);
-    options.prompts[1].text = "";                       // An empty prompt.
-    fs::remove(dir / "msajc012.wav");                   // Audio gone.
+    options.prompts[1].text = "";                                   // An empty prompt.
+    fs::remove(dir / "msajc012.wav");                               // Audio gone.
     options.prompts.push_back({"nosuch", "a b", "prompts.tsv:9"});  // No such bundle.
     const SegmentSummary summary = segmentBundles(*corpus, options);
     ASSERT_EQ(summary.segmented.size(), 1u);
@@ -176,7 +178,8 @@ TEST_F(SegmentTest, FailingBundlesAreReportedByNameAndTheOthersWritten) {
     ASSERT_EQ(summary.failed.size(), 3u);
     std::string all;
     for (const auto& f : summary.failed) all += f.bundle + ": " + f.reason + "\n";
-    EXPECT_NE(all.find("nosuch: prompts.tsv:9: the corpus has no bundle"), std::string::npos) << all;
+    EXPECT_NE(all.find("nosuch: prompts.tsv:9: the corpus has no bundle"), std::string::npos)
+        << all;
     EXPECT_NE(all.find("0000/msajc010: prompts.tsv:2: the prompt is empty"), std::string::npos)
         << all;
     EXPECT_NE(all.find("0000/msajc012: "), std::string::npos) << all;
