@@ -89,6 +89,22 @@ std::string stressFinding(const pipeline::DemoResult& r) {
                       formatNumber(pair.cohensD, 3));
 }
 
+// How well the aligner recovered Festival's timings.
+std::string segmentationFinding(const pipeline::DemoResult& r) {
+    const auto& p = r.phoneBoundaries;
+    const auto& w = r.wordBoundaries;
+    return fmt::format(
+        "The corpus's segmentation is the {} aligner's, made from the audio and the prompts as a "
+        "lab's recordings are segmented (prosodb segment); Festival's own timings, which the "
+        "synthetic capture followed, are the truth it is scored against. Phone boundaries: {:.1f} "
+        "% within 20 ms, {:.1f} % within 50 ms of {}, mean error {:.1f} ms; word boundaries: "
+        "{:.1f} % and {:.1f} % of {}. (The speech is synthetic, so this measures recovery of "
+        "known times, not accuracy on recordings: docs/segmentation.md has that.)",
+        r.aligner, 100 * p.share(p.within20ms), 100 * p.share(p.within50ms), p.boundaries,
+        1000 * p.meanAbsoluteError, 100 * w.share(w.within20ms), 100 * w.share(w.within50ms),
+        w.boundaries);
+}
+
 // What the library's evaluation found, matching stress against the other stress.
 std::string visemeFinding(const pipeline::DemoResult& r) {
     const auto& m = r.evaluationMatching.overall;
@@ -207,6 +223,7 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
     out << fmt::format(
         "<p>Corpus: <code>{}</code>: {} bundles, {} motion-capture takes, {} fits.</p>\n",
         html(r.corpus.string()), r.bundles, r.takes, r.fits);
+    out << "<h2>Segmentation</h2>\n<p>" << html(segmentationFinding(r)) << "</p>\n";
     out << "<h2>AH0 vs AH1</h2>\n<p>" << html(stressFinding(r)) << "</p>\n";
 #ifdef PROSODB_COMPARE_PLOT
     out << "<p><img src=\"ah0_vs_ah1.png\" alt=\"AH0 vs AH1 curves and measures\" "

@@ -16,9 +16,11 @@
 #include "app/pipeline/import_mocap.h"
 #include "app/pipeline/phone_labels.h"
 #include "app/pipeline/rig_lookup.h"
+#include "app/pipeline/segment.h"
 #include "app/pipeline/synth_mocap.h"
 #include "app/pipeline/take_measures.h"
 #include "db/corpus.h"
+#include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "fitting/face_rig.h"
 #include "fitting/marker_measure.h"
@@ -117,6 +119,43 @@ std::vector<DemoSession> chosenSessions(const DemoOptions& options) {
         out.push_back(*it);
     }
     return out;
+}
+
+// Festival's timings are the truth the synthetic capture followed; the aligner replaces them in
+// the corpus (as a lab's corpus gets its times) and is scored against them.
+void segmentDemo(db::Corpus& corpus,
+                 const std::vector<schema::Bundle>& bundles,
+                 int jobs,
+                 DemoResult& result) {
+    SegmentOptions options;
+    options.replace = true;
+    options.jobs = jobs;
+    std::vector<schema::Annotation> truth;
+    for (const schema::Bundle& b : bundles) {
+        truth.push_back(corpus.hierarchy().readAnnotation(b.id));
+        std::string text;
+        for (const schema::Item& item : truth.back().items)
+            if (item.level == "Utterance" && !item.labels.empty()) text = item.labels.front().value;
+        options.prompts.push_back({b.sessionName + "/" + b.name, text, "demo prompt"});
+    }
+    const SegmentSummary summary = segmentBundles(corpus, options);
+    if (!summary.failed.empty()) {
+        throw Error(ErrorKind::kInvalidArgument, "demo segmentation",
+                    fmt::format("bundle {}: {}", summary.failed.front().bundle,
+                                summary.failed.front().reason));
+    }
+    result.aligner = alignerName(options.aligner);
+    std::vector<std::vector<analysis::TimedSpan>> refPhones, hypPhones, refWords, hypWords;
+    for (std::size_t i = 0; i < bundles.size(); ++i) {
+        const schema::Annotation aligned = corpus.hierarchy().readAnnotation(bundles[i].id);
+        const double rate = bundles[i].sampleRate;
+        refPhones.push_back(analysis::levelSpans(truth[i], "Phoneme", rate));
+        hypPhones.push_back(analysis::levelSpans(aligned, "Phoneme", rate));
+        refWords.push_back(analysis::levelSpans(truth[i], "Word", rate));
+        hypWords.push_back(analysis::levelSpans(aligned, "Word", rate));
+    }
+    result.phoneBoundaries = analysis::compareBoundaries(refPhones, hypPhones);
+    result.wordBoundaries = analysis::compareBoundaries(refWords, hypWords);
 }
 
 }  // namespace
@@ -220,6 +259,15 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
         "head motion removed, noise estimated from the object; lip aperture, jaw opening, mouth "
         "width",
         result.takes, options.noiseMm));
+
+    StageClock segmentation(result, "segmentation (hmm aligner, from the prompts)");
+    report("segmentation", 0, bundles.size());
+    segmentDemo(corpus, bundles, std::max(1, options.jobs), result);
+    segmentation.done(fmt::format(
+        "{} bundles segmented from their prompts; against Festival's timings {:.1f} % of phone "
+        "and {:.1f} % of word boundaries within 20 ms",
+        bundles.size(), 100 * result.phoneBoundaries.share(result.phoneBoundaries.within20ms),
+        100 * result.wordBoundaries.share(result.wordBoundaries.within20ms)));
 
     StageClock fit(result, "calibration and fitting (lm)");
     for (std::size_t i = 0; i < aligned.size(); ++i) {

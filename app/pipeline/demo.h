@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis/boundary_agreement.h"
 #include "app/analysis/group_comparison.h"
 #include "app/analysis/viseme_evaluation.h"
 #include "app/analysis/viseme_library.h"
@@ -41,6 +42,12 @@ struct DemoResult {
     std::size_t bundles = 0;
     std::size_t takes = 0;  // Synthetic takes imported (their aligned takes not counted).
     std::size_t fits = 0;
+    // The demo's audio segmented from its prompts by the default aligner, scored against
+    // Festival's own timings (the truth, as the synthesiser made the speech): Phoneme boundaries
+    // (each a phone's; pauses are not phonemes) and Word boundaries.
+    std::string aligner;
+    analysis::BoundaryAgreement phoneBoundaries;
+    analysis::BoundaryAgreement wordBoundaries;
     analysis::Comparison stress;  // "Phoneme == AH0" vs "Phoneme == AH1".
     double stressScale0 = 0.0;    // The synthesiser's stress factors on unstressed and stressed
     double stressScale1 =
@@ -62,7 +69,9 @@ using DemoProgress =
 // synthesises a motion-capture take per bundle from its Phoneme timings with the default rig
 // (SYNTHETIC, so marked in each C3D and in every message), writes it as C3D and imports it;
 // removes head motion and estimates the noise from the rigid object; calibrates the rig on the
-// take's neutral stretch and fits it (lm); computes F0 and intensity; compares AH0 with AH1;
+// take's neutral stretch and fits it (lm); segments every bundle's audio from its prompt with
+// the default aligner (replacing Festival's timings, which the synthetic capture followed, and
+// scoring the aligner against them); computes F0 and intensity; compares AH0 with AH1;
 // and builds a viseme library per phoneme and stress with its leave-one-word-out evaluation.
 // Each step is its own transaction. kNotFound when Festival is not installed; errors of the
 // steps otherwise, with the bundle they concern.

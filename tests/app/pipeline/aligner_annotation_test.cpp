@@ -101,10 +101,15 @@ TEST(AlignerAnnotationTest, APhoneOutsideEveryWordIsRefused) {
 
 TEST(AlignerAnnotationTest, WebMausTiersAreFoundAndReadAsSampa) {
     importers::TextGrid grid;
-    importers::TextGridTier ort{"ORT-MAU", true, 0, 0.4, {{0, 0.1, ""}, {0.1, 0.3, "her"}, {0.3, 0.4, ""}}, {}};
-    importers::TextGridTier mau{"MAU", true, 0, 0.4,
-                                {{0, 0.1, "<p:>"}, {0.1, 0.15, "h"}, {0.15, 0.3, "3:"}, {0.3, 0.4, "<p:>"}},
-                                {}};
+    importers::TextGridTier ort{
+        "ORT-MAU", true, 0, 0.4, {{0, 0.1, ""}, {0.1, 0.3, "her"}, {0.3, 0.4, ""}}, {}};
+    importers::TextGridTier mau{
+        "MAU",
+        true,
+        0,
+        0.4,
+        {{0, 0.1, "<p:>"}, {0.1, 0.15, "h"}, {0.15, 0.3, "3:"}, {0.3, 0.4, "<p:>"}},
+        {}};
     grid.tiers = {ort, mau};
     const auto t = alignerTranscript(grid);
     ASSERT_TRUE(t);

@@ -1,5 +1,6 @@
 // tests/app/pipeline/demo_test.cpp: `prosodb demo` end to end on a few prompts in two sessions
 // (needs Festival).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -91,6 +92,20 @@ TEST_F(DemoTest, EveryBundleHasASyntheticTakeItsAlignedTakeAFitAndTracks) {
                              "ws_marry-aligned.lip_aperture"}) {
         EXPECT_TRUE(names.count(name)) << name;
     }
+}
+
+TEST_F(DemoTest, TheCorpusIsSegmentedFromItsPromptsAndTheReportScoresTheAligner) {
+    const json i = info();
+    for (const auto& b : i["bundles"]) EXPECT_TRUE(b["prompt"].is_string()) << b.dump();
+    const std::string html = readText(dir() / "report" / "index.html");
+    const auto at = html.find("Phone boundaries: ");
+    ASSERT_NE(at, std::string::npos);
+    // The HMM aligner recovers most of Festival's phone boundaries within 20 ms.
+    EXPECT_GE(std::stod(html.substr(at + 18)), 60.0) << html.substr(at, 80);
+    const testing::CliResult review =
+        runCli({"review", (dir() / "demo.prosodb").string(), "--limit", "3", "--format", "csv"});
+    EXPECT_EQ(review.exitCode, 0) << review.err;
+    EXPECT_EQ(std::count(review.out.begin(), review.out.end(), '\n'), 4);  // Header and 3 rows.
 }
 
 TEST_F(DemoTest, TheReportShowsTheStressEffectTheSynthesiserPutIn) {
