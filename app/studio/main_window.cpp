@@ -23,10 +23,12 @@
 #include "app/studio/dialogs/analyse_dialog.h"
 #include "app/studio/dialogs/fit_dialog.h"
 #include "app/studio/dialogs/import_dialog.h"
+#include "app/studio/dialogs/segment_dialog.h"
 #include "app/studio/dialogs/viseme_library_dialog.h"
 #include "app/studio/jobs/background_job.h"
 #include "app/studio/jobs/fit_request.h"
 #include "app/studio/jobs/import_request.h"
+#include "app/studio/jobs/segment_request.h"
 #include "app/studio/models/bundle_data.h"
 #include "app/studio/models/corpus_session.h"
 #include "app/studio/models/corpus_tree_model.h"
@@ -36,6 +38,7 @@
 #include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
+#include "app/studio/panels/review_panel.h"
 #include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/face_view.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
@@ -75,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent)
       m_faceDock(new QDockWidget(tr("Face"), this)),
       m_job(new BackgroundJob(this)),
       m_history(new EditHistoryPanel(m_session.get(), this)),
+      m_review(new ReviewPanel(m_session.get(), this)),
       m_compare(new ComparePanel),
       m_compareDock(new QDockWidget(tr("Compare"), this)),
       m_visemes(new VisemeLibraryDialog(this)),
@@ -156,77 +160,6 @@ void MainWindow::followSession() {
     m_compare->followSession(*m_session);
     m_visemes->followSession(*m_session);
     m_coverage->followSession(*m_session);
-}
-
-void MainWindow::buildMenus() {
-    // Job actions have object names, so that tests find them.
-    const auto jobAction = [this](QMenu* menu, const QString& text, const char* name, auto slot) {
-        QAction* action = menu->addAction(text, this, slot);
-        action->setObjectName(QLatin1String(name));
-        action->setEnabled(false);
-        m_jobActions << action;
-        return action;
-    };
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open corpus…"), QKeySequence::Open, this, &MainWindow::chooseCorpus);
-    QMenu* import = file->addMenu(tr("&Import"));
-    jobAction(import, tr("&Audio files…"), "importAudio",
-              [this] { showImportDialog(ImportKind::kAudio); });
-    jobAction(import, tr("&emuDB…"), "importEmuDb",
-              [this] { showImportDialog(ImportKind::kEmuDb); });
-    jobAction(import, tr("&TextGrids…"), "importTextGrid",
-              [this] { showImportDialog(ImportKind::kTextGrid); });
-    jobAction(import, tr("&Motion capture (C3D, TRC)…"), "importMocap",
-              [this] { showImportDialog(ImportKind::kMocap); });
-    QAction* festival = jobAction(import, tr("&Festival speech from text…"), "importFestival",
-                                  [this] { showImportDialog(ImportKind::kFestival); });
-    if (!pipeline::findFestival()) {
-        festival->setToolTip(tr("Festival is not installed"));
-        m_jobActions.removeOne(festival);
-    }
-    file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
-    QMenu* analyse = menuBar()->addMenu(tr("&Analyse"));
-    jobAction(analyse, tr("F0 and &intensity…"), "analyse", [this] { showAnalyseDialog(); });
-    analyse->addSeparator();
-    analyse->addAction(tr("&Viseme library…"), m_visemes, &QWidget::show);
-    analyse->addAction(tr("Phoneme &coverage…"), m_coverage, &QWidget::show);
-    QMenu* fit = menuBar()->addMenu(tr("F&it"));
-    jobAction(fit, tr("&Align takes on the head…"), "alignTakes",
-              [this] { showFitDialog(true, false); });
-    jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes",
-              [this] { showFitDialog(false, true); });
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    QAction* narrow = view->addAction(tr("&Narrow-band spectrogram"));
-    narrow->setCheckable(true);
-    connect(narrow, &QAction::toggled, this, [this](bool on) {
-        if (m_signal->spectrogram()) m_signal->spectrogram()->setNarrowBand(on);
-    });
-    view->addAction(tr("&Curves…"), this, [this] {
-        QStringList current;
-        for (const std::string& p : m_signal->curvePatterns()) current << QString::fromStdString(p);
-        bool ok = false;
-        const QString text =
-            QInputDialog::getText(this, tr("Curves"),
-                                  tr("Tracks to draw, comma-separated (f0, intensity, param:*, "
-                                     "*.lip_aperture, marker…):"),
-                                  QLineEdit::Normal, current.join(QStringLiteral(", ")), &ok);
-        if (!ok) return;
-        std::vector<std::string> patterns;
-        for (const QString& p : text.split(QLatin1Char(','), Qt::SkipEmptyParts))
-            patterns.push_back(p.trimmed().toStdString());
-        m_signal->setCurvePatterns(std::move(patterns));
-    });
-    m_faceDock->toggleViewAction()->setText(tr("&Face view"));
-    view->addAction(m_faceDock->toggleViewAction());
-    QAction* compare = m_compareDock->toggleViewAction();
-    compare->setText(tr("Co&mpare view"));
-    compare->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
-    view->addAction(compare);
-    view->addSeparator();
-    view->addAction(
-            tr("Signal view keys: w/s zoom, a/d scroll, e selection, q all, Space/c/f play"))
-        ->setEnabled(false);
 }
 
 void MainWindow::chooseCorpus() {
@@ -359,6 +292,13 @@ void MainWindow::showImportDialog(ImportKind kind) {
     dialog->open();
 }
 
+void MainWindow::showSegmentDialog() {
+    auto* dialog = new SegmentDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { startSegment(dialog->request()); });
+    dialog->open();
+}
+
 void MainWindow::showAnalyseDialog() {
     auto* dialog = new AnalyseDialog(this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
@@ -376,7 +316,8 @@ void MainWindow::showFitDialog(bool align, bool fit) {
 
 bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
     return startJob(tr("F0 and intensity"), [options](db::Corpus& corpus,
-                                                      const JobProgress& progress) {
+                                                      const JobProgress& progress,
+                                                      const std::atomic<bool>&) {
         const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, options, progress);
         return tr("analysed %1 bundles: %2 tracks written, %3 already up to date")
             .arg(report.bundles)
@@ -386,17 +327,50 @@ bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
 }
 
 bool MainWindow::startImport(const ImportRequest& request) {
-    return startJob(importTitle(request.kind),
-                    [request](db::Corpus& corpus, const JobProgress& progress) {
-                        return runImport(corpus, request, progress);
-                    });
+    return startJob(
+        importTitle(request.kind),
+        [request](db::Corpus& corpus, const JobProgress& progress, const std::atomic<bool>&) {
+            return runImport(corpus, request, progress);
+        });
 }
 
 bool MainWindow::startFit(const FitRequest& request) {
     const QString title = request.fit ? tr("Fit takes") : tr("Align takes");
-    return startJob(title, [request](db::Corpus& corpus, const JobProgress& progress) {
+    return startJob(title, [request](db::Corpus& corpus, const JobProgress& progress,
+                                     const std::atomic<bool>&) {
         return runFitRequest(corpus, request, progress);
     });
+}
+
+bool MainWindow::startSegment(const SegmentRequest& request) {
+    return startJob(tr("Segment"), [request](db::Corpus& corpus, const JobProgress& progress,
+                                             const std::atomic<bool>& cancel) {
+        return runSegmentRequest(corpus, request, progress, cancel);
+    });
+}
+
+bool MainWindow::openBoundary(const db::ReviewBoundary& boundary) {
+    if (!m_signal->bundle() || m_signal->bundle()->bundle.id != boundary.bundleId) {
+        if (!openBundle(boundary.bundleId)) return false;
+    }
+    const double at = ReviewPanel::seconds(boundary);
+    constexpr double kAround = 0.5;  // Seconds either side, as a query hit's span is shown.
+    const double duration = m_signal->axis()->duration();
+    m_signal->showSpan(std::max(0.0, at - kAround), std::min(duration, at + kAround));
+    m_signal->axis()->setCursor(at);
+    BoundaryEditor* editor = m_signal->editor();
+    const QString level = QString::fromStdString(boundary.level);
+    editor->setCurrentLevel(level);
+    // Within a sample: the boundary itself, not a neighbour.
+    editor->preselect(editor->nearest(level, at, 1.5 / boundary.sampleRate));
+    m_status->setText(tr("%1/%2 %3 boundary of %4 at %5 s, confidence %6")
+                          .arg(QString::fromStdString(boundary.session),
+                               QString::fromStdString(boundary.bundle), level,
+                               QString::fromStdString(boundary.label))
+                          .arg(at, 0, 'f', 3)
+                          .arg(boundary.confidence, 0, 'f', 3));
+    m_signal->setFocus();
+    return true;
 }
 
 bool MainWindow::startJob(const QString& title, CorpusWork work) {
@@ -405,9 +379,10 @@ bool MainWindow::startJob(const QString& title, CorpusWork work) {
     // closes its corpus, and reloadAfterJob then reads whichever corpus is open.
     const std::filesystem::path file = m_session->path();
     const bool started =
-        m_job->start(title, [file, work = std::move(work)](const JobProgress& progress) {
+        m_job->start(title, [file, work = std::move(work)](const JobProgress& progress,
+                                                           const std::atomic<bool>& cancel) {
             db::Corpus corpus = db::Corpus::open(file);
-            return work(corpus, progress);
+            return work(corpus, progress, cancel);
         });
     if (!started) {
         m_status->setText(tr("%1 is still running").arg(m_job->title()));
@@ -435,8 +410,16 @@ void MainWindow::jobFinished(bool ok, const QString& message, bool cancelled) {
     for (QAction* a : m_jobActions) a->setEnabled(m_session->isOpen());
     m_jobOk = ok;
     m_jobMessage = message;
-    m_status->setText(message);
-    if (ok) reloadAfterJob();
+    m_status->setText(message.section(u'\n', 0, 0));
+    // A cancelled job may have written part of its work (Segment keeps the bundles done).
+    if (ok || cancelled) reloadAfterJob();
+    if (ok && message.contains(u'\n')) {
+        auto* box = new QMessageBox(QMessageBox::Information, m_job->title(),
+                                    message.section(u'\n', 0, 0), QMessageBox::Ok, this);
+        box->setDetailedText(message.section(u'\n', 1));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    }
     if (!ok && !cancelled) {
         // Not exec(): the window, its tests and the next job do not wait for the dialog.
         auto* box = new QMessageBox(QMessageBox::Warning, tr("%1 failed").arg(m_job->title()),
@@ -458,47 +441,12 @@ void MainWindow::reloadAfterJob() {
     const schema::RowId shown = m_signal->bundle() ? m_signal->bundle()->bundle.id : 0;
     m_browser->load(*m_session->corpus());
     updateVocabulary();
+    m_review->refresh();
     if (shown) openBundle(shown);
 }
 
 QString MainWindow::statusText() const {
     return m_status->text();
-}
-
-void MainWindow::buildEditing() {
-    BoundaryEditor* editor = m_signal->editor();
-    QMenu* edit = new QMenu(tr("&Edit"), this);
-    menuBar()->insertMenu(menuBar()->actions().value(1), edit);
-    edit->addAction(tr("&Undo"), QKeySequence::Undo, editor, &BoundaryEditor::undo);
-    edit->addAction(tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), editor,
-                    &BoundaryEditor::redo);
-    edit->addSeparator();
-    QAction* zero = edit->addAction(tr("Snap drags to &zero crossings"));
-    zero->setCheckable(true);
-    connect(zero, &QAction::toggled, editor, &BoundaryEditor::setSnapToZeroCrossings);
-    QAction* levels = edit->addAction(tr("Snap drags to the &levels above and below"));
-    levels->setCheckable(true);
-    connect(levels, &QAction::toggled, editor, &BoundaryEditor::setSnapToLevels);
-    edit->addSeparator();
-    QAction* history = m_history->toggleViewAction();
-    history->setText(tr("Edit &history"));
-    edit->addAction(history);
-    edit->addAction(tr("Keys: drag or ←/→ (Shift: 1 ms) a boundary, x/t/b snap, Enter add, "
-                       "Backspace delete, F2 label"))
-        ->setEnabled(false);
-    addDockWidget(Qt::RightDockWidgetArea, m_history);
-    m_history->hide();
-
-    connect(editor, &BoundaryEditor::refused, this,
-            [this](const QString& message) { m_status->setText(tr("Refused: %1").arg(message)); });
-    connect(editor, &BoundaryEditor::edited, this,
-            [this](schema::RowId bundleId, const QString& what) {
-                m_history->refresh();
-                m_status->setText(what);
-                // An undo can reach a bundle other than the one shown: show it.
-                if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId)
-                    openBundle(bundleId);
-            });
 }
 
 }  // namespace prosodb::studio

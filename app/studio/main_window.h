@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "app/pipeline/analyse.h"
 #include "app/studio/jobs/background_job.h"
 #include "db/eql/result.h"
+#include "db/hierarchy_store.h"
 #include "schema/session.h"
 
 class QAction;
@@ -28,6 +30,7 @@ namespace prosodb::studio {
 enum class ImportKind;
 struct FitRequest;
 struct ImportRequest;
+struct SegmentRequest;
 class ComparePanel;
 class CorpusSession;
 class CoverageChart;
@@ -37,6 +40,7 @@ class FaceView;
 class EditHistoryPanel;
 class QueryBar;
 class ResultsPanel;
+class ReviewPanel;
 class SignalView;
 
 class MainWindow : public QMainWindow {
@@ -69,6 +73,15 @@ public:
     bool startAnalysis(const pipeline::AnalyseOptions& options = {});
     bool startImport(const ImportRequest& request);
     bool startFit(const FitRequest& request);
+    // File › Segment…: bundle by bundle, each its own transaction (runSegmentRequest), so a
+    // cancel keeps the bundles written and says how many; the views are read again after a
+    // cancel too, and a summary of more than one line (failures, letter-to-sound words) is
+    // shown in a dialog.
+    bool startSegment(const SegmentRequest& request);
+    // Opens the boundary's bundle (if not shown) with one second around it selected, so that
+    // Space plays the view and c the second around it, and the boundary preselected in the
+    // editor (arrow keys and drags move it). false when the bundle cannot be opened.
+    bool openBoundary(const db::ReviewBoundary& boundary);
     // How the last job ended: its summary or error, and whether it succeeded.
     const QString& lastJobMessage() const { return m_jobMessage; }
     bool lastJobOk() const { return m_jobOk; }
@@ -87,6 +100,8 @@ public:
     QDockWidget* faceDock() const { return m_faceDock; }
     BackgroundJob* job() const { return m_job; }
     EditHistoryPanel* editHistory() const { return m_history; }
+    // The least confident boundaries, in a dock (hidden until Edit > Review…).
+    ReviewPanel* review() const { return m_review; }
     // The status bar's message (refused edits show here).
     QString statusText() const;
     // The compare view, in a dock (hidden until View > Compare view or a --compare screenshot).
@@ -97,7 +112,8 @@ public:
     CoverageChart* coverageChart() const { return m_coverage; }
 
 private:
-    using CorpusWork = std::function<QString(db::Corpus&, const JobProgress&)>;
+    using CorpusWork =
+        std::function<QString(db::Corpus&, const JobProgress&, const std::atomic<bool>& cancel)>;
 
     void buildMenus();
     // The Edit menu and the editing wiring: undo/redo, snapping toggles, the history dock.
@@ -112,6 +128,7 @@ private:
     void showImportDialog(ImportKind kind);
     void showAnalyseDialog();
     void showFitDialog(bool align, bool fit);
+    void showSegmentDialog();
     bool startJob(const QString& title, CorpusWork work);
     void jobProgress(int done, int total, const QString& what);
     void jobFinished(bool ok, const QString& message, bool cancelled);
@@ -127,6 +144,7 @@ private:
     QDockWidget* m_faceDock;
     BackgroundJob* m_job;
     EditHistoryPanel* m_history;
+    ReviewPanel* m_review;
     ComparePanel* m_compare;
     QDockWidget* m_compareDock;
     VisemeLibraryDialog* m_visemes;

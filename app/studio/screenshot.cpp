@@ -10,10 +10,36 @@
 #include "app/studio/panels/corpus_browser.h"
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
+#include "app/studio/panels/review_panel.h"
 #include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 
 namespace prosodb::studio {
+
+namespace {
+
+// The Review dock shown beside the signal view, with its least confident boundary (of the
+// --open bundle, when given) chosen.
+bool prepareReview(MainWindow& window, const StudioOptions& options, QString* error) {
+    ReviewPanel* review = window.review();
+    review->show();
+    if (!options.open.isEmpty()) {
+        if (!window.openBundleByName(options.open)) {
+            *error = window.errorMessage();
+            return false;
+        }
+        review->setBundleFilter(window.signalView()->bundle()->bundle.id);
+    }
+    // The dock reads its rows once it is shown, which an offscreen window is not yet.
+    review->refresh();
+    if (!review->choose(0)) {
+        *error = QStringLiteral("review: no boundary has a confidence (segment the corpus first)");
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
 
 bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* error) {
     if (!options.curves.isEmpty()) {
@@ -42,6 +68,7 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
             return false;
         }
     }
+    if (options.view == QStringLiteral("review")) return prepareReview(window, options, error);
     if (!options.query.isEmpty() && window.runQuery(options.query) < 0) {
         *error = QStringLiteral("query: %1").arg(window.queryBar()->errorText());
         return false;

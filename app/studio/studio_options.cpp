@@ -9,8 +9,8 @@
 namespace prosodb::studio {
 
 QStringList screenshotViews() {
-    return {QStringLiteral("main"), QStringLiteral("signal"), QStringLiteral("results"),
-            QStringLiteral("browser"), QStringLiteral("compare")};
+    return {QStringLiteral("main"),    QStringLiteral("signal"),  QStringLiteral("results"),
+            QStringLiteral("browser"), QStringLiteral("compare"), QStringLiteral("review")};
 }
 
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error) {
@@ -38,7 +38,9 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         QStringLiteral("BUNDLE"));
     const QCommandLineOption view(
         QStringLiteral("view"),
-        QStringLiteral("What --screenshot renders: main, signal, results, browser or compare."),
+        QStringLiteral("What --screenshot renders: main, signal, results, browser, compare, or "
+                       "review (the window with the Review dock and its least confident "
+                       "boundary, of --open's bundle if given, chosen)."),
         QStringLiteral("NAME"));
     const QCommandLineOption timings(
         QStringLiteral("timings"),

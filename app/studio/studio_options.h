@@ -17,7 +17,9 @@ struct StudioOptions {
     QSize size{1600, 1000};
     QString query;
     QString open;  // "session/bundle" or a bundle name; default with --query: the first hit.
-    QString view = QStringLiteral("main");  // main, signal, results, browser or compare.
+    // main, signal, results, browser, compare or review (the main window with the Review dock
+    // and its first boundary, of --open's bundle when given, chosen).
+    QString view = QStringLiteral("main");
     bool timings = false;  // Print how long opening the corpus and the query took, to stderr.
     // The signal view's curves (curve_choice.h patterns, comma-separated on the command line);
     // empty: SignalView::kDefaultCurves.

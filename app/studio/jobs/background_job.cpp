@@ -23,6 +23,13 @@ bool BackgroundJob::running() const {
 }
 
 bool BackgroundJob::start(const QString& title, Work work) {
+    return start(title,
+                 [work = std::move(work)](const JobProgress& progress, const std::atomic<bool>&) {
+                     return work(progress);
+                 });
+}
+
+bool BackgroundJob::start(const QString& title, CancellableWork work) {
     if (running()) return false;
     delete m_thread;
     m_title = title;
@@ -39,11 +46,13 @@ bool BackgroundJob::start(const QString& title, Work work) {
         QString message;
         try {
             if (cancel->load()) throw JobCancelled{};
-            message = work(progress);
+            message = work(progress, *cancel);
             ok = true;
-        } catch (const JobCancelled&) {
+        } catch (const JobCancelled& c) {
             cancelled = true;
-            message = tr("%1: cancelled; the corpus is as it was").arg(m_title);
+            message = c.message.isEmpty()
+                          ? tr("%1: cancelled; the corpus is as it was").arg(m_title)
+                          : c.message;
         } catch (const schema::Error& e) {
             message = QString::fromStdString(e.where() + ": " + e.message());
         } catch (const std::exception& e) {

@@ -17,7 +17,11 @@ namespace prosodb::studio {
 // cancel() was asked for, so the work stops there and its transaction rolls back.
 using JobProgress = std::function<void(std::size_t, std::size_t, const std::string&)>;
 
-struct JobCancelled {};
+// `message`, when not empty, replaces the job's "cancelled; the corpus is as it was": for work
+// that commits step by step and stops between steps, it says what was written.
+struct JobCancelled {
+    QString message;
+};
 
 // One job at a time per object. The work runs on its own thread and must open its own
 // db::Corpus (a Corpus is not shared between threads); its result message or the
@@ -26,12 +30,16 @@ class BackgroundJob : public QObject {
     Q_OBJECT
 public:
     using Work = std::function<QString(const JobProgress&)>;
+    // Work that also watches the cancel flag itself, between steps that progress does not
+    // separate (a pipeline function taking a `const std::atomic<bool>* cancel`).
+    using CancellableWork = std::function<QString(const JobProgress&, const std::atomic<bool>&)>;
 
     explicit BackgroundJob(QObject* parent = nullptr);
     ~BackgroundJob() override;  // Cancels and waits for a running job.
 
     // false when a job is already running.
     bool start(const QString& title, Work work);
+    bool start(const QString& title, CancellableWork work);
     void cancel();
     bool running() const;
     const QString& title() const { return m_title; }
