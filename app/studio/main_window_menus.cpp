@@ -43,8 +43,8 @@ void MainWindow::buildMenus() {
     QAction* festival = jobAction(import, tr("&Festival speech from text…"), "importFestival",
                                   [this] { showImportDialog(ImportKind::kFestival); });
     // Segmenting reads the prompts with Festival too, whichever aligner times them.
-    QAction* segment = jobAction(file, tr("&Segment from prompts…"), "segment",
-                                 [this] { showSegmentDialog(); });
+    QAction* segment =
+        jobAction(file, tr("&Segment from prompts…"), "segment", [this] { showSegmentDialog(); });
     if (!pipeline::findFestival()) {
         festival->setToolTip(tr("Festival is not installed"));
         segment->setToolTip(tr("Festival is not installed"));

@@ -54,6 +54,13 @@ TEST(StudioOptionsTest, UnknownViewIsRefusedListingTheViews) {
     EXPECT_TRUE(error.contains("signal"));
 }
 
+TEST(StudioOptionsTest, TheReviewViewIsAccepted) {
+    QString error;
+    const auto o = parse({"c.prosodb", "--screenshot", "a.png", "--view", "review"}, &error);
+    ASSERT_TRUE(o.has_value()) << error.toStdString();
+    EXPECT_EQ(o->view, "review");
+}
+
 TEST(StudioOptionsTest, QueryWithoutCorpusIsRefused) {
     QString error;
     EXPECT_FALSE(parse({"--query", "Phonetic == n"}, &error));

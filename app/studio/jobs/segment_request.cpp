@@ -64,8 +64,9 @@ QString runSegmentRequest(db::Corpus& corpus,
     if (!summary.lettersToSound.empty()) {
         QStringList words;
         for (const std::string& w : summary.lettersToSound) words << QString::fromStdString(w);
-        lines << segmentTr("pronounced by Festival's letter-to-sound rules (in neither the lexicon "
-                           "nor the CMU dictionary): %1")
+        lines << segmentTr(
+                     "pronounced by Festival's letter-to-sound rules (in neither the lexicon "
+                     "nor the CMU dictionary): %1")
                      .arg(words.join(QStringLiteral(", ")));
     }
     return lines.join(QLatin1Char('\n'));

@@ -31,9 +31,11 @@ ReviewPanel::ReviewPanel(CorpusSession* session, QWidget* parent)
     m_list->setRootIsDecorated(false);
     m_list->setUniformRowHeights(true);
     m_list->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_list->setHeaderLabels({tr("Bundle"), tr("Level"), tr("Label"), tr("Time (s)"),
-                             tr("Confidence")});
+    m_list->setHeaderLabels(
+        {tr("Bundle"), tr("Level"), tr("Label"), tr("Time (s)"), tr("Confidence")});
     m_list->header()->setStretchLastSection(true);
+    // Wide enough for all five columns of "0000/msajc003  Phonetic  hh  2.640  0.201".
+    m_list->setMinimumWidth(430);
     m_bundles->addItem(tr("All bundles"), QVariant::fromValue<qlonglong>(0));
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Bundle")));

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "app/studio/main_window.h"
+#include "app/studio/screenshot.h"
 #include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
@@ -162,6 +163,36 @@ TEST_F(ReviewPanelTest, AMovedBoundaryLeavesTheListAndUndoBringsItBack) {
     EXPECT_EQ(panel()->boundary(0).localId, kReviewM);
     EXPECT_EQ(panel()->boundary(0).sample, kReviewMStart);
     EXPECT_DOUBLE_EQ(panel()->boundary(0).confidence, 0.2);
+}
+
+TEST_F(ReviewPanelTest, TheReviewScreenshotChoosesTheLeastConfidentBoundaryOfTheOpenBundle) {
+    MainWindow w;
+    StudioOptions o;
+    o.corpus = QString::fromStdString(corpus.string());
+    o.view = QStringLiteral("review");
+    QString error;
+    ASSERT_TRUE(prepareWindow(w, o, &error)) << error.toStdString();
+    EXPECT_EQ(w.signalView()->bundle()->bundle.name, "msajc003");
+    ASSERT_TRUE(w.signalView()->editor()->preselected().has_value());
+    EXPECT_EQ(w.signalView()->editor()->preselected()->sample, kReviewMStart);
+    MainWindow w2;
+    o.open = QStringLiteral("msajc010");
+    ASSERT_TRUE(prepareWindow(w2, o, &error)) << error.toStdString();
+    EXPECT_EQ(w2.review()->rowCount(), 1);
+    EXPECT_EQ(w2.signalView()->editor()->preselected()->sample, marked[1].sample);
+}
+
+TEST(ReviewScreenshotTest, ACorpusWithoutConfidencesIsRefused) {
+    testing::ensureQtApp();
+    testing::TempDir dir;
+    db::Corpus::create(dir / "empty.prosodb");
+    MainWindow w;
+    StudioOptions o;
+    o.corpus = QString::fromStdString((dir / "empty.prosodb").string());
+    o.view = QStringLiteral("review");
+    QString error;
+    EXPECT_FALSE(prepareWindow(w, o, &error));
+    EXPECT_TRUE(error.contains("no boundary has a confidence")) << error.toStdString();
 }
 
 }  // namespace
