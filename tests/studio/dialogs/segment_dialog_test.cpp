@@ -24,6 +24,7 @@
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "importers/sphinx_model.h"
+#include "schema/error.h"
 #include "tests/studio/qt_app.h"
 
 namespace prosodb::studio {
@@ -50,7 +51,8 @@ protected:
         prompts = dir / "prompts.tsv";
         std::ofstream(prompts) << "# ae's Word Text attributes\n"
                                   "msajc003\tamongst her friends she was considered beautiful\n"
-                                  "msajc010\tit is futile to offer any further resistance\n";
+                                  "msajc010\tit is futile to offer any further resistance\n"
+                                  "msajc999\tno such recording\n";
         return true;
     }
 
@@ -127,8 +129,17 @@ TEST_F(SegmentDialogTest, SegmentingTwoAeRecordingsReportsEachBundleAndFillsTheR
     ASSERT_TRUE(segmentThroughMenu(w, r));
     ASSERT_TRUE(w.lastJobOk()) << w.lastJobMessage().toStdString();
     EXPECT_EQ(reports, (std::vector<std::pair<int, int>>{{1, 2}, {2, 2}}));
-    EXPECT_TRUE(w.lastJobMessage().startsWith("segmented 2 bundle(s) with the hmm aligner"))
-        << w.lastJobMessage().toStdString();
+    // The prompt without a recording is reported with its reason, in the summary's details.
+    const QStringList lines = w.lastJobMessage().split(u'\n');
+    ASSERT_EQ(lines.size(), 2) << w.lastJobMessage().toStdString();
+    EXPECT_EQ(lines[0], QStringLiteral("segmented 2 bundle(s) with the hmm aligner; 1 failed"));
+    EXPECT_TRUE(lines[1].startsWith(QStringLiteral("msajc999: ")));
+    EXPECT_TRUE(lines[1].contains(QStringLiteral("no bundle msajc999"))) << lines[1].toStdString();
+    const auto* box = w.findChild<QMessageBox*>();
+    ASSERT_NE(box, nullptr);
+    EXPECT_EQ(box->text(), lines[0]);
+    EXPECT_EQ(box->detailedText(), lines[1]);
+    EXPECT_EQ(w.statusText(), lines[0]);
     EXPECT_GT(itemCount(file, "msajc003"), 40u);
     EXPECT_GT(itemCount(file, "msajc010"), 40u);
     // The shown bundle was read again, with its new tiers.
@@ -167,6 +178,23 @@ TEST_F(SegmentDialogTest, CancelAfterTheFirstBundleKeepsItAndLeavesTheOtherAsItW
     EXPECT_EQ(w.findChild<QMessageBox*>(), nullptr);
     EXPECT_GT(itemCount(file, "msajc003"), 40u);
     EXPECT_EQ(itemCount(file, "msajc010"), 0u);
+}
+
+TEST_F(SegmentDialogTest, ForceWithoutReplaceIsRefusedBeforeAnythingIsRead) {
+    const fs::path corpusFile = dir / "c.prosodb";
+    db::Corpus c = db::Corpus::create(corpusFile);
+    SegmentRequest r;
+    r.prompts = dir / "absent.tsv";
+    r.force = true;
+    std::atomic<bool> cancel{false};
+    try {
+        runSegmentRequest(
+            c, r, [](std::size_t, std::size_t, const std::string&) {}, cancel);
+        FAIL() << "force without replace was accepted";
+    } catch (const schema::Error& e) {
+        EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
+        EXPECT_EQ(e.where(), "segment, force");
+    }
 }
 
 TEST_F(SegmentDialogTest, AMissingPromptListFailsAndChangesNothing) {
