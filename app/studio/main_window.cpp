@@ -441,7 +441,7 @@ void MainWindow::reloadAfterJob() {
     const schema::RowId shown = m_signal->bundle() ? m_signal->bundle()->bundle.id : 0;
     m_browser->load(*m_session->corpus());
     updateVocabulary();
-    m_review->refresh();
+    m_review->refreshBundles();
     if (shown) openBundle(shown);
 }
 

@@ -61,7 +61,7 @@ ReviewPanel::ReviewPanel(CorpusSession* session, QWidget* parent)
         while (m_bundles->count() > 1) m_bundles->removeItem(1);
         m_count->clear();
     });
-    connect(session, &CorpusSession::opened, this, &ReviewPanel::refresh);
+    connect(session, &CorpusSession::opened, this, &ReviewPanel::refreshBundles);
     refresh();
 }
 
@@ -74,12 +74,17 @@ void ReviewPanel::refresh() {
     if (isVisible()) reload();
 }
 
+void ReviewPanel::refreshBundles() {
+    m_bundlesStale = true;
+    refresh();
+}
+
 schema::RowId ReviewPanel::bundleFilter() const {
     return m_bundles->currentData().toLongLong();
 }
 
 bool ReviewPanel::setBundleFilter(schema::RowId bundleId) {
-    if (m_stale) fillBundles();
+    if (m_bundlesStale) fillBundles();
     const int index = m_bundles->findData(QVariant::fromValue<qlonglong>(bundleId));
     if (index < 0) return false;
     if (index == m_bundles->currentIndex()) {
@@ -101,6 +106,7 @@ bool ReviewPanel::choose(int row) {
 // The filter lists every bundle; the one chosen stays chosen when it still exists.
 void ReviewPanel::fillBundles() {
     if (!m_session || !m_session->isOpen()) return;
+    m_bundlesStale = false;
     const schema::RowId chosen = bundleFilter();
     const QSignalBlocker block(m_bundles);
     while (m_bundles->count() > 1) m_bundles->removeItem(1);
@@ -113,7 +119,7 @@ void ReviewPanel::fillBundles() {
 }
 
 void ReviewPanel::reload() {
-    if (m_stale) fillBundles();
+    if (m_bundlesStale) fillBundles();
     m_stale = false;
     m_list->clear();
     m_rows.clear();

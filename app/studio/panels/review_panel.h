@@ -31,9 +31,11 @@ public:
     // close); a session destroyed before the panel reads as no corpus.
     explicit ReviewPanel(CorpusSession* session, QWidget* parent = nullptr);
 
-    // Reads the bundles (for the filter) and the boundaries again, now or when shown; keeps the
-    // filter's bundle when it still exists.
+    // Reads the boundaries again, now or when shown (after an edit: edits add no bundles).
     void refresh();
+    // Reads the bundles for the filter too (after a job, which may add some), keeping the
+    // filter's bundle when it still exists.
+    void refreshBundles();
     // Only this bundle's boundaries (0: every bundle's); false when the filter has no such bundle.
     bool setBundleFilter(schema::RowId bundleId);
     schema::RowId bundleFilter() const;
@@ -61,6 +63,7 @@ private:
     QLabel* m_count;
     QPointer<CorpusSession> m_session;
     bool m_stale = false;
+    bool m_bundlesStale = true;
     std::vector<db::ReviewBoundary> m_rows;
 };
 
