@@ -25,6 +25,8 @@ Sound::Sound(std::span<const float> interleaved, int channels, double rateHz)
                     fmt::format("{} samples are not a whole number of {}-channel frames",
                                 interleaved.size(), channels));
     m_frames = static_cast<std::int64_t>(interleaved.size() / static_cast<std::size_t>(channels));
+    m_firstSampleTime = 0.5 / rateHz;
+    m_endTime = static_cast<double>(m_frames) / rateHz;
     m_samples.resize(interleaved.size());
     const auto n = static_cast<std::size_t>(m_frames);
     for (std::size_t i = 0; i < n; ++i)
@@ -39,6 +41,31 @@ Sound::Sound(std::vector<double> mono, double rateHz)
         throw Error(ErrorKind::kInvalidArgument, "sound",
                     fmt::format("sample rate {} Hz is not positive", rateHz));
     m_frames = static_cast<std::int64_t>(m_samples.size());
+    m_firstSampleTime = 0.5 / rateHz;
+    m_endTime = static_cast<double>(m_frames) / rateHz;
+}
+
+Sound::Sound(std::vector<double> channelMajor,
+             int channels,
+             double rateHz,
+             double firstSampleTime,
+             double endTime)
+    : m_samples(std::move(channelMajor)),
+      m_channels(channels),
+      m_rateHz(rateHz),
+      m_firstSampleTime(firstSampleTime),
+      m_endTime(endTime) {
+    if (channels <= 0)
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("{} channels is not positive", channels));
+    if (!(rateHz > 0.0))
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("sample rate {} Hz is not positive", rateHz));
+    if (m_samples.size() % static_cast<std::size_t>(channels) != 0)
+        throw Error(ErrorKind::kInvalidArgument, "sound",
+                    fmt::format("{} samples do not make {} rows of equal length", m_samples.size(),
+                                channels));
+    m_frames = static_cast<std::int64_t>(m_samples.size() / static_cast<std::size_t>(channels));
 }
 
 std::span<const double> Sound::channel(int c) const {

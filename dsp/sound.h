@@ -17,13 +17,25 @@ public:
     Sound(std::span<const float> interleaved, int channels, double rateHz);
     // One channel.
     Sound(std::vector<double> mono, double rateHz);
+    // `channelMajor` holds `channels` rows of equal length, with Praat's time axis given
+    // explicitly (as a resampled sound has it): sample k at firstSampleTime + k / rateHz, the
+    // domain [0, endTime]. kInvalidArgument as above, or when the rows are ragged.
+    Sound(std::vector<double> channelMajor,
+          int channels,
+          double rateHz,
+          double firstSampleTime,
+          double endTime);
 
     int channels() const { return m_channels; }
     std::int64_t frames() const { return m_frames; }
     double rateHz() const { return m_rateHz; }
     double samplePeriod() const { return 1.0 / m_rateHz; }  // Praat's dx, seconds.
     double duration() const { return samplePeriod() * static_cast<double>(m_frames); }
-    double firstSampleTime() const { return 0.5 * samplePeriod(); }  // Praat's x1, seconds.
+    // Praat's x1, seconds: 0.5 / rateHz unless given.
+    double firstSampleTime() const { return m_firstSampleTime; }
+    // Praat's xmax, seconds: frames / rateHz (as Praat computes it on reading a file) unless
+    // given; duration() is nx * dx, which Praat's frame placement uses instead.
+    double endTime() const { return m_endTime; }
     std::span<const double> channel(int c) const;
     std::span<double> channel(int c);
 
@@ -32,6 +44,8 @@ private:
     std::int64_t m_frames = 0;
     int m_channels = 0;
     double m_rateHz = 0.0;
+    double m_firstSampleTime = 0.0;
+    double m_endTime = 0.0;
 };
 
 // Frames placed as Praat's Sampled_shortTermAnalysis places them: as many windows of

@@ -80,4 +80,25 @@ WavData readWav(const std::filesystem::path& path) {
     return data;
 }
 
+PraatSound readPraatShortTextSound(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    if (line.find("ooTextFile") == std::string::npos)
+        throw std::runtime_error(path.string() + " is not a Praat text file");
+    std::getline(in, line);
+    if (line.find("\"Sound") == std::string::npos)
+        throw std::runtime_error(path.string() + " does not hold a Sound");
+    PraatSound sound;
+    double ymin = 0, ymax = 0, ny = 0, dy = 0, y1 = 0;
+    if (!(in >> sound.xmin >> sound.xmax >> sound.nx >> sound.dx >> sound.x1 >> ymin >> ymax >>
+          ny >> dy >> y1))
+        throw std::runtime_error(path.string() + ": no Sound header");
+    sound.channels = static_cast<int>(ny);
+    sound.samples.resize(static_cast<std::size_t>(sound.nx) * static_cast<std::size_t>(ny));
+    for (double& v : sound.samples)
+        if (!(in >> v)) throw std::runtime_error(path.string() + ": fewer samples than stated");
+    return sound;
+}
+
 }  // namespace prosodb::testing

@@ -33,6 +33,16 @@ struct WavData {
 };
 WavData readWav(const std::filesystem::path& path);
 
+// A Sound as Praat's "Save as short text file" writes it: the time axis and the samples,
+// channel after channel. Throws std::runtime_error when the file is not such a file.
+struct PraatSound {
+    double xmin = 0.0, xmax = 0.0, dx = 0.0, x1 = 0.0;  // Seconds.
+    long nx = 0;
+    int channels = 0;
+    std::vector<double> samples;  // channels × nx, channel-major.
+};
+PraatSound readPraatShortTextSound(const std::filesystem::path& path);
+
 // The string Praat's script language reads as this path: quoted, with doubled quotes.
 std::string praatQuoted(const std::filesystem::path& path);
 
