@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -144,9 +144,11 @@ void resampleSincChannel(std::span<const double> y,
         double& result = out[i - 1];
         long midleft = static_cast<long>(std::floor(index));
         if (phases > 0 && midleft - depth + 1 >= 1 && midleft + depth + 1 <= nx) {
-            const double scaled = (index - static_cast<double>(midleft)) * static_cast<double>(phases);
+            const double scaled =
+                (index - static_cast<double>(midleft)) * static_cast<double>(phases);
             long phase = std::lround(scaled);
-            if (std::fabs(scaled - static_cast<double>(phase)) < 1e-7 * static_cast<double>(phases)) {
+            if (std::fabs(scaled - static_cast<double>(phase)) <
+                1e-7 * static_cast<double>(phases)) {
                 if (phase == phases) {
                     phase = 0;
                     ++midleft;
@@ -202,7 +204,8 @@ std::vector<double> lowPass(std::span<const double> x, double upfactor) {
     std::vector<double> out(static_cast<std::size_t>(nx));
     const double factor = 1.0 / static_cast<double>(nfft);
     for (long i = 0; i < nx; ++i)
-        out[static_cast<std::size_t>(i)] = real[static_cast<std::size_t>(i + kResampleTurnAround)] * factor;
+        out[static_cast<std::size_t>(i)] =
+            real[static_cast<std::size_t>(i + kResampleTurnAround)] * factor;
     return out;
 }
 
@@ -227,9 +230,9 @@ Sound upsampleByTwo(const Sound& sound) {
         auto to = large.spectrum();
         std::fill(to.begin(), to.end(), 0.0);
         auto taper = [&](long packed) {
-            return packed <= imin ? 1.0
-                                  : static_cast<double>(nfft - packed) /
-                                        static_cast<double>(nfft - imin);
+            return packed <= imin
+                       ? 1.0
+                       : static_cast<double>(nfft - packed) / static_cast<double>(nfft - imin);
         };
         to[0] = from[0].real() * taper(1);
         for (long k = 1; k < nfft / 2; ++k) {
@@ -267,7 +270,8 @@ Sound resample(const Sound& sound, double rateHz, int precision) {
     const double newX1 = 0.5 * (xmin + xmax - static_cast<double>(n - 1) / rateHz);
     const double oldX1 = sound.firstSampleTime(), oldDx = sound.samplePeriod();
     const long nx = static_cast<long>(sound.frames());
-    std::vector<double> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(sound.channels()));
+    std::vector<double> out(static_cast<std::size_t>(n) *
+                            static_cast<std::size_t>(sound.channels()));
     for (int c = 0; c < sound.channels(); ++c) {
         std::vector<double> filtered;
         std::span<const double> y = sound.channel(c);
@@ -286,9 +290,10 @@ Sound resample(const Sound& sound, double rateHz, int precision) {
             const double index = (x - oldX1) / oldDx + 1.0;
             const long left = static_cast<long>(std::floor(index));
             const double fraction = index - static_cast<double>(left);
-            row[i - 1] = left < 1 || left >= nx ? 0.0
-                                                : (1.0 - fraction) * y[static_cast<std::size_t>(left - 1)] +
-                                                      fraction * y[static_cast<std::size_t>(left)];
+            row[i - 1] = left < 1 || left >= nx
+                             ? 0.0
+                             : (1.0 - fraction) * y[static_cast<std::size_t>(left - 1)] +
+                                   fraction * y[static_cast<std::size_t>(left)];
         }
     }
     return Sound(std::move(out), sound.channels(), rateHz, newX1, xmax);

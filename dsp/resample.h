@@ -1,4 +1,5 @@
-// dsp/resample.h: Praat's "Sound: Resample..." (anti-alias by FFT, then windowed-sinc interpolation).
+// dsp/resample.h: Praat's "Sound: Resample..." (anti-alias by FFT, then windowed-sinc
+// interpolation).
 #pragma once
 
 #include "dsp/sound.h"

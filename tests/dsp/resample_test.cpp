@@ -58,16 +58,16 @@ void expectLikePraat(const ResampleCase& c) {
     const auto wav = dir / (c.name + ".wav");
     testing::writeAudio(wav, c.samples, c.rate, c.channels);
     const auto txt = dir / (c.name + ".txt");
-    testing::runPraatTable(praat,
-                           fmt::format("Read from file: {}\nResample: {}, {}\nSave as short text "
-                                       "file: {}\nwriteFile: out$, \"0\"\n",
-                                       testing::praatQuoted(wav), c.newRate, c.precision,
-                                       testing::praatQuoted(txt)),
-                           dir.path());
+    testing::runPraatTable(
+        praat,
+        fmt::format("Read from file: {}\nResample: {}, {}\nSave as short text "
+                    "file: {}\nwriteFile: out$, \"0\"\n",
+                    testing::praatQuoted(wav), c.newRate, c.precision, testing::praatQuoted(txt)),
+        dir.path());
     const auto theirs = testing::readPraatShortTextSound(txt);
     const auto data = testing::readWav(wav);
-    const Sound ours = resample(Sound(data.samples, data.channels, data.rate), c.newRate,
-                                c.precision);
+    const Sound ours =
+        resample(Sound(data.samples, data.channels, data.rate), c.newRate, c.precision);
     ASSERT_EQ(ours.frames(), theirs.nx) << c.name;
     ASSERT_EQ(ours.channels(), theirs.channels) << c.name;
     EXPECT_NEAR(ours.firstSampleTime(), theirs.x1, 1e-15) << c.name;
@@ -77,19 +77,19 @@ void expectLikePraat(const ResampleCase& c) {
     for (int ch = 0; ch < ours.channels(); ++ch) {
         const auto row = ours.channel(ch);
         for (long i = 0; i < theirs.nx; ++i)
-            worst = std::max(worst, std::fabs(row[static_cast<std::size_t>(i)] -
-                                              theirs.samples[static_cast<std::size_t>(
-                                                  ch * theirs.nx + i)]));
+            worst = std::max(
+                worst, std::fabs(row[static_cast<std::size_t>(i)] -
+                                 theirs.samples[static_cast<std::size_t>(ch * theirs.nx + i)]));
     }
     std::cout << c.name << ": max |ours - Praat's| = " << worst << "\n";
     EXPECT_LT(worst, 1e-6) << c.name;
 }
 
 TEST(ResampleTest, speechLikeVoiceDownToElevenKilohertzMatchesPraat) {
-    const auto voice = testing::synthVoice({{0.3, 120, 180}, {0.1, 0, 0}, {0.4, 200, 90, 0.5}},
-                                           16000, 25.0, 7);
-    expectLikePraat({"voice16k", std::vector<float>(voice.samples.begin(), voice.samples.end()),
-                     1, 16000, 11000.0});
+    const auto voice =
+        testing::synthVoice({{0.3, 120, 180}, {0.1, 0, 0}, {0.4, 200, 90, 0.5}}, 16000, 25.0, 7);
+    expectLikePraat({"voice16k", std::vector<float>(voice.samples.begin(), voice.samples.end()), 1,
+                     16000, 11000.0});
 }
 
 TEST(ResampleTest, noiseFromFortyFourKilohertzMatchesPraat) {
