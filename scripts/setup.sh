@@ -13,8 +13,9 @@ packages=(
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libboost-dev
   clang libclang-rt-14-dev
   clang-format  # scripts/format.sh, which scripts/test.sh runs with --check
-  # Optional peers: Praat for pitch and intensity comparisons, Festival for the demo corpus.
-  praat festival festlex-cmu festvox-kallpc16k
+  # Optional peers: Praat for pitch, intensity and formant comparisons, Festival for the demo
+  # corpus (kal) and for the formant parity test's unseen voice (ked, festvox-kdlpc16k).
+  praat festival festlex-cmu festvox-kallpc16k festvox-kdlpc16k
 )
 
 missing=()
