@@ -87,11 +87,8 @@ struct FormantWorker {
     bool haveSeeds = false;
 };
 
-void analyseFormantFrame(const FormantSetup& s,
-                         double t,
-                         FormantWorker& w,
-                         FormantTrack& track,
-                         std::int64_t f) {
+void analyseFormantFrame(
+    const FormantSetup& s, double t, FormantWorker& w, FormantTrack& track, std::int64_t f) {
     const long nx = static_cast<long>(s.samples.size());
     const long leftSample = static_cast<long>(std::floor((t - s.x1) / s.dx + 1.0));
     const long startSample = std::max(1L, leftSample + 1 - s.halfWindow);
@@ -145,8 +142,10 @@ void analyseFormantFrame(const FormantSetup& s,
     track.counts[fi] = count;
     const std::size_t base = fi * static_cast<std::size_t>(track.maxFormants);
     for (int k = 0; k < count; ++k) {
-        track.frequencies[base + static_cast<std::size_t>(k)] = w.found[static_cast<std::size_t>(k)].first;
-        track.bandwidths[base + static_cast<std::size_t>(k)] = w.found[static_cast<std::size_t>(k)].second;
+        track.frequencies[base + static_cast<std::size_t>(k)] =
+            w.found[static_cast<std::size_t>(k)].first;
+        track.bandwidths[base + static_cast<std::size_t>(k)] =
+            w.found[static_cast<std::size_t>(k)].second;
     }
 }
 
@@ -157,18 +156,21 @@ FormantTrack analyseFormants(const Sound& sound, const FormantSettings& settings
     if (sound.frames() < 1 || sound.channels() < 1)
         throw Error(ErrorKind::kInvalidArgument, "formants", "the sound has no samples");
     // Praat's Sound_to_Formant_any: resampled to twice the ceiling unless that is the rate.
-    const Sound mono(formantMono(sound), 1, sound.rateHz(), sound.firstSampleTime(),
-                     sound.endTime());
+    Sound mixed;
+    if (sound.channels() > 1)
+        mixed =
+            Sound(formantMono(sound), 1, sound.rateHz(), sound.firstSampleTime(), sound.endTime());
+    const Sound& mono = sound.channels() > 1 ? mixed : sound;
     const double nyquist = 0.5 / mono.samplePeriod();
-    const Sound resampled = std::fabs(settings.ceiling / nyquist - 1.0) < 1.0e-12
-                                ? mono
-                                : resample(mono, 2.0 * settings.ceiling, 50);
+    const bool keep = std::fabs(settings.ceiling / nyquist - 1.0) < 1.0e-12;
+    const Sound resampled = keep ? Sound() : resample(mono, 2.0 * settings.ceiling, 50);
+    const Sound& analysed = keep ? mono : resampled;
     FormantSetup s;
     s.order = settings.order();
-    s.dx = resampled.samplePeriod();
-    s.x1 = resampled.firstSampleTime();
+    s.dx = analysed.samplePeriod();
+    s.x1 = analysed.firstSampleTime();
     s.nyquist = 0.5 / s.dx;
-    const auto in = resampled.channel(0);
+    const auto in = analysed.channel(0);
     s.samples.assign(in.begin(), in.end());
     const long nx = static_cast<long>(s.samples.size());
 
@@ -192,7 +194,8 @@ FormantTrack analyseFormants(const Sound& sound, const FormantSettings& settings
     // Pre-emphasis, from the end so that each sample uses its predecessor's original value.
     const double preEmphasis = std::exp(-2.0 * std::numbers::pi * settings.preEmphasisFrom * s.dx);
     for (long i = nx - 1; i >= 1; --i)
-        s.samples[static_cast<std::size_t>(i)] -= preEmphasis * s.samples[static_cast<std::size_t>(i - 1)];
+        s.samples[static_cast<std::size_t>(i)] -=
+            preEmphasis * s.samples[static_cast<std::size_t>(i - 1)];
     // Praat's Gaussian window, zero at the edges.
     s.window.resize(static_cast<std::size_t>(windowSamples));
     const double imid = 0.5 * static_cast<double>(windowSamples + 1), edge = std::exp(-12.0);

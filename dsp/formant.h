@@ -13,11 +13,11 @@ namespace prosodb::dsp {
 
 // Praat's parameters by their names in its form, with its defaults.
 struct FormantSettings {
-    double timeStep = 0.0;        // Seconds, >= 0; 0 = automatic, windowLength / 4.
-    double maxFormants = 5.0;     // > 0, may be fractional: the LPC order is round(2 × this),
-                                  // in [1, 100]; a frame holds up to (order + 1) / 2 formants.
-    double ceiling = 5500.0;      // Hz, > 0: the sound is resampled to twice this first.
-    double windowLength = 0.025;  // Seconds, > 0: Praat's; the Gaussian window lasts twice this.
+    double timeStep = 0.0;          // Seconds, >= 0; 0 = automatic, windowLength / 4.
+    double maxFormants = 5.0;       // > 0, may be fractional: the LPC order is round(2 × this),
+                                    // in [1, 100]; a frame holds up to (order + 1) / 2 formants.
+    double ceiling = 5500.0;        // Hz, > 0: the sound is resampled to twice this first.
+    double windowLength = 0.025;    // Seconds, > 0: Praat's; the Gaussian window lasts twice this.
     double preEmphasisFrom = 50.0;  // Hz, > 0: +6 dB/octave above this.
 
     // The LPC order (Praat's number of poles), round(2 × maxFormants).
@@ -31,12 +31,12 @@ struct FormantSettings {
 // One analysis: frame i is centred at firstTime + i × timeStep seconds and holds count(i)
 // formants, lowest first (0 where the frame is silent or no root is in range).
 struct FormantTrack {
-    double firstTime = 0.0;  // Seconds.
-    double timeStep = 0.0;   // Seconds.
-    int maxFormants = 0;     // Columns per frame: (order + 1) / 2.
-    std::vector<int> counts;            // Per frame, in [0, maxFormants].
-    std::vector<double> frequencies;    // frames × maxFormants, Hz; NaN past count(i).
-    std::vector<double> bandwidths;     // frames × maxFormants, Hz; NaN past count(i).
+    double firstTime = 0.0;           // Seconds.
+    double timeStep = 0.0;            // Seconds.
+    int maxFormants = 0;              // Columns per frame: (order + 1) / 2.
+    std::vector<int> counts;          // Per frame, in [0, maxFormants].
+    std::vector<double> frequencies;  // frames × maxFormants, Hz; NaN past count(i).
+    std::vector<double> bandwidths;   // frames × maxFormants, Hz; NaN past count(i).
     // Per frame, as Praat stores it: the largest squared sample of the resampled,
     // pre-emphasised sound within the frame (before windowing); 0 for silence.
     std::vector<double> intensity;

@@ -177,15 +177,20 @@ bool resamplePackedZeroed(long packedIndex, long cut) {
 }
 
 // Praat's anti-aliasing: zero every packed FFT value from index `cut` on, and the Nyquist value.
-std::vector<double> lowPass(std::span<const double> x, double upfactor) {
+// The filtered signal is left in place in `fft`, whose buffer it returns a view of.
+std::span<const double> lowPass(std::span<const double> x,
+                                double upfactor,
+                                std::unique_ptr<RealFft>& fft) {
     const long nx = static_cast<long>(x.size());
     const long nfft = roundUpToPowerOfTwo(nx + 2 * kResampleTurnAround);
-    RealFft fft(static_cast<std::size_t>(nfft));
-    auto real = fft.real();
-    std::fill(real.begin(), real.end(), 0.0);
+    if (!fft || fft->size() != static_cast<std::size_t>(nfft))
+        fft = std::make_unique<RealFft>(static_cast<std::size_t>(nfft));
+    auto real = fft->real();
+    std::fill(real.begin(), real.begin() + kResampleTurnAround, 0.0);
     std::copy(x.begin(), x.end(), real.begin() + kResampleTurnAround);
-    fft.forward();
-    auto spectrum = fft.spectrum();
+    std::fill(real.begin() + kResampleTurnAround + nx, real.end(), 0.0);
+    fft->forward();
+    auto spectrum = fft->spectrum();
     const long cut = static_cast<long>(std::floor(upfactor * static_cast<double>(nfft)));
     const long half = nfft / 2;
     if (resamplePackedZeroed(1, cut)) spectrum[0] = 0.0;
@@ -195,18 +200,16 @@ std::vector<double> lowPass(std::span<const double> x, double upfactor) {
         const bool re = resamplePackedZeroed(2 * k + 1, cut);
         const bool im = resamplePackedZeroed(2 * k + 2, cut);
         if (re && im) {
-            std::fill(spectrum.begin() + k, spectrum.end() - 1, 0.0);
+            std::fill(spectrum.begin() + k, spectrum.end(), 0.0);
             break;
         }
         if (im) bin = {bin.real(), 0.0};
     }
-    fft.backward();
-    std::vector<double> out(static_cast<std::size_t>(nx));
+    fft->backward();
     const double factor = 1.0 / static_cast<double>(nfft);
-    for (long i = 0; i < nx; ++i)
-        out[static_cast<std::size_t>(i)] =
-            real[static_cast<std::size_t>(i + kResampleTurnAround)] * factor;
-    return out;
+    double* y = real.data() + kResampleTurnAround;
+    for (long i = 0; i < nx; ++i) y[i] *= factor;
+    return {y, static_cast<std::size_t>(nx)};
 }
 
 Sound upsampleByTwo(const Sound& sound) {
@@ -272,13 +275,10 @@ Sound resample(const Sound& sound, double rateHz, int precision) {
     const long nx = static_cast<long>(sound.frames());
     std::vector<double> out(static_cast<std::size_t>(n) *
                             static_cast<std::size_t>(sound.channels()));
+    std::unique_ptr<RealFft> fft;  // One for all channels.
     for (int c = 0; c < sound.channels(); ++c) {
-        std::vector<double> filtered;
         std::span<const double> y = sound.channel(c);
-        if (upfactor < 1.0) {
-            filtered = lowPass(y, upfactor);
-            y = filtered;
-        }
+        if (upfactor < 1.0) y = lowPass(y, upfactor, fft);
         double* row = out.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(n);
         if (precision > 1) {
             resampleSincChannel(y, oldX1, oldDx, newX1, newDx, sound.rateHz(), rateHz, precision,

@@ -42,7 +42,8 @@ double burgLpc(std::span<const double> x, std::span<double> a, BurgWorkspace& wo
         return n == 2 ? 0.5 * (x[0] * x[0] + x[1] * x[1]) : n == 1 ? x[0] * x[0] : 0.0;
     }
     double energy = 0.0;
-    for (long j = 0; j < n; ++j) energy += x[static_cast<std::size_t>(j)] * x[static_cast<std::size_t>(j)];
+    for (long j = 0; j < n; ++j)
+        energy += x[static_cast<std::size_t>(j)] * x[static_cast<std::size_t>(j)];
     double xms = energy / static_cast<double>(n);
     if (xms <= 0.0) return xms;
     // b1: forward errors x[0..n-2]; b2: backward errors x[1..n-1] (Praat's b1, b2 from 1).

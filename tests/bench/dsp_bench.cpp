@@ -1,6 +1,6 @@
-// tests/bench/dsp_bench.cpp: our pitch and intensity against Praat's on the same 60 s files
-// (synthetic voice at 16 and 44.1 kHz). Praat is timed by its own stopwatch around the analysis
-// only (after reading the file), so its start-up is excluded. Run pinned to one core:
+// tests/bench/dsp_bench.cpp: our pitch, intensity and formants against Praat's on the same 60 s
+// files (synthetic voice at 16 and 44.1 kHz). Praat is timed by its own stopwatch around the
+// analysis only (after reading the file), so its start-up is excluded. Run pinned to one core:
 //   taskset -c 0 build/<dir>/bench/dsp_bench
 // Praat's rows are skipped when praat is not installed. The *Cpu rows give Praat's CPU time for
 // the analysis, to set against the CPU column of ours when the machine is loaded.
@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include "dsp/formant.h"
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
 #include "tests/support/praat.h"
@@ -83,6 +84,14 @@ void ourIntensity(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(dsp::analyseIntensity(sound, {}));
 }
 
+// Praat's defaults (5 formants, 5500 Hz, 25 ms, from 50 Hz): the resampling to 11 kHz included,
+// as Praat's "To Formant (burg)..." includes it.
+void ourFormants(benchmark::State& state) {
+    const dsp::Sound& sound = corpus().sounds.at(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(dsp::analyseFormants(sound, {}));
+    state.counters["audio_s"] = sound.duration();
+}
+
 void praatTimed(benchmark::State& state, const std::string& command) {
     const auto praat = testing::findPraat();
     if (!praat) {
@@ -137,12 +146,19 @@ void praatCpu(benchmark::State& state, const std::string& command) {
 constexpr const char* kPraatPitch =
     "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600";
 constexpr const char* kPraatIntensity = "To Intensity: 100, 0, \"yes\"";
+constexpr const char* kPraatFormants = "To Formant (burg): 0, 5, 5500, 0.025, 50";
 
 void praatPitch(benchmark::State& state) {
     praatTimed(state, kPraatPitch);
 }
 void praatIntensity(benchmark::State& state) {
     praatTimed(state, kPraatIntensity);
+}
+void praatFormants(benchmark::State& state) {
+    praatTimed(state, kPraatFormants);
+}
+void praatFormantsCpu(benchmark::State& state) {
+    praatCpu(state, kPraatFormants);
 }
 void praatPitchCpu(benchmark::State& state) {
     praatCpu(state, kPraatPitch);
@@ -172,6 +188,19 @@ BENCHMARK(praatPitchCpu)
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(praatIntensityCpu)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(ourFormants)->Arg(16000)->Arg(44100)->Unit(benchmark::kMillisecond);
+BENCHMARK(praatFormants)
+    ->Arg(16000)
+    ->Arg(44100)
+    ->UseManualTime()
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(praatFormantsCpu)
     ->Arg(16000)
     ->Arg(44100)
     ->UseManualTime()

@@ -56,7 +56,7 @@ std::vector<PraatFrame> praatFormants(const std::filesystem::path& praat,
         std::vector<double> v;
         while (std::getline(cells, cell, ','))
             v.push_back(cell.find("undefined") != std::string::npos ? std::nan("")
-                                                                     : std::stod(cell));
+                                                                    : std::stod(cell));
         PraatFrame f;
         f.time = v.at(0);
         f.count = static_cast<int>(v.at(1));
@@ -94,7 +94,8 @@ struct Agreement {
             "{:.2f} % of {}, worst time {:.1e} s; worst |dF| {:.2e} Hz, |dB| {:.2e} Hz",
             frames, 100.0 * sameCount / std::max(1L, frames),
             100.0 * frequencyWithin / std::max(1L, frequencyFrames), frequencyFrames,
-            100.0 * bandwidthWithin / std::max(1L, bandwidthFrames), bandwidthFrames, worstTime, worstFrequency, worstBandwidth);
+            100.0 * bandwidthWithin / std::max(1L, bandwidthFrames), bandwidthFrames, worstTime,
+            worstFrequency, worstBandwidth);
     }
     void expectParity(const std::string& what) const {
         std::cout << what << ": " << summary() << "\n";
@@ -135,10 +136,10 @@ Agreement compareWithPraat(const std::filesystem::path& praat,
         if (upTo == 0) continue;
         bool frequencyOk = true, bandwidthOk = true;
         for (int k = 0; k < upTo; ++k) {
-            frequencyOk = frequencyOk &&
-                          std::fabs(ours.frequency(f, k) - p.frequency[static_cast<std::size_t>(k)]) <= 1.0;
-            bandwidthOk = bandwidthOk &&
-                          std::fabs(ours.bandwidth(f, k) - p.bandwidth[static_cast<std::size_t>(k)]) <= 2.0;
+            frequencyOk = frequencyOk && std::fabs(ours.frequency(f, k) -
+                                                   p.frequency[static_cast<std::size_t>(k)]) <= 1.0;
+            bandwidthOk = bandwidthOk && std::fabs(ours.bandwidth(f, k) -
+                                                   p.bandwidth[static_cast<std::size_t>(k)]) <= 2.0;
         }
         ++a.frequencyFrames;
         ++a.bandwidthFrames;
@@ -167,7 +168,8 @@ TEST(FormantParityTest, festivalKedVoiceMatchesPraat) {
     Agreement total;
     for (const FormantSettings& s :
          {FormantSettings{}, FormantSettings{0.01, 5.0, 5000.0, 0.025, 50.0},
-          FormantSettings{0.0, 5.5, 5500.0, 0.03, 50.0}, FormantSettings{0.0, 4.0, 4000.0, 0.02, 100.0}})
+          FormantSettings{0.0, 5.5, 5500.0, 0.03, 50.0},
+          FormantSettings{0.0, 4.0, 4000.0, 0.02, 100.0}})
         total.add(compareWithPraat(praat, wav, s));
     total.expectParity("festival ked");
 }
@@ -190,9 +192,15 @@ TEST(FormantParityTest, noisySyntheticVowelsMatchPraat) {
     testing::TempDir dir;
     const std::vector<testing::VowelSpec> vowels = {
         {0.4, 110, 95, {{730, 90}, {1090, 110}, {2440, 170}, {3400, 250}, {4200, 300}}, {}},
-        {0.3, 210, 240, {{270, 60}, {2290, 100}, {3010, 200}, {3700, 250}, {4500, 300}},
+        {0.3,
+         210,
+         240,
+         {{270, 60}, {2290, 100}, {3010, 200}, {3700, 250}, {4500, 300}},
          {{390, 70}, {1990, 100}, {2550, 180}, {3600, 250}, {4400, 300}}},
-        {0.35, 130, 100, {{300, 70}, {870, 90}, {2240, 150}, {3300, 250}, {4100, 300}},
+        {0.35,
+         130,
+         100,
+         {{300, 70}, {870, 90}, {2240, 150}, {3300, 250}, {4100, 300}},
          {{640, 80}, {1190, 100}, {2390, 160}, {3500, 250}, {4300, 300}}},
     };
     Agreement total;
