@@ -87,6 +87,33 @@ void addIntensityOptions(CLI::App& command, IntensityOptions& o, const std::stri
                      "Intensity: do not subtract each window's mean");
 }
 
+dsp::FormantSettings FormantOptions::settings() const {
+    values.validate();
+    return values;
+}
+
+void addFormantOptions(CLI::App& command, FormantOptions& o, const std::string& prefix) {
+    dsp::FormantSettings& s = o.values;
+    command
+        .add_option("--" + prefix + "time-step", s.timeStep,
+                    "Formants: time step in seconds; 0 = window / 4")
+        ->default_str("0");
+    command
+        .add_option("--max-formants", s.maxFormants,
+                    "Formants: maximum number per frame (LPC order twice it; 5.5 allowed)")
+        ->default_str("5");
+    command
+        .add_option("--" + prefix + "ceiling", s.ceiling,
+                    "Formants: ceiling in Hz (Praat: 5000 for men, 5500 for women)")
+        ->default_str("5500");
+    command
+        .add_option("--" + prefix + "window", s.windowLength,
+                    "Formants: window length in seconds (the Gaussian lasts twice it)")
+        ->default_str("0.025");
+    command.add_option("--pre-emphasis", s.preEmphasisFrom, "Formants: pre-emphasis from Hz")
+        ->default_str("50");
+}
+
 void addTrackFormatOption(CLI::App& command, TrackFormat& format) {
     command
         .add_option_function<std::string>(

@@ -1,5 +1,5 @@
-// app/cli/dsp_options.h: Praat's pitch and intensity parameters as command-line options, shared
-// by `prosodb pitch`, `prosodb intensity` and `prosodb analyse`.
+// app/cli/dsp_options.h: Praat's pitch, intensity and formant parameters as command-line options,
+// shared by `prosodb pitch`, `prosodb intensity`, `prosodb formants` and `prosodb analyse`.
 #pragma once
 
 #include <optional>
@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dsp/formant.h"
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
 
@@ -43,6 +44,19 @@ struct IntensityOptions {
 // `prefix` is "" for `prosodb intensity` (--minimum-pitch, --time-step, --keep-mean) and
 // "intensity-" for `prosodb analyse` (--intensity-minimum-pitch, ...).
 void addIntensityOptions(CLI::App& command, IntensityOptions& options, const std::string& prefix);
+
+// Praat's "To Formant (burg)..." defaults: 0 (auto), 5, 5500 Hz, 0.025 s, 50 Hz.
+struct FormantOptions {
+    dsp::FormantSettings values;
+
+    // kInvalidArgument (schema::Error) for values out of range (dsp::FormantSettings::validate).
+    dsp::FormantSettings settings() const;
+};
+
+// `prefix` is "" for `prosodb formants` (--time-step, --max-formants, --ceiling, --window,
+// --pre-emphasis) and "formant-" for `prosodb analyse` (--formant-time-step, --max-formants,
+// --formant-ceiling, --formant-window, --pre-emphasis).
+void addFormantOptions(CLI::App& command, FormantOptions& options, const std::string& prefix);
 
 enum class TrackFormat { kCsv, kJson };
 

@@ -62,6 +62,34 @@ schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
 
 namespace {
 
+schema::Track formantTrack(const dsp::FormantTrack& formants,
+                           const dsp::FormantSettings& settings,
+                           const char* name,
+                           const std::vector<double>& values) {
+    schema::Track t;
+    t.name = name;
+    t.startTime = formants.firstTime;
+    t.frameRate = 1.0 / formants.timeStep;
+    t.columns = formants.maxFormants;
+    t.unit = "Hz";
+    t.algorithm = "praat-burg";
+    t.settings = settings.toJson();
+    t.values = values;
+    return t;
+}
+
+}  // namespace
+
+schema::Track fmTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings) {
+    return formantTrack(formants, settings, "fm", formants.frequencies);
+}
+
+schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings) {
+    return formantTrack(formants, settings, "bw", formants.bandwidths);
+}
+
+namespace {
+
 struct Job {
     schema::Bundle bundle;
     std::string label;                // "session/bundle"

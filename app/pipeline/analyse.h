@@ -1,5 +1,5 @@
-// app/pipeline/analyse.h: F0 and intensity of audio files and of a corpus's bundles, stored as
-// tracks "f0" and "intensity" with the algorithm and settings that made them.
+// app/pipeline/analyse.h: F0, intensity and formants of audio files and of a corpus's bundles,
+// stored as tracks "f0", "intensity", "fm" and "bw" with the algorithm and settings that made them.
 #pragma once
 
 #include <cstddef>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "db/corpus.h"
+#include "dsp/formant.h"
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
 #include "dsp/sound.h"
@@ -25,6 +26,12 @@ dsp::Sound loadSound(const std::filesystem::path& file);
 schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& settings);
 schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
                              const dsp::IntensitySettings& settings);
+
+// Formants as emuR's forest stores them: "fm" (Hz) and "bw" (Hz), one column per formant
+// (F1 first; FormantTrack::maxFormants columns, 5 by Praat's default), algorithm "praat-burg".
+// A formant a frame does not have is NaN (emuR's forest writes 0 there).
+schema::Track fmTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
+schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
 
 struct AnalyseOptions {
     bool f0 = true;
