@@ -42,6 +42,20 @@ bool isPitchTrack(const schema::Track& t) {
             t.algorithm.rfind("praat-filtered-ac", 0) == 0);
 }
 
+// emuR's forest (and so an imported ae corpus) writes 0 Hz for a formant a frame lacks, and
+// prosodb's own fm/bw tracks NaN: either way no value to average.
+bool isFormantTrack(const schema::Track& t) {
+    const std::string name = lowerCase(t.name);
+    return name == "fm" || name == "bw" || t.algorithm == "praat-burg";
+}
+
+// "F1".."F9" and "B1".."B9" as columns of fm and bw: {"fm", 0} for "F1"; nullopt otherwise.
+std::optional<std::pair<std::string, int>> formantAlias(const std::string& name) {
+    if (name.size() != 2 || (name[0] != 'F' && name[0] != 'B') || name[1] < '1' || name[1] > '9')
+        return std::nullopt;
+    return std::make_pair(std::string(name[0] == 'F' ? "fm" : "bw"), name[1] - '1');
+}
+
 // Splits "BASE@SELECTOR" at its last '@'; an '@' at the end is an error.
 std::string takeSelector(std::string& base, const std::string& text) {
     const std::size_t at = base.rfind('@');
@@ -154,6 +168,12 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
         track = m_corpus.tracks().find(bundleId, spec.name.substr(0, spec.name.rfind(':')));
         column = spec.column;
     }
+    if (!track && spec.selector.empty()) {
+        if (const auto alias = formantAlias(spec.text)) {
+            track = m_corpus.tracks().find(bundleId, alias->first);
+            column = alias->second;
+        }
+    }
     if (!track) return {};
     found = true;
     if (column && *column >= track->columns) {
@@ -178,7 +198,7 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
         out.columns = track->columns;
         out.values = std::move(track->values);
     }
-    if (isPitchTrack(*track)) {
+    if (isPitchTrack(*track) || isFormantTrack(*track)) {
         for (double& v : out.values) {
             if (v <= 0) v = std::numeric_limits<double>::quiet_NaN();
         }
@@ -330,8 +350,10 @@ bool TrackSource::existsInCorpus(const std::string& name) {
     }
     const std::string base = spec.column ? spec.name.substr(0, spec.name.rfind(':')) : spec.name;
     const std::string suffix = "." + canonicalMeasureName(spec.name);
+    const auto alias = formantAlias(spec.text);
     for (const db::TrackSummary& t : m_corpus.tracks().list()) {
         if (t.name == spec.text || t.name == base) return true;
+        if (alias && t.name == alias->first) return true;
         if (t.name.size() > suffix.size() &&
             t.name.compare(t.name.size() - suffix.size(), suffix.size(), suffix) == 0)
             return true;

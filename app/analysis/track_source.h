@@ -68,8 +68,10 @@ public:
     // The track `name` of bundle `bundleId`:
     //  - a stored track by its name ("f0", "intensity", "fm", "fms.bw", "fit:error_mm",
     //    "<take>.lip_aperture"), all its columns; "NAME:K" for column K (0-based) alone, as in
-    //    "fm:1" for the second formant. A one-column track named f0/F0/pitch (or made by Praat's
-    //    pitch algorithms) has its unvoiced frames (0 Hz) marked missing.
+    //    "fm:1" for the second formant; "F1".."F9" and "B1".."B9" for fm:0.. and bw:0.. (when
+    //    no track has that very name). A one-column track named f0/F0/pitch (or made by Praat's
+    //    pitch algorithms) has its unvoiced frames (0 Hz) marked missing; so have fm and bw (or
+    //    tracks of Praat's Burg formants) their absent formants (0 Hz as emuR writes them).
     //  - "param:NAME[@FIT]": a fitted parameter (OPEN_JAW … INCISIVE_INF) of the latest fit of
     //    any of the bundle's takes, or of fit FIT given by id or by method ("lm", "grid": the
     //    latest fit with that method); frames the solver found no markers for are missing.

@@ -1,5 +1,5 @@
-// app/cli/analyse_command.cpp: `prosodb analyse CORPUS`, F0 and intensity tracks for the
-// corpus's bundles, stored in one transaction.
+// app/cli/analyse_command.cpp: `prosodb analyse CORPUS`, F0, intensity and formant tracks for
+// the corpus's bundles, stored in one transaction.
 #include <iostream>
 #include <memory>
 
@@ -16,24 +16,30 @@ namespace {
 void addAnalyseCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
-        bool f0 = false, intensity = false;
+        bool f0 = false, intensity = false, formants = false;
         PitchOptions pitch;
         IntensityOptions intensityOptions;
+        FormantOptions formantOptions;
         std::string bundle;
         int jobs = 1;
     };
     auto o = std::make_shared<Options>();
     CLI::App* command =
         app.add_subcommand("analyse",
-                           "Compute tracks f0 and intensity (Praat's algorithms) for the corpus's "
-                           "bundles; re-running with the same "
+                           "Compute tracks f0 and intensity, or fm and bw (formants), by Praat's "
+                           "algorithms for the corpus's bundles; re-running with the same "
                            "settings does nothing, with other settings replaces the tracks");
     command->add_option("CORPUS", o->corpus, "Corpus file")->required();
     command->add_flag("--f0", o->f0,
-                      "Compute track f0 (both tracks when neither --f0 nor --intensity is given)");
+                      "Compute track f0 (f0 and intensity when none of --f0, --intensity and "
+                      "--formants is given)");
     command->add_flag("--intensity", o->intensity, "Compute track intensity");
+    command->add_flag("--formants", o->formants,
+                      "Compute tracks fm and bw (Praat's To Formant (burg); one column per "
+                      "formant, as emuR's forest)");
     addPitchOptions(*command, o->pitch, "--f0-method");
     addIntensityOptions(*command, o->intensityOptions, "intensity-");
+    addFormantOptions(*command, o->formantOptions, "formant-");
     command->add_option("--bundle", o->bundle,
                         "Only bundles whose session/name matches this regular expression");
     command->add_option("--jobs", o->jobs, "Bundles analysed at once")
@@ -41,8 +47,11 @@ void addAnalyseCommand(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     command->callback([o] {
         pipeline::AnalyseOptions options;
-        options.f0 = o->f0 || !o->intensity;
-        options.intensity = o->intensity || !o->f0;
+        const bool chosen = o->f0 || o->intensity || o->formants;
+        options.f0 = o->f0 || !chosen;
+        options.intensity = o->intensity || !chosen;
+        options.formants = o->formants;
+        options.formantSettings = o->formantOptions.settings();
         options.pitch = o->pitch.settings();
         options.intensitySettings = o->intensityOptions.settings();
         options.bundlePattern = o->bundle;

@@ -80,7 +80,8 @@ void printFormants(const std::string& file,
     const Delimited kind = format == FormantsFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
     std::ostringstream text;
     writeDelimitedLine(text, header, kind);
-    for (std::int64_t f = 0; f < t.frames(); ++f) writeDelimitedLine(text, formantsRow(t, f, false), kind);
+    for (std::int64_t f = 0; f < t.frames(); ++f)
+        writeDelimitedLine(text, formantsRow(t, f, false), kind);
     std::cout << text.str();
 }
 
@@ -111,8 +112,7 @@ void addFormantsCommand(CLI::App& app) {
     command->callback([o] {
         const dsp::FormantSettings settings = o->formants.settings();
         const dsp::Sound sound = pipeline::loadSound(o->file);
-        printFormants(o->file, dsp::analyseFormants(sound, settings, o->jobs), settings,
-                      o->format);
+        printFormants(o->file, dsp::analyseFormants(sound, settings, o->jobs), settings, o->format);
     });
 }
 

@@ -95,7 +95,7 @@ struct Job {
     std::string label;                // "session/bundle"
     fs::path file;                    // Empty when embedded.
     std::vector<std::uint8_t> bytes;  // Embedded media.
-    bool f0 = false, intensity = false;
+    bool f0 = false, intensity = false, formants = false;
     std::vector<schema::Track> tracks;
     std::exception_ptr error;
 };
@@ -128,6 +128,11 @@ void runJob(Job& job, const AnalyseOptions& options) {
             job.tracks.push_back(
                 intensityTrack(dsp::analyseIntensity(sound, options.intensitySettings),
                                options.intensitySettings));
+        if (job.formants) {
+            const dsp::FormantTrack formants = dsp::analyseFormants(sound, options.formantSettings);
+            job.tracks.push_back(fmTrack(formants, options.formantSettings));
+            job.tracks.push_back(bwTrack(formants, options.formantSettings));
+        }
         for (auto& t : job.tracks) t.bundleId = job.bundle.id;
     } catch (const Error& e) {
         job.error = std::make_exception_ptr(e.within("bundle " + job.label));
@@ -158,10 +163,11 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
     if (options.jobs < 1)
         throw Error(ErrorKind::kInvalidArgument, "analyse",
                     fmt::format("--jobs {} is not positive", options.jobs));
-    if (!options.f0 && !options.intensity)
+    if (!options.f0 && !options.intensity && !options.formants)
         throw Error(ErrorKind::kInvalidArgument, "analyse", "nothing to analyse");
     if (options.f0) options.pitch.validate();
     if (options.intensity) options.intensitySettings.validate();
+    if (options.formants) options.formantSettings.validate();
     std::optional<std::regex> pattern;
     if (!options.bundlePattern.empty()) {
         try {
@@ -175,7 +181,8 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
     const std::string f0Algorithm =
         options.pitch.method == dsp::PitchMethod::kRawAc ? "praat-ac" : "praat-filtered-ac";
     const std::string f0Settings = options.pitch.toJson(),
-                      intensitySettings = options.intensitySettings.toJson();
+                      intensitySettings = options.intensitySettings.toJson(),
+                      formantSettings = options.formantSettings.toJson();
 
     AnalyseReport report;
     std::vector<Job> jobs;
@@ -189,8 +196,12 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
         job.f0 = options.f0 && !upToDate(corpus, bundle.id, "f0", f0Algorithm, f0Settings);
         job.intensity = options.intensity && !upToDate(corpus, bundle.id, "intensity",
                                                        "praat-intensity", intensitySettings);
-        report.unchanged += (options.f0 && !job.f0) + (options.intensity && !job.intensity);
-        if (!job.f0 && !job.intensity) continue;
+        job.formants = options.formants &&
+                       !(upToDate(corpus, bundle.id, "fm", "praat-burg", formantSettings) &&
+                         upToDate(corpus, bundle.id, "bw", "praat-burg", formantSettings));
+        report.unchanged += (options.f0 && !job.f0) + (options.intensity && !job.intensity) +
+                            2 * (options.formants && !job.formants);
+        if (!job.f0 && !job.intensity && !job.formants) continue;
         const MediaStatus media = checkMedia(corpus, bundle, false);
         if (media.state == MediaState::kEmbedded)
             job.bytes = corpus.sessions().embeddedMedia(bundle.id);

@@ -36,8 +36,10 @@ schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSetti
 struct AnalyseOptions {
     bool f0 = true;
     bool intensity = true;
+    bool formants = false;  // Tracks "fm" and "bw", stored and kept up to date together.
     dsp::PitchSettings pitch;
     dsp::IntensitySettings intensitySettings;
+    dsp::FormantSettings formantSettings;
     std::string bundlePattern;  // ECMAScript regex searched in "session/bundle"; empty = all.
     int jobs = 1;               // Bundles analysed at once, >= 1.
 };

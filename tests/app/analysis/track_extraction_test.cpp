@@ -242,6 +242,37 @@ TEST_F(TrackExtractionTest, NormalisedPointsWithContextSpanTheWidenedSegment) {
     EXPECT_NEAR(d.timesRel[2], 140.0, 1e-9);
 }
 
+TEST_F(TrackExtractionTest, F1AndB2NameColumnsOfFmAndBwWithAbsentFormantsMissing) {
+    // fm and bw at 200 Hz from 2.5 ms as prosodb analyse --formants stores them: F1 = 500 + k,
+    // F2 = 1500 + k except frame 22 (112.5 ms), which lacks F2 (0 Hz, as emuR writes it).
+    std::vector<double> fm, bw;
+    for (int k = 0; k < 200; ++k) {
+        fm.insert(fm.end(), {500.0 + k, k == 22 ? 0.0 : 1500.0 + k});
+        bw.insert(bw.end(), {50.0 + k, k == 22 ? 0.0 : 80.0 + k});
+    }
+    testing::putTrack(*corpus, bundleId, "fm", 0.0025, 200, fm, 2, "Hz");
+    testing::putTrack(*corpus, bundleId, "bw", 0.0025, 200, bw, 2, "Hz");
+    analysis::TrackSource fresh(*corpus);
+    const TrackData f1 = analysis::extractTrack(fresh, engine->query("Phone == a"), "F1");
+    ASSERT_EQ(f1.frames(), 20u);  // frames 20 … 39, as for "ramp"
+    EXPECT_EQ(f1.columns, 1);
+    EXPECT_EQ(f1.at(0, 0), 520.0);
+    const TrackData b2 = analysis::extractTrack(fresh, engine->query("Phone == a"), "B2");
+    EXPECT_EQ(b2.at(0, 0), 100.0);
+    EXPECT_TRUE(std::isnan(b2.at(2, 0)));
+    const TrackData f2 = analysis::extractTrack(fresh, engine->query("Phone == a"), "fm:1");
+    EXPECT_TRUE(std::isnan(f2.at(2, 0)));
+    EXPECT_TRUE(fresh.existsInCorpus("F3"));  // a column check comes when it is read
+    EXPECT_FALSE(fresh.existsInCorpus("F0x"));
+}
+
+TEST_F(TrackExtractionTest, AFormantBeyondTheStoredColumnsIsRefused) {
+    testing::putTrack(*corpus, bundleId, "fm", 0.0025, 200, std::vector<double>(400, 500.0), 2,
+                      "Hz");
+    analysis::TrackSource fresh(*corpus);
+    EXPECT_THROW(analysis::extractTrack(fresh, engine->query("Phone == a"), "F3"), schema::Error);
+}
+
 TEST_F(TrackExtractionTest, UnvoicedF0FramesAreMissing) {
     const TrackData d = extract("Phone == a", "f0");  // frames 10 … 19 at 100 … 190 ms
     ASSERT_EQ(d.frames(), 10u);

@@ -65,8 +65,8 @@ TEST_F(FormantsCliTest, TsvAndTableHaveTheSameColumns) {
 }
 
 TEST_F(FormantsCliTest, AFractionalMaximumAddsAColumnLeftEmptyWhereAFrameHasFewer) {
-    const auto r = runCli({"formants", vowel().string(), "--format", "csv", "--max-formants",
-                           "5.5", "--ceiling", "5000"});
+    const auto r = runCli({"formants", vowel().string(), "--format", "csv", "--max-formants", "5.5",
+                           "--ceiling", "5000"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto rows = lines(r.out);
     EXPECT_EQ(rows[0], "time,F1,B1,F2,B2,F3,B3,F4,B4,F5,B5,F6,B6");
@@ -78,8 +78,8 @@ TEST_F(FormantsCliTest, AFractionalMaximumAddsAColumnLeftEmptyWhereAFrameHasFewe
 }
 
 TEST_F(FormantsCliTest, JsonHasTheSettingsAndOneArrayPerColumn) {
-    const auto r = runCli({"formants", vowel().string(), "--format", "json", "--time-step",
-                           "0.01", "--window", "0.03", "--pre-emphasis", "60"});
+    const auto r = runCli({"formants", vowel().string(), "--format", "json", "--time-step", "0.01",
+                           "--window", "0.03", "--pre-emphasis", "60"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json out = json::parse(r.out);
     EXPECT_EQ(out["algorithm"], "praat-burg");

@@ -4,6 +4,7 @@
 #include "app/pipeline/analyse.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/voice.h"
+#include "tests/support/vowel_synth.h"
 
 namespace prosodb {
 namespace {
@@ -54,9 +56,96 @@ protected:
         return v[v.size() / 2];
     }
 
+    // 1 s of /a/ with resonators at 730, 1090, 2440, 3400 and 4400 Hz.
+    fs::path vowel(const std::string& name) {
+        const auto v = testing::synthVowels(
+            {{1.0, 120, 110, {{730, 80}, {1090, 90}, {2440, 120}, {3400, 200}, {4400, 250}}, {}}},
+            16000, 30.0);
+        const auto path = dir / name;
+        testing::writeAudio(path, std::vector<float>(v.begin(), v.end()), 16000, 1);
+        return path;
+    }
+    // The median of column k of a stored formant track over the frames that have it.
+    static double columnMedian(const schema::Track& t, int k) {
+        std::vector<double> v;
+        for (std::int64_t f = 0; f < t.frames(); ++f) {
+            const double x = t.values[static_cast<std::size_t>(f * t.columns + k)];
+            if (std::isfinite(x)) v.push_back(x);
+        }
+        if (v.empty()) return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    }
+
     testing::TempDir dir;
     fs::path corpusPath;
 };
+
+TEST_F(AnalyseTest, FormantsAreStoredAsFmAndBwWithOneColumnPerFormant) {
+    import({vowel("a.wav")});
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.f0 = options.intensity = false;
+    options.formants = true;
+    const auto report = pipeline::analyseCorpus(c, options);
+    EXPECT_EQ(report.written, 2u);
+    const auto b = c.sessions().findBundle("0000", "a");
+    ASSERT_TRUE(b);
+    EXPECT_FALSE(c.tracks().find(b->id, "f0"));
+    const auto fm = c.tracks().find(b->id, "fm");
+    const auto bw = c.tracks().find(b->id, "bw");
+    ASSERT_TRUE(fm && bw);
+    EXPECT_EQ(fm->algorithm, "praat-burg");
+    EXPECT_EQ(fm->columns, 5);
+    EXPECT_EQ(bw->columns, 5);
+    EXPECT_EQ(fm->unit, "Hz");
+    EXPECT_DOUBLE_EQ(fm->frameRate, 160.0);  // 1 / 6.25 ms
+    EXPECT_EQ(fm->frames(), 152);
+    EXPECT_EQ(json::parse(fm->settings)["formant_ceiling"], 5500.0);
+    EXPECT_NEAR(columnMedian(*fm, 0), 730.0, 40.0);
+    EXPECT_NEAR(columnMedian(*fm, 1), 1090.0, 60.0);
+    EXPECT_GT(columnMedian(*bw, 0), 0.0);
+}
+
+TEST_F(AnalyseTest, FormantsWithTheSameSettingsAreUpToDateAndOtherCeilingsReplaceThem) {
+    import({vowel("a.wav")});
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.f0 = options.intensity = false;
+    options.formants = true;
+    pipeline::analyseCorpus(c, options);
+    const auto again = pipeline::analyseCorpus(c, options);
+    EXPECT_EQ(again.written, 0u);
+    EXPECT_EQ(again.unchanged, 2u);
+    options.formantSettings.ceiling = 5000.0;
+    options.formantSettings.maxFormants = 5.5;
+    EXPECT_EQ(pipeline::analyseCorpus(c, options).written, 2u);
+    const auto fm = c.tracks().find(c.sessions().findBundle("0000", "a")->id, "fm");
+    EXPECT_EQ(fm->columns, 6);
+    EXPECT_EQ(json::parse(fm->settings)["formant_ceiling"], 5000.0);
+}
+
+TEST_F(AnalyseTest, BadFormantSettingsAreRejectedBeforeAnythingIsStored) {
+    import({vowel("a.wav")});
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.formants = true;
+    options.formantSettings.windowLength = -1.0;
+    EXPECT_THROW(pipeline::analyseCorpus(c, options), schema::Error);
+    EXPECT_TRUE(c.tracks().list().empty());
+}
+
+TEST_F(AnalyseTest, AnalyseCommandWithFormantsOnlyStoresFmAndBw) {
+    import({vowel("a.wav")});
+    const auto r = testing::runCli({"analyse", corpusPath.string(), "--formants",
+                                    "--formant-ceiling", "5000", "--max-formants", "4"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("2 tracks written"), std::string::npos) << r.err;
+    db::Corpus c = db::Corpus::open(corpusPath);
+    const auto b = c.sessions().findBundle("0000", "a");
+    EXPECT_FALSE(c.tracks().find(b->id, "f0"));
+    EXPECT_EQ(c.tracks().find(b->id, "fm")->columns, 4);
+}
 
 TEST_F(AnalyseTest, StoresF0AndIntensityWithTheirAlgorithmAndSettings) {
     import({voice("a.wav", 120), voice("b.wav", 210)});
