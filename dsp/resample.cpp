@@ -97,18 +97,28 @@ double resampleInterpolate(std::span<const double> y, double x, long depth, doub
     return sum;
 }
 
-// Four partial sums, so the products pipeline; the order differs from Praat's by rounding only.
-double resampleDot(const double* y, const double* w, long n) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+using ResampleVec = double __attribute__((vector_size(32)));
+
+// Eight lanes of partial sums (AVX2 where the CPU has it, without FMA, so the result does not
+// depend on the CPU); the order differs from Praat's by rounding only.
+__attribute__((target_clones("avx2", "default"))) double resampleDot(const double* y,
+                                                                     const double* w,
+                                                                     long n) {
+    ResampleVec a = {0, 0, 0, 0}, b = {0, 0, 0, 0};
     long k = 0;
-    for (; k + 4 <= n; k += 4) {
-        s0 += y[k] * w[k];
-        s1 += y[k + 1] * w[k + 1];
-        s2 += y[k + 2] * w[k + 2];
-        s3 += y[k + 3] * w[k + 3];
+    for (; k + 8 <= n; k += 8) {
+        ResampleVec y0, y1, w0, w1;
+        __builtin_memcpy(&y0, y + k, sizeof y0);
+        __builtin_memcpy(&y1, y + k + 4, sizeof y1);
+        __builtin_memcpy(&w0, w + k, sizeof w0);
+        __builtin_memcpy(&w1, w + k + 4, sizeof w1);
+        a += y0 * w0;
+        b += y1 * w1;
     }
-    for (; k < n; ++k) s0 += y[k] * w[k];
-    return (s0 + s1) + (s2 + s3);
+    a += b;
+    double sum = (a[0] + a[1]) + (a[2] + a[3]);
+    for (; k < n; ++k) sum += y[k] * w[k];
+    return sum;
 }
 
 // The sinc interpolation of a whole channel. Between integer rates in the ratio q / p (lowest

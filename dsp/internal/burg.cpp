@@ -9,27 +9,72 @@ namespace prosodb::dsp {
 
 namespace {
 
-// Four partial sums of b1·b2 and b1² + b2² over [0, n).
-void burgSums(const double* b1, const double* b2, long n, double& num, double& den) {
-    double n0 = 0, n1 = 0, n2 = 0, n3 = 0, d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+using BurgVec = double __attribute__((vector_size(32)));
+
+// Unaligned loads and stores as macros: functions passing 32-byte vectors by value would
+// change the ABI between the clones.
+#define PROSODB_BURG_LOAD(v, p) __builtin_memcpy(&(v), (p), sizeof(v))
+#define PROSODB_BURG_STORE(p, v) __builtin_memcpy((p), &(v), sizeof(v))
+
+// Sums of b1·b2 and b1² + b2² over [0, n), four lanes wide (AVX2 where the CPU has it; the
+// clones enable no FMA, so the result does not depend on the CPU).
+__attribute__((target_clones("avx2", "default"))) void burgSums(
+    const double* b1, const double* b2, long n, double& num, double& den) {
+    BurgVec vn = {0, 0, 0, 0}, vd = {0, 0, 0, 0};
     long j = 0;
     for (; j + 4 <= n; j += 4) {
-        n0 += b1[j] * b2[j];
-        n1 += b1[j + 1] * b2[j + 1];
-        n2 += b1[j + 2] * b2[j + 2];
-        n3 += b1[j + 3] * b2[j + 3];
-        d0 += b1[j] * b1[j] + b2[j] * b2[j];
-        d1 += b1[j + 1] * b1[j + 1] + b2[j + 1] * b2[j + 1];
-        d2 += b1[j + 2] * b1[j + 2] + b2[j + 2] * b2[j + 2];
-        d3 += b1[j + 3] * b1[j + 3] + b2[j + 3] * b2[j + 3];
+        BurgVec f, g;
+        PROSODB_BURG_LOAD(f, b1 + j);
+        PROSODB_BURG_LOAD(g, b2 + j);
+        vn += f * g;
+        vd += f * f + g * g;
     }
+    double sn = (vn[0] + vn[1]) + (vn[2] + vn[3]), sd = (vd[0] + vd[1]) + (vd[2] + vd[3]);
     for (; j < n; ++j) {
-        n0 += b1[j] * b2[j];
-        d0 += b1[j] * b1[j] + b2[j] * b2[j];
+        sn += b1[j] * b2[j];
+        sd += b1[j] * b1[j] + b2[j] * b2[j];
     }
-    num = (n0 + n1) + (n2 + n3);
-    den = (d0 + d1) + (d2 + d3);
+    num = sn;
+    den = sd;
 }
+
+// One order's update of the errors over [0, len) (b1[j] -= k b2[j]; b2[j] = b2[j+1] - k
+// b1[j+1], each from the values before the update) and the next order's sums over them. Each
+// block of four reads b1 and b2 up to j + 4 before it stores up to j + 3, so the old values
+// it needs are still there.
+__attribute__((target_clones("avx2", "default"))) void burgUpdate(
+    double* b1, double* b2, long len, double k, double& num, double& den) {
+    const BurgVec vk = {k, k, k, k};
+    BurgVec vn = {0, 0, 0, 0}, vd = {0, 0, 0, 0};
+    long j = 0;
+    for (; j + 4 <= len; j += 4) {
+        BurgVec x1, x2, y1, y2;
+        PROSODB_BURG_LOAD(x1, b1 + j);
+        PROSODB_BURG_LOAD(x2, b2 + j);
+        PROSODB_BURG_LOAD(y1, b1 + j + 1);
+        PROSODB_BURG_LOAD(y2, b2 + j + 1);
+        const BurgVec f = x1 - vk * x2;
+        const BurgVec g = y2 - vk * y1;
+        PROSODB_BURG_STORE(b1 + j, f);
+        PROSODB_BURG_STORE(b2 + j, g);
+        vn += f * g;
+        vd += f * f + g * g;
+    }
+    double sn = (vn[0] + vn[1]) + (vn[2] + vn[3]), sd = (vd[0] + vd[1]) + (vd[2] + vd[3]);
+    for (; j < len; ++j) {
+        const double f = b1[j] - k * b2[j];
+        const double g = b2[j + 1] - k * b1[j + 1];
+        b1[j] = f;
+        b2[j] = g;
+        sn += f * g;
+        sd += f * f + g * g;
+    }
+    num = sn;
+    den = sd;
+}
+
+#undef PROSODB_BURG_LOAD
+#undef PROSODB_BURG_STORE
 
 }  // namespace
 
@@ -64,33 +109,7 @@ double burgLpc(std::span<const double> x, std::span<double> a, BurgWorkspace& wo
         if (i + 1 == m) break;
         for (long j = 0; j <= i; ++j) aa[j] = a[static_cast<std::size_t>(j)];
         // Order i + 2 sums over the n - i - 2 errors this update leaves.
-        const long len = n - i - 2;
-        double n0 = 0, n1 = 0, d0 = 0, d1 = 0;
-        long j = 0;
-        for (; j + 2 <= len; j += 2) {
-            const double f0 = b1[j] - k * b2[j];
-            const double g0 = b2[j + 1] - k * b1[j + 1];
-            const double f1 = b1[j + 1] - k * b2[j + 1];
-            const double g1 = b2[j + 2] - k * b1[j + 2];
-            b1[j] = f0;
-            b2[j] = g0;
-            b1[j + 1] = f1;
-            b2[j + 1] = g1;
-            n0 += f0 * g0;
-            n1 += f1 * g1;
-            d0 += f0 * f0 + g0 * g0;
-            d1 += f1 * f1 + g1 * g1;
-        }
-        for (; j < len; ++j) {
-            const double f0 = b1[j] - k * b2[j];
-            const double g0 = b2[j + 1] - k * b1[j + 1];
-            b1[j] = f0;
-            b2[j] = g0;
-            n0 += f0 * g0;
-            d0 += f0 * f0 + g0 * g0;
-        }
-        num = n0 + n1;
-        den = d0 + d1;
+        burgUpdate(b1, b2, n - i - 2, k, num, den);
     }
     return xms;
 }
