@@ -16,7 +16,7 @@ namespace {
 void addAnalyseCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
-        bool f0 = false, intensity = false, formants = false;
+        bool f0 = false, intensity = false, formants = false, replaceFormants = false;
         PitchOptions pitch;
         IntensityOptions intensityOptions;
         FormantOptions formantOptions;
@@ -38,6 +38,9 @@ void addAnalyseCommand(CLI::App& app) {
                       "Compute tracks fm and bw (Praat's To Formant (burg); one column per "
                       "formant, as emuR's forest)");
     addPitchOptions(*command, o->pitch, "--f0-method");
+    command->add_flag("--replace-formants", o->replaceFormants,
+                      "Let --formants replace fm and bw tracks made otherwise (an emuDB's "
+                      "imported forest tracks)");
     addIntensityOptions(*command, o->intensityOptions, "intensity-");
     addFormantOptions(*command, o->formantOptions, "formant-");
     command->add_option("--bundle", o->bundle,
@@ -51,6 +54,7 @@ void addAnalyseCommand(CLI::App& app) {
         options.f0 = o->f0 || !chosen;
         options.intensity = o->intensity || !chosen;
         options.formants = o->formants;
+        options.replaceOtherFormants = o->replaceFormants;
         options.formantSettings = o->formantOptions.settings();
         options.pitch = o->pitch.settings();
         options.intensitySettings = o->intensityOptions.settings();

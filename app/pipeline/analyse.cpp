@@ -155,6 +155,17 @@ bool upToDate(db::Corpus& corpus,
     return false;
 }
 
+// The algorithm of a stored track of that name made by something other than `algorithm` (an
+// imported emuR forest track "fm", say), or "" when there is none.
+std::string otherAlgorithm(db::Corpus& corpus,
+                           schema::RowId bundle,
+                           const std::string& name,
+                           const std::string& algorithm) {
+    for (const db::TrackSummary& s : corpus.tracks().list(bundle))
+        if (s.name == name && s.algorithm != algorithm) return s.algorithm;
+    return {};
+}
+
 }  // namespace
 
 AnalyseReport analyseCorpus(db::Corpus& corpus,
@@ -196,6 +207,14 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
         job.f0 = options.f0 && !upToDate(corpus, bundle.id, "f0", f0Algorithm, f0Settings);
         job.intensity = options.intensity && !upToDate(corpus, bundle.id, "intensity",
                                                        "praat-intensity", intensitySettings);
+        if (options.formants && !options.replaceOtherFormants)
+            for (const char* name : {"fm", "bw"})
+                if (const std::string other = otherAlgorithm(corpus, bundle.id, name, "praat-burg");
+                    !other.empty())
+                    throw Error(ErrorKind::kInvalidArgument, "bundle " + label,
+                                fmt::format("has a track {} made by {}, which --formants would "
+                                            "replace (allow it with --replace-formants)",
+                                            name, other));
         job.formants = options.formants &&
                        !(upToDate(corpus, bundle.id, "fm", "praat-burg", formantSettings) &&
                          upToDate(corpus, bundle.id, "bw", "praat-burg", formantSettings));

@@ -37,6 +37,9 @@ struct AnalyseOptions {
     bool f0 = true;
     bool intensity = true;
     bool formants = false;  // Tracks "fm" and "bw", stored and kept up to date together.
+    // An fm or bw track made otherwise (an emuDB's imported forest formants) is replaced only
+    // when this is set; else analyseCorpus fails (kInvalidArgument) naming it.
+    bool replaceOtherFormants = false;
     dsp::PitchSettings pitch;
     dsp::IntensitySettings intensitySettings;
     dsp::FormantSettings formantSettings;
@@ -55,9 +58,9 @@ using AnalyseProgress = std::function<void(std::size_t, std::size_t, const std::
 
 // Analyses every matching bundle's audio (a file beside the corpus, or embedded) and stores
 // the tracks in one transaction: any failure (missing or changed media, an unreadable file,
-// a bundle too short for the window, a bad regex: kInvalidArgument) leaves the corpus as it
-// was. A track with the same algorithm and settings is left alone; one with other settings
-// is replaced.
+// a bundle too short for the window, a bad regex, an fm or bw track made otherwise without
+// replaceOtherFormants: kInvalidArgument) leaves the corpus as it was. A track with the same
+// algorithm and settings is left alone; one with other settings is replaced.
 AnalyseReport analyseCorpus(db::Corpus& corpus,
                             const AnalyseOptions& options,
                             const AnalyseProgress& progress = {});

@@ -125,6 +125,33 @@ TEST_F(AnalyseTest, FormantsWithTheSameSettingsAreUpToDateAndOtherCeilingsReplac
     EXPECT_EQ(json::parse(fm->settings)["formant_ceiling"], 5000.0);
 }
 
+TEST_F(AnalyseTest, AnImportedFmTrackIsReplacedOnlyWhenAllowed) {
+    import({vowel("a.wav")});
+    db::Corpus c = db::Corpus::open(corpusPath);
+    schema::Track imported;
+    imported.bundleId = c.sessions().findBundle("0000", "a")->id;
+    imported.name = "fm";
+    imported.columns = 4;
+    imported.frameRate = 200;
+    imported.algorithm = "ssff-import";
+    imported.values.assign(400, 500.0);
+    c.tracks().put(imported);
+    pipeline::AnalyseOptions options;
+    options.f0 = options.intensity = false;
+    options.formants = true;
+    try {
+        pipeline::analyseCorpus(c, options);
+        ADD_FAILURE() << "the imported fm was replaced";
+    } catch (const schema::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("ssff-import"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(c.tracks().find(imported.bundleId, "fm")->algorithm, "ssff-import");
+    EXPECT_FALSE(c.tracks().find(imported.bundleId, "bw"));
+    options.replaceOtherFormants = true;
+    EXPECT_EQ(pipeline::analyseCorpus(c, options).written, 2u);
+    EXPECT_EQ(c.tracks().find(imported.bundleId, "fm")->algorithm, "praat-burg");
+}
+
 TEST_F(AnalyseTest, BadFormantSettingsAreRejectedBeforeAnythingIsStored) {
     import({vowel("a.wav")});
     db::Corpus c = db::Corpus::open(corpusPath);
