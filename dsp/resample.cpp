@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "dsp/internal/long_real_fft.h"
 #include "dsp/internal/real_fft.h"
 #include "schema/error.h"
 
@@ -190,11 +191,11 @@ bool resamplePackedZeroed(long packedIndex, long cut) {
 // The filtered signal is left in place in `fft`, whose buffer it returns a view of.
 std::span<const double> lowPass(std::span<const double> x,
                                 double upfactor,
-                                std::unique_ptr<RealFft>& fft) {
+                                std::unique_ptr<LongRealFft>& fft) {
     const long nx = static_cast<long>(x.size());
     const long nfft = roundUpToPowerOfTwo(nx + 2 * kResampleTurnAround);
     if (!fft || fft->size() != static_cast<std::size_t>(nfft))
-        fft = std::make_unique<RealFft>(static_cast<std::size_t>(nfft));
+        fft = std::make_unique<LongRealFft>(static_cast<std::size_t>(nfft));
     auto real = fft->real();
     std::fill(real.begin(), real.begin() + kResampleTurnAround, 0.0);
     std::copy(x.begin(), x.end(), real.begin() + kResampleTurnAround);
@@ -285,7 +286,7 @@ Sound resample(const Sound& sound, double rateHz, int precision) {
     const long nx = static_cast<long>(sound.frames());
     std::vector<double> out(static_cast<std::size_t>(n) *
                             static_cast<std::size_t>(sound.channels()));
-    std::unique_ptr<RealFft> fft;  // One for all channels.
+    std::unique_ptr<LongRealFft> fft;  // One for all channels.
     for (int c = 0; c < sound.channels(); ++c) {
         std::span<const double> y = sound.channel(c);
         if (upfactor < 1.0) y = lowPass(y, upfactor, fft);
