@@ -47,5 +47,4 @@ void freeFftBuffer(void* p, std::size_t bytes) {
     std::free(base);
 }
 
-
 }  // namespace prosodb::dsp

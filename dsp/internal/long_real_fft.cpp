@@ -51,10 +51,10 @@ const LongPlans& longPlansFor(std::size_t n) {
         const std::size_t half = n / 2;
         // FFTW_ESTIMATE does not touch the array, so the scratch is never faulted in.
         auto* scratch = static_cast<fftw_complex*>(allocateFftBuffer(half * sizeof(fftw_complex)));
-        plans->forward = fftw_plan_dft_1d(static_cast<int>(half), scratch, scratch, FFTW_FORWARD,
-                                          FFTW_ESTIMATE);
-        plans->backward = fftw_plan_dft_1d(static_cast<int>(half), scratch, scratch,
-                                           FFTW_BACKWARD, FFTW_ESTIMATE);
+        plans->forward =
+            fftw_plan_dft_1d(static_cast<int>(half), scratch, scratch, FFTW_FORWARD, FFTW_ESTIMATE);
+        plans->backward = fftw_plan_dft_1d(static_cast<int>(half), scratch, scratch, FFTW_BACKWARD,
+                                           FFTW_ESTIMATE);
         freeFftBuffer(scratch, half * sizeof(fftw_complex));
         // Coarse steps of 1024 times fine ones: two libm calls per 1024 factors, each product
         // within a few units in the last place.
@@ -62,12 +62,13 @@ const LongPlans& longPlansFor(std::size_t n) {
         const std::size_t count = n / 4 + 1;
         std::vector<Complex> fine(kFine);
         for (std::size_t b = 0; b < kFine; ++b)
-            fine[b] = std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(b) /
-                                          static_cast<double>(n));
+            fine[b] = std::polar(
+                1.0, -2.0 * std::numbers::pi * static_cast<double>(b) / static_cast<double>(n));
         plans->twiddle.resize(count);
         for (std::size_t a = 0; a * kFine < count; ++a) {
-            const Complex coarse = std::polar(
-                1.0, -2.0 * std::numbers::pi * static_cast<double>(a * kFine) / static_cast<double>(n));
+            const Complex coarse =
+                std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(a * kFine) /
+                                    static_cast<double>(n));
             for (std::size_t b = 0; b < kFine && a * kFine + b < count; ++b)
                 plans->twiddle[a * kFine + b] = coarse * fine[b];
         }
