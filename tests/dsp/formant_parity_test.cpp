@@ -217,5 +217,31 @@ TEST(FormantParityTest, noisySyntheticVowelsMatchPraat) {
     total.expectParity("synthetic vowels");
 }
 
+// 8 kHz is upsampled to twice the ceiling (Praat's sinc path, not its 2x upsampler); at 11025 Hz
+// a ceiling of half the rate is analysed without resampling.
+TEST(FormantParityTest, upsampledAndUnresampledVowelsMatchPraat) {
+    PROSODB_REQUIRE_PRAAT(praat);
+    testing::TempDir dir;
+    const std::vector<testing::VowelSpec> vowels = {
+        {0.5,
+         120,
+         150,
+         {{650, 80}, {1200, 100}, {2500, 150}, {3300, 250}},
+         {{400, 70}, {2000, 100}, {2700, 150}, {3400, 250}}},
+    };
+    Agreement total;
+    const std::pair<double, double> cases[] = {
+        {8000.0, 5500.0}, {11025.0, 5512.5}, {8000.0, 4000.0}};
+    int k = 0;
+    for (const auto& [rate, ceiling] : cases) {
+        const auto samples = testing::synthVowels(vowels, rate, 25.0, 31 + k);
+        const auto wav = dir / fmt::format("rate_{}.wav", k++);
+        testing::writeAudio(wav, std::vector<float>(samples.begin(), samples.end()),
+                            static_cast<int>(rate), 1);
+        total.add(compareWithPraat(praat, wav, {0.0, 5.0, ceiling, 0.025, 50.0}));
+    }
+    total.expectParity("upsampled and unresampled vowels");
+}
+
 }  // namespace
 }  // namespace prosodb::dsp
