@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "dsp/internal/long_real_fft.h"
 #include "dsp/internal/real_fft.h"
 #include "schema/error.h"
 
@@ -97,18 +98,28 @@ double resampleInterpolate(std::span<const double> y, double x, long depth, doub
     return sum;
 }
 
-// Four partial sums, so the products pipeline; the order differs from Praat's by rounding only.
-double resampleDot(const double* y, const double* w, long n) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+using ResampleVec = double __attribute__((vector_size(32)));
+
+// Eight lanes of partial sums (AVX2 where the CPU has it, without FMA, so the result does not
+// depend on the CPU); the order differs from Praat's by rounding only.
+__attribute__((target_clones("avx2", "default"))) double resampleDot(const double* y,
+                                                                     const double* w,
+                                                                     long n) {
+    ResampleVec a = {0, 0, 0, 0}, b = {0, 0, 0, 0};
     long k = 0;
-    for (; k + 4 <= n; k += 4) {
-        s0 += y[k] * w[k];
-        s1 += y[k + 1] * w[k + 1];
-        s2 += y[k + 2] * w[k + 2];
-        s3 += y[k + 3] * w[k + 3];
+    for (; k + 8 <= n; k += 8) {
+        ResampleVec y0, y1, w0, w1;
+        __builtin_memcpy(&y0, y + k, sizeof y0);
+        __builtin_memcpy(&y1, y + k + 4, sizeof y1);
+        __builtin_memcpy(&w0, w + k, sizeof w0);
+        __builtin_memcpy(&w1, w + k + 4, sizeof w1);
+        a += y0 * w0;
+        b += y1 * w1;
     }
-    for (; k < n; ++k) s0 += y[k] * w[k];
-    return (s0 + s1) + (s2 + s3);
+    a += b;
+    double sum = (a[0] + a[1]) + (a[2] + a[3]);
+    for (; k < n; ++k) sum += y[k] * w[k];
+    return sum;
 }
 
 // The sinc interpolation of a whole channel. Between integer rates in the ratio q / p (lowest
@@ -177,15 +188,20 @@ bool resamplePackedZeroed(long packedIndex, long cut) {
 }
 
 // Praat's anti-aliasing: zero every packed FFT value from index `cut` on, and the Nyquist value.
-std::vector<double> lowPass(std::span<const double> x, double upfactor) {
+// The filtered signal is left in place in `fft`, whose buffer it returns a view of.
+std::span<const double> lowPass(std::span<const double> x,
+                                double upfactor,
+                                std::unique_ptr<LongRealFft>& fft) {
     const long nx = static_cast<long>(x.size());
     const long nfft = roundUpToPowerOfTwo(nx + 2 * kResampleTurnAround);
-    RealFft fft(static_cast<std::size_t>(nfft));
-    auto real = fft.real();
-    std::fill(real.begin(), real.end(), 0.0);
+    if (!fft || fft->size() != static_cast<std::size_t>(nfft))
+        fft = std::make_unique<LongRealFft>(static_cast<std::size_t>(nfft));
+    auto real = fft->real();
+    std::fill(real.begin(), real.begin() + kResampleTurnAround, 0.0);
     std::copy(x.begin(), x.end(), real.begin() + kResampleTurnAround);
-    fft.forward();
-    auto spectrum = fft.spectrum();
+    std::fill(real.begin() + kResampleTurnAround + nx, real.end(), 0.0);
+    fft->forward();
+    auto spectrum = fft->spectrum();
     const long cut = static_cast<long>(std::floor(upfactor * static_cast<double>(nfft)));
     const long half = nfft / 2;
     if (resamplePackedZeroed(1, cut)) spectrum[0] = 0.0;
@@ -195,18 +211,16 @@ std::vector<double> lowPass(std::span<const double> x, double upfactor) {
         const bool re = resamplePackedZeroed(2 * k + 1, cut);
         const bool im = resamplePackedZeroed(2 * k + 2, cut);
         if (re && im) {
-            std::fill(spectrum.begin() + k, spectrum.end() - 1, 0.0);
+            std::fill(spectrum.begin() + k, spectrum.end(), 0.0);
             break;
         }
         if (im) bin = {bin.real(), 0.0};
     }
-    fft.backward();
-    std::vector<double> out(static_cast<std::size_t>(nx));
+    fft->backward();
     const double factor = 1.0 / static_cast<double>(nfft);
-    for (long i = 0; i < nx; ++i)
-        out[static_cast<std::size_t>(i)] =
-            real[static_cast<std::size_t>(i + kResampleTurnAround)] * factor;
-    return out;
+    double* y = real.data() + kResampleTurnAround;
+    for (long i = 0; i < nx; ++i) y[i] *= factor;
+    return {y, static_cast<std::size_t>(nx)};
 }
 
 Sound upsampleByTwo(const Sound& sound) {
@@ -272,13 +286,10 @@ Sound resample(const Sound& sound, double rateHz, int precision) {
     const long nx = static_cast<long>(sound.frames());
     std::vector<double> out(static_cast<std::size_t>(n) *
                             static_cast<std::size_t>(sound.channels()));
+    std::unique_ptr<LongRealFft> fft;  // One for all channels.
     for (int c = 0; c < sound.channels(); ++c) {
-        std::vector<double> filtered;
         std::span<const double> y = sound.channel(c);
-        if (upfactor < 1.0) {
-            filtered = lowPass(y, upfactor);
-            y = filtered;
-        }
+        if (upfactor < 1.0) y = lowPass(y, upfactor, fft);
         double* row = out.data() + static_cast<std::size_t>(c) * static_cast<std::size_t>(n);
         if (precision > 1) {
             resampleSincChannel(y, oldX1, oldDx, newX1, newDx, sound.rateHz(), rateHz, precision,

@@ -13,9 +13,11 @@ packages=(
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libssl-dev libboost-dev
   clang libclang-rt-14-dev
   clang-format  # scripts/format.sh, which scripts/test.sh runs with --check
-  # Optional peers: Praat for pitch and intensity comparisons, Festival for the demo corpus.
-  praat festival festlex-cmu festvox-kallpc16k
-  pocketsphinx-en-us sphinxbase-utils festvox-kdlpc16k  # the HMM aligner, its sphinx_fe parity test, an unseen voice
+  # Peers: Praat for pitch, intensity and formant comparisons; Festival for the demo corpus
+  # (kal), segmentation's pronunciations and the parity tests' unseen voice (ked).
+  praat festival festlex-cmu festvox-kallpc16k festvox-kdlpc16k
+  # The HMM aligner's acoustic model, and sphinx_fe for its feature parity test.
+  pocketsphinx-en-us sphinxbase-utils
 )
 
 missing=()

@@ -1,5 +1,5 @@
-// app/pipeline/analyse.h: F0 and intensity of audio files and of a corpus's bundles, stored as
-// tracks "f0" and "intensity" with the algorithm and settings that made them.
+// app/pipeline/analyse.h: F0, intensity and formants of audio files and of a corpus's bundles,
+// stored as tracks "f0", "intensity", "fm" and "bw" with the algorithm and settings that made them.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "db/corpus.h"
+#include "dsp/formant.h"
 #include "dsp/intensity.h"
 #include "dsp/pitch.h"
 #include "dsp/sound.h"
@@ -34,11 +35,22 @@ schema::Track f0Track(const dsp::PitchTrack& pitch, const dsp::PitchSettings& se
 schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
                              const dsp::IntensitySettings& settings);
 
+// Formants as emuR's forest stores them: "fm" (Hz) and "bw" (Hz), one column per formant
+// (F1 first; FormantTrack::maxFormants columns, 5 by Praat's default), algorithm "praat-burg".
+// A formant a frame does not have is NaN (emuR's forest writes 0 there).
+schema::Track fmTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
+schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
+
 struct AnalyseOptions {
     bool f0 = true;
     bool intensity = true;
+    bool formants = false;  // Tracks "fm" and "bw", stored and kept up to date together.
+    // An fm or bw track made otherwise (an emuDB's imported forest formants) is replaced only
+    // when this is set; else analyseCorpus fails (kInvalidArgument) naming it.
+    bool replaceOtherFormants = false;
     dsp::PitchSettings pitch;
     dsp::IntensitySettings intensitySettings;
+    dsp::FormantSettings formantSettings;
     std::string bundlePattern;  // ECMAScript regex searched in "session/bundle"; empty = all.
     int jobs = 1;               // Bundles analysed at once, >= 1.
 };
@@ -54,9 +66,9 @@ using AnalyseProgress = std::function<void(std::size_t, std::size_t, const std::
 
 // Analyses every matching bundle's audio (a file beside the corpus, or embedded) and stores
 // the tracks in one transaction: any failure (missing or changed media, an unreadable file,
-// a bundle too short for the window, a bad regex: kInvalidArgument) leaves the corpus as it
-// was. A track with the same algorithm and settings is left alone; one with other settings
-// is replaced.
+// a bundle too short for the window, a bad regex, an fm or bw track made otherwise without
+// replaceOtherFormants: kInvalidArgument) leaves the corpus as it was. A track with the same
+// algorithm and settings is left alone; one with other settings is replaced.
 AnalyseReport analyseCorpus(db::Corpus& corpus,
                             const AnalyseOptions& options,
                             const AnalyseProgress& progress = {});

@@ -1,13 +1,17 @@
 // dsp/internal/real_fft.cpp: FFTW plans cached by size.
 #include "dsp/internal/real_fft.h"
 
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
 
 #include <fftw3.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
 
+#include "dsp/internal/fft_buffer.h"
 #include "schema/error.h"
 
 namespace prosodb::dsp {
@@ -67,15 +71,16 @@ RealFft::RealFft(std::size_t n) : m_n(n) {
         throw schema::Error(schema::ErrorKind::kInvalidArgument, "fft",
                             fmt::format("size {} is not even and at least 2", n));
     m_plans = &plansFor(n);
-    m_real = fftw_alloc_real(n);
-    m_spectrum = reinterpret_cast<std::complex<double>*>(fftw_alloc_complex(n / 2 + 1));
+    m_real = static_cast<double*>(allocateFftBuffer(n * sizeof(double), 0));
+    m_spectrum = static_cast<std::complex<double>*>(
+        allocateFftBuffer((n / 2 + 1) * sizeof(std::complex<double>), 20544));
     for (std::size_t i = 0; i < n; ++i) m_real[i] = 0.0;
     for (std::size_t i = 0; i <= n / 2; ++i) m_spectrum[i] = 0.0;
 }
 
 RealFft::~RealFft() {
-    fftw_free(m_real);
-    fftw_free(m_spectrum);
+    freeFftBuffer(m_real, m_n * sizeof(double));
+    freeFftBuffer(m_spectrum, (m_n / 2 + 1) * sizeof(std::complex<double>));
 }
 
 void RealFft::forward() {
