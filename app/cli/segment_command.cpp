@@ -51,6 +51,7 @@ void addSegmentCommand(CLI::App& app) {
     struct Options {
         std::string corpus, prompts, bundle, aligner = "hmm", lexicon, dictionary, model;
         int jobs = 1;
+        double pauseRefinement = pipeline::kPauseRefinementDb;
         bool replace = false, force = false;
         Format format = Format::kTable;
     };
@@ -89,6 +90,11 @@ void addSegmentCommand(CLI::App& app) {
     command->add_option("--jobs", o->jobs, "Bundles aligned at once")
         ->default_str("1")
         ->check(CLI::PositiveNumber);
+    command
+        ->add_option("--pause-refinement", o->pauseRefinement,
+                     "Move each pause's edges into the speech, to where the intensity comes "
+                     "within this many dB of the recording's loudest (at most 80 ms); 0 = off")
+        ->default_str("40");
     command->add_flag("--replace", o->replace, "Segment bundles that have items again");
     command->add_flag("--force", o->force,
                       "With --replace: also bundles with hand edits in the edit log");
@@ -104,6 +110,7 @@ void addSegmentCommand(CLI::App& app) {
         options.dictionary = o->dictionary;
         options.model = o->model;
         options.jobs = o->jobs;
+        options.pauseRefinementDb = o->pauseRefinement;
         options.replace = o->replace;
         options.force = o->force;
         db::Corpus corpus = db::Corpus::open(o->corpus);

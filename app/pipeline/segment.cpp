@@ -205,8 +205,8 @@ AlignedBundle alignTask(SegmentTask& task,
                         const SegmentOptions& options,
                         const schema::AcousticModel* model) {
     const dsp::Sound recording = loadMediaSound(task.media, task.bytes, task.bundle.id);
-    const RetimedUtterance retimed =
-        retimeUtterance(utterance, recording, options.aligner, model, festivalWave);
+    const RetimedUtterance retimed = retimeUtterance(utterance, recording, options.aligner, model,
+                                                     festivalWave, options.pauseRefinementDb);
     AlignedBundle out;
     out.annotation = importers::festivalAnnotation(retimed.utterance, task.label);
     out.report.bundle = task.label;
@@ -237,6 +237,10 @@ SegmentSummary segmentBundles(db::Corpus& corpus,
                               const std::atomic<bool>* cancel) {
     if (options.prompts.empty())
         throw Error(ErrorKind::kInvalidArgument, "segment", "no prompts were given");
+    if (!(options.pauseRefinementDb >= 0 && options.pauseRefinementDb <= 100))
+        throw Error(ErrorKind::kInvalidArgument,
+                    fmt::format("--pause-refinement {}", options.pauseRefinementDb),
+                    "is outside [0, 100] dB");
     if (options.jobs < 1)
         throw Error(ErrorKind::kInvalidArgument, fmt::format("--jobs {}", options.jobs),
                     "must be at least 1");

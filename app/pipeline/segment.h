@@ -30,8 +30,10 @@ struct SegmentOptions {
     std::filesystem::path model;     // A Sphinx model folder; empty: importers::findSphinxModel.
     std::filesystem::path festival;  // Empty: findFestival().
     int jobs = 1;                    // Bundles aligned at once, >= 1.
-    bool replace = false;            // Re-segment bundles that have items.
-    bool force = false;              // With replace: also bundles with hand edits in the log.
+    // Pause edges moved to the speech (retimeUtterance); dB below the loudest frame, 0 = off.
+    double pauseRefinementDb = kPauseRefinementDb;
+    bool replace = false;  // Re-segment bundles that have items.
+    bool force = false;    // With replace: also bundles with hand edits in the log.
 };
 
 struct SegmentedBundle {

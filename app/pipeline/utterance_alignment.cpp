@@ -9,6 +9,7 @@
 #include "app/pipeline/analyse.h"
 #include "dsp/dtw.h"
 #include "dsp/hmm_aligner.h"
+#include "dsp/intensity.h"
 #include "dsp/resample.h"
 #include "dsp/sphinx_features.h"
 #include "schema/error.h"
@@ -73,6 +74,50 @@ void keepSegmentsApart(std::vector<FestivalSegment>& segments, double duration) 
         next = it->end - kMinSegmentSeconds;
     }
     segments.back().end = duration;
+}
+
+// The refinement of retimeUtterance's comment, on segments whose ends are in seconds.
+void refinePauseEdges(std::vector<FestivalSegment>& segments,
+                      const dsp::Sound& recording,
+                      double thresholdDb) {
+    constexpr double kReach = 0.080;
+    dsp::IntensitySettings settings;
+    settings.minimumPitch = 400.0;  // A 16 ms window: short enough to find an onset.
+    settings.timeStep = 0.002;
+    if (recording.duration() < 6.4 / settings.minimumPitch) return;
+    const dsp::IntensityTrack intensity = dsp::analyseIntensity(recording, settings);
+    if (intensity.db.empty()) return;
+    const double loud = *std::max_element(intensity.db.begin(), intensity.db.end()) - thresholdDb;
+    const auto time = [&](std::size_t i) {
+        return intensity.firstTime + intensity.timeStep * static_cast<double>(i);
+    };
+    const auto isPause = [&](std::size_t k) { return segments[k].syllable < 0; };
+    for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
+        const double boundary = segments[k].end;
+        const double floor = (k == 0 ? 0.0 : segments[k - 1].end) + kMinSegmentSeconds;
+        const double ceiling = segments[k + 1].end - kMinSegmentSeconds;
+        if (isPause(k) && !isPause(k + 1)) {
+            for (std::size_t i = 0; i < intensity.db.size(); ++i) {
+                const double t = time(i);
+                if (t < boundary) continue;
+                if (t > boundary + kReach || t > ceiling) break;
+                if (intensity.db[i] >= loud) {
+                    segments[k].end = t;
+                    break;
+                }
+            }
+        } else if (!isPause(k) && isPause(k + 1)) {
+            for (std::size_t i = intensity.db.size(); i-- > 0;) {
+                const double t = time(i);
+                if (t > boundary) continue;
+                if (t < boundary - kReach || t < floor) break;
+                if (intensity.db[i] >= loud) {
+                    segments[k].end = t;
+                    break;
+                }
+            }
+        }
+    }
 }
 
 RetimedUtterance retimeByHmm(const FestivalUtterance& u,
@@ -184,13 +229,16 @@ RetimedUtterance retimeUtterance(const FestivalUtterance& utterance,
                                  const dsp::Sound& recording,
                                  AlignerKind aligner,
                                  const schema::AcousticModel* model,
-                                 const std::filesystem::path& festivalWave) {
-    if (aligner == AlignerKind::kHmm) {
-        if (!model)
-            throw Error(ErrorKind::kInvalidArgument, "segment", "the HMM aligner needs a model");
-        return retimeByHmm(utterance, recording, *model);
-    }
-    return retimeByDtw(utterance, recording, model, festivalWave);
+                                 const std::filesystem::path& festivalWave,
+                                 double pauseRefinementDb) {
+    if (aligner == AlignerKind::kHmm && !model)
+        throw Error(ErrorKind::kInvalidArgument, "segment", "the HMM aligner needs a model");
+    RetimedUtterance out = aligner == AlignerKind::kHmm
+                               ? retimeByHmm(utterance, recording, *model)
+                               : retimeByDtw(utterance, recording, model, festivalWave);
+    if (pauseRefinementDb > 0)
+        refinePauseEdges(out.utterance.segments, recording, pauseRefinementDb);
+    return out;
 }
 
 }  // namespace prosodb::pipeline

@@ -22,6 +22,10 @@ enum class AlignerKind {
 const char* alignerName(AlignerKind kind);
 std::optional<AlignerKind> alignerFromName(const std::string& name);
 
+// How far below the recording's loudest frame speech starts, for the pause refinement (dB).
+// 40 dB measured best of 25-40 on the ae recordings and on Festival speech (docs/segmentation.md).
+constexpr double kPauseRefinementDb = 40.0;
+
 // The utterance with its segments' end times moved to the recording's (its rate and samples
 // the recording's) and a confidence per segment for the boundary at its start (nullopt for
 // the first, which starts with the recording).
@@ -36,12 +40,17 @@ struct RetimedUtterance {
 // DTW: `festivalWave` (Festival's rendering, whose times the utterance holds) and the recording,
 // both at 16 kHz, as Sphinx cepstra with deltas and batch CMN; every segment end carried
 // through the warp, pauses as Festival put them; segments kept at least 10 ms long.
+// Then, unless `pauseRefinementDb` is 0, each boundary between a pause and speech moves into the
+// speech (by at most 80 ms) to the first (or, at the speech's end, the last) frame whose intensity
+// (Praat's, 16 ms window, 2 ms step) is within pauseRefinementDb of the recording's loudest: both
+// aligners put a pause's edges in the silence, where transcribers put them at the speech.
 // Errors: kInvalidArgument for an utterance without phones or a recording shorter than 10 ms
 // per segment; the aligner's own (dsp::AlignmentDoesNotConverge when no path fits).
 RetimedUtterance retimeUtterance(const importers::FestivalUtterance& utterance,
                                  const dsp::Sound& recording,
                                  AlignerKind aligner,
                                  const schema::AcousticModel* model,
-                                 const std::filesystem::path& festivalWave);
+                                 const std::filesystem::path& festivalWave,
+                                 double pauseRefinementDb = kPauseRefinementDb);
 
 }  // namespace prosodb::pipeline
