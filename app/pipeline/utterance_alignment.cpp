@@ -76,50 +76,6 @@ void keepSegmentsApart(std::vector<FestivalSegment>& segments, double duration) 
     segments.back().end = duration;
 }
 
-// The refinement of retimeUtterance's comment, on segments whose ends are in seconds.
-void refinePauseEdges(std::vector<FestivalSegment>& segments,
-                      const dsp::Sound& recording,
-                      double thresholdDb) {
-    constexpr double kReach = 0.080;
-    dsp::IntensitySettings settings;
-    settings.minimumPitch = 400.0;  // A 16 ms window: short enough to find an onset.
-    settings.timeStep = 0.002;
-    if (recording.duration() < 6.4 / settings.minimumPitch) return;
-    const dsp::IntensityTrack intensity = dsp::analyseIntensity(recording, settings);
-    if (intensity.db.empty()) return;
-    const double loud = *std::max_element(intensity.db.begin(), intensity.db.end()) - thresholdDb;
-    const auto time = [&](std::size_t i) {
-        return intensity.firstTime + intensity.timeStep * static_cast<double>(i);
-    };
-    const auto isPause = [&](std::size_t k) { return segments[k].syllable < 0; };
-    for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
-        const double boundary = segments[k].end;
-        const double floor = (k == 0 ? 0.0 : segments[k - 1].end) + kMinSegmentSeconds;
-        const double ceiling = segments[k + 1].end - kMinSegmentSeconds;
-        if (isPause(k) && !isPause(k + 1)) {
-            for (std::size_t i = 0; i < intensity.db.size(); ++i) {
-                const double t = time(i);
-                if (t < boundary) continue;
-                if (t > boundary + kReach || t > ceiling) break;
-                if (intensity.db[i] >= loud) {
-                    segments[k].end = t;
-                    break;
-                }
-            }
-        } else if (!isPause(k) && isPause(k + 1)) {
-            for (std::size_t i = intensity.db.size(); i-- > 0;) {
-                const double t = time(i);
-                if (t > boundary) continue;
-                if (t < boundary - kReach || t < floor) break;
-                if (intensity.db[i] >= loud) {
-                    segments[k].end = t;
-                    break;
-                }
-            }
-        }
-    }
-}
-
 RetimedUtterance retimeByHmm(const FestivalUtterance& u,
                              const dsp::Sound& recording,
                              const schema::AcousticModel& model) {
@@ -214,6 +170,49 @@ RetimedUtterance retimeByDtw(const FestivalUtterance& u,
 }
 
 }  // namespace
+
+void refinePauseEdges(std::vector<FestivalSegment>& segments,
+                      const dsp::Sound& recording,
+                      double thresholdDb) {
+    constexpr double kReach = 0.080;
+    dsp::IntensitySettings settings;
+    settings.minimumPitch = 400.0;  // A 16 ms window: short enough to find an onset.
+    settings.timeStep = 0.002;
+    if (recording.duration() < 6.4 / settings.minimumPitch) return;
+    const dsp::IntensityTrack intensity = dsp::analyseIntensity(recording, settings);
+    if (intensity.db.empty()) return;
+    const double loud = *std::max_element(intensity.db.begin(), intensity.db.end()) - thresholdDb;
+    const auto time = [&](std::size_t i) {
+        return intensity.firstTime + intensity.timeStep * static_cast<double>(i);
+    };
+    const auto isPause = [&](std::size_t k) { return segments[k].syllable < 0; };
+    for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
+        const double boundary = segments[k].end;
+        const double floor = (k == 0 ? 0.0 : segments[k - 1].end) + kMinSegmentSeconds;
+        const double ceiling = segments[k + 1].end - kMinSegmentSeconds;
+        if (isPause(k) && !isPause(k + 1)) {
+            for (std::size_t i = 0; i < intensity.db.size(); ++i) {
+                const double t = time(i);
+                if (t < boundary) continue;
+                if (t > boundary + kReach || t > ceiling) break;
+                if (intensity.db[i] >= loud) {
+                    segments[k].end = t;
+                    break;
+                }
+            }
+        } else if (!isPause(k) && isPause(k + 1)) {
+            for (std::size_t i = intensity.db.size(); i-- > 0;) {
+                const double t = time(i);
+                if (t > boundary) continue;
+                if (t < boundary - kReach || t < floor) break;
+                if (intensity.db[i] >= loud) {
+                    segments[k].end = t;
+                    break;
+                }
+            }
+        }
+    }
+}
 
 const char* alignerName(AlignerKind kind) {
     return kind == AlignerKind::kHmm ? "hmm" : "dtw";

@@ -53,4 +53,10 @@ RetimedUtterance retimeUtterance(const importers::FestivalUtterance& utterance,
                                  const std::filesystem::path& festivalWave,
                                  double pauseRefinementDb = kPauseRefinementDb);
 
+// The pause refinement of retimeUtterance on segments whose ends are in seconds on the
+// recording's axis (pauses: syllable < 0). Does nothing for a recording shorter than 16 ms.
+void refinePauseEdges(std::vector<importers::FestivalSegment>& segments,
+                      const dsp::Sound& recording,
+                      double thresholdDb);
+
 }  // namespace prosodb::pipeline
