@@ -74,6 +74,30 @@ std::vector<schema::Speaker> SessionStore::speakers() const {
     return out;
 }
 
+void SessionStore::setSpeakerMetadata(std::span<const schema::Speaker> speakers, bool addUnknown) {
+    internal::Scope scope(m_db);
+    for (const schema::Speaker& speaker : speakers) {
+        if (speaker.name.empty())
+            throw Error(ErrorKind::kInvalidArgument, m_db.label(), "speaker name is empty");
+        if (speaker.metadata.empty() || speaker.metadata.front() != '{')
+            throw Error(ErrorKind::kInvalidArgument, m_db.label(),
+                        fmt::format("speaker {}: metadata {:?} is not a JSON object", speaker.name,
+                                    speaker.metadata));
+        Statement find(m_db, "SELECT id FROM speaker WHERE name = ?");
+        RowId id = 0;
+        if (find.bind(1, speaker.name).step())
+            id = find.int64(0);
+        else if (addUnknown)
+            id = ensureSpeaker(speaker.name);
+        else
+            throw Error(ErrorKind::kNotFound, m_db.label(),
+                        fmt::format("no speaker {} in the corpus", speaker.name));
+        Statement update(m_db, "UPDATE speaker SET metadata = ? WHERE id = ?");
+        update.bind(1, speaker.metadata).bind(2, id).run();
+    }
+    scope.commit();
+}
+
 RowId SessionStore::addSession(const schema::Session& session) {
     if (session.name.empty()) {
         throw Error(ErrorKind::kInvalidArgument, m_db.label(), "session name is empty");

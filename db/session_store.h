@@ -24,6 +24,11 @@ public:
     // The speaker's id, adding the speaker when new. name must not be empty.
     schema::RowId ensureSpeaker(const std::string& name);
     std::vector<schema::Speaker> speakers() const;
+    // Replaces the metadata (a JSON object's text, stored as given) of each named speaker, all
+    // in one transaction. A name the corpus lacks is added when addUnknown is set; otherwise it
+    // is refused (kNotFound naming it) and nothing changes. kInvalidArgument for an empty name
+    // or metadata that does not start with '{'.
+    void setSpeakerMetadata(std::span<const schema::Speaker> speakers, bool addUnknown);
 
     // Adds a session; kConflict when the name is taken, kInvalidArgument when the name is
     // empty or the repetition is below 1. speakerName, when set, names the speaker (added when
