@@ -28,24 +28,35 @@ std::optional<Normalisation> parseNormalisation(std::string_view name) {
 
 const char* normalisationName(Normalisation n) {
     switch (n) {
-        case Normalisation::kNone: return "none";
-        case Normalisation::kLobanov: return "lobanov";
-        case Normalisation::kNearey: return "nearey";
-        case Normalisation::kBark: return "bark";
-        case Normalisation::kSemitones: return "semitones";
-        case Normalisation::kZScore: return "z";
+        case Normalisation::kNone:
+            return "none";
+        case Normalisation::kLobanov:
+            return "lobanov";
+        case Normalisation::kNearey:
+            return "nearey";
+        case Normalisation::kBark:
+            return "bark";
+        case Normalisation::kSemitones:
+            return "semitones";
+        case Normalisation::kZScore:
+            return "z";
     }
     return "none";
 }
 
 std::string normalisedUnit(Normalisation n, const std::string& unit) {
     switch (n) {
-        case Normalisation::kNone: return unit;
+        case Normalisation::kNone:
+            return unit;
         case Normalisation::kLobanov:
-        case Normalisation::kZScore: return "z";
-        case Normalisation::kNearey: return "ln";
-        case Normalisation::kBark: return "Bark";
-        case Normalisation::kSemitones: return "st";
+        case Normalisation::kZScore:
+            return "z";
+        case Normalisation::kNearey:
+            return "ln";
+        case Normalisation::kBark:
+            return "Bark";
+        case Normalisation::kSemitones:
+            return "st";
     }
     return unit;
 }
@@ -85,8 +96,8 @@ ColumnStatistics columnStatistics(std::span<const double> values) {
                          positive.end());
         s.median = positive[half];
         if (positive.size() % 2 == 0) {
-            const double below =
-                *std::max_element(positive.begin(), positive.begin() + static_cast<std::ptrdiff_t>(half));
+            const double below = *std::max_element(
+                positive.begin(), positive.begin() + static_cast<std::ptrdiff_t>(half));
             s.median = 0.5 * (s.median + below);
         }
     }
@@ -96,8 +107,10 @@ ColumnStatistics columnStatistics(std::span<const double> values) {
 double normaliseValue(Normalisation n, const ColumnStatistics& stats, double value) {
     if (!std::isfinite(value)) return kNormNaN;
     switch (n) {
-        case Normalisation::kNone: return value;
-        case Normalisation::kBark: return barkFromHz(value);
+        case Normalisation::kNone:
+            return value;
+        case Normalisation::kBark:
+            return barkFromHz(value);
         case Normalisation::kLobanov:
         case Normalisation::kZScore:
             if (!std::isfinite(stats.sd) || stats.sd == 0.0) return kNormNaN;

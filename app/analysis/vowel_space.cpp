@@ -19,8 +19,8 @@ namespace {
 constexpr double kVowelNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool formantNormalisation(Normalisation n) {
-    return n == Normalisation::kNone || n == Normalisation::kBark ||
-           n == Normalisation::kLobanov || n == Normalisation::kNearey;
+    return n == Normalisation::kNone || n == Normalisation::kBark || n == Normalisation::kLobanov ||
+           n == Normalisation::kNearey;
 }
 
 // F1 and F2 of one row, normalised; NaN when missing.
@@ -90,8 +90,8 @@ VowelSpace measureVowels(db::Corpus& corpus,
             throw schema::Error(schema::ErrorKind::kInvalidArgument, "vowels",
                                 fmt::format("track {} of bundle {}/{} has {} column, not F1 and F2",
                                             options.track, row.session, row.bundle, track.columns));
-        const auto [f1, f2] = vowelFormants(track, normaliser, row.bundleId, span->first,
-                                            span->second, options.at);
+        const auto [f1, f2] =
+            vowelFormants(track, normaliser, row.bundleId, span->first, span->second, options.at);
         if (!std::isfinite(f1) || !std::isfinite(f2)) {
             space.missed.push_back(i);
             continue;
@@ -102,8 +102,12 @@ VowelSpace measureVowels(db::Corpus& corpus,
             case VowelGrouping::kPhonemeStress:
                 token.group = vowelGroupLabel(options.grouping, row.labels);
                 break;
-            case VowelGrouping::kCondition: token.group = conditionOfSession[row.session]; break;
-            case VowelGrouping::kSpeaker: token.group = normaliser.speakerOf(row.bundleId); break;
+            case VowelGrouping::kCondition:
+                token.group = conditionOfSession[row.session];
+                break;
+            case VowelGrouping::kSpeaker:
+                token.group = normaliser.speakerOf(row.bundleId);
+                break;
         }
         space.tokens.push_back(std::move(token));
     }

@@ -78,6 +78,32 @@ void checkBars(std::size_t index, const BarPanel& panel) {
     }
 }
 
+void checkScatterPoints(std::size_t index,
+                        const std::string& title,
+                        const std::string& who,
+                        const std::vector<double>& x,
+                        const std::vector<double>& y) {
+    if (x.size() != y.size())
+        fail(index, title,
+             fmt::format("{} has {} x values but {} y values", who, x.size(), y.size()));
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
+            fail(index, title,
+                 fmt::format("{}: point {} ({}, {}) is not finite", who, i, x[i], y[i]));
+}
+
+void checkScatter(std::size_t index, const ScatterPanel& panel) {
+    if (panel.groups.empty()) fail(index, panel.title, "has no groups");
+    for (const ScatterGroup& g : panel.groups) {
+        const std::string who = fmt::format("group '{}'", g.name);
+        checkScatterPoints(index, panel.title, who, g.x, g.y);
+        for (const Outline& o : g.outlines)
+            checkScatterPoints(index, panel.title, who + "'s outline", o.x, o.y);
+        if (std::isinf(g.centreX) || std::isinf(g.centreY))
+            fail(index, panel.title, fmt::format("{}: its centre is infinite", who));
+    }
+}
+
 }  // namespace
 
 int figureColumns(const ComparisonFigure& figure) {
@@ -98,10 +124,13 @@ void validateFigure(const ComparisonFigure& figure) {
         const Panel& panel = figure.panels[i];
         std::visit(
             [&](const auto& p) {
-                if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+                using P = std::decay_t<decltype(p)>;
+                if constexpr (std::is_same_v<P, CurvePanel>)
                     checkCurves(i, p);
-                else
+                else if constexpr (std::is_same_v<P, BarPanel>)
                     checkBars(i, p);
+                else
+                    checkScatter(i, p);
             },
             panel);
     }
@@ -113,12 +142,17 @@ bool panelHasData(const Panel& panel) {
     };
     return std::visit(
         [&](const auto& p) {
-            if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+            using P = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<P, CurvePanel>)
                 return std::any_of(p.series.begin(), p.series.end(),
                                    [&](const CurveSeries& s) { return finite(s.mean); });
-            else
+            else if constexpr (std::is_same_v<P, BarPanel>)
                 return std::any_of(p.groups.begin(), p.groups.end(),
                                    [&](const BarGroup& g) { return finite(g.mean); });
+            else
+                return std::any_of(p.groups.begin(), p.groups.end(), [](const ScatterGroup& g) {
+                    return !g.x.empty() || std::isfinite(g.centreX);
+                });
         },
         panel);
 }

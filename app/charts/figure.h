@@ -58,7 +58,35 @@ struct BarPanel {
     std::string flagLabel;  // The legend entry of the flags; empty: "flagged".
 };
 
-using Panel = std::variant<CurvePanel, BarPanel>;
+// A closed outline (an ellipse as a polygon), in the panel's units.
+struct Outline {
+    std::vector<double> x, y;  // As many of each, finite; drawn closed.
+    bool dashed = false;
+};
+
+// One group of a scatter: its points, outlines and centre in its colour.
+struct ScatterGroup {
+    std::string name;      // Legend entry, e.g. "AH0 (n = 12)".
+    std::string label;     // Drawn beside the centre, e.g. "AH0"; empty: none.
+    double centreX = 0.0;  // The centre (a group mean), drawn as a larger marker; NaN: none.
+    double centreY = 0.0;
+    std::vector<double> x, y;  // Points (tokens), as many of each, finite; may be empty.
+    std::vector<Outline> outlines;
+    std::optional<Rgb> colour;  // Default: the palette colour of the group's index in its panel.
+};
+
+// Points with outlines on value axes, either of which may run reversed (a vowel chart has F2
+// decreasing to the right and F1 decreasing upwards).
+struct ScatterPanel {
+    std::string title;
+    std::string xLabel;
+    std::string yLabel;
+    bool reverseX = false;
+    bool reverseY = false;
+    std::vector<ScatterGroup> groups;
+};
+
+using Panel = std::variant<CurvePanel, BarPanel, ScatterPanel>;
 
 // Panels laid out in a grid, row by row, under an optional title and over an optional caption.
 struct ComparisonFigure {
@@ -73,7 +101,8 @@ struct ComparisonFigure {
 int figureColumns(const ComparisonFigure& figure);
 
 // Checks that `figure` can be drawn: at least one panel; every curve panel with a series, every
-// bar panel with a category and a group; every series and group with as many values (and
+// bar panel with a category and a group, every scatter panel with a group whose points and
+// outlines have as many x as y, all finite; every series and group with as many values (and
 // flags) as its x points or categories; finite x, no infinite mean, sd ≥ 0 or NaN; columns ≥ 0. A
 // panel whose means are all NaN (a group without hits, a track no hit has) is valid: it is drawn
 // empty, titled "no data". Throws schema::Error (kInvalidArgument, where "figure") naming the panel

@@ -12,6 +12,7 @@
 #include "app/charts/bar_chart.h"
 #include "app/charts/chart_style.h"
 #include "app/charts/curve_chart.h"
+#include "app/charts/scatter_chart.h"
 #include "schema/error.h"
 
 namespace prosodb::charts {
@@ -42,10 +43,13 @@ double addCentredText(QGraphicsScene& scene,
 std::unique_ptr<QChart> buildPanelChart(const Panel& panel) {
     return std::visit(
         [](const auto& p) -> std::unique_ptr<QChart> {
-            if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CurvePanel>)
+            using P = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<P, CurvePanel>)
                 return buildCurveChart(p);
-            else
+            else if constexpr (std::is_same_v<P, BarPanel>)
                 return buildBarChart(p);
+            else
+                return buildScatterChart(p);
         },
         panel);
 }

@@ -3,6 +3,8 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "app/cli/commands.h"
 #include "app/cli/dsp_options.h"
 #include "app/cli/output.h"
@@ -22,6 +24,7 @@ void addAnalyseCommand(CLI::App& app) {
         FormantOptions formantOptions;
         std::string bundle;
         int jobs = 1;
+        bool noSpeakerSettings = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* command =
@@ -48,7 +51,11 @@ void addAnalyseCommand(CLI::App& app) {
     command->add_option("--jobs", o->jobs, "Bundles analysed at once")
         ->default_str("1")
         ->check(CLI::PositiveNumber);
-    command->callback([o] {
+    command->add_flag("--no-speaker-settings", o->noSpeakerSettings,
+                      "Do not take the formant ceiling (5000 Hz m, 5500 Hz f) and the pitch "
+                      "range (75-300 Hz m, 100-500 Hz f) from each speaker's sex (prosodb "
+                      "speakers); they are taken only where the options do not set them");
+    command->callback([o, command] {
         pipeline::AnalyseOptions options;
         const bool chosen = o->f0 || o->intensity || o->formants;
         options.f0 = o->f0 || !chosen;
@@ -60,6 +67,10 @@ void addAnalyseCommand(CLI::App& app) {
         options.intensitySettings = o->intensityOptions.settings();
         options.bundlePattern = o->bundle;
         options.jobs = o->jobs;
+        options.speakerSettings = !o->noSpeakerSettings;
+        options.formantCeilingGiven = command->get_option("--formant-ceiling")->count() > 0;
+        options.pitchRangeGiven = command->get_option("--pitch-floor")->count() > 0 ||
+                                  command->get_option("--pitch-ceiling")->count() > 0;
         db::Corpus corpus = db::Corpus::open(o->corpus);
         const bool progress = showProgress();
         const auto report = pipeline::analyseCorpus(
@@ -72,6 +83,15 @@ void addAnalyseCommand(CLI::App& app) {
         std::cerr << "analysed " << report.bundles << (report.bundles == 1 ? " bundle" : " bundles")
                   << ": " << report.written << " tracks written, " << report.unchanged
                   << " already up to date\n";
+        for (const pipeline::SpeakerAnalysis& s : report.speakers) {
+            std::string what;
+            if (options.f0)
+                what += fmt::format(", pitch {:g}-{:g} Hz", s.pitchFloor, s.pitchCeiling);
+            if (options.formants)
+                what += fmt::format(", formant ceiling {:g} Hz", s.formantCeiling);
+            std::cerr << fmt::format("speaker {} ({} {}){} ({})\n", s.speaker, s.bundles,
+                                     s.bundles == 1 ? "bundle" : "bundles", what, s.from);
+        }
     });
 }
 

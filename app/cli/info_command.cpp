@@ -8,6 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
+#include "app/cli/speaker_output.h"
 #include "app/pipeline/media_check.h"
 #include "db/corpus.h"
 #include "db/fit_store.h"
@@ -64,6 +65,7 @@ json summarize(db::Corpus& corpus) {
              {"repetition", s.repetition},
              {"bundles", bundlesPerSession[s.id]}});
     }
+    out["speakers"] = speakersJson(corpus);
     out["levels"] = json::array();
     for (const db::LevelCount& l : corpus.hierarchy().itemCounts()) {
         out["levels"].push_back(
@@ -205,6 +207,8 @@ void printTable(std::ostream& out, const json& summary, const Lists& lists) {
     printSection(
         out, "sessions", sessions,
         {"name", "speaker", "condition", "repetition", "bundles", "duration", "takes", "fits"});
+    out << "\nspeakers (" << summary["speakers"].size() << ")\n";
+    if (!summary["speakers"].empty()) printSpeakersTable(out, summary["speakers"]);
     printSection(out, "levels", summary["levels"], {"name", "type", "items"});
     if (!lists.tracks) {
         printSection(out, "tracks by name",

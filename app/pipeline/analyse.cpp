@@ -4,14 +4,18 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <exception>
+#include <map>
 #include <optional>
 #include <regex>
 #include <thread>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "app/pipeline/media_check.h"
@@ -108,6 +112,33 @@ schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSetti
     return formantTrack(formants, settings, "bw", formants.bandwidths);
 }
 
+SpeakerSex speakerSex(const std::string& metadataJson) {
+    const nlohmann::json j = nlohmann::json::parse(metadataJson, nullptr, false);
+    if (!j.is_object()) return SpeakerSex::kUnknown;
+    for (const char* key : {"sex", "gender"}) {
+        const auto it = j.find(key);
+        if (it == j.end() || !it->is_string()) continue;
+        std::string v = it->get<std::string>();
+        std::transform(v.begin(), v.end(), v.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (v == "m" || v == "male" || v == "man") return SpeakerSex::kMale;
+        if (v == "f" || v == "female" || v == "woman" || v == "w") return SpeakerSex::kFemale;
+    }
+    return SpeakerSex::kUnknown;
+}
+
+std::optional<SpeakerDefaults> speakerDefaults(SpeakerSex sex) {
+    switch (sex) {
+        case SpeakerSex::kMale:
+            return SpeakerDefaults{5000.0, 75.0, 300.0};
+        case SpeakerSex::kFemale:
+            return SpeakerDefaults{5500.0, 100.0, 500.0};
+        case SpeakerSex::kUnknown:
+            break;
+    }
+    return std::nullopt;
+}
+
 namespace {
 
 struct Job {
@@ -116,6 +147,8 @@ struct Job {
     fs::path file;                    // Empty when embedded.
     std::vector<std::uint8_t> bytes;  // Embedded media.
     bool f0 = false, intensity = false, formants = false;
+    dsp::PitchSettings pitch;
+    dsp::FormantSettings formantSettings;
     std::vector<schema::Track> tracks;
     std::exception_ptr error;
 };
@@ -127,16 +160,15 @@ dsp::Sound loadJob(Job& job) {
 void runJob(Job& job, const AnalyseOptions& options) {
     try {
         const dsp::Sound sound = loadJob(job);
-        if (job.f0)
-            job.tracks.push_back(f0Track(dsp::analysePitch(sound, options.pitch), options.pitch));
+        if (job.f0) job.tracks.push_back(f0Track(dsp::analysePitch(sound, job.pitch), job.pitch));
         if (job.intensity)
             job.tracks.push_back(
                 intensityTrack(dsp::analyseIntensity(sound, options.intensitySettings),
                                options.intensitySettings));
         if (job.formants) {
-            const dsp::FormantTrack formants = dsp::analyseFormants(sound, options.formantSettings);
-            job.tracks.push_back(fmTrack(formants, options.formantSettings));
-            job.tracks.push_back(bwTrack(formants, options.formantSettings));
+            const dsp::FormantTrack formants = dsp::analyseFormants(sound, job.formantSettings);
+            job.tracks.push_back(fmTrack(formants, job.formantSettings));
+            job.tracks.push_back(bwTrack(formants, job.formantSettings));
         }
         for (auto& t : job.tracks) t.bundleId = job.bundle.id;
     } catch (const Error& e) {
@@ -196,9 +228,44 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
     }
     const std::string f0Algorithm =
         options.pitch.method == dsp::PitchMethod::kRawAc ? "praat-ac" : "praat-filtered-ac";
-    const std::string f0Settings = options.pitch.toJson(),
-                      intensitySettings = options.intensitySettings.toJson(),
-                      formantSettings = options.formantSettings.toJson();
+    const std::string intensitySettings = options.intensitySettings.toJson();
+
+    // Each speaker's settings, from its metadata where the options leave them open.
+    std::map<std::string, SpeakerSex> sexOf;
+    for (const schema::Speaker& s : corpus.sessions().speakers())
+        sexOf[s.name] = speakerSex(s.metadata);
+    std::map<schema::RowId, std::string> speakerOfSession;
+    for (const schema::Session& s : corpus.sessions().sessions())
+        speakerOfSession[s.id] = s.speakerName.empty() ? "(no speaker)" : s.speakerName;
+    std::map<std::string, SpeakerAnalysis> speakers;
+    auto speakerSettings = [&](const std::string& speaker) -> SpeakerAnalysis& {
+        auto [it, added] = speakers.try_emplace(speaker);
+        SpeakerAnalysis& a = it->second;
+        if (!added) return a;
+        a.speaker = speaker;
+        a.sex = sexOf.count(speaker) ? sexOf[speaker] : SpeakerSex::kUnknown;
+        a.formantCeiling = options.formantSettings.ceiling;
+        a.pitchFloor = options.pitch.pitchFloor;
+        a.pitchCeiling = options.pitch.pitchCeiling;
+        const auto defaults = options.speakerSettings ? speakerDefaults(a.sex) : std::nullopt;
+        const char* sex = a.sex == SpeakerSex::kMale ? "m" : "f";
+        if (!defaults) {
+            a.from = options.speakerSettings ? "options (sex unknown)" : "options";
+            return a;
+        }
+        std::vector<std::string> from;
+        if (!options.formantCeilingGiven) {
+            a.formantCeiling = defaults->formantCeiling;
+            from.push_back(fmt::format("formant ceiling from sex {}", sex));
+        }
+        if (!options.pitchRangeGiven) {
+            a.pitchFloor = defaults->pitchFloor;
+            a.pitchCeiling = defaults->pitchCeiling;
+            from.push_back(fmt::format("pitch range from sex {}", sex));
+        }
+        a.from = from.empty() ? std::string("options") : fmt::format("{}", fmt::join(from, ", "));
+        return a;
+    };
 
     AnalyseReport report;
     std::vector<Job> jobs;
@@ -209,6 +276,17 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
         Job job;
         job.bundle = bundle;
         job.label = label;
+        SpeakerAnalysis& speaker = speakerSettings(speakerOfSession[bundle.sessionId]);
+        ++speaker.bundles;
+        job.pitch = options.pitch;
+        job.pitch.pitchFloor = speaker.pitchFloor;
+        job.pitch.pitchCeiling = speaker.pitchCeiling;
+        job.formantSettings = options.formantSettings;
+        job.formantSettings.ceiling = speaker.formantCeiling;
+        if (options.f0) job.pitch.validate();
+        if (options.formants) job.formantSettings.validate();
+        const std::string f0Settings = job.pitch.toJson(),
+                          formantSettings = job.formantSettings.toJson();
         job.f0 = options.f0 && !upToDate(corpus, bundle.id, "f0", f0Algorithm, f0Settings);
         job.intensity = options.intensity && !upToDate(corpus, bundle.id, "intensity",
                                                        "praat-intensity", intensitySettings);
@@ -281,6 +359,7 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
             ++report.written;
         }
     transaction.commit();
+    for (auto& [name, speaker] : speakers) report.speakers.push_back(std::move(speaker));
     return report;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,20 @@ schema::Track intensityTrack(const dsp::IntensityTrack& intensity,
 schema::Track fmTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
 schema::Track bwTrack(const dsp::FormantTrack& formants, const dsp::FormantSettings& settings);
 
+// A speaker's sex from its metadata (a JSON object): "sex" (or "gender") m, male, man, M … is
+// kMale; f, female, woman, w … is kFemale; anything else, or metadata that is not JSON, kUnknown.
+enum class SpeakerSex { kUnknown, kMale, kFemale };
+SpeakerSex speakerSex(const std::string& metadataJson);
+
+// Praat's advice per sex: formant ceiling 5000 Hz (male) or 5500 Hz (female); pitch range
+// 75–300 Hz (male) or 100–500 Hz (female). nullopt for kUnknown.
+struct SpeakerDefaults {
+    double formantCeiling = 5500.0;  // Hz.
+    double pitchFloor = 75.0;        // Hz.
+    double pitchCeiling = 600.0;     // Hz.
+};
+std::optional<SpeakerDefaults> speakerDefaults(SpeakerSex sex);
+
 struct AnalyseOptions {
     bool f0 = true;
     bool intensity = true;
@@ -53,12 +68,28 @@ struct AnalyseOptions {
     dsp::FormantSettings formantSettings;
     std::string bundlePattern;  // ECMAScript regex searched in "session/bundle"; empty = all.
     int jobs = 1;               // Bundles analysed at once, >= 1.
+    // Per speaker of known sex (speakerSex of its metadata), speakerDefaults replace
+    // formantSettings.ceiling unless formantCeilingGiven, and pitch.pitchFloor and
+    // pitch.pitchCeiling unless pitchRangeGiven. Others keep the settings above.
+    bool speakerSettings = true;
+    bool formantCeilingGiven = false;
+    bool pitchRangeGiven = false;
+};
+
+// The settings one speaker's bundles were analysed with.
+struct SpeakerAnalysis {
+    std::string speaker;  // kNoSpeaker-like "(no speaker)" for sessions without one.
+    SpeakerSex sex = SpeakerSex::kUnknown;
+    std::size_t bundles = 0;  // Matched bundles of the speaker.
+    double formantCeiling = 0.0, pitchFloor = 0.0, pitchCeiling = 0.0;  // Hz.
+    std::string from;  // Where they came from, e.g. "sex m", "options", "options (sex unknown)".
 };
 
 struct AnalyseReport {
     std::size_t bundles = 0;    // Bundles matched.
     std::size_t written = 0;    // Tracks stored (new or replacing other settings).
     std::size_t unchanged = 0;  // Tracks already there with the same algorithm and settings.
+    std::vector<SpeakerAnalysis> speakers;  // By speaker name.
 };
 
 // (done, total, "session/bundle"), called from the calling thread.

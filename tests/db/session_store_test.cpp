@@ -47,6 +47,27 @@ TEST_F(SessionStoreTest, SpeakerIsAddedOnceAndFoundAgain) {
               ErrorKind::kInvalidArgument);
 }
 
+TEST_F(SessionStoreTest, SpeakerMetadataIsReplacedAndUnknownSpeakersAddedOnlyWhenAsked) {
+    corpus->sessions().ensureSpeaker("JS");
+    const std::vector<schema::Speaker> update{{0, "JS", R"({"sex":"m"})"}};
+    corpus->sessions().setSpeakerMetadata(update, false);
+    ASSERT_EQ(corpus->sessions().speakers().size(), 1u);
+    EXPECT_EQ(corpus->sessions().speakers()[0].metadata, R"({"sex":"m"})");
+    // An unknown name refuses the whole update: JS keeps its metadata.
+    const std::vector<schema::Speaker> two{{0, "JS", R"({"sex":"f"})"}, {0, "AB", "{}"}};
+    EXPECT_EQ(errorKindOf([&] { corpus->sessions().setSpeakerMetadata(two, false); }),
+              ErrorKind::kNotFound);
+    EXPECT_EQ(corpus->sessions().speakers()[0].metadata, R"({"sex":"m"})");
+    corpus->sessions().setSpeakerMetadata(two, true);
+    const auto speakers = corpus->sessions().speakers();
+    ASSERT_EQ(speakers.size(), 2u);
+    EXPECT_EQ(speakers[0].name, "AB");
+    EXPECT_EQ(speakers[1].metadata, R"({"sex":"f"})");
+    const std::vector<schema::Speaker> bad{{0, "JS", "m"}};
+    EXPECT_EQ(errorKindOf([&] { corpus->sessions().setSpeakerMetadata(bad, true); }),
+              ErrorKind::kInvalidArgument);
+}
+
 TEST_F(SessionStoreTest, BundleReadsBackWithRateSamplesChannelsAndMedia) {
     const schema::Bundle b = corpus->sessions().bundle(bundleId);
     EXPECT_EQ(b.name, "msajc003");
