@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -145,6 +146,13 @@ Comparison compareGroups(const std::filesystem::path& corpusFile,
     Comparison out;
     out.points = options.points;
     out.contextSeconds = options.contextSeconds;
+    out.speakerNormalisation = options.speakerNormalisation;
+    // One normaliser per track name, each keeping its speakers' statistics.
+    std::map<std::string, SpeakerNormaliser> normalisers;
+    auto normaliserOf = [&](const std::string& track) -> SpeakerNormaliser& {
+        return normalisers.try_emplace(track, corpus, source, track, options.speakerNormalisation)
+            .first->second;
+    };
     std::vector<db::eql::ResultList> hits;
     for (const ComparisonGroup& g : groups) {
         GroupSummary summary;
@@ -180,8 +188,11 @@ Comparison compareGroups(const std::filesystem::path& corpusFile,
     extraction.contextSeconds = options.contextSeconds;
     for (const std::string& name : tracks) {
         std::vector<TrackData> data;
-        for (const db::eql::ResultList& rows : hits)
+        for (const db::eql::ResultList& rows : hits) {
             data.push_back(extractTrack(source, rows, name, extraction));
+            if (options.speakerNormalisation != Normalisation::kNone)
+                normaliserOf(name).apply(data.back(), rows);
+        }
         int columns = 1;
         for (const TrackData& d : data) {
             if (d.frames() > 0) columns = d.columns;
@@ -242,8 +253,12 @@ Comparison compareGroups(const std::filesystem::path& corpusFile,
                                                 m.track, track->columns, m.track,
                                                 m.name.substr(m.name.rfind(':') + 1)));
                     }
-                    mc.unit = track->unit;
-                    values.push_back(hitMeasure(*track, m.stat, span->first, span->second));
+                    mc.unit = normalisedUnit(options.speakerNormalisation, track->unit);
+                    const double value = hitMeasure(*track, m.stat, span->first, span->second);
+                    // After the measure: normalising may read other bundles' tracks.
+                    values.push_back(options.speakerNormalisation == Normalisation::kNone
+                                         ? value
+                                         : normaliserOf(m.track).apply(row.bundleId, 0, value));
                 }
             }
             mc.groups.push_back(fitting::summarise(values));

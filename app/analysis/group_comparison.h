@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis/speaker_normalisation.h"
 #include "db/eql/query_engine.h"
 #include "fitting/statistics.h"
 
@@ -30,6 +31,10 @@ struct ComparisonOptions {
     int points = 21;              // Normalised points per curve, >= 2 (emuR's normalize_length N).
     double contextSeconds = 0.0;  // Curves only: widens each hit by this much on both sides.
     db::eql::QueryOptions query;  // Session and bundle filters, time reference, for every group.
+    // Speaker normalisation of curves and measures (not duration): each value by its speaker's
+    // statistics of that track over the whole corpus (SpeakerNormaliser); a measure is
+    // normalised after it is taken (the normalised mean of the raw frames).
+    Normalisation speakerNormalisation = Normalisation::kNone;
 };
 
 // A group's hits.
@@ -74,6 +79,7 @@ struct Comparison {
     std::vector<MeasureComparison> measures;
     int points = 0;
     double contextSeconds = 0.0;
+    Normalisation speakerNormalisation = Normalisation::kNone;
 };
 
 // Runs each group's query and compares them. kInvalidArgument for fewer than 2 groups,

@@ -83,6 +83,7 @@ struct ScatterPanel {
     std::string yLabel;
     bool reverseX = false;
     bool reverseY = false;
+    bool legend = true;  // False: no legend (the groups' labels name them on the plot).
     std::vector<ScatterGroup> groups;
 };
 

@@ -123,6 +123,7 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
         }
         attachScatter(*chart, centre, xAxis, yAxis);
     }
+    chart->legend()->setVisible(panel.legend);
     setNiceRange(*xAxis, xr.empty() ? 0.0 : xr.lo, xr.empty() ? 1.0 : xr.hi);
     setNiceRange(*yAxis, yr.empty() ? 0.0 : yr.lo, yr.empty() ? 1.0 : yr.hi);
     return chart;

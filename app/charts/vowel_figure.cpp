@@ -2,11 +2,14 @@
 #include "app/charts/vowel_figure.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include "app/charts/palette.h"
 
 namespace prosodb::charts {
 
@@ -28,8 +31,17 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
     panel.xLabel = fmt::format("F2 ({})", unit);
     panel.yLabel = fmt::format("F1 ({})", unit);
     panel.reverseX = panel.reverseY = true;
-    for (const analysis::VowelGroup& g : space.groups) {
+    panel.legend = space.groups.size() <= kVowelLegendGroups;
+    std::vector<std::string> counts;
+    for (std::size_t i = 0; i < space.groups.size(); ++i) {
+        const analysis::VowelGroup& g = space.groups[i];
         ScatterGroup group;
+        counts.push_back(fmt::format("{} {}", g.label, g.n));
+        if (i >= kPaletteSize) {
+            Rgb c = paletteColour(i);
+            const auto darker = [](std::uint8_t v) { return static_cast<std::uint8_t>(v * 0.55); };
+            group.colour = Rgb{darker(c.r), darker(c.g), darker(c.b)};
+        }
         group.name = fmt::format("{} (n = {})", g.label, g.n);
         group.label = g.label;
         group.centreX = g.meanF2;
@@ -41,7 +53,8 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
                     group.y.push_back(t.f1);
                 }
         if (g.n >= 2) {
-            if (options.sdEllipses) group.outlines.push_back(ellipseOutline(analysis::sdEllipse(g)));
+            if (options.sdEllipses)
+                group.outlines.push_back(ellipseOutline(analysis::sdEllipse(g)));
             if (options.confidenceEllipses) {
                 Outline o = ellipseOutline(analysis::confidenceEllipse(g));
                 o.dashed = true;
@@ -61,6 +74,7 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
                                                          : "averaged over the segment",
         analysis::normalisationName(space.normalisation),
         ellipses.empty() ? std::string("none") : fmt::format("{}", fmt::join(ellipses, ", ")));
+    if (!panel.legend) figure.caption += fmt::format("; n: {}", fmt::join(counts, ", "));
     figure.panels.emplace_back(std::move(panel));
     return figure;
 }

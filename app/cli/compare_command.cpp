@@ -37,6 +37,7 @@ void addCompareCommand(CLI::App& app) {
         std::string timeRef;
         ResultFormat format = ResultFormat::kTable;
         std::string plot;
+        std::string speakerNormalise = "none";
     };
     auto options = std::make_shared<Options>();
     CLI::App* command =
@@ -76,6 +77,15 @@ void addCompareCommand(CLI::App& app) {
     command->add_option("--time-ref", options->timeRef,
                         "The SEGMENT level ITEM-level times come from");
     addResultFormatOption(*command, options->format);
+    command
+        ->add_option("--speaker-normalise,--speaker-normalize", options->speakerNormalise,
+                     "Speaker normalisation of curves and measures (not durations), per speaker "
+                     "over the whole corpus: lobanov or z (z-scores), nearey (ln minus the "
+                     "speaker's mean ln), bark, semitones (re the speaker's median), or none; "
+                     "not --points, which time-normalises")
+        ->check(
+            CLI::IsMember({"none", "lobanov", "nearey", "bark", "semitones", "st", "z", "zscore"}))
+        ->default_str("none");
     command->add_option("--plot", options->plot,
                         "Also draw the curves with their bands and the measures as bars with "
                         "error bars into FILE.png or FILE.svg");
@@ -102,6 +112,7 @@ void addCompareCommand(CLI::App& app) {
         comparison.measures = options->measures;
         comparison.points = options->points;
         comparison.contextSeconds = options->context;
+        comparison.speakerNormalisation = *analysis::parseNormalisation(options->speakerNormalise);
         comparison.query.sessionPattern = options->session;
         comparison.query.bundlePattern = options->bundle;
         if (!options->timeRef.empty()) comparison.query.timeRefLevel = options->timeRef;

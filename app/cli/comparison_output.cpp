@@ -125,8 +125,13 @@ nlohmann::ordered_json comparisonJson(const Comparison& c,
     }
     const OrderedJson note = synthetic ? OrderedJson(analysis::syntheticMarkerText(synthetic->note))
                                        : OrderedJson(nullptr);
-    return {{"synthetic_note", note}, {"points", c.points}, {"context_s", c.contextSeconds},
-            {"groups", groups},       {"curves", curves},   {"measures", measures}};
+    return {{"synthetic_note", note},
+            {"points", c.points},
+            {"context_s", c.contextSeconds},
+            {"speaker_normalisation", analysis::normalisationName(c.speakerNormalisation)},
+            {"groups", groups},
+            {"curves", curves},
+            {"measures", measures}};
 }
 
 // One tidy table: a `section` column tells groups, measures, tests and curve points apart.
@@ -134,7 +139,8 @@ std::vector<std::vector<std::string>> comparisonRows(
     const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     std::vector<std::vector<std::string>> rows;
     rows.push_back({"section", "name", "unit", "group", "group_b", "point", "times_norm", "n",
-                    "mean", "sd", "t", "df", "p", "cohens_d", "synthetic"});
+                    "mean", "sd", "t", "df", "p", "cohens_d", "synthetic",
+                    "speaker_normalisation"});
     for (const auto& g : c.groups) {
         rows.push_back({"group", g.eql, "ms", g.label, "", "", "", std::to_string(g.n),
                         dataNumber(g.durationMs.mean), dataNumber(g.durationMs.sd), "", "", "", "",
@@ -164,6 +170,10 @@ std::vector<std::vector<std::string>> comparisonRows(
             }
         }
     }
+    // Every row says how its values were normalised (durations never are).
+    for (std::size_t r = 1; r < rows.size(); ++r)
+        rows[r].push_back(
+            rows[r][0] == "group" ? "none" : analysis::normalisationName(c.speakerNormalisation));
     return rows;
 }
 
@@ -174,6 +184,9 @@ void printComparisonTables(std::ostream& out,
         out << analysis::syntheticMarkerText(synthetic->note) << "; the measures and curves marked"
             << kTableMark << " come from it\n\n";
     }
+    if (c.speakerNormalisation != analysis::Normalisation::kNone)
+        out << "speaker normalisation: " << analysis::normalisationName(c.speakerNormalisation)
+            << " (per speaker over the whole corpus; durations are not normalised)\n\n";
     const auto measureName = [&](const std::string& name) {
         return syntheticMeasure(synthetic, name) ? name + kTableMark : name;
     };

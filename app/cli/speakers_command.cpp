@@ -4,10 +4,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <map>
-#include <set>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -119,23 +119,24 @@ void addSpeakersCommand(CLI::App& app) {
     import->add_flag("--add", o->add,
                      "Add speakers the corpus lacks (else a name no session gives is an error and "
                      "nothing changes)");
-    import->callback([o] { importSpeakers(o->corpus, o->csv, o->add); });
-    CLI::App* list = command->add_subcommand("list", "List the speakers with their metadata");
-    addFormatOption(*list, o->format);
-    list->callback([o] {
-        db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
-        const nlohmann::json speakers = speakersJson(corpus);
-        if (o->format == Format::kJson)
-            printJson(std::cout, speakers);
-        else if (speakers.empty())
-            std::cout << "no speakers\n";
-        else
-            printSpeakersTable(std::cout, speakers);
-    });
-}
+    import->callback([o] { importSpeakers(o->corpus, o->csv, o->add);
+});
+CLI::App* list = command->add_subcommand("list", "List the speakers with their metadata");
+addFormatOption(*list, o->format);
+list->callback([o] {
+    db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
+    const nlohmann::json speakers = speakersJson(corpus);
+    if (o->format == Format::kJson)
+        printJson(std::cout, speakers);
+    else if (speakers.empty())
+        std::cout << "no speakers\n";
+    else
+        printSpeakersTable(std::cout, speakers);
+});
+}  // namespace
 
 const CommandRegistration kSpeakers{"", 22, addSpeakersCommand};
 
-}  // namespace
+}  // namespace prosodb::cli
 
 }  // namespace prosodb::cli

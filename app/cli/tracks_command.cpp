@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/analysis/speaker_normalisation.h"
 #include "app/analysis/track_extraction.h"
 #include "app/cli/commands.h"
 #include "app/cli/delimited_output.h"
@@ -76,32 +77,50 @@ nlohmann::ordered_json frameJson(const analysis::TrackData& data,
     return o;
 }
 
+// `normalisation` empty: emuR's columns alone; else the columns unit and speaker_normalisation
+// follow them on every frame.
 void print(std::ostream& out,
            const analysis::TrackData& data,
            const db::eql::ResultList& rows,
-           ResultFormat format) {
+           ResultFormat format,
+           const std::string& normalisation) {
+    auto withNormalisation = [&](std::vector<std::string> cells, bool header) {
+        if (!normalisation.empty()) {
+            cells.push_back(header ? "unit" : data.unit);
+            cells.push_back(header ? "speaker_normalisation" : normalisation);
+        }
+        return cells;
+    };
     switch (format) {
         case ResultFormat::kJson: {
             nlohmann::ordered_json all = nlohmann::ordered_json::array();
-            for (std::size_t f = 0; f < data.frames(); ++f) all.push_back(frameJson(data, rows, f));
+            for (std::size_t f = 0; f < data.frames(); ++f) {
+                all.push_back(frameJson(data, rows, f));
+                if (!normalisation.empty()) {
+                    all.back()["unit"] = data.unit;
+                    all.back()["speaker_normalisation"] = normalisation;
+                }
+            }
             out << all.dump(2) << '\n';
             return;
         }
         case ResultFormat::kCsv:
         case ResultFormat::kTsv: {
             const Delimited kind = format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
-            writeDelimitedLine(out, header(data), kind);
+            writeDelimitedLine(out, withNormalisation(header(data), true), kind);
             for (std::size_t f = 0; f < data.frames(); ++f)
-                writeDelimitedLine(out, cells(data, rows, f), kind);
+                writeDelimitedLine(out, withNormalisation(cells(data, rows, f), false), kind);
             return;
         }
         case ResultFormat::kTable: {
-            const std::vector<std::string> h = header(data);
+            const std::vector<std::string> h = withNormalisation(header(data), true);
             std::vector<bool> numeric(h.size(), true);
             for (std::size_t i : {1, 4, 5, 8, 9, 12})
                 numeric[i] = false;  // labels, session, bundle, level, attribute, type
+            if (!normalisation.empty()) numeric[h.size() - 1] = numeric[h.size() - 2] = false;
             Table table(h, numeric);
-            for (std::size_t f = 0; f < data.frames(); ++f) table.add(cells(data, rows, f));
+            for (std::size_t f = 0; f < data.frames(); ++f)
+                table.add(withNormalisation(cells(data, rows, f), false));
             table.print(out);
             return;
         }
@@ -121,6 +140,7 @@ void addTracksCommand(CLI::App& app) {
         std::string bundle;
         std::string timeRef;
         ResultFormat format = ResultFormat::kTable;
+        std::string speakerNormalise = "none";
     };
     auto options = std::make_shared<Options>();
     CLI::App* command = app.add_subcommand("tracks",
@@ -164,6 +184,16 @@ void addTracksCommand(CLI::App& app) {
     command->add_option(
         "--time-ref", options->timeRef,
         "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several");
+    command
+        ->add_option("--speaker-normalise,--speaker-normalize", options->speakerNormalise,
+                     "Speaker normalisation of the values, per speaker over all its frames of the "
+                     "track in the corpus: lobanov or z (z-scores), nearey (ln minus the "
+                     "speaker's mean ln), bark, semitones (re the speaker's median), or none; "
+                     "adds columns unit and speaker_normalisation (--normalise is time "
+                     "normalisation)")
+        ->check(
+            CLI::IsMember({"none", "lobanov", "nearey", "bark", "semitones", "st", "z", "zscore"}))
+        ->default_str("none");
     addResultFormatOption(*command, options->format);
     command->callback([options, cut] {
         if (options->npoints > 1 && cut->count() == 0 && options->normalise) {
@@ -185,8 +215,12 @@ void addTracksCommand(CLI::App& app) {
         extraction.npoints = options->npoints;
         extraction.normalise = options->normalise;
         extraction.contextSeconds = options->context;
-        const analysis::TrackData data =
-            analysis::extractTrack(source, rows, options->track, extraction);
+        analysis::TrackData data = analysis::extractTrack(source, rows, options->track, extraction);
+        const analysis::Normalisation normalisation =
+            *analysis::parseNormalisation(options->speakerNormalise);
+        if (normalisation != analysis::Normalisation::kNone)
+            analysis::SpeakerNormaliser(corpus, source, options->track, normalisation)
+                .apply(data, rows);
         if (!data.emptyRows.empty()) {
             std::string list;
             for (std::size_t i = 0; i < data.emptyRows.size() && i < 10; ++i)
@@ -197,7 +231,10 @@ void addTracksCommand(CLI::App& app) {
                 "sl_rowIdx {}",
                 data.emptyRows.size(), rows.size(), options->track, list));
         }
-        print(std::cout, data, rows, options->format);
+        print(std::cout, data, rows, options->format,
+              normalisation == analysis::Normalisation::kNone
+                  ? ""
+                  : analysis::normalisationName(normalisation));
     });
 }
 

@@ -164,9 +164,8 @@ void addVowelsCommand(CLI::App& app) {
         if (o->scale == "bark") {
             if (options.normalisation != analysis::Normalisation::kNone &&
                 options.normalisation != analysis::Normalisation::kBark)
-                throw CLI::ValidationError("--scale",
-                                           "bark goes with --normalise none or bark, not " +
-                                               o->normalise);
+                throw CLI::ValidationError(
+                    "--scale", "bark goes with --normalise none or bark, not " + o->normalise);
             options.normalisation = analysis::Normalisation::kBark;
         }
 #ifndef PROSODB_COMPARE_PLOT
@@ -190,9 +189,10 @@ void addVowelsCommand(CLI::App& app) {
         analysis::TrackSource source(corpus);
         const analysis::VowelSpace space = analysis::measureVowels(corpus, source, rows, options);
         if (!space.missed.empty())
-            warn(fmt::format("{} of {} hits have no F1 or F2 (no times, or no formant there) and "
-                             "are left out",
-                             space.missed.size(), rows.size()));
+            warn(
+                fmt::format("{} of {} hits have no F1 or F2 (no times, or no formant there) and "
+                            "are left out",
+                            space.missed.size(), rows.size()));
         if (space.tokens.empty())
             throw schema::Error(schema::ErrorKind::kNotFound, "vowels",
                                 fmt::format("none of the {} hits has F1 and F2", rows.size()));

@@ -10,7 +10,8 @@ namespace {
 
 TEST(CsvTable, CellsAreTrimmedAndQuotedCellsKeepCommasQuotesAndLineBreaks) {
     const auto t = importers::parseCsvTable(
-        "speaker, sex ,age\r\nkal,m, 40\n\n\"Smith, J\",\"f\",\"said \"\"hi\"\"\nthen\"\n", "t.csv");
+        "speaker, sex ,age\r\nkal,m, 40\n\n\"Smith, J\",\"f\",\"said \"\"hi\"\"\nthen\"\n",
+        "t.csv");
     ASSERT_EQ(t.columns, (std::vector<std::string>{"speaker", "sex", "age"}));
     ASSERT_EQ(t.rows.size(), 2u);
     EXPECT_EQ(t.rows[0], (std::vector<std::string>{"kal", "m", "40"}));

@@ -313,3 +313,87 @@ TEST_F(AnalyseTest, AnalyseCommandTwiceReportsTheTracksUpToDate) {
 
 }  // namespace
 }  // namespace prosodb
+
+namespace prosodb {
+namespace {
+
+// Two speakers, m (male) and f (female, as "Female"), and one without metadata, a vowel each.
+class SpeakerSettingsTest : public AnalyseTest {
+protected:
+    void SetUp() override {
+        AnalyseTest::SetUp();
+        db::Corpus c = db::Corpus::open(corpusPath);
+        for (const char* speaker : {"m", "f", "x"}) {
+            pipeline::AudioImportOptions options;
+            options.session = std::string("s_") + speaker;
+            options.speaker = speaker;
+            pipeline::importAudio(c, {vowel(std::string(speaker) + ".wav")}, options);
+        }
+        const std::vector<schema::Speaker> metadata{{0, "m", R"({"sex":"m","age":40})"},
+                                                    {0, "f", R"({"sex":"Female"})"}};
+        c.sessions().setSpeakerMetadata(metadata, false);
+    }
+    json settingsOf(db::Corpus& c, const std::string& speaker, const std::string& track) {
+        const auto b = c.sessions().findBundle("s_" + speaker, speaker);
+        return json::parse(c.tracks().find(b->id, track)->settings);
+    }
+};
+
+TEST_F(SpeakerSettingsTest, EachSpeakerGetsPraatsCeilingAndPitchRangeForItsSex) {
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.intensity = false;
+    options.formants = true;
+    const auto report = pipeline::analyseCorpus(c, options);
+    EXPECT_EQ(settingsOf(c, "m", "fm")["formant_ceiling"], 5000.0);
+    EXPECT_EQ(settingsOf(c, "f", "fm")["formant_ceiling"], 5500.0);
+    EXPECT_EQ(settingsOf(c, "x", "fm")["formant_ceiling"], 5500.0);  // The option's default.
+    EXPECT_EQ(settingsOf(c, "m", "f0")["pitch_floor"], 75.0);
+    EXPECT_EQ(settingsOf(c, "m", "f0")["pitch_ceiling"], 300.0);
+    EXPECT_EQ(settingsOf(c, "f", "f0")["pitch_floor"], 100.0);
+    EXPECT_EQ(settingsOf(c, "f", "f0")["pitch_ceiling"], 500.0);
+    ASSERT_EQ(report.speakers.size(), 3u);
+    EXPECT_EQ(report.speakers[0].speaker, "f");
+    EXPECT_EQ(report.speakers[0].sex, pipeline::SpeakerSex::kFemale);
+    EXPECT_EQ(report.speakers[2].from, "options (sex unknown)");
+}
+
+TEST_F(SpeakerSettingsTest, OptionsGivenWinOverTheSpeakersSex) {
+    db::Corpus c = db::Corpus::open(corpusPath);
+    pipeline::AnalyseOptions options;
+    options.intensity = false;
+    options.formants = true;
+    options.formantSettings.ceiling = 6000.0;
+    options.formantCeilingGiven = true;
+    pipeline::analyseCorpus(c, options);
+    EXPECT_EQ(settingsOf(c, "m", "fm")["formant_ceiling"], 6000.0);
+    EXPECT_EQ(settingsOf(c, "m", "f0")["pitch_ceiling"], 300.0);  // Not given: from the sex.
+    options.speakerSettings = false;
+    options.formantCeilingGiven = false;
+    pipeline::analyseCorpus(c, options);
+    EXPECT_EQ(settingsOf(c, "m", "f0")["pitch_ceiling"], 600.0);
+}
+
+TEST(SpeakerSex, MetadataSpellingsAreRecognisedAndOthersAreUnknown) {
+    EXPECT_EQ(pipeline::speakerSex(R"({"sex":"M"})"), pipeline::SpeakerSex::kMale);
+    EXPECT_EQ(pipeline::speakerSex(R"({"gender":"woman"})"), pipeline::SpeakerSex::kFemale);
+    EXPECT_EQ(pipeline::speakerSex(R"({"sex":"d"})"), pipeline::SpeakerSex::kUnknown);
+    EXPECT_EQ(pipeline::speakerSex("not json"), pipeline::SpeakerSex::kUnknown);
+    EXPECT_FALSE(pipeline::speakerDefaults(pipeline::SpeakerSex::kUnknown));
+    EXPECT_EQ(pipeline::speakerDefaults(pipeline::SpeakerSex::kMale)->formantCeiling, 5000.0);
+}
+
+TEST_F(SpeakerSettingsTest, TheCommandSaysWhichSettingsEachSpeakerGot) {
+    const auto r = testing::runCli({"analyse", corpusPath.string(), "--formants"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("speaker m (1 bundle), formant ceiling 5000 Hz (formant ceiling from "
+                         "sex m"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("speaker x (1 bundle), formant ceiling 5500 Hz (options (sex unknown))"),
+              std::string::npos)
+        << r.err;
+}
+
+}  // namespace
+}  // namespace prosodb
