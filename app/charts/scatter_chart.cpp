@@ -118,7 +118,7 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
             centre->setPointLabelsFormat(toQString(group.label));
             centre->setPointLabelsVisible(true);
             centre->setPointLabelsFont(chartFont(kLabelPoints + 1.0, true));
-            centre->setPointLabelsColor(seriesColour(group.colour, g).darker(130));
+            centre->setPointLabelsColor(seriesColour(group.colour, g).darker(170));
             centre->setPointLabelsClipping(false);
         }
         attachScatter(*chart, centre, xAxis, yAxis);

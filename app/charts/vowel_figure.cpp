@@ -32,18 +32,17 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
     panel.yLabel = fmt::format("F1 ({})", unit);
     panel.reverseX = panel.reverseY = true;
     panel.legend = space.groups.size() <= kVowelLegendGroups;
-    std::vector<std::string> counts;
     for (std::size_t i = 0; i < space.groups.size(); ++i) {
         const analysis::VowelGroup& g = space.groups[i];
         ScatterGroup group;
-        counts.push_back(fmt::format("{} {}", g.label, g.n));
         if (i >= kPaletteSize) {
             Rgb c = paletteColour(i);
             const auto darker = [](std::uint8_t v) { return static_cast<std::uint8_t>(v * 0.55); };
             group.colour = Rgb{darker(c.r), darker(c.g), darker(c.b)};
         }
         group.name = fmt::format("{} (n = {})", g.label, g.n);
-        group.label = g.label;
+        // Without a legend the counts go on the plot, beside each label.
+        group.label = panel.legend ? g.label : fmt::format("{} ({})", g.label, g.n);
         group.centreX = g.meanF2;
         group.centreY = g.meanF1;
         if (options.points)
@@ -74,7 +73,6 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
                                                          : "averaged over the segment",
         analysis::normalisationName(space.normalisation),
         ellipses.empty() ? std::string("none") : fmt::format("{}", fmt::join(ellipses, ", ")));
-    if (!panel.legend) figure.caption += fmt::format("; n: {}", fmt::join(counts, ", "));
     figure.panels.emplace_back(std::move(panel));
     return figure;
 }

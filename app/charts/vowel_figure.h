@@ -23,9 +23,10 @@ struct VowelFigureOptions {
 // open vowels low), in the space's unit; per group its tokens, ellipses (none for a group of
 // fewer than 2 tokens, whose sd is undefined) and its mean labelled with the group's label;
 // legend "LABEL (n = N)" for up to kVowelLegendGroups groups; with more, no legend and the
-// counts in the caption instead. Groups past the palette's 8 colours get its colours darkened,
-// so that no two groups look alike. The caption names the measure point, the normalisation and what
-// the ellipses are. A space without tokens gives a panel without groups, which drawing refuses.
+// counts beside the labels instead ("i: (6)"). Groups past the palette's 8 colours get its colours
+// darkened, so that no two groups look alike. The caption names the measure point, the
+// normalisation and what the ellipses are. A space without tokens gives a panel without groups,
+// which drawing refuses.
 ComparisonFigure vowelFigure(const analysis::VowelSpace& space,
                              const VowelFigureOptions& options = {});
 

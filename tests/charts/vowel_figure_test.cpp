@@ -26,8 +26,11 @@ namespace {
 analysis::VowelSpace twoVowels() {
     analysis::VowelSpace s;
     s.unit = "Hz";
-    s.tokens = {{0, "i", 290, 2250}, {1, "i", 300, 2300}, {2, "i", 310, 2350},
-                {3, "a", 700, 1250}, {4, "a", 800, 1350}};
+    s.tokens = {{0, "i", 290, 2250},
+                {1, "i", 300, 2300},
+                {2, "i", 310, 2350},
+                {3, "a", 700, 1250},
+                {4, "a", 800, 1350}};
     s.groups = analysis::groupStatistics(s.tokens);
     return s;
 }
@@ -62,8 +65,8 @@ TEST_F(VowelFigureTest, TheEllipseOutlineLiesAtTwoSdFromTheMean) {
     const auto e = analysis::sdEllipse(group);
     double farthest = 0;
     for (std::size_t k = 0; k < i.outlines[0].x.size(); ++k)
-        farthest = std::max(farthest, std::hypot(i.outlines[0].x[k] - 2300,
-                                                 i.outlines[0].y[k] - 300));
+        farthest =
+            std::max(farthest, std::hypot(i.outlines[0].x[k] - 2300, i.outlines[0].y[k] - 300));
     EXPECT_NEAR(farthest, 2 * std::hypot(50.0, 10.0), 1e-6);
     EXPECT_NEAR(e.semiAxis2, 0.0, 1e-6);
 }
@@ -87,7 +90,7 @@ TEST_F(VowelFigureTest, ManyGroupsGoWithoutLegendAndWithDistinctColours) {
     const auto figure = charts::vowelFigure(s);
     const auto& panel = std::get<charts::ScatterPanel>(figure.panels[0]);
     EXPECT_FALSE(panel.legend);
-    EXPECT_NE(figure.caption.find("n: a 1, b 1"), std::string::npos);
+    EXPECT_EQ(panel.groups[0].label, "a (1)");
     ASSERT_TRUE(panel.groups[8].colour.has_value());
     EXPECT_NE(*panel.groups[8].colour, charts::paletteColour(0));
 }

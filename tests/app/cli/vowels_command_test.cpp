@@ -65,8 +65,8 @@ TEST_F(VowelsCliTest, CsvHasAGroupPerVowelWithUnitAndNormalisation) {
 }
 
 TEST_F(VowelsCliTest, LobanovMakesTheTwoSpeakersAgreeAndSaysSo) {
-    const auto r = runCli({"vowels", path.string(), "Phone == i1", "--by", "speaker",
-                           "--normalise", "lobanov", "--format", "json"});
+    const auto r = runCli({"vowels", path.string(), "Phone == i1", "--by", "speaker", "--normalise",
+                           "lobanov", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const json j = json::parse(r.out);
     EXPECT_EQ(j["normalisation"], "lobanov");
@@ -87,8 +87,8 @@ TEST_F(VowelsCliTest, TheTableStatesTrackPointUnitAndNormalisation) {
 
 TEST_F(VowelsCliTest, PlotWritesAPng) {
     const fs::path png = dir / "v.png";
-    const auto r = runCli({"vowels", path.string(), "Phone =~ .*", "--plot", png.string(),
-                           "--confidence"});
+    const auto r =
+        runCli({"vowels", path.string(), "Phone =~ .*", "--plot", png.string(), "--confidence"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(png, std::ios::binary);
     std::string magic(8, '\0');
