@@ -65,12 +65,11 @@ ComparisonFigure vowelFigure(const analysis::VowelSpace& space, const VowelFigur
     ComparisonFigure figure;
     figure.title = options.title.empty() ? "Vowel space" : options.title;
     std::vector<std::string> ellipses;
-    if (options.sdEllipses) ellipses.emplace_back("2 sd (solid)");
-    if (options.confidenceEllipses) ellipses.emplace_back("95 % confidence of the mean (dashed)");
+    if (options.sdEllipses) ellipses.emplace_back("2 sd");
+    if (options.confidenceEllipses) ellipses.emplace_back("95 % CI of the mean (dashed)");
     figure.caption = fmt::format(
-        "F1 and F2 {}; normalisation: {}; ellipses: {}",
-        space.options.at == analysis::VowelMeasure::kMid ? "at the temporal midpoint"
-                                                         : "averaged over the segment",
+        "F1, F2 {}; normalisation: {}; ellipses: {}",
+        space.options.at == analysis::VowelMeasure::kMid ? "at the midpoint" : "segment means",
         analysis::normalisationName(space.normalisation),
         ellipses.empty() ? std::string("none") : fmt::format("{}", fmt::join(ellipses, ", ")));
     figure.panels.emplace_back(std::move(panel));
