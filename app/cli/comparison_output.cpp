@@ -139,8 +139,8 @@ std::vector<std::vector<std::string>> comparisonRows(
     const Comparison& c, const std::optional<SyntheticComparison>& synthetic) {
     std::vector<std::vector<std::string>> rows;
     rows.push_back({"section", "name", "unit", "group", "group_b", "point", "times_norm", "n",
-                    "mean", "sd", "t", "df", "p", "cohens_d", "synthetic",
-                    "speaker_normalisation"});
+                    "mean", "sd", "t", "df", "p", "cohens_d", "speaker_normalisation",
+                    "synthetic"});
     for (const auto& g : c.groups) {
         rows.push_back({"group", g.eql, "ms", g.label, "", "", "", std::to_string(g.n),
                         dataNumber(g.durationMs.mean), dataNumber(g.durationMs.sd), "", "", "", "",
@@ -170,10 +170,13 @@ std::vector<std::vector<std::string>> comparisonRows(
             }
         }
     }
-    // Every row says how its values were normalised (durations never are).
+    // Every row says how its values were normalised (durations never are), before `synthetic`,
+    // which stays last.
     for (std::size_t r = 1; r < rows.size(); ++r)
-        rows[r].push_back(
-            rows[r][0] == "group" ? "none" : analysis::normalisationName(c.speakerNormalisation));
+        rows[r].insert(rows[r].end() - 1,
+                       rows[r][0] == "group" || rows[r][1] == "duration"
+                           ? "none"
+                           : analysis::normalisationName(c.speakerNormalisation));
     return rows;
 }
 

@@ -144,10 +144,9 @@ TEST_F(CompareTest, CsvIsOneTidyTableWithASectionColumn) {
                                     "A", "--label", "B", "--measure", "f0:mean", "--points", "3",
                                     "--format", "csv"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(
-        r.out.substr(0, r.out.find('\n')),
-        "section,name,unit,group,group_b,point,times_norm,n,mean,sd,t,df,p,cohens_d,synthetic,"
-        "speaker_normalisation");
+    EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+              "section,name,unit,group,group_b,point,times_norm,n,mean,sd,t,df,p,cohens_d,"
+              "speaker_normalisation,synthetic");
     EXPECT_NE(r.out.find("\ngroup,Phone == a,ms,A,,,,4,"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\nmeasure,f0:mean,Hz,B,,,,4,113,"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\ntest,f0:mean,Hz,A,B,,,,,,-5.47722557505"), std::string::npos) << r.out;
