@@ -108,6 +108,30 @@ TEST_F(VowelsCliTest, ErrorsAreBadUsageOrBadInput) {
     EXPECT_EQ(runCli({"vowels", path.string(), "Phone == i1", "--track", "nothing"}).exitCode, 1);
 }
 
+TEST_F(VowelsCliTest, TracksAndCompareSpeakerNormaliseAndSaySo) {
+    const auto tracks = runCli({"tracks", path.string(), "Phone == i1", "--track", "F1", "--cut",
+                                "0.5", "--speaker-normalise", "lobanov", "--format", "csv"});
+    ASSERT_EQ(tracks.exitCode, 0) << tracks.err;
+    const auto rows = lines(tracks.out);
+    ASSERT_EQ(rows.size(), 3u) << tracks.out;
+    EXPECT_NE(rows[0].find(",T1,unit,speaker_normalisation"), std::string::npos) << rows[0];
+    // Both speakers' i has the same z-score.
+    const auto value = [](const std::string& row) {
+        const std::string rest = row.substr(0, row.rfind(",z,lobanov"));
+        return std::stod(rest.substr(rest.rfind(',') + 1));
+    };
+    EXPECT_NEAR(value(rows[1]), value(rows[2]), 1e-9);
+    EXPECT_LT(value(rows[1]), 0.0);
+    const auto compare =
+        runCli({"compare", path.string(), "Phone == i1", "Phone == a1", "--track", "F1",
+                "--measure", "F1:mid", "--speaker-normalise", "nearey", "--format", "json"});
+    ASSERT_EQ(compare.exitCode, 0) << compare.err;
+    const json j = json::parse(compare.out);
+    EXPECT_EQ(j["speaker_normalisation"], "nearey");
+    EXPECT_EQ(j["measures"][0]["unit"], "ln");
+    EXPECT_NEAR(j["measures"][0]["groups"][0]["sd"].get<double>(), 0.0, 1e-9);
+}
+
 TEST_F(VowelsCliTest, SpeakersImportSetsMetadataAndListShowsIt) {
     const fs::path csv = dir / "speakers.csv";
     std::ofstream(csv) << "speaker,sex,age,dialect\na,Male,40,\"Scots, Glasgow\"\nb,f,35,\n";
