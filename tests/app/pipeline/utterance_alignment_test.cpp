@@ -1,4 +1,5 @@
-// tests/app/pipeline/utterance_alignment_test.cpp: pause edges moved from the silence to the speech.
+// tests/app/pipeline/utterance_alignment_test.cpp: pause edges moved from the silence to the
+// speech.
 #include "app/pipeline/utterance_alignment.h"
 
 #include <cmath>
