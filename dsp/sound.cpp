@@ -12,14 +12,22 @@ namespace prosodb::dsp {
 using schema::Error;
 using schema::ErrorKind;
 
-Sound::Sound(std::span<const float> interleaved, int channels, double rateHz)
-    : m_channels(channels), m_rateHz(rateHz) {
+namespace {
+
+void checkSoundShape(int channels, double rateHz) {
     if (channels <= 0)
         throw Error(ErrorKind::kInvalidArgument, "sound",
                     fmt::format("{} channels is not positive", channels));
     if (!(rateHz > 0.0))
         throw Error(ErrorKind::kInvalidArgument, "sound",
                     fmt::format("sample rate {} Hz is not positive", rateHz));
+}
+
+}  // namespace
+
+Sound::Sound(std::span<const float> interleaved, int channels, double rateHz)
+    : m_channels(channels), m_rateHz(rateHz) {
+    checkSoundShape(channels, rateHz);
     if (interleaved.size() % static_cast<std::size_t>(channels) != 0)
         throw Error(ErrorKind::kInvalidArgument, "sound",
                     fmt::format("{} samples are not a whole number of {}-channel frames",
@@ -37,9 +45,7 @@ Sound::Sound(std::span<const float> interleaved, int channels, double rateHz)
 
 Sound::Sound(std::vector<double> mono, double rateHz)
     : m_samples(std::move(mono)), m_channels(1), m_rateHz(rateHz) {
-    if (!(rateHz > 0.0))
-        throw Error(ErrorKind::kInvalidArgument, "sound",
-                    fmt::format("sample rate {} Hz is not positive", rateHz));
+    checkSoundShape(1, rateHz);
     m_frames = static_cast<std::int64_t>(m_samples.size());
     m_firstSampleTime = 0.5 / rateHz;
     m_endTime = static_cast<double>(m_frames) / rateHz;
@@ -55,12 +61,7 @@ Sound::Sound(std::vector<double> channelMajor,
       m_rateHz(rateHz),
       m_firstSampleTime(firstSampleTime),
       m_endTime(endTime) {
-    if (channels <= 0)
-        throw Error(ErrorKind::kInvalidArgument, "sound",
-                    fmt::format("{} channels is not positive", channels));
-    if (!(rateHz > 0.0))
-        throw Error(ErrorKind::kInvalidArgument, "sound",
-                    fmt::format("sample rate {} Hz is not positive", rateHz));
+    checkSoundShape(channels, rateHz);
     if (m_samples.size() % static_cast<std::size_t>(channels) != 0)
         throw Error(ErrorKind::kInvalidArgument, "sound",
                     fmt::format("{} samples do not make {} rows of equal length", m_samples.size(),

@@ -1,8 +1,10 @@
 // app/charts/chart_style.cpp: the shared chart look.
 #include "app/charts/chart_style.h"
 
+#include <QAbstractSeries>
 #include <QChart>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QPen>
 #include <QValueAxis>
 #include <algorithm>
@@ -97,6 +99,16 @@ void setNiceRange(QValueAxis& axis, double lo, double hi) {
         ++decimals;
     }
     axis.setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+}
+
+void attachToAxes(QChart& chart, QAbstractSeries* series, QValueAxis* x, QValueAxis* y) {
+    chart.addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(y);
+}
+
+void hideFromLegend(QChart& chart, QAbstractSeries* series) {
+    for (QLegendMarker* marker : chart.legend()->markers(series)) marker->setVisible(false);
 }
 
 }  // namespace prosodb::charts

@@ -5,13 +5,17 @@
 #include <QColor>
 #include <QFont>
 #include <QString>
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 
 #include "app/charts/figure.h"
 
 QT_BEGIN_NAMESPACE
+class QAbstractSeries;
 class QChart;
 class QValueAxis;
 QT_END_NAMESPACE
@@ -50,5 +54,22 @@ QValueAxis* makeValueAxis(const std::string& title);
 // Sets `axis` to a range with round tick values covering [lo, hi] (widened when lo == hi) and
 // labels with as many decimals as the tick interval needs.
 void setNiceRange(QValueAxis& axis, double lo, double hi);
+
+// The extent of a panel's finite values, for setNiceRange; empty until a value is added.
+struct DataRange {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    void add(double v) {
+        if (!std::isfinite(v)) return;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    bool empty() const { return lo > hi; }
+};
+
+// Adds `series` to the chart on the two axes (already added to the chart).
+void attachToAxes(QChart& chart, QAbstractSeries* series, QValueAxis* x, QValueAxis* y);
+// Leaves the series out of the legend (bands, extra lines of one group).
+void hideFromLegend(QChart& chart, QAbstractSeries* series);
 
 }  // namespace prosodb::charts

@@ -31,27 +31,6 @@ std::vector<std::pair<std::size_t, std::size_t>> runs(std::size_t n, Keep keep) 
     return out;
 }
 
-struct Range {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
-    void add(double v) {
-        if (!std::isfinite(v)) return;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-    }
-    bool empty() const { return lo > hi; }
-};
-
-void attach(QChart& chart, QAbstractSeries* series, QValueAxis* x, QValueAxis* y) {
-    chart.addSeries(series);
-    series->attachAxis(x);
-    series->attachAxis(y);
-}
-
-void hideFromLegend(QChart& chart, QAbstractSeries* series) {
-    for (QLegendMarker* marker : chart.legend()->markers(series)) marker->setVisible(false);
-}
-
 }  // namespace
 
 std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
@@ -66,8 +45,8 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
     chart->addAxis(xAxis, Qt::AlignBottom);
     chart->addAxis(yAxis, Qt::AlignLeft);
 
-    Range xr;
-    Range yr;
+    DataRange xr;
+    DataRange yr;
     std::vector<QLineSeries*> means;
     // Bands go in first so that every mean line is drawn over every band.
     for (std::size_t s = 0; s < panel.series.size(); ++s) {
@@ -100,7 +79,7 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
             fill.setAlphaF(static_cast<float>(kBandOpacity));
             band->setBrush(fill);
             band->setPen(Qt::NoPen);
-            attach(*chart, band, xAxis, yAxis);
+            attachToAxes(*chart, band, xAxis, yAxis);
             hideFromLegend(*chart, band);
         }
     }
@@ -121,7 +100,7 @@ std::unique_ptr<QChart> buildCurveChart(const CurvePanel& panel) {
             line->setPen(pen);
             // A run of one point would be an invisible zero-length line.
             line->setPointsVisible(end - begin == 1);
-            attach(*chart, line, xAxis, yAxis);
+            attachToAxes(*chart, line, xAxis, yAxis);
             if (!first) hideFromLegend(*chart, line);
             first = false;
         }

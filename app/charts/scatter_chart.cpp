@@ -20,27 +20,6 @@ constexpr double kScatterPointSize = 5.0;
 constexpr double kScatterCentreSize = 10.0;
 constexpr double kScatterPointOpacity = 0.45;
 
-struct ScatterRange {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
-    void add(double v) {
-        if (!std::isfinite(v)) return;
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-    }
-    bool empty() const { return lo > hi; }
-};
-
-void attachScatter(QChart& chart, QAbstractSeries* series, QValueAxis* x, QValueAxis* y) {
-    chart.addSeries(series);
-    series->attachAxis(x);
-    series->attachAxis(y);
-}
-
-void hideScatterFromLegend(QChart& chart, QAbstractSeries* series) {
-    for (QLegendMarker* marker : chart.legend()->markers(series)) marker->setVisible(false);
-}
-
 }  // namespace
 
 std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
@@ -58,7 +37,7 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
     chart->addAxis(xAxis, panel.reverseX ? Qt::AlignTop : Qt::AlignBottom);
     chart->addAxis(yAxis, panel.reverseX ? Qt::AlignRight : Qt::AlignLeft);
 
-    ScatterRange xr, yr;
+    DataRange xr, yr;
     // Points first, then outlines, then centres, so that every centre is drawn over every point.
     for (std::size_t g = 0; g < panel.groups.size(); ++g) {
         const ScatterGroup& group = panel.groups[g];
@@ -76,8 +55,8 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
             xr.add(group.x[i]);
             yr.add(group.y[i]);
         }
-        attachScatter(*chart, points, xAxis, yAxis);
-        hideScatterFromLegend(*chart, points);
+        attachToAxes(*chart, points, xAxis, yAxis);
+        hideFromLegend(*chart, points);
     }
     for (std::size_t g = 0; g < panel.groups.size(); ++g) {
         const ScatterGroup& group = panel.groups[g];
@@ -95,8 +74,8 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
             QPen pen(seriesColour(group.colour, g), kErrorBarWidth);
             if (o.dashed) pen.setStyle(Qt::DashLine);
             line->setPen(pen);
-            attachScatter(*chart, line, xAxis, yAxis);
-            hideScatterFromLegend(*chart, line);
+            attachToAxes(*chart, line, xAxis, yAxis);
+            hideFromLegend(*chart, line);
         }
     }
     for (std::size_t g = 0; g < panel.groups.size(); ++g) {
@@ -121,7 +100,7 @@ std::unique_ptr<QChart> buildScatterChart(const ScatterPanel& panel) {
             centre->setPointLabelsColor(seriesColour(group.colour, g).darker(170));
             centre->setPointLabelsClipping(false);
         }
-        attachScatter(*chart, centre, xAxis, yAxis);
+        attachToAxes(*chart, centre, xAxis, yAxis);
     }
     chart->legend()->setVisible(panel.legend);
     setNiceRange(*xAxis, xr.empty() ? 0.0 : xr.lo, xr.empty() ? 1.0 : xr.hi);
