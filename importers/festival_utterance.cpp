@@ -99,6 +99,7 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
     FestivalUtterance* current = nullptr;
     bool header = false, finished = false;
     std::size_t lineNo = 0, pos = 0;
+    std::size_t orphanLine = 0, orphanFrom = 0;  // The first phone still without a syllable.
     while (pos < text.size()) {
         std::size_t end = text.find('\n', pos);
         if (end == std::string_view::npos) end = text.size();
@@ -198,23 +199,46 @@ std::vector<FestivalUtterance> parseFestivalDump(std::string_view text, const st
                 r.fail(fmt::format("segment end {} s is more than an hour", s.end));
             s.name = std::string(r.word("phone"));
             r.done();
-            const int stress =
-                s.syllable >= 0 ? u.syllables[static_cast<std::size_t>(s.syllable)].stress : 0;
-            auto phonemes = festivalToArpabet(s.name, stress);
-            if (!phonemes)
+            if (!festivalToArpabet(s.name, 0))
                 r.fail(fmt::format("phone '{}' is not in Festival's radio phone set", s.name));
-            if (isFestivalPause(s.name) != (s.syllable < 0)) {
-                r.fail(s.syllable < 0 ? fmt::format("phone '{}' belongs to no syllable", s.name)
-                                      : fmt::format("pause '{}' inside a syllable", s.name));
+            const bool pause = isFestivalPause(s.name);
+            if (pause && s.syllable >= 0)
+                r.fail(fmt::format("pause '{}' inside a syllable", s.name));
+            // Post-lexical rules (ked's "er" -> "er r") add phones outside SylStructure: such a
+            // phone joins the syllable before it, or else the one after it.
+            if (!pause && s.syllable < 0 && !u.segments.empty())
+                s.syllable = u.segments.back().syllable;
+            if (pause && orphanLine > 0) {
+                throw Error(
+                    ErrorKind::kParse, fmt::format("{}:{}", where, orphanLine),
+                    fmt::format("phone '{}' belongs to no syllable", u.segments[orphanFrom].name));
             }
-            s.phonemes = std::move(*phonemes);
+            if (!pause && s.syllable < 0 && orphanLine == 0) {
+                orphanLine = lineNo;
+                orphanFrom = u.segments.size();
+            }
             u.segments.push_back(std::move(s));
+            if (u.segments.back().syllable >= 0) {
+                for (std::size_t k = orphanLine > 0 ? orphanFrom : u.segments.size() - 1;
+                     k < u.segments.size(); ++k) {
+                    FestivalSegment& seg = u.segments[k];
+                    seg.syllable = u.segments.back().syllable;
+                    seg.phonemes = *festivalToArpabet(
+                        seg.name, u.syllables[static_cast<std::size_t>(seg.syllable)].stress);
+                }
+                orphanLine = 0;
+            }
         } else if (kind == "tone") {
             const std::size_t s = reference(r, u.syllables.size(), "syllable");
             u.syllables[s].tones.emplace_back(r.word("tone"));
             r.done();
         } else if (kind == "end") {
             if (u.sampleRate <= 0) r.fail("utterance without its rate");
+            if (orphanLine > 0) {
+                throw Error(
+                    ErrorKind::kParse, fmt::format("{}:{}", where, orphanLine),
+                    fmt::format("phone '{}' belongs to no syllable", u.segments[orphanFrom].name));
+            }
             r.done();
             current = nullptr;
         } else {

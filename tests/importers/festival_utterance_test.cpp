@@ -193,9 +193,39 @@ TEST(FestivalUtteranceTest, PhoneOutsideTheRadioSetNamesItsLine) {
               "f.dump:9: phone 'qq' is not in Festival's radio phone set");
 }
 
-TEST(FestivalUtteranceTest, PhoneOutsideAnySyllableIsRefused) {
-    EXPECT_EQ(dumpError(kUtteranceHead + "segment 0 0.1 ax\n"),
-              "f.dump:9: phone 'ax' belongs to no syllable");
+TEST(FestivalUtteranceTest, PhoneBetweenPausesWithoutASyllableIsRefused) {
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 0 0.1 pau\nsegment 0 0.2 r\nsegment 0 0.3 pau\n"),
+              "f.dump:10: phone 'r' belongs to no syllable");
+    EXPECT_EQ(dumpError(kUtteranceHead + "segment 0 0.1 r\nend\ndone\n"),
+              "f.dump:9: phone 'r' belongs to no syllable");
+}
+
+// ked_diphone's post-lexical rule writes "er" as "er r", the r outside SylStructure.
+TEST(FestivalUtteranceTest, PostLexicalPhoneJoinsTheSyllableBeforeIt) {
+    const std::string body =
+        "utterance 1\ntext a\nrate 16000\nsamples 16000\nphrase 1 BB\n"
+        "word 1 1 nn birch\nsyllable 1 1 1 0\nsegment 0 0.1 pau\n"
+        "segment 1 0.2 b\nsegment 1 0.3 er\nsegment 0 0.4 r\n"
+        "segment 1 0.5 ch\nsegment 0 0.6 pau\nend\ndone\n";
+    const auto u = importers::parseFestivalDump("prosodb-festival-dump 1\n" + body, "f.dump");
+    ASSERT_EQ(u.size(), 1u);
+    ASSERT_EQ(u[0].segments.size(), 6u);
+    EXPECT_EQ(u[0].segments[3].name, "r");
+    EXPECT_EQ(u[0].segments[3].syllable, 0);
+    ASSERT_EQ(u[0].segments[3].phonemes.size(), 1u);
+    EXPECT_EQ(u[0].segments[3].phonemes[0].text(), "R");
+    EXPECT_EQ(u[0].segments[0].syllable, -1);
+}
+
+TEST(FestivalUtteranceTest, PhoneBeforeAnySyllableJoinsTheSyllableAfterIt) {
+    const auto u = importers::parseFestivalDump(
+        "prosodb-festival-dump 1\n" + kUtteranceHead +
+            "segment 0 0.1 pau\nsegment 0 0.2 r\nsegment 1 0.3 ax\nend\ndone\n",
+        "f.dump");
+    ASSERT_EQ(u[0].segments.size(), 3u);
+    EXPECT_EQ(u[0].segments[1].syllable, 0);
+    ASSERT_EQ(u[0].segments[2].phonemes.size(), 1u);
+    EXPECT_EQ(u[0].segments[2].phonemes[0].text(), "AH0");
 }
 
 TEST(FestivalUtteranceTest, MalformedNumberNamesItsLine) {
