@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "db/bulk_load.h"
+#include "db/bundle_list_store.h"
 #include "db/corpus_checker.h"
 #include "db/edit_log.h"
 #include "db/fit_store.h"
@@ -39,6 +40,7 @@ struct Corpus::Impl {
           rigs(db),
           fits(db),
           editLog(db),
+          bundleLists(db),
           checker(db, hierarchy) {}
 
     fs::path path;
@@ -50,6 +52,7 @@ struct Corpus::Impl {
     RigStore rigs;
     FitStore fits;
     EditLog editLog;
+    BundleListStore bundleLists;
     CorpusChecker checker;
 };
 
@@ -235,6 +238,9 @@ FitStore& Corpus::fits() {
 }
 EditLog& Corpus::editLog() {
     return m_impl->editLog;
+}
+BundleListStore& Corpus::bundleLists() {
+    return m_impl->bundleLists;
 }
 CorpusChecker& Corpus::checker() {
     return m_impl->checker;

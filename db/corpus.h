@@ -18,6 +18,7 @@ class FitStore;
 class EditLog;
 class CorpusChecker;
 class Transaction;
+class BundleListStore;
 class BulkLoad;
 namespace internal {
 class Database;
@@ -69,6 +70,7 @@ public:
     RigStore& rigs();
     FitStore& fits();
     EditLog& editLog();
+    BundleListStore& bundleLists();
     CorpusChecker& checker();
 
     // Starts a transaction covering every store call until commit() or destruction.

@@ -37,8 +37,8 @@ void addExportEmuDb(CLI::App& parent) {
         settings.tracks = !options->noTracks;
         const auto summary = pipeline::exportEmuDb(corpus, options->target, settings);
         std::cerr << "exported " << summary.bundles << " bundles (" << summary.items << " items, "
-                  << summary.links << " links, " << summary.trackFiles << " SSFF files) to "
-                  << summary.folder.string() << '\n';
+                  << summary.links << " links, " << summary.trackFiles << " SSFF files, "
+                  << summary.bundleLists << " bundle lists) to " << summary.folder.string() << '\n';
     });
 }
 

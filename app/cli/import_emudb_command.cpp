@@ -45,6 +45,9 @@ void addImportEmuDb(CLI::App& import) {
         std::cerr << "imported " << summary.bundles << " bundles in " << summary.sessions
                   << " sessions: " << summary.items << " items, " << summary.links << " links, "
                   << summary.tracks << " tracks"
+                  << (summary.bundleLists > 0
+                          ? ", " + std::to_string(summary.bundleLists) + " bundle lists"
+                          : std::string())
                   << (summary.hierarchyReplaced ? "; the corpus now has the emuDB's hierarchy" : "")
                   << '\n';
     });

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "app/pipeline/bundle_lists.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "db/track_store.h"
@@ -149,6 +150,13 @@ EmuDbExportSummary exportEmuDb(db::Corpus& corpus,
         summary.items += annot.annotation.items.size();
         summary.links += annot.annotation.links.size();
         ++summary.bundles;
+    }
+    for (const std::string& annotator : annotators(corpus)) {
+        const fs::path lists = summary.folder / "bundleLists";
+        fs::create_directories(lists);
+        importers::writeTextFile(lists / importers::bundleListFileName(annotator),
+                                 importers::emurBundleListJson(bundleListOf(corpus, annotator)));
+        ++summary.bundleLists;
     }
     importers::writeTextFile(summary.folder / (config.name + "_DBconfig.json"),
                              importers::emuDbConfigJson(config));

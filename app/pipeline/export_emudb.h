@@ -18,12 +18,14 @@ struct EmuDbExportSummary {
     std::size_t items = 0;
     std::size_t links = 0;
     std::size_t trackFiles = 0;
+    std::size_t bundleLists = 0;  // bundleLists/NAME_bundleList.json files written.
 };
 
 // Writes `<name>_emuDB/` with `<name>_DBconfig.json` (the corpus hierarchy, its uuid, track
 // definitions, a default EMUwebAppConfig), `<session>_ses/<bundle>_bndl/` holding
 // `<bundle>.wav` (copied after checking size and SHA-256; non-WAV media converted to 16-bit
-// WAV), `<bundle>_annot.json` and one SSFF file per track file extension. `target` ending in
+// WAV), `<bundle>_annot.json` and one SSFF file per track file extension, and
+// `bundleLists/NAME_bundleList.json` for each annotator that has bundles. `target` ending in
 // "_emuDB" is the folder itself (name = its stem); otherwise the folder is
 // target/<corpus name>_emuDB. kConflict when the folder exists and is not empty, kNotFound or
 // kCorrupt when a bundle's media is missing or differs from what the corpus recorded, kIo

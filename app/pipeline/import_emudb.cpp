@@ -1,11 +1,13 @@
 // app/pipeline/import_emudb.cpp: emuDB config, bundles, media and SSFF tracks into the stores.
 #include "app/pipeline/import_emudb.h"
 
+#include <algorithm>
 #include <map>
 #include <system_error>
 
 #include <fmt/format.h>
 
+#include "app/pipeline/bundle_lists.h"
 #include "app/pipeline/media_check.h"
 #include "app/platform/ordered_parallel.h"
 #include "db/bulk_load.h"
@@ -14,6 +16,7 @@
 #include "db/track_store.h"
 #include "importers/audio_file.h"
 #include "importers/emudb.h"
+#include "importers/emur_bundle_list.h"
 #include "importers/file_hash.h"
 #include "importers/ssff_tracks.h"
 #include "schema/error.h"
@@ -190,6 +193,18 @@ EmuDbImportSummary importEmuDb(db::Corpus& corpus,
     platform::orderedParallel<PreparedBundle>(layout.bundles.size(), platform::importThreads(),
                                               kPreparedWindow, prepare, store);
     summary.sessions = sessionIds.size();
+    const fs::path lists = folder / "bundleLists";
+    if (fs::is_directory(lists)) {
+        std::vector<fs::path> files;
+        for (const fs::directory_entry& e : fs::directory_iterator(lists))
+            if (!importers::bundleListAnnotator(e.path()).empty()) files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& file : files) {
+            importBundleList(corpus, importers::readEmurBundleList(file),
+                             importers::bundleListAnnotator(file), file.string());
+            ++summary.bundleLists;
+        }
+    }
     transaction.commit();
     return summary;
 }

@@ -24,6 +24,7 @@ struct EmuDbImportSummary {
     std::size_t items = 0;
     std::size_t links = 0;
     std::size_t tracks = 0;
+    std::size_t bundleLists = 0;     // bundleLists/NAME_bundleList.json files applied.
     bool hierarchyReplaced = false;  // The corpus was empty and took the emuDB's definitions.
 };
 
@@ -38,7 +39,9 @@ using EmuDbProgress = std::function<void(std::size_t, std::size_t, const std::st
 // named by a track definition becomes one track per column (importers/ssff_tracks.h).
 // Everything happens in one transaction: any failure (kParse naming file and place, kIo,
 // kConflict for a bundle that exists, the store's refusal naming the bundle) leaves the
-// corpus as it was. A missing SSFF file is skipped (emuR computes them on demand).
+// corpus as it was. A missing SSFF file is skipped (emuR computes them on demand). Each
+// bundleLists/NAME_bundleList.json assigns its bundles to NAME with their finished flags and
+// comments (pipeline::importBundleList).
 EmuDbImportSummary importEmuDb(db::Corpus& corpus,
                                const std::filesystem::path& emuDbFolder,
                                const EmuDbImportOptions& options = {},

@@ -3,10 +3,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include "db/bundle_list_store.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "schema/error.h"
@@ -27,6 +30,24 @@ void runSql(const fs::path& path, const std::string& sql) {
     ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
         << sqlite3_errmsg(db);
     sqlite3_close(db);
+}
+
+// SQL that takes a corpus of schema version v back to v - 1, for kUndoMigration[v - 2]: what
+// corpora written by older prosodb builds look like.
+const char* const kUndoMigration[] = {
+    "ALTER TABLE item DROP COLUMN confidence; ALTER TABLE bundle DROP COLUMN prompt;",
+    "DROP TABLE bundle_comment; ALTER TABLE bundle DROP COLUMN annotator; "
+    "ALTER TABLE bundle DROP COLUMN status;",
+};
+
+// Rewrites a corpus of this build's schema as one of schema version `version` (>= 1).
+void downgrade(const fs::path& path, int version) {
+    ASSERT_EQ(static_cast<int>(std::size(kUndoMigration)) + 1, schema::currentSchemaVersion())
+        << "a migration was added without its undo in kUndoMigration";
+    std::string sql;
+    for (int v = schema::currentSchemaVersion(); v > version; --v) sql += kUndoMigration[v - 2];
+    sql += fmt::format("PRAGMA user_version = {};", version);
+    runSql(path, sql);
 }
 
 std::string errorMessage(const fs::path& path) {
@@ -170,9 +191,7 @@ TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
         corpus.hierarchy().writeAnnotation(bundle, {{phone}, {}});
     }
     // What a corpus of schema version 1 (before segmentation) looks like.
-    runSql(dir / "c.prosodb",
-           "ALTER TABLE item DROP COLUMN confidence; ALTER TABLE bundle DROP COLUMN prompt; "
-           "PRAGMA user_version = 1");
+    downgrade(dir / "c.prosodb", 1);
     EXPECT_EQ(errorKindOf([&] { Corpus::open(dir / "c.prosodb", OpenMode::kReadOnly); }),
               ErrorKind::kUnsupported);
     Corpus corpus = Corpus::open(dir / "c.prosodb");
@@ -185,6 +204,32 @@ TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
     EXPECT_FALSE(phones[0].confidence.has_value());
     corpus.sessions().setPrompt(b.id, "a");
     EXPECT_EQ(corpus.sessions().bundle(b.id).prompt, "a");
+}
+
+TEST(CorpusTest, OpenMigratesASchemaVersionTwoCorpusToBundlesOfNobodyStillToDo) {
+    testing::TempDir dir;
+    {
+        Corpus corpus = Corpus::create(dir / "c.prosodb");
+        const schema::RowId session =
+            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
+        schema::Bundle b;
+        b.sessionId = session;
+        b.name = "b1";
+        b.sampleRate = 16000;
+        b.samples = 1000;
+        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
+        b.prompt = "a";
+        corpus.sessions().addBundle(b);
+    }
+    downgrade(dir / "c.prosodb", 2);
+    Corpus corpus = Corpus::open(dir / "c.prosodb");
+    EXPECT_EQ(corpus.meta().schemaVersion, schema::currentSchemaVersion());
+    const schema::Bundle b = *corpus.sessions().findBundle("0000", "b1");
+    EXPECT_EQ(b.prompt, "a");
+    const schema::BundleWork w = corpus.bundleLists().work(b.id);
+    EXPECT_EQ(w.annotator, "");
+    EXPECT_EQ(w.status, schema::BundleStatus::kTodo);
+    EXPECT_EQ(w.comments, 0);
 }
 
 TEST(CorpusTest, ReadOnlyCorpusRefusesWrites) {
