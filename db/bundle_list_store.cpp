@@ -47,8 +47,9 @@ void requireBundles(internal::Database& db, std::span<const RowId> ids) {
 
 std::vector<schema::BundleWork> BundleListStore::list(const BundleWorkFilter& filter) const {
     std::string sql = kWorkColumns;
-    sql += "WHERE (?1 IS NULL OR ifnull(b.annotator, '') = ?1) AND (?2 IS NULL OR b.status = ?2) "
-           "ORDER BY s.name, b.name";
+    sql +=
+        "WHERE (?1 IS NULL OR ifnull(b.annotator, '') = ?1) AND (?2 IS NULL OR b.status = ?2) "
+        "ORDER BY s.name, b.name";
     Statement q(m_db, sql);
     q.bind(1, filter.annotator);
     if (filter.status)

@@ -40,8 +40,8 @@ std::vector<EmurBundleListEntry> parseEmurBundleList(std::string_view text,
             entry.finishedEditing = e["finishedEditing"].get<bool>();
         }
         if (!seen.emplace(entry.session, entry.name).second)
-            reader.fail(path, fmt::format("bundle {}/{} is listed twice", entry.session,
-                                          entry.name));
+            reader.fail(path,
+                        fmt::format("bundle {}/{} is listed twice", entry.session, entry.name));
         out.push_back(std::move(entry));
     }
     return out;

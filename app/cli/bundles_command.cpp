@@ -83,8 +83,7 @@ std::vector<schema::BundleWork> selected(db::Corpus& corpus, const BundlesOption
 
 std::vector<schema::RowId> idsOf(const std::vector<schema::BundleWork>& work,
                                  const std::string& pattern) {
-    if (work.empty())
-        throw Error(ErrorKind::kNotFound, "--bundle " + pattern, "matches no bundle");
+    if (work.empty()) throw Error(ErrorKind::kNotFound, "--bundle " + pattern, "matches no bundle");
     std::vector<schema::RowId> ids;
     for (const schema::BundleWork& w : work) ids.push_back(w.bundleId);
     return ids;
@@ -135,16 +134,16 @@ void printComments(db::Corpus& corpus,
     for (const schema::BundleWork& w : work) {
         for (const schema::BundleComment& c : corpus.bundleLists().comments(w.bundleId)) {
             const std::string at = c.positionSeconds ? dataNumber(*c.positionSeconds) : "";
-            rows.push_back({w.session, w.bundle, std::to_string(c.id), c.time, c.author, at,
-                            c.text});
+            rows.push_back(
+                {w.session, w.bundle, std::to_string(c.id), c.time, c.author, at, c.text});
             rowsJson.push_back({{"session", w.session},
-                            {"bundle", w.bundle},
-                            {"id", c.id},
-                            {"time", c.time},
-                            {"author", c.author},
-                            {"at", c.positionSeconds ? nlohmann::json(*c.positionSeconds)
-                                                     : nlohmann::json(nullptr)},
-                            {"text", c.text}});
+                                {"bundle", w.bundle},
+                                {"id", c.id},
+                                {"time", c.time},
+                                {"author", c.author},
+                                {"at", c.positionSeconds ? nlohmann::json(*c.positionSeconds)
+                                                         : nlohmann::json(nullptr)},
+                                {"text", c.text}});
         }
     }
     if (format == ResultFormat::kJson) {
@@ -194,7 +193,8 @@ void exportLists(const BundlesOptions& o) {
         if (names.empty()) std::cerr << "no bundle is assigned to an annotator: nothing written\n";
         return;
     }
-    std::string annotator = o.annotator.empty() ? importers::bundleListAnnotator(target) : o.annotator;
+    std::string annotator =
+        o.annotator.empty() ? importers::bundleListAnnotator(target) : o.annotator;
     if (annotator.empty())
         throw Error(ErrorKind::kInvalidArgument, o.path,
                     "whose list? give --annotator, or name the file NAME_bundleList.json");
@@ -235,7 +235,8 @@ void addBundlesCommand(CLI::App& app) {
     addSelection(*list, *o);
     list->add_option("--annotator", o->annotator, "Only this annotator's bundles");
     list->add_flag("--unassigned", o->unassigned, "Only bundles assigned to nobody");
-    list->add_option("--status", o->status, "Only bundles of this status: todo|in-progress|finished");
+    list->add_option("--status", o->status,
+                     "Only bundles of this status: todo|in-progress|finished");
     addResultFormatOption(*list, o->format);
     list->callback([o] {
         db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);

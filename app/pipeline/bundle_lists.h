@@ -14,9 +14,9 @@ namespace prosodb::pipeline {
 // What importBundleList changed.
 struct BundleListImport {
     std::string annotator;
-    int assigned = 0;        // Bundles the list named (all are assigned to the annotator).
-    int finished = 0;        // Of them, marked finished.
-    int commentsAdded = 0;   // Comments that were not already the bundle's newest.
+    int assigned = 0;       // Bundles the list named (all are assigned to the annotator).
+    int finished = 0;       // Of them, marked finished.
+    int commentsAdded = 0;  // Comments that were not already the bundle's newest.
 };
 
 // Assigns every bundle of the list to `annotator` (required, not empty), marks those with

@@ -32,6 +32,7 @@
 #include "app/studio/models/bundle_data.h"
 #include "app/studio/models/corpus_session.h"
 #include "app/studio/models/corpus_tree_model.h"
+#include "app/studio/panels/bundle_notes_panel.h"
 #include "app/studio/panels/compare_panel.h"
 #include "app/studio/panels/corpus_browser.h"
 #include "app/studio/panels/coverage_chart.h"
@@ -79,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent)
       m_job(new BackgroundJob(this)),
       m_history(new EditHistoryPanel(m_session.get(), this)),
       m_review(new ReviewPanel(m_session.get(), this)),
+      m_notes(new BundleNotesPanel(m_session.get(), qEnvironmentVariable("USER"), this)),
       m_compare(new ComparePanel),
       m_compareDock(new QDockWidget(tr("Compare"), this)),
       m_visemes(new VisemeLibraryDialog(this)),
@@ -121,6 +123,8 @@ MainWindow::MainWindow(QWidget* parent)
     addDockWidget(Qt::RightDockWidgetArea, m_faceDock);
     m_faceDock->hide();
     m_face->follow(m_signal->axis());
+    addDockWidget(Qt::RightDockWidgetArea, m_notes);
+    m_notes->hide();
     buildMenus();
     buildEditing();
     followSession();
@@ -128,6 +132,13 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_queryBar, &QueryBar::queryRequested, this, &MainWindow::runQuery);
     connect(m_results, &ResultsPanel::rowActivated, this, &MainWindow::openHit);
     connect(m_browser, &CorpusBrowser::bundleActivated, this, &MainWindow::openBundle);
+    connect(m_notes, &BundleNotesPanel::workChanged, this, [this](schema::RowId bundleId) {
+        if (m_session->isOpen()) m_browser->updateWork(*m_session->corpus(), bundleId);
+    });
+    connect(m_signal->axis(), &TimeAxis::selectionChanged, this, [this] {
+        const auto selection = m_signal->axis()->selection();
+        m_notes->setPosition(selection ? std::optional(selection->start) : std::nullopt);
+    });
     connect(m_job, &BackgroundJob::progress, this, &MainWindow::jobProgress);
     connect(m_job, &BackgroundJob::finished, this, &MainWindow::jobFinished);
     connect(m_cancel, &QPushButton::clicked, m_job, &BackgroundJob::cancel);
@@ -251,6 +262,7 @@ bool MainWindow::openBundle(schema::RowId bundleId) {
         return false;
     }
     m_browser->select(bundleId);
+    m_notes->setBundle(bundleId);
     if (!m_signal->bundle()->mediaWarning.empty()) {
         m_status->setText(QString::fromStdString(m_signal->bundle()->mediaWarning));
     }

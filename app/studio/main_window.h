@@ -41,6 +41,7 @@ class EditHistoryPanel;
 class QueryBar;
 class ResultsPanel;
 class ReviewPanel;
+class BundleNotesPanel;
 class SignalView;
 
 class MainWindow : public QMainWindow {
@@ -102,6 +103,7 @@ public:
     EditHistoryPanel* editHistory() const { return m_history; }
     // The least confident boundaries, in a dock (hidden until Edit > Review…).
     ReviewPanel* review() const { return m_review; }
+    BundleNotesPanel* bundleNotes() const { return m_notes; }
     // The status bar's message (refused edits show here).
     QString statusText() const;
     // The compare view, in a dock (hidden until View > Compare view or a --compare screenshot).
@@ -145,6 +147,7 @@ private:
     BackgroundJob* m_job;
     EditHistoryPanel* m_history;
     ReviewPanel* m_review;
+    BundleNotesPanel* m_notes;
     ComparePanel* m_compare;
     QDockWidget* m_compareDock;
     VisemeLibraryDialog* m_visemes;

@@ -11,6 +11,7 @@
 #include "app/studio/dialogs/import_dialog.h"
 #include "app/studio/dialogs/viseme_library_dialog.h"
 #include "app/studio/main_window.h"
+#include "app/studio/panels/bundle_notes_panel.h"
 #include "app/studio/panels/coverage_chart.h"
 #include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/panels/review_panel.h"
@@ -86,6 +87,8 @@ void MainWindow::buildMenus() {
     });
     m_faceDock->toggleViewAction()->setText(tr("&Face view"));
     view->addAction(m_faceDock->toggleViewAction());
+    m_notes->toggleViewAction()->setText(tr("&Bundle notes (annotator, status, comments)"));
+    view->addAction(m_notes->toggleViewAction());
     QAction* compare = m_compareDock->toggleViewAction();
     compare->setText(tr("Co&mpare view"));
     compare->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));

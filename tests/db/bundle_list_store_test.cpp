@@ -105,8 +105,7 @@ TEST_F(BundleListStoreTest, RemovedCommentIsGoneAndAnUnknownOneIsNotFound) {
     const schema::RowId id = corpus->bundleLists().addComment(c);
     corpus->bundleLists().removeComment(id);
     EXPECT_TRUE(corpus->bundleLists().comments(bundleId).empty());
-    EXPECT_EQ(errorKindOf([&] { corpus->bundleLists().removeComment(id); }),
-              ErrorKind::kNotFound);
+    EXPECT_EQ(errorKindOf([&] { corpus->bundleLists().removeComment(id); }), ErrorKind::kNotFound);
 }
 
 TEST_F(BundleListStoreTest, RemovingABundleRemovesItsComments) {

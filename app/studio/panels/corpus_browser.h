@@ -1,13 +1,15 @@
-// app/studio/panels/corpus_browser.h: the corpus tree (speakers, sessions, bundles) with a name
-// filter.
+// app/studio/panels/corpus_browser.h: the corpus tree (speakers, sessions, bundles with their
+// annotator and status) with filters by name, annotator and status.
 #pragma once
 
 #include <QWidget>
+#include <optional>
 
+#include "schema/bundle_list.h"
 #include "schema/session.h"
 
+class QComboBox;
 class QLineEdit;
-class QSortFilterProxyModel;
 class QTreeView;
 
 namespace prosodb::db {
@@ -16,6 +18,7 @@ class Corpus;
 
 namespace prosodb::studio {
 
+class BundleFilterProxy;
 class CorpusTreeModel;
 
 class CorpusBrowser : public QWidget {
@@ -27,6 +30,13 @@ public:
     void clear();
     // Shows bundles whose name contains `text`, with their sessions and speakers.
     void setFilter(const QString& text);
+    // Shows only this annotator's bundles ("" for nobody's; nullopt: anyone's), as the
+    // annotator box chooses; false when the box has no such annotator.
+    bool setAnnotatorFilter(const std::optional<QString>& annotator);
+    // Shows only bundles of this status (nullopt: any), as the status box chooses.
+    void setStatusFilter(std::optional<schema::BundleStatus> status);
+    // Reads one bundle's annotator and status again after they changed, keeping the filters.
+    void updateWork(db::Corpus& corpus, schema::RowId bundleId);
     // Selects the bundle's row and scrolls to it, without emitting bundleActivated.
     void select(schema::RowId bundleId);
     // The selected bundle, 0 when none.
@@ -39,10 +49,14 @@ signals:
     void bundleActivated(prosodb::schema::RowId bundleId);
 
 private:
+    void fillAnnotators();
+
     CorpusTreeModel* m_model;
-    QSortFilterProxyModel* m_proxy;
+    BundleFilterProxy* m_proxy;
     QTreeView* m_view;
     QLineEdit* m_filter;
+    QComboBox* m_annotator;
+    QComboBox* m_status;
 };
 
 }  // namespace prosodb::studio

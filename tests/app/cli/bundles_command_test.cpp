@@ -1,5 +1,5 @@
-// tests/app/cli/bundles_command_test.cpp: `prosodb bundles` end to end on the ae corpus: assignment,
-// status, comments and emuR's bundle lists.
+// tests/app/cli/bundles_command_test.cpp: `prosodb bundles` end to end on the ae corpus:
+// assignment, status, comments and emuR's bundle lists.
 #include <filesystem>
 #include <fstream>
 
@@ -85,8 +85,7 @@ TEST_F(BundlesCliTest, CommentsKeepAuthorAndPlaceAndBelongToOneBundle) {
 TEST_F(BundlesCliTest, BadStatusOrSelectionIsAnErrorThatChangesNothing) {
     const auto bad = runCli({"bundles", corpus, "status", "done", "--bundle", "msajc003"});
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.err.find("status done: is not todo, in-progress or finished"),
-              std::string::npos)
+    EXPECT_NE(bad.err.find("status done: is not todo, in-progress or finished"), std::string::npos)
         << bad.err;
     const auto none = runCli({"bundles", corpus, "assign", "anna", "--bundle", "nosuch"});
     EXPECT_EQ(none.exitCode, 1);
