@@ -315,9 +315,9 @@ void MainWindow::showFitDialog(bool align, bool fit) {
 }
 
 bool MainWindow::startAnalysis(const pipeline::AnalyseOptions& options) {
-    return startJob(tr("F0 and intensity"), [options](db::Corpus& corpus,
-                                                      const JobProgress& progress,
-                                                      const std::atomic<bool>&) {
+    return startJob(tr("F0, intensity and formants"), [options](db::Corpus& corpus,
+                                                                const JobProgress& progress,
+                                                                const std::atomic<bool>&) {
         const pipeline::AnalyseReport report = pipeline::analyseCorpus(corpus, options, progress);
         return tr("analysed %1 bundles: %2 tracks written, %3 already up to date")
             .arg(report.bundles)
