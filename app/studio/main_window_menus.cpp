@@ -14,6 +14,7 @@
 #include "app/studio/panels/coverage_chart.h"
 #include "app/studio/panels/edit_history_panel.h"
 #include "app/studio/panels/review_panel.h"
+#include "app/studio/panels/vowel_space_panel.h"
 #include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
 #include "app/studio/views/signal_view.h"
@@ -54,8 +55,17 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
     QMenu* analyse = menuBar()->addMenu(tr("&Analyse"));
-    jobAction(analyse, tr("F0 and &intensity…"), "analyse", [this] { showAnalyseDialog(); });
+    jobAction(analyse, tr("F0, intensity and &formants…"), "analyse",
+              [this] { showAnalyseDialog(); });
     analyse->addSeparator();
+    // A window of its own, found by its object name (tests, the screenshot).
+    auto* vowels = new VowelSpacePanel(this);
+    vowels->setObjectName(QStringLiteral("vowelSpace"));
+    vowels->followSession(*m_session);
+    analyse->addAction(tr("Vowel &space…"), vowels, [vowels] {
+        vowels->show();
+        vowels->raise();
+    });
     analyse->addAction(tr("&Viseme library…"), m_visemes, &QWidget::show);
     analyse->addAction(tr("Phoneme &coverage…"), m_coverage, &QWidget::show);
     QMenu* fit = menuBar()->addMenu(tr("F&it"));
