@@ -15,7 +15,12 @@
 #include "app/cli/comparison_output.h"
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
+#include "db/corpus.h"
 #include "schema/error.h"
+
+#ifdef PROSODB_COMPARE_PLOT
+#include "app/charts/vowel_figure.h"
+#endif
 
 namespace prosodb::cli {
 
@@ -124,6 +129,37 @@ std::string visemeFinding(const pipeline::DemoResult& r) {
         formatNumber(m.fitMarkerRmsMm, 3));
 }
 
+// The Euclidean distance in the (F1, F2) plane, Hz, of a group's mean from the vowel centroid.
+double centroidDistance(const pipeline::DemoResult& r, const analysis::VowelGroup& g) {
+    return std::hypot(g.meanF1 - r.vowelCentroidF1, g.meanF2 - r.vowelCentroidF2);
+}
+
+const analysis::VowelGroup* findVowelGroup(const pipeline::DemoResult& r,
+                                           const std::string& label) {
+    for (const auto& g : r.stressVowels.groups)
+        if (g.label == label) return &g;
+    return nullptr;
+}
+
+// AH0's and AH1's means against the corpus's vowel centroid, in one sentence.
+std::string vowelFinding(const pipeline::DemoResult& r) {
+    const analysis::VowelGroup* ah0 = findVowelGroup(r, "AH0");
+    const analysis::VowelGroup* ah1 = findVowelGroup(r, "AH1");
+    if (!ah0 || !ah1 || !std::isfinite(r.vowelCentroidF1))
+        return "The corpus has no AH0 and AH1 tokens with F1 and F2 to compare.";
+    const double d0 = centroidDistance(r, *ah0), d1 = centroidDistance(r, *ah1);
+    return fmt::format(
+        "F1 and F2 at the vowels' temporal midpoints (track fm, Praat's Burg method, ceiling "
+        "5000 Hz for the male voice): AH0 F1 {:.0f} Hz, F2 {:.0f} Hz (n = {}); AH1 F1 {:.0f} Hz, "
+        "F2 {:.0f} Hz (n = {}). The centroid of the corpus's vowel space (the mean of its {} "
+        "vowels' means, each vowel once) is at F1 {:.0f} Hz, F2 {:.0f} Hz; AH0's mean is {:.0f} "
+        "Hz from it, AH1's {:.0f} Hz: {}.",
+        ah0->meanF1, ah0->meanF2, ah0->n, ah1->meanF1, ah1->meanF2, ah1->n, r.centroidVowels,
+        r.vowelCentroidF1, r.vowelCentroidF2, d0, d1,
+        d0 < d1 ? "the unstressed vowel is the more central, as vowel reduction predicts"
+                : "the unstressed vowel is NOT the more central here");
+}
+
 void writeRows(const fs::path& file, const std::vector<std::vector<std::string>>& rows) {
     std::ofstream out = openFile(file);
     for (const auto& row : rows) writeDelimitedLine(out, row, Delimited::kCsv);
@@ -194,6 +230,39 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
                            "the same with vowels predicted from the other stress's group");
     }
     {
+        // As `prosodb vowels --format csv` writes it, with each group's distance to the centroid.
+        std::ofstream out = openFile(r.reportDir / "vowels_ah.csv");
+        writeDelimitedLine(out,
+                           {"group", "n", "F1_mean", "F1_sd", "F2_mean", "F2_sd", "unit",
+                            "normalisation", "at", "centroid_distance"},
+                           Delimited::kCsv);
+        for (const auto& g : r.stressVowels.groups)
+            writeDelimitedLine(
+                out,
+                {g.label, std::to_string(g.n), dataNumber(g.meanF1), dataNumber(g.sdF1),
+                 dataNumber(g.meanF2), dataNumber(g.sdF2), r.stressVowels.unit, "none", "mid",
+                 dataNumber(centroidDistance(r, g))},
+                Delimited::kCsv);
+        files.emplace_back("vowels_ah.csv",
+                           "AH0 and AH1: n, mean and sd of F1 and F2 (Hz), distance to the "
+                           "corpus's vowel centroid");
+    }
+#ifdef PROSODB_COMPARE_PLOT
+    const bool vowelChart = !r.stressVowels.tokens.empty();
+    if (vowelChart) {
+        charts::VowelFigureOptions options;
+        options.title = fmt::format(
+            "Vowel space of {}", db::Corpus::open(r.corpus, db::OpenMode::kReadOnly).meta().name);
+        // The figure and size `prosodb vowels --plot` draws.
+        const charts::ComparisonFigure vowels = charts::vowelFigure(r.stressVowels, options);
+        charts::writeFigure(vowels, r.reportDir / "vowels_ah.png", {1800, 1500, 300});
+        charts::writeFigure(vowels, r.reportDir / "vowels_ah.svg", {1800, 1500, 300});
+        files.emplace_back("vowels_ah.png",
+                           "AH0 and AH1 in the F2-F1 plane: tokens, 2-sd ellipses, means (PNG)");
+        files.emplace_back("vowels_ah.svg", "the same vowel chart as SVG");
+    }
+#endif
+    {
         std::ofstream out = openFile(r.reportDir / "stages.csv");
         writeDelimitedLine(out, {"stage", "seconds", "summary"}, Delimited::kCsv);
         for (const auto& s : r.stages)
@@ -229,6 +298,25 @@ fs::path writeDemoReport(const pipeline::DemoResult& r) {
     out << "<p><img src=\"ah0_vs_ah1.png\" alt=\"AH0 vs AH1 curves and measures\" "
            "style=\"max-width:100%\"></p>\n";
 #endif
+    out << "<h2>Vowel space: AH0 and AH1</h2>\n<p>" << html(vowelFinding(r)) << "</p>\n";
+#ifdef PROSODB_COMPARE_PLOT
+    if (vowelChart)
+        out << "<p><img src=\"vowels_ah.png\" alt=\"AH0 and AH1 vowel chart\" "
+               "style=\"max-width:36em\"></p>\n";
+#endif
+    out << "<table><tr><th>group</th><th>n</th><th>F1 mean (Hz)</th><th>F1 sd</th><th>F2 mean "
+           "(Hz)</th><th>F2 sd</th><th>distance to the vowel centroid (Hz)</th></tr>\n";
+    auto hz = [](double v) { return std::isfinite(v) ? fmt::format("{:.0f}", v) : "–"; };
+    for (const auto& g : r.stressVowels.groups)
+        out << fmt::format(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+            "</tr>\n",
+            html(g.label), g.n, hz(g.meanF1), hz(g.sdF1), hz(g.meanF2), hz(g.sdF2),
+            hz(centroidDistance(r, g)));
+    out << fmt::format(
+        "<tr><td>centroid</td><td>{} vowels</td><td>{}</td><td></td><td>{}</td><td></td>"
+        "<td></td></tr>\n</table>\n",
+        r.centroidVowels, hz(r.vowelCentroidF1), hz(r.vowelCentroidF2));
     out << "<h2>Viseme library</h2>\n<p>" << html(visemeFinding(r)) << "</p>\n";
     out << "<h2>Files</h2>\n<ul>\n";
     for (const auto& [file, what] : files) {

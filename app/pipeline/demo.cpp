@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <span>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -20,6 +21,7 @@
 #include "app/pipeline/synth_mocap.h"
 #include "app/pipeline/take_measures.h"
 #include "db/corpus.h"
+#include "db/eql/query_engine.h"
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "fitting/face_rig.h"
@@ -80,6 +82,29 @@ private:
     std::string m_name;
     std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
 };
+
+// The vowel space of AH0 and AH1 and the centroid of every vowel's mean (DemoResult).
+void measureDemoVowels(db::Corpus& corpus, DemoResult& result) {
+    db::eql::QueryEngine engine(result.corpus);
+    analysis::TrackSource source(corpus);
+    analysis::VowelOptions byStress;
+    byStress.grouping = analysis::VowelGrouping::kPhonemeStress;
+    result.stressVowels =
+        analysis::measureVowels(corpus, source, engine.query("Phoneme =~ '^AH[01]$'"), byStress);
+    analysis::VowelOptions byPhoneme;
+    byPhoneme.grouping = analysis::VowelGrouping::kPhoneme;
+    const analysis::VowelSpace all = analysis::measureVowels(
+        corpus, source, engine.query("Phoneme =~ '^[A-Z]+[012]$'"), byPhoneme);
+    if (all.groups.empty()) return;
+    double f1 = 0, f2 = 0;
+    for (const analysis::VowelGroup& g : all.groups) {
+        f1 += g.meanF1;
+        f2 += g.meanF2;
+    }
+    result.centroidVowels = all.groups.size();
+    result.vowelCentroidF1 = f1 / static_cast<double>(all.groups.size());
+    result.vowelCentroidF2 = f2 / static_cast<double>(all.groups.size());
+}
 
 // The sessions of a large corpus: the thesis's six over and over, numbered on.
 std::vector<DemoSession> largeCorpusSessions(std::size_t bundles, std::size_t prompts) {
@@ -202,6 +227,9 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
         festival.mediaDir = options.dir / "audio" / session.name;
         importFestival(corpus, texts, festival);
     }
+    // Festival's kal_diphone is a male voice: `analyse` takes the formant ceiling from this.
+    const schema::Speaker kal{0, "kal", R"({"sex":"m","voice":"Festival kal_diphone"})"};
+    corpus.sessions().setSpeakerMetadata(std::span(&kal, 1), false);
     const std::vector<schema::Bundle> bundles = corpus.sessions().bundles();
     result.bundles = bundles.size();
     speech.done(fmt::format("{} bundles: {} prompts in {} sessions", bundles.size(), items.size(),
@@ -283,11 +311,28 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
     StageClock acoustics(result, "F0 and intensity");
     AnalyseOptions analyse;
     analyse.jobs = std::max(1, options.jobs);
+    // The pitch range stays Praat's 75-600 Hz that the demo's F0 figures were made with; only
+    // the formant ceiling is taken from the speaker's sex.
+    analyse.pitchRangeGiven = true;
     const AnalyseReport analysed = analyseCorpus(
         corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
             report("F0 and intensity", done, total);
         });
     acoustics.done(fmt::format("{} tracks for {} bundles", analysed.written, analysed.bundles));
+
+    // A stage of its own, so that stages.csv shows what formants cost.
+    StageClock formants(result, "formants (Praat's Burg, ceiling from the speaker's sex)");
+    analyse.f0 = analyse.intensity = false;
+    analyse.formants = true;
+    const AnalyseReport formantReport = analyseCorpus(
+        corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
+            report("formants", done, total);
+        });
+    formants.done(fmt::format("{} tracks (fm, bw) for {} bundles, formant ceiling {} Hz",
+                              formantReport.written, formantReport.bundles,
+                              formantReport.speakers.empty()
+                                  ? analyse.formantSettings.ceiling
+                                  : formantReport.speakers.front().formantCeiling));
 
     StageClock compare(result, "AH0 vs AH1");
     report("comparison", 0, 1);
@@ -297,6 +342,12 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
         result.corpus, {{"AH0", "Phoneme == AH0"}, {"AH1", "Phoneme == AH1"}}, compareOptions);
     compare.done(fmt::format("{} AH0 and {} AH1 segments", result.stress.groups[0].n,
                              result.stress.groups[1].n));
+
+    StageClock vowels(result, "vowel space of AH0 and AH1 (F1, F2)");
+    report("vowel space", 0, 1);
+    measureDemoVowels(corpus, result);
+    vowels.done(fmt::format("{} AH0/AH1 tokens; vowel centroid of {} vowels",
+                            result.stressVowels.tokens.size(), result.centroidVowels));
 
     StageClock visemes(result, "viseme library and its leave-one-word-out evaluation");
     report("viseme library", 0, 1);

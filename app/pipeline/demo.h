@@ -2,6 +2,7 @@
 // would.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,7 @@
 #include "app/analysis/group_comparison.h"
 #include "app/analysis/viseme_evaluation.h"
 #include "app/analysis/viseme_library.h"
+#include "app/analysis/vowel_space.h"
 
 namespace prosodb::pipeline {
 
@@ -52,6 +54,14 @@ struct DemoResult {
     double stressScale0 = 0.0;    // The synthesiser's stress factors on unstressed and stressed
     double stressScale1 =
         0.0;  // vowels' deviation from rest: the effect the comparison should find.
+    // F1 and F2 (track fm, Hz, at the temporal midpoint) of "Phoneme =~ '^AH[01]$'" grouped by
+    // phoneme and stress, as `prosodb vowels CORPUS "Phoneme =~ '^AH[01]$'" --by phoneme+stress`
+    // measures them; and the centroid of the corpus's vowel space: the mean over its vowel
+    // phonemes (Phoneme labels with a stress digit, the digit stripped) of their mean F1 and F2,
+    // each vowel counted once however frequent. NaN without vowels.
+    analysis::VowelSpace stressVowels;
+    double vowelCentroidF1 = NAN, vowelCentroidF2 = NAN;  // Hz.
+    std::size_t centroidVowels = 0;                       // Vowel phonemes averaged.
     analysis::VisemeLibrary visemes;  // Per phoneme and stress, from every Phoneme of the corpus.
     // Leave one word out, predicting vowels from the library group of their own stress and
     // from that of the other stress.
@@ -71,7 +81,9 @@ using DemoProgress =
 // removes head motion and estimates the noise from the rigid object; calibrates the rig on the
 // take's neutral stretch and fits it (lm); segments every bundle's audio from its prompt with
 // the default aligner (replacing Festival's timings, which the synthetic capture followed, and
-// scoring the aligner against them); computes F0 and intensity; compares AH0 with AH1;
+// scoring the aligner against them); gives speaker kal (Festival's kal_diphone) sex m, computes
+// F0 and intensity, then formants (the ceiling from the speaker's sex: 5000 Hz); compares AH0
+// with AH1 and measures their vowel space against the corpus's vowel centroid;
 // and builds a viseme library per phoneme and stress with its leave-one-word-out evaluation.
 // Each step is its own transaction. kNotFound when Festival is not installed; errors of the
 // steps otherwise, with the bundle they concern.

@@ -127,6 +127,45 @@ TEST_F(DemoTest, TheReportShowsTheStressEffectTheSynthesiserPutIn) {
     }
 }
 
+TEST_F(DemoTest, TheReportHasTheVowelChartOfAh0AndAh1WithItsTable) {
+    const json i = info();
+    std::set<std::string> names;
+    for (const auto& t : i["tracks"]) names.insert(t["name"].get<std::string>());
+    EXPECT_TRUE(names.count("fm"));
+    EXPECT_TRUE(names.count("bw"));
+    // The table is what `prosodb vowels` measures on the demo corpus, with the distances added.
+    const testing::CliResult vowels =
+        runCli({"vowels", (dir() / "demo.prosodb").string(), "Phoneme =~ '^AH[01]$'", "--by",
+                "phoneme+stress", "--format", "csv"});
+    ASSERT_EQ(vowels.exitCode, 0) << vowels.err;
+    std::istringstream cli(vowels.out);
+    std::ifstream report(dir() / "report" / "vowels_ah.csv");
+    std::string cliLine, reportLine;
+    int rows = 0;
+    while (std::getline(cli, cliLine) && std::getline(report, reportLine)) {
+        EXPECT_EQ(reportLine.substr(0, cliLine.size()), cliLine);
+        ++rows;
+    }
+    EXPECT_EQ(rows, 3);  // Header, AH0, AH1.
+    const std::string html = readText(dir() / "report" / "index.html");
+    EXPECT_NE(html.find("<h2>Vowel space: AH0 and AH1</h2>"), std::string::npos);
+    EXPECT_NE(html.find("<tr><td>AH0</td><td>4</td>"), std::string::npos);
+    EXPECT_NE(html.find("<tr><td>AH1</td><td>4</td>"), std::string::npos);
+    // Vowel reduction: the unstressed AH0 nearer the centre of the vowel space than AH1.
+    EXPECT_NE(html.find("the unstressed vowel is the more central"), std::string::npos);
+    // A build with the charts library draws the chart too.
+    if (std::filesystem::exists(dir() / "report" / "ah0_vs_ah1.png")) {
+        EXPECT_NE(html.find("<img src=\"vowels_ah.png\""), std::string::npos);
+        std::ifstream png(dir() / "report" / "vowels_ah.png", std::ios::binary);
+        std::string magic(8, '\0');
+        png.read(magic.data(), 8);
+        EXPECT_EQ(magic, "\x89PNG\r\n\x1a\n");
+        const std::string svg = readText(dir() / "report" / "vowels_ah.svg");
+        EXPECT_NE(svg.find("<svg"), std::string::npos);
+        EXPECT_NE(svg.find("AH1 (n = 4)"), std::string::npos);
+    }
+}
+
 TEST_F(DemoTest, TheReportHasAVisemeLibraryPerPhonemeAndStressAndItsEvaluationPerWord) {
     const json library = json::parse(readText(dir() / "report" / "visemes.json"));
     EXPECT_EQ(library["format"], "prosodb-viseme-library");
