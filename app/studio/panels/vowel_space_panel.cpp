@@ -353,12 +353,10 @@ void VowelSpacePanel::showSpace(analysis::VowelSpace space, std::size_t hits) {
     m_table->setRowCount(static_cast<int>(space.groups.size()));
     for (std::size_t i = 0; i < space.groups.size(); ++i) {
         const analysis::VowelGroup& g = space.groups[i];
-        const QString cells[] = {QString::fromStdString(g.label),
-                                 QString::number(static_cast<qulonglong>(g.n)),
-                                 vowelPanelCell(g.meanF1),
-                                 vowelPanelCell(g.sdF1),
-                                 vowelPanelCell(g.meanF2),
-                                 vowelPanelCell(g.sdF2)};
+        const QString cells[] = {
+            QString::fromStdString(g.label), QString::number(static_cast<qulonglong>(g.n)),
+            vowelPanelCell(g.meanF1),        vowelPanelCell(g.sdF1),
+            vowelPanelCell(g.meanF2),        vowelPanelCell(g.sdF2)};
         for (int c = 0; c < static_cast<int>(headers.size()); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

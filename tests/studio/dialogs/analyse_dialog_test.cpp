@@ -29,8 +29,7 @@ protected:
         file = dir / "a.prosodb";
         // Half a second of /a/ at 16 kHz from speaker kal.
         const std::vector<double> vowel = testing::synthVowels(
-            {{0.5, 110, 100, {{700, 80}, {1200, 90}, {2500, 120}, {3500, 150}}, {}}}, 16000,
-            40.0);
+            {{0.5, 110, 100, {{700, 80}, {1200, 90}, {2500, 120}, {3500, 150}}, {}}}, 16000, 40.0);
         testing::writeAudio(dir / "a.wav", std::vector<float>(vowel.begin(), vowel.end()), 16000,
                             1);
         db::Corpus c = db::Corpus::create(file);

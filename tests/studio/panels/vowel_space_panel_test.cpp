@@ -41,9 +41,9 @@ void buildVowelCorpus(const std::filesystem::path& path, bool withFormants = tru
         session.speakerName = speaker;
         session.condition = factor == 1.0 ? "normal" : "loud";
         const schema::RowId sessionId = corpus.sessions().addSession(session);
-        const schema::RowId bundle = testing::addPhoneBundle(
-            corpus, sessionId, "b", 20000,
-            {{"i1", 2000, 2000}, {"a1", 8000, 2000}, {"u0", 14000, 2000}});
+        const schema::RowId bundle =
+            testing::addPhoneBundle(corpus, sessionId, "b", 20000,
+                                    {{"i1", 2000, 2000}, {"a1", 8000, 2000}, {"u0", 14000, 2000}});
         std::vector<double> fm;
         for (int k = 0; k < 100; ++k) {
             const int vowel = k < 33 ? 0 : k < 66 ? 1 : 2;
