@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QPixmap>
+#include <map>
 
 #include "app/studio/main_window.h"
 #include "app/studio/panels/compare_panel.h"
@@ -11,6 +12,7 @@
 #include "app/studio/panels/query_bar.h"
 #include "app/studio/panels/results_panel.h"
 #include "app/studio/panels/review_panel.h"
+#include "app/studio/panels/vowel_space_panel.h"
 #include "app/studio/views/signal_view.h"
 #include "db/corpus.h"
 
@@ -34,6 +36,30 @@ bool prepareReview(MainWindow& window, const StudioOptions& options, QString* er
     review->refresh();
     if (!review->choose(0)) {
         *error = QStringLiteral("review: no boundary has a confidence (segment the corpus first)");
+        return false;
+    }
+    return true;
+}
+
+VowelSpacePanel* vowelSpace(MainWindow& window) {
+    return window.findChild<VowelSpacePanel*>(QStringLiteral("vowelSpace"));
+}
+
+// The Vowel space window with the --vowels queries drawn.
+bool prepareVowels(MainWindow& window, const StudioOptions& options, QString* error) {
+    VowelSpacePanel* panel = vowelSpace(window);
+    VowelSpaceRequest request;
+    request.queries = options.vowels;
+    const std::map<QString, analysis::VowelGrouping> groupings{
+        {QStringLiteral("phoneme"), analysis::VowelGrouping::kPhoneme},
+        {QStringLiteral("phoneme+stress"), analysis::VowelGrouping::kPhonemeStress},
+        {QStringLiteral("condition"), analysis::VowelGrouping::kCondition},
+        {QStringLiteral("speaker"), analysis::VowelGrouping::kSpeaker}};
+    request.options.grouping = groupings.at(options.vowelsBy);
+    panel->setRequest(request);
+    panel->show();
+    if (!panel->run() || !panel->waitForResult(600000) || !panel->hasResult()) {
+        *error = QStringLiteral("vowels: %1").arg(panel->statusText());
         return false;
     }
     return true;
@@ -68,6 +94,7 @@ bool prepareWindow(MainWindow& window, const StudioOptions& options, QString* er
             return false;
         }
     }
+    if (!options.vowels.isEmpty() && !prepareVowels(window, options, error)) return false;
     if (options.view == QStringLiteral("review")) return prepareReview(window, options, error);
     if (!options.query.isEmpty() && window.runQuery(options.query) < 0) {
         *error = QStringLiteral("query: %1").arg(window.queryBar()->errorText());
@@ -113,6 +140,13 @@ bool renderScreenshot(MainWindow& window, const StudioOptions& options, QString*
     if (options.view == QStringLiteral("results")) target = window.results();
     if (options.view == QStringLiteral("browser")) target = window.browser();
     if (options.view == QStringLiteral("compare")) target = window.comparePanel();
+    if (options.view == QStringLiteral("vowels")) {
+        // A window of its own: it gets the whole size.
+        target = vowelSpace(window);
+        target->resize(options.size);
+        target->show();
+        for (int i = 0; i < 3; ++i) QApplication::processEvents();
+    }
     const QPixmap pixmap = target->grab();
     if (pixmap.isNull() || !pixmap.save(options.screenshot, "PNG")) {
         *error = QStringLiteral("%1: cannot be written").arg(options.screenshot);

@@ -10,7 +10,8 @@ namespace prosodb::studio {
 
 QStringList screenshotViews() {
     return {QStringLiteral("main"),    QStringLiteral("signal"),  QStringLiteral("results"),
-            QStringLiteral("browser"), QStringLiteral("compare"), QStringLiteral("review")};
+            QStringLiteral("browser"), QStringLiteral("compare"), QStringLiteral("review"),
+            QStringLiteral("vowels")};
 }
 
 std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QString* error) {
@@ -38,9 +39,10 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         QStringLiteral("BUNDLE"));
     const QCommandLineOption view(
         QStringLiteral("view"),
-        QStringLiteral("What --screenshot renders: main, signal, results, browser, compare, or "
+        QStringLiteral("What --screenshot renders: main, signal, results, browser, compare, "
                        "review (the window with the Review dock and its least confident "
-                       "boundary, of --open's bundle if given, chosen)."),
+                       "boundary, of --open's bundle if given, chosen) or vowels (the Vowel "
+                       "space window)."),
         QStringLiteral("NAME"));
     const QCommandLineOption timings(
         QStringLiteral("timings"),
@@ -59,8 +61,18 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         QStringLiteral("compare-label"),
         QStringLiteral("A name for each --compare group, in their order (default: the query)."),
         QStringLiteral("NAME"));
-    parser.addOptions(
-        {screenshot, size, query, open, view, timings, curves, compare, compareLabel});
+    const QCommandLineOption vowels(
+        QStringLiteral("vowels"),
+        QStringLiteral("Show the Vowel space window (Analyse › Vowel space…) with the hits of "
+                       "this EQL query, and of any other --vowels queries, drawn."),
+        QStringLiteral("EQL"));
+    const QCommandLineOption vowelsBy(
+        QStringLiteral("vowels-by"),
+        QStringLiteral("How --vowels groups its tokens: phoneme (default), phoneme+stress, "
+                       "condition or speaker."),
+        QStringLiteral("NAME"));
+    parser.addOptions({screenshot, size, query, open, view, timings, curves, compare, compareLabel,
+                       vowels, vowelsBy});
     if (!parser.parse(arguments)) {
         *error = parser.errorText();
         return std::nullopt;
@@ -89,6 +101,21 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
     o.timings = parser.isSet(timings);
     o.compare = parser.values(compare);
     o.compareLabels = parser.values(compareLabel);
+    o.vowels = parser.values(vowels);
+    if (parser.isSet(vowelsBy)) {
+        o.vowelsBy = parser.value(vowelsBy);
+        const QStringList groupings{QStringLiteral("phoneme"), QStringLiteral("phoneme+stress"),
+                                    QStringLiteral("condition"), QStringLiteral("speaker")};
+        if (!groupings.contains(o.vowelsBy)) {
+            *error = QStringLiteral("--vowels-by %1: expected one of %2")
+                         .arg(o.vowelsBy, groupings.join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+        if (o.vowels.isEmpty()) {
+            *error = QStringLiteral("--vowels-by needs --vowels");
+            return std::nullopt;
+        }
+    }
     if (parser.isSet(curves))
         o.curves = parser.value(curves).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (parser.isSet(size)) {
@@ -115,8 +142,9 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
         *error = QStringLiteral("--size and --view need --screenshot");
         return std::nullopt;
     }
-    if ((!o.query.isEmpty() || !o.open.isEmpty() || !o.compare.isEmpty()) && o.corpus.isEmpty()) {
-        *error = QStringLiteral("--query, --open and --compare need a corpus");
+    if ((!o.query.isEmpty() || !o.open.isEmpty() || !o.compare.isEmpty() || !o.vowels.isEmpty()) &&
+        o.corpus.isEmpty()) {
+        *error = QStringLiteral("--query, --open, --compare and --vowels need a corpus");
         return std::nullopt;
     }
     if (o.compare.size() == 1) {

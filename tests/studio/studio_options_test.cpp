@@ -91,5 +91,27 @@ TEST(StudioOptionsTest, OneCompareQueryOrUnmatchedLabelsAreRefused) {
     EXPECT_FALSE(parse({"--compare", "A == a", "--compare", "A == b"}, &error));
 }
 
+TEST(StudioOptionsTest, VowelsTakesQueriesAndAGrouping) {
+    QString error;
+    const auto o =
+        parse({"c.prosodb", "--screenshot", "a.png", "--view", "vowels", "--vowels",
+               "Phoneme == AH0", "--vowels", "Phoneme == AH1", "--vowels-by", "phoneme+stress"},
+              &error);
+    ASSERT_TRUE(o) << error.toStdString();
+    EXPECT_EQ(o->view, "vowels");
+    EXPECT_EQ(o->vowels, (QStringList{"Phoneme == AH0", "Phoneme == AH1"}));
+    EXPECT_EQ(o->vowelsBy, "phoneme+stress");
+    EXPECT_EQ(parse({"c.prosodb", "--vowels", "Phoneme == AH0"}, &error)->vowelsBy, "phoneme");
+}
+
+TEST(StudioOptionsTest, AnUnknownVowelGroupingOrOneWithoutQueriesIsRefused) {
+    QString error;
+    EXPECT_FALSE(parse({"c.prosodb", "--vowels", "A == a", "--vowels-by", "word"}, &error));
+    EXPECT_TRUE(error.contains("--vowels-by word")) << error.toStdString();
+    EXPECT_FALSE(parse({"c.prosodb", "--vowels-by", "speaker"}, &error));
+    EXPECT_TRUE(error.contains("needs --vowels")) << error.toStdString();
+    EXPECT_FALSE(parse({"--vowels", "A == a"}, &error));
+}
+
 }  // namespace
 }  // namespace prosodb::studio

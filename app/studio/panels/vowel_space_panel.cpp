@@ -59,9 +59,11 @@ QString vowelPanelError(const schema::Error& e) {
     return QString::fromStdString(e.where() + ": " + e.message());
 }
 
-// The cell text of a number: 5 significant digits (0.1 Hz for F2), "–" for an undefined sd.
-QString vowelPanelCell(double v) {
-    return std::isfinite(v) ? QString::number(v, 'g', 5) : QStringLiteral("–");
+// The cell text of a number: to 0.1 Hz, or 0.001 of the normalised units (z, ln, Bark); "–"
+// for an undefined sd.
+QString vowelPanelCell(double v, const std::string& unit) {
+    if (!std::isfinite(v)) return QStringLiteral("–");
+    return QString::number(v, 'f', unit == "Hz" ? 1 : 3);
 }
 
 std::string vowelPanelCsvNumber(double v) {
@@ -158,12 +160,15 @@ VowelSpacePanel::VowelSpacePanel(QWidget* parent)
     bar->addWidget(m_exportTable);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->setVisible(false);
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
+    m_view->setMinimumHeight(320);
     auto* right = new QSplitter(Qt::Vertical);
     right->addWidget(m_view);
     right->addWidget(m_table);
     right->setStretchFactor(0, 4);
     right->setStretchFactor(1, 1);
+    // The chart takes most of the height, the table (a row per group) the rest.
+    right->setSizes({640, 200});
     auto* results = new QWidget;
     auto* resultsLayout = new QVBoxLayout(results);
     resultsLayout->setContentsMargins(0, 0, 0, 0);
@@ -354,9 +359,9 @@ void VowelSpacePanel::showSpace(analysis::VowelSpace space, std::size_t hits) {
     for (std::size_t i = 0; i < space.groups.size(); ++i) {
         const analysis::VowelGroup& g = space.groups[i];
         const QString cells[] = {
-            QString::fromStdString(g.label), QString::number(static_cast<qulonglong>(g.n)),
-            vowelPanelCell(g.meanF1),        vowelPanelCell(g.sdF1),
-            vowelPanelCell(g.meanF2),        vowelPanelCell(g.sdF2)};
+            QString::fromStdString(g.label),      QString::number(static_cast<qulonglong>(g.n)),
+            vowelPanelCell(g.meanF1, space.unit), vowelPanelCell(g.sdF1, space.unit),
+            vowelPanelCell(g.meanF2, space.unit), vowelPanelCell(g.sdF2, space.unit)};
         for (int c = 0; c < static_cast<int>(headers.size()); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
