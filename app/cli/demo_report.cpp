@@ -149,13 +149,14 @@ std::string vowelFinding(const pipeline::DemoResult& r) {
         return "The corpus has no AH0 and AH1 tokens with F1 and F2 to compare.";
     const double d0 = centroidDistance(r, *ah0), d1 = centroidDistance(r, *ah1);
     return fmt::format(
-        "F1 and F2 at the vowels' temporal midpoints (track fm, Praat's Burg method, ceiling "
-        "5000 Hz for the male voice): AH0 F1 {:.0f} Hz, F2 {:.0f} Hz (n = {}); AH1 F1 {:.0f} Hz, "
+        "F1 and F2 at the vowels' temporal midpoints (track fm, Praat's Burg method, formant "
+        "ceiling {:g} Hz from the speaker's sex): AH0 F1 {:.0f} Hz, F2 {:.0f} Hz (n = {}); AH1 F1 "
+        "{:.0f} Hz, "
         "F2 {:.0f} Hz (n = {}). The centroid of the corpus's vowel space (the mean of its {} "
         "vowels' means, each vowel once) is at F1 {:.0f} Hz, F2 {:.0f} Hz; AH0's mean is {:.0f} "
         "Hz from it, AH1's {:.0f} Hz: {}.",
-        ah0->meanF1, ah0->meanF2, ah0->n, ah1->meanF1, ah1->meanF2, ah1->n, r.centroidVowels,
-        r.vowelCentroidF1, r.vowelCentroidF2, d0, d1,
+        r.formantCeiling, ah0->meanF1, ah0->meanF2, ah0->n, ah1->meanF1, ah1->meanF2, ah1->n,
+        r.centroidVowels, r.vowelCentroidF1, r.vowelCentroidF2, d0, d1,
         d0 < d1 ? "the unstressed vowel is the more central, as vowel reduction predicts"
                 : "the unstressed vowel is NOT the more central here");
 }

@@ -328,11 +328,11 @@ DemoResult buildDemo(const DemoOptions& options, const DemoProgress& progress) {
         corpus, analyse, [&](std::size_t done, std::size_t total, const std::string&) {
             report("formants", done, total);
         });
+    result.formantCeiling = formantReport.speakers.empty()
+                                ? analyse.formantSettings.ceiling
+                                : formantReport.speakers.front().formantCeiling;
     formants.done(fmt::format("{} tracks (fm, bw) for {} bundles, formant ceiling {} Hz",
-                              formantReport.written, formantReport.bundles,
-                              formantReport.speakers.empty()
-                                  ? analyse.formantSettings.ceiling
-                                  : formantReport.speakers.front().formantCeiling));
+                              formantReport.written, formantReport.bundles, result.formantCeiling));
 
     StageClock compare(result, "AH0 vs AH1");
     report("comparison", 0, 1);

@@ -60,6 +60,7 @@ struct DemoResult {
     // phonemes (Phoneme labels with a stress digit, the digit stripped) of their mean F1 and F2,
     // each vowel counted once however frequent. NaN without vowels.
     analysis::VowelSpace stressVowels;
+    double formantCeiling = 0.0;  // Hz, what the formants were analysed with (speaker kal's).
     double vowelCentroidF1 = NAN, vowelCentroidF2 = NAN;  // Hz.
     std::size_t centroidVowels = 0;                       // Vowel phonemes averaged.
     analysis::VisemeLibrary visemes;  // Per phoneme and stress, from every Phoneme of the corpus.
