@@ -24,9 +24,9 @@ namespace prosodb::studio {
 
 namespace {
 
-constexpr schema::BundleStatus kNoteStatuses[] = {
-    schema::BundleStatus::kTodo, schema::BundleStatus::kInProgress,
-    schema::BundleStatus::kFinished};
+constexpr schema::BundleStatus kNoteStatuses[] = {schema::BundleStatus::kTodo,
+                                                  schema::BundleStatus::kInProgress,
+                                                  schema::BundleStatus::kFinished};
 
 }  // namespace
 
@@ -83,9 +83,8 @@ BundleNotesPanel::BundleNotesPanel(CorpusSession* session, QString author, QWidg
     };
     connect(m_add, &QPushButton::clicked, this, add);
     connect(m_text, &QLineEdit::returnPressed, this, add);
-    connect(m_remove, &QPushButton::clicked, this, [this] {
-        removeComment(m_comments->indexOfTopLevelItem(m_comments->currentItem()));
-    });
+    connect(m_remove, &QPushButton::clicked, this,
+            [this] { removeComment(m_comments->indexOfTopLevelItem(m_comments->currentItem())); });
     if (session) {
         connect(session, &CorpusSession::aboutToClose, this, [this] { setBundle(0); });
     }

@@ -106,19 +106,20 @@ TEST_F(BundleNotesPanelTest, CommentsAreStoredAtOnceWithTheCursorsPlaceAndRemove
         EXPECT_EQ(comments[0].positionSeconds, 1.25);
         EXPECT_FALSE(comments[1].positionSeconds.has_value());
     }
-    const QModelIndex row =
-        window->browser()->model()->bundleIndex(notes->bundle()).siblingAtColumn(
-            CorpusTreeModel::kStatusColumn);
-    EXPECT_TRUE(row.data().toString().contains(QStringLiteral("2 comments"))) << row.data()
-                                                                                     .toString()
-                                                                                     .toStdString();
+    const QModelIndex row = window->browser()
+                                ->model()
+                                ->bundleIndex(notes->bundle())
+                                .siblingAtColumn(CorpusTreeModel::kStatusColumn);
+    EXPECT_TRUE(row.data().toString().contains(QStringLiteral("2 comments")))
+        << row.data().toString().toStdString();
     ASSERT_TRUE(notes->removeComment(0));
     EXPECT_EQ(notes->commentCount(), 1);
 }
 
 TEST_F(BundleNotesPanelTest, AnEmptyCommentIsRefusedWithTheStoresReason) {
     EXPECT_FALSE(notes->addComment(QStringLiteral("  ")));
-    EXPECT_TRUE(notes->message().contains(QStringLiteral("empty"))) << notes->message().toStdString();
+    EXPECT_TRUE(notes->message().contains(QStringLiteral("empty")))
+        << notes->message().toStdString();
     EXPECT_EQ(notes->commentCount(), 0);
     EXPECT_FALSE(notes->removeComment(0));
 }
