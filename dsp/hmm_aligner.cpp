@@ -310,13 +310,64 @@ double alignConfidence(const AlignNode& a,
     return std::clamp(near / total, 0.0, 1.0);
 }
 
-}  // namespace
+// The senone of each frame of one node's stay [start, stop) on its best state path: entered
+// at state 0, left through an exit arc.
+void alignStatePath(const AlignNode& node,
+                    int start,
+                    int stop,
+                    const FeatureMatrix& features,
+                    SenoneScorer& scorer,
+                    std::vector<int>& frameSenones) {
+    const int states = node.tmat->states;
+    const int length = stop - start;
+    std::vector<double> score(static_cast<std::size_t>(states), kAlignMinusInf), next = score;
+    std::vector<int> back(static_cast<std::size_t>(length) * static_cast<std::size_t>(states), -1);
+    for (int t = 0; t < length; ++t) {
+        scorer.setFrame(features.row(start + t).data());
+        for (int j = 0; j < states; ++j) {
+            double best = t == 0 && j == 0 ? 0.0 : kAlignMinusInf;
+            int from = t == 0 && j == 0 ? 0 : -1;
+            if (t > 0) {
+                for (int i = 0; i <= j; ++i) {
+                    const double v = score[static_cast<std::size_t>(i)] + node.tmat->at(i, j);
+                    if (v > best) {
+                        best = v;
+                        from = i;
+                    }
+                }
+            }
+            next[static_cast<std::size_t>(j)] =
+                best == kAlignMinusInf
+                    ? kAlignMinusInf
+                    : best + scorer.score(node.senones[static_cast<std::size_t>(j)]);
+            back[static_cast<std::size_t>(t) * static_cast<std::size_t>(states) +
+                 static_cast<std::size_t>(j)] = from;
+        }
+        std::swap(score, next);
+    }
+    int state = 0;
+    double best = kAlignMinusInf;
+    for (int j = 0; j < states; ++j) {
+        const double v = score[static_cast<std::size_t>(j)] + node.tmat->at(j, states);
+        if (v > best) {
+            best = v;
+            state = j;
+        }
+    }
+    for (int t = length - 1; t >= 0; --t) {
+        frameSenones[static_cast<std::size_t>(start + t)] =
+            node.senones[static_cast<std::size_t>(std::max(state, 0))];
+        state = back[static_cast<std::size_t>(t) * static_cast<std::size_t>(states) +
+                     static_cast<std::size_t>(std::max(state, 0))];
+    }
+}
 
-HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
-                              const FeatureMatrix& features,
-                              double endTime,
-                              const std::vector<AlignmentWord>& words,
-                              const HmmAlignSettings& settings) {
+HmmAlignment alignHmmOnce(const schema::AcousticModel& model,
+                          const FeatureMatrix& features,
+                          double endTime,
+                          const std::vector<AlignmentWord>& words,
+                          const HmmAlignSettings& settings,
+                          const float* means) {
     const std::vector<AlignNode> nodes = alignGraph(model, words, settings);
     if (features.dims != model.gaussians.totalLength())
         throw Error(ErrorKind::kInvalidArgument, "alignment",
@@ -330,7 +381,7 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
             ErrorKind::kInvalidArgument, "alignment",
             fmt::format("{} frames ({:.3f} s) are fewer than the {} the phones need at least",
                         features.frames, features.frames * features.step, minFrames));
-    SenoneScorer scorer(model, settings.topN);
+    SenoneScorer scorer(model, settings.topN, means);
     AlignPath path = alignViterbi(nodes, features, scorer, settings.beam);
     if (path.entries.empty() && settings.beam > 0.0)
         path = alignViterbi(nodes, features, scorer, 0.0);
@@ -340,6 +391,7 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
     HmmAlignment out;
     out.frames = features.frames;
     out.logLikelihood = path.logLikelihood;
+    out.frameSenones.assign(static_cast<std::size_t>(features.frames), 0);
     const std::size_t count = path.entries.size();
     const double rate = model.frontEnd.sampleRateHz;
     const double window = std::round(model.frontEnd.windowSeconds * rate) / rate;
@@ -352,6 +404,7 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
         const auto [k, start] = path.entries[i];
         const int stop = i + 1 < count ? path.entries[i + 1].second : features.frames;
         const AlignNode& node = nodes[static_cast<std::size_t>(k)];
+        alignStatePath(node, start, stop, features, scorer, out.frameSenones);
         AlignedSegment seg;
         seg.phone = model.phones[static_cast<std::size_t>(node.ciPhone)];
         seg.word = node.word;
@@ -367,94 +420,22 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
     return out;
 }
 
-namespace {
-
-// The alignments of one sound on several grids merged: each phone's start and end averaged,
-// silences kept where the first alignment has them and they keep a positive length.
-HmmAlignment alignMergeGrids(const std::vector<HmmAlignment>& runs, double endTime) {
-    const HmmAlignment& primary = runs.front();
-    struct PhoneSpan {
-        double start = 0.0, end = 0.0;
-    };
-    std::vector<PhoneSpan> mean;
-    for (const HmmAlignment& run : runs) {
-        std::size_t i = 0;
-        for (const AlignedSegment& seg : run.segments) {
-            if (seg.word < 0) continue;
-            if (mean.size() <= i) mean.resize(i + 1);
-            mean[i].start += seg.start / static_cast<double>(runs.size());
-            mean[i].end += seg.end / static_cast<double>(runs.size());
-            ++i;
-        }
-    }
-    HmmAlignment out;
-    out.logLikelihood = primary.logLikelihood;
-    out.frames = primary.frames;
-    std::size_t phone = 0;
-    const AlignedSegment* pendingSilence = nullptr;
-    for (const AlignedSegment& seg : primary.segments) {
-        if (seg.word < 0) {
-            pendingSilence = &seg;
-            continue;
-        }
-        const double previousEnd = phone == 0 ? 0.0 : mean[phone - 1].end;
-        double start = mean[phone].start;
-        if (pendingSilence != nullptr && previousEnd < start) {
-            AlignedSegment silence = *pendingSilence;
-            silence.start = previousEnd;
-            silence.end = start;
-            if (!out.segments.empty()) out.segments.back().end = previousEnd;
-            out.segments.push_back(silence);
-        } else {
-            start = phone == 0 ? 0.0 : 0.5 * (previousEnd + start);
-            if (!out.segments.empty()) out.segments.back().end = start;
-        }
-        pendingSilence = nullptr;
-        AlignedSegment merged = seg;
-        merged.start = out.segments.empty() ? 0.0 : start;
-        out.segments.push_back(merged);
-        ++phone;
-    }
-    const double lastEnd = mean.empty() ? endTime : mean.back().end;
-    if (pendingSilence != nullptr && lastEnd < endTime) {
-        out.segments.back().end = lastEnd;
-        AlignedSegment silence = *pendingSilence;
-        silence.start = lastEnd;
-        out.segments.push_back(silence);
-    }
-    out.segments.back().end = endTime;
-    return out;
-}
-
 }  // namespace
 
-HmmAlignment alignHmm(const schema::AcousticModel& model,
-                      const Sound& sound16k,
-                      const std::vector<AlignmentWord>& words,
-                      const HmmAlignSettings& settings) {
-    const FeatureMatrix features = computeSphinxFeatures(sound16k, model.frontEnd);
-    HmmAlignment primary = alignHmmFeatures(model, features, sound16k.endTime(), words, settings);
-    const int grids = std::clamp(settings.gridOffsets, 1, 10);
-    if (grids == 1 || sound16k.channels() == 0) return primary;
-    std::vector<HmmAlignment> runs = {std::move(primary)};
-    const double shift = sound16k.rateHz() / model.frontEnd.frameRateHz;
-    const auto x = sound16k.channel(0);
-    for (int k = 1; k < grids; ++k) {
-        const auto skip = static_cast<std::size_t>(std::lround(shift * k / grids));
-        if (skip >= x.size()) break;
-        const Sound shifted(
-            std::vector<double>(x.begin() + static_cast<std::ptrdiff_t>(skip), x.end()), 1,
-            sound16k.rateHz(),
-            sound16k.firstSampleTime() + static_cast<double>(skip) / sound16k.rateHz(),
-            sound16k.endTime());
-        try {
-            runs.push_back(alignHmmFeatures(model, computeSphinxFeatures(shifted, model.frontEnd),
-                                            sound16k.endTime(), words, settings));
-        } catch (const schema::Error&) {
-            break;  // A grid one frame short of the phones' minimum: refine with the others.
-        }
+HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
+                              const FeatureMatrix& features,
+                              double endTime,
+                              const std::vector<AlignmentWord>& words,
+                              const HmmAlignSettings& settings,
+                              const SpeakerAdaptation* speaker) {
+    SpeakerAdaptation own;
+    if (speaker == nullptr && settings.adaptationPasses > 0) {
+        own = adaptHmmSpeaker(model, {{&features, endTime, words}}, settings);
+        speaker = &own;
     }
-    return alignMergeGrids(runs, sound16k.endTime());
+    const float* means =
+        speaker != nullptr && !speaker->means.empty() ? speaker->means.data() : nullptr;
+    return alignHmmOnce(model, features, endTime, words, settings, means);
 }
 
 }  // namespace prosodb::dsp

@@ -7,6 +7,7 @@
 
 #include "dsp/feature_matrix.h"
 #include "dsp/sound.h"
+#include "dsp/speaker_adaptation.h"
 #include "schema/acoustic_model.h"
 #include "schema/error.h"
 
@@ -42,6 +43,14 @@ struct HmmAlignSettings {
     int confidenceWindow = 5;
     int confidenceTolerance = 1;
     double confidenceScale = 0.1;
+    // Unsupervised speaker adaptation: align, adapt the model's means to the aligned frames
+    // (dsp/speaker_adaptation.h), align again; this many times (0 = none). alignHmm and
+    // alignHmmFeatures adapt to the one utterance they are given; alignHmmSpeaker to all of a
+    // speaker's. Each pass costs about one alignment more. 1 measured best (docs/hmm-aligner.md:
+    // +4.7, +1.1 and +2.0 points within 20 ms on ae, clean and noisy Festival speech; 2 passes
+    // gave back part of it).
+    int adaptationPasses = 1;
+    AdaptationSettings adaptation;
 };
 
 struct AlignedSegment {
@@ -56,6 +65,7 @@ struct HmmAlignment {
     std::vector<AlignedSegment> segments;  // In time order, covering the whole sound.
     double logLikelihood = 0.0;            // Of the best path, natural log.
     int frames = 0;
+    std::vector<int> frameSenones;  // Per frame, the senone of the best path's state.
 };
 
 // No path reached the end of the sound: the audio and the phones do not match well enough for
@@ -72,10 +82,13 @@ public:
 // (schema::Error) for no words, a word without phones, a phone the model lacks (the message names
 // it and the word), a sound at another rate or shorter than the phones' minimum duration;
 // AlignmentDoesNotConverge as above. The model must be one readSphinxModel returned.
+// `speaker`, when given, is the speaker's adaptation (adaptHmmSpeaker) and is used as it is:
+// settings.adaptationPasses then adds none (an empty one aligns with the model's own means).
 HmmAlignment alignHmm(const schema::AcousticModel& model,
                       const Sound& sound16k,
                       const std::vector<AlignmentWord>& words,
-                      const HmmAlignSettings& settings = {});
+                      const HmmAlignSettings& settings = {},
+                      const SpeakerAdaptation* speaker = nullptr);
 
 // The same on features already computed (computeSphinxFeatures), for tests and callers that
 // align several prompts to one sound. `endTime` is where the last segment ends (seconds).
@@ -83,6 +96,33 @@ HmmAlignment alignHmmFeatures(const schema::AcousticModel& model,
                               const FeatureMatrix& features,
                               double endTime,
                               const std::vector<AlignmentWord>& words,
-                              const HmmAlignSettings& settings = {});
+                              const HmmAlignSettings& settings = {},
+                              const SpeakerAdaptation* speaker = nullptr);
+
+// One of a speaker's utterances: its features (computeSphinxFeatures), where its sound ends
+// (seconds) and its words.
+struct SpeakerUtterance {
+    const FeatureMatrix* features = nullptr;
+    double endTime = 0.0;
+    std::vector<AlignmentWord> words;
+};
+
+// The speaker's adaptation after settings.adaptationPasses passes over all the utterances
+// (each pass aligns every utterance with the adaptation so far and re-estimates it from all
+// their aligned frames); empty for 0 passes. An utterance that fails to align (the errors of
+// alignHmmFeatures) is left out of the adaptation and counted in `skipped` when given; the
+// others still adapt the model.
+SpeakerAdaptation adaptHmmSpeaker(const schema::AcousticModel& model,
+                                  const std::vector<SpeakerUtterance>& utterances,
+                                  const HmmAlignSettings& settings = {},
+                                  int* skipped = nullptr);
+
+// A speaker's several sounds (16 kHz) aligned together: adaptHmmSpeaker over all, then each
+// aligned with the speaker's adaptation. words[i] are sounds[i]'s. kInvalidArgument when the
+// two lists differ in length; otherwise the errors of alignHmm for the first sound that fails.
+std::vector<HmmAlignment> alignHmmSpeaker(const schema::AcousticModel& model,
+                                          const std::vector<Sound>& sounds16k,
+                                          const std::vector<std::vector<AlignmentWord>>& words,
+                                          const HmmAlignSettings& settings = {});
 
 }  // namespace prosodb::dsp

@@ -9,8 +9,9 @@
 
 namespace prosodb::dsp {
 
-SenoneScorer::SenoneScorer(const schema::AcousticModel& model, int topN)
+SenoneScorer::SenoneScorer(const schema::AcousticModel& model, int topN, const float* means)
     : m_model(model),
+      m_means(means != nullptr ? means : model.gaussians.means.data()),
       m_topN(std::clamp(topN, 1, std::clamp(model.gaussians.densities, 1, 64))),
       m_streams(model.gaussians.streams()) {
     const auto& fe = model.frontEnd;
@@ -61,7 +62,7 @@ void SenoneScorer::evaluateCodebook(int cb) {
                              static_cast<std::size_t>(s)) *
                                 nd;
         for (std::size_t d = 0; d < nd; ++d) {
-            const float* mean = g.means.data() + valueOffset;
+            const float* mean = m_means + valueOffset;
             const float* prec = g.halfPrecisions.data() + valueOffset;
             valueOffset += static_cast<std::size_t>(length);
             float v = norm[d];

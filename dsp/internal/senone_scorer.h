@@ -13,10 +13,11 @@ namespace prosodb::dsp {
 // Scores one frame at a time. For a frame, each codebook's densities are evaluated once (the
 // first time a senone of it is asked for) and its topN best kept per stream; a senone's score is
 // Σ over streams of ln Σ over those topN of weight × density, natural log. Features must have the
-// model's total stream length; the model must outlive the scorer.
+// model's total stream length; the model (and `means`) must outlive the scorer. `means`, when
+// given, replaces the model's Gaussian means (a speaker's adaptation, in their layout).
 class SenoneScorer {
 public:
-    SenoneScorer(const schema::AcousticModel& model, int topN);
+    SenoneScorer(const schema::AcousticModel& model, int topN, const float* means = nullptr);
 
     // Starts frame `row` (model.gaussians.totalLength() values, streams concatenated in
     // frontEnd.subvectors order or contiguously when there are none).
@@ -27,6 +28,7 @@ private:
     void evaluateCodebook(int codebook);
 
     const schema::AcousticModel& m_model;
+    const float* m_means;
     int m_topN;
     int m_streams;
     std::vector<int> m_streamOffsets;  // Of each stream in the gathered vector.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -179,6 +180,81 @@ TEST(HmmAlignerTest, FeaturesThatNoPathCanScoreDoNotConverge) {
         EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
         EXPECT_NE(std::string(e.what()).find("does not converge"), std::string::npos) << e.what();
     }
+}
+
+TEST(HmmAlignerTest, EveryFrameCarriesASenoneOfItsSegmentsPhone) {
+    const auto model = tinyModel();
+    const auto f = frames({{0.0f, 4}, {10.0f, 20}, {-10.0f, 25}});
+    const auto a = alignHmmFeatures(model, f, 0.5, {{{"A"}}, {{"B"}}});
+    ASSERT_EQ(a.frameSenones.size(), 49u);
+    // tinyModel's senones of phone p are 3p, 3p + 1, 3p + 2, in state order.
+    const std::map<std::string, int> phone = {{"A", 0}, {"B", 1}, {"SIL", 2}};
+    for (const auto& seg : a.segments) {
+        int previous = -1;
+        for (int t = static_cast<int>(std::lround(seg.start / 0.01));
+             t < static_cast<int>(std::lround(seg.end / 0.01)) && t < 49; ++t) {
+            const int s = a.frameSenones[static_cast<std::size_t>(t)];
+            EXPECT_EQ(s / 3, phone.at(seg.phone)) << "frame " << t;
+            EXPECT_GE(s, previous) << "frame " << t;  // Left to right.
+            previous = s;
+        }
+    }
+}
+
+// A speaker 3 units below the model: adapting to the utterance recovers the shift (a one-row
+// MLLR transform), which raises the path's likelihood by about 200 frames × 3² / 2 nats.
+TEST(HmmAlignerTest, AdaptingToTheUtteranceRaisesItsPathLikelihood) {
+    const auto model = tinyModel();
+    const auto f = frames({{-3.0f, 30}, {7.0f, 70}, {-13.0f, 70}, {-3.0f, 30}});
+    HmmAlignSettings none;
+    none.adaptationPasses = 0;
+    HmmAlignSettings adapted;
+    adapted.adaptationPasses = 1;
+    const auto a = alignHmmFeatures(model, f, 2.0, {{{"A"}}, {{"B"}}}, none);
+    const auto b = alignHmmFeatures(model, f, 2.0, {{{"A"}}, {{"B"}}}, adapted);
+    EXPECT_GT(b.logLikelihood, a.logLikelihood + 800.0);
+    ASSERT_EQ(a.segments.size(), b.segments.size());
+    for (std::size_t i = 0; i < a.segments.size(); ++i)
+        EXPECT_NEAR(a.segments[i].start, b.segments[i].start, 1e-9) << i;
+}
+
+TEST(HmmAlignerTest, ASpeakersUtterancesShareOneAdaptation) {
+    const auto model = tinyModel();
+    const auto one = frames({{-3.0f, 30}, {7.0f, 40}, {-13.0f, 40}, {-3.0f, 10}});
+    const auto two = frames({{-3.0f, 10}, {-13.0f, 40}, {7.0f, 40}, {-3.0f, 30}});
+    HmmAlignSettings settings;
+    settings.adaptation.minTransformFrames = 150;  // Neither utterance alone has enough.
+    const std::vector<SpeakerUtterance> utterances = {{&one, 1.2, {{{"A"}}, {{"B"}}}},
+                                                      {&two, 1.2, {{{"B"}}, {{"A"}}}}};
+    int skipped = -1;
+    const SpeakerAdaptation speaker = adaptHmmSpeaker(model, utterances, settings, &skipped);
+    EXPECT_EQ(skipped, 0);
+    EXPECT_EQ(speaker.frames, 240);
+    ASSERT_EQ(speaker.means.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_NEAR(speaker.means[i], model.gaussians.means[i] - 3.0f, 0.05) << i;
+    const auto alone = alignHmmFeatures(model, one, 1.2, utterances[0].words, settings);
+    const auto together =
+        alignHmmFeatures(model, one, 1.2, utterances[0].words, settings, &speaker);
+    EXPECT_GT(together.logLikelihood, alone.logLikelihood + 300.0);
+}
+
+TEST(HmmAlignerTest, SpeakerAlignmentNeedsOneWordListPerSound) {
+    const auto model = tinyModel();
+    const std::vector<Sound> sounds = {Sound(std::vector<double>(16000, 0.0), 16000.0)};
+    EXPECT_THROW(alignHmmSpeaker(model, sounds, {}), schema::Error);
+}
+
+TEST(HmmAlignerTest, AnUtteranceThatCannotBeAlignedIsLeftOutOfTheSpeakersAdaptation) {
+    const auto model = tinyModel();
+    const auto good = frames({{-3.0f, 30}, {7.0f, 70}, {-13.0f, 70}, {-3.0f, 30}});
+    const auto tooShort = frames({{7.0f, 4}});
+    const std::vector<SpeakerUtterance> utterances = {{&good, 2.0, {{{"A"}}, {{"B"}}}},
+                                                      {&tooShort, 0.04, {{{"A"}}, {{"B"}}}}};
+    int skipped = -1;
+    const SpeakerAdaptation speaker = adaptHmmSpeaker(model, utterances, {}, &skipped);
+    EXPECT_EQ(skipped, 1);
+    EXPECT_EQ(speaker.frames, 200);
 }
 
 }  // namespace

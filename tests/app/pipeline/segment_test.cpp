@@ -265,7 +265,7 @@ TEST_F(SegmentTest, WordBoundariesOfTheAeRecordingsAgreeWithTheHandLabels) {
                   << 1000 * a.meanAbsoluteError << " ms\n";
         // What the aligners reach today (docs/segmentation.md); issue 19 asks 80 % and 95 %.
         if (aligner == AlignerKind::kHmm) {
-            EXPECT_GE(a.share(a.within20ms), 0.62);
+            EXPECT_GE(a.share(a.within20ms), 0.67);
             EXPECT_GE(a.share(a.within50ms), 0.88);
         } else {
             EXPECT_GE(a.share(a.within20ms), 0.45);

@@ -67,27 +67,36 @@ std::vector<AeWord> aeWords(const schema::Annotation& annotation, double rate) {
     return out;
 }
 
-TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
+// What is missing to run the ae tests, or empty.
+std::string aeMissing() {
+    if (testing::sharedData().empty() || !fs::exists(testing::sharedData() / "emu-ae/ae_emuDB"))
+        return "needs ../shared/data/emu-ae";
+    if (!importers::findSphinxModel()) return "needs pocketsphinx-en-us";
+    if (!fs::exists("/usr/share/festival/dicts/cmu/cmudict-0.4.out")) return "needs festlex-cmu";
+    return {};
+}
+
+// The signed error (seconds) of every word boundary of the seven recordings, each recording
+// adapted to alone (alignHmm) or all seven to their one speaker (alignHmmSpeaker).
+std::vector<double> aeBoundaryErrors(bool bySpeaker) {
     const fs::path root = testing::sharedData() / "emu-ae/ae_emuDB";
     const fs::path dictFile = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
     const auto modelDir = importers::findSphinxModel();
-    if (testing::sharedData().empty() || !fs::exists(root))
-        GTEST_SKIP() << "needs ../shared/data/emu-ae";
-    if (!modelDir) GTEST_SKIP() << "needs pocketsphinx-en-us";
-    if (!fs::exists(dictFile)) GTEST_SKIP() << "needs festlex-cmu";
     const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
     const importers::CmuDictionary dict = importers::CmuDictionary::read(dictFile);
     const importers::EmuDbLayout layout = importers::scanEmuDb(root);
     const importers::EmuDbConfig config = importers::readEmuDbConfig(layout.configFile);
-    std::vector<double> errors;  // Seconds, one per word boundary.
+    std::vector<std::vector<AeWord>> references;
+    std::vector<std::vector<dsp::AlignmentWord>> prompts;
+    std::vector<dsp::Sound> sounds;
     for (const auto& bundle : layout.bundles) {
         const auto annot = importers::readEmuAnnotation(bundle.dir / (bundle.name + "_annot.json"),
                                                         config.hierarchy);
         const schema::AudioData audio = importers::readAudio(bundle.dir / annot.annotates);
         const double rate = audio.info.sampleRate;
-        const std::vector<AeWord> reference = aeWords(annot.annotation, rate);
+        references.push_back(aeWords(annot.annotation, rate));
         std::vector<dsp::AlignmentWord> words;
-        for (const AeWord& w : reference) {
+        for (const AeWord& w : references.back()) {
             dsp::AlignmentWord word;
             // Festival's compiled lexicon has no contractions (its addenda hold them); the
             // lead's lexicon step gives them Festival's pronunciation, as here.
@@ -97,7 +106,8 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
                 continue;
             }
             const auto prons = dict.lookup(w.text);
-            ASSERT_FALSE(prons.empty()) << w.text << " is not in the CMU dictionary";
+            EXPECT_FALSE(prons.empty()) << w.text << " is not in the CMU dictionary";
+            if (prons.empty()) return {};
             for (const auto& p : prons.front()->phones()) {
                 std::string name = p.text();
                 name.erase(std::remove_if(name.begin(), name.end(), ::isdigit), name.end());
@@ -105,10 +115,23 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
             }
             words.push_back(word);
         }
+        prompts.push_back(std::move(words));
         const dsp::Sound sound(std::span<const float>(audio.samples), audio.info.channels, rate);
-        const dsp::HmmAlignSettings settings;
-        const dsp::HmmAlignment a =
-            dsp::alignHmm(model, dsp::resample(sound, 16000.0), words, settings);
+        sounds.push_back(dsp::resample(sound, 16000.0));
+    }
+    const dsp::HmmAlignSettings settings;
+    std::vector<dsp::HmmAlignment> alignments;
+    if (bySpeaker) {
+        alignments = dsp::alignHmmSpeaker(model, sounds, prompts, settings);
+    } else {
+        for (std::size_t i = 0; i < sounds.size(); ++i)
+            alignments.push_back(dsp::alignHmm(model, sounds[i], prompts[i], settings));
+    }
+    std::vector<double> errors;  // Seconds, one per word boundary.
+    for (std::size_t b = 0; b < sounds.size(); ++b) {
+        const dsp::HmmAlignment& a = alignments[b];
+        const std::vector<AeWord>& reference = references[b];
+        const auto& words = prompts[b];
         for (const auto& seg : a.segments)
             std::printf("  %s %d %.3f %.3f %.2f\n", seg.phone.c_str(), seg.word, seg.start, seg.end,
                         seg.startConfidence);
@@ -127,22 +150,44 @@ TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
             if (!touches) errors.push_back(ends[w] - reference[w].end);
         }
     }
-    auto within = [&](double tolerance) {
-        const auto n = std::count_if(errors.begin(), errors.end(),
-                                     [&](double e) { return std::fabs(e) <= tolerance; });
-        return 100.0 * static_cast<double>(n) / static_cast<double>(errors.size());
-    };
+    return errors;
+}
+
+double aeWithin(const std::vector<double>& errors, double tolerance) {
+    const auto n = std::count_if(errors.begin(), errors.end(),
+                                 [&](double e) { return std::fabs(e) <= tolerance; });
+    return 100.0 * static_cast<double>(n) / static_cast<double>(errors.size());
+}
+
+void aePrint(const char* what, const std::vector<double>& errors) {
     double mean = 0.0;
     for (double e : errors) mean += e;
     mean /= static_cast<double>(errors.size());
     std::printf(
-        "ae word boundaries: %zu, within 20 ms %.1f %%, within 50 ms %.1f %%, "
+        "ae word boundaries, %s: %zu, within 20 ms %.1f %%, within 50 ms %.1f %%, "
         "mean signed error %.1f ms\n",
-        errors.size(), within(0.020), within(0.050), mean * 1000.0);
+        what, errors.size(), aeWithin(errors, 0.020), aeWithin(errors, 0.050), mean * 1000.0);
+}
+
+TEST(HmmAlignerAeTest, WordBoundariesOfTheSevenAeRecordings) {
+    if (const std::string missing = aeMissing(); !missing.empty()) GTEST_SKIP() << missing;
+    const std::vector<double> errors = aeBoundaryErrors(false);
+    ASSERT_FALSE(errors.empty());
+    aePrint("each recording adapted to", errors);
     // Issue 19 asks for 80 % and 95 %; the US English PTM model on Australian English reaches
-    // 61.5 % and 92.3 % (docs/hmm-aligner.md). These floors guard what it reaches.
-    EXPECT_GE(within(0.020), 60.0);
-    EXPECT_GE(within(0.050), 90.0);
+    // 66.2 % and 90.8 % with one pass of adaptation (docs/hmm-aligner.md). These floors guard it.
+    EXPECT_GE(aeWithin(errors, 0.020), 66.0);
+    EXPECT_GE(aeWithin(errors, 0.050), 90.0);
+}
+
+TEST(HmmAlignerAeTest, WordBoundariesWhenTheSevenRecordingsAdaptTheModelTogether) {
+    if (const std::string missing = aeMissing(); !missing.empty()) GTEST_SKIP() << missing;
+    const std::vector<double> errors = aeBoundaryErrors(true);
+    ASSERT_FALSE(errors.empty());
+    aePrint("adapted to the speaker", errors);
+    // 64.6 % and 90.8 %: the speaker's seven recordings together do no better than each alone.
+    EXPECT_GE(aeWithin(errors, 0.020), 63.0);
+    EXPECT_GE(aeWithin(errors, 0.050), 90.0);
 }
 
 TEST(HmmAlignerAeTest, RefiningOverShiftedGridsKeepsTheSegmentsContiguous) {

@@ -78,7 +78,8 @@ struct BoundaryError {
 };
 
 struct FestivalScores {
-    std::vector<double> clean, noisy;  // Errors in seconds, one per phone boundary.
+    std::vector<double> clean, noisy;                // Errors in seconds, one per phone boundary.
+    std::vector<double> speakerClean, speakerNoisy;  // The same, adapted to all 20 sentences.
     std::vector<BoundaryError> cleanWithConfidence;
 };
 
@@ -87,13 +88,16 @@ FestivalScores& festivalScores() {
     return scores;
 }
 
-// Errors of each boundary between Festival's consecutive segments (pauses included, the sound's
-// two ends not) under the alignment of `samples`.
-std::vector<BoundaryError> boundaryErrors(const schema::AcousticModel& model,
-                                          const std::vector<double>& samples,
-                                          const std::vector<FestivalSegment>& segs) {
+// Festival's segments as the aligner's words, and each segment's index among the non-pause ones
+// (-1 for a pause).
+struct FestivalPrompt {
     std::vector<dsp::AlignmentWord> words;
-    std::vector<int> phoneOf(segs.size(), -1);  // Index among the non-pause segments.
+    std::vector<int> phoneOf;
+};
+
+FestivalPrompt festivalPrompt(const std::vector<FestivalSegment>& segs) {
+    FestivalPrompt out;
+    out.phoneOf.assign(segs.size(), -1);
     std::string current;
     int phones = 0;
     for (std::size_t i = 0; i < segs.size(); ++i) {
@@ -103,15 +107,22 @@ std::vector<BoundaryError> boundaryErrors(const schema::AcousticModel& model,
             continue;
         }
         // Segments outside any word (Festival's inserted ones) stay with the word they are in.
-        const bool newWord =
-            words.empty() || current.empty() || (segs[i].word != "0" && segs[i].word != current);
-        if (newWord) words.push_back({});
+        const bool newWord = out.words.empty() || current.empty() ||
+                             (segs[i].word != "0" && segs[i].word != current);
+        if (newWord) out.words.push_back({});
         if (segs[i].word != "0") current = segs[i].word;
-        words.back().phones.push_back(phone);
-        phoneOf[i] = phones++;
+        out.words.back().phones.push_back(phone);
+        out.phoneOf[i] = phones++;
     }
-    const dsp::HmmAlignSettings settings;
-    const dsp::HmmAlignment a = dsp::alignHmm(model, dsp::Sound(samples, 16000.0), words, settings);
+    return out;
+}
+
+// Errors of each boundary between Festival's consecutive segments (pauses included, the sound's
+// two ends not) under the alignment `a` of their prompt.
+std::vector<BoundaryError> boundaryErrors(const dsp::HmmAlignment& a,
+                                          const FestivalPrompt& prompt,
+                                          const std::vector<FestivalSegment>& segs) {
+    const std::vector<int>& phoneOf = prompt.phoneOf;
     std::vector<double> starts, ends, startConfidence, endConfidence;
     for (std::size_t k = 0; k < a.segments.size(); ++k) {
         const auto& seg = a.segments[k];
@@ -138,6 +149,23 @@ std::vector<BoundaryError> boundaryErrors(const schema::AcousticModel& model,
         errors.push_back({hypothesis - reference, confidence});
     }
     return errors;
+}
+
+// The sentences aligned one by one, or together as one speaker's (alignHmmSpeaker).
+std::vector<dsp::HmmAlignment> alignSentences(const schema::AcousticModel& model,
+                                              const std::vector<dsp::Sound>& sounds,
+                                              const std::vector<FestivalPrompt>& prompts,
+                                              bool bySpeaker) {
+    const dsp::HmmAlignSettings settings;
+    std::vector<dsp::HmmAlignment> out;
+    if (bySpeaker) {
+        std::vector<std::vector<dsp::AlignmentWord>> words;
+        for (const FestivalPrompt& p : prompts) words.push_back(p.words);
+        return dsp::alignHmmSpeaker(model, sounds, words, settings);
+    }
+    for (std::size_t i = 0; i < sounds.size(); ++i)
+        out.push_back(dsp::alignHmm(model, sounds[i], prompts[i].words, settings));
+    return out;
 }
 
 class HmmAlignerFestivalTest : public ::testing::Test {
@@ -167,17 +195,33 @@ protected:
                         (tmp / "festival.log").string());
         if (std::system(command.c_str()) != 0) return;
         const schema::AcousticModel model = importers::readSphinxModel(*modelDir);
+        std::vector<std::vector<FestivalSegment>> segs;
+        std::vector<FestivalPrompt> prompts;
+        std::vector<dsp::Sound> clean, noisy;
         for (std::size_t i = 0; i < kFestivalSentences.size(); ++i) {
             const auto audio = importers::readAudio(tmp / fmt::format("s{}.wav", i));
-            const auto segs = readSegs(tmp / fmt::format("s{}.segs", i));
+            segs.push_back(readSegs(tmp / fmt::format("s{}.segs", i)));
+            prompts.push_back(festivalPrompt(segs.back()));
             std::vector<double> samples(audio.samples.begin(), audio.samples.end());
-            for (const BoundaryError& e : boundaryErrors(model, samples, segs)) {
-                festivalScores().clean.push_back(e.error);
-                festivalScores().cleanWithConfidence.push_back(e);
+            noisy.emplace_back(testing::addPinkNoise(samples, 20.0, 19 + i), 16000.0);
+            clean.emplace_back(std::move(samples), 16000.0);
+        }
+        const auto cleanAlignments = alignSentences(model, clean, prompts, false);
+        const auto noisyAlignments = alignSentences(model, noisy, prompts, false);
+        const auto speakerClean = alignSentences(model, clean, prompts, true);
+        const auto speakerNoisy = alignSentences(model, noisy, prompts, true);
+        auto& scores = festivalScores();
+        for (std::size_t i = 0; i < kFestivalSentences.size(); ++i) {
+            for (const BoundaryError& e : boundaryErrors(cleanAlignments[i], prompts[i], segs[i])) {
+                scores.clean.push_back(e.error);
+                scores.cleanWithConfidence.push_back(e);
             }
-            for (const BoundaryError& e :
-                 boundaryErrors(model, testing::addPinkNoise(samples, 20.0, 19 + i), segs))
-                festivalScores().noisy.push_back(e.error);
+            for (const BoundaryError& e : boundaryErrors(noisyAlignments[i], prompts[i], segs[i]))
+                scores.noisy.push_back(e.error);
+            for (const BoundaryError& e : boundaryErrors(speakerClean[i], prompts[i], segs[i]))
+                scores.speakerClean.push_back(e.error);
+            for (const BoundaryError& e : boundaryErrors(speakerNoisy[i], prompts[i], segs[i]))
+                scores.speakerNoisy.push_back(e.error);
         }
     }
 };
@@ -201,8 +245,8 @@ TEST_F(HmmAlignerFestivalTest, PhoneBoundariesOfCleanSpeech) {
         "Festival ked, clean: %zu phone boundaries, within 20 ms %.1f %%, 50 ms %.1f %%, "
         "mean signed error %.1f ms\n",
         errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050), meanMs(errors));
-    // Issue 19 asks for 85 % and 97 %; reached: 81.5 % and 98.3 % (docs/hmm-aligner.md).
-    EXPECT_GE(shareWithin(errors, 0.020), 80.0);
+    // Issue 19 asks for 85 % and 97 %; reached: 81.9 % and 98.2 % (docs/hmm-aligner.md).
+    EXPECT_GE(shareWithin(errors, 0.020), 81.5);
     EXPECT_GE(shareWithin(errors, 0.050), 97.0);
 }
 
@@ -213,9 +257,25 @@ TEST_F(HmmAlignerFestivalTest, PhoneBoundariesWithPinkNoiseAt20Db) {
         "Festival ked, pink noise 20 dB: %zu phone boundaries, within 20 ms %.1f %%, "
         "50 ms %.1f %%\n",
         errors.size(), shareWithin(errors, 0.020), shareWithin(errors, 0.050));
-    // Issue 19 asks for 75 % and 93 %; reached: 73.0 % and 93.3 % (docs/hmm-aligner.md).
-    EXPECT_GE(shareWithin(errors, 0.020), 72.0);
+    // Issue 19 asks for 75 % and 93 %; reached: 75.0 % and 93.7 % (docs/hmm-aligner.md).
+    EXPECT_GE(shareWithin(errors, 0.020), 74.5);
     EXPECT_GE(shareWithin(errors, 0.050), 93.0);
+}
+
+TEST_F(HmmAlignerFestivalTest, PhoneBoundariesWhenTheTwentySentencesAdaptTheModelTogether) {
+    const auto& clean = festivalScores().speakerClean;
+    const auto& noisy = festivalScores().speakerNoisy;
+    if (clean.empty()) GTEST_SKIP() << "needs festival, festvox-kdlpc16k and pocketsphinx-en-us";
+    std::printf(
+        "Festival ked adapted to the speaker: clean within 20 ms %.1f %%, 50 ms %.1f %%; "
+        "pink noise 20 dB within 20 ms %.1f %%, 50 ms %.1f %%\n",
+        shareWithin(clean, 0.020), shareWithin(clean, 0.050), shareWithin(noisy, 0.020),
+        shareWithin(noisy, 0.050));
+    // 80.8 / 98.3 % and 74.7 / 93.5 %: no better than each sentence adapted to alone.
+    EXPECT_GE(shareWithin(clean, 0.020), 80.5);
+    EXPECT_GE(shareWithin(clean, 0.050), 97.5);
+    EXPECT_GE(shareWithin(noisy, 0.020), 74.0);
+    EXPECT_GE(shareWithin(noisy, 0.050), 93.0);
 }
 
 TEST_F(HmmAlignerFestivalTest, TheLeastConfidentBoundariesAreTheWorstPlaced) {
