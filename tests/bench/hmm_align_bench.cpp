@@ -76,6 +76,7 @@ const HmmBenchInput& hmmBenchInput() {
     return input;
 }
 
+// state.range(0): adaptation passes (the default, 1, and 0 for the unadapted alignment).
 void BM_HmmAlign30s(benchmark::State& state) {
     const HmmBenchInput& in = hmmBenchInput();
     if (!in.missing.empty()) {
@@ -83,8 +84,10 @@ void BM_HmmAlign30s(benchmark::State& state) {
         return;
     }
     const dsp::Sound sound(in.samples, 16000.0);
+    dsp::HmmAlignSettings settings;
+    settings.adaptationPasses = static_cast<int>(state.range(0));
     for (auto _ : state) {
-        const dsp::HmmAlignment a = dsp::alignHmm(in.model, sound, in.words);
+        const dsp::HmmAlignment a = dsp::alignHmm(in.model, sound, in.words, settings);
         benchmark::DoNotOptimize(a.logLikelihood);
     }
     state.counters["audio_s"] = sound.duration();
@@ -92,7 +95,7 @@ void BM_HmmAlign30s(benchmark::State& state) {
     state.counters["x_realtime"] = benchmark::Counter(
         sound.duration() * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_HmmAlign30s)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HmmAlign30s)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SphinxFeatures30s(benchmark::State& state) {
     const HmmBenchInput& in = hmmBenchInput();

@@ -34,7 +34,7 @@ schema::AcousticModel adaptModel() {
     g.codebooks = 2;
     g.densities = 4;
     g.streamLengths = {2};
-    g.means = {-4, -4, 4, -4, -4, 4, 4, 4,  // A
+    g.means = {-4, -4, 4, -4, -4, 4, 4, 4,   // A
                -2, 0,  6, 0,  -2, 8, 6, 8};  // SIL
     g.halfPrecisions.assign(16, 0.5f);
     g.logNormalisers.assign(8, static_cast<float>(-std::log(2.0 * M_PI)));
@@ -101,8 +101,8 @@ const Affine kSilenceMap{{1.0, 0.0, 0.0, 1.0}, {1.5, 1.0}};
 TEST(SpeakerAdaptationTest, MllrRecoversAKnownAffineMapOfTheFeaturesPerClass) {
     const auto m = adaptModel();
     FeatureMatrix f;
-    const std::vector<AdaptationFrames> data = {drawFrames(m, f, 3000, 1000, kSpeechMap,
-                                                           kSilenceMap)};
+    const std::vector<AdaptationFrames> data = {
+        drawFrames(m, f, 3000, 1000, kSpeechMap, kSilenceMap)};
     // The first estimate's posteriors come from the unadapted means; two more passes (EM) use
     // the adapted ones.
     SpeakerAdaptation adapted = adaptSpeaker(m, data);
@@ -116,8 +116,7 @@ TEST(SpeakerAdaptationTest, MllrRecoversAKnownAffineMapOfTheFeaturesPerClass) {
 TEST(SpeakerAdaptationTest, OneSharedTransformWhenTheSilenceHasTooFewFrames) {
     const auto m = adaptModel();
     FeatureMatrix f;
-    const std::vector<AdaptationFrames> data = {drawFrames(m, f, 3000, 50, kSpeechMap,
-                                                           kSpeechMap)};
+    const std::vector<AdaptationFrames> data = {drawFrames(m, f, 3000, 50, kSpeechMap, kSpeechMap)};
     AdaptationSettings settings;
     settings.minTransformFrames = 100;
     SpeakerAdaptation adapted = adaptSpeaker(m, data, settings);
@@ -129,8 +128,8 @@ TEST(SpeakerAdaptationTest, OneSharedTransformWhenTheSilenceHasTooFewFrames) {
 TEST(SpeakerAdaptationTest, AdaptationRaisesTheLikelihoodOfTheDataItCameFrom) {
     const auto m = adaptModel();
     FeatureMatrix f;
-    const std::vector<AdaptationFrames> data = {drawFrames(m, f, 1000, 300, kSpeechMap,
-                                                           kSilenceMap)};
+    const std::vector<AdaptationFrames> data = {
+        drawFrames(m, f, 1000, 300, kSpeechMap, kSilenceMap)};
     const double before = alignedLogLikelihood(m, data);
     const SpeakerAdaptation adapted = adaptSpeaker(m, data);
     const double after = alignedLogLikelihood(m, data, &adapted);
@@ -173,9 +172,9 @@ TEST(SpeakerAdaptationTest, MismatchedFramesAreRefused) {
     f.dims = 2;
     f.frames = 3;
     f.values.assign(6, 0.0f);
-    EXPECT_THROW(adaptSpeaker(m, {{&f, {0, 1}}}), schema::Error);      // Two senones, 3 frames.
-    EXPECT_THROW(adaptSpeaker(m, {{&f, {0, 1, 6}}}), schema::Error);   // No senone 6.
-    EXPECT_THROW(adaptSpeaker(m, {{nullptr, {}}}), schema::Error);     // No features.
+    EXPECT_THROW(adaptSpeaker(m, {{&f, {0, 1}}}), schema::Error);     // Two senones, 3 frames.
+    EXPECT_THROW(adaptSpeaker(m, {{&f, {0, 1, 6}}}), schema::Error);  // No senone 6.
+    EXPECT_THROW(adaptSpeaker(m, {{nullptr, {}}}), schema::Error);    // No features.
     FeatureMatrix wide = f;
     wide.dims = 3;
     wide.frames = 2;
