@@ -33,11 +33,6 @@ struct HmmAlignSettings {
     // (silences and confidences come from the unshifted grid). 1 = one grid, no refinement; the
     // time grows in proportion. alignHmm only (alignHmmFeatures has one grid).
     int gridOffsets = 1;
-    // Boundary fine-tuning (as MFA's --fine_tune): each boundary searched within ±fineTuneMs at
-    // 1 ms, on features of frame grids shifted by 1 ms, for where the left segment's last state
-    // and the right one's first state score best over 3 frames each side. 0 = off; alignHmm
-    // only, with gridOffsets 1. Costs 9 more feature passes and the scoring around boundaries.
-    int fineTuneMs = 0;
     // Gaussians kept per codebook and stream: pocketsphinx's -topn is 4; 8 measured 0.2-1.5
     // points better on the ae and Festival boundaries.
     int topN = 8;
