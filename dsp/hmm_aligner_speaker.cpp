@@ -37,9 +37,9 @@ std::vector<HmmAlignment> alignHmmSpeaker(const schema::AcousticModel& model,
                                           const std::vector<std::vector<AlignmentWord>>& words,
                                           const HmmAlignSettings& settings) {
     if (sounds16k.size() != words.size())
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "speaker alignment",
-                            fmt::format("{} sounds but {} word lists", sounds16k.size(),
-                                        words.size()));
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "speaker alignment",
+            fmt::format("{} sounds but {} word lists", sounds16k.size(), words.size()));
     std::vector<FeatureMatrix> features;
     features.reserve(sounds16k.size());
     for (const Sound& sound : sounds16k)

@@ -58,14 +58,14 @@ void adaptCheck(const schema::AcousticModel& model, const std::vector<Adaptation
                         fmt::format("features of {} dimensions, the model's have {}",
                                     d.features->dims, model.gaussians.totalLength()));
         if (static_cast<int>(d.senones.size()) != d.features->frames)
-            throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("{} senones for {} frames", d.senones.size(),
-                                    d.features->frames));
+            throw Error(
+                ErrorKind::kInvalidArgument, where,
+                fmt::format("{} senones for {} frames", d.senones.size(), d.features->frames));
         for (const int s : d.senones)
             if (s < 0 || s >= model.senones)
-                throw Error(ErrorKind::kInvalidArgument, where,
-                            fmt::format("senone {} is not in the model's 0-{}", s,
-                                        model.senones - 1));
+                throw Error(
+                    ErrorKind::kInvalidArgument, where,
+                    fmt::format("senone {} is not in the model's 0-{}", s, model.senones - 1));
     }
 }
 
@@ -89,7 +89,8 @@ double adaptVisitFrames(const schema::AcousticModel& model,
             const auto row = d.features->row(t);
             for (std::size_t i = 0; i < width; ++i)
                 x[i] = row[static_cast<std::size_t>(layout.gather[i])];
-            const std::size_t senone = static_cast<std::size_t>(d.senones[static_cast<std::size_t>(t)]);
+            const std::size_t senone =
+                static_cast<std::size_t>(d.senones[static_cast<std::size_t>(t)]);
             const int cb = model.senoneCodebook[senone];
             std::size_t valueOffset = static_cast<std::size_t>(cb) * nd * width;
             for (int s = 0; s < streams; ++s) {
@@ -104,8 +105,8 @@ double adaptVisitFrames(const schema::AcousticModel& model,
                 double best = -std::numeric_limits<double>::infinity();
                 for (std::size_t k = 0; k < nd; ++k) {
                     const float* mean = means + valueOffset + k * static_cast<std::size_t>(length);
-                    const float* prec =
-                        g.halfPrecisions.data() + valueOffset + k * static_cast<std::size_t>(length);
+                    const float* prec = g.halfPrecisions.data() + valueOffset +
+                                        k * static_cast<std::size_t>(length);
                     double v = g.logNormalisers[cs * nd + k] + weights[k];
                     for (int i = 0; i < length; ++i) {
                         const double diff = xs[i] - mean[i];
@@ -133,7 +134,9 @@ double adaptVisitFrames(const schema::AcousticModel& model,
 // Solves (a + R) w = b + R e, R = kAdaptRidge × diag(a), for symmetric positive semi-definite
 // a (n × n) by Cholesky; a direction without data (a zero diagonal) keeps e's value. False when
 // a is not positive definite even so.
-bool adaptSolve(std::vector<double> a, std::vector<double> b, const std::vector<double>& e,
+bool adaptSolve(std::vector<double> a,
+                std::vector<double> b,
+                const std::vector<double>& e,
                 std::vector<double>& w) {
     const std::size_t n = b.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -201,24 +204,27 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
     const int streams = g.streams();
     const std::size_t nd = static_cast<std::size_t>(g.densities);
     const std::size_t width = static_cast<std::size_t>(g.totalLength());
-    std::vector<double> occ(static_cast<std::size_t>(g.codebooks) * static_cast<std::size_t>(streams) * nd, 0.0);
+    std::vector<double> occ(
+        static_cast<std::size_t>(g.codebooks) * static_cast<std::size_t>(streams) * nd, 0.0);
     std::vector<double> first(static_cast<std::size_t>(g.codebooks) * nd * width, 0.0);
     std::vector<int> streamStart(static_cast<std::size_t>(streams), 0);
     for (int s = 1; s < streams; ++s)
-        streamStart[static_cast<std::size_t>(s)] =
-            streamStart[static_cast<std::size_t>(s - 1)] + g.streamLengths[static_cast<std::size_t>(s - 1)];
+        streamStart[static_cast<std::size_t>(s)] = streamStart[static_cast<std::size_t>(s - 1)] +
+                                                   g.streamLengths[static_cast<std::size_t>(s - 1)];
     // Offset of a Gaussian's mean in the means layout.
     const auto meanAt = [&](int cb, int s, int k) {
         return static_cast<std::size_t>(cb) * nd * width +
                nd * static_cast<std::size_t>(streamStart[static_cast<std::size_t>(s)]) +
-               static_cast<std::size_t>(k) * static_cast<std::size_t>(g.streamLengths[static_cast<std::size_t>(s)]);
+               static_cast<std::size_t>(k) *
+                   static_cast<std::size_t>(g.streamLengths[static_cast<std::size_t>(s)]);
     };
     const std::vector<bool> fillerCodebook = adaptFillerCodebooks(model);
     int frames = 0, fillerFrames = 0;
     for (const AdaptationFrames& d : data) {
         frames += d.features->frames;
         for (const int s : d.senones)
-            fillerFrames += fillerCodebook[static_cast<std::size_t>(model.senoneCodebook[static_cast<std::size_t>(s)])];
+            fillerFrames += fillerCodebook[static_cast<std::size_t>(
+                model.senoneCodebook[static_cast<std::size_t>(s)])];
     }
     adaptVisitFrames(model, data, posteriorMeans,
                      [&](int cb, int s, int k, double p, const float* xs) {
@@ -258,11 +264,18 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
                     for (int cb = 0; cb < g.codebooks; ++cb) {
                         if (!inClass(cb)) continue;
                         for (std::size_t d = 0; d < nd; ++d) {
-                            const double o = occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(streams) + static_cast<std::size_t>(s)) * nd + d];
+                            const double o = occ[(static_cast<std::size_t>(cb) *
+                                                      static_cast<std::size_t>(streams) +
+                                                  static_cast<std::size_t>(s)) *
+                                                     nd +
+                                                 d];
                             if (o <= 0.0) continue;
                             const std::size_t at = meanAt(cb, s, static_cast<int>(d));
-                            const double p = 2.0 * g.halfPrecisions[at + static_cast<std::size_t>(i)];
-                            for (int j = 0; j < length; ++j) xi[static_cast<std::size_t>(j) + 1] = base[at + static_cast<std::size_t>(j)];
+                            const double p =
+                                2.0 * g.halfPrecisions[at + static_cast<std::size_t>(i)];
+                            for (int j = 0; j < length; ++j)
+                                xi[static_cast<std::size_t>(j) + 1] =
+                                    base[at + static_cast<std::size_t>(j)];
                             const double fo = first[at + static_cast<std::size_t>(i)] * p;
                             for (std::size_t r = 0; r < n; ++r) {
                                 k[r] += fo * xi[r];
@@ -287,7 +300,8 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
                             const auto& w = rows[static_cast<std::size_t>(i)];
                             double v = w[0];
                             for (int j = 0; j < length; ++j)
-                                v += w[static_cast<std::size_t>(j) + 1] * base[at + static_cast<std::size_t>(j)];
+                                v += w[static_cast<std::size_t>(j) + 1] *
+                                     base[at + static_cast<std::size_t>(j)];
                             out.means[at + static_cast<std::size_t>(i)] = static_cast<float>(v);
                         }
                     }
@@ -301,12 +315,17 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
         for (int cb = 0; cb < g.codebooks; ++cb)
             for (int s = 0; s < streams; ++s)
                 for (std::size_t d = 0; d < nd; ++d) {
-                    const double o = occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(streams) + static_cast<std::size_t>(s)) * nd + d];
+                    const double o =
+                        occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(streams) +
+                             static_cast<std::size_t>(s)) *
+                                nd +
+                            d];
                     if (o <= 0.0) continue;
                     const std::size_t at = meanAt(cb, s, static_cast<int>(d));
                     for (int i = 0; i < g.streamLengths[static_cast<std::size_t>(s)]; ++i) {
                         float& m = out.means[at + static_cast<std::size_t>(i)];
-                        m = static_cast<float>((tau * m + first[at + static_cast<std::size_t>(i)]) / (tau + o));
+                        m = static_cast<float>((tau * m + first[at + static_cast<std::size_t>(i)]) /
+                                               (tau + o));
                     }
                 }
     }
