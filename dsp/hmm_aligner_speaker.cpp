@@ -12,14 +12,17 @@ SpeakerAdaptation adaptHmmSpeaker(const schema::AcousticModel& model,
                                   const HmmAlignSettings& settings,
                                   int* skipped) {
     SpeakerAdaptation adaptation;
+    // The passes need only the frames' senones: no boundary confidences (a window of 0).
+    HmmAlignSettings passSettings = settings;
+    passSettings.confidenceWindow = 0;
     int failed = 0;
     for (int pass = 0; pass < settings.adaptationPasses; ++pass) {
         std::vector<AdaptationFrames> frames;
         failed = 0;
         for (const SpeakerUtterance& u : utterances) {
             try {
-                HmmAlignment a =
-                    alignHmmFeatures(model, *u.features, u.endTime, u.words, settings, &adaptation);
+                HmmAlignment a = alignHmmFeatures(model, *u.features, u.endTime, u.words,
+                                                  passSettings, &adaptation);
                 frames.push_back({u.features, std::move(a.frameSenones)});
             } catch (const schema::Error&) {
                 ++failed;  // Its own alignment reports why; the others still adapt.
