@@ -187,6 +187,108 @@ std::vector<bool> adaptFillerCodebooks(const schema::AcousticModel& model) {
     return out;
 }
 
+// Each Gaussian's occupancy Σγ and first-order sum Σγx over the aligned frames; the means'
+// layout (model.gaussians.means) indexes both.
+class AdaptStats {
+public:
+    explicit AdaptStats(const schema::GaussianCodebooks& g)
+        : m_g(g),
+          m_nd(static_cast<std::size_t>(g.densities)),
+          m_width(static_cast<std::size_t>(g.totalLength())),
+          m_occ(
+              static_cast<std::size_t>(g.codebooks) * static_cast<std::size_t>(g.streams()) * m_nd,
+              0.0),
+          m_first(static_cast<std::size_t>(g.codebooks) * m_nd * m_width, 0.0) {
+        std::size_t start = 0;
+        for (const int length : g.streamLengths) {
+            m_streamStart.push_back(start);
+            start += static_cast<std::size_t>(length);
+        }
+    }
+
+    int length(int s) const { return m_g.streamLengths[static_cast<std::size_t>(s)]; }
+    // Where Gaussian (codebook, stream, density)'s mean starts in the means layout.
+    std::size_t meanAt(int cb, int s, std::size_t d) const {
+        return static_cast<std::size_t>(cb) * m_nd * m_width +
+               m_nd * m_streamStart[static_cast<std::size_t>(s)] +
+               d * static_cast<std::size_t>(length(s));
+    }
+    double& occ(int cb, int s, std::size_t d) {
+        return m_occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(m_g.streams()) +
+                      static_cast<std::size_t>(s)) *
+                         m_nd +
+                     d];
+    }
+    double* first(std::size_t meanOffset) { return m_first.data() + meanOffset; }
+    void add(int cb, int s, std::size_t d, double p, const float* x) {
+        occ(cb, s, d) += p;
+        double* f = first(meanAt(cb, s, d));
+        for (int i = 0; i < length(s); ++i) f[i] += p * x[i];
+    }
+
+private:
+    const schema::GaussianCodebooks& m_g;
+    std::size_t m_nd, m_width;
+    std::vector<std::size_t> m_streamStart;
+    std::vector<double> m_occ, m_first;
+};
+
+// Stream s's MLLR transform W = [b A] over the codebooks `inClass` accepts, from the model's
+// own means, applied to those codebooks' means in `out`. Row i: w_i = G_i⁻¹ k_i with
+// G_i = Σ_m occ_m / σ²_mi ξ_m ξ_mᵀ, k_i = Σ_m (Σ_t γ_m(t) o_i(t)) / σ²_mi ξ_m, ξ_m = [1 μ_m]
+// (diagonal covariances make the rows independent). A row that cannot be solved leaves the
+// stream's means as they are.
+template <typename InClass>
+void adaptMllrStream(const schema::GaussianCodebooks& g,
+                     AdaptStats& stats,
+                     int s,
+                     InClass&& inClass,
+                     std::vector<float>& out) {
+    const std::vector<float>& base = g.means;
+    const int length = stats.length(s);
+    const std::size_t n = static_cast<std::size_t>(length) + 1;
+    const std::size_t nd = static_cast<std::size_t>(g.densities);
+    std::vector<std::vector<double>> rows(static_cast<std::size_t>(length));
+    for (int i = 0; i < length; ++i) {
+        const std::size_t row = static_cast<std::size_t>(i);
+        std::vector<double> gm(n * n, 0.0), k(n, 0.0), xi(n, 1.0);
+        for (int cb = 0; cb < g.codebooks; ++cb) {
+            if (!inClass(cb)) continue;
+            for (std::size_t d = 0; d < nd; ++d) {
+                const double o = stats.occ(cb, s, d);
+                if (o <= 0.0) continue;
+                const std::size_t at = stats.meanAt(cb, s, d);
+                const double p = 2.0 * g.halfPrecisions[at + row];
+                std::copy(base.begin() + static_cast<std::ptrdiff_t>(at),
+                          base.begin() + static_cast<std::ptrdiff_t>(at) + length, xi.begin() + 1);
+                const double fo = stats.first(at)[row] * p;
+                for (std::size_t r = 0; r < n; ++r) {
+                    k[r] += fo * xi[r];
+                    const double w = o * p * xi[r];
+                    for (std::size_t c = 0; c <= r; ++c) gm[r * n + c] += w * xi[c];
+                }
+            }
+        }
+        for (std::size_t r = 0; r < n; ++r)
+            for (std::size_t c = r + 1; c < n; ++c) gm[r * n + c] = gm[c * n + r];
+        std::vector<double> identity(n, 0.0);
+        identity[row + 1] = 1.0;
+        if (!adaptSolve(std::move(gm), std::move(k), identity, rows[row])) return;
+    }
+    for (int cb = 0; cb < g.codebooks; ++cb) {
+        if (!inClass(cb)) continue;
+        for (std::size_t d = 0; d < nd; ++d) {
+            const std::size_t at = stats.meanAt(cb, s, d);
+            for (std::size_t i = 0; i < static_cast<std::size_t>(length); ++i) {
+                double v = rows[i][0];
+                for (std::size_t j = 0; j < static_cast<std::size_t>(length); ++j)
+                    v += rows[i][j + 1] * base[at + j];
+                out[at + i] = static_cast<float>(v);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
@@ -198,26 +300,13 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
         throw Error(ErrorKind::kInvalidArgument,
                     fmt::format("MAP relevance {}", settings.mapRelevance), "must be >= 0 frames");
     const auto& g = model.gaussians;
-    const std::vector<float>& base = g.means;
     const float* posteriorMeans =
-        current != nullptr && !current->means.empty() ? current->means.data() : base.data();
-    const int streams = g.streams();
-    const std::size_t nd = static_cast<std::size_t>(g.densities);
-    const std::size_t width = static_cast<std::size_t>(g.totalLength());
-    std::vector<double> occ(
-        static_cast<std::size_t>(g.codebooks) * static_cast<std::size_t>(streams) * nd, 0.0);
-    std::vector<double> first(static_cast<std::size_t>(g.codebooks) * nd * width, 0.0);
-    std::vector<int> streamStart(static_cast<std::size_t>(streams), 0);
-    for (int s = 1; s < streams; ++s)
-        streamStart[static_cast<std::size_t>(s)] = streamStart[static_cast<std::size_t>(s - 1)] +
-                                                   g.streamLengths[static_cast<std::size_t>(s - 1)];
-    // Offset of a Gaussian's mean in the means layout.
-    const auto meanAt = [&](int cb, int s, int k) {
-        return static_cast<std::size_t>(cb) * nd * width +
-               nd * static_cast<std::size_t>(streamStart[static_cast<std::size_t>(s)]) +
-               static_cast<std::size_t>(k) *
-                   static_cast<std::size_t>(g.streamLengths[static_cast<std::size_t>(s)]);
-    };
+        current != nullptr && !current->means.empty() ? current->means.data() : g.means.data();
+    AdaptStats stats(g);
+    adaptVisitFrames(model, data, posteriorMeans,
+                     [&](int cb, int s, int k, double p, const float* xs) {
+                         stats.add(cb, s, static_cast<std::size_t>(k), p, xs);
+                     });
     const std::vector<bool> fillerCodebook = adaptFillerCodebooks(model);
     int frames = 0, fillerFrames = 0;
     for (const AdaptationFrames& d : data) {
@@ -226,107 +315,36 @@ SpeakerAdaptation adaptSpeaker(const schema::AcousticModel& model,
             fillerFrames += fillerCodebook[static_cast<std::size_t>(
                 model.senoneCodebook[static_cast<std::size_t>(s)])];
     }
-    adaptVisitFrames(model, data, posteriorMeans,
-                     [&](int cb, int s, int k, double p, const float* xs) {
-                         occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(streams) +
-                              static_cast<std::size_t>(s)) *
-                                 nd +
-                             static_cast<std::size_t>(k)] += p;
-                         double* f = first.data() + meanAt(cb, s, k);
-                         for (int i = 0; i < g.streamLengths[static_cast<std::size_t>(s)]; ++i)
-                             f[i] += p * xs[i];
-                     });
     SpeakerAdaptation out;
     out.frames = frames;
     if (frames == 0) return out;
-    out.means = base;
+    out.means = g.means;
 
     if (settings.mllr) {
         // Regression classes: 0 speech, 1 background. A class short of frames joins the other.
-        const int speechFrames = frames - fillerFrames;
         const int minimum = std::max(1, settings.minTransformFrames);
         const bool split =
-            settings.separateSilence && speechFrames >= minimum && fillerFrames >= minimum;
-        const bool any = frames >= minimum;
-        for (int cls = 0; any && cls < (split ? 2 : 1); ++cls) {
+            settings.separateSilence && frames - fillerFrames >= minimum && fillerFrames >= minimum;
+        for (int cls = 0; frames >= minimum && cls < (split ? 2 : 1); ++cls) {
             const auto inClass = [&](int cb) {
                 return !split || fillerCodebook[static_cast<std::size_t>(cb)] == (cls == 1);
             };
-            for (int s = 0; s < streams; ++s) {
-                const int length = g.streamLengths[static_cast<std::size_t>(s)];
-                const std::size_t n = static_cast<std::size_t>(length) + 1;
-                // Row i of W = [b A]: w_i = G_i⁻¹ k_i, G_i = Σ_m occ_m / σ²_mi ξ_m ξ_mᵀ,
-                // k_i = Σ_m (Σ_t γ_m(t) o_i(t)) / σ²_mi ξ_m, ξ_m = [1 μ_m].
-                std::vector<std::vector<double>> rows(static_cast<std::size_t>(length));
-                bool solved = true;
-                for (int i = 0; i < length && solved; ++i) {
-                    std::vector<double> gm(n * n, 0.0), k(n, 0.0), xi(n, 1.0);
-                    for (int cb = 0; cb < g.codebooks; ++cb) {
-                        if (!inClass(cb)) continue;
-                        for (std::size_t d = 0; d < nd; ++d) {
-                            const double o = occ[(static_cast<std::size_t>(cb) *
-                                                      static_cast<std::size_t>(streams) +
-                                                  static_cast<std::size_t>(s)) *
-                                                     nd +
-                                                 d];
-                            if (o <= 0.0) continue;
-                            const std::size_t at = meanAt(cb, s, static_cast<int>(d));
-                            const double p =
-                                2.0 * g.halfPrecisions[at + static_cast<std::size_t>(i)];
-                            for (int j = 0; j < length; ++j)
-                                xi[static_cast<std::size_t>(j) + 1] =
-                                    base[at + static_cast<std::size_t>(j)];
-                            const double fo = first[at + static_cast<std::size_t>(i)] * p;
-                            for (std::size_t r = 0; r < n; ++r) {
-                                k[r] += fo * xi[r];
-                                const double w = o * p * xi[r];
-                                for (std::size_t c = 0; c <= r; ++c) gm[r * n + c] += w * xi[c];
-                            }
-                        }
-                    }
-                    for (std::size_t r = 0; r < n; ++r)
-                        for (std::size_t c = r + 1; c < n; ++c) gm[r * n + c] = gm[c * n + r];
-                    std::vector<double> identity(n, 0.0);
-                    identity[static_cast<std::size_t>(i) + 1] = 1.0;
-                    solved = adaptSolve(std::move(gm), std::move(k), identity,
-                                        rows[static_cast<std::size_t>(i)]);
-                }
-                if (!solved) continue;  // Keep this stream's means.
-                for (int cb = 0; cb < g.codebooks; ++cb) {
-                    if (!inClass(cb)) continue;
-                    for (std::size_t d = 0; d < nd; ++d) {
-                        const std::size_t at = meanAt(cb, s, static_cast<int>(d));
-                        for (int i = 0; i < length; ++i) {
-                            const auto& w = rows[static_cast<std::size_t>(i)];
-                            double v = w[0];
-                            for (int j = 0; j < length; ++j)
-                                v += w[static_cast<std::size_t>(j) + 1] *
-                                     base[at + static_cast<std::size_t>(j)];
-                            out.means[at + static_cast<std::size_t>(i)] = static_cast<float>(v);
-                        }
-                    }
-                }
-            }
+            for (int s = 0; s < g.streams(); ++s) adaptMllrStream(g, stats, s, inClass, out.means);
         }
     }
 
     if (settings.mapRelevance > 0) {
         const double tau = settings.mapRelevance;
         for (int cb = 0; cb < g.codebooks; ++cb)
-            for (int s = 0; s < streams; ++s)
-                for (std::size_t d = 0; d < nd; ++d) {
-                    const double o =
-                        occ[(static_cast<std::size_t>(cb) * static_cast<std::size_t>(streams) +
-                             static_cast<std::size_t>(s)) *
-                                nd +
-                            d];
+            for (int s = 0; s < g.streams(); ++s)
+                for (std::size_t d = 0; d < static_cast<std::size_t>(g.densities); ++d) {
+                    const double o = stats.occ(cb, s, d);
                     if (o <= 0.0) continue;
-                    const std::size_t at = meanAt(cb, s, static_cast<int>(d));
-                    for (int i = 0; i < g.streamLengths[static_cast<std::size_t>(s)]; ++i) {
-                        float& m = out.means[at + static_cast<std::size_t>(i)];
-                        m = static_cast<float>((tau * m + first[at + static_cast<std::size_t>(i)]) /
-                                               (tau + o));
-                    }
+                    const std::size_t at = stats.meanAt(cb, s, d);
+                    const double* f = stats.first(at);
+                    for (std::size_t i = 0; i < static_cast<std::size_t>(stats.length(s)); ++i)
+                        out.means[at + i] =
+                            static_cast<float>((tau * out.means[at + i] + f[i]) / (tau + o));
                 }
     }
     return out;
