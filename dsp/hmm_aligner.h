@@ -47,7 +47,7 @@ struct HmmAlignSettings {
     // (dsp/speaker_adaptation.h), align again; this many times (0 = none). alignHmm and
     // alignHmmFeatures adapt to the one utterance they are given; alignHmmSpeaker to all of a
     // speaker's. Each pass costs about one alignment more. 1 measured best (docs/hmm-aligner.md:
-    // +4.7, +1.1 and +2.0 points within 20 ms on ae, clean and noisy Festival speech; 2 passes
+    // +4.7, +0.4 and +2.0 points within 20 ms on ae, clean and noisy Festival speech; 2 passes
     // gave back part of it).
     int adaptationPasses = 1;
     AdaptationSettings adaptation;
