@@ -6,9 +6,11 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QSettings>
 
 #include "app/pipeline/import_festival.h"
 #include "app/studio/dialogs/import_dialog.h"
+#include "app/studio/dialogs/spectrogram_dialog.h"
 #include "app/studio/dialogs/viseme_library_dialog.h"
 #include "app/studio/main_window.h"
 #include "app/studio/panels/coverage_chart.h"
@@ -64,11 +66,39 @@ void MainWindow::buildMenus() {
     jobAction(fit, tr("&Fit the rig to takes…"), "fitTakes",
               [this] { showFitDialog(false, true); });
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    QAction* narrow = view->addAction(tr("&Narrow-band spectrogram"));
-    narrow->setCheckable(true);
-    connect(narrow, &QAction::toggled, this, [this](bool on) {
-        if (m_signal->spectrogram()) m_signal->spectrogram()->setNarrowBand(on);
+    {
+        // Kept between sessions, as Praat keeps its editor's settings.
+        QSettings store;
+        m_signal->setSpectrogramSettings(loadSpectrogramSettings(store));
+        m_signal->setShowFormants(store.value(QStringLiteral("spectrogram/showFormants"), true).toBool());
+        m_signal->setShowPitchOnSpectrogram(
+            store.value(QStringLiteral("spectrogram/showPitch"), false).toBool());
+    }
+    view->addAction(tr("&Spectrogram settings…"), this, [this] {
+        auto* dialog = new SpectrogramDialog(m_signal->spectrogramSettings(), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(dialog, &QDialog::accepted, this, [this, dialog] {
+            m_signal->setSpectrogramSettings(dialog->settings());
+            QSettings store;
+            saveSpectrogramSettings(store, dialog->settings());
+        });
+        dialog->open();
     });
+    QAction* formants = view->addAction(tr("Show &formants"));
+    formants->setCheckable(true);
+    formants->setChecked(m_signal->showFormants());
+    connect(formants, &QAction::toggled, this, [this](bool on) {
+        m_signal->setShowFormants(on);
+        QSettings().setValue(QStringLiteral("spectrogram/showFormants"), on);
+    });
+    QAction* pitch = view->addAction(tr("Show &pitch on spectrogram"));
+    pitch->setCheckable(true);
+    pitch->setChecked(m_signal->showPitchOnSpectrogram());
+    connect(pitch, &QAction::toggled, this, [this](bool on) {
+        m_signal->setShowPitchOnSpectrogram(on);
+        QSettings().setValue(QStringLiteral("spectrogram/showPitch"), on);
+    });
+    view->addSeparator();
     view->addAction(tr("&Curves…"), this, [this] {
         QStringList current;
         for (const std::string& p : m_signal->curvePatterns()) current << QString::fromStdString(p);

@@ -142,7 +142,16 @@ void SignalView::setBundle(BundleData bundleData) {
     add(m_waveform);
     m_spectrogram = new SpectrogramLayer(&m_axis);
     add(m_spectrogram);
+    m_spectrogram->setSettings(m_spectrogramSettings);
     m_spectrogram->setSignal(m_pyramid, rate);
+    auto optionalTrack = [&d](const char* name) -> std::optional<schema::Track> {
+        if (const schema::Track* t = d.track(name)) return *t;
+        return std::nullopt;
+    };
+    m_spectrogram->setFormants(optionalTrack("fm"));
+    m_spectrogram->setPitch(optionalTrack("f0"));
+    m_spectrogram->setShowFormants(m_showFormants);
+    m_spectrogram->setShowPitch(m_showPitch);
     for (TrackLayer* layer : makeCurveLayers(
              &m_axis, d.tracks, chooseCurves(availableCurves(d.tracks), m_curvePatterns))) {
         m_tracks.push_back(layer);
@@ -150,6 +159,21 @@ void SignalView::setBundle(BundleData bundleData) {
     }
     buildTiers();
     syncScrollBar();
+}
+
+void SignalView::setSpectrogramSettings(const SpectrogramSettings& settings) {
+    m_spectrogramSettings = settings;
+    if (m_spectrogram) m_spectrogram->setSettings(settings);
+}
+
+void SignalView::setShowFormants(bool on) {
+    m_showFormants = on;
+    if (m_spectrogram) m_spectrogram->setShowFormants(on);
+}
+
+void SignalView::setShowPitchOnSpectrogram(bool on) {
+    m_showPitch = on;
+    if (m_spectrogram) m_spectrogram->setShowPitch(on);
 }
 
 // ITEM levels above the levels that carry time, each group in definition order.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/studio/models/bundle_data.h"
+#include "app/studio/models/spectrogram_tile.h"
 #include "app/studio/models/time_axis.h"
 
 class QLabel;
@@ -44,6 +45,17 @@ public:
     // rounding.
     static const std::vector<std::string> kDefaultCurves;
     void clear();
+
+    // The spectrogram's settings, applied to the open bundle at once and kept for the next.
+    void setSpectrogramSettings(const SpectrogramSettings& settings);
+    const SpectrogramSettings& spectrogramSettings() const { return m_spectrogramSettings; }
+    // The bundle's formant track (fm) as red dots over the spectrogram (on by default), and its
+    // f0 track as a blue line on its own scale (off by default); kept for the next bundle.
+    void setShowFormants(bool on);
+    void setShowPitchOnSpectrogram(bool on);
+    bool showFormants() const { return m_showFormants; }
+    bool showPitchOnSpectrogram() const { return m_showPitch; }
+
     const BundleData* bundle() const { return m_data.get(); }
 
     // Selects [start, end] seconds and shows it with a quarter of its length either side.
@@ -89,6 +101,9 @@ private:
     SpectrogramLayer* m_spectrogram = nullptr;
     std::vector<TrackLayer*> m_tracks;
     std::vector<std::string> m_curvePatterns = kDefaultCurves;
+    SpectrogramSettings m_spectrogramSettings;
+    bool m_showFormants = true;
+    bool m_showPitch = false;
     std::vector<TierLayer*> m_tiers;
     std::vector<QWidget*> m_owned;  // Every layer below the ruler, deleted on clear.
     AudioPlayer* m_player;

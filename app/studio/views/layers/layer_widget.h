@@ -16,6 +16,10 @@ public:
     LayerWidget(TimeAxis* axis, QString title, int height, QWidget* parent = nullptr);
 
     const QString& title() const { return m_title; }
+    void setTitle(QString title) {
+        m_title = std::move(title);
+        update();
+    }
     TimeAxis* axis() const { return m_axis; }
 
 protected:

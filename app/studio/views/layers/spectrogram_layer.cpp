@@ -1,7 +1,9 @@
-// app/studio/views/layers/spectrogram_layer.cpp: scheduling, caching and drawing spectrogram tiles.
+// app/studio/views/layers/spectrogram_layer.cpp: scheduling and caching spectrogram tiles, and
+// painting the view from them with the overlays.
 #include "app/studio/views/layers/spectrogram_layer.h"
 
 #include <QCoreApplication>
+#include <QImage>
 #include <QPainter>
 #include <QPointer>
 #include <QThreadPool>
@@ -10,59 +12,146 @@
 
 #include "app/studio/models/time_axis.h"
 #include "app/studio/models/waveform_pyramid.h"
+#include "app/studio/views/layers/spectrogram_overlay.h"
+#include "schema/error.h"
 
 namespace prosodb::studio {
 
+namespace {
+
+// The part of the settings that changes what a tile holds.
+bool sameAnalysis(const SpectrogramSettings& a, const SpectrogramSettings& b) {
+    return a.viewToHz == b.viewToHz && a.windowSeconds == b.windowSeconds &&
+           a.frequencyStepHz == b.frequencyStepHz;
+}
+
+}  // namespace
+
 SpectrogramLayer::SpectrogramLayer(TimeAxis* axis, QWidget* parent)
-    : LayerWidget(axis, tr("Spectrogram 0–5 kHz"), 130, parent) {
+    : LayerWidget(axis, QString(), 130, parent) {
     connect(axis, &TimeAxis::visibleChanged, this, &SpectrogramLayer::requestVisibleTiles);
+    updateTitle();
+}
+
+void SpectrogramLayer::updateTitle() {
+    setTitle(tr("Spectrogram 0–%1 Hz, %2 s window")
+                 .arg(m_settings.viewToHz, 0, 'f', 0)
+                 .arg(m_settings.windowSeconds));
 }
 
 void SpectrogramLayer::setSignal(std::shared_ptr<const WaveformPyramid> pyramid, double rateHz) {
     m_pyramid = std::move(pyramid);
     m_rateHz = rateHz;
+    restart();
+}
+
+void SpectrogramLayer::setSettings(const SpectrogramSettings& settings) {
+    const bool analysis = !sameAnalysis(settings, m_settings);
+    m_settings = settings;
+    updateTitle();
+    if (analysis) {
+        restart();
+    } else {
+        update();
+    }
+}
+
+void SpectrogramLayer::restart() {
     ++m_generation;
     m_tiles.clear();
     m_pending.clear();
-    m_referenceDb = -200.0;
+    m_grid.reset();
+    m_problem.clear();
+    m_shape = {};
+    if (m_pyramid && m_pyramid->samples() > 0 && m_rateHz > 0) {
+        try {
+            m_grid = spectrogramGrid(m_pyramid->samples(), m_rateHz, m_settings);
+            // No columns: only the bands and their frequencies.
+            m_shape = computeSpectrogramTile({}, m_rateHz, m_settings, *m_grid, 0, 0, 0);
+        } catch (const schema::Error& e) {
+            m_grid.reset();
+            m_problem = QString::fromStdString(e.what());
+        }
+    }
     requestVisibleTiles();
     update();
 }
 
-void SpectrogramLayer::setNarrowBand(bool narrow) {
-    if (narrow == m_narrow) return;
-    m_narrow = narrow;
-    ++m_generation;
-    m_tiles.clear();
-    m_pending.clear();
-    requestVisibleTiles();
+void SpectrogramLayer::setFormants(std::optional<schema::Track> fm) {
+    m_formants = std::move(fm);
+    update();
+}
+
+void SpectrogramLayer::setPitch(std::optional<schema::Track> f0) {
+    m_pitch = std::move(f0);
+    update();
+}
+
+void SpectrogramLayer::setShowFormants(bool on) {
+    m_showFormants = on;
+    update();
+}
+
+void SpectrogramLayer::setShowPitch(bool on) {
+    m_showPitch = on;
     update();
 }
 
 int SpectrogramLayer::levelForView() const {
+    if (!m_grid) return 0;
     const double perPixel = axis()->visible().length() / std::max(1, width());
     int level = 0;
-    while (level < 30 && kFinestStep * std::ldexp(1.0, level + 1) <= perPixel) ++level;
+    while (level < 30 && m_grid->step * std::ldexp(1.0, level + 1) <= perPixel) ++level;
     return level;
 }
 
-double SpectrogramLayer::stepForView() const {
-    return kFinestStep * std::ldexp(1.0, levelForView());
+double SpectrogramLayer::columnStepForView() const {
+    return m_grid ? m_grid->step * std::ldexp(1.0, levelForView()) : 0.0;
+}
+
+SpectrogramColumns SpectrogramLayer::columnsAt(int level) const {
+    SpectrogramColumns c;
+    if (!m_grid) return c;
+    const double span = std::ldexp(1.0, level);
+    c.step = m_grid->step * span;
+    c.firstTime = m_grid->firstTime + 0.5 * (span - 1.0) * m_grid->step;
+    // Columns whose window reaches the signal; beyond them is silence.
+    const double reach = m_settings.windowSeconds + 0.5 * c.step;
+    c.minColumn = static_cast<std::int64_t>(std::floor((-reach - c.firstTime) / c.step));
+    c.maxColumn =
+        static_cast<std::int64_t>(std::ceil((axis()->duration() + reach - c.firstTime) / c.step));
+    c.bins = m_shape.bins;
+    c.firstHz = m_shape.firstHz;
+    c.binHz = m_shape.binHz;
+    c.column = [this, level](std::int64_t column) -> const float* {
+        const std::int64_t index =
+            column >= 0 ? column / kTileColumns : -((-column + kTileColumns - 1) / kTileColumns);
+        auto it = m_tiles.constFind(Key{level, index});
+        if (it == m_tiles.constEnd()) return nullptr;
+        const auto offset = static_cast<std::size_t>(column - it->firstColumn) *
+                            static_cast<std::size_t>(it->bins);
+        return it->db.data() + offset;
+    };
+    return c;
 }
 
 void SpectrogramLayer::requestVisibleTiles() {
-    if (!m_pyramid || m_pyramid->samples() == 0 || m_rateHz <= 0) return;
+    if (!m_grid || !m_pyramid) return;
     const int level = levelForView();
-    const double step = kFinestStep * std::ldexp(1.0, level);
-    const double tileSeconds = step * kTileFrames;
+    const SpectrogramColumns columns = columnsAt(level);
     const TimeSpan v = axis()->visible();
-    const auto first = static_cast<std::int64_t>(std::floor(v.start / tileSeconds));
-    const auto last =
-        static_cast<std::int64_t>(std::floor(std::min(v.end, axis()->duration()) / tileSeconds));
-    SpectrogramSettings settings;
-    settings.maxFrequencyHz = kMaxFrequencyHz;
-    settings.windowSeconds = m_narrow ? 0.03 : 0.005;
-    for (std::int64_t index = first; index <= last; ++index) {
+    // One column beyond each edge, for the interpolation at the edges.
+    const std::int64_t lo = std::max(
+        columns.minColumn,
+        static_cast<std::int64_t>(std::floor((v.start - columns.firstTime) / columns.step)) - 1);
+    const std::int64_t hi = std::min(
+        columns.maxColumn,
+        static_cast<std::int64_t>(std::ceil((v.end - columns.firstTime) / columns.step)) + 1);
+    if (hi < lo) return;
+    auto tileOf = [](std::int64_t c) {
+        return c >= 0 ? c / kTileColumns : -((-c + kTileColumns - 1) / kTileColumns);
+    };
+    for (std::int64_t index = tileOf(lo); index <= tileOf(hi); ++index) {
         const Key key{level, index};
         if (m_tiles.contains(key) || m_pending.contains(key)) continue;
         m_pending.insert(key);
@@ -70,9 +159,13 @@ void SpectrogramLayer::requestVisibleTiles() {
         std::shared_ptr<const WaveformPyramid> signal = m_pyramid;
         const double rate = m_rateHz;
         const int generation = m_generation;
-        QThreadPool::globalInstance()->start([self, signal, rate, settings, step, key, generation] {
-            SpectrogramTile tile = computeSpectrogramTile(signal->raw(), rate, settings, step,
-                                                          key.index * kTileFrames, kTileFrames);
+        const SpectrogramSettings settings = m_settings;
+        const SpectrogramGrid grid = *m_grid;
+        QThreadPool::globalInstance()->start([self, signal, rate, settings, grid, key,
+                                              generation] {
+            SpectrogramTile tile = computeSpectrogramTile(
+                signal->raw(), rate, settings, grid, key.level, key.index * kTileColumns,
+                kTileColumns);
             // Delivered on the UI thread, where the QPointer check is safe.
             QMetaObject::invokeMethod(
                 qApp,
@@ -87,57 +180,38 @@ void SpectrogramLayer::requestVisibleTiles() {
 void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& tile) {
     if (generation != m_generation) return;
     m_pending.remove(key);
-    for (int f = 0; f < tile.frames; ++f) {
-        for (int b = 0; b < tile.bins; ++b)
-            m_referenceDb =
-                std::max(m_referenceDb, tile.at(f, b) + emphasisDb(tile.firstHz + b * tile.binHz));
-    }
-    m_tiles.insert(key, Cached{tile, {}, 0.0});
+    m_tiles.insert(key, tile);
     update();
 }
 
-double SpectrogramLayer::emphasisDb(double hz) {
-    return kPreEmphasis * std::log2(std::max(hz, 50.0) / 1000.0);
-}
-
-QImage SpectrogramLayer::toImage(const SpectrogramTile& tile) const {
-    QImage image(tile.frames, tile.bins, QImage::Format_Grayscale8);
-    const double floor = m_referenceDb - kDynamicRange;
-    for (int b = 0; b < tile.bins; ++b) {
-        const double emphasis = emphasisDb(tile.firstHz + tile.binHz * b);
-        uchar* line = image.scanLine(tile.bins - 1 - b);
-        for (int f = 0; f < tile.frames; ++f) {
-            const double v =
-                std::clamp((tile.at(f, b) + emphasis - floor) / kDynamicRange, 0.0, 1.0);
-            line[f] = static_cast<uchar>(std::lround(255 * (1 - v)));
-        }
-    }
-    return image;
+SpectrogramRaster SpectrogramLayer::renderView(int width, int height) const {
+    if (!m_grid) return {};
+    const TimeSpan v = axis()->visible();
+    return renderSpectrogram(columnsAt(levelForView()), m_settings, v.start, v.end, width,
+                             height);
 }
 
 void SpectrogramLayer::paintContent(QPainter& p) {
-    if (!m_pyramid) return;
-    const int level = levelForView();
-    const double step = kFinestStep * std::ldexp(1.0, level);
-    const double tileSeconds = step * kTileFrames;
-    const TimeSpan v = axis()->visible();
-    p.setRenderHint(QPainter::SmoothPixmapTransform);
-    const auto first = static_cast<std::int64_t>(std::floor(v.start / tileSeconds));
-    const auto last = static_cast<std::int64_t>(std::floor(v.end / tileSeconds));
-    for (std::int64_t index = first; index <= last; ++index) {
-        auto it = m_tiles.find(Key{level, index});
-        if (it == m_tiles.end()) continue;
-        if (it->image.isNull() || it->imageReference != m_referenceDb) {
-            it->image = toImage(it->tile);
-            it->imageReference = m_referenceDb;
-        }
-        const double x0 = xAt(static_cast<double>(index) * tileSeconds);
-        const double x1 = xAt(static_cast<double>(index + 1) * tileSeconds);
-        // Below 10 kHz sampling the spectrum stops at Nyquist, under the layer's 5 kHz top.
-        const double top =
-            std::min(1.0, (it->tile.firstHz + it->tile.bins * it->tile.binHz) / kMaxFrequencyHz);
-        p.drawImage(QRectF(x0, height() * (1 - top), x1 - x0, height() * top), it->image);
+    if (!m_problem.isEmpty()) {
+        p.setPen(QColor(176, 0, 32));
+        p.drawText(rect(), Qt::AlignCenter, m_problem);
+        return;
     }
+    if (!m_grid) return;
+    const SpectrogramRaster raster = renderView(width(), height());
+    if (raster.width > 0) {
+        const QImage image(raster.grey.data(), raster.width, raster.height, raster.width,
+                           QImage::Format_Grayscale8);
+        p.drawImage(QPoint(0, 0), image);
+    }
+    const TimeSpan v = axis()->visible();
+    OverlayFrame frame;
+    frame.rect = QRectF(0, 0, width(), height());
+    frame.startSeconds = v.start;
+    frame.endSeconds = v.end;
+    frame.topHz = m_settings.viewToHz;
+    if (m_showFormants && m_formants) paintFormantSpeckle(p, *m_formants, frame);
+    if (m_showPitch && m_pitch) paintPitchOverSpectrogram(p, *m_pitch, frame);
 }
 
 }  // namespace prosodb::studio

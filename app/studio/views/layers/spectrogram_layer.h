@@ -1,14 +1,18 @@
-// app/studio/views/layers/spectrogram_layer.h: the spectrogram, computed in tiles on the global
-// thread pool for the zoom level in view and drawn as they arrive (Praat's grey scale).
+// app/studio/views/layers/spectrogram_layer.h: the spectrogram as Praat paints it, computed in
+// tiles on the global thread pool for the zoom level in view and drawn as they arrive, with the
+// bundle's formants (Praat's red speckle) and, optionally, its F0 over it.
 #pragma once
 
 #include <QHash>
-#include <QImage>
 #include <QSet>
+#include <QString>
 #include <memory>
+#include <optional>
 
+#include "app/studio/models/spectrogram_raster.h"
 #include "app/studio/models/spectrogram_tile.h"
 #include "app/studio/views/layers/layer_widget.h"
+#include "schema/track.h"
 
 namespace prosodb::studio {
 
@@ -17,26 +21,42 @@ class WaveformPyramid;
 class SpectrogramLayer : public LayerWidget {
     Q_OBJECT
 public:
-    static constexpr int kTileFrames = 256;
-    static constexpr double kFinestStep = 0.00025;  // Seconds between frames at the deepest zoom.
-    static constexpr double kDynamicRange = 70.0;   // dB shown below the reference.
-    static constexpr double kPreEmphasis = 6.0;     // dB per octave above 1 kHz, as Praat draws.
-    static constexpr double kMaxFrequencyHz = 5000.0;  // The layer's top.
+    static constexpr int kTileColumns = 256;
 
     SpectrogramLayer(TimeAxis* axis, QWidget* parent = nullptr);
 
     void setSignal(std::shared_ptr<const WaveformPyramid> pyramid, double rateHz);
-    // Wide band (5 ms window) or narrow band (30 ms); drops the tiles of the other.
-    void setNarrowBand(bool narrow);
-    bool narrowBand() const { return m_narrow; }
+    // Applied at once: a change of view range, window or steps drops the tiles and recomputes
+    // them; the grey scale settings only redraw. Settings that the signal's rate cannot
+    // analyse (a window under two samples) leave the layer empty with the reason in its place.
+    void setSettings(const SpectrogramSettings& settings);
+    const SpectrogramSettings& settings() const { return m_settings; }
+    // Why nothing is drawn (bad settings for this rate); empty when all is well.
+    const QString& problem() const { return m_problem; }
 
-    // The frame step for the current zoom: the largest kFinestStep × 2^k not above one pixel.
-    double stepForView() const;
+    // The bundle's formant track (fm: one column per formant, Hz, 0 = absent) and F0 track
+    // (Hz, 0 = unvoiced); nullopt when the bundle has none.
+    void setFormants(std::optional<schema::Track> fm);
+    void setPitch(std::optional<schema::Track> f0);
+    bool hasFormants() const { return m_formants.has_value(); }
+    bool hasPitch() const { return m_pitch.has_value(); }
+    void setShowFormants(bool on);
+    void setShowPitch(bool on);
+    bool showFormants() const { return m_showFormants; }
+    bool showPitch() const { return m_showPitch; }
+
+    // Level L of the view: the largest with grid step × 2^L not above one pixel's seconds (0
+    // when frames are wider than pixels: then they are interpolated).
+    int levelForView() const;
+    // Seconds between the view's columns: the grid step × 2^levelForView().
+    double columnStepForView() const;
     // Tiles being computed; 0 once everything in view has been drawn from finished tiles.
     int pendingTiles() const { return static_cast<int>(m_pending.size()); }
     int cachedTiles() const { return static_cast<int>(m_tiles.size()); }
     // Asks for the tiles of the current view that are neither cached nor pending.
     void requestVisibleTiles();
+    // The grey picture of the current view at width × height, from the tiles there are now.
+    SpectrogramRaster renderView(int width, int height) const;
 
 protected:
     void paintContent(QPainter& painter) override;
@@ -49,27 +69,24 @@ private:
     };
     friend size_t qHash(const Key& k, size_t seed) { return qHashMulti(seed, k.level, k.index); }
 
-    int levelForView() const;
+    void restart();
     void tileDone(Key key, int generation, const SpectrogramTile& tile);
-    // Grey levels against m_referenceDb.
-    QImage toImage(const SpectrogramTile& tile) const;
-    static double emphasisDb(double hz);
-
-    struct Cached {
-        SpectrogramTile tile;
-        QImage image;
-        double imageReference = 0.0;  // The reference the image was drawn against.
-    };
+    SpectrogramColumns columnsAt(int level) const;
+    void updateTitle();
 
     std::shared_ptr<const WaveformPyramid> m_pyramid;
     double m_rateHz = 0.0;
-    bool m_narrow = false;
-    // The top of the grey scale: the loudest (pre-emphasised) bin of the tiles so far, as
-    // Praat autoscales to the maximum; images drawn against a lower one are redrawn.
-    double m_referenceDb = -200.0;
-    int m_generation = 0;  // Bumped on every new signal or band, so stale tiles are dropped.
-    QHash<Key, Cached> m_tiles;
+    SpectrogramSettings m_settings;
+    std::optional<SpectrogramGrid> m_grid;  // None without a signal or with bad settings.
+    QString m_problem;
+    SpectrogramTile m_shape;  // Bins and frequencies of the tiles (no columns).
+    int m_generation = 0;     // Bumped on every new signal or analysis, so stale tiles drop.
+    QHash<Key, SpectrogramTile> m_tiles;
     QSet<Key> m_pending;
+    std::optional<schema::Track> m_formants;
+    std::optional<schema::Track> m_pitch;
+    bool m_showFormants = true;
+    bool m_showPitch = false;
 };
 
 }  // namespace prosodb::studio
