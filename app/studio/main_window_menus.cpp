@@ -68,9 +68,10 @@ void MainWindow::buildMenus() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     {
         // Kept between sessions, as Praat keeps its editor's settings.
-        QSettings store;
+        QSettings store(kSettingsOrganisation, kSettingsApplication);
         m_signal->setSpectrogramSettings(loadSpectrogramSettings(store));
-        m_signal->setShowFormants(store.value(QStringLiteral("spectrogram/showFormants"), true).toBool());
+        m_signal->setShowFormants(
+            store.value(QStringLiteral("spectrogram/showFormants"), true).toBool());
         m_signal->setShowPitchOnSpectrogram(
             store.value(QStringLiteral("spectrogram/showPitch"), false).toBool());
     }
@@ -79,7 +80,7 @@ void MainWindow::buildMenus() {
         dialog->setAttribute(Qt::WA_DeleteOnClose);
         connect(dialog, &QDialog::accepted, this, [this, dialog] {
             m_signal->setSpectrogramSettings(dialog->settings());
-            QSettings store;
+            QSettings store(kSettingsOrganisation, kSettingsApplication);
             saveSpectrogramSettings(store, dialog->settings());
         });
         dialog->open();
@@ -89,14 +90,16 @@ void MainWindow::buildMenus() {
     formants->setChecked(m_signal->showFormants());
     connect(formants, &QAction::toggled, this, [this](bool on) {
         m_signal->setShowFormants(on);
-        QSettings().setValue(QStringLiteral("spectrogram/showFormants"), on);
+        QSettings(kSettingsOrganisation, kSettingsApplication)
+            .setValue(QStringLiteral("spectrogram/showFormants"), on);
     });
     QAction* pitch = view->addAction(tr("Show &pitch on spectrogram"));
     pitch->setCheckable(true);
     pitch->setChecked(m_signal->showPitchOnSpectrogram());
     connect(pitch, &QAction::toggled, this, [this](bool on) {
         m_signal->setShowPitchOnSpectrogram(on);
-        QSettings().setValue(QStringLiteral("spectrogram/showPitch"), on);
+        QSettings(kSettingsOrganisation, kSettingsApplication)
+            .setValue(QStringLiteral("spectrogram/showPitch"), on);
     });
     view->addSeparator();
     view->addAction(tr("&Curves…"), this, [this] {

@@ -22,7 +22,9 @@ QLineEdit* spectroField(QWidget* parent, const char* name) {
     return e;
 }
 
-QString spectroNumber(double v) { return QString::number(v, 'g', 10); }
+QString spectroNumber(double v) {
+    return QString::number(v, 'g', 10);
+}
 
 // A number in the C locale or the user's (a decimal comma).
 std::optional<double> spectroParse(const QLineEdit* e) {
@@ -93,18 +95,19 @@ void SpectrogramDialog::setFields(const SpectrogramSettings& s) {
 
 std::optional<SpectrogramSettings> SpectrogramDialog::parse(QString* problem) const {
     SpectrogramSettings s = m_settings;
-    const std::pair<QLineEdit*, double*> fields[] = {
-        {m_viewTo, &s.viewToHz},         {m_window, &s.windowSeconds},
-        {m_dynamic, &s.dynamicRangeDb},  {m_maximum, &s.maximumDb},
-        {m_preEmphasis, &s.preEmphasisDb}};
+    const std::pair<QLineEdit*, double*> fields[] = {{m_viewTo, &s.viewToHz},
+                                                     {m_window, &s.windowSeconds},
+                                                     {m_dynamic, &s.dynamicRangeDb},
+                                                     {m_maximum, &s.maximumDb},
+                                                     {m_preEmphasis, &s.preEmphasisDb}};
     const QString names[] = {tr("view range"), tr("window length"), tr("dynamic range"),
                              tr("maximum"), tr("pre-emphasis")};
     for (std::size_t i = 0; i < std::size(fields); ++i) {
         const std::optional<double> v = spectroParse(fields[i].first);
         if (!v) {
             if (problem)
-                *problem = tr("The %1 \"%2\" is not a number.")
-                               .arg(names[i], fields[i].first->text());
+                *problem =
+                    tr("The %1 \"%2\" is not a number.").arg(names[i], fields[i].first->text());
             return std::nullopt;
         }
         *fields[i].second = *v;
@@ -117,7 +120,9 @@ std::optional<SpectrogramSettings> SpectrogramDialog::parse(QString* problem) co
     return s;
 }
 
-QString SpectrogramDialog::errorText() const { return m_error->text(); }
+QString SpectrogramDialog::errorText() const {
+    return m_error->text();
+}
 
 void SpectrogramDialog::accept() {
     QString problem;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QDialog>
+#include <QString>
 #include <optional>
 
 #include "app/studio/models/spectrogram_tile.h"
@@ -45,6 +46,11 @@ private:
     QLineEdit* m_preEmphasis;
     QLabel* m_error;
 };
+
+// Where the studio keeps its settings: QSettings(kSettingsOrganisation, kSettingsApplication),
+// ~/.config/prosodb/prosodb-studio.conf on Linux.
+inline const QString kSettingsOrganisation = QStringLiteral("prosodb");
+inline const QString kSettingsApplication = QStringLiteral("prosodb-studio");
 
 // The settings under the group "spectrogram" of `store`; defaults for what is missing, and all
 // defaults if the stored values together have a problem().

@@ -14,8 +14,12 @@ namespace {
 constexpr double kRasterSilentDb = -86.0206;
 const double kRasterMissing = std::numeric_limits<double>::quiet_NaN();
 
-double rasterPower(double db) { return std::pow(10.0, db / 10.0); }
-double rasterDb(double power) { return 10.0 * std::log10(power); }
+double rasterPower(double db) {
+    return std::pow(10.0, db / 10.0);
+}
+double rasterDb(double power) {
+    return 10.0 * std::log10(power);
+}
 
 // How one output cell reads the input cells: the mean power of cells first … last when
 // last >= first, else the linear interpolation (in dB) of cell `first` and `first + 1` with
@@ -27,8 +31,8 @@ struct RasterTap {
 };
 
 // Cells centred at origin + i × step (i in [lo, hi]); output cell j spans [a_j, a_j + width).
-RasterTap rasterTap(double a, double width, double origin, double step, std::int64_t lo,
-                    std::int64_t hi) {
+RasterTap rasterTap(
+    double a, double width, double origin, double step, std::int64_t lo, std::int64_t hi) {
     RasterTap t;
     const auto first = static_cast<std::int64_t>(std::ceil((a - origin) / step));
     const auto end = static_cast<std::int64_t>(std::ceil((a + width - origin) / step));
@@ -79,15 +83,15 @@ SpectrogramRaster renderSpectrogram(const SpectrogramColumns& columns,
 
     // The columns the view reads, one either side for interpolation, pre-emphasised.
     const double step = columns.step;
-    const auto cLo = static_cast<std::int64_t>(
-                         std::floor((startSeconds - columns.firstTime) / step)) - 1;
+    const auto cLo =
+        static_cast<std::int64_t>(std::floor((startSeconds - columns.firstTime) / step)) - 1;
     const auto cHi =
         static_cast<std::int64_t>(std::ceil((endSeconds - columns.firstTime) / step)) + 1;
     const auto bins = static_cast<std::size_t>(columns.bins);
     std::vector<double> emphasis(bins);
     for (std::size_t b = 0; b < bins; ++b)
-        emphasis[b] = settings.preEmphasisDb *
-                      std::log2(static_cast<double>(b + 1) * columns.binHz / 1000.0);
+        emphasis[b] =
+            settings.preEmphasisDb * std::log2(static_cast<double>(b + 1) * columns.binHz / 1000.0);
     const auto count = static_cast<std::size_t>(cHi - cLo + 1);
     std::vector<double> e(count * bins);
     double loudest = -std::numeric_limits<double>::infinity();
@@ -120,8 +124,9 @@ SpectrogramRaster renderSpectrogram(const SpectrogramColumns& columns,
         const RasterTap tap =
             rasterTap(startSeconds + x * dt, dt, columns.firstTime, step, cLo, cHi);
         for (std::size_t b = 0; b < bins; ++b) {
-            t[static_cast<std::size_t>(x) * bins + b] = rasterApply(
-                tap, [&](std::int64_t c) { return e[static_cast<std::size_t>(c - cLo) * bins + b]; });
+            t[static_cast<std::size_t>(x) * bins + b] = rasterApply(tap, [&](std::int64_t c) {
+                return e[static_cast<std::size_t>(c - cLo) * bins + b];
+            });
         }
     }
 

@@ -68,13 +68,13 @@ SpectrogramGrid spectrogramGrid(std::int64_t sampleCount,
     const double duration = dx * static_cast<double>(sampleCount);
     SpectrogramGrid grid;
     grid.step = layout.timeStep;
-    grid.count =
-        duration >= layout.physicalWindow
-            ? 1 + static_cast<std::int64_t>(
-                      std::floor((duration - layout.physicalWindow) / layout.timeStep))
-            : 1;
-    grid.firstTime = 0.5 * dx + 0.5 * (static_cast<double>(std::max<std::int64_t>(sampleCount, 1) - 1) * dx -
-                                       static_cast<double>(grid.count - 1) * layout.timeStep);
+    grid.count = duration >= layout.physicalWindow
+                     ? 1 + static_cast<std::int64_t>(
+                               std::floor((duration - layout.physicalWindow) / layout.timeStep))
+                     : 1;
+    grid.firstTime =
+        0.5 * dx + 0.5 * (static_cast<double>(std::max<std::int64_t>(sampleCount, 1) - 1) * dx -
+                          static_cast<double>(grid.count - 1) * layout.timeStep);
     return grid;
 }
 
@@ -87,14 +87,14 @@ SpectrogramTile computeSpectrogramTile(std::span<const float> samples,
                                        int columnCount) {
     tileRequire(settings, rateHz);
     if (!(grid.step > 0) || level < 0 || level > 40 || columnCount < 0)
-        throw schema::Error(schema::ErrorKind::kInvalidArgument, "spectrogram tile",
-                            fmt::format("grid step {} s, level {}, {} columns", grid.step, level,
-                                        columnCount));
+        throw schema::Error(
+            schema::ErrorKind::kInvalidArgument, "spectrogram tile",
+            fmt::format("grid step {} s, level {}, {} columns", grid.step, level, columnCount));
     dsp::SpectrogramAnalyser analyser(rateHz, tileDspSettings(settings));
     const dsp::SpectrogramLayout& layout = analyser.layout();
     const std::int64_t span = std::int64_t{1} << level;
-    const int used = static_cast<int>(
-        std::min<std::int64_t>(span, SpectrogramTile::kMaxFramesPerColumn));
+    const int used =
+        static_cast<int>(std::min<std::int64_t>(span, SpectrogramTile::kMaxFramesPerColumn));
 
     SpectrogramTile tile;
     tile.level = level;
@@ -105,9 +105,9 @@ SpectrogramTile computeSpectrogramTile(std::span<const float> samples,
     tile.firstHz = layout.firstFrequency;
     tile.unitSineDb = 10.0 * std::log10(analyser.unitSineValue() / kTileReferencePower);
     tile.columnStep = grid.step * static_cast<double>(span);
-    tile.firstTime = grid.firstTime + (static_cast<double>(firstColumn * span) +
-                                       0.5 * static_cast<double>(span - 1)) *
-                                          grid.step;
+    tile.firstTime =
+        grid.firstTime +
+        (static_cast<double>(firstColumn * span) + 0.5 * static_cast<double>(span - 1)) * grid.step;
     const auto bins = static_cast<std::size_t>(tile.bins);
     tile.db.assign(static_cast<std::size_t>(columnCount) * bins, 0.0f);
     std::vector<double> bands(bins), sum(bins);

@@ -18,12 +18,12 @@ struct SpectrogramSettings {
     static constexpr double kWideBandSeconds = 0.005;
     static constexpr double kNarrowBandSeconds = 0.03;
 
-    double viewToHz = 5000.0;        // Top of the view (from 0 Hz), > 0; clipped to Nyquist.
-    double windowSeconds = 0.005;    // Effective window length, 0.001 … 1 s.
-    double dynamicRangeDb = 70.0;    // Shown below the maximum, > 0 (≤ 200).
-    bool autoscaling = true;         // Maximum = the view's loudest (pre-emphasised) value.
-    double maximumDb = 100.0;        // dB/Hz (re 2·10⁻⁵ Pa, Praat's), used when !autoscaling.
-    double preEmphasisDb = 6.0;      // dB/octave added above 1 kHz (subtracted below), 0 … 24.
+    double viewToHz = 5000.0;      // Top of the view (from 0 Hz), > 0; clipped to Nyquist.
+    double windowSeconds = 0.005;  // Effective window length, 0.001 … 1 s.
+    double dynamicRangeDb = 70.0;  // Shown below the maximum, > 0 (≤ 200).
+    bool autoscaling = true;       // Maximum = the view's loudest (pre-emphasised) value.
+    double maximumDb = 100.0;      // dB/Hz (re 2·10⁻⁵ Pa, Praat's), used when !autoscaling.
+    double preEmphasisDb = 6.0;    // dB/octave added above 1 kHz (subtracted below), 0 … 24.
     // Praat's lower bound of the band spacing (dsp::SpectrogramSettings), raised so that there
     // are no more than 8 bands per effective bandwidth; Praat's editor uses viewTo / 250.
     double frequencyStepHz = 20.0;
@@ -62,11 +62,11 @@ struct SpectrogramTile {
     std::int64_t firstColumn = 0;
     int columns = 0;
     int bins = 0;
-    double binHz = 0.0;         // Praat's frequency step.
-    double firstHz = 0.0;       // Centre of band 0.
-    double unitSineDb = 0.0;    // The value a sine of amplitude 1 gives in its band.
-    double firstTime = 0.0;     // Seconds, centre of column firstColumn.
-    double columnStep = 0.0;    // Seconds between column centres: grid step × 2^level.
+    double binHz = 0.0;       // Praat's frequency step.
+    double firstHz = 0.0;     // Centre of band 0.
+    double unitSineDb = 0.0;  // The value a sine of amplitude 1 gives in its band.
+    double firstTime = 0.0;   // Seconds, centre of column firstColumn.
+    double columnStep = 0.0;  // Seconds between column centres: grid step × 2^level.
     std::vector<float> db;
 
     float at(int column, int bin) const {

@@ -27,11 +27,12 @@ TEST(SpectrogramTileTest, TheGridIsPraatsFramesOfTheWholeSound) {
     const double rate = 16000;
     const std::vector<float> s = tileSine(440, 0.5, rate, 16123);
     const SpectrogramSettings settings;
-    const SpectrogramGrid grid = spectrogramGrid(static_cast<std::int64_t>(s.size()), rate, settings);
+    const SpectrogramGrid grid =
+        spectrogramGrid(static_cast<std::int64_t>(s.size()), rate, settings);
     dsp::SpectrogramSettings finest;
     finest.timeStep = 0.0001;  // Raised to 0.005 / (8 √π) s.
-    const dsp::Spectrogram praat = dsp::analyseSpectrogram(
-        dsp::Sound(std::vector<double>(s.begin(), s.end()), rate), finest);
+    const dsp::Spectrogram praat =
+        dsp::analyseSpectrogram(dsp::Sound(std::vector<double>(s.begin(), s.end()), rate), finest);
     EXPECT_NEAR(praat.timeStep, 0.005 / (8 * std::sqrt(std::numbers::pi)), 1e-15);
     EXPECT_EQ(grid.count, praat.frames);
     EXPECT_NEAR(grid.firstTime, praat.firstTime, 1e-12);
@@ -59,9 +60,9 @@ TEST(SpectrogramTileTest, FullScaleSinePeaksInItsBandAtTheUnitSineLevel) {
         EXPECT_NEAR(tile.firstHz + best * tile.binHz, 1250.0, tile.binHz);
         EXPECT_NEAR(tile.at(c, best) - tile.unitSineDb, 0.0, 2.0);
         // Far from the sine there is (almost) nothing: the Gaussian window's sidelobes are low.
-        EXPECT_LT(tile.at(c, static_cast<int>((4000 - tile.firstHz) / tile.binHz)) -
-                      tile.unitSineDb,
-                  -60.0f);
+        EXPECT_LT(
+            tile.at(c, static_cast<int>((4000 - tile.firstHz) / tile.binHz)) - tile.unitSineDb,
+            -60.0f);
     }
 }
 

@@ -128,8 +128,8 @@ SpectrogramColumns SpectrogramLayer::columnsAt(int level) const {
             column >= 0 ? column / kTileColumns : -((-column + kTileColumns - 1) / kTileColumns);
         auto it = m_tiles.constFind(Key{level, index});
         if (it == m_tiles.constEnd()) return nullptr;
-        const auto offset = static_cast<std::size_t>(column - it->firstColumn) *
-                            static_cast<std::size_t>(it->bins);
+        const auto offset =
+            static_cast<std::size_t>(column - it->firstColumn) * static_cast<std::size_t>(it->bins);
         return it->db.data() + offset;
     };
     return c;
@@ -161,11 +161,10 @@ void SpectrogramLayer::requestVisibleTiles() {
         const int generation = m_generation;
         const SpectrogramSettings settings = m_settings;
         const SpectrogramGrid grid = *m_grid;
-        QThreadPool::globalInstance()->start([self, signal, rate, settings, grid, key,
-                                              generation] {
-            SpectrogramTile tile = computeSpectrogramTile(
-                signal->raw(), rate, settings, grid, key.level, key.index * kTileColumns,
-                kTileColumns);
+        QThreadPool::globalInstance()->start([self, signal, rate, settings, grid, key, generation] {
+            SpectrogramTile tile =
+                computeSpectrogramTile(signal->raw(), rate, settings, grid, key.level,
+                                       key.index * kTileColumns, kTileColumns);
             // Delivered on the UI thread, where the QPointer check is safe.
             QMetaObject::invokeMethod(
                 qApp,
@@ -187,8 +186,7 @@ void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& 
 SpectrogramRaster SpectrogramLayer::renderView(int width, int height) const {
     if (!m_grid) return {};
     const TimeSpan v = axis()->visible();
-    return renderSpectrogram(columnsAt(levelForView()), m_settings, v.start, v.end, width,
-                             height);
+    return renderSpectrogram(columnsAt(levelForView()), m_settings, v.start, v.end, width, height);
 }
 
 void SpectrogramLayer::paintContent(QPainter& p) {

@@ -91,8 +91,7 @@ void paintPitchOverSpectrogram(QPainter& painter,
     const QString bottom = QStringLiteral("%1 Hz").arg(kPitchFloorHz, 0, 'f', 0);
     painter.drawText(QPointF(r.right() - fm.horizontalAdvance(top) - 3, r.top() + fm.ascent() + 1),
                      top);
-    painter.drawText(QPointF(r.right() - fm.horizontalAdvance(bottom) - 3, r.bottom() - 3),
-                     bottom);
+    painter.drawText(QPointF(r.right() - fm.horizontalAdvance(bottom) - 3, r.bottom() - 3), bottom);
     painter.restore();
 }
 
