@@ -61,8 +61,8 @@ TEST_F(SpectrogramDialogTest, ShowsTheCurrentSettingsAndReturnsTheEditedOnes) {
 
 TEST_F(SpectrogramDialogTest, InvalidValuesAreRefusedWithAMessageAndTheDialogStaysOpen) {
     const std::pair<const char*, const char*> bad[] = {
-        {"windowSeconds", "0"},     {"windowSeconds", "abc"}, {"viewToHz", "-5000"},
-        {"dynamicRangeDb", "0"},    {"preEmphasisDb", "100"}, {"maximumDb", "nan"}};
+        {"windowSeconds", "0"},  {"windowSeconds", "abc"}, {"viewToHz", "-5000"},
+        {"dynamicRangeDb", "0"}, {"preEmphasisDb", "100"}, {"maximumDb", "nan"}};
     for (const auto& [name, text] : bad) {
         SpectrogramDialog d{SpectrogramSettings{}};
         d.show();
@@ -76,7 +76,8 @@ TEST_F(SpectrogramDialogTest, InvalidValuesAreRefusedWithAMessageAndTheDialogSta
     SpectrogramDialog d{SpectrogramSettings{}};
     field(d, "windowSeconds")->setText(QStringLiteral("0"));
     d.accept();
-    EXPECT_TRUE(d.errorText().contains(QStringLiteral("window length 0 s"))) << d.errorText().toStdString();
+    EXPECT_TRUE(d.errorText().contains(QStringLiteral("window length 0 s")))
+        << d.errorText().toStdString();
 }
 
 TEST_F(SpectrogramDialogTest, SettingsAreKeptAndReadBackAndBadStoredOnesFallBackToTheDefaults) {
