@@ -9,7 +9,6 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QStandardPaths>
 
 #include <gtest/gtest.h>
 
@@ -104,7 +103,12 @@ TEST_F(SpectrogramDialogTest, SettingsAreKeptAndReadBackAndBadStoredOnesFallBack
 
 TEST_F(SpectrogramDialogTest, TheViewMenuDialogAppliesToTheOpenBundleAtOnce) {
     PROSODB_AE_CORPUS(ae);
-    QStandardPaths::setTestModeEnabled(true);  // QSettings writes under ~/.qttest.
+    // The user's settings are not touched: QSettings' user scope moves to a folder of the test
+    // run (for the rest of it; QSettings caches its paths, so QStandardPaths' test mode comes
+    // too late once another test has read a setting).
+    static testing::TempDir settingsDir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       QString::fromStdString(settingsDir.path().string()));
     MainWindow w;
     w.resize(1000, 800);
     w.show();
@@ -134,8 +138,8 @@ TEST_F(SpectrogramDialogTest, TheViewMenuDialogAppliesToTheOpenBundleAtOnce) {
     EXPECT_EQ(w.signalView()->spectrogram()->settings().windowSeconds, 0.03);
     QSettings store(kSettingsOrganisation, kSettingsApplication);
     EXPECT_EQ(loadSpectrogramSettings(store).viewToHz, 4000);
-    store.remove(QStringLiteral("spectrogram"));
-    QStandardPaths::setTestModeEnabled(false);
+    store.sync();
+    EXPECT_TRUE(std::filesystem::exists(settingsDir / "prosodb/prosodb-studio.conf"));
 }
 
 }  // namespace

@@ -126,7 +126,8 @@ int dots(const std::function<int(int, int)>& grey, int w, int h) {
     for (int y = 1; y < h - 1; ++y)
         for (int x = 1; x < w - 1; ++x) {
             const int v = grey(x, y);
-            const int m = std::max({grey(x - 1, y), grey(x + 1, y), grey(x, y - 1), grey(x, y + 1)});
+            const int m =
+                std::max({grey(x - 1, y), grey(x + 1, y), grey(x, y - 1), grey(x, y + 1)});
             n += v - m > 20;
         }
     return n;
@@ -166,8 +167,8 @@ TEST(SpectrogramRasterTest, TheStudiosPictureIsPraatsPaintOfTheSameSoundDotsIncl
     const SpectrogramSettings settings;
     const SpectrogramGrid grid =
         spectrogramGrid(static_cast<std::int64_t>(wav.samples.size()), wav.rate, settings);
-    const SpectrogramTile tile = computeSpectrogramTile(
-        wav.samples, wav.rate, settings, grid, 0, 0, static_cast<int>(grid.count));
+    const SpectrogramTile tile = computeSpectrogramTile(wav.samples, wav.rate, settings, grid, 0, 0,
+                                                        static_cast<int>(grid.count));
     SpectrogramColumns columns;
     columns.firstTime = tile.firstTime;
     columns.step = tile.columnStep;
