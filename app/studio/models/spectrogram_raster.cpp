@@ -14,11 +14,13 @@ namespace {
 constexpr double kRasterSilentDb = -86.0206;
 const double kRasterMissing = std::numeric_limits<double>::quiet_NaN();
 
+// exp and log rather than pow and log10: the same values, in less time.
+constexpr double kRasterDbToLn = 0.23025850929940458;  // ln(10) / 10.
 double rasterPower(double db) {
-    return std::pow(10.0, db / 10.0);
+    return std::exp(db * kRasterDbToLn);
 }
 double rasterDb(double power) {
-    return 10.0 * std::log10(power);
+    return std::log(power) / kRasterDbToLn;
 }
 
 // How one output cell reads the input cells: the mean power of cells first … last when
@@ -51,7 +53,8 @@ RasterTap rasterTap(
 
 template <class Get>
 double rasterApply(const RasterTap& t, Get get) {
-    if (t.last >= t.first) {
+    if (t.last == t.first) return get(t.first);
+    if (t.last > t.first) {
         double sum = 0.0;
         for (std::int64_t i = t.first; i <= t.last; ++i) {
             const double v = get(i);

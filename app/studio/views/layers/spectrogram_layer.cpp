@@ -180,6 +180,7 @@ void SpectrogramLayer::tileDone(Key key, int generation, const SpectrogramTile& 
     if (generation != m_generation) return;
     m_pending.remove(key);
     m_tiles.insert(key, tile);
+    ++m_tilesVersion;
     update();
 }
 
@@ -196,13 +197,19 @@ void SpectrogramLayer::paintContent(QPainter& p) {
         return;
     }
     if (!m_grid) return;
-    const SpectrogramRaster raster = renderView(width(), height());
-    if (raster.width > 0) {
-        const QImage image(raster.grey.data(), raster.width, raster.height, raster.width,
-                           QImage::Format_Grayscale8);
-        p.drawImage(QPoint(0, 0), image);
-    }
     const TimeSpan v = axis()->visible();
+    const TimeSpanKey span{v.start, v.end};
+    if (!(m_picture.span == span) || m_picture.size != size() ||
+        !(m_picture.settings == m_settings) || m_picture.generation != m_generation ||
+        m_picture.tilesVersion != m_tilesVersion) {
+        const SpectrogramRaster raster = renderView(width(), height());
+        m_picture = {span, size(), m_settings, m_generation, m_tilesVersion, QImage()};
+        if (raster.width > 0)
+            m_picture.image = QImage(raster.grey.data(), raster.width, raster.height, raster.width,
+                                     QImage::Format_Grayscale8)
+                                  .copy();
+    }
+    if (!m_picture.image.isNull()) p.drawImage(QPoint(0, 0), m_picture.image);
     OverlayFrame frame;
     frame.rect = QRectF(0, 0, width(), height());
     frame.startSeconds = v.start;

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <QHash>
+#include <QImage>
 #include <QSet>
+#include <QSize>
 #include <QString>
 #include <memory>
 #include <optional>
@@ -62,6 +64,11 @@ protected:
     void paintContent(QPainter& painter) override;
 
 private:
+    struct TimeSpanKey {
+        double start = 0.0;
+        double end = 0.0;
+        bool operator==(const TimeSpanKey&) const = default;
+    };
     struct Key {
         int level = 0;
         std::int64_t index = 0;
@@ -83,6 +90,18 @@ private:
     int m_generation = 0;     // Bumped on every new signal or analysis, so stale tiles drop.
     QHash<Key, SpectrogramTile> m_tiles;
     QSet<Key> m_pending;
+    // The last picture, kept while the view, size, settings and tiles are the same (a cursor
+    // or selection change repaints the layer without redrawing it).
+    struct Picture {
+        TimeSpanKey span;
+        QSize size;
+        SpectrogramSettings settings;
+        int generation = -1;
+        int tilesVersion = -1;
+        QImage image;
+    };
+    Picture m_picture;
+    int m_tilesVersion = 0;  // Bumped when a tile arrives.
     std::optional<schema::Track> m_formants;
     std::optional<schema::Track> m_pitch;
     bool m_showFormants = true;
