@@ -54,8 +54,8 @@ void render(benchmark::State& state) {
         static_cast<std::int64_t>(benchVowel().size()), kBenchRate, settings);
     const double span = std::ldexp(1.0, level);
     const int columns = static_cast<int>(static_cast<double>(grid.count) / span) + 1;
-    const studio::SpectrogramTile t = studio::computeSpectrogramTile(
-        benchVowel(), kBenchRate, settings, grid, level, 0, columns);
+    const studio::SpectrogramTile t =
+        studio::computeSpectrogramTile(benchVowel(), kBenchRate, settings, grid, level, 0, columns);
     studio::SpectrogramColumns c;
     c.firstTime = t.firstTime;
     c.step = t.columnStep;
@@ -68,7 +68,8 @@ void render(benchmark::State& state) {
         return t.db.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(t.bins);
     };
     for (auto _ : state) {
-        studio::SpectrogramRaster r = studio::renderSpectrogram(c, settings, 1.0, 1.0 + seconds, 1100, 130);
+        studio::SpectrogramRaster r =
+            studio::renderSpectrogram(c, settings, 1.0, 1.0 + seconds, 1100, 130);
         benchmark::DoNotOptimize(r.grey.data());
     }
 }

@@ -150,6 +150,7 @@ void SignalView::setBundle(BundleData bundleData) {
     };
     m_spectrogram->setFormants(optionalTrack("fm"));
     m_spectrogram->setPitch(optionalTrack("f0"));
+    m_spectrogram->setIntensity(optionalTrack("intensity"));
     m_spectrogram->setShowFormants(m_showFormants);
     m_spectrogram->setShowPitch(m_showPitch);
     for (TrackLayer* layer : makeCurveLayers(

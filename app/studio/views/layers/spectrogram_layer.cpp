@@ -87,6 +87,11 @@ void SpectrogramLayer::setPitch(std::optional<schema::Track> f0) {
     update();
 }
 
+void SpectrogramLayer::setIntensity(std::optional<schema::Track> intensity) {
+    m_intensity = std::move(intensity);
+    update();
+}
+
 void SpectrogramLayer::setShowFormants(bool on) {
     m_showFormants = on;
     update();
@@ -215,7 +220,8 @@ void SpectrogramLayer::paintContent(QPainter& p) {
     frame.startSeconds = v.start;
     frame.endSeconds = v.end;
     frame.topHz = m_settings.viewToHz;
-    if (m_showFormants && m_formants) paintFormantSpeckle(p, *m_formants, frame);
+    if (m_showFormants && m_formants)
+        paintFormantSpeckle(p, *m_formants, frame, m_intensity ? &*m_intensity : nullptr);
     if (m_showPitch && m_pitch) paintPitchOverSpectrogram(p, *m_pitch, frame);
 }
 

@@ -40,6 +40,9 @@ public:
     // (Hz, 0 = unvoiced); nullopt when the bundle has none.
     void setFormants(std::optional<schema::Track> fm);
     void setPitch(std::optional<schema::Track> f0);
+    // The bundle's intensity track (dB), which keeps formant dots out of silence (Praat's
+    // formant dynamic range, 30 dB below the loudest frame in view); nullopt draws every frame.
+    void setIntensity(std::optional<schema::Track> intensity);
     bool hasFormants() const { return m_formants.has_value(); }
     bool hasPitch() const { return m_pitch.has_value(); }
     void setShowFormants(bool on);
@@ -104,6 +107,7 @@ private:
     int m_tilesVersion = 0;  // Bumped when a tile arrives.
     std::optional<schema::Track> m_formants;
     std::optional<schema::Track> m_pitch;
+    std::optional<schema::Track> m_intensity;
     bool m_showFormants = true;
     bool m_showPitch = false;
 };

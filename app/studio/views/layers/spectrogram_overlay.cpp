@@ -6,6 +6,7 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace prosodb::studio {
 
@@ -25,8 +26,28 @@ std::pair<std::int64_t, std::int64_t> overlayFrames(const schema::Track& track,
 
 }  // namespace
 
-void paintFormantSpeckle(QPainter& painter, const schema::Track& fm, const OverlayFrame& frame) {
+void paintFormantSpeckle(QPainter& painter,
+                         const schema::Track& fm,
+                         const OverlayFrame& frame,
+                         const schema::Track* intensity) {
     const auto [first, last] = overlayFrames(fm, frame);
+    // The loudest intensity in view, and the intensity frame nearest a time.
+    double loudest = -std::numeric_limits<double>::infinity();
+    if (intensity) {
+        const auto [i0, i1] = overlayFrames(*intensity, frame);
+        for (std::int64_t i = i0; i <= i1; ++i) {
+            const double v = intensity->values[static_cast<std::size_t>(i * intensity->columns)];
+            if (std::isfinite(v)) loudest = std::max(loudest, v);
+        }
+    }
+    auto audible = [&](double t) {
+        if (!intensity || !std::isfinite(loudest)) return true;
+        const auto i = std::clamp<std::int64_t>(
+            std::llround((t - intensity->startTime) * intensity->frameRate), 0,
+            intensity->frames() - 1);
+        const double v = intensity->values[static_cast<std::size_t>(i * intensity->columns)];
+        return std::isfinite(v) && v >= loudest - kFormantDynamicRangeDb;
+    };
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     painter.setPen(Qt::NoPen);
@@ -34,7 +55,7 @@ void paintFormantSpeckle(QPainter& painter, const schema::Track& fm, const Overl
     const double r = 0.5 * kFormantDotPixels;
     for (std::int64_t i = first; i <= last; ++i) {
         const double t = fm.startTime + static_cast<double>(i) / fm.frameRate;
-        if (t < frame.startSeconds || t > frame.endSeconds) continue;
+        if (t < frame.startSeconds || t > frame.endSeconds || !audible(t)) continue;
         for (int c = 0; c < fm.columns; ++c) {
             const double hz = fm.values[static_cast<std::size_t>(i * fm.columns + c)];
             if (!(hz > 0) || hz > frame.topHz) continue;

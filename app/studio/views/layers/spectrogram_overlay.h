@@ -34,9 +34,19 @@ inline constexpr unsigned kPitchRgb = 0x0000ff;
 inline constexpr double kPitchFloorHz = 75.0;
 inline constexpr double kPitchCeilingHz = 500.0;
 
+// Praat's "Formant settings...: dynamic range": frames this far below the loudest in view get
+// no dots, so that silence shows none.
+inline constexpr double kFormantDynamicRangeDb = 30.0;
+
 // One dot per frame and formant (column) in view: frame i at startTime + i / frameRate s.
-// Formants of 0 Hz, NaN or above the frame's topHz are absent and not drawn.
-void paintFormantSpeckle(QPainter& painter, const schema::Track& fm, const OverlayFrame& frame);
+// Formants of 0 Hz, NaN or above the frame's topHz are absent and not drawn. With an intensity
+// track (dB), frames whose nearest intensity is more than kFormantDynamicRangeDb below the
+// loudest intensity in view are left out, as Praat leaves them out; without one every frame is
+// drawn.
+void paintFormantSpeckle(QPainter& painter,
+                         const schema::Track& fm,
+                         const OverlayFrame& frame,
+                         const schema::Track* intensity = nullptr);
 
 // The voiced stretches of an F0 track as a blue line (an isolated voiced frame as a dot) on a
 // linear kPitchFloorHz … kPitchCeilingHz scale, labelled at the right edge; 0 Hz (unvoiced) and

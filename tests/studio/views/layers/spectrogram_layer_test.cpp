@@ -247,6 +247,22 @@ TEST_F(SpectrogramLayerTest, FormantsAreRedDotsAtTheirFrequencyAndFrameAndNothin
     EXPECT_FALSE(isRed(off.pixel(static_cast<int>(0.25 * off.width()), rowOf(off, 500))));
 }
 
+TEST_F(SpectrogramLayerTest, FramesMoreThan30DecibelsBelowTheLoudestGetNoFormantDots) {
+    load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
+    schema::Track fm = overlayTrack("fm", 1, 100.0);
+    fm.values.assign(100, 1000.0);
+    schema::Track intensity = overlayTrack("intensity", 1, 100.0);
+    intensity.unit = "dB";
+    for (int i = 0; i < 100; ++i) intensity.values.push_back(i < 50 ? 75.0 : 40.0);
+    m_layer->setFormants(fm);
+    m_layer->setIntensity(intensity);
+    const QImage image = drawn(0.0, 1.0);
+    const int y = rowOf(image, 1000);
+    EXPECT_TRUE(isRed(image.pixel(static_cast<int>(0.25 * image.width()), y)));
+    for (int x = static_cast<int>(0.52 * image.width()); x < image.width(); ++x)
+        ASSERT_FALSE(isRed(image.pixel(x, y))) << x << ": 35 dB below the loudest";
+}
+
 TEST_F(SpectrogramLayerTest, FormantsAboveTheViewRangeAreNotDrawn) {
     load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
     schema::Track fm = overlayTrack("fm", 1, 100.0);
