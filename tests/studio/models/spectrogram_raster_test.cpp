@@ -6,7 +6,6 @@
 #include <QImage>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -40,7 +39,7 @@ struct RasterFixture {
     }
 };
 
-SpectrogramSettings flatSettings(double topHz = 4000.0) {
+SpectrogramSettings rasterFlatSettings(double topHz = 4000.0) {
     SpectrogramSettings s;
     s.viewToHz = topHz;
     s.preEmphasisDb = 0.0;
@@ -50,7 +49,8 @@ SpectrogramSettings flatSettings(double topHz = 4000.0) {
 TEST(SpectrogramRasterTest, TheMaximumIsBlackAndTheDynamicRangeBelowItWhite) {
     RasterFixture f;
     for (int k = 0; k < 10; ++k) f.values[k] = {80.0f, 45.0f, 10.0f, 80.0f - k};
-    const SpectrogramRaster r = renderSpectrogram(f.columns(10), flatSettings(), 0.0, 0.1, 10, 4);
+    const SpectrogramRaster r =
+        renderSpectrogram(f.columns(10), rasterFlatSettings(), 0.0, 0.1, 10, 4);
     EXPECT_DOUBLE_EQ(r.maximumDb, 80.0);
     EXPECT_TRUE(r.complete);
     EXPECT_EQ(r.at(0, 3), 0) << "band 0 (bottom row) at the maximum";
@@ -61,7 +61,8 @@ TEST(SpectrogramRasterTest, TheMaximumIsBlackAndTheDynamicRangeBelowItWhite) {
 TEST(SpectrogramRasterTest, AutoscalingNeverGoesBelowPraatsZeroDecibels) {
     RasterFixture f;
     for (int k = 0; k < 10; ++k) f.values[k] = {-20.0f, -20.0f, -20.0f, -20.0f};
-    const SpectrogramRaster r = renderSpectrogram(f.columns(10), flatSettings(), 0.0, 0.1, 10, 4);
+    const SpectrogramRaster r =
+        renderSpectrogram(f.columns(10), rasterFlatSettings(), 0.0, 0.1, 10, 4);
     EXPECT_DOUBLE_EQ(r.maximumDb, 0.0);
     EXPECT_NEAR(r.at(5, 2), std::lround(255 * 20.0 / 70.0), 1);
 }
@@ -70,7 +71,8 @@ TEST(SpectrogramRasterTest, NarrowPixelsInterpolateBetweenColumnsInDecibels) {
     RasterFixture f;
     for (int k = 0; k < 10; ++k) f.values[k] = {70.0f - 10.0f * (k % 2), 0, 0, 0};
     // 1 ms pixels: between the centres of columns 2 (70 dB) and 3 (60 dB).
-    const SpectrogramRaster r = renderSpectrogram(f.columns(10), flatSettings(), 0.02, 0.03, 10, 4);
+    const SpectrogramRaster r =
+        renderSpectrogram(f.columns(10), rasterFlatSettings(), 0.02, 0.03, 10, 4);
     const double at25 = r.at(5, 3);  // Pixel centre 0.0255 s: 55 % of the way.
     EXPECT_NEAR(at25, 255 * (1 - (70 - 10 * 0.55 - 0) / 70.0), 1.5);
 }
@@ -78,7 +80,7 @@ TEST(SpectrogramRasterTest, NarrowPixelsInterpolateBetweenColumnsInDecibels) {
 TEST(SpectrogramRasterTest, WidePixelsAverageThePowerOfTheirColumns) {
     RasterFixture f;
     for (int k = 0; k < 100; ++k) f.values[k] = {k % 2 ? 60.0f : 40.0f, 0, 0, 0};
-    SpectrogramSettings s = flatSettings();
+    SpectrogramSettings s = rasterFlatSettings();
     s.autoscaling = false;
     s.maximumDb = 70.0;
     // Ten columns a pixel: the mean of 10^6 and 10^4 is 57.03 dB, not the 50 dB of the mean dB.
@@ -94,7 +96,7 @@ TEST(SpectrogramRasterTest, AboveTheLastBandAndWhereColumnsAreMissingIsWhite) {
     for (int k = 0; k < 5; ++k) f.values[k] = {80, 80, 80, 80};
     // Bands reach 4000 Hz; the view goes to 8000 Hz. Columns 5 … 9 are not computed yet.
     const SpectrogramRaster r =
-        renderSpectrogram(f.columns(10), flatSettings(8000.0), 0.0, 0.1, 10, 8);
+        renderSpectrogram(f.columns(10), rasterFlatSettings(8000.0), 0.0, 0.1, 10, 8);
     EXPECT_FALSE(r.complete);
     EXPECT_EQ(r.at(1, 0), 255);
     EXPECT_EQ(r.at(1, 7), 0);
@@ -103,12 +105,14 @@ TEST(SpectrogramRasterTest, AboveTheLastBandAndWhereColumnsAreMissingIsWhite) {
 
 TEST(SpectrogramRasterTest, AnEmptySizeOrSpanGivesAnEmptyRaster) {
     RasterFixture f;
-    EXPECT_EQ(renderSpectrogram(f.columns(1), flatSettings(), 0.0, 0.1, 0, 4).grey.size(), 0u);
-    EXPECT_EQ(renderSpectrogram(f.columns(1), flatSettings(), 0.1, 0.1, 4, 4).grey.size(), 0u);
+    EXPECT_EQ(renderSpectrogram(f.columns(1), rasterFlatSettings(), 0.0, 0.1, 0, 4).grey.size(),
+              0u);
+    EXPECT_EQ(renderSpectrogram(f.columns(1), rasterFlatSettings(), 0.1, 0.1, 4, 4).grey.size(),
+              0u);
 }
 
 // The bounding box of the non-white pixels.
-QRect paintedRect(const QImage& image) {
+QRect rasterPaintedRect(const QImage& image) {
     int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x)
@@ -121,7 +125,7 @@ QRect paintedRect(const QImage& image) {
     return x1 < 0 ? QRect() : QRect(QPoint(x0, y0), QPoint(x1, y1));
 }
 
-int dots(const std::function<int(int, int)>& grey, int w, int h) {
+int rasterDots(const std::function<int(int, int)>& grey, int w, int h) {
     int n = 0;
     for (int y = 1; y < h - 1; ++y)
         for (int x = 1; x < w - 1; ++x) {
@@ -159,7 +163,7 @@ TEST(SpectrogramRasterTest, TheStudiosPictureIsPraatsPaintOfTheSameSoundDotsIncl
                            dir.path());
     QImage painted(QString::fromStdString(png.string()));
     ASSERT_FALSE(painted.isNull());
-    const QRect rect = paintedRect(painted);
+    const QRect rect = rasterPaintedRect(painted);
     ASSERT_NEAR(rect.width(), 400, 4);
     ASSERT_NEAR(rect.height(), 130, 4);
     const QImage praatPicture = painted.copy(rect);
@@ -200,9 +204,9 @@ TEST(SpectrogramRasterTest, TheStudiosPictureIsPraatsPaintOfTheSameSoundDotsIncl
     EXPECT_LT(diff / blocks, 8.0) << "mean grey difference of the blocks";
     // And the dots are there in both, about as many.
     const int ourDots =
-        dots([&](int x, int y) { return int{ours.at(x, y)}; }, ours.width, ours.height);
-    const int praatDots = dots([&](int x, int y) { return qGray(praatPicture.pixel(x, y)); },
-                               praatPicture.width(), praatPicture.height());
+        rasterDots([&](int x, int y) { return int{ours.at(x, y)}; }, ours.width, ours.height);
+    const int praatDots = rasterDots([&](int x, int y) { return qGray(praatPicture.pixel(x, y)); },
+                                     praatPicture.width(), praatPicture.height());
     EXPECT_GT(praatDots, 20);
     EXPECT_GT(ourDots, praatDots / 2);
     EXPECT_LT(ourDots, praatDots * 2);

@@ -20,7 +20,7 @@ namespace prosodb::studio {
 namespace {
 
 // The part of the settings that changes what a tile holds.
-bool sameAnalysis(const SpectrogramSettings& a, const SpectrogramSettings& b) {
+bool layerSameAnalysis(const SpectrogramSettings& a, const SpectrogramSettings& b) {
     return a.viewToHz == b.viewToHz && a.windowSeconds == b.windowSeconds &&
            a.frequencyStepHz == b.frequencyStepHz;
 }
@@ -46,7 +46,7 @@ void SpectrogramLayer::setSignal(std::shared_ptr<const WaveformPyramid> pyramid,
 }
 
 void SpectrogramLayer::setSettings(const SpectrogramSettings& settings) {
-    const bool analysis = !sameAnalysis(settings, m_settings);
+    const bool analysis = !layerSameAnalysis(settings, m_settings);
     m_settings = settings;
     updateTitle();
     if (analysis) {

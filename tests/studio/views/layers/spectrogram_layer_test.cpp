@@ -21,31 +21,31 @@
 namespace prosodb::studio {
 namespace {
 
-constexpr double kRate = 16000.0;
-constexpr double kVowelSeconds = 2.0;
-constexpr double kSilenceSeconds = 0.5;
+constexpr double kLayerRate = 16000.0;
+constexpr double kLayerVowelSeconds = 2.0;
+constexpr double kLayerSilenceSeconds = 0.5;
 
 // A steady vowel (F1 700, F2 1220, F3 2600 Hz) at 137 Hz, then digital silence.
-std::vector<float> vowelThenSilence() {
+std::vector<float> layerVowelThenSilence() {
     testing::VowelSpec v;
-    v.seconds = kVowelSeconds;
+    v.seconds = kLayerVowelSeconds;
     v.f0Start = v.f0End = 137.0;
     v.start = {{700, 80}, {1220, 90}, {2600, 120}};
-    const std::vector<double> s = testing::synthVowels({v}, kRate, INFINITY);
+    const std::vector<double> s = testing::synthVowels({v}, kLayerRate, INFINITY);
     std::vector<float> out(s.begin(), s.end());
-    out.resize(out.size() + static_cast<std::size_t>(kSilenceSeconds * kRate), 0.0f);
+    out.resize(out.size() + static_cast<std::size_t>(kLayerSilenceSeconds * kLayerRate), 0.0f);
     return out;
 }
 
 // Unit impulses at 120 Hz: harmonics every 120 Hz of equal strength.
-std::vector<float> pulseTrain(double seconds) {
-    std::vector<float> s(static_cast<std::size_t>(seconds * kRate), 0.0f);
+std::vector<float> layerPulseTrain(double seconds) {
+    std::vector<float> s(static_cast<std::size_t>(seconds * kLayerRate), 0.0f);
     for (double t = 0.0; t < seconds; t += 1.0 / 120.0)
-        s[std::min(s.size() - 1, static_cast<std::size_t>(std::lround(t * kRate)))] = 0.5f;
+        s[std::min(s.size() - 1, static_cast<std::size_t>(std::lround(t * kLayerRate)))] = 0.5f;
     return s;
 }
 
-schema::Track overlayTrack(const char* name, int columns, double rate) {
+schema::Track layerTrack(const char* name, int columns, double rate) {
     schema::Track t;
     t.name = name;
     t.columns = columns;
@@ -55,10 +55,10 @@ schema::Track overlayTrack(const char* name, int columns, double rate) {
     return t;
 }
 
-bool isRed(QRgb c) {
+bool layerIsRed(QRgb c) {
     return qRed(c) > 180 && qGreen(c) < 100 && qBlue(c) < 100;
 }
-bool isBlue(QRgb c) {
+bool layerIsBlue(QRgb c) {
     return qBlue(c) > 180 && qRed(c) < 100 && qGreen(c) < 100;
 }
 
@@ -67,10 +67,10 @@ protected:
     void SetUp() override { testing::ensureQtApp(); }
 
     void load(const std::vector<float>& samples, int width = 400, int height = 130) {
-        m_axis.reset(static_cast<double>(samples.size()) / kRate);
+        m_axis.reset(static_cast<double>(samples.size()) / kLayerRate);
         m_layer = std::make_unique<SpectrogramLayer>(&m_axis);
         m_layer->resize(width, height);
-        m_layer->setSignal(std::make_shared<const WaveformPyramid>(samples), kRate);
+        m_layer->setSignal(std::make_shared<const WaveformPyramid>(samples), kLayerRate);
     }
 
     // The layer as drawn once every tile in view is done.
@@ -144,10 +144,10 @@ protected:
 };
 
 TEST_F(SpectrogramLayerTest, ZoomedOutTheFormantBandsAreSmoothNotSpeckledByPitchPulses) {
-    load(vowelThenSilence());
+    load(layerVowelThenSilence());
     // 6.25 ms a pixel: several frames fall in each, and the picture shows their mean power.
-    const QImage image = drawn(0.0, kVowelSeconds + kSilenceSeconds);
-    const int x0 = 40, x1 = static_cast<int>(image.width() * (kVowelSeconds - 0.1) / 2.5);
+    const QImage image = drawn(0.0, kLayerVowelSeconds + kLayerSilenceSeconds);
+    const int x0 = 40, x1 = static_cast<int>(image.width() * (kLayerVowelSeconds - 0.1) / 2.5);
     for (double hz : {700.0, 1220.0}) {
         const int row = rowOf(image, hz);
         EXPECT_EQ(isolatedBright(image, row, x0, x1, 20), 0) << hz << " Hz";
@@ -157,7 +157,7 @@ TEST_F(SpectrogramLayerTest, ZoomedOutTheFormantBandsAreSmoothNotSpeckledByPitch
 }
 
 TEST_F(SpectrogramLayerTest, AtAnyZoomNoPixelAlongAFormantIsBrighterThanItsNeighbours) {
-    load(vowelThenSilence());
+    load(layerVowelThenSilence());
     for (double span : {0.05, 0.2, 0.6, 1.5}) {
         const double start = 0.5;
         const QImage image = drawn(start, start + span);
@@ -168,18 +168,19 @@ TEST_F(SpectrogramLayerTest, AtAnyZoomNoPixelAlongAFormantIsBrighterThanItsNeigh
 }
 
 TEST_F(SpectrogramLayerTest, ASilentStretchIsUniformlyWhite) {
-    load(vowelThenSilence());
-    const double total = kVowelSeconds + kSilenceSeconds;
+    load(layerVowelThenSilence());
+    const double total = kLayerVowelSeconds + kLayerSilenceSeconds;
     const QImage image = drawn(0.0, total);
     // 20 ms after the vowel the (10 ms) window no longer reaches it.
-    const int from = static_cast<int>(std::ceil(image.width() * (kVowelSeconds + 0.02) / total));
+    const int from =
+        static_cast<int>(std::ceil(image.width() * (kLayerVowelSeconds + 0.02) / total));
     for (int y = 20; y < image.height() - 1; ++y)  // Below the title.
         for (int x = from; x < image.width(); ++x)
             ASSERT_EQ(qGray(image.pixel(x, y)), 255) << x << "," << y;
 }
 
 TEST_F(SpectrogramLayerTest, NarrowBandResolvesTheHarmonicsOfA120HzPulseTrainAndWideBandDoesNot) {
-    load(pulseTrain(1.0));
+    load(layerPulseTrain(1.0));
     m_axis.setVisible({0.3, 0.6});
     SpectrogramSettings settings;
     settings.viewToHz = 2000.0;
@@ -200,7 +201,7 @@ TEST_F(SpectrogramLayerTest, NarrowBandResolvesTheHarmonicsOfA120HzPulseTrainAnd
 }
 
 TEST_F(SpectrogramLayerTest, TheGreyScaleFollowsTheDynamicRangeAndAFixedMaximum) {
-    load(vowelThenSilence());
+    load(layerVowelThenSilence());
     m_axis.setVisible({0.5, 1.0});
     waitForTiles();
     const SpectrogramRaster automatic = m_layer->renderView(200, 130);
@@ -218,8 +219,8 @@ TEST_F(SpectrogramLayerTest, TheGreyScaleFollowsTheDynamicRangeAndAFixedMaximum)
 }
 
 TEST_F(SpectrogramLayerTest, FormantsAreRedDotsAtTheirFrequencyAndFrameAndNothingWhereAbsent) {
-    load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
-    schema::Track fm = overlayTrack("fm", 3, 100.0);
+    load(std::vector<float>(static_cast<std::size_t>(kLayerRate), 0.0f), 400, 130);
+    schema::Track fm = layerTrack("fm", 3, 100.0);
     for (int i = 0; i < 100; ++i) {
         const bool present = i < 50;
         fm.values.insert(fm.values.end(), {present ? 500.0 : 0.0, present ? 1500.0 : 0.0, 0.0});
@@ -230,7 +231,8 @@ TEST_F(SpectrogramLayerTest, FormantsAreRedDotsAtTheirFrequencyAndFrameAndNothin
     for (int frame : {10, 25, 40}) {
         const int x = static_cast<int>(std::lround(frame / 100.0 * image.width()));
         for (double hz : {500.0, 1500.0})
-            EXPECT_TRUE(isRed(image.pixel(x, rowOf(image, hz)))) << frame << ", " << hz << " Hz";
+            EXPECT_TRUE(layerIsRed(image.pixel(x, rowOf(image, hz))))
+                << frame << ", " << hz << " Hz";
     }
     int strayRed = 0;
     for (int y = 0; y < image.height(); ++y) {
@@ -238,34 +240,34 @@ TEST_F(SpectrogramLayerTest, FormantsAreRedDotsAtTheirFrequencyAndFrameAndNothin
             const bool nearDot =
                 x <= image.width() / 2 + 3 &&
                 (std::abs(y - rowOf(image, 500)) <= 3 || std::abs(y - rowOf(image, 1500)) <= 3);
-            if (!nearDot && isRed(image.pixel(x, y))) ++strayRed;
+            if (!nearDot && layerIsRed(image.pixel(x, y))) ++strayRed;
         }
     }
     EXPECT_EQ(strayRed, 0) << "no dots for absent (0 Hz) formants";
     m_layer->setShowFormants(false);
     const QImage off = m_layer->grab().toImage();
-    EXPECT_FALSE(isRed(off.pixel(static_cast<int>(0.25 * off.width()), rowOf(off, 500))));
+    EXPECT_FALSE(layerIsRed(off.pixel(static_cast<int>(0.25 * off.width()), rowOf(off, 500))));
 }
 
 TEST_F(SpectrogramLayerTest, FramesMoreThan30DecibelsBelowTheLoudestGetNoFormantDots) {
-    load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
-    schema::Track fm = overlayTrack("fm", 1, 100.0);
+    load(std::vector<float>(static_cast<std::size_t>(kLayerRate), 0.0f), 400, 130);
+    schema::Track fm = layerTrack("fm", 1, 100.0);
     fm.values.assign(100, 1000.0);
-    schema::Track intensity = overlayTrack("intensity", 1, 100.0);
+    schema::Track intensity = layerTrack("intensity", 1, 100.0);
     intensity.unit = "dB";
     for (int i = 0; i < 100; ++i) intensity.values.push_back(i < 50 ? 75.0 : 40.0);
     m_layer->setFormants(fm);
     m_layer->setIntensity(intensity);
     const QImage image = drawn(0.0, 1.0);
     const int y = rowOf(image, 1000);
-    EXPECT_TRUE(isRed(image.pixel(static_cast<int>(0.25 * image.width()), y)));
+    EXPECT_TRUE(layerIsRed(image.pixel(static_cast<int>(0.25 * image.width()), y)));
     for (int x = static_cast<int>(0.52 * image.width()); x < image.width(); ++x)
-        ASSERT_FALSE(isRed(image.pixel(x, y))) << x << ": 35 dB below the loudest";
+        ASSERT_FALSE(layerIsRed(image.pixel(x, y))) << x << ": 35 dB below the loudest";
 }
 
 TEST_F(SpectrogramLayerTest, FormantsAboveTheViewRangeAreNotDrawn) {
-    load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
-    schema::Track fm = overlayTrack("fm", 1, 100.0);
+    load(std::vector<float>(static_cast<std::size_t>(kLayerRate), 0.0f), 400, 130);
+    schema::Track fm = layerTrack("fm", 1, 100.0);
     fm.values.assign(100, 4000.0);
     m_layer->setFormants(fm);
     SpectrogramSettings settings;
@@ -274,19 +276,19 @@ TEST_F(SpectrogramLayerTest, FormantsAboveTheViewRangeAreNotDrawn) {
     const QImage image = drawn(0.0, 1.0);
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x)
-            ASSERT_FALSE(isRed(image.pixel(x, y))) << x << "," << y;
+            ASSERT_FALSE(layerIsRed(image.pixel(x, y))) << x << "," << y;
 }
 
 TEST_F(SpectrogramLayerTest, PitchIsABlueLineOnItsOwnScaleOnlyWhenAskedFor) {
-    load(std::vector<float>(static_cast<std::size_t>(kRate), 0.0f), 400, 130);
-    schema::Track f0 = overlayTrack("f0", 1, 100.0);
+    load(std::vector<float>(static_cast<std::size_t>(kLayerRate), 0.0f), 400, 130);
+    schema::Track f0 = layerTrack("f0", 1, 100.0);
     for (int i = 0; i < 100; ++i) f0.values.push_back(i >= 10 && i <= 40 ? 200.0 : 0.0);
     m_layer->setPitch(f0);
     ASSERT_FALSE(m_layer->showPitch()) << "off by default";
     auto bluePixels = [](const QImage& image, int x0, int x1) {
         int n = 0;
         for (int y = 0; y < image.height(); ++y)
-            for (int x = x0; x < x1; ++x) n += isBlue(image.pixel(x, y));
+            for (int x = x0; x < x1; ++x) n += layerIsBlue(image.pixel(x, y));
         return n;
     };
     const QImage off = drawn(0.0, 1.0);
@@ -297,7 +299,7 @@ TEST_F(SpectrogramLayerTest, PitchIsABlueLineOnItsOwnScaleOnlyWhenAskedFor) {
     const int y = static_cast<int>(std::lround(on.height() * (1.0 - fraction)));
     const int x = static_cast<int>(0.25 * on.width());
     bool blue = false;
-    for (int dy = -1; dy <= 1; ++dy) blue = blue || isBlue(on.pixel(x, y + dy));
+    for (int dy = -1; dy <= 1; ++dy) blue = blue || layerIsBlue(on.pixel(x, y + dy));
     EXPECT_TRUE(blue) << "200 Hz on the 75–500 Hz scale";
     // Unvoiced from 0.41 s: no line there (the scale's labels sit at the right edge).
     EXPECT_EQ(bluePixels(on, static_cast<int>(0.45 * on.width()), on.width() - 80), 0);
