@@ -11,6 +11,7 @@
 #include "db/hierarchy_store.h"
 #include "db/internal/edit_state.h"
 #include "db/session_store.h"
+#include "db/track_editor.h"
 #include "db/transaction.h"
 #include "schema/error.h"
 
@@ -449,7 +450,11 @@ std::optional<schema::EditRecord> AnnotationEditor::undo() {
     if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    replay(*it->bundleId, it->after, it->before, where);
+    // A track edit's versions stay stored: flipping the entry's state switches between them.
+    if (isTrackEdit(*it))
+        checkTrackReplay(m_corpus, *it, true, where);
+    else
+        replay(*it->bundleId, it->after, it->before, where);
     m_corpus.editLog().setUndone(it->id, true);
     t.commit();
     schema::EditRecord out = *it;
@@ -463,7 +468,11 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
     if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
     if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    replay(*it->bundleId, it->before, it->after, where);
+    // A track edit's versions stay stored: flipping the entry's state switches between them.
+    if (isTrackEdit(*it))
+        checkTrackReplay(m_corpus, *it, false, where);
+    else
+        replay(*it->bundleId, it->before, it->after, where);
     m_corpus.editLog().setUndone(it->id, false);
     t.commit();
     schema::EditRecord out = *it;

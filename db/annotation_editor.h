@@ -85,7 +85,8 @@ public:
                               const std::string& level,
                               std::int64_t localId);
 
-    // Reverts the newest edit not yet undone, or returns nullopt when there is none.
+    // Reverts the newest edit not yet undone, or returns nullopt when there is none. The log is
+    // one history for the whole corpus: the edit may be a track correction (db/track_editor.h).
     std::optional<schema::EditRecord> undo();
     // Re-applies the oldest undone edit, or returns nullopt when there is none.
     std::optional<schema::EditRecord> redo();

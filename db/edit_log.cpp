@@ -67,11 +67,35 @@ std::string describeItem(const json& before, const json& after) {
     return fmt::format("{}: {}", logItemName(before), fmt::join(changes, ", "));
 }
 
+// "f0 of 0000/b1: 12 frames 0.512–0.633 s deleted", "fm:2 of 0000/b1: frame 40 at 0.405 s
+// 2510 -> 2380 Hz": the track (and column) first, as `prosodb tracks` names it.
+std::string describeTrackEdit(const json& after) {
+    std::string track = after.value("track", std::string("?"));
+    if (after.contains("column") && after["column"].is_number_integer())
+        track += fmt::format(":{}", after["column"].get<int>());
+    const std::string head = fmt::format("{} of {}", track, after.value("bundle", std::string()));
+    const auto first = after.value("first_frame", std::int64_t{0});
+    const auto last = after.value("last_frame", std::int64_t{0});
+    const double from = after.value("from_s", 0.0);
+    const double to = after.value("to_s", 0.0);
+    if (after.contains("value")) {
+        const json& old = member(after, "old_value");
+        return fmt::format("{}: frame {} at {:.3f} s {} -> {:g}", head, first, from,
+                           old.is_number() ? fmt::format("{:g}", old.get<double>()) : "missing",
+                           after["value"].get<double>());
+    }
+    const auto n = last - first + 1;
+    return fmt::format("{}: {} frame{} {:.3f}–{:.3f} s deleted", head, n, n == 1 ? "" : "s", from,
+                       to);
+}
+
 }  // namespace
 
 std::string describeEdit(const schema::EditRecord& record) {
     const json before = json::parse(record.before, nullptr, false);
     const json after = json::parse(record.after, nullptr, false);
+    if (record.operation.rfind("track-", 0) == 0 && after.is_object())
+        return describeTrackEdit(after);
     if (!before.is_array() || !after.is_array() || before.size() != after.size())
         return record.operation;
     std::vector<std::string> parts;

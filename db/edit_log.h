@@ -1,4 +1,4 @@
-// db/edit_log.h: the corpus's log of boundary and label edits, for undo, redo and audit.
+// db/edit_log.h: the corpus's log of boundary, label and track edits, for undo, redo and audit.
 #pragma once
 
 #include <optional>
@@ -17,7 +17,8 @@ class Database;
 // records, so that the two land together or not at all.
 // One line saying what an entry changed, item by item, from its before and after states:
 // "Phonetic 147: start 3749 -> 3800, dur 1389 -> 1338", "added Tone 190 at 9000 'L-'",
-// "deleted Phonetic 148". Entries whose states are not item states give their operation.
+// "deleted Phonetic 148"; track corrections the track, bundle and change: "f0 of 0000/b1:
+// 12 frames 0.512–0.633 s deleted". Entries whose states are neither give their operation.
 std::string describeEdit(const schema::EditRecord& record);
 
 class EditLog {

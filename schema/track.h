@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,23 @@ struct Track {
     std::string algorithm;        // What made it: "praat-ac", "ssff-import".
     std::string settings = "{}";  // JSON of the parameters that made it.
     std::string created;          // ISO 8601 UTC, set by the store.
-    std::vector<double> values;   // frames × columns, row-major.
+    // 0: the values as computed or imported; n >= 1: the track's n-th hand correction
+    // (db/track_editor.h), stored beside version 0, which stays as it was.
+    std::int64_t version = 0;
+    std::vector<double> values;  // frames × columns, row-major.
 
     std::int64_t frames() const {
         return columns > 0 ? static_cast<std::int64_t>(values.size()) / columns : 0;
     }
 };
+
+// True for a one-column F0 track: named f0 or pitch (any case), or made by Praat's
+// autocorrelation pitch algorithms ("praat-ac...", "praat-filtered-ac...").
+bool isPitchTrack(const Track& track);
+
+// What a frame without a value holds: 0 for F0 (Praat's and wrassp's unvoiced frames) and for
+// tracks of integer values (SSFF SHORT, LONG, BYTE, CHAR: emuR's forest writes 0 Hz for an absent
+// formant), NaN otherwise (prosodb's own formant tracks). Readers treat both as missing.
+double missingTrackValue(const Track& track);
 
 }  // namespace prosodb::schema

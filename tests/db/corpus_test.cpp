@@ -9,6 +9,8 @@
 
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
+#include "db/track_editor.h"
+#include "db/track_store.h"
 #include "schema/error.h"
 #include "schema/migrations.h"
 #include "tests/db/corpus_fixture.h"
@@ -185,6 +187,37 @@ TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
     EXPECT_FALSE(phones[0].confidence.has_value());
     corpus.sessions().setPrompt(b.id, "a");
     EXPECT_EQ(corpus.sessions().bundle(b.id).prompt, "a");
+}
+
+TEST(CorpusTest, OpenMigratesASchemaVersionTwoCorpusKeepingItsTracks) {
+    testing::TempDir dir;
+    {
+        Corpus corpus = Corpus::create(dir / "c.prosodb");
+        const schema::RowId session =
+            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
+        schema::Bundle b;
+        b.sessionId = session;
+        b.name = "b1";
+        b.sampleRate = 16000;
+        b.samples = 1000;
+        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
+        schema::Track f0;
+        f0.bundleId = corpus.sessions().addBundle(b);
+        f0.name = "f0";
+        f0.values = {0, 120, 121};
+        corpus.tracks().put(f0);
+    }
+    // What a corpus of schema version 2 (before track corrections) looks like.
+    runSql(dir / "c.prosodb", "DROP TABLE track_version; PRAGMA user_version = 2");
+    Corpus corpus = Corpus::open(dir / "c.prosodb");
+    EXPECT_EQ(corpus.meta().schemaVersion, schema::currentSchemaVersion());
+    const schema::Bundle b = *corpus.sessions().findBundle("0000", "b1");
+    const auto f0 = corpus.tracks().find(b.id, "f0");
+    ASSERT_TRUE(f0.has_value());
+    EXPECT_EQ(f0->version, 0);
+    EXPECT_EQ(f0->values, (std::vector<double>{0, 120, 121}));
+    TrackEditor(corpus, "tester").setValue(b.id, "f0", 0.0, 118);
+    EXPECT_EQ(corpus.tracks().find(b.id, "f0")->values[0], 118);
 }
 
 TEST(CorpusTest, ReadOnlyCorpusRefusesWrites) {
