@@ -173,8 +173,8 @@ TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
     }
     // What a corpus of schema version 1 (before segmentation) looks like.
     runSql(dir / "c.prosodb",
-           "ALTER TABLE item DROP COLUMN confidence; ALTER TABLE bundle DROP COLUMN prompt; "
-           "PRAGMA user_version = 1");
+           "DROP TABLE track_version; ALTER TABLE item DROP COLUMN confidence; "
+           "ALTER TABLE bundle DROP COLUMN prompt; PRAGMA user_version = 1");
     EXPECT_EQ(errorKindOf([&] { Corpus::open(dir / "c.prosodb", OpenMode::kReadOnly); }),
               ErrorKind::kUnsupported);
     Corpus corpus = Corpus::open(dir / "c.prosodb");
