@@ -266,6 +266,7 @@ Comparison compareGroups(const std::filesystem::path& corpusFile,
         mc.pairs = pairsOf(mc.groups);
         out.measures.push_back(std::move(mc));
     }
+    out.correctedTracks = source.correctedTracks();
     return out;
 }
 

@@ -80,6 +80,8 @@ struct Comparison {
     int points = 0;
     double contextSeconds = 0.0;
     Normalisation speakerNormalisation = Normalisation::kNone;
+    // The hand-corrected tracks read (TrackSource::correctedTracks), which outputs state.
+    std::vector<std::string> correctedTracks;
 };
 
 // Runs each group's query and compares them. kInvalidArgument for fewer than 2 groups,

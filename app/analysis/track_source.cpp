@@ -34,14 +34,6 @@ std::string lowerCase(std::string s) {
     return s;
 }
 
-// Praat and wrassp write 0 Hz for an unvoiced frame; it is no pitch, so it must not be averaged.
-bool isPitchTrack(const schema::Track& t) {
-    const std::string name = lowerCase(t.name);
-    return t.columns == 1 &&
-           (name == "f0" || name == "pitch" || t.algorithm.rfind("praat-ac", 0) == 0 ||
-            t.algorithm.rfind("praat-filtered-ac", 0) == 0);
-}
-
 // emuR's forest (and so an imported ae corpus) writes 0 Hz for a formant a frame lacks, and
 // prosodb's own fm/bw tracks NaN: either way no value to average.
 bool isFormantTrack(const schema::Track& t) {
@@ -183,6 +175,12 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
                                 track->columns - 1, *column));
     }
     SampledTrack out;
+    out.version = track->version;
+    if (track->version > 0) {
+        const schema::Bundle b = m_corpus.sessions().bundle(bundleId);
+        m_corrected.insert(fmt::format("{} of {}/{} (version {})", track->name, b.sessionName,
+                                       b.name, track->version));
+    }
     out.startTime = track->startTime;
     out.frameRate = track->frameRate;
     out.unit = track->unit;
@@ -198,12 +196,18 @@ SampledTrack TrackSource::storedTrack(schema::RowId bundleId, const TrackSpec& s
         out.columns = track->columns;
         out.values = std::move(track->values);
     }
-    if (isPitchTrack(*track) || isFormantTrack(*track)) {
+    // Praat and wrassp write 0 Hz for an unvoiced frame; it is no pitch, so it must not be
+    // averaged.
+    if (schema::isPitchTrack(*track) || isFormantTrack(*track)) {
         for (double& v : out.values) {
             if (v <= 0) v = std::numeric_limits<double>::quiet_NaN();
         }
     }
     return out;
+}
+
+std::vector<std::string> TrackSource::correctedTracks() const {
+    return {m_corrected.begin(), m_corrected.end()};
 }
 
 SampledTrack TrackSource::parameterTrack(schema::RowId bundleId, const TrackSpec& spec) {

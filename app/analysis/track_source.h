@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,9 @@ struct SampledTrack {
     int columns = 1;             // >= 1.
     std::string unit;            // "Hz", "dB", "mm", "" for parameters.
     std::vector<double> values;  // frames × columns, row-major.
+    // kStored: the stored version read, 0 for the track as computed or imported, n >= 1 for its
+    // n-th hand correction (db/track_editor.h). 0 for the other kinds.
+    std::int64_t version = 0;
 
     std::int64_t frames() const {
         return columns > 0 ? static_cast<std::int64_t>(values.size()) / columns : 0;
@@ -72,6 +76,7 @@ public:
     //    no track has that very name). A one-column track named f0/F0/pitch (or made by Praat's
     //    pitch algorithms) has its unvoiced frames (0 Hz) marked missing; so have fm and bw (or
     //    tracks of Praat's Burg formants) their absent formants (0 Hz as emuR writes them).
+    //    The track's current version is read: its newest hand correction, if it has one.
     //  - "param:NAME[@FIT]": a fitted parameter (OPEN_JAW … INCISIVE_INF) of the latest fit of
     //    any of the bundle's takes, or of fit FIT given by id or by method ("lm", "grid": the
     //    latest fit with that method); frames the solver found no markers for are missing.
@@ -90,6 +95,10 @@ public:
     // True when any bundle of the corpus could give `name` (used to choose default tracks).
     bool existsInCorpus(const std::string& name);
 
+    // The hand-corrected stored tracks get has read so far, sorted, as "f0 of 0000/msajc003
+    // (version 2)": what an output reading them must state.
+    std::vector<std::string> correctedTracks() const;
+
 private:
     SampledTrack resolve(schema::RowId bundleId, const TrackSpec& spec);
     SampledTrack storedTrack(schema::RowId bundleId, const TrackSpec& spec, bool& found);
@@ -104,6 +113,7 @@ private:
     // The fit read last: its 19 parameters are asked for one after another, and a fit is
     // written once, so its id names its values.
     std::optional<schema::Fit> m_lastFit;
+    std::set<std::string> m_corrected;
 };
 
 }  // namespace prosodb::analysis

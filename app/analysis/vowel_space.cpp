@@ -112,6 +112,7 @@ VowelSpace measureVowels(db::Corpus& corpus,
         space.tokens.push_back(std::move(token));
     }
     space.groups = groupStatistics(space.tokens);
+    space.correctedTracks = source.correctedTracks();
     return space;
 }
 

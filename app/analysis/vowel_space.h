@@ -59,6 +59,8 @@ struct VowelSpace {
     std::vector<VowelToken> tokens;   // In row order.
     std::vector<VowelGroup> groups;   // Sorted by label.
     std::vector<std::size_t> missed;  // Rows without times, or without F1 or F2 there.
+    // The hand-corrected tracks the source has read (TrackSource::correctedTracks).
+    std::vector<std::string> correctedTracks;
 };
 
 // The tokens and groups of `rows`: each SEGMENT row's F1 and F2 (track columns 0 and 1)

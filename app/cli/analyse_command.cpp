@@ -18,7 +18,8 @@ namespace {
 void addAnalyseCommand(CLI::App& app) {
     struct Options {
         std::string corpus;
-        bool f0 = false, intensity = false, formants = false, replaceFormants = false;
+        bool f0 = false, intensity = false, formants = false, replaceFormants = false,
+             force = false;
         PitchOptions pitch;
         IntensityOptions intensityOptions;
         FormantOptions formantOptions;
@@ -46,6 +47,9 @@ void addAnalyseCommand(CLI::App& app) {
                       "imported forest tracks)");
     addIntensityOptions(*command, o->intensityOptions, "intensity-");
     addFormantOptions(*command, o->formantOptions, "formant-");
+    command->add_flag("--force", o->force,
+                      "Let tracks with hand corrections (prosodb edit CORPUS track) be replaced, "
+                      "the corrections with them, when the settings differ");
     command->add_option("--bundle", o->bundle,
                         "Only bundles whose session/name matches this regular expression");
     command->add_option("--jobs", o->jobs, "Bundles analysed at once")
@@ -62,6 +66,7 @@ void addAnalyseCommand(CLI::App& app) {
         options.intensity = o->intensity || !chosen;
         options.formants = o->formants;
         options.replaceOtherFormants = o->replaceFormants;
+        options.replaceCorrected = o->force;
         options.formantSettings = o->formantOptions.settings();
         options.pitch = o->pitch.settings();
         options.intensitySettings = o->intensityOptions.settings();

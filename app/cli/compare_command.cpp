@@ -132,6 +132,7 @@ void addCompareCommand(CLI::App& app) {
                 break;
             case ResultFormat::kCsv:
             case ResultFormat::kTsv:
+                noteCorrectedTracks(result.correctedTracks);
                 for (const auto& row : comparisonRows(result, synthetic)) {
                     writeDelimitedLine(
                         std::cout, row,

@@ -129,6 +129,7 @@ nlohmann::ordered_json comparisonJson(const Comparison& c,
             {"points", c.points},
             {"context_s", c.contextSeconds},
             {"speaker_normalisation", analysis::normalisationName(c.speakerNormalisation)},
+            {"corrected_tracks", c.correctedTracks},
             {"groups", groups},
             {"curves", curves},
             {"measures", measures}};
@@ -190,6 +191,7 @@ void printComparisonTables(std::ostream& out,
     if (c.speakerNormalisation != analysis::Normalisation::kNone)
         out << "speaker normalisation: " << analysis::normalisationName(c.speakerNormalisation)
             << " (per speaker over the whole corpus; durations are not normalised)\n\n";
+    if (!c.correctedTracks.empty()) out << correctedTracksText(c.correctedTracks) << "\n\n";
     const auto measureName = [&](const std::string& name) {
         return syntheticMeasure(synthetic, name) ? name + kTableMark : name;
     };

@@ -1,9 +1,12 @@
 // app/cli/edit_command.cpp: `prosodb edit CORPUS move-boundary|move-event|set-label|split|merge|
-// add-event|delete-event|undo|redo|log`.
+// add-event|delete-event|track|undo|redo|log`.
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "app/cli/commands.h"
 #include "app/cli/output.h"
@@ -12,6 +15,7 @@
 #include "db/corpus.h"
 #include "db/edit_log.h"
 #include "db/session_store.h"
+#include "db/track_editor.h"
 #include "schema/error.h"
 #include "schema/time.h"
 
@@ -38,6 +42,13 @@ struct EditOptions {
     std::optional<std::string> mergedLabel;
     std::size_t limit = 50;
     Format format = Format::kTable;
+    // edit track:
+    std::string trackBundle;  // "session/bundle" or "bundle".
+    std::string track;
+    std::string deleteRange;  // "FROM-TO" seconds.
+    std::string setPoint;     // "TIME=VALUE".
+    std::optional<int> column;
+    std::optional<int> formant;
 };
 
 std::string defaultUser() {
@@ -78,9 +89,83 @@ std::int64_t targetSample(const EditOptions& o, double rateHz, bool boundary) {
     return schema::secondsToSample(*o.toSeconds + (boundary ? 0.5 / rateHz : 0.0), rateHz);
 }
 
+// "0.512-0.633" -> {0.512, 0.633}; "TIME=VALUE" likewise with '='. The separator is searched
+// after the first character so that a negative first number still parses.
+std::pair<double, double> numberPair(const std::string& text, char separator, const char* what) {
+    const std::size_t at = text.find(separator, 1);
+    auto number = [&](const std::string& part) {
+        std::size_t used = 0;
+        double v = 0;
+        try {
+            v = std::stod(part, &used);
+        } catch (const std::exception&) {
+            used = std::string::npos;
+        }
+        if (used != part.size() || part.empty())
+            throw Error(ErrorKind::kInvalidArgument, "edit track",
+                        fmt::format("'{}' is not {}", text, what));
+        return v;
+    };
+    if (at == std::string::npos)
+        throw Error(ErrorKind::kInvalidArgument, "edit track",
+                    fmt::format("'{}' is not {}", text, what));
+    return {number(text.substr(0, at)), number(text.substr(at + 1))};
+}
+
+// "0000/msajc003" -> session "0000", bundle "msajc003"; "msajc003" -> any session.
+schema::Bundle namedBundle(db::Corpus& corpus, const std::string& text) {
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos) return pipeline::findBundle(corpus, "", text);
+    return pipeline::findBundle(corpus, text.substr(0, slash), text.substr(slash + 1));
+}
+
+void addTrackEditCommand(CLI::App& edit, const std::shared_ptr<EditOptions>& o) {
+    CLI::App* track = edit.add_subcommand(
+        "track",
+        "Correct a track by hand (stored as a new version beside the original, which is kept): "
+        "delete frames (--delete FROM-TO) or move a value (--set TIME=VALUE)");
+    track->add_option("BUNDLE", o->trackBundle, "The bundle, as session/bundle or bundle")
+        ->required();
+    track->add_option("TRACK", o->track, "The track: f0, fm, bw, ...")->required();
+    auto* del = track->add_option("--delete", o->deleteRange,
+                                  "Set the frames in FROM-TO seconds missing (0 Hz for f0)");
+    auto* set = track->add_option("--set", o->setPoint,
+                                  "Set the frame nearest TIME seconds to VALUE (in the track's "
+                                  "unit)");
+    del->excludes(set);
+    auto* columnOption = track->add_option(
+        "--column", o->column, "Only this column (0-based; --delete: default all, --set: 0)");
+    auto* formantOption = track->add_option(
+        "--formant", o->formant, "Only formant N (1-based: --formant 3 is column 2 of fm)");
+    columnOption->excludes(formantOption);
+    track->callback([o] {
+        if (o->deleteRange.empty() == o->setPoint.empty())
+            throw CLI::ValidationError("edit track", "give one of --delete FROM-TO and --set T=V");
+        if (o->formant && *o->formant < 1)
+            throw CLI::ValidationError("--formant", "counts from 1 (F1)");
+        const std::optional<int> column = o->formant ? std::optional(*o->formant - 1) : o->column;
+        db::Corpus corpus = db::Corpus::open(o->corpus);
+        const schema::Bundle b = namedBundle(corpus, o->trackBundle);
+        db::TrackEditor editor(corpus, o->user.empty() ? defaultUser() : o->user);
+        db::TrackEdit e;
+        if (!o->deleteRange.empty()) {
+            const auto [from, to] =
+                numberPair(o->deleteRange, '-', "a range FROM-TO in seconds (0.512-0.633)");
+            e = editor.deleteFrames(b.id, o->track, from, to, column);
+        } else {
+            const auto [time, value] = numberPair(o->setPoint, '=', "TIME=VALUE (0.512=180)");
+            e = editor.setValue(b.id, o->track, time, value, column.value_or(0));
+        }
+        const auto record = corpus.editLog().entries(b.id, 1);
+        std::cerr << "edit " << e.edit << ": "
+                  << (record.empty() ? std::string() : db::describeEdit(record.back()))
+                  << " (track version " << e.version << ")\n";
+    });
+}
+
 void printRecord(const schema::EditRecord& r, const char* verb) {
     std::cerr << verb << " edit " << r.id << " (" << r.operation << " by " << r.user << " at "
-              << r.time << ")\n";
+              << r.time << "): " << db::describeEdit(r) << "\n";
 }
 
 void addEditCommand(CLI::App& app) {
@@ -186,6 +271,8 @@ void addEditCommand(CLI::App& app) {
         const auto id = editor(corpus).deleteEvent(b.id, o->level, o->item);
         std::cerr << "edit " << id << ": deleted " << o->level << " event " << o->item << "\n";
     });
+
+    addTrackEditCommand(*edit, o);
 
     edit->add_subcommand("undo", "Revert the newest edit not yet undone")->callback([open, editor] {
         db::Corpus corpus = open();

@@ -53,6 +53,21 @@ void warn(const std::string& message) {
     std::cerr << "prosodb: warning: " << message << '\n';
 }
 
+std::string correctedTracksText(const std::vector<std::string>& corrected) {
+    constexpr std::size_t kNamed = 5;
+    if (corrected.empty()) return {};
+    std::string out = "hand-corrected tracks: ";
+    for (std::size_t i = 0; i < corrected.size() && i < kNamed; ++i)
+        out += (i ? ", " : "") + corrected[i];
+    if (corrected.size() > kNamed) out += fmt::format(" (and {} more)", corrected.size() - kNamed);
+    return out;
+}
+
+void noteCorrectedTracks(const std::vector<std::string>& corrected) {
+    if (!corrected.empty())
+        std::cerr << "prosodb: note: " << correctedTracksText(corrected) << '\n';
+}
+
 bool showProgress() {
     return isatty(STDERR_FILENO) != 0;
 }

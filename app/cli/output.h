@@ -35,6 +35,13 @@ void printJson(std::ostream& out, const nlohmann::json& value);
 // "prosodb: warning: <message>" on stderr.
 void warn(const std::string& message);
 
+// The hand-corrected tracks an output read, as one sentence: "hand-corrected tracks: f0 of
+// 0000/msajc003 (version 2), fm of ... (and 3 more)"; "" when there are none.
+std::string correctedTracksText(const std::vector<std::string>& corrected);
+// "prosodb: note: <correctedTracksText>" on stderr when there are any: outputs without room for
+// the statement (CSV, TSV, tracks' frames) still say so.
+void noteCorrectedTracks(const std::vector<std::string>& corrected);
+
 // True when stderr is a terminal, so that progress is worth showing.
 bool showProgress();
 

@@ -231,6 +231,7 @@ void addTracksCommand(CLI::App& app) {
                 "sl_rowIdx {}",
                 data.emptyRows.size(), rows.size(), options->track, list));
         }
+        noteCorrectedTracks(source.correctedTracks());
         print(std::cout, data, rows, options->format,
               normalisation == analysis::Normalisation::kNone
                   ? ""

@@ -35,7 +35,8 @@ std::string vowelStatement(const analysis::VowelSpace& s) {
     return fmt::format("F1 and F2 of track {} {}, in {}; normalisation: {}", s.options.track,
                        s.options.at == analysis::VowelMeasure::kMid ? "at the temporal midpoint"
                                                                     : "averaged over the segment",
-                       s.unit, analysis::normalisationName(s.normalisation));
+                       s.unit, analysis::normalisationName(s.normalisation)) +
+           (s.correctedTracks.empty() ? "" : "; " + correctedTracksText(s.correctedTracks));
 }
 
 void printVowels(std::ostream& out, const analysis::VowelSpace& s, ResultFormat format) {
@@ -56,6 +57,7 @@ void printVowels(std::ostream& out, const analysis::VowelSpace& s, ResultFormat 
                    {"at", vowelMeasureText(s.options.at)},
                    {"unit", s.unit},
                    {"normalisation", analysis::normalisationName(s.normalisation)},
+                   {"corrected_tracks", s.correctedTracks},
                    {"tokens", s.tokens.size()},
                    {"missed", s.missed.size()},
                    {"groups", groups}};
@@ -65,6 +67,7 @@ void printVowels(std::ostream& out, const analysis::VowelSpace& s, ResultFormat 
         case ResultFormat::kCsv:
         case ResultFormat::kTsv: {
             const Delimited kind = format == ResultFormat::kCsv ? Delimited::kCsv : Delimited::kTsv;
+            noteCorrectedTracks(s.correctedTracks);
             writeDelimitedLine(out,
                                {"group", "n", "F1_mean", "F1_sd", "F2_mean", "F2_sd", "unit",
                                 "normalisation", "at"},

@@ -301,6 +301,19 @@ AnalyseReport analyseCorpus(db::Corpus& corpus,
         job.formants = options.formants &&
                        !(upToDate(corpus, bundle.id, "fm", "praat-burg", formantSettings) &&
                          upToDate(corpus, bundle.id, "bw", "praat-burg", formantSettings));
+        if (!options.replaceCorrected) {
+            const std::pair<bool, const char*> replaced[] = {{job.f0, "f0"},
+                                                             {job.intensity, "intensity"},
+                                                             {job.formants, "fm"},
+                                                             {job.formants, "bw"}};
+            for (const auto& [replacing, name] : replaced)
+                if (replacing && corpus.tracks().hasCorrections(bundle.id, name))
+                    throw Error(ErrorKind::kInvalidArgument, "bundle " + label,
+                                fmt::format("track {} has hand corrections (prosodb edit ... "
+                                            "track), which analysing it with other settings "
+                                            "would discard (allow it with --force)",
+                                            name));
+        }
         report.unchanged += (options.f0 && !job.f0) + (options.intensity && !job.intensity) +
                             2 * (options.formants && !job.formants);
         if (!job.f0 && !job.intensity && !job.formants) continue;

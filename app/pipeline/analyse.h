@@ -63,6 +63,10 @@ struct AnalyseOptions {
     // An fm or bw track made otherwise (an emuDB's imported forest formants) is replaced only
     // when this is set; else analyseCorpus fails (kInvalidArgument) naming it.
     bool replaceOtherFormants = false;
+    // A track with hand corrections (db/track_editor.h) that other settings would replace is
+    // replaced, corrections and all, only when this is set (`analyse --force`); else
+    // analyseCorpus fails (kInvalidArgument) naming it. Up-to-date tracks keep their corrections.
+    bool replaceCorrected = false;
     dsp::PitchSettings pitch;
     dsp::IntensitySettings intensitySettings;
     dsp::FormantSettings formantSettings;

@@ -1,10 +1,12 @@
 // tests/app/cli/edit_command_test.cpp: `prosodb edit` end to end on a fresh import of ae's
-// msajc003.
+// msajc003, and `prosodb edit ... track` on a constructed corpus read back through compare.
 #include <filesystem>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/analysis/track_corpus.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_dir.h"
 
@@ -133,6 +135,110 @@ TEST_F(EditCliTest, AnIllegalTimeIsRefusedBeforeTouchingTheCorpus) {
                            "--item", "181", "--to", "99"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(runCli({"edit", corpus, "log", "--format", "json"}).out, "[]\n");
+}
+
+// buildF0GroupCorpus: b0..b3 (Phone a) have constant f0 of 100, 102, 104, 106 Hz, b4..b7 (b)
+// 110..116 Hz, 100 Hz frames at k / 100 s; each segment holds the 20 frames 0.10..0.29 s. So
+// f0:mean of a is 103 Hz; with frame 20 of b0 moved to 300 Hz, b0's mean is (19 · 100 + 300) / 20
+// = 110 and a's (110 + 102 + 104 + 106) / 4 = 105.5; with b0's frames in the segment deleted, a
+// has 3 tokens of mean 104.
+class EditTrackCliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        corpus = (dir / "c.prosodb").string();
+        testing::buildF0GroupCorpus(corpus);
+    }
+
+    // Group a's f0:mean (n and mean) and the corrected tracks compare states.
+    std::tuple<int, double, nlohmann::json> compareA() {
+        const auto r = runCli({"compare", corpus, "Phone == a", "Phone == b", "--measure",
+                               "f0:mean", "--format", "json"});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        for (const auto& m : j["measures"]) {
+            if (m["name"] == "f0:mean")
+                return {m["groups"][0]["n"].get<int>(), m["groups"][0]["mean"].get<double>(),
+                        j["corrected_tracks"]};
+        }
+        ADD_FAILURE() << "no f0:mean in " << r.out;
+        return {0, 0.0, nullptr};
+    }
+
+    testing::TempDir dir;
+    std::string corpus;
+};
+
+TEST_F(EditTrackCliTest, AMovedValueChangesCompareByTheExpectedAmountAndSaysSo) {
+    EXPECT_NEAR(std::get<1>(compareA()), 103.0, 1e-9);
+    const auto r =
+        runCli({"edit", corpus, "--user", "jh", "track", "s1/b0", "f0", "--set", "0.2=300"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("f0 of s1/b0: frame 20 at 0.200 s 100 -> 300"), std::string::npos)
+        << r.err;
+    const auto [n, mean, corrected] = compareA();
+    EXPECT_EQ(n, 4);
+    EXPECT_NEAR(mean, 105.5, 1e-9);
+    EXPECT_EQ(corrected, nlohmann::json::array({"f0 of s1/b0 (version 1)"}));
+    const auto table = runCli({"compare", corpus, "Phone == a", "Phone == b"});
+    EXPECT_NE(table.out.find("hand-corrected tracks: f0 of s1/b0 (version 1)"), std::string::npos)
+        << table.out;
+}
+
+TEST_F(EditTrackCliTest, DeletedFramesLeaveTheTokenOutAndUndoRestoresIt) {
+    ASSERT_EQ(runCli({"edit", corpus, "track", "b0", "f0", "--delete", "0.05-0.35"}).exitCode, 0);
+    auto [n, mean, corrected] = compareA();
+    EXPECT_EQ(n, 3);
+    EXPECT_NEAR(mean, 104.0, 1e-9);
+    ASSERT_EQ(runCli({"edit", corpus, "undo"}).exitCode, 0);
+    std::tie(n, mean, corrected) = compareA();
+    EXPECT_EQ(n, 4);
+    EXPECT_NEAR(mean, 103.0, 1e-9);
+    EXPECT_TRUE(corrected.empty());
+    ASSERT_EQ(runCli({"edit", corpus, "redo"}).exitCode, 0);
+    EXPECT_EQ(std::get<0>(compareA()), 3);
+}
+
+TEST_F(EditTrackCliTest, TheLogListsTrackEditsReadably) {
+    ASSERT_EQ(
+        runCli({"edit", corpus, "--user", "jh", "track", "s1/b0", "f0", "--delete", "0.105-0.215"})
+            .exitCode,
+        0);
+    const auto log = runCli({"edit", corpus, "log", "--format", "json"});
+    ASSERT_EQ(log.exitCode, 0) << log.err;
+    const auto entries = nlohmann::json::parse(log.out);
+    ASSERT_EQ(entries.size(), 1u);
+    EXPECT_EQ(entries[0]["operation"], "track-delete-frames");
+    EXPECT_EQ(entries[0]["bundle"], "s1/b0");
+    EXPECT_EQ(entries[0]["change"], "f0 of s1/b0: 11 frames 0.110–0.210 s deleted");
+    const auto table = runCli({"edit", corpus, "log"});
+    EXPECT_NE(table.out.find("f0 of s1/b0: 11 frames 0.110–0.210 s deleted"), std::string::npos)
+        << table.out;
+}
+
+TEST_F(EditTrackCliTest, RefusedTrackEditsSayWhyAndLeaveTheCorpusUnchanged) {
+    const auto none = runCli({"edit", corpus, "track", "s1/b0", "fm", "--delete", "0.1-0.2"});
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_NE(none.err.find("s1/b0: track fm"), std::string::npos) << none.err;
+    const auto outside = runCli({"edit", corpus, "track", "s1/b0", "f0", "--set", "7=120"});
+    EXPECT_EQ(outside.exitCode, 1);
+    EXPECT_NE(outside.err.find("outside the track"), std::string::npos) << outside.err;
+    const auto column =
+        runCli({"edit", corpus, "track", "s1/b0", "f0", "--delete", "0.1-0.2", "--column", "1"});
+    EXPECT_EQ(column.exitCode, 1);
+    EXPECT_NE(column.err.find("not column 1"), std::string::npos) << column.err;
+    const auto bad = runCli({"edit", corpus, "track", "s1/b0", "f0", "--delete", "0.1"});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_EQ(runCli({"edit", corpus, "log", "--format", "json"}).out, "[]\n");
+    EXPECT_NEAR(std::get<1>(compareA()), 103.0, 1e-9);
+}
+
+TEST_F(EditTrackCliTest, AnalyseWithOtherSettingsRefusesToDiscardCorrections) {
+    ASSERT_EQ(runCli({"edit", corpus, "track", "s1/b0", "f0", "--set", "0.2=300"}).exitCode, 0);
+    const auto r = runCli({"analyse", corpus, "--f0", "--bundle", "b0"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("track f0 has hand corrections"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+    EXPECT_NEAR(std::get<1>(compareA()), 105.5, 1e-9);
 }
 
 }  // namespace
