@@ -105,11 +105,8 @@ TrackEdit commitTrackVersion(Corpus& corpus,
 
 }  // namespace
 
-TrackEdit TrackEditor::deleteFrames(RowId bundleId,
-                                    const std::string& name,
-                                    double fromS,
-                                    double toS,
-                                    std::optional<int> column) {
+TrackEdit TrackEditor::deleteFrames(
+    RowId bundleId, const std::string& name, double fromS, double toS, std::optional<int> column) {
     const std::string bundle = trackEditBundle(m_corpus, bundleId);
     const std::string where = fmt::format("{}: track {}", bundle, name);
     if (!std::isfinite(fromS) || !std::isfinite(toS) || fromS > toS) {
@@ -124,12 +121,12 @@ TrackEdit TrackEditor::deleteFrames(RowId bundleId,
         0, static_cast<std::int64_t>(
                std::ceil((fromS - track.startTime) * rate - kTrackEditSlackFrames)));
     const auto last = std::min<std::int64_t>(
-        track.frames() - 1, static_cast<std::int64_t>(std::floor(
-                                (toS - track.startTime) * rate + kTrackEditSlackFrames)));
+        track.frames() - 1, static_cast<std::int64_t>(std::floor((toS - track.startTime) * rate +
+                                                                 kTrackEditSlackFrames)));
     if (first > last) {
-        throw Error(ErrorKind::kInvalidArgument, where,
-                    fmt::format("no frame lies in {:.3f}–{:.3f} s ({})", fromS, toS,
-                                frameSpan(track)));
+        throw Error(
+            ErrorKind::kInvalidArgument, where,
+            fmt::format("no frame lies in {:.3f}–{:.3f} s ({})", fromS, toS, frameSpan(track)));
     }
     std::vector<double> values = track.values;
     const double missing = schema::missingTrackValue(track);
@@ -151,11 +148,8 @@ TrackEdit TrackEditor::deleteFrames(RowId bundleId,
     return out;
 }
 
-TrackEdit TrackEditor::setValue(RowId bundleId,
-                                const std::string& name,
-                                double timeS,
-                                double value,
-                                int column) {
+TrackEdit TrackEditor::setValue(
+    RowId bundleId, const std::string& name, double timeS, double value, int column) {
     const std::string bundle = trackEditBundle(m_corpus, bundleId);
     const std::string where = fmt::format("{}: track {}", bundle, name);
     Transaction t = m_corpus.transaction();
@@ -215,9 +209,9 @@ void checkTrackReplay(Corpus& corpus,
     }
     const std::int64_t expected = (undo ? after : before).value("version", std::int64_t{-1});
     if (track->version != expected) {
-        throw Error(ErrorKind::kConflict, where,
-                    fmt::format("track {} is at version {}, not {}", name, track->version,
-                                expected));
+        throw Error(
+            ErrorKind::kConflict, where,
+            fmt::format("track {} is at version {}, not {}", name, track->version, expected));
     }
 }
 
