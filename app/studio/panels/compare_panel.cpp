@@ -418,6 +418,13 @@ void ComparePanel::showComparison(CompareRun run) {
                        .arg(g.durationMs.sd, 0, 'f', 1);
         if (g.n == 0) empty << QString::fromStdString(g.label);
     }
+    // As the CLI's compare states them: the figures come from the hand-corrected versions.
+    if (!comparison.correctedTracks.empty()) {
+        QStringList corrected;
+        for (const std::string& t : comparison.correctedTracks)
+            corrected << QString::fromStdString(t).toHtmlEscaped();
+        summary << tr("hand-corrected tracks: %1").arg(corrected.join(QStringLiteral(", ")));
+    }
     m_summary->setText(summary.join(QStringLiteral(" · ")));
     m_table->setComparison(comparison);
     m_tableView->resizeColumnsToContents();

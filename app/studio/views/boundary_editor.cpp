@@ -41,6 +41,10 @@ void BoundaryEditor::setSession(CorpusSession* session, const QString& user) {
     m_user = user.isEmpty() ? QStringLiteral("studio") : user;
 }
 
+CorpusSession* BoundaryEditor::session() const {
+    return m_session;
+}
+
 void BoundaryEditor::setBundle(const BundleData* data, std::vector<QString> levelOrder) {
     m_data = data;
     m_levelOrder = std::move(levelOrder);

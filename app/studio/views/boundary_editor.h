@@ -55,6 +55,9 @@ public:
     // Where edits go: the corpus open in `session` at the time of each edit (nullptr, or a
     // session destroyed before the editor: none), and who edits (empty: "studio").
     void setSession(CorpusSession* session, const QString& user);
+    // The session and user edits go to; track layers correct tracks through them too.
+    CorpusSession* session() const;
+    const QString& user() const { return m_user; }
     // The bundle shown (nullptr: none), kept until the next call; levels in display order, top
     // to bottom. Clears the preselection.
     void setBundle(const BundleData* data, std::vector<QString> levelOrder);

@@ -12,8 +12,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "app/studio/audio_player.h"
+#include "app/studio/models/corpus_session.h"
 #include "app/studio/models/curve_choice.h"
 #include "app/studio/models/waveform_pyramid.h"
 #include "app/studio/views/boundary_editor.h"
@@ -22,6 +24,8 @@
 #include "app/studio/views/layers/track_layer.h"
 #include "app/studio/views/layers/waveform_layer.h"
 #include "app/studio/views/time_ruler.h"
+#include "db/corpus.h"
+#include "db/track_store.h"
 
 namespace prosodb::studio {
 
@@ -69,6 +73,11 @@ SignalView::SignalView(QWidget* parent)
     connect(m_player, &AudioPlayer::positionChanged, this,
             [this](double t) { m_axis.setCursor(t); });
     connect(m_editor, &BoundaryEditor::annotationChanged, this, &SignalView::refreshAnnotation);
+    // A track correction, or an undo or redo of any edit of the bundle shown: its tracks may
+    // have another current version now.
+    connect(m_editor, &BoundaryEditor::edited, this, [this](schema::RowId bundleId) {
+        if (m_data && m_data->bundle.id == bundleId) refreshTracks();
+    });
     m_editor->setLabelPrompt([this](const QString& title, const QStringList& legal,
                                     const QString& current) -> std::optional<QString> {
         bool ok = false;
@@ -145,6 +154,7 @@ void SignalView::setBundle(BundleData bundleData) {
     m_spectrogram->setSignal(m_pyramid, rate);
     for (TrackLayer* layer : makeCurveLayers(
              &m_axis, d.tracks, chooseCurves(availableCurves(d.tracks), m_curvePatterns))) {
+        layer->setEditor(m_editor);
         m_tracks.push_back(layer);
         add(layer);
     }
@@ -245,7 +255,34 @@ void SignalView::syncScrollBar() {
     m_syncing = false;
 }
 
+void SignalView::refreshTracks() {
+    CorpusSession* session = m_editor->session();
+    db::Corpus* corpus = session ? session->corpus() : nullptr;
+    if (!m_data || !corpus) return;
+    // The listing carries each current version without the values: a boundary edit reads no
+    // track.
+    std::map<std::string, std::int64_t> versions;
+    for (const db::TrackSummary& s : corpus->tracks().list(m_data->bundle.id))
+        versions[s.name] = s.version;
+    for (schema::Track& track : m_data->tracks) {
+        const auto it = versions.find(track.name);
+        if (it == versions.end() || it->second == track.version) continue;
+        auto current = corpus->tracks().find(m_data->bundle.id, track.name);
+        if (!current) continue;
+        track = std::move(*current);
+        for (TrackLayer* layer : m_tracks)
+            if (layer->track().name == track.name) layer->setTrack(track);
+    }
+}
+
 void SignalView::keyPressEvent(QKeyEvent* event) {
+    // Frames selected in a track layer take Delete before the preselected boundary.
+    for (TrackLayer* layer : m_tracks) {
+        if (layer->handleKey(*event)) {
+            event->accept();
+            return;
+        }
+    }
     if (m_editor->handleKey(*event, m_axis.cursor())) {
         event->accept();
         return;

@@ -62,6 +62,9 @@ public:
     // Shows the bundle's annotation as stored now: the tiers take their items again, keeping the
     // view; a level that gains its first items gets its tier on the next turn of the event loop.
     void refreshAnnotation(const schema::Annotation& annotation);
+    // Shows the current version of each of the bundle's tracks (after a track correction, an
+    // undo or a redo), in the layers that draw them; nothing when no corpus is open.
+    void refreshTracks();
 
     // Waits (running the event loop) until background spectrogram tiles for the view are
     // done, at most timeoutMs; true when they are.

@@ -20,6 +20,11 @@ LayerWidget::LayerWidget(TimeAxis* axis, QString title, int height, QWidget* par
     connect(axis, &TimeAxis::cursorChanged, this, qOverload<>(&QWidget::update));
 }
 
+void LayerWidget::setTitle(QString title) {
+    m_title = std::move(title);
+    update();
+}
+
 double LayerWidget::xAt(double seconds) const {
     return m_axis->xAt(seconds, width());
 }

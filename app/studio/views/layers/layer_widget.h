@@ -22,6 +22,7 @@ protected:
     // Draws the layer's content over the whole rect; the base adds the title, the selection
     // and the cursor on top.
     virtual void paintContent(QPainter& painter) = 0;
+    void setTitle(QString title);
     double xAt(double seconds) const;
     double timeAt(double x) const;
 
