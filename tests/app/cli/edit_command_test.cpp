@@ -232,6 +232,43 @@ TEST_F(EditTrackCliTest, RefusedTrackEditsSayWhyAndLeaveTheCorpusUnchanged) {
     EXPECT_NEAR(std::get<1>(compareA()), 103.0, 1e-9);
 }
 
+TEST_F(EditTrackCliTest, TracksReadsTheCorrectedValuesAndNotesThem) {
+    ASSERT_EQ(runCli({"edit", corpus, "track", "s1/b0", "f0", "--set", "0.2=300"}).exitCode, 0);
+    const auto r = runCli(
+        {"tracks", corpus, "Phone == a", "--track", "f0", "--bundle", "^b0$", "--format", "csv"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("prosodb: note: hand-corrected tracks: f0 of s1/b0 (version 1)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.out.find(",200,"), std::string::npos) << r.out;  // times_orig of frame 20
+    EXPECT_NE(r.out.find(",300\n"), std::string::npos) << r.out;
+}
+
+// Formants F1 500 Hz, F2 1500 Hz in every bundle; b0's F1 at 0.2 s moved to 700 Hz gives b0 a
+// mean F1 over its 20 frames of (19 · 500 + 700) / 20 = 510 Hz and group a (510 + 3 · 500) / 4.
+TEST_F(EditTrackCliTest, VowelsReadTheCorrectedFormantsAndSaySo) {
+    {
+        db::Corpus c = db::Corpus::open(corpus);
+        for (const schema::Bundle& b : c.sessions().bundles()) {
+            std::vector<double> fm;
+            for (int k = 0; k < 50; ++k) fm.insert(fm.end(), {500.0, 1500.0});
+            testing::putTrack(c, b.id, "fm", 0.0, 100, fm, 2, "Hz");
+        }
+    }
+    ASSERT_EQ(runCli({"edit", corpus, "track", "b0", "fm", "--set", "0.2=700", "--formant", "1"})
+                  .exitCode,
+              0);
+    const auto r = runCli({"vowels", corpus, "Phone == a", "--at", "mean", "--format", "json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j["groups"][0]["F1_mean"].get<double>(), (510.0 + 1500.0) / 4, 1e-9) << r.out;
+    EXPECT_NEAR(j["groups"][0]["F2_mean"].get<double>(), 1500.0, 1e-9);
+    EXPECT_EQ(j["corrected_tracks"], nlohmann::json::array({"fm of s1/b0 (version 1)"}));
+    const auto table = runCli({"vowels", corpus, "Phone == a", "--at", "mean"});
+    EXPECT_NE(table.out.find("; hand-corrected tracks: fm of s1/b0 (version 1)"), std::string::npos)
+        << table.out;
+}
+
 TEST_F(EditTrackCliTest, AnalyseWithOtherSettingsRefusesToDiscardCorrections) {
     ASSERT_EQ(runCli({"edit", corpus, "track", "s1/b0", "f0", "--set", "0.2=300"}).exitCode, 0);
     const auto r = runCli({"analyse", corpus, "--f0", "--bundle", "b0"});
