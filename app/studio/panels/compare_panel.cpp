@@ -389,6 +389,10 @@ QString ComparePanel::statusText() const {
     return m_status->text();
 }
 
+QString ComparePanel::summaryText() const {
+    return m_summary->text();
+}
+
 void ComparePanel::jobFinished(bool ok, const QString& message) {
     m_run->setEnabled(true);
     const std::shared_ptr<std::optional<CompareRun>> slot = std::exchange(m_pending, nullptr);

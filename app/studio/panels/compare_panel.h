@@ -118,6 +118,9 @@ public:
     charts::ComparisonView* view() const { return m_view; }
     ComparisonTableModel* table() const { return m_table; }
     QString statusText() const;
+    // The line above the charts: each group's n and duration, then the hand-corrected tracks
+    // the comparison read, if any (as the CLI's compare states them).
+    QString summaryText() const;
 
     // Writes panel `index` of the shown figure alone, or the whole figure when index is -1, as
     // PNG or SVG by the extension, at `size` (default: the charts' automatic size). Writes the

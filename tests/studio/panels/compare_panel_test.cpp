@@ -13,6 +13,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/panels/compare_panel_table.h"
 #include "app/studio/panels/synthetic_banner.h"
+#include "db/track_editor.h"
 #include "schema/error.h"
 #include "tests/app/analysis/track_corpus.h"
 #include "tests/app/analysis/viseme_corpus.h"
@@ -68,6 +69,26 @@ TEST_F(ComparePanelTest, ARunShowsEachGroupWithItsNumberOfHits) {
     EXPECT_EQ(curves.series[0].name, "a (n = 4)");
     EXPECT_EQ(curves.series[1].name, "b (n = 4)");
     EXPECT_NEAR(curves.series[1].mean[10], 113.0, 1e-9);
+}
+
+// Frame 20 of b0 moved from 100 to 300 Hz: b0's f0 mean over its 20 frames is 110 Hz, a's 105.5.
+TEST_F(ComparePanelTest, ACorrectedTrackChangesTheFiguresAndIsNamed) {
+    {
+        db::Corpus c = db::Corpus::open(path);
+        const schema::Bundle b0 = *c.sessions().findBundle("s1", "b0");
+        db::TrackEditor(c, "tester").setValue(b0.id, "f0", 0.2, 300);
+    }
+    ComparePanel panel;
+    runAB(panel);
+    bool found = false;
+    for (const auto& m : panel.comparison().measures) {
+        if (m.name != "f0:mean") continue;
+        found = true;
+        EXPECT_NEAR(m.groups[0].mean, 105.5, 1e-9);
+    }
+    EXPECT_TRUE(found) << "no f0:mean";
+    EXPECT_TRUE(panel.summaryText().contains("hand-corrected tracks: f0 of s1/b0 (version 1)"))
+        << panel.summaryText().toStdString();
 }
 
 TEST_F(ComparePanelTest, TheTableHoldsThePipelinesStatistics) {

@@ -146,7 +146,8 @@ TEST_F(TrackLayerEditTest, ADraggedPointTakesTheValueWhereItIsDropped) {
     EXPECT_EQ(stored.version, 1);
     EXPECT_NEAR(stored.values[static_cast<std::size_t>(k)], expected, 1e-9);
     EXPECT_GT(expected, original[static_cast<std::size_t>(k)]);
-    EXPECT_EQ(f0->track().values[static_cast<std::size_t>(k)], stored.values[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(f0->track().values[static_cast<std::size_t>(k)],
+              stored.values[static_cast<std::size_t>(k)]);
     db::Corpus c = db::Corpus::open(corpus, db::OpenMode::kReadOnly);
     EXPECT_EQ(c.editLog().entries().back().operation, "track-set-value");
 }
