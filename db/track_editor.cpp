@@ -213,6 +213,11 @@ void checkTrackReplay(Corpus& corpus,
             ErrorKind::kConflict, where,
             fmt::format("track {} is at version {}, not {}", name, track->version, expected));
     }
+    const std::int64_t made = after.value("version", std::int64_t{-1});
+    if (!undo && !corpus.tracks().find(*record.bundleId, name, made)) {
+        throw Error(ErrorKind::kConflict, where,
+                    fmt::format("track {} no longer has version {}", name, made));
+    }
 }
 
 }  // namespace prosodb::db

@@ -33,6 +33,12 @@ RowId TrackStore::put(const schema::Track& t) {
         throw Error(ErrorKind::kNotFound, where, fmt::format("no bundle with id {}", t.bundleId));
     }
     internal::Scope scope(m_db);
+    // Explicitly, not only by the foreign key's cascade: a bulk load turns foreign keys off, and
+    // the new row may reuse the old one's id.
+    Statement versions(m_db,
+                       "DELETE FROM track_version WHERE track_id IN "
+                       "(SELECT id FROM track WHERE bundle_id = ? AND name = ?)");
+    versions.bind(1, t.bundleId).bind(2, t.name).run();
     Statement del(m_db, "DELETE FROM track WHERE bundle_id = ? AND name = ?");
     del.bind(1, t.bundleId).bind(2, t.name).run();
     Statement insert(m_db,

@@ -123,6 +123,15 @@ TEST_F(TrackEditorTest, UndoOfAReplacedTrackIsAConflictAndChangesNothing) {
     EXPECT_FALSE(corpus->editLog().entries()[0].undone);
 }
 
+TEST_F(TrackEditorTest, ReplacingATrackDropsItsVersionsAndRedoOfThemIsAConflict) {
+    editor().deleteFrames(bundleId, "f0", 0.1, 0.2);
+    undoer().undo();
+    corpus->tracks().put(*corpus->tracks().find(bundleId, "f0", 0));
+    EXPECT_TRUE(corpus->tracks().versions(bundleId, "f0").empty());
+    EXPECT_EQ(errorKindOf([&] { undoer().redo(); }), ErrorKind::kConflict);
+    EXPECT_EQ(corpus->tracks().find(bundleId, "f0")->version, 0);
+}
+
 TEST_F(TrackEditorTest, RefusalsNameTheProblemAndLeaveTheCorpusUnchanged) {
     EXPECT_EQ(errorKindOf([&] { editor().deleteFrames(bundleId, "nope", 0, 1); }),
               ErrorKind::kNotFound);
