@@ -10,6 +10,7 @@
 #include "db/edit_log.h"
 #include "db/hierarchy_store.h"
 #include "db/internal/edit_state.h"
+#include "db/schema_editor.h"
 #include "db/session_store.h"
 #include "db/transaction.h"
 #include "schema/error.h"
@@ -448,8 +449,12 @@ std::optional<schema::EditRecord> AnnotationEditor::undo() {
     const auto it = m_corpus.editLog().newestDone();
     if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
-    if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    replay(*it->bundleId, it->after, it->before, where);
+    if (SchemaEditor::isSchemaOperation(it->operation)) {
+        SchemaEditor(m_corpus, m_user).replay(*it, true);
+    } else {
+        if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
+        replay(*it->bundleId, it->after, it->before, where);
+    }
     m_corpus.editLog().setUndone(it->id, true);
     t.commit();
     schema::EditRecord out = *it;
@@ -462,8 +467,12 @@ std::optional<schema::EditRecord> AnnotationEditor::redo() {
     const auto it = m_corpus.editLog().oldestUndone();
     if (!it) return std::nullopt;
     const std::string where = fmt::format("edit {} ({})", it->id, it->operation);
-    if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
-    replay(*it->bundleId, it->before, it->after, where);
+    if (SchemaEditor::isSchemaOperation(it->operation)) {
+        SchemaEditor(m_corpus, m_user).replay(*it, false);
+    } else {
+        if (!it->bundleId) throw Error(ErrorKind::kConflict, where, "the edit names no bundle");
+        replay(*it->bundleId, it->before, it->after, where);
+    }
     m_corpus.editLog().setUndone(it->id, false);
     t.commit();
     schema::EditRecord out = *it;

@@ -72,6 +72,9 @@ std::string describeItem(const json& before, const json& after) {
 std::string describeEdit(const schema::EditRecord& record) {
     const json before = json::parse(record.before, nullptr, false);
     const json after = json::parse(record.after, nullptr, false);
+    // Schema edits (db/schema_editor.h) say what they changed themselves.
+    if (after.is_object() && after.contains("summary") && after["summary"].is_string())
+        return after["summary"].get<std::string>();
     if (!before.is_array() || !after.is_array() || before.size() != after.size())
         return record.operation;
     std::vector<std::string> parts;

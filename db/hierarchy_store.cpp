@@ -1,6 +1,7 @@
 // db/hierarchy_store.cpp: the hierarchy in SQL, with its closure and derived times.
 #include "db/hierarchy_store.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
@@ -243,6 +244,179 @@ void HierarchyStore::addLinkDef(const schema::LinkDef& link) {
         .bind(2, link.subLevel)
         .bind(3, schema::linkTypeName(link.type))
         .run();
+}
+
+namespace {
+
+std::int64_t hierarchyCount(internal::Database& db, const char* sql, RowId id) {
+    Statement q(db, sql);
+    q.bind(1, id);
+    q.step();
+    return q.int64(0);
+}
+
+}  // namespace
+
+void HierarchyStore::reconcileDefinitions(const schema::HierarchyDef& def) {
+    validate(def, m_db.label());
+    m_cache.reset();
+    internal::Scope scope(m_db);
+    std::map<std::string, std::pair<RowId, std::string>> current;  // name -> (id, type)
+    {
+        Statement q(m_db, "SELECT id, name, type FROM level_def");
+        while (q.step()) current[q.text(1)] = {q.int64(0), q.text(2)};
+    }
+    // Children first, so that nothing depends on ON DELETE CASCADE (off during a bulk load).
+    m_db.exec(
+        "DELETE FROM label_group_value; DELETE FROM label_group; DELETE FROM legal_label; "
+        "DELETE FROM link_def;");
+    Statement dropAttributes(m_db, "DELETE FROM attribute_def WHERE level_id = ?");
+    Statement dropLevel(m_db, "DELETE FROM level_def WHERE id = ?");
+    for (const auto& [name, row] : current) {
+        if (def.findLevel(name)) continue;
+        const std::int64_t items =
+            hierarchyCount(m_db, "SELECT count(*) FROM item WHERE level_id = ?", row.first);
+        if (items > 0) {
+            throw Error(ErrorKind::kConflict, m_db.label(),
+                        fmt::format("level {} holds {} items and cannot be dropped", name, items));
+        }
+        dropAttributes.bind(1, row.first).run();
+        dropLevel.bind(1, row.first).run();
+    }
+    // Positions are unique: move the kept ones out of the way before numbering them anew.
+    m_db.exec("UPDATE level_def SET position = -1 - position");
+    Statement level(m_db, "INSERT INTO level_def (name, type, position) VALUES (?, ?, ?)");
+    Statement move(m_db, "UPDATE level_def SET position = ? WHERE id = ?");
+    Statement attributes(m_db, "SELECT id, name FROM attribute_def WHERE level_id = ?");
+    Statement dropAttribute(m_db, "DELETE FROM attribute_def WHERE id = ?");
+    Statement shiftAttributes(
+        m_db, "UPDATE attribute_def SET position = -1 - position WHERE level_id = ?");
+    Statement attribute(m_db,
+                        "INSERT INTO attribute_def (level_id, name, position) VALUES (?, ?, ?)");
+    Statement moveAttribute(m_db, "UPDATE attribute_def SET position = ? WHERE id = ?");
+    Statement legal(m_db, "INSERT OR IGNORE INTO legal_label (attribute_id, value) VALUES (?, ?)");
+    for (std::size_t i = 0; i < def.levels.size(); ++i) {
+        const schema::LevelDef& l = def.levels[i];
+        const auto position = static_cast<std::int64_t>(i);
+        RowId levelId = 0;
+        if (auto it = current.find(l.name); it != current.end()) {
+            levelId = it->second.first;
+            if (it->second.second != schema::levelTypeName(l.type)) {
+                throw Error(ErrorKind::kConflict, m_db.label(),
+                            fmt::format("level {} is {}; a level keeps its type", l.name,
+                                        it->second.second));
+            }
+            move.bind(1, position).bind(2, levelId).run();
+        } else {
+            level.bind(1, l.name).bind(2, schema::levelTypeName(l.type)).bind(3, position).run();
+            levelId = sqlite3_last_insert_rowid(m_db.handle());
+        }
+        std::map<std::string, RowId> have;
+        attributes.bind(1, levelId);
+        while (attributes.step()) have[attributes.text(1)] = attributes.int64(0);
+        attributes.reset();
+        for (const auto& [name, id] : have) {
+            const bool kept = std::any_of(l.attributes.begin(), l.attributes.end(),
+                                          [&](const auto& a) { return a.name == name; });
+            if (kept) continue;
+            const std::int64_t labels =
+                hierarchyCount(m_db, "SELECT count(*) FROM label WHERE attribute_id = ?", id);
+            if (labels > 0) {
+                throw Error(ErrorKind::kConflict, m_db.label(),
+                            fmt::format("attribute {} of level {} holds {} labels and cannot be "
+                                        "dropped",
+                                        name, l.name, labels));
+            }
+            dropAttribute.bind(1, id).run();
+        }
+        shiftAttributes.bind(1, levelId).run();
+        for (std::size_t j = 0; j < l.attributes.size(); ++j) {
+            const schema::AttributeDef& a = l.attributes[j];
+            RowId attributeId = 0;
+            if (auto it = have.find(a.name); it != have.end()) {
+                attributeId = it->second;
+                moveAttribute.bind(1, static_cast<std::int64_t>(j)).bind(2, attributeId).run();
+            } else {
+                attribute.bind(1, levelId)
+                    .bind(2, a.name)
+                    .bind(3, static_cast<std::int64_t>(j))
+                    .run();
+                attributeId = sqlite3_last_insert_rowid(m_db.handle());
+            }
+            for (const std::string& v : a.legalLabels) legal.bind(1, attributeId).bind(2, v).run();
+            insertGroups(m_db, attributeId, a.labelGroups);
+        }
+    }
+    Statement link(m_db,
+                   "INSERT INTO link_def (super_level_id, sub_level_id, type) VALUES "
+                   "((SELECT id FROM level_def WHERE name = ?), (SELECT id FROM level_def WHERE "
+                   "name = ?), ?)");
+    for (const schema::LinkDef& l : def.links) {
+        link.bind(1, l.superLevel).bind(2, l.subLevel).bind(3, schema::linkTypeName(l.type)).run();
+    }
+    insertGroups(m_db, std::nullopt, def.labelGroups);
+    scope.commit();
+    m_cache.reset();
+}
+
+void HierarchyStore::renameLevel(const std::string& from, const std::string& to) {
+    const std::string where = fmt::format("{}: level {}", m_db.label(), from);
+    if (to.empty()) invalid(where, "a level needs a non-empty name");
+    const schema::HierarchyDef def = definitions();
+    const schema::LevelDef* level = def.findLevel(from);
+    if (!level) throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no level {}", from));
+    if (from == to) return;
+    if (def.findLevel(to))
+        throw Error(ErrorKind::kConflict, where, fmt::format("a level {} exists already", to));
+    for (const auto& a : level->attributes) {
+        if (a.name == to)
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("the level has an attribute {} already", to));
+    }
+    m_cache.reset();
+    internal::Scope scope(m_db);
+    Statement attribute(
+        m_db,
+        "UPDATE attribute_def SET name = ?1 WHERE level_id = (SELECT id FROM "
+        "level_def WHERE name = ?2) AND position = (SELECT min(position) FROM "
+        "attribute_def WHERE level_id = (SELECT id FROM level_def WHERE name = ?2))");
+    attribute.bind(1, to).bind(2, from).run();
+    Statement rename(m_db, "UPDATE level_def SET name = ? WHERE name = ?");
+    rename.bind(1, to).bind(2, from).run();
+    scope.commit();
+    m_cache.reset();
+}
+
+void HierarchyStore::renameAttribute(const std::string& levelName,
+                                     const std::string& from,
+                                     const std::string& to) {
+    const std::string where = fmt::format("{}: level {}", m_db.label(), levelName);
+    const schema::HierarchyDef def = definitions();
+    const schema::LevelDef* level = def.findLevel(levelName);
+    if (!level)
+        throw Error(ErrorKind::kNotFound, m_db.label(), fmt::format("no level {}", levelName));
+    const auto found = std::find_if(level->attributes.begin(), level->attributes.end(),
+                                    [&](const auto& a) { return a.name == from; });
+    if (found == level->attributes.end())
+        throw Error(ErrorKind::kNotFound, where, fmt::format("no attribute {}", from));
+    if (found == level->attributes.begin()) {
+        invalid(where, fmt::format("attribute {} is the level's own and bears its name; rename "
+                                   "the level instead",
+                                   from));
+    }
+    if (to.empty()) invalid(where, "an attribute needs a non-empty name");
+    if (from == to) return;
+    for (const auto& a : level->attributes) {
+        if (a.name == to)
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("the level has an attribute {} already", to));
+    }
+    m_cache.reset();
+    Statement rename(m_db,
+                     "UPDATE attribute_def SET name = ? WHERE name = ? AND level_id = (SELECT id "
+                     "FROM level_def WHERE name = ?)");
+    rename.bind(1, to).bind(2, from).bind(3, levelName).run();
+    m_cache.reset();
 }
 
 std::vector<LevelCount> HierarchyStore::itemCounts(std::optional<RowId> bundleId) const {

@@ -77,6 +77,18 @@ public:
     // Appends a level, or a link definition between existing levels, keeping the rest.
     void addLevel(const schema::LevelDef& level);
     void addLinkDef(const schema::LinkDef& link);
+    // Makes the stored definitions `def` in place (the schema commands, db/schema_editor.h):
+    // levels and attributes are matched by name and keep their rows, and so their items and
+    // labels; legal labels, label groups and link definitions are rewritten in def's order.
+    // kInvalidArgument as validate; kConflict when a level to drop still holds items, an
+    // attribute to drop still holds labels, or a kept level would change its type.
+    void reconcileDefinitions(const schema::HierarchyDef& def);
+    // Renames a level (with its first attribute, which bears its name) or a further attribute,
+    // keeping its rows. kNotFound for an unknown level or attribute, kConflict when the new name
+    // is taken on that level, kInvalidArgument for an empty name or for renaming a level's
+    // first attribute (rename the level instead).
+    void renameLevel(const std::string& from, const std::string& to);
+    void renameAttribute(const std::string& level, const std::string& from, const std::string& to);
 
     // kInvalidArgument unless: level names are unique and non-empty, each level's first
     // attribute has the level's name, attribute names are unique per level, links join two

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "schema/error.h"
 
@@ -44,8 +45,9 @@ void checkLabels(const LevelDef& level, const Item& item, const std::string& whe
         const auto& legal = attribute->legalLabels;
         if (!legal.empty() && !label.value.empty() &&
             std::find(legal.begin(), legal.end(), label.value) == legal.end()) {
-            refuse(where, fmt::format("{}: label '{}' is not a legal label of {}", itemName(item),
-                                      label.value, label.attribute));
+            refuse(where, fmt::format("{}: label '{}' is not a legal label of {} (legal: {})",
+                                      itemName(item), label.value, label.attribute,
+                                      fmt::join(legal, " ")));
         }
     }
 }
