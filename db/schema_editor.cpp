@@ -30,8 +30,8 @@ using schema::RowId;
 namespace {
 
 constexpr std::array<const char*, 12> kSchemaOperations = {
-    "add-level",        "rename-level",     "remove-level",    "add-attribute",
-    "rename-attribute", "remove-attribute", "add-link",        "remove-link",
+    "add-level",        "rename-level",     "remove-level",       "add-attribute",
+    "rename-attribute", "remove-attribute", "add-link",           "remove-link",
     "set-legal-labels", "add-label-group",  "remove-label-group", "autobuild-links"};
 
 // Characters EQL or LEVEL:ATTRIBUTE arguments give a meaning of their own.
@@ -82,7 +82,8 @@ void requireNewName(const schema::HierarchyDef& def,
     }
     for (const auto& l : def.levels) {
         if (l.name == name)
-            throw Error(ErrorKind::kConflict, where, fmt::format("a level {} exists already", name));
+            throw Error(ErrorKind::kConflict, where,
+                        fmt::format("a level {} exists already", name));
         for (const auto& a : l.attributes) {
             if (a.name == name) {
                 throw Error(ErrorKind::kConflict, where,
@@ -271,23 +272,21 @@ SchemaChange SchemaEditor::removeLevel(const std::string& name, bool force) {
         data.push_back(std::move(d));
     }
     if (items > 0 && !force) {
-        throw Error(ErrorKind::kConflict, where,
-                    fmt::format("level {} holds {} and {} in {}; remove-level --force deletes "
-                                "them with the level",
-                                name, plural(items, "item", "items"),
-                                plural(links, "link", "links"),
-                                plural(data.size(), "bundle", "bundles")));
+        throw Error(
+            ErrorKind::kConflict, where,
+            fmt::format("level {} holds {} and {} in {}; remove-level --force deletes "
+                        "them with the level",
+                        name, plural(items, "item", "items"), plural(links, "link", "links"),
+                        plural(data.size(), "bundle", "bundles")));
     }
     std::erase_if(after.levels, [&](const auto& l) { return l.name == name; });
-    const std::size_t definitions = std::erase_if(after.links, [&](const auto& l) {
-        return l.superLevel == name || l.subLevel == name;
-    });
-    return commitChange(
-        m_corpus, t, m_user, "remove-level", stateOf(def, data), stateOf(after),
-        fmt::format("removed level {} with {}, {} and {}", name, plural(items, "item", "items"),
-                    plural(links, "link", "links"),
-                    plural(definitions, "link definition", "link definitions")),
-        where);
+    const std::size_t definitions = std::erase_if(
+        after.links, [&](const auto& l) { return l.superLevel == name || l.subLevel == name; });
+    return commitChange(m_corpus, t, m_user, "remove-level", stateOf(def, data), stateOf(after),
+                        fmt::format("removed level {} with {}, {} and {}", name,
+                                    plural(items, "item", "items"), plural(links, "link", "links"),
+                                    plural(definitions, "link definition", "link definitions")),
+                        where);
 }
 
 SchemaChange SchemaEditor::addAttribute(const std::string& levelName, const std::string& name) {
@@ -360,8 +359,7 @@ SchemaChange SchemaEditor::removeAttribute(const std::string& levelName,
                                 plural(data.size(), "bundle", "bundles")));
     }
     std::erase_if(level.attributes, [&](const auto& a) { return a.name == name; });
-    return commitChange(m_corpus, t, m_user, "remove-attribute", stateOf(def, data),
-                        stateOf(after),
+    return commitChange(m_corpus, t, m_user, "remove-attribute", stateOf(def, data), stateOf(after),
                         fmt::format("removed attribute {} of level {} with {}", name, levelName,
                                     plural(labels, "label", "labels")),
                         where);
@@ -378,10 +376,10 @@ SchemaChange SchemaEditor::addLink(const std::string& superLevel,
     requireLevel(after, subLevel, where);
     after.links.push_back({superLevel, subLevel, type});
     HierarchyStore::validate(after, where);
-    return commitChange(m_corpus, t, m_user, "add-link", stateOf(def), stateOf(after),
-                        fmt::format("added {} link {} -> {}", schema::linkTypeName(type),
-                                    superLevel, subLevel),
-                        where);
+    return commitChange(
+        m_corpus, t, m_user, "add-link", stateOf(def), stateOf(after),
+        fmt::format("added {} link {} -> {}", schema::linkTypeName(type), superLevel, subLevel),
+        where);
 }
 
 SchemaChange SchemaEditor::removeLink(const std::string& superLevel,
@@ -427,9 +425,8 @@ SchemaChange SchemaEditor::removeLink(const std::string& superLevel,
 SchemaChange SchemaEditor::setLegalLabels(const std::string& levelName,
                                           const std::string& attributeName,
                                           const std::vector<std::string>& labels) {
-    const std::string where =
-        fmt::format("schema set-legal-labels {}:{}", levelName,
-                    attributeName.empty() ? levelName : attributeName);
+    const std::string where = fmt::format("schema set-legal-labels {}:{}", levelName,
+                                          attributeName.empty() ? levelName : attributeName);
     Transaction t = m_corpus.transaction();
     const schema::HierarchyDef def = m_corpus.hierarchy().definitions();
     schema::HierarchyDef after = def;
@@ -450,17 +447,17 @@ SchemaChange SchemaEditor::setLegalLabels(const std::string& levelName,
                 if (!v || v->empty() || std::find(legal.begin(), legal.end(), *v) != legal.end())
                     continue;
                 if (violations++ == 0) {
-                    example = fmt::format("'{}' on item {} of {}/{}", *v, i.localId,
-                                          b.sessionName, b.name);
+                    example = fmt::format("'{}' on item {} of {}/{}", *v, i.localId, b.sessionName,
+                                          b.name);
                 }
             }
         }
         if (violations > 0) {
-            throw Error(ErrorKind::kInvalidArgument, where,
-                        fmt::format("{} of {} would not be legal (the first: {}); relabel them "
-                                    "or add their labels to the set",
-                                    plural(violations, "label", "labels"), attribute.name,
-                                    example));
+            throw Error(
+                ErrorKind::kInvalidArgument, where,
+                fmt::format("{} of {} would not be legal (the first: {}); relabel them "
+                            "or add their labels to the set",
+                            plural(violations, "label", "labels"), attribute.name, example));
         }
     }
     attribute.legalLabels = legal;
@@ -505,20 +502,20 @@ SchemaChange SchemaEditor::addLabelGroup(const std::string& level,
     if (values.empty())
         throw Error(ErrorKind::kInvalidArgument, where, "a group needs at least one label");
     if (std::any_of(groups.begin(), groups.end(), [&](const auto& g) { return g.name == name; })) {
-        throw Error(ErrorKind::kConflict, where,
-                    fmt::format("{} has a label group {} already", groupScope(level, attribute),
-                                name));
+        throw Error(
+            ErrorKind::kConflict, where,
+            fmt::format("{} has a label group {} already", groupScope(level, attribute), name));
     }
     std::vector<std::string> unique;
     for (const std::string& v : values) {
         if (std::find(unique.begin(), unique.end(), v) == unique.end()) unique.push_back(v);
     }
     groups.push_back({name, unique});
-    return commitChange(m_corpus, t, m_user, "add-label-group", stateOf(def), stateOf(after),
-                        fmt::format("added label group {} of {} ({})", name,
-                                    groupScope(level, attribute),
-                                    plural(unique.size(), "label", "labels")),
-                        where);
+    return commitChange(
+        m_corpus, t, m_user, "add-label-group", stateOf(def), stateOf(after),
+        fmt::format("added label group {} of {} ({})", name, groupScope(level, attribute),
+                    plural(unique.size(), "label", "labels")),
+        where);
 }
 
 SchemaChange SchemaEditor::removeLabelGroup(const std::string& level,
@@ -534,10 +531,9 @@ SchemaChange SchemaEditor::removeLabelGroup(const std::string& level,
         throw Error(ErrorKind::kNotFound, where,
                     fmt::format("{} has no label group {}", groupScope(level, attribute), name));
     }
-    return commitChange(m_corpus, t, m_user, "remove-label-group", stateOf(def), stateOf(after),
-                        fmt::format("removed label group {} of {}", name,
-                                    groupScope(level, attribute)),
-                        where);
+    return commitChange(
+        m_corpus, t, m_user, "remove-label-group", stateOf(def), stateOf(after),
+        fmt::format("removed label group {} of {}", name, groupScope(level, attribute)), where);
 }
 
 SchemaChange SchemaEditor::autobuildLinks(const std::string& superLevel,
@@ -584,8 +580,7 @@ SchemaChange SchemaEditor::autobuildLinks(const std::string& superLevel,
             if (link->type != schema::LinkType::kManyToMany && parents[sub.localId] > 0) continue;
             for (const schema::Item& parent : supers) {
                 const auto holds = schemaSpan(parent);
-                if (!holds || holds->first > span->first || span->second > holds->second)
-                    continue;
+                if (!holds || holds->first > span->first || span->second > holds->second) continue;
                 if (have.count({parent.localId, sub.localId})) continue;
                 if (link->type == schema::LinkType::kOneToOne && children[parent.localId] > 0)
                     break;
@@ -598,6 +593,7 @@ SchemaChange SchemaEditor::autobuildLinks(const std::string& superLevel,
         made += d.links.size();
         if (!d.empty()) data.push_back(std::move(d));
     }
+    if (made == 0) return {0, fmt::format("{} to {}: no links to make", subLevel, superLevel), 0};
     SchemaChange change = commitChange(
         m_corpus, t, m_user, "autobuild-links", stateOf(def), stateOf(def, data),
         fmt::format("linked {} to {} by time: {} in {}", subLevel, superLevel,

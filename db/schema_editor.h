@@ -76,7 +76,7 @@ public:
     // whose time span holds its span (ITEM levels by their derived times; an EVENT superLevel
     // holds nothing). The link definition must exist; links already there stay; a ONE_TO_MANY
     // or ONE_TO_ONE sub item that has a parent gets no second one, and a ONE_TO_ONE parent no
-    // second child.
+    // second child. When there is no link to make, nothing is logged and edit is 0.
     SchemaChange autobuildLinks(const std::string& superLevel, const std::string& subLevel);
 
     // True for the operations above ("add-level", ...), which AnnotationEditor's undo and redo

@@ -26,7 +26,8 @@ std::vector<schema::LabelGroup> schemaGroupsFrom(const json& j) {
     std::vector<schema::LabelGroup> out;
     if (!j.is_array()) return out;
     for (const json& g : j)
-        out.push_back({g.at("name").get<std::string>(), g.at("values").get<std::vector<std::string>>()});
+        out.push_back(
+            {g.at("name").get<std::string>(), g.at("values").get<std::vector<std::string>>()});
     return out;
 }
 
@@ -80,7 +81,8 @@ schema::HierarchyDef definitionsFromJson(const json& j, const std::string& where
                 attribute.name = a.at("name").get<std::string>();
                 if (a.contains("legalLabels"))
                     attribute.legalLabels = a["legalLabels"].get<std::vector<std::string>>();
-                if (a.contains("labelGroups")) attribute.labelGroups = schemaGroupsFrom(a["labelGroups"]);
+                if (a.contains("labelGroups"))
+                    attribute.labelGroups = schemaGroupsFrom(a["labelGroups"]);
                 level.attributes.push_back(std::move(attribute));
             }
             def.levels.push_back(std::move(level));
@@ -193,7 +195,8 @@ void removeBundleData(schema::Annotation& a, const BundleData& d, const std::str
         });
         if (ofItem) continue;
         if (std::erase_if(a.links, [&](const auto& l) { return sameLink(l, link); }) == 0)
-            schemaConflict(where, fmt::format("the link {} -> {} is missing", link.fromId, link.toId));
+            schemaConflict(where,
+                           fmt::format("the link {} -> {} is missing", link.fromId, link.toId));
     }
 }
 
@@ -228,13 +231,15 @@ void addBundleData(schema::Annotation& a, const BundleData& d, const std::string
                                        [&](const schema::Item& i) { return i.localId == id; });
         if (item == a.items.end()) schemaConflict(where, fmt::format("item {} is missing", id));
         if (item->label(label.attribute))
-            schemaConflict(where, fmt::format("item {} has a label {} already", id, label.attribute));
+            schemaConflict(where,
+                           fmt::format("item {} has a label {} already", id, label.attribute));
         item->labels.push_back(label);
     }
     for (const schema::Link& link : d.links) {
         if (std::any_of(a.links.begin(), a.links.end(),
                         [&](const auto& l) { return sameLink(l, link); }))
-            schemaConflict(where, fmt::format("the link {} -> {} exists already", link.fromId, link.toId));
+            schemaConflict(where,
+                           fmt::format("the link {} -> {} exists already", link.fromId, link.toId));
         a.links.push_back(link);
     }
 }

@@ -44,6 +44,8 @@ std::vector<BundleData> bundleDataFromJson(const nlohmann::json& j, const std::s
 void removeBundleData(schema::Annotation& annotation,
                       const BundleData& data,
                       const std::string& where);
-void addBundleData(schema::Annotation& annotation, const BundleData& data, const std::string& where);
+void addBundleData(schema::Annotation& annotation,
+                   const BundleData& data,
+                   const std::string& where);
 
 }  // namespace prosodb::db::internal
