@@ -41,6 +41,10 @@ void addImportTextGrid(CLI::App& import) {
         "--tier", options->import.tierMap,
         "TIER=LEVEL or TIER=LEVEL:ATTRIBUTE (repeatable); by default a tier goes to the level, "
         "else the attribute, of its own name");
+    command->add_flag("--create-levels", options->import.createLevels,
+                      "Make a level for every tier that matches none (SEGMENT for interval tiers, "
+                      "EVENT for point tiers; a second tier of one name becomes NAME_2), as "
+                      "emuR's convert_TextGridCollection does");
     command->add_option("--audio", options->audio,
                         "Audio files for new bundles, matched by file stem "
                         "(default: <stem>.wav beside each TextGrid)");
@@ -56,6 +60,10 @@ void addImportTextGrid(CLI::App& import) {
         for (const std::string& tier : skipped)
             warn("tier \"" + tier +
                  "\" matches no level or attribute; skipped (map it with --tier)");
+        for (const schema::LevelDef& level : summary.createdLevels) {
+            std::cerr << "created " << schema::levelTypeName(level.type) << " level " << level.name
+                      << '\n';
+        }
         std::cerr << "imported " << summary.bundles << " TextGrids (" << summary.newBundles
                   << " new bundles): " << summary.items << " items, " << summary.links << " links";
         if (summary.alignerFiles > 0)

@@ -75,7 +75,8 @@ void printSchema(db::Corpus& corpus, Format format) {
     config.hierarchy = corpus.hierarchy().definitions();
     config.ssffTracks = trackDefinitions(corpus);
     if (format == Format::kJson) {
-        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(importers::emuDbConfigJson(config));
+        nlohmann::ordered_json doc =
+            nlohmann::ordered_json::parse(importers::emuDbConfigJson(config));
         doc.erase("EMUwebAppConfig");
         if (!doc.contains("labelGroups")) doc["labelGroups"] = nlohmann::ordered_json::array();
         std::cout << doc.dump(2) << '\n';
@@ -83,7 +84,8 @@ void printSchema(db::Corpus& corpus, Format format) {
     }
     const auto groupText = [](const std::vector<schema::LabelGroup>& groups) {
         std::vector<std::string> parts;
-        for (const auto& g : groups) parts.push_back(fmt::format("{}={}", g.name, fmt::join(g.values, ",")));
+        for (const auto& g : groups)
+            parts.push_back(fmt::format("{}={}", g.name, fmt::join(g.values, ",")));
         return fmt::format("{}", fmt::join(parts, " "));
     };
     std::map<std::string, std::int64_t> counts;
@@ -95,7 +97,8 @@ void printSchema(db::Corpus& corpus, Format format) {
             const schema::AttributeDef& a = l.attributes[i];
             levels.add({i == 0 ? l.name : "", i == 0 ? schema::levelTypeName(l.type) : "",
                         i == 0 ? std::to_string(counts[l.name]) : "", a.name,
-                        fmt::format("{}", fmt::join(a.legalLabels, " ")), groupText(a.labelGroups)});
+                        fmt::format("{}", fmt::join(a.legalLabels, " ")),
+                        groupText(a.labelGroups)});
         }
     }
     std::cout << "levels\n";
@@ -141,7 +144,8 @@ CLI::App* addChange(CLI::App& schema,
 schema::LevelType levelTypeOption(const std::string& name) {
     const auto type = schema::levelTypeFromName(name);
     if (!type)
-        throw Error(ErrorKind::kInvalidArgument, "--type " + name, "expected ITEM, SEGMENT or EVENT");
+        throw Error(ErrorKind::kInvalidArgument, "--type " + name,
+                    "expected ITEM, SEGMENT or EVENT");
     return *type;
 }
 
@@ -164,11 +168,11 @@ void addSchemaCommand(CLI::App& app) {
     const std::vector<std::string> levelTypes{"ITEM", "SEGMENT", "EVENT"};
     const std::vector<std::string> linkTypes{"ONE_TO_MANY", "MANY_TO_MANY", "ONE_TO_ONE"};
 
-    CLI::App* addLevel = addChange(
-        *schema, o, "add-level", "Add a level (last in order) with an attribute of its name",
-        [](db::SchemaEditor& e, SchemaOptions& x) {
-            return e.addLevel(x.name, levelTypeOption(x.type));
-        });
+    CLI::App* addLevel = addChange(*schema, o, "add-level",
+                                   "Add a level (last in order) with an attribute of its name",
+                                   [](db::SchemaEditor& e, SchemaOptions& x) {
+                                       return e.addLevel(x.name, levelTypeOption(x.type));
+                                   });
     addLevel->add_option("NAME", o->name, "The level's name")->required();
     addLevel->add_option("--type", o->type, "ITEM, SEGMENT or EVENT")
         ->required()
@@ -193,42 +197,42 @@ void addSchemaCommand(CLI::App& app) {
     addAttribute->add_option("LEVEL", o->name, "The level")->required();
     addAttribute->add_option("NAME", o->other, "The attribute's name")->required();
 
-    CLI::App* renameAttribute = addChange(
-        *schema, o, "rename-attribute", "Rename an attribute (not a level's own: rename-level)",
-        [](db::SchemaEditor& e, SchemaOptions& x) {
-            return e.renameAttribute(x.name, x.other, x.third);
-        });
+    CLI::App* renameAttribute = addChange(*schema, o, "rename-attribute",
+                                          "Rename an attribute (not a level's own: rename-level)",
+                                          [](db::SchemaEditor& e, SchemaOptions& x) {
+                                              return e.renameAttribute(x.name, x.other, x.third);
+                                          });
     renameAttribute->add_option("LEVEL", o->name, "The level")->required();
     renameAttribute->add_option("OLD", o->other, "The attribute's name")->required();
     renameAttribute->add_option("NEW", o->third, "Its new name")->required();
 
-    CLI::App* removeAttribute = addChange(
-        *schema, o, "remove-attribute",
-        "Remove an attribute; refused while items carry its labels, unless --force",
-        [](db::SchemaEditor& e, SchemaOptions& x) {
-            return e.removeAttribute(x.name, x.other, x.force);
-        });
+    CLI::App* removeAttribute =
+        addChange(*schema, o, "remove-attribute",
+                  "Remove an attribute; refused while items carry its labels, unless --force",
+                  [](db::SchemaEditor& e, SchemaOptions& x) {
+                      return e.removeAttribute(x.name, x.other, x.force);
+                  });
     removeAttribute->add_option("LEVEL", o->name, "The level")->required();
     removeAttribute->add_option("NAME", o->other, "The attribute")->required();
     removeAttribute->add_flag("--force", o->force, "Also delete its labels");
 
-    CLI::App* addLink = addChange(
-        *schema, o, "add-link", "Add a link definition from SUPER down to SUB",
-        [](db::SchemaEditor& e, SchemaOptions& x) {
-            return e.addLink(x.name, x.other, *schema::linkTypeFromName(x.type));
-        });
+    CLI::App* addLink =
+        addChange(*schema, o, "add-link", "Add a link definition from SUPER down to SUB",
+                  [](db::SchemaEditor& e, SchemaOptions& x) {
+                      return e.addLink(x.name, x.other, *schema::linkTypeFromName(x.type));
+                  });
     addLink->add_option("SUPER", o->name, "The dominating level")->required();
     addLink->add_option("SUB", o->other, "The dominated level")->required();
     addLink->add_option("--type", o->type, "ONE_TO_MANY, MANY_TO_MANY or ONE_TO_ONE")
         ->check(CLI::IsMember(linkTypes))
         ->default_str("ONE_TO_MANY");
 
-    CLI::App* removeLink = addChange(
-        *schema, o, "remove-link",
-        "Remove a link definition; refused while items are linked by it, unless --force",
-        [](db::SchemaEditor& e, SchemaOptions& x) {
-            return e.removeLink(x.name, x.other, x.force);
-        });
+    CLI::App* removeLink =
+        addChange(*schema, o, "remove-link",
+                  "Remove a link definition; refused while items are linked by it, unless --force",
+                  [](db::SchemaEditor& e, SchemaOptions& x) {
+                      return e.removeLink(x.name, x.other, x.force);
+                  });
     removeLink->add_option("SUPER", o->name, "The dominating level")->required();
     removeLink->add_option("SUB", o->other, "The dominated level")->required();
     removeLink->add_flag("--force", o->force, "Also delete the links");

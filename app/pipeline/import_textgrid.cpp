@@ -1,12 +1,15 @@
 // app/pipeline/import_textgrid.cpp: tiers to levels, intervals to samples, containment to links.
 #include "app/pipeline/import_textgrid.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "app/analysis/phoneme_coverage.h"
 #include "app/pipeline/aligner_annotation.h"
@@ -85,6 +88,77 @@ std::optional<Target> defaultTarget(const std::string& tier, const schema::Hiera
     return std::nullopt;
 }
 
+// Characters EQL gives a meaning of its own (db/schema_editor.cpp refuses them in new names).
+constexpr const char* kTierNameReserved = "=!~&^#|[](),:\"' \t\n\r";
+
+// The level a tier makes under --create-levels: its name with what EQL could not name replaced
+// by '_', and "_<k>" for the k-th tier of that name in one file.
+std::string createdLevelName(const std::string& tier, int occurrence) {
+    std::string name = tier.empty() ? std::string("tier") : tier;
+    for (char& c : name) {
+        if (std::strchr(kTierNameReserved, c) != nullptr) c = '_';
+    }
+    for (std::size_t at = name.find("->"); at != std::string::npos; at = name.find("->"))
+        name[at + 1] = '_';
+    return occurrence > 1 ? fmt::format("{}_{}", name, occurrence) : name;
+}
+
+// Where the occurrence-th tier of this name in a file goes: the --tier map (first one only),
+// the level or attribute of its name, a level --create-levels made for it; nullopt for none.
+std::optional<Target> tierTarget(const std::string& tier,
+                                 int occurrence,
+                                 const schema::HierarchyDef& def,
+                                 const std::map<std::string, Target>& explicitMap) {
+    if (occurrence == 1) {
+        if (auto it = explicitMap.find(tier); it != explicitMap.end()) return it->second;
+        if (auto t = defaultTarget(tier, def)) return t;
+    }
+    const std::string created = createdLevelName(tier, occurrence);
+    if (def.findLevel(created)) return Target{created, created};
+    if (occurrence > 1) return defaultTarget(tier, def);
+    return std::nullopt;
+}
+
+// Per tier of the grid, in order: its target.
+std::vector<std::optional<Target>> gridTargets(const importers::TextGrid& grid,
+                                               const schema::HierarchyDef& def,
+                                               const std::map<std::string, Target>& explicitMap) {
+    std::map<std::string, int> seen;
+    std::vector<std::optional<Target>> out;
+    for (const importers::TextGridTier& tier : grid.tiers)
+        out.push_back(tierTarget(tier.name, ++seen[tier.name], def, explicitMap));
+    return out;
+}
+
+// The levels --create-levels adds for the grids' tiers that have none (appended to `def` and
+// `created`), or, without it, the names of those tiers (in `unmatched`).
+void planTierLevels(const importers::TextGrid& grid,
+                    bool create,
+                    const std::map<std::string, Target>& explicitMap,
+                    schema::HierarchyDef& def,
+                    std::vector<schema::LevelDef>& created,
+                    std::vector<std::string>& unmatched) {
+    std::map<std::string, int> seen;
+    for (const importers::TextGridTier& tier : grid.tiers) {
+        const int occurrence = ++seen[tier.name];
+        const std::optional<Target> target = tierTarget(tier.name, occurrence, def, explicitMap);
+        const std::string name = createdLevelName(tier.name, occurrence);
+        // A second tier of a name goes to a level of its own, when there may be one.
+        const bool needed = !target || (create && occurrence > 1 && !def.findLevel(name));
+        if (!needed) continue;
+        if (!create) {
+            if (std::find(unmatched.begin(), unmatched.end(), tier.name) == unmatched.end())
+                unmatched.push_back(tier.name);
+            continue;
+        }
+        schema::LevelDef level{
+            name, tier.interval ? schema::LevelType::kSegment : schema::LevelType::kEvent, {}};
+        level.attributes.push_back({name, {}, {}});
+        def.levels.push_back(level);
+        created.push_back(std::move(level));
+    }
+}
+
 fs::path audioFor(const fs::path& grid, const std::vector<fs::path>& audio) {
     for (const fs::path& a : audio) {
         if (a.stem() == grid.stem()) return a;
@@ -141,17 +215,15 @@ bool hasThesisLevels(const schema::HierarchyDef& def) {
 schema::Annotation annotate(const importers::TextGrid& grid,
                             const schema::HierarchyDef& def,
                             double rate,
-                            const std::map<std::string, Target>& explicitMap,
+                            const std::vector<std::optional<Target>>& targets,
                             const std::string& where,
                             std::vector<std::string>& skipped) {
     std::map<std::string, std::vector<Placed>> byLevel;
     std::vector<std::pair<const importers::TextGridTier*, Target>> attributeTiers;
     std::int64_t nextId = 1;
-    for (const importers::TextGridTier& tier : grid.tiers) {
-        auto it = explicitMap.find(tier.name);
-        const std::optional<Target> target = it != explicitMap.end()
-                                                 ? std::optional<Target>(it->second)
-                                                 : defaultTarget(tier.name, def);
+    for (std::size_t t = 0; t < grid.tiers.size(); ++t) {
+        const importers::TextGridTier& tier = grid.tiers[t];
+        const std::optional<Target>& target = targets[t];
         if (!target) {
             skipped.push_back(tier.name);
             continue;
@@ -255,7 +327,7 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
                                       const TextGridProgress& progress) {
     if (files.empty())
         throw Error(ErrorKind::kInvalidArgument, "import textgrid", "no files given");
-    const schema::HierarchyDef def = corpus.hierarchy().definitions();
+    schema::HierarchyDef def = corpus.hierarchy().definitions();
     const std::map<std::string, Target> tierMap = parseTierMap(options.tierMap, def);
     TextGridImportSummary summary;
     const bool thesis = hasThesisLevels(def) && options.tierMap.empty();
@@ -268,8 +340,15 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
         }
         return *dictionary;
     };
-    db::Transaction transaction = corpus.transaction();
-    const schema::RowId session = sessionId(corpus, options.session);
+    // Every file is read first, so that tiers without a level are refused (or their levels
+    // made) before anything is written.
+    struct Input {
+        std::optional<importers::TextGrid> grid;
+        std::optional<AlignerTranscript> aligned;
+    };
+    std::vector<Input> inputs;
+    std::vector<schema::LevelDef> newLevels;
+    std::vector<std::string> unmatched;
     for (const fs::path& file : files) {
         const bool partitur = file.extension() == ".par";
         if (partitur && !thesis) {
@@ -277,22 +356,44 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
                 ErrorKind::kInvalidArgument, file.string(),
                 "a Partitur file goes into a corpus with the thesis levels, without --tier");
         }
-        std::optional<importers::TextGrid> grid;
-        std::optional<AlignerTranscript> aligned;
+        Input& in = inputs.emplace_back();
         if (partitur) {
-            aligned = alignerTranscript(importers::readPartitur(file));
+            in.aligned = alignerTranscript(importers::readPartitur(file));
         } else {
-            grid = importers::readTextGrid(file);
-            if (thesis) aligned = alignerTranscript(*grid);
+            in.grid = importers::readTextGrid(file);
+            if (thesis) in.aligned = alignerTranscript(*in.grid);
+            if (!in.aligned)
+                planTierLevels(*in.grid, options.createLevels, tierMap, def, newLevels, unmatched);
         }
+    }
+    if (!unmatched.empty()) {
+        std::vector<std::string> quoted;
+        for (const std::string& t : unmatched) quoted.push_back(fmt::format("\"{}\"", t));
+        throw Error(ErrorKind::kInvalidArgument, "import textgrid",
+                    fmt::format("{} {} match no level or attribute of the corpus; import with "
+                                "--create-levels to make a level of each (SEGMENT for an "
+                                "interval tier, EVENT for a point tier), or map them with --tier "
+                                "TIER=LEVEL[:ATTRIBUTE]; nothing was imported",
+                                unmatched.size() == 1 ? "tier" : "tiers", fmt::join(quoted, ", ")));
+    }
+    db::Transaction transaction = corpus.transaction();
+    for (const schema::LevelDef& level : newLevels) {
+        corpus.hierarchy().addLevel(level);
+        summary.createdLevels.push_back(level);
+    }
+    const schema::RowId session = sessionId(corpus, options.session);
+    for (std::size_t f = 0; f < files.size(); ++f) {
+        const fs::path& file = files[f];
+        const std::optional<importers::TextGrid>& grid = inputs[f].grid;
+        const std::optional<AlignerTranscript>& aligned = inputs[f].aligned;
         bool created = false;
         const schema::Bundle bundle =
             gridBundleFor(corpus, session, options.session, file, options, created);
         const schema::Annotation annotation =
             aligned ? alignerAnnotation(*aligned, bundle.sampleRate, bundle.samples, lexicon(),
                                         file.string())
-                    : annotate(*grid, def, bundle.sampleRate, tierMap, file.string(),
-                               summary.skippedTiers);
+                    : annotate(*grid, def, bundle.sampleRate, gridTargets(*grid, def, tierMap),
+                               file.string(), summary.skippedTiers);
         summary.alignerFiles += aligned.has_value();
         try {
             corpus.hierarchy().writeAnnotation(bundle.id, annotation);

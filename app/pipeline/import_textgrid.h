@@ -14,7 +14,8 @@ namespace prosodb::pipeline {
 struct TextGridImportOptions {
     std::string session = "0000";  // Session of the bundles (created when new).
     // "TIER=LEVEL" or "TIER=LEVEL:ATTRIBUTE". Unmapped tiers go to the level of the same
-    // name, else to the attribute of that name (Word's Accent, Text); other tiers are skipped.
+    // name, else to the attribute of that name (Word's Accent, Text); other tiers are refused,
+    // or given levels of their own (createLevels).
     std::vector<std::string> tierMap;
     // Audio files for bundles the corpus does not have yet, matched to TextGrids by stem; a
     // TextGrid with neither a bundle nor such a file uses <stem>.wav beside it.
@@ -22,6 +23,11 @@ struct TextGridImportOptions {
     // The CMU dictionary that gives aligner output its syllables and stress; empty:
     // analysis::defaultCmuDictionaryPath().
     std::filesystem::path dictionary;
+    // A level for every tier that has none (as emuR's convert_TextGridCollection makes them):
+    // SEGMENT for an interval tier, EVENT for a point tier, named after the tier (characters
+    // EQL cannot name become '_'; the k-th tier of one name in a file gets "<name>_<k>").
+    // Without it such tiers are an error naming them, and nothing is imported.
+    bool createLevels = false;
 };
 
 struct TextGridImportSummary {
@@ -29,8 +35,9 @@ struct TextGridImportSummary {
     std::size_t newBundles = 0;  // Of those, bundles created from audio.
     std::size_t items = 0;
     std::size_t links = 0;
-    std::vector<std::string> skippedTiers;  // Tier names that matched no level or attribute.
-    std::size_t alignerFiles = 0;           // Files read as an aligner's words and phones.
+    std::vector<std::string> skippedTiers;        // Unused since unmatched tiers are refused.
+    std::vector<schema::LevelDef> createdLevels;  // By createLevels, in the order added.
+    std::size_t alignerFiles = 0;                 // Files read as an aligner's words and phones.
 };
 
 // Each TextGrid becomes the whole annotation of bundle <stem> in the session (replacing what
