@@ -2,6 +2,7 @@
 // hierarchy.
 #include "app/pipeline/import_textgrid.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,8 @@
 #include "db/session_store.h"
 #include "importers/emudb.h"
 #include "schema/error.h"
+#include "importers/textgrid.h"
+#include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 
 namespace prosodb {
@@ -164,6 +167,164 @@ TEST_F(TextGridImportTest, ExportedTextGridsReimportWithTheSameSegmentsEventsAnd
                 EXPECT_EQ(*a[i].label(level), *c[i].label(level)) << b << " " << level << " " << i;
             }
         }
+    }
+}
+
+
+// --create-levels: TextGrids of any shape into a corpus without levels for their tiers.
+class TextGridShapesTest : public ::testing::Test {
+protected:
+    // A corpus with no levels, and the fixture copied beside 16 kHz silence of `seconds`.
+    fs::path fixture(const std::string& name, double seconds) {
+        fs::copy_file(fs::path(PROSODB_FIXTURES) / (name + ".TextGrid"),
+                      dir / (name + ".TextGrid"));
+        testing::writeAudio(dir / (name + ".wav"),
+                            std::vector<float>(static_cast<std::size_t>(seconds * 16000), 0.0f),
+                            16000, 1);
+        return dir / (name + ".TextGrid");
+    }
+    db::Corpus emptyCorpus() {
+        db::CreateOptions create;
+        create.hierarchy = {};
+        return db::Corpus::create(dir / "c.prosodb", create);
+    }
+
+    // Adjacent empty intervals read as one gap, which is how they come back.
+    static std::vector<importers::TextGridInterval> merged(const importers::TextGridTier& t) {
+        std::vector<importers::TextGridInterval> out;
+        for (const auto& iv : t.intervals) {
+            if (!out.empty() && out.back().text.empty() && iv.text.empty()) {
+                out.back().xmax = iv.xmax;
+            } else {
+                out.push_back(iv);
+            }
+        }
+        return out;
+    }
+
+    // Every tier of `source` is in `exported` under `names[i]`, the same within one sample.
+    static void expectTiersCameBack(const importers::TextGrid& source,
+                                    const importers::TextGrid& exported,
+                                    const std::vector<std::string>& names,
+                                    double rate) {
+        const double tolerance = 1.0 / rate;
+        ASSERT_EQ(names.size(), source.tiers.size());
+        for (std::size_t i = 0; i < source.tiers.size(); ++i) {
+            const importers::TextGridTier& in = source.tiers[i];
+            const auto out = std::find_if(exported.tiers.begin(), exported.tiers.end(),
+                                          [&](const auto& t) { return t.name == names[i]; });
+            ASSERT_NE(out, exported.tiers.end()) << names[i];
+            ASSERT_EQ(out->interval, in.interval) << names[i];
+            const auto a = merged(in);
+            const auto b = merged(*out);
+            ASSERT_EQ(a.size(), b.size()) << in.name;
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                EXPECT_NEAR(a[k].xmin, b[k].xmin, tolerance) << in.name << " interval " << k;
+                EXPECT_NEAR(a[k].xmax, b[k].xmax, tolerance) << in.name << " interval " << k;
+                EXPECT_EQ(a[k].text, b[k].text) << in.name << " interval " << k;
+            }
+            ASSERT_EQ(in.points.size(), out->points.size()) << in.name;
+            for (std::size_t k = 0; k < in.points.size(); ++k) {
+                EXPECT_NEAR(in.points[k].time, out->points[k].time, tolerance) << in.name;
+                EXPECT_EQ(in.points[k].mark, out->points[k].mark) << in.name;
+            }
+        }
+    }
+
+    testing::TempDir dir;
+};
+
+TEST_F(TextGridShapesTest, TiersWithoutALevelAreAnErrorNamingThemAndTheFlagAndNothingComesIn) {
+    const fs::path grid = fixture("tier_shapes", 1.5);
+    db::Corpus corpus = emptyCorpus();
+    try {
+        pipeline::importTextGrids(corpus, {grid}, {});
+        FAIL() << "expected a refusal";
+    } catch (const schema::Error& e) {
+        EXPECT_EQ(e.kind(), schema::ErrorKind::kInvalidArgument);
+        const std::string m = e.what();
+        EXPECT_NE(m.find("tiers \"phone\", \"tones\", \"Speaker 1\" match no level"),
+                  std::string::npos)
+            << m;
+        EXPECT_NE(m.find("--create-levels"), std::string::npos) << m;
+    }
+    EXPECT_TRUE(corpus.sessions().bundles().empty());
+    EXPECT_TRUE(corpus.hierarchy().definitions().levels.empty());
+}
+
+TEST_F(TextGridShapesTest, CreateLevelsMakesASegmentOrEventLevelPerTierWithUniqueNames) {
+    const fs::path grid = fixture("tier_shapes", 1.5);
+    db::Corpus corpus = emptyCorpus();
+    pipeline::TextGridImportOptions options;
+    options.createLevels = true;
+    const auto summary = pipeline::importTextGrids(corpus, {grid}, options);
+    const schema::HierarchyDef def = corpus.hierarchy().definitions();
+    ASSERT_EQ(def.levels.size(), 4u);
+    EXPECT_EQ(summary.createdLevels.size(), 4u);
+    const std::vector<std::pair<std::string, schema::LevelType>> expected{
+        {"phone", schema::LevelType::kSegment},
+        {"tones", schema::LevelType::kEvent},
+        {"phone_2", schema::LevelType::kSegment},
+        {"Speaker_1", schema::LevelType::kSegment}};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(def.levels[i].name, expected[i].first);
+        EXPECT_EQ(def.levels[i].type, expected[i].second);
+    }
+    const auto bundle = corpus.sessions().findBundle("0000", "tier_shapes");
+    ASSERT_TRUE(bundle);
+    const auto phones = corpus.hierarchy().items(bundle->id, "phone");
+    ASSERT_EQ(phones.size(), 4u);
+    EXPECT_EQ(*phones[0].sampleStart, 1600);  // 0.1 s at 16 kHz.
+    EXPECT_EQ(*phones[0].sampleDur, 4000 - 1600 - 1);
+    EXPECT_EQ(corpus.hierarchy().items(bundle->id, "tones").size(), 2u);
+    EXPECT_EQ(*corpus.hierarchy().items(bundle->id, "phone_2")[1].label("phone_2"), "l@U");
+    // A second import finds the levels the first made; no new ones.
+    const auto again = pipeline::importTextGrids(corpus, {grid}, {});
+    EXPECT_TRUE(again.createdLevels.empty());
+    EXPECT_EQ(again.items, summary.items);
+}
+
+TEST_F(TextGridShapesTest, AnExportedTextGridIsTierByTierTheOneThatCameIn) {
+    const fs::path shapes = fixture("tier_shapes", 1.5);
+    const fs::path elan = fixture("elan_export", 2.0);
+    db::Corpus corpus = emptyCorpus();
+    pipeline::TextGridImportOptions options;
+    options.createLevels = true;
+    pipeline::importTextGrids(corpus, {shapes, elan}, options);
+    ASSERT_EQ(pipeline::exportTextGrids(corpus, dir / "out"), 2u);
+    expectTiersCameBack(importers::readTextGrid(shapes),
+                        importers::readTextGrid(dir / "out" / "tier_shapes.TextGrid"),
+                        {"phone", "tones", "phone_2", "Speaker_1"}, 16000);
+    expectTiersCameBack(importers::readTextGrid(elan),
+                        importers::readTextGrid(dir / "out" / "elan_export.TextGrid"),
+                        {"utterance@S1", "words@S1", "gloss"}, 16000);
+}
+
+TEST_F(TextGridShapesTest, TheAeTextGridsComeBackTierByTierThroughLevelsOfTheirOwn) {
+    PROSODB_SHARED_FILE(ae, "emu-ae/ae_emuDB");
+    PROSODB_SHARED_FILE(legacy, "emu-ae-legacy");
+    db::Corpus corpus = emptyCorpus();
+    pipeline::TextGridImportOptions options;
+    options.createLevels = true;
+    std::vector<fs::path> grids;
+    for (const char* b : kBundles) {
+        grids.push_back(legacy / (std::string(b) + ".TextGrid"));
+        options.audio.push_back(ae / "0000_ses" / (std::string(b) + "_bndl") /
+                                (std::string(b) + ".wav"));
+    }
+    const auto summary = pipeline::importTextGrids(corpus, grids, options);
+    EXPECT_EQ(summary.bundles, 7u);
+    const schema::LevelDef* tone = corpus.hierarchy().definitions().findLevel("Tone");
+    ASSERT_TRUE(tone);
+    EXPECT_EQ(tone->type, schema::LevelType::kEvent);
+    ASSERT_EQ(pipeline::exportTextGrids(corpus, dir / "out"), 7u);
+    for (const fs::path& g : grids) {
+        const importers::TextGrid source = importers::readTextGrid(g);
+        std::vector<std::string> names;
+        for (const auto& t : source.tiers) names.push_back(t.name);
+        SCOPED_TRACE(g.string());
+        expectTiersCameBack(source,
+                            importers::readTextGrid(dir / "out" / g.filename()), names, 20000);
     }
 }
 
