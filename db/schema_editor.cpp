@@ -103,7 +103,7 @@ std::optional<std::pair<std::int64_t, std::int64_t>> schemaSpan(const schema::It
     return std::nullopt;
 }
 
-std::string levelOf(const schema::Annotation& a, std::int64_t localId) {
+std::string itemLevelOf(const schema::Annotation& a, std::int64_t localId) {
     for (const auto& i : a.items) {
         if (i.localId == localId) return i.level;
     }
@@ -137,10 +137,10 @@ namespace {
 
 // Makes `target` hold where `expected` holds now: the data only expected has goes, renames
 // happen, the definitions become target's, and the data only target has comes.
-void replayStates(Corpus& corpus,
-                  const json& expected,
-                  const json& target,
-                  const std::string& where) {
+void replaySchemaStates(Corpus& corpus,
+                        const json& expected,
+                        const json& target,
+                        const std::string& where) {
     HierarchyStore& store = corpus.hierarchy();
     if (internal::definitionsJson(store.definitions()) != expected.at("definitions")) {
         throw Error(ErrorKind::kConflict, where,
@@ -187,7 +187,7 @@ SchemaChange commitChange(Corpus& corpus,
                           const std::string& where) {
     after["summary"] = summary;
     try {
-        replayStates(corpus, before, after, where);
+        replaySchemaStates(corpus, before, after, where);
     } catch (const Error& e) {
         throw e.within(where);
     }
@@ -213,7 +213,7 @@ void SchemaEditor::replay(const schema::EditRecord& record, bool undo) {
     } catch (const json::exception&) {
         throw Error(ErrorKind::kCorrupt, where, "its before or after is not JSON");
     }
-    replayStates(m_corpus, undo ? after : before, undo ? before : after, where);
+    replaySchemaStates(m_corpus, undo ? after : before, undo ? before : after, where);
 }
 
 SchemaChange SchemaEditor::addLevel(const std::string& name, schema::LevelType type) {
@@ -265,7 +265,8 @@ SchemaChange SchemaEditor::removeLevel(const std::string& name, bool force) {
             if (i.level == name) d.items.push_back(i);
         }
         for (const schema::Link& l : a.links) {
-            if (levelOf(a, l.fromId) == name || levelOf(a, l.toId) == name) d.links.push_back(l);
+            if (itemLevelOf(a, l.fromId) == name || itemLevelOf(a, l.toId) == name)
+                d.links.push_back(l);
         }
         items += d.items.size();
         links += d.links.size();
@@ -404,7 +405,7 @@ SchemaChange SchemaEditor::removeLink(const std::string& superLevel,
         BundleData d;
         d.bundleId = b.id;
         for (const schema::Link& l : a.links) {
-            if (levelOf(a, l.fromId) == superLevel && levelOf(a, l.toId) == subLevel)
+            if (itemLevelOf(a, l.fromId) == superLevel && itemLevelOf(a, l.toId) == subLevel)
                 d.links.push_back(l);
         }
         links += d.links.size();
@@ -567,7 +568,8 @@ SchemaChange SchemaEditor::autobuildLinks(const std::string& superLevel,
         std::map<std::int64_t, std::size_t> parents, children;  // on this link only
         std::set<std::pair<std::int64_t, std::int64_t>> have;
         for (const schema::Link& l : a.links) {
-            if (levelOf(a, l.fromId) != superLevel || levelOf(a, l.toId) != subLevel) continue;
+            if (itemLevelOf(a, l.fromId) != superLevel || itemLevelOf(a, l.toId) != subLevel)
+                continue;
             ++parents[l.toId];
             ++children[l.fromId];
             have.insert({l.fromId, l.toId});

@@ -129,10 +129,10 @@ TEST_F(SchemaEditorTest, ANameTakenByALevelOrAnAttributeIsRefused) {
                       [&] { schemaEditor().addLevel("Word", schema::LevelType::kItem); })
                   .find("a level Word exists already"),
               std::string::npos);
-    EXPECT_NE(refusal(ErrorKind::kConflict,
-                      [&] { schemaEditor().addAttribute("Syllable", "Accent"); })
-                  .find("Accent is an attribute of level Word already"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal(ErrorKind::kConflict, [&] { schemaEditor().addAttribute("Syllable", "Accent"); })
+            .find("Accent is an attribute of level Word already"),
+        std::string::npos);
     refusal(ErrorKind::kInvalidArgument,
             [&] { schemaEditor().addLevel("", schema::LevelType::kItem); });
     refusal(ErrorKind::kInvalidArgument,
@@ -186,7 +186,8 @@ TEST_F(SchemaEditorTest, AttributesAreAddedRenamedAndRemovedWithTheirLabelsOnlyW
     editor().setLabel(bundleId, "Word", 5, "Gloss", "house");
     schemaEditor().renameAttribute("Word", "Gloss", "Meaning");
     auto words = corpus->hierarchy().items(bundleId, "Word");
-    const auto word = std::find_if(words.begin(), words.end(), [](auto& w) { return w.localId == 5; });
+    const auto word =
+        std::find_if(words.begin(), words.end(), [](auto& w) { return w.localId == 5; });
     ASSERT_NE(word, words.end());
     ASSERT_TRUE(word->label("Meaning"));
     EXPECT_EQ(*word->label("Meaning"), "house");
@@ -214,12 +215,11 @@ TEST_F(SchemaEditorTest, AttributesAreAddedRenamedAndRemovedWithTheirLabelsOnlyW
 }
 
 TEST_F(SchemaEditorTest, ALinkThatWouldBreakTheDefinitionsIsRefused) {
-    EXPECT_NE(refusal(ErrorKind::kInvalidArgument,
-                      [&] {
-                          schemaEditor().addLink("Phonetic", "Word", schema::LinkType::kOneToMany);
-                      })
-                  .find("cycle"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal(ErrorKind::kInvalidArgument,
+                [&] { schemaEditor().addLink("Phonetic", "Word", schema::LinkType::kOneToMany); })
+            .find("cycle"),
+        std::string::npos);
     refusal(ErrorKind::kInvalidArgument,
             [&] { schemaEditor().addLink("Word", "Syllable", schema::LinkType::kOneToMany); });
     refusal(ErrorKind::kInvalidArgument,
@@ -260,7 +260,8 @@ TEST_F(SchemaEditorTest, LegalLabelsAreRefusedWhileLabelsViolateThemAndThenEnfor
     const std::string illegal = refusal(ErrorKind::kInvalidArgument, [&] {
         editor().setLabel(bundleId, "Phonetic", phones[0].localId, "", "qq");
     });
-    EXPECT_NE(illegal.find("label 'qq' is not a legal label of Phonetic (legal: "), std::string::npos)
+    EXPECT_NE(illegal.find("label 'qq' is not a legal label of Phonetic (legal: "),
+              std::string::npos)
         << illegal;
     EXPECT_NE(illegal.find(" zz)"), std::string::npos) << illegal;
     editor().setLabel(bundleId, "Phonetic", phones[0].localId, "", "zz");
@@ -268,8 +269,8 @@ TEST_F(SchemaEditorTest, LegalLabelsAreRefusedWhileLabelsViolateThemAndThenEnfor
     ASSERT_TRUE(editor().undo());  // The legal labels.
     editor().setLabel(bundleId, "Phonetic", phones[0].localId, "", "qq");
     schemaEditor().setLegalLabels("Phonetic", "", {});
-    EXPECT_TRUE(corpus->hierarchy().definitions().findLevel("Phonetic")->attributes[0]
-                    .legalLabels.empty());
+    EXPECT_TRUE(
+        corpus->hierarchy().definitions().findLevel("Phonetic")->attributes[0].legalLabels.empty());
 }
 
 TEST_F(SchemaEditorTest, ALabelGroupIsQueryableAtOnceByAnOpenQueryEngine) {
@@ -283,7 +284,8 @@ TEST_F(SchemaEditorTest, ALabelGroupIsQueryableAtOnceByAnOpenQueryEngine) {
     EXPECT_EQ(engine.query("Phonetic == pair").size(), expected);
     schemaEditor().addLabelGroup("", "", "everywhere", {a});
     EXPECT_EQ(corpus->hierarchy().definitions().labelGroups.size(), 1u);
-    refusal(ErrorKind::kConflict, [&] { schemaEditor().addLabelGroup("Phonetic", "", "pair", {a}); });
+    refusal(ErrorKind::kConflict,
+            [&] { schemaEditor().addLabelGroup("Phonetic", "", "pair", {a}); });
     refusal(ErrorKind::kInvalidArgument,
             [&] { schemaEditor().addLabelGroup("Phonetic", "", "none", {}); });
     refusal(ErrorKind::kNotFound, [&] { schemaEditor().removeLabelGroup("Phonetic", "", "nope"); });
@@ -301,10 +303,10 @@ TEST_F(SchemaEditorTest, AutobuildLinksEachEventToTheSegmentHoldingItAndUndoRemo
     // Events at samples 50 (in Phonetic 59, samples 0..100) and 150 (in 60, 101..201).
     editor().addEvent(bundleId, "Break", 50, "1");
     editor().addEvent(bundleId, "Break", 150, "4");
-    EXPECT_NE(refusal(ErrorKind::kNotFound,
-                      [&] { schemaEditor().autobuildLinks("Phonetic", "Break"); })
-                  .find("add it first with add-link"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal(ErrorKind::kNotFound, [&] { schemaEditor().autobuildLinks("Phonetic", "Break"); })
+            .find("add it first with add-link"),
+        std::string::npos);
     schemaEditor().addLink("Phonetic", "Break", schema::LinkType::kOneToMany);
     const SchemaChange c = schemaEditor().autobuildLinks("Phonetic", "Break");
     EXPECT_EQ(c.links, 2u);

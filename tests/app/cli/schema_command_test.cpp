@@ -84,8 +84,8 @@ TEST_F(SchemaCliTest, AGroupAnEventLevelAndAWordAttributeReachTheExportedEmuDbAn
     ASSERT_EQ(schema({"add-level", "Break", "--type", "EVENT"}).exitCode, 0);
     ASSERT_EQ(schema({"add-link", "Intonational", "Break"}).exitCode, 0);
     ASSERT_EQ(schema({"add-attribute", "Word", "Gloss"}).exitCode, 0);
-    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level", "Break",
-                             "--to-sample", "20000", "4"});
+    const auto add = runCli({"edit", corpus, "add-event", "--bundle", "msajc003", "--level",
+                             "Break", "--to-sample", "20000", "4"});
     ASSERT_EQ(add.exitCode, 0) << add.err;
     EXPECT_EQ(rows(corpus, "[Intonational =~ .* ^ Break == 4]"), 1u);
 
@@ -97,9 +97,9 @@ TEST_F(SchemaCliTest, AGroupAnEventLevelAndAWordAttributeReachTheExportedEmuDbAn
     const json* breaks = level(c, "Break");
     ASSERT_TRUE(breaks);
     EXPECT_EQ((*breaks)["type"], "EVENT");
-    EXPECT_EQ(c["linkDefinitions"].back(),
-              (json{{"type", "ONE_TO_MANY"}, {"superlevelName", "Intonational"},
-                    {"sublevelName", "Break"}}));
+    EXPECT_EQ(c["linkDefinitions"].back(), (json{{"type", "ONE_TO_MANY"},
+                                                 {"superlevelName", "Intonational"},
+                                                 {"sublevelName", "Break"}}));
     EXPECT_EQ((*level(c, "Word"))["attributeDefinitions"].back()["name"], "Gloss");
     EXPECT_EQ((*level(c, "Phonetic"))["attributeDefinitions"][0]["labelGroups"].back(),
               (json{{"name", "front"}, {"values", {"i:", "I", "e:", "E"}}}));

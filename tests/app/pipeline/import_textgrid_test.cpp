@@ -13,8 +13,8 @@
 #include "db/hierarchy_store.h"
 #include "db/session_store.h"
 #include "importers/emudb.h"
-#include "schema/error.h"
 #include "importers/textgrid.h"
+#include "schema/error.h"
 #include "tests/support/signals.h"
 #include "tests/support/temp_dir.h"
 
@@ -170,7 +170,6 @@ TEST_F(TextGridImportTest, ExportedTextGridsReimportWithTheSameSegmentsEventsAnd
     }
 }
 
-
 // --create-levels: TextGrids of any shape into a corpus without levels for their tiers.
 class TextGridShapesTest : public ::testing::Test {
 protected:
@@ -189,10 +188,18 @@ protected:
         return db::Corpus::create(dir / "c.prosodb", create);
     }
 
-    // Adjacent empty intervals read as one gap, which is how they come back.
+    // Adjacent empty intervals read as one gap, which is how they come back; so does a gap
+    // between two intervals (emuR's TextGrids, such as ae's, leave some).
     static std::vector<importers::TextGridInterval> merged(const importers::TextGridTier& t) {
         std::vector<importers::TextGridInterval> out;
         for (const auto& iv : t.intervals) {
+            if (!out.empty() && iv.xmin > out.back().xmax) {
+                if (out.back().text.empty()) {
+                    out.back().xmax = iv.xmin;
+                } else {
+                    out.push_back({out.back().xmax, iv.xmin, ""});
+                }
+            }
             if (!out.empty() && out.back().text.empty() && iv.text.empty()) {
                 out.back().xmax = iv.xmax;
             } else {
@@ -323,8 +330,8 @@ TEST_F(TextGridShapesTest, TheAeTextGridsComeBackTierByTierThroughLevelsOfTheirO
         std::vector<std::string> names;
         for (const auto& t : source.tiers) names.push_back(t.name);
         SCOPED_TRACE(g.string());
-        expectTiersCameBack(source,
-                            importers::readTextGrid(dir / "out" / g.filename()), names, 20000);
+        expectTiersCameBack(source, importers::readTextGrid(dir / "out" / g.filename()), names,
+                            20000);
     }
 }
 
