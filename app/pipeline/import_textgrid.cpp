@@ -370,11 +370,12 @@ TextGridImportSummary importTextGrids(db::Corpus& corpus,
         std::vector<std::string> quoted;
         for (const std::string& t : unmatched) quoted.push_back(fmt::format("\"{}\"", t));
         throw Error(ErrorKind::kInvalidArgument, "import textgrid",
-                    fmt::format("{} {} match no level or attribute of the corpus; import with "
+                    fmt::format("{} {} {} no level or attribute of the corpus; import with "
                                 "--create-levels to make a level of each (SEGMENT for an "
                                 "interval tier, EVENT for a point tier), or map them with --tier "
                                 "TIER=LEVEL[:ATTRIBUTE]; nothing was imported",
-                                unmatched.size() == 1 ? "tier" : "tiers", fmt::join(quoted, ", ")));
+                                unmatched.size() == 1 ? "tier" : "tiers", fmt::join(quoted, ", "),
+                                unmatched.size() == 1 ? "matches" : "match"));
     }
     db::Transaction transaction = corpus.transaction();
     for (const schema::LevelDef& level : newLevels) {

@@ -149,6 +149,7 @@ TEST(SynthMocapTest, TheBundlesPhonemeLevelGivesTheTextGridsSegments) {
                         1);
     pipeline::TextGridImportOptions options;
     options.tierMap = {"phones=Phoneme"};
+    options.createLevels = true;  // The words tier gets a level of its own.
     pipeline::importTextGrids(corpus, {dir / "about_become.TextGrid"}, options);
     const auto fromBundle = pipeline::readBundlePhones(corpus, "", "about_become");
     const auto fromGrid = pipeline::readPhoneLabels(kGrid);
