@@ -36,7 +36,8 @@ void BM_AddLabelGroupThenUndo(benchmark::State& state) {
     CopiedCorpus copy(*source);
     Corpus corpus = Corpus::open(copy.file);
     for (auto _ : state) {
-        SchemaEditor(corpus, "bench").addLabelGroup("Phonetic", "", "front", {"i:", "I", "e:", "E"});
+        SchemaEditor(corpus, "bench")
+            .addLabelGroup("Phonetic", "", "front", {"i:", "I", "e:", "E"});
         AnnotationEditor(corpus, "bench").undo();
     }
 }
