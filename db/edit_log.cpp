@@ -96,6 +96,9 @@ std::string describeEdit(const schema::EditRecord& record) {
     const json after = json::parse(record.after, nullptr, false);
     if (record.operation.rfind("track-", 0) == 0 && after.is_object())
         return describeTrackEdit(after);
+    // Schema edits (db/schema_editor.h) say what they changed themselves.
+    if (after.is_object() && after.contains("summary") && after["summary"].is_string())
+        return after["summary"].get<std::string>();
     if (!before.is_array() || !after.is_array() || before.size() != after.size())
         return record.operation;
     std::vector<std::string> parts;
