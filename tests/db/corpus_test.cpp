@@ -53,6 +53,18 @@ void downgrade(const fs::path& path, int version) {
     runSql(path, sql);
 }
 
+// Adds session 0000 and its bundle b1 (1000 samples at 16 kHz) with `prompt`; returns its id.
+schema::RowId addBundleB1(Corpus& corpus, const std::string& prompt = "") {
+    schema::Bundle b;
+    b.sessionId = corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
+    b.name = "b1";
+    b.sampleRate = 16000;
+    b.samples = 1000;
+    b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
+    b.prompt = prompt;
+    return corpus.sessions().addBundle(b);
+}
+
 std::string errorMessage(const fs::path& path) {
     try {
         Corpus::open(path);
@@ -176,15 +188,7 @@ TEST(CorpusTest, OpenMigratesASchemaVersionOneCorpusKeepingItsAnnotation) {
     testing::TempDir dir;
     {
         Corpus corpus = Corpus::create(dir / "c.prosodb");
-        const schema::RowId session =
-            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
-        schema::Bundle b;
-        b.sessionId = session;
-        b.name = "b1";
-        b.sampleRate = 16000;
-        b.samples = 1000;
-        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
-        const schema::RowId bundle = corpus.sessions().addBundle(b);
+        const schema::RowId bundle = addBundleB1(corpus);
         schema::Item phone;
         phone.localId = 1;
         phone.level = "Phonetic";
@@ -213,16 +217,7 @@ TEST(CorpusTest, OpenMigratesASchemaVersionTwoCorpusToBundlesOfNobodyStillToDo) 
     testing::TempDir dir;
     {
         Corpus corpus = Corpus::create(dir / "c.prosodb");
-        const schema::RowId session =
-            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
-        schema::Bundle b;
-        b.sessionId = session;
-        b.name = "b1";
-        b.sampleRate = 16000;
-        b.samples = 1000;
-        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
-        b.prompt = "a";
-        corpus.sessions().addBundle(b);
+        addBundleB1(corpus, "a");
     }
     downgrade(dir / "c.prosodb", 2);
     Corpus corpus = Corpus::open(dir / "c.prosodb");
@@ -239,16 +234,8 @@ TEST(CorpusTest, OpenMigratesASchemaVersionThreeCorpusKeepingItsTracks) {
     testing::TempDir dir;
     {
         Corpus corpus = Corpus::create(dir / "c.prosodb");
-        const schema::RowId session =
-            corpus.sessions().addSession({0, "0000", {}, "", "normal", 1, "{}"});
-        schema::Bundle b;
-        b.sessionId = session;
-        b.name = "b1";
-        b.sampleRate = 16000;
-        b.samples = 1000;
-        b.media = {"b1.wav", false, "WAV", 2044, std::string(64, 'a')};
         schema::Track f0;
-        f0.bundleId = corpus.sessions().addBundle(b);
+        f0.bundleId = addBundleB1(corpus);
         f0.name = "f0";
         f0.values = {0, 120, 121};
         corpus.tracks().put(f0);

@@ -5,8 +5,10 @@
 #include <QApplication>
 #include <QKeyEvent>
 #include <QWidget>
+#include <atomic>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "app/pipeline/analyse.h"
 #include "app/pipeline/import_emudb.h"
@@ -48,6 +50,24 @@ inline const std::filesystem::path& aeCorpus() {
         return file;
     }();
     return corpus;
+}
+
+// A private copy of aeCorpus() for a test that writes, named `prefix`-N.prosodb beside the shared
+// corpus so that its relative media paths still reach the audio; empty when there is no ae.
+inline std::filesystem::path aeCorpusCopy(const std::string& prefix) {
+    const std::filesystem::path& ae = aeCorpus();
+    if (ae.empty()) return {};
+    static std::atomic<int> counter{0};
+    const std::filesystem::path copy =
+        ae.parent_path() / (prefix + "-" + std::to_string(++counter) + ".prosodb");
+    std::filesystem::copy_file(ae, copy, std::filesystem::copy_options::overwrite_existing);
+    return copy;
+}
+
+// Removes a copy made by aeCorpusCopy with its WAL files; nothing for an empty path.
+inline void removeCorpusCopy(const std::filesystem::path& copy) {
+    if (copy.empty()) return;
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(copy.string() + suffix);
 }
 
 // Sends a key press and release to `widget` as typing would (Qt Test is not linked).

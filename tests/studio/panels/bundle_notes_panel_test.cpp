@@ -42,11 +42,9 @@ class BundleNotesPanelTest : public ::testing::Test {
 protected:
     void SetUp() override {
         testing::ensureQtApp();
-        const fs::path& ae = testing::aeCorpus();
-        if (ae.empty()) GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
-        static std::atomic<int> counter{0};
-        corpus = ae.parent_path() / ("notes-" + std::to_string(++counter) + ".prosodb");
-        fs::copy_file(ae, corpus, fs::copy_options::overwrite_existing);
+        corpus = testing::aeCorpusCopy("notes");
+        if (corpus.empty())
+            GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
         window = std::make_unique<MainWindow>();
         window->resize(1400, 900);
         window->show();
@@ -58,8 +56,7 @@ protected:
 
     void TearDown() override {
         window.reset();
-        if (corpus.empty()) return;
-        for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(corpus.string() + suffix);
+        testing::removeCorpusCopy(corpus);
     }
 
     QStringList shown() const { return shownBundles(*window->browser()->view()->model()); }

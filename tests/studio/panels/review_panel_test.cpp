@@ -43,12 +43,9 @@ class ReviewPanelTest : public ::testing::Test {
 protected:
     void SetUp() override {
         testing::ensureQtApp();
-        const fs::path& ae = testing::aeCorpus();
-        if (ae.empty()) GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
-        // Beside the shared corpus, so that its relative media paths still reach the audio.
-        static std::atomic<int> counter{0};
-        corpus = ae.parent_path() / ("review-" + std::to_string(++counter) + ".prosodb");
-        fs::copy_file(ae, corpus, fs::copy_options::overwrite_existing);
+        corpus = testing::aeCorpusCopy("review");
+        if (corpus.empty())
+            GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
         {
             db::Corpus c = db::Corpus::open(corpus);
             marked = {confide(c, "msajc003", kReviewM, 0.2), confide(c, "msajc010", 0, 0.4),
@@ -63,8 +60,7 @@ protected:
 
     void TearDown() override {
         window.reset();
-        if (corpus.empty()) return;
-        for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(corpus.string() + suffix);
+        testing::removeCorpusCopy(corpus);
     }
 
     // Gives the Phonetic item `localId` (0: the tenth Phonetic segment of the bundle, one that

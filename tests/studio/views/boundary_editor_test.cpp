@@ -39,20 +39,16 @@ class BoundaryEditorTest : public ::testing::Test {
 protected:
     void SetUp() override {
         testing::ensureQtApp();
-        const fs::path& ae = testing::aeCorpus();
-        if (ae.empty()) GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
-        // Beside the shared corpus, so that its relative media paths still reach the audio.
-        static std::atomic<int> counter{0};
-        corpus = ae.parent_path() / ("edit-" + std::to_string(++counter) + ".prosodb");
-        fs::copy_file(ae, corpus, fs::copy_options::overwrite_existing);
+        corpus = testing::aeCorpusCopy("edit");
+        if (corpus.empty())
+            GTEST_SKIP() << "needs ../shared/data/emu-ae/ae_emuDB, which is not there";
         window = std::make_unique<MainWindow>();
         openWindow();
     }
 
     void TearDown() override {
         window.reset();
-        if (corpus.empty()) return;
-        for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(corpus.string() + suffix);
+        testing::removeCorpusCopy(corpus);
     }
 
     void openWindow() {
