@@ -160,6 +160,7 @@ Comparison compareGroups(const std::filesystem::path& corpusFile,
         summary.eql = g.eql;
         try {
             hits.push_back(engine.query(g.eql, options.query));
+            keepSpeakersWhere(corpus, options.speakerWhere, hits.back());
         } catch (const Error& e) {
             throw e.within(fmt::format("group '{}'", summary.label));
         }

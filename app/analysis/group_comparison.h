@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/analysis/speaker_filter.h"
 #include "app/analysis/speaker_normalisation.h"
 #include "db/eql/query_engine.h"
 #include "fitting/statistics.h"
@@ -31,6 +32,8 @@ struct ComparisonOptions {
     int points = 21;              // Normalised points per curve, >= 2 (emuR's normalize_length N).
     double contextSeconds = 0.0;  // Curves only: widens each hit by this much on both sides.
     db::eql::QueryOptions query;  // Session and bundle filters, time reference, for every group.
+    // Only hits of speakers meeting all of these (keepSpeakersWhere); empty: every speaker.
+    std::vector<SpeakerCondition> speakerWhere;
     // Speaker normalisation of curves and measures (not duration): each value by its speaker's
     // statistics of that track over the whole corpus (SpeakerNormaliser); a measure is
     // normalised after it is taken (the normalised mean of the raw frames).

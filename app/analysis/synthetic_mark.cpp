@@ -133,7 +133,9 @@ std::optional<SyntheticComparison> syntheticPartOf(const std::filesystem::path& 
     db::eql::QueryEngine engine(corpusFile);
     std::map<schema::RowId, std::optional<std::string>> bundles;
     for (const ComparisonGroup& g : groups) {
-        for (const db::eql::ResultRow& row : engine.query(g.eql, options.query)) {
+        db::eql::ResultList rows = engine.query(g.eql, options.query);
+        keepSpeakersWhere(corpus, options.speakerWhere, rows);
+        for (const db::eql::ResultRow& row : rows) {
             auto [it, added] = bundles.try_emplace(row.bundleId);
             if (added) it->second = bundleSyntheticNote(corpus, row.bundleId);
             if (it->second) {

@@ -15,6 +15,7 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
+#include "app/cli/speaker_where_option.h"
 #include "schema/error.h"
 
 namespace prosodb::cli {
@@ -34,6 +35,7 @@ void addCompareCommand(CLI::App& app) {
         double context = 0.0;
         std::string session;
         std::string bundle;
+        std::vector<std::string> speakerWhere;
         std::string timeRef;
         ResultFormat format = ResultFormat::kTable;
         std::string plot;
@@ -74,6 +76,7 @@ void addCompareCommand(CLI::App& app) {
                         "Only sessions whose name matches this regular expression");
     command->add_option("--bundle", options->bundle,
                         "Only bundles whose name matches this regular expression");
+    addSpeakerWhereOption(*command, options->speakerWhere);
     command->add_option("--time-ref", options->timeRef,
                         "The SEGMENT level ITEM-level times come from");
     addResultFormatOption(*command, options->format);
@@ -115,6 +118,7 @@ void addCompareCommand(CLI::App& app) {
         comparison.speakerNormalisation = *analysis::parseNormalisation(options->speakerNormalise);
         comparison.query.sessionPattern = options->session;
         comparison.query.bundlePattern = options->bundle;
+        comparison.speakerWhere = speakerConditions(options->speakerWhere);
         if (!options->timeRef.empty()) comparison.query.timeRefLevel = options->timeRef;
         const Comparison result = analysis::compareGroups(options->corpus, groups, comparison);
         for (const auto& g : result.groups) {

@@ -171,6 +171,10 @@ void writeRows(const fs::path& file, const std::vector<std::vector<std::string>>
 fs::path writeDemoReport(const pipeline::DemoResult& r) {
     fs::create_directories(r.reportDir);
     std::vector<std::pair<std::string, std::string>> files;  // (file, what it is)
+    // Room for every file up front: besides saving the moves, it keeps g++ 12 from a false
+    // -Warray-bounds on the first emplace_back into the empty vector (seen after an unrelated
+    // change to the inlining of the comparison headers).
+    files.reserve(32);
     std::vector<analysis::ComparisonGroup> groups;
     for (const auto& g : r.stress.groups) groups.push_back({g.label, g.eql});
     const auto synthetic = analysis::syntheticPartOf(r.corpus, groups, {}, r.stress);

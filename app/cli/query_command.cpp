@@ -4,6 +4,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/result_output.h"
+#include "app/cli/speaker_where_option.h"
+#include "db/corpus.h"
 #include "db/eql/query_engine.h"
 
 namespace prosodb::cli {
@@ -17,6 +19,7 @@ void addQueryCommand(CLI::App& app) {
         ResultFormat format = ResultFormat::kTable;
         std::string session;
         std::string bundle;
+        std::vector<std::string> speakerWhere;
         std::string timeRef;
         bool noTimes = false;
         bool explain = false;
@@ -38,6 +41,7 @@ void addQueryCommand(CLI::App& app) {
                         "Only sessions whose name matches this regular expression");
     command->add_option("--bundle", options->bundle,
                         "Only bundles whose name matches this regular expression");
+    addSpeakerWhereOption(*command, options->speakerWhere);
     command->add_option(
         "--time-ref", options->timeRef,
         "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several "
@@ -46,14 +50,19 @@ void addQueryCommand(CLI::App& app) {
                       "Leave ITEM-level rows without times (faster)");
     command->add_flag("--explain", options->explain, "Print the generated SQL on stderr");
     command->callback([options] {
+        const auto speakers = speakerConditions(options->speakerWhere);
         db::eql::QueryEngine engine(options->corpus);
         db::eql::QueryOptions query;
         query.sessionPattern = options->session;
         query.bundlePattern = options->bundle;
         if (!options->timeRef.empty()) query.timeRefLevel = options->timeRef;
         query.calcTimes = !options->noTimes;
-        const db::eql::ResultList rows = engine.query(options->eql, query);
+        db::eql::ResultList rows = engine.query(options->eql, query);
         if (options->explain) std::cerr << engine.lastSql() << '\n';
+        if (!speakers.empty()) {
+            db::Corpus corpus = db::Corpus::open(options->corpus, db::OpenMode::kReadOnly);
+            analysis::keepSpeakersWhere(corpus, speakers, rows);
+        }
         printResults(std::cout, rows, options->format);
     });
 }

@@ -14,6 +14,7 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
+#include "app/cli/speaker_where_option.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 
@@ -138,6 +139,7 @@ void addTracksCommand(CLI::App& app) {
         double context = 0.0;
         std::string session;
         std::string bundle;
+        std::vector<std::string> speakerWhere;
         std::string timeRef;
         ResultFormat format = ResultFormat::kTable;
         std::string speakerNormalise = "none";
@@ -181,6 +183,7 @@ void addTracksCommand(CLI::App& app) {
                         "Only sessions whose name matches this regular expression");
     command->add_option("--bundle", options->bundle,
                         "Only bundles whose name matches this regular expression");
+    addSpeakerWhereOption(*command, options->speakerWhere);
     command->add_option(
         "--time-ref", options->timeRef,
         "The SEGMENT level ITEM-level times come from, when an ITEM level dominates several");
@@ -202,13 +205,15 @@ void addTracksCommand(CLI::App& app) {
         if (options->context > 0 && cut->count() > 0) {
             throw CLI::ValidationError("--context", "has no meaning with --cut");
         }
+        const auto speakers = speakerConditions(options->speakerWhere);
         db::eql::QueryEngine engine(options->corpus);
         db::eql::QueryOptions query;
         query.sessionPattern = options->session;
         query.bundlePattern = options->bundle;
         if (!options->timeRef.empty()) query.timeRefLevel = options->timeRef;
-        const db::eql::ResultList rows = engine.query(options->eql, query);
+        db::eql::ResultList rows = engine.query(options->eql, query);
         db::Corpus corpus = db::Corpus::open(options->corpus, db::OpenMode::kReadOnly);
+        analysis::keepSpeakersWhere(corpus, speakers, rows);
         analysis::TrackSource source(corpus);
         analysis::ExtractionOptions extraction;
         extraction.cut = options->cut;

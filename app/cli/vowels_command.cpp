@@ -14,6 +14,7 @@
 #include "app/cli/delimited_output.h"
 #include "app/cli/output.h"
 #include "app/cli/result_output.h"
+#include "app/cli/speaker_where_option.h"
 #include "db/corpus.h"
 #include "db/eql/query_engine.h"
 #include "schema/error.h"
@@ -107,6 +108,7 @@ void addVowelsCommand(CLI::App& app) {
         std::string plot;
         bool confidence = false, noSd = false, noPoints = false;
         std::string session, bundle, timeRef;
+        std::vector<std::string> speakerWhere;
         ResultFormat format = ResultFormat::kTable;
     };
     auto o = std::make_shared<Options>();
@@ -156,6 +158,7 @@ void addVowelsCommand(CLI::App& app) {
                         "Only sessions whose name matches this regular expression");
     command->add_option("--bundle", o->bundle,
                         "Only bundles whose name matches this regular expression");
+    addSpeakerWhereOption(*command, o->speakerWhere);
     command->add_option("--time-ref", o->timeRef, "The SEGMENT level ITEM-level times come from");
     addResultFormatOption(*command, o->format);
     command->callback([o] {
@@ -177,6 +180,7 @@ void addVowelsCommand(CLI::App& app) {
                                 "this prosodb was built without the charts library (Qt Charts), so "
                                 "it cannot draw plots");
 #endif
+        const auto speakers = speakerConditions(o->speakerWhere);
         db::eql::QueryEngine engine(o->corpus);
         db::eql::QueryOptions query;
         query.sessionPattern = o->session;
@@ -189,6 +193,7 @@ void addVowelsCommand(CLI::App& app) {
                         std::make_move_iterator(hits.end()));
         }
         db::Corpus corpus = db::Corpus::open(o->corpus, db::OpenMode::kReadOnly);
+        analysis::keepSpeakersWhere(corpus, speakers, rows);
         analysis::TrackSource source(corpus);
         const analysis::VowelSpace space = analysis::measureVowels(corpus, source, rows, options);
         if (!space.missed.empty())
