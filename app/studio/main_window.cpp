@@ -244,7 +244,7 @@ int MainWindow::runQuery(const QString& eql) {
     m_engineMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_queryBar->clearError();
     const int count = static_cast<int>(rows.size());
-    m_results->setResults(std::move(rows), m_engineMs);
+    m_results->setResults(std::move(rows), m_engineMs, eql);
     m_queryMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     m_status->setText(tr("%n hit(s)", nullptr, count));
     return count;

@@ -123,6 +123,8 @@ private:
     // Connects the panels to the session: what they drop when its corpus closes, what they
     // read when one opens.
     void followSession();
+    // After an edit of bundleId: its rows in the results table, asked again (see the .cpp).
+    void followEditInResults(schema::RowId bundleId);
     // Empties the signal view, the face view and the results table.
     void clearShown();
     void chooseCorpus();

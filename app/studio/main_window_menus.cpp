@@ -7,20 +7,26 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QSettings>
+#include <algorithm>
+#include <cstring>
 
 #include "app/pipeline/import_festival.h"
 #include "app/studio/dialogs/import_dialog.h"
 #include "app/studio/dialogs/spectrogram_dialog.h"
 #include "app/studio/dialogs/viseme_library_dialog.h"
 #include "app/studio/main_window.h"
+#include "app/studio/models/corpus_session.h"
+#include "app/studio/models/result_table_model.h"
 #include "app/studio/panels/bundle_notes_panel.h"
 #include "app/studio/panels/coverage_chart.h"
 #include "app/studio/panels/edit_history_panel.h"
+#include "app/studio/panels/results_panel.h"
 #include "app/studio/panels/review_panel.h"
 #include "app/studio/panels/vowel_space_panel.h"
 #include "app/studio/views/boundary_editor.h"
 #include "app/studio/views/layers/spectrogram_layer.h"
 #include "app/studio/views/signal_view.h"
+#include "db/eql/query_engine.h"
 
 namespace prosodb::studio {
 
@@ -180,10 +186,51 @@ void MainWindow::buildEditing() {
                 // A moved boundary loses its confidence (it was checked); an undo restores it.
                 m_review->refresh();
                 m_status->setText(what);
+                followEditInResults(bundleId);
                 // An undo can reach a bundle other than the one shown: show it.
                 if (!m_signal->bundle() || m_signal->bundle()->bundle.id != bundleId)
                     openBundle(bundleId);
             });
+}
+
+namespace {
+
+// `name` as an ECMAScript pattern matching exactly it (QueryOptions' patterns are searches).
+std::string mainWindowExactPattern(const std::string& name) {
+    std::string out = "^";
+    for (const char c : name) {
+        if (c != '\0' && std::strchr("^$\\.*+?()[]{}|", c)) out += '\\';
+        out += c;
+    }
+    return out + "$";
+}
+
+}  // namespace
+
+// The rows of the edited bundle are asked again with the shown query, restricted to that
+// bundle, so that their times (and, after a split or merge, the hits) are the store's; the
+// other rows are not re-read.
+void MainWindow::followEditInResults(schema::RowId bundleId) {
+    db::eql::QueryEngine* engine = m_session->engine();
+    const QString eql = m_results->query();
+    if (!engine || eql.isEmpty() || !m_results->model()->hasBundle(bundleId)) return;
+    const auto& shown = m_results->model()->allRows();
+    const auto row = std::find_if(shown.begin(), shown.end(),
+                                  [&](const auto& r) { return r.bundleId == bundleId; });
+    db::eql::QueryOptions options;
+    options.sessionPattern = mainWindowExactPattern(row->session);
+    options.bundlePattern = mainWindowExactPattern(row->bundle);
+    db::eql::ResultList rows;
+    try {
+        rows = engine->query(eql.toStdString(), options);
+    } catch (const schema::Error& e) {
+        // The query ran before the edit; failing now is the corpus's change (a level removed
+        // elsewhere): the rows stay as they were and the status says so.
+        m_status->setText(tr("Results not updated: %1").arg(QString::fromStdString(e.message())));
+        return;
+    }
+    std::erase_if(rows, [&](const auto& r) { return r.bundleId != bundleId; });
+    m_results->updateBundle(bundleId, std::move(rows));
 }
 
 }  // namespace prosodb::studio

@@ -3,6 +3,7 @@
 #include "app/studio/models/result_table_model.h"
 
 #include <algorithm>
+#include <functional>
 #include <iterator>
 #include <numeric>
 #include <ostream>
@@ -232,24 +233,78 @@ void ResultTableModel::sortOrder() {
 
 void ResultTableModel::sort(int column, Qt::SortOrder order) {
     if (column >= columnCount()) return;
+    relayout([&] {
+        m_sortColumn = column;
+        m_sortOrder = order;
+        sortOrder();
+    });
+}
+
+void ResultTableModel::relayout(const std::function<void()>& reorder) {
     emit layoutAboutToBeChanged({}, QAbstractItemModel::VerticalSortHint);
-    // Selections and current cells follow their rows.
+    // Selections and current cells follow their rows; a row the filter now hides loses them.
     const QModelIndexList before = persistentIndexList();
     std::vector<std::size_t> sources;
     for (const QModelIndex& i : before)
         sources.push_back(m_order[static_cast<std::size_t>(i.row())]);
-    m_sortColumn = column;
-    m_sortOrder = order;
-    sortOrder();
+    reorder();
     if (!before.isEmpty()) {
         std::vector<int> position(m_rows.size(), -1);
         for (std::size_t r = 0; r < m_order.size(); ++r) position[m_order[r]] = static_cast<int>(r);
         QModelIndexList after;
-        for (qsizetype k = 0; k < before.size(); ++k)
-            after << index(position[sources[static_cast<std::size_t>(k)]], before[k].column());
+        for (qsizetype k = 0; k < before.size(); ++k) {
+            const int row = position[sources[static_cast<std::size_t>(k)]];
+            after << (row < 0 ? QModelIndex() : index(row, before[k].column()));
+        }
         changePersistentIndexList(before, after);
     }
     emit layoutChanged({}, QAbstractItemModel::VerticalSortHint);
+}
+
+bool ResultTableModel::hasBundle(schema::RowId bundleId) const {
+    return std::any_of(m_rows.begin(), m_rows.end(),
+                       [&](const ResultRow& r) { return r.bundleId == bundleId; });
+}
+
+bool ResultTableModel::replaceBundleRows(schema::RowId bundleId, db::eql::ResultList rows) {
+    std::vector<std::size_t> old;
+    for (std::size_t i = 0; i < m_rows.size(); ++i)
+        if (m_rows[i].bundleId == bundleId) old.push_back(i);
+    if (old.empty()) return false;
+    bool sameItems = old.size() == rows.size();
+    for (std::size_t k = 0; sameItems && k < old.size(); ++k) {
+        const ResultRow& o = m_rows[old[k]];
+        sameItems = o.startRowId == rows[k].startRowId && o.endRowId == rows[k].endRowId &&
+                    o.missing == rows[k].missing;
+    }
+    if (sameItems) {
+        // A moved boundary: the hits are the same items with new times, so the indices in
+        // m_order stay valid and only the sort and the filter can move or hide a row.
+        for (std::size_t k = 0; k < old.size(); ++k) m_rows[old[k]] = std::move(rows[k]);
+        if (m_sortColumn >= 0 || !m_filter.isEmpty()) {
+            relayout([this] { rebuildOrder(); });
+        } else if (!m_order.empty()) {
+            // Unsorted and unfiltered, visible row i is result row i.
+            emit dataChanged(index(static_cast<int>(old.front()), 0),
+                             index(static_cast<int>(old.back()), columnCount() - 1));
+        }
+        return true;
+    }
+    // A split or merge changed the bundle's hits: they take the old ones' place in the
+    // query's order (a query's rows of one bundle are contiguous).
+    beginResetModel();
+    db::eql::ResultList merged;
+    merged.reserve(m_rows.size() - old.size() + rows.size());
+    for (std::size_t i = 0; i < m_rows.size(); ++i) {
+        if (i == old.front())
+            merged.insert(merged.end(), std::make_move_iterator(rows.begin()),
+                          std::make_move_iterator(rows.end()));
+        if (m_rows[i].bundleId != bundleId) merged.push_back(std::move(m_rows[i]));
+    }
+    m_rows = std::move(merged);
+    rebuildOrder();
+    endResetModel();
+    return true;
 }
 
 int ResultTableModel::rowCount(const QModelIndex& parent) const {

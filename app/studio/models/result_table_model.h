@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QAbstractTableModel>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,6 +25,15 @@ public:
     // Replaces the rows; the sort column and the filter stay and apply to the new rows.
     void setRows(db::eql::ResultList rows);
     const db::eql::ResultList& allRows() const { return m_rows; }
+    // Whether any row is a hit of the bundle.
+    bool hasBundle(schema::RowId bundleId) const;
+    // Replaces the rows of one bundle with `rows`, the same query's hits of that bundle alone
+    // (in the query's order), after its annotation was edited; the other rows, the sort and the
+    // filter stay. When the hits are the same items (a moved boundary) they update in place and
+    // the view's selection stays with them; otherwise (a split or merge) the bundle's new rows
+    // take the old ones' place and the model resets. false (nothing changes) when no row is of
+    // that bundle.
+    bool replaceBundleRows(schema::RowId bundleId, db::eql::ResultList rows);
     // Visible row r, 0 <= r < rowCount().
     const db::eql::ResultRow& row(int r) const {
         return m_rows[m_order[static_cast<std::size_t>(r)]];
@@ -47,6 +57,9 @@ public:
 
 private:
     void rebuildOrder();
+    // Runs reorder (which rebuilds m_order over unchanged m_rows indices) as a layout change
+    // that keeps persistent indices on their rows.
+    void relayout(const std::function<void()>& reorder);
     void sortOrder();
 
     db::eql::ResultList m_rows;

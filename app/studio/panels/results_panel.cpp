@@ -57,13 +57,20 @@ ResultsPanel::ResultsPanel(QWidget* parent)
     updateSummary();
 }
 
-void ResultsPanel::setResults(db::eql::ResultList rows, double elapsedMs) {
+void ResultsPanel::setResults(db::eql::ResultList rows, double elapsedMs, const QString& eql) {
     m_elapsedMs = elapsedMs;
+    m_query = eql;
     m_model->setRows(std::move(rows));
     // Widths from the first rows only, so a long result does not stall on measuring.
     m_view->horizontalHeader()->setResizeContentsPrecision(50);
     m_view->resizeColumnsToContents();
     updateSummary();
+}
+
+bool ResultsPanel::updateBundle(schema::RowId bundleId, db::eql::ResultList rows) {
+    if (!m_model->replaceBundleRows(bundleId, std::move(rows))) return false;
+    updateSummary();
+    return true;
 }
 
 int ResultsPanel::visibleRows() const {

@@ -19,8 +19,14 @@ class ResultsPanel : public QWidget {
 public:
     explicit ResultsPanel(QWidget* parent = nullptr);
 
-    // Shows the rows with how long the query took (ms; negative: not shown).
-    void setResults(db::eql::ResultList rows, double elapsedMs = -1);
+    // Shows the rows with how long the query took (ms; negative: not shown) and the query that
+    // gave them (empty: none), so that an edited bundle's rows can be asked again.
+    void setResults(db::eql::ResultList rows, double elapsedMs = -1, const QString& eql = {});
+    // The query whose rows are shown, as setResults was given it.
+    const QString& query() const { return m_query; }
+    // Replaces the shown rows of one bundle with `rows`, the query's hits of that bundle after
+    // an edit (ResultTableModel::replaceBundleRows); false when none of the rows is of it.
+    bool updateBundle(schema::RowId bundleId, db::eql::ResultList rows);
     // Rows as the table shows them now (sorted, filtered).
     int visibleRows() const;
     const db::eql::ResultRow& visibleRow(int row) const;
@@ -48,6 +54,7 @@ private:
     QLineEdit* m_filter;
     QLabel* m_summary;
     double m_elapsedMs = -1;
+    QString m_query;
 };
 
 }  // namespace prosodb::studio

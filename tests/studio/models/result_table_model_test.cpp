@@ -137,5 +137,42 @@ TEST_F(ResultTableModelTest, FilteredRowsAreThoseWhoseDisplayedCellsContainTheTe
     }
 }
 
+// Hits of bundle `bundleId` whose chain is item row `item`.
+db::eql::ResultRow bundleHit(const std::string& labels,
+                             double startMs,
+                             schema::RowId bundleId,
+                             schema::RowId item) {
+    db::eql::ResultRow r = hit(labels, startMs, "b" + std::to_string(bundleId));
+    r.bundleId = bundleId;
+    r.startRowId = r.endRowId = item;
+    return r;
+}
+
+TEST_F(ResultTableModelTest, ReplacedRowsOfABundleKeepTheirPlaceAndFollowTheFilter) {
+    model.setRows(
+        {bundleHit("a", 10, 1, 11), bundleHit("b", 40, 1, 12), bundleHit("c", 70, 2, 21)});
+    model.setFilter("40.000");
+    ASSERT_EQ(labelsOf(model), (std::vector<std::string>{"b"}));
+    // b's start moved: the filter no longer finds it; moved back, it does again.
+    ASSERT_TRUE(model.replaceBundleRows(1, {bundleHit("a", 10, 1, 11), bundleHit("b", 45, 1, 12)}));
+    EXPECT_TRUE(labelsOf(model).empty());
+    ASSERT_TRUE(model.replaceBundleRows(1, {bundleHit("a", 10, 1, 11), bundleHit("b", 40, 1, 12)}));
+    EXPECT_EQ(labelsOf(model), (std::vector<std::string>{"b"}));
+    model.setFilter({});
+    EXPECT_EQ(labelsOf(model), (std::vector<std::string>{"a", "b", "c"}));
+    EXPECT_FALSE(model.replaceBundleRows(3, {}));
+    EXPECT_EQ(model.allRows().size(), 3u);
+}
+
+TEST_F(ResultTableModelTest, ABundleWithOtherHitsGetsThemInTheOldOnesPlace) {
+    model.setRows({bundleHit("c", 5, 2, 21), bundleHit("a", 10, 1, 11), bundleHit("b", 20, 1, 12),
+                   bundleHit("d", 30, 3, 31)});
+    ASSERT_TRUE(model.replaceBundleRows(
+        1, {bundleHit("a", 10, 1, 11), bundleHit("a2", 15, 1, 13), bundleHit("b", 20, 1, 12)}));
+    EXPECT_EQ(labelsOf(model), (std::vector<std::string>{"c", "a", "a2", "b", "d"}));
+    ASSERT_TRUE(model.replaceBundleRows(1, {bundleHit("a", 10, 1, 11)}));
+    EXPECT_EQ(labelsOf(model), (std::vector<std::string>{"c", "a", "d"}));
+}
+
 }  // namespace
 }  // namespace prosodb::studio
