@@ -1,4 +1,5 @@
-// app/analysis/speaker_filter.h: --speaker-where, keeping the hits of speakers whose metadata match.
+// app/analysis/speaker_filter.h: --speaker-where, keeping the hits of speakers whose metadata
+// match.
 #pragma once
 
 #include <set>

@@ -58,19 +58,19 @@ protected:
 };
 
 TEST_F(SpeakerWhereCliTest, QueryKeepsOnlyTheHitsOfTheMatchingSpeaker) {
-    const auto r = runCli({"query", path.string(), "Phone =~ .*", "--speaker-where", "sex=f",
-                           "--format", "json"});
+    const auto r = runCli(
+        {"query", path.string(), "Phone =~ .*", "--speaker-where", "sex=f", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(sessionsOf(r.out), (std::multiset<std::string>{"sb", "sb", "sb"}));
 }
 
 TEST_F(SpeakerWhereCliTest, NumbersCompareAsNumbers) {
-    const auto r = runCli({"query", path.string(), "Phone == i1", "--speaker-where", "age=40.0",
-                           "--format", "json"});
+    const auto r = runCli(
+        {"query", path.string(), "Phone == i1", "--speaker-where", "age=40.0", "--format", "json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(sessionsOf(r.out), (std::multiset<std::string>{"sa"}));
-    const auto fraction = runCli({"query", path.string(), "Phone == i1", "--speaker-where",
-                                  "age=35.5", "--format", "json"});
+    const auto fraction = runCli(
+        {"query", path.string(), "Phone == i1", "--speaker-where", "age=35.5", "--format", "json"});
     ASSERT_EQ(fraction.exitCode, 0) << fraction.err;
     EXPECT_EQ(sessionsOf(fraction.out), (std::multiset<std::string>{"sb"}));
 }
@@ -125,8 +125,8 @@ TEST_F(SpeakerWhereCliTest, AnUnknownKeyIsAnErrorNamingItAndTheKnownKeys) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("'dialect'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("age, name, sex"), std::string::npos) << r.err;
-    const auto tracks = runCli({"tracks", path.string(), "Phone == i1", "--track", "fm",
-                                "--speaker-where", "dialect=x"});
+    const auto tracks = runCli(
+        {"tracks", path.string(), "Phone == i1", "--track", "fm", "--speaker-where", "dialect=x"});
     EXPECT_EQ(tracks.exitCode, 1);
     EXPECT_NE(tracks.err.find("'dialect'"), std::string::npos) << tracks.err;
 }
@@ -137,10 +137,10 @@ TEST_F(SpeakerWhereCliTest, AConditionWithoutEqualsIsAUsageError) {
         EXPECT_EQ(r.exitCode, 2) << command;
         EXPECT_NE(r.err.find("KEY=VALUE"), std::string::npos) << r.err;
     }
-    EXPECT_EQ(runCli({"compare", path.string(), "Phone == i1", "Phone == a1", "--speaker-where",
-                      "=f"})
-                  .exitCode,
-              2);
+    EXPECT_EQ(
+        runCli({"compare", path.string(), "Phone == i1", "Phone == a1", "--speaker-where", "=f"})
+            .exitCode,
+        2);
 }
 
 TEST(SpeakerConditionTest, SplitsAtTheFirstEqualsSign) {
