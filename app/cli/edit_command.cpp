@@ -79,6 +79,16 @@ void addTargetOptions(CLI::App& command, EditOptions& o) {
     sample->excludes(seconds);
 }
 
+// A before/after state for the log's table: a schema edit's holds the whole definitions, so long
+// states are cut (at a UTF-8 character's start) and end in "..."; --format json has them whole.
+std::string editLogCell(const std::string& state) {
+    constexpr std::size_t kMaxCell = 72;
+    if (state.size() <= kMaxCell) return state;
+    std::size_t cut = kMaxCell - 3;
+    while (cut > 0 && (static_cast<unsigned char>(state[cut]) & 0xC0) == 0x80) --cut;
+    return state.substr(0, cut) + "...";
+}
+
 // The target sample: for a boundary, the first sample after it, whose segment starts half a
 // sample earlier in emuR's time convention.
 std::int64_t targetSample(const EditOptions& o, double rateHz, bool boundary) {
@@ -317,7 +327,7 @@ void addEditCommand(CLI::App& app) {
                             {"before", json::parse(r.before)},
                             {"after", json::parse(r.after)}});
             table.add({std::to_string(r.id), r.time, r.user, bundle, r.operation, state,
-                       db::describeEdit(r), r.before, r.after});
+                       db::describeEdit(r), editLogCell(r.before), editLogCell(r.after)});
         }
         if (o->format == Format::kJson) {
             printJson(std::cout, rows);

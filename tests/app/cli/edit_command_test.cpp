@@ -1,6 +1,8 @@
 // tests/app/cli/edit_command_test.cpp: `prosodb edit` end to end on a fresh import of ae's
 // msajc003, and `prosodb edit ... track` on a constructed corpus read back through compare.
 #include <filesystem>
+#include <sstream>
+#include <string>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -50,6 +52,24 @@ TEST_F(EditCliTest, MoveBoundaryMovesBothSegmentsAndTheWordsStartFollows) {
         << phones;
     const std::string words = queryCsv("Text == amongst");
     EXPECT_NE(words.find(",ITEM,3800,13483,20000"), std::string::npos) << words;
+}
+
+TEST_F(EditCliTest, TheLogTableCutsASchemaEditsDefinitionsButJsonKeepsThemWhole) {
+    ASSERT_EQ(runCli({"schema", corpus, "add-level", "Break", "--type", "EVENT"}).exitCode, 0);
+    const auto table = runCli({"edit", corpus, "log"});
+    ASSERT_EQ(table.exitCode, 0) << table.err;
+    std::istringstream lines(table.out);
+    std::string line;
+    int rows = 0;
+    while (std::getline(lines, line)) {
+        EXPECT_LT(line.size(), 320u) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 2);  // Header and the edit.
+    EXPECT_NE(table.out.find("...  "), std::string::npos) << table.out;
+    const auto whole = runCli({"edit", corpus, "log", "--format", "json"});
+    ASSERT_EQ(whole.exitCode, 0) << whole.err;
+    EXPECT_TRUE(nlohmann::json::parse(whole.out)[0]["after"].contains("definitions"));
 }
 
 TEST_F(EditCliTest, ACrossingBoundaryIsRefusedWithExitCodeOneAndAMessage) {
