@@ -316,8 +316,10 @@ void HierarchyStore::reconcileDefinitions(const schema::HierarchyDef& def) {
         while (attributes.step()) have[attributes.text(1)] = attributes.int64(0);
         attributes.reset();
         for (const auto& [name, id] : have) {
+            // A named copy, since clang before 16 cannot capture structured bindings.
+            const std::string& attribute = name;
             const bool kept = std::any_of(l.attributes.begin(), l.attributes.end(),
-                                          [&](const auto& a) { return a.name == name; });
+                                          [&](const auto& a) { return a.name == attribute; });
             if (kept) continue;
             const std::int64_t labels =
                 hierarchyCount(m_db, "SELECT count(*) FROM label WHERE attribute_id = ?", id);

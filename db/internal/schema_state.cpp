@@ -177,7 +177,10 @@ void removeBundleData(schema::Annotation& a, const BundleData& d, const std::str
             return l.fromId == gone.localId || l.toId == gone.localId;
         });
     }
-    for (const auto& [id, label] : d.labels) {
+    for (const auto& entry : d.labels) {
+        // Named copies, since clang before 16 cannot capture structured bindings.
+        const auto id = entry.first;
+        const schema::Label& label = entry.second;
         const auto item = std::find_if(a.items.begin(), a.items.end(),
                                        [&](const schema::Item& i) { return i.localId == id; });
         const auto removed =
@@ -226,7 +229,9 @@ void addBundleData(schema::Annotation& a, const BundleData& d, const std::string
     for (const std::string& level : order) {
         for (schema::Item& i : byLevel[level]) a.items.push_back(std::move(i));
     }
-    for (const auto& [id, label] : d.labels) {
+    for (const auto& entry : d.labels) {
+        const auto id = entry.first;
+        const schema::Label& label = entry.second;
         const auto item = std::find_if(a.items.begin(), a.items.end(),
                                        [&](const schema::Item& i) { return i.localId == id; });
         if (item == a.items.end()) schemaConflict(where, fmt::format("item {} is missing", id));
