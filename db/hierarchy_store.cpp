@@ -317,9 +317,9 @@ void HierarchyStore::reconcileDefinitions(const schema::HierarchyDef& def) {
         attributes.reset();
         for (const auto& [name, id] : have) {
             // A named copy, since clang before 16 cannot capture structured bindings.
-            const std::string& attribute = name;
+            const std::string& attributeName = name;
             const bool kept = std::any_of(l.attributes.begin(), l.attributes.end(),
-                                          [&](const auto& a) { return a.name == attribute; });
+                                          [&](const auto& a) { return a.name == attributeName; });
             if (kept) continue;
             const std::int64_t labels =
                 hierarchyCount(m_db, "SELECT count(*) FROM label WHERE attribute_id = ?", id);
