@@ -108,7 +108,8 @@ protected:
 TEST_F(SchemaEditorTest, AnAddedLevelIsLoggedUndoneAndRedone) {
     const SchemaChange c = schemaEditor().addLevel("Break", schema::LevelType::kEvent);
     EXPECT_EQ(c.summary, "added EVENT level Break");
-    const schema::LevelDef* level = corpus->hierarchy().definitions().findLevel("Break");
+    const schema::HierarchyDef def = corpus->hierarchy().definitions();
+    const schema::LevelDef* level = def.findLevel("Break");
     ASSERT_TRUE(level);
     EXPECT_EQ(level->type, schema::LevelType::kEvent);
     EXPECT_EQ(corpus->hierarchy().definitions().levels.back().name, "Break");

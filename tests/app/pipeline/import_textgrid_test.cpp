@@ -321,7 +321,8 @@ TEST_F(TextGridShapesTest, TheAeTextGridsComeBackTierByTierThroughLevelsOfTheirO
     }
     const auto summary = pipeline::importTextGrids(corpus, grids, options);
     EXPECT_EQ(summary.bundles, 7u);
-    const schema::LevelDef* tone = corpus.hierarchy().definitions().findLevel("Tone");
+    const schema::HierarchyDef def = corpus.hierarchy().definitions();
+    const schema::LevelDef* tone = def.findLevel("Tone");
     ASSERT_TRUE(tone);
     EXPECT_EQ(tone->type, schema::LevelType::kEvent);
     ASSERT_EQ(pipeline::exportTextGrids(corpus, dir / "out"), 7u);
